@@ -1,0 +1,40 @@
+#pragma once
+/// A candidate trajectory: one longitudinal and one lateral profile of the same tau,
+/// combined point by point into Cartesian kinematics, then judged and costed.
+#include <cstddef>
+#include <cstdint>
+
+#include "rtplan/cost.hpp"
+#include "rtplan/feasibility.hpp"
+#include "rtplan/lateral_profiles.hpp"
+#include "rtplan/longitudinal_profiles.hpp"
+#include "rtplan/trajectory.hpp"
+
+namespace rtplan {
+
+/// What the planner keeps of each candidate: its samples, verdict and cost terms.
+struct Candidate {
+  double tau = 0.0;    ///< end time [s]
+  double d_end = 0.0;  ///< lateral end offset [m]
+  double v_end = 0.0;  ///< end velocity [m/s]
+  CostTerms cost{};    ///< per-term costs; total = +inf when rejected
+  RejectReason reason = RejectReason::None;  ///< first violated constraint
+  std::uint8_t fail_step = 0;                ///< its step
+  std::uint16_t lon = 0;                     ///< longitudinal profile index
+  std::uint16_t lat = 0;                     ///< lateral profile index
+};
+
+/// Cartesian kinematics of (lon profile p) x (lat profile q), all points.
+void compute_kinematics(const LongitudinalProfiles& lon, std::size_t p, const LateralProfiles& lat,
+                        std::size_t q, CandidateKinematics& out);
+
+/// Cost terms of a candidate whose kinematics are `k`.
+CostTerms candidate_cost(const LongitudinalProfiles& lon, std::size_t p, const LateralProfiles& lat,
+                         std::size_t q, const CandidateKinematics& k, double v_des, double dt,
+                         const CostConfig& config);
+
+/// The full trajectory (t, x, y, theta, v, a, kappa, s, d) of (p, q).
+void write_trajectory(const LongitudinalProfiles& lon, std::size_t p, const LateralProfiles& lat,
+                      std::size_t q, double dt, Trajectory& out);
+
+}  // namespace rtplan

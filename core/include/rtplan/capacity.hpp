@@ -1,0 +1,61 @@
+#pragma once
+/// Compile-time capacities of rtplan::core. Every buffer of the planner is sized from
+/// these constants; nothing grows at run time. Override with -D at build time (CMake
+/// options RTPLAN_MAX_*), e.g. the embedded profile of 100 candidates x 31 points.
+#include <cstddef>
+
+#ifndef RTPLAN_MAX_PATH_POINTS
+#define RTPLAN_MAX_PATH_POINTS 1024
+#endif
+#ifndef RTPLAN_MAX_REFERENCE_SAMPLES
+#define RTPLAN_MAX_REFERENCE_SAMPLES 4096
+#endif
+#ifndef RTPLAN_MAX_STEPS
+#define RTPLAN_MAX_STEPS 50
+#endif
+#ifndef RTPLAN_MAX_TIME_SAMPLES
+#define RTPLAN_MAX_TIME_SAMPLES 16
+#endif
+#ifndef RTPLAN_MAX_LATERAL_SAMPLES
+#define RTPLAN_MAX_LATERAL_SAMPLES 16
+#endif
+#ifndef RTPLAN_MAX_VELOCITY_SAMPLES
+#define RTPLAN_MAX_VELOCITY_SAMPLES 16
+#endif
+#ifndef RTPLAN_MAX_LON_PROFILES
+#define RTPLAN_MAX_LON_PROFILES 128
+#endif
+#ifndef RTPLAN_MAX_LAT_PROFILES
+#define RTPLAN_MAX_LAT_PROFILES 128
+#endif
+#ifndef RTPLAN_MAX_CANDIDATES
+#define RTPLAN_MAX_CANDIDATES 1024
+#endif
+
+namespace rtplan {
+
+/// Most raw reference-path points accepted by `init`.
+inline constexpr std::size_t kMaxPathPoints = RTPLAN_MAX_PATH_POINTS;
+/// Most uniformly resampled reference samples (path length <= (kMax-1) * ds).
+inline constexpr std::size_t kMaxReferenceSamples = RTPLAN_MAX_REFERENCE_SAMPLES;
+/// Most time steps N of the output horizon; a trajectory has N + 1 points.
+inline constexpr std::size_t kMaxSteps = RTPLAN_MAX_STEPS;
+/// Most points of one trajectory.
+inline constexpr std::size_t kMaxPoints = kMaxSteps + 1;
+/// Most end-time samples.
+inline constexpr std::size_t kMaxTimeSamples = RTPLAN_MAX_TIME_SAMPLES;
+/// Most lateral-offset samples.
+inline constexpr std::size_t kMaxLateralSamples = RTPLAN_MAX_LATERAL_SAMPLES;
+/// Most end-velocity samples.
+inline constexpr std::size_t kMaxVelocitySamples = RTPLAN_MAX_VELOCITY_SAMPLES;
+/// Most longitudinal 1-D profiles (time samples x velocity samples).
+inline constexpr std::size_t kMaxLonProfiles = RTPLAN_MAX_LON_PROFILES;
+/// Most lateral 1-D profiles (time samples x lateral samples).
+inline constexpr std::size_t kMaxLatProfiles = RTPLAN_MAX_LAT_PROFILES;
+/// Most candidate trajectories per cycle.
+inline constexpr std::size_t kMaxCandidates = RTPLAN_MAX_CANDIDATES;
+
+static_assert(kMaxSteps >= 1 && kMaxSteps <= 255, "a step index must fit in uint8_t");
+static_assert(kMaxCandidates <= 65535, "a candidate index must fit in uint16_t");
+
+}  // namespace rtplan

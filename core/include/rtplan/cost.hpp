@@ -1,0 +1,32 @@
+#pragma once
+/// Cost terms of a candidate (the paper's J_i) and their weighted sum.
+#include <cstddef>
+
+#include "rtplan/planner_config.hpp"
+
+namespace rtplan {
+
+/// Per-term costs of one trajectory over the full horizon, and the weighted total.
+struct CostTerms {
+  double ref = 0.0;       ///< J_ref = sum d_i^2 [m^2]
+  double vel = 0.0;       ///< J_vel = sum |v_i - v_des|^p [(m/s)^p]
+  double lat_acc = 0.0;   ///< J_lat = int (kappa v^2)^2 dt [m^2/s^3]
+  double lon_acc = 0.0;   ///< J_lon = int a^2 dt [m^2/s^3]
+  double lon_jerk = 0.0;  ///< int s_dddot^2 dt [m^2/s^5]
+  double lat_jerk = 0.0;  ///< int d_dddot^2 dt [m^2/s^5]
+  double total = 0.0;     ///< sum omega_i J_i; +inf for a rejected candidate
+};
+
+/// Trapezoidal integral of f_0..f_{n-1} sampled every dt [s].
+double trapezoid(const double* f, std::size_t n, double dt);
+/// sum_i f_i^2 of n values.
+double sum_squares(const double* f, std::size_t n);
+/// The weighted sum of the terms with the weights of `config`.
+double weighted_total(const CostTerms& terms, const CostConfig& config);
+/// J_vel = sum |v_i - v_des|^p for integer p in [1, 8].
+double velocity_cost(const double* v, std::size_t n, double v_des, int p);
+/// J_lat = int (kappa v^2)^2 dt and J_lon = int a^2 dt over n points.
+void acceleration_costs(const double* v, const double* a, const double* kappa, std::size_t n,
+                        double dt, CostTerms& terms);
+
+}  // namespace rtplan

@@ -1,0 +1,44 @@
+#pragma once
+/// The longitudinal 1-D profiles s(t) of one cycle, one per (tau, v_end), sampled once on
+/// the time grid together with the reference path at s(t_i). Structure of arrays: each
+/// quantity is contiguous over the points of a profile, so the kernels vectorise.
+#include <cstddef>
+
+#include "rtplan/capacity.hpp"
+#include "rtplan/frenet.hpp"
+#include "rtplan/reference_path.hpp"
+#include "rtplan/reject_reason.hpp"
+#include "rtplan/sampler.hpp"
+
+namespace rtplan {
+
+/// Longitudinal profiles p = t_index * v_count + v_index; slot kMaxLonProfiles is the fallback.
+struct LongitudinalProfiles {
+  std::size_t count = 0;   ///< number of profiles
+  std::size_t points = 0;  ///< N + 1
+  double s[kMaxLonProfiles + 1][kMaxPoints];          ///< [m]
+  double s_dot[kMaxLonProfiles + 1][kMaxPoints];      ///< [m/s]
+  double s_ddot[kMaxLonProfiles + 1][kMaxPoints];     ///< [m/s^2]
+  double inv_s_dot[kMaxLonProfiles + 1][kMaxPoints];  ///< 1 / max(s_dot, kMinSDot) [s/m]
+  double ref_x[kMaxLonProfiles + 1][kMaxPoints];      ///< reference at s: x [m]
+  double ref_y[kMaxLonProfiles + 1][kMaxPoints];      ///< y [m]
+  double ref_cos[kMaxLonProfiles + 1][kMaxPoints];    ///< cos theta_r [-]
+  double ref_sin[kMaxLonProfiles + 1][kMaxPoints];    ///< sin theta_r [-]
+  double ref_kappa[kMaxLonProfiles + 1][kMaxPoints];  ///< kappa_r [1/m]
+  double ref_dkappa[kMaxLonProfiles + 1][kMaxPoints]; ///< kappa_r' [1/m^2]
+  double jerk_cost[kMaxLonProfiles + 1];              ///< int s_dddot^2 dt
+  RejectReason reason[kMaxLonProfiles + 1];           ///< OutsidePath / Velocity or None
+  std::uint8_t fail_step[kMaxLonProfiles + 1];        ///< first failing step
+
+  /// Builds every (tau, v_end) profile from the start state over `points` points.
+  void build(const FrenetState& start, const SampleSet& samples, const ReferencePath& path,
+             std::size_t points, double dt);
+  /// Fills profile p from an explicit s(t) (used by the fallback), then samples the path.
+  void sample_path(std::size_t p, const ReferencePath& path);
+  /// The reference point of profile p at step i.
+  [[nodiscard]] RefPoint ref(std::size_t p, std::size_t i) const {
+    return {ref_x[p][i], ref_y[p][i], ref_cos[p][i], ref_sin[p][i], ref_kappa[p][i], ref_dkappa[p][i]};
+  }
+};
+
+}  // namespace rtplan

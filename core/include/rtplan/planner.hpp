@@ -1,0 +1,68 @@
+#pragma once
+/// rtplan's sampling-based Frenet planner. Lifecycle: `init` validates the configuration,
+/// prepares the reference path and derives the limits (once); `plan` only computes, with
+/// no allocation, no exception and no system call. All memory is inside this object.
+#include <cstdint>
+#include <span>
+
+#include "rtplan/candidate.hpp"
+#include "rtplan/feasibility.hpp"
+#include "rtplan/lateral_profiles.hpp"
+#include "rtplan/longitudinal_profiles.hpp"
+#include "rtplan/plan_status.hpp"
+#include "rtplan/planner_config.hpp"
+#include "rtplan/planner_input.hpp"
+#include "rtplan/planner_output.hpp"
+#include "rtplan/reference_path.hpp"
+#include "rtplan/sampler.hpp"
+
+namespace rtplan {
+
+/// The planner. Large (see docs/architecture.md): give it static storage or allocate it
+/// once outside the cycle.
+class Planner {
+public:
+  /// Monotonic clock in nanoseconds, supplied by the host for the timing split.
+  using ClockFn = std::uint64_t (*)();
+
+  /// Validates `config` and prepares `reference_path`; on error `last_error()` says
+  /// what and where and the planner stays uninitialised.
+  PlanStatus init(const PlannerConfig& config, std::span<const Point2> reference_path);
+  /// Plans one cycle from `input` into `output`; returns output.status.
+  PlanStatus plan(const PlannerInput& input, PlannerOutput& output);
+  /// Candidate i of the last `plan` as a full trajectory (for plots); false if no such one.
+  bool candidate_trajectory(std::size_t i, Trajectory& out) const;
+
+  [[nodiscard]] const ReferencePath& reference_path() const { return path_; }
+  [[nodiscard]] const PlannerConfig& config() const { return config_; }
+  [[nodiscard]] const FeasibilityLimits& limits() const { return limits_; }
+  [[nodiscard]] const ErrorDetail& last_error() const { return error_; }
+  [[nodiscard]] bool initialized() const { return ready_; }
+  /// Sets the clock used to time generation and evaluation (nullptr: no timing).
+  void set_clock(ClockFn clock) { clock_ = clock; }
+
+private:
+  PlanStatus fail(PlannerOutput& out, PlanStatus status, const char* what);
+  PlanStatus validate_input(const PlannerInput& in, PlannerOutput& out);
+  PlanStatus start_state(const EgoState& ego, PlannerOutput& out);
+  void generate_profiles();
+  void evaluate_candidates(double v_des, PlannerOutput& out);
+  std::int32_t select_best() const;
+  PlanStatus write_fallback(double v_des, PlannerOutput& out);
+  [[nodiscard]] std::uint64_t now() const { return clock_ != nullptr ? clock_() : 0; }
+
+  PlannerConfig config_{};
+  FeasibilityLimits limits_{};
+  ReferencePath path_{};
+  SampleSet samples_{};
+  FrenetState start_{};
+  LongitudinalProfiles lon_{};
+  LateralProfiles lat_{};
+  FixedVector<Candidate, kMaxCandidates> candidates_{};
+  CandidateKinematics kin_{};
+  ErrorDetail error_{};
+  ClockFn clock_ = nullptr;
+  bool ready_ = false;
+};
+
+}  // namespace rtplan

@@ -1,0 +1,83 @@
+#pragma once
+/// Configuration aggregate of the planner: every field has a default and a unit.
+/// Defaults: CommonRoad vehicle 2 (BMW 320i), 30 steps x 0.1 s, 4 x 4 x 4 = 64 candidates.
+#include <cstdint>
+
+#include "rtplan/plan_status.hpp"
+
+namespace rtplan {
+
+/// Vehicle geometry and limits (CommonRoad vehicle model 2, BMW 320i).
+struct VehicleParams {
+  double length = 4.508;            ///< body length [m]
+  double width = 1.610;             ///< body width [m]
+  double wheelbase = 2.578913;      ///< l_f + l_r [m]
+  double max_steering_angle = 1.066;  ///< delta_max [rad]
+  double a_max = 11.5;              ///< maximum longitudinal acceleration [m/s^2]
+  double a_min = -11.5;             ///< minimum (braking) acceleration [m/s^2], negative
+  double v_switch = 7.319;          ///< speed above which a_max * v_switch / v applies [m/s]
+  double v_max = 50.8;              ///< maximum speed [m/s]
+  double kappa_dot_max = 0.4;       ///< maximum curvature rate [1/(m s)]
+};
+
+/// Sampling ranges of the end states; every combination is one candidate.
+struct SamplingConfig {
+  double t_min = 2.0;               ///< shortest end time tau [s]
+  double t_max = 5.0;               ///< longest end time tau [s]
+  std::uint32_t t_count = 4;        ///< number of end-time samples [-]
+  double d_min = -3.0;              ///< smallest lateral end offset (right of the path) [m]
+  double d_max = 3.0;               ///< largest lateral end offset [m]
+  std::uint32_t d_count = 4;        ///< number of lateral samples [-]
+  double v_min = 0.0;               ///< lowest end velocity [m/s]
+  double v_max = 20.0;              ///< highest end velocity [m/s]
+  std::uint32_t v_count = 4;        ///< number of velocity samples [-]
+};
+
+/// Output horizon: N steps of dt; the trajectory has N + 1 states.
+struct HorizonConfig {
+  std::uint32_t steps = 30;  ///< N [-]
+  double dt = 0.1;           ///< time increment [s]
+};
+
+/// Cost weights (omega_i) and parameters of the cost terms.
+struct CostConfig {
+  double w_ref = 1.0;         ///< weight of J_ref = sum d_i^2 [1/m^2]
+  double w_vel = 1.0;         ///< weight of J_vel = sum |v_i - v_des|^p
+  double w_lat_acc = 0.2;     ///< weight of J_lat = int a_lat^2 dt
+  double w_lon_acc = 0.2;     ///< weight of J_lon = int a_lon^2 dt
+  double w_lon_jerk = 0.05;   ///< weight of int s_dddot^2 dt
+  double w_lat_jerk = 0.05;   ///< weight of int d_dddot^2 dt
+  std::uint32_t velocity_exponent = 2;  ///< integer p of J_vel in [1, 8] [-]
+  double desired_speed = 13.89;    ///< v_des used when the input gives none [m/s]
+};
+
+/// Reference path preparation (done once in `init`).
+struct ReferenceConfig {
+  double ds = 0.5;                  ///< uniform resampling step [m]
+  double min_point_distance = 0.01;  ///< raw points closer than this are dropped [m]
+  double smoothing_length = 2.0;    ///< width of the heading smoothing window [m]
+  double kappa_max = 0.15;          ///< bound on |kappa_r| after smoothing [1/m]
+  double projection_width = 5.0;    ///< half-width of the projection domain |d| [m]
+};
+
+/// Braking fallback when no candidate is feasible.
+struct FallbackConfig {
+  double comfort_decel = 3.0;  ///< first deceleration tried [m/s^2], positive
+  std::uint32_t levels = 4;    ///< decelerations tried from comfort_decel to -a_min [-]
+};
+
+/// Everything `Planner::init` needs besides the reference path.
+struct PlannerConfig {
+  VehicleParams vehicle{};
+  SamplingConfig sampling{};
+  HorizonConfig horizon{};
+  CostConfig cost{};
+  ReferenceConfig reference{};
+  FallbackConfig fallback{};
+};
+
+/// Checks every field (finite, in range, within capacity); the first problem is
+/// described in `detail`. Returns Ok, InvalidConfig or Capacity.
+PlanStatus validate(const PlannerConfig& config, ErrorDetail& detail);
+
+}  // namespace rtplan

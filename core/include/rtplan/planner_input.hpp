@@ -1,0 +1,17 @@
+#pragma once
+/// Input of one planning cycle.
+#include "rtplan/frenet.hpp"
+
+namespace rtplan {
+
+/// The ego state x_t = (x, y, v, a, theta) plus the current curvature, at the vehicle
+/// centre (the CommonRoad convention, so no conversion is needed at that edge).
+using EgoState = CartesianState;
+
+/// Everything `plan` needs for one cycle.
+struct PlannerInput {
+  EgoState ego{};               ///< current ego state
+  double desired_speed = -1.0;  ///< v_des [m/s]; negative: CostConfig::desired_speed
+};
+
+}  // namespace rtplan

@@ -1,0 +1,33 @@
+#pragma once
+/// Output of one planning cycle: the trajectory, its status, the selected candidate and
+/// the per-reason rejection counts.
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include "rtplan/candidate.hpp"
+#include "rtplan/plan_status.hpp"
+#include "rtplan/reject_reason.hpp"
+#include "rtplan/trajectory.hpp"
+
+namespace rtplan {
+
+/// Result of `Planner::plan`.
+struct PlannerOutput {
+  PlanStatus status = PlanStatus::NotInitialized;  ///< outcome or error
+  ErrorDetail error{};            ///< what was wrong, for errors
+  Trajectory trajectory{};        ///< xi_t: N + 1 states (empty on error)
+  std::int32_t selected = -1;     ///< index into `candidates`, -1 for the fallback
+  CostTerms cost{};               ///< cost terms of the returned trajectory
+  std::array<std::uint32_t, kRejectReasonCount> rejections{};  ///< candidates per reason
+  std::uint32_t candidate_count = 0;  ///< candidates generated
+  std::uint32_t feasible_count = 0;   ///< candidates without a rejection
+  double fallback_decel = 0.0;    ///< deceleration of the fallback, when used [m/s^2]
+  FrenetState start{};            ///< the ego state in the Frenet frame
+  /// Every candidate of this cycle; a view into the planner, valid until the next plan.
+  std::span<const Candidate> candidates{};
+  std::uint64_t generation_ns = 0;  ///< sampling + 1-D profiles [ns] (0 without a clock)
+  std::uint64_t evaluation_ns = 0;  ///< transform, checks, cost, selection, output [ns]
+};
+
+}  // namespace rtplan

@@ -1,0 +1,42 @@
+#pragma once
+/// Closed-form 1-D motion polynomials of the Frenet planner (Werling et al. 2010):
+/// quartic longitudinal (velocity keeping) and quintic lateral (end at rest laterally).
+/// Beyond the end time tau both continue at their end state: the quartic at constant
+/// velocity (its end acceleration is zero), the quintic at constant offset.
+
+namespace rtplan {
+
+/// Value and first three time derivatives of a 1-D motion at one instant.
+struct Motion1d {
+  double p = 0.0;  ///< position [m]
+  double v = 0.0;  ///< velocity [m/s]
+  double a = 0.0;  ///< acceleration [m/s^2]
+  double j = 0.0;  ///< jerk [m/s^3]
+};
+
+/// s(t) = c0 + c1 t + ... + c4 t^4 with s(0), s'(0), s''(0) given, s'(tau) = v_end,
+/// s''(tau) = 0.
+struct QuarticPolynomial {
+  double c[5] = {};   ///< coefficients c0..c4 [m, m/s, m/s^2, m/s^3, m/s^4]
+  double tau = 1.0;   ///< end time [s]
+
+  /// Coefficients from the start state (p0, v0, a0), end velocity v_end and end time tau.
+  static QuarticPolynomial velocity_keeping(double p0, double v0, double a0, double v_end,
+                                            double tau);
+  /// State at time t [s]; for t > tau the constant-velocity continuation.
+  [[nodiscard]] Motion1d at(double t) const;
+};
+
+/// d(t) = c0 + ... + c5 t^5 with d(0), d'(0), d''(0) given, d(tau) = p_end,
+/// d'(tau) = d''(tau) = 0.
+struct QuinticPolynomial {
+  double c[6] = {};   ///< coefficients c0..c5
+  double tau = 1.0;   ///< end time [s]
+
+  /// Coefficients from the start state (p0, v0, a0), end position p_end, end time tau.
+  static QuinticPolynomial to_rest(double p0, double v0, double a0, double p_end, double tau);
+  /// State at time t [s]; for t > tau the constant continuation at p_end.
+  [[nodiscard]] Motion1d at(double t) const;
+};
+
+}  // namespace rtplan

@@ -1,0 +1,94 @@
+#pragma once
+/// The reference path Gamma: a validated, uniformly resampled, heading-smoothed curve.
+/// Between samples k and k+1 the curve is a circular arc from the heading theta_k to
+/// theta_{k+1}, so position and tangent are consistent (r'(s) = t(s)) and evaluation at
+/// any s is O(1) and trigonometry-free. kappa_r(s) is the smoothed node curvature,
+/// linearly interpolated; kappa_r'(s) its slope. Beyond the ends the path continues
+/// straight. Built once in `init`; `eval` and `project` only compute.
+#include <cstddef>
+#include <span>
+
+#include "rtplan/capacity.hpp"
+#include "rtplan/plan_status.hpp"
+#include "rtplan/planner_config.hpp"
+
+namespace rtplan {
+
+/// A Cartesian point [m].
+struct Point2 {
+  double x = 0.0;  ///< [m]
+  double y = 0.0;  ///< [m]
+};
+
+/// The reference curve at one arc length.
+struct RefPoint {
+  double x = 0.0;       ///< position [m]
+  double y = 0.0;       ///< position [m]
+  double cos_theta = 1.0;  ///< cos of the tangent angle theta_r [-]
+  double sin_theta = 0.0;  ///< sin of the tangent angle theta_r [-]
+  double kappa = 0.0;   ///< curvature kappa_r [1/m]
+  double dkappa = 0.0;  ///< curvature derivative kappa_r' [1/m^2]
+};
+
+/// Foot point of a Cartesian point on the path.
+struct Projection {
+  double s = 0.0;  ///< arc length of the foot point [m]
+  double d = 0.0;  ///< signed lateral offset, positive to the left [m]
+  RefPoint ref{};  ///< the path at s
+};
+
+/// Reference path Gamma with its curvilinear frame.
+class ReferencePath {
+public:
+  /// Validates and prepares the polyline `points`: drops points closer than
+  /// min_point_distance, rejects NaN, fewer than 2 points, self-intersection, a path that
+  /// comes within 2 projection_width of itself, curvature above kappa_max.
+  PlanStatus init(std::span<const Point2> points, const ReferenceConfig& config,
+                  ErrorDetail& detail);
+  /// The path at arc length s [m]; straight continuation beyond [0, length()].
+  [[nodiscard]] RefPoint eval(double s) const;
+  /// Projects (x, y); OutsideProjectionDomain when the foot point lies beyond an end or
+  /// |d| > projection_width (inside that tube the projection is unique by construction).
+  PlanStatus project(double x, double y, Projection& out) const;
+
+  [[nodiscard]] double length() const { return length_; }          ///< S [m]
+  [[nodiscard]] double ds() const { return ds_; }                  ///< sample step [m]
+  [[nodiscard]] std::size_t size() const { return count_; }        ///< sample count
+  [[nodiscard]] Point2 sample(std::size_t k) const { return {x_[k], y_[k]}; }  ///< node k
+  [[nodiscard]] double sample_kappa(std::size_t k) const { return kappa_[k]; }  ///< [1/m]
+  /// Largest distance between a smoothed node and the resampled input polyline [m].
+  [[nodiscard]] double max_smoothing_deviation() const { return deviation_; }
+  /// Half-width of the projection domain [m].
+  [[nodiscard]] double projection_width() const { return width_; }
+
+private:
+  PlanStatus copy_distinct(std::span<const Point2> points, double min_dist, ErrorDetail& detail);
+  PlanStatus resample(double ds, ErrorDetail& detail);
+  void smooth_headings(double smoothing_length);
+  void integrate_arcs();
+  PlanStatus check_curvature(double kappa_max, ErrorDetail& detail) const;
+  PlanStatus check_clearance(ErrorDetail& detail) const;
+  [[nodiscard]] RefPoint eval_segment(std::size_t k, double u) const;
+
+  // Scratch for init: distinct raw points.
+  double raw_x_[kMaxPathPoints] = {};
+  double raw_y_[kMaxPathPoints] = {};
+  std::size_t raw_count_ = 0;
+  // Nodes, structure of arrays.
+  double x_[kMaxReferenceSamples] = {};
+  double y_[kMaxReferenceSamples] = {};
+  double theta_[kMaxReferenceSamples] = {};  // unwrapped, used during init
+  double cos_[kMaxReferenceSamples] = {};
+  double sin_[kMaxReferenceSamples] = {};
+  double arc_kappa_[kMaxReferenceSamples] = {};  // geometric curvature of segment k
+  double kappa_[kMaxReferenceSamples] = {};      // smoothed node curvature
+  double dkappa_[kMaxReferenceSamples] = {};     // slope of kappa on segment k
+  std::size_t count_ = 0;
+  double ds_ = 0.0;
+  double inv_ds_ = 0.0;
+  double length_ = 0.0;
+  double width_ = 0.0;
+  double deviation_ = 0.0;
+};
+
+}  // namespace rtplan

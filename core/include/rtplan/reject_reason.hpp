@@ -1,0 +1,26 @@
+#pragma once
+/// Why a candidate trajectory was rejected; the first violated constraint is recorded.
+#include <cstddef>
+#include <cstdint>
+
+namespace rtplan {
+
+/// First violated constraint of a candidate (None: feasible).
+enum class RejectReason : std::uint8_t {
+  None = 0,       ///< feasible
+  OutsidePath,    ///< s beyond the reference path, or 1 - kappa_r d <= 0 (singular frame)
+  Velocity,       ///< v < 0 (reversing) or v > v_max
+  Acceleration,   ///< a < a_min or a > a_max(v) (power limit above v_switch)
+  Curvature,      ///< |kappa| > tan(delta_max) / L
+  CurvatureRate,  ///< |kappa_dot| > kappa_dot_max
+  YawRate,        ///< |psi_dot| > kappa_max v
+  Count
+};
+
+/// Number of RejectReason values, for per-reason counters.
+inline constexpr std::size_t kRejectReasonCount = static_cast<std::size_t>(RejectReason::Count);
+
+/// Stable name of a reason, e.g. "CurvatureRate".
+const char* to_string(RejectReason r);
+
+}  // namespace rtplan

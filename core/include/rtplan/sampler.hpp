@@ -1,0 +1,23 @@
+#pragma once
+/// End-state samples: tau, lateral offset and end velocity. Uniform in each range; the
+/// sample nearest to the current lateral offset (and speed) is replaced by the current
+/// value, so that "keep doing what you do" is always a candidate and the count stays fixed.
+#include "rtplan/capacity.hpp"
+#include "rtplan/fixed_vector.hpp"
+#include "rtplan/planner_config.hpp"
+
+namespace rtplan {
+
+/// The three sample lists of one cycle.
+struct SampleSet {
+  FixedVector<double, kMaxTimeSamples> t;      ///< end times tau [s]
+  FixedVector<double, kMaxLateralSamples> d;   ///< lateral end offsets [m]
+  FixedVector<double, kMaxVelocitySamples> v;  ///< end velocities [m/s]
+};
+
+/// Samples for a start at lateral offset d_now [m] and speed v_now [m/s]; v_now is
+/// clamped to [0, v_cap] before it is included.
+void make_samples(const SamplingConfig& config, double d_now, double v_now, double v_cap,
+                  SampleSet& out);
+
+}  // namespace rtplan

@@ -1,0 +1,70 @@
+#include "rtplan/candidate.hpp"
+
+#include "rtplan/frenet.hpp"
+#include "rtplan/portable_math.hpp"
+
+namespace rtplan {
+
+void compute_kinematics(const LongitudinalProfiles& lon, std::size_t p, const LateralProfiles& lat,
+                        std::size_t q, CandidateKinematics& out) {
+  const std::size_t n = lon.points;
+  // Restrict-qualified locals let the compiler vectorise the loop.
+  const double* __restrict sd = lon.s_dot[p];
+  const double* __restrict sdd = lon.s_ddot[p];
+  const double* __restrict isd = lon.inv_s_dot[p];
+  const double* __restrict rc = lon.ref_cos[p];
+  const double* __restrict rs = lon.ref_sin[p];
+  const double* __restrict rk = lon.ref_kappa[p];
+  const double* __restrict rdk = lon.ref_dkappa[p];
+  const double* __restrict d = lat.d[q];
+  const double* __restrict dd = lat.d_dot[q];
+  const double* __restrict ddd = lat.d_ddot[q];
+  for (std::size_t i = 0; i < n; ++i) {
+    const RefPoint r{0.0, 0.0, rc[i], rs[i], rk[i], rdk[i]};
+    const FrenetKinematics k = frenet_kinematics(r, sd[i], sdd[i], isd[i], d[i], dd[i], ddd[i]);
+    out.q[i] = k.q;
+    out.v[i] = k.v;
+    out.a[i] = k.a;
+    out.kappa[i] = k.kappa;
+    out.ux[i] = k.ux;
+    out.uy[i] = k.uy;
+  }
+}
+
+CostTerms candidate_cost(const LongitudinalProfiles& lon, std::size_t p, const LateralProfiles& lat,
+                         std::size_t q, const CandidateKinematics& k, double v_des, double dt,
+                         const CostConfig& config) {
+  CostTerms t;
+  const std::size_t n = lon.points;
+  t.ref = lat.ref_cost[q];
+  t.lon_jerk = lon.jerk_cost[p];
+  t.lat_jerk = lat.jerk_cost[q];
+  t.vel = velocity_cost(k.v, n, v_des, static_cast<int>(config.velocity_exponent));
+  acceleration_costs(k.v, k.a, k.kappa, n, dt, t);
+  t.total = weighted_total(t, config);
+  return t;
+}
+
+void write_trajectory(const LongitudinalProfiles& lon, std::size_t p, const LateralProfiles& lat,
+                      std::size_t q, double dt, Trajectory& out) {
+  out.clear();
+  for (std::size_t i = 0; i < lon.points; ++i) {
+    const RefPoint r = lon.ref(p, i);
+    const double d = lat.d[q][i];
+    const FrenetKinematics k = frenet_kinematics(r, lon.s_dot[p][i], lon.s_ddot[p][i], lon.inv_s_dot[p][i], d,
+                                                 lat.d_dot[q][i], lat.d_ddot[q][i]);
+    TrajectoryPoint tp;
+    tp.t = static_cast<double>(i) * dt;
+    tp.x = r.x - d * r.sin_theta;
+    tp.y = r.y + d * r.cos_theta;
+    tp.theta = pm::atan2(k.uy, k.ux);
+    tp.v = k.v;
+    tp.a = k.a;
+    tp.kappa = k.kappa;
+    tp.s = lon.s[p][i];
+    tp.d = d;
+    out.push_back(tp);
+  }
+}
+
+}  // namespace rtplan

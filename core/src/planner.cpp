@@ -1,0 +1,176 @@
+#include "rtplan/planner.hpp"
+
+#include <cmath>
+
+#include "rtplan/fallback.hpp"
+
+namespace rtplan {
+
+PlanStatus Planner::init(const PlannerConfig& config, std::span<const Point2> reference_path) {
+  ready_ = false;
+  error_ = {};
+  PlanStatus st = validate(config, error_);
+  if (st != PlanStatus::Ok) return st;
+  st = path_.init(reference_path, config.reference, error_);
+  if (st != PlanStatus::Ok) return st;
+  config_ = config;
+  limits_ = FeasibilityLimits::from(config.vehicle, config.horizon.dt);
+  ready_ = true;
+  return PlanStatus::Ok;
+}
+
+PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
+  out.trajectory.clear();
+  out.selected = -1;
+  out.cost = {};
+  out.rejections = {};
+  out.candidate_count = out.feasible_count = 0;
+  out.fallback_decel = 0.0;
+  out.candidates = {};
+  out.error = {};
+  out.generation_ns = out.evaluation_ns = 0;
+  if (!ready_) return fail(out, PlanStatus::NotInitialized, "plan called before a successful init");
+  // 1. Validate the input.
+  if (validate_input(input, out) != PlanStatus::Ok) return out.status;
+  // 2. The ego state in the Frenet frame.
+  if (start_state(input.ego, out) != PlanStatus::Ok) return out.status;
+  const std::uint64_t t0 = now();
+  // 3. Samples and 4. the 1-D profiles, each computed once.
+  generate_profiles();
+  const std::uint64_t t1 = now();
+  // 5. Combine, transform, check and cost every candidate.
+  const double v_des = input.desired_speed >= 0.0 ? input.desired_speed : config_.cost.desired_speed;
+  evaluate_candidates(v_des, out);
+  // 6. Select the cheapest feasible candidate, 7. or fall back to braking.
+  const std::int32_t best = select_best();
+  if (best >= 0) {
+    const Candidate& c = candidates_[static_cast<std::size_t>(best)];
+    write_trajectory(lon_, c.lon, lat_, c.lat, config_.horizon.dt, out.trajectory);
+    out.selected = best;
+    out.cost = c.cost;
+    out.status = PlanStatus::Ok;
+  } else {
+    write_fallback(v_des, out);
+  }
+  const std::uint64_t t2 = now();
+  out.generation_ns = t1 - t0;
+  out.evaluation_ns = t2 - t1;
+  return out.status;
+}
+
+PlanStatus Planner::fail(PlannerOutput& out, PlanStatus status, const char* what) {
+  out.status = status;
+  out.error = {what, -1};
+  return status;
+}
+
+PlanStatus Planner::validate_input(const PlannerInput& in, PlannerOutput& out) {
+  const EgoState& e = in.ego;
+  if (!std::isfinite(e.x) || !std::isfinite(e.y)) return fail(out, PlanStatus::InvalidInput, "ego.x/ego.y is not finite");
+  if (!std::isfinite(e.theta) || std::fabs(e.theta) > 1e6)
+    return fail(out, PlanStatus::InvalidInput, "ego.theta is not finite or |theta| > 1e6 rad");
+  if (!std::isfinite(e.v) || e.v < 0.0 || e.v > limits_.v_max)
+    return fail(out, PlanStatus::InvalidInput, "ego.v is not finite or outside [0, vehicle.v_max]");
+  if (!std::isfinite(e.a) || std::fabs(e.a) > 100.0)
+    return fail(out, PlanStatus::InvalidInput, "ego.a is not finite or |a| > 100 m/s^2");
+  if (!std::isfinite(e.kappa) || std::fabs(e.kappa) > 10.0)
+    return fail(out, PlanStatus::InvalidInput, "ego.kappa is not finite or |kappa| > 10 1/m");
+  if (!std::isfinite(in.desired_speed) || in.desired_speed > limits_.v_max)
+    return fail(out, PlanStatus::InvalidInput, "desired_speed is not finite or above vehicle.v_max");
+  return PlanStatus::Ok;
+}
+
+PlanStatus Planner::start_state(const EgoState& ego, PlannerOutput& out) {
+  Projection p;
+  if (path_.project(ego.x, ego.y, p) != PlanStatus::Ok)
+    return fail(out, PlanStatus::OutsideProjectionDomain,
+                "ego position projects beyond the path ends or farther than projection_width");
+  if (to_frenet(p, ego, start_) != PlanStatus::Ok)
+    return fail(out, PlanStatus::OutsideProjectionDomain, "ego heading is 90 deg or more off the path");
+  out.start = start_;
+  return PlanStatus::Ok;
+}
+
+void Planner::generate_profiles() {
+  const std::size_t n = config_.horizon.steps + 1;
+  make_samples(config_.sampling, start_.d, start_.s_dot, config_.vehicle.v_max, samples_);
+  lon_.build(start_, samples_, path_, n, config_.horizon.dt);
+  lat_.build(start_, samples_, n, config_.horizon.dt);
+}
+
+void Planner::evaluate_candidates(double v_des, PlannerOutput& out) {
+  candidates_.clear();
+  const std::size_t nt = samples_.t.size();
+  const std::size_t nv = samples_.v.size();
+  const std::size_t nd = samples_.d.size();
+  const double inf = INFINITY;
+  for (std::size_t it = 0; it < nt; ++it) {
+    for (std::size_t iv = 0; iv < nv; ++iv) {
+      const std::size_t p = it * nv + iv;
+      for (std::size_t id = 0; id < nd; ++id) {
+        const std::size_t q = it * nd + id;
+        Candidate c{samples_.t[it], samples_.d[id], samples_.v[iv], {}, lon_.reason[p], lon_.fail_step[p],
+                    static_cast<std::uint16_t>(p), static_cast<std::uint16_t>(q)};
+        if (c.reason == RejectReason::None) {
+          compute_kinematics(lon_, p, lat_, q, kin_);
+          const Feasibility f = check_feasibility(kin_, lon_.points, limits_);
+          c.reason = f.reason;
+          c.fail_step = f.step;
+          if (c.reason == RejectReason::None)
+            c.cost = candidate_cost(lon_, p, lat_, q, kin_, v_des, config_.horizon.dt, config_.cost);
+        }
+        if (c.reason != RejectReason::None) c.cost.total = inf;
+        ++out.rejections[static_cast<std::size_t>(c.reason)];
+        candidates_.push_back(c);
+      }
+    }
+  }
+  out.candidate_count = static_cast<std::uint32_t>(candidates_.size());
+  out.feasible_count = out.rejections[0];
+  out.rejections[0] = 0;
+  out.candidates = candidates_.span();
+}
+
+std::int32_t Planner::select_best() const {
+  std::int32_t best = -1;
+  double best_cost = INFINITY;
+  for (std::size_t i = 0; i < candidates_.size(); ++i) {
+    // Strict < keeps the lowest index on ties: deterministic.
+    if (candidates_[i].reason == RejectReason::None && candidates_[i].cost.total < best_cost) {
+      best_cost = candidates_[i].cost.total;
+      best = static_cast<std::int32_t>(i);
+    }
+  }
+  return best;
+}
+
+PlanStatus Planner::write_fallback(double v_des, PlannerOutput& out) {
+  const std::size_t p = kMaxLonProfiles;
+  const std::size_t q = kMaxLatProfiles;
+  const double dt = config_.horizon.dt;
+  // Lateral: settle at the current offset within the shortest sampled end time.
+  lat_.build_one(q, start_, start_.d, config_.sampling.t_min, dt);
+  const std::size_t levels = config_.fallback.levels;
+  out.status = PlanStatus::Emergency;
+  for (std::size_t l = 0; l < levels; ++l) {
+    const double decel = fallback_decel(config_.fallback.comfort_decel, -config_.vehicle.a_min, l, levels);
+    build_braking_profile(start_, decel, path_, dt, p, lon_);
+    compute_kinematics(lon_, p, lat_, q, kin_);
+    out.fallback_decel = decel;
+    if (check_feasibility(kin_, lon_.points, limits_).reason == RejectReason::None) {
+      out.status = PlanStatus::Fallback;
+      break;
+    }
+  }
+  out.cost = candidate_cost(lon_, p, lat_, q, kin_, v_des, dt, config_.cost);
+  write_trajectory(lon_, p, lat_, q, dt, out.trajectory);
+  return out.status;
+}
+
+bool Planner::candidate_trajectory(std::size_t i, Trajectory& out) const {
+  if (i >= candidates_.size()) return false;
+  write_trajectory(lon_, candidates_[i].lon, lat_, candidates_[i].lat, config_.horizon.dt, out);
+  return true;
+}
+
+}  // namespace rtplan

@@ -1,0 +1,112 @@
+#include "rtplan/planner_config.hpp"
+
+#include <cmath>
+
+#include "rtplan/capacity.hpp"
+
+namespace rtplan {
+namespace {
+
+/// Records the first failure and keeps it; later checks do not overwrite it.
+struct Checker {
+  ErrorDetail& detail;
+  PlanStatus status = PlanStatus::Ok;
+
+  void require(bool ok, const char* what, PlanStatus fail = PlanStatus::InvalidConfig) {
+    if (ok || status != PlanStatus::Ok) return;
+    status = fail;
+    detail = {what, -1};
+  }
+  void positive(double v, const char* what) { require(std::isfinite(v) && v > 0.0, what); }
+  void non_negative(double v, const char* what) { require(std::isfinite(v) && v >= 0.0, what); }
+  void finite(double v, const char* what) { require(std::isfinite(v), what); }
+};
+
+void check_vehicle(Checker& c, const VehicleParams& v) {
+  c.positive(v.length, "vehicle.length must be finite and > 0");
+  c.positive(v.width, "vehicle.width must be finite and > 0");
+  c.positive(v.wheelbase, "vehicle.wheelbase must be finite and > 0");
+  c.require(std::isfinite(v.max_steering_angle) && v.max_steering_angle > 0.0 &&
+                v.max_steering_angle < 1.5,
+            "vehicle.max_steering_angle must be in (0, 1.5) rad");
+  c.positive(v.a_max, "vehicle.a_max must be finite and > 0");
+  c.require(std::isfinite(v.a_min) && v.a_min < 0.0, "vehicle.a_min must be finite and < 0");
+  c.positive(v.v_switch, "vehicle.v_switch must be finite and > 0");
+  c.positive(v.v_max, "vehicle.v_max must be finite and > 0");
+  c.positive(v.kappa_dot_max, "vehicle.kappa_dot_max must be finite and > 0");
+}
+
+void check_sampling(Checker& c, const SamplingConfig& s, const VehicleParams& v) {
+  c.positive(s.t_min, "sampling.t_min must be finite and > 0");
+  c.require(std::isfinite(s.t_max) && s.t_max >= s.t_min, "sampling.t_max must be >= t_min");
+  c.finite(s.d_min, "sampling.d_min must be finite");
+  c.require(std::isfinite(s.d_max) && s.d_max >= s.d_min, "sampling.d_max must be >= d_min");
+  c.non_negative(s.v_min, "sampling.v_min must be finite and >= 0");
+  c.require(std::isfinite(s.v_max) && s.v_max >= s.v_min && s.v_max <= v.v_max,
+            "sampling.v_max must be >= v_min and <= vehicle.v_max");
+  c.require(s.t_count >= 1, "sampling.t_count must be >= 1");
+  c.require(s.d_count >= 1, "sampling.d_count must be >= 1");
+  c.require(s.v_count >= 1, "sampling.v_count must be >= 1");
+  c.require(s.t_count <= kMaxTimeSamples, "sampling.t_count exceeds kMaxTimeSamples",
+            PlanStatus::Capacity);
+  c.require(s.d_count <= kMaxLateralSamples, "sampling.d_count exceeds kMaxLateralSamples",
+            PlanStatus::Capacity);
+  c.require(s.v_count <= kMaxVelocitySamples, "sampling.v_count exceeds kMaxVelocitySamples",
+            PlanStatus::Capacity);
+  c.require(std::size_t{s.t_count} * s.v_count <= kMaxLonProfiles,
+            "sampling.t_count * v_count exceeds kMaxLonProfiles", PlanStatus::Capacity);
+  c.require(std::size_t{s.t_count} * s.d_count <= kMaxLatProfiles,
+            "sampling.t_count * d_count exceeds kMaxLatProfiles", PlanStatus::Capacity);
+  c.require(std::size_t{s.t_count} * s.d_count * s.v_count <= kMaxCandidates,
+            "sampling.t_count * d_count * v_count exceeds kMaxCandidates", PlanStatus::Capacity);
+}
+
+void check_cost(Checker& c, const CostConfig& w) {
+  c.non_negative(w.w_ref, "cost.w_ref must be finite and >= 0");
+  c.non_negative(w.w_vel, "cost.w_vel must be finite and >= 0");
+  c.non_negative(w.w_lat_acc, "cost.w_lat_acc must be finite and >= 0");
+  c.non_negative(w.w_lon_acc, "cost.w_lon_acc must be finite and >= 0");
+  c.non_negative(w.w_lon_jerk, "cost.w_lon_jerk must be finite and >= 0");
+  c.non_negative(w.w_lat_jerk, "cost.w_lat_jerk must be finite and >= 0");
+  c.require(w.velocity_exponent >= 1 && w.velocity_exponent <= 8,
+            "cost.velocity_exponent must be an integer in [1, 8]");
+  c.non_negative(w.desired_speed, "cost.desired_speed must be finite and >= 0");
+}
+
+void check_reference(Checker& c, const ReferenceConfig& r) {
+  c.require(std::isfinite(r.ds) && r.ds >= 0.05 && r.ds <= 5.0, "reference.ds must be in [0.05, 5] m");
+  c.require(std::isfinite(r.min_point_distance) && r.min_point_distance > 0.0 &&
+                r.min_point_distance < r.ds,
+            "reference.min_point_distance must be in (0, ds)");
+  c.non_negative(r.smoothing_length, "reference.smoothing_length must be finite and >= 0");
+  c.positive(r.kappa_max, "reference.kappa_max must be finite and > 0");
+  c.positive(r.projection_width, "reference.projection_width must be finite and > 0");
+  // The tube of half-width w around the path is a unique projection only if w < 1/kappa.
+  c.require(r.kappa_max * r.projection_width < 1.0,
+            "reference.kappa_max * projection_width must be < 1");
+  // The arc kernels of the reference path use series valid for kappa * ds <= 0.2.
+  c.require(r.kappa_max * r.ds <= 0.2, "reference.kappa_max * ds must be <= 0.2");
+}
+
+}  // namespace
+
+PlanStatus validate(const PlannerConfig& config, ErrorDetail& detail) {
+  Checker c{detail};
+  check_vehicle(c, config.vehicle);
+  check_sampling(c, config.sampling, config.vehicle);
+  c.require(config.horizon.steps >= 1, "horizon.steps must be >= 1");
+  c.require(config.horizon.steps <= kMaxSteps, "horizon.steps exceeds kMaxSteps",
+            PlanStatus::Capacity);
+  c.require(std::isfinite(config.horizon.dt) && config.horizon.dt > 0.0 && config.horizon.dt <= 1.0,
+            "horizon.dt must be in (0, 1] s");
+  check_cost(c, config.cost);
+  check_reference(c, config.reference);
+  c.require(std::isfinite(config.fallback.comfort_decel) && config.fallback.comfort_decel > 0.0 &&
+                config.fallback.comfort_decel <= -config.vehicle.a_min,
+            "fallback.comfort_decel must be in (0, -vehicle.a_min]");
+  c.require(config.fallback.levels >= 1 && config.fallback.levels <= 16,
+            "fallback.levels must be in [1, 16]");
+  return c.status;
+}
+
+}  // namespace rtplan

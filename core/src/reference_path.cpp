@@ -1,0 +1,281 @@
+#include "rtplan/reference_path.hpp"
+
+#include <cmath>
+
+#include "rtplan/portable_math.hpp"
+
+namespace rtplan {
+namespace {
+
+double cross(double ax, double ay, double bx, double by) { return ax * by - ay * bx; }
+
+/// True if the closed segments p1-p2 and p3-p4 share a point.
+bool segments_touch(Point2 p1, Point2 p2, Point2 p3, Point2 p4) {
+  const double d1 = cross(p4.x - p3.x, p4.y - p3.y, p1.x - p3.x, p1.y - p3.y);
+  const double d2 = cross(p4.x - p3.x, p4.y - p3.y, p2.x - p3.x, p2.y - p3.y);
+  const double d3 = cross(p2.x - p1.x, p2.y - p1.y, p3.x - p1.x, p3.y - p1.y);
+  const double d4 = cross(p2.x - p1.x, p2.y - p1.y, p4.x - p1.x, p4.y - p1.y);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
+    return true;
+  auto on_segment = [](Point2 a, Point2 b, Point2 p) {
+    return std::fmin(a.x, b.x) <= p.x && p.x <= std::fmax(a.x, b.x) && std::fmin(a.y, b.y) <= p.y &&
+           p.y <= std::fmax(a.y, b.y);
+  };
+  return (d1 == 0 && on_segment(p3, p4, p1)) || (d2 == 0 && on_segment(p3, p4, p2)) ||
+         (d3 == 0 && on_segment(p1, p2, p3)) || (d4 == 0 && on_segment(p1, p2, p4));
+}
+
+/// sin(a) / a and (1 - cos(a)) / a as series, valid for |a| <= 0.2 (error < 1e-15).
+void arc_factors(double a, double& sin_over, double& versin_over) {
+  const double z = a * a;
+  sin_over = 1.0 - z / 6.0 * (1.0 - z / 20.0 * (1.0 - z / 42.0 * (1.0 - z / 72.0)));
+  versin_over = a * 0.5 * (1.0 - z / 12.0 * (1.0 - z / 30.0 * (1.0 - z / 56.0 * (1.0 - z / 90.0))));
+}
+
+}  // namespace
+
+PlanStatus ReferencePath::init(std::span<const Point2> points, const ReferenceConfig& config,
+                               ErrorDetail& detail) {
+  count_ = 0;
+  if (points.size() < 2) {
+    detail = {"reference path needs at least 2 points", static_cast<std::int32_t>(points.size())};
+    return PlanStatus::PathTooShort;
+  }
+  if (points.size() > kMaxPathPoints) {
+    detail = {"reference path has more points than kMaxPathPoints", static_cast<std::int32_t>(points.size())};
+    return PlanStatus::PathCapacity;
+  }
+  // 1. Copy finite, distinct points.  2. Reject self-intersection.
+  PlanStatus st = copy_distinct(points, config.min_point_distance, detail);
+  if (st != PlanStatus::Ok) return st;
+  // 3. Uniform arc-length resampling.  4. Smoothed headings.  5. Arc geometry.
+  st = resample(config.ds, detail);
+  if (st != PlanStatus::Ok) return st;
+  width_ = config.projection_width;
+  smooth_headings(config.smoothing_length);
+  integrate_arcs();
+  // 6. Curvature bound.  7. Clearance: a unique projection inside the tube |d| < width.
+  st = check_curvature(config.kappa_max, detail);
+  if (st == PlanStatus::Ok) st = check_clearance(detail);
+  if (st != PlanStatus::Ok) count_ = 0;
+  return st;
+}
+
+PlanStatus ReferencePath::copy_distinct(std::span<const Point2> points, double min_dist,
+                                        ErrorDetail& detail) {
+  raw_count_ = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!std::isfinite(points[i].x) || !std::isfinite(points[i].y)) {
+      detail = {"reference path point is not finite", static_cast<std::int32_t>(i)};
+      return PlanStatus::PathNotFinite;
+    }
+    if (raw_count_ > 0) {
+      const double dx = points[i].x - raw_x_[raw_count_ - 1];
+      const double dy = points[i].y - raw_y_[raw_count_ - 1];
+      if (dx * dx + dy * dy < min_dist * min_dist) continue;
+    }
+    raw_x_[raw_count_] = points[i].x;
+    raw_y_[raw_count_] = points[i].y;
+    ++raw_count_;
+  }
+  if (raw_count_ < 2) {
+    detail = {"reference path has fewer than 2 distinct points", static_cast<std::int32_t>(raw_count_)};
+    return PlanStatus::PathTooShort;
+  }
+  for (std::size_t i = 0; i + 1 < raw_count_; ++i) {
+    for (std::size_t j = i + 2; j + 1 < raw_count_; ++j) {
+      if (segments_touch({raw_x_[i], raw_y_[i]}, {raw_x_[i + 1], raw_y_[i + 1]}, {raw_x_[j], raw_y_[j]},
+                         {raw_x_[j + 1], raw_y_[j + 1]})) {
+        detail = {"reference path segment intersects a later segment", static_cast<std::int32_t>(i)};
+        return PlanStatus::PathSelfIntersecting;
+      }
+    }
+  }
+  return PlanStatus::Ok;
+}
+
+PlanStatus ReferencePath::resample(double ds, ErrorDetail& detail) {
+  double total = 0.0;
+  for (std::size_t i = 0; i + 1 < raw_count_; ++i)
+    total += std::sqrt((raw_x_[i + 1] - raw_x_[i]) * (raw_x_[i + 1] - raw_x_[i]) +
+                       (raw_y_[i + 1] - raw_y_[i]) * (raw_y_[i + 1] - raw_y_[i]));
+  const double segments = std::ceil(total / ds);
+  if (segments + 1.0 > static_cast<double>(kMaxReferenceSamples)) {
+    detail = {"reference path is longer than (kMaxReferenceSamples - 1) * ds",
+              static_cast<std::int32_t>(segments)};
+    return PlanStatus::PathCapacity;
+  }
+  count_ = static_cast<std::size_t>(segments) + 1;
+  ds_ = total / segments;
+  inv_ds_ = 1.0 / ds_;
+  length_ = total;
+  // Walk the polyline, emitting a node every ds_ of arc length.
+  std::size_t seg = 0;
+  double seg_start = 0.0;
+  for (std::size_t k = 0; k < count_; ++k) {
+    const double s = k + 1 == count_ ? total : static_cast<double>(k) * ds_;
+    double seg_len = 0.0;
+    while (true) {
+      const double dx = raw_x_[seg + 1] - raw_x_[seg];
+      const double dy = raw_y_[seg + 1] - raw_y_[seg];
+      seg_len = std::sqrt(dx * dx + dy * dy);
+      if (s <= seg_start + seg_len || seg + 2 >= raw_count_) break;
+      seg_start += seg_len;
+      ++seg;
+    }
+    double u = (s - seg_start) / seg_len;
+    u = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
+    x_[k] = raw_x_[seg] + u * (raw_x_[seg + 1] - raw_x_[seg]);
+    y_[k] = raw_y_[seg] + u * (raw_y_[seg + 1] - raw_y_[seg]);
+  }
+  return PlanStatus::Ok;
+}
+
+void ReferencePath::smooth_headings(double smoothing_length) {
+  // Chord headings, unwrapped, then node headings as the mean of the adjacent chords.
+  double prev = 0.0;
+  for (std::size_t k = 0; k + 1 < count_; ++k) {
+    double phi = pm::atan2(y_[k + 1] - y_[k], x_[k + 1] - x_[k]);
+    if (k > 0) phi = prev + pm::wrap_angle(phi - prev);
+    cos_[k] = phi;  // cos_ is scratch here
+    prev = phi;
+  }
+  theta_[0] = cos_[0];
+  theta_[count_ - 1] = cos_[count_ - 2];
+  for (std::size_t k = 1; k + 1 < count_; ++k) theta_[k] = 0.5 * (cos_[k - 1] + cos_[k]);
+  // Two passes of a moving average (a triangular kernel); the window shrinks
+  // symmetrically at the ends so that the end headings stay as they are.
+  const std::size_t half = static_cast<std::size_t>(smoothing_length * 0.5 * inv_ds_);
+  for (int pass = 0; pass < 2 && half > 0; ++pass) {
+    for (std::size_t k = 0; k < count_; ++k) cos_[k] = theta_[k];
+    for (std::size_t k = 1; k + 1 < count_; ++k) {
+      std::size_t h = half;
+      if (h > k) h = k;
+      if (h > count_ - 1 - k) h = count_ - 1 - k;
+      double sum = 0.0;
+      for (std::size_t j = k - h; j <= k + h; ++j) sum += cos_[j];
+      theta_[k] = sum / static_cast<double>(2 * h + 1);
+    }
+  }
+}
+
+void ReferencePath::integrate_arcs() {
+  deviation_ = 0.0;
+  for (std::size_t k = 0; k < count_; ++k) {
+    cos_[k] = pm::cos(theta_[k]);
+    sin_[k] = pm::sin(theta_[k]);
+  }
+  for (std::size_t k = 0; k + 1 < count_; ++k) arc_kappa_[k] = (theta_[k + 1] - theta_[k]) * inv_ds_;
+  arc_kappa_[count_ - 1] = 0.0;
+  for (std::size_t k = 0; k + 1 < count_; ++k) {
+    const RefPoint next = eval_segment(k, ds_);
+    const double ex = next.x - x_[k + 1];
+    const double ey = next.y - y_[k + 1];
+    deviation_ = std::fmax(deviation_, std::sqrt(ex * ex + ey * ey));
+    x_[k + 1] = next.x;
+    y_[k + 1] = next.y;
+  }
+  // Node curvature: mean of the adjacent arcs; its slope per segment.
+  kappa_[0] = arc_kappa_[0];
+  kappa_[count_ - 1] = count_ >= 2 ? arc_kappa_[count_ - 2] : 0.0;
+  for (std::size_t k = 1; k + 1 < count_; ++k) kappa_[k] = 0.5 * (arc_kappa_[k - 1] + arc_kappa_[k]);
+  for (std::size_t k = 0; k + 1 < count_; ++k) dkappa_[k] = (kappa_[k + 1] - kappa_[k]) * inv_ds_;
+  dkappa_[count_ - 1] = 0.0;
+}
+
+PlanStatus ReferencePath::check_curvature(double kappa_max, ErrorDetail& detail) const {
+  for (std::size_t k = 0; k < count_; ++k) {
+    if (std::fabs(arc_kappa_[k]) > kappa_max || std::fabs(kappa_[k]) > kappa_max) {
+      detail = {"reference path curvature exceeds reference.kappa_max at sample", static_cast<std::int32_t>(k)};
+      return PlanStatus::PathCurvatureTooHigh;
+    }
+  }
+  return PlanStatus::Ok;
+}
+
+PlanStatus ReferencePath::check_clearance(ErrorDetail& detail) const {
+  // Nodes farther apart than pi * width along the path must stay 2 * width apart in the
+  // plane; with kappa_max * width < 1 this makes the projection in the tube unique.
+  const std::size_t gap = static_cast<std::size_t>(std::ceil(pm::kPi * width_ * inv_ds_));
+  const double limit = 2.0 * width_;
+  for (std::size_t i = 0; i < count_; ++i) {
+    std::size_t j = i + gap;
+    while (j < count_) {
+      const double dist = std::sqrt((x_[j] - x_[i]) * (x_[j] - x_[i]) + (y_[j] - y_[i]) * (y_[j] - y_[i]));
+      if (dist < limit) {
+        detail = {"reference path comes within 2 * projection_width of itself at sample",
+                  static_cast<std::int32_t>(i)};
+        return PlanStatus::PathSelfIntersecting;
+      }
+      // Nodes are ds apart along the path, so the next (dist - limit) / ds cannot be closer.
+      j += 1 + static_cast<std::size_t>((dist - limit) * inv_ds_);
+    }
+  }
+  return PlanStatus::Ok;
+}
+
+RefPoint ReferencePath::eval_segment(std::size_t k, double u) const {
+  const double a = arc_kappa_[k] * u;
+  double sin_over = 0.0;
+  double versin_over = 0.0;
+  arc_factors(a, sin_over, versin_over);
+  const double along = u * sin_over;
+  const double across = u * versin_over;
+  const double sin_a = a * sin_over;
+  const double cos_a = 1.0 - a * versin_over;
+  RefPoint r;
+  r.x = x_[k] + cos_[k] * along - sin_[k] * across;
+  r.y = y_[k] + sin_[k] * along + cos_[k] * across;
+  r.cos_theta = cos_[k] * cos_a - sin_[k] * sin_a;
+  r.sin_theta = sin_[k] * cos_a + cos_[k] * sin_a;
+  r.kappa = kappa_[k] + dkappa_[k] * u;
+  r.dkappa = dkappa_[k];
+  return r;
+}
+
+RefPoint ReferencePath::eval(double s) const {
+  if (s <= 0.0 || s >= length_) {
+    // Straight continuation beyond the ends.
+    const std::size_t k = s <= 0.0 ? 0 : count_ - 1;
+    const double u = s <= 0.0 ? s : s - length_;
+    return {x_[k] + cos_[k] * u, y_[k] + sin_[k] * u, cos_[k], sin_[k], 0.0, 0.0};
+  }
+  std::size_t k = static_cast<std::size_t>(s * inv_ds_);
+  if (k > count_ - 2) k = count_ - 2;
+  return eval_segment(k, s - static_cast<double>(k) * ds_);
+}
+
+PlanStatus ReferencePath::project(double x, double y, Projection& out) const {
+  if (count_ < 2) return PlanStatus::NotInitialized;
+  std::size_t best = 0;
+  double best_d2 = INFINITY;
+  for (std::size_t k = 0; k < count_; ++k) {
+    const double d2 = (x - x_[k]) * (x - x_[k]) + (y - y_[k]) * (y - y_[k]);
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best = k;
+    }
+  }
+  // Newton on f(s) = (p - r(s)) . t(s); f'(s) = -(1 - kappa d).
+  double s = static_cast<double>(best) * ds_;
+  RefPoint r = eval(s);
+  double d = 0.0;
+  for (int it = 0; it < 20; ++it) {
+    const double dx = x - r.x;
+    const double dy = y - r.y;
+    const double f = dx * r.cos_theta + dy * r.sin_theta;
+    d = -dx * r.sin_theta + dy * r.cos_theta;
+    const double q = 1.0 - r.kappa * d;
+    if (!(q > 0.05)) return PlanStatus::OutsideProjectionDomain;
+    const double step = f / q;
+    s += step;
+    r = eval(s);
+    if (std::fabs(step) < 1e-12) break;
+  }
+  d = -(x - r.x) * r.sin_theta + (y - r.y) * r.cos_theta;
+  if (!(s >= 0.0 && s <= length_ && std::fabs(d) <= width_)) return PlanStatus::OutsideProjectionDomain;
+  out = {s, d, r};
+  return PlanStatus::Ok;
+}
+
+}  // namespace rtplan

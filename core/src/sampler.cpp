@@ -1,0 +1,38 @@
+#include "rtplan/sampler.hpp"
+
+#include <cmath>
+
+namespace rtplan {
+namespace {
+
+template <std::size_t N>
+void linspace(double lo, double hi, std::uint32_t count, FixedVector<double, N>& out) {
+  out.clear();
+  if (count == 1) {
+    out.push_back(0.5 * (lo + hi));
+    return;
+  }
+  const double step = (hi - lo) / static_cast<double>(count - 1);
+  for (std::uint32_t i = 0; i < count; ++i)
+    out.push_back(i + 1 == count ? hi : lo + step * static_cast<double>(i));
+}
+
+template <std::size_t N>
+void include_value(double value, FixedVector<double, N>& samples) {
+  std::size_t nearest = 0;
+  for (std::size_t i = 1; i < samples.size(); ++i)
+    if (std::fabs(samples[i] - value) < std::fabs(samples[nearest] - value)) nearest = i;
+  samples[nearest] = value;
+}
+
+}  // namespace
+
+void make_samples(const SamplingConfig& c, double d_now, double v_now, double v_cap, SampleSet& out) {
+  linspace(c.t_min, c.t_max, c.t_count, out.t);
+  linspace(c.d_min, c.d_max, c.d_count, out.d);
+  linspace(c.v_min, c.v_max, c.v_count, out.v);
+  include_value(d_now, out.d);
+  include_value(std::fmin(std::fmax(v_now, 0.0), v_cap), out.v);
+}
+
+}  // namespace rtplan
