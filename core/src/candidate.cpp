@@ -45,11 +45,11 @@ CostTerms candidate_cost(const LongitudinalProfiles& lon, std::size_t p, const L
   return t;
 }
 
-void write_trajectory(const LongitudinalProfiles& lon, std::size_t p, const LateralProfiles& lat,
-                      std::size_t q, double dt, Trajectory& out) {
+void write_trajectory(const ReferencePath& path, const LongitudinalProfiles& lon, std::size_t p,
+                      const LateralProfiles& lat, std::size_t q, double dt, Trajectory& out) {
   out.clear();
   for (std::size_t i = 0; i < lon.points; ++i) {
-    const RefPoint r = lon.ref(p, i);
+    const RefPoint r = path.eval(lon.s[p][i]);
     const double d = lat.d[q][i];
     const FrenetKinematics k = frenet_kinematics(r, lon.s_dot[p][i], lon.s_ddot[p][i], lon.inv_s_dot[p][i], d,
                                                  lat.d_dot[q][i], lat.d_ddot[q][i]);

@@ -34,9 +34,7 @@ void LongitudinalProfiles::sample_path(std::size_t p, const ReferencePath& path)
   for (std::size_t i = 0; i < points; ++i) {
     const double sd = s_dot[p][i];
     inv_s_dot[p][i] = 1.0 / (sd > kMinSDot ? sd : kMinSDot);
-    const RefPoint r = path.eval(s[p][i]);
-    ref_x[p][i] = r.x;
-    ref_y[p][i] = r.y;
+    const RefPoint r = path.eval_frame(s[p][i]);
     ref_cos[p][i] = r.cos_theta;
     ref_sin[p][i] = r.sin_theta;
     ref_kappa[p][i] = r.kappa;

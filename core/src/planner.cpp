@@ -45,7 +45,7 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   const std::int32_t best = select_best();
   if (best >= 0) {
     const Candidate& c = candidates_[static_cast<std::size_t>(best)];
-    write_trajectory(lon_, c.lon, lat_, c.lat, config_.horizon.dt, out.trajectory);
+    write_trajectory(path_, lon_, c.lon, lat_, c.lat, config_.horizon.dt, out.trajectory);
     out.selected = best;
     out.cost = c.cost;
     out.status = PlanStatus::Ok;
@@ -148,8 +148,8 @@ PlanStatus Planner::write_fallback(double v_des, PlannerOutput& out) {
   const std::size_t p = kMaxLonProfiles;
   const std::size_t q = kMaxLatProfiles;
   const double dt = config_.horizon.dt;
-  // Lateral: settle at the current offset within the shortest sampled end time.
-  lat_.build_one(q, start_, start_.d, config_.sampling.t_min, dt);
+  // Lateral: settle at the current offset within fallback.settle_time.
+  lat_.build_one(q, start_, start_.d, config_.fallback.settle_time, dt);
   const std::size_t levels = config_.fallback.levels;
   out.status = PlanStatus::Emergency;
   for (std::size_t l = 0; l < levels; ++l) {
@@ -163,13 +163,13 @@ PlanStatus Planner::write_fallback(double v_des, PlannerOutput& out) {
     }
   }
   out.cost = candidate_cost(lon_, p, lat_, q, kin_, v_des, dt, config_.cost);
-  write_trajectory(lon_, p, lat_, q, dt, out.trajectory);
+  write_trajectory(path_, lon_, p, lat_, q, dt, out.trajectory);
   return out.status;
 }
 
 bool Planner::candidate_trajectory(std::size_t i, Trajectory& out) const {
   if (i >= candidates_.size()) return false;
-  write_trajectory(lon_, candidates_[i].lon, lat_, candidates_[i].lat, config_.horizon.dt, out);
+  write_trajectory(path_, lon_, candidates_[i].lon, lat_, candidates_[i].lat, config_.horizon.dt, out);
   return true;
 }
 

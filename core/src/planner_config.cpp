@@ -106,6 +106,9 @@ PlanStatus validate(const PlannerConfig& config, ErrorDetail& detail) {
             "fallback.comfort_decel must be in (0, -vehicle.a_min]");
   c.require(config.fallback.levels >= 1 && config.fallback.levels <= 16,
             "fallback.levels must be in [1, 16]");
+  c.require(std::isfinite(config.fallback.settle_time) && config.fallback.settle_time >= 0.1 &&
+                config.fallback.settle_time <= 30.0,
+            "fallback.settle_time must be in [0.1, 30] s");
   return c.status;
 }
 

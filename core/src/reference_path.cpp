@@ -25,12 +25,17 @@ bool segments_touch(Point2 p1, Point2 p2, Point2 p3, Point2 p4) {
          (d3 == 0 && on_segment(p1, p2, p3)) || (d4 == 0 && on_segment(p1, p2, p4));
 }
 
-/// sin(a) / a and (1 - cos(a)) / a as series, valid for |a| <= 0.2 (error < 1e-15).
-void arc_factors(double a, double& sin_over, double& versin_over) {
+/// cos(a) and sin(a) as series, valid for |a| <= 0.2 (truncation error < 1e-15).
+void rotation(double a, double& c, double& s) {
   const double z = a * a;
-  sin_over = 1.0 - z / 6.0 * (1.0 - z / 20.0 * (1.0 - z / 42.0 * (1.0 - z / 72.0)));
-  versin_over = a * 0.5 * (1.0 - z / 12.0 * (1.0 - z / 30.0 * (1.0 - z / 56.0 * (1.0 - z / 90.0))));
+  c = 1.0 - z / 2.0 * (1.0 - z / 12.0 * (1.0 - z / 30.0 * (1.0 - z / 56.0 * (1.0 - z / 90.0))));
+  s = a * (1.0 - z / 6.0 * (1.0 - z / 20.0 * (1.0 - z / 42.0 * (1.0 - z / 72.0))));
 }
+
+// 3-point Gauss-Legendre nodes on [0, 1] and weights; exact to degree 5, so the tangent
+// integral over one segment is exact to ~1e-11 m for kappa ds <= 0.2.
+constexpr double kGaussNode[3] = {0.11270166537925831, 0.5, 0.88729833462074169};
+constexpr double kGaussWeight[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
 
 }  // namespace
 
@@ -53,7 +58,7 @@ PlanStatus ReferencePath::init(std::span<const Point2> points, const ReferenceCo
   if (st != PlanStatus::Ok) return st;
   width_ = config.projection_width;
   smooth_headings(config.smoothing_length);
-  integrate_arcs();
+  integrate_clothoids();
   // 6. Curvature bound.  7. Clearance: a unique projection inside the tube |d| < width.
   st = check_curvature(config.kappa_max, detail);
   if (st == PlanStatus::Ok) st = check_clearance(detail);
@@ -159,33 +164,38 @@ void ReferencePath::smooth_headings(double smoothing_length) {
   }
 }
 
-void ReferencePath::integrate_arcs() {
-  deviation_ = 0.0;
+void ReferencePath::integrate_clothoids() {
+  // Node curvature: mean of the adjacent chord curvatures of the smoothed headings
+  // (dkappa_ is scratch for the chord curvatures here).
+  for (std::size_t k = 0; k + 1 < count_; ++k) dkappa_[k] = (theta_[k + 1] - theta_[k]) * inv_ds_;
+  kappa_[0] = dkappa_[0];
+  kappa_[count_ - 1] = dkappa_[count_ - 2];
+  for (std::size_t k = 1; k + 1 < count_; ++k) kappa_[k] = 0.5 * (dkappa_[k - 1] + dkappa_[k]);
+  for (std::size_t k = 0; k + 1 < count_; ++k) dkappa_[k] = (kappa_[k + 1] - kappa_[k]) * inv_ds_;
+  dkappa_[count_ - 1] = 0.0;
+  // Heading: the exact integral of the piecewise-linear curvature. Its difference to the
+  // smoothed heading is a telescoping sum of second differences: bounded, no drift.
+  for (std::size_t k = 0; k + 1 < count_; ++k)
+    theta_[k + 1] = theta_[k] + 0.5 * ds_ * (kappa_[k] + kappa_[k + 1]);
   for (std::size_t k = 0; k < count_; ++k) {
     cos_[k] = pm::cos(theta_[k]);
     sin_[k] = pm::sin(theta_[k]);
   }
-  for (std::size_t k = 0; k + 1 < count_; ++k) arc_kappa_[k] = (theta_[k + 1] - theta_[k]) * inv_ds_;
-  arc_kappa_[count_ - 1] = 0.0;
+  // Position: the integral of the tangent, segment by segment.
+  deviation_ = 0.0;
   for (std::size_t k = 0; k + 1 < count_; ++k) {
-    const RefPoint next = eval_segment(k, ds_);
+    const RefPoint next = eval_segment(k, ds_, true);
     const double ex = next.x - x_[k + 1];
     const double ey = next.y - y_[k + 1];
     deviation_ = std::fmax(deviation_, std::sqrt(ex * ex + ey * ey));
     x_[k + 1] = next.x;
     y_[k + 1] = next.y;
   }
-  // Node curvature: mean of the adjacent arcs; its slope per segment.
-  kappa_[0] = arc_kappa_[0];
-  kappa_[count_ - 1] = count_ >= 2 ? arc_kappa_[count_ - 2] : 0.0;
-  for (std::size_t k = 1; k + 1 < count_; ++k) kappa_[k] = 0.5 * (arc_kappa_[k - 1] + arc_kappa_[k]);
-  for (std::size_t k = 0; k + 1 < count_; ++k) dkappa_[k] = (kappa_[k + 1] - kappa_[k]) * inv_ds_;
-  dkappa_[count_ - 1] = 0.0;
 }
 
 PlanStatus ReferencePath::check_curvature(double kappa_max, ErrorDetail& detail) const {
   for (std::size_t k = 0; k < count_; ++k) {
-    if (std::fabs(arc_kappa_[k]) > kappa_max || std::fabs(kappa_[k]) > kappa_max) {
+    if (!(std::fabs(kappa_[k]) <= kappa_max)) {
       detail = {"reference path curvature exceeds reference.kappa_max at sample", static_cast<std::int32_t>(k)};
       return PlanStatus::PathCurvatureTooHigh;
     }
@@ -214,26 +224,38 @@ PlanStatus ReferencePath::check_clearance(ErrorDetail& detail) const {
   return PlanStatus::Ok;
 }
 
-RefPoint ReferencePath::eval_segment(std::size_t k, double u) const {
-  const double a = arc_kappa_[k] * u;
-  double sin_over = 0.0;
-  double versin_over = 0.0;
-  arc_factors(a, sin_over, versin_over);
-  const double along = u * sin_over;
-  const double across = u * versin_over;
-  const double sin_a = a * sin_over;
-  const double cos_a = 1.0 - a * versin_over;
+RefPoint ReferencePath::eval_segment(std::size_t k, double u, bool position) const {
+  const double k0 = kappa_[k];
+  const double half_dk = 0.5 * dkappa_[k];
   RefPoint r;
-  r.x = x_[k] + cos_[k] * along - sin_[k] * across;
-  r.y = y_[k] + sin_[k] * along + cos_[k] * across;
-  r.cos_theta = cos_[k] * cos_a - sin_[k] * sin_a;
-  r.sin_theta = sin_[k] * cos_a + cos_[k] * sin_a;
-  r.kappa = kappa_[k] + dkappa_[k] * u;
+  if (position) {
+    // x + i y = r_k + e^{i theta_k} int_0^u e^{i alpha(w)} dw, alpha(w) = k0 w + dk w^2 / 2.
+    double ix = 0.0;
+    double iy = 0.0;
+    for (int j = 0; j < 3; ++j) {
+      const double w = kGaussNode[j] * u;
+      double c = 0.0;
+      double s = 0.0;
+      rotation(w * (k0 + half_dk * w), c, s);
+      ix += kGaussWeight[j] * c;
+      iy += kGaussWeight[j] * s;
+    }
+    ix *= u;
+    iy *= u;
+    r.x = x_[k] + cos_[k] * ix - sin_[k] * iy;
+    r.y = y_[k] + sin_[k] * ix + cos_[k] * iy;
+  }
+  double c = 0.0;
+  double s = 0.0;
+  rotation(u * (k0 + half_dk * u), c, s);
+  r.cos_theta = cos_[k] * c - sin_[k] * s;
+  r.sin_theta = sin_[k] * c + cos_[k] * s;
+  r.kappa = k0 + dkappa_[k] * u;
   r.dkappa = dkappa_[k];
   return r;
 }
 
-RefPoint ReferencePath::eval(double s) const {
+RefPoint ReferencePath::eval_at(double s, bool position) const {
   if (s <= 0.0 || s >= length_) {
     // Straight continuation beyond the ends.
     const std::size_t k = s <= 0.0 ? 0 : count_ - 1;
@@ -242,8 +264,12 @@ RefPoint ReferencePath::eval(double s) const {
   }
   std::size_t k = static_cast<std::size_t>(s * inv_ds_);
   if (k > count_ - 2) k = count_ - 2;
-  return eval_segment(k, s - static_cast<double>(k) * ds_);
+  return eval_segment(k, s - static_cast<double>(k) * ds_, position);
 }
+
+RefPoint ReferencePath::eval(double s) const { return eval_at(s, true); }
+
+RefPoint ReferencePath::eval_frame(double s) const { return eval_at(s, false); }
 
 PlanStatus ReferencePath::project(double x, double y, Projection& out) const {
   if (count_ < 2) return PlanStatus::NotInitialized;

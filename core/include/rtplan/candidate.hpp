@@ -33,8 +33,8 @@ CostTerms candidate_cost(const LongitudinalProfiles& lon, std::size_t p, const L
                          std::size_t q, const CandidateKinematics& k, double v_des, double dt,
                          const CostConfig& config);
 
-/// The full trajectory (t, x, y, theta, v, a, kappa, s, d) of (p, q).
-void write_trajectory(const LongitudinalProfiles& lon, std::size_t p, const LateralProfiles& lat,
-                      std::size_t q, double dt, Trajectory& out);
+/// The full trajectory (t, x, y, theta, v, a, kappa, s, d) of (p, q) on `path`.
+void write_trajectory(const ReferencePath& path, const LongitudinalProfiles& lon, std::size_t p,
+                      const LateralProfiles& lat, std::size_t q, double dt, Trajectory& out);
 
 }  // namespace rtplan

@@ -1,7 +1,9 @@
 #pragma once
 /// The longitudinal 1-D profiles s(t) of one cycle, one per (tau, v_end), sampled once on
-/// the time grid together with the reference path at s(t_i). Structure of arrays: each
-/// quantity is contiguous over the points of a profile, so the kernels vectorise.
+/// the time grid together with the reference frame (heading, kappa_r, kappa_r') at
+/// s(t_i); positions are not needed to judge a candidate and are evaluated only for the
+/// trajectories written out. Structure of arrays: each quantity is contiguous over the
+/// points of a profile, so the kernels vectorise.
 #include <cstddef>
 
 #include "rtplan/capacity.hpp"
@@ -20,9 +22,7 @@ struct LongitudinalProfiles {
   double s_dot[kMaxLonProfiles + 1][kMaxPoints];      ///< [m/s]
   double s_ddot[kMaxLonProfiles + 1][kMaxPoints];     ///< [m/s^2]
   double inv_s_dot[kMaxLonProfiles + 1][kMaxPoints];  ///< 1 / max(s_dot, kMinSDot) [s/m]
-  double ref_x[kMaxLonProfiles + 1][kMaxPoints];      ///< reference at s: x [m]
-  double ref_y[kMaxLonProfiles + 1][kMaxPoints];      ///< y [m]
-  double ref_cos[kMaxLonProfiles + 1][kMaxPoints];    ///< cos theta_r [-]
+  double ref_cos[kMaxLonProfiles + 1][kMaxPoints];    ///< reference at s: cos theta_r [-]
   double ref_sin[kMaxLonProfiles + 1][kMaxPoints];    ///< sin theta_r [-]
   double ref_kappa[kMaxLonProfiles + 1][kMaxPoints];  ///< kappa_r [1/m]
   double ref_dkappa[kMaxLonProfiles + 1][kMaxPoints]; ///< kappa_r' [1/m^2]
@@ -35,9 +35,9 @@ struct LongitudinalProfiles {
              std::size_t points, double dt);
   /// Fills profile p from an explicit s(t) (used by the fallback), then samples the path.
   void sample_path(std::size_t p, const ReferencePath& path);
-  /// The reference point of profile p at step i.
-  [[nodiscard]] RefPoint ref(std::size_t p, std::size_t i) const {
-    return {ref_x[p][i], ref_y[p][i], ref_cos[p][i], ref_sin[p][i], ref_kappa[p][i], ref_dkappa[p][i]};
+  /// The reference frame of profile p at step i (position left at zero).
+  [[nodiscard]] RefPoint frame(std::size_t p, std::size_t i) const {
+    return {0.0, 0.0, ref_cos[p][i], ref_sin[p][i], ref_kappa[p][i], ref_dkappa[p][i]};
   }
 };
 

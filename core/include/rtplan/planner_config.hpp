@@ -64,6 +64,7 @@ struct ReferenceConfig {
 struct FallbackConfig {
   double comfort_decel = 3.0;  ///< first deceleration tried [m/s^2], positive
   std::uint32_t levels = 4;    ///< decelerations tried from comfort_decel to -a_min [-]
+  double settle_time = 3.0;    ///< time in which the lateral motion settles at the current offset [s]
 };
 
 /// Everything `Planner::init` needs besides the reference path.

@@ -1,10 +1,11 @@
 #pragma once
-/// The reference path Gamma: a validated, uniformly resampled, heading-smoothed curve.
-/// Between samples k and k+1 the curve is a circular arc from the heading theta_k to
-/// theta_{k+1}, so position and tangent are consistent (r'(s) = t(s)) and evaluation at
-/// any s is O(1) and trigonometry-free. kappa_r(s) is the smoothed node curvature,
-/// linearly interpolated; kappa_r'(s) its slope. Beyond the ends the path continues
-/// straight. Built once in `init`; `eval` and `project` only compute.
+/// The reference path Gamma: a validated, uniformly resampled, smoothed curve, stored as
+/// a G2 clothoid spline: kappa_r(s) is piecewise linear between the samples (kappa_r' is
+/// its slope), theta_r(s) its exact integral and the position the integral of the
+/// tangent. So r' = t, t' = kappa_r n and kappa_r' hold exactly and the Werling
+/// transforms are exact on it. Evaluation at any s is O(1) and trigonometry-free (short
+/// series of a rotation bounded by kappa_max ds <= 0.2). Beyond the ends the path
+/// continues straight. Built once in `init`; `eval` and `project` only compute.
 #include <cstddef>
 #include <span>
 
@@ -47,6 +48,8 @@ public:
                   ErrorDetail& detail);
   /// The path at arc length s [m]; straight continuation beyond [0, length()].
   [[nodiscard]] RefPoint eval(double s) const;
+  /// As `eval` without the position (x = y = 0): the part the candidate kernels need.
+  [[nodiscard]] RefPoint eval_frame(double s) const;
   /// Projects (x, y); OutsideProjectionDomain when the foot point lies beyond an end or
   /// |d| > projection_width (inside that tube the projection is unique by construction).
   PlanStatus project(double x, double y, Projection& out) const;
@@ -65,10 +68,11 @@ private:
   PlanStatus copy_distinct(std::span<const Point2> points, double min_dist, ErrorDetail& detail);
   PlanStatus resample(double ds, ErrorDetail& detail);
   void smooth_headings(double smoothing_length);
-  void integrate_arcs();
+  void integrate_clothoids();
   PlanStatus check_curvature(double kappa_max, ErrorDetail& detail) const;
   PlanStatus check_clearance(ErrorDetail& detail) const;
-  [[nodiscard]] RefPoint eval_segment(std::size_t k, double u) const;
+  [[nodiscard]] RefPoint eval_segment(std::size_t k, double u, bool position) const;
+  [[nodiscard]] RefPoint eval_at(double s, bool position) const;
 
   // Scratch for init: distinct raw points.
   double raw_x_[kMaxPathPoints] = {};
@@ -77,12 +81,11 @@ private:
   // Nodes, structure of arrays.
   double x_[kMaxReferenceSamples] = {};
   double y_[kMaxReferenceSamples] = {};
-  double theta_[kMaxReferenceSamples] = {};  // unwrapped, used during init
+  double theta_[kMaxReferenceSamples] = {};   // unwrapped heading, used during init
   double cos_[kMaxReferenceSamples] = {};
   double sin_[kMaxReferenceSamples] = {};
-  double arc_kappa_[kMaxReferenceSamples] = {};  // geometric curvature of segment k
-  double kappa_[kMaxReferenceSamples] = {};      // smoothed node curvature
-  double dkappa_[kMaxReferenceSamples] = {};     // slope of kappa on segment k
+  double kappa_[kMaxReferenceSamples] = {};   // node curvature
+  double dkappa_[kMaxReferenceSamples] = {};  // slope of kappa on segment k
   std::size_t count_ = 0;
   double ds_ = 0.0;
   double inv_ds_ = 0.0;

@@ -1,0 +1,36 @@
+#pragma once
+/// The benchmark behind `rtplan bench`: K cycles of `plan` on the default scene per
+/// candidate count; cycle time median / p99 / max and the generation / evaluation split.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "rtplan/planner_config.hpp"
+
+namespace rtplan::bench {
+
+/// Figures of one candidate count.
+struct BenchResult {
+  std::size_t trajectories = 0;  ///< candidates per cycle
+  std::size_t cycles = 0;        ///< cycles measured
+  double cycle_us_median = 0.0;  ///< [us]
+  double cycle_us_p99 = 0.0;     ///< [us]
+  double cycle_us_max = 0.0;     ///< [us]
+  double us_per_traj = 0.0;      ///< median cycle time / trajectories [us]
+  double generation_us = 0.0;    ///< median generation time [us]
+  double evaluation_us = 0.0;    ///< median evaluation time [us]
+  std::size_t feasible = 0;      ///< feasible candidates in the last cycle
+};
+
+/// Sampling counts (t, d, v) whose product is n, as close to a cube as the capacities
+/// allow; false if n cannot be factored within them.
+bool sampling_for(std::size_t n, SamplingConfig& sampling);
+/// Runs `cycles` cycles for each count in `counts` on the default scene.
+std::vector<BenchResult> run_bench(const std::vector<std::size_t>& counts, std::size_t cycles,
+                                   const PlannerConfig& base);
+/// The results as a printable table.
+std::string format_table(const std::vector<BenchResult>& results);
+/// The results as a JSON array with the documented keys.
+std::string format_json(const std::vector<BenchResult>& results);
+
+}  // namespace rtplan::bench

@@ -1,0 +1,13 @@
+#pragma once
+/// The subcommands of `rtplan`: each registers its options and returns its exit code.
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace rtplan::host {
+
+/// Registers `rtplan plan`; `run` is set to its action.
+void add_plan_command(CLI::App& app, std::function<int()>& run);
+/// Registers `rtplan bench`; `run` is set to its action.
+void add_bench_command(CLI::App& app, std::function<int()>& run);
+
+}  // namespace rtplan::host

@@ -1,0 +1,69 @@
+// rtplan plan: one cycle on the built-in default scene; files and figures in --out.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+#include "config/config_loader.hpp"
+#include "io/atomic_file.hpp"
+#include "io/plan_io.hpp"
+#include "rtplan/default_scene.hpp"
+#include "viz/candidates_plot.hpp"
+
+namespace rtplan::host {
+namespace {
+
+struct PlanOptions {
+  std::string config;
+  std::string out = "out/plan";
+};
+
+int run_plan(const PlanOptions& opt) {
+  PlannerConfig config;
+  try {
+    if (!opt.config.empty()) config = load_config(opt.config);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "rtplan plan: %s\n", e.what());
+    return kExitBadInput;
+  }
+  auto planner = std::make_unique<Planner>();
+  if (planner->init(config, default_reference_path()) != PlanStatus::Ok) {
+    std::fprintf(stderr, "rtplan plan: init failed: %s (index %d)\n", planner->last_error().what,
+                 planner->last_error().index);
+    return kExitPlanError;
+  }
+  auto out = std::make_unique<PlannerOutput>();
+  const PlanStatus st = planner->plan(default_planner_input(), *out);
+  if (!is_outcome(st)) {
+    std::fprintf(stderr, "rtplan plan: %s: %s\n", to_string(st), out->error.what);
+    return kExitPlanError;
+  }
+  try {
+    write_file_atomic(opt.out + "/trajectory.json", output_json(*out).dump(2) + "\n");
+    write_file_atomic(opt.out + "/trajectory.csv", trajectory_csv(out->trajectory));
+    write_file_atomic(opt.out + "/candidates.json", candidates_json(*out).dump(2) + "\n");
+    write_file_atomic(opt.out + "/candidates_sd.svg", candidates_sd_svg(*planner, *out));
+    write_file_atomic(opt.out + "/candidates_xy.svg", candidates_xy_svg(*planner, *out));
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "rtplan plan: %s\n", e.what());
+    return kExitOutput;
+  }
+  std::printf("status %s, candidate %d of %u, %u feasible, cost %.4f; wrote %s/{trajectory.json,trajectory.csv,"
+              "candidates.json,candidates_sd.svg,candidates_xy.svg}\n",
+              to_string(st), out->selected, out->candidate_count, out->feasible_count, out->cost.total,
+              opt.out.c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& app, std::function<int()>& run) {
+  auto opt = std::make_shared<PlanOptions>();
+  CLI::App* cmd = app.add_subcommand("plan", "Plan one cycle on the built-in default scene and write the results");
+  cmd->add_option("--config", opt->config, "YAML configuration file (defaults: BMW 320i, 64 candidates)");
+  cmd->add_option("--out", opt->out, "output directory")->capture_default_str();
+  cmd->callback([opt, &run] { run = [opt] { return run_plan(*opt); }; });
+}
+
+}  // namespace rtplan::host

@@ -1,0 +1,38 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(rtplan_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest rtplan::warnings)
+  target_compile_options(${name} PRIVATE -ffp-contract=off)
+endfunction()
+
+rtplan_test(rtplan_unit_test
+  SOURCES unit/polynomial_test.cpp unit/portable_math_test.cpp unit/reference_path_test.cpp unit/frenet_test.cpp
+          unit/feasibility_test.cpp unit/cost_test.cpp unit/sampler_test.cpp unit/fixed_vector_test.cpp
+          unit/planner_test.cpp
+  LIBS rtplan::core rtplan::scene GTest::gtest_main)
+gtest_discover_tests(rtplan_unit_test)
+
+rtplan_test(rtplan_alloc_test SOURCES unit/alloc_test.cpp LIBS rtplan::core rtplan::scene GTest::gtest_main ${CMAKE_DL_LIBS})
+add_test(NAME alloc.plan_allocates_nothing COMMAND rtplan_alloc_test)
+
+# The embedded capacity profile: the scene is compiled in with the same capacities.
+rtplan_test(rtplan_small_profile_test
+  SOURCES unit/small_profile_test.cpp ${PROJECT_SOURCE_DIR}/scene/src/default_scene.cpp
+  LIBS rtplan::core_small GTest::gtest_main)
+target_include_directories(rtplan_small_profile_test PRIVATE ${PROJECT_SOURCE_DIR}/scene/include)
+add_test(NAME small_profile.fits_256KiB COMMAND rtplan_small_profile_test)
+
+set(RTPLAN_PROPERTY_COUNT 300 CACHE STRING "Random cases of the property test in ctest")
+rtplan_test(rtplan_property_test SOURCES property/property_test.cpp LIBS rtplan::core)
+add_test(NAME property.random_plans COMMAND rtplan_property_test --count ${RTPLAN_PROPERTY_COUNT} --seed 1)
+
+rtplan_test(rtplan_host_test
+  SOURCES host/config_loader_test.cpp host/atomic_file_test.cpp host/cli_test.cpp
+  LIBS rtplan::host GTest::gtest_main)
+target_compile_definitions(rtplan_host_test PRIVATE RTPLAN_CLI="$<TARGET_FILE:rtplan>")
+add_dependencies(rtplan_host_test rtplan)
+gtest_discover_tests(rtplan_host_test)

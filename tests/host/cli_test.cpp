@@ -1,0 +1,136 @@
+// End-to-end tests of the rtplan CLI binary.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code;
+  std::string out;
+};
+
+CliRun run(const std::string& args) {
+  const std::string cmd = std::string(RTPLAN_CLI) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int status = pclose(p);
+  return {WEXITSTATUS(status), out};
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path temp_dir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("rtplan_cli_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+TEST(Cli, PlanWritesAllFiles) {
+  const fs::path d = temp_dir("plan");
+  const CliRun r = run("plan --out " + d.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("status Ok"), std::string::npos) << r.out;
+  const std::string csv = read(d / "trajectory.csv");
+  EXPECT_EQ(csv.rfind("t,x,y,v,a,theta,kappa\n", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 32);
+  const auto traj = nlohmann::json::parse(read(d / "trajectory.json"));
+  EXPECT_EQ(traj["status"], "Ok");
+  EXPECT_EQ(traj["trajectory"].size(), 31u);
+  const auto cand = nlohmann::json::parse(read(d / "candidates.json"));
+  ASSERT_EQ(cand["candidates"].size(), 64u);
+  int selected = 0;
+  for (const auto& c : cand["candidates"]) {
+    selected += c["selected"].get<bool>() ? 1 : 0;
+    EXPECT_EQ(c["feasible"].get<bool>(), c["reason"] == "None");
+    EXPECT_TRUE(c.contains("tau") && c.contains("d_end") && c.contains("v_end") && c.contains("cost"));
+  }
+  EXPECT_EQ(selected, 1);
+  for (const char* svg : {"candidates_sd.svg", "candidates_xy.svg"}) {
+    const std::string s = read(d / svg);
+    EXPECT_EQ(s.rfind("<svg", 0), 0u) << svg;
+    EXPECT_NE(s.find("infeasible"), std::string::npos) << svg;
+    EXPECT_NE(s.find("optimum"), std::string::npos) << svg;
+    EXPECT_GT(std::count(s.begin(), s.end(), '\n'), 60) << svg;  // 64 candidates drawn
+  }
+  fs::remove_all(d);
+}
+
+TEST(Cli, PlanCsvRoundTripsTheJsonNumbers) {
+  const fs::path d = temp_dir("round");
+  ASSERT_EQ(run("plan --out " + d.string()).code, 0);
+  const auto traj = nlohmann::json::parse(read(d / "trajectory.json"));
+  std::istringstream csv(read(d / "trajectory.csv"));
+  std::string line;
+  std::getline(csv, line);
+  for (const auto& p : traj["trajectory"]) {
+    std::getline(csv, line);
+    double t, x, y;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf", &t, &x, &y), 3);
+    EXPECT_EQ(t, p["t"].get<double>());
+    EXPECT_EQ(x, p["x"].get<double>());
+    EXPECT_EQ(y, p["y"].get<double>());
+  }
+  fs::remove_all(d);
+}
+
+TEST(Cli, BadConfigIsExitCode2WithLocation) {
+  const fs::path d = temp_dir("cfg");
+  fs::create_directories(d);
+  std::ofstream(d / "bad.yaml") << "sampling:\n  t_count: 4\n  bogus: 1\n";
+  const CliRun r = run("plan --config " + (d / "bad.yaml").string() + " --out " + (d / "o").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("bad.yaml:3:3: sampling.bogus: unknown key"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(d / "o" / "trajectory.json"));
+  fs::remove_all(d);
+}
+
+TEST(Cli, UnwritableOutputIsExitCode3) {
+  const fs::path d = temp_dir("unwritable");
+  fs::create_directories(d);
+  std::ofstream(d / "file") << "x";
+  const CliRun r = run("plan --out " + (d / "file").string());
+  EXPECT_EQ(r.code, 3) << r.out;
+  fs::remove_all(d);
+}
+
+TEST(Cli, HelpOnEverySubcommand) {
+  for (const char* sub : {"", "plan ", "bench "}) {
+    const CliRun r = run(std::string(sub) + "--help");
+    EXPECT_EQ(r.code, 0) << sub;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub;
+  }
+  EXPECT_EQ(run("frobnicate").code, 2);
+}
+
+TEST(Cli, BenchPrintsAndWritesJson) {
+  const fs::path d = temp_dir("bench");
+  const CliRun r = run("bench --trajectories 16,100 --cycles 5 --json " + (d / "bench.json").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("us/traj"), std::string::npos);
+  const auto j = nlohmann::json::parse(read(d / "bench.json"));
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j[1]["trajectories"], 100);
+  EXPECT_EQ(j[1]["cycles"], 5);
+  for (const char* k : {"cycle_us_median", "cycle_us_p99", "cycle_us_max", "us_per_traj", "generation_us", "evaluation_us"})
+    EXPECT_GT(j[1][k].get<double>(), 0.0) << k;
+  EXPECT_EQ(run("bench --trajectories 7919 --cycles 1").code, 2);  // a prime beyond capacity
+  fs::remove_all(d);
+}
+
+}  // namespace

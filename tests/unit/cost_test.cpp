@@ -1,0 +1,50 @@
+#include "rtplan/cost.hpp"
+
+#include <gtest/gtest.h>
+
+namespace rtplan {
+namespace {
+
+TEST(Cost, TrapezoidIsExactForLinearFunctions) {
+  const double f[] = {0.0, 1.0, 2.0, 3.0, 4.0};  // f(t) = 10 t on dt = 0.1
+  EXPECT_NEAR(trapezoid(f, 5, 0.1), 0.8, 1e-15);  // int_0^0.4 10 t dt
+  EXPECT_EQ(trapezoid(f, 1, 0.1), 0.0);
+}
+
+TEST(Cost, VelocityCostPowers) {
+  const double v[] = {10.0, 12.0, 15.0};
+  EXPECT_DOUBLE_EQ(velocity_cost(v, 3, 12.0, 2), 4.0 + 0.0 + 9.0);
+  EXPECT_DOUBLE_EQ(velocity_cost(v, 3, 12.0, 1), 2.0 + 0.0 + 3.0);
+  EXPECT_DOUBLE_EQ(velocity_cost(v, 3, 12.0, 3), 8.0 + 0.0 + 27.0);
+}
+
+TEST(Cost, AccelerationCostsByHand) {
+  // v = 10, kappa = 0.01: a_lat = 1 m/s^2 everywhere; a = 2 at every point.
+  const double v[] = {10, 10, 10, 10};
+  const double a[] = {2, 2, 2, 2};
+  const double k[] = {0.01, 0.01, 0.01, 0.01};
+  CostTerms t;
+  acceleration_costs(v, a, k, 4, 0.5, t);
+  EXPECT_NEAR(t.lat_acc, 1.0 * 1.5, 1e-12);  // int_0^1.5 1^2 dt
+  EXPECT_NEAR(t.lon_acc, 4.0 * 1.5, 1e-12);
+}
+
+TEST(Cost, WeightedTotalUsesEveryWeight) {
+  CostTerms t{1, 2, 3, 4, 5, 6, 0};
+  CostConfig c;
+  c.w_ref = 1;
+  c.w_vel = 10;
+  c.w_lat_acc = 100;
+  c.w_lon_acc = 1000;
+  c.w_lon_jerk = 10000;
+  c.w_lat_jerk = 100000;
+  EXPECT_DOUBLE_EQ(weighted_total(t, c), 1 + 20 + 300 + 4000 + 50000 + 600000);
+}
+
+TEST(Cost, SumSquares) {
+  const double d[] = {1.0, -2.0, 0.5};
+  EXPECT_DOUBLE_EQ(sum_squares(d, 3), 5.25);
+}
+
+}  // namespace
+}  // namespace rtplan

@@ -1,0 +1,152 @@
+#include "rtplan/planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <memory>
+
+#include "rtplan/default_scene.hpp"
+#include "support/test_paths.hpp"
+
+namespace rtplan {
+namespace {
+
+struct PlannerTest : ::testing::Test {
+  std::unique_ptr<Planner> planner = std::make_unique<Planner>();
+  std::unique_ptr<PlannerOutput> out = std::make_unique<PlannerOutput>();
+  PlannerConfig config{};
+  void SetUp() override { ASSERT_EQ(planner->init(config, default_reference_path()), PlanStatus::Ok); }
+};
+
+TEST_F(PlannerTest, DefaultScenePlansOk) {
+  const PlannerInput in = default_planner_input();
+  ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+  EXPECT_EQ(out->candidate_count, 64u);
+  ASSERT_EQ(out->trajectory.size(), 31u);
+  EXPECT_GE(out->selected, 0);
+  EXPECT_NEAR(out->trajectory[0].x, in.ego.x, 1e-9);
+  EXPECT_NEAR(out->trajectory[0].y, in.ego.y, 1e-9);
+  EXPECT_NEAR(out->trajectory[0].v, in.ego.v, 1e-9);
+  EXPECT_NEAR(out->trajectory[0].theta, in.ego.theta, 1e-9);
+  EXPECT_NEAR(out->trajectory[30].t, 3.0, 1e-12);
+  std::uint32_t rejected = 0;
+  for (auto r : out->rejections) rejected += r;
+  EXPECT_EQ(rejected + out->feasible_count, out->candidate_count);
+  // The selected candidate is the cheapest feasible one.
+  for (const Candidate& c : out->candidates)
+    if (c.reason == RejectReason::None) { EXPECT_GE(c.cost.total, out->cost.total); }
+  EXPECT_EQ(out->cost.total, out->candidates[static_cast<std::size_t>(out->selected)].cost.total);
+}
+
+TEST_F(PlannerTest, CandidateTrajectoryReproducesTheSelection) {
+  ASSERT_EQ(planner->plan(default_planner_input(), *out), PlanStatus::Ok);
+  Trajectory t;
+  ASSERT_TRUE(planner->candidate_trajectory(static_cast<std::size_t>(out->selected), t));
+  ASSERT_EQ(t.size(), out->trajectory.size());
+  EXPECT_EQ(std::memcmp(t.data(), out->trajectory.data(), t.size() * sizeof(TrajectoryPoint)), 0);
+  EXPECT_FALSE(planner->candidate_trajectory(64, t));
+}
+
+TEST_F(PlannerTest, BitIdenticalAcrossRuns) {
+  auto other = std::make_unique<Planner>();
+  auto out2 = std::make_unique<PlannerOutput>();
+  ASSERT_EQ(other->init(config, default_reference_path()), PlanStatus::Ok);
+  planner->plan(default_planner_input(), *out);
+  other->plan(default_planner_input(), *out2);
+  other->plan(default_planner_input(), *out2);  // a second cycle must not depend on the first
+  ASSERT_EQ(out->trajectory.size(), out2->trajectory.size());
+  EXPECT_EQ(std::memcmp(out->trajectory.data(), out2->trajectory.data(), out->trajectory.size() * sizeof(TrajectoryPoint)), 0);
+}
+
+TEST_F(PlannerTest, NaNStateIsInvalidInput) {
+  for (int field = 0; field < 6; ++field) {
+    PlannerInput in = default_planner_input();
+    double* f[] = {&in.ego.x, &in.ego.y, &in.ego.theta, &in.ego.v, &in.ego.a, &in.ego.kappa};
+    *f[field] = NAN;
+    EXPECT_EQ(planner->plan(in, *out), PlanStatus::InvalidInput) << field;
+    EXPECT_TRUE(out->trajectory.empty());
+    EXPECT_GT(std::strlen(out->error.what), 0u);
+  }
+  PlannerInput in = default_planner_input();
+  in.ego.v = -1.0;
+  EXPECT_EQ(planner->plan(in, *out), PlanStatus::InvalidInput);
+}
+
+TEST_F(PlannerTest, EgoOutsideProjectionDomain) {
+  PlannerInput in = default_planner_input();
+  in.ego.y = 20.0;  // 20 m beside a road whose projection domain is 5 m wide
+  EXPECT_EQ(planner->plan(in, *out), PlanStatus::OutsideProjectionDomain);
+  in = default_planner_input();
+  in.ego.x = -5.0;  // before the start of the path
+  in.ego.y = 0.0;
+  EXPECT_EQ(planner->plan(in, *out), PlanStatus::OutsideProjectionDomain);
+  in = default_planner_input();
+  in.ego.theta = M_PI;  // driving against the path
+  EXPECT_EQ(planner->plan(in, *out), PlanStatus::OutsideProjectionDomain);
+}
+
+TEST(PlannerInit, BadPathsAndConfigsHaveExactStatus) {
+  auto p = std::make_unique<Planner>();
+  PlannerConfig config;
+  EXPECT_EQ(p->init(config, {}), PlanStatus::PathTooShort);
+  const std::vector<Point2> cross = {{0, 0}, {20, 0}, {20, 20}, {10, 20}, {10, -10}};
+  EXPECT_EQ(p->init(config, cross), PlanStatus::PathSelfIntersecting);
+  EXPECT_FALSE(p->initialized());
+  auto out = std::make_unique<PlannerOutput>();
+  EXPECT_EQ(p->plan(default_planner_input(), *out), PlanStatus::NotInitialized);
+  config.sampling.t_count = 0;
+  EXPECT_EQ(p->init(config, default_reference_path()), PlanStatus::InvalidConfig);
+  EXPECT_STREQ(p->last_error().what, "sampling.t_count must be >= 1");
+  config = {};
+  config.vehicle.wheelbase = NAN;
+  EXPECT_EQ(p->init(config, default_reference_path()), PlanStatus::InvalidConfig);
+  config = {};
+  config.sampling.t_count = kMaxTimeSamples + 1;
+  EXPECT_EQ(p->init(config, default_reference_path()), PlanStatus::Capacity);
+  config = {};
+  config.horizon.steps = kMaxSteps + 1;
+  EXPECT_EQ(p->init(config, default_reference_path()), PlanStatus::Capacity);
+}
+
+TEST(PlannerSampling, CurrentStateIsAlwaysACandidate) {
+  auto p = std::make_unique<Planner>();
+  PlannerConfig config;
+  // Only violent samples: 0.5 s to reach d = 3 m at 40 m/s. The current offset and speed
+  // replace them, so "keep going" is a candidate and it is feasible.
+  config.sampling = {0.5, 0.5, 1, 3.0, 3.0, 1, 40.0, 40.0, 1};
+  ASSERT_EQ(p->init(config, test::straight_path(200.0)), PlanStatus::Ok);
+  PlannerInput in;
+  in.ego = {20.0, 0.5, 0.0, 15.0, 0.0, 0.0};
+  auto out = std::make_unique<PlannerOutput>();
+  ASSERT_EQ(p->plan(in, *out), PlanStatus::Ok);
+  EXPECT_DOUBLE_EQ(out->candidates[0].d_end, 0.5);
+  EXPECT_DOUBLE_EQ(out->candidates[0].v_end, 15.0);
+}
+
+TEST(PlannerFallback, FallbackTrajectoryIsBrakingInLane) {
+  auto p = std::make_unique<Planner>();
+  PlannerConfig config;
+  // 0.3 s to end the ego's lateral drift (heading 0.1 rad off the path): all infeasible.
+  config.sampling = {0.3, 0.3, 1, -3.0, 3.0, 2, 10.0, 20.0, 2};
+  ASSERT_EQ(p->init(config, test::straight_path(300.0)), PlanStatus::Ok);
+  PlannerInput in;
+  in.ego = {20.0, 0.5, 0.1, 15.0, 0.0, 0.0};
+  auto out = std::make_unique<PlannerOutput>();
+  const PlanStatus st = p->plan(in, *out);
+  ASSERT_EQ(st, PlanStatus::Fallback);
+  EXPECT_EQ(out->selected, -1);
+  EXPECT_EQ(out->feasible_count, 0u);
+  EXPECT_DOUBLE_EQ(out->fallback_decel, config.fallback.comfort_decel);
+  ASSERT_EQ(out->trajectory.size(), 31u);
+  for (std::size_t i = 1; i < out->trajectory.size(); ++i) {
+    EXPECT_LE(out->trajectory[i].v, out->trajectory[i - 1].v + 1e-9) << i;
+    EXPECT_NEAR(out->trajectory[i].d, 0.5, 1.0) << i;  // drifts, then settles back
+    EXPECT_TRUE(std::isfinite(out->trajectory[i].x));
+  }
+  EXPECT_NEAR(out->trajectory[30].d, 0.5, 1e-9);  // back at the offset after settle_time
+  EXPECT_NEAR(out->trajectory[10].v, 15.0 - 3.0 * 1.0, 0.3);  // comfort_decel for 1 s
+}
+
+}  // namespace
+}  // namespace rtplan

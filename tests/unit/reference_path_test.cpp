@@ -1,0 +1,157 @@
+#include "rtplan/reference_path.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "support/test_paths.hpp"
+
+namespace rtplan {
+namespace {
+
+struct PathFixture : ::testing::Test {
+  std::unique_ptr<ReferencePath> path = std::make_unique<ReferencePath>();
+  ReferenceConfig config{};
+  ErrorDetail detail{};
+  PlanStatus init(const std::vector<Point2>& pts) { return path->init(pts, config, detail); }
+};
+
+TEST_F(PathFixture, ResamplesUniformlyAndKeepsLength) {
+  ASSERT_EQ(init(test::straight_path(100.0, 3.0)), PlanStatus::Ok);
+  EXPECT_NEAR(path->length(), 99.0, 1e-9);
+  EXPECT_NEAR(path->ds(), 0.5, 1e-9);
+  EXPECT_EQ(path->size(), 199u);
+  for (std::size_t k = 0; k < path->size(); ++k) {
+    EXPECT_NEAR(path->sample(k).x, 0.5 * static_cast<double>(k), 1e-9);
+    EXPECT_NEAR(path->sample(k).y, 0.0, 1e-12);
+  }
+}
+
+TEST_F(PathFixture, CircleHasCurvatureOneOverRadius) {
+  ASSERT_EQ(init(test::circle_path(40.0, 1.5)), PlanStatus::Ok);
+  for (double s = 10.0; s < path->length() - 10.0; s += 1.3) {
+    const RefPoint r = path->eval(s);
+    EXPECT_NEAR(r.kappa, 1.0 / 40.0, 2e-4) << "s " << s;
+    EXPECT_NEAR(std::hypot(r.x, r.y - 40.0), 40.0, 5e-3) << "s " << s;
+    EXPECT_NEAR(r.cos_theta * r.cos_theta + r.sin_theta * r.sin_theta, 1.0, 1e-12);
+  }
+  EXPECT_LT(path->max_smoothing_deviation(), 0.02);
+}
+
+TEST_F(PathFixture, TangentIsTheDerivativeOfPosition) {
+  ASSERT_EQ(init(test::sine_path(3.0, 60.0, 120.0)), PlanStatus::Ok);
+  const double h = 1e-4;
+  for (double s = 1.0; s < path->length() - 1.0; s += 0.77) {
+    const RefPoint a = path->eval(s - h), b = path->eval(s + h), r = path->eval(s);
+    EXPECT_NEAR((b.x - a.x) / (2 * h), r.cos_theta, 1e-7);
+    EXPECT_NEAR((b.y - a.y) / (2 * h), r.sin_theta, 1e-7);
+  }
+}
+
+TEST_F(PathFixture, CurvatureDerivativeMatchesFiniteDifferences) {
+  ASSERT_EQ(init(test::sine_path(3.0, 60.0, 120.0)), PlanStatus::Ok);
+  const double h = 1e-3;
+  for (double s = 5.0; s < path->length() - 5.0; s += 0.9) {
+    // Inside one segment kappa is linear, so the central difference is exact there.
+    const double seg = std::floor(s / path->ds()) * path->ds();
+    const double c = seg + 0.5 * path->ds();
+    const double fd = (path->eval(c + h).kappa - path->eval(c - h).kappa) / (2 * h);
+    EXPECT_NEAR(fd, path->eval(c).dkappa, 1e-6);
+  }
+}
+
+TEST_F(PathFixture, DropsDuplicateAndTooClosePoints) {
+  std::vector<Point2> pts = test::straight_path(20.0, 1.0);
+  pts.insert(pts.begin() + 5, pts[5]);
+  pts.insert(pts.begin() + 9, {pts[8].x + 1e-4, 0.0});
+  ASSERT_EQ(init(pts), PlanStatus::Ok);
+  EXPECT_NEAR(path->length(), 20.0, 1e-9);
+}
+
+TEST_F(PathFixture, RejectsTooFewPoints) {
+  EXPECT_EQ(init({}), PlanStatus::PathTooShort);
+  EXPECT_EQ(init({{1.0, 1.0}}), PlanStatus::PathTooShort);
+  EXPECT_EQ(init({{1.0, 1.0}, {1.0, 1.0}, {1.0 + 1e-5, 1.0}}), PlanStatus::PathTooShort);
+}
+
+TEST_F(PathFixture, RejectsNonFinitePointAndNamesIt) {
+  std::vector<Point2> pts = test::straight_path(10.0);
+  pts[4].y = NAN;
+  EXPECT_EQ(init(pts), PlanStatus::PathNotFinite);
+  EXPECT_EQ(detail.index, 4);
+  pts[4].y = INFINITY;
+  EXPECT_EQ(init(pts), PlanStatus::PathNotFinite);
+}
+
+TEST_F(PathFixture, RejectsSelfIntersection) {
+  // A figure-eight-like polyline: the last segment crosses the first.
+  const std::vector<Point2> pts = {{0, 0}, {20, 0}, {20, 20}, {10, 20}, {10, -10}};
+  EXPECT_EQ(init(pts), PlanStatus::PathSelfIntersecting);
+  EXPECT_EQ(detail.index, 0);
+}
+
+TEST_F(PathFixture, RejectsPathThatComesBackCloseToItself) {
+  // Out along y = 0, a U-turn of radius 10, back at y = 20, then a gentle S down to
+  // y = 4: no crossing and bounded curvature, but the legs end 4 m apart, closer than
+  // 2 * projection_width, so a point between them has no unique projection.
+  std::vector<Point2> pts = test::straight_path(50.0);
+  for (int i = 1; i <= 40; ++i) {
+    const double phi = -M_PI / 2 + M_PI * i / 40;
+    pts.push_back({50.0 + 10.0 * std::cos(phi), 10.0 + 10.0 * std::sin(phi)});
+  }
+  for (double x = 49.0; x >= 40.0; x -= 1.0) pts.push_back({x, 20.0});
+  for (double x = 39.0; x >= 10.0; x -= 1.0) pts.push_back({x, 4.0 + 8.0 * (1.0 + std::cos(M_PI * (40.0 - x) / 30.0))});
+  for (double x = 9.0; x >= 0.0; x -= 1.0) pts.push_back({x, 4.0});
+  config.projection_width = 3.0;
+  EXPECT_EQ(init(pts), PlanStatus::PathSelfIntersecting) << detail.what;
+  config.projection_width = 1.9;  // a 3.8 m tube fits between legs 4 m apart
+  EXPECT_EQ(init(pts), PlanStatus::Ok) << detail.what;
+}
+
+TEST_F(PathFixture, RejectsCurvatureAboveBound) {
+  EXPECT_EQ(init(test::circle_path(5.0, 1.0, 0.2)), PlanStatus::PathCurvatureTooHigh);
+  config.kappa_max = 0.15;
+  config.projection_width = 5.0;
+  EXPECT_EQ(init(test::circle_path(10.0, 1.0, 0.2)), PlanStatus::Ok);
+}
+
+TEST_F(PathFixture, SmoothsCornersBelowTheBound) {
+  // A polyline with a 30 deg corner is smoothed into a bounded-curvature curve.
+  std::vector<Point2> pts = test::straight_path(30.0);
+  for (int i = 1; i <= 30; ++i) pts.push_back({30.0 + i * std::cos(0.5236), i * std::sin(0.5236)});
+  config.smoothing_length = 8.0;
+  ASSERT_EQ(init(pts), PlanStatus::Ok) << detail.what;
+  for (std::size_t k = 0; k < path->size(); ++k) EXPECT_LE(std::fabs(path->sample_kappa(k)), config.kappa_max);
+}
+
+TEST_F(PathFixture, RejectsTooManyPointsAndTooLongPaths) {
+  std::vector<Point2> many(kMaxPathPoints + 1);
+  for (std::size_t i = 0; i < many.size(); ++i) many[i] = {static_cast<double>(i), 0.0};
+  EXPECT_EQ(init(many), PlanStatus::PathCapacity);
+  EXPECT_EQ(init({{0, 0}, {1e6, 0}}), PlanStatus::PathCapacity);
+}
+
+TEST_F(PathFixture, ProjectionRecoversSAndD) {
+  ASSERT_EQ(init(test::circle_path(40.0, 1.5)), PlanStatus::Ok);
+  for (double s = 2.0; s < path->length() - 2.0; s += 3.1)
+    for (double d : {-4.0, -1.0, 0.0, 2.5, 4.9}) {
+      const RefPoint r = path->eval(s);
+      Projection p;
+      ASSERT_EQ(path->project(r.x - d * r.sin_theta, r.y + d * r.cos_theta, p), PlanStatus::Ok);
+      EXPECT_NEAR(p.s, s, 1e-9);
+      EXPECT_NEAR(p.d, d, 1e-9);
+    }
+}
+
+TEST_F(PathFixture, ProjectionDomainIsBoundedAtEndsAndSides) {
+  ASSERT_EQ(init(test::straight_path(50.0)), PlanStatus::Ok);
+  Projection p;
+  EXPECT_EQ(path->project(-1.0, 0.0, p), PlanStatus::OutsideProjectionDomain);
+  EXPECT_EQ(path->project(51.0, 0.0, p), PlanStatus::OutsideProjectionDomain);
+  EXPECT_EQ(path->project(20.0, 5.5, p), PlanStatus::OutsideProjectionDomain);
+  EXPECT_EQ(path->project(20.0, 4.5, p), PlanStatus::Ok);
+}
+
+}  // namespace
+}  // namespace rtplan
