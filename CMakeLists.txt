@@ -18,6 +18,29 @@ add_library(rtplan_warnings INTERFACE)
 add_library(rtplan::warnings ALIAS rtplan_warnings)
 target_compile_options(rtplan_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wdouble-promotion)
 
+# x86-64-v3 (AVX2) doubles the vector width of the candidate kernels. Results are
+# bit-identical to the baseline build: the kernels use only + - * / sqrt and comparisons,
+# and -ffp-contract=off keeps FMA from being used. AUTO enables it when the build machine
+# can run it.
+set(RTPLAN_X86_64_V3 AUTO CACHE STRING "Build for x86-64-v3 (AVX2): ON, OFF or AUTO")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT CMAKE_CROSSCOMPILING)
+  if(RTPLAN_X86_64_V3 STREQUAL "AUTO")
+    try_run(rtplan_v3_run rtplan_v3_compile ${CMAKE_BINARY_DIR}/v3check ${PROJECT_SOURCE_DIR}/cmake/check_x86_64_v3.cpp
+            COMPILE_DEFINITIONS -march=x86-64-v3)
+    if(rtplan_v3_compile AND rtplan_v3_run EQUAL 0)
+      set(rtplan_use_v3 ON)
+    endif()
+  elseif(RTPLAN_X86_64_V3)
+    set(rtplan_use_v3 ON)
+  endif()
+endif()
+if(rtplan_use_v3)
+  message(STATUS "rtplan: building for x86-64-v3 (AVX2)")
+  add_compile_options(-march=x86-64-v3)
+else()
+  message(STATUS "rtplan: building for the baseline ISA")
+endif()
+
 if(RTPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

@@ -6,8 +6,9 @@ set(RTPLAN_CORE_SOURCES
   src/sampler.cpp)
 
 # Options of every core build: bit-identical arithmetic (no fused multiply-add, no
-# fast-math), and the embedded rules.
-set(RTPLAN_CORE_FLAGS -fno-exceptions -fno-rtti -ffp-contract=off -fno-fast-math)
+# fast-math), the embedded rules, and no errno from sqrt (-fno-math-errno: the result of
+# sqrt is unchanged, but loops that call it can vectorise).
+set(RTPLAN_CORE_FLAGS -fno-exceptions -fno-rtti -ffp-contract=off -fno-fast-math -fno-math-errno)
 
 function(rtplan_add_core name)
   add_library(${name} STATIC ${RTPLAN_CORE_SOURCES})

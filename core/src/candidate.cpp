@@ -20,14 +20,13 @@ void compute_kinematics(const LongitudinalProfiles& lon, std::size_t p, const La
   const double* __restrict dd = lat.d_dot[q];
   const double* __restrict ddd = lat.d_ddot[q];
   for (std::size_t i = 0; i < n; ++i) {
-    const RefPoint r{0.0, 0.0, rc[i], rs[i], rk[i], rdk[i]};
+    const RefPoint r{0.0, 0.0, 0.0, rc[i], rs[i], rk[i], rdk[i]};
     const FrenetKinematics k = frenet_kinematics(r, sd[i], sdd[i], isd[i], d[i], dd[i], ddd[i]);
     out.q[i] = k.q;
+    out.dp[i] = k.dp;
     out.v[i] = k.v;
     out.a[i] = k.a;
     out.kappa[i] = k.kappa;
-    out.ux[i] = k.ux;
-    out.uy[i] = k.uy;
   }
 }
 
@@ -39,8 +38,7 @@ CostTerms candidate_cost(const LongitudinalProfiles& lon, std::size_t p, const L
   t.ref = lat.ref_cost[q];
   t.lon_jerk = lon.jerk_cost[p];
   t.lat_jerk = lat.jerk_cost[q];
-  t.vel = velocity_cost(k.v, n, v_des, static_cast<int>(config.velocity_exponent));
-  acceleration_costs(k.v, k.a, k.kappa, n, dt, t);
+  kinematic_costs(k.v, k.a, k.kappa, n, dt, v_des, static_cast<int>(config.velocity_exponent), t);
   t.total = weighted_total(t, config);
   return t;
 }
@@ -57,7 +55,7 @@ void write_trajectory(const ReferencePath& path, const LongitudinalProfiles& lon
     tp.t = static_cast<double>(i) * dt;
     tp.x = r.x - d * r.sin_theta;
     tp.y = r.y + d * r.cos_theta;
-    tp.theta = pm::atan2(k.uy, k.ux);
+    tp.theta = frenet_heading(r, k);
     tp.v = k.v;
     tp.a = k.a;
     tp.kappa = k.kappa;

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "rtplan/capacity.hpp"
 
 namespace rtplan {
 
@@ -24,28 +23,57 @@ double weighted_total(const CostTerms& t, const CostConfig& c) {
          c.w_lon_jerk * t.lon_jerk + c.w_lat_jerk * t.lat_jerk;
 }
 
-double velocity_cost(const double* v, std::size_t n, double v_des, int p) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double e = std::fabs(v[i] - v_des);
-    double term = e;
-    for (int k = 1; k < p; ++k) term *= e;
-    sum += term;
-  }
-  return sum;
+namespace {
+
+/// |e|^p for an integer p >= 1.
+double power_abs(double e, int p) {
+  const double ae = std::fabs(e);
+  double term = ae;
+  for (int k = 1; k < p; ++k) term *= ae;
+  return term;
 }
 
-void acceleration_costs(const double* v, const double* a, const double* kappa, std::size_t n,
-                        double dt, CostTerms& terms) {
-  double lat[kMaxPoints];
-  double lon[kMaxPoints];
-  for (std::size_t i = 0; i < n; ++i) {
-    const double a_lat = kappa[i] * v[i] * v[i];
-    lat[i] = a_lat * a_lat;
-    lon[i] = a[i] * a[i];
+}  // namespace
+
+void kinematic_costs(const double* v, const double* a, const double* kappa, std::size_t n, double dt,
+                     double v_des, int p, CostTerms& terms) {
+  if (n == 0) return;
+  // Two interleaved partial sums (even and odd points) so the compiler can pair them in
+  // one vector register; the order of additions is fixed, so results stay bit-identical.
+  double vel[2] = {0.0, 0.0};
+  double lat[2] = {0.0, 0.0};
+  double lon[2] = {0.0, 0.0};
+  std::size_t i = 0;
+  for (; i + 1 < n; i += 2) {
+    for (std::size_t l = 0; l < 2; ++l) {
+      const double e = v[i + l] - v_des;
+      const double a_lat = kappa[i + l] * v[i + l] * v[i + l];
+      vel[l] += e * e;
+      lat[l] += a_lat * a_lat;
+      lon[l] += a[i + l] * a[i + l];
+    }
   }
-  terms.lat_acc = trapezoid(lat, n, dt);
-  terms.lon_acc = trapezoid(lon, n, dt);
+  if (i < n) {
+    const double e = v[i] - v_des;
+    const double a_lat = kappa[i] * v[i] * v[i];
+    vel[0] += e * e;
+    lat[0] += a_lat * a_lat;
+    lon[0] += a[i] * a[i];
+  }
+  if (p != 2) {  // rare: a general integer power of |v - v_des|
+    vel[0] = vel[1] = 0.0;
+    for (std::size_t j = 0; j < n; ++j) vel[0] += power_abs(v[j] - v_des, p);
+  }
+  terms.vel = vel[0] + vel[1];
+  if (n < 2) {
+    terms.lat_acc = terms.lon_acc = 0.0;
+    return;
+  }
+  // Trapezoid: the end points count half.
+  const double lat0 = kappa[0] * v[0] * v[0];
+  const double lat1 = kappa[n - 1] * v[n - 1] * v[n - 1];
+  terms.lat_acc = dt * ((lat[0] + lat[1]) - 0.5 * (lat0 * lat0 + lat1 * lat1));
+  terms.lon_acc = dt * ((lon[0] + lon[1]) - 0.5 * (a[0] * a[0] + a[n - 1] * a[n - 1]));
 }
 
 }  // namespace rtplan

@@ -7,19 +7,16 @@
 namespace rtplan {
 namespace {
 
-/// |angle between unit vectors (ax, ay) and (bx, by)| <= limit, exactly, without
-/// trigonometry in the common cases: tan(phi) <= limit implies phi <= limit and
-/// sin(phi) > limit implies phi > limit; only the thin band between needs atan2.
-bool heading_change_within(double ax, double ay, double bx, double by, double limit) {
-  if (limit >= pm::kPi) return true;
-  const double c = std::fabs(ax * by - ay * bx);
-  const double dot = ax * bx + ay * by;
-  if (dot > 0.0 && c <= limit * dot) return true;
-  if (c > limit && limit < pm::kHalfPi) return false;
-  return pm::atan2(c, dot) <= limit;
+/// Heading change from point i-1 to i: the reference turns by dtheta_r, and the angle of
+/// (q, d') relative to it turns by atan2(cross, dot) of the two (q, d') vectors.
+double yaw_step(const CandidateKinematics& k, double dtheta_r, std::size_t i) {
+  const double cross = k.q[i - 1] * k.dp[i] - k.dp[i - 1] * k.q[i];
+  const double dot = k.q[i - 1] * k.q[i] + k.dp[i - 1] * k.dp[i];
+  return dtheta_r + pm::atan2(cross, dot);
 }
 
-RejectReason check_point(const CandidateKinematics& k, std::size_t i, const FeasibilityLimits& lim) {
+RejectReason check_point(const CandidateKinematics& k, const double* dtheta_r, std::size_t i,
+                         const FeasibilityLimits& lim) {
   const double v = k.v[i];
   const double a = k.a[i];
   if (!(k.q[i] > lim.q_min)) return RejectReason::OutsidePath;
@@ -29,9 +26,32 @@ RejectReason check_point(const CandidateKinematics& k, std::size_t i, const Feas
   if (!(std::fabs(k.kappa[i]) <= lim.kappa_max)) return RejectReason::Curvature;
   if (!(std::fabs(k.kappa[i] - k.kappa[i - 1]) <= lim.kappa_step_max)) return RejectReason::CurvatureRate;
   const double v_step = v > k.v[i - 1] ? v : k.v[i - 1];
-  if (!heading_change_within(k.ux[i - 1], k.uy[i - 1], k.ux[i], k.uy[i], lim.yaw_step_gain * v_step))
-    return RejectReason::YawRate;
+  if (!(std::fabs(yaw_step(k, dtheta_r[i], i)) <= lim.yaw_step_gain * v_step)) return RejectReason::YawRate;
   return RejectReason::None;
+}
+
+/// Branch-free pass over all points (it vectorises: the flags are stored as doubles, not
+/// reduced, the form GCC 12 vectorises on SSE2). flag[i] is 0 where point i surely
+/// passes. Conservative: the yaw part uses |dtheta_r| + tan|phi| >= |dtheta_r + phi|, so a
+/// flagged point is settled by the exact check.
+void flag_points(const CandidateKinematics& k, const double* __restrict dth, std::size_t n,
+                 const FeasibilityLimits& lim, double* __restrict flag) {
+  const double* __restrict v = k.v;
+  const double* __restrict a = k.a;
+  const double* __restrict kappa = k.kappa;
+  const double* __restrict q = k.q;
+  const double* __restrict dp = k.dp;
+  for (std::size_t i = 1; i < n; ++i) {
+    const double v_step = v[i] > v[i - 1] ? v[i] : v[i - 1];
+    const double cross = std::fabs(q[i - 1] * dp[i] - dp[i - 1] * q[i]);
+    const double dot = q[i - 1] * q[i] + dp[i - 1] * dp[i];
+    const bool ok = (q[i] > lim.q_min) & (v[i] <= lim.v_max) & (a[i] >= lim.a_min) & (a[i] <= lim.a_max) &
+                    ((v[i] <= lim.v_switch) | (a[i] * v[i] <= lim.power_limit)) &
+                    (std::fabs(kappa[i]) <= lim.kappa_max) &
+                    (std::fabs(kappa[i] - kappa[i - 1]) <= lim.kappa_step_max) & (dot > 0.0) &
+                    (std::fabs(dth[i]) * dot + cross <= lim.yaw_step_gain * v_step * dot);
+    flag[i] = ok ? 0.0 : 1.0;
+  }
 }
 
 }  // namespace
@@ -51,9 +71,13 @@ FeasibilityLimits FeasibilityLimits::from(const VehicleParams& vp, double dt) {
   return l;
 }
 
-Feasibility check_feasibility(const CandidateKinematics& k, std::size_t n, const FeasibilityLimits& lim) {
+Feasibility check_feasibility(const CandidateKinematics& k, const double* dtheta_r, std::size_t n,
+                              const FeasibilityLimits& lim) {
+  double flag[kMaxPoints];
+  flag_points(k, dtheta_r, n, lim, flag);
   for (std::size_t i = 1; i < n; ++i) {
-    const RejectReason r = check_point(k, i, lim);
+    if (flag[i] == 0.0) continue;
+    const RejectReason r = check_point(k, dtheta_r, i, lim);
     if (r != RejectReason::None) return {r, static_cast<std::uint8_t>(i)};
   }
   return {};

@@ -10,11 +10,16 @@ CartesianState to_cartesian(const RefPoint& r, const FrenetState& f) {
   CartesianState c;
   c.x = r.x - f.d * r.sin_theta;
   c.y = r.y + f.d * r.cos_theta;
-  c.theta = pm::atan2(k.uy, k.ux);
+  c.theta = frenet_heading(r, k);
   c.v = k.v;
   c.a = k.a;
   c.kappa = k.kappa;
   return c;
+}
+
+double frenet_heading(const RefPoint& r, const FrenetKinematics& k) {
+  // The heading vector: the path tangent rotated by the angle of (q, d'); no wrapping needed.
+  return pm::atan2(r.sin_theta * k.q + r.cos_theta * k.dp, r.cos_theta * k.q - r.sin_theta * k.dp);
 }
 
 PlanStatus to_frenet(const Projection& p, const CartesianState& c, FrenetState& out) {

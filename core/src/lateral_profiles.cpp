@@ -8,6 +8,7 @@ namespace rtplan {
 void LateralProfiles::build(const FrenetState& start, const SampleSet& samples, std::size_t n,
                             double dt) {
   points = n;
+  for (std::size_t i = 0; i < n; ++i) time[i] = static_cast<double>(i) * dt;
   count = samples.t.size() * samples.d.size();
   std::size_t q = 0;
   for (std::size_t it = 0; it < samples.t.size(); ++it)
@@ -19,13 +20,7 @@ void LateralProfiles::build_one(std::size_t q, const FrenetState& start, double 
                                 double dt) {
   const QuinticPolynomial poly = QuinticPolynomial::to_rest(start.d, start.d_dot, start.d_ddot, d_end, tau);
   double jerk[kMaxPoints];
-  for (std::size_t i = 0; i < points; ++i) {
-    const Motion1d m = poly.at(static_cast<double>(i) * dt);
-    d[q][i] = m.p;
-    d_dot[q][i] = m.v;
-    d_ddot[q][i] = m.a;
-    jerk[i] = m.j * m.j;
-  }
+  poly.sample(time, points, d[q], d_dot[q], d_ddot[q], jerk);
   jerk_cost[q] = trapezoid(jerk, points, dt);
   ref_cost[q] = sum_squares(d[q], points);
 }

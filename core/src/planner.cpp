@@ -99,29 +99,35 @@ void Planner::generate_profiles() {
 }
 
 void Planner::evaluate_candidates(double v_des, PlannerOutput& out) {
-  candidates_.clear();
   const std::size_t nt = samples_.t.size();
   const std::size_t nv = samples_.v.size();
   const std::size_t nd = samples_.d.size();
+  candidates_.resize(nt * nv * nd);  // within capacity: checked by validate() in init
   const double inf = INFINITY;
+  std::size_t index = 0;
   for (std::size_t it = 0; it < nt; ++it) {
     for (std::size_t iv = 0; iv < nv; ++iv) {
       const std::size_t p = it * nv + iv;
       for (std::size_t id = 0; id < nd; ++id) {
         const std::size_t q = it * nd + id;
-        Candidate c{samples_.t[it], samples_.d[id], samples_.v[iv], {}, lon_.reason[p], lon_.fail_step[p],
-                    static_cast<std::uint16_t>(p), static_cast<std::uint16_t>(q)};
+        Candidate& c = candidates_[index++];
+        c.tau = samples_.t[it];
+        c.d_end = samples_.d[id];
+        c.v_end = samples_.v[iv];
+        c.reason = lon_.reason[p];
+        c.fail_step = lon_.fail_step[p];
+        c.lon = static_cast<std::uint16_t>(p);
+        c.lat = static_cast<std::uint16_t>(q);
         if (c.reason == RejectReason::None) {
           compute_kinematics(lon_, p, lat_, q, kin_);
-          const Feasibility f = check_feasibility(kin_, lon_.points, limits_);
+          const Feasibility f = check_feasibility(kin_, lon_.ref_dtheta[p], lon_.points, limits_);
           c.reason = f.reason;
           c.fail_step = f.step;
           if (c.reason == RejectReason::None)
             c.cost = candidate_cost(lon_, p, lat_, q, kin_, v_des, config_.horizon.dt, config_.cost);
         }
-        if (c.reason != RejectReason::None) c.cost.total = inf;
+        if (c.reason != RejectReason::None) c.cost = {0, 0, 0, 0, 0, 0, inf};
         ++out.rejections[static_cast<std::size_t>(c.reason)];
-        candidates_.push_back(c);
       }
     }
   }
@@ -157,7 +163,7 @@ PlanStatus Planner::write_fallback(double v_des, PlannerOutput& out) {
     build_braking_profile(start_, decel, path_, dt, p, lon_);
     compute_kinematics(lon_, p, lat_, q, kin_);
     out.fallback_decel = decel;
-    if (check_feasibility(kin_, lon_.points, limits_).reason == RejectReason::None) {
+    if (check_feasibility(kin_, lon_.ref_dtheta[p], lon_.points, limits_).reason == RejectReason::None) {
       out.status = PlanStatus::Fallback;
       break;
     }

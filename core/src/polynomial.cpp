@@ -61,4 +61,61 @@ Motion1d QuinticPolynomial::at(double t) const {
   return m;
 }
 
+namespace {
+
+/// Number of the ascending times t[i] before tau (the polynomial branch).
+std::size_t points_before(double tau, const double* t, std::size_t n) {
+  std::size_t m = 0;
+  while (m < n && t[m] < tau) ++m;
+  return m;
+}
+
+}  // namespace
+
+void QuarticPolynomial::sample(const double* time, std::size_t n, double* __restrict p, double* __restrict v,
+                               double* __restrict a, double* __restrict jerk_sq) const {
+  const std::size_t m = points_before(tau, time, n);
+  const double c2 = 2.0 * c[2], c3 = 3.0 * c[3], c4 = 4.0 * c[4];
+  const double d3 = 6.0 * c[3], d4 = 12.0 * c[4], j4 = 24.0 * c[4];
+  for (std::size_t i = 0; i < m; ++i) {
+    const double t = time[i];
+    p[i] = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * c[4])));
+    v[i] = c[1] + t * (c2 + t * (c3 + t * c4));
+    a[i] = c2 + t * (d3 + t * d4);
+    const double j = d3 + t * j4;
+    jerk_sq[i] = j * j;
+  }
+  if (m == n) return;
+  const Motion1d end = at(tau);
+  for (std::size_t i = m; i < n; ++i) {
+    p[i] = end.p + end.v * (time[i] - tau);
+    v[i] = end.v;
+    a[i] = 0.0;
+    jerk_sq[i] = 0.0;
+  }
+}
+
+void QuinticPolynomial::sample(const double* time, std::size_t n, double* __restrict p, double* __restrict v,
+                               double* __restrict a, double* __restrict jerk_sq) const {
+  const std::size_t m = points_before(tau, time, n);
+  const double c2 = 2.0 * c[2], c3 = 3.0 * c[3], c4 = 4.0 * c[4], c5 = 5.0 * c[5];
+  const double d3 = 6.0 * c[3], d4 = 12.0 * c[4], d5 = 20.0 * c[5];
+  const double j4 = 24.0 * c[4], j5 = 60.0 * c[5];
+  for (std::size_t i = 0; i < m; ++i) {
+    const double t = time[i];
+    p[i] = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))));
+    v[i] = c[1] + t * (c2 + t * (c3 + t * (c4 + t * c5)));
+    a[i] = c2 + t * (d3 + t * (d4 + t * d5));
+    const double j = d3 + t * (j4 + t * j5);
+    jerk_sq[i] = j * j;
+  }
+  const double p_end = at(tau).p;
+  for (std::size_t i = m; i < n; ++i) {
+    p[i] = p_end;
+    v[i] = 0.0;
+    a[i] = 0.0;
+    jerk_sq[i] = 0.0;
+  }
+}
+
 }  // namespace rtplan

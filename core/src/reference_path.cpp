@@ -25,13 +25,6 @@ bool segments_touch(Point2 p1, Point2 p2, Point2 p3, Point2 p4) {
          (d3 == 0 && on_segment(p1, p2, p3)) || (d4 == 0 && on_segment(p1, p2, p4));
 }
 
-/// cos(a) and sin(a) as series, valid for |a| <= 0.2 (truncation error < 1e-15).
-void rotation(double a, double& c, double& s) {
-  const double z = a * a;
-  c = 1.0 - z / 2.0 * (1.0 - z / 12.0 * (1.0 - z / 30.0 * (1.0 - z / 56.0 * (1.0 - z / 90.0))));
-  s = a * (1.0 - z / 6.0 * (1.0 - z / 20.0 * (1.0 - z / 42.0 * (1.0 - z / 72.0))));
-}
-
 // 3-point Gauss-Legendre nodes on [0, 1] and weights; exact to degree 5, so the tangent
 // integral over one segment is exact to ~1e-11 m for kappa ds <= 0.2.
 constexpr double kGaussNode[3] = {0.11270166537925831, 0.5, 0.88729833462074169};
@@ -236,7 +229,7 @@ RefPoint ReferencePath::eval_segment(std::size_t k, double u, bool position) con
       const double w = kGaussNode[j] * u;
       double c = 0.0;
       double s = 0.0;
-      rotation(w * (k0 + half_dk * w), c, s);
+      rotation_series(w * (k0 + half_dk * w), c, s);
       ix += kGaussWeight[j] * c;
       iy += kGaussWeight[j] * s;
     }
@@ -247,7 +240,9 @@ RefPoint ReferencePath::eval_segment(std::size_t k, double u, bool position) con
   }
   double c = 0.0;
   double s = 0.0;
-  rotation(u * (k0 + half_dk * u), c, s);
+  const double alpha = u * (k0 + half_dk * u);
+  rotation_series(alpha, c, s);
+  r.theta = theta_[k] + alpha;
   r.cos_theta = cos_[k] * c - sin_[k] * s;
   r.sin_theta = sin_[k] * c + cos_[k] * s;
   r.kappa = k0 + dkappa_[k] * u;
@@ -260,7 +255,7 @@ RefPoint ReferencePath::eval_at(double s, bool position) const {
     // Straight continuation beyond the ends.
     const std::size_t k = s <= 0.0 ? 0 : count_ - 1;
     const double u = s <= 0.0 ? s : s - length_;
-    return {x_[k] + cos_[k] * u, y_[k] + sin_[k] * u, cos_[k], sin_[k], 0.0, 0.0};
+    return {x_[k] + cos_[k] * u, y_[k] + sin_[k] * u, theta_[k], cos_[k], sin_[k], 0.0, 0.0};
   }
   std::size_t k = static_cast<std::size_t>(s * inv_ds_);
   if (k > count_ - 2) k = count_ - 2;
@@ -269,7 +264,6 @@ RefPoint ReferencePath::eval_at(double s, bool position) const {
 
 RefPoint ReferencePath::eval(double s) const { return eval_at(s, true); }
 
-RefPoint ReferencePath::eval_frame(double s) const { return eval_at(s, false); }
 
 PlanStatus ReferencePath::project(double x, double y, Projection& out) const {
   if (count_ < 2) return PlanStatus::NotInitialized;

@@ -13,9 +13,14 @@ TEST(Cost, TrapezoidIsExactForLinearFunctions) {
 
 TEST(Cost, VelocityCostPowers) {
   const double v[] = {10.0, 12.0, 15.0};
-  EXPECT_DOUBLE_EQ(velocity_cost(v, 3, 12.0, 2), 4.0 + 0.0 + 9.0);
-  EXPECT_DOUBLE_EQ(velocity_cost(v, 3, 12.0, 1), 2.0 + 0.0 + 3.0);
-  EXPECT_DOUBLE_EQ(velocity_cost(v, 3, 12.0, 3), 8.0 + 0.0 + 27.0);
+  const double zero[] = {0.0, 0.0, 0.0};
+  CostTerms t;
+  kinematic_costs(v, zero, zero, 3, 0.1, 12.0, 2, t);
+  EXPECT_DOUBLE_EQ(t.vel, 4.0 + 0.0 + 9.0);
+  kinematic_costs(v, zero, zero, 3, 0.1, 12.0, 1, t);
+  EXPECT_DOUBLE_EQ(t.vel, 2.0 + 0.0 + 3.0);
+  kinematic_costs(v, zero, zero, 3, 0.1, 12.0, 3, t);
+  EXPECT_DOUBLE_EQ(t.vel, 8.0 + 0.0 + 27.0);
 }
 
 TEST(Cost, AccelerationCostsByHand) {
@@ -24,9 +29,14 @@ TEST(Cost, AccelerationCostsByHand) {
   const double a[] = {2, 2, 2, 2};
   const double k[] = {0.01, 0.01, 0.01, 0.01};
   CostTerms t;
-  acceleration_costs(v, a, k, 4, 0.5, t);
+  kinematic_costs(v, a, k, 4, 0.5, 10.0, 2, t);
   EXPECT_NEAR(t.lat_acc, 1.0 * 1.5, 1e-12);  // int_0^1.5 1^2 dt
   EXPECT_NEAR(t.lon_acc, 4.0 * 1.5, 1e-12);
+  EXPECT_EQ(t.vel, 0.0);
+  // A ramp a(t) = t on dt = 1: trapezoid of a^2 = 0.5*0 + 1 + 4 + 0.5*9 = 9.5.
+  const double ramp[] = {0, 1, 2, 3};
+  kinematic_costs(v, ramp, k, 4, 1.0, 10.0, 2, t);
+  EXPECT_DOUBLE_EQ(t.lon_acc, 9.5);
 }
 
 TEST(Cost, WeightedTotalUsesEveryWeight) {

@@ -14,9 +14,8 @@ CandidateKinematics straight(std::size_t n, double v) {
     k.v[i] = v;
     k.a[i] = 0.0;
     k.kappa[i] = 0.0;
-    k.ux[i] = 1.0;
-    k.uy[i] = 0.0;
     k.q[i] = 1.0;
+    k.dp[i] = 0.0;
   }
   return k;
 }
@@ -25,6 +24,11 @@ struct FeasibilityTest : ::testing::Test {
   VehicleParams vehicle{};
   FeasibilityLimits lim = FeasibilityLimits::from(vehicle, 0.1);
   static constexpr std::size_t n = 31;
+  double dtheta[kMaxPoints] = {};  // the reference heading change per step
+  Feasibility check(const CandidateKinematics& k) const { return check_feasibility(k, dtheta, n, lim); }
+  Feasibility check(const CandidateKinematics& k, const FeasibilityLimits& l) const {
+    return check_feasibility(k, dtheta, n, l);
+  }
 };
 
 TEST_F(FeasibilityTest, DerivedLimits) {
@@ -35,37 +39,37 @@ TEST_F(FeasibilityTest, DerivedLimits) {
 
 TEST_F(FeasibilityTest, StraightCruiseIsFeasible) {
   const auto k = straight(n, 10.0);
-  EXPECT_EQ(check_feasibility(k, n, lim).reason, RejectReason::None);
+  EXPECT_EQ(check(k).reason, RejectReason::None);
 }
 
 TEST_F(FeasibilityTest, StepZeroIsNotJudged) {
   auto k = straight(n, 10.0);
   k.a[0] = 50.0;  // the measured state may be outside the limits
-  EXPECT_EQ(check_feasibility(k, n, lim).reason, RejectReason::None);
+  EXPECT_EQ(check(k).reason, RejectReason::None);
 }
 
 TEST_F(FeasibilityTest, AccelerationLimitsIncludingPowerLimit) {
   auto k = straight(n, 5.0);
   k.a[7] = 11.4;  // below v_switch the full a_max is usable
-  EXPECT_EQ(check_feasibility(k, n, lim).reason, RejectReason::None);
+  EXPECT_EQ(check(k).reason, RejectReason::None);
   k.a[7] = 11.6;
-  auto f = check_feasibility(k, n, lim);
+  auto f = check(k);
   EXPECT_EQ(f.reason, RejectReason::Acceleration);
   EXPECT_EQ(f.step, 7);
   k = straight(n, 20.0);
   k.a[3] = 11.5 * 7.319 / 20.0 - 0.01;  // just within a_max v_switch / v
-  EXPECT_EQ(check_feasibility(k, n, lim).reason, RejectReason::None);
+  EXPECT_EQ(check(k).reason, RejectReason::None);
   k.a[3] = 11.5 * 7.319 / 20.0 + 0.01;
-  EXPECT_EQ(check_feasibility(k, n, lim).reason, RejectReason::Acceleration);
+  EXPECT_EQ(check(k).reason, RejectReason::Acceleration);
   k = straight(n, 20.0);
   k.a[3] = -11.6;
-  EXPECT_EQ(check_feasibility(k, n, lim).reason, RejectReason::Acceleration);
+  EXPECT_EQ(check(k).reason, RejectReason::Acceleration);
 }
 
 TEST_F(FeasibilityTest, VelocityLimit) {
   auto k = straight(n, 50.0);
   k.v[12] = 50.9;
-  const auto f = check_feasibility(k, n, lim);
+  const auto f = check(k);
   EXPECT_EQ(f.reason, RejectReason::Velocity);
   EXPECT_EQ(f.step, 12);
 }
@@ -73,76 +77,75 @@ TEST_F(FeasibilityTest, VelocityLimit) {
 TEST_F(FeasibilityTest, CurvatureLimit) {
   auto k = straight(n, 1.0);
   for (std::size_t i = 0; i < n; ++i) k.kappa[i] = lim.kappa_max * 0.999;
-  EXPECT_NE(check_feasibility(k, n, lim).reason, RejectReason::Curvature);
+  EXPECT_NE(check(k).reason, RejectReason::Curvature);
   for (std::size_t i = 0; i < n; ++i) k.kappa[i] = -lim.kappa_max * 1.001;
-  EXPECT_EQ(check_feasibility(k, n, lim).reason, RejectReason::Curvature);
+  EXPECT_EQ(check(k).reason, RejectReason::Curvature);
 }
 
 TEST_F(FeasibilityTest, CurvatureRateUsesTheConfiguredLimit) {
   auto k = straight(n, 10.0);
-  for (std::size_t i = 10; i < n; ++i) k.kappa[i] = 0.039;  // a jump of 0.039 in 0.1 s
-  // Heading consistent with the curvature: turn by kappa v dt per step.
-  double th = 0.0;
+  // A curvature jump of 0.039 1/m in 0.1 s, with the heading turning by kappa v dt per step.
   for (std::size_t i = 10; i < n; ++i) {
-    th += 0.039 * 10.0 * 0.1;
-    k.ux[i] = std::cos(th);
-    k.uy[i] = std::sin(th);
+    k.kappa[i] = 0.039;
+    dtheta[i] = 0.039 * 10.0 * 0.1;
   }
-  EXPECT_EQ(check_feasibility(k, n, lim).reason, RejectReason::None);
+  EXPECT_EQ(check(k).reason, RejectReason::None);
   for (std::size_t i = 10; i < n; ++i) k.kappa[i] = 0.041;
-  auto f = check_feasibility(k, n, lim);
+  auto f = check(k);
   EXPECT_EQ(f.reason, RejectReason::CurvatureRate);
   EXPECT_EQ(f.step, 10);
   VehicleParams loose = vehicle;
   loose.kappa_dot_max = 1.0;
-  EXPECT_EQ(check_feasibility(k, n, FeasibilityLimits::from(loose, 0.1)).reason, RejectReason::None);
+  EXPECT_EQ(check(k, FeasibilityLimits::from(loose, 0.1)).reason, RejectReason::None);
 }
 
-TEST_F(FeasibilityTest, YawRateOnWrappedHeadings) {
-  // Heading across +-pi: the change is small, although the angles differ by almost 2 pi.
+TEST_F(FeasibilityTest, YawRateCombinesReferenceTurnAndRelativeHeading) {
+  // The reference turns by 0.5 rad per step while the vehicle's angle to it turns back by
+  // 0.5 rad: the vehicle drives straight, so the yaw rate is zero.
   auto k = straight(n, 10.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double th = M_PI - 0.01 + 0.001 * static_cast<double>(i);
-    k.ux[i] = std::cos(th);
-    k.uy[i] = std::sin(th);
-    k.kappa[i] = 0.001;
+  for (std::size_t i = 1; i < n; ++i) {
+    dtheta[i] = 0.5;
+    const double rel = -0.5 * static_cast<double>(i % 3);  // relative angle stays in (-pi/2, pi/2)
+    k.q[i] = std::cos(rel);
+    k.dp[i] = std::sin(rel);
+    if (i % 3 == 0) dtheta[i] = -1.0;  // resets: reference +0.5 +0.5 -1.0, relative -0.5 -0.5 +1.0
   }
-  EXPECT_EQ(check_feasibility(k, n, lim).reason, RejectReason::None);
+  EXPECT_EQ(check(k).reason, RejectReason::None);
   // A heading change of 0.2 rad in one step at 1 m/s exceeds kappa_max v dt = 0.07 rad.
   k = straight(n, 1.0);
-  k.ux[5] = std::cos(0.2);
-  k.uy[5] = std::sin(0.2);
-  const auto f = check_feasibility(k, n, lim);
+  for (double& x : dtheta) x = 0.0;
+  dtheta[5] = 0.2;
+  const auto f = check(k);
   EXPECT_EQ(f.reason, RejectReason::YawRate);
   EXPECT_EQ(f.step, 5);
 }
 
 TEST_F(FeasibilityTest, YawRateExactNearTheLimit) {
-  // Between tan and sin bounds the check falls back to atan2: 0.0699 rad passes, 0.0701 fails.
+  // The tan bound flags 0.999 of the limit; the exact atan2 check lets it pass; 1.001 fails.
   const double limit = lim.kappa_max * 1.0 * 0.1;
   for (double factor : {0.999, 1.001}) {
     auto k = straight(n, 1.0);
     for (std::size_t i = 5; i < n; ++i) {
-      k.ux[i] = std::cos(limit * factor);
-      k.uy[i] = std::sin(limit * factor);
+      k.q[i] = std::cos(limit * factor);
+      k.dp[i] = std::sin(limit * factor);
     }
-    EXPECT_EQ(check_feasibility(k, n, lim).reason, factor < 1 ? RejectReason::None : RejectReason::YawRate);
+    EXPECT_EQ(check(k).reason, factor < 1 ? RejectReason::None : RejectReason::YawRate);
   }
 }
 
 TEST_F(FeasibilityTest, SingularFrameIsOutsidePath) {
   auto k = straight(n, 10.0);
   k.q[20] = 0.0;
-  EXPECT_EQ(check_feasibility(k, n, lim).reason, RejectReason::OutsidePath);
+  EXPECT_EQ(check(k).reason, RejectReason::OutsidePath);
 }
 
 TEST_F(FeasibilityTest, NaNIsNeverFeasible) {
   auto k = straight(n, 10.0);
   k.a[4] = NAN;
-  EXPECT_NE(check_feasibility(k, n, lim).reason, RejectReason::None);
+  EXPECT_NE(check(k).reason, RejectReason::None);
   k = straight(n, 10.0);
   k.kappa[4] = NAN;
-  EXPECT_NE(check_feasibility(k, n, lim).reason, RejectReason::None);
+  EXPECT_NE(check(k).reason, RejectReason::None);
 }
 
 }  // namespace

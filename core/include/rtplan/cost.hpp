@@ -23,10 +23,9 @@ double trapezoid(const double* f, std::size_t n, double dt);
 double sum_squares(const double* f, std::size_t n);
 /// The weighted sum of the terms with the weights of `config`.
 double weighted_total(const CostTerms& terms, const CostConfig& config);
-/// J_vel = sum |v_i - v_des|^p for integer p in [1, 8].
-double velocity_cost(const double* v, std::size_t n, double v_des, int p);
-/// J_lat = int (kappa v^2)^2 dt and J_lon = int a^2 dt over n points.
-void acceleration_costs(const double* v, const double* a, const double* kappa, std::size_t n,
-                        double dt, CostTerms& terms);
+/// In one pass over n points: J_vel = sum |v_i - v_des|^p (integer p in [1, 8]),
+/// J_lat = int (kappa v^2)^2 dt and J_lon = int a^2 dt (trapezoidal).
+void kinematic_costs(const double* v, const double* a, const double* kappa, std::size_t n, double dt,
+                     double v_des, int p, CostTerms& terms);
 
 }  // namespace rtplan

@@ -10,14 +10,14 @@
 
 namespace rtplan {
 
-/// Cartesian kinematics of one candidate, structure of arrays over its points.
+/// Cartesian kinematics of one candidate, structure of arrays over its points. The
+/// heading is the reference heading plus the angle of (q, dp).
 struct CandidateKinematics {
   double v[kMaxPoints];      ///< speed [m/s]
   double a[kMaxPoints];      ///< tangential acceleration [m/s^2]
   double kappa[kMaxPoints];  ///< curvature [1/m]
-  double ux[kMaxPoints];     ///< heading unit vector [-]
-  double uy[kMaxPoints];     ///< heading unit vector [-]
   double q[kMaxPoints];      ///< 1 - kappa_r d [-]
+  double dp[kMaxPoints];     ///< d' = dd/ds [-]
 };
 
 /// The limits, derived once from the vehicle parameters in `init`.
@@ -42,8 +42,10 @@ struct Feasibility {
   std::uint8_t step = 0;                     ///< step of the first violation
 };
 
-/// Checks points 1..n-1 of `k`; returns the first violation in time, and at that step the
-/// first in the order OutsidePath, Velocity, Acceleration, Curvature, CurvatureRate, YawRate.
-Feasibility check_feasibility(const CandidateKinematics& k, std::size_t n, const FeasibilityLimits& lim);
+/// Checks points 1..n-1 of `k`, whose reference heading grows by dtheta_r[i] from point
+/// i-1 to i [rad]; returns the first violation in time, and at that step the first in the
+/// order OutsidePath, Velocity, Acceleration, Curvature, CurvatureRate, YawRate.
+Feasibility check_feasibility(const CandidateKinematics& k, const double* dtheta_r, std::size_t n,
+                              const FeasibilityLimits& lim);
 
 }  // namespace rtplan

@@ -29,14 +29,14 @@ struct CartesianState {
   double kappa = 0.0;  ///< path curvature [1/m]
 };
 
-/// Cartesian kinematics of a Frenet point, the per-point kernel of the planner.
+/// Cartesian kinematics of a Frenet point, the per-point kernel of the planner. The
+/// heading relative to the path is the angle of the vector (q, d').
 struct FrenetKinematics {
   double q = 1.0;      ///< 1 - kappa_r d [-]; the transform needs q > 0
+  double dp = 0.0;     ///< d' = dd/ds [-]
   double v = 0.0;      ///< speed [m/s]
   double a = 0.0;      ///< tangential acceleration [m/s^2]
   double kappa = 0.0;  ///< curvature [1/m]
-  double ux = 1.0;     ///< heading unit vector x [-]
-  double uy = 0.0;     ///< heading unit vector y [-]
 };
 
 /// The exact Frenet -> Cartesian kinematics at one point, given 1/s_dot (s_dot > 0).
@@ -48,7 +48,8 @@ inline FrenetKinematics frenet_kinematics(const RefPoint& r, double s_dot, doubl
                                           double d_ddot) {
   FrenetKinematics k;
   k.q = 1.0 - r.kappa * d;
-  const double dp = d_dot * inv_s_dot;
+  k.dp = d_dot * inv_s_dot;
+  const double dp = k.dp;
   const double dpp = (d_ddot - dp * s_ddot) * inv_s_dot * inv_s_dot;
   const double g = r.dkappa * d + r.kappa * dp;
   const double h = std::sqrt(k.q * k.q + dp * dp);
@@ -56,10 +57,11 @@ inline FrenetKinematics frenet_kinematics(const RefPoint& r, double s_dot, doubl
   k.v = s_dot * h;
   k.kappa = (r.kappa + (k.q * dpp + g * dp) * ih * ih) * ih;
   k.a = s_ddot * h + s_dot * s_dot * (dp * dpp - g * k.q) * ih;
-  k.ux = (r.cos_theta * k.q - r.sin_theta * dp) * ih;
-  k.uy = (r.sin_theta * k.q + r.cos_theta * dp) * ih;
   return k;
 }
+
+/// Cartesian heading theta_r + atan2(d', q), wrapped to (-pi, pi] [rad].
+double frenet_heading(const RefPoint& r, const FrenetKinematics& k);
 
 /// Smallest s_dot used as divisor: below it lateral motion counts as infeasible [m/s].
 inline constexpr double kMinSDot = 1e-3;

@@ -13,6 +13,7 @@ namespace rtplan {
 struct LateralProfiles {
   std::size_t count = 0;   ///< number of profiles
   std::size_t points = 0;  ///< N + 1
+  double time[kMaxPoints];  ///< the time grid t_i = i dt [s]
   double d[kMaxLatProfiles + 1][kMaxPoints];       ///< [m]
   double d_dot[kMaxLatProfiles + 1][kMaxPoints];   ///< [m/s]
   double d_ddot[kMaxLatProfiles + 1][kMaxPoints];  ///< [m/s^2]

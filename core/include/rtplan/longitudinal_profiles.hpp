@@ -18,6 +18,7 @@ namespace rtplan {
 struct LongitudinalProfiles {
   std::size_t count = 0;   ///< number of profiles
   std::size_t points = 0;  ///< N + 1
+  double time[kMaxPoints];  ///< the time grid t_i = i dt [s]
   double s[kMaxLonProfiles + 1][kMaxPoints];          ///< [m]
   double s_dot[kMaxLonProfiles + 1][kMaxPoints];      ///< [m/s]
   double s_ddot[kMaxLonProfiles + 1][kMaxPoints];     ///< [m/s^2]
@@ -26,6 +27,7 @@ struct LongitudinalProfiles {
   double ref_sin[kMaxLonProfiles + 1][kMaxPoints];    ///< sin theta_r [-]
   double ref_kappa[kMaxLonProfiles + 1][kMaxPoints];  ///< kappa_r [1/m]
   double ref_dkappa[kMaxLonProfiles + 1][kMaxPoints]; ///< kappa_r' [1/m^2]
+  double ref_dtheta[kMaxLonProfiles + 1][kMaxPoints]; ///< theta_r(s_i) - theta_r(s_{i-1}); 0 at i = 0 [rad]
   double jerk_cost[kMaxLonProfiles + 1];              ///< int s_dddot^2 dt
   RejectReason reason[kMaxLonProfiles + 1];           ///< OutsidePath / Velocity or None
   std::uint8_t fail_step[kMaxLonProfiles + 1];        ///< first failing step
@@ -37,7 +39,7 @@ struct LongitudinalProfiles {
   void sample_path(std::size_t p, const ReferencePath& path);
   /// The reference frame of profile p at step i (position left at zero).
   [[nodiscard]] RefPoint frame(std::size_t p, std::size_t i) const {
-    return {0.0, 0.0, ref_cos[p][i], ref_sin[p][i], ref_kappa[p][i], ref_dkappa[p][i]};
+    return {0.0, 0.0, 0.0, ref_cos[p][i], ref_sin[p][i], ref_kappa[p][i], ref_dkappa[p][i]};
   }
 };
 

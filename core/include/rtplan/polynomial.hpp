@@ -4,6 +4,8 @@
 /// Beyond the end time tau both continue at their end state: the quartic at constant
 /// velocity (its end acceleration is zero), the quintic at constant offset.
 
+#include <cstddef>
+
 namespace rtplan {
 
 /// Value and first three time derivatives of a 1-D motion at one instant.
@@ -25,6 +27,8 @@ struct QuarticPolynomial {
                                             double tau);
   /// State at time t [s]; for t > tau the constant-velocity continuation.
   [[nodiscard]] Motion1d at(double t) const;
+  /// Position, velocity, acceleration and squared jerk at the n ascending times t[i] [s].
+  void sample(const double* t, std::size_t n, double* p, double* v, double* a, double* jerk_sq) const;
 };
 
 /// d(t) = c0 + ... + c5 t^5 with d(0), d'(0), d''(0) given, d(tau) = p_end,
@@ -37,6 +41,8 @@ struct QuinticPolynomial {
   static QuinticPolynomial to_rest(double p0, double v0, double a0, double p_end, double tau);
   /// State at time t [s]; for t > tau the constant continuation at p_end.
   [[nodiscard]] Motion1d at(double t) const;
+  /// Position, velocity, acceleration and squared jerk at the n ascending times t[i] [s].
+  void sample(const double* t, std::size_t n, double* p, double* v, double* a, double* jerk_sq) const;
 };
 
 }  // namespace rtplan

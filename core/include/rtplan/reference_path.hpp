@@ -25,6 +25,7 @@ struct Point2 {
 struct RefPoint {
   double x = 0.0;       ///< position [m]
   double y = 0.0;       ///< position [m]
+  double theta = 0.0;   ///< tangent angle theta_r, continuous (unwrapped) along the path [rad]
   double cos_theta = 1.0;  ///< cos of the tangent angle theta_r [-]
   double sin_theta = 0.0;  ///< sin of the tangent angle theta_r [-]
   double kappa = 0.0;   ///< curvature kappa_r [1/m]
@@ -49,7 +50,25 @@ public:
   /// The path at arc length s [m]; straight continuation beyond [0, length()].
   [[nodiscard]] RefPoint eval(double s) const;
   /// As `eval` without the position (x = y = 0): the part the candidate kernels need.
-  [[nodiscard]] RefPoint eval_frame(double s) const;
+  /// Inline: it runs once per point of every longitudinal profile.
+  [[nodiscard]] RefPoint eval_frame(double s) const {
+    if (!(s > 0.0 && s < length_)) return eval_at(s, false);  // ends, beyond, NaN
+    std::size_t k = static_cast<std::size_t>(s * inv_ds_);
+    if (k > count_ - 2) k = count_ - 2;
+    const double u = s - static_cast<double>(k) * ds_;
+    double c = 0.0;
+    double sn = 0.0;
+    const double alpha = u * (kappa_[k] + 0.5 * dkappa_[k] * u);
+    rotation_series(alpha, c, sn);
+    return {0.0, 0.0, theta_[k] + alpha, cos_[k] * c - sin_[k] * sn, sin_[k] * c + cos_[k] * sn,
+            kappa_[k] + dkappa_[k] * u, dkappa_[k]};
+  }
+  /// cos(a) and sin(a) by series, valid for |a| <= 0.2 (truncation error < 1e-15).
+  static void rotation_series(double a, double& c, double& s) {
+    const double z = a * a;
+    c = 1.0 - z * 0.5 * (1.0 - z * (1.0 / 12) * (1.0 - z * (1.0 / 30) * (1.0 - z * (1.0 / 56) * (1.0 - z * (1.0 / 90)))));
+    s = a * (1.0 - z * (1.0 / 6) * (1.0 - z * (1.0 / 20) * (1.0 - z * (1.0 / 42) * (1.0 - z * (1.0 / 72)))));
+  }
   /// Projects (x, y); OutsideProjectionDomain when the foot point lies beyond an end or
   /// |d| > projection_width (inside that tube the projection is unique by construction).
   PlanStatus project(double x, double y, Projection& out) const;
@@ -72,7 +91,7 @@ private:
   PlanStatus check_curvature(double kappa_max, ErrorDetail& detail) const;
   PlanStatus check_clearance(ErrorDetail& detail) const;
   [[nodiscard]] RefPoint eval_segment(std::size_t k, double u, bool position) const;
-  [[nodiscard]] RefPoint eval_at(double s, bool position) const;
+  [[nodiscard]] RefPoint eval_at(double s, bool position) const;  // out of line, complete
 
   // Scratch for init: distinct raw points.
   double raw_x_[kMaxPathPoints] = {};
