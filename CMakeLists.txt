@@ -55,3 +55,7 @@ if(RTPLAN_BUILD_TESTS AND RTPLAN_BUILD_HOST)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Examples: small, one idea each, built with everything else.
+add_executable(example_01_plan_one_cycle examples/01_plan_one_cycle.cpp)
+target_link_libraries(example_01_plan_one_cycle PRIVATE rtplan::core rtplan::warnings)

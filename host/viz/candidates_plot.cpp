@@ -19,9 +19,22 @@ std::string render(const Planner& planner, const PlannerOutput& out, bool cartes
       hi = std::max(hi, std::log(1.0 + c.cost.total));
     }
   if (cartesian) {
+    // The reference path around the candidates (20 m before and after them).
+    double s_lo = INFINITY, s_hi = -INFINITY;
+    for (const TrajectoryPoint& p : out.trajectory) {
+      s_lo = std::min(s_lo, p.s);
+      s_hi = std::max(s_hi, p.s);
+    }
+    for (std::size_t i = 0; i < out.candidates.size(); ++i) {
+      Trajectory t;
+      planner.candidate_trajectory(i, t);
+      if (!t.empty()) s_hi = std::max(s_hi, t.back().s);
+    }
     SvgLine ref;
     const ReferencePath& path = planner.reference_path();
     for (std::size_t k = 0; k < path.size(); ++k) {
+      const double s = static_cast<double>(k) * path.ds();
+      if (s < s_lo - 20.0 || s > s_hi + 20.0) continue;
       ref.x.push_back(path.sample(k).x);
       ref.y.push_back(path.sample(k).y);
     }

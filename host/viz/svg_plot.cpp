@@ -22,6 +22,7 @@ double nice_step(double range) {
 }
 
 std::string num(double v) {
+  if (std::fabs(v) < 5e-3) v = 0.0;  // no "-0.00"
   char b[32];
   std::snprintf(b, sizeof b, "%.2f", v);
   return b;
