@@ -26,7 +26,7 @@ rtplan_test(rtplan_small_profile_test
 target_include_directories(rtplan_small_profile_test PRIVATE ${PROJECT_SOURCE_DIR}/scene/include)
 add_test(NAME small_profile.fits_256KiB COMMAND rtplan_small_profile_test)
 
-set(RTPLAN_PROPERTY_COUNT 300 CACHE STRING "Random cases of the property test in ctest")
+set(RTPLAN_PROPERTY_COUNT 3000 CACHE STRING "Random cases of the property test in ctest")
 rtplan_test(rtplan_property_test SOURCES property/property_test.cpp LIBS rtplan::core)
 add_test(NAME property.random_plans COMMAND rtplan_property_test --count ${RTPLAN_PROPERTY_COUNT} --seed 1)
 

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rtplan/fallback.hpp"
+#include "rtplan/portable_math.hpp"
 
 namespace rtplan {
 
@@ -52,6 +53,9 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   } else {
     write_fallback(v_des, out);
   }
+  // 8. State 0 is the measured state, exactly (the Frenet round trip is ill-conditioned
+  // for the heading at a near standstill).
+  set_measured_start(input.ego, out.trajectory[0]);
   const std::uint64_t t2 = now();
   out.generation_ns = t1 - t0;
   out.evaluation_ns = t2 - t1;
@@ -171,6 +175,17 @@ PlanStatus Planner::write_fallback(double v_des, PlannerOutput& out) {
   out.cost = candidate_cost(lon_, p, lat_, q, kin_, v_des, dt, config_.cost);
   write_trajectory(path_, lon_, p, lat_, q, dt, out.trajectory);
   return out.status;
+}
+
+void Planner::set_measured_start(const EgoState& ego, TrajectoryPoint& p) const {
+  p.x = ego.x;
+  p.y = ego.y;
+  p.theta = pm::wrap_angle(ego.theta);
+  p.v = ego.v;
+  p.a = ego.a;
+  p.kappa = ego.kappa;
+  p.s = start_.s;
+  p.d = start_.d;
 }
 
 bool Planner::candidate_trajectory(std::size_t i, Trajectory& out) const {

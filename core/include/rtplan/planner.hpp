@@ -49,6 +49,7 @@ private:
   void evaluate_candidates(double v_des, PlannerOutput& out);
   std::int32_t select_best() const;
   PlanStatus write_fallback(double v_des, PlannerOutput& out);
+  void set_measured_start(const EgoState& ego, TrajectoryPoint& p) const;
   [[nodiscard]] std::uint64_t now() const { return clock_ != nullptr ? clock_() : 0; }
 
   PlannerConfig config_{};
