@@ -31,14 +31,16 @@ void compute_kinematics(const LongitudinalProfiles& lon, std::size_t p, const La
 }
 
 CostTerms candidate_cost(const LongitudinalProfiles& lon, std::size_t p, const LateralProfiles& lat,
-                         std::size_t q, const CandidateKinematics& k, double v_des, double dt,
+                         std::size_t q, const CandidateKinematics& k, const CostContext& ctx,
                          const CostConfig& config) {
   CostTerms t;
   const std::size_t n = lon.points;
   t.ref = lat.ref_cost[q];
   t.lon_jerk = lon.jerk_cost[p];
   t.lat_jerk = lat.jerk_cost[q];
-  kinematic_costs(k.v, k.a, k.kappa, n, dt, v_des, static_cast<int>(config.velocity_exponent), t);
+  kinematic_costs(k.v, k.a, k.kappa, n, ctx.dt, ctx.v_des, static_cast<int>(config.velocity_exponent), t);
+  if (ctx.obstacles != nullptr && config.w_prox > 0.0)
+    t.prox = proximity_cost(lon.s[p], lat.d[q], n, *ctx.obstacles, ctx.ego_radius, config.prox_distance);
   t.total = weighted_total(t, config);
   return t;
 }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "rtplan/obstacle_set.hpp"
+
 
 namespace rtplan {
 
@@ -20,7 +22,26 @@ double sum_squares(const double* f, std::size_t n) {
 
 double weighted_total(const CostTerms& t, const CostConfig& c) {
   return c.w_ref * t.ref + c.w_vel * t.vel + c.w_lat_acc * t.lat_acc + c.w_lon_acc * t.lon_acc +
-         c.w_lon_jerk * t.lon_jerk + c.w_lat_jerk * t.lat_jerk;
+         c.w_lon_jerk * t.lon_jerk + c.w_lat_jerk * t.lat_jerk + c.w_prox * t.prox;
+}
+
+double proximity_cost(const double* s, const double* d, std::size_t n, const ObstacleSet& obs, double ego_radius,
+                      double prox_distance) {
+  if (n == 0 || prox_distance <= 0.0) return 0.0;
+  double sum = 0.0;
+  for (std::size_t k = 0; k < obs.count; ++k) {
+    const double reach = prox_distance + obs.radius[k] + ego_radius;
+    if (s[n - 1] < obs.s_lo[k] - reach || s[0] > obs.s_hi[k] + reach) continue;  // never near
+    const double* __restrict os = obs.s[k];
+    const double* __restrict od = obs.d[k];
+    const double margin = prox_distance + obs.radius[k] + ego_radius;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double ds = s[i] - os[i], dd = d[i] - od[i];
+      const double deficit = margin - std::sqrt(ds * ds + dd * dd);
+      sum += deficit > 0.0 ? deficit * deficit : 0.0;
+    }
+  }
+  return sum;
 }
 
 namespace {

@@ -32,6 +32,8 @@ const char* to_string(RejectReason r) {
     case RejectReason::Curvature: return "Curvature";
     case RejectReason::CurvatureRate: return "CurvatureRate";
     case RejectReason::YawRate: return "YawRate";
+    case RejectReason::Collision: return "Collision";
+    case RejectReason::OffRoad: return "OffRoad";
     case RejectReason::Count: break;
   }
   return "Unknown";

@@ -7,15 +7,20 @@
 
 namespace rtplan {
 
-PlanStatus Planner::init(const PlannerConfig& config, std::span<const Point2> reference_path) {
+PlanStatus Planner::init(const PlannerConfig& config, std::span<const Point2> reference_path,
+                         std::span<const Point2> left_boundary, std::span<const Point2> right_boundary) {
   ready_ = false;
   error_ = {};
   PlanStatus st = validate(config, error_);
   if (st != PlanStatus::Ok) return st;
   st = path_.init(reference_path, config.reference, error_);
   if (st != PlanStatus::Ok) return st;
+  st = road_.init(path_, left_boundary, right_boundary, error_);
+  if (st != PlanStatus::Ok) return st;
   config_ = config;
   limits_ = FeasibilityLimits::from(config.vehicle, config.horizon.dt);
+  footprint_ = {0.5 * config.vehicle.length, 0.5 * config.vehicle.width, limits_.kappa_step_max,
+                config.collision.road_tolerance};
   ready_ = true;
   return PlanStatus::Ok;
 }
@@ -27,6 +32,9 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   out.rejections = {};
   out.candidate_count = out.feasible_count = 0;
   out.fallback_decel = 0.0;
+  out.collision_checks = out.narrow_tests = 0;
+  out.collision_obstacle = -1;
+  out.collision_ns = 0;
   out.candidates = {};
   out.error = {};
   out.generation_ns = out.evaluation_ns = 0;
@@ -36,14 +44,24 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   // 2. The ego state in the Frenet frame.
   if (start_state(input.ego, out) != PlanStatus::Ok) return out.status;
   const std::uint64_t t0 = now();
-  // 3. Samples and 4. the 1-D profiles, each computed once.
+  // 3. The obstacles' swept shapes and Frenet positions, once for all candidates.
+  const PlanStatus obstacle_status =
+      obstacles_.prepare(input.obstacles, config_.horizon.steps + 1, config_.horizon.dt, path_, out.error);
+  if (obstacle_status != PlanStatus::Ok) {
+    out.status = obstacle_status;
+    return out.status;
+  }
+  const std::uint64_t t_obstacles = now();
+  // 4. Samples and 5. the 1-D profiles, each computed once.
   generate_profiles();
   const std::uint64_t t1 = now();
-  // 5. Combine, transform, check and cost every candidate.
+  // 6. Combine, transform, check kinematics and cost every candidate.
   const double v_des = input.desired_speed >= 0.0 ? input.desired_speed : config_.cost.desired_speed;
   evaluate_candidates(v_des, out);
-  // 6. Select the cheapest feasible candidate, 7. or fall back to braking.
-  const std::int32_t best = select_best();
+  // 7. Collision and road checks in cost order: the cheapest free candidate, 8. or brake.
+  const std::uint64_t t_checks = now();
+  const std::int32_t best = select_collision_free(out);
+  out.collision_ns = (now() - t_checks) + (t_obstacles - t0);
   if (best >= 0) {
     const Candidate& c = candidates_[static_cast<std::size_t>(best)];
     write_trajectory(path_, lon_, c.lon, lat_, c.lat, config_.horizon.dt, out.trajectory);
@@ -53,12 +71,12 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   } else {
     write_fallback(v_des, out);
   }
-  // 8. State 0 is the measured state, exactly (the Frenet round trip is ill-conditioned
+  // 9. State 0 is the measured state, exactly (the Frenet round trip is ill-conditioned
   // for the heading at a near standstill).
   set_measured_start(input.ego, out.trajectory[0]);
   const std::uint64_t t2 = now();
-  out.generation_ns = t1 - t0;
-  out.evaluation_ns = t2 - t1;
+  out.generation_ns = t1 - t_obstacles;
+  out.evaluation_ns = (t2 - t1) + (t_obstacles - t0);
   return out.status;
 }
 
@@ -108,6 +126,8 @@ void Planner::evaluate_candidates(double v_des, PlannerOutput& out) {
   const std::size_t nd = samples_.d.size();
   candidates_.resize(nt * nv * nd);  // within capacity: checked by validate() in init
   const double inf = INFINITY;
+  const CostContext ctx{v_des, config_.horizon.dt, &obstacles_,
+                        std::sqrt(footprint_.half_length * footprint_.half_length + footprint_.half_width * footprint_.half_width)};
   std::size_t index = 0;
   for (std::size_t it = 0; it < nt; ++it) {
     for (std::size_t iv = 0; iv < nv; ++iv) {
@@ -122,13 +142,14 @@ void Planner::evaluate_candidates(double v_des, PlannerOutput& out) {
         c.fail_step = lon_.fail_step[p];
         c.lon = static_cast<std::uint16_t>(p);
         c.lat = static_cast<std::uint16_t>(q);
+        c.collision_checked = false;
+        c.obstacle = -1;
         if (c.reason == RejectReason::None) {
           compute_kinematics(lon_, p, lat_, q, kin_);
           const Feasibility f = check_feasibility(kin_, lon_.ref_dtheta[p], lon_.points, limits_);
           c.reason = f.reason;
           c.fail_step = f.step;
-          if (c.reason == RejectReason::None)
-            c.cost = candidate_cost(lon_, p, lat_, q, kin_, v_des, config_.horizon.dt, config_.cost);
+          if (c.reason == RejectReason::None) c.cost = candidate_cost(lon_, p, lat_, q, kin_, ctx, config_.cost);
         }
         if (c.reason != RejectReason::None) c.cost = {0, 0, 0, 0, 0, 0, inf};
         ++out.rejections[static_cast<std::size_t>(c.reason)];
@@ -141,17 +162,51 @@ void Planner::evaluate_candidates(double v_des, PlannerOutput& out) {
   out.candidates = candidates_.span();
 }
 
-std::int32_t Planner::select_best() const {
+std::int32_t Planner::cheapest_unchecked() const {
   std::int32_t best = -1;
   double best_cost = INFINITY;
   for (std::size_t i = 0; i < candidates_.size(); ++i) {
+    const Candidate& c = candidates_[i];
     // Strict < keeps the lowest index on ties: deterministic.
-    if (candidates_[i].reason == RejectReason::None && candidates_[i].cost.total < best_cost) {
-      best_cost = candidates_[i].cost.total;
+    if (c.reason == RejectReason::None && !c.collision_checked && c.cost.total < best_cost) {
+      best_cost = c.cost.total;
       best = static_cast<std::int32_t>(i);
     }
   }
   return best;
+}
+
+CollisionResult Planner::check_candidate(std::size_t p, std::size_t q, PlannerOutput& out) {
+  if (obstacles_.count == 0 && !road_.enabled()) return {};
+  candidate_geometry(path_, lon_, p, lat_, q, geometry_);
+  const CollisionResult r = check_collisions(geometry_, obstacles_, road_, path_, footprint_);
+  ++out.collision_checks;
+  out.narrow_tests += r.narrow_tests;
+  return r;
+}
+
+std::int32_t Planner::select_collision_free(PlannerOutput& out) {
+  // Lazily in cost order (each candidate at most once, so at most candidate_count checks
+  // of at most (N + 1) x obstacles shape tests), or every candidate with check_all.
+  const bool all = config_.collision.check_all != 0;
+  std::int32_t selected = -1;
+  for (std::int32_t i = cheapest_unchecked(); i >= 0; i = cheapest_unchecked()) {
+    Candidate& c = candidates_[static_cast<std::size_t>(i)];
+    const CollisionResult r = check_candidate(c.lon, c.lat, out);
+    c.collision_checked = true;
+    if (r.reason == RejectReason::None) {
+      if (selected < 0) selected = i;
+      if (!all) break;
+      continue;
+    }
+    c.reason = r.reason;
+    c.fail_step = r.step;
+    c.obstacle = static_cast<std::int16_t>(r.obstacle);
+    c.cost.total = INFINITY;
+    ++out.rejections[static_cast<std::size_t>(r.reason)];
+    --out.feasible_count;
+  }
+  return selected;
 }
 
 PlanStatus Planner::write_fallback(double v_des, PlannerOutput& out) {
@@ -161,18 +216,33 @@ PlanStatus Planner::write_fallback(double v_des, PlannerOutput& out) {
   // Lateral: settle at the current offset within fallback.settle_time.
   lat_.build_one(q, start_, start_.d, config_.fallback.settle_time, dt);
   const std::size_t levels = config_.fallback.levels;
+  // The first deceleration that passes the kinematic and the collision checks is used;
+  // otherwise (Emergency) the first collision-free one, otherwise the strongest.
+  std::size_t chosen = levels - 1;
+  bool found_free = false;
   out.status = PlanStatus::Emergency;
   for (std::size_t l = 0; l < levels; ++l) {
     const double decel = fallback_decel(config_.fallback.comfort_decel, -config_.vehicle.a_min, l, levels);
     build_braking_profile(start_, decel, path_, dt, p, lon_);
     compute_kinematics(lon_, p, lat_, q, kin_);
-    out.fallback_decel = decel;
-    if (check_feasibility(kin_, lon_.ref_dtheta[p], lon_.points, limits_).reason == RejectReason::None) {
+    const bool kinematic_ok = check_feasibility(kin_, lon_.ref_dtheta[p], lon_.points, limits_).reason == RejectReason::None;
+    const bool free = check_candidate(p, q, out).reason == RejectReason::None;
+    if (free && kinematic_ok) {
+      chosen = l;
       out.status = PlanStatus::Fallback;
       break;
     }
+    if (free && !found_free) {
+      chosen = l;
+      found_free = true;
+    }
   }
-  out.cost = candidate_cost(lon_, p, lat_, q, kin_, v_des, dt, config_.cost);
+  out.fallback_decel = fallback_decel(config_.fallback.comfort_decel, -config_.vehicle.a_min, chosen, levels);
+  build_braking_profile(start_, out.fallback_decel, path_, dt, p, lon_);
+  compute_kinematics(lon_, p, lat_, q, kin_);
+  if (!found_free && out.status == PlanStatus::Emergency) out.collision_obstacle = check_candidate(p, q, out).obstacle;
+  const CostContext ctx{v_des, dt, &obstacles_, 0.0};
+  out.cost = candidate_cost(lon_, p, lat_, q, kin_, ctx, config_.cost);
   write_trajectory(path_, lon_, p, lat_, q, dt, out.trajectory);
   return out.status;
 }

@@ -71,6 +71,9 @@ void check_cost(Checker& c, const CostConfig& w) {
   c.require(w.velocity_exponent >= 1 && w.velocity_exponent <= 8,
             "cost.velocity_exponent must be an integer in [1, 8]");
   c.non_negative(w.desired_speed, "cost.desired_speed must be finite and >= 0");
+  c.non_negative(w.w_prox, "cost.w_prox must be finite and >= 0");
+  c.require(std::isfinite(w.prox_distance) && w.prox_distance >= 0.0 && w.prox_distance <= 50.0,
+            "cost.prox_distance must be in [0, 50] m");
 }
 
 void check_reference(Checker& c, const ReferenceConfig& r) {
@@ -109,6 +112,10 @@ PlanStatus validate(const PlannerConfig& config, ErrorDetail& detail) {
   c.require(std::isfinite(config.fallback.settle_time) && config.fallback.settle_time >= 0.1 &&
                 config.fallback.settle_time <= 30.0,
             "fallback.settle_time must be in [0.1, 30] s");
+  c.require(config.collision.check_all <= 1, "collision.check_all must be 0 or 1");
+  c.require(std::isfinite(config.collision.road_tolerance) && config.collision.road_tolerance >= 0.0 &&
+                config.collision.road_tolerance <= 2.0,
+            "collision.road_tolerance must be in [0, 2] m");
   return c.status;
 }
 

@@ -276,15 +276,17 @@ PlanStatus ReferencePath::project(double x, double y, Projection& out) const {
       best = k;
     }
   }
+  return newton_project(x, y, static_cast<double>(best) * ds_, out);
+}
+
+PlanStatus ReferencePath::newton_project(double x, double y, double s, Projection& out) const {
   // Newton on f(s) = (p - r(s)) . t(s); f'(s) = -(1 - kappa d).
-  double s = static_cast<double>(best) * ds_;
   RefPoint r = eval(s);
-  double d = 0.0;
   for (int it = 0; it < 20; ++it) {
     const double dx = x - r.x;
     const double dy = y - r.y;
     const double f = dx * r.cos_theta + dy * r.sin_theta;
-    d = -dx * r.sin_theta + dy * r.cos_theta;
+    const double d = -dx * r.sin_theta + dy * r.cos_theta;
     const double q = 1.0 - r.kappa * d;
     if (!(q > 0.05)) return PlanStatus::OutsideProjectionDomain;
     const double step = f / q;
@@ -292,10 +294,18 @@ PlanStatus ReferencePath::project(double x, double y, Projection& out) const {
     r = eval(s);
     if (std::fabs(step) < 1e-12) break;
   }
-  d = -(x - r.x) * r.sin_theta + (y - r.y) * r.cos_theta;
+  const double d = -(x - r.x) * r.sin_theta + (y - r.y) * r.cos_theta;
   if (!(s >= 0.0 && s <= length_ && std::fabs(d) <= width_)) return PlanStatus::OutsideProjectionDomain;
   out = {s, d, r};
   return PlanStatus::Ok;
+}
+
+PlanStatus ReferencePath::project_near(double x, double y, double s_hint, Projection& out) const {
+  if (count_ < 2) return PlanStatus::NotInitialized;
+  // Inside the tube |d| <= width every foot point is the unique projection (init's
+  // clearance check), so a warm-started Newton result that lands there is the answer.
+  if (s_hint >= 0.0 && newton_project(x, y, s_hint, out) == PlanStatus::Ok) return PlanStatus::Ok;
+  return project(x, y, out);
 }
 
 }  // namespace rtplan

@@ -8,6 +8,7 @@
 #include "rtplan/feasibility.hpp"
 #include "rtplan/lateral_profiles.hpp"
 #include "rtplan/longitudinal_profiles.hpp"
+#include "rtplan/obstacle_set.hpp"
 #include "rtplan/trajectory.hpp"
 
 namespace rtplan {
@@ -22,6 +23,8 @@ struct Candidate {
   std::uint8_t fail_step = 0;                ///< its step
   std::uint16_t lon = 0;                     ///< longitudinal profile index
   std::uint16_t lat = 0;                     ///< lateral profile index
+  bool collision_checked = false;            ///< the collision and road checks ran on it
+  std::int16_t obstacle = -1;                ///< obstacle index of a Collision, else -1
 };
 
 /// Cartesian kinematics of (lon profile p) x (lat profile q), all points.
@@ -29,8 +32,16 @@ void compute_kinematics(const LongitudinalProfiles& lon, std::size_t p, const La
                         std::size_t q, CandidateKinematics& out);
 
 /// Cost terms of a candidate whose kinematics are `k`.
+/// What the cost needs besides the candidate: desired speed, step, obstacles, ego size.
+struct CostContext {
+  double v_des = 0.0;             ///< [m/s]
+  double dt = 0.1;                ///< [s]
+  const ObstacleSet* obstacles = nullptr;
+  double ego_radius = 0.0;        ///< bounding radius of the ego footprint [m]
+};
+
 CostTerms candidate_cost(const LongitudinalProfiles& lon, std::size_t p, const LateralProfiles& lat,
-                         std::size_t q, const CandidateKinematics& k, double v_des, double dt,
+                         std::size_t q, const CandidateKinematics& k, const CostContext& ctx,
                          const CostConfig& config);
 
 /// The full trajectory (t, x, y, theta, v, a, kappa, s, d) of (p, q) on `path`.

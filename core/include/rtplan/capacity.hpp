@@ -31,6 +31,12 @@
 #ifndef RTPLAN_MAX_CANDIDATES
 #define RTPLAN_MAX_CANDIDATES 1024
 #endif
+#ifndef RTPLAN_MAX_OBSTACLES
+#define RTPLAN_MAX_OBSTACLES 64
+#endif
+#ifndef RTPLAN_MAX_POLYGON_VERTICES
+#define RTPLAN_MAX_POLYGON_VERTICES 8
+#endif
 
 namespace rtplan {
 
@@ -54,8 +60,13 @@ inline constexpr std::size_t kMaxLonProfiles = RTPLAN_MAX_LON_PROFILES;
 inline constexpr std::size_t kMaxLatProfiles = RTPLAN_MAX_LAT_PROFILES;
 /// Most candidate trajectories per cycle.
 inline constexpr std::size_t kMaxCandidates = RTPLAN_MAX_CANDIDATES;
+/// Most obstacles per cycle.
+inline constexpr std::size_t kMaxObstacles = RTPLAN_MAX_OBSTACLES;
+/// Most vertices of a convex obstacle polygon.
+inline constexpr std::size_t kMaxPolygonVertices = RTPLAN_MAX_POLYGON_VERTICES;
 
 static_assert(kMaxSteps >= 1 && kMaxSteps <= 255, "a step index must fit in uint8_t");
 static_assert(kMaxCandidates <= 65535, "a candidate index must fit in uint16_t");
+static_assert(2 * kMaxPolygonVertices <= 16, "a swept polygon must fit kMaxConvexVertices");
 
 }  // namespace rtplan

@@ -6,6 +6,8 @@
 
 namespace rtplan {
 
+struct ObstacleSet;
+
 /// Per-term costs of one trajectory over the full horizon, and the weighted total.
 struct CostTerms {
   double ref = 0.0;       ///< J_ref = sum d_i^2 [m^2]
@@ -14,6 +16,7 @@ struct CostTerms {
   double lon_acc = 0.0;   ///< J_lon = int a^2 dt [m^2/s^3]
   double lon_jerk = 0.0;  ///< int s_dddot^2 dt [m^2/s^5]
   double lat_jerk = 0.0;  ///< int d_dddot^2 dt [m^2/s^5]
+  double prox = 0.0;      ///< J_prox: obstacle proximity [m^2]
   double total = 0.0;     ///< sum omega_i J_i; +inf for a rejected candidate
 };
 
@@ -23,6 +26,11 @@ double trapezoid(const double* f, std::size_t n, double dt);
 double sum_squares(const double* f, std::size_t n);
 /// The weighted sum of the terms with the weights of `config`.
 double weighted_total(const CostTerms& terms, const CostConfig& config);
+/// J_prox of the Frenet path (s_i, d_i): sum over steps and obstacles of
+/// max(0, prox_distance - clearance)^2, clearance = centre distance - obstacle radius -
+/// ego_radius; obstacles whose s-range is out of reach are skipped.
+double proximity_cost(const double* s, const double* d, std::size_t n, const ObstacleSet& obstacles,
+                      double ego_radius, double prox_distance);
 /// In one pass over n points: J_vel = sum |v_i - v_des|^p (integer p in [1, 8]),
 /// J_lat = int (kappa v^2)^2 dt and J_lon = int a^2 dt (trapezoidal).
 void kinematic_costs(const double* v, const double* a, const double* kappa, std::size_t n, double dt,

@@ -6,6 +6,9 @@
 #include <span>
 
 #include "rtplan/candidate.hpp"
+#include "rtplan/collision_checker.hpp"
+#include "rtplan/obstacle_set.hpp"
+#include "rtplan/road.hpp"
 #include "rtplan/feasibility.hpp"
 #include "rtplan/lateral_profiles.hpp"
 #include "rtplan/longitudinal_profiles.hpp"
@@ -25,15 +28,19 @@ public:
   /// Monotonic clock in nanoseconds, supplied by the host for the timing split.
   using ClockFn = std::uint64_t (*)();
 
-  /// Validates `config` and prepares `reference_path`; on error `last_error()` says
-  /// what and where and the planner stays uninitialised.
-  PlanStatus init(const PlannerConfig& config, std::span<const Point2> reference_path);
+  /// Validates `config`, prepares `reference_path` and samples the road boundaries (both
+  /// empty: no road check); on error `last_error()` says what and where and the planner
+  /// stays uninitialised.
+  PlanStatus init(const PlannerConfig& config, std::span<const Point2> reference_path,
+                  std::span<const Point2> left_boundary = {}, std::span<const Point2> right_boundary = {});
   /// Plans one cycle from `input` into `output`; returns output.status.
   PlanStatus plan(const PlannerInput& input, PlannerOutput& output);
   /// Candidate i of the last `plan` as a full trajectory (for plots); false if no such one.
   bool candidate_trajectory(std::size_t i, Trajectory& out) const;
 
   [[nodiscard]] const ReferencePath& reference_path() const { return path_; }
+  [[nodiscard]] const Road& road() const { return road_; }
+  [[nodiscard]] const FootprintSpec& footprint() const { return footprint_; }
   [[nodiscard]] const PlannerConfig& config() const { return config_; }
   [[nodiscard]] const FeasibilityLimits& limits() const { return limits_; }
   [[nodiscard]] const ErrorDetail& last_error() const { return error_; }
@@ -47,14 +54,20 @@ private:
   PlanStatus start_state(const EgoState& ego, PlannerOutput& out);
   void generate_profiles();
   void evaluate_candidates(double v_des, PlannerOutput& out);
-  std::int32_t select_best() const;
+  std::int32_t cheapest_unchecked() const;
+  std::int32_t select_collision_free(PlannerOutput& out);
+  CollisionResult check_candidate(std::size_t p, std::size_t q, PlannerOutput& out);
   PlanStatus write_fallback(double v_des, PlannerOutput& out);
   void set_measured_start(const EgoState& ego, TrajectoryPoint& p) const;
   [[nodiscard]] std::uint64_t now() const { return clock_ != nullptr ? clock_() : 0; }
 
   PlannerConfig config_{};
   FeasibilityLimits limits_{};
+  FootprintSpec footprint_{};
   ReferencePath path_{};
+  Road road_{};
+  ObstacleSet obstacles_{};
+  CandidateGeometry geometry_{};
   SampleSet samples_{};
   FrenetState start_{};
   LongitudinalProfiles lon_{};

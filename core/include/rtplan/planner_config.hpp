@@ -48,6 +48,8 @@ struct CostConfig {
   double w_lon_jerk = 0.05;   ///< weight of int s_dddot^2 dt
   double w_lat_jerk = 0.05;   ///< weight of int d_dddot^2 dt
   std::uint32_t velocity_exponent = 2;  ///< integer p of J_vel in [1, 8] [-]
+  double w_prox = 1.0;        ///< weight of J_prox = sum over steps and obstacles of max(0, prox_distance - clearance)^2 [1/m^2]
+  double prox_distance = 2.0;  ///< clearance below which J_prox grows [m]
   double desired_speed = 13.89;    ///< v_des used when the input gives none [m/s]
 };
 
@@ -67,6 +69,12 @@ struct FallbackConfig {
   double settle_time = 3.0;    ///< time in which the lateral motion settles at the current offset [s]
 };
 
+/// Collision and road checks.
+struct CollisionConfig {
+  std::uint32_t check_all = 0;  ///< 1: check every feasible candidate (diagnostics); 0: lazily in cost order [-]
+  double road_tolerance = 0.1;  ///< a footprint corner may be this far beyond a road limit [m]
+};
+
 /// Everything `Planner::init` needs besides the reference path.
 struct PlannerConfig {
   VehicleParams vehicle{};
@@ -75,6 +83,7 @@ struct PlannerConfig {
   CostConfig cost{};
   ReferenceConfig reference{};
   FallbackConfig fallback{};
+  CollisionConfig collision{};
 };
 
 /// Checks every field (finite, in range, within capacity); the first problem is

@@ -1,6 +1,9 @@
 #pragma once
 /// Input of one planning cycle.
+#include <span>
+
 #include "rtplan/frenet.hpp"
+#include "rtplan/obstacle.hpp"
 
 namespace rtplan {
 
@@ -12,6 +15,7 @@ using EgoState = CartesianState;
 struct PlannerInput {
   EgoState ego{};               ///< current ego state
   double desired_speed = -1.0;  ///< v_des [m/s]; negative: CostConfig::desired_speed
+  std::span<const Obstacle> obstacles{};  ///< at most kMaxObstacles, owned by the caller
 };
 
 }  // namespace rtplan

@@ -23,11 +23,15 @@ struct PlannerOutput {
   std::uint32_t candidate_count = 0;  ///< candidates generated
   std::uint32_t feasible_count = 0;   ///< candidates without a rejection
   double fallback_decel = 0.0;    ///< deceleration of the fallback, when used [m/s^2]
+  std::uint32_t collision_checks = 0;  ///< candidates that ran the collision and road checks
+  std::uint32_t narrow_tests = 0;      ///< exact shape tests after the broad phase
+  std::int32_t collision_obstacle = -1;  ///< for Emergency: index of the obstacle the fallback hits
   FrenetState start{};            ///< the ego state in the Frenet frame
   /// Every candidate of this cycle; a view into the planner, valid until the next plan.
   std::span<const Candidate> candidates{};
   std::uint64_t generation_ns = 0;  ///< sampling + 1-D profiles [ns] (0 without a clock)
   std::uint64_t evaluation_ns = 0;  ///< transform, checks, cost, selection, output [ns]
+  std::uint64_t collision_ns = 0;   ///< the part of evaluation_ns spent in collision and road checks [ns]
 };
 
 }  // namespace rtplan

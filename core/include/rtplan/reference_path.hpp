@@ -72,6 +72,9 @@ public:
   /// Projects (x, y); OutsideProjectionDomain when the foot point lies beyond an end or
   /// |d| > projection_width (inside that tube the projection is unique by construction).
   PlanStatus project(double x, double y, Projection& out) const;
+  /// As `project`, starting Newton from s_hint [m] when s_hint >= 0 (a warm start for a
+  /// point that moved a little); falls back to the full search when that fails.
+  PlanStatus project_near(double x, double y, double s_hint, Projection& out) const;
 
   [[nodiscard]] double length() const { return length_; }          ///< S [m]
   [[nodiscard]] double ds() const { return ds_; }                  ///< sample step [m]
@@ -92,6 +95,7 @@ private:
   PlanStatus check_clearance(ErrorDetail& detail) const;
   [[nodiscard]] RefPoint eval_segment(std::size_t k, double u, bool position) const;
   [[nodiscard]] RefPoint eval_at(double s, bool position) const;  // out of line, complete
+  PlanStatus newton_project(double x, double y, double s, Projection& out) const;
 
   // Scratch for init: distinct raw points.
   double raw_x_[kMaxPathPoints] = {};

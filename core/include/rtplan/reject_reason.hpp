@@ -14,6 +14,8 @@ enum class RejectReason : std::uint8_t {
   Curvature,      ///< |kappa| > tan(delta_max) / L
   CurvatureRate,  ///< |kappa_dot| > kappa_dot_max
   YawRate,        ///< |psi_dot| > kappa_max v
+  Collision,      ///< the swept footprint meets a predicted obstacle
+  OffRoad,        ///< a footprint corner leaves the road limits
   Count
 };
 

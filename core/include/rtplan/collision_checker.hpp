@@ -1,0 +1,57 @@
+#pragma once
+/// Collision and road checks of one candidate against the prepared obstacles. For every
+/// step i the ego footprint swept over [t_{i-1}, t_i] (the box enclosing both footprints,
+/// inflated by the rotation bulge and by the sagitta kappa ds^2 / 8 of the curved path
+/// between the samples) is tested against the obstacle's swept shape of the same step:
+/// a collision between two samples cannot be missed. Broad phase: bounding circles.
+#include <cstddef>
+#include <cstdint>
+
+#include "rtplan/capacity.hpp"
+#include "rtplan/lateral_profiles.hpp"
+#include "rtplan/longitudinal_profiles.hpp"
+#include "rtplan/obstacle_set.hpp"
+#include "rtplan/reject_reason.hpp"
+#include "rtplan/road.hpp"
+
+namespace rtplan {
+
+/// Cartesian geometry of one candidate: centre, heading unit vector, curvature, arc length.
+struct CandidateGeometry {
+  std::size_t points = 0;
+  double x[kMaxPoints];      ///< [m]
+  double y[kMaxPoints];      ///< [m]
+  double hx[kMaxPoints];     ///< heading unit vector [-]
+  double hy[kMaxPoints];     ///< heading unit vector [-]
+  double kappa[kMaxPoints];  ///< [1/m]
+  double s[kMaxPoints];      ///< [m]
+};
+
+/// The ego footprint and the tolerances of the checks.
+struct FootprintSpec {
+  double half_length = 0.0;     ///< [m]
+  double half_width = 0.0;      ///< [m]
+  double kappa_step = 0.0;      ///< largest curvature change between steps [1/m]
+  double road_tolerance = 0.0;  ///< a corner may be this far beyond a road limit [m]
+};
+
+/// Verdict of the checks: None, Collision or OffRoad, with the step and obstacle index.
+struct CollisionResult {
+  RejectReason reason = RejectReason::None;  ///< None, Collision or OffRoad
+  std::uint8_t step = 0;                     ///< first failing step
+  std::int32_t obstacle = -1;                ///< index of the obstacle hit, -1 for none
+  std::uint32_t narrow_tests = 0;            ///< exact shape tests run
+};
+
+/// Fills `out` for (lon profile p) x (lat profile q) on `path`.
+void candidate_geometry(const ReferencePath& path, const LongitudinalProfiles& lon, std::size_t p,
+                        const LateralProfiles& lat, std::size_t q, CandidateGeometry& out);
+
+/// The four footprint corners at step i of `g`.
+void footprint_corners(const CandidateGeometry& g, std::size_t i, const FootprintSpec& spec, Point2 out[4]);
+
+/// Checks `g` against every obstacle of `obstacles` and against `road`.
+CollisionResult check_collisions(const CandidateGeometry& g, const ObstacleSet& obstacles, const Road& road,
+                                 const ReferencePath& path, const FootprintSpec& spec);
+
+}  // namespace rtplan

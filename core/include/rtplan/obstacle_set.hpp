@@ -1,0 +1,48 @@
+#pragma once
+/// The obstacles of one cycle, prepared once per cycle for every candidate: per step i >= 1
+/// the shape swept over [t_{i-1}, t_i] (the oriented box enclosing both poses' footprints,
+/// inflated by the bulge of a rotation between them; a capsule for circles), its bounding
+/// circle for the broad phase, and the centre in the Frenet frame for the proximity cost.
+/// Between two predicted poses an obstacle is assumed to move straight.
+#include <cstddef>
+#include <span>
+
+#include "rtplan/capacity.hpp"
+#include "rtplan/geometry.hpp"
+#include "rtplan/obstacle.hpp"
+#include "rtplan/plan_status.hpp"
+#include "rtplan/reference_path.hpp"
+
+namespace rtplan {
+
+/// A swept obstacle shape over one step: a box, or a capsule from (cx, cy) to (ux, uy)
+/// with radius half_width.
+struct SweptShape {
+  OrientedBox box{};      ///< box, or capsule encoded as described above
+  bool capsule = false;   ///< true for a capsule
+  double bx = 0.0;        ///< bounding circle centre x [m]
+  double by = 0.0;        ///< bounding circle centre y [m]
+  double br = 0.0;        ///< bounding circle radius [m]
+};
+
+/// Frenet position used by the proximity cost when the obstacle is outside the frame.
+inline constexpr double kFarAway = 1e9;
+
+/// Obstacles of one cycle in the form the checks use.
+struct ObstacleSet {
+  std::size_t count = 0;   ///< obstacles
+  std::size_t points = 0;  ///< steps + 1
+  SweptShape swept[kMaxObstacles][kMaxPoints];  ///< [k][i]: over [t_{i-1}, t_i]; i = 0 static
+  double s[kMaxObstacles][kMaxPoints];          ///< centre arc length [m] (kFarAway: outside)
+  double d[kMaxObstacles][kMaxPoints];          ///< centre lateral offset [m]
+  double radius[kMaxObstacles];                 ///< bounding radius of the shape [m]
+  double s_lo[kMaxObstacles];                   ///< smallest s over the horizon [m]
+  double s_hi[kMaxObstacles];                   ///< largest s over the horizon [m]
+
+  /// Validates and prepares `obstacles` for `points` steps of dt; InvalidInput or Capacity
+  /// with `detail` naming the obstacle index on bad input.
+  PlanStatus prepare(std::span<const Obstacle> obstacles, std::size_t points, double dt,
+                     const ReferencePath& path, ErrorDetail& detail);
+};
+
+}  // namespace rtplan

@@ -1,0 +1,149 @@
+#include "rtplan/obstacle_set.hpp"
+
+#include <cmath>
+
+#include "rtplan/portable_math.hpp"
+
+namespace rtplan {
+namespace {
+
+PlanStatus validate_obstacle(const Obstacle& o, ErrorDetail& detail, std::int32_t k) {
+  auto fail = [&](const char* what) {
+    detail = {what, k};
+    return PlanStatus::InvalidInput;
+  };
+  const ObstacleShape& s = o.shape;
+  if (s.type == ShapeType::Rectangle && !(s.length > 0.0 && s.width > 0.0 && s.length < 1e3 && s.width < 1e3))
+    return fail("obstacle rectangle length and width must be in (0, 1000) m");
+  if (s.type == ShapeType::Circle && !(s.radius > 0.0 && s.radius < 1e3)) return fail("obstacle radius must be in (0, 1000) m");
+  if (s.type == ShapeType::Polygon) {
+    const std::size_t n = s.vertices.size();
+    if (n < 3) return fail("obstacle polygon needs at least 3 vertices");
+    double sign = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Point2 a = s.vertices[i], b = s.vertices[(i + 1) % n], c = s.vertices[(i + 2) % n];
+      if (!std::isfinite(a.x) || !std::isfinite(a.y) || std::fabs(a.x) > 1e3 || std::fabs(a.y) > 1e3)
+        return fail("obstacle polygon vertex is not finite or beyond 1000 m");
+      const double cr = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x);
+      if (cr * sign < 0.0) return fail("obstacle polygon is not convex");
+      if (cr != 0.0) sign = cr;
+    }
+    if (sign == 0.0) return fail("obstacle polygon is degenerate (no area)");
+  }
+  for (const Pose& p : o.prediction)
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta) || std::fabs(p.theta) > 1e6)
+      return fail("obstacle prediction pose is not finite");
+  if (o.prediction.empty() && (!std::isfinite(o.current.x) || !std::isfinite(o.current.y) ||
+                               !std::isfinite(o.current.theta) || std::fabs(o.current.theta) > 1e6 ||
+                               !std::isfinite(o.speed) || std::fabs(o.speed) > 200.0))
+    return fail("obstacle current state is not finite (or |speed| > 200 m/s)");
+  return PlanStatus::Ok;
+}
+
+/// Pose of obstacle `o` at step i, with its heading as a unit vector.
+struct StepPose {
+  double x, y, c, s;
+};
+
+StepPose pose_at(const Obstacle& o, std::size_t i, double dt, double c0, double s0) {
+  if (!o.prediction.empty()) {
+    const Pose& p = o.prediction[i < o.prediction.size() ? i : o.prediction.size() - 1];
+    return {p.x, p.y, pm::cos(p.theta), pm::sin(p.theta)};
+  }
+  const double t = static_cast<double>(i) * dt;
+  return {o.current.x + o.speed * t * c0, o.current.y + o.speed * t * s0, c0, s0};
+}
+
+/// World vertices of the shape at pose p (a circle gives its centre).
+std::size_t vertices_at(const ObstacleShape& shape, const StepPose& p, Point2* out) {
+  auto place = [&](double lx, double ly) { return Point2{p.x + p.c * lx - p.s * ly, p.y + p.s * lx + p.c * ly}; };
+  if (shape.type == ShapeType::Circle) {
+    out[0] = {p.x, p.y};
+    return 1;
+  }
+  if (shape.type == ShapeType::Rectangle) {
+    const double l = 0.5 * shape.length, w = 0.5 * shape.width;
+    out[0] = place(l, w);
+    out[1] = place(-l, w);
+    out[2] = place(-l, -w);
+    out[3] = place(l, -w);
+    return 4;
+  }
+  for (std::size_t j = 0; j < shape.vertices.size(); ++j) out[j] = place(shape.vertices[j].x, shape.vertices[j].y);
+  return shape.vertices.size();
+}
+
+double shape_radius(const ObstacleShape& shape) {
+  if (shape.type == ShapeType::Circle) return shape.radius;
+  if (shape.type == ShapeType::Rectangle) return 0.5 * std::sqrt(shape.length * shape.length + shape.width * shape.width);
+  double r = 0.0;
+  for (const Point2& v : shape.vertices) r = std::fmax(r, std::sqrt(v.x * v.x + v.y * v.y));
+  return r;
+}
+
+SweptShape sweep(const Obstacle& o, const StepPose& a, const StepPose& b, double radius) {
+  SweptShape sw;
+  if (o.shape.type == ShapeType::Circle) {
+    sw.capsule = true;
+    sw.box = {a.x, a.y, b.x, b.y, 0.0, o.shape.radius};
+    sw.bx = 0.5 * (a.x + b.x);
+    sw.by = 0.5 * (a.y + b.y);
+    sw.br = 0.5 * std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y)) + o.shape.radius;
+    return sw;
+  }
+  Point2 pts[2 * kMaxPolygonVertices];
+  const std::size_t n = vertices_at(o.shape, a, pts);
+  const std::size_t m = vertices_at(o.shape, b, pts + n);
+  sw.box = enclosing_box(pts, n + m, b.c, b.s);
+  // A vertex at distance <= radius from the centre bulges out of the hull of its end
+  // positions by at most radius (1 - cos(dtheta / 2)) while the heading turns by dtheta.
+  const double cos_dth = a.c * b.c + a.s * b.s;
+  const double bulge = radius * (1.0 - std::sqrt(std::fmax(0.0, 0.5 * (1.0 + cos_dth))));
+  sw.box.half_length += bulge;
+  sw.box.half_width += bulge;
+  sw.bx = sw.box.cx;
+  sw.by = sw.box.cy;
+  sw.br = std::sqrt(sw.box.half_length * sw.box.half_length + sw.box.half_width * sw.box.half_width);
+  return sw;
+}
+
+}  // namespace
+
+PlanStatus ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t n, double dt,
+                                const ReferencePath& path, ErrorDetail& detail) {
+  count = 0;
+  points = n;
+  if (obstacles.size() > kMaxObstacles) {
+    detail = {"more obstacles than kMaxObstacles", static_cast<std::int32_t>(obstacles.size())};
+    return PlanStatus::Capacity;
+  }
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    const Obstacle& o = obstacles[k];
+    const PlanStatus st = validate_obstacle(o, detail, static_cast<std::int32_t>(k));
+    if (st != PlanStatus::Ok) return st;
+    radius[k] = shape_radius(o.shape);
+    const double c0 = pm::cos(o.current.theta), s0 = pm::sin(o.current.theta);
+    StepPose prev = pose_at(o, 0, dt, c0, s0);
+    s_lo[k] = INFINITY;
+    s_hi[k] = -INFINITY;
+    double s_hint = -1.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const StepPose cur = i == 0 ? prev : pose_at(o, i, dt, c0, s0);
+      swept[k][i] = sweep(o, prev, cur, radius[k]);
+      prev = cur;
+      Projection pr;
+      const bool inside = path.project_near(cur.x, cur.y, s_hint, pr) == PlanStatus::Ok;
+      s_hint = inside ? pr.s : -1.0;
+      s[k][i] = inside ? pr.s : kFarAway;
+      d[k][i] = inside ? pr.d : kFarAway;
+      if (inside) {
+        s_lo[k] = std::fmin(s_lo[k], pr.s);
+        s_hi[k] = std::fmax(s_hi[k], pr.s);
+      }
+    }
+  }
+  count = obstacles.size();
+  return PlanStatus::Ok;
+}
+
+}  // namespace rtplan

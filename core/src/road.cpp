@@ -1,0 +1,103 @@
+#include "rtplan/road.hpp"
+
+#include <cmath>
+
+namespace rtplan {
+namespace {
+
+constexpr double kUnlimited = 1e9;
+
+/// Signed distance t along the normal (nx, ny) from (px, py) to the first crossing of
+/// segment a-b, or NaN if the normal line does not cross it.
+double normal_hit(double px, double py, double nx, double ny, Point2 a, Point2 b) {
+  const double ex = b.x - a.x, ey = b.y - a.y;
+  const double den = nx * ey - ny * ex;
+  if (den == 0.0) return NAN;
+  const double wx = a.x - px, wy = a.y - py;
+  const double t = (wx * ey - wy * ex) / den;   // along the normal
+  const double u = (wx * ny - wy * nx) / den;   // along the segment
+  return u >= 0.0 && u <= 1.0 ? t : NAN;
+}
+
+/// The nearest crossing on the side `sign` (+1 left, -1 right) of the normal at sample k.
+double sample_side(const ReferencePath& path, std::size_t k, std::span<const Point2> b, double sign,
+                   std::size_t& hint) {
+  const RefPoint r = path.eval(static_cast<double>(k) * path.ds());
+  const double nx = -r.sin_theta, ny = r.cos_theta;
+  double best = kUnlimited;
+  auto scan = [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t j = lo; j + 1 < b.size() && j < hi; ++j) {
+      const double t = normal_hit(r.x, r.y, nx, ny, b[j], b[j + 1]) * sign;
+      if (t >= 0.0 && t < best) {
+        best = t;
+        hint = j;
+      }
+    }
+  };
+  // Boundaries run along the path: search near the last hit first, then everywhere.
+  scan(hint > 20 ? hint - 20 : 0, hint + 40);
+  if (best == kUnlimited) scan(0, b.size());
+  return sign * best;
+}
+
+}  // namespace
+
+PlanStatus Road::init(const ReferencePath& path, std::span<const Point2> left, std::span<const Point2> right,
+                      ErrorDetail& detail) {
+  enabled_ = false;
+  count_ = 0;
+  if (left.empty() && right.empty()) return PlanStatus::Ok;
+  for (std::span<const Point2> b : {left, right}) {
+    if (b.size() == 1) {
+      detail = {"road boundary needs at least 2 points", 1};
+      return PlanStatus::InvalidInput;
+    }
+    for (std::size_t i = 0; i < b.size(); ++i)
+      if (!std::isfinite(b[i].x) || !std::isfinite(b[i].y)) {
+        detail = {"road boundary point is not finite", static_cast<std::int32_t>(i)};
+        return PlanStatus::InvalidInput;
+      }
+  }
+  count_ = path.size();
+  ds_ = path.ds();
+  std::size_t hint_left = 0, hint_right = 0;
+  for (std::size_t k = 0; k < count_; ++k) {
+    d_left_[k] = left.empty() ? kUnlimited : sample_side(path, k, left, 1.0, hint_left);
+    d_right_[k] = right.empty() ? -kUnlimited : sample_side(path, k, right, -1.0, hint_right);
+  }
+  enabled_ = true;
+  return PlanStatus::Ok;
+}
+
+void Road::limits(double s, double& d_left, double& d_right) const {
+  const double x = s / ds_;
+  if (!(x > 0.0)) {
+    d_left = d_left_[0];
+    d_right = d_right_[0];
+    return;
+  }
+  std::size_t k = static_cast<std::size_t>(x);
+  if (k + 1 >= count_) {
+    d_left = d_left_[count_ - 1];
+    d_right = d_right_[count_ - 1];
+    return;
+  }
+  const double u = x - static_cast<double>(k);
+  d_left = d_left_[k] + u * (d_left_[k + 1] - d_left_[k]);
+  d_right = d_right_[k] + u * (d_right_[k + 1] - d_right_[k]);
+}
+
+bool Road::contains(const ReferencePath& path, const Point2* corners, std::size_t n, double s_hint,
+                    double tolerance) const {
+  if (!enabled_) return true;
+  for (std::size_t c = 0; c < n; ++c) {
+    Projection p;
+    if (path.project_near(corners[c].x, corners[c].y, s_hint, p) != PlanStatus::Ok) return false;
+    double left = 0.0, right = 0.0;
+    limits(p.s, left, right);
+    if (p.d > left + tolerance || p.d < right - tolerance) return false;
+  }
+  return true;
+}
+
+}  // namespace rtplan
