@@ -138,8 +138,11 @@ void ReferencePath::smooth_headings(double smoothing_length) {
     cos_[k] = phi;  // cos_ is scratch here
     prev = phi;
   }
-  theta_[0] = cos_[0];
-  theta_[count_ - 1] = cos_[count_ - 2];
+  // End nodes: the chord heading extrapolated by half a chord (a chord's heading is the
+  // tangent's at its middle), so a curve does not start rotated by kappa ds / 2.
+  const std::size_t m = count_ - 1;
+  theta_[0] = m >= 2 ? cos_[0] - 0.5 * (cos_[1] - cos_[0]) : cos_[0];
+  theta_[m] = m >= 2 ? cos_[m - 1] + 0.5 * (cos_[m - 1] - cos_[m - 2]) : cos_[m - 1];
   for (std::size_t k = 1; k + 1 < count_; ++k) theta_[k] = 0.5 * (cos_[k - 1] + cos_[k]);
   // Two passes of a moving average (a triangular kernel); the window shrinks
   // symmetrically at the ends so that the end headings stay as they are.

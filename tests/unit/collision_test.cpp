@@ -1,0 +1,291 @@
+#include <gtest/gtest.h>
+
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/polygon.hpp>
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include "rtplan/collision_checker.hpp"
+#include "rtplan/planner.hpp"
+#include "rtplan/portable_math.hpp"
+#include "support/test_paths.hpp"
+
+namespace rtplan {
+namespace {
+
+std::unique_ptr<ReferencePath> straight_reference(double length) {
+  auto path = std::make_unique<ReferencePath>();
+  ErrorDetail e;
+  EXPECT_EQ(path->init(test::straight_path(length), ReferenceConfig{}, e), PlanStatus::Ok);
+  return path;
+}
+
+/// A straight constant-speed ego geometry along y = 0.
+CandidateGeometry straight_geometry(double speed, std::size_t n, double dt) {
+  CandidateGeometry g;
+  g.points = n;
+  for (std::size_t i = 0; i < n; ++i) {
+    g.x[i] = 10.0 + speed * dt * static_cast<double>(i);
+    g.y[i] = 0.0;
+    g.hx[i] = 1.0;
+    g.hy[i] = 0.0;
+    g.kappa[i] = 0.0;
+    g.s[i] = g.x[i];
+  }
+  return g;
+}
+
+TEST(Collision, ThinObstacleCrossingBetweenTwoSamplesIsDetected) {
+  // At 30 m/s a 0.2 m wide obstacle crosses the ego's lane between steps 10 and 11: at
+  // both samples it is clear of the footprint, in between it passes through it.
+  auto path = straight_reference(300.0);
+  const double dt = 0.1;
+  const std::size_t n = 31;
+  const CandidateGeometry ego = straight_geometry(30.0, n, dt);
+  Obstacle o;
+  o.shape.type = ShapeType::Rectangle;
+  o.shape.length = 0.2;
+  o.shape.width = 0.2;
+  const double x_cross = ego.x[10] + 1.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double y = -2.0 + 3.0 * (static_cast<double>(i) - 10.0);  // 30 m/s across, y = -2 at step 10, +1 at 11
+    o.prediction.push_back({x_cross + 30.0 * dt * (static_cast<double>(i) - 10.0) * 0.0 + 0.0 * y, y, pm::kHalfPi});
+  }
+  ObstacleSet set{};
+  ErrorDetail e;
+  ASSERT_EQ(set.prepare(std::span<const Obstacle>(&o, 1), n, dt, *path, e), PlanStatus::Ok);
+  const FootprintSpec spec{4.508 / 2, 1.610 / 2, 0.04, 0.1};
+  // Control: no sample-time overlap, so only the swept check can see it.
+  for (std::size_t i = 0; i < n; ++i) {
+    Point2 ec[4], oc[4];
+    footprint_corners(ego, i, spec, ec);
+    box_corners({o.prediction[i].x, o.prediction[i].y, 0.0, 1.0, 0.1, 0.1}, oc);
+    EXPECT_FALSE(polygons_intersect(ec, 4, oc, 4)) << "step " << i;
+  }
+  Road no_road;
+  const CollisionResult r = check_collisions(ego, set, no_road, *path, spec);
+  EXPECT_EQ(r.reason, RejectReason::Collision);
+  EXPECT_EQ(r.step, 11);
+  EXPECT_EQ(r.obstacle, 0);
+}
+
+TEST(Collision, SeparatedObstacleIsFreeAndStaticObstacleIsHit) {
+  auto path = straight_reference(300.0);
+  const CandidateGeometry ego = straight_geometry(10.0, 31, 0.1);
+  Obstacle side;  // a parked car 3 m to the left
+  side.current = {25.0, 3.0, 0.0};
+  Obstacle ahead;  // a parked car in lane 30 m ahead
+  ahead.current = {40.0, 0.0, 0.0};
+  const Obstacle both[2] = {side, ahead};
+  ObstacleSet set{};
+  ErrorDetail e;
+  const FootprintSpec spec{4.508 / 2, 1.610 / 2, 0.04, 0.1};
+  Road no_road;
+  ASSERT_EQ(set.prepare(std::span<const Obstacle>(both, 1), 31, 0.1, *path, e), PlanStatus::Ok);
+  EXPECT_EQ(check_collisions(ego, set, no_road, *path, spec).reason, RejectReason::None);
+  ASSERT_EQ(set.prepare(std::span<const Obstacle>(both, 2), 31, 0.1, *path, e), PlanStatus::Ok);
+  const CollisionResult r = check_collisions(ego, set, no_road, *path, spec);
+  EXPECT_EQ(r.reason, RejectReason::Collision);
+  EXPECT_EQ(r.obstacle, 1);
+  // The ego front (x + 2.25) meets the obstacle rear (40 - 2.25) at x = 35.5: step 25 or 26.
+  EXPECT_NEAR(r.step, 26, 1);
+}
+
+TEST(Collision, InvalidObstaclesAreRejectedWithTheirIndex) {
+  auto path = straight_reference(100.0);
+  ObstacleSet set{};
+  ErrorDetail e;
+  Obstacle o[2];
+  o[1].shape.type = ShapeType::Polygon;
+  o[1].shape.vertices.push_back({0, 0});
+  o[1].shape.vertices.push_back({1, 0});
+  EXPECT_EQ(set.prepare(std::span<const Obstacle>(o, 2), 31, 0.1, *path, e), PlanStatus::InvalidInput);
+  EXPECT_EQ(e.index, 1);
+  o[1].shape.vertices.push_back({0, 1});
+  EXPECT_EQ(set.prepare(std::span<const Obstacle>(o, 2), 31, 0.1, *path, e), PlanStatus::Ok);
+  o[1].shape.vertices.clear();
+  for (Point2 v : {Point2{0, 0}, Point2{2, 0}, Point2{1, 0.2}, Point2{1, 2}}) o[1].shape.vertices.push_back(v);  // concave
+  EXPECT_EQ(set.prepare(std::span<const Obstacle>(o, 2), 31, 0.1, *path, e), PlanStatus::InvalidInput);
+  o[0].current.x = NAN;
+  EXPECT_EQ(set.prepare(std::span<const Obstacle>(o, 1), 31, 0.1, *path, e), PlanStatus::InvalidInput);
+  EXPECT_EQ(e.index, 0);
+}
+
+/// A circular road of radius r with boundaries `half` left and right of the centre line.
+struct RoundRoad {
+  std::vector<Point2> centre, left, right;
+  RoundRoad(double r, double half) {
+    centre = test::circle_path(r, 2.0, 0.25);
+    for (const Point2& p : test::circle_path(r - half, 2.0, 0.25)) left.push_back({p.x, p.y + half});
+    for (const Point2& p : test::circle_path(r + half, 2.0, 0.25)) right.push_back({p.x, p.y - half});
+  }
+};
+
+PlanStatus plan_on_round_road(double half_width, PlannerOutput& out) {
+  static Planner planner;
+  PlannerConfig config;
+  config.sampling = {2.0, 3.0, 2, 0.0, 0.0, 1, 5.0, 6.0, 2};  // stay on the centre line
+  const RoundRoad road(15.0, half_width);
+  EXPECT_EQ(planner.init(config, road.centre, road.left, road.right), PlanStatus::Ok) << planner.last_error().what;
+  PlannerInput in;
+  const RefPoint r = planner.reference_path().eval(5.0);
+  in.ego = {r.x, r.y, std::atan2(r.sin_theta, r.cos_theta), 5.0, 0.0, 1.0 / 15.0};
+  return planner.plan(in, out);
+}
+
+TEST(Road, CarThatFitsATightTurnPasses) {
+  // Radius 15 m: the BMW's outer front corner lies 0.965 m outside the centre line
+  // (sqrt(15.805^2 + 2.254^2) - 15), more than its half width 0.805 m.
+  auto out = std::make_unique<PlannerOutput>();
+  EXPECT_EQ(plan_on_round_road(1.0, *out), PlanStatus::Ok);
+  EXPECT_EQ(out->rejections[static_cast<std::size_t>(RejectReason::OffRoad)], 0u);
+  EXPECT_GT(out->collision_checks, 0u);
+}
+
+TEST(Road, CarThatDoesNotFitIsRejected) {
+  auto out = std::make_unique<PlannerOutput>();
+  // 0.9 m: the outer corners stick out by 0.065 m, beyond the 0.1 m tolerance? No: 0.965 - 0.9
+  // = 0.065 < 0.1 passes; 0.8 is narrower than the car itself.
+  EXPECT_EQ(plan_on_round_road(0.84, *out), PlanStatus::Emergency);
+  EXPECT_GT(out->rejections[static_cast<std::size_t>(RejectReason::OffRoad)], 0u);
+}
+
+TEST(Road, LimitsAreSampledAlongTheCurve) {
+  const RoundRoad road(20.0, 1.75);
+  auto path = std::make_unique<ReferencePath>();
+  ErrorDetail e;
+  ASSERT_EQ(path->init(road.centre, ReferenceConfig{}, e), PlanStatus::Ok);
+  auto r = std::make_unique<Road>();
+  ASSERT_EQ(r->init(*path, road.left, road.right, e), PlanStatus::Ok);
+  for (double s = 2.0; s < path->length() - 2.0; s += 3.0) {
+    double left = 0, right = 0;
+    r->limits(s, left, right);
+    EXPECT_NEAR(left, 1.75, 2e-3) << s;
+    EXPECT_NEAR(right, -1.75, 2e-3) << s;
+  }
+}
+
+namespace bg = boost::geometry;
+using BPoint = bg::model::d2::point_xy<double>;
+using BPolygon = bg::model::polygon<BPoint>;
+
+BPolygon box_polygon(double x, double y, double theta, double l, double w) {
+  BPolygon p;
+  const double c = std::cos(theta), s = std::sin(theta);
+  for (auto [a, b] : {std::pair{l, w}, std::pair{-l, w}, std::pair{-l, -w}, std::pair{l, -w}, std::pair{l, w}})
+    bg::append(p.outer(), BPoint(x + c * a - s * b, y + s * a + c * b));
+  bg::correct(p);
+  return p;
+}
+
+TEST(CollisionProperty, SelectedTrajectoryNeverHitsAnObstacle) {
+  // Random blocking and passing obstacles on a straight road; whenever the status is Ok the
+  // selected trajectory is checked by Boost.Geometry at every step and every half step.
+  auto planner = std::make_unique<Planner>();
+  auto out = std::make_unique<PlannerOutput>();
+  PlannerConfig config;
+  config.sampling.d_count = 5;
+  ASSERT_EQ(planner->init(config, test::straight_path(400.0)), PlanStatus::Ok);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int ok = 0, fallback = 0, swerve = 0;
+  for (int c = 0; c < 300; ++c) {
+    Obstacle obs[3];
+    for (Obstacle& o : obs) {
+      o.current = {40.0 + 40.0 * u(rng), -3.0 + 6.0 * u(rng), -0.3 + 0.6 * u(rng)};
+      o.speed = u(rng) < 0.5 ? 0.0 : 8.0 * u(rng);
+      o.shape.length = 1.0 + 4.0 * u(rng);
+      o.shape.width = 0.5 + 1.5 * u(rng);
+    }
+    PlannerInput in;
+    in.ego = {20.0, 0.0, 0.0, 12.0, 0.0, 0.0};
+    in.obstacles = obs;
+    const PlanStatus st = planner->plan(in, *out);
+    ASSERT_TRUE(is_outcome(st)) << "case " << c << " " << to_string(st);
+    if (st != PlanStatus::Ok) {
+      ++fallback;
+      continue;
+    }
+    ++ok;
+    swerve += std::fabs(out->trajectory.back().d) > 0.5 ? 1 : 0;
+    const Trajectory& t = out->trajectory;
+    for (std::size_t i = 0; i < t.size(); ++i)
+      for (int half = 0; half < 2; ++half) {
+        if (half == 1 && i + 1 == t.size()) continue;
+        const double f = half * 0.5;
+        const std::size_t j = half == 1 ? i + 1 : i;
+        const double x = t[i].x + f * (t[j].x - t[i].x), y = t[i].y + f * (t[j].y - t[i].y);
+        const double th = t[i].theta + f * pm::wrap_angle(t[j].theta - t[i].theta);
+        const double time = (static_cast<double>(i) + f) * 0.1;
+        const BPolygon ego = box_polygon(x, y, th, 4.508 / 2, 1.610 / 2);
+        for (const Obstacle& o : obs) {
+          const double ox = o.current.x + o.speed * time * std::cos(o.current.theta);
+          const double oy = o.current.y + o.speed * time * std::sin(o.current.theta);
+          ASSERT_FALSE(bg::intersects(ego, box_polygon(ox, oy, o.current.theta, o.shape.length / 2, o.shape.width / 2)))
+              << "case " << c << " step " << i << (half ? ".5" : "");
+        }
+      }
+  }
+  std::printf("collision property: %d ok (%d swerved), %d fallback/emergency\n", ok, swerve, fallback);
+  EXPECT_GT(ok, 100);
+  EXPECT_GT(swerve, 10);
+}
+
+TEST(CollisionPlanner, FallbackThatCollidesIsEmergency) {
+  auto planner = std::make_unique<Planner>();
+  auto out = std::make_unique<PlannerOutput>();
+  ASSERT_EQ(planner->init(PlannerConfig{}, test::straight_path(300.0)), PlanStatus::Ok);
+  Obstacle wall;  // a wall across the whole road 8 m ahead: nothing can avoid it at 15 m/s
+  wall.current = {28.0 + 2.25, 0.0, 0.0};
+  wall.shape.length = 0.5;
+  wall.shape.width = 20.0;
+  PlannerInput in;
+  in.ego = {20.0, 0.0, 0.0, 15.0, 0.0, 0.0};
+  in.obstacles = std::span<const Obstacle>(&wall, 1);
+  EXPECT_EQ(planner->plan(in, *out), PlanStatus::Emergency);
+  EXPECT_EQ(out->collision_obstacle, 0);
+  EXPECT_EQ(out->trajectory.size(), 31u);
+  EXPECT_GT(out->rejections[static_cast<std::size_t>(RejectReason::Collision)], 0u);
+  // Far enough away, braking suffices: Fallback, and no collision.
+  wall.current.x = 60.0;
+  in.desired_speed = 15.0;
+  const PlanStatus st = planner->plan(in, *out);
+  EXPECT_TRUE(st == PlanStatus::Ok || st == PlanStatus::Fallback) << to_string(st);
+}
+
+TEST(CollisionPlanner, LazyChecksStopAtTheFirstFreeCandidateAndCheckAllChecksAll) {
+  auto planner = std::make_unique<Planner>();
+  auto out = std::make_unique<PlannerOutput>();
+  PlannerConfig config;
+  ASSERT_EQ(planner->init(config, test::straight_path(300.0)), PlanStatus::Ok);
+  Obstacle far;
+  far.current = {200.0, 0.0, 0.0};
+  PlannerInput in;
+  in.ego = {20.0, 0.0, 0.0, 12.0, 0.0, 0.0};
+  in.obstacles = std::span<const Obstacle>(&far, 1);
+  ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+  EXPECT_EQ(out->collision_checks, 1u);
+  config.collision.check_all = 1;
+  ASSERT_EQ(planner->init(config, test::straight_path(300.0)), PlanStatus::Ok);
+  ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+  EXPECT_EQ(out->collision_checks, out->feasible_count);
+  std::uint32_t checked = 0;
+  for (const Candidate& c : out->candidates) checked += c.collision_checked ? 1 : 0;
+  EXPECT_EQ(checked, out->collision_checks);
+}
+
+TEST(CollisionPlanner, TooManyObstaclesIsCapacity) {
+  auto planner = std::make_unique<Planner>();
+  auto out = std::make_unique<PlannerOutput>();
+  ASSERT_EQ(planner->init(PlannerConfig{}, test::straight_path(300.0)), PlanStatus::Ok);
+  std::vector<Obstacle> many(kMaxObstacles + 1);
+  PlannerInput in;
+  in.ego = {20.0, 0.0, 0.0, 12.0, 0.0, 0.0};
+  in.obstacles = many;
+  EXPECT_EQ(planner->plan(in, *out), PlanStatus::Capacity);
+}
+
+}  // namespace
+}  // namespace rtplan
