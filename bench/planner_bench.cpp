@@ -50,19 +50,24 @@ bool sampling_for(std::size_t n, SamplingConfig& s) {
 }
 
 std::vector<BenchResult> run_bench(const std::vector<std::size_t>& counts, std::size_t cycles,
-                                   const PlannerConfig& base) {
+                                   const PlannerConfig& base, const BenchScene& scene) {
   std::vector<BenchResult> results;
   auto planner = std::make_unique<Planner>();
   auto output = std::make_unique<PlannerOutput>();
   planner->set_clock(&steady_ns);
-  const PlannerInput input = default_planner_input();
+  PlannerInput input = default_planner_input();
+  std::vector<Obstacle> obstacles(scene.obstacles);
+  obstacles.resize(spread_obstacles(scene.obstacles, base.horizon.steps, base.horizon.dt, obstacles));
+  input.obstacles = obstacles;
+  const std::span<const Point2> left = scene.road ? default_left_boundary() : std::span<const Point2>{};
+  const std::span<const Point2> right = scene.road ? default_right_boundary() : std::span<const Point2>{};
   for (const std::size_t n : counts) {
     PlannerConfig config = base;
     if (!sampling_for(n, config.sampling))
       throw std::invalid_argument("cannot sample " + std::to_string(n) + " candidates within the capacities");
-    if (planner->init(config, default_reference_path()) != PlanStatus::Ok)
+    if (planner->init(config, default_reference_path(), left, right) != PlanStatus::Ok)
       throw std::runtime_error(std::string("init failed: ") + planner->last_error().what);
-    std::vector<double> cycle, gen, eval;
+    std::vector<double> cycle, gen, eval, col;
     cycle.reserve(cycles);
     gen.reserve(cycles);
     eval.reserve(cycles);
@@ -73,6 +78,7 @@ std::vector<BenchResult> run_bench(const std::vector<std::size_t>& counts, std::
       cycle.push_back(static_cast<double>(t1 - t0) * 1e-3);
       gen.push_back(static_cast<double>(output->generation_ns) * 1e-3);
       eval.push_back(static_cast<double>(output->evaluation_ns) * 1e-3);
+      col.push_back(static_cast<double>(output->collision_ns) * 1e-3);
     }
     BenchResult r;
     r.trajectories = n;
@@ -84,6 +90,9 @@ std::vector<BenchResult> run_bench(const std::vector<std::size_t>& counts, std::
     r.generation_us = quantile(gen, 0.5);
     r.evaluation_us = quantile(eval, 0.5);
     r.feasible = output->feasible_count;
+    r.collision_us = quantile(col, 0.5);
+    r.obstacles = obstacles.size();
+    r.collision_checks = output->collision_checks;
     results.push_back(r);
   }
   return results;
@@ -91,12 +100,13 @@ std::vector<BenchResult> run_bench(const std::vector<std::size_t>& counts, std::
 
 std::string format_table(const std::vector<BenchResult>& results) {
   std::string out =
-      "trajectories  cycles  median_us     p99_us     max_us  us/traj  generation_us  evaluation_us  feasible\n";
+      "trajectories obstacles  cycles  median_us     p99_us     max_us  us/traj  generation_us  evaluation_us"
+      "  collision_us  checked  feasible\n";
   char line[256];
   for (const BenchResult& r : results) {
-    std::snprintf(line, sizeof line, "%12zu %7zu %10.2f %10.2f %10.2f %8.4f %14.2f %14.2f %9zu\n", r.trajectories,
-                  r.cycles, r.cycle_us_median, r.cycle_us_p99, r.cycle_us_max, r.us_per_traj, r.generation_us,
-                  r.evaluation_us, r.feasible);
+    std::snprintf(line, sizeof line, "%12zu %9zu %7zu %10.2f %10.2f %10.2f %8.4f %14.2f %14.2f %13.2f %8zu %9zu\n",
+                  r.trajectories, r.obstacles, r.cycles, r.cycle_us_median, r.cycle_us_p99, r.cycle_us_max, r.us_per_traj,
+                  r.generation_us, r.evaluation_us, r.collision_us, r.collision_checks, r.feasible);
     out += line;
   }
   return out;
@@ -108,7 +118,7 @@ std::string format_json(const std::vector<BenchResult>& results) {
     arr.push_back({{"trajectories", r.trajectories}, {"cycles", r.cycles}, {"cycle_us_median", r.cycle_us_median},
                    {"cycle_us_p99", r.cycle_us_p99}, {"cycle_us_max", r.cycle_us_max},
                    {"us_per_traj", r.us_per_traj}, {"generation_us", r.generation_us},
-                   {"evaluation_us", r.evaluation_us}});
+                   {"evaluation_us", r.evaluation_us}, {"collision_us", r.collision_us}, {"obstacles", r.obstacles}});
   return arr.dump(2) + "\n";
 }
 

@@ -19,15 +19,24 @@ struct BenchResult {
   double us_per_traj = 0.0;      ///< median cycle time / trajectories [us]
   double generation_us = 0.0;    ///< median generation time [us]
   double evaluation_us = 0.0;    ///< median evaluation time [us]
+  double collision_us = 0.0;     ///< median time in obstacle preparation and collision/road checks [us]
+  std::size_t obstacles = 0;     ///< obstacles per cycle
+  std::size_t collision_checks = 0;  ///< candidates collision-checked in the last cycle
   std::size_t feasible = 0;      ///< feasible candidates in the last cycle
 };
 
 /// Sampling counts (t, d, v) whose product is n, as close to a cube as the capacities
 /// allow; false if n cannot be factored within them.
 bool sampling_for(std::size_t n, SamplingConfig& sampling);
+/// What the benchmark scene contains besides the default road.
+struct BenchScene {
+  std::size_t obstacles = 0;  ///< obstacles spread along the road, with predictions
+  bool road = false;          ///< road boundary check on
+};
+
 /// Runs `cycles` cycles for each count in `counts` on the default scene.
 std::vector<BenchResult> run_bench(const std::vector<std::size_t>& counts, std::size_t cycles,
-                                   const PlannerConfig& base);
+                                   const PlannerConfig& base, const BenchScene& scene = {});
 /// The results as a printable table.
 std::string format_table(const std::vector<BenchResult>& results);
 /// The results as a JSON array with the documented keys.

@@ -65,6 +65,7 @@ CollisionResult check_collisions(const CandidateGeometry& g, const ObstacleSet& 
     const OrientedBox ego = swept_ego_box(g, i, spec);
     const double er = std::sqrt(ego.half_length * ego.half_length + ego.half_width * ego.half_width);
     for (std::size_t k = 0; k < obstacles.count; ++k) {
+      if (!obstacles.relevant[k]) continue;
       const SweptShape& o = obstacles.swept[k][i];
       const double dx = o.bx - ego.cx, dy = o.by - ego.cy, r = o.br + er;
       if (dx * dx + dy * dy > r * r) continue;  // broad phase: bounding circles apart

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "rtplan/capacity.hpp"
 #include "rtplan/obstacle_set.hpp"
 
 
@@ -27,20 +28,28 @@ double weighted_total(const CostTerms& t, const CostConfig& c) {
 
 double proximity_cost(const double* s, const double* d, std::size_t n, const ObstacleSet& obs, double ego_radius,
                       double prox_distance) {
-  if (n == 0 || prox_distance <= 0.0) return 0.0;
-  double sum = 0.0;
+  if (n == 0 || prox_distance <= 0.0 || obs.relevant_count == 0) return 0.0;
+  // Per-point sums over the obstacles (a loop without a reduction vectorises), then one
+  // sum over the points: a fixed order, so the result is the same on every target.
+  double acc[kMaxPoints];
+  for (std::size_t i = 0; i < n; ++i) acc[i] = 0.0;
+  bool any = false;
   for (std::size_t k = 0; k < obs.count; ++k) {
-    const double reach = prox_distance + obs.radius[k] + ego_radius;
-    if (s[n - 1] < obs.s_lo[k] - reach || s[0] > obs.s_hi[k] + reach) continue;  // never near
+    const double margin = prox_distance + obs.radius[k] + ego_radius;
+    if (!obs.relevant[k] || s[n - 1] < obs.s_lo[k] - margin || s[0] > obs.s_hi[k] + margin) continue;  // never near
     const double* __restrict os = obs.s[k];
     const double* __restrict od = obs.d[k];
-    const double margin = prox_distance + obs.radius[k] + ego_radius;
+    double* __restrict a = acc;
     for (std::size_t i = 0; i < n; ++i) {
       const double ds = s[i] - os[i], dd = d[i] - od[i];
       const double deficit = margin - std::sqrt(ds * ds + dd * dd);
-      sum += deficit > 0.0 ? deficit * deficit : 0.0;
+      a[i] += deficit > 0.0 ? deficit * deficit : 0.0;
     }
+    any = true;
   }
+  if (!any) return 0.0;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) sum += acc[i];
   return sum;
 }
 

@@ -5,6 +5,10 @@
 namespace rtplan {
 namespace {
 
+// Plain comparisons: std::fmin/fmax are library calls here, and inputs are never NaN.
+inline double lo(double a, double b) { return b < a ? b : a; }
+inline double hi(double a, double b) { return b > a ? b : a; }
+
 /// True if some edge normal of `a` separates a and b (projections do not overlap).
 bool has_separating_edge(const Point2* a, std::size_t n, const Point2* b, std::size_t m) {
   for (std::size_t i = 0; i < n; ++i) {
@@ -15,13 +19,13 @@ bool has_separating_edge(const Point2* a, std::size_t n, const Point2* b, std::s
     double a_lo = INFINITY, a_hi = -INFINITY, b_lo = INFINITY, b_hi = -INFINITY;
     for (std::size_t k = 0; k < n; ++k) {
       const double t = nx * a[k].x + ny * a[k].y;
-      a_lo = std::fmin(a_lo, t);
-      a_hi = std::fmax(a_hi, t);
+      a_lo = lo(a_lo, t);
+      a_hi = hi(a_hi, t);
     }
     for (std::size_t k = 0; k < m; ++k) {
       const double t = nx * b[k].x + ny * b[k].y;
-      b_lo = std::fmin(b_lo, t);
-      b_hi = std::fmax(b_hi, t);
+      b_lo = lo(b_lo, t);
+      b_hi = hi(b_hi, t);
     }
     if (a_hi < b_lo || b_hi < a_lo) return true;
   }
@@ -70,10 +74,10 @@ OrientedBox enclosing_box(const Point2* pts, std::size_t count, double ux, doubl
   for (std::size_t i = 0; i < count; ++i) {
     const double tu = pts[i].x * ux + pts[i].y * uy;
     const double tn = -pts[i].x * uy + pts[i].y * ux;
-    lo_u = std::fmin(lo_u, tu);
-    hi_u = std::fmax(hi_u, tu);
-    lo_n = std::fmin(lo_n, tn);
-    hi_n = std::fmax(hi_n, tn);
+    lo_u = lo(lo_u, tu);
+    hi_u = hi(hi_u, tu);
+    lo_n = lo(lo_n, tn);
+    hi_n = hi(hi_n, tn);
   }
   const double mu = 0.5 * (lo_u + hi_u), mn = 0.5 * (lo_n + hi_n);
   return {mu * ux - mn * uy, mu * uy + mn * ux, ux, uy, 0.5 * (hi_u - lo_u), 0.5 * (hi_n - lo_n)};
@@ -93,7 +97,7 @@ bool boxes_intersect(const OrientedBox& a, const OrientedBox& b) {
 double point_polygon_distance(Point2 p, const Point2* poly, std::size_t n) {
   if (n >= 3 && inside_convex(p, poly, n)) return 0.0;
   double best = INFINITY;
-  for (std::size_t i = 0; i < n; ++i) best = std::fmin(best, segment_point_distance(poly[i], poly[(i + 1) % n], p));
+  for (std::size_t i = 0; i < n; ++i) best = lo(best, segment_point_distance(poly[i], poly[(i + 1) % n], p));
   return best;
 }
 

@@ -109,20 +109,41 @@ SweptShape sweep(const Obstacle& o, const StepPose& a, const StepPose& b, double
 
 }  // namespace
 
-PlanStatus ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t n, double dt,
-                                const ReferencePath& path, ErrorDetail& detail) {
-  count = 0;
-  points = n;
+PlanStatus ObstacleSet::validate(std::span<const Obstacle> obstacles, ErrorDetail& detail) const {
   if (obstacles.size() > kMaxObstacles) {
     detail = {"more obstacles than kMaxObstacles", static_cast<std::int32_t>(obstacles.size())};
     return PlanStatus::Capacity;
   }
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
-    const Obstacle& o = obstacles[k];
-    const PlanStatus st = validate_obstacle(o, detail, static_cast<std::int32_t>(k));
+    const PlanStatus st = validate_obstacle(obstacles[k], detail, static_cast<std::int32_t>(k));
     if (st != PlanStatus::Ok) return st;
+  }
+  return PlanStatus::Ok;
+}
+
+void ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t n, double dt, const ReferencePath& path,
+                          Point2 ego, double reach) {
+  count = obstacles.size();
+  points = n;
+  relevant_count = 0;
+  for (std::size_t k = 0; k < obstacles.size(); ++k) {
+    const Obstacle& o = obstacles[k];
     radius[k] = shape_radius(o.shape);
     const double c0 = pm::cos(o.current.theta), s0 = pm::sin(o.current.theta);
+    // Reach test on the centres alone, before any shape work.
+    const double limit = reach + radius[k];
+    relevant[k] = false;
+    for (std::size_t i = 0; i < n && !relevant[k]; ++i) {
+      const StepPose p = pose_at(o, i, dt, c0, s0);
+      relevant[k] = (p.x - ego.x) * (p.x - ego.x) + (p.y - ego.y) * (p.y - ego.y) <= limit * limit;
+    }
+    s_lo[k] = INFINITY;
+    s_hi[k] = -INFINITY;
+    if (!relevant[k]) {
+      for (std::size_t i = 0; i < n; ++i) s[k][i] = d[k][i] = kFarAway;
+      continue;
+    }
+    ++relevant_count;
     StepPose prev = pose_at(o, 0, dt, c0, s0);
     s_lo[k] = INFINITY;
     s_hi[k] = -INFINITY;
@@ -132,7 +153,7 @@ PlanStatus ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t
       swept[k][i] = sweep(o, prev, cur, radius[k]);
       prev = cur;
       Projection pr;
-      const bool inside = path.project_near(cur.x, cur.y, s_hint, pr) == PlanStatus::Ok;
+      const bool inside = path.project_chord(cur.x, cur.y, s_hint, pr) == PlanStatus::Ok;
       s_hint = inside ? pr.s : -1.0;
       s[k][i] = inside ? pr.s : kFarAway;
       d[k][i] = inside ? pr.d : kFarAway;
@@ -142,8 +163,6 @@ PlanStatus ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t
       }
     }
   }
-  count = obstacles.size();
-  return PlanStatus::Ok;
 }
 
 }  // namespace rtplan

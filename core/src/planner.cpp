@@ -44,24 +44,26 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   // 2. The ego state in the Frenet frame.
   if (start_state(input.ego, out) != PlanStatus::Ok) return out.status;
   const std::uint64_t t0 = now();
-  // 3. The obstacles' swept shapes and Frenet positions, once for all candidates.
-  const PlanStatus obstacle_status =
-      obstacles_.prepare(input.obstacles, config_.horizon.steps + 1, config_.horizon.dt, path_, out.error);
+  // 3. Validate the obstacles.
+  const PlanStatus obstacle_status = obstacles_.validate(input.obstacles, out.error);
   if (obstacle_status != PlanStatus::Ok) {
     out.status = obstacle_status;
     return out.status;
   }
-  const std::uint64_t t_obstacles = now();
-  // 4. Samples and 5. the 1-D profiles, each computed once.
+  // 4. Samples and the 1-D profiles, each computed once.
   generate_profiles();
   const std::uint64_t t1 = now();
+  // 5. The obstacles within reach of some candidate: swept shapes and Frenet positions.
+  obstacles_.prepare(input.obstacles, config_.horizon.steps + 1, config_.horizon.dt, path_, {input.ego.x, input.ego.y},
+                     input.obstacles.empty() ? 0.0 : ego_reach());
+  const std::uint64_t t_obstacles = now();
   // 6. Combine, transform, check kinematics and cost every candidate.
   const double v_des = input.desired_speed >= 0.0 ? input.desired_speed : config_.cost.desired_speed;
   evaluate_candidates(v_des, out);
   // 7. Collision and road checks in cost order: the cheapest free candidate, 8. or brake.
   const std::uint64_t t_checks = now();
   const std::int32_t best = select_collision_free(out);
-  out.collision_ns = (now() - t_checks) + (t_obstacles - t0);
+  out.collision_ns = (now() - t_checks) + (t_obstacles - t1);
   if (best >= 0) {
     const Candidate& c = candidates_[static_cast<std::size_t>(best)];
     write_trajectory(path_, lon_, c.lon, lat_, c.lat, config_.horizon.dt, out.trajectory);
@@ -75,8 +77,8 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   // for the heading at a near standstill).
   set_measured_start(input.ego, out.trajectory[0]);
   const std::uint64_t t2 = now();
-  out.generation_ns = t1 - t_obstacles;
-  out.evaluation_ns = (t2 - t1) + (t_obstacles - t0);
+  out.generation_ns = t1 - t0;
+  out.evaluation_ns = t2 - t1;
   return out.status;
 }
 
@@ -118,6 +120,28 @@ void Planner::generate_profiles() {
   make_samples(config_.sampling, start_.d, start_.s_dot, config_.vehicle.v_max, samples_);
   lon_.build(start_, samples_, path_, n, config_.horizon.dt);
   lat_.build(start_, samples_, n, config_.horizon.dt);
+}
+
+double Planner::ego_reach() const {
+  // The Cartesian path length of any candidate (and of the fallback, which stays within
+  // the longest profile) bounds how far the ego gets from its start: v = s_dot h with
+  // h <= q + |d'|, so length <= (1 + kappa_r,max D) (s_N - s_0) + sum |d_i - d_{i-1}|.
+  double ds_max = 0.0;
+  for (std::size_t p = 0; p < lon_.count; ++p) ds_max = std::fmax(ds_max, lon_.s[p][lon_.points - 1] - lon_.s[p][0]);
+  double d_max = std::fabs(start_.d), lateral = 0.0;
+  for (std::size_t q = 0; q < lat_.count; ++q) {
+    double travel = 0.0;
+    for (std::size_t i = 1; i < lat_.points; ++i) {
+      travel += std::fabs(lat_.d[q][i] - lat_.d[q][i - 1]);
+      d_max = std::fmax(d_max, std::fabs(lat_.d[q][i]));
+    }
+    lateral = std::fmax(lateral, travel);
+  }
+  // The fallback settles within its own lateral profile: at most the start's lateral
+  // speed for settle_time, counted generously.
+  lateral += std::fabs(start_.d_dot) * config_.fallback.settle_time + std::fabs(start_.d_ddot) * config_.fallback.settle_time;
+  const double ego_radius = std::sqrt(footprint_.half_length * footprint_.half_length + footprint_.half_width * footprint_.half_width);
+  return (1.0 + config_.reference.kappa_max * d_max) * ds_max + lateral + ego_radius + config_.cost.prox_distance + 1.0;
 }
 
 void Planner::evaluate_candidates(double v_des, PlannerOutput& out) {

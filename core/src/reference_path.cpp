@@ -55,8 +55,12 @@ PlanStatus ReferencePath::init(std::span<const Point2> points, const ReferenceCo
   // 6. Curvature bound.  7. Clearance: a unique projection inside the tube |d| < width.
   st = check_curvature(config.kappa_max, detail);
   if (st == PlanStatus::Ok) st = check_clearance(detail);
-  if (st != PlanStatus::Ok) count_ = 0;
-  return st;
+  if (st != PlanStatus::Ok) {
+    count_ = 0;
+    return st;
+  }
+  build_grid();
+  return PlanStatus::Ok;
 }
 
 PlanStatus ReferencePath::copy_distinct(std::span<const Point2> points, double min_dist,
@@ -268,17 +272,68 @@ RefPoint ReferencePath::eval_at(double s, bool position) const {
 RefPoint ReferencePath::eval(double s) const { return eval_at(s, true); }
 
 
-PlanStatus ReferencePath::project(double x, double y, Projection& out) const {
-  if (count_ < 2) return PlanStatus::NotInitialized;
+void ReferencePath::build_grid() {
+  double x0 = x_[0], x1 = x_[0], y0 = y_[0], y1 = y_[0];
+  for (std::size_t k = 1; k < count_; ++k) {
+    x0 = x_[k] < x0 ? x_[k] : x0;
+    x1 = x_[k] > x1 ? x_[k] : x1;
+    y0 = y_[k] < y0 ? y_[k] : y0;
+    y1 = y_[k] > y1 ? y_[k] : y1;
+  }
+  // Cells at least as large as the search radius, and few enough for the capacity.
+  cell_ = width_ + ds_;
+  while ((std::floor((x1 - x0) / cell_) + 1.0) * (std::floor((y1 - y0) / cell_) + 1.0) >
+         static_cast<double>(kMaxGridCells))
+    cell_ *= 1.5;
+  grid_x0_ = x0;
+  grid_y0_ = y0;
+  grid_nx_ = static_cast<std::size_t>(std::floor((x1 - x0) / cell_)) + 1;
+  grid_ny_ = static_cast<std::size_t>(std::floor((y1 - y0) / cell_)) + 1;
+  const std::size_t cells = grid_nx_ * grid_ny_;
+  // Counting sort of the samples by cell.
+  for (std::size_t c = 0; c <= cells; ++c) cell_start_[c] = 0;
+  auto cell_of = [&](std::size_t k) {
+    return static_cast<std::size_t>((y_[k] - y0) / cell_) * grid_nx_ + static_cast<std::size_t>((x_[k] - x0) / cell_);
+  };
+  for (std::size_t k = 0; k < count_; ++k) ++cell_start_[cell_of(k) + 1];
+  for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  std::uint32_t fill[kMaxGridCells];
+  for (std::size_t c = 0; c < cells; ++c) fill[c] = cell_start_[c];
+  for (std::size_t k = 0; k < count_; ++k) cell_samples_[fill[cell_of(k)]++] = static_cast<std::uint16_t>(k);
+}
+
+std::size_t ReferencePath::nearest_sample(double x, double y, bool& found) const {
+  // A point within projection_width of the path is within width + ds / 2 of a sample,
+  // so the 3 x 3 cells around it (cell >= width + ds) hold its nearest sample.
+  found = false;
   std::size_t best = 0;
   double best_d2 = INFINITY;
-  for (std::size_t k = 0; k < count_; ++k) {
-    const double d2 = (x - x_[k]) * (x - x_[k]) + (y - y_[k]) * (y - y_[k]);
-    if (d2 < best_d2) {
-      best_d2 = d2;
-      best = k;
+  const double fx = std::floor((x - grid_x0_) / cell_), fy = std::floor((y - grid_y0_) / cell_);
+  for (double cy = fy - 1.0; cy <= fy + 1.0; cy += 1.0) {
+    if (cy < 0.0 || cy >= static_cast<double>(grid_ny_)) continue;
+    for (double cx = fx - 1.0; cx <= fx + 1.0; cx += 1.0) {
+      if (cx < 0.0 || cx >= static_cast<double>(grid_nx_)) continue;
+      const std::size_t c = static_cast<std::size_t>(cy) * grid_nx_ + static_cast<std::size_t>(cx);
+      for (std::uint32_t j = cell_start_[c]; j < cell_start_[c + 1]; ++j) {
+        const std::size_t k = cell_samples_[j];
+        const double d2 = (x - x_[k]) * (x - x_[k]) + (y - y_[k]) * (y - y_[k]);
+        if (d2 < best_d2 || (d2 == best_d2 && k < best)) {
+          best_d2 = d2;
+          best = k;
+          found = true;
+        }
+      }
     }
   }
+  return best;
+}
+
+PlanStatus ReferencePath::project(double x, double y, Projection& out) const {
+  if (count_ < 2) return PlanStatus::NotInitialized;
+  if (!std::isfinite(x) || !std::isfinite(y)) return PlanStatus::OutsideProjectionDomain;
+  bool found = false;
+  const std::size_t best = nearest_sample(x, y, found);
+  if (!found) return PlanStatus::OutsideProjectionDomain;  // farther than width from every sample
   return newton_project(x, y, static_cast<double>(best) * ds_, out);
 }
 
@@ -300,6 +355,35 @@ PlanStatus ReferencePath::newton_project(double x, double y, double s, Projectio
   const double d = -(x - r.x) * r.sin_theta + (y - r.y) * r.cos_theta;
   if (!(s >= 0.0 && s <= length_ && std::fabs(d) <= width_)) return PlanStatus::OutsideProjectionDomain;
   out = {s, d, r};
+  return PlanStatus::Ok;
+}
+
+PlanStatus ReferencePath::project_chord(double x, double y, double s_hint, Projection& out) const {
+  if (count_ < 2 || !std::isfinite(x) || !std::isfinite(y)) return PlanStatus::OutsideProjectionDomain;
+  std::size_t k = 0;
+  if (s_hint >= 0.0 && s_hint <= length_) {
+    k = static_cast<std::size_t>(s_hint * inv_ds_);
+    if (k > count_ - 1) k = count_ - 1;
+  } else {
+    bool found = false;
+    k = nearest_sample(x, y, found);
+    if (!found) return PlanStatus::OutsideProjectionDomain;
+  }
+  auto dist2 = [&](std::size_t j) { return (x - x_[j]) * (x - x_[j]) + (y - y_[j]) * (y - y_[j]); };
+  // Walk downhill to the nearest sample (a few steps from a warm start).
+  while (k + 1 < count_ && dist2(k + 1) < dist2(k)) ++k;
+  while (k > 0 && dist2(k - 1) < dist2(k)) --k;
+  // Project on the better of the two chords at sample k.
+  const std::size_t a = (k + 1 < count_ && (k == 0 || dist2(k + 1) < dist2(k - 1))) ? k : k - 1;
+  const double ex = x_[a + 1] - x_[a], ey = y_[a + 1] - y_[a];
+  const double len = std::sqrt(ex * ex + ey * ey);
+  double t = ((x - x_[a]) * ex + (y - y_[a]) * ey) / (len * len);
+  t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+  const double s = (static_cast<double>(a) + t) * ds_;
+  const double d = ((y - y_[a]) * ex - (x - x_[a]) * ey) / len;
+  if (!(std::fabs(d) <= width_)) return PlanStatus::OutsideProjectionDomain;
+  out.s = s;
+  out.d = d;
   return PlanStatus::Ok;
 }
 

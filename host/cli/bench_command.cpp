@@ -18,6 +18,8 @@ struct BenchOptions {
   std::size_t cycles = 500;
   std::string json;
   std::string config;
+  std::size_t obstacles = 0;
+  bool road = false;
 };
 
 int run_bench_command(const BenchOptions& opt) {
@@ -30,7 +32,7 @@ int run_bench_command(const BenchOptions& opt) {
   }
   std::vector<bench::BenchResult> results;
   try {
-    results = bench::run_bench(opt.trajectories, opt.cycles, config);
+    results = bench::run_bench(opt.trajectories, opt.cycles, config, {opt.obstacles, opt.road || opt.obstacles > 0});
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "rtplan bench: %s\n", e.what());
     return kExitBadInput;
@@ -57,6 +59,9 @@ void add_bench_command(CLI::App& app, std::function<int()>& run) {
       ->capture_default_str();
   cmd->add_option("--cycles", opt->cycles, "cycles per candidate count")->capture_default_str()->check(CLI::Range(1, 10000000));
   cmd->add_option("--json", opt->json, "also write the results as JSON to this file");
+  cmd->add_option("--obstacles", opt->obstacles, "obstacles with predictions spread along the road (enables --road)")
+      ->check(CLI::Range(0, 64));
+  cmd->add_flag("--road", opt->road, "check the footprint against the road boundaries");
   cmd->add_option("--config", opt->config, "YAML configuration (sampling counts are set per candidate count)");
   cmd->callback([opt, &run] { run = [opt] { return run_bench_command(*opt); }; });
 }

@@ -27,14 +27,20 @@ int run_plan(const PlanOptions& opt) {
     std::fprintf(stderr, "rtplan plan: %s\n", e.what());
     return kExitBadInput;
   }
+  // Check every candidate for collisions, so the figure shows each one's verdict; the
+  // selection is the same as with lazy checks (the cheapest collision-free candidate).
+  config.collision.check_all = 1;
   auto planner = std::make_unique<Planner>();
-  if (planner->init(config, default_reference_path()) != PlanStatus::Ok) {
+  if (planner->init(config, default_reference_path(), default_left_boundary(), default_right_boundary()) !=
+      PlanStatus::Ok) {
     std::fprintf(stderr, "rtplan plan: init failed: %s (index %d)\n", planner->last_error().what,
                  planner->last_error().index);
     return kExitPlanError;
   }
   auto out = std::make_unique<PlannerOutput>();
-  const PlanStatus st = planner->plan(default_planner_input(), *out);
+  PlannerInput input = default_planner_input();
+  input.obstacles = default_obstacles(config.horizon.steps, config.horizon.dt);
+  const PlanStatus st = planner->plan(input, *out);
   if (!is_outcome(st)) {
     std::fprintf(stderr, "rtplan plan: %s: %s\n", to_string(st), out->error.what);
     return kExitPlanError;
@@ -44,7 +50,8 @@ int run_plan(const PlanOptions& opt) {
     write_file_atomic(opt.out + "/trajectory.csv", trajectory_csv(out->trajectory));
     write_file_atomic(opt.out + "/candidates.json", candidates_json(*out).dump(2) + "\n");
     write_file_atomic(opt.out + "/candidates_sd.svg", candidates_sd_svg(*planner, *out));
-    write_file_atomic(opt.out + "/candidates_xy.svg", candidates_xy_svg(*planner, *out));
+    write_file_atomic(opt.out + "/candidates_xy.svg", candidates_xy_svg(*planner, *out, input.obstacles,
+                                                                          default_left_boundary(), default_right_boundary()));
   } catch (const OutputError& e) {
     std::fprintf(stderr, "rtplan plan: %s\n", e.what());
     return kExitOutput;

@@ -8,8 +8,72 @@
 namespace rtplan::host {
 namespace {
 
+/// The world polygon of obstacle `o` at pose p.
+void obstacle_outline(const Obstacle& o, const Pose& p, std::vector<double>& x, std::vector<double>& y) {
+  const double c = std::cos(p.theta), s = std::sin(p.theta);
+  auto add = [&](double lx, double ly) {
+    x.push_back(p.x + c * lx - s * ly);
+    y.push_back(p.y + s * lx + c * ly);
+  };
+  if (o.shape.type == ShapeType::Rectangle) {
+    const double l = 0.5 * o.shape.length, w = 0.5 * o.shape.width;
+    add(l, w), add(-l, w), add(-l, -w), add(l, -w);
+  } else if (o.shape.type == ShapeType::Circle) {
+    for (int k = 0; k < 16; ++k) add(o.shape.radius * std::cos(k * M_PI / 8), o.shape.radius * std::sin(k * M_PI / 8));
+  } else {
+    for (const Point2& v : o.shape.vertices) add(v.x, v.y);
+  }
+}
+
+/// The region of the figure: the candidates' bounding box with a margin [m].
+struct Region {
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  void add(double x, double y) {
+    x0 = std::min(x0, x); x1 = std::max(x1, x); y0 = std::min(y0, y); y1 = std::max(y1, y);
+  }
+  [[nodiscard]] bool contains(double x, double y, double margin) const {
+    return x >= x0 - margin && x <= x1 + margin && y >= y0 - margin && y <= y1 + margin;
+  }
+};
+
+/// Obstacles and road boundaries near the candidates (Cartesian figure only).
+void draw_scene(SvgPlot& plot, const Region& region, std::span<const Obstacle> obstacles,
+                std::span<const Point2> left, std::span<const Point2> right, double s_count) {
+  for (std::span<const Point2> b : {left, right}) {
+    SvgLine l;
+    for (const Point2& p : b) {
+      if (!region.contains(p.x, p.y, 8.0)) continue;
+      l.x.push_back(p.x);
+      l.y.push_back(p.y);
+    }
+    l.color = "#555";
+    l.width = 1.5;
+    if (!b.empty()) plot.add_line(l);
+  }
+  for (const Obstacle& o : obstacles) {
+    std::vector<double> x, y;
+    const Pose now = o.prediction.empty() ? o.current : o.prediction[0];
+    if (!region.contains(now.x, now.y, 15.0)) continue;
+    obstacle_outline(o, now, x, y);
+    plot.add_polygon(x, y, "#6a7fa8", "#203050");
+    x.clear();
+    y.clear();
+    Pose end = now;
+    if (!o.prediction.empty()) {
+      end = o.prediction.back();
+    } else {
+      end.x += o.speed * s_count * std::cos(now.theta);
+      end.y += o.speed * s_count * std::sin(now.theta);
+    }
+    obstacle_outline(o, end, x, y);
+    plot.add_polygon(x, y, "none", "#6a7fa8");
+  }
+}
+
 /// Builds the figure; `cartesian` selects (x, y) over (s, d).
-std::string render(const Planner& planner, const PlannerOutput& out, bool cartesian) {
+std::string render(const Planner& planner, const PlannerOutput& out, bool cartesian,
+                   std::span<const Obstacle> obstacles = {}, std::span<const Point2> left = {},
+                   std::span<const Point2> right = {}) {
   SvgPlot plot(cartesian ? "Candidates (Cartesian)" : "Candidates (curvilinear)",
                cartesian ? "x [m]" : "s [m]", cartesian ? "y [m]" : "d [m]", cartesian);
   double lo = INFINITY, hi = -INFINITY;
@@ -62,6 +126,17 @@ std::string render(const Planner& planner, const PlannerOutput& out, bool cartes
       l.color = pass == 0 ? "#b0b0b0" : green_to_red(u);
       plot.add_line(l);
     }
+  if (cartesian) {
+    Region region;
+    for (std::size_t i = 0; i < out.candidates.size(); ++i) {
+      Trajectory t;
+      planner.candidate_trajectory(i, t);
+      for (const TrajectoryPoint& p : t) region.add(p.x, p.y);
+    }
+    for (const TrajectoryPoint& p : out.trajectory) region.add(p.x, p.y);
+    const double horizon = planner.config().horizon.dt * planner.config().horizon.steps;
+    draw_scene(plot, region, obstacles, left, right, horizon);
+  }
   SvgLine best = line_of(out.trajectory);
   best.width = 3.0;
   plot.add_line(best);
@@ -70,6 +145,8 @@ std::string render(const Planner& planner, const PlannerOutput& out, bool cartes
   plot.add_legend("feasible, high cost", green_to_red(1), 1);
   plot.add_legend(out.status == PlanStatus::Ok ? "optimum" : "fallback", "#000", 3);
   if (cartesian) plot.add_legend("reference path", "#4060c0", 1);
+  if (cartesian && (!left.empty() || !right.empty())) plot.add_legend("road boundary", "#555", 1.5);
+  if (cartesian && !obstacles.empty()) plot.add_legend("obstacle (now / end)", "#6a7fa8", 4);
   return plot.render();
 }
 
@@ -79,8 +156,9 @@ std::string candidates_sd_svg(const Planner& planner, const PlannerOutput& outpu
   return render(planner, output, false);
 }
 
-std::string candidates_xy_svg(const Planner& planner, const PlannerOutput& output) {
-  return render(planner, output, true);
+std::string candidates_xy_svg(const Planner& planner, const PlannerOutput& output, std::span<const Obstacle> obstacles,
+                              std::span<const Point2> left, std::span<const Point2> right) {
+  return render(planner, output, true, obstacles, left, right);
 }
 
 }  // namespace rtplan::host

@@ -41,6 +41,16 @@ SvgPlot::SvgPlot(std::string title, std::string x_label, std::string y_label, bo
 
 void SvgPlot::add_line(SvgLine line) { lines_.push_back(std::move(line)); }
 
+void SvgPlot::add_polygon(std::vector<double> x, std::vector<double> y, const std::string& fill,
+                          const std::string& stroke) {
+  SvgLine l;
+  l.x = std::move(x);
+  l.y = std::move(y);
+  l.fill = fill;
+  l.color = stroke;
+  lines_.push_back(std::move(l));
+}
+
 void SvgPlot::add_legend(const std::string& label, const std::string& color, double width) {
   SvgLine l;
   l.color = color;
@@ -94,8 +104,8 @@ std::string SvgPlot::render() const {
   o += "<defs><clipPath id=\"plot\"><rect x=\"" + num(kLeft) + "\" y=\"" + num(kTop) + "\" width=\"" + num(pw) +
        "\" height=\"" + num(ph) + "\"/></clipPath></defs>\n<g clip-path=\"url(#plot)\" fill=\"none\">\n";
   for (const SvgLine& l : lines_) {
-    o += "<polyline stroke=\"" + l.color + "\" stroke-width=\"" + num(l.width) + "\"" +
-         (l.dashed ? " stroke-dasharray=\"6 4\"" : "") + " points=\"";
+    o += std::string(l.fill.empty() ? "<polyline" : "<polygon fill=\"" + l.fill + "\"") + " stroke=\"" + l.color +
+         "\" stroke-width=\"" + num(l.width) + "\"" + (l.dashed ? " stroke-dasharray=\"6 4\"" : "") + " points=\"";
     for (std::size_t i = 0; i < l.x.size(); ++i)
       if (std::isfinite(l.x[i]) && std::isfinite(l.y[i])) o += num(px(l.x[i])) + "," + num(py(l.y[i])) + " ";
     o += "\"/>\n";

@@ -13,6 +13,7 @@ struct SvgLine {
   std::string color = "#000";  ///< CSS colour
   double width = 1.0;          ///< stroke width [px]
   bool dashed = false;
+  std::string fill;            ///< non-empty: a closed, filled polygon in this colour
 };
 
 /// A plot with axes, lines and a legend, rendered to an SVG document.
@@ -20,6 +21,8 @@ class SvgPlot {
 public:
   SvgPlot(std::string title, std::string x_label, std::string y_label, bool equal_axes);
   void add_line(SvgLine line);
+  /// Adds a closed polygon filled with `fill` and outlined in `stroke`.
+  void add_polygon(std::vector<double> x, std::vector<double> y, const std::string& fill, const std::string& stroke);
   /// Adds a legend entry drawn as a short line in `color`.
   void add_legend(const std::string& label, const std::string& color, double width);
   /// The complete SVG document.

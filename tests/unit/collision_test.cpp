@@ -5,6 +5,7 @@
 #include <boost/geometry/geometries/polygon.hpp>
 #include <cmath>
 #include <memory>
+#include <cstring>
 #include <random>
 
 #include "rtplan/collision_checker.hpp"
@@ -23,6 +24,14 @@ std::unique_ptr<ReferencePath> straight_reference(double length) {
 }
 
 /// A straight constant-speed ego geometry along y = 0.
+/// Validates and prepares obstacles with every one in reach.
+PlanStatus prepare_all(ObstacleSet& set, std::span<const Obstacle> obs, std::size_t n, double dt, const ReferencePath& path,
+                       ErrorDetail& e) {
+  const PlanStatus st = set.validate(obs, e);
+  if (st == PlanStatus::Ok) set.prepare(obs, n, dt, path, {0.0, 0.0}, 1e9);
+  return st;
+}
+
 CandidateGeometry straight_geometry(double speed, std::size_t n, double dt) {
   CandidateGeometry g;
   g.points = n;
@@ -55,7 +64,7 @@ TEST(Collision, ThinObstacleCrossingBetweenTwoSamplesIsDetected) {
   }
   ObstacleSet set{};
   ErrorDetail e;
-  ASSERT_EQ(set.prepare(std::span<const Obstacle>(&o, 1), n, dt, *path, e), PlanStatus::Ok);
+  ASSERT_EQ(prepare_all(set, std::span<const Obstacle>(&o, 1), n, dt, *path, e), PlanStatus::Ok);
   const FootprintSpec spec{4.508 / 2, 1.610 / 2, 0.04, 0.1};
   // Control: no sample-time overlap, so only the swept check can see it.
   for (std::size_t i = 0; i < n; ++i) {
@@ -83,9 +92,9 @@ TEST(Collision, SeparatedObstacleIsFreeAndStaticObstacleIsHit) {
   ErrorDetail e;
   const FootprintSpec spec{4.508 / 2, 1.610 / 2, 0.04, 0.1};
   Road no_road;
-  ASSERT_EQ(set.prepare(std::span<const Obstacle>(both, 1), 31, 0.1, *path, e), PlanStatus::Ok);
+  ASSERT_EQ(prepare_all(set, std::span<const Obstacle>(both, 1), 31, 0.1, *path, e), PlanStatus::Ok);
   EXPECT_EQ(check_collisions(ego, set, no_road, *path, spec).reason, RejectReason::None);
-  ASSERT_EQ(set.prepare(std::span<const Obstacle>(both, 2), 31, 0.1, *path, e), PlanStatus::Ok);
+  ASSERT_EQ(prepare_all(set, std::span<const Obstacle>(both, 2), 31, 0.1, *path, e), PlanStatus::Ok);
   const CollisionResult r = check_collisions(ego, set, no_road, *path, spec);
   EXPECT_EQ(r.reason, RejectReason::Collision);
   EXPECT_EQ(r.obstacle, 1);
@@ -101,15 +110,15 @@ TEST(Collision, InvalidObstaclesAreRejectedWithTheirIndex) {
   o[1].shape.type = ShapeType::Polygon;
   o[1].shape.vertices.push_back({0, 0});
   o[1].shape.vertices.push_back({1, 0});
-  EXPECT_EQ(set.prepare(std::span<const Obstacle>(o, 2), 31, 0.1, *path, e), PlanStatus::InvalidInput);
+  EXPECT_EQ(prepare_all(set, std::span<const Obstacle>(o, 2), 31, 0.1, *path, e), PlanStatus::InvalidInput);
   EXPECT_EQ(e.index, 1);
   o[1].shape.vertices.push_back({0, 1});
-  EXPECT_EQ(set.prepare(std::span<const Obstacle>(o, 2), 31, 0.1, *path, e), PlanStatus::Ok);
+  EXPECT_EQ(prepare_all(set, std::span<const Obstacle>(o, 2), 31, 0.1, *path, e), PlanStatus::Ok);
   o[1].shape.vertices.clear();
   for (Point2 v : {Point2{0, 0}, Point2{2, 0}, Point2{1, 0.2}, Point2{1, 2}}) o[1].shape.vertices.push_back(v);  // concave
-  EXPECT_EQ(set.prepare(std::span<const Obstacle>(o, 2), 31, 0.1, *path, e), PlanStatus::InvalidInput);
+  EXPECT_EQ(prepare_all(set, std::span<const Obstacle>(o, 2), 31, 0.1, *path, e), PlanStatus::InvalidInput);
   o[0].current.x = NAN;
-  EXPECT_EQ(set.prepare(std::span<const Obstacle>(o, 1), 31, 0.1, *path, e), PlanStatus::InvalidInput);
+  EXPECT_EQ(prepare_all(set, std::span<const Obstacle>(o, 1), 31, 0.1, *path, e), PlanStatus::InvalidInput);
   EXPECT_EQ(e.index, 0);
 }
 
@@ -285,6 +294,32 @@ TEST(CollisionPlanner, TooManyObstaclesIsCapacity) {
   in.ego = {20.0, 0.0, 0.0, 12.0, 0.0, 0.0};
   in.obstacles = many;
   EXPECT_EQ(planner->plan(in, *out), PlanStatus::Capacity);
+}
+
+}  // namespace
+}  // namespace rtplan
+
+namespace rtplan {
+namespace {
+
+TEST(CollisionPlanner, ObstaclesOutOfReachAreSkippedWithoutChangingTheResult) {
+  auto planner = std::make_unique<Planner>();
+  auto out = std::make_unique<PlannerOutput>();
+  auto out2 = std::make_unique<PlannerOutput>();
+  ASSERT_EQ(planner->init(PlannerConfig{}, test::straight_path(400.0)), PlanStatus::Ok);
+  Obstacle near_car, far_car;
+  near_car.current = {45.0, 0.5, 0.0};
+  far_car.current = {380.0, 0.0, 0.0};  // 360 m ahead: no 3 s candidate gets there
+  const Obstacle both[2] = {near_car, far_car};
+  PlannerInput in;
+  in.ego = {20.0, 0.0, 0.0, 12.0, 0.0, 0.0};
+  in.obstacles = std::span<const Obstacle>(both, 2);
+  ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+  const Trajectory with_far = out->trajectory;
+  in.obstacles = std::span<const Obstacle>(both, 1);
+  ASSERT_EQ(planner->plan(in, *out2), PlanStatus::Ok);
+  EXPECT_EQ(std::memcmp(with_far.data(), out2->trajectory.data(), with_far.size() * sizeof(TrajectoryPoint)), 0);
+  EXPECT_EQ(out->cost.total, out2->cost.total);
 }
 
 }  // namespace

@@ -38,6 +38,10 @@
 #define RTPLAN_MAX_POLYGON_VERTICES 8
 #endif
 
+#ifndef RTPLAN_MAX_GRID_CELLS
+#define RTPLAN_MAX_GRID_CELLS 4096
+#endif
+
 namespace rtplan {
 
 /// Most raw reference-path points accepted by `init`.
@@ -60,6 +64,8 @@ inline constexpr std::size_t kMaxLonProfiles = RTPLAN_MAX_LON_PROFILES;
 inline constexpr std::size_t kMaxLatProfiles = RTPLAN_MAX_LAT_PROFILES;
 /// Most candidate trajectories per cycle.
 inline constexpr std::size_t kMaxCandidates = RTPLAN_MAX_CANDIDATES;
+/// Cells of the reference path's lookup grid (projection without a full scan).
+inline constexpr std::size_t kMaxGridCells = RTPLAN_MAX_GRID_CELLS;
 /// Most obstacles per cycle.
 inline constexpr std::size_t kMaxObstacles = RTPLAN_MAX_OBSTACLES;
 /// Most vertices of a convex obstacle polygon.

@@ -38,11 +38,16 @@ struct ObstacleSet {
   double radius[kMaxObstacles];                 ///< bounding radius of the shape [m]
   double s_lo[kMaxObstacles];                   ///< smallest s over the horizon [m]
   double s_hi[kMaxObstacles];                   ///< largest s over the horizon [m]
+  bool relevant[kMaxObstacles];                 ///< false: out of every candidate's reach, skipped
+  std::size_t relevant_count = 0;               ///< obstacles prepared
 
-  /// Validates and prepares `obstacles` for `points` steps of dt; InvalidInput or Capacity
-  /// with `detail` naming the obstacle index on bad input.
-  PlanStatus prepare(std::span<const Obstacle> obstacles, std::size_t points, double dt,
-                     const ReferencePath& path, ErrorDetail& detail);
+  /// Validates `obstacles` (InvalidInput or Capacity with `detail` naming the index).
+  PlanStatus validate(std::span<const Obstacle> obstacles, ErrorDetail& detail) const;
+  /// Prepares the validated `obstacles` for `points` steps of dt. An obstacle that stays
+  /// farther than `reach` [m] (plus its radius) from `ego` at every step cannot meet any
+  /// candidate nor add proximity cost, and is skipped.
+  void prepare(std::span<const Obstacle> obstacles, std::size_t points, double dt, const ReferencePath& path,
+               Point2 ego, double reach);
 };
 
 }  // namespace rtplan

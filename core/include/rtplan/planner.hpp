@@ -53,6 +53,7 @@ private:
   PlanStatus validate_input(const PlannerInput& in, PlannerOutput& out);
   PlanStatus start_state(const EgoState& ego, PlannerOutput& out);
   void generate_profiles();
+  [[nodiscard]] double ego_reach() const;
   void evaluate_candidates(double v_des, PlannerOutput& out);
   std::int32_t cheapest_unchecked() const;
   std::int32_t select_collision_free(PlannerOutput& out);

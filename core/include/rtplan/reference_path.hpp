@@ -7,6 +7,7 @@
 /// series of a rotation bounded by kappa_max ds <= 0.2). Beyond the ends the path
 /// continues straight. Built once in `init`; `eval` and `project` only compute.
 #include <cstddef>
+#include <cstdint>
 #include <span>
 
 #include "rtplan/capacity.hpp"
@@ -75,6 +76,9 @@ public:
   /// As `project`, starting Newton from s_hint [m] when s_hint >= 0 (a warm start for a
   /// point that moved a little); falls back to the full search when that fails.
   PlanStatus project_near(double x, double y, double s_hint, Projection& out) const;
+  /// Approximate (s, d) on the chord polyline of the samples (error <= kappa ds^2 / 8),
+  /// warm-started at s_hint when >= 0: for cost terms, not for checks. `out.ref` is unset.
+  PlanStatus project_chord(double x, double y, double s_hint, Projection& out) const;
 
   [[nodiscard]] double length() const { return length_; }          ///< S [m]
   [[nodiscard]] double ds() const { return ds_; }                  ///< sample step [m]
@@ -93,6 +97,8 @@ private:
   void integrate_clothoids();
   PlanStatus check_curvature(double kappa_max, ErrorDetail& detail) const;
   PlanStatus check_clearance(ErrorDetail& detail) const;
+  void build_grid();
+  [[nodiscard]] std::size_t nearest_sample(double x, double y, bool& found) const;
   [[nodiscard]] RefPoint eval_segment(std::size_t k, double u, bool position) const;
   [[nodiscard]] RefPoint eval_at(double s, bool position) const;  // out of line, complete
   PlanStatus newton_project(double x, double y, double s, Projection& out) const;
@@ -110,6 +116,12 @@ private:
   double kappa_[kMaxReferenceSamples] = {};   // node curvature
   double dkappa_[kMaxReferenceSamples] = {};  // slope of kappa on segment k
   std::size_t count_ = 0;
+  // Uniform grid over the samples (cell >= projection_width + ds): a projection looks at
+  // the 3 x 3 cells around the point only. cell_start_ has one extra entry.
+  std::uint32_t cell_start_[kMaxGridCells + 1] = {};
+  std::uint16_t cell_samples_[kMaxReferenceSamples] = {};
+  double grid_x0_ = 0.0, grid_y0_ = 0.0, cell_ = 1.0;
+  std::size_t grid_nx_ = 1, grid_ny_ = 1;
   double ds_ = 0.0;
   double inv_ds_ = 0.0;
   double length_ = 0.0;
