@@ -58,7 +58,7 @@ void footprint_corners(const CandidateGeometry& g, std::size_t i, const Footprin
   box_corners({g.x[i], g.y[i], g.hx[i], g.hy[i], spec.half_length, spec.half_width}, out);
 }
 
-CollisionResult check_collisions(const CandidateGeometry& g, const ObstacleSet& obstacles, const Road& road,
+CollisionResult check_collisions(const CandidateGeometry& g, ObstacleSet& obstacles, const Road& road,
                                  const ReferencePath& path, const FootprintSpec& spec) {
   CollisionResult res;
   for (std::size_t i = 0; i < g.points; ++i) {
@@ -66,11 +66,11 @@ CollisionResult check_collisions(const CandidateGeometry& g, const ObstacleSet& 
     const double er = std::sqrt(ego.half_length * ego.half_length + ego.half_width * ego.half_width);
     for (std::size_t k = 0; k < obstacles.count; ++k) {
       if (!obstacles.relevant[k]) continue;
-      const SweptShape& o = obstacles.swept[k][i];
-      const double dx = o.bx - ego.cx, dy = o.by - ego.cy, r = o.br + er;
+      const SweptShape& circle = obstacles.swept[k][i];
+      const double dx = circle.bx - ego.cx, dy = circle.by - ego.cy, r = circle.br + er;
       if (dx * dx + dy * dy > r * r) continue;  // broad phase: bounding circles apart
       ++res.narrow_tests;
-      if (shapes_meet(ego, o)) {
+      if (shapes_meet(ego, obstacles.swept_shape(k, i))) {
         res.reason = RejectReason::Collision;
         res.step = static_cast<std::uint8_t>(i);
         res.obstacle = static_cast<std::int32_t>(k);

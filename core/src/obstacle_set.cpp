@@ -123,19 +123,34 @@ PlanStatus ObstacleSet::validate(std::span<const Obstacle> obstacles, ErrorDetai
 
 void ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t n, double dt, const ReferencePath& path,
                           Point2 ego, double reach) {
+  input_ = obstacles;
+  dt_ = dt;
   count = obstacles.size();
   points = n;
   relevant_count = 0;
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
     const Obstacle& o = obstacles[k];
     radius[k] = shape_radius(o.shape);
-    const double c0 = pm::cos(o.current.theta), s0 = pm::sin(o.current.theta);
-    // Reach test on the centres alone, before any shape work.
+    // Centres only (no trigonometry): the current heading is needed for a
+    // constant-velocity prediction alone.
+    const double c0 = o.prediction.empty() ? pm::cos(o.current.theta) : 1.0;
+    const double s0 = o.prediction.empty() ? pm::sin(o.current.theta) : 0.0;
     const double limit = reach + radius[k];
     relevant[k] = false;
-    for (std::size_t i = 0; i < n && !relevant[k]; ++i) {
-      const StepPose p = pose_at(o, i, dt, c0, s0);
-      relevant[k] = (p.x - ego.x) * (p.x - ego.x) + (p.y - ego.y) * (p.y - ego.y) <= limit * limit;
+    for (std::size_t i = 0; i < n; ++i) {
+      double x = 0.0, y = 0.0;
+      if (!o.prediction.empty()) {
+        const Pose& p = o.prediction[i < o.prediction.size() ? i : o.prediction.size() - 1];
+        x = p.x;
+        y = p.y;
+      } else {
+        const double t = static_cast<double>(i) * dt;
+        x = o.current.x + o.speed * t * c0;
+        y = o.current.y + o.speed * t * s0;
+      }
+      cx[k][i] = x;
+      cy[k][i] = y;
+      relevant[k] |= (x - ego.x) * (x - ego.x) + (y - ego.y) * (y - ego.y) <= limit * limit;
     }
     s_lo[k] = INFINITY;
     s_hi[k] = -INFINITY;
@@ -144,16 +159,20 @@ void ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t n, do
       continue;
     }
     ++relevant_count;
-    StepPose prev = pose_at(o, 0, dt, c0, s0);
-    s_lo[k] = INFINITY;
-    s_hi[k] = -INFINITY;
     double s_hint = -1.0;
     for (std::size_t i = 0; i < n; ++i) {
-      const StepPose cur = i == 0 ? prev : pose_at(o, i, dt, c0, s0);
-      swept[k][i] = sweep(o, prev, cur, radius[k]);
-      prev = cur;
+      // Broad phase: every vertex of both footprints lies within radius of the segment
+      // between the centres; their enclosing box reaches at most sqrt(2) radius from it,
+      // and the rotation bulge adds at most radius: 2.5 radius bounds it all.
+      const std::size_t j = i == 0 ? 0 : i - 1;
+      const double hx = 0.5 * (cx[k][i] - cx[k][j]), hy = 0.5 * (cy[k][i] - cy[k][j]);
+      SweptShape& sw = swept[k][i];
+      sw.bx = cx[k][j] + hx;
+      sw.by = cy[k][j] + hy;
+      sw.br = std::sqrt(hx * hx + hy * hy) + 2.5 * radius[k];
+      swept_ready[k][i] = false;
       Projection pr;
-      const bool inside = path.project_chord(cur.x, cur.y, s_hint, pr) == PlanStatus::Ok;
+      const bool inside = path.project_chord(cx[k][i], cy[k][i], s_hint, pr) == PlanStatus::Ok;
       s_hint = inside ? pr.s : -1.0;
       s[k][i] = inside ? pr.s : kFarAway;
       d[k][i] = inside ? pr.d : kFarAway;
@@ -163,6 +182,20 @@ void ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t n, do
       }
     }
   }
+}
+
+const SweptShape& ObstacleSet::swept_shape(std::size_t k, std::size_t i) {
+  SweptShape& sw = swept[k][i];
+  if (swept_ready[k][i]) return sw;
+  const Obstacle& o = input_[k];
+  const double c0 = pm::cos(o.current.theta), s0 = pm::sin(o.current.theta);
+  const StepPose b = pose_at(o, i, dt_, c0, s0);
+  const StepPose a = i == 0 ? b : pose_at(o, i - 1, dt_, c0, s0);
+  const SweptShape exact = sweep(o, a, b, radius[k]);
+  sw.box = exact.box;
+  sw.capsule = exact.capsule;
+  swept_ready[k][i] = true;  // the broad-phase circle (bx, by, br) stays as prepared
+  return sw;
 }
 
 }  // namespace rtplan

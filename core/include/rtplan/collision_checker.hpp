@@ -51,7 +51,7 @@ void candidate_geometry(const ReferencePath& path, const LongitudinalProfiles& l
 void footprint_corners(const CandidateGeometry& g, std::size_t i, const FootprintSpec& spec, Point2 out[4]);
 
 /// Checks `g` against every obstacle of `obstacles` and against `road`.
-CollisionResult check_collisions(const CandidateGeometry& g, const ObstacleSet& obstacles, const Road& road,
+CollisionResult check_collisions(const CandidateGeometry& g, ObstacleSet& obstacles, const Road& road,
                                  const ReferencePath& path, const FootprintSpec& spec);
 
 }  // namespace rtplan

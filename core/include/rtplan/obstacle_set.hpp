@@ -1,8 +1,9 @@
 #pragma once
-/// The obstacles of one cycle, prepared once per cycle for every candidate: per step i >= 1
-/// the shape swept over [t_{i-1}, t_i] (the oriented box enclosing both poses' footprints,
-/// inflated by the bulge of a rotation between them; a capsule for circles), its bounding
-/// circle for the broad phase, and the centre in the Frenet frame for the proximity cost.
+/// The obstacles of one cycle, prepared once per cycle for every candidate: per step i
+/// the bounding circle of the shape swept over [t_{i-1}, t_i] for the broad phase and the
+/// centre in the Frenet frame for the proximity cost. The swept shape itself (the oriented
+/// box enclosing both poses' footprints, inflated by the bulge of a rotation between them;
+/// a capsule for circles) is built on first use by the narrow phase and kept for the cycle.
 /// Between two predicted poses an obstacle is assumed to move straight.
 #include <cstddef>
 #include <span>
@@ -33,6 +34,9 @@ struct ObstacleSet {
   std::size_t count = 0;   ///< obstacles
   std::size_t points = 0;  ///< steps + 1
   SweptShape swept[kMaxObstacles][kMaxPoints];  ///< [k][i]: over [t_{i-1}, t_i]; i = 0 static
+  bool swept_ready[kMaxObstacles][kMaxPoints];  ///< swept[k][i].box is built
+  double cx[kMaxObstacles][kMaxPoints];         ///< centre x at step i [m]
+  double cy[kMaxObstacles][kMaxPoints];         ///< centre y at step i [m]
   double s[kMaxObstacles][kMaxPoints];          ///< centre arc length [m] (kFarAway: outside)
   double d[kMaxObstacles][kMaxPoints];          ///< centre lateral offset [m]
   double radius[kMaxObstacles];                 ///< bounding radius of the shape [m]
@@ -48,6 +52,13 @@ struct ObstacleSet {
   /// candidate nor add proximity cost, and is skipped.
   void prepare(std::span<const Obstacle> obstacles, std::size_t points, double dt, const ReferencePath& path,
                Point2 ego, double reach);
+  /// The swept shape of obstacle k over step i, built on first use (valid while the
+  /// obstacles given to `prepare` are).
+  const SweptShape& swept_shape(std::size_t k, std::size_t i);
+
+private:
+  std::span<const Obstacle> input_{};
+  double dt_ = 0.1;
 };
 
 }  // namespace rtplan
