@@ -9,5 +9,7 @@ namespace rtplan::host {
 void add_plan_command(CLI::App& app, std::function<int()>& run);
 /// Registers `rtplan bench`; `run` is set to its action.
 void add_bench_command(CLI::App& app, std::function<int()>& run);
+/// Registers `rtplan sim`; `run` is set to its action.
+void add_sim_command(CLI::App& app, std::function<int()>& run);
 
 }  // namespace rtplan::host

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   std::function<int()> run;
   rtplan::host::add_plan_command(app, run);
   rtplan::host::add_bench_command(app, run);
+  rtplan::host::add_sim_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

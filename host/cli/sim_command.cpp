@@ -1,0 +1,126 @@
+// rtplan sim: closed-loop CommonRoad simulation of one or many scenarios.
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <cstdio>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "cli/exit_codes.hpp"
+#include "commonroad/loader.hpp"
+#include "config/config_loader.hpp"
+#include "io/atomic_file.hpp"
+#include "sim/results.hpp"
+
+namespace rtplan::host {
+namespace {
+
+struct SimCommandOptions {
+  std::vector<std::string> scenarios;
+  std::string out = "out/sim";
+  std::string config;
+  unsigned jobs = 1;
+};
+
+/// Runs every planning problem of one file (an error outcome when the file is bad).
+std::vector<sim::SimResult> run_file(const std::string& file, const sim::SimOptions& opt, const std::string& out) {
+  std::vector<sim::SimResult> results;
+  commonroad::Scenario sc;
+  try {
+    sc = commonroad::load_scenario(file);
+  } catch (const commonroad::LoadError& e) {
+    sim::SimResult r;
+    r.scenario = std::filesystem::path(file).stem().string();
+    r.outcome = "error";
+    r.message = e.what();
+    return {r};
+  }
+  if (sc.problems.empty()) {
+    sim::SimResult r;
+    r.scenario = sc.name;
+    r.benchmark_id = sc.benchmark_id;
+    r.outcome = "error";
+    r.message = "the scenario has no planning problem";
+    return {r};
+  }
+  for (std::size_t i = 0; i < sc.problems.size(); ++i) {
+    sim::SimResult r = sim::run_closed_loop(sc, i, opt);
+    if (i == 0) sim::write_run_files(out, r, sc, opt.config);
+    results.push_back(std::move(r));
+  }
+  return results;
+}
+
+int run_sim(const SimCommandOptions& opt) {
+  sim::SimOptions so;
+  try {
+    if (!opt.config.empty()) so.config = load_config(opt.config);
+  } catch (const ConfigError& e) {
+    std::fprintf(stderr, "rtplan sim: %s\n", e.what());
+    return kExitBadInput;
+  }
+  std::vector<std::vector<sim::SimResult>> per_file(opt.scenarios.size());
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex print;
+  bool output_failed = false;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < opt.scenarios.size(); i = next++) {
+      try {
+        per_file[i] = run_file(opt.scenarios[i], so, opt.out);
+      } catch (const OutputError& e) {
+        std::lock_guard<std::mutex> lock(print);
+        std::fprintf(stderr, "rtplan sim: %s\n", e.what());
+        output_failed = true;
+      }
+      std::lock_guard<std::mutex> lock(print);
+      ++done;
+      if (opt.scenarios.size() > 1)
+        std::fprintf(stderr, "[%zu/%zu] %s: %s\n", done.load(), opt.scenarios.size(), opt.scenarios[i].c_str(),
+                     per_file[i].empty() ? "?" : per_file[i][0].outcome.c_str());
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned j = 0; j < std::max(1u, opt.jobs); ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  std::vector<sim::SimResult> all;
+  for (auto& v : per_file)
+    for (auto& r : v) all.push_back(std::move(r));
+  std::printf("%-40s %-8s %-13s %6s %8s %8s  %s\n", "scenario", "problem", "outcome", "steps", "t_goal", "min_d", "message");
+  std::size_t reached = 0, with_goal = 0;
+  for (const sim::SimResult& r : all) {
+    std::printf("%-40s %-8d %-13s %6d %8.1f %8.2f  %s\n", r.scenario.c_str(), r.planning_problem, r.outcome.c_str(), r.steps,
+                r.time_to_goal_s, r.min_obstacle_distance_m, r.message.c_str());
+    with_goal += r.outcome != "error" ? 1 : 0;
+    reached += r.outcome == "goal_reached" ? 1 : 0;
+  }
+  std::printf("goal reached in %zu of %zu runs with a planning problem and a route (%zu runs in all)\n", reached, with_goal,
+              all.size());
+  try {
+    write_file_atomic(opt.out + "/summary.json", sim::summary_json(all));
+    write_file_atomic(opt.out + "/summary.csv", sim::summary_csv(all));
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "rtplan sim: %s\n", e.what());
+    return kExitOutput;
+  }
+  if (output_failed) return kExitOutput;
+  const bool all_errors = std::all_of(all.begin(), all.end(), [](const sim::SimResult& r) { return r.outcome == "error"; });
+  return all_errors && !all.empty() ? kExitBadInput : kExitOk;
+}
+
+}  // namespace
+
+void add_sim_command(CLI::App& app, std::function<int()>& run) {
+  auto opt = std::make_shared<SimCommandOptions>();
+  CLI::App* cmd = app.add_subcommand("sim", "Closed-loop CommonRoad simulation of one or many scenarios");
+  cmd->add_option("scenarios", opt->scenarios, "CommonRoad scenario files")->required();
+  cmd->add_option("--out", opt->out, "output directory")->capture_default_str();
+  cmd->add_option("--config", opt->config, "YAML planner configuration");
+  cmd->add_option("--jobs", opt->jobs, "scenarios run in parallel")->capture_default_str()->check(CLI::Range(1, 64));
+  cmd->callback([opt, &run] { run = [opt] { return run_sim(*opt); }; });
+}
+
+}  // namespace rtplan::host

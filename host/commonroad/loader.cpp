@@ -1,0 +1,314 @@
+#include "commonroad/loader.hpp"
+
+#include <pugixml.hpp>
+
+#include <algorithm>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace rtplan::commonroad {
+namespace {
+
+/// Error context: the file and the element being read.
+struct Ctx {
+  const std::string& file;
+  [[noreturn]] void fail(const pugi::xml_node& n, const std::string& what) const {
+    std::string where = std::string("<") + n.name();
+    if (n.attribute("id")) where += std::string(" id=\"") + n.attribute("id").value() + "\"";
+    throw LoadError(file + ": " + where + ">: " + what);
+  }
+};
+
+double number(const Ctx& c, const pugi::xml_node& n, const char* child) {
+  const pugi::xml_node e = n.child(child);
+  if (!e) c.fail(n, std::string("missing <") + child + ">");
+  const std::string text = e.text().get();
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end == text.c_str() || !std::isfinite(v)) c.fail(n, std::string("<") + child + "> is not a finite number: '" + text + "'");
+  return v;
+}
+
+int integer_attr(const Ctx& c, const pugi::xml_node& n, const char* attr) {
+  const pugi::xml_attribute a = n.attribute(attr);
+  if (!a) c.fail(n, std::string("missing attribute ") + attr);
+  const std::string text = a.value();
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0') c.fail(n, std::string("attribute ") + attr + " is not an integer: '" + text + "'");
+  return static_cast<int>(v);
+}
+
+/// <exact> or <intervalStart>/<intervalEnd>.
+Interval interval(const Ctx& c, const pugi::xml_node& n) {
+  if (n.child("exact")) {
+    const double v = number(c, n, "exact");
+    return {v, v};
+  }
+  if (n.child("intervalStart") && n.child("intervalEnd")) {
+    Interval i{number(c, n, "intervalStart"), number(c, n, "intervalEnd")};
+    if (i.lo > i.hi) c.fail(n, "intervalStart > intervalEnd");
+    return i;
+  }
+  c.fail(n, "expected <exact> or <intervalStart> and <intervalEnd>");
+}
+
+std::vector<Point2> points(const Ctx& c, const pugi::xml_node& n) {
+  std::vector<Point2> out;
+  for (const pugi::xml_node p : n.children("point")) out.push_back({number(c, p, "x"), number(c, p, "y")});
+  return out;
+}
+
+Shape shape(const Ctx& c, const pugi::xml_node& n) {
+  Shape s;
+  const std::string kind = n.name();
+  if (kind == "rectangle") {
+    s.kind = Shape::Kind::Rectangle;
+    s.length = number(c, n, "length");
+    s.width = number(c, n, "width");
+    if (!(s.length > 0 && s.width > 0)) c.fail(n, "length and width must be > 0");
+  } else if (kind == "circle") {
+    s.kind = Shape::Kind::Circle;
+    s.radius = number(c, n, "radius");
+    if (!(s.radius > 0)) c.fail(n, "radius must be > 0");
+  } else if (kind == "polygon") {
+    s.kind = Shape::Kind::Polygon;
+    s.vertices = points(c, n);
+    if (s.vertices.size() < 3) c.fail(n, "a polygon needs at least 3 points");
+  } else {
+    c.fail(n, "unknown shape");
+  }
+  if (const pugi::xml_node ctr = n.child("center")) s.center = {number(c, ctr, "x"), number(c, ctr, "y")};
+  if (n.child("orientation")) s.orientation = number(c, n, "orientation");
+  return s;
+}
+
+std::vector<Shape> shapes(const Ctx& c, const pugi::xml_node& n) {
+  std::vector<Shape> out;
+  for (const pugi::xml_node e : n.children()) {
+    const std::string k = e.name();
+    if (k == "shapeGroup") {
+      for (const pugi::xml_node g : e.children()) out.push_back(shape(c, g));
+    } else if (k == "rectangle" || k == "circle" || k == "polygon") {
+      out.push_back(shape(c, e));
+    }
+  }
+  return out;
+}
+
+/// A state: position as a point (an exact position), orientation, time, velocity.
+State state(const Ctx& c, const pugi::xml_node& n, bool need_time) {
+  State s;
+  const pugi::xml_node pos = n.child("position");
+  if (!pos) c.fail(n, "missing <position>");
+  const pugi::xml_node pt = pos.child("point");
+  if (!pt) c.fail(pos, "only an exact <point> position is supported in an obstacle or initial state");
+  s.x = number(c, pt, "x");
+  s.y = number(c, pt, "y");
+  if (n.child("orientation")) s.theta = interval(c, n.child("orientation")).lo;
+  if (n.child("time")) {
+    s.step = static_cast<int>(std::lround(interval(c, n.child("time")).lo));
+  } else if (need_time) {
+    c.fail(n, "missing <time>");
+  }
+  if (n.child("velocity")) s.v = interval(c, n.child("velocity")).lo;
+  if (n.child("acceleration")) s.a = interval(c, n.child("acceleration")).lo;
+  return s;
+}
+
+Lanelet lanelet(const Ctx& c, const pugi::xml_node& n) {
+  Lanelet l;
+  l.id = integer_attr(c, n, "id");
+  l.left = points(c, n.child("leftBound"));
+  l.right = points(c, n.child("rightBound"));
+  if (l.left.size() < 2 || l.right.size() < 2) c.fail(n, "leftBound and rightBound need at least 2 points each");
+  if (l.left.size() != l.right.size()) {
+    // Unequal bounds: resample the shorter onto the longer's count by arc length.
+    auto resample = [](const std::vector<Point2>& p, std::size_t m) {
+      std::vector<double> acc{0.0};
+      for (std::size_t i = 1; i < p.size(); ++i) acc.push_back(acc.back() + std::hypot(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y));
+      std::vector<Point2> out;
+      std::size_t j = 0;
+      for (std::size_t k = 0; k < m; ++k) {
+        const double s = acc.back() * static_cast<double>(k) / static_cast<double>(m - 1);
+        while (j + 2 < p.size() && acc[j + 1] < s) ++j;
+        const double seg = acc[j + 1] - acc[j];
+        const double u = seg > 0 ? std::clamp((s - acc[j]) / seg, 0.0, 1.0) : 0.0;
+        out.push_back({p[j].x + u * (p[j + 1].x - p[j].x), p[j].y + u * (p[j + 1].y - p[j].y)});
+      }
+      return out;
+    };
+    const std::size_t m = std::max(l.left.size(), l.right.size());
+    l.left = resample(l.left, m);
+    l.right = resample(l.right, m);
+  }
+  for (std::size_t i = 0; i < l.left.size(); ++i)
+    l.center.push_back({0.5 * (l.left[i].x + l.right[i].x), 0.5 * (l.left[i].y + l.right[i].y)});
+  for (const pugi::xml_node s : n.children("successor")) l.successors.push_back(integer_attr(c, s, "ref"));
+  for (const pugi::xml_node s : n.children("predecessor")) l.predecessors.push_back(integer_attr(c, s, "ref"));
+  if (const pugi::xml_node a = n.child("adjacentLeft")) {
+    l.adjacent_left = integer_attr(c, a, "ref");
+    l.left_same_direction = std::string(a.attribute("drivingDir").value()) != "opposite";
+  }
+  if (const pugi::xml_node a = n.child("adjacentRight")) {
+    l.adjacent_right = integer_attr(c, a, "ref");
+    l.right_same_direction = std::string(a.attribute("drivingDir").value()) != "opposite";
+  }
+  for (const pugi::xml_node t : n.children("laneletType")) l.types.push_back(t.text().get());
+  return l;
+}
+
+Obstacle obstacle(const Ctx& c, const pugi::xml_node& n, bool dynamic) {
+  Obstacle o;
+  o.id = integer_attr(c, n, "id");
+  o.dynamic = dynamic;
+  o.type = n.child("type").text().get();
+  o.shapes = shapes(c, n.child("shape"));
+  if (o.shapes.empty()) c.fail(n, "missing or empty <shape>");
+  const pugi::xml_node init = n.child("initialState");
+  if (!init) c.fail(n, "missing <initialState>");
+  o.initial = state(c, init, false);
+  for (const pugi::xml_node s : n.child("trajectory").children("state")) {
+    State st = state(c, s, true);
+    if (st.step <= o.initial.step) continue;  // real files repeat time 0: the initial state wins
+    if (!o.trajectory.empty() && st.step <= o.trajectory.back().step) c.fail(s, "trajectory times must increase");
+    o.trajectory.push_back(st);
+  }
+  return o;
+}
+
+GoalState goal(const Ctx& c, const pugi::xml_node& n) {
+  GoalState g;
+  if (n.child("time")) g.time = interval(c, n.child("time"));
+  if (n.child("velocity")) g.velocity = interval(c, n.child("velocity"));
+  if (n.child("orientation")) g.orientation = interval(c, n.child("orientation"));
+  if (const pugi::xml_node pos = n.child("position")) {
+    for (const pugi::xml_node l : pos.children("lanelet")) g.lanelets.push_back(integer_attr(c, l, "ref"));
+    for (const pugi::xml_node e : pos.children()) {
+      const std::string k = e.name();
+      if (k == "rectangle" || k == "circle" || k == "polygon") g.shapes.push_back(shape(c, e));
+      if (k == "shapeGroup")
+        for (const pugi::xml_node s : e.children()) g.shapes.push_back(shape(c, s));
+    }
+    if (pos.child("point")) {
+      Shape pt;  // an exact goal point: a tiny circle
+      pt.kind = Shape::Kind::Circle;
+      pt.radius = 0.5;
+      pt.center = {number(c, pos.child("point"), "x"), number(c, pos.child("point"), "y")};
+      g.shapes.push_back(pt);
+    }
+  }
+  return g;
+}
+
+}  // namespace
+
+std::vector<Point2> Lanelet::polygon() const {
+  std::vector<Point2> p = left;
+  p.insert(p.end(), right.rbegin(), right.rend());
+  return p;
+}
+
+std::optional<State> Obstacle::at(int step) const {
+  if (step == initial.step) return initial;
+  if (!dynamic) return step >= initial.step ? std::optional<State>(initial) : std::nullopt;
+  for (const State& s : trajectory)
+    if (s.step == step) return s;
+  return std::nullopt;
+}
+
+std::vector<std::vector<Point2>> place_shapes(const std::vector<Shape>& shapes, double x, double y, double theta) {
+  std::vector<std::vector<Point2>> out;
+  const double c = std::cos(theta), s = std::sin(theta);
+  for (const Shape& sh : shapes) {
+    std::vector<Point2> local;
+    if (sh.kind == Shape::Kind::Rectangle) {
+      const double l = sh.length / 2, w = sh.width / 2;
+      local = {{l, w}, {-l, w}, {-l, -w}, {l, -w}};
+    } else if (sh.kind == Shape::Kind::Circle) {
+      for (int k = 0; k < 16; ++k) local.push_back({sh.radius * std::cos(k * M_PI / 8), sh.radius * std::sin(k * M_PI / 8)});
+    } else {
+      local = sh.vertices;
+      if (sh.kind == Shape::Kind::Polygon && sh.center.x == 0 && sh.center.y == 0 && sh.orientation == 0) {
+        // polygon vertices are given directly
+      }
+    }
+    const double co = std::cos(sh.orientation), so = std::sin(sh.orientation);
+    std::vector<Point2> world;
+    for (const Point2& p : local) {
+      const double lx = sh.center.x + co * p.x - so * p.y, ly = sh.center.y + so * p.x + co * p.y;
+      world.push_back({x + c * lx - s * ly, y + s * lx + c * ly});
+    }
+    out.push_back(world);
+  }
+  return out;
+}
+
+Scenario parse_scenario(const std::string& xml, const std::string& name) {
+  pugi::xml_document doc;
+  const pugi::xml_parse_result res = doc.load_buffer(xml.data(), xml.size());
+  if (!res) {
+    // Report the line of the byte offset.
+    const std::size_t off = static_cast<std::size_t>(res.offset);
+    const long line = 1 + std::count(xml.begin(), xml.begin() + static_cast<long>(std::min(off, xml.size())), '\n');
+    throw LoadError(name + ":" + std::to_string(line) + ": invalid XML: " + res.description());
+  }
+  const Ctx c{name};
+  const pugi::xml_node root = doc.child("commonRoad");
+  if (!root) throw LoadError(name + ": the root element is not <commonRoad>");
+  Scenario sc;
+  sc.file = name;
+  sc.name = std::filesystem::path(name).stem().string();
+  sc.benchmark_id = root.attribute("benchmarkID").value();
+  sc.version = root.attribute("commonRoadVersion").value();
+  sc.dt = root.attribute("timeStepSize").as_double(0.1);
+  if (!(sc.dt > 0.0 && sc.dt <= 1.0)) c.fail(root, "timeStepSize must be in (0, 1] s");
+  for (const pugi::xml_node n : root.children("lanelet")) {
+    Lanelet l = lanelet(c, n);
+    if (!sc.lanelets.emplace(l.id, l).second) c.fail(n, "duplicate lanelet id");
+  }
+  // References must resolve; a dangling one is an error (the meaning is not clear).
+  for (const auto& [id, l] : sc.lanelets) {
+    std::vector<int> refs = l.successors;
+    refs.insert(refs.end(), l.predecessors.begin(), l.predecessors.end());
+    if (l.adjacent_left) refs.push_back(l.adjacent_left);
+    if (l.adjacent_right) refs.push_back(l.adjacent_right);
+    for (int r : refs)
+      if (!sc.lanelets.count(r))
+        throw LoadError(name + ": <lanelet id=\"" + std::to_string(id) + "\">: reference to missing lanelet " + std::to_string(r));
+  }
+  for (const pugi::xml_node n : root.children("staticObstacle")) sc.obstacles.push_back(obstacle(c, n, false));
+  for (const pugi::xml_node n : root.children("dynamicObstacle")) sc.obstacles.push_back(obstacle(c, n, true));
+  // 2018b: <obstacle> with <role>static|dynamic</role>.
+  for (const pugi::xml_node n : root.children("obstacle"))
+    sc.obstacles.push_back(obstacle(c, n, std::string(n.child("role").text().get()) == "dynamic"));
+  for (const pugi::xml_node n : root.children("planningProblem")) {
+    PlanningProblem p;
+    p.id = integer_attr(c, n, "id");
+    const pugi::xml_node init = n.child("initialState");
+    if (!init) c.fail(n, "missing <initialState>");
+    p.initial = state(c, init, false);
+    for (const pugi::xml_node g : n.children("goalState")) {
+      GoalState gs = goal(c, g);
+      for (int l : gs.lanelets)
+        if (!sc.lanelets.count(l)) c.fail(g, "goal references missing lanelet " + std::to_string(l));
+      p.goals.push_back(gs);
+    }
+    sc.problems.push_back(p);
+  }
+  return sc;
+}
+
+Scenario load_scenario(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw LoadError(path + ": cannot open the scenario file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_scenario(ss.str(), path);
+}
+
+}  // namespace rtplan::commonroad

@@ -1,0 +1,205 @@
+#include "commonroad/route.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <queue>
+#include <stdexcept>
+
+namespace rtplan::commonroad {
+namespace {
+
+double length(const std::vector<Point2>& p) {
+  double l = 0.0;
+  for (std::size_t i = 1; i < p.size(); ++i) l += std::hypot(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y);
+  return l;
+}
+
+/// Heading of the centre line near p.
+double heading_near(const Lanelet& l, Point2 p) {
+  std::size_t best = 0;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < l.center.size(); ++i) {
+    const double d = std::hypot(0.5 * (l.center[i].x + l.center[i + 1].x) - p.x, 0.5 * (l.center[i].y + l.center[i + 1].y) - p.y);
+    if (d < best_d) {
+      best_d = d;
+      best = i;
+    }
+  }
+  return std::atan2(l.center[best + 1].y - l.center[best].y, l.center[best + 1].x - l.center[best].x);
+}
+
+double angle_diff(double a, double b) { return std::fabs(std::remainder(a - b, 2.0 * M_PI)); }
+
+/// The lanelets under p, best heading match first.
+std::vector<int> lanelets_at(const Scenario& sc, Point2 p, double heading) {
+  std::vector<std::pair<double, int>> hits;
+  for (const auto& [id, l] : sc.lanelets)
+    if (point_in_polygon(p, l.polygon())) hits.push_back({angle_diff(heading_near(l, p), heading), id});
+  std::sort(hits.begin(), hits.end());
+  std::vector<int> out;
+  for (const auto& h : hits)
+    if (h.first < M_PI / 2) out.push_back(h.second);
+  return out;
+}
+
+std::vector<int> goal_lanelets(const Scenario& sc, const PlanningProblem& pp) {
+  std::vector<int> out;
+  for (const GoalState& g : pp.goals) {
+    out.insert(out.end(), g.lanelets.begin(), g.lanelets.end());
+    for (const Shape& s : g.shapes) {
+      Point2 c = s.center;
+      if (s.kind == Shape::Kind::Polygon && !s.vertices.empty()) {
+        c = {0, 0};
+        for (const Point2& v : s.vertices) c = {c.x + v.x / s.vertices.size(), c.y + v.y / s.vertices.size()};
+      }
+      for (const auto& [id, l] : sc.lanelets)
+        if (point_in_polygon(c, l.polygon())) out.push_back(id);
+    }
+  }
+  return out;
+}
+
+/// Dijkstra over successors and same-direction lane changes.
+std::vector<int> search(const Scenario& sc, int start, const std::vector<int>& goals) {
+  std::map<int, double> dist;
+  std::map<int, int> prev;
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  dist[start] = 0.0;
+  open.push({0.0, start});
+  while (!open.empty()) {
+    const auto [d, u] = open.top();
+    open.pop();
+    if (d > dist[u]) continue;
+    if (std::find(goals.begin(), goals.end(), u) != goals.end()) {
+      std::vector<int> route{u};
+      while (route.back() != start) route.push_back(prev[route.back()]);
+      std::reverse(route.begin(), route.end());
+      return route;
+    }
+    const Lanelet& l = sc.lanelets.at(u);
+    std::vector<std::pair<int, double>> edges;
+    for (int s : l.successors) edges.push_back({s, length(l.center)});
+    if (l.adjacent_left && l.left_same_direction) edges.push_back({l.adjacent_left, 10.0});
+    if (l.adjacent_right && l.right_same_direction) edges.push_back({l.adjacent_right, 10.0});
+    for (const auto& [v, w] : edges) {
+      if (!dist.count(v) || d + w < dist[v]) {
+        dist[v] = d + w;
+        prev[v] = u;
+        open.push({d + w, v});
+      }
+    }
+  }
+  return {};
+}
+
+/// Longest successor chain from start (first successors), up to max_length metres.
+std::vector<int> follow(const Scenario& sc, int start, double max_length) {
+  std::vector<int> route{start};
+  double total = length(sc.lanelets.at(start).center);
+  while (total < max_length) {
+    const Lanelet& l = sc.lanelets.at(route.back());
+    if (l.successors.empty() || std::find(route.begin(), route.end(), l.successors[0]) != route.end()) break;
+    route.push_back(l.successors[0]);
+    total += length(sc.lanelets.at(route.back()).center);
+  }
+  return route;
+}
+
+bool adjacent(const Lanelet& a, int b) {
+  return (a.adjacent_left == b && a.left_same_direction) || (a.adjacent_right == b && a.right_same_direction);
+}
+
+void append(std::vector<Point2>& out, const std::vector<Point2>& pts, std::size_t from, std::size_t to) {
+  for (std::size_t i = from; i < to && i < pts.size(); ++i) {
+    if (!out.empty() && std::hypot(out.back().x - pts[i].x, out.back().y - pts[i].y) < 0.05) continue;
+    out.push_back(pts[i]);
+  }
+}
+
+std::vector<Point2> straight(Point2 from, Point2 dir_from, double len, bool forward) {
+  const double dx = from.x - dir_from.x, dy = from.y - dir_from.y, n = std::hypot(dx, dy);
+  std::vector<Point2> out;
+  if (n <= 0) return out;
+  for (double s = 2.0; s <= len; s += 2.0) out.push_back({from.x + dx / n * s, from.y + dy / n * s});
+  if (!forward) std::reverse(out.begin(), out.end());
+  return out;
+}
+
+/// The outermost bound on one side of lanelet l (side +1 left, -1 right).
+std::vector<Point2> outer_bound(const Scenario& sc, const Lanelet& l, int side) {
+  const Lanelet* cur = &l;
+  for (int guard = 0; guard < 8; ++guard) {
+    const int next = side > 0 ? cur->adjacent_left : cur->adjacent_right;
+    const bool same = side > 0 ? cur->left_same_direction : cur->right_same_direction;
+    if (!next) break;
+    const Lanelet& n = sc.lanelets.at(next);
+    if (!same) {  // an oncoming lane: its far bound is its own opposite side, reversed
+      std::vector<Point2> far = side > 0 ? n.left : n.right;
+      std::reverse(far.begin(), far.end());
+      return far;
+    }
+    cur = &n;
+  }
+  return side > 0 ? cur->left : cur->right;
+}
+
+}  // namespace
+
+bool point_in_polygon(Point2 p, const std::vector<Point2>& poly) {
+  bool inside = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    if ((poly[i].y > p.y) != (poly[j].y > p.y) &&
+        p.x < (poly[j].x - poly[i].x) * (p.y - poly[i].y) / (poly[j].y - poly[i].y) + poly[i].x)
+      inside = !inside;
+  }
+  return inside;
+}
+
+Route find_route(const Scenario& sc, const PlanningProblem& pp) {
+  if (sc.lanelets.empty()) throw std::runtime_error("the scenario has no lanelets");
+  const Point2 p0{pp.initial.x, pp.initial.y};
+  const std::vector<int> starts = lanelets_at(sc, p0, pp.initial.theta);
+  if (starts.empty()) throw std::runtime_error("no lanelet under the initial state in driving direction");
+  const std::vector<int> goals = goal_lanelets(sc, pp);
+  Route r;
+  if (goals.empty()) {
+    r.lanelets = follow(sc, starts[0], 500.0);
+  } else {
+    for (int s : starts) {
+      r.lanelets = search(sc, s, goals);
+      if (!r.lanelets.empty()) break;
+    }
+    if (r.lanelets.empty()) throw std::runtime_error("no route from the initial lanelet to a goal lanelet");
+  }
+  // Beyond the goal: successors for 60 m.
+  std::vector<int> extension = follow(sc, r.lanelets.back(), 60.0 + length(sc.lanelets.at(r.lanelets.back()).center));
+  std::vector<int> full = r.lanelets;
+  full.insert(full.end(), extension.begin() + 1, extension.end());
+  // Centre lines; a lane change leaves the first lanelet at its middle and joins the next at its middle.
+  std::vector<Point2>& ref = r.reference;
+  const Lanelet& first = sc.lanelets.at(full[0]);
+  if (!first.predecessors.empty()) {
+    const Lanelet& pre = sc.lanelets.at(first.predecessors[0]);
+    append(ref, pre.center, pre.center.size() / 2, pre.center.size());
+  } else {
+    ref = straight(first.center[0], first.center[1], 10.0, false);
+  }
+  std::size_t from = 0;
+  for (std::size_t i = 0; i < full.size(); ++i) {
+    const Lanelet& l = sc.lanelets.at(full[i]);
+    const bool change_next = i + 1 < full.size() && adjacent(l, full[i + 1]);
+    append(ref, l.center, from, change_next ? l.center.size() / 2 + 1 : l.center.size());
+    from = change_next ? sc.lanelets.at(full[i + 1]).center.size() / 2 + 1 : 1;
+    std::vector<Point2> lb = outer_bound(sc, l, 1), rb = outer_bound(sc, l, -1);
+    append(r.left, lb, 0, lb.size());
+    append(r.right, rb, 0, rb.size());
+  }
+  const std::vector<Point2> tail = straight(ref.back(), ref[ref.size() - 2], 30.0, true);
+  append(ref, tail, 0, tail.size());
+  return r;
+}
+
+}  // namespace rtplan::commonroad

@@ -1,0 +1,33 @@
+#pragma once
+/// Route through the lanelet graph and the planner's reference path along it.
+/// Search: Dijkstra from the lanelet under the initial state (the one whose direction fits
+/// the initial heading best) over successors (cost: length) and lane changes to adjacent
+/// same-direction lanelets (cost: 10 m each) to a goal lanelet, or to the lanelet under a goal
+/// shape's centre; for a goal without a position, the longest successor chain up to 500 m.
+/// Reference: the route's centre lines (a lane change switches lanes between the middles
+/// of the two lanelets), 10 m of predecessor or straight line before the start, and 60 m of
+/// successors or straight line beyond the goal. Road: the outermost bounds of each route
+/// lanelet's adjacent lanelets (an opposite-direction neighbour counts as drivable).
+#include <string>
+#include <vector>
+
+#include "commonroad/scenario.hpp"
+
+namespace rtplan::commonroad {
+
+/// A route and the polylines the planner needs.
+struct Route {
+  std::vector<int> lanelets;      ///< in driving order
+  std::vector<Point2> reference;  ///< reference path polyline [m]
+  std::vector<Point2> left;       ///< left road boundary [m]
+  std::vector<Point2> right;      ///< right road boundary [m]
+};
+
+/// The route for `problem`; throws std::runtime_error with a message saying why when there
+/// is none (no lanelet under the initial state, goal unreachable).
+Route find_route(const Scenario& scenario, const PlanningProblem& problem);
+
+/// True if p lies inside the polygon (even-odd rule; any simple polygon).
+bool point_in_polygon(Point2 p, const std::vector<Point2>& poly);
+
+}  // namespace rtplan::commonroad

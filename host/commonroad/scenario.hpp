@@ -1,0 +1,90 @@
+#pragma once
+/// CommonRoad scenario data (2020a, and the 2018b files of the set), as the loader reads it.
+/// Times are integer steps; seconds = step * dt. Positions of states are the shape centre.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rtplan/reference_path.hpp"
+
+namespace rtplan::commonroad {
+
+/// A closed interval [lo, hi]; an exact value has lo == hi.
+struct Interval {
+  double lo = 0.0;
+  double hi = 0.0;
+  [[nodiscard]] bool contains(double v) const { return v >= lo && v <= hi; }
+};
+
+/// One shape: rectangle (length, width), circle (radius) or polygon, placed at `center`
+/// rotated by `orientation` in the frame it belongs to (obstacle frame or world).
+struct Shape {
+  enum class Kind { Rectangle, Circle, Polygon } kind = Kind::Rectangle;
+  double length = 0.0, width = 0.0, radius = 0.0;
+  std::vector<Point2> vertices;  ///< polygon
+  Point2 center{};               ///< offset of the shape's centre
+  double orientation = 0.0;      ///< rotation of the shape [rad]
+};
+
+/// The world polygon(s) of a set of shapes at a pose (circles as 16-gons).
+std::vector<std::vector<Point2>> place_shapes(const std::vector<Shape>& shapes, double x, double y, double theta);
+
+/// A lanelet: bounds in driving direction, centre line = mean of the bounds.
+struct Lanelet {
+  int id = 0;
+  std::vector<Point2> left, right, center;
+  std::vector<int> successors, predecessors;
+  int adjacent_left = 0, adjacent_right = 0;  ///< 0: none
+  bool left_same_direction = true, right_same_direction = true;
+  std::vector<std::string> types;
+  [[nodiscard]] std::vector<Point2> polygon() const;  ///< left bound, then right bound reversed
+};
+
+/// An obstacle state at an integer time step.
+struct State {
+  int step = 0;
+  double x = 0.0, y = 0.0, theta = 0.0, v = 0.0, a = 0.0;
+};
+
+/// A static or dynamic obstacle.
+struct Obstacle {
+  int id = 0;
+  bool dynamic = false;
+  std::string type;
+  std::vector<Shape> shapes;     ///< one, or a shape group
+  State initial;
+  std::vector<State> trajectory;  ///< recorded states after the initial one (may be empty)
+  /// The obstacle's state at `step`, or nothing outside its recorded time span.
+  [[nodiscard]] std::optional<State> at(int step) const;
+};
+
+/// One goal state: every given field must hold.
+struct GoalState {
+  std::optional<Interval> time;         ///< steps
+  std::vector<int> lanelets;            ///< position as lanelets (any of them)
+  std::vector<Shape> shapes;            ///< position as world shapes (any of them)
+  std::optional<Interval> velocity;     ///< [m/s]
+  std::optional<Interval> orientation;  ///< [rad], not normalised
+};
+
+/// A planning problem: initial state and goal states (reached if any matches).
+struct PlanningProblem {
+  int id = 0;
+  State initial;
+  std::vector<GoalState> goals;
+};
+
+/// A whole scenario file.
+struct Scenario {
+  std::string file;            ///< path it was read from
+  std::string name;            ///< file name without .xml (names the results)
+  std::string benchmark_id;
+  std::string version;
+  double dt = 0.1;             ///< time step size [s]
+  std::map<int, Lanelet> lanelets;
+  std::vector<Obstacle> obstacles;
+  std::vector<PlanningProblem> problems;
+};
+
+}  // namespace rtplan::commonroad

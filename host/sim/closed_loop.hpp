@@ -1,0 +1,57 @@
+#pragma once
+/// Closed-loop simulation of one CommonRoad planning problem with rtplan.
+/// Each cycle plans from the state the ego reached, which is step 1 of the previous plan:
+/// the simulation assumes a perfect tracking controller, so measured and planned states
+/// agree and re-planning from the measured state is the honest and simplest choice.
+/// Obstacles follow their recorded trajectories and exist only within their recorded time
+/// span; the planner gets their recorded future as prediction (beyond it, the last pose).
+#include <string>
+#include <vector>
+
+#include "commonroad/scenario.hpp"
+#include "rtplan/planner.hpp"
+
+namespace rtplan::sim {
+
+/// One driven ego state at the vehicle centre.
+struct EgoSample {
+  double t = 0.0, x = 0.0, y = 0.0, theta = 0.0, v = 0.0, a = 0.0, kappa = 0.0;
+};
+
+/// Outcome and figures of one run (the fields of summary.json).
+struct SimResult {
+  std::string scenario;           ///< file name without .xml
+  std::string benchmark_id;
+  int planning_problem = 0;
+  std::string outcome;            ///< goal_reached, collision, off_road, timeout, error
+  std::string message;            ///< what happened, for error and failures
+  int steps = 0;
+  double time_to_goal_s = -1.0;   ///< -1 when the goal was not reached
+  double min_obstacle_distance_m = -1.0;  ///< -1 without obstacles
+  double max_abs_lat_accel = 0.0;  ///< [m/s^2]
+  double max_abs_jerk = 0.0;       ///< [m/s^3]
+  double cycle_time_us_median = 0.0;
+  double cycle_time_us_max = 0.0;
+  std::vector<EgoSample> ego;     ///< driven states, one per step
+  std::vector<int> statuses;      ///< PlanStatus per cycle
+  std::vector<Point2> reference;  ///< the route's reference path polyline
+  std::vector<Point2> left, right;  ///< road boundaries
+  std::vector<Trajectory> candidates;  ///< every candidate of the first cycle (for the snapshot)
+  std::vector<double> candidate_costs;  ///< their total costs (+inf rejected)
+  std::vector<std::vector<Trajectory>> plans;  ///< the selected trajectory of every cycle
+};
+
+/// Options of the closed loop.
+struct SimOptions {
+  PlannerConfig config{};
+  int max_steps = 2000;  ///< hard bound on the cycles
+};
+
+/// Runs problem `problem_index` of `scenario` to its end.
+SimResult run_closed_loop(const commonroad::Scenario& scenario, std::size_t problem_index, const SimOptions& options);
+
+/// True if `ego` (centre state, at `step`) satisfies some goal state of `problem`.
+bool goal_reached(const commonroad::Scenario& scenario, const commonroad::PlanningProblem& problem, int step,
+                  const EgoSample& ego);
+
+}  // namespace rtplan::sim

@@ -1,0 +1,173 @@
+#include "sim/results.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "io/atomic_file.hpp"
+#include "viz/svg_plot.hpp"
+
+namespace rtplan::sim {
+namespace {
+
+const char* kColumns[] = {"scenario", "planning_problem", "outcome", "message", "steps", "time_to_goal_s",
+                          "min_obstacle_distance_m", "max_abs_lat_accel", "max_abs_jerk", "cycle_time_us_median",
+                          "cycle_time_us_max"};
+
+nlohmann::json row(const SimResult& r) {
+  auto num = [](double v) { return std::isfinite(v) && v >= 0.0 ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  return {{"scenario", r.scenario},
+          {"benchmark_id", r.benchmark_id},
+          {"planning_problem", r.planning_problem},
+          {"outcome", r.outcome},
+          {"message", r.message},
+          {"steps", r.steps},
+          {"time_to_goal_s", num(r.time_to_goal_s)},
+          {"min_obstacle_distance_m", num(r.min_obstacle_distance_m)},
+          {"max_abs_lat_accel", r.max_abs_lat_accel},
+          {"max_abs_jerk", r.max_abs_jerk},
+          {"cycle_time_us_median", r.cycle_time_us_median},
+          {"cycle_time_us_max", r.cycle_time_us_max}};
+}
+
+std::string csv_field(const nlohmann::json& v) {
+  if (v.is_null()) return "";
+  if (v.is_string()) {
+    std::string s = v.get<std::string>(), o = "\"";
+    for (char c : s) o += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return o + "\"";
+  }
+  return v.dump();
+}
+
+}  // namespace
+
+std::string summary_json(const std::vector<SimResult>& results) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const SimResult& r : results) a.push_back(row(r));
+  return a.dump(2) + "\n";
+}
+
+std::string summary_csv(const std::vector<SimResult>& results) {
+  std::string out;
+  for (const char* c : kColumns) out += std::string(out.empty() ? "" : ",") + c;
+  out += "\n";
+  for (const SimResult& r : results) {
+    const nlohmann::json j = row(r);
+    std::string line;
+    for (const char* c : kColumns) line += std::string(line.empty() ? "" : ",") + csv_field(j[c]);
+    out += line + "\n";
+  }
+  return out;
+}
+
+std::string ego_csv(const SimResult& r) {
+  std::string out = "t,x,y,theta,v,a\n";
+  char line[256];
+  for (const EgoSample& e : r.ego) {
+    std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", e.t, e.x, e.y, e.theta, e.v, e.a);
+    out += line;
+  }
+  return out;
+}
+
+std::string solution_xml(const SimResult& r, const std::string& benchmark_id, int initial_step) {
+  std::string o = "<?xml version='1.0' encoding='UTF-8'?>\n<CommonRoadSolution benchmark_id=\"KS2:SM1:" + benchmark_id +
+                  ":2020a\">\n  <ksTrajectory planningProblem=\"" + std::to_string(r.planning_problem) + "\">\n";
+  char buf[512];
+  for (std::size_t i = 0; i < r.ego.size(); ++i) {
+    const EgoSample& e = r.ego[i];
+    // KS state: position, steering angle from the curvature, velocity, orientation, time.
+    const double steering = std::atan(e.kappa * 2.578913);
+    std::snprintf(buf, sizeof buf,
+                  "    <ksState>\n      <x>%.9g</x>\n      <y>%.9g</y>\n      <steeringAngle>%.9g</steeringAngle>\n"
+                  "      <velocity>%.9g</velocity>\n      <orientation>%.9g</orientation>\n      <time>%d</time>\n    </ksState>\n",
+                  e.x, e.y, steering, e.v, e.theta, initial_step + static_cast<int>(i));
+    o += buf;
+  }
+  return o + "  </ksTrajectory>\n</CommonRoadSolution>\n";
+}
+
+std::string snapshot_svg(const SimResult& r, const commonroad::Scenario& sc, int step, const PlannerConfig& cfg) {
+  host::SvgPlot plot(sc.name + " (step " + std::to_string(step) + "): outcome " + r.outcome, "x [m]", "y [m]", true);
+  for (const auto& [id, l] : sc.lanelets) {
+    std::vector<double> x, y;
+    for (const Point2& p : l.polygon()) {
+      x.push_back(p.x);
+      y.push_back(p.y);
+    }
+    plot.add_polygon(x, y, "#eeeeee", "#bbbbbb");
+  }
+  for (const commonroad::Obstacle& o : sc.obstacles) {
+    const auto st = o.at(step);
+    if (!st) continue;
+    for (const auto& poly : commonroad::place_shapes(o.shapes, st->x, st->y, st->theta)) {
+      std::vector<double> x, y;
+      for (const Point2& p : poly) {
+        x.push_back(p.x);
+        y.push_back(p.y);
+      }
+      plot.add_polygon(x, y, "#6a7fa8", "#203050");
+    }
+  }
+  double lo = INFINITY, hi = -INFINITY;
+  for (double c : r.candidate_costs)
+    if (std::isfinite(c)) lo = std::min(lo, std::log1p(c)), hi = std::max(hi, std::log1p(c));
+  for (int pass = 0; pass < 2; ++pass)
+    for (std::size_t i = 0; i < r.candidates.size(); ++i) {
+      const bool feasible = std::isfinite(r.candidate_costs[i]);
+      if (feasible != (pass == 1)) continue;
+      host::SvgLine l;
+      for (const TrajectoryPoint& p : r.candidates[i]) {
+        l.x.push_back(p.x);
+        l.y.push_back(p.y);
+      }
+      l.color = feasible ? host::green_to_red(hi > lo ? (std::log1p(r.candidate_costs[i]) - lo) / (hi - lo) : 0.0) : "#b0b0b0";
+      plot.add_line(l);
+    }
+  if (!r.plans.empty()) {
+    host::SvgLine best;
+    for (const TrajectoryPoint& p : r.plans[0][0]) {
+      best.x.push_back(p.x);
+      best.y.push_back(p.y);
+    }
+    best.width = 3.0;
+    plot.add_line(best);
+  }
+  host::SvgLine driven;
+  for (const EgoSample& e : r.ego) {
+    driven.x.push_back(e.x);
+    driven.y.push_back(e.y);
+  }
+  driven.color = "#d04090";
+  driven.dashed = true;
+  plot.add_line(driven);
+  if (!r.ego.empty()) {
+    const EgoSample& e = r.ego[0];
+    const double c = std::cos(e.theta), s = std::sin(e.theta), l = cfg.vehicle.length / 2, w = cfg.vehicle.width / 2;
+    std::vector<double> x, y;
+    for (auto [a, b] : {std::pair{l, w}, std::pair{-l, w}, std::pair{-l, -w}, std::pair{l, -w}}) {
+      x.push_back(e.x + c * a - s * b);
+      y.push_back(e.y + s * a + c * b);
+    }
+    plot.add_polygon(x, y, "#f0a030", "#804000");
+  }
+  plot.add_legend("lanelets", "#bbbbbb", 1);
+  plot.add_legend("obstacles", "#6a7fa8", 4);
+  plot.add_legend("ego footprint", "#f0a030", 4);
+  plot.add_legend("infeasible", "#b0b0b0", 1);
+  plot.add_legend("feasible, low / high cost", host::green_to_red(0), 1);
+  plot.add_legend("optimum", "#000", 3);
+  plot.add_legend("driven path", "#d04090", 1);
+  return plot.render();
+}
+
+void write_run_files(const std::string& dir, const SimResult& r, const commonroad::Scenario& sc, const PlannerConfig& cfg) {
+  const std::string base = dir + "/" + sc.name + "/";
+  const int step = sc.problems.empty() ? 0 : sc.problems[0].initial.step;
+  host::write_file_atomic(base + "ego.csv", ego_csv(r));
+  host::write_file_atomic(base + "solution.xml", solution_xml(r, sc.benchmark_id, step));
+  host::write_file_atomic(base + "snapshot.svg", snapshot_svg(r, sc, step, cfg));
+}
+
+}  // namespace rtplan::sim
