@@ -23,6 +23,7 @@ build: deps
 
 demo: build
 	./build/bin/rtplan plan --out out/plan
+	./build/bin/rtplan sim --out out/sim scenarios/ZAM_Tjunction-1_42_T-1.xml
 
 test: build
 	ctest --preset release -j $(JOBS)

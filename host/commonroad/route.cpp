@@ -41,6 +41,20 @@ std::vector<int> lanelets_at(const Scenario& sc, Point2 p, double heading) {
   std::vector<int> out;
   for (const auto& h : hits)
     if (h.first < M_PI / 2) out.push_back(h.second);
+  if (!out.empty()) return out;
+  // Not inside any lanelet (a state just beside the road): the nearest centre line within
+  // 3 m whose direction fits.
+  double best = 3.0;
+  int id_best = 0;
+  for (const auto& [id, l] : sc.lanelets)
+    for (const Point2& c : l.center) {
+      const double d = std::hypot(c.x - p.x, c.y - p.y);
+      if (d < best && angle_diff(heading_near(l, p), heading) < M_PI / 2) {
+        best = d;
+        id_best = id;
+      }
+    }
+  if (id_best) out.push_back(id_best);
   return out;
 }
 

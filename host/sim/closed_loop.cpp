@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <memory>
 
@@ -22,9 +23,17 @@ bool angle_in(double theta, const commonroad::Interval& iv) {
 }
 
 /// The rtplan obstacles of step `step`: one per CommonRoad shape, predictions from the record.
-std::vector<rtplan::Obstacle> obstacles_at(const Scenario& sc, int step, std::size_t points, Point2 ego) {
+/// Some files also record the ego as a dynamic obstacle (same initial state as the
+/// planning problem); it is not an obstacle of the ego.
+bool is_ego_recording(const commonroad::Obstacle& o, const commonroad::PlanningProblem& pp) {
+  return o.dynamic && o.initial.step == pp.initial.step && std::hypot(o.initial.x - pp.initial.x, o.initial.y - pp.initial.y) < 0.05;
+}
+
+std::vector<rtplan::Obstacle> obstacles_at(const Scenario& sc, const commonroad::PlanningProblem& pp, int step,
+                                           std::size_t points, Point2 ego) {
   std::vector<std::pair<double, rtplan::Obstacle>> all;
   for (const commonroad::Obstacle& o : sc.obstacles) {
+    if (is_ego_recording(o, pp)) continue;
     const auto now = o.at(step);
     if (!now) continue;
     for (const commonroad::Shape& s : o.shapes) {
@@ -82,12 +91,14 @@ std::vector<rtplan::Obstacle> obstacles_at(const Scenario& sc, int step, std::si
 }
 
 /// Smallest distance between the ego footprint and any obstacle at `step`; -1 without obstacles.
-double obstacle_distance(const Scenario& sc, int step, const EgoSample& e, const PlannerConfig& cfg, bool& collided) {
+double obstacle_distance(const Scenario& sc, const commonroad::PlanningProblem& pp, int step, const EgoSample& e,
+                         const PlannerConfig& cfg, bool& collided) {
   Point2 ego[4];
   box_corners({e.x, e.y, std::cos(e.theta), std::sin(e.theta), cfg.vehicle.length / 2, cfg.vehicle.width / 2}, ego);
   double best = -1.0;
   collided = false;
   for (const commonroad::Obstacle& o : sc.obstacles) {
+    if (is_ego_recording(o, pp)) continue;
     const auto st = o.at(step);
     if (!st) continue;
     for (const auto& poly : commonroad::place_shapes(o.shapes, st->x, st->y, st->theta)) {
@@ -102,6 +113,74 @@ double obstacle_distance(const Scenario& sc, int step, const EgoSample& e, const
   return best;
 }
 
+/// Where and when the goal is to be reached along the reference path.
+struct GoalTarget {
+  double s = -1.0;        ///< arc length of the goal's middle [m], -1 unknown
+  double t = -1.0;        ///< middle of the goal's time interval since the start [s], -1 none
+  double v_lo = 0.0, v_hi = 1e9;  ///< goal velocity interval [m/s]
+};
+
+GoalTarget goal_target(const Scenario& sc, const commonroad::PlanningProblem& pp, const ReferencePath& path) {
+  GoalTarget g;
+  if (pp.goals.empty()) return g;
+  const commonroad::GoalState& goal = pp.goals[0];
+  if (goal.time) g.t = (0.5 * (goal.time->lo + goal.time->hi) - pp.initial.step) * sc.dt;
+  if (goal.velocity) {
+    g.v_lo = goal.velocity->lo;
+    g.v_hi = goal.velocity->hi;
+  }
+  Point2 c{NAN, NAN};
+  if (!goal.lanelets.empty()) {
+    const auto& centre = sc.lanelets.at(goal.lanelets[0]).center;
+    c = centre[centre.size() / 2];
+  } else if (!goal.shapes.empty()) {
+    const auto poly = commonroad::place_shapes({goal.shapes[0]}, 0.0, 0.0, 0.0)[0];
+    c = {0.0, 0.0};
+    for (const Point2& p : poly) c = {c.x + p.x / poly.size(), c.y + p.y / poly.size()};
+  }
+  Projection p;
+  if (std::isfinite(c.x) && path.project(c.x, c.y, p) == PlanStatus::Ok) g.s = p.s;
+  return g;
+}
+
+/// The cruise speed `fallback`, reduced when it would reach the goal's middle before the
+/// middle of its time window, and within the goal's velocity interval near the goal.
+double desired_speed(const GoalTarget& g, const ReferencePath& path, const EgoSample& e, double t, double fallback, double v_cap) {
+  Projection p;
+  if (g.s < 0.0 || path.project(e.x, e.y, p) != PlanStatus::Ok) return fallback;
+  const double remaining_s = g.s - p.s;
+  double v = fallback;
+  // Early: slow down so as not to pass the goal before its time window (never faster
+  // than the cruise speed `fallback`).
+  if (g.t > 0.0 && g.t - t > 0.5) v = std::min(fallback, std::max(0.0, remaining_s) / (g.t - t));
+  if (remaining_s < 25.0) v = std::clamp(v, g.v_lo, std::min(g.v_hi, v_cap));
+  return std::clamp(v, 0.0, v_cap);
+}
+
+/// Initialises the planner on the route, relaxing the reference preparation step by step
+/// when the centre lines need it: more smoothing for kinks, a narrower projection tube for
+/// a route that comes back near itself, a coarser step for a long route, and last a higher
+/// curvature bound. Each retry is reported in the result message by the caller.
+PlanStatus init_planner(Planner& planner, PlannerConfig& cfg, const commonroad::Route& route) {
+  PlanStatus st = PlanStatus::InvalidConfig;
+  for (int attempt = 0; attempt < 12; ++attempt) {
+    st = planner.init(cfg, route.reference, route.left, route.right);
+    if (st == PlanStatus::PathCurvatureTooHigh && cfg.reference.smoothing_length < 16.0) {
+      cfg.reference.smoothing_length *= 2.0;
+    } else if (st == PlanStatus::PathCurvatureTooHigh && cfg.reference.kappa_max < 0.19) {
+      cfg.reference.kappa_max = 0.19;
+      cfg.reference.projection_width = std::min(cfg.reference.projection_width, 5.0);
+    } else if (st == PlanStatus::PathSelfIntersecting && cfg.reference.projection_width > 2.5) {
+      cfg.reference.projection_width -= 1.0;
+    } else if (st == PlanStatus::PathCapacity && cfg.reference.ds < 2.0 && cfg.reference.kappa_max * cfg.reference.ds * 2 <= 0.2) {
+      cfg.reference.ds *= 2.0;
+    } else {
+      break;
+    }
+  }
+  return st;
+}
+
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -109,6 +188,23 @@ double quantile(std::vector<double> v, double q) {
 }
 
 }  // namespace
+
+std::string goal_failures(const Scenario& sc, const commonroad::PlanningProblem& pp, int step, const EgoSample& e) {
+  std::string out;
+  for (const commonroad::GoalState& g : pp.goals) {
+    std::string f;
+    if (g.time && !g.time->contains(step)) f += " time";
+    if (g.velocity && !g.velocity->contains(e.v)) f += " velocity(" + std::to_string(e.v) + ")";
+    if (g.orientation && !angle_in(e.theta, *g.orientation)) f += " orientation(" + std::to_string(e.theta) + ")";
+    bool position = g.lanelets.empty() && g.shapes.empty();
+    for (int id : g.lanelets) position |= commonroad::point_in_polygon({e.x, e.y}, sc.lanelets.at(id).polygon());
+    for (const auto& poly : commonroad::place_shapes(g.shapes, 0.0, 0.0, 0.0))
+      position |= commonroad::point_in_polygon({e.x, e.y}, poly);
+    if (!position) f += " position";
+    out += (out.empty() ? "" : ";") + f;
+  }
+  return out;
+}
 
 bool goal_reached(const Scenario& sc, const commonroad::PlanningProblem& pp, int step, const EgoSample& e) {
   for (const commonroad::GoalState& g : pp.goals) {
@@ -157,19 +253,15 @@ SimResult run_closed_loop(const Scenario& sc, std::size_t index, const SimOption
   cfg.sampling.v_max = std::min(cfg.vehicle.v_max, std::max(cfg.sampling.v_max, v_des + 5.0));
   auto planner = std::make_unique<Planner>();
   auto out = std::make_unique<PlannerOutput>();
-  PlanStatus st = PlanStatus::InvalidConfig;
-  // Smooth harder when the centre lines are too kinked for the curvature bound.
-  for (double smoothing : {cfg.reference.smoothing_length, 4.0, 8.0, 16.0}) {
-    cfg.reference.smoothing_length = smoothing;
-    st = planner->init(cfg, route.reference, route.left, route.right);
-    if (st != PlanStatus::PathCurvatureTooHigh) break;
-  }
+  PlanStatus st = init_planner(*planner, cfg, route);
   if (st != PlanStatus::Ok)
     return fail("error", std::string("reference path: ") + to_string(st) + ": " + planner->last_error().what);
-  int end_step = pp.initial.step + 200;
-  for (const auto& g : pp.goals)
-    if (g.time) end_step = std::max(end_step, static_cast<int>(g.time->hi));
+  // Time-out: after the goals' time intervals (300 steps for a goal without one).
+  int end_step = 0;
+  for (const auto& g : pp.goals) end_step = std::max(end_step, g.time ? static_cast<int>(g.time->hi) : pp.initial.step + 300);
+  const GoalTarget target = goal_target(sc, pp, planner->reference_path());
   EgoSample ego{0.0, pp.initial.x, pp.initial.y, pp.initial.theta, pp.initial.v, pp.initial.a, 0.0};
+  const double kappa_limit = planner->limits().kappa_max;
   res.ego.push_back(ego);
   double min_dist = -1.0;
   for (int step = pp.initial.step; step < pp.initial.step + opt.max_steps; ++step) {
@@ -178,11 +270,19 @@ SimResult run_closed_loop(const Scenario& sc, std::size_t index, const SimOption
       res.outcome = "goal_reached";
       break;
     }
-    if (step >= end_step) return fail("timeout", "the goal's time interval ended at step " + std::to_string(end_step));
-    const std::vector<rtplan::Obstacle> obstacles = obstacles_at(sc, step, cfg.horizon.steps + 1, {ego.x, ego.y});
+    if (step >= end_step) {
+      Projection p;
+      const double s_now = planner->reference_path().project(ego.x, ego.y, p) == PlanStatus::Ok ? p.s : -1.0;
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "; %.1f m before the goal's middle at %.1f m/s; unmet:", target.s - s_now, ego.v);
+      return fail("timeout", "the goal's time interval ended at step " + std::to_string(end_step) + buf +
+                                 goal_failures(sc, pp, step, ego));
+    }
+    const std::vector<rtplan::Obstacle> obstacles = obstacles_at(sc, pp, step, cfg.horizon.steps + 1, {ego.x, ego.y});
     PlannerInput in;
     in.ego = {ego.x, ego.y, ego.theta, ego.v, ego.a, ego.kappa};
-    in.desired_speed = v_des;
+    in.desired_speed = desired_speed(target, planner->reference_path(), ego, (step - pp.initial.step) * sc.dt, v_des,
+                                     cfg.sampling.v_max);
     in.obstacles = obstacles;
     const auto t0 = std::chrono::steady_clock::now();
     st = planner->plan(in, *out);
@@ -203,12 +303,14 @@ SimResult run_closed_loop(const Scenario& sc, std::size_t index, const SimOption
     res.plans.push_back({out->trajectory});
     const TrajectoryPoint& next = out->trajectory[1];
     res.max_abs_jerk = std::max(res.max_abs_jerk, std::fabs(next.a - ego.a) / sc.dt);
-    ego = {ego.t + sc.dt, next.x, next.y, next.theta, next.v, next.a, next.kappa};
+    // The vehicle cannot steer beyond its limit: an emergency plan near a standstill can
+    // carry a larger curvature, which the next cycle would reject as input.
+    ego = {ego.t + sc.dt, next.x, next.y, next.theta, next.v, next.a, std::clamp(next.kappa, -kappa_limit, kappa_limit)};
     res.ego.push_back(ego);
     res.max_abs_lat_accel = std::max(res.max_abs_lat_accel, std::fabs(ego.kappa * ego.v * ego.v));
     res.steps = step + 1 - pp.initial.step;
     bool collided = false;
-    const double d = obstacle_distance(sc, step + 1, ego, cfg, collided);
+    const double d = obstacle_distance(sc, pp, step + 1, ego, cfg, collided);
     if (d >= 0.0) min_dist = min_dist < 0.0 ? d : std::min(min_dist, d);
     res.min_obstacle_distance_m = min_dist;
     if (collided) return fail("collision", "ego footprint meets an obstacle at step " + std::to_string(step + 1));

@@ -50,6 +50,9 @@ struct SimOptions {
 /// Runs problem `problem_index` of `scenario` to its end.
 SimResult run_closed_loop(const commonroad::Scenario& scenario, std::size_t problem_index, const SimOptions& options);
 
+/// The conditions of each goal state that `ego` misses at `step` (for messages).
+std::string goal_failures(const commonroad::Scenario& scenario, const commonroad::PlanningProblem& problem, int step,
+                          const EgoSample& ego);
 /// True if `ego` (centre state, at `step`) satisfies some goal state of `problem`.
 bool goal_reached(const commonroad::Scenario& scenario, const commonroad::PlanningProblem& problem, int step,
                   const EgoSample& ego);

@@ -134,3 +134,49 @@ TEST(Cli, BenchPrintsAndWritesJson) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, SimWritesSummaryAndPerScenarioFiles) {
+  const fs::path d = temp_dir("sim");
+  const std::string scenario = std::string(RTPLAN_SHIPPED_SCENARIOS) + "/ZAM_Tjunction-1_42_T-1.xml";
+  const CliRun r = run("sim --out " + d.string() + " " + scenario);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("goal_reached"), std::string::npos) << r.out;
+  const auto summary = nlohmann::json::parse(read(d / "summary.json"));
+  ASSERT_EQ(summary.size(), 1u);
+  for (const char* k : {"scenario", "planning_problem", "outcome", "message", "steps", "time_to_goal_s",
+                        "min_obstacle_distance_m", "max_abs_lat_accel", "max_abs_jerk", "cycle_time_us_median",
+                        "cycle_time_us_max"})
+    EXPECT_TRUE(summary[0].contains(k)) << k;
+  EXPECT_EQ(summary[0]["scenario"], "ZAM_Tjunction-1_42_T-1");
+  EXPECT_EQ(summary[0]["outcome"], "goal_reached");
+  const std::string csv = read(d / "summary.csv");
+  EXPECT_EQ(csv.rfind("scenario,planning_problem,outcome,message,steps,", 0), 0u);
+  const std::string ego = read(d / "ZAM_Tjunction-1_42_T-1" / "ego.csv");
+  EXPECT_EQ(ego.rfind("t,x,y,theta,v,a\n", 0), 0u);
+  EXPECT_EQ(std::count(ego.begin(), ego.end(), '\n'), 148);  // header + 147 states
+  const std::string sol = read(d / "ZAM_Tjunction-1_42_T-1" / "solution.xml");
+  EXPECT_NE(sol.find("<CommonRoadSolution benchmark_id=\"KS2:SM1:ZAM_Tjunction-1_42_T-1:2020a\">"), std::string::npos);
+  EXPECT_NE(sol.find("<ksTrajectory planningProblem=\"60000\">"), std::string::npos);
+  EXPECT_EQ(read(d / "ZAM_Tjunction-1_42_T-1" / "snapshot.svg").rfind("<svg", 0), 0u);
+  fs::remove_all(d);
+}
+
+TEST(Cli, SimBadFilesAreErrorsNotCrashes) {
+  const fs::path d = temp_dir("simbad");
+  fs::create_directories(d);
+  std::ofstream(d / "garbage.xml") << "this is not xml";
+  std::ofstream(d / "truncated.xml") << "<commonRoad timeStepSize=\"0.1\"><lanelet id=\"1\"><leftBound><point><x>1";
+  const CliRun r = run("sim --out " + (d / "o").string() + " " + (d / "garbage.xml").string() + " " +
+                       (d / "truncated.xml").string() + " " + (d / "missing.xml").string());
+  EXPECT_EQ(r.code, 2) << r.out;
+  const auto summary = nlohmann::json::parse(read(d / "o" / "summary.json"));
+  ASSERT_EQ(summary.size(), 3u);
+  for (const auto& s : summary) EXPECT_EQ(s["outcome"], "error");
+  EXPECT_NE(summary[0]["message"].get<std::string>().find("garbage.xml:1: invalid XML"), std::string::npos);
+  EXPECT_NE(summary[2]["message"].get<std::string>().find("missing.xml: cannot open"), std::string::npos);
+  fs::remove_all(d);
+}
+
+}  // namespace

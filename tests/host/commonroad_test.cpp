@@ -1,0 +1,153 @@
+// CommonRoad loader, route, goal check and closed loop on real scenario files.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "commonroad/loader.hpp"
+#include "commonroad/route.hpp"
+#include "sim/closed_loop.hpp"
+
+namespace rtplan::commonroad {
+namespace {
+
+const std::string kShared = RTPLAN_SHARED_SCENARIOS;  // ../shared/scenarios
+const std::string kShipped = RTPLAN_SHIPPED_SCENARIOS;  // scenarios/ in the repository
+
+std::string error_of(const std::string& xml) {
+  try {
+    parse_scenario(xml, "bad.xml");
+  } catch (const LoadError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Loader, TjunctionCountsMatchTheFile) {
+  const Scenario s = load_scenario(kShipped + "/ZAM_Tjunction-1_42_T-1.xml");
+  EXPECT_EQ(s.name, "ZAM_Tjunction-1_42_T-1");
+  EXPECT_EQ(s.version, "2020a");
+  EXPECT_DOUBLE_EQ(s.dt, 0.1);
+  EXPECT_EQ(s.lanelets.size(), 12u);
+  EXPECT_EQ(s.obstacles.size(), 5u);
+  ASSERT_EQ(s.problems.size(), 1u);
+  ASSERT_EQ(s.problems[0].goals.size(), 1u);
+  const GoalState& g = s.problems[0].goals[0];
+  EXPECT_EQ(g.lanelets, std::vector<int>{50203});
+  ASSERT_TRUE(g.time.has_value());
+  EXPECT_EQ(g.time->lo, 146);
+  EXPECT_EQ(g.time->hi, 147);
+  ASSERT_TRUE(g.velocity.has_value());
+  const Lanelet& l = s.lanelets.at(50195);
+  EXPECT_EQ(l.successors, (std::vector<int>{50209, 50211}));
+  EXPECT_EQ(l.adjacent_left, 50197);
+  EXPECT_FALSE(l.left_same_direction);
+  EXPECT_EQ(l.center.size(), l.left.size());
+  const Obstacle& o = s.obstacles[0];
+  EXPECT_TRUE(o.dynamic);
+  EXPECT_EQ(o.shapes[0].kind, Shape::Kind::Rectangle);
+  EXPECT_DOUBLE_EQ(o.shapes[0].length, 5.0);
+  ASSERT_TRUE(o.at(1).has_value());
+  EXPECT_NEAR(o.at(1)->x, 55.015194, 1e-9);
+  EXPECT_FALSE(o.at(100000).has_value());  // only within its recorded time span
+}
+
+TEST(Loader, GoalKindsAndOldFormat) {
+  if (!std::filesystem::exists(kShared)) GTEST_SKIP() << "no shared scenarios";
+  // A rectangle goal with orientation and time, and a 2018b file with <obstacle role>.
+  const Scenario b = load_scenario(kShared + "/C-DEU_B471-1_3_T-1.xml");
+  ASSERT_EQ(b.problems[0].goals[0].shapes.size(), 1u);
+  EXPECT_DOUBLE_EQ(b.problems[0].goals[0].shapes[0].length, 44.0763);
+  EXPECT_TRUE(b.problems[0].goals[0].orientation.has_value());
+  const Scenario old = load_scenario(kShared + "/USA_US101-3_3_T-1.xml");
+  EXPECT_EQ(old.version, "2018b");
+  EXPECT_EQ(old.obstacles.size(), 12u);
+  const Scenario none = load_scenario(kShared + "/test_reading_obstacles.xml");
+  EXPECT_TRUE(none.lanelets.empty());
+  EXPECT_TRUE(none.problems.empty());
+}
+
+TEST(Loader, EveryFileOfTheSetLoads) {
+  if (!std::filesystem::exists(kShared)) GTEST_SKIP() << "no shared scenarios";
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(kShared)) {
+    if (e.path().extension() != ".xml") continue;
+    EXPECT_NO_THROW(load_scenario(e.path().string())) << e.path();
+    ++files;
+  }
+  EXPECT_GE(files, 30);
+}
+
+TEST(Loader, BadInputNamesFileElementAndId) {
+  EXPECT_NE(error_of("<commonRoad><lanelet id=\"1\"><leftBound>").find("bad.xml:1: invalid XML"), std::string::npos);
+  EXPECT_EQ(error_of("garbage"), "bad.xml:1: invalid XML: No document element found");
+  EXPECT_EQ(error_of("<other/>"), "bad.xml: the root element is not <commonRoad>");
+  const std::string lane =
+      "<lanelet id=\"3\"><leftBound><point><x>0</x><y>1</y></point><point><x>10</x><y>1</y></point></leftBound>"
+      "<rightBound><point><x>0</x><y>-1</y></point><point><x>10</x><y>Y</y></point></rightBound>%s</lanelet>";
+  auto doc = [&](const std::string& y, const std::string& extra) {
+    std::string l = lane;
+    l.replace(l.find("Y"), 1, y);
+    l.replace(l.find("%s"), 2, extra);
+    return "<commonRoad timeStepSize=\"0.1\">" + l + "</commonRoad>";
+  };
+  EXPECT_EQ(error_of(doc("nan", "")), "bad.xml: <point>: <y> is not a finite number: 'nan'");
+  EXPECT_EQ(error_of(doc("-1", "<successor ref=\"99\"/>")), "bad.xml: <lanelet id=\"3\">: reference to missing lanelet 99");
+  EXPECT_EQ(error_of(doc("-1", "")), "");
+  EXPECT_EQ(error_of("<commonRoad timeStepSize=\"0.1\"><dynamicObstacle id=\"7\"><shape><rectangle><length>-1</length>"
+                     "<width>2</width></rectangle></shape></dynamicObstacle></commonRoad>"),
+            "bad.xml: <rectangle>: length and width must be > 0");
+  EXPECT_EQ(error_of("<commonRoad timeStepSize=\"0.1\"><dynamicObstacle id=\"7\"><shape><circle><radius>1</radius></circle>"
+                     "</shape></dynamicObstacle></commonRoad>"),
+            "bad.xml: <dynamicObstacle id=\"7\">: missing <initialState>");
+}
+
+TEST(Route, TjunctionLeftTurnRoute) {
+  const Scenario s = load_scenario(kShipped + "/ZAM_Tjunction-1_42_T-1.xml");
+  const Route r = find_route(s, s.problems[0]);
+  ASSERT_GE(r.lanelets.size(), 2u);
+  EXPECT_EQ(r.lanelets.back(), 50203);  // the goal lanelet
+  EXPECT_TRUE(point_in_polygon({s.problems[0].initial.x, s.problems[0].initial.y}, s.lanelets.at(r.lanelets[0]).polygon()));
+  EXPECT_GT(r.reference.size(), 10u);
+  EXPECT_FALSE(r.left.empty());
+  EXPECT_FALSE(r.right.empty());
+}
+
+TEST(Goal, AllConditionsOfAGoalStateMustHold) {
+  const Scenario s = load_scenario(kShipped + "/ZAM_Tjunction-1_42_T-1.xml");
+  const PlanningProblem& pp = s.problems[0];
+  const auto& c = s.lanelets.at(50203).center;
+  const Point2 mid = c[c.size() / 2];
+  sim::EgoSample e{0, mid.x, mid.y, 0.0, 5.0, 0.0, 0.0};
+  EXPECT_TRUE(sim::goal_reached(s, pp, 146, e));
+  EXPECT_FALSE(sim::goal_reached(s, pp, 145, e));  // outside the time interval
+  e.v = 11.0;                                      // outside [-2.37, 10.63]
+  EXPECT_FALSE(sim::goal_reached(s, pp, 146, e));
+  e.v = 5.0;
+  e.x += 100.0;  // off the goal lanelet
+  EXPECT_FALSE(sim::goal_reached(s, pp, 146, e));
+}
+
+TEST(ClosedLoop, TjunctionLeftTurnReachesTheGoal) {
+  const Scenario s = load_scenario(kShipped + "/ZAM_Tjunction-1_42_T-1.xml");
+  const sim::SimResult r = sim::run_closed_loop(s, 0, {});
+  EXPECT_EQ(r.outcome, "goal_reached") << r.message;
+  EXPECT_EQ(r.steps, 146);
+  EXPECT_GT(r.min_obstacle_distance_m, 0.5);
+  EXPECT_EQ(r.ego.size(), static_cast<std::size_t>(r.steps) + 1);
+  for (int st : r.statuses) EXPECT_GE(st, 0);
+}
+
+TEST(ClosedLoop, RegressionOutcomesOnAFewScenarios) {
+  if (!std::filesystem::exists(kShared)) GTEST_SKIP() << "no shared scenarios";
+  const std::pair<const char*, const char*> cases[] = {
+      {"ZAM_Tutorial-1_2_T-1", "goal_reached"},   {"DEU_Flensburg-28_1_T-1", "goal_reached"},
+      {"USA_US101-24_2_T-1", "goal_reached"},     {"ZAM_Zip-2_1_T-1", "error"},
+      {"ZAM_Intersection-1_1_T-1", "goal_reached"}};
+  for (const auto& [name, outcome] : cases) {
+    const Scenario s = load_scenario(kShared + "/" + name + ".xml");
+    EXPECT_EQ(sim::run_closed_loop(s, 0, {}).outcome, outcome) << name;
+  }
+}
+
+}  // namespace
+}  // namespace rtplan::commonroad
