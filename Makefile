@@ -1,7 +1,7 @@
 # rtplan: `make demo` and `make test` install what is missing (Debian 12), build, run.
 SHELL := /bin/bash
 DEB_PACKAGES := cmake ninja-build g++ make libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev \
-                libcli11-dev nlohmann-json3-dev libboost-dev libpugixml-dev valgrind
+                libcli11-dev nlohmann-json3-dev libboost-dev libpugixml-dev valgrind chromium
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 JOBS ?= $(shell nproc)
 

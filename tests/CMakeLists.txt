@@ -38,3 +38,8 @@ target_compile_definitions(rtplan_host_test PRIVATE RTPLAN_CLI="$<TARGET_FILE:rt
   RTPLAN_SHIPPED_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
 add_dependencies(rtplan_host_test rtplan)
 gtest_discover_tests(rtplan_host_test)
+
+# The replay page in headless Chromium (Debian chromium, installed by the Makefile).
+add_test(NAME browser.replay_html
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/replay_test.sh $<TARGET_FILE:rtplan>
+                 ${PROJECT_SOURCE_DIR}/scenarios/ZAM_Tjunction-1_42_T-1.xml)

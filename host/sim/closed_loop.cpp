@@ -301,6 +301,16 @@ SimResult run_closed_loop(const Scenario& sc, std::size_t index, const SimOption
       }
     }
     res.plans.push_back({out->trajectory});
+    res.cycle_candidates.emplace_back();
+    res.cycle_costs.emplace_back();
+    for (std::size_t i = 0; i < out->candidates.size(); ++i) {
+      Trajectory t;
+      planner->candidate_trajectory(i, t);
+      std::vector<Point2> xy;
+      for (std::size_t j = 0; j < t.size(); j += 2) xy.push_back({t[j].x, t[j].y});
+      res.cycle_candidates.back().push_back(std::move(xy));
+      res.cycle_costs.back().push_back(out->candidates[i].cost.total);
+    }
     const TrajectoryPoint& next = out->trajectory[1];
     res.max_abs_jerk = std::max(res.max_abs_jerk, std::fabs(next.a - ego.a) / sc.dt);
     // The vehicle cannot steer beyond its limit: an emergency plan near a standstill can

@@ -39,6 +39,9 @@ struct SimResult {
   std::vector<Trajectory> candidates;  ///< every candidate of the first cycle (for the snapshot)
   std::vector<double> candidate_costs;  ///< their total costs (+inf rejected)
   std::vector<std::vector<Trajectory>> plans;  ///< the selected trajectory of every cycle
+  /// Per cycle: every candidate's (x, y) polyline and its total cost (+inf rejected), for the replay.
+  std::vector<std::vector<std::vector<Point2>>> cycle_candidates;
+  std::vector<std::vector<double>> cycle_costs;
 };
 
 /// Options of the closed loop.

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.hpp"
+#include "viz/replay_html.hpp"
 #include "viz/svg_plot.hpp"
 
 namespace rtplan::sim {
@@ -156,7 +157,7 @@ std::string snapshot_svg(const SimResult& r, const commonroad::Scenario& sc, int
   plot.add_legend("obstacles", "#6a7fa8", 4);
   plot.add_legend("ego footprint", "#f0a030", 4);
   plot.add_legend("infeasible", "#b0b0b0", 1);
-  plot.add_legend("feasible, low / high cost", host::green_to_red(0), 1);
+  plot.add_legend("feasible (by cost)", host::green_to_red(0), 1);
   plot.add_legend("optimum", "#000", 3);
   plot.add_legend("driven path", "#d04090", 1);
   return plot.render();
@@ -168,6 +169,7 @@ void write_run_files(const std::string& dir, const SimResult& r, const commonroa
   host::write_file_atomic(base + "ego.csv", ego_csv(r));
   host::write_file_atomic(base + "solution.xml", solution_xml(r, sc.benchmark_id, step));
   host::write_file_atomic(base + "snapshot.svg", snapshot_svg(r, sc, step, cfg));
+  host::write_file_atomic(base + "replay.html", host::replay_html(r, sc, cfg));
 }
 
 }  // namespace rtplan::sim

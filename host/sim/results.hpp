@@ -18,7 +18,8 @@ std::string ego_csv(const SimResult& r);
 std::string solution_xml(const SimResult& r, const std::string& benchmark_id, int initial_step);
 /// The scene at the first cycle: road, reference, obstacles, ego and its candidates.
 std::string snapshot_svg(const SimResult& r, const commonroad::Scenario& scenario, int step, const PlannerConfig& config);
-/// Writes every file of one run below dir/<scenario name>/ (atomically).
+/// Writes every file of one run below dir/<scenario name>/ (atomically): ego.csv,
+/// solution.xml, snapshot.svg and replay.html.
 void write_run_files(const std::string& dir, const SimResult& r, const commonroad::Scenario& scenario,
                      const PlannerConfig& config);
 

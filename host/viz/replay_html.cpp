@@ -1,0 +1,125 @@
+#include "viz/replay_html.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+namespace rtplan::host {
+namespace {
+
+/// Coordinates rounded to centimetres keep the page small.
+nlohmann::json xy(const std::vector<Point2>& pts) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const Point2& p : pts) a.push_back({std::round(p.x * 100) / 100, std::round(p.y * 100) / 100});
+  return a;
+}
+
+const char* kPage = R"HTML(<!DOCTYPE html>
+<html><head><meta charset="utf-8"><title>rtplan replay: %TITLE%</title>
+<style>body{font-family:sans-serif;margin:12px}canvas{border:1px solid #999;background:#fff}#bar{margin:8px 0}</style>
+</head><body>
+<h3>%TITLE%</h3>
+<div id="bar"><button id="play">Play</button> <input id="slider" type="range" min="0" value="0" style="width:600px">
+<span id="label"></span></div>
+<canvas id="view" width="1000" height="640"></canvas>
+<p>Gray: lanelets; blue: obstacles; orange: ego footprint; black: chosen trajectory; green to red: feasible
+candidates by cost; light gray: rejected candidates; dashed: driven path.</p>
+<script>
+const D = %DATA%;
+const cv = document.getElementById('view'), g = cv.getContext('2d');
+const slider = document.getElementById('slider'), label = document.getElementById('label');
+slider.max = D.ego.length - 1;
+let xs = [], ys = [];
+D.lanelets.forEach(l => l.forEach(p => { xs.push(p[0]); ys.push(p[1]); }));
+D.ego.forEach(e => { xs.push(e[1]); ys.push(e[2]); });
+const x0 = Math.min(...xs), x1 = Math.max(...xs), y0 = Math.min(...ys), y1 = Math.max(...ys);
+const sc = Math.min((cv.width - 20) / (x1 - x0 || 1), (cv.height - 20) / (y1 - y0 || 1));
+const P = p => [10 + (p[0] - x0) * sc, cv.height - 10 - (p[1] - y0) * sc];
+function poly(pts, fill, stroke, close) {
+  if (!pts.length) return;
+  g.beginPath(); const a = P(pts[0]); g.moveTo(a[0], a[1]);
+  for (let i = 1; i < pts.length; i++) { const b = P(pts[i]); g.lineTo(b[0], b[1]); }
+  if (close) g.closePath();
+  if (fill) { g.fillStyle = fill; g.fill(); }
+  if (stroke) { g.strokeStyle = stroke; g.stroke(); }
+}
+function colour(t) { return `rgb(${Math.round(40 + 200 * t)},${Math.round(190 - 150 * t)},40)`; }
+function draw(k) {
+  g.clearRect(0, 0, cv.width, cv.height);
+  D.lanelets.forEach(l => poly(l, '#eeeeee', '#bbbbbb', true));
+  (D.obstacles[k] || []).forEach(o => { g.lineWidth = 1; poly(o, '#6a7fa8', '#203050', true); });
+  const cands = D.candidates[Math.min(k, D.candidates.length - 1)] || [], costs = D.costs[Math.min(k, D.costs.length - 1)] || [];
+  const fin = costs.filter(c => c !== null), lo = Math.min(...fin), hi = Math.max(...fin);
+  cands.forEach((c, i) => { g.lineWidth = 1; const v = costs[i];
+    poly(c, null, v === null ? '#c8c8c8' : colour(hi > lo ? (v - lo) / (hi - lo) : 0), false); });
+  if (D.plans[k]) { g.lineWidth = 3; poly(D.plans[k], null, '#000', false); }
+  g.setLineDash([6, 4]); g.lineWidth = 1.5; poly(D.ego.map(e => [e[1], e[2]]), null, '#d04090', false); g.setLineDash([]);
+  const e = D.ego[k], c = Math.cos(e[3]), s = Math.sin(e[3]), L = D.length / 2, W = D.width / 2;
+  poly([[L, W], [-L, W], [-L, -W], [L, -W]].map(q => [e[1] + c * q[0] - s * q[1], e[2] + s * q[0] + c * q[1]]), '#f0a030', '#804000', true);
+  label.textContent = `step ${k}  t = ${e[0].toFixed(1)} s  v = ${e[4].toFixed(2)} m/s  outcome: ${D.outcome}`;
+}
+slider.addEventListener('input', () => draw(+slider.value));
+let timer = null;
+document.getElementById('play').addEventListener('click', () => {
+  if (timer) { clearInterval(timer); timer = null; return; }
+  timer = setInterval(() => { slider.value = (+slider.value + 1) % (+slider.max + 1); draw(+slider.value); }, 1000 * D.dt);
+});
+draw(0);
+if (location.hash === '#selftest') {
+  // Step the slider as a person would, then count the pixels that are not background.
+  slider.value = Math.floor(slider.max / 2);
+  slider.dispatchEvent(new Event('input'));
+  const px = g.getImageData(0, 0, cv.width, cv.height).data;
+  let drawn = 0;
+  for (let i = 0; i < px.length; i += 4) if (px[i + 3] > 0) drawn++;
+  document.body.setAttribute('data-selftest', `ok step=${slider.value} drawn=${drawn} label=${label.textContent}`);
+}
+</script></body></html>
+)HTML";
+
+}  // namespace
+
+std::string replay_html(const sim::SimResult& r, const commonroad::Scenario& sc, const PlannerConfig& cfg) {
+  nlohmann::json d;
+  d["dt"] = sc.dt;
+  d["outcome"] = r.outcome;
+  d["length"] = cfg.vehicle.length;
+  d["width"] = cfg.vehicle.width;
+  d["lanelets"] = nlohmann::json::array();
+  for (const auto& [id, l] : sc.lanelets) d["lanelets"].push_back(xy(l.polygon()));
+  d["ego"] = nlohmann::json::array();
+  for (const sim::EgoSample& e : r.ego) d["ego"].push_back({e.t, e.x, e.y, e.theta, e.v});
+  const int step0 = sc.problems.empty() ? 0 : sc.problems[0].initial.step;
+  d["obstacles"] = nlohmann::json::array();
+  for (std::size_t k = 0; k < r.ego.size(); ++k) {
+    nlohmann::json at = nlohmann::json::array();
+    for (const commonroad::Obstacle& o : sc.obstacles)
+      if (const auto st = o.at(step0 + static_cast<int>(k)))
+        for (const auto& p : commonroad::place_shapes(o.shapes, st->x, st->y, st->theta)) at.push_back(xy(p));
+    d["obstacles"].push_back(at);
+  }
+  d["plans"] = nlohmann::json::array();
+  for (const auto& p : r.plans) {
+    std::vector<Point2> pts;
+    for (const TrajectoryPoint& t : p[0]) pts.push_back({t.x, t.y});
+    d["plans"].push_back(xy(pts));
+  }
+  d["candidates"] = nlohmann::json::array();
+  d["costs"] = nlohmann::json::array();
+  for (std::size_t k = 0; k < r.cycle_candidates.size(); ++k) {
+    nlohmann::json cs = nlohmann::json::array(), costs = nlohmann::json::array();
+    for (std::size_t i = 0; i < r.cycle_candidates[k].size(); ++i) {
+      cs.push_back(xy(r.cycle_candidates[k][i]));
+      const double c = r.cycle_costs[k][i];
+      costs.push_back(std::isfinite(c) ? nlohmann::json(std::log1p(c)) : nlohmann::json(nullptr));
+    }
+    d["candidates"].push_back(cs);
+    d["costs"].push_back(costs);
+  }
+  std::string page = kPage;
+  const std::string title = sc.name + " (planning problem " + std::to_string(r.planning_problem) + ")";
+  for (std::size_t p = page.find("%TITLE%"); p != std::string::npos; p = page.find("%TITLE%")) page.replace(p, 7, title);
+  page.replace(page.find("%DATA%"), 6, d.dump());
+  return page;
+}
+
+}  // namespace rtplan::host

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Browser test of replay.html in headless Chromium: load the page, step the slider (the
+# page's #selftest mode does it as a person would), check that it drew, take a screenshot.
+#   tests/browser/replay_test.sh RTPLAN_BIN SCENARIO.xml
+set -euo pipefail
+bin=$1; scenario=$2
+name=$(basename "$scenario" .xml)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+"$bin" sim --out "$work/out" "$scenario" >/dev/null
+page="$work/out/$name/replay.html"
+[ -s "$page" ] || { echo "FAIL: no replay.html written"; exit 1; }
+chrome() {
+  timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
+    --disable-background-networking --disable-component-update --disable-sync \
+    --user-data-dir="$work/profile" "$@" 2>/dev/null
+}
+result=$(chrome --dump-dom "file://$page#selftest" | grep -o 'data-selftest="[^"]*"' || true)
+echo "page reports: $result"
+[[ "$result" == *'ok step='* ]] || { echo "FAIL: the page did not run its self-test"; exit 1; }
+step=$(sed -E 's/.*step=([0-9]+).*/\1/' <<<"$result")
+drawn=$(sed -E 's/.*drawn=([0-9]+).*/\1/' <<<"$result")
+[ "$step" -gt 0 ] || { echo "FAIL: the slider did not move"; exit 1; }
+[ "$drawn" -gt 10000 ] || { echo "FAIL: only $drawn pixels drawn"; exit 1; }
+chrome --window-size=1100,800 --screenshot="$work/replay.png" "file://$page#selftest" >/dev/null
+size=$(stat -c %s "$work/replay.png")
+[ "$size" -gt 20000 ] || { echo "FAIL: screenshot of $size bytes"; exit 1; }
+echo "PASS: slider at step $step, $drawn pixels drawn, screenshot $size bytes"
