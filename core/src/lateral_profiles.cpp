@@ -22,7 +22,9 @@ void LateralProfiles::build_one(std::size_t q, const FrenetState& start, double 
   double jerk[kMaxPoints];
   poly.sample(time, points, d[q], d_dot[q], d_ddot[q], jerk);
   jerk_cost[q] = trapezoid(jerk, points, dt);
-  ref_cost[q] = sum_squares(d[q], points);
+  double e[kMaxPoints];
+  for (std::size_t i = 0; i < points; ++i) e[i] = d[q][i] - d_target;
+  ref_cost[q] = sum_squares(e, points);
 }
 
 }  // namespace rtplan

@@ -51,7 +51,8 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
     return out.status;
   }
   // 4. Samples and the 1-D profiles, each computed once.
-  generate_profiles();
+  lat_.d_target = input.lateral_target;
+  generate_profiles(input.lateral_target);
   const std::uint64_t t1 = now();
   // 5. The obstacles within reach of some candidate: swept shapes and Frenet positions.
   obstacles_.prepare(input.obstacles, config_.horizon.steps + 1, config_.horizon.dt, path_, {input.ego.x, input.ego.y},
@@ -101,6 +102,8 @@ PlanStatus Planner::validate_input(const PlannerInput& in, PlannerOutput& out) {
     return fail(out, PlanStatus::InvalidInput, "ego.kappa is not finite or |kappa| > 10 1/m");
   if (!std::isfinite(in.desired_speed) || in.desired_speed > limits_.v_max)
     return fail(out, PlanStatus::InvalidInput, "desired_speed is not finite or above vehicle.v_max");
+  if (!std::isfinite(in.lateral_target) || std::fabs(in.lateral_target) > path_.projection_width())
+    return fail(out, PlanStatus::InvalidInput, "lateral_target is not finite or beyond projection_width");
   return PlanStatus::Ok;
 }
 
@@ -115,9 +118,9 @@ PlanStatus Planner::start_state(const EgoState& ego, PlannerOutput& out) {
   return PlanStatus::Ok;
 }
 
-void Planner::generate_profiles() {
+void Planner::generate_profiles(double d_target) {
   const std::size_t n = config_.horizon.steps + 1;
-  make_samples(config_.sampling, start_.d, start_.s_dot, config_.vehicle.v_max, samples_);
+  make_samples(config_.sampling, start_.d, start_.s_dot, config_.vehicle.v_max, samples_, d_target);
   lon_.build(start_, samples_, path_, n, config_.horizon.dt);
   lat_.build(start_, samples_, n, config_.horizon.dt);
 }

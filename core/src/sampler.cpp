@@ -17,21 +17,25 @@ void linspace(double lo, double hi, std::uint32_t count, FixedVector<double, N>&
     out.push_back(i + 1 == count ? hi : lo + step * static_cast<double>(i));
 }
 
+/// Replaces the sample nearest to `value` (other than index `keep`) by `value`; returns its index.
 template <std::size_t N>
-void include_value(double value, FixedVector<double, N>& samples) {
-  std::size_t nearest = 0;
-  for (std::size_t i = 1; i < samples.size(); ++i)
-    if (std::fabs(samples[i] - value) < std::fabs(samples[nearest] - value)) nearest = i;
+std::size_t include_value(double value, FixedVector<double, N>& samples, std::size_t keep = static_cast<std::size_t>(-1)) {
+  std::size_t nearest = keep == 0 ? 1 : 0;
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    if (i != keep && std::fabs(samples[i] - value) < std::fabs(samples[nearest] - value)) nearest = i;
   samples[nearest] = value;
+  return nearest;
 }
 
 }  // namespace
 
-void make_samples(const SamplingConfig& c, double d_now, double v_now, double v_cap, SampleSet& out) {
+void make_samples(const SamplingConfig& c, double d_now, double v_now, double v_cap, SampleSet& out,
+                  double d_target) {
   linspace(c.t_min, c.t_max, c.t_count, out.t);
   linspace(c.d_min, c.d_max, c.d_count, out.d);
   linspace(c.v_min, c.v_max, c.v_count, out.v);
-  include_value(d_now, out.d);
+  const std::size_t kept = include_value(d_now, out.d);
+  if (out.d.size() >= 2 && d_target != d_now) include_value(d_target, out.d, kept);
   include_value(std::fmin(std::fmax(v_now, 0.0), v_cap), out.v);
 }
 

@@ -172,7 +172,23 @@ bool point_in_polygon(Point2 p, const std::vector<Point2>& poly) {
   return inside;
 }
 
-Route find_route(const Scenario& sc, const PlanningProblem& pp) {
+std::optional<Point2> goal_point(const Scenario& sc, const PlanningProblem& pp) {
+  for (const GoalState& g : pp.goals) {
+    if (!g.lanelets.empty()) {
+      const auto& c = sc.lanelets.at(g.lanelets[0]).center;
+      return c[c.size() / 2];
+    }
+    if (!g.shapes.empty()) {
+      const auto poly = place_shapes({g.shapes[0]}, 0.0, 0.0, 0.0)[0];
+      Point2 c{0.0, 0.0};
+      for (const Point2& p : poly) c = {c.x + p.x / poly.size(), c.y + p.y / poly.size()};
+      return c;
+    }
+  }
+  return std::nullopt;
+}
+
+Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_length) {
   if (sc.lanelets.empty()) throw std::runtime_error("the scenario has no lanelets");
   const Point2 p0{pp.initial.x, pp.initial.y};
   const std::vector<int> starts = lanelets_at(sc, p0, pp.initial.theta);
@@ -213,6 +229,32 @@ Route find_route(const Scenario& sc, const PlanningProblem& pp) {
   }
   const std::vector<Point2> tail = straight(ref.back(), ref[ref.size() - 2], 30.0, true);
   append(ref, tail, 0, tail.size());
+  // Keep [start - 20 m, goal + 60 m] of it (a lanelet can be kilometres long).
+  std::vector<double> acc{0.0};
+  for (std::size_t i = 1; i < ref.size(); ++i) acc.push_back(acc.back() + std::hypot(ref[i].x - ref[i - 1].x, ref[i].y - ref[i - 1].y));
+  // Arc length of the foot point of p on the polyline (nearest segment).
+  auto arc_of = [&](Point2 p) {
+    double best = std::numeric_limits<double>::infinity(), s_best = 0.0;
+    for (std::size_t i = 0; i + 1 < ref.size(); ++i) {
+      const double ex = ref[i + 1].x - ref[i].x, ey = ref[i + 1].y - ref[i].y, l2 = ex * ex + ey * ey;
+      const double t = l2 > 0 ? std::clamp(((p.x - ref[i].x) * ex + (p.y - ref[i].y) * ey) / l2, 0.0, 1.0) : 0.0;
+      const double d = std::hypot(ref[i].x + t * ex - p.x, ref[i].y + t * ey - p.y);
+      if (d < best) {
+        best = d;
+        s_best = acc[i] + t * (acc[i + 1] - acc[i]);
+      }
+    }
+    return s_best;
+  };
+  const double s_start = arc_of(p0);
+  double s_goal = s_start + 500.0;
+  if (const auto g = goal_point(sc, pp)) s_goal = std::max(arc_of(*g), s_start);
+  // Whole segments only: from the last vertex before start - 20 m to the first after goal + tail.
+  std::size_t i0 = 0, i1 = ref.size() - 1;
+  while (i0 + 1 < ref.size() && acc[i0 + 1] <= s_start - 20.0) ++i0;
+  while (i1 > i0 + 1 && acc[i1 - 1] >= s_goal + tail_length) --i1;
+  const std::vector<Point2> cut(ref.begin() + static_cast<long>(i0), ref.begin() + static_cast<long>(i1) + 1);
+  if (cut.size() >= 2) ref = cut;
   return r;
 }
 

@@ -8,6 +8,7 @@
 /// of the two lanelets), 10 m of predecessor or straight line before the start, and 60 m of
 /// successors or straight line beyond the goal. Road: the outermost bounds of each route
 /// lanelet's adjacent lanelets (an opposite-direction neighbour counts as drivable).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,9 +24,12 @@ struct Route {
   std::vector<Point2> right;      ///< right road boundary [m]
 };
 
-/// The route for `problem`; throws std::runtime_error with a message saying why when there
-/// is none (no lanelet under the initial state, goal unreachable).
-Route find_route(const Scenario& scenario, const PlanningProblem& problem);
+/// The route for `problem`, its reference path cut to [start - 20 m, goal + tail_length];
+/// throws std::runtime_error with a message saying why when there is none (no lanelet
+/// under the initial state, goal unreachable).
+Route find_route(const Scenario& scenario, const PlanningProblem& problem, double tail_length = 60.0);
+/// The middle of the first goal position (lanelet middle or shape centre), if any.
+std::optional<Point2> goal_point(const Scenario& scenario, const PlanningProblem& problem);
 
 /// True if p lies inside the polygon (even-odd rule; any simple polygon).
 bool point_in_polygon(Point2 p, const std::vector<Point2>& poly);

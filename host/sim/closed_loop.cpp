@@ -116,6 +116,7 @@ double obstacle_distance(const Scenario& sc, const commonroad::PlanningProblem& 
 /// Where and when the goal is to be reached along the reference path.
 struct GoalTarget {
   double s = -1.0;        ///< arc length of the goal's middle [m], -1 unknown
+  double d = 0.0;         ///< its lateral offset from the reference path [m]
   double t = -1.0;        ///< middle of the goal's time interval since the start [s], -1 none
   double v_lo = 0.0, v_hi = 1e9;  ///< goal velocity interval [m/s]
 };
@@ -139,7 +140,10 @@ GoalTarget goal_target(const Scenario& sc, const commonroad::PlanningProblem& pp
     for (const Point2& p : poly) c = {c.x + p.x / poly.size(), c.y + p.y / poly.size()};
   }
   Projection p;
-  if (std::isfinite(c.x) && path.project(c.x, c.y, p) == PlanStatus::Ok) g.s = p.s;
+  if (std::isfinite(c.x) && path.project(c.x, c.y, p) == PlanStatus::Ok) {
+    g.s = p.s;
+    g.d = p.d;
+  }
   return g;
 }
 
@@ -241,19 +245,27 @@ SimResult run_closed_loop(const Scenario& sc, std::size_t index, const SimOption
   } catch (const std::exception& e) {
     return fail("error", std::string("route: ") + e.what());
   }
-  res.reference = route.reference;
-  res.left = route.left;
-  res.right = route.right;
-  PlannerConfig cfg = opt.config;
-  cfg.horizon.dt = sc.dt;
   // Desired speed: the middle of the goal's velocity interval, else the initial speed.
   double v_des = std::max(pp.initial.v, 8.0);
   for (const auto& g : pp.goals)
     if (g.velocity) v_des = std::clamp(0.5 * (g.velocity->lo + g.velocity->hi), 1.0, 30.0);
-  cfg.sampling.v_max = std::min(cfg.vehicle.v_max, std::max(cfg.sampling.v_max, v_des + 5.0));
+  PlannerConfig base = opt.config;
+  base.horizon.dt = sc.dt;
+  base.sampling.v_max = std::min(base.vehicle.v_max, std::max(base.sampling.v_max, v_des + 5.0));
   auto planner = std::make_unique<Planner>();
-  auto out = std::make_unique<PlannerOutput>();
+  PlannerConfig cfg = base;
   PlanStatus st = init_planner(*planner, cfg, route);
+  // A route that comes back near itself beyond the goal (a roundabout): a shorter tail.
+  for (double tail : {30.0, 15.0}) {
+    if (st != PlanStatus::PathSelfIntersecting) break;
+    route = commonroad::find_route(sc, pp, tail);
+    cfg = base;
+    st = init_planner(*planner, cfg, route);
+  }
+  res.reference = route.reference;
+  res.left = route.left;
+  res.right = route.right;
+  auto out = std::make_unique<PlannerOutput>();
   if (st != PlanStatus::Ok)
     return fail("error", std::string("reference path: ") + to_string(st) + ": " + planner->last_error().what);
   // Time-out: after the goals' time intervals (300 steps for a goal without one).
@@ -283,6 +295,11 @@ SimResult run_closed_loop(const Scenario& sc, std::size_t index, const SimOption
     in.ego = {ego.x, ego.y, ego.theta, ego.v, ego.a, ego.kappa};
     in.desired_speed = desired_speed(target, planner->reference_path(), ego, (step - pp.initial.step) * sc.dt, v_des,
                                      cfg.sampling.v_max);
+    // Within 40 m of a goal that lies beside the reference path, aim at its offset.
+    Projection here;
+    if (target.s >= 0.0 && planner->reference_path().project(ego.x, ego.y, here) == PlanStatus::Ok &&
+        target.s - here.s < 40.0)
+      in.lateral_target = std::clamp(target.d, -0.8 * cfg.reference.projection_width, 0.8 * cfg.reference.projection_width);
     in.obstacles = obstacles;
     const auto t0 = std::chrono::steady_clock::now();
     st = planner->plan(in, *out);

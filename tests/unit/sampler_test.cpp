@@ -8,7 +8,7 @@ namespace {
 TEST(Sampler, UniformSamplesOverEachRange) {
   SamplingConfig c;
   SampleSet s;
-  make_samples(c, -3.0, 0.0, 50.0, s);  // current values coincide with samples
+  make_samples(c, -3.0, 0.0, 50.0, s, -3.0);  // current values and target coincide with samples
   ASSERT_EQ(s.t.size(), 4u);
   EXPECT_DOUBLE_EQ(s.t[0], 2.0);
   EXPECT_DOUBLE_EQ(s.t[3], 5.0);
@@ -29,6 +29,17 @@ TEST(Sampler, AlwaysIncludesCurrentSpeedAndOffset) {
   EXPECT_DOUBLE_EQ(s.v[2], 12.0);  // replaced 13.33
   EXPECT_DOUBLE_EQ(s.d[0], -3.0);  // the range ends are kept
   EXPECT_DOUBLE_EQ(s.v[3], 20.0);
+}
+
+TEST(Sampler, LateralTargetIsSampledBesideTheCurrentOffset) {
+  SamplingConfig c;
+  SampleSet s;
+  make_samples(c, 0.8, 12.0, 50.0, s);  // default target: the reference (d = 0)
+  EXPECT_DOUBLE_EQ(s.d[2], 0.8);         // current offset replaced 1.0
+  EXPECT_DOUBLE_EQ(s.d[1], 0.0);         // the target replaced -1.0, the nearest other sample
+  make_samples(c, 0.8, 12.0, 50.0, s, 0.9);
+  EXPECT_DOUBLE_EQ(s.d[2], 0.8);  // the current offset is kept even when the target is nearer
+  EXPECT_DOUBLE_EQ(s.d[1], 0.9);  // the target takes the next nearest (-1.0 at 1.9 m; 3.0 is 2.1 m away)
 }
 
 TEST(Sampler, CurrentSpeedOutsideRangeIsStillSampledButCapped) {

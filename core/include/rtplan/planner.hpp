@@ -52,7 +52,7 @@ private:
   PlanStatus fail(PlannerOutput& out, PlanStatus status, const char* what);
   PlanStatus validate_input(const PlannerInput& in, PlannerOutput& out);
   PlanStatus start_state(const EgoState& ego, PlannerOutput& out);
-  void generate_profiles();
+  void generate_profiles(double d_target);
   [[nodiscard]] double ego_reach() const;
   void evaluate_candidates(double v_des, PlannerOutput& out);
   std::int32_t cheapest_unchecked() const;

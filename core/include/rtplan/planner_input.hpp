@@ -15,6 +15,7 @@ using EgoState = CartesianState;
 struct PlannerInput {
   EgoState ego{};               ///< current ego state
   double desired_speed = -1.0;  ///< v_des [m/s]; negative: CostConfig::desired_speed
+  double lateral_target = 0.0;  ///< d_target of J_ref = sum (d_i - d_target)^2, always sampled [m]
   std::span<const Obstacle> obstacles{};  ///< at most kMaxObstacles, owned by the caller
 };
 

@@ -16,8 +16,9 @@ struct SampleSet {
 };
 
 /// Samples for a start at lateral offset d_now [m] and speed v_now [m/s]; v_now is
-/// clamped to [0, v_cap] before it is included.
+/// clamped to [0, v_cap] before it is included. With two or more lateral samples the
+/// lateral target d_target [m] replaces the nearest of the others.
 void make_samples(const SamplingConfig& config, double d_now, double v_now, double v_cap,
-                  SampleSet& out);
+                  SampleSet& out, double d_target = 0.0);
 
 }  // namespace rtplan
