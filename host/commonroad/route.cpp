@@ -150,8 +150,8 @@ std::vector<Point2> outer_bound(const Scenario& sc, const Lanelet& l, int side) 
     const bool same = side > 0 ? cur->left_same_direction : cur->right_same_direction;
     if (!next) break;
     const Lanelet& n = sc.lanelets.at(next);
-    if (!same) {  // an oncoming lane: its far bound is its own opposite side, reversed
-      std::vector<Point2> far = side > 0 ? n.left : n.right;
+    if (!same) {  // an oncoming lane drives the other way: on our left its right bound is the far one
+      std::vector<Point2> far = side > 0 ? n.right : n.left;
       std::reverse(far.begin(), far.end());
       return far;
     }
