@@ -6,7 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "config/config_loader.hpp"
+#include "cli/config_option.hpp"
 #include "io/atomic_file.hpp"
 #include "planner_bench.hpp"
 
@@ -23,13 +23,9 @@ struct BenchOptions {
 };
 
 int run_bench_command(const BenchOptions& opt) {
-  PlannerConfig config;
-  try {
-    if (!opt.config.empty()) config = load_config(opt.config);
-  } catch (const ConfigError& e) {
-    std::fprintf(stderr, "rtplan bench: %s\n", e.what());
-    return kExitBadInput;
-  }
+  std::optional<PlannerConfig> loaded = load_config_option("bench", opt.config);
+  if (!loaded) return kExitBadInput;
+  PlannerConfig config = *loaded;
   std::vector<bench::BenchResult> results;
   try {
     results = bench::run_bench(opt.trajectories, opt.cycles, config, {opt.obstacles, opt.road || opt.obstacles > 0});

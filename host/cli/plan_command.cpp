@@ -5,7 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
-#include "config/config_loader.hpp"
+#include "cli/config_option.hpp"
 #include "io/atomic_file.hpp"
 #include "io/plan_io.hpp"
 #include "rtplan/default_scene.hpp"
@@ -20,13 +20,9 @@ struct PlanOptions {
 };
 
 int run_plan(const PlanOptions& opt) {
-  PlannerConfig config;
-  try {
-    if (!opt.config.empty()) config = load_config(opt.config);
-  } catch (const ConfigError& e) {
-    std::fprintf(stderr, "rtplan plan: %s\n", e.what());
-    return kExitBadInput;
-  }
+  std::optional<PlannerConfig> loaded = load_config_option("plan", opt.config);
+  if (!loaded) return kExitBadInput;
+  PlannerConfig config = *loaded;
   // Check every candidate for collisions, so the figure shows each one's verdict; the
   // selection is the same as with lazy checks (the cheapest collision-free candidate).
   config.collision.check_all = 1;

@@ -12,7 +12,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "commonroad/loader.hpp"
-#include "config/config_loader.hpp"
+#include "cli/config_option.hpp"
 #include "io/atomic_file.hpp"
 #include "sim/results.hpp"
 
@@ -57,12 +57,9 @@ std::vector<sim::SimResult> run_file(const std::string& file, const sim::SimOpti
 
 int run_sim(const SimCommandOptions& opt) {
   sim::SimOptions so;
-  try {
-    if (!opt.config.empty()) so.config = load_config(opt.config);
-  } catch (const ConfigError& e) {
-    std::fprintf(stderr, "rtplan sim: %s\n", e.what());
-    return kExitBadInput;
-  }
+  const std::optional<PlannerConfig> loaded = load_config_option("sim", opt.config);
+  if (!loaded) return kExitBadInput;
+  so.config = *loaded;
   std::vector<std::vector<sim::SimResult>> per_file(opt.scenarios.size());
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex print;
