@@ -43,8 +43,8 @@ std::vector<int> lanelets_at(const Scenario& sc, Point2 p, double heading) {
     if (h.first < M_PI / 2) out.push_back(h.second);
   if (!out.empty()) return out;
   // Not inside any lanelet (a state just beside the road): the nearest centre line within
-  // 3 m whose direction fits.
-  double best = 3.0;
+  // 5 m whose direction fits.
+  double best = 5.0;
   int id_best = 0;
   for (const auto& [id, l] : sc.lanelets)
     for (const Point2& c : l.center) {
@@ -126,6 +126,23 @@ bool adjacent(const Lanelet& a, int b) {
   return (a.adjacent_left == b && a.left_same_direction) || (a.adjacent_right == b && a.right_same_direction);
 }
 
+std::size_t nearest_index(const std::vector<Point2>& pts, Point2 p) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < pts.size(); ++i)
+    if (std::hypot(pts[i].x - p.x, pts[i].y - p.y) < std::hypot(pts[best].x - p.x, pts[best].y - p.y)) best = i;
+  return best;
+}
+
+/// The index `distance` metres of polyline ahead of index i (clamped to the end).
+std::size_t index_ahead(const std::vector<Point2>& pts, std::size_t i, double distance) {
+  double run = 0.0;
+  while (i + 1 < pts.size() && run < distance) {
+    run += std::hypot(pts[i + 1].x - pts[i].x, pts[i + 1].y - pts[i].y);
+    ++i;
+  }
+  return i;
+}
+
 void append(std::vector<Point2>& out, const std::vector<Point2>& pts, std::size_t from, std::size_t to) {
   for (std::size_t i = from; i < to && i < pts.size(); ++i) {
     if (!out.empty() && std::hypot(out.back().x - pts[i].x, out.back().y - pts[i].y) < 0.05) continue;
@@ -172,10 +189,14 @@ bool point_in_polygon(Point2 p, const std::vector<Point2>& poly) {
   return inside;
 }
 
-std::optional<Point2> goal_point(const Scenario& sc, const PlanningProblem& pp) {
+std::optional<Point2> goal_point(const Scenario& sc, const PlanningProblem& pp, const std::vector<int>& route) {
   for (const GoalState& g : pp.goals) {
     if (!g.lanelets.empty()) {
-      const auto& c = sc.lanelets.at(g.lanelets[0]).center;
+      // The goal lanelet the route ends in, else the first one.
+      int id = g.lanelets[0];
+      for (int l : g.lanelets)
+        if (std::find(route.begin(), route.end(), l) != route.end()) id = l;
+      const auto& c = sc.lanelets.at(id).center;
       return c[c.size() / 2];
     }
     if (!g.shapes.empty()) {
@@ -217,12 +238,25 @@ Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_leng
   } else {
     ref = straight(first.center[0], first.center[1], 10.0, false);
   }
+  // A lane change starts early (8 m after the ego, or a quarter into the lanelet) and
+  // joins the new lane 20 m further on: long lanelets must not delay it past the goal.
   std::size_t from = 0;
   for (std::size_t i = 0; i < full.size(); ++i) {
     const Lanelet& l = sc.lanelets.at(full[i]);
     const bool change_next = i + 1 < full.size() && adjacent(l, full[i + 1]);
-    append(ref, l.center, from, change_next ? l.center.size() / 2 + 1 : l.center.size());
-    from = change_next ? sc.lanelets.at(full[i + 1]).center.size() / 2 + 1 : 1;
+    std::size_t to = l.center.size();
+    if (change_next) {
+      const std::size_t start = i == 0 ? nearest_index(l.center, p0) : from;
+      to = std::max(from + 1, index_ahead(l.center, start, i == 0 ? 8.0 : 0.25 * length(l.center))) + 1;
+      to = std::min(to, l.center.size());
+    }
+    append(ref, l.center, from, to);
+    if (change_next) {
+      const Lanelet& next = sc.lanelets.at(full[i + 1]);
+      from = index_ahead(next.center, nearest_index(next.center, l.center[to - 1]), 20.0);
+    } else {
+      from = 1;
+    }
     std::vector<Point2> lb = outer_bound(sc, l, 1), rb = outer_bound(sc, l, -1);
     append(r.left, lb, 0, lb.size());
     append(r.right, rb, 0, rb.size());
@@ -248,7 +282,7 @@ Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_leng
   };
   const double s_start = arc_of(p0);
   double s_goal = s_start + 500.0;
-  if (const auto g = goal_point(sc, pp)) s_goal = std::max(arc_of(*g), s_start);
+  if (const auto g = goal_point(sc, pp, r.lanelets)) s_goal = std::max(arc_of(*g), s_start);
   // Whole segments only: from the last vertex before start - 20 m to the first after goal + tail.
   std::size_t i0 = 0, i1 = ref.size() - 1;
   while (i0 + 1 < ref.size() && acc[i0 + 1] <= s_start - 20.0) ++i0;

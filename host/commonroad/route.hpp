@@ -28,8 +28,10 @@ struct Route {
 /// throws std::runtime_error with a message saying why when there is none (no lanelet
 /// under the initial state, goal unreachable).
 Route find_route(const Scenario& scenario, const PlanningProblem& problem, double tail_length = 60.0);
-/// The middle of the first goal position (lanelet middle or shape centre), if any.
-std::optional<Point2> goal_point(const Scenario& scenario, const PlanningProblem& problem);
+/// The middle of the first goal position (the middle of the goal lanelet on `route`, or
+/// the shape centre), if any.
+std::optional<Point2> goal_point(const Scenario& scenario, const PlanningProblem& problem,
+                                 const std::vector<int>& route = {});
 
 /// True if p lies inside the polygon (even-odd rule; any simple polygon).
 bool point_in_polygon(Point2 p, const std::vector<Point2>& poly);

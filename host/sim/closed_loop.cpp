@@ -121,7 +121,8 @@ struct GoalTarget {
   double v_lo = 0.0, v_hi = 1e9;  ///< goal velocity interval [m/s]
 };
 
-GoalTarget goal_target(const Scenario& sc, const commonroad::PlanningProblem& pp, const ReferencePath& path) {
+GoalTarget goal_target(const Scenario& sc, const commonroad::PlanningProblem& pp, const ReferencePath& path,
+                       const std::vector<int>& route) {
   GoalTarget g;
   if (pp.goals.empty()) return g;
   const commonroad::GoalState& goal = pp.goals[0];
@@ -130,17 +131,9 @@ GoalTarget goal_target(const Scenario& sc, const commonroad::PlanningProblem& pp
     g.v_lo = goal.velocity->lo;
     g.v_hi = goal.velocity->hi;
   }
-  Point2 c{NAN, NAN};
-  if (!goal.lanelets.empty()) {
-    const auto& centre = sc.lanelets.at(goal.lanelets[0]).center;
-    c = centre[centre.size() / 2];
-  } else if (!goal.shapes.empty()) {
-    const auto poly = commonroad::place_shapes({goal.shapes[0]}, 0.0, 0.0, 0.0)[0];
-    c = {0.0, 0.0};
-    for (const Point2& p : poly) c = {c.x + p.x / poly.size(), c.y + p.y / poly.size()};
-  }
+  const std::optional<Point2> c = commonroad::goal_point(sc, pp, route);
   Projection p;
-  if (std::isfinite(c.x) && path.project(c.x, c.y, p) == PlanStatus::Ok) {
+  if (c && path.project(c->x, c->y, p) == PlanStatus::Ok) {
     g.s = p.s;
     g.d = p.d;
   }
@@ -174,7 +167,7 @@ PlanStatus init_planner(Planner& planner, PlannerConfig& cfg, const commonroad::
     } else if (st == PlanStatus::PathCurvatureTooHigh && cfg.reference.kappa_max < 0.19) {
       cfg.reference.kappa_max = 0.19;
       cfg.reference.projection_width = std::min(cfg.reference.projection_width, 5.0);
-    } else if (st == PlanStatus::PathSelfIntersecting && cfg.reference.projection_width > 2.5) {
+    } else if (st == PlanStatus::PathSelfIntersecting && cfg.reference.projection_width > 1.5) {
       cfg.reference.projection_width -= 1.0;
     } else if (st == PlanStatus::PathCapacity && cfg.reference.ds < 2.0 && cfg.reference.kappa_max * cfg.reference.ds * 2 <= 0.2) {
       cfg.reference.ds *= 2.0;
@@ -271,7 +264,7 @@ SimResult run_closed_loop(const Scenario& sc, std::size_t index, const SimOption
   // Time-out: after the goals' time intervals (300 steps for a goal without one).
   int end_step = 0;
   for (const auto& g : pp.goals) end_step = std::max(end_step, g.time ? static_cast<int>(g.time->hi) : pp.initial.step + 300);
-  const GoalTarget target = goal_target(sc, pp, planner->reference_path());
+  const GoalTarget target = goal_target(sc, pp, planner->reference_path(), route.lanelets);
   EgoSample ego{0.0, pp.initial.x, pp.initial.y, pp.initial.theta, pp.initial.v, pp.initial.a, 0.0};
   const double kappa_limit = planner->limits().kappa_max;
   res.ego.push_back(ego);
@@ -295,10 +288,10 @@ SimResult run_closed_loop(const Scenario& sc, std::size_t index, const SimOption
     in.ego = {ego.x, ego.y, ego.theta, ego.v, ego.a, ego.kappa};
     in.desired_speed = desired_speed(target, planner->reference_path(), ego, (step - pp.initial.step) * sc.dt, v_des,
                                      cfg.sampling.v_max);
-    // Within 40 m of a goal that lies beside the reference path, aim at its offset.
+    // Within 80 m of a goal that lies beside the reference path, aim at its offset.
     Projection here;
     if (target.s >= 0.0 && planner->reference_path().project(ego.x, ego.y, here) == PlanStatus::Ok &&
-        target.s - here.s < 40.0)
+        target.s - here.s < 80.0)
       in.lateral_target = std::clamp(target.d, -0.8 * cfg.reference.projection_width, 0.8 * cfg.reference.projection_width);
     in.obstacles = obstacles;
     const auto t0 = std::chrono::steady_clock::now();
