@@ -240,8 +240,6 @@ PlanStatus Planner::write_fallback(double v_des, PlannerOutput& out) {
   const std::size_t p = kMaxLonProfiles;
   const std::size_t q = kMaxLatProfiles;
   const double dt = config_.horizon.dt;
-  // Lateral: settle at the current offset within fallback.settle_time.
-  lat_.build_one(q, start_, start_.d, config_.fallback.settle_time, dt);
   const std::size_t levels = config_.fallback.levels;
   // The first deceleration that passes the kinematic and the collision checks is used;
   // otherwise (Emergency) the first collision-free one, otherwise the strongest.
@@ -251,6 +249,7 @@ PlanStatus Planner::write_fallback(double v_des, PlannerOutput& out) {
   for (std::size_t l = 0; l < levels; ++l) {
     const double decel = fallback_decel(config_.fallback.comfort_decel, -config_.vehicle.a_min, l, levels);
     build_braking_profile(start_, decel, path_, dt, p, lon_);
+    build_settling_lateral(start_, lon_, p, config_.fallback.settle_time, q, lat_);
     compute_kinematics(lon_, p, lat_, q, kin_);
     const bool kinematic_ok = check_feasibility(kin_, lon_.ref_dtheta[p], lon_.points, limits_).reason == RejectReason::None;
     const bool free = check_candidate(p, q, out).reason == RejectReason::None;
@@ -266,6 +265,7 @@ PlanStatus Planner::write_fallback(double v_des, PlannerOutput& out) {
   }
   out.fallback_decel = fallback_decel(config_.fallback.comfort_decel, -config_.vehicle.a_min, chosen, levels);
   build_braking_profile(start_, out.fallback_decel, path_, dt, p, lon_);
+  build_settling_lateral(start_, lon_, p, config_.fallback.settle_time, q, lat_);
   compute_kinematics(lon_, p, lat_, q, kin_);
   if (!found_free && out.status == PlanStatus::Emergency) out.collision_obstacle = check_candidate(p, q, out).obstacle;
   const CostContext ctx{v_des, dt, &obstacles_, 0.0};

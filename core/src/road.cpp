@@ -27,6 +27,7 @@ double sample_side(const ReferencePath& path, std::size_t k, std::span<const Poi
   double best = kUnlimited;
   auto scan = [&](std::size_t lo, std::size_t hi) {
     for (std::size_t j = lo; j + 1 < b.size() && j < hi; ++j) {
+      // A segment touching a NaN break point gives NaN, which never counts as a hit.
       const double t = normal_hit(r.x, r.y, nx, ny, b[j], b[j + 1]) * sign;
       if (t >= 0.0 && t < best) {
         best = t;
@@ -52,11 +53,13 @@ PlanStatus Road::init(const ReferencePath& path, std::span<const Point2> left, s
       detail = {"road boundary needs at least 2 points", 1};
       return PlanStatus::InvalidInput;
     }
-    for (std::size_t i = 0; i < b.size(); ++i)
-      if (!std::isfinite(b[i].x) || !std::isfinite(b[i].y)) {
-        detail = {"road boundary point is not finite", static_cast<std::int32_t>(i)};
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      const bool nan_break = std::isnan(b[i].x) && std::isnan(b[i].y);
+      if (!nan_break && (!std::isfinite(b[i].x) || !std::isfinite(b[i].y))) {
+        detail = {"road boundary point is infinite or half NaN (a break is NaN in x and y)", static_cast<std::int32_t>(i)};
         return PlanStatus::InvalidInput;
       }
+    }
   }
   count_ = path.size();
   ds_ = path.ds();

@@ -150,6 +150,15 @@ void append(std::vector<Point2>& out, const std::vector<Point2>& pts, std::size_
   }
 }
 
+/// Appends a boundary piece; a NaN point breaks the polyline where the pieces do not meet
+/// (a lane that gains or loses an oncoming neighbour), so no segment crosses the road.
+void append_piece(std::vector<Point2>& out, const std::vector<Point2>& piece) {
+  if (piece.empty()) return;
+  if (!out.empty() && std::hypot(out.back().x - piece.front().x, out.back().y - piece.front().y) > 0.5)
+    out.push_back({NAN, NAN});
+  append(out, piece, 0, piece.size());
+}
+
 std::vector<Point2> straight(Point2 from, Point2 dir_from, double len, bool forward) {
   const double dx = from.x - dir_from.x, dy = from.y - dir_from.y, n = std::hypot(dx, dy);
   std::vector<Point2> out;
@@ -258,8 +267,8 @@ Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_leng
       from = 1;
     }
     std::vector<Point2> lb = outer_bound(sc, l, 1), rb = outer_bound(sc, l, -1);
-    append(r.left, lb, 0, lb.size());
-    append(r.right, rb, 0, rb.size());
+    append_piece(r.left, lb);
+    append_piece(r.right, rb);
   }
   const std::vector<Point2> tail = straight(ref.back(), ref[ref.size() - 2], 30.0, true);
   append(ref, tail, 0, tail.size());

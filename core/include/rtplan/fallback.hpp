@@ -1,7 +1,10 @@
 #pragma once
 /// The braking fallback: constant deceleration to a standstill while the lateral offset
 /// settles at its current value. Tried from the comfortable deceleration up to the
-/// vehicle's limit; the first one that passes the checks is used.
+/// vehicle's limit; the first one that passes the checks is used. The lateral motion is a
+/// quintic in arc length, d(s) (Werling's low-speed mode), over the distance covered in
+/// the horizon or in settle_time at the current speed, whichever is shorter: it ends
+/// before the car stops, so the heading stays defined down to a standstill.
 #include <cstddef>
 
 #include "rtplan/frenet.hpp"
@@ -17,5 +20,9 @@ double fallback_decel(double comfort, double max, std::size_t level, std::size_t
 /// Writes the braking profile with deceleration `decel` [m/s^2] into profile slot p.
 void build_braking_profile(const FrenetState& start, double decel, const ReferencePath& path,
                            double dt, std::size_t p, LongitudinalProfiles& lon);
+
+/// Writes into lateral slot q the settling d(s(t)) along longitudinal profile p.
+void build_settling_lateral(const FrenetState& start, const LongitudinalProfiles& lon, std::size_t p,
+                            double settle_time, std::size_t q, LateralProfiles& lat);
 
 }  // namespace rtplan

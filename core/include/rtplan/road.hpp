@@ -3,7 +3,9 @@
 /// once in `init` as lateral limits d_left(s) > 0 and d_right(s) < 0 at every path sample
 /// (where the normal meets the boundary). `contains` checks the ego footprint's corners,
 /// each projected exactly into the curvilinear frame, so a car that fits a tight turn
-/// passes. Where a boundary is not met the side is unlimited.
+/// passes. Where a boundary is not met the side is unlimited. A boundary may consist of
+/// several pieces: a point with NaN coordinates ends one piece and starts the next (no
+/// segment joins them).
 #include <cstddef>
 #include <span>
 
@@ -16,7 +18,8 @@ namespace rtplan {
 /// Lateral road limits along the reference path.
 class Road {
 public:
-  /// Samples the boundaries along `path`; both empty disables the road check.
+  /// Samples the boundaries along `path` (NaN points separate pieces); both empty disables
+  /// the road check.
   PlanStatus init(const ReferencePath& path, std::span<const Point2> left, std::span<const Point2> right,
                   ErrorDetail& detail);
   /// True when the road check is active.
