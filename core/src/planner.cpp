@@ -252,13 +252,13 @@ PlanStatus Planner::write_fallback(double v_des, PlannerOutput& out) {
     build_settling_lateral(start_, lon_, p, config_.fallback.settle_time, q, lat_);
     compute_kinematics(lon_, p, lat_, q, kin_);
     const bool kinematic_ok = check_feasibility(kin_, lon_.ref_dtheta[p], lon_.points, limits_).reason == RejectReason::None;
-    const bool free = check_candidate(p, q, out).reason == RejectReason::None;
-    if (free && kinematic_ok) {
+    const bool collision_free = check_candidate(p, q, out).reason == RejectReason::None;
+    if (collision_free && kinematic_ok) {
       chosen = l;
       out.status = PlanStatus::Fallback;
       break;
     }
-    if (free && !found_free) {
+    if (collision_free && !found_free) {
       chosen = l;
       found_free = true;
     }

@@ -232,10 +232,7 @@ std::vector<std::vector<Point2>> place_shapes(const std::vector<Shape>& shapes, 
     } else if (sh.kind == Shape::Kind::Circle) {
       for (int k = 0; k < 16; ++k) local.push_back({sh.radius * std::cos(k * M_PI / 8), sh.radius * std::sin(k * M_PI / 8)});
     } else {
-      local = sh.vertices;
-      if (sh.kind == Shape::Kind::Polygon && sh.center.x == 0 && sh.center.y == 0 && sh.orientation == 0) {
-        // polygon vertices are given directly
-      }
+      local = sh.vertices;  // a polygon's vertices, in the frame the shape belongs to
     }
     const double co = std::cos(sh.orientation), so = std::sin(sh.orientation);
     std::vector<Point2> world;
