@@ -217,132 +217,191 @@ bool goal_reached(const Scenario& sc, const commonroad::PlanningProblem& pp, int
   return false;
 }
 
-SimResult run_closed_loop(const Scenario& sc, std::size_t index, const SimOptions& opt) {
-  SimResult res;
-  res.scenario = sc.name;
-  res.benchmark_id = sc.benchmark_id;
-  const commonroad::PlanningProblem& pp = sc.problems.at(index);
-  res.planning_problem = pp.id;
-  std::vector<double> cycle_us;
-  const auto fail = [&](const std::string& outcome, const std::string& msg) {
-    res.outcome = outcome;
-    res.message = msg;
-    res.cycle_time_us_median = quantile(cycle_us, 0.5);
-    res.cycle_time_us_max = quantile(cycle_us, 1.0);
-    return res;
-  };
-  if (pp.goals.empty()) return fail("error", "the planning problem has no goal state");
-  commonroad::Route route;
-  try {
-    route = commonroad::find_route(sc, pp);
-  } catch (const std::exception& e) {
-    return fail("error", std::string("route: ") + e.what());
+namespace {
+
+/// One closed-loop run, in steps: set up the route and the planner, then per cycle build
+/// the input, plan, record, advance the ego and check what ended.
+class Run {
+public:
+  Run(const Scenario& sc, std::size_t index, const SimOptions& opt)
+      : sc_(sc), pp_(sc.problems.at(index)), opt_(opt) {
+    res_.scenario = sc.name;
+    res_.benchmark_id = sc.benchmark_id;
+    res_.planning_problem = pp_.id;
   }
-  // Desired speed: the middle of the goal's velocity interval, else the initial speed.
-  double v_des = std::max(pp.initial.v, 8.0);
-  for (const auto& g : pp.goals)
-    if (g.velocity) v_des = std::clamp(0.5 * (g.velocity->lo + g.velocity->hi), 1.0, 30.0);
-  PlannerConfig base = opt.config;
-  base.horizon.dt = sc.dt;
-  base.sampling.v_max = std::min(base.vehicle.v_max, std::max(base.sampling.v_max, v_des + 5.0));
-  auto planner = std::make_unique<Planner>();
-  PlannerConfig cfg = base;
-  PlanStatus st = init_planner(*planner, cfg, route);
-  // A route that comes back near itself beyond the goal (a roundabout): a shorter tail.
-  for (double tail : {30.0, 15.0}) {
-    if (st != PlanStatus::PathSelfIntersecting) break;
-    route = commonroad::find_route(sc, pp, tail);
-    cfg = base;
-    st = init_planner(*planner, cfg, route);
+
+  SimResult execute() {
+    if (pp_.goals.empty()) return finish("error", "the planning problem has no goal state");
+    if (const std::string err = setup(); !err.empty()) return finish("error", err);
+    for (int step = pp_.initial.step; step < pp_.initial.step + opt_.max_steps; ++step) {
+      if (goal_reached(sc_, pp_, step, ego_)) {
+        res_.time_to_goal_s = (step - pp_.initial.step) * sc_.dt;
+        return finish("goal_reached", "");
+      }
+      if (step >= end_step_) return finish("timeout", timeout_message(step));
+      const PlanStatus st = plan_cycle(step);
+      if (!is_outcome(st)) {
+        res_.steps = step - pp_.initial.step;
+        return finish("error", std::string("planner at step ") + std::to_string(step) + ": " + to_string(st) + ": " +
+                                   out_->error.what);
+      }
+      advance(step);
+      if (const std::string end = check_step(step + 1); !end.empty()) return finish(end, end_message_);
+    }
+    return finish("timeout", "max_steps reached");
   }
-  res.reference = route.reference;
-  res.left = route.left;
-  res.right = route.right;
-  auto out = std::make_unique<PlannerOutput>();
-  if (st != PlanStatus::Ok)
-    return fail("error", std::string("reference path: ") + to_string(st) + ": " + planner->last_error().what);
-  // Time-out: after the goals' time intervals (300 steps for a goal without one).
-  int end_step = 0;
-  for (const auto& g : pp.goals) end_step = std::max(end_step, g.time ? static_cast<int>(g.time->hi) : pp.initial.step + 300);
-  const GoalTarget target = goal_target(sc, pp, planner->reference_path(), route.lanelets);
-  EgoSample ego{0.0, pp.initial.x, pp.initial.y, pp.initial.theta, pp.initial.v, pp.initial.a, 0.0};
-  const double kappa_limit = planner->limits().kappa_max;
-  res.ego.push_back(ego);
-  double min_dist = -1.0;
-  for (int step = pp.initial.step; step < pp.initial.step + opt.max_steps; ++step) {
-    if (goal_reached(sc, pp, step, ego)) {
-      res.time_to_goal_s = (step - pp.initial.step) * sc.dt;
-      res.outcome = "goal_reached";
-      break;
+
+private:
+  /// Route, reference path and planner; an error message, or empty on success.
+  std::string setup() {
+    commonroad::Route route;
+    try {
+      route = commonroad::find_route(sc_, pp_);
+    } catch (const std::exception& e) {
+      return std::string("route: ") + e.what();
     }
-    if (step >= end_step) {
-      Projection p;
-      const double s_now = planner->reference_path().project(ego.x, ego.y, p) == PlanStatus::Ok ? p.s : -1.0;
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "; %.1f m before the goal's middle at %.1f m/s; unmet:", target.s - s_now, ego.v);
-      return fail("timeout", "the goal's time interval ended at step " + std::to_string(end_step) + buf +
-                                 goal_failures(sc, pp, step, ego));
+    // Desired speed: the middle of the goal's velocity interval, else the initial speed.
+    v_des_ = std::max(pp_.initial.v, 8.0);
+    for (const auto& g : pp_.goals)
+      if (g.velocity) v_des_ = std::clamp(0.5 * (g.velocity->lo + g.velocity->hi), 1.0, 30.0);
+    PlannerConfig base = opt_.config;
+    base.horizon.dt = sc_.dt;
+    base.sampling.v_max = std::min(base.vehicle.v_max, std::max(base.sampling.v_max, v_des_ + 5.0));
+    cfg_ = base;
+    PlanStatus st = init_planner(*planner_, cfg_, route);
+    // A route that comes back near itself beyond the goal (a roundabout): a shorter tail.
+    for (double tail : {30.0, 15.0}) {
+      if (st != PlanStatus::PathSelfIntersecting) break;
+      route = commonroad::find_route(sc_, pp_, tail);
+      cfg_ = base;
+      st = init_planner(*planner_, cfg_, route);
     }
-    const std::vector<rtplan::Obstacle> obstacles = obstacles_at(sc, pp, step, cfg.horizon.steps + 1, {ego.x, ego.y});
+    res_.reference = route.reference;
+    res_.left = route.left;
+    res_.right = route.right;
+    if (st != PlanStatus::Ok) return std::string("reference path: ") + to_string(st) + ": " + planner_->last_error().what;
+    // Time-out: after the goals' time intervals (300 steps for a goal without one).
+    for (const auto& g : pp_.goals)
+      end_step_ = std::max(end_step_, g.time ? static_cast<int>(g.time->hi) : pp_.initial.step + 300);
+    target_ = goal_target(sc_, pp_, planner_->reference_path(), route.lanelets);
+    ego_ = {0.0, pp_.initial.x, pp_.initial.y, pp_.initial.theta, pp_.initial.v, pp_.initial.a, 0.0};
+    res_.ego.push_back(ego_);
+    return "";
+  }
+
+  /// Builds the input of cycle `step`, plans, and records the cycle.
+  PlanStatus plan_cycle(int step) {
+    obstacles_ = obstacles_at(sc_, pp_, step, cfg_.horizon.steps + 1, {ego_.x, ego_.y});
     PlannerInput in;
-    in.ego = {ego.x, ego.y, ego.theta, ego.v, ego.a, ego.kappa};
-    in.desired_speed = desired_speed(target, planner->reference_path(), ego, (step - pp.initial.step) * sc.dt, v_des,
-                                     cfg.sampling.v_max);
+    in.ego = {ego_.x, ego_.y, ego_.theta, ego_.v, ego_.a, ego_.kappa};
+    in.desired_speed = desired_speed(target_, planner_->reference_path(), ego_, (step - pp_.initial.step) * sc_.dt, v_des_,
+                                     cfg_.sampling.v_max);
     // Within 80 m of a goal that lies beside the reference path, aim at its offset.
     Projection here;
-    if (target.s >= 0.0 && planner->reference_path().project(ego.x, ego.y, here) == PlanStatus::Ok &&
-        target.s - here.s < 80.0)
-      in.lateral_target = std::clamp(target.d, -0.8 * cfg.reference.projection_width, 0.8 * cfg.reference.projection_width);
-    in.obstacles = obstacles;
+    if (target_.s >= 0.0 && planner_->reference_path().project(ego_.x, ego_.y, here) == PlanStatus::Ok &&
+        target_.s - here.s < 80.0)
+      in.lateral_target = std::clamp(target_.d, -0.8 * cfg_.reference.projection_width, 0.8 * cfg_.reference.projection_width);
+    in.obstacles = obstacles_;
     const auto t0 = std::chrono::steady_clock::now();
-    st = planner->plan(in, *out);
-    cycle_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-    res.statuses.push_back(static_cast<int>(st));
-    if (!is_outcome(st)) {
-      res.steps = step - pp.initial.step;
-      return fail("error", std::string("planner at step ") + std::to_string(step) + ": " + to_string(st) + ": " + out->error.what);
-    }
-    if (res.candidates.empty()) {
-      for (std::size_t i = 0; i < out->candidates.size(); ++i) {
-        Trajectory t;
-        planner->candidate_trajectory(i, t);
-        res.candidates.push_back(t);
-        res.candidate_costs.push_back(out->candidates[i].cost.total);
-      }
-    }
-    res.plans.push_back({out->trajectory});
-    res.cycle_candidates.emplace_back();
-    res.cycle_costs.emplace_back();
-    for (std::size_t i = 0; i < out->candidates.size(); ++i) {
+    const PlanStatus st = planner_->plan(in, *out_);
+    cycle_us_.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    res_.statuses.push_back(static_cast<int>(st));
+    if (is_outcome(st)) record_cycle();
+    return st;
+  }
+
+  /// Keeps the chosen trajectory and every candidate (for the snapshot and the replay).
+  void record_cycle() {
+    const bool first = res_.candidates.empty();
+    res_.plans.push_back({out_->trajectory});
+    res_.cycle_candidates.emplace_back();
+    res_.cycle_costs.emplace_back();
+    for (std::size_t i = 0; i < out_->candidates.size(); ++i) {
       Trajectory t;
-      planner->candidate_trajectory(i, t);
+      planner_->candidate_trajectory(i, t);
       std::vector<Point2> xy;
       for (std::size_t j = 0; j < t.size(); j += 2) xy.push_back({t[j].x, t[j].y});
-      res.cycle_candidates.back().push_back(std::move(xy));
-      res.cycle_costs.back().push_back(out->candidates[i].cost.total);
+      res_.cycle_candidates.back().push_back(std::move(xy));
+      res_.cycle_costs.back().push_back(out_->candidates[i].cost.total);
+      if (first) {
+        res_.candidates.push_back(t);
+        res_.candidate_costs.push_back(out_->candidates[i].cost.total);
+      }
     }
-    const TrajectoryPoint& next = out->trajectory[1];
-    res.max_abs_jerk = std::max(res.max_abs_jerk, std::fabs(next.a - ego.a) / sc.dt);
+  }
+
+  /// The ego reaches step 1 of the plan (a perfect tracking controller).
+  void advance(int step) {
+    const TrajectoryPoint& next = out_->trajectory[1];
+    res_.max_abs_jerk = std::max(res_.max_abs_jerk, std::fabs(next.a - ego_.a) / sc_.dt);
     // The vehicle cannot steer beyond its limit: an emergency plan near a standstill can
     // carry a larger curvature, which the next cycle would reject as input.
-    ego = {ego.t + sc.dt, next.x, next.y, next.theta, next.v, next.a, std::clamp(next.kappa, -kappa_limit, kappa_limit)};
-    res.ego.push_back(ego);
-    res.max_abs_lat_accel = std::max(res.max_abs_lat_accel, std::fabs(ego.kappa * ego.v * ego.v));
-    res.steps = step + 1 - pp.initial.step;
-    bool collided = false;
-    const double d = obstacle_distance(sc, pp, step + 1, ego, cfg, collided);
-    if (d >= 0.0) min_dist = min_dist < 0.0 ? d : std::min(min_dist, d);
-    res.min_obstacle_distance_m = min_dist;
-    if (collided) return fail("collision", "ego footprint meets an obstacle at step " + std::to_string(step + 1));
-    Point2 corners[4];
-    box_corners({ego.x, ego.y, std::cos(ego.theta), std::sin(ego.theta), cfg.vehicle.length / 2, cfg.vehicle.width / 2}, corners);
-    Projection p;
-    const double s_hint = planner->reference_path().project(ego.x, ego.y, p) == PlanStatus::Ok ? p.s : -1.0;
-    if (!planner->road().contains(planner->reference_path(), corners, 4, s_hint, cfg.collision.road_tolerance))
-      return fail("off_road", "a footprint corner left the road at step " + std::to_string(step + 1));
+    const double k = planner_->limits().kappa_max;
+    ego_ = {ego_.t + sc_.dt, next.x, next.y, next.theta, next.v, next.a, std::clamp(next.kappa, -k, k)};
+    res_.ego.push_back(ego_);
+    res_.max_abs_lat_accel = std::max(res_.max_abs_lat_accel, std::fabs(ego_.kappa * ego_.v * ego_.v));
+    res_.steps = step + 1 - pp_.initial.step;
   }
-  if (res.outcome.empty()) return fail("timeout", "max_steps reached");
-  return fail(res.outcome, "");
+
+  /// "collision" or "off_road" (with end_message_) when the new state ends the run, else "".
+  std::string check_step(int step) {
+    bool collided = false;
+    const double d = obstacle_distance(sc_, pp_, step, ego_, cfg_, collided);
+    if (d >= 0.0) min_dist_ = min_dist_ < 0.0 ? d : std::min(min_dist_, d);
+    res_.min_obstacle_distance_m = min_dist_;
+    if (collided) {
+      end_message_ = "ego footprint meets an obstacle at step " + std::to_string(step);
+      return "collision";
+    }
+    Point2 corners[4];
+    box_corners({ego_.x, ego_.y, std::cos(ego_.theta), std::sin(ego_.theta), cfg_.vehicle.length / 2, cfg_.vehicle.width / 2},
+                corners);
+    Projection p;
+    const double s_hint = planner_->reference_path().project(ego_.x, ego_.y, p) == PlanStatus::Ok ? p.s : -1.0;
+    if (!planner_->road().contains(planner_->reference_path(), corners, 4, s_hint, cfg_.collision.road_tolerance)) {
+      end_message_ = "a footprint corner left the road at step " + std::to_string(step);
+      return "off_road";
+    }
+    return "";
+  }
+
+  std::string timeout_message(int step) const {
+    Projection p;
+    const double s_now = planner_->reference_path().project(ego_.x, ego_.y, p) == PlanStatus::Ok ? p.s : -1.0;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "; %.1f m before the goal's middle at %.1f m/s; unmet:", target_.s - s_now, ego_.v);
+    return "the goal's time interval ended at step " + std::to_string(end_step_) + buf + goal_failures(sc_, pp_, step, ego_);
+  }
+
+  SimResult finish(const std::string& outcome, const std::string& message) {
+    res_.outcome = outcome;
+    res_.message = message;
+    res_.cycle_time_us_median = quantile(cycle_us_, 0.5);
+    res_.cycle_time_us_max = quantile(cycle_us_, 1.0);
+    return std::move(res_);
+  }
+
+  const Scenario& sc_;
+  const commonroad::PlanningProblem& pp_;
+  const SimOptions& opt_;
+  SimResult res_;
+  PlannerConfig cfg_{};
+  std::unique_ptr<Planner> planner_ = std::make_unique<Planner>();
+  std::unique_ptr<PlannerOutput> out_ = std::make_unique<PlannerOutput>();
+  std::vector<rtplan::Obstacle> obstacles_;
+  GoalTarget target_{};
+  EgoSample ego_{};
+  std::vector<double> cycle_us_;
+  double v_des_ = 8.0;
+  double min_dist_ = -1.0;
+  int end_step_ = 0;
+  std::string end_message_;
+};
+
+}  // namespace
+
+SimResult run_closed_loop(const Scenario& sc, std::size_t index, const SimOptions& opt) {
+  return Run(sc, index, opt).execute();
 }
 
 }  // namespace rtplan::sim
