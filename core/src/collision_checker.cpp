@@ -67,6 +67,7 @@ CollisionResult check_collisions(const CandidateGeometry& g, ObstacleSet& obstac
     for (std::size_t k = 0; k < obstacles.count; ++k) {
       if (!obstacles.relevant[k]) continue;
       const SweptShape& circle = obstacles.swept[k][i];
+      if (circle.br < 0.0) continue;  // the obstacle does not exist at this step
       const double dx = circle.bx - ego.cx, dy = circle.by - ego.cy, r = circle.br + er;
       if (dx * dx + dy * dy > r * r) continue;  // broad phase: bounding circles apart
       ++res.narrow_tests;

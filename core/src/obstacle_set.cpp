@@ -33,6 +33,7 @@ PlanStatus validate_obstacle(const Obstacle& o, ErrorDetail& detail, std::int32_
   for (const Pose& p : o.prediction)
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta) || std::fabs(p.theta) > 1e6)
       return fail("obstacle prediction pose is not finite");
+  if (o.first_step > o.last_step) return fail("obstacle first_step is after last_step");
   if (o.prediction.empty() && (!std::isfinite(o.current.x) || !std::isfinite(o.current.y) ||
                                !std::isfinite(o.current.theta) || std::fabs(o.current.theta) > 1e6 ||
                                !std::isfinite(o.speed) || std::fabs(o.speed) > 200.0))
@@ -150,7 +151,8 @@ void ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t n, do
       }
       cx[k][i] = x;
       cy[k][i] = y;
-      relevant[k] |= (x - ego.x) * (x - ego.x) + (y - ego.y) * (y - ego.y) <= limit * limit;
+      const bool present = i >= o.first_step && i <= o.last_step;
+      relevant[k] |= present && (x - ego.x) * (x - ego.x) + (y - ego.y) * (y - ego.y) <= limit * limit;
     }
     s_lo[k] = INFINITY;
     s_hi[k] = -INFINITY;
@@ -164,13 +166,18 @@ void ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t n, do
       // Broad phase: every vertex of both footprints lies within radius of the segment
       // between the centres; their enclosing box reaches at most sqrt(2) radius from it,
       // and the rotation bulge adds at most radius: 2.5 radius bounds it all.
-      const std::size_t j = i == 0 ? 0 : i - 1;
+      const std::size_t j = i == 0 || i == o.first_step ? i : i - 1;  // no sweep from before it exists
       const double hx = 0.5 * (cx[k][i] - cx[k][j]), hy = 0.5 * (cy[k][i] - cy[k][j]);
       SweptShape& sw = swept[k][i];
       sw.bx = cx[k][j] + hx;
       sw.by = cy[k][j] + hy;
       sw.br = std::sqrt(hx * hx + hy * hy) + 2.5 * radius[k];
       swept_ready[k][i] = false;
+      if (i < o.first_step || i > o.last_step) {  // absent: never met, no cost
+        sw.br = -1.0;
+        s[k][i] = d[k][i] = kFarAway;
+        continue;
+      }
       Projection pr;
       const bool inside = path.project_chord(cx[k][i], cy[k][i], s_hint, pr) == PlanStatus::Ok;
       s_hint = inside ? pr.s : -1.0;
@@ -190,7 +197,7 @@ const SweptShape& ObstacleSet::swept_shape(std::size_t k, std::size_t i) {
   const Obstacle& o = input_[k];
   const double c0 = pm::cos(o.current.theta), s0 = pm::sin(o.current.theta);
   const StepPose b = pose_at(o, i, dt_, c0, s0);
-  const StepPose a = i == 0 ? b : pose_at(o, i - 1, dt_, c0, s0);
+  const StepPose a = i == 0 || i == o.first_step ? b : pose_at(o, i - 1, dt_, c0, s0);
   const SweptShape exact = sweep(o, a, b, radius[k]);
   sw.box = exact.box;
   sw.capsule = exact.capsule;

@@ -172,6 +172,14 @@ Obstacle obstacle(const Ctx& c, const pugi::xml_node& n, bool dynamic) {
   const pugi::xml_node init = n.child("initialState");
   if (!init) c.fail(n, "missing <initialState>");
   o.initial = state(c, init, false);
+  for (const pugi::xml_node occ : n.child("occupancySet").children("occupancy")) {
+    Occupancy oc;
+    if (!occ.child("time")) c.fail(occ, "missing <time>");
+    oc.time = interval(c, occ.child("time"));
+    oc.shapes = shapes(c, occ.child("shape"));
+    if (oc.shapes.empty()) c.fail(occ, "missing or empty <shape>");
+    o.occupancies.push_back(oc);
+  }
   for (const pugi::xml_node s : n.child("trajectory").children("state")) {
     State st = state(c, s, true);
     if (st.step <= o.initial.step) continue;  // real files repeat time 0: the initial state wins
@@ -219,6 +227,15 @@ std::optional<State> Obstacle::at(int step) const {
   for (const State& s : trajectory)
     if (s.step == step) return s;
   return std::nullopt;
+}
+
+std::vector<std::vector<Point2>> Obstacle::occupied_at(int step) const {
+  if (const auto st = at(step)) return place_shapes(shapes, st->x, st->y, st->theta);
+  std::vector<std::vector<Point2>> out;
+  for (const Occupancy& oc : occupancies)
+    if (oc.time.contains(step))
+      for (auto& p : place_shapes(oc.shapes, 0.0, 0.0, 0.0)) out.push_back(std::move(p));
+  return out;
 }
 
 std::vector<std::vector<Point2>> place_shapes(const std::vector<Shape>& shapes, double x, double y, double theta) {

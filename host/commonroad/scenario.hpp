@@ -47,6 +47,12 @@ struct State {
   double x = 0.0, y = 0.0, theta = 0.0, v = 0.0, a = 0.0;
 };
 
+/// A set-based prediction entry: world-frame shapes occupied during a time interval.
+struct Occupancy {
+  Interval time;              ///< steps
+  std::vector<Shape> shapes;  ///< world frame
+};
+
 /// A static or dynamic obstacle.
 struct Obstacle {
   int id = 0;
@@ -55,8 +61,12 @@ struct Obstacle {
   std::vector<Shape> shapes;     ///< one, or a shape group
   State initial;
   std::vector<State> trajectory;  ///< recorded states after the initial one (may be empty)
+  std::vector<Occupancy> occupancies;  ///< set-based prediction, where the file has one
   /// The obstacle's state at `step`, or nothing outside its recorded time span.
   [[nodiscard]] std::optional<State> at(int step) const;
+  /// The world polygons the obstacle occupies at `step`: its shape at its state, else the
+  /// occupancies whose time interval contains the step (empty: not there).
+  [[nodiscard]] std::vector<std::vector<Point2>> occupied_at(int step) const;
 };
 
 /// One goal state: every given field must hold.

@@ -22,20 +22,74 @@ bool angle_in(double theta, const commonroad::Interval& iv) {
   return false;
 }
 
-/// The rtplan obstacles of step `step`: one per CommonRoad shape, predictions from the record.
 /// Some files also record the ego as a dynamic obstacle (same initial state as the
 /// planning problem); it is not an obstacle of the ego.
 bool is_ego_recording(const commonroad::Obstacle& o, const commonroad::PlanningProblem& pp) {
   return o.dynamic && o.initial.step == pp.initial.step && std::hypot(o.initial.x - pp.initial.x, o.initial.y - pp.initial.y) < 0.05;
 }
 
+/// The convex hull of `pts` (counter-clockwise, monotone chain).
+std::vector<Point2> convex_hull(std::vector<Point2> pts) {
+  std::sort(pts.begin(), pts.end(), [](Point2 a, Point2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  auto cross = [](Point2 o, Point2 a, Point2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); };
+  std::vector<Point2> h;
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::size_t base = h.size();
+    for (const Point2& p : pts) {
+      while (h.size() >= base + 2 && cross(h[h.size() - 2], h.back(), p) <= 0) h.pop_back();
+      h.push_back(p);
+    }
+    h.pop_back();
+    std::reverse(pts.begin(), pts.end());
+  }
+  return h;
+}
+
+/// A shape given by points in the obstacle frame: its convex hull, or its bounding circle
+/// when the hull has more than kMaxPolygonVertices vertices.
+void set_polygon_shape(const std::vector<Point2>& local, rtplan::ObstacleShape& shape) {
+  const std::vector<Point2> h = convex_hull(local);
+  if (h.size() >= 3 && h.size() <= kMaxPolygonVertices) {
+    shape.type = ShapeType::Polygon;
+    shape.vertices.clear();
+    for (const Point2& p : h) shape.vertices.push_back(p);
+    return;
+  }
+  double rad = 0.0;
+  for (const Point2& p : local) rad = std::max(rad, std::hypot(p.x, p.y));
+  shape.type = ShapeType::Circle;
+  shape.radius = std::max(rad, 0.1);
+}
+
+/// One set-based prediction entry as an obstacle that exists at step i of the horizon only.
+rtplan::Obstacle occupancy_obstacle(int id, const std::vector<Point2>& world, std::size_t i) {
+  Point2 c{0.0, 0.0};
+  for (const Point2& p : world) c = {c.x + p.x / world.size(), c.y + p.y / world.size()};
+  std::vector<Point2> local;
+  for (const Point2& p : world) local.push_back({p.x - c.x, p.y - c.y});
+  rtplan::Obstacle r;
+  r.id = id;
+  set_polygon_shape(local, r.shape);
+  r.prediction.push_back({c.x, c.y, 0.0});
+  r.current = {c.x, c.y, 0.0};
+  r.first_step = r.last_step = static_cast<std::uint8_t>(i);
+  return r;
+}
+
+/// The rtplan obstacles of step `step`: one per CommonRoad shape, predictions from the
+/// record; an obstacle known only by its occupancy set gives one obstacle per entry.
 std::vector<rtplan::Obstacle> obstacles_at(const Scenario& sc, const commonroad::PlanningProblem& pp, int step,
                                            std::size_t points, Point2 ego) {
   std::vector<std::pair<double, rtplan::Obstacle>> all;
   for (const commonroad::Obstacle& o : sc.obstacles) {
     if (is_ego_recording(o, pp)) continue;
     const auto now = o.at(step);
-    if (!now) continue;
+    if (!now) {
+      for (std::size_t i = 0; i < points && !o.occupancies.empty(); ++i)
+        for (const auto& world : o.occupied_at(step + static_cast<int>(i)))
+          all.push_back({std::hypot(world[0].x - ego.x, world[0].y - ego.y), occupancy_obstacle(o.id, world, i)});
+      continue;
+    }
     for (const commonroad::Shape& s : o.shapes) {
       rtplan::Obstacle r;
       r.id = o.id;
@@ -48,30 +102,7 @@ std::vector<rtplan::Obstacle> obstacles_at(const Scenario& sc, const commonroad:
         r.shape.type = ShapeType::Circle;
         r.shape.radius = s.radius;
       } else {
-        // A polygon in the obstacle frame: its convex hull, at most kMaxPolygonVertices.
-        const auto world = commonroad::place_shapes({s}, 0.0, 0.0, 0.0)[0];
-        std::vector<Point2> hull = world;
-        std::sort(hull.begin(), hull.end(), [](Point2 a, Point2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-        std::vector<Point2> h;
-        auto cross = [](Point2 o2, Point2 a, Point2 b) { return (a.x - o2.x) * (b.y - o2.y) - (a.y - o2.y) * (b.x - o2.x); };
-        for (int pass = 0; pass < 2; ++pass) {
-          const std::size_t base = h.size();
-          for (const Point2& p : hull) {
-            while (h.size() >= base + 2 && cross(h[h.size() - 2], h.back(), p) <= 0) h.pop_back();
-            h.push_back(p);
-          }
-          h.pop_back();
-          std::reverse(hull.begin(), hull.end());
-        }
-        if (h.size() > kMaxPolygonVertices || h.size() < 3) {  // too many vertices: its bounding circle
-          double rad = 0.0;
-          for (const Point2& p : world) rad = std::max(rad, std::hypot(p.x, p.y));
-          r.shape.type = ShapeType::Circle;
-          r.shape.radius = rad;
-        } else {
-          r.shape.type = ShapeType::Polygon;
-          for (const Point2& p : h) r.shape.vertices.push_back(p);
-        }
+        set_polygon_shape(commonroad::place_shapes({s}, 0.0, 0.0, 0.0)[0], r.shape);
       }
       commonroad::State last = *now;
       for (std::size_t i = 0; i < points; ++i) {
@@ -84,7 +115,7 @@ std::vector<rtplan::Obstacle> obstacles_at(const Scenario& sc, const commonroad:
     }
   }
   // The nearest kMaxObstacles when there are more.
-  std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<rtplan::Obstacle> out;
   for (std::size_t i = 0; i < all.size() && i < kMaxObstacles; ++i) out.push_back(all[i].second);
   return out;
@@ -99,9 +130,7 @@ double obstacle_distance(const Scenario& sc, const commonroad::PlanningProblem& 
   collided = false;
   for (const commonroad::Obstacle& o : sc.obstacles) {
     if (is_ego_recording(o, pp)) continue;
-    const auto st = o.at(step);
-    if (!st) continue;
-    for (const auto& poly : commonroad::place_shapes(o.shapes, st->x, st->y, st->theta)) {
+    for (const auto& poly : o.occupied_at(step)) {
       if (polygons_intersect(ego, 4, poly.data(), poly.size())) collided = true;
       double d = std::numeric_limits<double>::infinity();
       for (const Point2& p : poly) d = std::min(d, point_polygon_distance(p, ego, 4));

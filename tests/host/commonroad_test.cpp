@@ -101,6 +101,21 @@ TEST(Loader, BadInputNamesFileElementAndId) {
             "bad.xml: <dynamicObstacle id=\"7\">: missing <initialState>");
 }
 
+TEST(Loader, OccupancySetsAreRead) {
+  if (!std::filesystem::exists(kShared)) GTEST_SKIP() << "no shared scenarios";
+  const Scenario s = load_scenario(kShared + "/ZAM_Urban-7_1_S-2.xml");
+  const Obstacle* set_based = nullptr;
+  for (const Obstacle& o : s.obstacles)
+    if (o.id == 99) set_based = &o;
+  ASSERT_NE(set_based, nullptr);
+  EXPECT_EQ(set_based->occupancies.size(), 30u);
+  EXPECT_TRUE(set_based->trajectory.empty());
+  EXPECT_FALSE(set_based->at(1).has_value());
+  ASSERT_EQ(set_based->occupied_at(1).size(), 1u);  // known at step 1 by its occupancy only
+  EXPECT_EQ(set_based->occupied_at(1)[0].size(), 7u);
+  EXPECT_TRUE(set_based->occupied_at(1000).empty());
+}
+
 TEST(Route, TjunctionLeftTurnRoute) {
   const Scenario s = load_scenario(kShipped + "/ZAM_Tjunction-1_42_T-1.xml");
   const Route r = find_route(s, s.problems[0]);
@@ -142,7 +157,8 @@ TEST(ClosedLoop, RegressionOutcomesOnAFewScenarios) {
   const std::pair<const char*, const char*> cases[] = {
       {"ZAM_Tutorial-1_2_T-1", "goal_reached"},   {"DEU_Flensburg-28_1_T-1", "goal_reached"},
       {"USA_US101-24_2_T-1", "goal_reached"},     {"ZAM_Zip-2_1_T-1", "error"},
-      {"ZAM_Intersection-1_1_T-1", "goal_reached"}};
+      {"ZAM_Intersection-1_1_T-1", "goal_reached"}, {"ZAM_Urban-7_1_S-2", "goal_reached"},
+      {"ZAM_Urban-3_3_Repair", "goal_reached"}};
   for (const auto& [name, outcome] : cases) {
     const Scenario s = load_scenario(kShared + "/" + name + ".xml");
     EXPECT_EQ(sim::run_closed_loop(s, 0, {}).outcome, outcome) << name;

@@ -324,3 +324,35 @@ TEST(CollisionPlanner, ObstaclesOutOfReachAreSkippedWithoutChangingTheResult) {
 
 }  // namespace
 }  // namespace rtplan
+
+namespace rtplan {
+namespace {
+
+TEST(CollisionPlanner, ObstacleExistsOnlyInItsStepWindow) {
+  // A box in the lane 20 m ahead that exists only at steps 25..30: the straight candidate
+  // reaches it around step 20-25 (12 m/s); at steps 0..5 only it is harmless.
+  auto path = straight_reference(300.0);
+  const CandidateGeometry ego = straight_geometry(12.0, 31, 0.1);
+  Obstacle box;
+  box.current = {40.0, 0.0, 0.0};
+  ObstacleSet set{};
+  ErrorDetail e;
+  const FootprintSpec spec{4.508 / 2, 1.610 / 2, 0.04, 0.1};
+  Road no_road;
+  box.first_step = 0;
+  box.last_step = 5;
+  ASSERT_EQ(prepare_all(set, std::span<const Obstacle>(&box, 1), 31, 0.1, *path, e), PlanStatus::Ok);
+  EXPECT_EQ(check_collisions(ego, set, no_road, *path, spec).reason, RejectReason::None);
+  box.first_step = 12;
+  box.last_step = 30;
+  ASSERT_EQ(prepare_all(set, std::span<const Obstacle>(&box, 1), 31, 0.1, *path, e), PlanStatus::Ok);
+  const CollisionResult r = check_collisions(ego, set, no_road, *path, spec);
+  EXPECT_EQ(r.reason, RejectReason::Collision);
+  EXPECT_GE(r.step, 12);
+  box.first_step = 9;
+  box.last_step = 3;
+  EXPECT_EQ(prepare_all(set, std::span<const Obstacle>(&box, 1), 31, 0.1, *path, e), PlanStatus::InvalidInput);
+}
+
+}  // namespace
+}  // namespace rtplan

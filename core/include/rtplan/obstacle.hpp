@@ -41,6 +41,10 @@ struct Obstacle {
   FixedVector<Pose, kMaxPoints> prediction{};
   Pose current{};            ///< pose now (used when there is no prediction)
   double speed = 0.0;        ///< speed along `current.theta` [m/s] (constant-velocity prediction)
+  /// The obstacle exists only at steps first_step..last_step of the horizon (for example one
+  /// entry of a set-based prediction); outside them it is not checked and adds no cost.
+  std::uint8_t first_step = 0;
+  std::uint8_t last_step = 255;  ///< see first_step
 };
 
 }  // namespace rtplan
