@@ -1,6 +1,7 @@
 #include "rtplan/road.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace rtplan {
 namespace {
@@ -16,7 +17,7 @@ double normal_hit(double px, double py, double nx, double ny, Point2 a, Point2 b
   const double wx = a.x - px, wy = a.y - py;
   const double t = (wx * ey - wy * ex) / den;   // along the normal
   const double u = (wx * ny - wy * nx) / den;   // along the segment
-  return u >= 0.0 && u <= 1.0 ? t : NAN;
+  return u >= 0.0 && u <= 1.0 ? t : std::numeric_limits<double>::quiet_NaN();
 }
 
 /// The nearest crossing on the side `sign` (+1 left, -1 right) of the normal at sample k.
