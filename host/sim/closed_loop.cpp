@@ -215,34 +215,33 @@ double quantile(std::vector<double> v, double q) {
 
 }  // namespace
 
+namespace {
+
+/// The conditions of goal state g that `e` misses at `step`, as " time velocity(..) ..."; empty if none.
+std::string unmet(const Scenario& sc, const commonroad::GoalState& g, int step, const EgoSample& e) {
+  std::string f;
+  if (g.time && !g.time->contains(step)) f += " time";
+  if (g.velocity && !g.velocity->contains(e.v)) f += " velocity(" + std::to_string(e.v) + ")";
+  if (g.orientation && !angle_in(e.theta, *g.orientation)) f += " orientation(" + std::to_string(e.theta) + ")";
+  bool position = g.lanelets.empty() && g.shapes.empty();
+  for (int id : g.lanelets) position |= commonroad::point_in_polygon({e.x, e.y}, sc.lanelets.at(id).polygon());
+  for (const auto& poly : commonroad::place_shapes(g.shapes, 0.0, 0.0, 0.0))
+    position |= commonroad::point_in_polygon({e.x, e.y}, poly);
+  if (!position) f += " position";
+  return f;
+}
+
+}  // namespace
+
 std::string goal_failures(const Scenario& sc, const commonroad::PlanningProblem& pp, int step, const EgoSample& e) {
   std::string out;
-  for (const commonroad::GoalState& g : pp.goals) {
-    std::string f;
-    if (g.time && !g.time->contains(step)) f += " time";
-    if (g.velocity && !g.velocity->contains(e.v)) f += " velocity(" + std::to_string(e.v) + ")";
-    if (g.orientation && !angle_in(e.theta, *g.orientation)) f += " orientation(" + std::to_string(e.theta) + ")";
-    bool position = g.lanelets.empty() && g.shapes.empty();
-    for (int id : g.lanelets) position |= commonroad::point_in_polygon({e.x, e.y}, sc.lanelets.at(id).polygon());
-    for (const auto& poly : commonroad::place_shapes(g.shapes, 0.0, 0.0, 0.0))
-      position |= commonroad::point_in_polygon({e.x, e.y}, poly);
-    if (!position) f += " position";
-    out += (out.empty() ? "" : ";") + f;
-  }
+  for (const commonroad::GoalState& g : pp.goals) out += (out.empty() ? "" : ";") + unmet(sc, g, step, e);
   return out;
 }
 
 bool goal_reached(const Scenario& sc, const commonroad::PlanningProblem& pp, int step, const EgoSample& e) {
-  for (const commonroad::GoalState& g : pp.goals) {
-    if (g.time && !g.time->contains(step)) continue;
-    if (g.velocity && !g.velocity->contains(e.v)) continue;
-    if (g.orientation && !angle_in(e.theta, *g.orientation)) continue;
-    bool position = g.lanelets.empty() && g.shapes.empty();
-    for (int id : g.lanelets) position |= commonroad::point_in_polygon({e.x, e.y}, sc.lanelets.at(id).polygon());
-    for (const auto& poly : commonroad::place_shapes(g.shapes, 0.0, 0.0, 0.0))
-      position |= commonroad::point_in_polygon({e.x, e.y}, poly);
-    if (position) return true;
-  }
+  for (const commonroad::GoalState& g : pp.goals)
+    if (unmet(sc, g, step, e).empty()) return true;
   return false;
 }
 
