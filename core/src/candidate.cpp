@@ -38,6 +38,7 @@ CostTerms candidate_cost(const LongitudinalProfiles& lon, std::size_t p, const L
   t.ref = lat.ref_cost[q];
   t.lon_jerk = lon.jerk_cost[p];
   t.lat_jerk = lat.jerk_cost[q];
+  t.target = lon.target_cost[p];
   kinematic_costs(k.v, k.a, k.kappa, n, ctx.dt, ctx.v_des, static_cast<int>(config.velocity_exponent), t);
   if (ctx.obstacles != nullptr && config.w_prox > 0.0)
     t.prox = proximity_cost(lon.s[p], lat.d[q], n, *ctx.obstacles, ctx.ego_radius, config.prox_distance);

@@ -3,10 +3,30 @@
 #include "rtplan/cost.hpp"
 #include "rtplan/polynomial.hpp"
 
+#include <cmath>
+
 namespace rtplan {
+namespace {
+
+/// The distinct steps in [1, n - 1] at the first, middle and last step of [t_lo, t_hi];
+/// returns their number (0 when the window misses the horizon).
+std::size_t target_steps(const LongitudinalTarget& target, std::size_t n, double dt, std::size_t (&steps)[kMaxTargetProfiles]) {
+  if (target.s < 0.0 || n < 2) return 0;
+  const double lo = std::fmax(1.0, std::ceil(target.t_lo / dt - 1e-9));
+  const double hi = std::fmin(static_cast<double>(n - 1), std::floor(target.t_hi / dt + 1e-9));
+  if (!(lo <= hi)) return 0;
+  const auto a = static_cast<std::size_t>(lo), b = static_cast<std::size_t>(hi);
+  std::size_t count = 0;
+  for (const std::size_t k : {a, (a + b) / 2, b})
+    if (count == 0 || steps[count - 1] != k) steps[count++] = k;
+  return count;
+}
+
+}  // namespace
 
 void LongitudinalProfiles::build(const FrenetState& start, const SampleSet& samples,
-                                 const ReferencePath& path, std::size_t n, double dt) {
+                                 const ReferencePath& path, std::size_t n, double dt,
+                                 const LongitudinalTarget& target) {
   points = n;
   for (std::size_t i = 0; i < n; ++i) time[i] = static_cast<double>(i) * dt;
   count = samples.t.size() * samples.v.size();
@@ -20,6 +40,27 @@ void LongitudinalProfiles::build(const FrenetState& start, const SampleSet& samp
       jerk_cost[p] = trapezoid(jerk, n, dt);
       sample_path(p, path);
     }
+  }
+  grid_count = count;
+  std::size_t steps[kMaxTargetProfiles];
+  const std::size_t k_count = target_steps(target, n, dt, steps);
+  for (std::size_t k = 0; k < k_count; ++k, ++p) {
+    target_tau[k] = static_cast<double>(steps[k]) * dt;
+    const QuinticPolynomial poly =
+        QuinticPolynomial::to_state(start.s, start.s_dot, start.s_ddot, target.s, target.v, target_tau[k]);
+    poly.sample(time, n, s[p], s_dot[p], s_ddot[p], jerk);
+    jerk_cost[p] = trapezoid(jerk, n, dt);
+    sample_path(p, path);
+  }
+  count = p;
+  // J_target of every profile: how far from the target it is at the best window step.
+  for (std::size_t j = 0; j < count; ++j) {
+    double best = k_count == 0 ? 0.0 : INFINITY;
+    for (std::size_t k = 0; k < k_count; ++k) {
+      const double e = s[j][steps[k]] - target.s;
+      best = std::fmin(best, e * e);
+    }
+    target_cost[j] = best;
   }
 }
 

@@ -51,15 +51,15 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
     return out.status;
   }
   // 4. Samples and the 1-D profiles, each computed once.
+  const double v_des = input.desired_speed >= 0.0 ? input.desired_speed : config_.cost.desired_speed;
   lat_.d_target = input.lateral_target;
-  generate_profiles(input.lateral_target);
+  generate_profiles(input, v_des);
   const std::uint64_t t1 = now();
   // 5. The obstacles within reach of some candidate: swept shapes and Frenet positions.
   obstacles_.prepare(input.obstacles, config_.horizon.steps + 1, config_.horizon.dt, path_, {input.ego.x, input.ego.y},
                      input.obstacles.empty() ? 0.0 : ego_reach());
   const std::uint64_t t_obstacles = now();
   // 6. Combine, transform, check kinematics and cost every candidate.
-  const double v_des = input.desired_speed >= 0.0 ? input.desired_speed : config_.cost.desired_speed;
   evaluate_candidates(v_des, out);
   // 7. Collision and road checks in cost order: the cheapest free candidate, 8. or brake.
   const std::uint64_t t_checks = now();
@@ -104,6 +104,24 @@ PlanStatus Planner::validate_input(const PlannerInput& in, PlannerOutput& out) {
     return fail(out, PlanStatus::InvalidInput, "desired_speed is not finite or above vehicle.v_max");
   if (!std::isfinite(in.lateral_target) || std::fabs(in.lateral_target) > path_.projection_width())
     return fail(out, PlanStatus::InvalidInput, "lateral_target is not finite or beyond projection_width");
+  return validate_target(in.target, out);
+}
+
+PlanStatus Planner::validate_target(const LongitudinalTarget& t, PlannerOutput& out) {
+  if (std::isnan(t.s)) return fail(out, PlanStatus::InvalidInput, "target.s is NaN");
+  if (t.s < 0.0) return PlanStatus::Ok;  // no target
+  if (!std::isfinite(t.s) || t.s > path_.length())
+    return fail(out, PlanStatus::InvalidInput, "target.s is beyond the reference path's length");
+  if (!std::isfinite(t.t_lo) || !std::isfinite(t.t_hi) || t.t_lo < 0.0 || t.t_hi < t.t_lo)
+    return fail(out, PlanStatus::InvalidInput, "target.t_lo/t_hi is not a finite window 0 <= t_lo <= t_hi");
+  if (!std::isfinite(t.v) || t.v < 0.0 || t.v > limits_.v_max)
+    return fail(out, PlanStatus::InvalidInput, "target.v is not finite or outside [0, vehicle.v_max]");
+  const SamplingConfig& s = config_.sampling;
+  const std::size_t lat = std::size_t{s.t_count} * s.d_count;
+  if (std::size_t{s.t_count} * s.v_count + kMaxTargetProfiles > kMaxLonProfiles ||
+      (std::size_t{s.v_count} + kMaxTargetProfiles) * lat > kMaxCandidates)
+    return fail(out, PlanStatus::Capacity,
+                "target: (v_count + kMaxTargetProfiles) * t_count * d_count exceeds kMaxCandidates");
   return PlanStatus::Ok;
 }
 
@@ -118,10 +136,10 @@ PlanStatus Planner::start_state(const EgoState& ego, PlannerOutput& out) {
   return PlanStatus::Ok;
 }
 
-void Planner::generate_profiles(double d_target) {
+void Planner::generate_profiles(const PlannerInput& input, double v_target) {
   const std::size_t n = config_.horizon.steps + 1;
-  make_samples(config_.sampling, start_.d, start_.s_dot, config_.vehicle.v_max, samples_, d_target);
-  lon_.build(start_, samples_, path_, n, config_.horizon.dt);
+  make_samples(config_.sampling, start_.d, start_.s_dot, config_.vehicle.v_max, samples_, input.lateral_target, v_target);
+  lon_.build(start_, samples_, path_, n, config_.horizon.dt, input.target);
   lat_.build(start_, samples_, n, config_.horizon.dt);
 }
 
@@ -151,42 +169,56 @@ void Planner::evaluate_candidates(double v_des, PlannerOutput& out) {
   const std::size_t nt = samples_.t.size();
   const std::size_t nv = samples_.v.size();
   const std::size_t nd = samples_.d.size();
-  candidates_.resize(nt * nv * nd);  // within capacity: checked by validate() in init
-  const double inf = INFINITY;
+  const std::size_t n_target = lon_.count - lon_.grid_count;
+  // Within capacity: the grid is checked by validate() in init, the target by validate_target.
+  candidates_.resize((nv + n_target) * nt * nd);
   const CostContext ctx{v_des, config_.horizon.dt, &obstacles_,
                         std::sqrt(footprint_.half_length * footprint_.half_length + footprint_.half_width * footprint_.half_width)};
   std::size_t index = 0;
-  for (std::size_t it = 0; it < nt; ++it) {
-    for (std::size_t iv = 0; iv < nv; ++iv) {
-      const std::size_t p = it * nv + iv;
+  // The (tau, d_end, v_end) grid: longitudinal and lateral profile share tau.
+  for (std::size_t it = 0; it < nt; ++it)
+    for (std::size_t iv = 0; iv < nv; ++iv)
       for (std::size_t id = 0; id < nd; ++id) {
-        const std::size_t q = it * nd + id;
         Candidate& c = candidates_[index++];
         c.tau = samples_.t[it];
         c.d_end = samples_.d[id];
         c.v_end = samples_.v[iv];
-        c.reason = lon_.reason[p];
-        c.fail_step = lon_.fail_step[p];
-        c.lon = static_cast<std::uint16_t>(p);
-        c.lat = static_cast<std::uint16_t>(q);
-        c.collision_checked = false;
-        c.obstacle = -1;
-        if (c.reason == RejectReason::None) {
-          compute_kinematics(lon_, p, lat_, q, kin_);
-          const Feasibility f = check_feasibility(kin_, lon_.ref_dtheta[p], lon_.points, limits_);
-          c.reason = f.reason;
-          c.fail_step = f.step;
-          if (c.reason == RejectReason::None) c.cost = candidate_cost(lon_, p, lat_, q, kin_, ctx, config_.cost);
-        }
-        if (c.reason != RejectReason::None) c.cost = {0, 0, 0, 0, 0, 0, inf};
-        ++out.rejections[static_cast<std::size_t>(c.reason)];
+        evaluate_one(c, it * nv + iv, it * nd + id, ctx, out);
       }
+  // Each target profile with every lateral profile; tau is the lateral end time here.
+  for (std::size_t k = 0; k < n_target; ++k)
+    for (std::size_t q = 0; q < nt * nd; ++q) {
+      Candidate& c = candidates_[index++];
+      c.tau = samples_.t[q / nd];
+      c.d_end = samples_.d[q % nd];
+      c.v_end = lon_.s_dot[lon_.grid_count + k][lon_.points - 1];
+      evaluate_one(c, lon_.grid_count + k, q, ctx, out);
     }
-  }
   out.candidate_count = static_cast<std::uint32_t>(candidates_.size());
   out.feasible_count = out.rejections[0];
   out.rejections[0] = 0;
   out.candidates = candidates_.span();
+}
+
+void Planner::evaluate_one(Candidate& c, std::size_t p, std::size_t q, const CostContext& ctx, PlannerOutput& out) {
+  c.reason = lon_.reason[p];
+  c.fail_step = lon_.fail_step[p];
+  c.lon = static_cast<std::uint16_t>(p);
+  c.lat = static_cast<std::uint16_t>(q);
+  c.collision_checked = false;
+  c.obstacle = -1;
+  if (c.reason == RejectReason::None) {
+    compute_kinematics(lon_, p, lat_, q, kin_);
+    const Feasibility f = check_feasibility(kin_, lon_.ref_dtheta[p], lon_.points, limits_);
+    c.reason = f.reason;
+    c.fail_step = f.step;
+    if (c.reason == RejectReason::None) c.cost = candidate_cost(lon_, p, lat_, q, kin_, ctx, config_.cost);
+  }
+  if (c.reason != RejectReason::None) {
+    c.cost = {};
+    c.cost.total = INFINITY;
+  }
+  ++out.rejections[static_cast<std::size_t>(c.reason)];
 }
 
 std::int32_t Planner::cheapest_unchecked() const {

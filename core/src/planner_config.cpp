@@ -72,6 +72,7 @@ void check_cost(Checker& c, const CostConfig& w) {
             "cost.velocity_exponent must be an integer in [1, 8]");
   c.non_negative(w.desired_speed, "cost.desired_speed must be finite and >= 0");
   c.non_negative(w.w_prox, "cost.w_prox must be finite and >= 0");
+  c.non_negative(w.w_target, "cost.w_target must be finite and >= 0");
   c.require(std::isfinite(w.prox_distance) && w.prox_distance >= 0.0 && w.prox_distance <= 50.0,
             "cost.prox_distance must be in [0, 50] m");
 }
@@ -82,6 +83,7 @@ void check_reference(Checker& c, const ReferenceConfig& r) {
                 r.min_point_distance < r.ds,
             "reference.min_point_distance must be in (0, ds)");
   c.non_negative(r.smoothing_length, "reference.smoothing_length must be finite and >= 0");
+  c.require(r.keep_curves <= 1, "reference.keep_curves must be 0 or 1");
   c.positive(r.kappa_max, "reference.kappa_max must be finite and > 0");
   c.positive(r.projection_width, "reference.projection_width must be finite and > 0");
   // The tube of half-width w around the path is a unique projection only if w < 1/kappa.

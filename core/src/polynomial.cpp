@@ -33,13 +33,19 @@ Motion1d QuarticPolynomial::at(double t) const {
 
 QuinticPolynomial QuinticPolynomial::to_rest(double p0, double v0, double a0, double p_end,
                                              double tau) {
+  return to_state(p0, v0, a0, p_end, 0.0, tau);
+}
+
+QuinticPolynomial QuinticPolynomial::to_state(double p0, double v0, double a0, double p_end, double v_end,
+                                              double tau) {
   QuinticPolynomial q;
   q.tau = tau;
+  q.v_end = v_end;
   const double t2 = tau * tau;
   const double t3 = t2 * tau;
   // Residuals that the t^3..t^5 terms must produce at tau.
   const double h = p_end - p0 - v0 * tau - 0.5 * a0 * t2;
-  const double dv = -v0 - a0 * tau;
+  const double dv = v_end - v0 - a0 * tau;
   const double da = -a0;
   q.c[0] = p0;
   q.c[1] = v0;
@@ -51,8 +57,10 @@ QuinticPolynomial QuinticPolynomial::to_rest(double p0, double v0, double a0, do
 }
 
 Motion1d QuinticPolynomial::at(double t) const {
-  if (t >= tau) return {c[0] + tau * (c[1] + tau * (c[2] + tau * (c[3] + tau * (c[4] + tau * c[5])))),
-                        0.0, 0.0, 0.0};
+  if (t >= tau) {
+    const double p_end = c[0] + tau * (c[1] + tau * (c[2] + tau * (c[3] + tau * (c[4] + tau * c[5]))));
+    return {v_end == 0.0 ? p_end : p_end + v_end * (t - tau), v_end, 0.0, 0.0};
+  }
   Motion1d m;
   m.p = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))));
   m.v = c[1] + t * (2.0 * c[2] + t * (3.0 * c[3] + t * (4.0 * c[4] + t * 5.0 * c[5])));
@@ -111,8 +119,8 @@ void QuinticPolynomial::sample(const double* time, std::size_t n, double* __rest
   }
   const double p_end = at(tau).p;
   for (std::size_t i = m; i < n; ++i) {
-    p[i] = p_end;
-    v[i] = 0.0;
+    p[i] = v_end == 0.0 ? p_end : p_end + v_end * (time[i] - tau);
+    v[i] = v_end;
     a[i] = 0.0;
     jerk_sq[i] = 0.0;
   }

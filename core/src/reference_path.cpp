@@ -29,6 +29,9 @@ bool segments_touch(Point2 p1, Point2 p2, Point2 p3, Point2 p4) {
 // integral over one segment is exact to ~1e-11 m for kappa ds <= 0.2.
 constexpr double kGaussNode[3] = {0.11270166537925831, 0.5, 0.88729833462074169};
 constexpr double kGaussWeight[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
+/// Width of the heading filter after position smoothing [m]: it only evens out the chord
+/// headings of the resampled nodes; the shape is set by ReferenceConfig::smoothing_length.
+constexpr double kHeadingSmoothing = 1.0;
 
 }  // namespace
 
@@ -46,11 +49,13 @@ PlanStatus ReferencePath::init(std::span<const Point2> points, const ReferenceCo
   // 1. Copy finite, distinct points.  2. Reject self-intersection.
   PlanStatus st = copy_distinct(points, config.min_point_distance, detail);
   if (st != PlanStatus::Ok) return st;
-  // 3. Uniform arc-length resampling.  4. Smoothed headings.  5. Arc geometry.
-  st = resample(config.ds, detail);
+  // 3. Uniform arc-length resampling.  4. Smoothed positions, resampled again, and lightly
+  // smoothed headings.  5. Arc geometry.
+  st = resample(raw_x_, raw_y_, raw_count_, config.ds, detail);
+  if (st == PlanStatus::Ok) st = smooth_positions(config, detail);
   if (st != PlanStatus::Ok) return st;
   width_ = config.projection_width;
-  smooth_headings(config.smoothing_length);
+  smooth_headings(kHeadingSmoothing);
   integrate_clothoids();
   // 6. Curvature bound.  7. Clearance: a unique projection inside the tube |d| < width.
   st = check_curvature(config.kappa_max, detail);
@@ -96,11 +101,72 @@ PlanStatus ReferencePath::copy_distinct(std::span<const Point2> points, double m
   return PlanStatus::Ok;
 }
 
-PlanStatus ReferencePath::resample(double ds, ErrorDetail& detail) {
+namespace {
+
+/// One moving average of the n >= 2 points (px, py) into (qx, qy) over 2 half + 1 nodes.
+/// Beyond the ends the polyline continues straight along its end chords, so every node
+/// gets the full window: pinning the ends with shrinking windows would bend the path
+/// sharply there (the curvature bound then fails at sample 0).
+void moving_average(const double* px, const double* py, double* qx, double* qy, std::size_t n, std::size_t half) {
+  const double hx0 = px[0] - px[1], hy0 = py[0] - py[1];
+  const double hx1 = px[n - 1] - px[n - 2], hy1 = py[n - 1] - py[n - 2];
+  const auto at = [&](std::ptrdiff_t j, double& x, double& y) {
+    const auto last = static_cast<std::ptrdiff_t>(n) - 1;
+    if (j < 0) {
+      x = px[0] + static_cast<double>(-j) * hx0;
+      y = py[0] + static_cast<double>(-j) * hy0;
+    } else if (j > last) {
+      x = px[n - 1] + static_cast<double>(j - last) * hx1;
+      y = py[n - 1] + static_cast<double>(j - last) * hy1;
+    } else {
+      x = px[j];
+      y = py[j];
+    }
+  };
+  const auto h = static_cast<std::ptrdiff_t>(half);
+  const double inv = 1.0 / static_cast<double>(2 * half + 1);
+  for (std::size_t k = 0; k < n; ++k) {
+    double sx = 0.0, sy = 0.0;
+    for (std::ptrdiff_t j = static_cast<std::ptrdiff_t>(k) - h; j <= static_cast<std::ptrdiff_t>(k) + h; ++j) {
+      double x = 0.0, y = 0.0;
+      at(j, x, y);
+      sx += x;
+      sy += y;
+    }
+    qx[k] = sx * inv;
+    qy[k] = sy * inv;
+  }
+}
+
+}  // namespace
+
+PlanStatus ReferencePath::smooth_positions(const ReferenceConfig& config, ErrorDetail& detail) {
+  // Averaging positions, not headings, keeps straight runs on their lines: a smoothed
+  // heading integrates to a lateral drift after every bend (3 m after a 90 deg corner
+  // smoothed over 16 m). S = two moving averages (a triangular kernel of variance sigma^2)
+  // rounds kinks but moves a curve of radius R inwards by about sigma^2 / (2 R); with
+  // keep_curves the twiced filter 2 S - S(S) cancels that to second order, so circles keep
+  // their radius. Plain S also cuts tight corners, which lets a too tight centre line meet
+  // kappa_max.
+  const std::size_t half = static_cast<std::size_t>(config.smoothing_length * 0.5 * inv_ds_);
+  if (half == 0 || count_ < 3) return PlanStatus::Ok;
+  const std::size_t n = count_;
+  moving_average(x_, y_, theta_, kappa_, n, half);  // scratch arrays here
+  moving_average(theta_, kappa_, cos_, sin_, n, half);  // A = S(p)
+  if (config.keep_curves == 0) return resample(cos_, sin_, n, ds_, detail);
+  moving_average(cos_, sin_, theta_, kappa_, n, half);
+  moving_average(theta_, kappa_, x_, y_, n, half);  // B = S(A)
+  for (std::size_t k = 0; k < n; ++k) {
+    theta_[k] = 2.0 * cos_[k] - x_[k];
+    kappa_[k] = 2.0 * sin_[k] - y_[k];
+  }
+  return resample(theta_, kappa_, n, ds_, detail);
+}
+
+PlanStatus ReferencePath::resample(const double* px, const double* py, std::size_t n, double ds, ErrorDetail& detail) {
   double total = 0.0;
-  for (std::size_t i = 0; i + 1 < raw_count_; ++i)
-    total += std::sqrt((raw_x_[i + 1] - raw_x_[i]) * (raw_x_[i + 1] - raw_x_[i]) +
-                       (raw_y_[i + 1] - raw_y_[i]) * (raw_y_[i + 1] - raw_y_[i]));
+  for (std::size_t i = 0; i + 1 < n; ++i)
+    total += std::sqrt((px[i + 1] - px[i]) * (px[i + 1] - px[i]) + (py[i + 1] - py[i]) * (py[i + 1] - py[i]));
   const double segments = std::ceil(total / ds);
   if (segments + 1.0 > static_cast<double>(kMaxReferenceSamples)) {
     detail = {"reference path is longer than (kMaxReferenceSamples - 1) * ds",
@@ -118,17 +184,17 @@ PlanStatus ReferencePath::resample(double ds, ErrorDetail& detail) {
     const double s = k + 1 == count_ ? total : static_cast<double>(k) * ds_;
     double seg_len = 0.0;
     while (true) {
-      const double dx = raw_x_[seg + 1] - raw_x_[seg];
-      const double dy = raw_y_[seg + 1] - raw_y_[seg];
+      const double dx = px[seg + 1] - px[seg];
+      const double dy = py[seg + 1] - py[seg];
       seg_len = std::sqrt(dx * dx + dy * dy);
-      if (s <= seg_start + seg_len || seg + 2 >= raw_count_) break;
+      if (s <= seg_start + seg_len || seg + 2 >= n) break;
       seg_start += seg_len;
       ++seg;
     }
     double u = (s - seg_start) / seg_len;
     u = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
-    x_[k] = raw_x_[seg] + u * (raw_x_[seg + 1] - raw_x_[seg]);
-    y_[k] = raw_y_[seg] + u * (raw_y_[seg + 1] - raw_y_[seg]);
+    x_[k] = px[seg] + u * (px[seg + 1] - px[seg]);
+    y_[k] = py[seg] + u * (py[seg + 1] - py[seg]);
   }
   return PlanStatus::Ok;
 }

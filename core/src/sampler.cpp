@@ -30,13 +30,17 @@ std::size_t include_value(double value, FixedVector<double, N>& samples, std::si
 }  // namespace
 
 void make_samples(const SamplingConfig& c, double d_now, double v_now, double v_cap, SampleSet& out,
-                  double d_target) {
+                  double d_target, double v_target) {
   linspace(c.t_min, c.t_max, c.t_count, out.t);
   linspace(c.d_min, c.d_max, c.d_count, out.d);
   linspace(c.v_min, c.v_max, c.v_count, out.v);
   const std::size_t kept = include_value(d_now, out.d);
   if (out.d.size() >= 2 && d_target != d_now) include_value(d_target, out.d, kept);
-  include_value(std::fmin(std::fmax(v_now, 0.0), v_cap), out.v);
+  const double v_kept = std::fmin(std::fmax(v_now, 0.0), v_cap);
+  const std::size_t kept_v = include_value(v_kept, out.v);
+  // The desired speed as an end velocity, so a free road converges to it exactly instead
+  // of hovering between two coarse samples.
+  if (out.v.size() >= 2 && v_target >= 0.0 && v_target != v_kept) include_value(std::fmin(v_target, v_cap), out.v, kept_v);
 }
 
 }  // namespace rtplan

@@ -147,6 +147,7 @@ struct GoalTarget {
   double s = -1.0;        ///< arc length of the goal's middle [m], -1 unknown
   double d = 0.0;         ///< its lateral offset from the reference path [m]
   double t = -1.0;        ///< middle of the goal's time interval since the start [s], -1 none
+  double step_lo = -1.0, step_hi = -1.0;  ///< the goal's time interval [time steps], -1 none
   double v_lo = 0.0, v_hi = 1e9;  ///< goal velocity interval [m/s]
 };
 
@@ -155,7 +156,11 @@ GoalTarget goal_target(const Scenario& sc, const commonroad::PlanningProblem& pp
   GoalTarget g;
   if (pp.goals.empty()) return g;
   const commonroad::GoalState& goal = pp.goals[0];
-  if (goal.time) g.t = (0.5 * (goal.time->lo + goal.time->hi) - pp.initial.step) * sc.dt;
+  if (goal.time) {
+    g.t = (0.5 * (goal.time->lo + goal.time->hi) - pp.initial.step) * sc.dt;
+    g.step_lo = goal.time->lo;
+    g.step_hi = goal.time->hi;
+  }
   if (goal.velocity) {
     g.v_lo = goal.velocity->lo;
     g.v_hi = goal.velocity->hi;
@@ -169,29 +174,35 @@ GoalTarget goal_target(const Scenario& sc, const commonroad::PlanningProblem& pp
   return g;
 }
 
-/// The cruise speed `fallback`, reduced when it would reach the goal's middle before the
-/// middle of its time window, and within the goal's velocity interval near the goal.
+/// The cruise speed `fallback`, replaced by the speed that reaches the goal's middle at the
+/// middle of its time window while that window lies ahead, and kept within the goal's
+/// velocity interval for the last 2.5 s before the goal.
 double desired_speed(const GoalTarget& g, const ReferencePath& path, const EgoSample& e, double t, double fallback, double v_cap) {
   Projection p;
   if (g.s < 0.0 || path.project(e.x, e.y, p) != PlanStatus::Ok) return fallback;
   const double remaining_s = g.s - p.s;
   double v = fallback;
-  // Early: slow down so as not to pass the goal before its time window (never faster
-  // than the cruise speed `fallback`).
-  if (g.t > 0.0 && g.t - t > 0.5) v = std::min(fallback, std::max(0.0, remaining_s) / (g.t - t));
-  if (remaining_s < 25.0) v = std::clamp(v, g.v_lo, std::min(g.v_hi, v_cap));
+  // Re-evaluated every cycle, so this is a feedback law: late means faster, early slower.
+  if (g.t > 0.0 && g.t - t > 0.5) v = std::max(0.0, remaining_s) / (g.t - t);
+  if (remaining_s < std::max(25.0, 2.5 * e.v)) v = std::clamp(v, g.v_lo, std::min(g.v_hi, v_cap));
   return std::clamp(v, 0.0, v_cap);
 }
 
 /// Initialises the planner on the route, relaxing the reference preparation step by step
-/// when the centre lines need it: more smoothing for kinks, a narrower projection tube for
+/// when the centre lines need it: more smoothing for kinks, then a filter that cuts tight
+/// corners (from 4 m up again), a narrower projection tube for
 /// a route that comes back near itself, a coarser step for a long route, and last a higher
 /// curvature bound. Each retry is reported in the result message by the caller.
 PlanStatus init_planner(Planner& planner, PlannerConfig& cfg, const commonroad::Route& route) {
   PlanStatus st = PlanStatus::InvalidConfig;
-  for (int attempt = 0; attempt < 12; ++attempt) {
+  for (int attempt = 0; attempt < 16; ++attempt) {
     st = planner.init(cfg, route.reference, route.left, route.right);
     if (st == PlanStatus::PathCurvatureTooHigh && cfg.reference.smoothing_length < 16.0) {
+      cfg.reference.smoothing_length *= 2.0;
+    } else if (st == PlanStatus::PathCurvatureTooHigh && cfg.reference.keep_curves != 0) {
+      cfg.reference.keep_curves = 0;
+      cfg.reference.smoothing_length = 4.0;
+    } else if (st == PlanStatus::PathCurvatureTooHigh && cfg.reference.smoothing_length < 32.0) {
       cfg.reference.smoothing_length *= 2.0;
     } else if (st == PlanStatus::PathCurvatureTooHigh && cfg.reference.kappa_max < 0.19) {
       cfg.reference.kappa_max = 0.19;
@@ -280,6 +291,23 @@ public:
   }
 
 private:
+  /// The goal's middle as the planner's arrival target once its time window is within the
+  /// horizon: arrive inside the window at the desired speed within the goal's interval.
+  LongitudinalTarget arrival_target(int step, double v_des) const {
+    LongitudinalTarget t;
+    const double horizon = cfg_.horizon.dt * static_cast<double>(cfg_.horizon.steps);
+    const double t_lo = std::max(0.0, (target_.step_lo - step) * sc_.dt);
+    const double t_hi = (target_.step_hi - step) * sc_.dt;
+    if (target_.s < 0.0 || target_.step_lo < 0.0 || t_hi < sc_.dt || t_lo > horizon ||
+        target_.s > planner_->reference_path().length())
+      return t;
+    t.s = target_.s;
+    t.t_lo = t_lo;
+    t.t_hi = t_hi;
+    t.v = std::clamp(v_des, target_.v_lo, std::min(target_.v_hi, cfg_.vehicle.v_max));
+    return t;
+  }
+
   /// Route, reference path and planner; an error message, or empty on success.
   std::string setup() {
     commonroad::Route route;
@@ -291,7 +319,7 @@ private:
     // Desired speed: the middle of the goal's velocity interval, else the initial speed.
     v_des_ = std::max(pp_.initial.v, 8.0);
     for (const auto& g : pp_.goals)
-      if (g.velocity) v_des_ = std::clamp(0.5 * (g.velocity->lo + g.velocity->hi), 1.0, 30.0);
+      if (g.velocity) v_des_ = std::clamp(0.5 * (g.velocity->lo + g.velocity->hi), 1.0, opt_.config.vehicle.v_max);
     PlannerConfig base = opt_.config;
     base.horizon.dt = sc_.dt;
     base.sampling.v_max = std::min(base.vehicle.v_max, std::max(base.sampling.v_max, v_des_ + 5.0));
@@ -329,6 +357,7 @@ private:
     if (target_.s >= 0.0 && planner_->reference_path().project(ego_.x, ego_.y, here) == PlanStatus::Ok &&
         target_.s - here.s < 80.0)
       in.lateral_target = std::clamp(target_.d, -0.8 * cfg_.reference.projection_width, 0.8 * cfg_.reference.projection_width);
+    in.target = arrival_target(step, in.desired_speed);
     in.obstacles = obstacles_;
     const auto t0 = std::chrono::steady_clock::now();
     const PlanStatus st = planner_->plan(in, *out_);

@@ -168,11 +168,15 @@ TEST(Road, LimitsAreSampledAlongTheCurve) {
   ASSERT_EQ(path->init(road.centre, ReferenceConfig{}, e), PlanStatus::Ok);
   auto r = std::make_unique<Road>();
   ASSERT_EQ(r->init(*path, road.left, road.right, e), PlanStatus::Ok);
-  for (double s = 2.0; s < path->length() - 2.0; s += 3.0) {
+  // Within one smoothing window (2 m) of the ends the path continues straight, so those
+  // metres stay out of this check.
+  for (double s = 4.0; s < path->length() - 4.0; s += 3.0) {
     double left = 0, right = 0;
     r->limits(s, left, right);
-    EXPECT_NEAR(left, 1.75, 2e-3) << s;
-    EXPECT_NEAR(right, -1.75, 2e-3) << s;
+    // The boundaries are polygons of 5 m chords (sagitta 0.16 m); the smoothed path stays
+    // within a few millimetres of the circle through their vertices.
+    EXPECT_NEAR(left, 1.75, 5e-3) << s;
+    EXPECT_NEAR(right, -1.75, 5e-3) << s;
   }
 }
 

@@ -149,4 +149,57 @@ TEST(PlannerFallback, FallbackTrajectoryIsBrakingInLane) {
 }
 
 }  // namespace
+TEST_F(PlannerTest, ArrivalTargetIsReachedInItsWindow) {
+  PlannerInput in = default_planner_input();
+  in.obstacles = {};
+  Projection p;
+  ASSERT_EQ(planner->reference_path().project(in.ego.x, in.ego.y, p), PlanStatus::Ok);
+  in.target = {p.s + 20.0, 2.0, 2.0, 8.0};  // 20 m ahead in exactly 2 s, at 8 m/s
+  in.desired_speed = 8.0;
+  ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+  EXPECT_EQ(out->candidate_count, 64u + 16u);  // one target profile x 16 lateral profiles
+  EXPECT_NEAR(out->trajectory[20].s, p.s + 20.0, 1e-6);
+  EXPECT_NEAR(out->trajectory[20].v, 8.0, 0.05);
+  EXPECT_NEAR(out->cost.target, 0.0, 1e-9);
+  // A window of 1.5 s to 2.5 s: three arrival steps, the cost is the best one's miss.
+  in.target = {p.s + 20.0, 1.5, 2.5, 8.0};
+  ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+  EXPECT_EQ(out->candidate_count, 64u + 48u);
+  EXPECT_LT(out->cost.target, 1e-6);
+  // A window beyond the horizon adds nothing.
+  in.target = {p.s + 80.0, 5.0, 6.0, 8.0};
+  ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+  EXPECT_EQ(out->candidate_count, 64u);
+  EXPECT_EQ(out->cost.target, 0.0);
+}
+
+TEST_F(PlannerTest, BadArrivalTargetIsRejectedWithItsField) {
+  PlannerInput in = default_planner_input();
+  in.target = {NAN, 1.0, 2.0, 5.0};
+  EXPECT_EQ(planner->plan(in, *out), PlanStatus::InvalidInput);
+  EXPECT_NE(std::strstr(out->error.what, "target.s"), nullptr);
+  in.target = {10.0, 2.0, 1.0, 5.0};
+  EXPECT_EQ(planner->plan(in, *out), PlanStatus::InvalidInput);
+  EXPECT_NE(std::strstr(out->error.what, "target.t_lo"), nullptr);
+  in.target = {10.0, 1.0, 2.0, -1.0};
+  EXPECT_EQ(planner->plan(in, *out), PlanStatus::InvalidInput);
+  EXPECT_NE(std::strstr(out->error.what, "target.v"), nullptr);
+  in.target = {1e6, 1.0, 2.0, 5.0};
+  EXPECT_EQ(planner->plan(in, *out), PlanStatus::InvalidInput);
+}
+
+TEST(PlannerCapacity, TargetNeedsRoomInTheCandidateCapacity) {
+  auto planner = std::make_unique<Planner>();
+  auto out = std::make_unique<PlannerOutput>();
+  PlannerConfig config;
+  config.sampling.t_count = 16;  // 16 x 8 = kMaxLonProfiles longitudinal profiles: no room for targets
+  config.sampling.v_count = 8;
+  ASSERT_EQ(planner->init(config, default_reference_path()), PlanStatus::Ok);
+  PlannerInput in = default_planner_input();
+  in.target = {50.0, 1.0, 2.0, 5.0};
+  EXPECT_EQ(planner->plan(in, *out), PlanStatus::Capacity);
+  in.target = {};
+  EXPECT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+}
+
 }  // namespace rtplan

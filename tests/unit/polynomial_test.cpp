@@ -71,4 +71,34 @@ TEST(QuinticPolynomial, DerivativesMatchFiniteDifferences) {
   }
 }
 
+TEST(QuinticPolynomial, ToStateMeetsPositionAndVelocityAndContinues) {
+  for (double tau : {0.8, 2.0, 3.0}) {
+    const auto q = QuinticPolynomial::to_state(10.0, 12.0, 0.5, 40.0, 8.0, tau);
+    const Motion1d m0 = q.at(0.0), m1 = q.at(tau);
+    EXPECT_NEAR(m0.p, 10.0, 1e-9);
+    EXPECT_NEAR(m0.v, 12.0, 1e-9);
+    EXPECT_NEAR(m0.a, 0.5, 1e-9);
+    EXPECT_NEAR(m1.p, 40.0, 1e-9) << "tau " << tau;
+    EXPECT_NEAR(m1.v, 8.0, 1e-9) << "tau " << tau;
+    EXPECT_NEAR(m1.a, 0.0, 1e-9) << "tau " << tau;
+    const Motion1d later = q.at(tau + 1.5);  // constant velocity beyond tau
+    EXPECT_NEAR(later.p, 40.0 + 8.0 * 1.5, 1e-9);
+    EXPECT_EQ(later.v, 8.0);
+    EXPECT_EQ(later.a, 0.0);
+    double t[4] = {0.0, 0.5 * tau, tau, tau + 1.5}, p[4], v[4], a[4], j[4];
+    q.sample(t, 4, p, v, a, j);
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_NEAR(p[i], q.at(t[i]).p, 1e-9);
+      EXPECT_NEAR(v[i], q.at(t[i]).v, 1e-9);
+    }
+  }
+}
+
+TEST(QuinticPolynomial, ToRestIsToStateWithZeroVelocity) {
+  const auto a = QuinticPolynomial::to_rest(0.3, -0.2, 0.1, 2.0, 2.5);
+  const auto b = QuinticPolynomial::to_state(0.3, -0.2, 0.1, 2.0, 0.0, 2.5);
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(a.c[i], b.c[i]);
+  EXPECT_EQ(a.at(4.0).p, a.at(2.5).p);  // rests at p_end
+}
+
 }  // namespace rtplan

@@ -154,4 +154,36 @@ TEST_F(PathFixture, ProjectionDomainIsBoundedAtEndsAndSides) {
 }
 
 }  // namespace
+TEST_F(PathFixture, SmoothedCornerLeavesTheStraightsOnTheirLines) {
+  // A 90 deg corner smoothed over 16 m: the straights before and after it stay on their
+  // lines (heading smoothing used to shift the outgoing one sideways by metres).
+  std::vector<Point2> pts = test::straight_path(60.0);
+  for (int i = 1; i <= 60; ++i) pts.push_back({59.0, static_cast<double>(i)});
+  config.smoothing_length = 16.0;
+  config.keep_curves = 0;
+  config.kappa_max = 0.19;
+  ASSERT_EQ(init(pts), PlanStatus::Ok) << detail.what << " " << detail.index;
+  // Within 5 cm: the clothoid fit integrates its heading through the bend (33 mm is what
+  // remains of the drift; heading smoothing left 3 m).
+  const RefPoint end = path->eval(path->length());
+  EXPECT_NEAR(end.x, 59.0, 0.05);
+  EXPECT_NEAR(end.y, 60.0, 0.5);  // the cut corner shortens the path, not the line
+  for (double s = 0.0; s < 30.0; s += 1.0) EXPECT_NEAR(path->eval(s).y, 0.0, 1e-3) << s;
+  for (double s = path->length() - 30.0; s <= path->length(); s += 1.0) EXPECT_NEAR(path->eval(s).x, 59.0, 0.05) << s;
+  for (std::size_t k = 0; k < path->size(); ++k) EXPECT_LE(std::fabs(path->sample_kappa(k)), config.kappa_max);
+}
+
+TEST_F(PathFixture, KeepCurvesPreservesTheRadiusWherePlainAveragingShrinksIt) {
+  config.smoothing_length = 8.0;
+  ASSERT_EQ(init(test::circle_path(30.0, 1.5)), PlanStatus::Ok);
+  const RefPoint kept = path->eval(0.5 * path->length());
+  config.keep_curves = 0;
+  ASSERT_EQ(init(test::circle_path(30.0, 1.5)), PlanStatus::Ok);
+  const RefPoint cut = path->eval(0.5 * path->length());
+  EXPECT_NEAR(std::hypot(kept.x, kept.y - 30.0), 30.0, 5e-3);
+  // Plain averaging moves it inwards by about sigma^2 / (2 R); sigma^2 = 2 (w^2 / 12) for
+  // two box filters of width w = 8 m, so about 0.18 m.
+  EXPECT_NEAR(30.0 - std::hypot(cut.x, cut.y - 30.0), 2.0 * 64.0 / 12.0 / 60.0, 0.03);
+}
+
 }  // namespace rtplan

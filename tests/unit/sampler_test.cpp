@@ -60,4 +60,17 @@ TEST(Sampler, SingleSampleIsTheMidpointOrCurrentValue) {
 }
 
 }  // namespace
+TEST(Sampler, DesiredSpeedIsSampledBesideTheCurrentSpeed) {
+  SamplingConfig c;  // v samples 0, 6.67, 13.33, 20
+  SampleSet s;
+  make_samples(c, 0.0, 12.0, 50.0, s, 0.0, 5.0);
+  EXPECT_DOUBLE_EQ(s.v[2], 12.0);  // the current speed replaced 13.33
+  EXPECT_DOUBLE_EQ(s.v[1], 5.0);   // the desired speed replaced 6.67
+  make_samples(c, 0.0, 12.0, 50.0, s, 0.0, 13.0);
+  EXPECT_DOUBLE_EQ(s.v[2], 12.0);  // kept although 13 is nearer to it
+  EXPECT_DOUBLE_EQ(s.v[1], 13.0);  // 6.67 (6.3 away) was nearer than 20 (7 away)
+  make_samples(c, 0.0, 12.0, 15.0, s, 0.0, 30.0);
+  EXPECT_DOUBLE_EQ(s.v[3], 15.0);  // capped at v_cap
+}
+
 }  // namespace rtplan

@@ -60,6 +60,9 @@ inline constexpr std::size_t kMaxLateralSamples = RTPLAN_MAX_LATERAL_SAMPLES;
 inline constexpr std::size_t kMaxVelocitySamples = RTPLAN_MAX_VELOCITY_SAMPLES;
 /// Most longitudinal 1-D profiles (time samples x velocity samples).
 inline constexpr std::size_t kMaxLonProfiles = RTPLAN_MAX_LON_PROFILES;
+/// Longitudinal profiles a LongitudinalTarget adds (arrival at the window's first, middle
+/// and last step); they share the capacity above.
+inline constexpr std::size_t kMaxTargetProfiles = 3;
 /// Most lateral 1-D profiles (time samples x lateral samples).
 inline constexpr std::size_t kMaxLatProfiles = RTPLAN_MAX_LAT_PROFILES;
 /// Most candidate trajectories per cycle.

@@ -52,7 +52,9 @@ private:
   PlanStatus fail(PlannerOutput& out, PlanStatus status, const char* what);
   PlanStatus validate_input(const PlannerInput& in, PlannerOutput& out);
   PlanStatus start_state(const EgoState& ego, PlannerOutput& out);
-  void generate_profiles(double d_target);
+  PlanStatus validate_target(const LongitudinalTarget& target, PlannerOutput& out);
+  void generate_profiles(const PlannerInput& input, double v_target);
+  void evaluate_one(Candidate& c, std::size_t p, std::size_t q, const CostContext& ctx, PlannerOutput& out);
   [[nodiscard]] double ego_reach() const;
   void evaluate_candidates(double v_des, PlannerOutput& out);
   std::int32_t cheapest_unchecked() const;

@@ -50,6 +50,7 @@ struct CostConfig {
   std::uint32_t velocity_exponent = 2;  ///< integer p of J_vel in [1, 8] [-]
   double w_prox = 1.0;        ///< weight of J_prox = sum over steps and obstacles of max(0, prox_distance - clearance)^2 [1/m^2]
   double prox_distance = 2.0;  ///< clearance below which J_prox grows [m]
+  double w_target = 10.0;     ///< weight of J_target, the squared miss of PlannerInput::target [1/m^2]
   double desired_speed = 13.89;    ///< v_des used when the input gives none [m/s]
 };
 
@@ -57,7 +58,8 @@ struct CostConfig {
 struct ReferenceConfig {
   double ds = 0.5;                  ///< uniform resampling step [m]
   double min_point_distance = 0.01;  ///< raw points closer than this are dropped [m]
-  double smoothing_length = 2.0;    ///< width of the heading smoothing window [m]
+  double smoothing_length = 2.0;    ///< width of the position smoothing window [m]
+  std::uint32_t keep_curves = 1;    ///< 1: a filter that keeps lines and circles in place; 0: plain averaging, which also cuts tight corners [-]
   double kappa_max = 0.15;          ///< bound on |kappa_r| after smoothing [1/m]
   double projection_width = 5.0;    ///< half-width of the projection domain |d| [m]
 };

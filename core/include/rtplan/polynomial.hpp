@@ -31,15 +31,18 @@ struct QuarticPolynomial {
   void sample(const double* t, std::size_t n, double* p, double* v, double* a, double* jerk_sq) const;
 };
 
-/// d(t) = c0 + ... + c5 t^5 with d(0), d'(0), d''(0) given, d(tau) = p_end,
-/// d'(tau) = d''(tau) = 0.
+/// x(t) = c0 + ... + c5 t^5 with x(0), x'(0), x''(0) given, x(tau) = p_end,
+/// x'(tau) = v_end (zero for the lateral profiles), x''(tau) = 0.
 struct QuinticPolynomial {
-  double c[6] = {};   ///< coefficients c0..c5
-  double tau = 1.0;   ///< end time [s]
+  double c[6] = {};    ///< coefficients c0..c5
+  double tau = 1.0;    ///< end time [s]
+  double v_end = 0.0;  ///< end velocity, held beyond tau [m/s]
 
   /// Coefficients from the start state (p0, v0, a0), end position p_end, end time tau.
   static QuinticPolynomial to_rest(double p0, double v0, double a0, double p_end, double tau);
-  /// State at time t [s]; for t > tau the constant continuation at p_end.
+  /// The same ending at velocity v_end (Werling's stopping / merging longitudinal mode).
+  static QuinticPolynomial to_state(double p0, double v0, double a0, double p_end, double v_end, double tau);
+  /// State at time t [s]; for t > tau the continuation at constant velocity v_end.
   [[nodiscard]] Motion1d at(double t) const;
   /// Position, velocity, acceleration and squared jerk at the n ascending times t[i] [s].
   void sample(const double* t, std::size_t n, double* p, double* v, double* a, double* jerk_sq) const;

@@ -92,7 +92,8 @@ public:
 
 private:
   PlanStatus copy_distinct(std::span<const Point2> points, double min_dist, ErrorDetail& detail);
-  PlanStatus resample(double ds, ErrorDetail& detail);
+  PlanStatus resample(const double* px, const double* py, std::size_t n, double ds, ErrorDetail& detail);
+  PlanStatus smooth_positions(const ReferenceConfig& config, ErrorDetail& detail);
   void smooth_headings(double smoothing_length);
   void integrate_clothoids();
   PlanStatus check_curvature(double kappa_max, ErrorDetail& detail) const;

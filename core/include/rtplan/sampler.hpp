@@ -17,8 +17,9 @@ struct SampleSet {
 
 /// Samples for a start at lateral offset d_now [m] and speed v_now [m/s]; v_now is
 /// clamped to [0, v_cap] before it is included. With two or more lateral samples the
-/// lateral target d_target [m] replaces the nearest of the others.
+/// lateral target d_target [m] replaces the nearest of the others; likewise, with two or
+/// more velocity samples, the desired speed v_target [m/s] (none when negative).
 void make_samples(const SamplingConfig& config, double d_now, double v_now, double v_cap,
-                  SampleSet& out, double d_target = 0.0);
+                  SampleSet& out, double d_target = 0.0, double v_target = -1.0);
 
 }  // namespace rtplan
