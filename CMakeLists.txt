@@ -12,6 +12,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(RTPLAN_BUILD_HOST "Build the host side (CLI, config, plots)" ON)
 option(RTPLAN_BUILD_TESTS "Build the tests" ON)
 option(RTPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RTPLAN_FUZZ "Also build the libFuzzer targets (clang; coverage instrumentation everywhere)" OFF)
 
 # Warnings live on an interface target that every rtplan target links.
 add_library(rtplan_warnings INTERFACE)
@@ -44,6 +45,9 @@ endif()
 if(RTPLAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(RTPLAN_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 add_subdirectory(core)

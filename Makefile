@@ -1,11 +1,15 @@
 # rtplan: `make demo` and `make test` install what is missing (Debian 12), build, run.
 SHELL := /bin/bash
 DEB_PACKAGES := cmake ninja-build g++ make libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev \
-                libcli11-dev nlohmann-json3-dev libboost-dev libpugixml-dev valgrind chromium
+                libcli11-dev nlohmann-json3-dev libboost-dev libpugixml-dev valgrind chromium \
+                clang libclang-rt-14-dev
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps build demo test bench bench-instructions clean
+.PHONY: all deps build demo test test-release test-sanitize test-memcheck fuzz fuzz-build bench bench-instructions clean
+# Seconds each fuzzer runs: short in `make test`, long in `make fuzz`.
+FUZZ_SECONDS ?= 20
+FUZZ_TARGETS := commonroad config planner
 
 all: build
 
@@ -25,8 +29,45 @@ demo: build
 	./build/bin/rtplan plan --out out/plan
 	./build/bin/rtplan sim --out out/sim scenarios/ZAM_Tjunction-1_42_T-1.xml
 
-test: build
+# Every test: the release suite, the same under ASan + UBSan, the core's unit tests under
+# valgrind memcheck, and each fuzzer for FUZZ_SECONDS.
+test: test-release test-sanitize test-memcheck
+	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=20
+
+test-release: build
 	ctest --preset release -j $(JOBS)
+
+# The counting allocator of the allocation test replaces malloc, which ASan owns; the
+# browser test only drives Chromium. Both run in the release suite.
+test-sanitize: deps
+	cmake --preset asan
+	cmake --build --preset asan -j $(JOBS)
+	ctest --preset asan -j $(JOBS) -E 'alloc\.|browser\.'
+
+test-memcheck: build
+	valgrind --quiet --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite \
+	  ./build/bin/rtplan_unit_test --gtest_brief=1
+	valgrind --quiet --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite \
+	  ./build/bin/rtplan_property_test --count 200 --seed 1
+
+fuzz-build: deps
+	cmake --preset fuzz
+	cmake --build --preset fuzz -j $(JOBS) $(addprefix --target rtplan_fuzz_,$(FUZZ_TARGETS))
+
+# libFuzzer on each target for FUZZ_SECONDS (make fuzz FUZZ_SECONDS=3600 for a long run).
+# New inputs go to build-fuzz/corpus/<target>, crashes to build-fuzz/crashes/; a crash
+# fails the run: keep its input in tests/fuzz/regressions/<target>/ with the fix.
+fuzz: fuzz-build
+	@set -e; for t in $(FUZZ_TARGETS); do \
+	  mkdir -p build-fuzz/corpus/$$t build-fuzz/crashes; \
+	  seeds="tests/fuzz/corpus/$$t"; \
+	  if [ $$t = commonroad ]; then seeds="$$seeds scenarios"; [ -d ../shared/scenarios ] && seeds="$$seeds ../shared/scenarios"; fi; \
+	  echo "== fuzz $$t for $(FUZZ_SECONDS) s"; \
+	  ./build-fuzz/bin/rtplan_fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 -timeout=10 \
+	    -artifact_prefix=build-fuzz/crashes/$$t- build-fuzz/corpus/$$t $$seeds 2>build-fuzz/fuzz_$$t.log \
+	    || { tail -40 build-fuzz/fuzz_$$t.log; exit 1; }; \
+	  grep -E 'stat::number_of_executed_units|stat::average_exec_per_sec|stat::new_units_added' build-fuzz/fuzz_$$t.log; \
+	done
 
 bench: build
 	./build/bin/rtplan bench --json out/bench/bench.json
@@ -36,4 +77,4 @@ bench-instructions: build
 	bash bench/instructions.sh
 
 clean:
-	rm -rf build build-debug build-asan out
+	rm -rf build build-debug build-asan build-fuzz out

@@ -43,3 +43,22 @@ gtest_discover_tests(rtplan_host_test)
 add_test(NAME browser.replay_html
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/replay_test.sh $<TARGET_FILE:rtplan>
                  ${PROJECT_SOURCE_DIR}/scenarios/ZAM_Tjunction-1_42_T-1.xml)
+
+# Fuzz targets (tests/fuzz): replayed once on their seed corpora and on every kept
+# regression input in each build, with any compiler; with RTPLAN_FUZZ (clang) they are also
+# linked with libFuzzer for `make fuzz` (see the README).
+set(RTPLAN_FUZZ_TARGETS commonroad config planner)
+set(fuzz_dir ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+foreach(t IN LISTS RTPLAN_FUZZ_TARGETS)
+  add_executable(rtplan_fuzz_${t}_replay fuzz/fuzz_${t}.cpp fuzz/replay_main.cpp)
+  target_link_libraries(rtplan_fuzz_${t}_replay PRIVATE rtplan::host rtplan::warnings)
+  add_test(NAME fuzz_replay.${t} COMMAND rtplan_fuzz_${t}_replay ${fuzz_dir}/corpus/${t} ${fuzz_dir}/regressions/${t})
+  if(t STREQUAL "commonroad")  # the shipped scenarios are the loader's seeds
+    add_test(NAME fuzz_replay.commonroad_scenarios COMMAND rtplan_fuzz_commonroad_replay ${PROJECT_SOURCE_DIR}/scenarios)
+  endif()
+  if(RTPLAN_FUZZ)
+    add_executable(rtplan_fuzz_${t} fuzz/fuzz_${t}.cpp)
+    target_link_libraries(rtplan_fuzz_${t} PRIVATE rtplan::host rtplan::warnings)
+    target_link_options(rtplan_fuzz_${t} PRIVATE -fsanitize=fuzzer)
+  endif()
+endforeach()

@@ -38,7 +38,7 @@ void check_vehicle(Checker& c, const VehicleParams& v) {
 
 void check_sampling(Checker& c, const SamplingConfig& s, const VehicleParams& v) {
   c.positive(s.t_min, "sampling.t_min must be finite and > 0");
-  c.require(std::isfinite(s.t_max) && s.t_max >= s.t_min, "sampling.t_max must be >= t_min");
+  c.require(std::isfinite(s.t_max) && s.t_max >= s.t_min && s.t_max <= 60.0, "sampling.t_max must be in [t_min, 60] s");
   c.finite(s.d_min, "sampling.d_min must be finite");
   c.require(std::isfinite(s.d_max) && s.d_max >= s.d_min, "sampling.d_max must be >= d_min");
   c.non_negative(s.v_min, "sampling.v_min must be finite and >= 0");
@@ -82,7 +82,8 @@ void check_reference(Checker& c, const ReferenceConfig& r) {
   c.require(std::isfinite(r.min_point_distance) && r.min_point_distance > 0.0 &&
                 r.min_point_distance < r.ds,
             "reference.min_point_distance must be in (0, ds)");
-  c.non_negative(r.smoothing_length, "reference.smoothing_length must be finite and >= 0");
+  c.require(std::isfinite(r.smoothing_length) && r.smoothing_length >= 0.0 && r.smoothing_length <= 1000.0,
+            "reference.smoothing_length must be in [0, 1000] m");
   c.require(r.keep_curves <= 1, "reference.keep_curves must be 0 or 1");
   c.positive(r.kappa_max, "reference.kappa_max must be finite and > 0");
   c.positive(r.projection_width, "reference.projection_width must be finite and > 0");
@@ -102,8 +103,11 @@ PlanStatus validate(const PlannerConfig& config, ErrorDetail& detail) {
   c.require(config.horizon.steps >= 1, "horizon.steps must be >= 1");
   c.require(config.horizon.steps <= kMaxSteps, "horizon.steps exceeds kMaxSteps",
             PlanStatus::Capacity);
-  c.require(std::isfinite(config.horizon.dt) && config.horizon.dt > 0.0 && config.horizon.dt <= 1.0,
-            "horizon.dt must be in (0, 1] s");
+  c.require(std::isfinite(config.horizon.dt) && config.horizon.dt >= 1e-3 && config.horizon.dt <= 1.0,
+            "horizon.dt must be in [0.001, 1] s");
+  // A manoeuvre shorter than one step is not sampled by the time grid (and tau -> 0 makes
+  // the polynomial coefficients overflow).
+  c.require(config.sampling.t_min >= config.horizon.dt, "sampling.t_min must be >= horizon.dt");
   check_cost(c, config.cost);
   check_reference(c, config.reference);
   c.require(std::isfinite(config.fallback.comfort_decel) && config.fallback.comfort_decel > 0.0 &&

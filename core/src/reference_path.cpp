@@ -32,6 +32,8 @@ constexpr double kGaussWeight[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
 /// Width of the heading filter after position smoothing [m]: it only evens out the chord
 /// headings of the resampled nodes; the shape is set by ReferenceConfig::smoothing_length.
 constexpr double kHeadingSmoothing = 1.0;
+/// Largest |x|, |y| of a reference point [m].
+constexpr double kMaxCoordinate = 1e7;
 
 }  // namespace
 
@@ -72,8 +74,10 @@ PlanStatus ReferencePath::copy_distinct(std::span<const Point2> points, double m
                                         ErrorDetail& detail) {
   raw_count_ = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!std::isfinite(points[i].x) || !std::isfinite(points[i].y)) {
-      detail = {"reference path point is not finite", static_cast<std::int32_t>(i)};
+    // Beyond 1e7 m (a quarter of the earth) squared distances lose all precision or
+    // overflow; no map is that large.
+    if (!(std::fabs(points[i].x) <= kMaxCoordinate) || !(std::fabs(points[i].y) <= kMaxCoordinate)) {
+      detail = {"reference path point is not finite or beyond 1e7 m", static_cast<std::int32_t>(i)};
       return PlanStatus::PathNotFinite;
     }
     if (raw_count_ > 0) {
@@ -170,7 +174,7 @@ PlanStatus ReferencePath::resample(const double* px, const double* py, std::size
   const double segments = std::ceil(total / ds);
   if (segments + 1.0 > static_cast<double>(kMaxReferenceSamples)) {
     detail = {"reference path is longer than (kMaxReferenceSamples - 1) * ds",
-              static_cast<std::int32_t>(segments)};
+              static_cast<std::int32_t>(std::fmin(segments, 2147483647.0))};
     return PlanStatus::PathCapacity;
   }
   count_ = static_cast<std::size_t>(segments) + 1;
@@ -324,10 +328,11 @@ RefPoint ReferencePath::eval_segment(std::size_t k, double u, bool position) con
 }
 
 RefPoint ReferencePath::eval_at(double s, bool position) const {
-  if (s <= 0.0 || s >= length_) {
-    // Straight continuation beyond the ends.
-    const std::size_t k = s <= 0.0 ? 0 : count_ - 1;
-    const double u = s <= 0.0 ? s : s - length_;
+  if (!(s > 0.0 && s < length_)) {
+    // Straight continuation beyond the ends (NaN gives NaN, never an index).
+    const bool past_end = s >= length_;
+    const std::size_t k = past_end ? count_ - 1 : 0;
+    const double u = past_end ? s - length_ : s;
     return {x_[k] + cos_[k] * u, y_[k] + sin_[k] * u, theta_[k], cos_[k], sin_[k], 0.0, 0.0};
   }
   std::size_t k = static_cast<std::size_t>(s * inv_ds_);
@@ -375,11 +380,17 @@ std::size_t ReferencePath::nearest_sample(double x, double y, bool& found) const
   std::size_t best = 0;
   double best_d2 = INFINITY;
   const double fx = std::floor((x - grid_x0_) / cell_), fy = std::floor((y - grid_y0_) / cell_);
-  for (double cy = fy - 1.0; cy <= fy + 1.0; cy += 1.0) {
-    if (cy < 0.0 || cy >= static_cast<double>(grid_ny_)) continue;
-    for (double cx = fx - 1.0; cx <= fx + 1.0; cx += 1.0) {
-      if (cx < 0.0 || cx >= static_cast<double>(grid_nx_)) continue;
-      const std::size_t c = static_cast<std::size_t>(cy) * grid_nx_ + static_cast<std::size_t>(cx);
+  // Beyond the grid's one-cell margin no sample is near; this also keeps far points (where
+  // fx + 1 == fx in floating point) out of the integer loops below.
+  if (!(fx >= -1.0 && fx <= static_cast<double>(grid_nx_) && fy >= -1.0 && fy <= static_cast<double>(grid_ny_)))
+    return best;
+  const auto ix = static_cast<std::ptrdiff_t>(fx), iy = static_cast<std::ptrdiff_t>(fy);
+  const auto nx = static_cast<std::ptrdiff_t>(grid_nx_), ny = static_cast<std::ptrdiff_t>(grid_ny_);
+  for (std::ptrdiff_t cy = iy - 1; cy <= iy + 1; ++cy) {
+    if (cy < 0 || cy >= ny) continue;
+    for (std::ptrdiff_t cx = ix - 1; cx <= ix + 1; ++cx) {
+      if (cx < 0 || cx >= nx) continue;
+      const std::size_t c = static_cast<std::size_t>(cy * nx + cx);
       for (std::uint32_t j = cell_start_[c]; j < cell_start_[c + 1]; ++j) {
         const std::size_t k = cell_samples_[j];
         const double d2 = (x - x_[k]) * (x - x_[k]) + (y - y_[k]) * (y - y_[k]);

@@ -1,6 +1,9 @@
 // rtplan sim: closed-loop CommonRoad simulation of one or many scenarios.
 #include <algorithm>
 #include <atomic>
+#include <csignal>
+#include <fstream>
+#include <sstream>
 #include <filesystem>
 #include <cstdio>
 #include <memory>
@@ -24,7 +27,36 @@ struct SimCommandOptions {
   std::string out = "out/sim";
   std::string config;
   unsigned jobs = 1;
+  bool resume = false;
 };
+
+/// Set by SIGINT/SIGTERM: no further scenario file is started. The handler restores the
+/// default action, so a second signal stops at once.
+std::atomic<bool> g_stop{false};
+extern "C" void on_stop_signal(int sig) {
+  g_stop = true;
+  std::signal(sig, SIG_DFL);
+}
+
+/// Where the rows of one scenario file are kept as soon as it finishes.
+std::string run_record(const std::string& out, const std::string& file) {
+  return out + "/runs/" + std::filesystem::path(file).stem().string() + ".json";
+}
+
+/// The rows a previous (interrupted) run kept for `file`, if any and readable.
+bool load_record(const std::string& path, std::vector<sim::SimResult>& rows) {
+  std::ifstream in(path);
+  if (!in) return false;
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    rows = sim::summary_from_json(text.str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rtplan sim: %s: %s; running it again\n", path.c_str(), e.what());
+    return false;
+  }
+  return !rows.empty();
+}
 
 /// Runs every planning problem of one file (an error outcome when the file is bad).
 std::vector<sim::SimResult> run_file(const std::string& file, const sim::SimOptions& opt, const std::string& out) {
@@ -64,10 +96,17 @@ int run_sim(const SimCommandOptions& opt) {
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex print;
   bool output_failed = false;
+  g_stop = false;
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
   auto worker = [&] {
-    for (std::size_t i = next++; i < opt.scenarios.size(); i = next++) {
+    for (std::size_t i = next++; i < opt.scenarios.size() && !g_stop; i = next++) {
+      const std::string record = run_record(opt.out, opt.scenarios[i]);
       try {
-        per_file[i] = run_file(opt.scenarios[i], so, opt.out);
+        if (!(opt.resume && load_record(record, per_file[i]))) {
+          per_file[i] = run_file(opt.scenarios[i], so, opt.out);
+          write_file_atomic(record, sim::summary_json(per_file[i]));
+        }
       } catch (const OutputError& e) {
         std::lock_guard<std::mutex> lock(print);
         std::fprintf(stderr, "rtplan sim: %s\n", e.what());
@@ -83,9 +122,14 @@ int run_sim(const SimCommandOptions& opt) {
   std::vector<std::thread> pool;
   for (unsigned j = 0; j < std::max(1u, opt.jobs); ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
   std::vector<sim::SimResult> all;
-  for (auto& v : per_file)
+  std::size_t finished = 0;
+  for (auto& v : per_file) {
+    finished += v.empty() ? 0 : 1;
     for (auto& r : v) all.push_back(std::move(r));
+  }
   std::printf("%-40s %-8s %-13s %6s %8s %8s  %s\n", "scenario", "problem", "outcome", "steps", "t_goal", "min_d", "message");
   std::size_t reached = 0, with_goal = 0;
   for (const sim::SimResult& r : all) {
@@ -104,6 +148,13 @@ int run_sim(const SimCommandOptions& opt) {
     return kExitOutput;
   }
   if (output_failed) return kExitOutput;
+  if (finished < opt.scenarios.size()) {
+    std::fprintf(stderr,
+                 "rtplan sim: interrupted: %zu of %zu scenario files finished (kept in %s/runs/); the same command "
+                 "with --resume runs the rest\n",
+                 finished, opt.scenarios.size(), opt.out.c_str());
+    return kExitInterrupted;
+  }
   const bool all_errors = std::all_of(all.begin(), all.end(), [](const sim::SimResult& r) { return r.outcome == "error"; });
   return all_errors && !all.empty() ? kExitBadInput : kExitOk;
 }
@@ -117,6 +168,7 @@ void add_sim_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--out", opt->out, "output directory")->capture_default_str();
   cmd->add_option("--config", opt->config, "YAML planner configuration");
   cmd->add_option("--jobs", opt->jobs, "scenarios run in parallel")->capture_default_str()->check(CLI::Range(1, 64));
+  cmd->add_flag("--resume", opt->resume, "reuse the results a previous run kept in OUT/runs/ and run only the rest");
   cmd->callback([opt, &run] { run = [opt] { return run_sim(*opt); }; });
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.hpp"
@@ -47,6 +48,33 @@ std::string summary_json(const std::vector<SimResult>& results) {
   nlohmann::json a = nlohmann::json::array();
   for (const SimResult& r : results) a.push_back(row(r));
   return a.dump(2) + "\n";
+}
+
+std::vector<SimResult> summary_from_json(const std::string& text) {
+  const nlohmann::json a = nlohmann::json::parse(text, nullptr, false);
+  if (!a.is_array()) throw std::runtime_error("not a JSON array of summary rows");
+  std::vector<SimResult> out;
+  auto num = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : -1.0; };
+  for (const nlohmann::json& j : a) {
+    if (!j.is_object() || !j.contains("scenario") || !j["scenario"].is_string() || !j.contains("outcome") ||
+        !j["outcome"].is_string())
+      throw std::runtime_error("a summary row without a scenario and an outcome");
+    SimResult r;
+    r.scenario = j["scenario"].get<std::string>();
+    r.benchmark_id = j.value("benchmark_id", std::string());
+    r.planning_problem = j.value("planning_problem", 0);
+    r.outcome = j["outcome"].get<std::string>();
+    r.message = j.value("message", std::string());
+    r.steps = j.value("steps", 0);
+    r.time_to_goal_s = num(j.value("time_to_goal_s", nlohmann::json()));
+    r.min_obstacle_distance_m = num(j.value("min_obstacle_distance_m", nlohmann::json()));
+    r.max_abs_lat_accel = num(j.value("max_abs_lat_accel", nlohmann::json()));
+    r.max_abs_jerk = num(j.value("max_abs_jerk", nlohmann::json()));
+    r.cycle_time_us_median = num(j.value("cycle_time_us_median", nlohmann::json()));
+    r.cycle_time_us_max = num(j.value("cycle_time_us_max", nlohmann::json()));
+    out.push_back(std::move(r));
+  }
+  return out;
 }
 
 std::string summary_csv(const std::vector<SimResult>& results) {

@@ -10,6 +10,9 @@ namespace rtplan::sim {
 
 /// summary.json: one object per run with the documented keys.
 std::string summary_json(const std::vector<SimResult>& results);
+/// The summary rows of summary_json text (the driven states are not in it); throws
+/// std::runtime_error saying what is wrong when the text is not such a summary.
+std::vector<SimResult> summary_from_json(const std::string& text);
 /// summary.csv: the same columns.
 std::string summary_csv(const std::vector<SimResult>& results);
 /// ego.csv: t,x,y,theta,v,a per driven step (vehicle centre).

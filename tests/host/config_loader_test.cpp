@@ -45,7 +45,7 @@ TEST(ConfigLoader, WrongTypesAreErrors) {
 }
 
 TEST(ConfigLoader, OutOfRangeValuesUseTheCoreRules) {
-  EXPECT_EQ(error_of("sampling:\n  t_min: 4\n  t_max: 3\n"), "test.yaml: sampling.t_max must be >= t_min");
+  EXPECT_EQ(error_of("sampling:\n  t_min: 4\n  t_max: 3\n"), "test.yaml: sampling.t_max must be in [t_min, 60] s");
   EXPECT_EQ(error_of("vehicle:\n  a_min: 2\n"), "test.yaml: vehicle.a_min must be finite and < 0");
   EXPECT_EQ(error_of("horizon:\n  steps: 500\n"), "test.yaml: horizon.steps exceeds kMaxSteps");
 }

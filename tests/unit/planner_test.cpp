@@ -202,4 +202,38 @@ TEST(PlannerCapacity, TargetNeedsRoomInTheCandidateCapacity) {
   EXPECT_EQ(planner->plan(in, *out), PlanStatus::Ok);
 }
 
+TEST(PlannerConfigValidation, HugeSmoothingLengthIsRejected) {
+  PlannerConfig c;
+  ErrorDetail e;
+  c.reference.smoothing_length = 1e300;  // would overflow the window's sample count
+  EXPECT_EQ(validate(c, e), PlanStatus::InvalidConfig);
+  EXPECT_NE(std::strstr(e.what, "smoothing_length"), nullptr);
+  c.reference.smoothing_length = 1000.0;
+  EXPECT_EQ(validate(c, e), PlanStatus::Ok);
+}
+
+TEST(PlannerConfigValidation, ManoeuvresShorterThanAStepAreRejected) {
+  // Found by the planner fuzzer: t_min = 1e-300 s overflowed the quartic's coefficients to
+  // NaN, which then indexed the reference path.
+  PlannerConfig c;
+  ErrorDetail e;
+  c.sampling.t_min = 1e-300;
+  EXPECT_EQ(validate(c, e), PlanStatus::InvalidConfig);
+  EXPECT_STREQ(e.what, "sampling.t_min must be >= horizon.dt");
+  c = PlannerConfig{};
+  c.horizon.dt = 1e-300;
+  EXPECT_EQ(validate(c, e), PlanStatus::InvalidConfig);
+  c = PlannerConfig{};
+  c.sampling.t_max = 1e9;
+  EXPECT_EQ(validate(c, e), PlanStatus::InvalidConfig);
+}
+
+TEST(ReferencePathEval, NaNArcLengthGivesNaNNotAnIndex) {
+  auto path = std::make_unique<ReferencePath>();
+  ErrorDetail e;
+  ASSERT_EQ(path->init(default_reference_path(), ReferenceConfig{}, e), PlanStatus::Ok);
+  EXPECT_TRUE(std::isnan(path->eval(NAN).x));
+  EXPECT_TRUE(std::isnan(path->eval_frame(NAN).kappa) || path->eval_frame(NAN).kappa == 0.0);
+}
+
 }  // namespace rtplan

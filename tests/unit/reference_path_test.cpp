@@ -186,4 +186,22 @@ TEST_F(PathFixture, KeepCurvesPreservesTheRadiusWherePlainAveragingShrinksIt) {
   EXPECT_NEAR(30.0 - std::hypot(cut.x, cut.y - 30.0), 2.0 * 64.0 / 12.0 / 60.0, 0.03);
 }
 
+TEST_F(PathFixture, RejectsCoordinatesBeyondTheLargestMap) {
+  // Found by the planner fuzzer: 1e200 m apart overflows the length to infinity.
+  EXPECT_EQ(init({{0.0, 0.0}, {1e200, 0.0}}), PlanStatus::PathNotFinite);
+  EXPECT_EQ(detail.index, 1);
+  EXPECT_EQ(init({{0.0, 0.0}, {0.0, 2e7}}), PlanStatus::PathNotFinite);
+  EXPECT_EQ(init({{9e6, 9e6}, {9e6 + 10.0, 9e6}}), PlanStatus::Ok);
+}
+
+TEST_F(PathFixture, FarPointsProjectNowhereAndQuickly) {
+  // Found by the planner fuzzer: at 1e20 m the grid search's double loop counter could not
+  // advance (fy + 1 == fy) and projection never returned.
+  ASSERT_EQ(init(test::straight_path(50.0)), PlanStatus::Ok);
+  Projection p;
+  for (double far : {1e20, -1e20, 1e300})
+    for (auto [x, y] : {std::pair{far, 0.0}, std::pair{0.0, far}, std::pair{far, far}})
+      EXPECT_EQ(path->project(x, y, p), PlanStatus::OutsideProjectionDomain) << x << " " << y;
+}
+
 }  // namespace rtplan

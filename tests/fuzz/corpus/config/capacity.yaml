@@ -1,0 +1,3 @@
+sampling:
+  t_count: 16
+  v_count: 9

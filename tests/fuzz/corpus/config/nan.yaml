@@ -1,0 +1,1 @@
+cost: {w_ref: .nan, w_vel: -1}

@@ -1,0 +1,3 @@
+horizon:
+  steps: [1, 2]
+  dt: "fast"

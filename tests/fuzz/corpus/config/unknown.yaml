@@ -1,0 +1,2 @@
+sampling:
+  unknown_key: 3
