@@ -1,5 +1,7 @@
 // End-to-end tests of the rtplan CLI binary.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -176,6 +178,69 @@ TEST(Cli, SimBadFilesAreErrorsNotCrashes) {
   for (const auto& s : summary) EXPECT_EQ(s["outcome"], "error");
   EXPECT_NE(summary[0]["message"].get<std::string>().find("garbage.xml:1: invalid XML"), std::string::npos);
   EXPECT_NE(summary[2]["message"].get<std::string>().find("missing.xml: cannot open"), std::string::npos);
+  fs::remove_all(d);
+}
+
+TEST(Cli, SimResumeReusesKeptRowsAndRunsTheRest) {
+  const fs::path d = temp_dir("simresume");
+  fs::create_directories(d);
+  const std::string scenario = std::string(RTPLAN_SHIPPED_SCENARIOS) + "/ZAM_Tjunction-1_42_T-1.xml";
+  ASSERT_EQ(run("sim --out " + (d / "o").string() + " " + scenario).code, 0);
+  const fs::path record = d / "o" / "runs" / "ZAM_Tjunction-1_42_T-1.json";
+  auto rows = nlohmann::json::parse(read(record));
+  ASSERT_EQ(rows.size(), 1u);
+  rows[0]["message"] = "kept from the first run";  // marks the row: a rerun would overwrite it
+  std::ofstream(record) << rows.dump();
+  std::ofstream(d / "garbage.xml") << "not xml";
+  const CliRun r = run("sim --resume --out " + (d / "o").string() + " " + scenario + " " + (d / "garbage.xml").string());
+  EXPECT_EQ(r.code, 0) << r.out;
+  const auto summary = nlohmann::json::parse(read(d / "o" / "summary.json"));
+  ASSERT_EQ(summary.size(), 2u);
+  EXPECT_EQ(summary[0]["message"], "kept from the first run");
+  EXPECT_EQ(summary[0]["outcome"], "goal_reached");
+  EXPECT_EQ(summary[1]["outcome"], "error");
+  // A damaged record is reported and its file run again.
+  std::ofstream(record) << "{ truncated";
+  const CliRun again = run("sim --resume --out " + (d / "o").string() + " " + scenario);
+  EXPECT_EQ(again.code, 0) << again.out;
+  EXPECT_NE(again.out.find("running it again"), std::string::npos) << again.out;
+  EXPECT_EQ(nlohmann::json::parse(read(record))[0]["message"], "");
+  fs::remove_all(d);
+}
+
+TEST(Cli, SimInterruptedKeepsWhatFinished) {
+  const fs::path d = temp_dir("simint");
+  fs::create_directories(d);
+  const std::string scenario = std::string(RTPLAN_SHIPPED_SCENARIOS) + "/ZAM_Tjunction-1_42_T-1.xml";
+  std::string files;
+  for (int i = 0; i < 200; ++i) {
+    const fs::path f = d / ("copy" + std::to_string(i) + ".xml");
+    fs::copy_file(scenario, f);
+    files += " " + f.string();
+  }
+  const std::string cmd = std::string(RTPLAN_CLI) + " sim --out " + (d / "o").string() + files + " > " +
+                          (d / "log").string() + " 2>&1";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait for the first finished file, then interrupt.
+  for (int i = 0; i < 600 && !fs::exists(d / "o" / "runs" / "copy0.json"); ++i) usleep(50000);
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130) << read(d / "log");
+  const std::string log = read(d / "log");
+  EXPECT_NE(log.find("interrupted:"), std::string::npos) << log;
+  const auto summary = nlohmann::json::parse(read(d / "o" / "summary.json"));
+  std::size_t kept = 0;
+  for (const auto& e : fs::directory_iterator(d / "o" / "runs")) kept += e.path().extension() == ".json" ? 1 : 0;
+  EXPECT_GE(summary.size(), 1u);
+  EXPECT_LT(summary.size(), 200u);
+  EXPECT_EQ(summary.size(), kept);
   fs::remove_all(d);
 }
 
