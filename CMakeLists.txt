@@ -37,7 +37,11 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT CMAKE_CROSSCOMPILING)
 endif()
 if(rtplan_use_v3)
   message(STATUS "rtplan: building for x86-64-v3 (AVX2)")
-  add_compile_options(-march=x86-64-v3)
+  # -mno-fma: rtplan never wants fused multiply-add (results must equal the baseline and the
+  # Arm build bit for bit), and -ffp-contract=off alone is not enough: GCC 12's SLP
+  # vectorizer emitted vfmsubadd132pd for QuinticPolynomial::to_rest at -O3 (found by the
+  # embedded host/target comparison).
+  add_compile_options(-march=x86-64-v3 -mno-fma)
 else()
   message(STATUS "rtplan: building for the baseline ISA")
 endif()
@@ -50,8 +54,14 @@ if(RTPLAN_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# Options of every core build: bit-identical arithmetic (no fused multiply-add, no
+# fast-math), the embedded rules, and no errno from sqrt (-fno-math-errno: the result of
+# sqrt is unchanged, but loops that call it can vectorise).
+set(RTPLAN_CORE_FLAGS -fno-exceptions -fno-rtti -fno-threadsafe-statics -ffp-contract=off -fno-fast-math -fno-math-errno)
+
 add_subdirectory(core)
 add_subdirectory(scene)
+add_subdirectory(embedded)
 if(RTPLAN_BUILD_HOST)
   add_subdirectory(host)
 endif()
@@ -61,5 +71,7 @@ if(RTPLAN_BUILD_TESTS AND RTPLAN_BUILD_HOST)
 endif()
 
 # Examples: small, one idea each, built with everything else.
-add_executable(example_01_plan_one_cycle examples/01_plan_one_cycle.cpp)
-target_link_libraries(example_01_plan_one_cycle PRIVATE rtplan::core rtplan::warnings)
+if(NOT CMAKE_CROSSCOMPILING)
+  add_executable(example_01_plan_one_cycle examples/01_plan_one_cycle.cpp)
+  target_link_libraries(example_01_plan_one_cycle PRIVATE rtplan::core rtplan::warnings)
+endif()

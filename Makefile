@@ -2,11 +2,12 @@
 SHELL := /bin/bash
 DEB_PACKAGES := cmake ninja-build g++ make libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev \
                 libcli11-dev nlohmann-json3-dev libboost-dev libpugixml-dev valgrind chromium \
-                clang libclang-rt-14-dev
+                clang libclang-rt-14-dev \
+                gcc-arm-none-eabi libstdc++-arm-none-eabi-picolibc picolibc-arm-none-eabi qemu-system-arm
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps build demo test test-release test-sanitize test-memcheck fuzz fuzz-build bench bench-instructions clean
+.PHONY: all deps build demo test test-release test-sanitize test-memcheck fuzz fuzz-build embedded bench bench-instructions clean
 # Seconds each fuzzer runs: short in `make test`, long in `make fuzz`.
 FUZZ_SECONDS ?= 20
 FUZZ_TARGETS := commonroad config planner
@@ -31,7 +32,7 @@ demo: build
 
 # Every test: the release suite, the same under ASan + UBSan, the core's unit tests under
 # valgrind memcheck, and each fuzzer for FUZZ_SECONDS.
-test: test-release test-sanitize test-memcheck
+test: test-release test-sanitize test-memcheck embedded
 	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=20
 
 test-release: build
@@ -49,6 +50,19 @@ test-memcheck: build
 	  ./build/bin/rtplan_unit_test --gtest_brief=1
 	valgrind --quiet --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite \
 	  ./build/bin/rtplan_property_test --count 200 --seed 1
+
+# The core on Arm Cortex-R52 and Cortex-R5F (bare metal, picolibc): image checks (no heap,
+# no exceptions, no soft-float doubles; sizes, stack frames), then the scene runner in QEMU,
+# compared bit for bit with the host build; prints instruction counts per plan.
+embedded: build
+	cmake --preset arm-r52
+	cmake --build --preset arm-r52 -j $(JOBS)
+	cmake --preset arm-r5f
+	cmake --build --preset arm-r5f -j $(JOBS)
+	bash embedded/check_image.sh build-arm-r52/bin/rtplan_embedded.elf build-arm-r52
+	bash embedded/check_image.sh build-arm-r5f/bin/rtplan_embedded.elf build-arm-r5f
+	bash embedded/run_qemu.sh r52 build-arm-r52/bin/rtplan_embedded.elf build/bin/rtplan_embedded_host out/embedded
+	bash embedded/run_qemu.sh r5f build-arm-r5f/bin/rtplan_embedded.elf build/bin/rtplan_embedded_host out/embedded
 
 fuzz-build: deps
 	cmake --preset fuzz
@@ -77,4 +91,4 @@ bench-instructions: build
 	bash bench/instructions.sh
 
 clean:
-	rm -rf build build-debug build-asan build-fuzz out
+	rm -rf build build-debug build-asan build-fuzz build-arm-r52 build-arm-r5f out

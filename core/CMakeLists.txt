@@ -5,10 +5,7 @@ set(RTPLAN_CORE_SOURCES
   src/planner_config.cpp src/polynomial.cpp src/portable_math.cpp src/reference_path.cpp
   src/sampler.cpp src/geometry.cpp src/obstacle_set.cpp src/road.cpp src/collision_checker.cpp)
 
-# Options of every core build: bit-identical arithmetic (no fused multiply-add, no
-# fast-math), the embedded rules, and no errno from sqrt (-fno-math-errno: the result of
-# sqrt is unchanged, but loops that call it can vectorise).
-set(RTPLAN_CORE_FLAGS -fno-exceptions -fno-rtti -ffp-contract=off -fno-fast-math -fno-math-errno)
+# RTPLAN_CORE_FLAGS: set in the top-level CMakeLists.txt (the scene and embedded code use them too).
 
 function(rtplan_add_core name)
   add_library(${name} STATIC ${RTPLAN_CORE_SOURCES})

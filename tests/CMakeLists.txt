@@ -62,3 +62,11 @@ foreach(t IN LISTS RTPLAN_FUZZ_TARGETS)
     target_link_options(rtplan_fuzz_${t} PRIVATE -fsanitize=fuzzer)
   endif()
 endforeach()
+
+# The embedded runner's CommonRoad data must be what the host records today: regenerate it
+# with the command in embedded/README.md when the closed loop changes on purpose.
+add_test(NAME embedded.recorded_inputs_are_current
+  COMMAND sh -c "$<TARGET_FILE:rtplan> sim --out \"$1/o\" --record-inputs \"$1/t.inc\" --record-name tjunction_scene --record-cycles 3 \"$2\" >/dev/null && cmp \"$1/t.inc\" \"$3\""
+          sh ${CMAKE_CURRENT_BINARY_DIR}/recorded_inputs ${PROJECT_SOURCE_DIR}/scenarios/ZAM_Tjunction-1_42_T-1.xml
+          ${PROJECT_SOURCE_DIR}/embedded/data/tjunction_cycles.inc)
+add_test(NAME embedded.host_runner_plans_every_scene COMMAND rtplan_embedded_host)

@@ -368,9 +368,12 @@ void ReferencePath::build_grid() {
   };
   for (std::size_t k = 0; k < count_; ++k) ++cell_start_[cell_of(k) + 1];
   for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
-  std::uint32_t fill[kMaxGridCells];
-  for (std::size_t c = 0; c < cells; ++c) fill[c] = cell_start_[c];
-  for (std::size_t k = 0; k < count_; ++k) cell_samples_[fill[cell_of(k)]++] = static_cast<std::uint16_t>(k);
+  // Place the samples with cell_start_ as the fill cursor (each start moves to its cell's
+  // end, the next cell's start), then shift the starts back: no 16 KiB cursor array on the
+  // stack.
+  for (std::size_t k = 0; k < count_; ++k) cell_samples_[cell_start_[cell_of(k)]++] = static_cast<std::uint16_t>(k);
+  for (std::size_t c = cells; c > 0; --c) cell_start_[c] = cell_start_[c - 1];
+  cell_start_[0] = 0;
 }
 
 std::size_t ReferencePath::nearest_sample(double x, double y, bool& found) const {

@@ -17,6 +17,7 @@
 #include "commonroad/loader.hpp"
 #include "cli/config_option.hpp"
 #include "io/atomic_file.hpp"
+#include "sim/recorded_source.hpp"
 #include "sim/results.hpp"
 
 namespace rtplan::host {
@@ -28,6 +29,9 @@ struct SimCommandOptions {
   std::string config;
   unsigned jobs = 1;
   bool resume = false;
+  std::string record_inputs;  ///< write the first cycles' inputs of the first run as C++ source
+  std::string record_name = "recorded_scene";
+  int record_cycles = 3;
 };
 
 /// Set by SIGINT/SIGTERM: no further scenario file is started. The handler restores the
@@ -92,6 +96,7 @@ int run_sim(const SimCommandOptions& opt) {
   const std::optional<PlannerConfig> loaded = load_config_option("sim", opt.config);
   if (!loaded) return kExitBadInput;
   so.config = *loaded;
+  if (!opt.record_inputs.empty()) so.record_cycles = opt.record_cycles;
   std::vector<std::vector<sim::SimResult>> per_file(opt.scenarios.size());
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex print;
@@ -122,6 +127,14 @@ int run_sim(const SimCommandOptions& opt) {
   std::vector<std::thread> pool;
   for (unsigned j = 0; j < std::max(1u, opt.jobs); ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
+  if (!opt.record_inputs.empty() && !per_file.empty() && !per_file[0].empty()) {
+    try {
+      write_file_atomic(opt.record_inputs, sim::recorded_scene_source(per_file[0][0], opt.record_name, 8));
+    } catch (const OutputError& e) {
+      std::fprintf(stderr, "rtplan sim: %s\n", e.what());
+      output_failed = true;
+    }
+  }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   std::vector<sim::SimResult> all;
@@ -168,6 +181,10 @@ void add_sim_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--out", opt->out, "output directory")->capture_default_str();
   cmd->add_option("--config", opt->config, "YAML planner configuration");
   cmd->add_option("--jobs", opt->jobs, "scenarios run in parallel")->capture_default_str()->check(CLI::Range(1, 64));
+  cmd->add_option("--record-inputs", opt->record_inputs,
+                  "write the planner inputs of the first run's first cycles as C++ source (embedded/data)");
+  cmd->add_option("--record-name", opt->record_name, "function name in that source")->capture_default_str();
+  cmd->add_option("--record-cycles", opt->record_cycles, "cycles recorded")->capture_default_str()->check(CLI::Range(1, 50));
   cmd->add_flag("--resume", opt->resume, "reuse the results a previous run kept in OUT/runs/ and run only the rest");
   cmd->callback([opt, &run] { run = [opt] { return run_sim(*opt); }; });
 }

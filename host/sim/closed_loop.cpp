@@ -332,6 +332,7 @@ private:
       cfg_ = base;
       st = init_planner(*planner_, cfg_, route);
     }
+    res_.config = cfg_;
     res_.reference = route.reference;
     res_.left = route.left;
     res_.right = route.right;
@@ -359,6 +360,7 @@ private:
       in.lateral_target = std::clamp(target_.d, -0.8 * cfg_.reference.projection_width, 0.8 * cfg_.reference.projection_width);
     in.target = arrival_target(step, in.desired_speed);
     in.obstacles = obstacles_;
+    if (static_cast<int>(res_.recorded.size()) < opt_.record_cycles) res_.recorded.push_back({in, obstacles_});
     const auto t0 = std::chrono::steady_clock::now();
     const PlanStatus st = planner_->plan(in, *out_);
     cycle_us_.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());

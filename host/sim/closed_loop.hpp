@@ -42,12 +42,20 @@ struct SimResult {
   /// Per cycle: every candidate's (x, y) polyline and its total cost (+inf rejected), for the replay.
   std::vector<std::vector<std::vector<Point2>>> cycle_candidates;
   std::vector<std::vector<double>> cycle_costs;
+  PlannerConfig config{};  ///< the configuration the planner ran with (after the reference retries)
+  /// The planner inputs of the first SimOptions::record_cycles cycles (owning their obstacles).
+  struct RecordedInput {
+    PlannerInput input;
+    std::vector<rtplan::Obstacle> obstacles;
+  };
+  std::vector<RecordedInput> recorded;
 };
 
 /// Options of the closed loop.
 struct SimOptions {
   PlannerConfig config{};
   int max_steps = 2000;  ///< hard bound on the cycles
+  int record_cycles = 0;  ///< keep the inputs of this many first cycles in SimResult::recorded
 };
 
 /// Runs problem `problem_index` of `scenario` to its end.

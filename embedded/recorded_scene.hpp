@@ -1,0 +1,58 @@
+#pragma once
+/// A scene recorded by the host (`rtplan sim --record-inputs`): the configuration, reference
+/// path and road of a CommonRoad run and the planner inputs of its first cycles, compiled in
+/// as data so that the target plans exactly what the host planned. Freestanding.
+#include <cstddef>
+#include <cstdint>
+
+#include "rtplan/planner.hpp"
+
+namespace rtplan::embedded {
+
+/// One obstacle of a recorded cycle (plain data; to_obstacle builds the planner's type).
+struct RecordedObstacle {
+  std::int32_t id;
+  std::uint8_t shape;            ///< ShapeType
+  double length, width, radius;  ///< [m]
+  std::uint8_t vertex_count;
+  double vertices[2 * kMaxPolygonVertices];  ///< x0, y0, x1, y1, ... [m]
+  std::uint16_t prediction_count;
+  const double* prediction;  ///< x, y, theta per step [m, m, rad]
+  double current[3];         ///< x, y, theta [m, m, rad]
+  double speed;              ///< [m/s]
+  std::uint8_t first_step, last_step;
+};
+
+/// The planner input of one recorded cycle.
+struct RecordedCycle {
+  double ego[6];         ///< x, y, theta, v, a, kappa
+  double desired_speed;  ///< [m/s]
+  double lateral_target;  ///< [m]
+  double target[4];      ///< LongitudinalTarget s, t_lo, t_hi, v
+  std::uint16_t obstacle_count;
+  const RecordedObstacle* obstacles;
+};
+
+/// A recorded scene.
+struct RecordedScene {
+  const char* name;
+  void (*configure)(PlannerConfig& config);  ///< sets every configuration field
+  const Point2* path;
+  std::size_t path_count;
+  const Point2* left;  ///< may hold NaN breaks
+  std::size_t left_count;
+  const Point2* right;
+  std::size_t right_count;
+  const RecordedCycle* cycles;
+  std::size_t cycle_count;
+};
+
+/// The planner's obstacle for a recorded one (predictions beyond kMaxPoints are cut).
+void to_obstacle(const RecordedObstacle& r, Obstacle& out);
+/// The planner input of cycle c; its obstacles are written to `storage` (capacity kMaxObstacles).
+PlannerInput to_input(const RecordedCycle& c, Obstacle* storage);
+
+/// The left-turn scenario ZAM_Tjunction-1_42_T-1 (embedded/data/tjunction_cycles.inc).
+const RecordedScene& tjunction_scene();
+
+}  // namespace rtplan::embedded
