@@ -54,11 +54,8 @@ if(RTPLAN_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
-# Options of every core build: bit-identical arithmetic (no fused multiply-add, no
-# fast-math), the embedded rules, and no errno from sqrt (-fno-math-errno: the result of
-# sqrt is unchanged, but loops that call it can vectorise).
-set(RTPLAN_CORE_FLAGS -fno-exceptions -fno-rtti -fno-threadsafe-statics -ffp-contract=off -fno-fast-math -fno-math-errno)
-
+# The core's sources and its flags (RTPLAN_CORE_FLAGS; the scene and embedded code use them too).
+include(core/sources.cmake)
 add_subdirectory(core)
 add_subdirectory(scene)
 add_subdirectory(embedded)

@@ -3,7 +3,8 @@ SHELL := /bin/bash
 DEB_PACKAGES := cmake ninja-build g++ make libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev \
                 libcli11-dev nlohmann-json3-dev libboost-dev libpugixml-dev valgrind chromium \
                 clang libclang-rt-14-dev \
-                gcc-arm-none-eabi libstdc++-arm-none-eabi-picolibc picolibc-arm-none-eabi qemu-system-arm
+                gcc-arm-none-eabi libstdc++-arm-none-eabi-picolibc picolibc-arm-none-eabi qemu-system-arm \
+                python3-pykwalify python3-kconfiglib python3-ruamel.yaml python3-yaml
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 JOBS ?= $(shell nproc)
 
@@ -63,6 +64,9 @@ embedded: build
 	bash embedded/check_image.sh build-arm-r5f/bin/rtplan_embedded.elf build-arm-r5f
 	bash embedded/run_qemu.sh r52 build-arm-r52/bin/rtplan_embedded.elf build/bin/rtplan_embedded_host out/embedded
 	bash embedded/run_qemu.sh r5f build-arm-r5f/bin/rtplan_embedded.elf build/bin/rtplan_embedded_host out/embedded
+	bash tests/zephyr/check_module_test.sh
+	cmake -S tests/zephyr -B build-zephyr-check -G Ninja --toolchain $(CURDIR)/cmake/arm-none-eabi.cmake -DRTPLAN_ARM_CPU=cortex-r52
+	cmake --build build-zephyr-check -j $(JOBS)
 
 fuzz-build: deps
 	cmake --preset fuzz
@@ -91,4 +95,4 @@ bench-instructions: build
 	bash bench/instructions.sh
 
 clean:
-	rm -rf build build-debug build-asan build-fuzz build-arm-r52 build-arm-r5f out
+	rm -rf build build-debug build-asan build-fuzz build-arm-r52 build-arm-r5f build-zephyr-check out

@@ -1,6 +1,7 @@
 #include "commonroad/route.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -218,11 +219,30 @@ std::optional<Point2> goal_point(const Scenario& sc, const PlanningProblem& pp, 
   return std::nullopt;
 }
 
+/// Why no lanelet starts the route: where the initial state is and how far the nearest
+/// centre line is (an initial state off the map lacks what planning needs).
+std::string no_start_message(const Scenario& sc, Point2 p) {
+  double best = INFINITY;
+  int id = 0;
+  for (const auto& [lid, l] : sc.lanelets)
+    for (const Point2& c : l.center)
+      if (const double d = std::hypot(c.x - p.x, c.y - p.y); d < best) {
+        best = d;
+        id = lid;
+      }
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "no lanelet under the initial state (%.2f, %.2f) in driving direction; the nearest centre line "
+                "(lanelet %d) is %.1f m away",
+                p.x, p.y, id, best);
+  return buf;
+}
+
 Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_length) {
   if (sc.lanelets.empty()) throw std::runtime_error("the scenario has no lanelets");
   const Point2 p0{pp.initial.x, pp.initial.y};
   const std::vector<int> starts = lanelets_at(sc, p0, pp.initial.theta);
-  if (starts.empty()) throw std::runtime_error("no lanelet under the initial state in driving direction");
+  if (starts.empty()) throw std::runtime_error(no_start_message(sc, p0));
   const std::vector<int> goals = goal_lanelets(sc, pp);
   Route r;
   if (goals.empty()) {

@@ -127,6 +127,18 @@ TEST(Route, TjunctionLeftTurnRoute) {
   EXPECT_FALSE(r.right.empty());
 }
 
+TEST(Route, InitialStateOffTheMapSaysHowFar) {
+  if (!std::filesystem::exists(kShared)) GTEST_SKIP() << "no shared scenarios";
+  const Scenario s = load_scenario(kShared + "/DEU_TestIntersectionInteract-3_1_T-1.xml");
+  try {
+    (void)find_route(s, s.problems[0]);
+    FAIL() << "a route from 58 m off the map";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("(0.00, -59.00)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(lanelet 15) is 58.5 m away"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Goal, AllConditionsOfAGoalStateMustHold) {
   const Scenario s = load_scenario(kShipped + "/ZAM_Tjunction-1_42_T-1.xml");
   const PlanningProblem& pp = s.problems[0];
@@ -158,7 +170,11 @@ TEST(ClosedLoop, RegressionOutcomesOnAFewScenarios) {
       {"ZAM_Tutorial-1_2_T-1", "goal_reached"},   {"DEU_Flensburg-28_1_T-1", "goal_reached"},
       {"USA_US101-24_2_T-1", "goal_reached"},     {"ZAM_Zip-2_1_T-1", "error"},
       {"ZAM_Intersection-1_1_T-1", "goal_reached"}, {"ZAM_Urban-7_1_S-2", "goal_reached"},
-      {"ZAM_Urban-3_3_Repair", "goal_reached"}};
+      {"ZAM_Urban-3_3_Repair", "goal_reached"},
+      // Needed the position smoothing (heading smoothing left the path 3 m beside lanelet 14):
+      {"DEU_Flensburg-16_1_T-1", "goal_reached"},
+      // Needed a cruise speed above 30 m/s and the arrival-time speed feedback:
+      {"OSC_Overtake-1_1_T-1", "goal_reached"}};
   for (const auto& [name, outcome] : cases) {
     const Scenario s = load_scenario(kShared + "/" + name + ".xml");
     EXPECT_EQ(sim::run_closed_loop(s, 0, {}).outcome, outcome) << name;

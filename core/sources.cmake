@@ -1,0 +1,27 @@
+# The core's sources, relative to core/, and the options of every core build (used by the
+# project's CMakeLists.txt and by zephyr/CMakeLists.txt).
+set(RTPLAN_CORE_SOURCE_FILES
+  src/candidate.cpp
+  src/cost.cpp
+  src/fallback.cpp
+  src/feasibility.cpp
+  src/frenet.cpp
+  src/lateral_profiles.cpp
+  src/longitudinal_profiles.cpp
+  src/names.cpp
+  src/planner.cpp
+  src/planner_config.cpp
+  src/polynomial.cpp
+  src/portable_math.cpp
+  src/reference_path.cpp
+  src/sampler.cpp
+  src/geometry.cpp
+  src/obstacle_set.cpp
+  src/road.cpp
+  src/collision_checker.cpp)
+
+# Options of every core build: bit-identical arithmetic (no fused multiply-add, no
+# fast-math), the embedded rules, and no errno from sqrt (-fno-math-errno: the result of
+# sqrt is unchanged, but loops that call it can vectorise).
+set(RTPLAN_CORE_FLAGS -fno-exceptions -fno-rtti -fno-threadsafe-statics -ffp-contract=off -fno-fast-math -fno-math-errno)
+

@@ -1,0 +1,23 @@
+# rtplan's Zephyr module: the core (and optionally the built-in scene) as a Zephyr library.
+if(CONFIG_RTPLAN)
+  set(RTPLAN_ROOT ${CMAKE_CURRENT_LIST_DIR}/..)
+  include(${RTPLAN_ROOT}/core/sources.cmake)
+  include(${RTPLAN_ROOT}/core/capacity_profiles.cmake)
+
+  zephyr_library_named(rtplan)
+  foreach(f IN LISTS RTPLAN_CORE_SOURCE_FILES)
+    zephyr_library_sources(${RTPLAN_ROOT}/core/${f})
+  endforeach()
+  if(CONFIG_RTPLAN_DEFAULT_SCENE)
+    zephyr_library_sources(${RTPLAN_ROOT}/scene/src/default_scene.cpp)
+    zephyr_include_directories(${RTPLAN_ROOT}/scene/include)
+  endif()
+  zephyr_include_directories(${RTPLAN_ROOT}/core/include)
+  zephyr_library_compile_options(${RTPLAN_CORE_FLAGS})
+  # Every translation unit that includes the core's headers must see the same capacities
+  # and must not fuse a*b+c either (bit-identical results).
+  zephyr_compile_options(-ffp-contract=off)
+  if(CONFIG_RTPLAN_EMBEDDED_PROFILE)
+    zephyr_compile_definitions(${RTPLAN_SMALL_DEFINES})
+  endif()
+endif()
