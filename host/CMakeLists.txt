@@ -6,16 +6,20 @@ find_package(pugixml REQUIRED)
 
 add_library(rtplan_host STATIC
   config/config_loader.cpp io/atomic_file.cpp io/plan_io.cpp viz/svg_plot.cpp viz/candidates_plot.cpp
-  commonroad/loader.cpp commonroad/route.cpp sim/closed_loop.cpp sim/recorded_source.cpp sim/results.cpp viz/replay_html.cpp)
+  commonroad/loader.cpp commonroad/route.cpp sim/closed_loop.cpp sim/recorded_source.cpp sim/results.cpp viz/replay_html.cpp
+  rt/realtime.cpp)
 target_include_directories(rtplan_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rtplan_host PUBLIC rtplan::core rtplan::scene yaml-cpp nlohmann_json::nlohmann_json pugixml::pugixml
                       PRIVATE rtplan::warnings)
 add_library(rtplan::host ALIAS rtplan_host)
 
-add_library(rtplan_bench STATIC ${PROJECT_SOURCE_DIR}/bench/planner_bench.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(rtplan_host PUBLIC Threads::Threads)
+
+add_library(rtplan_bench STATIC ${PROJECT_SOURCE_DIR}/bench/planner_bench.cpp ${PROJECT_SOURCE_DIR}/bench/paper_bench.cpp
+  ${PROJECT_SOURCE_DIR}/bench/paper_plots.cpp)
 target_include_directories(rtplan_bench PUBLIC ${PROJECT_SOURCE_DIR}/bench)
-target_link_libraries(rtplan_bench PUBLIC rtplan::core rtplan::scene nlohmann_json::nlohmann_json PRIVATE rtplan::warnings)
+target_link_libraries(rtplan_bench PUBLIC rtplan::core rtplan::scene rtplan::host nlohmann_json::nlohmann_json PRIVATE rtplan::warnings)
 
 add_executable(rtplan cli/main.cpp cli/plan_command.cpp cli/bench_command.cpp cli/sim_command.cpp)
-find_package(Threads REQUIRED)
 target_link_libraries(rtplan PRIVATE rtplan::host rtplan_bench CLI11::CLI11 Threads::Threads rtplan::warnings)

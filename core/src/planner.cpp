@@ -25,6 +25,13 @@ PlanStatus Planner::init(const PlannerConfig& config, std::span<const Point2> re
   return PlanStatus::Ok;
 }
 
+std::uint32_t Planner::max_candidates() const {
+  const SamplingConfig& s = config_.sampling;
+  return (s.v_count + static_cast<std::uint32_t>(kMaxTargetProfiles)) * s.t_count * s.d_count;
+}
+
+std::uint32_t Planner::max_collision_checks() const { return max_candidates() + config_.fallback.levels + 1; }
+
 PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   out.trajectory.clear();
   out.selected = -1;

@@ -68,7 +68,12 @@ std::string SvgPlot::render() const {
       b.y0 = std::min(b.y0, l.y[i]); b.y1 = std::max(b.y1, l.y[i]);
     }
   if (!(b.x0 <= b.x1)) b = {0, 1, 0, 1};
-  const double pad_x = std::max(1e-6, 0.05 * (b.x1 - b.x0)), pad_y = std::max(0.5, 0.08 * (b.y1 - b.y0));
+  // Padding relative to the data's span, so that millisecond plots are as readable as
+  // maps in metres; a flat range gets a span of its own size (or 1).
+  auto pad = [](double lo, double hi, double share) {
+    return hi > lo ? share * (hi - lo) : std::max(0.5, 0.5 * std::fabs(lo));
+  };
+  const double pad_x = pad(b.x0, b.x1, 0.05), pad_y = pad(b.y0, b.y1, 0.08);
   b.x0 -= pad_x; b.x1 += pad_x; b.y0 -= pad_y; b.y1 += pad_y;
   const double pw = kWidth - kLeft - kRight, ph = kHeight - kTop - kBottom;
   double sx = pw / (b.x1 - b.x0), sy = ph / (b.y1 - b.y0);

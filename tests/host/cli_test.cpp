@@ -244,4 +244,19 @@ TEST(Cli, SimInterruptedKeepsWhatFinished) {
   fs::remove_all(d);
 }
 
+TEST(Cli, BenchPaperWritesTableSamplesAndPlots) {
+  const fs::path d = temp_dir("paper");
+  const CliRun r = run("bench --paper --runs 2 --cycles 5 --trajectories 16,32 --period-ms 1 --no-instructions --out " + d.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string md = read(d / "table.md");
+  for (const char* k : {"**idle, rt off**", "**idle, rt on**", "**load, rt off**", "**load, rt on**", "| Jitter (ms) |",
+                        "| Avg. time / trajectory (us) |", "| Max. collision checks / cycle |"})
+    EXPECT_NE(md.find(k), std::string::npos) << k;
+  const std::string csv = read(d / "samples.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 4 * 2 * 2 * 5);  // header + conditions x counts x runs x cycles
+  for (const char* f : {"runtime_16.svg", "runs_32.svg", "generation_evaluation.svg"})
+    EXPECT_EQ(read(d / f).rfind("<svg", 0), 0u) << f;
+  fs::remove_all(d);
+}
+
 }  // namespace

@@ -204,6 +204,7 @@ TEST(CollisionProperty, SelectedTrajectoryNeverHitsAnObstacle) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   int ok = 0, fallback = 0, swerve = 0;
+  std::uint32_t max_checks = 0;
   for (int c = 0; c < 300; ++c) {
     Obstacle obs[3];
     for (Obstacle& o : obs) {
@@ -215,8 +216,14 @@ TEST(CollisionProperty, SelectedTrajectoryNeverHitsAnObstacle) {
     PlannerInput in;
     in.ego = {20.0, 0.0, 0.0, 12.0, 0.0, 0.0};
     in.obstacles = obs;
+    if (c % 2 == 1) in.target = {80.0, 2.0, 3.0, 6.0};  // every other case with the target profiles too
     const PlanStatus st = planner->plan(in, *out);
     ASSERT_TRUE(is_outcome(st)) << "case " << c << " " << to_string(st);
+    // The worst-case bounds of the work hold in every cycle (issue: bounded worst case).
+    ASSERT_LE(out->candidate_count, planner->max_candidates()) << "case " << c;
+    ASSERT_LE(out->collision_checks, planner->max_collision_checks()) << "case " << c;
+    ASSERT_LE(out->collision_checks, out->candidate_count + config.fallback.levels + 1) << "case " << c;
+    max_checks = std::max(max_checks, out->collision_checks);
     if (st != PlanStatus::Ok) {
       ++fallback;
       continue;
@@ -241,7 +248,8 @@ TEST(CollisionProperty, SelectedTrajectoryNeverHitsAnObstacle) {
         }
       }
   }
-  std::printf("collision property: %d ok (%d swerved), %d fallback/emergency\n", ok, swerve, fallback);
+  std::printf("collision property: %d ok (%d swerved), %d fallback/emergency; most collision checks in a cycle %u (bound %u)\n", ok,
+              swerve, fallback, static_cast<unsigned>(max_checks), static_cast<unsigned>(planner->max_collision_checks()));
   EXPECT_GT(ok, 100);
   EXPECT_GT(swerve, 10);
 }

@@ -45,6 +45,12 @@ public:
   [[nodiscard]] const FeasibilityLimits& limits() const { return limits_; }
   [[nodiscard]] const ErrorDetail& last_error() const { return error_; }
   [[nodiscard]] bool initialized() const { return ready_; }
+  /// Most candidates one cycle evaluates: the (tau, d, v) grid, plus those of the target
+  /// profiles when a LongitudinalTarget is given (the worst-case bound of the work).
+  [[nodiscard]] std::uint32_t max_candidates() const;
+  /// Most collision and road checks in one cycle: each candidate at most once, each
+  /// fallback level, and the emergency's final check.
+  [[nodiscard]] std::uint32_t max_collision_checks() const;
   /// Sets the clock used to time generation and evaluation (nullptr: no timing).
   void set_clock(ClockFn clock) { clock_ = clock; }
 
