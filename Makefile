@@ -4,11 +4,13 @@ DEB_PACKAGES := cmake ninja-build g++ make libgtest-dev libgmock-dev libbenchmar
                 libcli11-dev nlohmann-json3-dev libboost-dev libpugixml-dev valgrind chromium \
                 clang libclang-rt-14-dev \
                 gcc-arm-none-eabi libstdc++-arm-none-eabi-picolibc picolibc-arm-none-eabi qemu-system-arm \
-                python3-pykwalify python3-kconfiglib python3-ruamel.yaml python3-yaml
+                python3-pykwalify python3-kconfiglib python3-ruamel.yaml python3-yaml \
+                pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-matplotlib \
+                python3-venv python3-setuptools
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps build demo test test-release test-sanitize test-memcheck fuzz fuzz-build embedded bench bench-instructions clean
+.PHONY: all deps build demo test test-release test-sanitize test-memcheck test-python-install fuzz fuzz-build embedded bench bench-instructions clean
 # Seconds each fuzzer runs: short in `make test`, long in `make fuzz`.
 FUZZ_SECONDS ?= 20
 FUZZ_TARGETS := commonroad config planner
@@ -33,7 +35,7 @@ demo: build
 
 # Every test: the release suite, the same under ASan + UBSan, the core's unit tests under
 # valgrind memcheck, and each fuzzer for FUZZ_SECONDS.
-test: test-release test-sanitize test-memcheck embedded
+test: test-release test-sanitize test-memcheck embedded test-python-install
 	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=20
 
 test-release: build
@@ -45,6 +47,14 @@ test-sanitize: deps
 	cmake --preset asan
 	cmake --build --preset asan -j $(JOBS)
 	ctest --preset asan -j $(JOBS) -E 'alloc\.|browser\.'
+
+# The README's install path: pip into a virtual environment that sees Debian's packages,
+# then the Python tests against the installed module.
+test-python-install: build
+	rm -rf build/venv
+	/usr/bin/python3 -m venv --system-site-packages build/venv
+	build/venv/bin/pip install --no-build-isolation --no-deps --quiet .
+	cd build && RTPLAN_CLI=$(CURDIR)/build/bin/rtplan MPLBACKEND=Agg venv/bin/python -m pytest -q -p no:cacheprovider ../python/tests
 
 test-memcheck: build
 	valgrind --quiet --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite \

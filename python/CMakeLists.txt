@@ -1,0 +1,21 @@
+# The Python extension module `rtplan` (pybind11), built into build/python/ so that
+# `PYTHONPATH=build/python python3 -c "import rtplan"` works from the build tree.
+# Debian's interpreter: its python3-numpy, -pytest and -matplotlib are the ones installed
+# (a machine may also have another python3 first on PATH).
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python3 COMPONENTS Interpreter Development.Module REQUIRED)
+find_package(pybind11 CONFIG REQUIRED)
+pybind11_add_module(rtplan_python MODULE rtplan_module.cpp)
+set_target_properties(rtplan_python PROPERTIES OUTPUT_NAME rtplan LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+target_link_libraries(rtplan_python PRIVATE rtplan::host rtplan::warnings)
+
+if(RTPLAN_BUILD_TESTS)
+  enable_testing()
+  # pytest on the module in the build tree (`make test` also checks the pip install).
+  add_test(NAME python.pytest COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(python.pytest PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;RTPLAN_CLI=$<TARGET_FILE:rtplan>;MPLBACKEND=Agg")
+endif()

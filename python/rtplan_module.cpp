@@ -1,0 +1,463 @@
+// Python bindings: `import rtplan`. The planner, its configuration (the same field names
+// and units as the YAML and the C++ aggregates), the CommonRoad loader and the closed loop.
+// Errors become Python exceptions with the core's message; the GIL is released while
+// planning; a plan call converts its inputs into buffers owned by the Planner object and
+// allocates only the result arrays.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include "commonroad/loader.hpp"
+#include "commonroad/route.hpp"
+#include "config/config_loader.hpp"
+#include "io/plan_io.hpp"
+#include "rtplan/default_scene.hpp"
+#include "rtplan/planner.hpp"
+#include "sim/closed_loop.hpp"
+#include "sim/results.hpp"
+
+namespace py = pybind11;
+using namespace rtplan;
+
+namespace {
+
+/// The configuration as one object with a section per C++ aggregate: config.sampling.t_min.
+struct ConfigObject {
+  std::shared_ptr<PlannerConfig> c = std::make_shared<PlannerConfig>();
+};
+
+/// One section of a ConfigObject (sampling, cost, ...), reading and writing through the field table.
+struct ConfigSectionObject {
+  std::shared_ptr<PlannerConfig> c;
+  std::string name;
+  host::ConfigField field(const std::string& attr) const {
+    for (const host::ConfigField& f : host::config_fields(*c))
+      if (f.key == name + "." + attr) return f;
+    throw py::attribute_error("PlannerConfig." + name + " has no field '" + attr + "'");
+  }
+};
+
+py::object section_get(const ConfigSectionObject& s, const std::string& attr) {
+  const host::ConfigField f = s.field(attr);
+  if (f.real) return py::float_(*f.real);
+  return py::int_(*f.count);
+}
+
+void section_set(ConfigSectionObject& s, const std::string& attr, const py::object& value) {
+  const host::ConfigField f = s.field(attr);
+  if (f.real) {
+    *f.real = value.cast<double>();
+  } else {
+    const long long v = value.cast<long long>();
+    if (v < 0 || v > 0xffffffffLL) throw py::value_error(s.name + "." + attr + " must be a count in [0, 2^32)");
+    *f.count = static_cast<std::uint32_t>(v);
+  }
+}
+
+std::vector<Point2> to_points(const py::object& obj, const char* what) {
+  std::vector<Point2> out;
+  if (obj.is_none()) return out;
+  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(obj);
+  if (!a || a.ndim() != 2 || a.shape(1) != 2)
+    throw py::value_error(std::string(what) + " must be an (N, 2) array of x, y [m]");
+  const auto r = a.unchecked<2>();
+  out.reserve(static_cast<std::size_t>(a.shape(0)));
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) out.push_back({r(i, 0), r(i, 1)});
+  return out;
+}
+
+/// The planner with the buffers of its inputs (no allocation per call for them).
+class PyPlanner {
+public:
+  PyPlanner(const ConfigObject& config, const py::object& path, const py::object& left, const py::object& right)
+      : config_(*config.c), path_(to_points(path, "reference_path")), left_(to_points(left, "left")),
+        right_(to_points(right, "right")) {
+    const PlanStatus st = planner_->init(config_, path_, left_, right_);
+    if (st != PlanStatus::Ok)
+      throw py::value_error(std::string("init: ") + to_string(st) + ": " + planner_->last_error().what +
+                            (planner_->last_error().index >= 0 ? " (index " + std::to_string(planner_->last_error().index) + ")" : ""));
+  }
+
+  py::dict plan(const py::object& state, const py::object& obstacles, double desired_speed, double lateral_target,
+                const py::object& target, bool candidates);
+
+private:
+  void set_obstacles(const py::object& obstacles);
+
+  PlannerConfig config_;
+  std::vector<Point2> path_, left_, right_;
+  std::unique_ptr<Planner> planner_ = std::make_unique<Planner>();
+  std::unique_ptr<PlannerOutput> out_ = std::make_unique<PlannerOutput>();
+  std::array<Obstacle, kMaxObstacles> obstacles_{};
+  std::size_t obstacle_count_ = 0;
+};
+
+EgoState to_state(const py::object& s) {
+  if (py::isinstance<py::dict>(s)) {
+    const py::dict d = s.cast<py::dict>();
+    auto get = [&](const char* k, double def) { return d.contains(k) ? d[k].cast<double>() : def; };
+    for (const char* k : {"x", "y", "theta", "v"})
+      if (!d.contains(k)) throw py::value_error(std::string("state lacks '") + k + "'");
+    return {get("x", 0), get("y", 0), get("theta", 0), get("v", 0), get("a", 0.0), get("kappa", 0.0)};
+  }
+  const auto v = s.cast<std::vector<double>>();
+  if (v.size() < 4 || v.size() > 6) throw py::value_error("state must be (x, y, theta, v[, a[, kappa]]) or a dict");
+  return {v[0], v[1], v[2], v[3], v.size() > 4 ? v[4] : 0.0, v.size() > 5 ? v[5] : 0.0};
+}
+
+}  // namespace
+
+
+namespace {
+
+py::array trajectory_array(const Trajectory& t) {
+  static const char* kFields[] = {"t", "x", "y", "theta", "v", "a", "kappa", "s", "d"};
+  py::list names, formats;
+  for (const char* f : kFields) {
+    names.append(f);
+    formats.append("f8");
+  }
+  py::dict spec;
+  spec["names"] = names;
+  spec["formats"] = formats;
+  const py::dtype dt = py::dtype::from_args(spec);
+  py::array a(dt, std::vector<py::ssize_t>{static_cast<py::ssize_t>(t.size())});
+  auto* out = static_cast<double*>(a.mutable_data());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const TrajectoryPoint& p = t[i];
+    const double v[9] = {p.t, p.x, p.y, p.theta, p.v, p.a, p.kappa, p.s, p.d};
+    for (int k = 0; k < 9; ++k) out[9 * i + k] = v[k];
+  }
+  return a;
+}
+
+py::dict cost_dict(const CostTerms& c) {
+  py::dict d;
+  d["ref"] = c.ref;
+  d["vel"] = c.vel;
+  d["lat_acc"] = c.lat_acc;
+  d["lon_acc"] = c.lon_acc;
+  d["lon_jerk"] = c.lon_jerk;
+  d["lat_jerk"] = c.lat_jerk;
+  d["prox"] = c.prox;
+  d["target"] = c.target;
+  d["total"] = c.total;
+  return d;
+}
+
+py::list obstacles_to_python(std::span<const Obstacle> obs) {
+  py::list l;
+  for (const Obstacle& o : obs) {
+    py::dict d;
+    d["id"] = o.id;
+    d["length"] = o.shape.length;
+    d["width"] = o.shape.width;
+    d["x"] = o.current.x;
+    d["y"] = o.current.y;
+    d["theta"] = o.current.theta;
+    d["speed"] = o.speed;
+    py::array_t<double> pred({static_cast<py::ssize_t>(o.prediction.size()), py::ssize_t{3}});
+    auto w = pred.mutable_unchecked<2>();
+    for (std::size_t i = 0; i < o.prediction.size(); ++i) {
+      w(static_cast<py::ssize_t>(i), 0) = o.prediction[i].x;
+      w(static_cast<py::ssize_t>(i), 1) = o.prediction[i].y;
+      w(static_cast<py::ssize_t>(i), 2) = o.prediction[i].theta;
+    }
+    d["prediction"] = pred;
+    l.append(d);
+  }
+  return l;
+}
+
+/// One obstacle from a dict: x, y, theta, speed, length, width (or radius), id,
+/// prediction (K, 3) of x, y, theta per step.
+void to_obstacle(const py::dict& d, std::size_t index, Obstacle& o) {
+  auto get = [&](const char* k, double def) { return d.contains(k) ? d[k].cast<double>() : def; };
+  o = Obstacle{};
+  o.id = d.contains("id") ? d["id"].cast<int>() : static_cast<int>(index);
+  o.current = {get("x", NAN), get("y", NAN), get("theta", 0.0)};
+  o.speed = get("speed", 0.0);
+  if (d.contains("radius")) {
+    o.shape.type = ShapeType::Circle;
+    o.shape.radius = get("radius", 0.5);
+  } else {
+    o.shape.length = get("length", 4.5);
+    o.shape.width = get("width", 1.8);
+  }
+  if (d.contains("prediction") && !d["prediction"].is_none()) {
+    const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(d["prediction"]);
+    if (!a || a.ndim() != 2 || a.shape(1) != 3)
+      throw py::value_error("obstacles[" + std::to_string(index) + "].prediction must be a (K, 3) array of x, y, theta");
+    if (static_cast<std::size_t>(a.shape(0)) > kMaxPoints)
+      throw py::value_error("obstacles[" + std::to_string(index) + "].prediction is longer than kMaxPoints");
+    const auto r = a.unchecked<2>();
+    for (py::ssize_t i = 0; i < a.shape(0); ++i) o.prediction.push_back({r(i, 0), r(i, 1), r(i, 2)});
+    if (!d.contains("x") && !o.prediction.empty()) o.current = o.prediction[0];
+  }
+}
+
+}  // namespace
+
+void PyPlanner::set_obstacles(const py::object& obstacles) {
+  obstacle_count_ = 0;
+  if (obstacles.is_none()) return;
+  const py::list l = obstacles.cast<py::list>();
+  if (l.size() > kMaxObstacles)
+    throw py::value_error("more than kMaxObstacles (" + std::to_string(kMaxObstacles) + ") obstacles");
+  for (std::size_t i = 0; i < l.size(); ++i) to_obstacle(l[i].cast<py::dict>(), i, obstacles_[obstacle_count_++]);
+}
+
+py::dict PyPlanner::plan(const py::object& state, const py::object& obstacles, double desired_speed, double lateral_target,
+                         const py::object& target, bool candidates) {
+  PlannerInput in;
+  in.ego = to_state(state);
+  in.desired_speed = desired_speed;
+  in.lateral_target = lateral_target;
+  if (!target.is_none()) {
+    const auto t = target.cast<std::vector<double>>();
+    if (t.size() != 4) throw py::value_error("target must be (s, t_lo, t_hi, v)");
+    in.target = {t[0], t[1], t[2], t[3]};
+  }
+  set_obstacles(obstacles);
+  in.obstacles = {obstacles_.data(), obstacle_count_};
+  PlanStatus st;
+  {
+    py::gil_scoped_release release;  // planning touches no Python object
+    st = planner_->plan(in, *out_);
+  }
+  if (!is_outcome(st))
+    throw py::value_error(std::string("plan: ") + to_string(st) + ": " + out_->error.what +
+                          (out_->error.index >= 0 ? " (index " + std::to_string(out_->error.index) + ")" : ""));
+  py::dict r;
+  r["status"] = st;
+  r["trajectory"] = trajectory_array(out_->trajectory);
+  r["cost"] = cost_dict(out_->cost);
+  py::dict rej;
+  for (std::size_t k = 1; k < out_->rejections.size(); ++k)
+    rej[to_string(static_cast<RejectReason>(k))] = out_->rejections[k];
+  r["rejections"] = rej;
+  r["selected"] = out_->selected;
+  r["candidate_count"] = out_->candidate_count;
+  r["feasible_count"] = out_->feasible_count;
+  r["collision_checks"] = out_->collision_checks;
+  if (candidates) {
+    const auto n = static_cast<py::ssize_t>(out_->candidates.size());
+    py::array_t<double> xy({n, static_cast<py::ssize_t>(config_.horizon.steps + 1), py::ssize_t{2}});
+    py::array_t<double> cost(n);
+    py::list reason;
+    auto w = xy.mutable_unchecked<3>();
+    auto c = cost.mutable_unchecked<1>();
+    Trajectory t;
+    for (py::ssize_t i = 0; i < n; ++i) {
+      planner_->candidate_trajectory(static_cast<std::size_t>(i), t);
+      for (std::size_t j = 0; j < t.size(); ++j) {
+        w(i, static_cast<py::ssize_t>(j), 0) = t[j].x;
+        w(i, static_cast<py::ssize_t>(j), 1) = t[j].y;
+      }
+      c(i) = out_->candidates[static_cast<std::size_t>(i)].cost.total;
+      reason.append(to_string(out_->candidates[static_cast<std::size_t>(i)].reason));
+    }
+    py::dict cd;
+    cd["xy"] = xy;
+    cd["cost"] = cost;
+    cd["reason"] = reason;
+    r["candidates"] = cd;
+  }
+  return r;
+}
+
+namespace {
+
+py::dict load_commonroad(const std::string& path) {
+  commonroad::Scenario sc;
+  try {
+    sc = commonroad::load_scenario(path);
+  } catch (const commonroad::LoadError& e) {
+    throw py::value_error(e.what());
+  }
+  py::dict d;
+  d["name"] = sc.name;
+  d["benchmark_id"] = sc.benchmark_id;
+  d["version"] = sc.version;
+  d["dt"] = sc.dt;
+  py::list lanelets;
+  for (const auto& [id, l] : sc.lanelets) {
+    py::dict ld;
+    ld["id"] = id;
+    auto arr = [](const std::vector<Point2>& p) {
+      py::array_t<double> a({static_cast<py::ssize_t>(p.size()), py::ssize_t{2}});
+      auto w = a.mutable_unchecked<2>();
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        w(static_cast<py::ssize_t>(i), 0) = p[i].x;
+        w(static_cast<py::ssize_t>(i), 1) = p[i].y;
+      }
+      return a;
+    };
+    ld["left"] = arr(l.left);
+    ld["right"] = arr(l.right);
+    ld["successors"] = l.successors;
+    lanelets.append(ld);
+  }
+  d["lanelets"] = lanelets;
+  py::list obstacles;
+  for (const commonroad::Obstacle& o : sc.obstacles) {
+    py::dict od;
+    od["id"] = o.id;
+    od["dynamic"] = o.dynamic;
+    od["type"] = o.type;
+    od["initial"] = py::make_tuple(o.initial.step, o.initial.x, o.initial.y, o.initial.theta, o.initial.v);
+    od["trajectory_length"] = o.trajectory.size();
+    obstacles.append(od);
+  }
+  d["obstacles"] = obstacles;
+  py::list problems;
+  for (const commonroad::PlanningProblem& p : sc.problems) {
+    py::dict pd;
+    pd["id"] = p.id;
+    pd["initial"] = py::make_tuple(p.initial.x, p.initial.y, p.initial.theta, p.initial.v, p.initial.a);
+    pd["goal_count"] = p.goals.size();
+    problems.append(pd);
+  }
+  d["planning_problems"] = problems;
+  return d;
+}
+
+py::array_t<double> points_array(const std::vector<Point2>& p) {
+  py::array_t<double> a({static_cast<py::ssize_t>(p.size()), py::ssize_t{2}});
+  auto w = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    w(static_cast<py::ssize_t>(i), 0) = p[i].x;
+    w(static_cast<py::ssize_t>(i), 1) = p[i].y;
+  }
+  return a;
+}
+
+py::dict route(const std::string& path, std::size_t problem) {
+  commonroad::Scenario sc;
+  try {
+    sc = commonroad::load_scenario(path);
+  } catch (const commonroad::LoadError& e) {
+    throw py::value_error(e.what());
+  }
+  if (problem >= sc.problems.size()) throw py::value_error(path + ": no planning problem " + std::to_string(problem));
+  commonroad::Route r;
+  try {
+    r = commonroad::find_route(sc, sc.problems[problem]);
+  } catch (const std::runtime_error& e) {
+    throw py::value_error(path + ": route: " + e.what());
+  }
+  py::dict d;
+  d["lanelets"] = r.lanelets;
+  d["reference_path"] = points_array(r.reference);
+  d["left"] = points_array(r.left);
+  d["right"] = points_array(r.right);
+  return d;
+}
+
+py::object run_sim(const std::string& path, const py::object& config) {
+  sim::SimOptions opt;
+  if (!config.is_none()) opt.config = *config.cast<const ConfigObject&>().c;
+  commonroad::Scenario sc;
+  try {
+    sc = commonroad::load_scenario(path);
+  } catch (const commonroad::LoadError& e) {
+    throw py::value_error(e.what());
+  }
+  std::vector<sim::SimResult> results;
+  {
+    py::gil_scoped_release release;
+    for (std::size_t i = 0; i < sc.problems.size(); ++i) results.push_back(sim::run_closed_loop(sc, i, opt));
+  }
+  return py::module_::import("json").attr("loads")(sim::summary_json(results));
+}
+
+}  // namespace
+
+PYBIND11_MODULE(rtplan, m) {
+  m.doc() = "rtplan: deterministic real-time Frenet trajectory planner";
+  py::enum_<PlanStatus> status(m, "PlanStatus", "Outcome (>= 0) or error (< 0) of init and plan");
+  for (PlanStatus s : {PlanStatus::Ok, PlanStatus::Fallback, PlanStatus::Emergency, PlanStatus::InvalidInput,
+                       PlanStatus::NotInitialized, PlanStatus::InvalidConfig, PlanStatus::PathTooShort,
+                       PlanStatus::PathNotFinite, PlanStatus::PathSelfIntersecting, PlanStatus::PathCurvatureTooHigh,
+                       PlanStatus::PathCapacity, PlanStatus::OutsideProjectionDomain, PlanStatus::Capacity})
+    status.value(to_string(s), s);
+
+  py::class_<ConfigSectionObject>(m, "ConfigSection", "One section of PlannerConfig (field names and units as in the YAML)")
+      .def("__getattr__", &section_get)
+      .def("__setattr__", &section_set)
+      .def("__dir__", [](const ConfigSectionObject& s) {
+        py::list l;
+        for (const host::ConfigField& f : host::config_fields(*s.c))
+          if (f.key.rfind(s.name + ".", 0) == 0) l.append(f.key.substr(s.name.size() + 1));
+        return l;
+      });
+  py::class_<ConfigObject>(m, "PlannerConfig", "The planner configuration: config.<section>.<field>")
+      .def(py::init<>())
+      .def_static("from_yaml", [](const std::string& path) {
+        ConfigObject c;
+        try {
+          *c.c = host::load_config(path);
+        } catch (const host::ConfigError& e) {
+          throw py::value_error(e.what());
+        }
+        return c;
+      }, "Loads a YAML configuration (the same file the CLI's --config reads)")
+      .def("to_yaml", [](const ConfigObject& c) { return host::dump_config(*c.c); })
+      .def_static("units", [] {
+        PlannerConfig tmp;
+        py::dict d;
+        for (const host::ConfigField& f : host::config_fields(tmp)) d[py::str(f.key)] = f.unit;
+        return d;
+      }, "field -> unit")
+      .def("validate", [](const ConfigObject& c) {
+        ErrorDetail e;
+        const PlanStatus st = validate(*c.c, e);
+        if (st != PlanStatus::Ok) throw py::value_error(std::string(to_string(st)) + ": " + e.what);
+      })
+      .def("__getattr__", [](const ConfigObject& c, const std::string& section) {
+        for (const host::ConfigField& f : host::config_fields(*c.c))
+          if (f.key.rfind(section + ".", 0) == 0) return ConfigSectionObject{c.c, section};
+        throw py::attribute_error("PlannerConfig has no section '" + section + "'");
+      });
+
+  py::class_<PyPlanner>(m, "Planner", "Planner(config, reference_path, left=None, right=None); arrays (N, 2) [m]")
+      .def(py::init<const ConfigObject&, const py::object&, const py::object&, const py::object&>(), py::arg("config"),
+           py::arg("reference_path"), py::arg("left") = py::none(), py::arg("right") = py::none())
+      .def("plan", &PyPlanner::plan, py::arg("state"), py::arg("obstacles") = py::none(), py::arg("desired_speed") = -1.0,
+           py::arg("lateral_target") = 0.0, py::arg("target") = py::none(), py::arg("candidates") = false,
+           "Plans one cycle from state (x, y, theta, v[, a, kappa]) or a dict; returns a dict (see README)");
+
+  m.def("default_scene", [] {
+    auto arr = [](std::span<const Point2> p) {
+      py::array_t<double> a({static_cast<py::ssize_t>(p.size()), py::ssize_t{2}});
+      auto w = a.mutable_unchecked<2>();
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        w(static_cast<py::ssize_t>(i), 0) = p[i].x;
+        w(static_cast<py::ssize_t>(i), 1) = p[i].y;
+      }
+      return a;
+    };
+    const PlannerInput in = default_planner_input();
+    py::dict d;
+    d["reference_path"] = arr(default_reference_path());
+    d["left"] = arr(default_left_boundary());
+    d["right"] = arr(default_right_boundary());
+    d["state"] = py::make_tuple(in.ego.x, in.ego.y, in.ego.theta, in.ego.v, in.ego.a, in.ego.kappa);
+    d["desired_speed"] = in.desired_speed;
+    return d;
+  }, "The built-in default scene (the one `rtplan plan` plans)");
+  m.def("default_obstacles", [](std::size_t steps, double dt) { return obstacles_to_python(default_obstacles(steps, dt)); },
+        py::arg("steps") = 30, py::arg("dt") = 0.1, "The default scene's obstacles as plan() takes them");
+
+  py::module_ cr = m.def_submodule("commonroad", "CommonRoad scenarios");
+  cr.def("load", &load_commonroad, py::arg("path"), "Loads a CommonRoad XML file; a dict of its content");
+  cr.def("route", &route, py::arg("path"), py::arg("problem") = 0,
+         "The route of planning problem `problem`: lanelet ids, reference path and road boundaries, (N, 2) arrays [m]");
+  py::module_ sim = m.def_submodule("sim", "The closed-loop simulation");
+  sim.def("run", &run_sim, py::arg("path"), py::arg("config") = py::none(),
+          "Runs every planning problem of a scenario; a list of dicts with the fields of summary.json");
+}

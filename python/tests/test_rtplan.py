@@ -1,0 +1,130 @@
+"""pytest tests of the Python module (run by `make test` through ctest)."""
+import json
+import os
+import subprocess
+import sys
+import threading
+
+import numpy as np
+import pytest
+
+import rtplan
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+CLI = os.environ.get("RTPLAN_CLI", os.path.join(ROOT, "build", "bin", "rtplan"))
+TJUNCTION = os.path.join(ROOT, "scenarios", "ZAM_Tjunction-1_42_T-1.xml")
+
+
+def default_plan(candidates=False):
+    scene = rtplan.default_scene()
+    config = rtplan.PlannerConfig()
+    config.collision.check_all = 1  # as `rtplan plan` does for its figure
+    planner = rtplan.Planner(config, scene["reference_path"], scene["left"], scene["right"])
+    obstacles = rtplan.default_obstacles(config.horizon.steps, config.horizon.dt)
+    return planner.plan(scene["state"], obstacles=obstacles, desired_speed=scene["desired_speed"], candidates=candidates)
+
+
+def test_plan_equals_the_cli_bit_for_bit(tmp_path):
+    subprocess.run([CLI, "plan", "--out", str(tmp_path)], check=True, capture_output=True)
+    with open(tmp_path / "trajectory.json") as f:
+        cli = json.load(f)
+    py = default_plan()
+    assert py["status"] == rtplan.PlanStatus.Ok and cli["status"] == "Ok"
+    assert py["selected"] == cli["selected"]
+    assert py["candidate_count"] == cli["candidate_count"]
+    assert py["feasible_count"] == cli["feasible_count"]
+    traj = py["trajectory"]
+    assert len(traj) == len(cli["trajectory"])
+    for row, state in zip(traj, cli["trajectory"]):
+        for field in ("t", "x", "y", "theta", "v", "a", "kappa", "s", "d"):
+            assert float(row[field]) == state[field], field  # JSON keeps 17 digits: exact
+    for term, value in cli["cost"].items():
+        assert py["cost"][term] == value, term
+    for reason, count in cli["rejections"].items():
+        assert py["rejections"][reason] == count, reason
+
+
+def test_candidates_come_as_arrays():
+    r = default_plan(candidates=True)
+    c = r["candidates"]
+    assert c["xy"].shape == (r["candidate_count"], 31, 2)
+    assert c["cost"].shape == (r["candidate_count"],)
+    assert c["reason"][r["selected"]] == "None"
+    assert np.isfinite(c["cost"][r["selected"]])
+
+
+def test_config_fields_units_and_yaml_round_trip(tmp_path):
+    config = rtplan.PlannerConfig()
+    assert config.sampling.t_count == 4
+    config.sampling.t_max = 4.0
+    assert config.sampling.t_max == 4.0
+    assert rtplan.PlannerConfig.units()["sampling.t_min"] == "s"
+    assert "t_min" in dir(config.sampling)
+    path = tmp_path / "c.yaml"
+    path.write_text(config.to_yaml())
+    assert rtplan.PlannerConfig.from_yaml(str(path)).sampling.t_max == 4.0
+
+
+def test_bad_input_raises_with_the_core_message(tmp_path):
+    scene = rtplan.default_scene()
+    config = rtplan.PlannerConfig()
+    with pytest.raises(ValueError, match="PathTooShort"):
+        rtplan.Planner(config, np.zeros((1, 2)))
+    with pytest.raises(ValueError, match=r"\(N, 2\)"):
+        rtplan.Planner(config, np.zeros((5, 3)))
+    with pytest.raises(AttributeError, match="no field 't_mni'"):
+        config.sampling.t_mni = 1.0
+    with pytest.raises(AttributeError, match="no section"):
+        config.nonsense
+    planner = rtplan.Planner(config, scene["reference_path"])
+    with pytest.raises(ValueError, match="InvalidInput: ego.x/ego.y is not finite"):
+        planner.plan((float("nan"), 0.0, 0.0, 10.0))
+    with pytest.raises(ValueError, match="state lacks 'v'"):
+        planner.plan({"x": 30.0, "y": 0.0, "theta": 0.0})
+    with pytest.raises(ValueError, match="kMaxObstacles"):
+        planner.plan(scene["state"], obstacles=[{"x": 0.0, "y": 0.0}] * 1000)
+    with pytest.raises(ValueError, match=r"prediction must be a \(K, 3\)"):
+        planner.plan(scene["state"], obstacles=[{"x": 50.0, "y": 0.0, "prediction": np.zeros((3, 2))}])
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("sampling:\n  t_count: -3\n")
+    with pytest.raises(ValueError, match="bad.yaml"):
+        rtplan.PlannerConfig.from_yaml(str(bad))
+    with pytest.raises(ValueError, match="cannot open"):
+        rtplan.commonroad.load(str(tmp_path / "missing.xml"))
+
+
+def test_commonroad_load_and_sim_run():
+    sc = rtplan.commonroad.load(TJUNCTION)
+    assert sc["dt"] == pytest.approx(0.1)
+    assert len(sc["planning_problems"]) == 1 and sc["planning_problems"][0]["id"] == 60000
+    assert len(sc["lanelets"]) > 0 and sc["lanelets"][0]["left"].shape[1] == 2
+    rows = rtplan.sim.run(TJUNCTION)
+    assert rows[0]["outcome"] == "goal_reached"
+    for key in ("scenario", "planning_problem", "message", "steps", "time_to_goal_s", "min_obstacle_distance_m",
+                "max_abs_lat_accel", "max_abs_jerk", "cycle_time_us_median", "cycle_time_us_max"):
+        assert key in rows[0]
+
+
+def test_planners_run_in_threads():
+    # plan releases the GIL: planners in threads finish and agree with the sequential result.
+    expected = default_plan()["trajectory"]
+    results = [None] * 4
+
+    def work(i):
+        results[i] = default_plan()["trajectory"]
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for r in results:
+        assert np.array_equal(r, expected)
+
+
+def test_example_script_draws_the_left_turn(tmp_path):
+    out = tmp_path / "left_turn.png"
+    subprocess.run([sys.executable, os.path.join(ROOT, "examples", "python_left_turn.py"), str(out)], check=True,
+                   env=dict(os.environ, MPLBACKEND="Agg"), capture_output=True)
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert out.stat().st_size > 10000

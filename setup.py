@@ -1,0 +1,28 @@
+"""Builds the `rtplan` extension module from the sources (the same files CMake compiles)."""
+import glob
+
+from pybind11.setup_helpers import ParallelCompile, Pybind11Extension
+from setuptools import setup
+
+ParallelCompile("NPY_NUM_BUILD_JOBS", default=0).install()
+
+HOST = ["config/config_loader.cpp", "io/atomic_file.cpp", "io/plan_io.cpp", "viz/svg_plot.cpp",
+        "viz/candidates_plot.cpp", "viz/replay_html.cpp", "commonroad/loader.cpp", "commonroad/route.cpp",
+        "sim/closed_loop.cpp", "sim/recorded_source.cpp", "sim/results.cpp", "rt/realtime.cpp"]
+sources = (["python/rtplan_module.cpp"] + sorted(glob.glob("core/src/*.cpp")) + ["scene/src/default_scene.cpp"]
+           + ["host/" + f for f in HOST])
+
+setup(
+    ext_modules=[
+        Pybind11Extension(
+            "rtplan",
+            sources,
+            include_dirs=["core/include", "scene/include", "host"],
+            libraries=["pugixml", "yaml-cpp"],
+            cxx_std=20,
+            # The core's arithmetic rules: results equal the CLI's bit for bit.
+            extra_compile_args=["-ffp-contract=off", "-fno-fast-math", "-fno-math-errno", "-O2"],
+        )
+    ],
+    options={"build": {"build_base": "build/setuptools"}},
+)
