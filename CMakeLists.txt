@@ -14,6 +14,11 @@ option(RTPLAN_BUILD_TESTS "Build the tests" ON)
 option(RTPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RTPLAN_FUZZ "Also build the libFuzzer targets (clang; coverage instrumentation everywhere)" OFF)
 option(RTPLAN_BUILD_PYTHON "Build the Python module (pybind11)" ON)
+# Not in sanitizer builds: an ASan-instrumented module cannot load into an uninstrumented
+# Python (the ASan runtime must come first).
+if(RTPLAN_SANITIZE OR RTPLAN_FUZZ)
+  set(RTPLAN_BUILD_PYTHON OFF)
+endif()
 if(RTPLAN_BUILD_PYTHON AND RTPLAN_BUILD_HOST AND NOT CMAKE_CROSSCOMPILING)
   # The libraries end up in a shared Python module.
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)

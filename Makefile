@@ -41,12 +41,15 @@ test: test-release test-sanitize test-memcheck embedded test-python-install
 test-release: build
 	ctest --preset release -j $(JOBS)
 
-# The counting allocator of the allocation test replaces malloc, which ASan owns; the
-# browser test only drives Chromium. Both run in the release suite.
+# The suite under clang's AddressSanitizer + UndefinedBehaviorSanitizer, in the same build
+# as the fuzzers (preset fuzz: one sanitizer build, not two; the gcc preset asan does the
+# same with gcc). Not here: the allocation test (its counting malloc would replace ASan's),
+# the browser test (it only drives Chromium) and the Python module (an ASan module cannot
+# load into an uninstrumented interpreter); all three run in the release suite.
 test-sanitize: deps
-	cmake --preset asan
-	cmake --build --preset asan -j $(JOBS)
-	ctest --preset asan -j $(JOBS) -E 'alloc\.|browser\.'
+	cmake --preset fuzz
+	cmake --build --preset fuzz -j $(JOBS)
+	ctest --test-dir build-fuzz -j $(JOBS) --output-on-failure -E 'alloc\.|browser\.'
 
 # The README's install path: pip into a virtual environment that sees Debian's packages,
 # then the Python tests against the installed module.

@@ -1,5 +1,7 @@
 #include "rtplan/geometry.hpp"
 
+#include "rtplan/portable_math.hpp"
+
 #include <cmath>
 
 namespace rtplan {
@@ -16,7 +18,7 @@ bool has_separating_edge(const Point2* a, std::size_t n, const Point2* b, std::s
     const Point2 q = a[(i + 1) % n];
     const double nx = q.y - p.y;  // edge normal (either orientation works for intervals)
     const double ny = p.x - q.x;
-    double a_lo = INFINITY, a_hi = -INFINITY, b_lo = INFINITY, b_hi = -INFINITY;
+    double a_lo = kInfinity, a_hi = -kInfinity, b_lo = kInfinity, b_hi = -kInfinity;
     for (std::size_t k = 0; k < n; ++k) {
       const double t = nx * a[k].x + ny * a[k].y;
       a_lo = lo(a_lo, t);
@@ -70,7 +72,7 @@ void box_corners(const OrientedBox& b, Point2 out[4]) {
 }
 
 OrientedBox enclosing_box(const Point2* pts, std::size_t count, double ux, double uy) {
-  double lo_u = INFINITY, hi_u = -INFINITY, lo_n = INFINITY, hi_n = -INFINITY;
+  double lo_u = kInfinity, hi_u = -kInfinity, lo_n = kInfinity, hi_n = -kInfinity;
   for (std::size_t i = 0; i < count; ++i) {
     const double tu = pts[i].x * ux + pts[i].y * uy;
     const double tn = -pts[i].x * uy + pts[i].y * ux;
@@ -96,7 +98,7 @@ bool boxes_intersect(const OrientedBox& a, const OrientedBox& b) {
 
 double point_polygon_distance(Point2 p, const Point2* poly, std::size_t n) {
   if (n >= 3 && inside_convex(p, poly, n)) return 0.0;
-  double best = INFINITY;
+  double best = kInfinity;
   for (std::size_t i = 0; i < n; ++i) best = lo(best, segment_point_distance(poly[i], poly[(i + 1) % n], p));
   return best;
 }

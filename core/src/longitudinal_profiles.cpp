@@ -1,5 +1,7 @@
 #include "rtplan/longitudinal_profiles.hpp"
 
+#include "rtplan/portable_math.hpp"
+
 #include "rtplan/cost.hpp"
 #include "rtplan/polynomial.hpp"
 
@@ -55,7 +57,7 @@ void LongitudinalProfiles::build(const FrenetState& start, const SampleSet& samp
   count = p;
   // J_target of every profile: how far from the target it is at the best window step.
   for (std::size_t j = 0; j < count; ++j) {
-    double best = k_count == 0 ? 0.0 : static_cast<double>(INFINITY);
+    double best = k_count == 0 ? 0.0 : kInfinity;
     for (std::size_t k = 0; k < k_count; ++k) {
       const double e = s[j][steps[k]] - target.s;
       best = std::fmin(best, e * e);

@@ -154,8 +154,8 @@ void ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t n, do
       const bool present = i >= o.first_step && i <= o.last_step;
       relevant[k] |= present && (x - ego.x) * (x - ego.x) + (y - ego.y) * (y - ego.y) <= limit * limit;
     }
-    s_lo[k] = INFINITY;
-    s_hi[k] = -INFINITY;
+    s_lo[k] = kInfinity;
+    s_hi[k] = -kInfinity;
     if (!relevant[k]) {
       for (std::size_t i = 0; i < n; ++i) s[k][i] = d[k][i] = kFarAway;
       continue;

@@ -223,14 +223,14 @@ void Planner::evaluate_one(Candidate& c, std::size_t p, std::size_t q, const Cos
   }
   if (c.reason != RejectReason::None) {
     c.cost = {};
-    c.cost.total = INFINITY;
+    c.cost.total = kInfinity;
   }
   ++out.rejections[static_cast<std::size_t>(c.reason)];
 }
 
 std::int32_t Planner::cheapest_unchecked() const {
   std::int32_t best = -1;
-  double best_cost = INFINITY;
+  double best_cost = kInfinity;
   for (std::size_t i = 0; i < candidates_.size(); ++i) {
     const Candidate& c = candidates_[i];
     // Strict < keeps the lowest index on ties: deterministic.
@@ -268,7 +268,7 @@ std::int32_t Planner::select_collision_free(PlannerOutput& out) {
     c.reason = r.reason;
     c.fail_step = r.step;
     c.obstacle = static_cast<std::int16_t>(r.obstacle);
-    c.cost.total = INFINITY;
+    c.cost.total = kInfinity;
     ++out.rejections[static_cast<std::size_t>(r.reason)];
     --out.feasible_count;
   }

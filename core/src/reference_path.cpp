@@ -381,7 +381,7 @@ std::size_t ReferencePath::nearest_sample(double x, double y, bool& found) const
   // so the 3 x 3 cells around it (cell >= width + ds) hold its nearest sample.
   found = false;
   std::size_t best = 0;
-  double best_d2 = INFINITY;
+  double best_d2 = kInfinity;
   const double fx = std::floor((x - grid_x0_) / cell_), fy = std::floor((y - grid_y0_) / cell_);
   // Beyond the grid's one-cell margin no sample is near; this also keeps far points (where
   // fx + 1 == fx in floating point) out of the integer loops below.

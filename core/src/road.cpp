@@ -1,5 +1,7 @@
 #include "rtplan/road.hpp"
 
+#include "rtplan/portable_math.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -13,7 +15,7 @@ constexpr double kUnlimited = 1e9;
 double normal_hit(double px, double py, double nx, double ny, Point2 a, Point2 b) {
   const double ex = b.x - a.x, ey = b.y - a.y;
   const double den = nx * ey - ny * ex;
-  if (den == 0.0) return NAN;
+  if (den == 0.0) return kNaN;
   const double wx = a.x - px, wy = a.y - py;
   const double t = (wx * ey - wy * ex) / den;   // along the normal
   const double u = (wx * ny - wy * nx) / den;   // along the segment

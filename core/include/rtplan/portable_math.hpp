@@ -9,6 +9,18 @@ inline constexpr double kPi = 3.141592653589793;
 inline constexpr double kHalfPi = 1.5707963267948966;
 inline constexpr double kTwoPi = 6.283185307179586;
 
+}  // namespace rtplan::pm
+
+namespace rtplan {
+
+/// +infinity and a quiet NaN as doubles (INFINITY and NAN are floats in some C libraries).
+inline constexpr double kInfinity = __builtin_inf();
+inline constexpr double kNaN = __builtin_nan("");
+
+}  // namespace rtplan
+
+namespace rtplan::pm {
+
 /// sin(x) [x in rad].
 double sin(double x);
 /// cos(x) [x in rad].
