@@ -56,9 +56,9 @@ std::string plot_run_boxes(const PaperResult& r, std::size_t count) {
       const double q1 = quantile(t, 0.25), q2 = quantile(t, 0.5), q3 = quantile(t, 0.75);
       const double lo = quantile(t, 0.0), hi = quantile(t, 1.0);
       plot.add_polygon({x - 0.3, x + 0.3, x + 0.3, x - 0.3}, {q1, q1, q3, q3}, kColors[c], "#000");
-      plot.add_line({{x - 0.3, x + 0.3}, {q2, q2}, "#000", 1.5});
-      plot.add_line({{x, x}, {lo, q1}, "#000", 1.0});
-      plot.add_line({{x, x}, {q3, hi}, "#000", 1.0});
+      plot.add_line({{x - 0.3, x + 0.3}, {q2, q2}, "#000", 1.5, false, ""});
+      plot.add_line({{x, x}, {lo, q1}, "#000", 1.0, false, ""});
+      plot.add_line({{x, x}, {q3, hi}, "#000", 1.0, false, ""});
     }
     if (any) plot.add_legend(kConditionNames[c], kColors[c], 6.0);
     x += 1.0;
