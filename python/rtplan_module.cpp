@@ -70,6 +70,17 @@ std::vector<Point2> to_points(const py::object& obj, const char* what) {
   return out;
 }
 
+/// Points as an (N, 2) array of x, y [m].
+py::array_t<double> points_array(std::span<const Point2> p) {
+  py::array_t<double> a({static_cast<py::ssize_t>(p.size()), py::ssize_t{2}});
+  auto w = a.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    w(static_cast<py::ssize_t>(i), 0) = p[i].x;
+    w(static_cast<py::ssize_t>(i), 1) = p[i].y;
+  }
+  return a;
+}
+
 /// The planner with the buffers of its inputs (no allocation per call for them).
 class PyPlanner {
 public:
@@ -272,13 +283,17 @@ py::dict PyPlanner::plan(const py::object& state, const py::object& obstacles, d
 
 namespace {
 
-py::dict load_commonroad(const std::string& path) {
-  commonroad::Scenario sc;
+/// The scenario at `path`; a LoadError becomes a ValueError with its message.
+commonroad::Scenario load_or_raise(const std::string& path) {
   try {
-    sc = commonroad::load_scenario(path);
+    return commonroad::load_scenario(path);
   } catch (const commonroad::LoadError& e) {
     throw py::value_error(e.what());
   }
+}
+
+py::dict load_commonroad(const std::string& path) {
+  const commonroad::Scenario sc = load_or_raise(path);
   py::dict d;
   d["name"] = sc.name;
   d["benchmark_id"] = sc.benchmark_id;
@@ -288,17 +303,8 @@ py::dict load_commonroad(const std::string& path) {
   for (const auto& [id, l] : sc.lanelets) {
     py::dict ld;
     ld["id"] = id;
-    auto arr = [](const std::vector<Point2>& p) {
-      py::array_t<double> a({static_cast<py::ssize_t>(p.size()), py::ssize_t{2}});
-      auto w = a.mutable_unchecked<2>();
-      for (std::size_t i = 0; i < p.size(); ++i) {
-        w(static_cast<py::ssize_t>(i), 0) = p[i].x;
-        w(static_cast<py::ssize_t>(i), 1) = p[i].y;
-      }
-      return a;
-    };
-    ld["left"] = arr(l.left);
-    ld["right"] = arr(l.right);
+    ld["left"] = points_array(l.left);
+    ld["right"] = points_array(l.right);
     ld["successors"] = l.successors;
     lanelets.append(ld);
   }
@@ -326,23 +332,8 @@ py::dict load_commonroad(const std::string& path) {
   return d;
 }
 
-py::array_t<double> points_array(const std::vector<Point2>& p) {
-  py::array_t<double> a({static_cast<py::ssize_t>(p.size()), py::ssize_t{2}});
-  auto w = a.mutable_unchecked<2>();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    w(static_cast<py::ssize_t>(i), 0) = p[i].x;
-    w(static_cast<py::ssize_t>(i), 1) = p[i].y;
-  }
-  return a;
-}
-
 py::dict route(const std::string& path, std::size_t problem) {
-  commonroad::Scenario sc;
-  try {
-    sc = commonroad::load_scenario(path);
-  } catch (const commonroad::LoadError& e) {
-    throw py::value_error(e.what());
-  }
+  const commonroad::Scenario sc = load_or_raise(path);
   if (problem >= sc.problems.size()) throw py::value_error(path + ": no planning problem " + std::to_string(problem));
   commonroad::Route r;
   try {
@@ -361,12 +352,7 @@ py::dict route(const std::string& path, std::size_t problem) {
 py::object run_sim(const std::string& path, const py::object& config) {
   sim::SimOptions opt;
   if (!config.is_none()) opt.config = *config.cast<const ConfigObject&>().c;
-  commonroad::Scenario sc;
-  try {
-    sc = commonroad::load_scenario(path);
-  } catch (const commonroad::LoadError& e) {
-    throw py::value_error(e.what());
-  }
+  const commonroad::Scenario sc = load_or_raise(path);
   std::vector<sim::SimResult> results;
   {
     py::gil_scoped_release release;
@@ -432,20 +418,11 @@ PYBIND11_MODULE(rtplan, m) {
            "Plans one cycle from state (x, y, theta, v[, a, kappa]) or a dict; returns a dict (see README)");
 
   m.def("default_scene", [] {
-    auto arr = [](std::span<const Point2> p) {
-      py::array_t<double> a({static_cast<py::ssize_t>(p.size()), py::ssize_t{2}});
-      auto w = a.mutable_unchecked<2>();
-      for (std::size_t i = 0; i < p.size(); ++i) {
-        w(static_cast<py::ssize_t>(i), 0) = p[i].x;
-        w(static_cast<py::ssize_t>(i), 1) = p[i].y;
-      }
-      return a;
-    };
     const PlannerInput in = default_planner_input();
     py::dict d;
-    d["reference_path"] = arr(default_reference_path());
-    d["left"] = arr(default_left_boundary());
-    d["right"] = arr(default_right_boundary());
+    d["reference_path"] = points_array(default_reference_path());
+    d["left"] = points_array(default_left_boundary());
+    d["right"] = points_array(default_right_boundary());
     d["state"] = py::make_tuple(in.ego.x, in.ego.y, in.ego.theta, in.ego.v, in.ego.a, in.ego.kappa);
     d["desired_speed"] = in.desired_speed;
     return d;

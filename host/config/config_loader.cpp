@@ -73,6 +73,16 @@ std::vector<ConfigField> config_fields(PlannerConfig& c) {
   };
 }
 
+namespace {
+
+/// A mapping key as text; a key that is not a scalar ({a: 1}: 2, [x]: 3) is an error at it.
+std::string key_text(const YAML::Node& key, const std::string& name, const std::string& inside) {
+  if (!key.IsScalar()) throw ConfigError(where(name, key) + ": " + inside + "a key must be a plain name");
+  return key.Scalar();
+}
+
+}  // namespace
+
 PlannerConfig parse_config(const std::string& text, const std::string& name) {
   PlannerConfig config;
   std::map<std::string, ConfigField> fields;
@@ -87,11 +97,11 @@ PlannerConfig parse_config(const std::string& text, const std::string& name) {
   if (root.IsNull()) return config;  // an empty file means the defaults
   if (!root.IsMap()) throw ConfigError(where(name, root) + ": the configuration must be a mapping of sections");
   for (const auto& section : root) {
-    const std::string sec = section.first.as<std::string>();
+    const std::string sec = key_text(section.first, name, "");
     if (!section.second.IsMap())
       throw ConfigError(where(name, section.first) + ": " + sec + ": expected a mapping of keys (unknown section?)");
     for (const auto& item : section.second) {
-      const std::string key = sec + "." + item.first.as<std::string>();
+      const std::string key = sec + "." + key_text(item.first, name, sec + ": ");
       const auto it = fields.find(key);
       if (it == fields.end()) throw ConfigError(where(name, item.first) + ": " + key + ": unknown key");
       set_field(it->second, item.second, name);

@@ -46,6 +46,9 @@ TEST(ConfigLoader, WrongTypesAreErrors) {
 
 TEST(ConfigLoader, OutOfRangeValuesUseTheCoreRules) {
   EXPECT_EQ(error_of("sampling:\n  t_min: 4\n  t_max: 3\n"), "test.yaml: sampling.t_max must be in [t_min, 60] s");
+  // Found by the config fuzzer ("{{}}w"): a mapping as a key escaped as yaml-cpp's exception.
+  EXPECT_EQ(error_of("{{}}w"), "test.yaml:1:2: a key must be a plain name");
+  EXPECT_EQ(error_of("sampling:\n  [a]: 1\n"), "test.yaml:2:3: sampling: a key must be a plain name");
   EXPECT_EQ(error_of("vehicle:\n  a_min: 2\n"), "test.yaml: vehicle.a_min must be finite and < 0");
   EXPECT_EQ(error_of("horizon:\n  steps: 500\n"), "test.yaml: horizon.steps exceeds kMaxSteps");
 }
