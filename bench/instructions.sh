@@ -12,7 +12,7 @@ tmp=$(mktemp -d)
 count() {
   valgrind --tool=callgrind --callgrind-out-file="$tmp/cg.$1" "$bin" bench --trajectories "$n" --cycles "$1" "${extra[@]}" \
     >/dev/null 2>"$tmp/log.$1"
-  grep -E '^summary:|^totals:' "$tmp/cg.$1" | head -1 | awk '{print $2}'
+  awk '/^(summary|totals):/ && !done {print $2; done = 1}' "$tmp/cg.$1"
 }
 ia=$(count "$a")
 ib=$(count "$b")

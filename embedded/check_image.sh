@@ -14,4 +14,5 @@ fi
 echo "no heap, exception or soft-float double symbols in $(basename "$elf") (checked: malloc free realloc calloc operator new/delete __cxa_throw __cxa_allocate_exception __aeabi_d*)"
 arm-none-eabi-size -A "$elf" | awk '$1 ~ /^\.(text|data|bss|rodata)$/ {printf "  %-8s %8d bytes\n", $1, $2}'
 echo "largest stack frames (bytes, per function, from -fstack-usage):"
-find "$build" -name '*.su' -exec cat {} + | sort -t$'\t' -k2,2nr | head -5 | awk -F'\t' '{printf "  %6d %s %s\n", $2, $3, $1}'
+# awk reads all of its input (head would close the pipe early: SIGPIPE under pipefail).
+find "$build" -name '*.su' -exec cat {} + | sort -t$'\t' -k2,2nr | awk -F'\t' 'NR <= 5 {printf "  %6d %s %s\n", $2, $3, $1}'

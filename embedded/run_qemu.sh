@@ -23,7 +23,7 @@ timeout 600 qemu-system-arm "${machine[@]}" -icount shift=0,align=off,sleep=off 
 if [ $status -ne 0 ]; then echo "FAIL: the target program exited with $status"; cat "$target_txt"; exit 1; fi
 if ! grep -vE '^(instr|target) ' "$target_txt" | cmp -s - "$out/host.txt"; then
   echo "FAIL: target ($cpu) and host outputs differ:"
-  grep -vE '^(instr|target) ' "$target_txt" | diff - "$out/host.txt" | head -20
+  grep -vE '^(instr|target) ' "$target_txt" | diff - "$out/host.txt" | awk 'NR <= 20'
   exit 1
 fi
 echo "cortex-$cpu: $(grep -c ' hash ' "$out/host.txt") plans bit-identical to the host build"
