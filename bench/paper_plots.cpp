@@ -3,6 +3,7 @@
 #include <string>
 
 #include "paper_bench.hpp"
+#include "planner_bench.hpp"
 #include "viz/svg_plot.hpp"
 
 namespace rtplan::bench {
@@ -16,11 +17,6 @@ std::vector<double> runtimes(const PaperResult& r, const std::string& condition,
   for (const PaperSample& s : r.samples)
     if (s.condition == condition && s.trajectories == count && s.run == run) v.push_back(s.runtime_ms);
   return v;
-}
-
-double quantile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
 }
 
 }  // namespace

@@ -12,7 +12,6 @@
 #include "rtplan/planner.hpp"
 
 namespace rtplan::bench {
-namespace {
 
 std::uint64_t steady_ns() {
   return static_cast<std::uint64_t>(
@@ -25,8 +24,6 @@ double quantile(std::vector<double> v, double q) {
   const std::size_t i = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5);
   return v[std::min(i, v.size() - 1)];
 }
-
-}  // namespace
 
 bool sampling_for(std::size_t n, SamplingConfig& s) {
   double best_spread = 1e9;

@@ -2,6 +2,7 @@
 /// The benchmark behind `rtplan bench`: K cycles of `plan` on the default scene per
 /// candidate count; cycle time median / p99 / max and the generation / evaluation split.
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,10 @@ struct BenchResult {
   std::size_t feasible = 0;      ///< feasible candidates in the last cycle
 };
 
+/// CLOCK_MONOTONIC (steady_clock) in nanoseconds: the planner's clock in the benchmarks.
+std::uint64_t steady_ns();
+/// The q-quantile (0..1, nearest rank) of v; 0 when v is empty.
+double quantile(std::vector<double> v, double q);
 /// Sampling counts (t, d, v) whose product is n, as close to a cube as the capacities
 /// allow; false if n cannot be factored within them.
 bool sampling_for(std::size_t n, SamplingConfig& sampling);
