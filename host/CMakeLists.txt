@@ -21,5 +21,16 @@ add_library(rtplan_bench STATIC ${PROJECT_SOURCE_DIR}/bench/planner_bench.cpp ${
 target_include_directories(rtplan_bench PUBLIC ${PROJECT_SOURCE_DIR}/bench)
 target_link_libraries(rtplan_bench PUBLIC rtplan::core rtplan::scene rtplan::host nlohmann_json::nlohmann_json PRIVATE rtplan::warnings)
 
-add_executable(rtplan cli/main.cpp cli/plan_command.cpp cli/bench_command.cpp cli/sim_command.cpp)
+option(RTPLAN_DDS "Build the DDS adapter (Cyclone DDS): rtplan node, sim --dds, bench --dds" ON)
+set(rtplan_cli_dds "")
+if(RTPLAN_DDS)
+  add_subdirectory(dds)
+  set(rtplan_cli_dds cli/node_command.cpp)
+endif()
+
+add_executable(rtplan cli/main.cpp cli/plan_command.cpp cli/bench_command.cpp cli/sim_command.cpp ${rtplan_cli_dds})
 target_link_libraries(rtplan PRIVATE rtplan::host rtplan_bench CLI11::CLI11 Threads::Threads rtplan::warnings)
+if(RTPLAN_DDS)
+  target_link_libraries(rtplan PRIVATE rtplan::dds)
+  target_compile_definitions(rtplan PRIVATE RTPLAN_HAVE_DDS=1)
+endif()

@@ -32,7 +32,8 @@ std::uint32_t Planner::max_candidates() const {
 
 std::uint32_t Planner::max_collision_checks() const { return max_candidates() + config_.fallback.levels + 1; }
 
-PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
+/// Resets `out` and runs the steps every cycle starts with (validate, Frenet start, obstacles).
+PlanStatus Planner::begin_cycle(const PlannerInput& input, PlannerOutput& out) {
   out.trajectory.clear();
   out.selected = -1;
   out.cost = {};
@@ -50,13 +51,15 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   if (validate_input(input, out) != PlanStatus::Ok) return out.status;
   // 2. The ego state in the Frenet frame.
   if (start_state(input.ego, out) != PlanStatus::Ok) return out.status;
-  const std::uint64_t t0 = now();
   // 3. Validate the obstacles.
-  const PlanStatus obstacle_status = obstacles_.validate(input.obstacles, out.error);
-  if (obstacle_status != PlanStatus::Ok) {
-    out.status = obstacle_status;
-    return out.status;
-  }
+  out.status = obstacles_.validate(input.obstacles, out.error);
+  return out.status;
+}
+
+PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
+  // 1.-3. Validate the input, the Frenet start state, validate the obstacles.
+  if (begin_cycle(input, out) != PlanStatus::Ok) return out.status;
+  const std::uint64_t t0 = now();
   // 4. Samples and the 1-D profiles, each computed once.
   const double v_des = input.desired_speed >= 0.0 ? input.desired_speed : config_.cost.desired_speed;
   lat_.d_target = input.lateral_target;
@@ -64,7 +67,7 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   const std::uint64_t t1 = now();
   // 5. The obstacles within reach of some candidate: swept shapes and Frenet positions.
   obstacles_.prepare(input.obstacles, config_.horizon.steps + 1, config_.horizon.dt, path_, {input.ego.x, input.ego.y},
-                     input.obstacles.empty() ? 0.0 : ego_reach());
+                     input.obstacles.empty() ? 0.0 : ego_reach(true));
   const std::uint64_t t_obstacles = now();
   // 6. Combine, transform, check kinematics and cost every candidate.
   evaluate_candidates(v_des, out);
@@ -150,14 +153,19 @@ void Planner::generate_profiles(const PlannerInput& input, double v_target) {
   lat_.build(start_, samples_, n, config_.horizon.dt);
 }
 
-double Planner::ego_reach() const {
+double Planner::ego_reach(bool with_candidates) const {
   // The Cartesian path length of any candidate (and of the fallback, which stays within
   // the longest profile) bounds how far the ego gets from its start: v = s_dot h with
   // h <= q + |d'|, so length <= (1 + kappa_r,max D) (s_N - s_0) + sum |d_i - d_{i-1}|.
-  double ds_max = 0.0;
-  for (std::size_t p = 0; p < lon_.count; ++p) ds_max = std::fmax(ds_max, lon_.s[p][lon_.points - 1] - lon_.s[p][0]);
+  // Without candidates (brake), the fallback alone: it never gets faster than s_dot after
+  // its first step, whose acceleration is at most the start's.
+  const double horizon = config_.horizon.dt * static_cast<double>(config_.horizon.steps);
+  double ds_max = with_candidates ? 0.0 : std::fabs(start_.s_dot) * horizon + std::fmax(0.0, start_.s_ddot) * horizon * horizon;
+  const std::size_t lon_count = with_candidates ? lon_.count : 0;
+  const std::size_t lat_count = with_candidates ? lat_.count : 0;
+  for (std::size_t p = 0; p < lon_count; ++p) ds_max = std::fmax(ds_max, lon_.s[p][lon_.points - 1] - lon_.s[p][0]);
   double d_max = std::fabs(start_.d), lateral = 0.0;
-  for (std::size_t q = 0; q < lat_.count; ++q) {
+  for (std::size_t q = 0; q < lat_count; ++q) {
     double travel = 0.0;
     for (std::size_t i = 1; i < lat_.points; ++i) {
       travel += std::fabs(lat_.d[q][i] - lat_.d[q][i - 1]);
@@ -322,6 +330,16 @@ void Planner::set_measured_start(const EgoState& ego, TrajectoryPoint& p) const 
   p.kappa = ego.kappa;
   p.s = start_.s;
   p.d = start_.d;
+}
+
+PlanStatus Planner::brake(const PlannerInput& input, PlannerOutput& out) {
+  if (begin_cycle(input, out) != PlanStatus::Ok) return out.status;
+  const double v_des = input.desired_speed >= 0.0 ? input.desired_speed : config_.cost.desired_speed;
+  obstacles_.prepare(input.obstacles, config_.horizon.steps + 1, config_.horizon.dt, path_, {input.ego.x, input.ego.y},
+                     input.obstacles.empty() ? 0.0 : ego_reach(false));
+  write_fallback(v_des, out);
+  set_measured_start(input.ego, out.trajectory[0]);
+  return out.status;
 }
 
 bool Planner::candidate_trajectory(std::size_t i, Trajectory& out) const {

@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
   rtplan::host::add_plan_command(app, run);
   rtplan::host::add_bench_command(app, run);
   rtplan::host::add_sim_command(app, run);
+#ifdef RTPLAN_HAVE_DDS
+  rtplan::host::add_node_command(app, run);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -19,6 +19,11 @@
 #include "io/atomic_file.hpp"
 #include "sim/recorded_source.hpp"
 #include "sim/results.hpp"
+#ifdef RTPLAN_HAVE_DDS
+#include "dds/dds_entities.hpp"
+#include "dds/dds_exchange.hpp"
+#include "dds/wire_exchange.hpp"
+#endif
 
 namespace rtplan::host {
 namespace {
@@ -32,7 +37,30 @@ struct SimCommandOptions {
   std::string record_inputs;  ///< write the first cycles' inputs of the first run as C++ source
   std::string record_name = "recorded_scene";
   int record_cycles = 3;
+  bool dds = false;   ///< plan through `rtplan node` over DDS
+  bool wire = false;  ///< plan through the same messages in-process (the reference for --dds)
+  int domain = -1;
+  double deadline_ms = 500.0;
+  double node_wait_s = 20.0;
 };
+
+/// The exchange of one run for --dds / --wire (nullptr: in-process).
+std::unique_ptr<sim::PlanExchange> make_exchange(const SimCommandOptions& opt, const PlannerConfig& config) {
+#ifdef RTPLAN_HAVE_DDS
+  if (opt.wire) return std::make_unique<dds::WireExchange>(config);
+  if (opt.dds) {
+    dds::DdsExchangeOptions d;
+    d.domain = opt.domain;
+    d.deadline_s = opt.deadline_ms * 1e-3;
+    d.node_wait_s = opt.node_wait_s;
+    return std::make_unique<dds::DdsExchange>(d);
+  }
+#else
+  (void)config;
+  if (opt.wire || opt.dds) throw std::runtime_error("this rtplan was built without DDS (RTPLAN_DDS=OFF)");
+#endif
+  return nullptr;
+}
 
 /// Set by SIGINT/SIGTERM: no further scenario file is started. The handler restores the
 /// default action, so a second signal stops at once.
@@ -63,7 +91,8 @@ bool load_record(const std::string& path, std::vector<sim::SimResult>& rows) {
 }
 
 /// Runs every planning problem of one file (an error outcome when the file is bad).
-std::vector<sim::SimResult> run_file(const std::string& file, const sim::SimOptions& opt, const std::string& out) {
+std::vector<sim::SimResult> run_file(const std::string& file, sim::SimOptions opt, const SimCommandOptions& cmd) {
+  const std::string& out = cmd.out;
   std::vector<sim::SimResult> results;
   commonroad::Scenario sc;
   try {
@@ -84,6 +113,19 @@ std::vector<sim::SimResult> run_file(const std::string& file, const sim::SimOpti
     return {r};
   }
   for (std::size_t i = 0; i < sc.problems.size(); ++i) {
+    std::unique_ptr<sim::PlanExchange> exchange;
+    try {
+      exchange = make_exchange(cmd, opt.config);
+    } catch (const std::exception& e) {
+      sim::SimResult r;
+      r.scenario = sc.name;
+      r.planning_problem = sc.problems[i].id;
+      r.outcome = "error";
+      r.message = std::string("exchange: ") + e.what();
+      results.push_back(std::move(r));
+      continue;
+    }
+    opt.exchange = exchange.get();
     sim::SimResult r = sim::run_closed_loop(sc, i, opt);
     if (i == 0) sim::write_run_files(out, r, sc, opt.config);
     results.push_back(std::move(r));
@@ -97,6 +139,10 @@ int run_sim(const SimCommandOptions& opt) {
   if (!loaded) return kExitBadInput;
   so.config = *loaded;
   if (!opt.record_inputs.empty()) so.record_cycles = opt.record_cycles;
+  if (opt.dds && (opt.wire || opt.jobs > 1)) {
+    std::fprintf(stderr, "rtplan sim: --dds runs one scenario at a time against one node (no --jobs, no --wire)\n");
+    return kExitBadInput;
+  }
   std::vector<std::vector<sim::SimResult>> per_file(opt.scenarios.size());
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex print;
@@ -109,7 +155,7 @@ int run_sim(const SimCommandOptions& opt) {
       const std::string record = run_record(opt.out, opt.scenarios[i]);
       try {
         if (!(opt.resume && load_record(record, per_file[i]))) {
-          per_file[i] = run_file(opt.scenarios[i], so, opt.out);
+          per_file[i] = run_file(opt.scenarios[i], so, opt);
           write_file_atomic(record, sim::summary_json(per_file[i]));
         }
       } catch (const OutputError& e) {
@@ -150,6 +196,7 @@ int run_sim(const SimCommandOptions& opt) {
                 r.time_to_goal_s, r.min_obstacle_distance_m, r.message.c_str());
     with_goal += r.outcome != "error" ? 1 : 0;
     reached += r.outcome == "goal_reached" ? 1 : 0;
+    if (opt.dds) std::printf("  %s: %d deadline misses\n", r.scenario.c_str(), r.deadline_misses);
   }
   std::printf("goal reached in %zu of %zu runs with a planning problem and a route (%zu runs in all)\n", reached, with_goal,
               all.size());
@@ -185,6 +232,13 @@ void add_sim_command(CLI::App& app, std::function<int()>& run) {
                   "write the planner inputs of the first run's first cycles as C++ source (embedded/data)");
   cmd->add_option("--record-name", opt->record_name, "function name in that source")->capture_default_str();
   cmd->add_option("--record-cycles", opt->record_cycles, "cycles recorded")->capture_default_str()->check(CLI::Range(1, 50));
+  cmd->add_flag("--dds", opt->dds, "plan through `rtplan node` over DDS (ROS_DOMAIN_ID or --domain; CYCLONEDDS_URI)");
+  cmd->add_flag("--wire", opt->wire, "plan in-process through the same messages as --dds (its reference run)");
+  cmd->add_option("--domain", opt->domain, "DDS domain id (default: ROS_DOMAIN_ID, else 0)")->check(CLI::Range(0, 232));
+  cmd->add_option("--deadline-ms", opt->deadline_ms, "--dds: a trajectory later than this is a missed deadline [ms]")
+      ->capture_default_str()->check(CLI::Range(1.0, 60000.0));
+  cmd->add_option("--node-wait", opt->node_wait_s, "--dds: how long to wait for the node at the start of a run [s]")
+      ->capture_default_str()->check(CLI::Range(0.1, 600.0));
   cmd->add_flag("--resume", opt->resume, "reuse the results a previous run kept in OUT/runs/ and run only the rest");
   cmd->callback([opt, &run] { run = [opt] { return run_sim(*opt); }; });
 }

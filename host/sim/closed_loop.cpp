@@ -337,6 +337,9 @@ private:
     res_.left = route.left;
     res_.right = route.right;
     if (st != PlanStatus::Ok) return std::string("reference path: ") + to_string(st) + ": " + planner_->last_error().what;
+    if (opt_.exchange != nullptr)
+      if (std::string err = opt_.exchange->start(cfg_, route.reference, route.left, route.right); !err.empty())
+        return "exchange: " + err;
     // Time-out: after the goals' time intervals (300 steps for a goal without one).
     for (const auto& g : pp_.goals)
       end_step_ = std::max(end_step_, g.time ? static_cast<int>(g.time->hi) : pp_.initial.step + 300);
@@ -362,11 +365,33 @@ private:
     in.obstacles = obstacles_;
     if (static_cast<int>(res_.recorded.size()) < opt_.record_cycles) res_.recorded.push_back({in, obstacles_});
     const auto t0 = std::chrono::steady_clock::now();
-    const PlanStatus st = planner_->plan(in, *out_);
+    const PlanStatus st = opt_.exchange != nullptr ? exchange_plan(in, step) : planner_->plan(in, *out_);
     cycle_us_.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
     res_.statuses.push_back(static_cast<int>(st));
-    if (is_outcome(st)) record_cycle();
+    if (is_outcome(st) && held_ == 0) record_cycle();
     return st;
+  }
+
+  /// The plan through the exchange; a missed one keeps the previous trajectory (held_ counts
+  /// the steps since it was planned), a status without a trajectory is the planner's error.
+  PlanStatus exchange_plan(const PlannerInput& in, int step) {
+    Trajectory received;
+    ExchangeResult r = opt_.exchange->plan(in, (step - pp_.initial.step) * sc_.dt, received);
+    if (r.missed && !out_->trajectory.empty()) {
+      ++res_.deadline_misses;
+      ++held_;
+      return PlanStatus::Ok;
+    }
+    if (r.missed) out_->error.what = "no plan arrived before the first deadline";
+    if (r.missed || !is_outcome(r.status)) {
+      exchange_message_ = r.message;
+      out_->error.what = exchange_message_.c_str();
+      return r.missed ? PlanStatus::NotInitialized : r.status;
+    }
+    held_ = 0;
+    out_->trajectory = received;
+    out_->candidates = {};
+    return r.status;
   }
 
   /// Keeps the chosen trajectory and every candidate (for the snapshot and the replay).
@@ -391,7 +416,10 @@ private:
 
   /// The ego reaches step 1 of the plan (a perfect tracking controller).
   void advance(int step) {
-    const TrajectoryPoint& next = out_->trajectory[1];
+    // Step 1 of the plan, or further along a held one (a missed deadline); at its end, stop.
+    const std::size_t index = std::min<std::size_t>(1 + held_, out_->trajectory.size() - 1);
+    TrajectoryPoint next = out_->trajectory[index];
+    if (index < 1 + held_) next.v = next.a = 0.0;
     res_.max_abs_jerk = std::max(res_.max_abs_jerk, std::fabs(next.a - ego_.a) / sc_.dt);
     // The vehicle cannot steer beyond its limit: an emergency plan near a standstill can
     // carry a larger curvature, which the next cycle would reject as input.
@@ -451,6 +479,8 @@ private:
   GoalTarget target_{};
   EgoSample ego_{};
   std::vector<double> cycle_us_;
+  std::size_t held_ = 0;  ///< steps the ego follows the previous plan after missed deadlines
+  std::string exchange_message_;
   double v_des_ = 8.0;
   double min_dist_ = -1.0;
   int end_step_ = 0;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "commonroad/scenario.hpp"
+#include "sim/plan_exchange.hpp"
 #include "rtplan/planner.hpp"
 
 namespace rtplan::sim {
@@ -32,6 +33,7 @@ struct SimResult {
   double max_abs_jerk = 0.0;       ///< [m/s^3]
   double cycle_time_us_median = 0.0;
   double cycle_time_us_max = 0.0;
+  int deadline_misses = 0;        ///< cycles whose plan did not arrive in time (exchange only)
   std::vector<EgoSample> ego;     ///< driven states, one per step
   std::vector<int> statuses;      ///< PlanStatus per cycle
   std::vector<Point2> reference;  ///< the route's reference path polyline
@@ -56,6 +58,9 @@ struct SimOptions {
   PlannerConfig config{};
   int max_steps = 2000;  ///< hard bound on the cycles
   int record_cycles = 0;  ///< keep the inputs of this many first cycles in SimResult::recorded
+  /// Plans through this exchange instead of in-process (not owned; nullptr: in-process).
+  /// A missed plan keeps the ego on the previous trajectory, one step further each time.
+  PlanExchange* exchange = nullptr;
 };
 
 /// Runs problem `problem_index` of `scenario` to its end.

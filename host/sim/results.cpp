@@ -14,7 +14,7 @@ namespace {
 
 const char* kColumns[] = {"scenario", "planning_problem", "outcome", "message", "steps", "time_to_goal_s",
                           "min_obstacle_distance_m", "max_abs_lat_accel", "max_abs_jerk", "cycle_time_us_median",
-                          "cycle_time_us_max"};
+                          "cycle_time_us_max", "deadline_misses"};
 
 nlohmann::json row(const SimResult& r) {
   auto num = [](double v) { return std::isfinite(v) && v >= 0.0 ? nlohmann::json(v) : nlohmann::json(nullptr); };
@@ -29,7 +29,8 @@ nlohmann::json row(const SimResult& r) {
           {"max_abs_lat_accel", r.max_abs_lat_accel},
           {"max_abs_jerk", r.max_abs_jerk},
           {"cycle_time_us_median", r.cycle_time_us_median},
-          {"cycle_time_us_max", r.cycle_time_us_max}};
+          {"cycle_time_us_max", r.cycle_time_us_max},
+          {"deadline_misses", r.deadline_misses}};
 }
 
 std::string csv_field(const nlohmann::json& v) {
@@ -72,6 +73,7 @@ std::vector<SimResult> summary_from_json(const std::string& text) {
     r.max_abs_jerk = num(j.value("max_abs_jerk", nlohmann::json()));
     r.cycle_time_us_median = num(j.value("cycle_time_us_median", nlohmann::json()));
     r.cycle_time_us_max = num(j.value("cycle_time_us_max", nlohmann::json()));
+    r.deadline_misses = j.value("deadline_misses", 0);
     out.push_back(std::move(r));
   }
   return out;

@@ -35,6 +35,10 @@ public:
                   std::span<const Point2> left_boundary = {}, std::span<const Point2> right_boundary = {});
   /// Plans one cycle from `input` into `output`; returns output.status.
   PlanStatus plan(const PlannerInput& input, PlannerOutput& output);
+  /// The braking fallback alone, from `input.ego` and checked against `input.obstacles`
+  /// (no candidates): for a stale input or a minimal-risk manoeuvre. Returns Fallback,
+  /// Emergency (no level passes every check) or an error.
+  PlanStatus brake(const PlannerInput& input, PlannerOutput& output);
   /// Candidate i of the last `plan` as a full trajectory (for plots); false if no such one.
   bool candidate_trajectory(std::size_t i, Trajectory& out) const;
 
@@ -56,12 +60,13 @@ public:
 
 private:
   PlanStatus fail(PlannerOutput& out, PlanStatus status, const char* what);
+  PlanStatus begin_cycle(const PlannerInput& input, PlannerOutput& out);
   PlanStatus validate_input(const PlannerInput& in, PlannerOutput& out);
   PlanStatus start_state(const EgoState& ego, PlannerOutput& out);
   PlanStatus validate_target(const LongitudinalTarget& target, PlannerOutput& out);
   void generate_profiles(const PlannerInput& input, double v_target);
   void evaluate_one(Candidate& c, std::size_t p, std::size_t q, const CostContext& ctx, PlannerOutput& out);
-  [[nodiscard]] double ego_reach() const;
+  [[nodiscard]] double ego_reach(bool with_candidates) const;
   void evaluate_candidates(double v_des, PlannerOutput& out);
   std::int32_t cheapest_unchecked() const;
   std::int32_t select_collision_free(PlannerOutput& out);

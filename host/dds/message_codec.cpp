@@ -1,0 +1,296 @@
+#include "dds/message_codec.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rtplan::dds {
+namespace {
+
+constexpr char kFrame[] = "map";
+
+bool finite(double v) { return std::isfinite(v); }
+bool finite(const PoseMsg& p) {
+  return finite(p.position.x) && finite(p.position.y) && finite(p.orientation.x) && finite(p.orientation.y) &&
+         finite(p.orientation.z) && finite(p.orientation.w);
+}
+
+bool reject(DecodeError& err, const char* what, std::int32_t index = -1) {
+  err = {what, index};
+  return false;
+}
+
+Pose pose_of(const PoseMsg& p) { return {p.position.x, p.position.y, quaternion_to_yaw(p.orientation)}; }
+
+PoseMsg pose_msg(double x, double y, double theta) {
+  PoseMsg p{};
+  p.position = {x, y, 0.0};
+  p.orientation = yaw_to_quaternion(theta);
+  return p;
+}
+
+void set_header(std_msgs_msg_dds__Header_& h, const TimeMsg& stamp) {
+  h.stamp = stamp;
+  h.frame_id = const_cast<char*>(kFrame);  // never freed: the message does not own it
+}
+
+/// The shape of one object; false (with err) for an unusable one.
+bool decode_shape(const autoware_perception_msgs_msg_dds__Shape_& s, std::int32_t i, ObstacleShape& out, DecodeError& err) {
+  if (s.type == kBoundingBox) {
+    if (!(s.dimensions.x > 0.0 && s.dimensions.y > 0.0 && s.dimensions.x < 1e3 && s.dimensions.y < 1e3))
+      return reject(err, "objects[i].shape.dimensions of a box must be in (0, 1000) m", i);
+    out.type = ShapeType::Rectangle;
+    out.length = s.dimensions.x;
+    out.width = s.dimensions.y;
+    return true;
+  }
+  if (s.type == kCylinder) {
+    if (!(s.dimensions.x > 0.0 && s.dimensions.x < 1e3))
+      return reject(err, "objects[i].shape.dimensions.x (diameter) must be in (0, 1000) m", i);
+    out.type = ShapeType::Circle;
+    out.radius = 0.5 * s.dimensions.x;
+    return true;
+  }
+  if (s.type != kPolygon) return reject(err, "objects[i].shape.type is not BOUNDING_BOX, CYLINDER or POLYGON", i);
+  if (s.footprint.points._length > kMaxPolygonVertices || s.footprint.points._length < 3)
+    return reject(err, "objects[i].shape.footprint needs 3 to kMaxPolygonVertices points", i);
+  out.type = ShapeType::Polygon;
+  out.vertices.clear();
+  for (std::uint32_t k = 0; k < s.footprint.points._length; ++k) {
+    const Point32Msg& p = s.footprint.points._buffer[k];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return reject(err, "objects[i].shape.footprint point is not finite", i);
+    out.vertices.push_back({static_cast<double>(p.x), static_cast<double>(p.y)});
+  }
+  return true;
+}
+
+/// The most confident predicted path of `o`, or nullptr.
+const PredictedPathMsg* best_path(const ObjectMsg& o) {
+  const auto& paths = o.kinematics.predicted_paths;
+  const PredictedPathMsg* best = nullptr;
+  for (std::uint32_t k = 0; k < paths._length; ++k)
+    if (paths._buffer[k].path._length > 0 && (best == nullptr || paths._buffer[k].confidence > best->confidence))
+      best = &paths._buffer[k];
+  return best;
+}
+
+/// The prediction at t_i = i dt from a path with step `step`: the poses themselves when the
+/// steps agree (to 1 us), else linear interpolation; beyond its end the last pose.
+bool resample_path(const PredictedPathMsg& p, double dt, std::size_t points, std::int32_t i, Obstacle& out, DecodeError& err) {
+  const double step = from_duration(p.time_step);
+  for (std::uint32_t k = 0; k < p.path._length; ++k)
+    if (!finite(p.path._buffer[k])) return reject(err, "objects[i] predicted path pose is not finite", i);
+  const bool same = std::fabs(step - dt) < 1e-6;
+  if (!same && !(step > 0.0)) return reject(err, "objects[i] predicted path time_step must be positive", i);
+  const std::size_t n = p.path._length;
+  for (std::size_t j = 0; j < points; ++j) {
+    if (same) {
+      out.prediction.push_back(pose_of(p.path._buffer[std::min(j, n - 1)]));
+      continue;
+    }
+    const double u = static_cast<double>(j) * dt / step;
+    const std::size_t k = std::min(static_cast<std::size_t>(u), n - 1);
+    const Pose a = pose_of(p.path._buffer[k]);
+    if (k + 1 >= n) {
+      out.prediction.push_back(a);
+      continue;
+    }
+    const Pose b = pose_of(p.path._buffer[k + 1]);
+    const double f = u - static_cast<double>(k);
+    const double dtheta = std::remainder(b.theta - a.theta, 2.0 * M_PI);
+    out.prediction.push_back({a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.theta + f * dtheta});
+  }
+  return true;
+}
+
+}  // namespace
+
+TimeMsg to_time(double t) {
+  const double sec = std::floor(t);
+  auto ns = static_cast<std::int64_t>(std::llround((t - sec) * 1e9));
+  auto s = static_cast<std::int64_t>(sec);
+  if (ns >= 1000000000) {
+    ns -= 1000000000;
+    ++s;
+  }
+  return {static_cast<std::int32_t>(s), static_cast<std::uint32_t>(ns)};
+}
+
+double from_time(const TimeMsg& t) { return static_cast<double>(t.sec) + 1e-9 * static_cast<double>(t.nanosec); }
+
+DurationMsg to_duration(double t) {
+  const TimeMsg m = to_time(t);
+  return {m.sec, m.nanosec};
+}
+
+double from_duration(const DurationMsg& d) { return static_cast<double>(d.sec) + 1e-9 * static_cast<double>(d.nanosec); }
+
+QuaternionMsg yaw_to_quaternion(double theta) { return {0.0, 0.0, std::sin(0.5 * theta), std::cos(0.5 * theta)}; }
+
+double quaternion_to_yaw(const QuaternionMsg& q) {
+  const double n = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
+  if (!(n > 0.0)) return std::nan("");
+  // Valid for quaternions of any norm: the yaw of the rotated x axis.
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), q.w * q.w + q.x * q.x - q.y * q.y - q.z * q.z);
+}
+
+bool decode_state(const OdometryMsg& odom, const AccelMsg* accel, EgoState& ego, DecodeError& err) {
+  const PoseMsg& p = odom.pose.pose;
+  if (!finite(p)) return reject(err, "state.pose.pose is not finite");
+  const double theta = quaternion_to_yaw(p.orientation);
+  if (!finite(theta)) return reject(err, "state.pose.pose.orientation is a zero quaternion");
+  const double v = odom.twist.twist.linear.x, omega = odom.twist.twist.angular.z;
+  if (!finite(v) || !finite(omega)) return reject(err, "state.twist.twist is not finite");
+  ego.x = p.position.x;
+  ego.y = p.position.y;
+  ego.theta = theta;
+  ego.v = v;
+  // The curvature is the yaw rate over the speed; at a standstill it is unobservable (0).
+  ego.kappa = std::fabs(v) > 1e-6 ? omega / v : 0.0;
+  ego.a = 0.0;
+  if (accel != nullptr) {
+    if (!finite(accel->accel.accel.linear.x)) return reject(err, "acceleration.accel.accel.linear.x is not finite");
+    ego.a = accel->accel.accel.linear.x;
+  }
+  return true;
+}
+
+bool decode_goal(const GoalMsg& g, PlannerInput& in, DecodeError& err) {
+  if (!finite(g.desired_speed_mps) || !finite(g.lateral_target_m) || !finite(g.target_s_m) || !finite(g.target_t_lo_s) ||
+      !finite(g.target_t_hi_s) || !finite(g.target_v_mps))
+    return reject(err, "goal field is not finite");
+  in.desired_speed = g.desired_speed_mps;
+  in.lateral_target = g.lateral_target_m;
+  in.target = {g.target_s_m, g.target_t_lo_s, g.target_t_hi_s, g.target_v_mps};
+  return true;
+}
+
+bool decode_objects(const ObjectsMsg& msg, double dt, std::size_t points, std::span<Obstacle> out, std::size_t& count,
+                    DecodeError& err) {
+  count = 0;
+  if (msg.objects._length > out.size()) return reject(err, "objects: more than kMaxObstacles objects");
+  for (std::uint32_t k = 0; k < msg.objects._length; ++k) {
+    const ObjectMsg& o = msg.objects._buffer[k];
+    const auto i = static_cast<std::int32_t>(k);
+    Obstacle& r = out[k];
+    r = Obstacle{};
+    std::int32_t id = 0;
+    for (int b = 0; b < 4; ++b) id |= static_cast<std::int32_t>(o.object_id.uuid[b]) << (8 * b);
+    r.id = id;
+    if (!decode_shape(o.shape, i, r.shape, err)) return false;
+    const PoseMsg& p = o.kinematics.initial_pose_with_covariance.pose;
+    if (!finite(p) || !finite(o.kinematics.initial_twist_with_covariance.twist.linear.x))
+      return reject(err, "objects[i].kinematics initial pose or twist is not finite", i);
+    r.current = pose_of(p);
+    if (!finite(r.current.theta)) return reject(err, "objects[i] initial orientation is a zero quaternion", i);
+    r.speed = o.kinematics.initial_twist_with_covariance.twist.linear.x;
+    if (const PredictedPathMsg* path = best_path(o); path != nullptr && !resample_path(*path, dt, points, i, r, err))
+      return false;
+  }
+  count = msg.objects._length;
+  return true;
+}
+
+namespace {
+
+bool decode_points(const dds_sequence_geometry_msgs_msg_dds__Point_& seq, const char* what_capacity, const char* what_nan,
+                   FixedVector<Point2, kMaxPathPoints>& out, DecodeError& err) {
+  out.clear();
+  if (seq._length > kMaxPathPoints) return reject(err, what_capacity);
+  for (std::uint32_t k = 0; k < seq._length; ++k) {
+    if (!finite(seq._buffer[k].x) || !finite(seq._buffer[k].y)) return reject(err, what_nan, static_cast<std::int32_t>(k));
+    out.push_back({seq._buffer[k].x, seq._buffer[k].y});
+  }
+  return true;
+}
+
+/// `value` replaces `field` unless negative (keep the node's value).
+bool apply_setting(double value, double& field, const char* what, DecodeError& err) {
+  if (!finite(value)) return reject(err, what);
+  if (value >= 0.0) field = value;
+  return true;
+}
+
+}  // namespace
+
+bool decode_reference(const ReferencePathMsg& msg, const PlannerConfig& base, ReferenceInput& out, DecodeError& err) {
+  if (!decode_points(msg.centre_line, "reference.centre_line: more than kMaxPathPoints points",
+                     "reference.centre_line point is not finite", out.centre, err) ||
+      !decode_points(msg.left_bound, "reference.left_bound: more than kMaxPathPoints points",
+                     "reference.left_bound point is not finite", out.left, err) ||
+      !decode_points(msg.right_bound, "reference.right_bound: more than kMaxPathPoints points",
+                     "reference.right_bound point is not finite", out.right, err))
+    return false;
+  if (out.centre.size() < 2) return reject(err, "reference.centre_line needs at least 2 points");
+  out.config = base;
+  ReferenceConfig& r = out.config.reference;
+  if (!apply_setting(msg.time_step_s, out.config.horizon.dt, "reference.time_step_s is not finite", err) ||
+      !apply_setting(msg.sampling_v_max_mps, out.config.sampling.v_max, "reference.sampling_v_max_mps is not finite", err) ||
+      !apply_setting(msg.resample_step_m, r.ds, "reference.resample_step_m is not finite", err) ||
+      !apply_setting(msg.smoothing_length_m, r.smoothing_length, "reference.smoothing_length_m is not finite", err) ||
+      !apply_setting(msg.projection_width_m, r.projection_width, "reference.projection_width_m is not finite", err) ||
+      !apply_setting(msg.kappa_max_rpm, r.kappa_max, "reference.kappa_max_rpm is not finite", err))
+    return false;
+  if (msg.keep_curves != 255) r.keep_curves = msg.keep_curves;
+  return true;
+}
+
+void encode_trajectory(const Trajectory& trajectory, double wheelbase, const TimeMsg& stamp, TrajectoryMsg& msg) {
+  set_header(msg.header, stamp);
+  msg.points._length = static_cast<std::uint32_t>(std::min<std::size_t>(trajectory.size(), msg.points._maximum));
+  for (std::uint32_t i = 0; i < msg.points._length; ++i) {
+    const TrajectoryPoint& p = trajectory[i];
+    TrajectoryPointMsg& m = msg.points._buffer[i];
+    m.time_from_start = to_duration(p.t);
+    m.pose = pose_msg(p.x, p.y, p.theta);
+    m.longitudinal_velocity_mps = static_cast<float>(p.v);
+    m.lateral_velocity_mps = 0.0F;
+    m.acceleration_mps2 = static_cast<float>(p.a);
+    m.heading_rate_rps = static_cast<float>(p.kappa * p.v);
+    m.front_wheel_angle_rad = static_cast<float>(std::atan(p.kappa * wheelbase));
+    m.rear_wheel_angle_rad = 0.0F;
+  }
+}
+
+bool decode_trajectory(const TrajectoryMsg& msg, double wheelbase, Trajectory& out, DecodeError& err) {
+  out.clear();
+  if (msg.points._length > kMaxPoints) return reject(err, "trajectory: more than kMaxPoints points");
+  if (msg.points._length == 0) return reject(err, "trajectory has no points");
+  for (std::uint32_t i = 0; i < msg.points._length; ++i) {
+    const TrajectoryPointMsg& m = msg.points._buffer[i];
+    TrajectoryPoint p;
+    p.t = from_duration(m.time_from_start);
+    p.x = m.pose.position.x;
+    p.y = m.pose.position.y;
+    p.theta = quaternion_to_yaw(m.pose.orientation);
+    p.v = static_cast<double>(m.longitudinal_velocity_mps);
+    p.a = static_cast<double>(m.acceleration_mps2);
+    p.kappa = std::tan(static_cast<double>(m.front_wheel_angle_rad)) / wheelbase;
+    if (!finite(m.pose) || !finite(p.theta) || !finite(p.v) || !finite(p.a) || !finite(p.kappa))
+      return reject(err, "trajectory point is not finite", static_cast<std::int32_t>(i));
+    if (i > 0 && !(p.t > out[i - 1].t)) return reject(err, "trajectory time_from_start is not increasing", static_cast<std::int32_t>(i));
+    out.push_back(p);
+  }
+  return true;
+}
+
+void encode_state(const EgoState& ego, const TimeMsg& stamp, OdometryMsg& odom, AccelMsg& accel) {
+  set_header(odom.header, stamp);
+  odom.child_frame_id = const_cast<char*>("base_link");
+  odom.pose.pose = pose_msg(ego.x, ego.y, ego.theta);
+  odom.twist.twist.linear = {ego.v, 0.0, 0.0};
+  odom.twist.twist.angular = {0.0, 0.0, ego.kappa * ego.v};
+  set_header(accel.header, stamp);
+  accel.accel.accel.linear = {ego.a, 0.0, 0.0};
+}
+
+void encode_goal(const PlannerInput& in, const TimeMsg& stamp, GoalMsg& goal) {
+  set_header(goal.header, stamp);
+  goal.desired_speed_mps = in.desired_speed;
+  goal.lateral_target_m = in.lateral_target;
+  goal.target_s_m = in.target.s;
+  goal.target_t_lo_s = in.target.t_lo;
+  goal.target_t_hi_s = in.target.t_hi;
+  goal.target_v_mps = in.target.v;
+}
+
+}  // namespace rtplan::dds

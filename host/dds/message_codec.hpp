@@ -1,0 +1,69 @@
+#pragma once
+/// Conversions between rtplan's types and the ROS 2 messages of its topics. Decoders check
+/// every field they use (finite, within capacity) and say what and where on failure; the
+/// node-side ones (decode_state, decode_objects, decode_goal, decode_reference and
+/// encode_trajectory) neither allocate nor throw.
+#include <cstdint>
+#include <span>
+
+#include "dds/ros_messages.hpp"
+#include "rtplan/fixed_vector.hpp"
+#include "rtplan/obstacle.hpp"
+#include "rtplan/planner_config.hpp"
+#include "rtplan/planner_input.hpp"
+#include "rtplan/trajectory.hpp"
+
+namespace rtplan::dds {
+
+/// What a decoder rejected: a static description and the element index (-1: none).
+struct DecodeError {
+  const char* what = "";
+  std::int32_t index = -1;
+};
+
+/// Seconds since the epoch (or any origin) as builtin_interfaces Time, to the nanosecond.
+TimeMsg to_time(double t);
+/// Back to seconds.
+double from_time(const TimeMsg& t);
+/// A duration [s] as builtin_interfaces Duration (nanoseconds rounded to nearest).
+DurationMsg to_duration(double t);
+double from_duration(const DurationMsg& d);
+/// A heading [rad] as a quaternion about z.
+QuaternionMsg yaw_to_quaternion(double theta);
+/// The heading of a quaternion [rad], in (-pi, pi]; NaN for a zero quaternion.
+double quaternion_to_yaw(const QuaternionMsg& q);
+
+/// The ego state from Odometry (pose; twist.linear.x = v, twist.angular.z = v kappa) and,
+/// when given, the acceleration message (accel.linear.x = a).
+bool decode_state(const OdometryMsg& odom, const AccelMsg* accel, EgoState& ego, DecodeError& err);
+
+/// The per-cycle goal of rtplan_msgs/Goal into `in` (desired speed, lateral and arrival target).
+bool decode_goal(const GoalMsg& goal, PlannerInput& in, DecodeError& err);
+
+/// Obstacles from PredictedObjects: shape from Shape (box, cylinder, polygon footprint),
+/// current pose and speed from the initial kinematics, the prediction from the most
+/// confident predicted path, resampled to the horizon step `dt` over `points` points.
+bool decode_objects(const ObjectsMsg& msg, double dt, std::size_t points, std::span<Obstacle> out, std::size_t& count,
+                    DecodeError& err);
+
+/// The reference path message: its points and `config` with the message's settings applied.
+struct ReferenceInput {
+  FixedVector<Point2, kMaxPathPoints> centre{}, left{}, right{};
+  PlannerConfig config{};
+};
+bool decode_reference(const ReferencePathMsg& msg, const PlannerConfig& base, ReferenceInput& out, DecodeError& err);
+
+/// Writes `trajectory` into `msg`, whose points sequence is bound to storage of at least
+/// kMaxPoints (see bind_sequence). front_wheel_angle = atan(kappa L) with L = `wheelbase`.
+void encode_trajectory(const Trajectory& trajectory, double wheelbase, const TimeMsg& stamp, TrajectoryMsg& msg);
+
+/// The trajectory of a message (time, pose, speed, acceleration, curvature from the wheel
+/// angle; s and d are not on the wire and stay 0).
+bool decode_trajectory(const TrajectoryMsg& msg, double wheelbase, Trajectory& out, DecodeError& err);
+
+/// The ego state as Odometry and acceleration messages with `stamp` (frame "map").
+void encode_state(const EgoState& ego, const TimeMsg& stamp, OdometryMsg& odom, AccelMsg& accel);
+/// The goal fields of `in` as rtplan_msgs/Goal.
+void encode_goal(const PlannerInput& in, const TimeMsg& stamp, GoalMsg& goal);
+
+}  // namespace rtplan::dds

@@ -1,0 +1,114 @@
+#include "dds/node_core.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+
+namespace rtplan::dds {
+namespace {
+
+void copy_text(char* dst, std::size_t size, const char* src) {
+  std::snprintf(dst, size, "%s", src);
+}
+
+}  // namespace
+
+NodeCore::NodeCore(const PlannerConfig& base) : base_(base) {
+  bind_sequence(trajectory_msg_.points, points_.data(), 0, points_.size());
+  static_assert(sizeof(DiagnosticsMsg::rejected) / sizeof(std::uint32_t) == kRejectReasonCount,
+                "rtplan_msgs/Diagnostics.rejected has one entry per RejectReason");
+}
+
+bool NodeCore::on_reference(const ReferencePathMsg& msg) {
+  DecodeError err;
+  if (!decode_reference(msg, base_, *reference_, err)) return reject_input(msg.header.stamp, err);
+  const ReferenceInput& r = *reference_;
+  const PlanStatus st = planner_->init(r.config, {r.centre.data(), r.centre.size()}, {r.left.data(), r.left.size()},
+                                       {r.right.data(), r.right.size()});
+  has_state_ = false;  // a state of the old path is no base for a fallback on the new one
+  describe(msg.header.stamp, st, st == PlanStatus::Ok ? "initialised on a new reference path" : planner_->last_error().what, 0.0);
+  return st == PlanStatus::Ok;
+}
+
+bool NodeCore::cycle(const NodeInputs& in) {
+  const TimeMsg stamp = in.state != nullptr ? in.state->header.stamp : TimeMsg{};
+  ++cycles_;
+  if (!planner_->initialized()) {
+    describe(stamp, PlanStatus::NotInitialized, "no reference path yet", 0.0);
+    return false;
+  }
+  DecodeError err;
+  PlannerInput input;
+  if (in.state == nullptr || !decode_state(*in.state, in.acceleration, input.ego, err)) {
+    if (in.state == nullptr) err = {"no ego state", -1};
+    return reject_input(stamp, err);
+  }
+  if (in.goal != nullptr && !decode_goal(*in.goal, input, err)) return reject_input(stamp, err);
+  std::size_t count = 0;
+  const PlannerConfig& cfg = planner_->config();
+  if (in.objects != nullptr && !decode_objects(*in.objects, cfg.horizon.dt, cfg.horizon.steps + 1u, *obstacles_, count, err))
+    return reject_input(stamp, err);
+  input.obstacles = {obstacles_->data(), count};
+  const auto t0 = std::chrono::steady_clock::now();
+  const PlanStatus st = planner_->plan(input, *out_);
+  const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  if (is_outcome(st)) {
+    last_input_ = input;
+    last_obstacles_ = count;
+    has_state_ = true;
+  }
+  return finish_plan(stamp, st, us);
+}
+
+bool NodeCore::brake(const TimeMsg& stamp) {
+  ++cycles_;
+  if (!planner_->initialized() || !has_state_) {
+    describe(stamp, PlanStatus::NotInitialized, "stale state: no accepted state to brake from", 0.0);
+    diagnostics_.stale_state = true;
+    return false;
+  }
+  PlannerInput input = last_input_;
+  input.obstacles = {obstacles_->data(), last_obstacles_};
+  const auto t0 = std::chrono::steady_clock::now();
+  const PlanStatus st = planner_->brake(input, *out_);
+  const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  const bool ok = finish_plan(stamp, st, us);
+  copy_text(diagnostics_.message, sizeof diagnostics_.message, "stale ego state: braking fallback from the last state");
+  diagnostics_.stale_state = true;
+  return ok;
+}
+
+bool NodeCore::finish_plan(const TimeMsg& stamp, PlanStatus st, double cycle_us) {
+  describe(stamp, st, is_outcome(st) ? "" : out_->error.what, cycle_us);
+  diagnostics_.candidates = out_->candidate_count;
+  diagnostics_.feasible = out_->feasible_count;
+  for (std::size_t i = 0; i < kRejectReasonCount; ++i) diagnostics_.rejected[i] = out_->rejections[i];
+  if (!is_outcome(st)) return false;
+  encode_trajectory(out_->trajectory, planner_->config().vehicle.wheelbase, stamp, trajectory_msg_);
+  return true;
+}
+
+bool NodeCore::reject_input(const TimeMsg& stamp, const DecodeError& err) {
+  ++rejected_inputs_;
+  char what[128];
+  if (err.index >= 0) std::snprintf(what, sizeof what, "rejected input: %s (index %d)", err.what, static_cast<int>(err.index));
+  else std::snprintf(what, sizeof what, "rejected input: %s", err.what);
+  describe(stamp, PlanStatus::InvalidInput, what, 0.0);
+  return false;
+}
+
+void NodeCore::describe(const TimeMsg& stamp, PlanStatus st, const char* message, double cycle_us) {
+  diagnostics_.header.stamp = stamp;
+  diagnostics_.header.frame_id = const_cast<char*>("map");
+  diagnostics_.status = static_cast<std::int8_t>(st);
+  copy_text(diagnostics_.status_name, sizeof diagnostics_.status_name, to_string(st));
+  copy_text(diagnostics_.message, sizeof diagnostics_.message, message);
+  diagnostics_.cycle = cycles_;
+  diagnostics_.cycle_time_us = cycle_us;
+  diagnostics_.candidates = diagnostics_.feasible = 0;
+  std::memset(diagnostics_.rejected, 0, sizeof diagnostics_.rejected);
+  diagnostics_.stale_state = false;
+  diagnostics_.rejected_inputs = rejected_inputs_;
+}
+
+}  // namespace rtplan::dds

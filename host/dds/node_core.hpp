@@ -1,0 +1,66 @@
+#pragma once
+/// What `rtplan node` does with messages, without DDS: decode, plan, encode. The DDS runner
+/// feeds it samples; the in-process wire exchange calls it directly, so both behave the
+/// same by construction. Everything is allocated in the constructor: `on_reference`,
+/// `cycle` and `brake` do not allocate (tests/dds count it).
+#include <array>
+#include <cstdint>
+#include <memory>
+
+#include "dds/message_codec.hpp"
+#include "dds/ros_messages.hpp"
+#include "rtplan/planner.hpp"
+
+namespace rtplan::dds {
+
+/// The latest sample of each input topic for one cycle (nullptr: none received).
+struct NodeInputs {
+  const OdometryMsg* state = nullptr;
+  const AccelMsg* acceleration = nullptr;
+  const ObjectsMsg* objects = nullptr;
+  const GoalMsg* goal = nullptr;
+};
+
+/// Decoding, planning and encoding of the planner node.
+class NodeCore {
+public:
+  /// `base`: the node's configuration (a reference path message may override its reference
+  /// settings, horizon step and sampled top speed).
+  explicit NodeCore(const PlannerConfig& base);
+
+  /// (Re)initialises the planner on a reference path; false (diagnostics say why) leaves
+  /// the previous path in use.
+  bool on_reference(const ReferencePathMsg& msg);
+  /// One cycle on `in`: true when trajectory() holds a new plan (Ok, Fallback, Emergency).
+  /// diagnostics() always describes the cycle.
+  bool cycle(const NodeInputs& in);
+  /// The braking fallback from the last accepted state, stamped `stamp` (a stale state).
+  bool brake(const TimeMsg& stamp);
+
+  [[nodiscard]] const TrajectoryMsg& trajectory() const { return trajectory_msg_; }
+  [[nodiscard]] const DiagnosticsMsg& diagnostics() const { return diagnostics_; }
+  [[nodiscard]] bool ready() const { return planner_->initialized(); }
+  [[nodiscard]] bool has_state() const { return has_state_; }
+  [[nodiscard]] const Planner& planner() const { return *planner_; }
+
+private:
+  bool reject_input(const TimeMsg& stamp, const DecodeError& err);
+  void describe(const TimeMsg& stamp, PlanStatus st, const char* message, double cycle_us);
+  bool finish_plan(const TimeMsg& stamp, PlanStatus st, double cycle_us);
+
+  PlannerConfig base_;
+  std::unique_ptr<Planner> planner_ = std::make_unique<Planner>();
+  std::unique_ptr<PlannerOutput> out_ = std::make_unique<PlannerOutput>();
+  std::unique_ptr<ReferenceInput> reference_ = std::make_unique<ReferenceInput>();
+  std::unique_ptr<std::array<Obstacle, kMaxObstacles>> obstacles_ = std::make_unique<std::array<Obstacle, kMaxObstacles>>();
+  std::array<TrajectoryPointMsg, kMaxPoints> points_{};
+  TrajectoryMsg trajectory_msg_{};
+  DiagnosticsMsg diagnostics_{};
+  PlannerInput last_input_{};
+  std::size_t last_obstacles_ = 0;
+  bool has_state_ = false;
+  std::uint64_t cycles_ = 0;
+  std::uint32_t rejected_inputs_ = 0;
+};
+
+}  // namespace rtplan::dds

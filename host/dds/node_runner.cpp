@@ -1,0 +1,123 @@
+#include "dds/node_runner.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "dds/dds_entities.hpp"
+#include "dds/node_core.hpp"
+
+namespace rtplan::dds {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+bool same_stamp(const TimeMsg& a, const TimeMsg& b) { return a.sec == b.sec && a.nanosec == b.nanosec; }
+
+/// The node's DDS entities.
+struct NodeEndpoints {
+  explicit NodeEndpoints(const NodeOptions& opt) : participant(resolve_domain(opt.domain)) {
+    const TopicNames names;
+    const QosSpec latest{1, false}, latched{1, true};
+    state = participant.reader(participant.topic(nav_msgs_msg_dds__Odometry__desc, names.state), latest);
+    acceleration = participant.reader(participant.topic(geometry_msgs_msg_dds__AccelWithCovarianceStamped__desc, names.acceleration), latest);
+    objects = participant.reader(participant.topic(autoware_perception_msgs_msg_dds__PredictedObjects__desc, names.objects), latest);
+    goal = participant.reader(participant.topic(rtplan_msgs_msg_dds__Goal__desc, names.goal), latest);
+    reference = participant.reader(participant.topic(rtplan_msgs_msg_dds__ReferencePath__desc, names.reference), latched);
+    trajectory = participant.writer(participant.topic(autoware_planning_msgs_msg_dds__Trajectory__desc, opt.trajectory_topic), {4, false});
+    diagnostics = participant.writer(participant.topic(rtplan_msgs_msg_dds__Diagnostics__desc, names.diagnostics), {4, false});
+    waitset = dds_create_waitset(participant.id());
+    dds_waitset_attach(waitset, dds_create_readcondition(state, DDS_ANY_STATE), state);
+    dds_waitset_attach(waitset, dds_create_readcondition(reference, DDS_ANY_STATE), reference);
+  }
+  Participant participant;
+  dds_entity_t state, acceleration, objects, goal, reference, trajectory, diagnostics, waitset;
+};
+
+/// One node: endpoints, the decoding and planning core, and the stale-state timer.
+class Node {
+public:
+  explicit Node(const NodeOptions& opt) : opt_(opt), io_(opt), core_(std::make_unique<NodeCore>(opt.config)) {}
+
+  NodeStats run(const std::atomic<bool>& stop) {
+    last_state_ = last_brake_ = Clock::now();
+    while (!stop.load()) {
+      dds_attach_t triggered[2];
+      dds_waitset_wait(io_.waitset, triggered, 2, DDS_MSECS(20));
+      take_reference();
+      if (!take_state()) check_stale();
+    }
+    return stats_;
+  }
+
+private:
+  void take_reference() {
+    const Loan<ReferencePathMsg> ref(io_.reference, true);
+    if (ref.get() == nullptr) return;
+    stats_.reference_inits += core_->on_reference(*ref.get()) ? 1 : 0;
+    publish_diagnostics();
+    if (opt_.verbose) std::fprintf(stderr, "rtplan node: reference path: %s\n", core_->diagnostics().message);
+  }
+
+  /// A cycle when a state arrived; false when none did.
+  bool take_state() {
+    const Loan<OdometryMsg> state(io_.state, true);
+    if (state.get() == nullptr) return false;
+    last_state_ = last_brake_ = Clock::now();
+    if (opt_.sync_wait_s > 0.0) wait_for_stamp(state.get()->header.stamp);
+    const Loan<AccelMsg> accel(io_.acceleration, false);
+    const Loan<ObjectsMsg> objects(io_.objects, false);
+    const Loan<GoalMsg> goal(io_.goal, false);
+    ++stats_.cycles;
+    const bool planned = core_->cycle({state.get(), accel.get(), objects.get(), goal.get()});
+    if (planned) {
+      ++stats_.plans;
+      dds_write(io_.trajectory, &core_->trajectory());
+    }
+    stats_.rejected = core_->diagnostics().rejected_inputs;
+    publish_diagnostics();
+    if (opt_.verbose && !planned) std::fprintf(stderr, "rtplan node: no plan: %s\n", core_->diagnostics().message);
+    return true;
+  }
+
+  /// Lockstep: polls until the other inputs carry `stamp`, or sync_wait_s passed.
+  void wait_for_stamp(const TimeMsg& stamp) {
+    const auto until = Clock::now() + std::chrono::duration<double>(opt_.sync_wait_s);
+    while (Clock::now() < until) {
+      const Loan<AccelMsg> a(io_.acceleration, false);
+      const Loan<ObjectsMsg> o(io_.objects, false);
+      const Loan<GoalMsg> g(io_.goal, false);
+      if (a.get() != nullptr && o.get() != nullptr && g.get() != nullptr && same_stamp(a.get()->header.stamp, stamp) &&
+          same_stamp(o.get()->header.stamp, stamp) && same_stamp(g.get()->header.stamp, stamp))
+        return;
+      dds_sleepfor(DDS_USECS(50));
+    }
+  }
+
+  /// No state for stale_timeout_s: the braking fallback, once per timeout.
+  void check_stale() {
+    const auto now = Clock::now();
+    const auto timeout = std::chrono::duration<double>(opt_.stale_timeout_s);
+    if (!core_->has_state() || now - last_state_ < timeout || now - last_brake_ < timeout) return;
+    last_brake_ = now;
+    const double since_epoch = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    ++stats_.stale_fallbacks;
+    if (core_->brake(to_time(since_epoch))) dds_write(io_.trajectory, &core_->trajectory());
+    publish_diagnostics();
+    if (opt_.verbose) std::fprintf(stderr, "rtplan node: %s\n", core_->diagnostics().message);
+  }
+
+  void publish_diagnostics() { dds_write(io_.diagnostics, &core_->diagnostics()); }
+
+  const NodeOptions& opt_;
+  NodeEndpoints io_;
+  std::unique_ptr<NodeCore> core_;
+  NodeStats stats_;
+  Clock::time_point last_state_, last_brake_;
+};
+
+}  // namespace
+
+NodeStats run_node(const NodeOptions& options, const std::atomic<bool>& stop) { return Node(options).run(stop); }
+
+}  // namespace rtplan::dds
