@@ -6,7 +6,8 @@ DEB_PACKAGES := cmake ninja-build g++ make libgtest-dev libgmock-dev libbenchmar
                 gcc-arm-none-eabi libstdc++-arm-none-eabi-picolibc picolibc-arm-none-eabi qemu-system-arm \
                 python3-pykwalify python3-kconfiglib python3-ruamel.yaml python3-yaml \
                 pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-matplotlib \
-                python3-venv python3-setuptools
+                python3-venv python3-setuptools \
+                cyclonedds-dev cyclonedds-tools libfastrtps-dev fastddsgen
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 JOBS ?= $(shell nproc)
 

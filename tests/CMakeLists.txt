@@ -70,3 +70,21 @@ add_test(NAME embedded.recorded_inputs_are_current
           sh ${CMAKE_CURRENT_BINARY_DIR}/recorded_inputs ${PROJECT_SOURCE_DIR}/scenarios/ZAM_Tjunction-1_42_T-1.xml
           ${PROJECT_SOURCE_DIR}/embedded/data/tjunction_cycles.inc)
 add_test(NAME embedded.host_runner_plans_every_scene COMMAND rtplan_embedded_host)
+# The DDS adapter: message conversions and the node's core without DDS; the node over DDS
+# on loopback (tests/dds/*.sh, a domain id per run).
+if(RTPLAN_DDS)
+  rtplan_test(rtplan_dds_test SOURCES dds/message_codec_test.cpp dds/node_core_test.cpp
+    LIBS rtplan::dds GTest::gtest_main)
+  gtest_discover_tests(rtplan_dds_test)
+endif()
+if(RTPLAN_DDS)
+  add_executable(rtplan_dds_probe dds/dds_probe.cpp)
+  target_link_libraries(rtplan_dds_probe PRIVATE rtplan::dds rtplan::warnings)
+endif()
+if(RTPLAN_DDS)
+  foreach(mode equal restart faults)
+    add_test(NAME dds.node_${mode}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds/node_e2e_test.sh $<TARGET_FILE:rtplan> $<TARGET_FILE:rtplan_dds_probe>
+                     ${PROJECT_SOURCE_DIR}/scenarios/ZAM_Tjunction-1_42_T-1.xml ${CMAKE_CURRENT_BINARY_DIR}/dds_${mode} ${mode})
+  endforeach()
+endif()

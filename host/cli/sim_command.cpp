@@ -42,6 +42,7 @@ struct SimCommandOptions {
   int domain = -1;
   double deadline_ms = 500.0;
   double node_wait_s = 20.0;
+  double pace_ms = 0.0;
 };
 
 /// The exchange of one run for --dds / --wire (nullptr: in-process).
@@ -53,6 +54,7 @@ std::unique_ptr<sim::PlanExchange> make_exchange(const SimCommandOptions& opt, c
     d.domain = opt.domain;
     d.deadline_s = opt.deadline_ms * 1e-3;
     d.node_wait_s = opt.node_wait_s;
+    d.pace_s = opt.pace_ms * 1e-3;
     return std::make_unique<dds::DdsExchange>(d);
   }
 #else
@@ -239,6 +241,8 @@ void add_sim_command(CLI::App& app, std::function<int()>& run) {
       ->capture_default_str()->check(CLI::Range(1.0, 60000.0));
   cmd->add_option("--node-wait", opt->node_wait_s, "--dds: how long to wait for the node at the start of a run [s]")
       ->capture_default_str()->check(CLI::Range(0.1, 600.0));
+  cmd->add_option("--pace-ms", opt->pace_ms, "--dds: start cycles at least this far apart in wall time (100: real time at 0.1 s steps) [ms]")
+      ->capture_default_str()->check(CLI::Range(0.0, 10000.0));
   cmd->add_flag("--resume", opt->resume, "reuse the results a previous run kept in OUT/runs/ and run only the rest");
   cmd->callback([opt, &run] { run = [opt] { return run_sim(*opt); }; });
 }

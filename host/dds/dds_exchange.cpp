@@ -75,6 +75,8 @@ bool DdsExchange::wait_initialised(const TimeMsg& stamp, std::string& error) {
 }
 
 sim::ExchangeResult DdsExchange::plan(const PlannerInput& input, double t, Trajectory& trajectory) {
+  std::this_thread::sleep_until(next_cycle_);
+  next_cycle_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(opt_.pace_s));
   inputs_.fill(input, epoch_ + t, dt_);
   const TimeMsg stamp = inputs_.odometry.header.stamp;
   // The other inputs first; a node in lockstep (--sync-wait-ms) waits for their stamp.

@@ -18,6 +18,7 @@ struct DdsExchangeOptions {
   int domain = -1;               ///< -1: ROS_DOMAIN_ID, else 0
   double deadline_s = 0.5;       ///< a trajectory later than this after the state is missed [s]
   double node_wait_s = 20.0;     ///< how long start() waits for a node to appear and initialise [s]
+  double pace_s = 0.0;           ///< cycles start at least this far apart in wall time (0: as fast as the node answers) [s]
   std::string trajectory_topic = "/planning/trajectory";
 };
 
@@ -42,6 +43,7 @@ private:
   double wheelbase_ = 0.0, dt_ = 0.1;
   double epoch_ = 0.0;  ///< wall-clock origin of this run's stamps [s]
   std::vector<double> round_trips_us_;
+  std::chrono::steady_clock::time_point next_cycle_{};
 };
 
 }  // namespace rtplan::dds

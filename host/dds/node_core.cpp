@@ -22,12 +22,25 @@ NodeCore::NodeCore(const PlannerConfig& base) : base_(base) {
 bool NodeCore::on_reference(const ReferencePathMsg& msg) {
   DecodeError err;
   if (!decode_reference(msg, base_, *reference_, err)) return reject_input(msg.header.stamp, err);
-  const ReferenceInput& r = *reference_;
-  const PlanStatus st = planner_->init(r.config, {r.centre.data(), r.centre.size()}, {r.left.data(), r.left.size()},
-                                       {r.right.data(), r.right.size()});
+  const PlanStatus st = init_on(*reference_);
   has_state_ = false;  // a state of the old path is no base for a fallback on the new one
-  describe(msg.header.stamp, st, st == PlanStatus::Ok ? "initialised on a new reference path" : planner_->last_error().what, 0.0);
-  return st == PlanStatus::Ok;
+  if (st == PlanStatus::Ok) {
+    *accepted_ = *reference_;
+    have_accepted_ = true;
+    describe(msg.header.stamp, st, "initialised on a new reference path", 0.0);
+    return true;
+  }
+  char what[128];
+  std::snprintf(what, sizeof what, "%s%s", planner_->last_error().what, have_accepted_ ? "; the previous path stays in use" : "");
+  describe(msg.header.stamp, st, what, 0.0);
+  // A failed init leaves the planner uninitialised: back to the last accepted path.
+  if (have_accepted_) init_on(*accepted_);
+  return false;
+}
+
+PlanStatus NodeCore::init_on(const ReferenceInput& r) {
+  return planner_->init(r.config, {r.centre.data(), r.centre.size()}, {r.left.data(), r.left.size()},
+                        {r.right.data(), r.right.size()});
 }
 
 bool NodeCore::cycle(const NodeInputs& in) {

@@ -28,8 +28,8 @@ public:
   /// settings, horizon step and sampled top speed).
   explicit NodeCore(const PlannerConfig& base);
 
-  /// (Re)initialises the planner on a reference path; false (diagnostics say why) leaves
-  /// the previous path in use.
+  /// (Re)initialises the planner on a reference path; false (diagnostics say why) keeps
+  /// the previous accepted path in use.
   bool on_reference(const ReferencePathMsg& msg);
   /// One cycle on `in`: true when trajectory() holds a new plan (Ok, Fallback, Emergency).
   /// diagnostics() always describes the cycle.
@@ -44,6 +44,7 @@ public:
   [[nodiscard]] const Planner& planner() const { return *planner_; }
 
 private:
+  PlanStatus init_on(const ReferenceInput& r);
   bool reject_input(const TimeMsg& stamp, const DecodeError& err);
   void describe(const TimeMsg& stamp, PlanStatus st, const char* message, double cycle_us);
   bool finish_plan(const TimeMsg& stamp, PlanStatus st, double cycle_us);
@@ -52,6 +53,8 @@ private:
   std::unique_ptr<Planner> planner_ = std::make_unique<Planner>();
   std::unique_ptr<PlannerOutput> out_ = std::make_unique<PlannerOutput>();
   std::unique_ptr<ReferenceInput> reference_ = std::make_unique<ReferenceInput>();
+  std::unique_ptr<ReferenceInput> accepted_ = std::make_unique<ReferenceInput>();  ///< the last path init accepted
+  bool have_accepted_ = false;
   std::unique_ptr<std::array<Obstacle, kMaxObstacles>> obstacles_ = std::make_unique<std::array<Obstacle, kMaxObstacles>>();
   std::array<TrajectoryPointMsg, kMaxPoints> points_{};
   TrajectoryMsg trajectory_msg_{};

@@ -1,0 +1,104 @@
+// Test tool for the DDS tests: listens to the node's outputs and prints one line per
+// sample, or publishes malformed inputs. Usage:
+//   rtplan_dds_probe listen SECONDS          trajectory and diagnostics lines until SECONDS passed
+//   rtplan_dds_probe bad-state|too-many-objects|empty-path|good-state X
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "dds/dds_entities.hpp"
+#include "dds/message_buffers.hpp"
+#include "dds/message_codec.hpp"
+
+using namespace rtplan;
+using namespace rtplan::dds;
+
+namespace {
+
+/// The line the Fast DDS peer prints too: stamp, count and every point's values.
+void print_trajectory(const TrajectoryMsg& t) {
+  std::printf("trajectory %d.%09u %u", t.header.stamp.sec, t.header.stamp.nanosec, t.points._length);
+  for (std::uint32_t i = 0; i < t.points._length; ++i) {
+    const TrajectoryPointMsg& p = t.points._buffer[i];
+    std::printf(" %.17g %.17g %.17g %.17g %.9g %.9g %.9g", p.pose.position.x, p.pose.position.y, p.pose.orientation.z,
+                p.pose.orientation.w, static_cast<double>(p.longitudinal_velocity_mps),
+                static_cast<double>(p.acceleration_mps2), static_cast<double>(p.front_wheel_angle_rad));
+  }
+  std::printf("\n");
+}
+
+int listen(double seconds) {
+  Participant pp(resolve_domain(-1));
+  const TopicNames names;
+  const dds_entity_t traj = pp.reader(pp.topic(autoware_planning_msgs_msg_dds__Trajectory__desc, names.trajectory), {64, false});
+  const dds_entity_t diag = pp.reader(pp.topic(rtplan_msgs_msg_dds__Diagnostics__desc, names.diagnostics), {64, false});
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < until) {
+    for (;;) {
+      const Loan<TrajectoryMsg> t(traj, true);
+      if (t.get() == nullptr) break;
+      print_trajectory(*t.get());
+    }
+    for (;;) {
+      const Loan<DiagnosticsMsg> d(diag, true);
+      if (d.get() == nullptr) break;
+      std::printf("diagnostics %d.%09u %s stale=%d rejected_inputs=%u message=%s\n", d.get()->header.stamp.sec,
+                  d.get()->header.stamp.nanosec, d.get()->status_name, d.get()->stale_state ? 1 : 0,
+                  d.get()->rejected_inputs, d.get()->message);
+    }
+    std::fflush(stdout);
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return 0;
+}
+
+/// Publishes one malformed (or good) input once a node listens.
+int publish(const std::string& what) {
+  Participant pp(resolve_domain(-1));
+  const TopicNames names;
+  const dds_entity_t state = pp.writer(pp.topic(nav_msgs_msg_dds__Odometry__desc, names.state), {1, false});
+  const dds_entity_t objects = pp.writer(pp.topic(autoware_perception_msgs_msg_dds__PredictedObjects__desc, names.objects), {1, false});
+  const dds_entity_t ref = pp.writer(pp.topic(rtplan_msgs_msg_dds__ReferencePath__desc, names.reference), {1, true});
+  for (int i = 0; i < 500 && (matched_readers(state) == 0 || matched_readers(objects) == 0 || matched_readers(ref) == 0); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  OdometryMsg odom{};
+  AccelMsg accel{};
+  encode_state({0.0, 0.0, 0.0, 5.0, 0.0, 0.0}, to_time(42.0), odom, accel);
+  if (what == "bad-state") odom.pose.pose.position.x = std::nan("");
+  if (what == "too-many-objects") {
+    ObjectsBuffer buf;
+    const std::vector<Obstacle> many(kMaxObstacles + 1);
+    buf.fill(many, 0.1, to_time(42.0));
+    dds_write(objects, &buf.msg());
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  if (what == "empty-path") {
+    ReferenceBuffer buf;
+    buf.fill({}, {}, {}, PlannerConfig{}, to_time(41.0));
+    dds_write(ref, &buf.msg());
+  } else {
+    dds_write(state, &odom);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // let reliable delivery finish
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: rtplan_dds_probe listen SECONDS | bad-state | too-many-objects | empty-path | good-state\n");
+    return 2;
+  }
+  try {
+    if (std::strcmp(argv[1], "listen") == 0) return listen(argc > 2 ? std::atof(argv[2]) : 5.0);
+    return publish(argv[1]);
+  } catch (const DdsError& e) {
+    std::fprintf(stderr, "rtplan_dds_probe: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,128 @@
+// NodeCore: what `rtplan node` does with messages, without DDS.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "dds/message_buffers.hpp"
+#include "dds/node_core.hpp"
+#include "dds/wire_exchange.hpp"
+#include "rtplan/default_scene.hpp"
+
+namespace rtplan::dds {
+namespace {
+
+struct NodeFixture : ::testing::Test {
+  void SetUp() override {
+    const std::span<const Point2> ref = default_reference_path();
+    reference.fill(ref, default_left_boundary(), default_right_boundary(), PlannerConfig{}, to_time(0.0));
+    input = default_planner_input();
+    const std::span<const Obstacle> obs = default_obstacles(30, 0.1);
+    obstacles.assign(obs.begin(), obs.end());
+    input.obstacles = obstacles;
+    messages.fill(input, 1.0, 0.1);
+  }
+  NodeInputs inputs() const { return {&messages.odometry, &messages.acceleration, &messages.objects.msg(), &messages.goal}; }
+  ReferenceBuffer reference;
+  PlannerInput input;
+  std::vector<Obstacle> obstacles;
+  InputMessages messages;
+  NodeCore node{PlannerConfig{}};
+};
+
+TEST_F(NodeFixture, PlansOnceInitialisedAndStampsWithTheState) {
+  EXPECT_FALSE(node.cycle(inputs()));
+  EXPECT_STREQ(node.diagnostics().status_name, "NotInitialized");
+  ASSERT_TRUE(node.on_reference(reference.msg())) << node.diagnostics().message;
+  ASSERT_TRUE(node.cycle(inputs())) << node.diagnostics().message;
+  EXPECT_EQ(node.diagnostics().status, 0);
+  EXPECT_GT(node.diagnostics().candidates, 0u);
+  EXPECT_EQ(node.trajectory().header.stamp.sec, 1);
+  EXPECT_EQ(node.trajectory().points._length, 31u);
+  EXPECT_EQ(node.diagnostics().header.stamp.sec, 1);
+}
+
+TEST_F(NodeFixture, SamePlanAsTheInProcessPlannerUpToTheWireRounding) {
+  ASSERT_TRUE(node.on_reference(reference.msg()));
+  ASSERT_TRUE(node.cycle(inputs()));
+  Planner planner;
+  ASSERT_EQ(planner.init(PlannerConfig{}, default_reference_path(), default_left_boundary(), default_right_boundary()),
+            PlanStatus::Ok);
+  auto out = std::make_unique<PlannerOutput>();
+  ASSERT_TRUE(is_outcome(planner.plan(input, *out)));
+  Trajectory got;
+  DecodeError err;
+  ASSERT_TRUE(decode_trajectory(node.trajectory(), PlannerConfig{}.vehicle.wheelbase, got, err));
+  ASSERT_EQ(got.size(), out->trajectory.size());
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    EXPECT_NEAR(got[i].x, out->trajectory[i].x, 1e-9) << i;
+    EXPECT_NEAR(got[i].y, out->trajectory[i].y, 1e-9) << i;
+    EXPECT_NEAR(got[i].v, out->trajectory[i].v, 1e-5) << i;
+  }
+}
+
+TEST_F(NodeFixture, MalformedInputsAreRejectedWithAReasonAndCounted) {
+  ASSERT_TRUE(node.on_reference(reference.msg()));
+  messages.odometry.pose.pose.position.y = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(node.cycle(inputs()));
+  EXPECT_STREQ(node.diagnostics().status_name, "InvalidInput");
+  EXPECT_STREQ(node.diagnostics().message, "rejected input: state.pose.pose is not finite");
+  EXPECT_EQ(node.diagnostics().rejected_inputs, 1u);
+  messages.fill(input, 1.0, 0.1);
+  messages.goal.desired_speed_mps = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(node.cycle(inputs()));
+  EXPECT_STREQ(node.diagnostics().message, "rejected input: goal field is not finite");
+  EXPECT_EQ(node.diagnostics().rejected_inputs, 2u);
+  messages.fill(input, 1.0, 0.1);
+  EXPECT_TRUE(node.cycle(inputs()));  // and it plans again
+}
+
+TEST_F(NodeFixture, ABadReferencePathKeepsTheOldOne) {
+  ASSERT_TRUE(node.on_reference(reference.msg()));
+  const std::vector<Point2> empty;
+  ReferenceBuffer bad;
+  bad.fill(empty, {}, {}, PlannerConfig{}, to_time(2.0));
+  EXPECT_FALSE(node.on_reference(bad.msg()));
+  EXPECT_STREQ(node.diagnostics().message, "rejected input: reference.centre_line needs at least 2 points");
+  const std::vector<Point2> loop{{0.0, 0.0}, {10.0, 0.0}, {10.0, 10.0}, {0.0, 10.0}, {5.0, -5.0}};
+  bad.fill(loop, {}, {}, PlannerConfig{}, to_time(3.0));
+  EXPECT_FALSE(node.on_reference(bad.msg()));
+  EXPECT_LT(node.diagnostics().status, 0);
+  EXPECT_TRUE(node.ready());
+  EXPECT_TRUE(node.cycle(inputs()));
+}
+
+TEST_F(NodeFixture, BrakeFromTheLastStateWhenStale) {
+  ASSERT_TRUE(node.on_reference(reference.msg()));
+  EXPECT_FALSE(node.brake(to_time(9.0)));  // no state yet
+  EXPECT_TRUE(node.diagnostics().stale_state);
+  ASSERT_TRUE(node.cycle(inputs()));
+  ASSERT_TRUE(node.brake(to_time(9.0)));
+  EXPECT_TRUE(node.diagnostics().stale_state);
+  EXPECT_STREQ(node.diagnostics().message, "stale ego state: braking fallback from the last state");
+  const TrajectoryMsg& t = node.trajectory();
+  EXPECT_EQ(t.header.stamp.sec, 9);
+  const float v0 = t.points._buffer[0].longitudinal_velocity_mps;
+  const float v_end = t.points._buffer[t.points._length - 1].longitudinal_velocity_mps;
+  EXPECT_GT(v0, 1.0F);
+  EXPECT_LT(v_end, v0);
+  for (std::uint32_t i = 1; i < t.points._length; ++i)
+    EXPECT_LE(t.points._buffer[i].longitudinal_velocity_mps, t.points._buffer[i - 1].longitudinal_velocity_mps + 1e-6F);
+}
+
+TEST(WireExchange, PlansThroughTheNodeCore) {
+  WireExchange ex{PlannerConfig{}};
+  ASSERT_EQ(ex.start(PlannerConfig{}, default_reference_path(), default_left_boundary(), default_right_boundary()), "");
+  Trajectory t;
+  const sim::ExchangeResult r = ex.plan(default_planner_input(), 0.0, t);
+  EXPECT_FALSE(r.missed);
+  EXPECT_EQ(r.status, PlanStatus::Ok) << r.message;
+  EXPECT_EQ(t.size(), 31u);
+  const std::vector<Point2> one{{0.0, 0.0}};
+  WireExchange bad{PlannerConfig{}};
+  EXPECT_NE(bad.start(PlannerConfig{}, one, {}, {}), "");
+}
+
+}  // namespace
+}  // namespace rtplan::dds

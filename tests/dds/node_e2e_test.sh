@@ -1,0 +1,92 @@
+#!/bin/bash
+# rtplan node and rtplan sim --dds as two processes on loopback (a domain id per run):
+#   equal   the closed loop over DDS reaches the goal and equals the in-process --wire run
+#           bit for bit (ego.csv); prints the deviation from the plain in-process run
+#   restart the node is killed (SIGKILL) and restarted mid-scenario: the simulation counts
+#           missed deadlines and goes on to the goal
+#   faults  malformed messages are rejected with a diagnostic (the node lives on); a stale
+#           state makes the node publish the braking fallback and say so
+# Usage: node_e2e_test.sh RTPLAN PROBE SCENARIO WORKDIR MODE
+set -euo pipefail
+rtplan=$1 probe=$2 scenario=$3 work=$4 mode=$5
+here=$(cd "$(dirname "$0")/../.." && pwd)
+export CYCLONEDDS_URI="file://$here/host/dds/cyclonedds_loopback.xml"
+export ROS_DOMAIN_ID=$(( ($$ % 200) + 1 ))
+rm -rf "$work" && mkdir -p "$work"
+node_pid=""
+cleanup() { [ -n "$node_pid" ] && kill -9 "$node_pid" 2>/dev/null || true; }
+trap cleanup EXIT
+start_node() {
+  "$rtplan" node --sync-wait-ms 200 --stale-timeout-ms "${1:-500}" --verbose >>"$work/node.log" 2>&1 &
+  node_pid=$!
+}
+fail() { echo "FAIL: $*"; echo "--- node.log"; tail -20 "$work/node.log" || true; exit 1; }
+id=$(basename "$scenario" .xml)
+
+case "$mode" in
+equal)
+  start_node
+  "$rtplan" sim --dds --out "$work/dds" "$scenario" >"$work/dds.txt" || fail "sim --dds exited $?"
+  "$rtplan" sim --wire --out "$work/wire" "$scenario" >/dev/null
+  "$rtplan" sim --out "$work/plain" "$scenario" >/dev/null
+  grep -q '"outcome": "goal_reached"' "$work/dds/summary.json" || fail "no goal over DDS: $(cat "$work/dds.txt")"
+  grep -q '"deadline_misses": 0' "$work/dds/summary.json" || fail "deadline misses in a run without faults"
+  cmp "$work/dds/$id/ego.csv" "$work/wire/$id/ego.csv" || fail "DDS run differs from the in-process message run"
+  # The bound against the plain in-process run (float32 speeds, quaternions on the wire).
+  python3 - "$work/dds/$id/ego.csv" "$work/plain/$id/ego.csv" <<'PY'
+import csv, math, sys
+a = list(csv.DictReader(open(sys.argv[1]))); b = list(csv.DictReader(open(sys.argv[2])))
+assert len(a) == len(b), f"{len(a)} vs {len(b)} steps"
+dp = max(math.hypot(float(p['x']) - float(q['x']), float(p['y']) - float(q['y'])) for p, q in zip(a, b))
+dv = max(abs(float(p['v']) - float(q['v'])) for p, q in zip(a, b))
+print(f"steps {len(a)}: DDS vs plain in-process: max position deviation {dp:.3g} m, max speed deviation {dv:.3g} m/s")
+assert dp < 0.01, "more than 1 cm from the in-process run"
+PY
+  ;;
+restart)
+  start_node
+  "$rtplan" sim --dds --pace-ms 20 --deadline-ms 100 --out "$work/dds" "$scenario" >"$work/dds.txt" &
+  sim_pid=$!
+  sleep 1.0
+  kill -9 "$node_pid"; wait "$node_pid" 2>/dev/null || true
+  sleep 0.5
+  start_node
+  wait "$sim_pid" || fail "sim --dds exited $? after the restart"
+  grep -q '"outcome": "goal_reached"' "$work/dds/summary.json" || fail "no goal after the restart: $(cat "$work/dds.txt")"
+  misses=$(grep -o '"deadline_misses": [0-9]*' "$work/dds/summary.json" | grep -o '[0-9]*$')
+  [ "$misses" -gt 0 ] || fail "the restart caused no missed deadline"
+  [ "$(grep -c 'initialised on a new reference path' "$work/node.log")" -ge 2 ] || fail "the restarted node did not get the path"
+  echo "restart: goal reached, $misses missed deadlines"
+  ;;
+faults)
+  start_node 200
+  "$probe" listen 6 >"$work/probe.txt" &
+  probe_pid=$!
+  sleep 0.5
+  "$probe" bad-state          # before any path: not initialised
+  "$rtplan" sim --dds --out "$work/dds" "$scenario" >/dev/null || fail "sim --dds"
+  "$probe" bad-state
+  "$probe" too-many-objects
+  "$probe" empty-path
+  sleep 1.0                    # no state since: stale
+  wait "$probe_pid"
+  kill -INT "$node_pid"; wait "$node_pid" || fail "node exit code $?"; node_pid=""
+  grep -q 'message=rejected input: state.pose.pose is not finite' "$work/probe.txt" || fail "NaN state not reported"
+  grep -q 'message=rejected input: objects: more than kMaxObstacles objects' "$work/probe.txt" || fail "oversized objects not reported"
+  grep -q 'message=rejected input: reference.centre_line needs at least 2 points' "$work/probe.txt" || fail "empty path not reported"
+  grep -q 'stale=1 rejected_inputs=[0-9]* message=stale ego state: braking fallback' "$work/probe.txt" || fail "no stale diagnostics"
+  grep -q 'stale fallbacks' "$work/node.log" && grep -q '[1-9][0-9]* stale fallbacks' "$work/node.log" || fail "node counted no stale fallback"
+  # The stale fallback is a braking trajectory on the wire: its last speed below its first.
+  python3 - "$work/probe.txt" <<'PY'
+import sys
+lines = [l.split() for l in open(sys.argv[1]) if l.startswith("trajectory")]
+assert lines, "no trajectory received"
+last = lines[-1]  # no state arrived after the simulation: the node's stale fallback
+v = [float(last[3 + 7 * i + 4]) for i in range(int(last[2]))]
+assert v[-1] < v[0] and all(b <= a + 1e-6 for a, b in zip(v, v[1:])), v
+print(f"faults: 3 malformed inputs rejected; stale fallback brakes {v[0]:.2f} -> {v[-1]:.2f} m/s")
+PY
+  ;;
+*) echo "unknown mode $mode"; exit 2 ;;
+esac
+echo "PASS $mode"
