@@ -88,3 +88,28 @@ if(RTPLAN_DDS)
                      ${PROJECT_SOURCE_DIR}/scenarios/ZAM_Tjunction-1_42_T-1.xml ${CMAKE_CURRENT_BINARY_DIR}/dds_${mode} ${mode})
   endforeach()
 endif()
+# Interop with an independent DDS: Fast DDS with types from `fastddsgen -typeros2` on the
+# same ROS-form IDL (Debian libfastrtps-dev, fastddsgen).
+option(RTPLAN_FASTDDS_INTEROP "Build the Fast DDS interop test" ON)
+if(RTPLAN_DDS AND RTPLAN_FASTDDS_INTEROP)
+  find_package(fastrtps REQUIRED)
+  find_program(FASTDDSGEN fastddsgen REQUIRED)
+  set(fdds_dir ${CMAKE_CURRENT_BINARY_DIR}/fastdds_types)
+  set(fdds_src "")
+  foreach(name builtin_interfaces std_msgs geometry_msgs autoware_planning_msgs)
+    list(APPEND fdds_src ${fdds_dir}/${name}.cxx ${fdds_dir}/${name}PubSubTypes.cxx)
+  endforeach()
+  add_custom_command(OUTPUT ${fdds_src}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${fdds_dir}
+    COMMAND ${FASTDDSGEN} -cs -typeros2 -replace -d ${fdds_dir} -I ${PROJECT_SOURCE_DIR}/host/dds/idl
+            ${PROJECT_SOURCE_DIR}/host/dds/idl/autoware_planning_msgs.idl > ${fdds_dir}/fastddsgen.log
+    DEPENDS ${RTPLAN_ROS_IDL_FILES}
+    COMMENT "fastddsgen -typeros2 on the ROS-form IDL")
+  add_executable(rtplan_fastdds_peer dds/fastdds_peer.cpp ${fdds_src})
+  target_include_directories(rtplan_fastdds_peer PRIVATE ${fdds_dir})
+  target_link_libraries(rtplan_fastdds_peer PRIVATE fastrtps fastcdr)
+  add_test(NAME dds.fastdds_interop
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds/fastdds_interop_test.sh $<TARGET_FILE:rtplan>
+                   $<TARGET_FILE:rtplan_dds_probe> $<TARGET_FILE:rtplan_fastdds_peer>
+                   ${PROJECT_SOURCE_DIR}/scenarios/ZAM_Tjunction-1_42_T-1.xml ${CMAKE_CURRENT_BINARY_DIR}/dds_interop)
+endif()
