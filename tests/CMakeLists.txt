@@ -16,7 +16,7 @@ rtplan_test(rtplan_unit_test
   LIBS rtplan::core rtplan::scene GTest::gtest_main)
 gtest_discover_tests(rtplan_unit_test)
 
-rtplan_test(rtplan_alloc_test SOURCES unit/alloc_test.cpp LIBS rtplan::core rtplan::scene GTest::gtest_main ${CMAKE_DL_LIBS})
+rtplan_test(rtplan_alloc_test SOURCES unit/alloc_test.cpp support/alloc_counter.cpp LIBS rtplan::core rtplan::scene GTest::gtest_main ${CMAKE_DL_LIBS})
 add_test(NAME alloc.plan_allocates_nothing COMMAND rtplan_alloc_test)
 
 # The embedded capacity profile: the scene is compiled in with the same capacities.
@@ -76,6 +76,10 @@ if(RTPLAN_DDS)
   rtplan_test(rtplan_dds_test SOURCES dds/message_codec_test.cpp dds/node_core_test.cpp
     LIBS rtplan::dds GTest::gtest_main)
   gtest_discover_tests(rtplan_dds_test)
+  rtplan_test(rtplan_dds_alloc_test SOURCES dds/node_alloc_test.cpp support/alloc_counter.cpp LIBS rtplan::dds GTest::gtest_main)
+  add_test(NAME alloc.dds_node_cycle_allocates_nothing COMMAND rtplan_dds_alloc_test)
+  set_tests_properties(alloc.dds_node_cycle_allocates_nothing PROPERTIES
+    ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/host/dds/cyclonedds_loopback.xml;ROS_DOMAIN_ID=231")
 endif()
 if(RTPLAN_DDS)
   add_executable(rtplan_dds_probe dds/dds_probe.cpp)
