@@ -117,3 +117,11 @@ if(RTPLAN_DDS AND RTPLAN_FASTDDS_INTEROP)
                    $<TARGET_FILE:rtplan_dds_probe> $<TARGET_FILE:rtplan_fastdds_peer>
                    ${PROJECT_SOURCE_DIR}/scenarios/ZAM_Tjunction-1_42_T-1.xml ${CMAKE_CURRENT_BINARY_DIR}/dds_interop)
 endif()
+if(RTPLAN_DDS)
+  # The DDS benchmark runs and reports (a smoke test: its figures are not checked).
+  add_test(NAME dds.bench_reports_round_trip
+           COMMAND sh -c "$1 bench --dds --runs 1 --json \"$2\" --scenario \"$3\" && grep -q median_us \"$2\""
+                   sh $<TARGET_FILE:rtplan> ${CMAKE_CURRENT_BINARY_DIR}/dds_bench.json ${PROJECT_SOURCE_DIR}/scenarios/ZAM_Tjunction-1_42_T-1.xml)
+  set_tests_properties(dds.bench_reports_round_trip PROPERTIES
+    ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/host/dds/cyclonedds_loopback.xml;ROS_DOMAIN_ID=230")
+endif()

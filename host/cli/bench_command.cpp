@@ -7,6 +7,9 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#ifdef RTPLAN_HAVE_DDS
+#include "cli/dds_bench.hpp"
+#endif
 #include "cli/exit_codes.hpp"
 #include "cli/config_option.hpp"
 #include "io/atomic_file.hpp"
@@ -30,6 +33,8 @@ struct BenchOptions {
   int priority = 80;
   int cpu = 0;
   bool instructions = true;
+  bool dds = false;
+  std::string scenario = "scenarios/ZAM_Tjunction-1_42_T-1.xml";
 };
 
 /// Instructions per cycle for n candidates, counted by callgrind (bench/instructions.sh):
@@ -97,6 +102,18 @@ int run_paper(const BenchOptions& opt, const PlannerConfig& config) {
 }
 
 int run_bench_command(const BenchOptions& opt) {
+  if (opt.dds) {
+#ifdef RTPLAN_HAVE_DDS
+    DdsBenchOptions d;
+    d.scenario = opt.scenario;
+    d.runs = static_cast<int>(opt.runs);
+    d.json = opt.json;
+    return run_dds_bench(d);
+#else
+    std::fprintf(stderr, "rtplan bench: this build has no DDS (RTPLAN_DDS=OFF)\n");
+    return kExitBadInput;
+#endif
+  }
   std::optional<PlannerConfig> loaded = load_config_option("bench", opt.config);
   if (!loaded) return kExitBadInput;
   PlannerConfig config = *loaded;
@@ -142,6 +159,8 @@ void add_bench_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--cpu", opt->cpu, "CPU of the planning thread with real-time on")->capture_default_str()->check(CLI::Range(0, 1023));
   cmd->add_flag("!--no-instructions", opt->instructions, "skip the callgrind instruction counts of --paper");
   cmd->add_option("--config", opt->config, "YAML configuration (sampling counts are set per candidate count)");
+  cmd->add_flag("--dds", opt->dds, "round-trip latency of the DDS bridge: starts rtplan node, drives --scenario --runs times");
+  cmd->add_option("--scenario", opt->scenario, "scenario of --dds")->capture_default_str();
   cmd->callback([opt, &run] { run = [opt] { return run_bench_command(*opt); }; });
 }
 
