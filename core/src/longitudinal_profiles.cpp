@@ -26,11 +26,15 @@ std::size_t target_steps(const LongitudinalTarget& target, std::size_t n, double
 
 }  // namespace
 
+void LongitudinalProfiles::set_time_grid(std::size_t n, double dt) {
+  points = n;
+  for (std::size_t i = 0; i < n; ++i) time[i] = static_cast<double>(i) * dt;
+}
+
 void LongitudinalProfiles::build(const FrenetState& start, const SampleSet& samples,
                                  const ReferencePath& path, std::size_t n, double dt,
                                  const LongitudinalTarget& target) {
-  points = n;
-  for (std::size_t i = 0; i < n; ++i) time[i] = static_cast<double>(i) * dt;
+  set_time_grid(n, dt);
   count = samples.t.size() * samples.v.size();
   std::size_t p = 0;
   double jerk[kMaxPoints];

@@ -18,11 +18,17 @@ trap cleanup EXIT
 sleep 2  # discovery between the two implementations
 "$rtplan" sim --dds --pace-ms 10 --out "$work/sim" "$scenario" >/dev/null
 wait "$peer_pid" "$probe_pid"
-grep '^trajectory' "$work/probe.txt" | sort >"$work/probe.sorted"
-grep '^trajectory' "$work/peer.txt" | sort >"$work/peer.sorted" || true
-n_peer=$(wc -l <"$work/peer.sorted") n_probe=$(wc -l <"$work/probe.sorted")
 cat "$work/peer.log"
-[ "$n_peer" -ge 100 ] || { echo "FAIL: Fast DDS received $n_peer trajectories (Cyclone probe: $n_probe)"; exit 1; }
-missing=$(comm -23 "$work/peer.sorted" "$work/probe.sorted" | wc -l)
-[ "$missing" -eq 0 ] || { echo "FAIL: $missing trajectories decoded differently by Fast DDS"; exit 1; }
-echo "PASS: Fast DDS decoded $n_peer trajectories exactly as rtplan's probe ($n_probe)"
+# Compare the samples both received (by stamp): each must be decoded to the same values.
+python3 - "$work/peer.txt" "$work/probe.txt" <<'PY'
+import sys
+def load(path):
+    return {l.split()[1]: l.strip() for l in open(path) if l.startswith("trajectory")}
+peer, probe = load(sys.argv[1]), load(sys.argv[2])
+common = sorted(set(peer) & set(probe))
+differ = [s for s in common if peer[s] != probe[s]]
+print(f"Fast DDS received {len(peer)} trajectories, rtplan's probe {len(probe)}, both {len(common)}")
+assert len(common) >= 100, "too few trajectories reached both subscribers"
+assert not differ, f"{len(differ)} decoded differently, first at stamp {differ[0]}"
+print(f"PASS: Fast DDS decoded all {len(common)} common trajectories exactly as rtplan's probe")
+PY

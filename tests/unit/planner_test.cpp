@@ -237,3 +237,36 @@ TEST(ReferencePathEval, NaNArcLengthGivesNaNNotAnIndex) {
 }
 
 }  // namespace rtplan
+
+namespace rtplan {
+namespace {
+
+TEST(PlannerBrake, BrakesToAStandstillWithinTheLimitsAndChecksObstacles) {
+  auto planner = std::make_unique<Planner>();
+  auto out = std::make_unique<PlannerOutput>();
+  PlannerInput in = default_planner_input();
+  EXPECT_EQ(planner->brake(in, *out), PlanStatus::NotInitialized);
+  ASSERT_EQ(planner->init(PlannerConfig{}, default_reference_path(), default_left_boundary(), default_right_boundary()),
+            PlanStatus::Ok);
+  ASSERT_EQ(planner->brake(in, *out), PlanStatus::Fallback);
+  EXPECT_EQ(out->candidate_count, 0u);
+  EXPECT_GT(out->fallback_decel, 0.0);
+  ASSERT_EQ(out->trajectory.size(), PlannerConfig{}.horizon.steps + 1u);
+  EXPECT_EQ(out->trajectory[0].x, in.ego.x);
+  for (std::size_t i = 1; i < out->trajectory.size(); ++i) EXPECT_LE(out->trajectory[i].v, out->trajectory[i - 1].v + 1e-12);
+  EXPECT_GE(out->trajectory.back().v, 0.0);
+  // An obstacle standing in the lane just ahead: the braking trajectory is checked against it.
+  Obstacle wall;
+  wall.current = default_road_pose(in.ego.x + 6.0, 0.0);
+  wall.shape.length = 2.0;
+  wall.shape.width = 10.0;
+  const Obstacle walls[] = {wall};
+  in.obstacles = walls;
+  EXPECT_EQ(planner->brake(in, *out), PlanStatus::Emergency);
+  EXPECT_EQ(out->collision_obstacle, 0);
+  in.ego.v = NAN;
+  EXPECT_EQ(planner->brake(in, *out), PlanStatus::InvalidInput);
+}
+
+}  // namespace
+}  // namespace rtplan

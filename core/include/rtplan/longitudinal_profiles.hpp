@@ -37,6 +37,8 @@ struct LongitudinalProfiles {
   RejectReason reason[kMaxLonProfiles + 1];           ///< OutsidePath / Velocity or None
   std::uint8_t fail_step[kMaxLonProfiles + 1];        ///< first failing step
 
+  /// Sets the time grid t_i = i dt of `n` points (build does; the braking fallback alone needs it too).
+  void set_time_grid(std::size_t n, double dt);
   /// Builds every (tau, v_end) profile from the start state over `points` points, then
   /// the profiles reaching `target` when it is active within the horizon.
   void build(const FrenetState& start, const SampleSet& samples, const ReferencePath& path,
