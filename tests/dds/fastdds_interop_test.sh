@@ -5,10 +5,7 @@
 # Usage: fastdds_interop_test.sh RTPLAN PROBE PEER SCENARIO WORKDIR
 set -euo pipefail
 rtplan=$1 probe=$2 peer=$3 scenario=$4 work=$5
-here=$(cd "$(dirname "$0")/../.." && pwd)
-export CYCLONEDDS_URI="file://$here/host/dds/cyclonedds_loopback.xml"
-export ROS_DOMAIN_ID=$(( ($$ % 200) + 1 ))
-rm -rf "$work" && mkdir -p "$work"
+source "$(dirname "$0")/loopback_env.sh"
 pids=()
 cleanup() { for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done; }
 trap cleanup EXIT

@@ -9,10 +9,7 @@
 # Usage: node_e2e_test.sh RTPLAN PROBE SCENARIO WORKDIR MODE
 set -euo pipefail
 rtplan=$1 probe=$2 scenario=$3 work=$4 mode=$5
-here=$(cd "$(dirname "$0")/../.." && pwd)
-export CYCLONEDDS_URI="file://$here/host/dds/cyclonedds_loopback.xml"
-export ROS_DOMAIN_ID=$(( ($$ % 200) + 1 ))
-rm -rf "$work" && mkdir -p "$work"
+source "$(dirname "$0")/loopback_env.sh"
 node_pid=""
 cleanup() { [ -n "$node_pid" ] && kill -9 "$node_pid" 2>/dev/null || true; }
 trap cleanup EXIT
