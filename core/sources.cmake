@@ -18,7 +18,8 @@ set(RTPLAN_CORE_SOURCE_FILES
   src/geometry.cpp
   src/obstacle_set.cpp
   src/road.cpp
-  src/collision_checker.cpp)
+  src/collision_checker.cpp
+  src/trajectory_verifier.cpp)
 
 # Options of every core build: bit-identical arithmetic (no fused multiply-add, no
 # fast-math), the embedded rules, and no errno from sqrt (-fno-math-errno: the result of

@@ -16,6 +16,7 @@
 #include "rtplan/planner_config.hpp"
 #include "rtplan/planner_input.hpp"
 #include "rtplan/planner_output.hpp"
+#include "rtplan/trajectory_verifier.hpp"
 #include "rtplan/reference_path.hpp"
 #include "rtplan/sampler.hpp"
 
@@ -39,6 +40,10 @@ public:
   /// (no candidates): for a stale input or a minimal-risk manoeuvre. Returns Fallback,
   /// Emergency (no level passes every check) or an error.
   PlanStatus brake(const PlannerInput& input, PlannerOutput& output);
+  /// Verifies an external trajectory `t` (age `age` [s]) against the ego state and the
+  /// obstacles of `now`, with this planner's limits, footprint, path and road.
+  [[nodiscard]] VerifyResult verify(const Trajectory& t, const PlannerInput& now, double age,
+                                    const VerifyTolerances& tol = {}) const;
   /// Candidate i of the last `plan` as a full trajectory (for plots); false if no such one.
   bool candidate_trajectory(std::size_t i, Trajectory& out) const;
 

@@ -1,0 +1,50 @@
+#pragma once
+/// Online verification of an external trajectory (a primary planner's) with rtplan's own
+/// checks, for a supervisor on the safety island: freestanding, no heap. The checks run in
+/// this order, and the first failure is reported with its point index: well-formed (size,
+/// finite, time from 0 and increasing), fresh, starts at the ego state, kinematically
+/// feasible (the planner's limits), collision-free (predicted obstacles), on the road.
+#include <cstdint>
+
+namespace rtplan {
+
+/// The check an external trajectory failed (None: it passed all).
+enum class VerifyCheck : std::uint8_t {
+  None = 0,
+  Shape,          ///< fewer than 2 or more than kMaxPoints points
+  NotFinite,      ///< a field is NaN or infinite
+  Time,           ///< t[0] is not 0 (within tolerance) or t does not increase
+  Stale,          ///< older than VerifyTolerances::max_age
+  Start,          ///< point 0 is too far from the ego state (position, heading or speed)
+  Velocity,       ///< v < 0 or v > v_max
+  Acceleration,   ///< a < a_min, a > a_max, or a v above the power limit
+  Curvature,      ///< |kappa| > tan(delta_max) / L
+  CurvatureRate,  ///< |kappa_i - kappa_i-1| > kappa_dot_max (t_i - t_i-1)
+  YawRate,        ///< |theta_i - theta_i-1| > kappa_max v (t_i - t_i-1)
+  Collision,      ///< the ego footprint meets a predicted obstacle at t_i
+  OffRoad,        ///< a footprint corner leaves the road
+  Count
+};
+
+/// Stable name of a check, e.g. "CurvatureRate".
+const char* to_string(VerifyCheck c);
+
+/// Tolerances of the verification.
+struct VerifyTolerances {
+  double position = 1.0;   ///< |point 0 - ego position| [m]
+  double heading = 0.3;    ///< |theta_0 - ego theta| [rad]
+  double speed = 1.5;      ///< |v_0 - ego v| [m/s]
+  double time_start = 0.05;  ///< |t_0| [s]
+  double max_age = 0.3;    ///< age of the trajectory when checked [s]
+  double margin = 1e-3;    ///< relative slack on the kinematic limits (float32 on the wire) [-]
+};
+
+/// Verdict: the first failed check, the point index and (Collision) the obstacle index.
+struct VerifyResult {
+  VerifyCheck failed = VerifyCheck::None;
+  std::int32_t index = -1;     ///< point of the failure, -1 for whole-trajectory checks
+  std::int32_t obstacle = -1;  ///< obstacle index for Collision
+  [[nodiscard]] bool ok() const { return failed == VerifyCheck::None; }
+};
+
+}  // namespace rtplan

@@ -1,0 +1,141 @@
+// Planner::verify: rtplan's checks on an external trajectory (see trajectory_verifier.hpp).
+#include <cmath>
+
+#include "rtplan/geometry.hpp"
+#include "rtplan/planner.hpp"
+#include "rtplan/portable_math.hpp"
+
+namespace rtplan {
+namespace {
+
+VerifyResult failed(VerifyCheck c, std::int32_t index, std::int32_t obstacle = -1) { return {c, index, obstacle}; }
+
+bool finite(const TrajectoryPoint& p) {
+  return std::isfinite(p.t) && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta) && std::isfinite(p.v) &&
+         std::isfinite(p.a) && std::isfinite(p.kappa);
+}
+
+/// Well-formed: size, finite fields, time from 0 and increasing.
+VerifyResult check_shape(const Trajectory& t, const VerifyTolerances& tol) {
+  if (t.size() < 2) return failed(VerifyCheck::Shape, -1);
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (!finite(t[i])) return failed(VerifyCheck::NotFinite, static_cast<std::int32_t>(i));
+  if (std::fabs(t[0].t) > tol.time_start) return failed(VerifyCheck::Time, 0);
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (!(t[i].t > t[i - 1].t)) return failed(VerifyCheck::Time, static_cast<std::int32_t>(i));
+  return {};
+}
+
+/// The planner's limits at points 1..n-1, the rates between consecutive points.
+VerifyResult check_kinematics(const Trajectory& t, const FeasibilityLimits& lim, const VehicleParams& vp, double margin) {
+  const double m = 1.0 + margin;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    const TrajectoryPoint& p = t[i];
+    const TrajectoryPoint& q = t[i - 1];
+    const auto idx = static_cast<std::int32_t>(i);
+    const double dt = p.t - q.t;
+    if (p.v < -margin || p.v > lim.v_max * m) return failed(VerifyCheck::Velocity, idx);
+    if (p.a < lim.a_min * m || p.a > lim.a_max * m || (p.v > lim.v_switch && p.a * p.v > lim.power_limit * m))
+      return failed(VerifyCheck::Acceleration, idx);
+    if (std::fabs(p.kappa) > lim.kappa_max * m) return failed(VerifyCheck::Curvature, idx);
+    if (std::fabs(p.kappa - q.kappa) > vp.kappa_dot_max * dt * m + margin * lim.kappa_max)
+      return failed(VerifyCheck::CurvatureRate, idx);
+    const double v_mean = 0.5 * (std::fabs(p.v) + std::fabs(q.v));
+    if (std::fabs(pm::wrap_angle(p.theta - q.theta)) > lim.kappa_max * v_mean * dt * m + margin)
+      return failed(VerifyCheck::YawRate, idx);
+  }
+  return {};
+}
+
+/// Pose of `o` at time `t` (linear between its prediction steps of `dt`; constant velocity
+/// without a prediction); false when it does not exist then.
+bool obstacle_pose(const Obstacle& o, double t, double dt, Pose& out) {
+  const double u = t / dt;
+  const auto step = static_cast<std::size_t>(u + 0.5);
+  if (step < o.first_step || step > o.last_step) return false;
+  if (o.prediction.empty()) {
+    out = {o.current.x + o.speed * t * pm::cos(o.current.theta), o.current.y + o.speed * t * pm::sin(o.current.theta),
+           o.current.theta};
+    return true;
+  }
+  const std::size_t n = o.prediction.size();
+  const auto k = static_cast<std::size_t>(u);
+  if (k + 1 >= n) {
+    out = o.prediction[n - 1];
+    return true;
+  }
+  const Pose& a = o.prediction[k];
+  const Pose& b = o.prediction[k + 1];
+  const double f = u - static_cast<double>(k);
+  out = {a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.theta + f * pm::wrap_angle(b.theta - a.theta)};
+  return true;
+}
+
+/// True if the shape of `o` at pose `p` meets the polygon `ego` (4 corners).
+bool shape_meets(const ObstacleShape& s, const Pose& p, const Point2 ego[4]) {
+  const double c = pm::cos(p.theta), sn = pm::sin(p.theta);
+  if (s.type == ShapeType::Circle) return capsule_intersects_polygon({p.x, p.y}, {p.x, p.y}, s.radius, ego, 4);
+  Point2 poly[kMaxPolygonVertices > 4 ? kMaxPolygonVertices : 4];
+  std::size_t n = 4;
+  if (s.type == ShapeType::Rectangle) {
+    box_corners({p.x, p.y, c, sn, 0.5 * s.length, 0.5 * s.width}, poly);
+  } else {
+    n = s.vertices.size();
+    for (std::size_t i = 0; i < n; ++i)
+      poly[i] = {p.x + c * s.vertices[i].x - sn * s.vertices[i].y, p.y + sn * s.vertices[i].x + c * s.vertices[i].y};
+  }
+  return polygons_intersect(poly, n, ego, 4);
+}
+
+}  // namespace
+
+VerifyResult Planner::verify(const Trajectory& t, const PlannerInput& now, double age, const VerifyTolerances& tol) const {
+  // 1. Well-formed, 2. fresh, 3. starts at the ego state.
+  if (const VerifyResult r = check_shape(t, tol); !r.ok()) return r;
+  if (!(age <= tol.max_age)) return failed(VerifyCheck::Stale, -1);
+  const EgoState& e = now.ego;
+  const double dx = t[0].x - e.x, dy = t[0].y - e.y;
+  if (dx * dx + dy * dy > tol.position * tol.position || std::fabs(pm::wrap_angle(t[0].theta - e.theta)) > tol.heading ||
+      std::fabs(t[0].v - e.v) > tol.speed)
+    return failed(VerifyCheck::Start, 0);
+  // 4. The planner's kinematic limits.
+  if (const VerifyResult r = check_kinematics(t, limits_, config_.vehicle, tol.margin); !r.ok()) return r;
+  // 5. Collision with the predicted obstacles, 6. the road, at every point.
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    Point2 ego[4];
+    box_corners({t[i].x, t[i].y, pm::cos(t[i].theta), pm::sin(t[i].theta), footprint_.half_length, footprint_.half_width}, ego);
+    for (std::size_t k = 0; k < now.obstacles.size(); ++k) {
+      Pose p;
+      if (obstacle_pose(now.obstacles[k], t[i].t, config_.horizon.dt, p) && shape_meets(now.obstacles[k].shape, p, ego))
+        return failed(VerifyCheck::Collision, static_cast<std::int32_t>(i), static_cast<std::int32_t>(k));
+    }
+    if (!road_.enabled()) continue;
+    Projection pr;
+    const double s_hint = path_.project(t[i].x, t[i].y, pr) == PlanStatus::Ok ? pr.s : -1.0;
+    if (!road_.contains(path_, ego, 4, s_hint, footprint_.road_tolerance))
+      return failed(VerifyCheck::OffRoad, static_cast<std::int32_t>(i));
+  }
+  return {};
+}
+
+const char* to_string(VerifyCheck c) {
+  switch (c) {
+    case VerifyCheck::None: return "None";
+    case VerifyCheck::Shape: return "Shape";
+    case VerifyCheck::NotFinite: return "NotFinite";
+    case VerifyCheck::Time: return "Time";
+    case VerifyCheck::Stale: return "Stale";
+    case VerifyCheck::Start: return "Start";
+    case VerifyCheck::Velocity: return "Velocity";
+    case VerifyCheck::Acceleration: return "Acceleration";
+    case VerifyCheck::Curvature: return "Curvature";
+    case VerifyCheck::CurvatureRate: return "CurvatureRate";
+    case VerifyCheck::YawRate: return "YawRate";
+    case VerifyCheck::Collision: return "Collision";
+    case VerifyCheck::OffRoad: return "OffRoad";
+    case VerifyCheck::Count: break;
+  }
+  return "Unknown";
+}
+
+}  // namespace rtplan
