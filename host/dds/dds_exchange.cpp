@@ -1,5 +1,7 @@
 #include "dds/dds_exchange.hpp"
 
+#include "dds/input_readers.hpp"
+
 #include <cmath>
 #include <thread>
 
@@ -7,8 +9,6 @@ namespace rtplan::dds {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-bool same_stamp(const TimeMsg& a, const TimeMsg& b) { return a.sec == b.sec && a.nanosec == b.nanosec; }
 
 double wall_seconds() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();

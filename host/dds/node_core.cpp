@@ -46,6 +46,7 @@ PlanStatus NodeCore::init_on(const ReferenceInput& r) {
 bool NodeCore::cycle(const NodeInputs& in) {
   const TimeMsg stamp = in.state != nullptr ? in.state->header.stamp : TimeMsg{};
   ++cycles_;
+  inputs_valid_ = false;
   if (!planner_->initialized()) {
     describe(stamp, PlanStatus::NotInitialized, "no reference path yet", 0.0);
     return false;
@@ -62,9 +63,11 @@ bool NodeCore::cycle(const NodeInputs& in) {
   if (in.objects != nullptr && !decode_objects(*in.objects, cfg.horizon.dt, cfg.horizon.steps + 1u, *obstacles_, count, err))
     return reject_input(stamp, err);
   input.obstacles = {obstacles_->data(), count};
+  inputs_valid_ = true;
   const auto t0 = std::chrono::steady_clock::now();
   const PlanStatus st = planner_->plan(input, *out_);
   const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  cycle_input_ = input;
   if (is_outcome(st)) {
     last_input_ = input;
     last_obstacles_ = count;

@@ -41,7 +41,14 @@ public:
   [[nodiscard]] const DiagnosticsMsg& diagnostics() const { return diagnostics_; }
   [[nodiscard]] bool ready() const { return planner_->initialized(); }
   [[nodiscard]] bool has_state() const { return has_state_; }
+  /// True if the last cycle's messages decoded (its cycle_input() is this cycle's).
+  [[nodiscard]] bool inputs_valid() const { return inputs_valid_; }
   [[nodiscard]] const Planner& planner() const { return *planner_; }
+  /// The decoded input of the last cycle whose messages were valid (its obstacles live in
+  /// this object, until the next cycle).
+  [[nodiscard]] const PlannerInput& cycle_input() const { return cycle_input_; }
+  /// The last plan or brake as rtplan's trajectory (valid when cycle or brake returned true).
+  [[nodiscard]] const Trajectory& plan() const { return out_->trajectory; }
 
 private:
   PlanStatus init_on(const ReferenceInput& r);
@@ -59,9 +66,11 @@ private:
   std::array<TrajectoryPointMsg, kMaxPoints> points_{};
   TrajectoryMsg trajectory_msg_{};
   DiagnosticsMsg diagnostics_{};
-  PlannerInput last_input_{};
+  PlannerInput last_input_{};   ///< of the last cycle that planned: the stale fallback's start
+  PlannerInput cycle_input_{};  ///< of the last cycle with valid messages
   std::size_t last_obstacles_ = 0;
   bool has_state_ = false;
+  bool inputs_valid_ = false;
   std::uint64_t cycles_ = 0;
   std::uint32_t rejected_inputs_ = 0;
 };

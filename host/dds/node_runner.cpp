@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "dds/dds_entities.hpp"
+#include "dds/input_readers.hpp"
 #include "dds/node_core.hpp"
 
 namespace rtplan::dds {
@@ -12,26 +13,19 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-bool same_stamp(const TimeMsg& a, const TimeMsg& b) { return a.sec == b.sec && a.nanosec == b.nanosec; }
-
 /// The node's DDS entities.
 struct NodeEndpoints {
-  explicit NodeEndpoints(const NodeOptions& opt) : participant(resolve_domain(opt.domain)) {
+  explicit NodeEndpoints(const NodeOptions& opt) : participant(resolve_domain(opt.domain)), in(participant) {
     const TopicNames names;
-    const QosSpec latest{1, false}, latched{1, true};
-    state = participant.reader(participant.topic(nav_msgs_msg_dds__Odometry__desc, names.state), latest);
-    acceleration = participant.reader(participant.topic(geometry_msgs_msg_dds__AccelWithCovarianceStamped__desc, names.acceleration), latest);
-    objects = participant.reader(participant.topic(autoware_perception_msgs_msg_dds__PredictedObjects__desc, names.objects), latest);
-    goal = participant.reader(participant.topic(rtplan_msgs_msg_dds__Goal__desc, names.goal), latest);
-    reference = participant.reader(participant.topic(rtplan_msgs_msg_dds__ReferencePath__desc, names.reference), latched);
     trajectory = participant.writer(participant.topic(autoware_planning_msgs_msg_dds__Trajectory__desc, opt.trajectory_topic), {4, false});
     diagnostics = participant.writer(participant.topic(rtplan_msgs_msg_dds__Diagnostics__desc, names.diagnostics), {4, false});
     waitset = dds_create_waitset(participant.id());
-    dds_waitset_attach(waitset, dds_create_readcondition(state, DDS_ANY_STATE), state);
-    dds_waitset_attach(waitset, dds_create_readcondition(reference, DDS_ANY_STATE), reference);
+    dds_waitset_attach(waitset, dds_create_readcondition(in.state, DDS_ANY_STATE), in.state);
+    dds_waitset_attach(waitset, dds_create_readcondition(in.reference, DDS_ANY_STATE), in.reference);
   }
   Participant participant;
-  dds_entity_t state, acceleration, objects, goal, reference, trajectory, diagnostics, waitset;
+  InputReaders in;
+  dds_entity_t trajectory, diagnostics, waitset;
 };
 
 /// One node: endpoints, the decoding and planning core, and the stale-state timer.
@@ -52,7 +46,7 @@ public:
 
 private:
   void take_reference() {
-    const Loan<ReferencePathMsg> ref(io_.reference, true);
+    const Loan<ReferencePathMsg> ref(io_.in.reference, true);
     if (ref.get() == nullptr) return;
     stats_.reference_inits += core_->on_reference(*ref.get()) ? 1 : 0;
     publish_diagnostics();
@@ -61,13 +55,13 @@ private:
 
   /// A cycle when a state arrived; false when none did.
   bool take_state() {
-    const Loan<OdometryMsg> state(io_.state, true);
+    const Loan<OdometryMsg> state(io_.in.state, true);
     if (state.get() == nullptr) return false;
     last_state_ = last_brake_ = Clock::now();
-    if (opt_.sync_wait_s > 0.0) wait_for_stamp(state.get()->header.stamp);
-    const Loan<AccelMsg> accel(io_.acceleration, false);
-    const Loan<ObjectsMsg> objects(io_.objects, false);
-    const Loan<GoalMsg> goal(io_.goal, false);
+    if (opt_.sync_wait_s > 0.0) io_.in.wait_for_stamp(state.get()->header.stamp, opt_.sync_wait_s);
+    const Loan<AccelMsg> accel(io_.in.acceleration, false);
+    const Loan<ObjectsMsg> objects(io_.in.objects, false);
+    const Loan<GoalMsg> goal(io_.in.goal, false);
     ++stats_.cycles;
     const bool planned = core_->cycle({state.get(), accel.get(), objects.get(), goal.get()});
     if (planned) {
@@ -78,20 +72,6 @@ private:
     publish_diagnostics();
     if (opt_.verbose && !planned) std::fprintf(stderr, "rtplan node: no plan: %s\n", core_->diagnostics().message);
     return true;
-  }
-
-  /// Lockstep: polls until the other inputs carry `stamp`, or sync_wait_s passed.
-  void wait_for_stamp(const TimeMsg& stamp) {
-    const auto until = Clock::now() + std::chrono::duration<double>(opt_.sync_wait_s);
-    while (Clock::now() < until) {
-      const Loan<AccelMsg> a(io_.acceleration, false);
-      const Loan<ObjectsMsg> o(io_.objects, false);
-      const Loan<GoalMsg> g(io_.goal, false);
-      if (a.get() != nullptr && o.get() != nullptr && g.get() != nullptr && same_stamp(a.get()->header.stamp, stamp) &&
-          same_stamp(o.get()->header.stamp, stamp) && same_stamp(g.get()->header.stamp, stamp))
-        return;
-      dds_sleepfor(DDS_USECS(50));
-    }
   }
 
   /// No state for stale_timeout_s: the braking fallback, once per timeout.

@@ -25,6 +25,7 @@ using ClassificationMsg = autoware_perception_msgs_msg_dds__ObjectClassification
 using ReferencePathMsg = rtplan_msgs_msg_dds__ReferencePath_;
 using GoalMsg = rtplan_msgs_msg_dds__Goal_;
 using DiagnosticsMsg = rtplan_msgs_msg_dds__Diagnostics_;
+using SupervisorStatusMsg = rtplan_msgs_msg_dds__SupervisorStatus_;
 
 /// Shape.type values of autoware_perception_msgs/msg/Shape.
 enum ShapeKind : std::uint8_t { kBoundingBox = 0, kCylinder = 1, kPolygon = 2 };
@@ -38,6 +39,9 @@ struct TopicNames {
   const char* goal = "/planning/rtplan/goal";                   ///< rtplan_msgs/msg/Goal
   const char* trajectory = "/planning/trajectory";              ///< autoware_planning_msgs/msg/Trajectory
   const char* diagnostics = "/planning/rtplan/diagnostics";     ///< rtplan_msgs/msg/Diagnostics
+  const char* primary = "/planning/primary/trajectory";         ///< the supervised planner's Trajectory
+  const char* control = "/control/trajectory";                  ///< the supervisor's active Trajectory
+  const char* supervisor = "/supervisor/status";                ///< rtplan_msgs/msg/SupervisorStatus
 };
 
 /// Binds a generated sequence to caller-owned storage (no allocation; DDS will not free it).

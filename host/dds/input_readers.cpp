@@ -1,0 +1,37 @@
+#include "dds/input_readers.hpp"
+
+#include <chrono>
+
+namespace rtplan::dds {
+namespace {
+
+template <class Msg>
+bool has_stamp(dds_entity_t reader, const TimeMsg& stamp) {
+  const Loan<Msg> s(reader, false);
+  return s.get() != nullptr && same_stamp(s.get()->header.stamp, stamp);
+}
+
+}  // namespace
+
+InputReaders::InputReaders(Participant& pp) {
+  const TopicNames names;
+  const QosSpec latest{1, false}, latched{1, true};
+  state = pp.reader(pp.topic(nav_msgs_msg_dds__Odometry__desc, names.state), latest);
+  acceleration = pp.reader(pp.topic(geometry_msgs_msg_dds__AccelWithCovarianceStamped__desc, names.acceleration), latest);
+  objects = pp.reader(pp.topic(autoware_perception_msgs_msg_dds__PredictedObjects__desc, names.objects), latest);
+  goal = pp.reader(pp.topic(rtplan_msgs_msg_dds__Goal__desc, names.goal), latest);
+  reference = pp.reader(pp.topic(rtplan_msgs_msg_dds__ReferencePath__desc, names.reference), latched);
+}
+
+bool InputReaders::wait_for_stamp(const TimeMsg& stamp, double wait_s, dds_entity_t extra) const {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_s);
+  while (std::chrono::steady_clock::now() < until) {
+    if (has_stamp<AccelMsg>(acceleration, stamp) && has_stamp<ObjectsMsg>(objects, stamp) && has_stamp<GoalMsg>(goal, stamp) &&
+        (extra == 0 || has_stamp<TrajectoryMsg>(extra, stamp)))
+      return true;
+    dds_sleepfor(DDS_USECS(50));
+  }
+  return false;
+}
+
+}  // namespace rtplan::dds

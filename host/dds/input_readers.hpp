@@ -1,0 +1,21 @@
+#pragma once
+/// The readers of the planner's input topics, shared by `rtplan node` and `rtplan supervisor`.
+#include "dds/dds_entities.hpp"
+#include "dds/ros_messages.hpp"
+
+namespace rtplan::dds {
+
+/// State, acceleration, obstacles and goal (reliable, volatile, keep last 1) and the
+/// reference path (transient-local).
+struct InputReaders {
+  explicit InputReaders(Participant& participant);
+  dds_entity_t state = 0, acceleration = 0, objects = 0, goal = 0, reference = 0;
+  /// Lockstep: polls until acceleration, obstacles and goal (and the trajectory reader
+  /// `extra`, when not 0) carry `stamp`, or `wait_s` passed. False on time-out.
+  bool wait_for_stamp(const TimeMsg& stamp, double wait_s, dds_entity_t extra = 0) const;
+};
+
+/// True if the two stamps are equal.
+inline bool same_stamp(const TimeMsg& a, const TimeMsg& b) { return a.sec == b.sec && a.nanosec == b.nanosec; }
+
+}  // namespace rtplan::dds
