@@ -25,7 +25,7 @@ option(RTPLAN_DDS "Build the DDS adapter (Cyclone DDS): rtplan node, sim --dds, 
 set(rtplan_cli_dds "")
 if(RTPLAN_DDS)
   add_subdirectory(dds)
-  set(rtplan_cli_dds cli/node_command.cpp cli/dds_bench.cpp)
+  set(rtplan_cli_dds cli/node_command.cpp cli/supervisor_command.cpp cli/dds_bench.cpp)
 endif()
 
 add_executable(rtplan cli/main.cpp cli/plan_command.cpp cli/bench_command.cpp cli/sim_command.cpp ${rtplan_cli_dds})

@@ -13,5 +13,7 @@ void add_bench_command(CLI::App& app, std::function<int()>& run);
 void add_sim_command(CLI::App& app, std::function<int()>& run);
 /// Registers `rtplan node` (only in builds with DDS); `run` is set to its action.
 void add_node_command(CLI::App& app, std::function<int()>& run);
+/// Registers `rtplan supervisor` (only in builds with DDS); `run` is set to its action.
+void add_supervisor_command(CLI::App& app, std::function<int()>& run);
 
 }  // namespace rtplan::host

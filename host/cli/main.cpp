@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   rtplan::host::add_sim_command(app, run);
 #ifdef RTPLAN_HAVE_DDS
   rtplan::host::add_node_command(app, run);
+  rtplan::host::add_supervisor_command(app, run);
 #endif
   try {
     app.parse(argc, argv);

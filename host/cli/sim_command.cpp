@@ -43,6 +43,8 @@ struct SimCommandOptions {
   double deadline_ms = 500.0;
   double node_wait_s = 20.0;
   double pace_ms = 0.0;
+  std::string primary;   ///< --dds with a supervisor and a stand-in primary in this mode
+  double fault_at = 3.0;
 };
 
 /// The exchange of one run for --dds / --wire (nullptr: in-process).
@@ -55,6 +57,8 @@ std::unique_ptr<sim::PlanExchange> make_exchange(const SimCommandOptions& opt, c
     d.deadline_s = opt.deadline_ms * 1e-3;
     d.node_wait_s = opt.node_wait_s;
     d.pace_s = opt.pace_ms * 1e-3;
+    d.primary_mode = opt.primary;
+    d.fault_time_s = opt.fault_at;
     return std::make_unique<dds::DdsExchange>(d);
   }
 #else
@@ -141,6 +145,10 @@ int run_sim(const SimCommandOptions& opt) {
   if (!loaded) return kExitBadInput;
   so.config = *loaded;
   if (!opt.record_inputs.empty()) so.record_cycles = opt.record_cycles;
+  if (!opt.primary.empty() && !opt.dds) {
+    std::fprintf(stderr, "rtplan sim: --primary needs --dds (and a running rtplan supervisor)\n");
+    return kExitBadInput;
+  }
   if (opt.dds && (opt.wire || opt.jobs > 1)) {
     std::fprintf(stderr, "rtplan sim: --dds runs one scenario at a time against one node (no --jobs, no --wire)\n");
     return kExitBadInput;
@@ -199,6 +207,7 @@ int run_sim(const SimCommandOptions& opt) {
     with_goal += r.outcome != "error" ? 1 : 0;
     reached += r.outcome == "goal_reached" ? 1 : 0;
     if (opt.dds) std::printf("  %s: %d deadline misses\n", r.scenario.c_str(), r.deadline_misses);
+    if (!r.exchange_summary.empty()) std::printf("  %s: %s\n", r.scenario.c_str(), r.exchange_summary.c_str());
   }
   std::printf("goal reached in %zu of %zu runs with a planning problem and a route (%zu runs in all)\n", reached, with_goal,
               all.size());
@@ -243,6 +252,11 @@ void add_sim_command(CLI::App& app, std::function<int()>& run) {
       ->capture_default_str()->check(CLI::Range(0.1, 600.0));
   cmd->add_option("--pace-ms", opt->pace_ms, "--dds: start cycles at least this far apart in wall time (100: real time at 0.1 s steps) [ms]")
       ->capture_default_str()->check(CLI::Range(0.0, 10000.0));
+  cmd->add_option("--primary", opt->primary,
+                  "--dds with `rtplan supervisor`: a stand-in primary planner that is ok, stale, infeasible, collide, "
+                  "garbage or alternate from --fault-at on")
+      ->check(CLI::IsMember({"ok", "stale", "infeasible", "collide", "garbage", "alternate"}));
+  cmd->add_option("--fault-at", opt->fault_at, "--primary: simulated time the fault starts [s]")->capture_default_str()->check(CLI::Range(0.0, 1e6));
   cmd->add_flag("--resume", opt->resume, "reuse the results a previous run kept in OUT/runs/ and run only the rest");
   cmd->callback([opt, &run] { run = [opt] { return run_sim(*opt); }; });
 }

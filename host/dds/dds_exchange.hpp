@@ -8,6 +8,8 @@
 
 #include "dds/dds_entities.hpp"
 #include "dds/message_buffers.hpp"
+#include "dds/primary_stand_in.hpp"
+#include "dds/supervisor_core.hpp"
 #include "dds/wire_exchange.hpp"
 #include "sim/plan_exchange.hpp"
 
@@ -20,6 +22,10 @@ struct DdsExchangeOptions {
   double node_wait_s = 20.0;     ///< how long start() waits for a node to appear and initialise [s]
   double pace_s = 0.0;           ///< cycles start at least this far apart in wall time (0: as fast as the node answers) [s]
   std::string trajectory_topic = "/planning/trajectory";
+  /// Non-empty: a supervisor is in the loop, fed by a stand-in primary in this mode (see
+  /// PrimaryStandIn); the ego follows the supervisor's /control/trajectory.
+  std::string primary_mode;
+  double fault_time_s = 3.0;  ///< simulated time the stand-in starts misbehaving [s]
 };
 
 /// The simulation's side of the DDS bridge.
@@ -32,10 +38,14 @@ public:
   sim::ExchangeResult plan(const PlannerInput& input, double t, Trajectory& trajectory) override;
   /// Round-trip times of the cycles so far (state written -> trajectory taken) [us].
   [[nodiscard]] const std::vector<double>& round_trips_us() const { return round_trips_us_; }
+  /// With a supervisor: the fault, its detection latency and the states seen.
+  [[nodiscard]] std::string summary() const override;
 
 private:
   struct Endpoints;
   bool wait_initialised(const TimeMsg& stamp, std::string& error);
+  void publish_primary(double t);
+  void observe_state(int state, const std::string& message);
   DdsExchangeOptions opt_;
   std::unique_ptr<Endpoints> io_;
   ReferenceBuffer reference_;
@@ -44,6 +54,11 @@ private:
   double epoch_ = 0.0;  ///< wall-clock origin of this run's stamps [s]
   std::vector<double> round_trips_us_;
   std::chrono::steady_clock::time_point next_cycle_{};
+  std::unique_ptr<PrimaryStandIn> stand_in_;
+  int cycle_ = 0, fault_cycle_ = -1, detect_cycle_ = -1, last_state_ = -1;
+  std::chrono::steady_clock::time_point fault_wall_{};
+  double detect_ms_ = 0.0;
+  std::string transitions_, detect_reason_;
 };
 
 }  // namespace rtplan::dds

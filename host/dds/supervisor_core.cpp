@@ -25,6 +25,13 @@ SupervisorCore::SupervisorCore(const PlannerConfig& planner, const SupervisorCon
   bind_sequence(forward_.points, forward_points_.data(), 0, forward_points_.size());
 }
 
+bool SupervisorCore::on_reference(const ReferencePathMsg& msg) {
+  const bool ok = node_.on_reference(msg);
+  write_status(msg.header.stamp, {}, 0.0);
+  copy_text(status_.reason, sizeof status_.reason, node_.diagnostics().message);
+  return ok;
+}
+
 bool SupervisorCore::cycle(const NodeInputs& in, const TrajectoryMsg* primary, double age) {
   const auto t0 = std::chrono::steady_clock::now();
   const TimeMsg stamp = in.state != nullptr ? in.state->header.stamp : TimeMsg{};

@@ -34,7 +34,8 @@ struct SupervisorConfig {
 class SupervisorCore {
 public:
   SupervisorCore(const PlannerConfig& planner, const SupervisorConfig& config);
-  bool on_reference(const ReferencePathMsg& msg) { return node_.on_reference(msg); }
+  /// (Re)initialises rtplan's planner; status() then carries the reference's stamp and the result.
+  bool on_reference(const ReferencePathMsg& msg);
   /// One cycle: `primary` may be nullptr (none received); `age` [s] = state stamp - its stamp.
   /// True when active() holds a trajectory to publish.
   bool cycle(const NodeInputs& in, const TrajectoryMsg* primary, double age);

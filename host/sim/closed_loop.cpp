@@ -463,6 +463,7 @@ private:
   SimResult finish(const std::string& outcome, const std::string& message) {
     res_.outcome = outcome;
     res_.message = message;
+    if (opt_.exchange != nullptr) res_.exchange_summary = opt_.exchange->summary();
     res_.cycle_time_us_median = quantile(cycle_us_, 0.5);
     res_.cycle_time_us_max = quantile(cycle_us_, 1.0);
     return std::move(res_);

@@ -34,6 +34,7 @@ struct SimResult {
   double cycle_time_us_median = 0.0;
   double cycle_time_us_max = 0.0;
   int deadline_misses = 0;        ///< cycles whose plan did not arrive in time (exchange only)
+  std::string exchange_summary;   ///< PlanExchange::summary() at the end of the run
   std::vector<EgoSample> ego;     ///< driven states, one per step
   std::vector<int> statuses;      ///< PlanStatus per cycle
   std::vector<Point2> reference;  ///< the route's reference path polyline

@@ -25,6 +25,8 @@ public:
                             std::span<const Point2> right) = 0;
   /// Plans the cycle at simulation time `t` [s] from `input` into `trajectory`.
   virtual ExchangeResult plan(const PlannerInput& input, double t, Trajectory& trajectory) = 0;
+  /// What the exchange observed over the run, for the result (empty: nothing to say).
+  [[nodiscard]] virtual std::string summary() const { return ""; }
 };
 
 }  // namespace rtplan::sim

@@ -1,0 +1,42 @@
+#pragma once
+/// A stand-in primary planner for `rtplan sim --dds --primary MODE`: rtplan's own plan
+/// (NodeCore on the cycle's messages) that misbehaves on purpose from `fault_time` on:
+///   ok          never (replays rtplan's plan)
+///   stale       stops publishing
+///   infeasible  accelerations of twice the vehicle's a_max
+///   collide     positions bent into the nearest obstacle's predicted end position
+///   garbage     NaN positions and empty messages, alternately
+///   alternate   good and NaN, alternately (the supervisor must not flap)
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dds/node_core.hpp"
+#include "dds/wire_exchange.hpp"
+
+namespace rtplan::dds {
+
+/// The misbehaving primary.
+class PrimaryStandIn {
+public:
+  /// Throws std::invalid_argument for an unknown mode.
+  PrimaryStandIn(const std::string& mode, double fault_time, const PlannerConfig& node_config);
+  bool start(const ReferencePathMsg& reference) { return node_->on_reference(reference); }
+  /// The primary of the cycle at simulation time `t`, or nullptr (nothing published).
+  const TrajectoryMsg* make(const InputMessages& in, double t);
+  /// True once the fault has been applied to some published cycle (or withheld one).
+  [[nodiscard]] bool faulty() const { return faulty_; }
+  [[nodiscard]] const std::string& mode() const { return mode_; }
+
+private:
+  void collide(const InputMessages& in);
+  std::string mode_;
+  double fault_time_;
+  std::unique_ptr<NodeCore> node_;
+  std::vector<TrajectoryPointMsg> points_;
+  TrajectoryMsg msg_{};
+  int faults_ = 0;
+  bool faulty_ = false;
+};
+
+}  // namespace rtplan::dds
