@@ -126,3 +126,10 @@ if(RTPLAN_DDS)
   set_tests_properties(dds.bench_reports_round_trip PROPERTIES
     ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/host/dds/cyclonedds_loopback.xml;ROS_DOMAIN_ID=230")
 endif()
+if(RTPLAN_DDS)
+  foreach(mode ok stale infeasible collide garbage alternate)
+    add_test(NAME dds.supervisor_${mode}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds/supervisor_e2e_test.sh $<TARGET_FILE:rtplan>
+                     ${PROJECT_SOURCE_DIR}/scenarios/ZAM_Tjunction-1_42_T-1.xml ${CMAKE_CURRENT_BINARY_DIR}/dds_supervisor_${mode} ${mode})
+  endforeach()
+endif()

@@ -39,27 +39,39 @@ const TrajectoryMsg* PrimaryStandIn::make(const InputMessages& in, double t) {
   return &msg_;
 }
 
-/// Bends points 1..N onto the straight line from point 0 to the nearest obstacle's last
-/// predicted position (speeds and headings kept: only the collision check can see it).
+/// Bends the plan into an obstacle where the two come closest: with obstacle k nearest to
+/// point i of the plan (at the same step), point j <= i moves by (j / i) (o_k,i - p_i) and
+/// later points ride on the obstacle's path. Speeds and headings are kept, so that the
+/// collision check is what must see it.
 void PrimaryStandIn::collide(const InputMessages& in) {
   const ObjectsMsg& objs = in.objects.msg();
-  const PointMsg p0 = points_[0].pose.position;
-  double best = std::numeric_limits<double>::infinity();
-  PointMsg target = p0;
-  for (std::uint32_t k = 0; k < objs.objects._length; ++k) {
-    const auto& paths = objs.objects._buffer[k].kinematics.predicted_paths;
-    const PointMsg end = paths._length > 0 && paths._buffer[0].path._length > 0
-                             ? paths._buffer[0].path._buffer[paths._buffer[0].path._length - 1].position
-                             : objs.objects._buffer[k].kinematics.initial_pose_with_covariance.pose.position;
-    const double d = std::hypot(end.x - p0.x, end.y - p0.y);
-    if (d < best) best = d, target = end;
-  }
   const std::uint32_t n = msg_.points._length;
-  for (std::uint32_t i = 1; i < n; ++i) {
-    const double f = static_cast<double>(i) / static_cast<double>(n - 1);
-    points_[i].pose.position.x = p0.x + f * (target.x - p0.x);
-    points_[i].pose.position.y = p0.y + f * (target.y - p0.y);
+  auto obstacle_at = [&](std::uint32_t k, std::uint32_t i) {
+    const auto& paths = objs.objects._buffer[k].kinematics.predicted_paths;
+    if (paths._length == 0 || paths._buffer[0].path._length == 0)
+      return objs.objects._buffer[k].kinematics.initial_pose_with_covariance.pose.position;
+    const auto& path = paths._buffer[0].path;
+    return path._buffer[std::min<std::uint32_t>(i, path._length - 1)].position;
+  };
+  double best = std::numeric_limits<double>::infinity();
+  std::uint32_t best_k = 0, best_i = 0;
+  for (std::uint32_t k = 0; k < objs.objects._length; ++k)
+    for (std::uint32_t i = 1; i < n; ++i) {
+      const PointMsg o = obstacle_at(k, i);
+      const double d = std::hypot(o.x - points_[i].pose.position.x, o.y - points_[i].pose.position.y);
+      if (d < best) best = d, best_k = k, best_i = i;
+    }
+  if (best_i == 0) return;  // no obstacle: nothing to run into
+  const PointMsg o = obstacle_at(best_k, best_i);
+  const double ox = o.x - points_[best_i].pose.position.x, oy = o.y - points_[best_i].pose.position.y;
+  for (std::uint32_t j = 1; j < n; ++j) {
+    if (j <= best_i) {
+      const double f = static_cast<double>(j) / static_cast<double>(best_i);
+      points_[j].pose.position.x += f * ox;
+      points_[j].pose.position.y += f * oy;
+    } else {
+      points_[j].pose.position = obstacle_at(best_k, j);
+    }
   }
 }
-
 }  // namespace rtplan::dds

@@ -4,7 +4,7 @@
 ///   ok          never (replays rtplan's plan)
 ///   stale       stops publishing
 ///   infeasible  accelerations of twice the vehicle's a_max
-///   collide     positions bent into the nearest obstacle's predicted end position
+///   collide     positions bent into the obstacle where plan and prediction come closest
 ///   garbage     NaN positions and empty messages, alternately
 ///   alternate   good and NaN, alternately (the supervisor must not flap)
 #include <memory>
