@@ -71,8 +71,20 @@ bool obstacle_pose(const Obstacle& o, double t, double dt, Pose& out) {
   return true;
 }
 
-/// True if the shape of `o` at pose `p` meets the polygon `ego` (4 corners).
-bool shape_meets(const ObstacleShape& s, const Pose& p, const Point2 ego[4]) {
+/// Radius of a circle around the shape's reference point that contains it [m].
+double bounding_radius(const ObstacleShape& s) {
+  if (s.type == ShapeType::Circle) return s.radius;
+  if (s.type == ShapeType::Rectangle) return 0.5 * std::sqrt(s.length * s.length + s.width * s.width);
+  double r2 = 0.0;
+  for (const Point2& v : s.vertices) r2 = std::fmax(r2, v.x * v.x + v.y * v.y);
+  return std::sqrt(r2);
+}
+
+/// True if the shape of `o` at pose `p` meets the polygon `ego` (4 corners) around
+/// `centre` within `ego_radius` (a bounding-circle test first: most pairs are far apart).
+bool shape_meets(const ObstacleShape& s, const Pose& p, const Point2 ego[4], Point2 centre, double ego_radius) {
+  const double dx = p.x - centre.x, dy = p.y - centre.y, reach = ego_radius + bounding_radius(s);
+  if (dx * dx + dy * dy > reach * reach) return false;
   const double c = pm::cos(p.theta), sn = pm::sin(p.theta);
   if (s.type == ShapeType::Circle) return capsule_intersects_polygon({p.x, p.y}, {p.x, p.y}, s.radius, ego, 4);
   Point2 poly[kMaxPolygonVertices > 4 ? kMaxPolygonVertices : 4];
@@ -103,10 +115,11 @@ VerifyResult Planner::verify(const Trajectory& t, const PlannerInput& now, doubl
   // 5. Collision with the predicted obstacles, 6. the road, at every point.
   for (std::size_t i = 0; i < t.size(); ++i) {
     Point2 ego[4];
+    const double ego_radius = std::sqrt(footprint_.half_length * footprint_.half_length + footprint_.half_width * footprint_.half_width);
     box_corners({t[i].x, t[i].y, pm::cos(t[i].theta), pm::sin(t[i].theta), footprint_.half_length, footprint_.half_width}, ego);
     for (std::size_t k = 0; k < now.obstacles.size(); ++k) {
       Pose p;
-      if (obstacle_pose(now.obstacles[k], t[i].t, config_.horizon.dt, p) && shape_meets(now.obstacles[k].shape, p, ego))
+      if (obstacle_pose(now.obstacles[k], t[i].t, config_.horizon.dt, p) && shape_meets(now.obstacles[k].shape, p, ego, {t[i].x, t[i].y}, ego_radius))
         return failed(VerifyCheck::Collision, static_cast<std::int32_t>(i), static_cast<std::int32_t>(k));
     }
     if (!road_.enabled()) continue;

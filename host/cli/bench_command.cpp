@@ -34,6 +34,8 @@ struct BenchOptions {
   int cpu = 0;
   bool instructions = true;
   bool dds = false;
+  bool supervisor = false;
+  bool obstacles_set = false;
   std::string scenario = "scenarios/ZAM_Tjunction-1_42_T-1.xml";
 };
 
@@ -102,6 +104,14 @@ int run_paper(const BenchOptions& opt, const PlannerConfig& config) {
 }
 
 int run_bench_command(const BenchOptions& opt) {
+  if (opt.supervisor) {
+#ifdef RTPLAN_HAVE_DDS
+    return run_supervisor_bench(opt.trajectories.empty() ? 100 : opt.trajectories[0], opt.obstacles_set ? opt.obstacles : 20, opt.cycles);
+#else
+    std::fprintf(stderr, "rtplan bench: this build has no DDS (RTPLAN_DDS=OFF)\n");
+    return kExitBadInput;
+#endif
+  }
   if (opt.dds) {
 #ifdef RTPLAN_HAVE_DDS
     DdsBenchOptions d;
@@ -161,7 +171,13 @@ void add_bench_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--config", opt->config, "YAML configuration (sampling counts are set per candidate count)");
   cmd->add_flag("--dds", opt->dds, "round-trip latency of the DDS bridge: starts rtplan node, drives --scenario --runs times");
   cmd->add_option("--scenario", opt->scenario, "scenario of --dds")->capture_default_str();
-  cmd->callback([opt, &run] { run = [opt] { return run_bench_command(*opt); }; });
+  cmd->add_flag("--supervisor", opt->supervisor,
+                "the supervisor's cycle time: first --trajectories count (default 100), --obstacles (default 20), --cycles");
+  cmd->callback([opt, &run, cmd] {
+    opt->obstacles_set = cmd->count("--obstacles") > 0;
+    if (opt->supervisor && cmd->count("--trajectories") == 0) opt->trajectories = {100};
+    run = [opt] { return run_bench_command(*opt); };
+  });
 }
 
 }  // namespace rtplan::host

@@ -17,6 +17,11 @@
 #include "dds/dds_exchange.hpp"
 #include "io/atomic_file.hpp"
 #include "sim/closed_loop.hpp"
+#include "planner_bench.hpp"
+#include "dds/supervisor_core.hpp"
+#include "dds/wire_exchange.hpp"
+#include "rtplan/default_scene.hpp"
+#include <chrono>
 
 extern char** environ;
 
@@ -29,11 +34,6 @@ constexpr const char* kLoopback =
     "<AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex>"
     "<MaxAutoParticipantIndex>30</MaxAutoParticipantIndex><Peers><Peer Address=\"127.0.0.1\"/></Peers>"
     "</Discovery></Domain></CycloneDDS>";
-
-double quantile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
-}
 
 /// `rtplan node` on `domain` as a child process (this executable).
 pid_t spawn_node(std::uint32_t domain) {
@@ -93,11 +93,11 @@ int run_dds_bench(const DdsBenchOptions& opt) {
   std::printf("DDS round trip (ego state written -> trajectory taken), %s, %d runs, %zu cycles, domain %u:\n",
               sc.name.c_str(), opt.runs, rtt.size(), domain);
   std::printf("  median %.1f us   p99 %.1f us   max %.1f us   (goal reached in %d of %d runs, %d missed deadlines)\n",
-              quantile(rtt, 0.5), quantile(rtt, 0.99), quantile(rtt, 1.0), runs_ok, opt.runs, misses);
+              bench::quantile(rtt, 0.5), bench::quantile(rtt, 0.99), bench::quantile(rtt, 1.0), runs_ok, opt.runs, misses);
   if (!opt.json.empty()) {
     char buf[256];
     std::snprintf(buf, sizeof buf, "{\"cycles\": %zu, \"median_us\": %.3f, \"p99_us\": %.3f, \"max_us\": %.3f}\n", rtt.size(),
-                  quantile(rtt, 0.5), quantile(rtt, 0.99), quantile(rtt, 1.0));
+                  bench::quantile(rtt, 0.5), bench::quantile(rtt, 0.99), bench::quantile(rtt, 1.0));
     try {
       write_file_atomic(opt.json, buf);
     } catch (const OutputError& e) {
@@ -105,6 +105,48 @@ int run_dds_bench(const DdsBenchOptions& opt) {
       return kExitOutput;
     }
   }
+  return kExitOk;
+}
+
+int run_supervisor_bench(std::size_t candidates, std::size_t obstacles, std::size_t cycles) {
+  PlannerConfig config;
+  if (!bench::sampling_for(candidates, config.sampling)) {
+    std::fprintf(stderr, "rtplan bench --supervisor: %zu candidates do not factor within the capacities\n", candidates);
+    return kExitBadInput;
+  }
+  std::vector<Obstacle> obs(kMaxObstacles);
+  obs.resize(spread_obstacles(obstacles, config.horizon.steps, config.horizon.dt, obs));
+  dds::ReferenceBuffer reference;
+  reference.fill(default_reference_path(), default_left_boundary(), default_right_boundary(), config, dds::to_time(0.0));
+  dds::NodeCore primary(config);
+  dds::SupervisorCore supervisor(config, dds::SupervisorConfig{});
+  if (!primary.on_reference(reference.msg()) || !supervisor.on_reference(reference.msg())) {
+    std::fprintf(stderr, "rtplan bench --supervisor: the default scene did not initialise\n");
+    return kExitInternal;
+  }
+  PlannerInput input = default_planner_input();
+  input.obstacles = obs;
+  dds::InputMessages msgs;
+  std::vector<double> cycle_us, verify_us;
+  std::size_t passed = 0;
+  for (std::size_t c = 0; c < cycles; ++c) {
+    msgs.fill(input, 1.0 + 0.1 * static_cast<double>(c), config.horizon.dt);
+    const dds::NodeInputs in{&msgs.odometry, &msgs.acceleration, &msgs.objects.msg(), &msgs.goal};
+    primary.cycle(in);
+    const auto t0 = std::chrono::steady_clock::now();
+    supervisor.cycle(in, &primary.trajectory(), 0.0);
+    const auto t1 = std::chrono::steady_clock::now();
+    const VerifyResult v = supervisor.node().planner().verify(primary.plan(), supervisor.node().cycle_input(), 0.0);
+    const auto t2 = std::chrono::steady_clock::now();
+    passed += v.ok() ? 1 : 0;
+    cycle_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    verify_us.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
+  }
+  std::printf("supervisor cycle (rtplan's plan + verification of the primary + choice), %zu candidates, %zu obstacles, "
+              "road check on, %zu cycles:\n  median %.1f us   p99 %.1f us   max %.1f us; the verification alone: median %.1f us "
+              "(primary passed in %zu of %zu cycles, final state %s)\n",
+              candidates, obs.size(), cycles, bench::quantile(cycle_us, 0.5), bench::quantile(cycle_us, 0.99), bench::quantile(cycle_us, 1.0),
+              bench::quantile(verify_us, 0.5), passed, cycles, dds::to_string(supervisor.state()));
   return kExitOk;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 /// `rtplan bench --dds`: round-trip latency of the DDS bridge on loopback.
+#include <cstddef>
 #include <string>
 
 namespace rtplan::host {
@@ -16,5 +17,11 @@ struct DdsBenchOptions {
 /// `runs` times and prints the round trip (state written -> trajectory taken): median,
 /// p99, max. Returns an exit code.
 int run_dds_bench(const DdsBenchOptions& options);
+
+/// `rtplan bench --supervisor`: SupervisorCore's cycle (rtplan's own plan, the primary's
+/// verification, the choice) on the default scene with `candidates` candidates and
+/// `obstacles` obstacles, the primary being rtplan's plan; prints median, p99, max and the
+/// verification alone. Returns an exit code.
+int run_supervisor_bench(std::size_t candidates, std::size_t obstacles, std::size_t cycles);
 
 }  // namespace rtplan::host
