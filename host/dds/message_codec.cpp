@@ -192,12 +192,15 @@ bool decode_objects(const ObjectsMsg& msg, double dt, std::size_t points, std::s
 
 namespace {
 
+/// `breaks`: a point with NaN x and y separates pieces of a road boundary (as in the core).
 bool decode_points(const dds_sequence_geometry_msgs_msg_dds__Point_& seq, const char* what_capacity, const char* what_nan,
-                   FixedVector<Point2, kMaxPathPoints>& out, DecodeError& err) {
+                   bool breaks, FixedVector<Point2, kMaxPathPoints>& out, DecodeError& err) {
   out.clear();
   if (seq._length > kMaxPathPoints) return reject(err, what_capacity);
   for (std::uint32_t k = 0; k < seq._length; ++k) {
-    if (!finite(seq._buffer[k].x) || !finite(seq._buffer[k].y)) return reject(err, what_nan, static_cast<std::int32_t>(k));
+    const bool is_break = breaks && std::isnan(seq._buffer[k].x) && std::isnan(seq._buffer[k].y);
+    if (!is_break && (!finite(seq._buffer[k].x) || !finite(seq._buffer[k].y)))
+      return reject(err, what_nan, static_cast<std::int32_t>(k));
     out.push_back({seq._buffer[k].x, seq._buffer[k].y});
   }
   return true;
@@ -214,11 +217,11 @@ bool apply_setting(double value, double& field, const char* what, DecodeError& e
 
 bool decode_reference(const ReferencePathMsg& msg, const PlannerConfig& base, ReferenceInput& out, DecodeError& err) {
   if (!decode_points(msg.centre_line, "reference.centre_line: more than kMaxPathPoints points",
-                     "reference.centre_line point is not finite", out.centre, err) ||
+                     "reference.centre_line point is not finite", false, out.centre, err) ||
       !decode_points(msg.left_bound, "reference.left_bound: more than kMaxPathPoints points",
-                     "reference.left_bound point is not finite", out.left, err) ||
+                     "reference.left_bound point is infinite or half NaN (a break is NaN in x and y)", true, out.left, err) ||
       !decode_points(msg.right_bound, "reference.right_bound: more than kMaxPathPoints points",
-                     "reference.right_bound point is not finite", out.right, err))
+                     "reference.right_bound point is infinite or half NaN (a break is NaN in x and y)", true, out.right, err))
     return false;
   if (out.centre.size() < 2) return reject(err, "reference.centre_line needs at least 2 points");
   out.config = base;

@@ -27,6 +27,12 @@ SupervisorCore::SupervisorCore(const PlannerConfig& planner, const SupervisorCon
 
 bool SupervisorCore::on_reference(const ReferencePathMsg& msg) {
   const bool ok = node_.on_reference(msg);
+  if (ok) {  // a new route starts a new drive: the state machine starts over
+    state_ = SupervisorState::Normal;
+    passes_ = 0;
+    fallback_since_ = -1.0;
+    copy_text(reason_, sizeof reason_, "new reference path");
+  }
   write_status(msg.header.stamp, {}, 0.0);
   copy_text(status_.reason, sizeof status_.reason, node_.diagnostics().message);
   return ok;

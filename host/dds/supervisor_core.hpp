@@ -34,7 +34,8 @@ struct SupervisorConfig {
 class SupervisorCore {
 public:
   SupervisorCore(const PlannerConfig& planner, const SupervisorConfig& config);
-  /// (Re)initialises rtplan's planner; status() then carries the reference's stamp and the result.
+  /// (Re)initialises rtplan's planner and, when accepted, starts the state machine over in
+  /// NORMAL (a new route is a new drive); status() carries the reference's stamp and result.
   bool on_reference(const ReferencePathMsg& msg);
   /// One cycle: `primary` may be nullptr (none received); `age` [s] = state stamp - its stamp.
   /// True when active() holds a trajectory to publish.

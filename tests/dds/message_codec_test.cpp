@@ -220,6 +220,15 @@ TEST(MessageCodec, ReferenceAppliesSettingsAndRejectsBadPaths) {
   ASSERT_TRUE(decode_reference(m, PlannerConfig{}, in, err));
   EXPECT_EQ(in.config.reference.smoothing_length, PlannerConfig{}.reference.smoothing_length);
   EXPECT_EQ(in.config.reference.keep_curves, PlannerConfig{}.reference.keep_curves);
+  // A boundary may have breaks (NaN in x and y), the centre line may not.
+  std::vector<PointMsg> bound{{0.0, 2.0, 0.0}, {kNaN, kNaN, 0.0}, {60.0, 2.0, 0.0}, {100.0, 2.0, 0.0}};
+  bind_sequence(m.left_bound, bound.data(), bound.size(), bound.size());
+  ASSERT_TRUE(decode_reference(m, PlannerConfig{}, in, err)) << err.what;
+  EXPECT_EQ(in.left.size(), 4u);
+  bound[1].y = 0.0;
+  EXPECT_FALSE(decode_reference(m, PlannerConfig{}, in, err));
+  EXPECT_STREQ(err.what, "reference.left_bound point is infinite or half NaN (a break is NaN in x and y)");
+  m.left_bound._length = 0;
   m.centre_line._length = 1;
   EXPECT_FALSE(decode_reference(m, PlannerConfig{}, in, err));
   EXPECT_STREQ(err.what, "reference.centre_line needs at least 2 points");
