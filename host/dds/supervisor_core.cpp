@@ -1,5 +1,6 @@
 #include "dds/supervisor_core.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -23,6 +24,7 @@ const char* to_string(SupervisorState s) {
 
 SupervisorCore::SupervisorCore(const PlannerConfig& planner, const SupervisorConfig& config) : cfg_(config), node_(planner) {
   bind_sequence(forward_.points, forward_points_.data(), 0, forward_points_.size());
+  bind_sequence(own_copy_.points, own_points_.data(), 0, own_points_.size());
 }
 
 bool SupervisorCore::on_reference(const ReferencePathMsg& msg) {
@@ -56,7 +58,7 @@ bool SupervisorCore::cycle(const NodeInputs& in, const TrajectoryMsg* primary, d
   const VerifyResult v = verify_primary(primary, age);
   // 3. The state machine, 4. the active trajectory.
   update_state(v.ok(), own_ok, v);
-  const bool publish = select_active(stamp);
+  const bool publish = select_active(stamp, own_ok);
   write_status(stamp, v, std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
   return publish;
 }
@@ -113,7 +115,7 @@ void SupervisorCore::switch_to(SupervisorState s, const char* reason) {
   copy_text(reason_, sizeof reason_, reason);
 }
 
-bool SupervisorCore::select_active(const TimeMsg& stamp) {
+bool SupervisorCore::select_active(const TimeMsg& stamp, bool own_ok) {
   const double wheelbase = node_.planner().config().vehicle.wheelbase;
   if (state_ == SupervisorState::Normal) {
     encode_trajectory(*primary_, wheelbase, stamp, forward_);  // what was verified, stamped with the cycle
@@ -125,11 +127,34 @@ bool SupervisorCore::select_active(const TimeMsg& stamp) {
     return true;
   }
   // The minimal-risk manoeuvre: brake in lane from the current state, collision-checked.
-  if (!node_.brake(stamp)) return false;
-  if (static_cast<PlanStatus>(node_.diagnostics().status) == PlanStatus::Emergency && state_ == SupervisorState::MrmOperating)
-    switch_to(SupervisorState::MrmFailed, "no braking level passes every check");
+  // Where braking now is not collision-free (Emergency: traffic behind, or beside during
+  // an overtake) but rtplan's plan is, that plan is kept until a stop is possible.
+  if (own_ok) copy_plan(node_.trajectory(), stamp);
+  if (!node_.brake(stamp)) {
+    if (!own_ok) return false;
+    active_ = &own_copy_;
+    return true;
+  }
+  const bool brake_safe = static_cast<PlanStatus>(node_.diagnostics().status) == PlanStatus::Fallback;
+  if (brake_safe || state_ == SupervisorState::MrmSucceeded) {
+    active_ = &node_.trajectory();
+    return true;
+  }
+  if (own_ok) {
+    copy_text(reason_, sizeof reason_, "braking now is not collision-free: rtplan's plan until a stop is");
+    active_ = &own_copy_;
+    return true;
+  }
+  if (state_ == SupervisorState::MrmOperating) switch_to(SupervisorState::MrmFailed, "no braking level and no plan passes every check");
   active_ = &node_.trajectory();
   return true;
+}
+
+void SupervisorCore::copy_plan(const TrajectoryMsg& plan, const TimeMsg& stamp) {
+  own_copy_ = plan;
+  std::copy(plan.points._buffer, plan.points._buffer + plan.points._length, own_points_.begin());
+  bind_sequence(own_copy_.points, own_points_.data(), plan.points._length, own_points_.size());
+  own_copy_.header.stamp = stamp;
 }
 
 void SupervisorCore::write_status(const TimeMsg& stamp, const VerifyResult& v, double cycle_us) {

@@ -5,9 +5,12 @@
 ///   NORMAL         the primary passes: it is the active trajectory
 ///   FALLBACK       the primary failed: rtplan's own plan (immediately, on the first failure)
 ///   MRM_OPERATING  rtplan's plan is not Ok either, or FALLBACK lasted fallback_timeout:
-///                  braking to a standstill in lane (Planner::brake, collision-checked)
+///                  braking to a standstill in lane (Planner::brake, collision-checked);
+///                  while braking now would not be collision-free but rtplan's plan is,
+///                  that plan is followed until a stop is
 ///   MRM_SUCCEEDED  standing still after the manoeuvre
-///   MRM_FAILED     no braking level passes every check (the strongest is still published)
+///   MRM_FAILED     neither a braking level nor rtplan's plan passes every check (the
+///                  strongest braking is published)
 /// Back to NORMAL only after `recover_cycles` consecutive passing primaries (hysteresis).
 /// Allocates in the constructor only.
 #include <array>
@@ -49,7 +52,8 @@ private:
   VerifyResult verify_primary(const TrajectoryMsg* primary, double age);
   void update_state(bool primary_ok, bool own_ok, const VerifyResult& v);
   void switch_to(SupervisorState s, const char* reason);
-  bool select_active(const TimeMsg& stamp);
+  bool select_active(const TimeMsg& stamp, bool own_ok);
+  void copy_plan(const TrajectoryMsg& plan, const TimeMsg& stamp);
   void write_status(const TimeMsg& stamp, const VerifyResult& v, double cycle_us);
 
   SupervisorConfig cfg_;
@@ -57,6 +61,8 @@ private:
   std::unique_ptr<Trajectory> primary_ = std::make_unique<Trajectory>();
   std::array<TrajectoryPointMsg, kMaxPoints> forward_points_{};
   TrajectoryMsg forward_{};
+  std::array<TrajectoryPointMsg, kMaxPoints> own_points_{};
+  TrajectoryMsg own_copy_{};  ///< rtplan's plan, kept while the manoeuvre's brake is computed
   const TrajectoryMsg* active_ = &forward_;
   SupervisorStatusMsg status_{};
   SupervisorState state_ = SupervisorState::Normal;
