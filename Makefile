@@ -14,7 +14,7 @@ JOBS ?= $(shell nproc)
 .PHONY: all deps build demo test test-release test-sanitize test-memcheck test-python-install fuzz fuzz-build embedded bench bench-instructions clean
 # Seconds each fuzzer runs: short in `make test`, long in `make fuzz`.
 FUZZ_SECONDS ?= 20
-FUZZ_TARGETS := commonroad config planner
+FUZZ_TARGETS := commonroad config planner dds
 
 all: build
 

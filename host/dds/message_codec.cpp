@@ -105,12 +105,16 @@ bool resample_path(const PredictedPathMsg& p, double dt, std::size_t points, std
 }  // namespace
 
 TimeMsg to_time(double t) {
+  // Saturating: NaN is 0, beyond the int32 seconds of the ROS type the nearest end (found
+  // by the DDS fuzzer: the cast of an out-of-range double is undefined).
+  if (!std::isfinite(t)) return {0, 0};
+  t = std::clamp(t, -2147483648.0, 2147483647.0);
   const double sec = std::floor(t);
   auto ns = static_cast<std::int64_t>(std::llround((t - sec) * 1e9));
   auto s = static_cast<std::int64_t>(sec);
   if (ns >= 1000000000) {
-    ns -= 1000000000;
-    ++s;
+    ns = s < 2147483647 ? ns - 1000000000 : 999999999;
+    s = std::min<std::int64_t>(s + 1, 2147483647);
   }
   return {static_cast<std::int32_t>(s), static_cast<std::uint32_t>(ns)};
 }

@@ -21,7 +21,8 @@ struct DecodeError {
   std::int32_t index = -1;
 };
 
-/// Seconds since the epoch (or any origin) as builtin_interfaces Time, to the nanosecond.
+/// Seconds since the epoch (or any origin) as builtin_interfaces Time, to the nanosecond;
+/// saturating (NaN: 0; beyond the int32 seconds: the nearest end).
 TimeMsg to_time(double t);
 /// Back to seconds.
 double from_time(const TimeMsg& t);

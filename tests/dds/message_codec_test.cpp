@@ -22,6 +22,9 @@ TEST(MessageCodec, TimeKeepsNanoseconds) {
   const TimeMsg almost = to_time(2.9999999999);  // rounds up into the next second
   EXPECT_EQ(almost.sec, 3);
   EXPECT_EQ(almost.nanosec, 0u);
+  EXPECT_EQ(to_time(kNaN).sec, 0);  // saturating, never an undefined cast
+  EXPECT_EQ(to_time(1e300).sec, 2147483647);
+  EXPECT_EQ(to_time(-1e300).sec, -2147483647 - 1);
 }
 
 TEST(MessageCodec, YawQuaternionRoundTrip) {
