@@ -62,10 +62,16 @@ int plan_and_print(const Sink& sink, const char* label, const PlannerInput& in) 
     print_state(sink, "first", g_out.trajectory[0]);
     print_state(sink, "last ", g_out.trajectory[g_out.trajectory.size() - 1]);
   }
+  // The supervisor's online verification, as the safety island runs it, on the plan itself.
+  const VerifyResult v = g_planner.verify(g_out.trajectory, in, 0.0);
+  const std::uint64_t i2 = sink.instructions ? sink.instructions() : 0;
+  std::snprintf(line, sizeof line, "  verify %s index %d obstacle %d", to_string(v.failed), static_cast<int>(v.index),
+                static_cast<int>(v.obstacle));
+  sink.line(line);
   if (sink.instructions) {
     const unsigned long long n = i1 - i0;
-    std::snprintf(line, sizeof line, "instr %s plan %llu per_trajectory %llu", label, n,
-                  g_out.candidate_count ? n / g_out.candidate_count : 0ull);
+    std::snprintf(line, sizeof line, "instr %s plan %llu per_trajectory %llu verify %llu", label, n,
+                  g_out.candidate_count ? n / g_out.candidate_count : 0ull, static_cast<unsigned long long>(i2 - i1));
     sink.line(line);
   }
   return is_outcome(st) ? 0 : 1;
