@@ -31,6 +31,9 @@ TEST(ZeroAllocation, PlanAllocatesNothing) {
     in.ego.x = 30.0 + cycle;
     EXPECT_TRUE(is_outcome(planner->plan(in, *out)));
   }
+  // The supervisor's verification and the braking manoeuvre too.
+  EXPECT_TRUE(planner->verify(out->trajectory, in, 0.0).ok());
+  EXPECT_TRUE(is_outcome(planner->brake(in, *out)));
   // The fallback and error paths too.
   in.ego.v = NAN;
   planner->plan(in, *out);
