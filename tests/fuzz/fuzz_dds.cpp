@@ -16,31 +16,14 @@
 #include "dds/wire_exchange.hpp"
 #include "dds/supervisor_core.hpp"
 #include "rtplan/default_scene.hpp"
+#include "byte_reader.hpp"
 
 namespace {
 
 using namespace rtplan;
 using namespace rtplan::dds;
 
-struct ByteReader {
-  const std::uint8_t* p;
-  std::size_t n;
-  std::uint8_t u8() {
-    if (n == 0) return 0;
-    --n;
-    return *p++;
-  }
-  double unit() { return (256.0 * u8() + u8()) / 65535.0; }
-  double range(double lo, double hi) { return lo + (hi - lo) * unit(); }
-  double raw() {
-    std::uint64_t bits = 0;
-    for (int i = 0; i < 8; ++i) bits = (bits << 8) | u8();
-    double d;
-    std::memcpy(&d, &bits, sizeof d);
-    return d;
-  }
-  double value(double lo, double hi) { return (u8() & 31) == 0 ? raw() : range(lo, hi); }
-};
+using rtplan::fuzz::ByteReader;
 
 void require(bool ok, const char* what) {
   if (!ok) {
