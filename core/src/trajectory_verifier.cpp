@@ -113,9 +113,9 @@ VerifyResult Planner::verify(const Trajectory& t, const PlannerInput& now, doubl
   // 4. The planner's kinematic limits.
   if (const VerifyResult r = check_kinematics(t, limits_, config_.vehicle, tol.margin); !r.ok()) return r;
   // 5. Collision with the predicted obstacles, 6. the road, at every point.
+  const double ego_radius = std::sqrt(footprint_.half_length * footprint_.half_length + footprint_.half_width * footprint_.half_width);
   for (std::size_t i = 0; i < t.size(); ++i) {
     Point2 ego[4];
-    const double ego_radius = std::sqrt(footprint_.half_length * footprint_.half_length + footprint_.half_width * footprint_.half_width);
     box_corners({t[i].x, t[i].y, pm::cos(t[i].theta), pm::sin(t[i].theta), footprint_.half_length, footprint_.half_width}, ego);
     for (std::size_t k = 0; k < now.obstacles.size(); ++k) {
       Pose p;

@@ -1,12 +1,12 @@
 // rtplan node: the planner as a DDS process (ROS 2 wire-compatible topics).
 #include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <memory>
 
 #include "cli/commands.hpp"
 #include "cli/config_option.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/stop_flag.hpp"
 #include "dds/dds_entities.hpp"
 #include "dds/node_runner.hpp"
 
@@ -20,22 +20,17 @@ struct NodeCommandOptions {
   double sync_wait_ms = 0.0;
 };
 
-std::atomic<bool> g_node_stop{false};
-extern "C" void on_node_signal(int) { g_node_stop = true; }
-
 int run_node_command(NodeCommandOptions& opt) {
   const std::optional<PlannerConfig> loaded = load_config_option("node", opt.config);
   if (!loaded) return kExitBadInput;
   opt.node.config = *loaded;
   opt.node.stale_timeout_s = opt.stale_timeout_ms * 1e-3;
   opt.node.sync_wait_s = opt.sync_wait_ms * 1e-3;
-  g_node_stop = false;
-  std::signal(SIGINT, on_node_signal);
-  std::signal(SIGTERM, on_node_signal);
+  const std::atomic<bool>& stop = install_stop_flag();
   try {
     std::fprintf(stderr, "rtplan node: domain %u, trajectory on %s\n", dds::resolve_domain(opt.node.domain),
                  opt.node.trajectory_topic.c_str());
-    const dds::NodeStats st = dds::run_node(opt.node, g_node_stop);
+    const dds::NodeStats st = dds::run_node(opt.node, stop);
     std::fprintf(stderr, "rtplan node: stopped after %llu cycles: %llu plans, %llu stale fallbacks, %llu rejected inputs, %llu path inits\n",
                  static_cast<unsigned long long>(st.cycles), static_cast<unsigned long long>(st.plans),
                  static_cast<unsigned long long>(st.stale_fallbacks), static_cast<unsigned long long>(st.rejected),

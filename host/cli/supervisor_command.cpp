@@ -1,13 +1,13 @@
 // rtplan supervisor: checks a primary planner's trajectory and switches to rtplan's plan or
 // a minimal-risk manoeuvre (DDS process; ROS 2 topics).
 #include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <memory>
 
 #include "cli/commands.hpp"
 #include "cli/config_option.hpp"
 #include "cli/exit_codes.hpp"
+#include "cli/stop_flag.hpp"
 #include "dds/dds_entities.hpp"
 #include "dds/supervisor_runner.hpp"
 
@@ -20,21 +20,16 @@ struct SupervisorCommandOptions {
   double sync_wait_ms = 0.0;
 };
 
-std::atomic<bool> g_supervisor_stop{false};
-extern "C" void on_supervisor_signal(int) { g_supervisor_stop = true; }
-
 int run_supervisor_command(SupervisorCommandOptions& opt) {
   const std::optional<PlannerConfig> loaded = load_config_option("supervisor", opt.config);
   if (!loaded) return kExitBadInput;
   opt.run.config = *loaded;
   opt.run.sync_wait_s = opt.sync_wait_ms * 1e-3;
-  g_supervisor_stop = false;
-  std::signal(SIGINT, on_supervisor_signal);
-  std::signal(SIGTERM, on_supervisor_signal);
+  const std::atomic<bool>& stop = install_stop_flag();
   try {
     std::fprintf(stderr, "rtplan supervisor: domain %u, primary %s, control %s\n", dds::resolve_domain(opt.run.domain),
                  opt.run.primary_topic.c_str(), opt.run.control_topic.c_str());
-    const dds::SupervisorStats st = dds::run_supervisor(opt.run, g_supervisor_stop);
+    const dds::SupervisorStats st = dds::run_supervisor(opt.run, stop);
     std::fprintf(stderr, "rtplan supervisor: stopped after %llu cycles: %llu published, %llu switches, %llu primary failures\n",
                  static_cast<unsigned long long>(st.cycles), static_cast<unsigned long long>(st.published),
                  static_cast<unsigned long long>(st.switches), static_cast<unsigned long long>(st.primary_failures));

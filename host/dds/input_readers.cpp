@@ -1,6 +1,7 @@
 #include "dds/input_readers.hpp"
 
 #include <chrono>
+#include <cstdio>
 
 namespace rtplan::dds {
 namespace {
@@ -21,7 +22,17 @@ InputReaders::InputReaders(Participant& pp) {
   objects = pp.reader(pp.topic(autoware_perception_msgs_msg_dds__PredictedObjects__desc, names.objects), latest);
   goal = pp.reader(pp.topic(rtplan_msgs_msg_dds__Goal__desc, names.goal), latest);
   reference = pp.reader(pp.topic(rtplan_msgs_msg_dds__ReferencePath__desc, names.reference), latched);
+  waitset = dds_create_waitset(pp.id());
+  dds_waitset_attach(waitset, dds_create_readcondition(state, DDS_ANY_STATE), state);
+  dds_waitset_attach(waitset, dds_create_readcondition(reference, DDS_ANY_STATE), reference);
 }
+
+void InputReaders::wait(dds_duration_t timeout) const {
+  dds_attach_t triggered[2];
+  dds_waitset_wait(waitset, triggered, 2, timeout);
+}
+
+void copy_text(char* dst, std::size_t size, const char* src) { std::snprintf(dst, size, "%s", src); }
 
 bool InputReaders::wait_for_stamp(const TimeMsg& stamp, double wait_s, dds_entity_t extra) const {
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_s);

@@ -1,17 +1,12 @@
 #include "dds/node_core.hpp"
 
+#include "dds/input_readers.hpp"
+
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 
 namespace rtplan::dds {
-namespace {
-
-void copy_text(char* dst, std::size_t size, const char* src) {
-  std::snprintf(dst, size, "%s", src);
-}
-
-}  // namespace
 
 NodeCore::NodeCore(const PlannerConfig& base) : base_(base) {
   bind_sequence(trajectory_msg_.points, points_.data(), 0, points_.size());

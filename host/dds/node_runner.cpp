@@ -19,13 +19,10 @@ struct NodeEndpoints {
     const TopicNames names;
     trajectory = participant.writer(participant.topic(autoware_planning_msgs_msg_dds__Trajectory__desc, opt.trajectory_topic), {4, false});
     diagnostics = participant.writer(participant.topic(rtplan_msgs_msg_dds__Diagnostics__desc, names.diagnostics), {4, false});
-    waitset = dds_create_waitset(participant.id());
-    dds_waitset_attach(waitset, dds_create_readcondition(in.state, DDS_ANY_STATE), in.state);
-    dds_waitset_attach(waitset, dds_create_readcondition(in.reference, DDS_ANY_STATE), in.reference);
   }
   Participant participant;
   InputReaders in;
-  dds_entity_t trajectory, diagnostics, waitset;
+  dds_entity_t trajectory, diagnostics;
 };
 
 /// One node: endpoints, the decoding and planning core, and the stale-state timer.
@@ -36,8 +33,7 @@ public:
   NodeStats run(const std::atomic<bool>& stop) {
     last_state_ = last_brake_ = Clock::now();
     while (!stop.load()) {
-      dds_attach_t triggered[2];
-      dds_waitset_wait(io_.waitset, triggered, 2, DDS_MSECS(20));
+      io_.in.wait(DDS_MSECS(20));
       take_reference();
       if (!take_state()) check_stale();
     }

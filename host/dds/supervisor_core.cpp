@@ -1,15 +1,12 @@
 #include "dds/supervisor_core.hpp"
 
+#include "dds/input_readers.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 
 namespace rtplan::dds {
-namespace {
-
-void copy_text(char* dst, std::size_t size, const char* src) { std::snprintf(dst, size, "%s", src); }
-
-}  // namespace
 
 const char* to_string(SupervisorState s) {
   switch (s) {

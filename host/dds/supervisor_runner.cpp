@@ -15,13 +15,10 @@ struct SupervisorEndpoints {
     primary = participant.reader(participant.topic(autoware_planning_msgs_msg_dds__Trajectory__desc, opt.primary_topic), {1, false});
     control = participant.writer(participant.topic(autoware_planning_msgs_msg_dds__Trajectory__desc, opt.control_topic), {4, false});
     status = participant.writer(participant.topic(rtplan_msgs_msg_dds__SupervisorStatus__desc, names.supervisor), {4, false});
-    waitset = dds_create_waitset(participant.id());
-    dds_waitset_attach(waitset, dds_create_readcondition(in.state, DDS_ANY_STATE), in.state);
-    dds_waitset_attach(waitset, dds_create_readcondition(in.reference, DDS_ANY_STATE), in.reference);
   }
   Participant participant;
   InputReaders in;
-  dds_entity_t primary, control, status, waitset;
+  dds_entity_t primary, control, status;
 };
 
 class Supervisor {
@@ -31,8 +28,7 @@ public:
 
   SupervisorStats run(const std::atomic<bool>& stop) {
     while (!stop.load()) {
-      dds_attach_t triggered[2];
-      dds_waitset_wait(io_.waitset, triggered, 2, DDS_MSECS(20));
+      io_.in.wait(DDS_MSECS(20));
       if (const Loan<ReferencePathMsg> ref(io_.in.reference, true); ref.get() != nullptr) {
         const bool ok = core_->on_reference(*ref.get());
         dds_write(io_.status, &core_->status());
