@@ -33,10 +33,10 @@ bool take_diagnostics(dds_entity_t reader, const TimeMsg& stamp, Reply& r) {
 bool take_supervisor_status(dds_entity_t reader, const TimeMsg& stamp, Reply& r) {
   const Loan<SupervisorStatusMsg> s(reader, true);
   if (s.get() == nullptr || !same_stamp(s.get()->header.stamp, stamp)) return false;
+  // Whether a trajectory comes is the supervisor's choice (a brake when rtplan's own plan
+  // failed); only rejected inputs mean none will.
   const bool rejected = std::string(s.get()->reason).rfind("rejected input", 0) == 0;
-  const auto rtplan = static_cast<PlanStatus>(s.get()->rtplan_status);
-  r.status = rejected ? PlanStatus::InvalidInput : is_outcome(rtplan) ? PlanStatus::Ok : rtplan;
-  if (!rejected && s.get()->state == 0) r.status = PlanStatus::Ok;
+  r.status = rejected ? PlanStatus::InvalidInput : PlanStatus::Ok;
   r.message = std::string(s.get()->state_name) + ": " + s.get()->reason;
   r.state = s.get()->state;
   return true;
