@@ -9,15 +9,11 @@
 #include <vector>
 
 #include "commonroad/scenario.hpp"
+#include "sim/ego_sample.hpp"
 #include "sim/plan_exchange.hpp"
 #include "rtplan/planner.hpp"
 
 namespace rtplan::sim {
-
-/// One driven ego state at the vehicle centre.
-struct EgoSample {
-  double t = 0.0, x = 0.0, y = 0.0, theta = 0.0, v = 0.0, a = 0.0, kappa = 0.0;
-};
 
 /// Outcome and figures of one run (the fields of summary.json).
 struct SimResult {
@@ -66,12 +62,5 @@ struct SimOptions {
 
 /// Runs problem `problem_index` of `scenario` to its end.
 SimResult run_closed_loop(const commonroad::Scenario& scenario, std::size_t problem_index, const SimOptions& options);
-
-/// The conditions of each goal state that `ego` misses at `step` (for messages).
-std::string goal_failures(const commonroad::Scenario& scenario, const commonroad::PlanningProblem& problem, int step,
-                          const EgoSample& ego);
-/// True if `ego` (centre state, at `step`) satisfies some goal state of `problem`.
-bool goal_reached(const commonroad::Scenario& scenario, const commonroad::PlanningProblem& problem, int step,
-                  const EgoSample& ego);
 
 }  // namespace rtplan::sim

@@ -6,6 +6,7 @@
 #include "commonroad/loader.hpp"
 #include "commonroad/route.hpp"
 #include "sim/closed_loop.hpp"
+#include "sim/goal.hpp"
 
 namespace rtplan::commonroad {
 namespace {

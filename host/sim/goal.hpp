@@ -1,0 +1,39 @@
+#pragma once
+/// The goal of a planning problem as the closed loop steers to it (where along the
+/// reference path, when, how fast) and as CommonRoad judges it (every condition met).
+#include <string>
+#include <vector>
+
+#include "commonroad/scenario.hpp"
+#include "rtplan/reference_path.hpp"
+#include "sim/ego_sample.hpp"
+
+namespace rtplan::sim {
+
+/// Where and when the goal is to be reached along the reference path.
+struct GoalTarget {
+  double s = -1.0;        ///< arc length of the goal's middle [m], -1 unknown
+  double d = 0.0;         ///< its lateral offset from the reference path [m]
+  double t = -1.0;        ///< middle of the goal's time interval since the start [s], -1 none
+  double step_lo = -1.0, step_hi = -1.0;  ///< the goal's time interval [time steps], -1 none
+  double v_lo = 0.0, v_hi = 1e9;  ///< goal velocity interval [m/s]
+};
+
+/// The first goal state of `pp` on `path` (the route's lanelets place lanelet goals).
+GoalTarget goal_target(const commonroad::Scenario& sc, const commonroad::PlanningProblem& pp, const ReferencePath& path,
+                       const std::vector<int>& route);
+
+/// The cruise speed `fallback`, replaced by the speed that reaches the goal's middle at the
+/// middle of its time window while that window lies ahead, and kept within the goal's
+/// velocity interval near the goal; `t` is the time since the start [s], result [m/s].
+double desired_speed(const GoalTarget& g, const ReferencePath& path, const EgoSample& e, double t, double fallback,
+                     double v_cap);
+
+/// The conditions of each goal state that `ego` misses at `step` (for messages).
+std::string goal_failures(const commonroad::Scenario& scenario, const commonroad::PlanningProblem& problem, int step,
+                          const EgoSample& ego);
+/// True if `ego` (centre state, at `step`) satisfies some goal state of `problem`.
+bool goal_reached(const commonroad::Scenario& scenario, const commonroad::PlanningProblem& problem, int step,
+                  const EgoSample& ego);
+
+}  // namespace rtplan::sim

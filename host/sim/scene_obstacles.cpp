@@ -1,0 +1,132 @@
+#include "sim/scene_obstacles.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "rtplan/geometry.hpp"
+
+namespace rtplan::sim {
+namespace {
+
+using commonroad::Scenario;
+
+/// The convex hull of `pts` (counter-clockwise, monotone chain).
+std::vector<Point2> convex_hull(std::vector<Point2> pts) {
+  std::sort(pts.begin(), pts.end(), [](Point2 a, Point2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  auto cross = [](Point2 o, Point2 a, Point2 b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); };
+  std::vector<Point2> h;
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::size_t base = h.size();
+    for (const Point2& p : pts) {
+      while (h.size() >= base + 2 && cross(h[h.size() - 2], h.back(), p) <= 0) h.pop_back();
+      h.push_back(p);
+    }
+    h.pop_back();
+    std::reverse(pts.begin(), pts.end());
+  }
+  return h;
+}
+
+/// A shape given by points in the obstacle frame: its convex hull, or its bounding circle
+/// when the hull has more than kMaxPolygonVertices vertices.
+void set_polygon_shape(const std::vector<Point2>& local, rtplan::ObstacleShape& shape) {
+  const std::vector<Point2> h = convex_hull(local);
+  if (h.size() >= 3 && h.size() <= kMaxPolygonVertices) {
+    shape.type = ShapeType::Polygon;
+    shape.vertices.clear();
+    for (const Point2& p : h) shape.vertices.push_back(p);
+    return;
+  }
+  double rad = 0.0;
+  for (const Point2& p : local) rad = std::max(rad, std::hypot(p.x, p.y));
+  shape.type = ShapeType::Circle;
+  shape.radius = std::max(rad, 0.1);
+}
+
+/// One set-based prediction entry as an obstacle that exists at step i of the horizon only.
+rtplan::Obstacle occupancy_obstacle(int id, const std::vector<Point2>& world, std::size_t i) {
+  Point2 c{0.0, 0.0};
+  for (const Point2& p : world) c = {c.x + p.x / world.size(), c.y + p.y / world.size()};
+  std::vector<Point2> local;
+  for (const Point2& p : world) local.push_back({p.x - c.x, p.y - c.y});
+  rtplan::Obstacle r;
+  r.id = id;
+  set_polygon_shape(local, r.shape);
+  r.prediction.push_back({c.x, c.y, 0.0});
+  r.current = {c.x, c.y, 0.0};
+  r.first_step = r.last_step = static_cast<std::uint8_t>(i);
+  return r;
+}
+
+
+}  // namespace
+
+bool is_ego_recording(const commonroad::Obstacle& o, const commonroad::PlanningProblem& pp) {
+  return o.dynamic && o.initial.step == pp.initial.step && std::hypot(o.initial.x - pp.initial.x, o.initial.y - pp.initial.y) < 0.05;
+}
+
+std::vector<rtplan::Obstacle> obstacles_at(const Scenario& sc, const commonroad::PlanningProblem& pp, int step,
+                                           std::size_t points, Point2 ego) {
+  std::vector<std::pair<double, rtplan::Obstacle>> all;
+  for (const commonroad::Obstacle& o : sc.obstacles) {
+    if (is_ego_recording(o, pp)) continue;
+    const auto now = o.at(step);
+    if (!now) {
+      for (std::size_t i = 0; i < points && !o.occupancies.empty(); ++i)
+        for (const auto& world : o.occupied_at(step + static_cast<int>(i)))
+          all.push_back({std::hypot(world[0].x - ego.x, world[0].y - ego.y), occupancy_obstacle(o.id, world, i)});
+      continue;
+    }
+    for (const commonroad::Shape& s : o.shapes) {
+      rtplan::Obstacle r;
+      r.id = o.id;
+      const bool centred = s.center.x == 0.0 && s.center.y == 0.0 && s.orientation == 0.0;
+      if (s.kind == commonroad::Shape::Kind::Rectangle && centred) {
+        r.shape.type = ShapeType::Rectangle;
+        r.shape.length = s.length;
+        r.shape.width = s.width;
+      } else if (s.kind == commonroad::Shape::Kind::Circle && centred) {
+        r.shape.type = ShapeType::Circle;
+        r.shape.radius = s.radius;
+      } else {
+        set_polygon_shape(commonroad::place_shapes({s}, 0.0, 0.0, 0.0)[0], r.shape);
+      }
+      commonroad::State last = *now;
+      for (std::size_t i = 0; i < points; ++i) {
+        if (const auto st = o.at(step + static_cast<int>(i))) last = *st;
+        r.prediction.push_back({last.x, last.y, last.theta});
+      }
+      r.current = {now->x, now->y, now->theta};
+      r.speed = now->v;
+      all.push_back({std::hypot(now->x - ego.x, now->y - ego.y), r});
+    }
+  }
+  // The nearest kMaxObstacles when there are more.
+  std::stable_sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<rtplan::Obstacle> out;
+  for (std::size_t i = 0; i < all.size() && i < kMaxObstacles; ++i) out.push_back(all[i].second);
+  return out;
+}
+
+double obstacle_distance(const Scenario& sc, const commonroad::PlanningProblem& pp, int step, const EgoSample& e,
+                         const PlannerConfig& cfg, bool& collided) {
+  Point2 ego[4];
+  box_corners({e.x, e.y, std::cos(e.theta), std::sin(e.theta), cfg.vehicle.length / 2, cfg.vehicle.width / 2}, ego);
+  double best = -1.0;
+  collided = false;
+  for (const commonroad::Obstacle& o : sc.obstacles) {
+    if (is_ego_recording(o, pp)) continue;
+    for (const auto& poly : o.occupied_at(step)) {
+      if (polygons_intersect(ego, 4, poly.data(), poly.size())) collided = true;
+      double d = std::numeric_limits<double>::infinity();
+      for (const Point2& p : poly) d = std::min(d, point_polygon_distance(p, ego, 4));
+      for (const Point2& p : ego) d = std::min(d, point_polygon_distance(p, poly.data(), poly.size()));
+      if (collided) d = 0.0;
+      best = best < 0 ? d : std::min(best, d);
+    }
+  }
+  return best;
+}
+
+}  // namespace rtplan::sim
