@@ -156,9 +156,9 @@ private:
     in.desired_speed = desired_speed(target_, planner_->reference_path(), ego_, (step - pp_.initial.step) * sc_.dt, v_des_,
                                      cfg_.sampling.v_max);
     // Within 80 m of a goal that lies beside the reference path, aim at its offset.
-    Projection here;
-    if (target_.s >= 0.0 && planner_->reference_path().project(ego_.x, ego_.y, here) == PlanStatus::Ok &&
-        target_.s - here.s < 80.0)
+    Projection here{};
+    const bool on_path = planner_->reference_path().project(ego_.x, ego_.y, here) == PlanStatus::Ok;
+    if (target_.s >= 0.0 && on_path && target_.s - here.s < 80.0)
       in.lateral_target = std::clamp(target_.d, -0.8 * cfg_.reference.projection_width, 0.8 * cfg_.reference.projection_width);
     in.target = arrival_target(step, in.desired_speed);
     in.obstacles = obstacles_;
@@ -167,8 +167,37 @@ private:
     const PlanStatus st = opt_.exchange != nullptr ? exchange_plan(in, step) : planner_->plan(in, *out_);
     cycle_us_.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
     res_.statuses.push_back(static_cast<int>(st));
+    trace_cycle(step, st, in, here);
     if (is_outcome(st) && held_ == 0) record_cycle();
     return st;
+  }
+
+  /// What cycle `step` was asked (`in`, the ego at `here`) and what it chose.
+  void trace_cycle(int step, PlanStatus st, const PlannerInput& in, const Projection& here) {
+    CycleTrace t;
+    t.step = step;
+    t.status = static_cast<int>(st);
+    t.s = here.s;
+    t.d = here.d;
+    t.v_des = in.desired_speed;
+    t.d_target = in.lateral_target;
+    t.target = in.target;
+    const bool own = opt_.exchange == nullptr && is_outcome(st);
+    if (own) {
+      t.selected = out_->selected;
+      if (out_->selected >= 0) {
+        const Candidate& c = out_->candidates[static_cast<std::size_t>(out_->selected)];
+        t.tau = c.tau;
+        t.d_end = c.d_end;
+        t.v_end = c.v_end;
+      }
+      t.cost = out_->cost;
+      t.candidates = out_->candidate_count;
+      t.feasible = out_->feasible_count;
+      t.rejections = out_->rejections;
+      t.blocking_obstacle = blocking_obstacle();
+    }
+    res_.trace.push_back(t);
   }
 
   /// The plan through the exchange; a missed one keeps the previous trajectory (held_ counts
@@ -191,6 +220,16 @@ private:
     out_->trajectory = received;
     out_->candidates = {};
     return r.status;
+  }
+
+  /// The CommonRoad id of the obstacle that most of this cycle's candidates collide with, -1 none.
+  int blocking_obstacle() const {
+    std::vector<int> hits(obstacles_.size(), 0);
+    for (const Candidate& c : out_->candidates)
+      if (c.reason == RejectReason::Collision && c.obstacle >= 0 && static_cast<std::size_t>(c.obstacle) < hits.size())
+        ++hits[static_cast<std::size_t>(c.obstacle)];
+    const auto most = std::max_element(hits.begin(), hits.end());
+    return most == hits.end() || *most == 0 ? -1 : obstacles_[static_cast<std::size_t>(most - hits.begin())].id;
   }
 
   /// Keeps the chosen trajectory and every candidate (for the snapshot and the replay).

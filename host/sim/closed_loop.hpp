@@ -5,6 +5,8 @@
 /// agree and re-planning from the measured state is the honest and simplest choice.
 /// Obstacles follow their recorded trajectories and exist only within their recorded time
 /// span; the planner gets their recorded future as prediction (beyond it, the last pose).
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,22 @@
 #include "rtplan/planner.hpp"
 
 namespace rtplan::sim {
+
+/// What one cycle was asked and what it chose (trace.csv), to explain a run.
+struct CycleTrace {
+  int step = 0;                   ///< scenario time step of the cycle
+  int status = 0;                 ///< PlanStatus
+  double s = 0.0, d = 0.0;        ///< ego position on the reference path [m]
+  double v_des = 0.0;             ///< desired speed given to the planner [m/s]
+  double d_target = 0.0;          ///< lateral target [m]
+  LongitudinalTarget target{};    ///< arrival target (s < 0: none)
+  int selected = -1;              ///< selected candidate, -1 the fallback
+  double tau = 0.0, d_end = 0.0, v_end = 0.0;  ///< its end-state samples [s, m, m/s]
+  CostTerms cost{};               ///< its cost terms
+  std::uint32_t candidates = 0, feasible = 0;  ///< generated and feasible candidates
+  std::array<std::uint32_t, kRejectReasonCount> rejections{};  ///< rejected per reason
+  int blocking_obstacle = -1;     ///< CommonRoad id of the obstacle most candidates collide with, -1 none
+};
 
 /// Outcome and figures of one run (the fields of summary.json).
 struct SimResult {
@@ -33,6 +51,7 @@ struct SimResult {
   std::string exchange_summary;   ///< PlanExchange::summary() at the end of the run
   std::vector<EgoSample> ego;     ///< driven states, one per step
   std::vector<int> statuses;      ///< PlanStatus per cycle
+  std::vector<CycleTrace> trace;  ///< one per cycle
   std::vector<Point2> reference;  ///< the route's reference path polyline
   std::vector<Point2> left, right;  ///< road boundaries
   std::vector<Trajectory> candidates;  ///< every candidate of the first cycle (for the snapshot)

@@ -102,6 +102,25 @@ std::string ego_csv(const SimResult& r) {
   return out;
 }
 
+std::string trace_csv(const SimResult& r) {
+  std::string out = "step,status,s,d,v_des,d_target,target_s,target_t_lo,target_t_hi,target_v,selected,tau,d_end,v_end,"
+                    "cost,cost_ref,cost_vel,cost_prox,cost_target,candidates,feasible";
+  for (std::size_t i = 1; i < kRejectReasonCount; ++i)
+    out += std::string(",rejected_") + to_string(static_cast<RejectReason>(i));
+  out += ",blocking_obstacle\n";
+  char line[512];
+  for (const CycleTrace& t : r.trace) {
+    std::snprintf(line, sizeof line, "%d,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%.2f,%.2f,%.3f,%d,%.2f,%.3f,%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%u,%u",
+                  t.step, to_string(static_cast<PlanStatus>(t.status)), t.s, t.d, t.v_des, t.d_target, t.target.s,
+                  t.target.t_lo, t.target.t_hi, t.target.v, t.selected, t.tau, t.d_end, t.v_end, t.cost.total, t.cost.ref,
+                  t.cost.vel, t.cost.prox, t.cost.target, t.candidates, t.feasible);
+    out += line;
+    for (std::size_t i = 1; i < kRejectReasonCount; ++i) out += "," + std::to_string(t.rejections[i]);
+    out += "," + std::to_string(t.blocking_obstacle) + "\n";
+  }
+  return out;
+}
+
 std::string solution_xml(const SimResult& r, const std::string& benchmark_id, int initial_step) {
   std::string o = "<?xml version='1.0' encoding='UTF-8'?>\n<CommonRoadSolution benchmark_id=\"KS2:SM1:" + benchmark_id +
                   ":2020a\">\n  <ksTrajectory planningProblem=\"" + std::to_string(r.planning_problem) + "\">\n";
@@ -197,6 +216,7 @@ void write_run_files(const std::string& dir, const SimResult& r, const commonroa
   const std::string base = dir + "/" + sc.name + "/";
   const int step = sc.problems.empty() ? 0 : sc.problems[0].initial.step;
   host::write_file_atomic(base + "ego.csv", ego_csv(r));
+  host::write_file_atomic(base + "trace.csv", trace_csv(r));
   host::write_file_atomic(base + "solution.xml", solution_xml(r, sc.benchmark_id, step));
   host::write_file_atomic(base + "snapshot.svg", snapshot_svg(r, sc, step, cfg));
   host::write_file_atomic(base + "replay.html", host::replay_html(r, sc, cfg));

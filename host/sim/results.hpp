@@ -1,6 +1,6 @@
 #pragma once
 /// Result files of `rtplan sim`: summary.json and summary.csv for a batch, and per
-/// scenario ego.csv, solution.xml (CommonRoad solution format) and snapshot.svg.
+/// scenario ego.csv, trace.csv, solution.xml (CommonRoad solution format) and snapshot.svg.
 #include <string>
 #include <vector>
 
@@ -17,11 +17,14 @@ std::vector<SimResult> summary_from_json(const std::string& text);
 std::string summary_csv(const std::vector<SimResult>& results);
 /// ego.csv: t,x,y,theta,v,a per driven step (vehicle centre).
 std::string ego_csv(const SimResult& r);
+/// trace.csv: per cycle the planner's input (desired speed, lateral and arrival target),
+/// the selected candidate's samples and cost terms, and the rejections per reason.
+std::string trace_csv(const SimResult& r);
 /// A CommonRoad solution file with the driven trajectory (KS2 vehicle model, SM1 cost).
 std::string solution_xml(const SimResult& r, const std::string& benchmark_id, int initial_step);
 /// The scene at the first cycle: road, reference, obstacles, ego and its candidates.
 std::string snapshot_svg(const SimResult& r, const commonroad::Scenario& scenario, int step, const PlannerConfig& config);
-/// Writes every file of one run below dir/<scenario name>/ (atomically): ego.csv,
+/// Writes every file of one run below dir/<scenario name>/ (atomically): ego.csv, trace.csv,
 /// solution.xml, snapshot.svg and replay.html.
 void write_run_files(const std::string& dir, const SimResult& r, const commonroad::Scenario& scenario,
                      const PlannerConfig& config);

@@ -92,10 +92,19 @@ std::vector<rtplan::Obstacle> obstacles_at(const Scenario& sc, const commonroad:
       } else {
         set_polygon_shape(commonroad::place_shapes({s}, 0.0, 0.0, 0.0)[0], r.shape);
       }
+      // Beyond its record the obstacle keeps its last speed and heading: a vehicle whose
+      // record ends has left the recorded area, it has not stopped there.
       commonroad::State last = *now;
+      double beyond = 0.0;  // time since the last recorded state [s]
       for (std::size_t i = 0; i < points; ++i) {
-        if (const auto st = o.at(step + static_cast<int>(i))) last = *st;
-        r.prediction.push_back({last.x, last.y, last.theta});
+        if (const auto st = o.at(step + static_cast<int>(i))) {
+          last = *st;
+          beyond = 0.0;
+        } else {
+          beyond += sc.dt;
+        }
+        const double ds = last.v * beyond;
+        r.prediction.push_back({last.x + ds * std::cos(last.theta), last.y + ds * std::sin(last.theta), last.theta});
       }
       r.current = {now->x, now->y, now->theta};
       r.speed = now->v;
