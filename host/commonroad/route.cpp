@@ -97,8 +97,11 @@ std::vector<int> search(const Scenario& sc, int start, const std::vector<int>& g
     const Lanelet& l = sc.lanelets.at(u);
     std::vector<std::pair<int, double>> edges;
     for (int s : l.successors) edges.push_back({s, length(l.center)});
-    if (l.adjacent_left && l.left_same_direction) edges.push_back({l.adjacent_left, 10.0});
-    if (l.adjacent_right && l.right_same_direction) edges.push_back({l.adjacent_right, 10.0});
+    // A lane change costs 10 m, and more the later it comes: of routes with the same
+    // changes, the one that changes first wins (it reaches the goal's lane in time).
+    const double change = 10.0 + 0.05 * d;
+    if (l.adjacent_left && l.left_same_direction) edges.push_back({l.adjacent_left, change});
+    if (l.adjacent_right && l.right_same_direction) edges.push_back({l.adjacent_right, change});
     for (const auto& [v, w] : edges) {
       if (!dist.count(v) || d + w < dist[v]) {
         dist[v] = d + w;

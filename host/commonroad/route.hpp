@@ -2,7 +2,8 @@
 /// Route through the lanelet graph and the planner's reference path along it.
 /// Search: Dijkstra from the lanelet under the initial state (the one whose direction fits
 /// the initial heading best) over successors (cost: length) and lane changes to adjacent
-/// same-direction lanelets (cost: 10 m each) to a goal lanelet, or to the lanelet under a goal
+/// same-direction lanelets (cost: 10 m plus 5 % of the route before it, so the earliest
+/// change wins among equal routes) to a goal lanelet, or to the lanelet under a goal
 /// shape's centre; for a goal without a position, the longest successor chain up to 500 m.
 /// Reference: the route's centre lines (a lane change switches lanes between the middles
 /// of the two lanelets), 10 m of predecessor or straight line before the start, and 60 m of

@@ -18,28 +18,32 @@ namespace {
 using commonroad::Scenario;
 
 /// Initialises the planner on the route, relaxing the reference preparation step by step
-/// when the centre lines need it: more smoothing for kinks, then a filter that cuts tight
-/// corners (from 4 m up again), a narrower projection tube for
-/// a route that comes back near itself, a coarser step for a long route, and last a higher
-/// curvature bound. Each retry is reported in the result message by the caller.
+/// when the centre lines need it: more smoothing for kinks (up to 16 m), then a higher
+/// curvature bound with a narrower projection tube (0.19 1/m and 5 m, then 0.3 1/m and
+/// 3 m: a tight turn is followed, not cut), and only then a filter that cuts corners; a
+/// narrower tube for a route that comes back near itself, a coarser step for a long
+/// route. The caller reports the configuration it ran with.
 PlanStatus init_planner(Planner& planner, PlannerConfig& cfg, const commonroad::Route& route) {
+  const double base_smoothing = cfg.reference.smoothing_length;
   PlanStatus st = PlanStatus::InvalidConfig;
-  for (int attempt = 0; attempt < 16; ++attempt) {
+  for (int attempt = 0; attempt < 24; ++attempt) {
     st = planner.init(cfg, route.reference, route.left, route.right);
-    if (st == PlanStatus::PathCurvatureTooHigh && cfg.reference.smoothing_length < 16.0) {
-      cfg.reference.smoothing_length *= 2.0;
-    } else if (st == PlanStatus::PathCurvatureTooHigh && cfg.reference.keep_curves != 0) {
-      cfg.reference.keep_curves = 0;
-      cfg.reference.smoothing_length = 4.0;
-    } else if (st == PlanStatus::PathCurvatureTooHigh && cfg.reference.smoothing_length < 32.0) {
-      cfg.reference.smoothing_length *= 2.0;
-    } else if (st == PlanStatus::PathCurvatureTooHigh && cfg.reference.kappa_max < 0.19) {
-      cfg.reference.kappa_max = 0.19;
-      cfg.reference.projection_width = std::min(cfg.reference.projection_width, 5.0);
-    } else if (st == PlanStatus::PathSelfIntersecting && cfg.reference.projection_width > 1.5) {
-      cfg.reference.projection_width -= 1.0;
-    } else if (st == PlanStatus::PathCapacity && cfg.reference.ds < 2.0 && cfg.reference.kappa_max * cfg.reference.ds * 2 <= 0.2) {
-      cfg.reference.ds *= 2.0;
+    ReferenceConfig& r = cfg.reference;
+    if (st == PlanStatus::PathCurvatureTooHigh && r.smoothing_length < 16.0) {
+      r.smoothing_length *= 2.0;
+    } else if (st == PlanStatus::PathCurvatureTooHigh && r.keep_curves != 0 && r.kappa_max < 0.3) {
+      r.kappa_max = r.kappa_max < 0.19 ? 0.19 : 0.3;
+      r.projection_width = std::min(r.projection_width, r.kappa_max < 0.3 ? 5.0 : 3.0);
+      r.smoothing_length = base_smoothing;
+    } else if (st == PlanStatus::PathCurvatureTooHigh && r.keep_curves != 0) {
+      r.keep_curves = 0;
+      r.smoothing_length = 4.0;
+    } else if (st == PlanStatus::PathCurvatureTooHigh && r.smoothing_length < 32.0) {
+      r.smoothing_length *= 2.0;
+    } else if (st == PlanStatus::PathSelfIntersecting && r.projection_width > 1.5) {
+      r.projection_width -= 1.0;
+    } else if (st == PlanStatus::PathCapacity && r.ds < 2.0 && r.kappa_max * r.ds * 2 <= 0.2) {
+      r.ds *= 2.0;
     } else {
       break;
     }
@@ -179,6 +183,8 @@ private:
     t.status = static_cast<int>(st);
     t.s = here.s;
     t.d = here.d;
+    t.kappa_r = here.ref.kappa;
+    t.dkappa_r = here.ref.dkappa;
     t.v_des = in.desired_speed;
     t.d_target = in.lateral_target;
     t.target = in.target;

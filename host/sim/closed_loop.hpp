@@ -22,6 +22,7 @@ struct CycleTrace {
   int step = 0;                   ///< scenario time step of the cycle
   int status = 0;                 ///< PlanStatus
   double s = 0.0, d = 0.0;        ///< ego position on the reference path [m]
+  double kappa_r = 0.0, dkappa_r = 0.0;  ///< the path's curvature there [1/m] and its slope [1/m^2]
   double v_des = 0.0;             ///< desired speed given to the planner [m/s]
   double d_target = 0.0;          ///< lateral target [m]
   LongitudinalTarget target{};    ///< arrival target (s < 0: none)

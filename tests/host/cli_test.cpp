@@ -158,6 +158,11 @@ TEST(Cli, SimWritesSummaryAndPerScenarioFiles) {
   const std::string ego = read(d / "ZAM_Tjunction-1_42_T-1" / "ego.csv");
   EXPECT_EQ(ego.rfind("t,x,y,theta,v,a\n", 0), 0u);
   EXPECT_EQ(std::count(ego.begin(), ego.end(), '\n'), 148);  // header + 147 states
+  const std::string trace = read(d / "ZAM_Tjunction-1_42_T-1" / "trace.csv");
+  EXPECT_EQ(trace.rfind("step,status,s,d,kappa_r,dkappa_r,v_des,d_target,", 0), 0u);
+  EXPECT_NE(trace.find(",rejected_Collision,rejected_OffRoad,blocking_obstacle\n"), std::string::npos);
+  EXPECT_EQ(std::count(trace.begin(), trace.end(), '\n'), 147);  // header + 146 cycles
+  EXPECT_NE(trace.find("\n0,Ok,"), std::string::npos);  // the first cycle, planned
   const std::string sol = read(d / "ZAM_Tjunction-1_42_T-1" / "solution.xml");
   EXPECT_NE(sol.find("<CommonRoadSolution benchmark_id=\"KS2:SM1:ZAM_Tjunction-1_42_T-1:2020a\">"), std::string::npos);
   EXPECT_NE(sol.find("<ksTrajectory planningProblem=\"60000\">"), std::string::npos);

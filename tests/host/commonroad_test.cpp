@@ -7,6 +7,7 @@
 #include "commonroad/route.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/goal.hpp"
+#include "sim/scene_obstacles.hpp"
 
 namespace rtplan::commonroad {
 namespace {
@@ -128,6 +129,70 @@ TEST(Route, TjunctionLeftTurnRoute) {
   EXPECT_FALSE(r.right.empty());
 }
 
+/// A straight lanelet from x0 to x1 between y_right and y_right + 3.5, driving in +x.
+Lanelet straight_lanelet(int id, double x0, double x1, double y_right) {
+  Lanelet l;
+  l.id = id;
+  for (int i = 0; i <= 5; ++i) {
+    const double x = x0 + (x1 - x0) * i / 5.0;
+    l.left.push_back({x, y_right + 3.5});
+    l.right.push_back({x, y_right});
+    l.center.push_back({x, y_right + 1.75});
+  }
+  return l;
+}
+
+TEST(Route, LaneChangesComeAsEarlyAsTheGraphAllows) {
+  // Two lanes of three lanelets: left 1 -> 2 -> 3, right 4 -> 5 -> 6; the goal is 6. The
+  // right lane's first lanelet ends 1 m later than its neighbour, so changing there is 1 m
+  // longer than changing from 2; the earlier change must still win, so that the ego is in
+  // the goal's lane long before the goal.
+  Scenario s;
+  const double ends_left[] = {0.0, 50.0, 100.0, 150.0}, ends_right[] = {0.0, 51.0, 100.0, 150.0};
+  for (int i = 0; i < 3; ++i) {
+    Lanelet left = straight_lanelet(1 + i, ends_left[i], ends_left[i + 1], 0.0);
+    Lanelet right = straight_lanelet(4 + i, ends_right[i], ends_right[i + 1], -3.5);
+    if (i < 2) left.successors = {2 + i}, right.successors = {5 + i};
+    left.adjacent_right = 4 + i;
+    right.adjacent_left = 1 + i;
+    s.lanelets[left.id] = left;
+    s.lanelets[right.id] = right;
+  }
+  PlanningProblem pp;
+  pp.initial.x = 5.0;
+  pp.initial.y = 1.75;
+  GoalState g;
+  g.lanelets = {6};
+  pp.goals = {g};
+  EXPECT_EQ(find_route(s, pp).lanelets, (std::vector<int>{1, 4, 5, 6}));
+}
+
+TEST(SceneObstacles, BeyondItsRecordAnObstacleKeepsItsSpeed) {
+  // Recorded at steps 0..5 along +x at 10 m/s; asked at step 3 for 6 poses: 3 recorded,
+  // then 1, 2, 3 steps of 1 m beyond the last one (it left the recorded area, it did not stop).
+  Scenario s;
+  Obstacle o;
+  o.id = 7;
+  o.dynamic = true;
+  o.shapes = {Shape{}};
+  o.shapes[0].length = 4.0;
+  o.shapes[0].width = 2.0;
+  o.initial = {0, 0.0, 10.0, 0.0, 10.0, 0.0};
+  for (int k = 1; k <= 5; ++k) o.trajectory.push_back({k, static_cast<double>(k), 10.0, 0.0, 10.0, 0.0});
+  s.obstacles = {o};
+  PlanningProblem pp;  // the ego far away, not this obstacle's recording
+  pp.initial.x = -100.0;
+  const std::vector<rtplan::Obstacle> obs = sim::obstacles_at(s, pp, 3, 6, {0.0, 0.0});
+  ASSERT_EQ(obs.size(), 1u);
+  ASSERT_EQ(obs[0].prediction.size(), 6u);
+  const double expected_x[] = {3.0, 4.0, 5.0, 6.0, 7.0, 8.0};
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_NEAR(obs[0].prediction[i].x, expected_x[i], 1e-12) << i;
+    EXPECT_NEAR(obs[0].prediction[i].y, 10.0, 1e-12) << i;
+  }
+  EXPECT_EQ(obs[0].id, 7);
+}
+
 TEST(Route, InitialStateOffTheMapSaysHowFar) {
   if (!std::filesystem::exists(kShared)) GTEST_SKIP() << "no shared scenarios";
   const Scenario s = load_scenario(kShared + "/DEU_TestIntersectionInteract-3_1_T-1.xml");
@@ -175,7 +240,13 @@ TEST(ClosedLoop, RegressionOutcomesOnAFewScenarios) {
       // Needed the position smoothing (heading smoothing left the path 3 m beside lanelet 14):
       {"DEU_Flensburg-16_1_T-1", "goal_reached"},
       // Needed a cruise speed above 30 m/s and the arrival-time speed feedback:
-      {"OSC_Overtake-1_1_T-1", "goal_reached"}};
+      {"OSC_Overtake-1_1_T-1", "goal_reached"},
+      // Needed obstacles that keep their speed beyond their record (a lead car "stopped" there):
+      {"USA_US101-6_1_T-1", "goal_reached"},
+      // Needed the early lane change into the goal's lane:
+      {"USA_US101-15_1_T-1", "goal_reached"},
+      // Needed a tight turn followed (curvature bound 0.3 1/m) rather than cut off the road:
+      {"DEU_Flensburg-58_1_T-1", "goal_reached"}};
   for (const auto& [name, outcome] : cases) {
     const Scenario s = load_scenario(kShared + "/" + name + ".xml");
     EXPECT_EQ(sim::run_closed_loop(s, 0, {}).outcome, outcome) << name;
