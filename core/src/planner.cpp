@@ -41,7 +41,7 @@ PlanStatus Planner::begin_cycle(const PlannerInput& input, PlannerOutput& out) {
   out.candidate_count = out.feasible_count = 0;
   out.fallback_decel = 0.0;
   out.collision_checks = out.narrow_tests = 0;
-  out.collision_obstacle = -1;
+  out.collision_obstacle = out.collision_step = -1;
   out.collision_ns = 0;
   out.candidates = {};
   out.error = {};
@@ -81,8 +81,9 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
     out.selected = best;
     out.cost = c.cost;
     out.status = PlanStatus::Ok;
-  } else {
-    write_fallback(v_des, out);
+  } else if (write_fallback(v_des, out) == PlanStatus::Emergency && out.collision_step >= 0) {
+    // 8b. Braking meets an obstacle too: the candidate that meets one latest, if later.
+    take_latest_collision(out);
   }
   // 9. State 0 is the measured state, exactly (the Frenet round trip is ill-conditioned
   // for the heading at a near standstill).
@@ -314,11 +315,40 @@ PlanStatus Planner::write_fallback(double v_des, PlannerOutput& out) {
   build_braking_profile(start_, out.fallback_decel, path_, dt, p, lon_);
   build_settling_lateral(start_, lon_, p, config_.fallback.settle_time, q, lat_);
   compute_kinematics(lon_, p, lat_, q, kin_);
-  if (!found_free && out.status == PlanStatus::Emergency) out.collision_obstacle = check_candidate(p, q, out).obstacle;
+  if (!found_free && out.status == PlanStatus::Emergency) {
+    const CollisionResult hit = check_candidate(p, q, out);
+    out.collision_obstacle = hit.obstacle;
+    out.collision_step = hit.reason == RejectReason::None ? -1 : hit.step;
+  }
   const CostContext ctx{v_des, dt, &obstacles_, 0.0};
   out.cost = candidate_cost(lon_, p, lat_, q, kin_, ctx, config_.cost);
   write_trajectory(path_, lon_, p, lat_, q, dt, out.trajectory);
   return out.status;
+}
+
+void Planner::take_latest_collision(PlannerOutput& out) {
+  // Every kinematically feasible candidate was collision-checked (none was free). One that
+  // meets an obstacle later than braking does leaves the scene more time to change and the
+  // next cycles room to find a way out: braking in front of a car from behind, or in a
+  // crossing car's path, is the worse choice. Off-road candidates do not count; ties keep
+  // braking, then the lowest index.
+  std::int32_t best = -1;
+  std::int32_t best_step = out.collision_step;
+  for (std::size_t i = 0; i < candidates_.size(); ++i) {
+    const Candidate& c = candidates_[i];
+    if (c.reason == RejectReason::Collision && static_cast<std::int32_t>(c.fail_step) > best_step) {
+      best = static_cast<std::int32_t>(i);
+      best_step = c.fail_step;
+    }
+  }
+  if (best < 0) return;
+  const Candidate& c = candidates_[static_cast<std::size_t>(best)];
+  write_trajectory(path_, lon_, c.lon, lat_, c.lat, config_.horizon.dt, out.trajectory);
+  out.selected = best;
+  out.cost = c.cost;
+  out.fallback_decel = 0.0;
+  out.collision_obstacle = c.obstacle;
+  out.collision_step = best_step;
 }
 
 void Planner::set_measured_start(const EgoState& ego, TrajectoryPoint& p) const {

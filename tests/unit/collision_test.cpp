@@ -267,6 +267,8 @@ TEST(CollisionPlanner, FallbackThatCollidesIsEmergency) {
   in.obstacles = std::span<const Obstacle>(&wall, 1);
   EXPECT_EQ(planner->plan(in, *out), PlanStatus::Emergency);
   EXPECT_EQ(out->collision_obstacle, 0);
+  EXPECT_GE(out->collision_step, 1);
+  EXPECT_EQ(out->selected, -1);  // braking meets the wall no earlier than any candidate
   EXPECT_EQ(out->trajectory.size(), 31u);
   EXPECT_GT(out->rejections[static_cast<std::size_t>(RejectReason::Collision)], 0u);
   // Far enough away, braking suffices: Fallback, and no collision.
@@ -274,6 +276,42 @@ TEST(CollisionPlanner, FallbackThatCollidesIsEmergency) {
   in.desired_speed = 15.0;
   const PlanStatus st = planner->plan(in, *out);
   EXPECT_TRUE(st == PlanStatus::Ok || st == PlanStatus::Fallback) << to_string(st);
+}
+
+TEST(CollisionPlanner, EmergencyTakesTheCandidateThatCollidesLatest) {
+  // A 10 m wide wall closing from behind at 12 m/s (gap 5 m) and a wall across the road
+  // 25 m ahead: every option collides. Braking is hit from behind within a second; a
+  // candidate that speeds up meets the wall ahead much later, so plan() returns it.
+  auto planner = std::make_unique<Planner>();
+  auto out = std::make_unique<PlannerOutput>();
+  ASSERT_EQ(planner->init(PlannerConfig{}, test::straight_path(300.0)), PlanStatus::Ok);
+  Obstacle walls[2];
+  walls[0].current = {20.0 - 9.5, 0.0, 0.0};
+  walls[0].speed = 12.0;
+  walls[0].shape.length = 4.5;
+  walls[0].shape.width = 10.0;
+  walls[1].current = {45.0, 0.0, 0.0};
+  walls[1].shape.length = 0.5;
+  walls[1].shape.width = 20.0;
+  PlannerInput in;
+  in.ego = {20.0, 0.0, 0.0, 10.0, 0.0, 0.0};
+  in.obstacles = walls;
+  ASSERT_EQ(planner->plan(in, *out), PlanStatus::Emergency);
+  ASSERT_GE(out->selected, 0);
+  const Candidate& c = out->candidates[static_cast<std::size_t>(out->selected)];
+  EXPECT_EQ(c.reason, RejectReason::Collision);
+  EXPECT_EQ(out->collision_step, c.fail_step);
+  EXPECT_EQ(out->collision_obstacle, 1);  // the wall ahead, not the one from behind
+  EXPECT_GT(out->collision_step, 10);
+  EXPECT_GT(out->trajectory[10].v, in.ego.v);  // away from the wall behind
+  EXPECT_EQ(out->fallback_decel, 0.0);
+  // Every collision-checked candidate meets an obstacle no later than the one returned.
+  for (const Candidate& k : out->candidates)
+    if (k.reason == RejectReason::Collision) EXPECT_LE(k.fail_step, c.fail_step);
+  // Only the wall from behind: speeding up escapes it, an ordinary plan.
+  in.obstacles = std::span<const Obstacle>(walls, 1);
+  EXPECT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+  EXPECT_EQ(out->collision_step, -1);
 }
 
 TEST(CollisionPlanner, LazyChecksStopAtTheFirstFreeCandidateAndCheckAllChecksAll) {

@@ -8,7 +8,7 @@ namespace rtplan {
 enum class PlanStatus : std::int8_t {
   Ok = 0,            ///< the lowest-cost feasible candidate was selected
   Fallback = 1,      ///< no candidate was feasible; the braking fallback passes every check
-  Emergency = 2,     ///< no candidate was feasible and the fallback violates a check too
+  Emergency = 2,     ///< no candidate was feasible and the fallback violates a check too (see Planner::plan)
   InvalidInput = -1,             ///< a planner input is not finite or out of its range
   NotInitialized = -2,           ///< `plan` before a successful `init`
   InvalidConfig = -3,            ///< a configuration value is not finite or out of range

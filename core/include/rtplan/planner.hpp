@@ -34,7 +34,8 @@ public:
   /// stays uninitialised.
   PlanStatus init(const PlannerConfig& config, std::span<const Point2> reference_path,
                   std::span<const Point2> left_boundary = {}, std::span<const Point2> right_boundary = {});
-  /// Plans one cycle from `input` into `output`; returns output.status.
+  /// Plans one cycle from `input` into `output`; returns output.status. Emergency: the
+  /// strongest braking, or the candidate whose first collision comes later than its own.
   PlanStatus plan(const PlannerInput& input, PlannerOutput& output);
   /// The braking fallback alone, from `input.ego` and checked against `input.obstacles`
   /// (no candidates): for a stale input or a minimal-risk manoeuvre. Returns Fallback,
@@ -77,6 +78,7 @@ private:
   std::int32_t select_collision_free(PlannerOutput& out);
   CollisionResult check_candidate(std::size_t p, std::size_t q, PlannerOutput& out);
   PlanStatus write_fallback(double v_des, PlannerOutput& out);
+  void take_latest_collision(PlannerOutput& out);
   void set_measured_start(const EgoState& ego, TrajectoryPoint& p) const;
   [[nodiscard]] std::uint64_t now() const { return clock_ != nullptr ? clock_() : 0; }
 

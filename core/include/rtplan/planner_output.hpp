@@ -25,7 +25,8 @@ struct PlannerOutput {
   double fallback_decel = 0.0;    ///< deceleration of the fallback, when used [m/s^2]
   std::uint32_t collision_checks = 0;  ///< candidates that ran the collision and road checks
   std::uint32_t narrow_tests = 0;      ///< exact shape tests after the broad phase
-  std::int32_t collision_obstacle = -1;  ///< for Emergency: index of the obstacle the fallback hits
+  std::int32_t collision_obstacle = -1;  ///< for Emergency: index of the obstacle the returned trajectory hits
+  std::int32_t collision_step = -1;      ///< for Emergency: the step at which it first hits it, -1 none
   FrenetState start{};            ///< the ego state in the Frenet frame
   /// Every candidate of this cycle; a view into the planner, valid until the next plan.
   std::span<const Candidate> candidates{};
