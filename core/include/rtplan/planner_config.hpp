@@ -22,7 +22,7 @@ struct VehicleParams {
 
 /// Sampling ranges of the end states; every combination is one candidate.
 struct SamplingConfig {
-  double t_min = 2.0;               ///< shortest end time tau [s]
+  double t_min = 1.0;               ///< shortest end time tau [s]
   double t_max = 5.0;               ///< longest end time tau [s]
   std::uint32_t t_count = 4;        ///< number of end-time samples [-]
   double d_min = -3.0;              ///< smallest lateral end offset (right of the path) [m]
