@@ -1,6 +1,7 @@
 # The core's sources, relative to core/, and the options of every core build (used by the
 # project's CMakeLists.txt and by zephyr/CMakeLists.txt).
 set(RTPLAN_CORE_SOURCE_FILES
+  src/arc_length_lateral.cpp
   src/candidate.cpp
   src/cost.cpp
   src/fallback.cpp
@@ -10,6 +11,7 @@ set(RTPLAN_CORE_SOURCE_FILES
   src/longitudinal_profiles.cpp
   src/names.cpp
   src/planner.cpp
+  src/planner_fallback.cpp
   src/planner_config.cpp
   src/polynomial.cpp
   src/portable_math.cpp

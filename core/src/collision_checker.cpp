@@ -54,6 +54,24 @@ void candidate_geometry(const ReferencePath& path, const LongitudinalProfiles& l
   }
 }
 
+void candidate_geometry(const ReferencePath& path, const LongitudinalProfiles& lon, std::size_t p,
+                        const ArcLengthLateral& lat, CandidateGeometry& out) {
+  out.points = lon.points;
+  for (std::size_t i = 0; i < lon.points; ++i) {
+    const RefPoint r = path.eval(lon.s[p][i]);
+    const double d = lat.d[i];
+    const double dp = lat.d_prime[i];
+    const FrenetKinematics k = frenet_kinematics_s(r, lon.s_dot[p][i], lon.s_ddot[p][i], d, dp, lat.d_pprime[i]);
+    const double ih = 1.0 / std::sqrt(k.q * k.q + dp * dp);
+    out.x[i] = r.x - d * r.sin_theta;
+    out.y[i] = r.y + d * r.cos_theta;
+    out.hx[i] = (r.cos_theta * k.q - r.sin_theta * dp) * ih;
+    out.hy[i] = (r.sin_theta * k.q + r.cos_theta * dp) * ih;
+    out.kappa[i] = k.kappa;
+    out.s[i] = lon.s[p][i];
+  }
+}
+
 void footprint_corners(const CandidateGeometry& g, std::size_t i, const FootprintSpec& spec, Point2 out[4]) {
   box_corners({g.x[i], g.y[i], g.hx[i], g.hy[i], spec.half_length, spec.half_width}, out);
 }

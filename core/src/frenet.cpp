@@ -42,6 +42,8 @@ PlanStatus to_frenet(const Projection& p, const CartesianState& c, FrenetState& 
   out.d_dot = c.v * sd;
   out.s_ddot = (c.a * cd - out.s_dot * out.s_dot * (dp * kq - g)) / q;
   out.d_ddot = dpp * out.s_dot * out.s_dot + dp * out.s_ddot;
+  out.d_prime = dp;
+  out.d_pprime = dpp;
   return PlanStatus::Ok;
 }
 

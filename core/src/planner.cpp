@@ -63,6 +63,7 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   // 4. Samples and the 1-D profiles, each computed once.
   const double v_des = input.desired_speed >= 0.0 ? input.desired_speed : config_.cost.desired_speed;
   lat_.d_target = input.lateral_target;
+  low_speed_ = start_.s_dot < config_.sampling.low_speed;
   generate_profiles(input, v_des);
   const std::uint64_t t1 = now();
   // 5. The obstacles within reach of some candidate: swept shapes and Frenet positions.
@@ -77,7 +78,7 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   out.collision_ns = (now() - t_checks) + (t_obstacles - t1);
   if (best >= 0) {
     const Candidate& c = candidates_[static_cast<std::size_t>(best)];
-    write_trajectory(path_, lon_, c.lon, lat_, c.lat, config_.horizon.dt, out.trajectory);
+    write_candidate(c, arc_lat_, out.trajectory);
     out.selected = best;
     out.cost = c.cost;
     out.status = PlanStatus::Ok;
@@ -174,9 +175,19 @@ double Planner::ego_reach(bool with_candidates) const {
     }
     lateral = std::fmax(lateral, travel);
   }
+  // Low-speed mode: d(s) from d_0 to a sample within the distance driven (at least
+  // kLowSpeedMinSpan); the start slope and curvature add at most |d'_0| S + |d''_0| S^2.
+  const double span = std::fmax(ds_max, kLowSpeedMinSpan);
+  const double slope_share = std::fabs(start_.d_prime) * span + std::fabs(start_.d_pprime) * span * span;
+  if (with_candidates && low_speed_)
+    for (const double d_end : samples_.d) {
+      lateral = std::fmax(lateral, std::fabs(d_end - start_.d) + slope_share);
+      d_max = std::fmax(d_max, std::fabs(d_end) + slope_share);
+    }
   // The fallback settles within its own lateral profile: at most the start's lateral
-  // speed for settle_time, counted generously.
-  lateral += std::fabs(start_.d_dot) * config_.fallback.settle_time + std::fabs(start_.d_ddot) * config_.fallback.settle_time;
+  // speed for settle_time, or the slope's share, counted generously.
+  lateral += std::fabs(start_.d_dot) * config_.fallback.settle_time + std::fabs(start_.d_ddot) * config_.fallback.settle_time +
+             slope_share;
   const double ego_radius = std::sqrt(footprint_.half_length * footprint_.half_length + footprint_.half_width * footprint_.half_width);
   return (1.0 + config_.reference.kappa_max * d_max) * ds_max + lateral + ego_radius + config_.cost.prox_distance + 1.0;
 }
@@ -224,11 +235,18 @@ void Planner::evaluate_one(Candidate& c, std::size_t p, std::size_t q, const Cos
   c.collision_checked = false;
   c.obstacle = -1;
   if (c.reason == RejectReason::None) {
-    compute_kinematics(lon_, p, lat_, q, kin_);
+    if (low_speed_) {
+      build_arc_lateral(c, arc_lat_);
+      compute_kinematics(lon_, p, arc_lat_, kin_);
+    } else {
+      compute_kinematics(lon_, p, lat_, q, kin_);
+    }
     const Feasibility f = check_feasibility(kin_, lon_.ref_dtheta[p], lon_.points, limits_);
     c.reason = f.reason;
     c.fail_step = f.step;
-    if (c.reason == RejectReason::None) c.cost = candidate_cost(lon_, p, lat_, q, kin_, ctx, config_.cost);
+    if (c.reason == RejectReason::None)
+      c.cost = low_speed_ ? candidate_cost(lon_, p, arc_lat_, kin_, ctx, config_.cost)
+                          : candidate_cost(lon_, p, lat_, q, kin_, ctx, config_.cost);
   }
   if (c.reason != RejectReason::None) {
     c.cost = {};
@@ -251,9 +269,34 @@ std::int32_t Planner::cheapest_unchecked() const {
   return best;
 }
 
-CollisionResult Planner::check_candidate(std::size_t p, std::size_t q, PlannerOutput& out) {
+void Planner::build_arc_lateral(const Candidate& c, ArcLengthLateral& lat) const {
+  // The lateral motion ends where the longitudinal profile is at the horizon's end, over
+  // at least kLowSpeedMinSpan (a car that barely moves then barely moves sideways).
+  const double driven = lon_.s[c.lon][lon_.points - 1] - lon_.s[c.lon][0];
+  lat.build(start_, lon_, c.lon, c.d_end, std::fmax(driven, kLowSpeedMinSpan), lat_.d_target);
+}
+
+void Planner::write_candidate(const Candidate& c, ArcLengthLateral& scratch, Trajectory& out) const {
+  if (!low_speed_) {
+    write_trajectory(path_, lon_, c.lon, lat_, c.lat, config_.horizon.dt, out);
+    return;
+  }
+  build_arc_lateral(c, scratch);
+  write_trajectory(path_, lon_, c.lon, scratch, config_.horizon.dt, out);
+}
+
+CollisionResult Planner::check_candidate(const Candidate& c, PlannerOutput& out) {
   if (obstacles_.count == 0 && !road_.enabled()) return {};
-  candidate_geometry(path_, lon_, p, lat_, q, geometry_);
+  if (low_speed_) {
+    build_arc_lateral(c, arc_lat_);
+    candidate_geometry(path_, lon_, c.lon, arc_lat_, geometry_);
+  } else {
+    candidate_geometry(path_, lon_, c.lon, lat_, c.lat, geometry_);
+  }
+  return check_geometry(out);
+}
+
+CollisionResult Planner::check_geometry(PlannerOutput& out) {
   const CollisionResult r = check_collisions(geometry_, obstacles_, road_, path_, footprint_);
   ++out.collision_checks;
   out.narrow_tests += r.narrow_tests;
@@ -267,7 +310,7 @@ std::int32_t Planner::select_collision_free(PlannerOutput& out) {
   std::int32_t selected = -1;
   for (std::int32_t i = cheapest_unchecked(); i >= 0; i = cheapest_unchecked()) {
     Candidate& c = candidates_[static_cast<std::size_t>(i)];
-    const CollisionResult r = check_candidate(c.lon, c.lat, out);
+    const CollisionResult r = check_candidate(c, out);
     c.collision_checked = true;
     if (r.reason == RejectReason::None) {
       if (selected < 0) selected = i;
@@ -284,73 +327,6 @@ std::int32_t Planner::select_collision_free(PlannerOutput& out) {
   return selected;
 }
 
-PlanStatus Planner::write_fallback(double v_des, PlannerOutput& out) {
-  const std::size_t p = kMaxLonProfiles;
-  const std::size_t q = kMaxLatProfiles;
-  const double dt = config_.horizon.dt;
-  const std::size_t levels = config_.fallback.levels;
-  // The first deceleration that passes the kinematic and the collision checks is used;
-  // otherwise (Emergency) the first collision-free one, otherwise the strongest.
-  std::size_t chosen = levels - 1;
-  bool found_free = false;
-  out.status = PlanStatus::Emergency;
-  for (std::size_t l = 0; l < levels; ++l) {
-    const double decel = fallback_decel(config_.fallback.comfort_decel, -config_.vehicle.a_min, l, levels);
-    build_braking_profile(start_, decel, path_, dt, p, lon_);
-    build_settling_lateral(start_, lon_, p, config_.fallback.settle_time, q, lat_);
-    compute_kinematics(lon_, p, lat_, q, kin_);
-    const bool kinematic_ok = check_feasibility(kin_, lon_.ref_dtheta[p], lon_.points, limits_).reason == RejectReason::None;
-    const bool collision_free = check_candidate(p, q, out).reason == RejectReason::None;
-    if (collision_free && kinematic_ok) {
-      chosen = l;
-      out.status = PlanStatus::Fallback;
-      break;
-    }
-    if (collision_free && !found_free) {
-      chosen = l;
-      found_free = true;
-    }
-  }
-  out.fallback_decel = fallback_decel(config_.fallback.comfort_decel, -config_.vehicle.a_min, chosen, levels);
-  build_braking_profile(start_, out.fallback_decel, path_, dt, p, lon_);
-  build_settling_lateral(start_, lon_, p, config_.fallback.settle_time, q, lat_);
-  compute_kinematics(lon_, p, lat_, q, kin_);
-  if (!found_free && out.status == PlanStatus::Emergency) {
-    const CollisionResult hit = check_candidate(p, q, out);
-    out.collision_obstacle = hit.obstacle;
-    out.collision_step = hit.reason == RejectReason::None ? -1 : hit.step;
-  }
-  const CostContext ctx{v_des, dt, &obstacles_, 0.0};
-  out.cost = candidate_cost(lon_, p, lat_, q, kin_, ctx, config_.cost);
-  write_trajectory(path_, lon_, p, lat_, q, dt, out.trajectory);
-  return out.status;
-}
-
-void Planner::take_latest_collision(PlannerOutput& out) {
-  // Every kinematically feasible candidate was collision-checked (none was free). One that
-  // meets an obstacle later than braking does leaves the scene more time to change and the
-  // next cycles room to find a way out: braking in front of a car from behind, or in a
-  // crossing car's path, is the worse choice. Off-road candidates do not count; ties keep
-  // braking, then the lowest index.
-  std::int32_t best = -1;
-  std::int32_t best_step = out.collision_step;
-  for (std::size_t i = 0; i < candidates_.size(); ++i) {
-    const Candidate& c = candidates_[i];
-    if (c.reason == RejectReason::Collision && static_cast<std::int32_t>(c.fail_step) > best_step) {
-      best = static_cast<std::int32_t>(i);
-      best_step = c.fail_step;
-    }
-  }
-  if (best < 0) return;
-  const Candidate& c = candidates_[static_cast<std::size_t>(best)];
-  write_trajectory(path_, lon_, c.lon, lat_, c.lat, config_.horizon.dt, out.trajectory);
-  out.selected = best;
-  out.cost = c.cost;
-  out.fallback_decel = 0.0;
-  out.collision_obstacle = c.obstacle;
-  out.collision_step = best_step;
-}
-
 void Planner::set_measured_start(const EgoState& ego, TrajectoryPoint& p) const {
   p.x = ego.x;
   p.y = ego.y;
@@ -362,20 +338,10 @@ void Planner::set_measured_start(const EgoState& ego, TrajectoryPoint& p) const 
   p.d = start_.d;
 }
 
-PlanStatus Planner::brake(const PlannerInput& input, PlannerOutput& out) {
-  if (begin_cycle(input, out) != PlanStatus::Ok) return out.status;
-  const double v_des = input.desired_speed >= 0.0 ? input.desired_speed : config_.cost.desired_speed;
-  lon_.set_time_grid(config_.horizon.steps + 1, config_.horizon.dt);
-  obstacles_.prepare(input.obstacles, config_.horizon.steps + 1, config_.horizon.dt, path_, {input.ego.x, input.ego.y},
-                     input.obstacles.empty() ? 0.0 : ego_reach(false));
-  write_fallback(v_des, out);
-  set_measured_start(input.ego, out.trajectory[0]);
-  return out.status;
-}
-
 bool Planner::candidate_trajectory(std::size_t i, Trajectory& out) const {
   if (i >= candidates_.size()) return false;
-  write_trajectory(path_, lon_, candidates_[i].lon, lat_, candidates_[i].lat, config_.horizon.dt, out);
+  ArcLengthLateral scratch;  // const: the planner's own scratch stays untouched
+  write_candidate(candidates_[i], scratch, out);
   return true;
 }
 

@@ -21,6 +21,7 @@ void configure(PlannerConfig& c) {
   c.sampling.v_min = 0x0p+0;
   c.sampling.v_max = 0x1.4p+4;
   c.sampling.v_count = 4u;
+  c.sampling.low_speed = 0x1p+1;
   c.horizon.steps = 30u;
   c.horizon.dt = 0x1.999999999999ap-4;
   c.cost.w_ref = 0x1p+0;

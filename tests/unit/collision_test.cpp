@@ -307,7 +307,9 @@ TEST(CollisionPlanner, EmergencyTakesTheCandidateThatCollidesLatest) {
   EXPECT_EQ(out->fallback_decel, 0.0);
   // Every collision-checked candidate meets an obstacle no later than the one returned.
   for (const Candidate& k : out->candidates)
-    if (k.reason == RejectReason::Collision) EXPECT_LE(k.fail_step, c.fail_step);
+    if (k.reason == RejectReason::Collision) {
+      EXPECT_LE(k.fail_step, c.fail_step);
+    }
   // Only the wall from behind: speeding up escapes it, an ordinary plan.
   in.obstacles = std::span<const Obstacle>(walls, 1);
   EXPECT_EQ(planner->plan(in, *out), PlanStatus::Ok);

@@ -241,6 +241,43 @@ TEST(ReferencePathEval, NaNArcLengthGivesNaNNotAnIndex) {
 namespace rtplan {
 namespace {
 
+/// Plans from rest (or crawling) with the car 0.25 rad off the path's heading; returns the
+/// status and, in `check`, the planner's own verdict on its trajectory.
+PlanStatus plan_off_heading(double v, double low_speed, PlannerOutput& out, VerifyResult& check) {
+  auto planner = std::make_unique<Planner>();
+  PlannerConfig config;
+  config.sampling.low_speed = low_speed;
+  if (planner->init(config, test::straight_path(300.0)) != PlanStatus::Ok) return PlanStatus::InvalidConfig;
+  PlannerInput in;
+  in.ego = {20.0, 0.3, 0.25, v, 0.0, 0.0};
+  in.desired_speed = 8.0;
+  const PlanStatus st = planner->plan(in, out);
+  check = planner->verify(out.trajectory, in, 0.0);
+  return st;
+}
+
+TEST(PlannerLowSpeed, AtRestTheHeadingStaysAndThePlanPassesItsOwnChecks) {
+  auto out = std::make_unique<PlannerOutput>();
+  VerifyResult check;
+  for (const double v : {0.0, 0.5, 1.5}) {
+    EXPECT_EQ(plan_off_heading(v, 2.0, *out, check), PlanStatus::Ok) << v;
+    EXPECT_TRUE(check.ok()) << v << ": " << to_string(check.failed) << " at " << check.index;
+    // Until it has moved, the car points where it pointed: the heading changes only with
+    // the distance driven (|dtheta| <= kappa_max ds).
+    const Trajectory& t = out->trajectory;
+    for (std::size_t i = 1; i < t.size(); ++i) {
+      const double ds = std::hypot(t[i].x - t[i - 1].x, t[i].y - t[i - 1].y);
+      EXPECT_LE(std::fabs(t[i].theta - t[i - 1].theta), 0.72 * ds + 1e-9) << v << " point " << i;
+    }
+    EXPECT_NEAR(t[1].theta, 0.25, 0.01) << v;
+  }
+  // The time-domain lateral profiles (low-speed mode off) lose the heading at rest: the
+  // car would turn in place, which the planner's own verification rejects.
+  EXPECT_EQ(plan_off_heading(0.0, 0.0, *out, check), PlanStatus::Ok);
+  EXPECT_EQ(check.failed, VerifyCheck::YawRate);
+  EXPECT_NEAR(out->trajectory[1].theta, 0.0, 1e-6);
+}
+
 TEST(PlannerBrake, BrakesToAStandstillWithinTheLimitsAndChecksObstacles) {
   auto planner = std::make_unique<Planner>();
   auto out = std::make_unique<PlannerOutput>();

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "rtplan/arc_length_lateral.hpp"
 #include "rtplan/cost.hpp"
 #include "rtplan/feasibility.hpp"
 #include "rtplan/lateral_profiles.hpp"
@@ -31,6 +32,10 @@ struct Candidate {
 void compute_kinematics(const LongitudinalProfiles& lon, std::size_t p, const LateralProfiles& lat,
                         std::size_t q, CandidateKinematics& out);
 
+/// The same for a lateral profile in arc length (low-speed mode and the fallback).
+void compute_kinematics(const LongitudinalProfiles& lon, std::size_t p, const ArcLengthLateral& lat,
+                        CandidateKinematics& out);
+
 /// Cost terms of a candidate whose kinematics are `k`.
 /// What the cost needs besides the candidate: desired speed, step, obstacles, ego size.
 struct CostContext {
@@ -44,8 +49,15 @@ CostTerms candidate_cost(const LongitudinalProfiles& lon, std::size_t p, const L
                          std::size_t q, const CandidateKinematics& k, const CostContext& ctx,
                          const CostConfig& config);
 
+/// The same for a lateral profile in arc length.
+CostTerms candidate_cost(const LongitudinalProfiles& lon, std::size_t p, const ArcLengthLateral& lat,
+                         const CandidateKinematics& k, const CostContext& ctx, const CostConfig& config);
+
 /// The full trajectory (t, x, y, theta, v, a, kappa, s, d) of (p, q) on `path`.
 void write_trajectory(const ReferencePath& path, const LongitudinalProfiles& lon, std::size_t p,
                       const LateralProfiles& lat, std::size_t q, double dt, Trajectory& out);
+/// The same for a lateral profile in arc length.
+void write_trajectory(const ReferencePath& path, const LongitudinalProfiles& lon, std::size_t p,
+                      const ArcLengthLateral& lat, double dt, Trajectory& out);
 
 }  // namespace rtplan

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "rtplan/arc_length_lateral.hpp"
 #include "rtplan/capacity.hpp"
 #include "rtplan/lateral_profiles.hpp"
 #include "rtplan/longitudinal_profiles.hpp"
@@ -46,6 +47,9 @@ struct CollisionResult {
 /// Fills `out` for (lon profile p) x (lat profile q) on `path`.
 void candidate_geometry(const ReferencePath& path, const LongitudinalProfiles& lon, std::size_t p,
                         const LateralProfiles& lat, std::size_t q, CandidateGeometry& out);
+/// The same for a lateral profile in arc length.
+void candidate_geometry(const ReferencePath& path, const LongitudinalProfiles& lon, std::size_t p,
+                        const ArcLengthLateral& lat, CandidateGeometry& out);
 
 /// The four footprint corners at step i of `g`.
 void footprint_corners(const CandidateGeometry& g, std::size_t i, const FootprintSpec& spec, Point2 out[4]);

@@ -7,8 +7,8 @@
 /// before the car stops, so the heading stays defined down to a standstill.
 #include <cstddef>
 
+#include "rtplan/arc_length_lateral.hpp"
 #include "rtplan/frenet.hpp"
-#include "rtplan/lateral_profiles.hpp"
 #include "rtplan/longitudinal_profiles.hpp"
 #include "rtplan/reference_path.hpp"
 
@@ -21,8 +21,10 @@ double fallback_decel(double comfort, double max, std::size_t level, std::size_t
 void build_braking_profile(const FrenetState& start, double decel, const ReferencePath& path,
                            double dt, std::size_t p, LongitudinalProfiles& lon);
 
-/// Writes into lateral slot q the settling d(s(t)) along longitudinal profile p.
+/// The settling d(s) along longitudinal profile p: back to rest at the start offset over
+/// the distance driven in the horizon or in settle_time [s], whichever is shorter; below
+/// half a metre the start state is continued (heading and curvature held).
 void build_settling_lateral(const FrenetState& start, const LongitudinalProfiles& lon, std::size_t p,
-                            double settle_time, std::size_t q, LateralProfiles& lat);
+                            double settle_time, double d_target, ArcLengthLateral& lat);
 
 }  // namespace rtplan

@@ -17,6 +17,8 @@ struct FrenetState {
   double d = 0.0;       ///< lateral offset, positive left [m]
   double d_dot = 0.0;   ///< [m/s]
   double d_ddot = 0.0;  ///< [m/s^2]
+  double d_prime = 0.0;   ///< d' = dd/ds = q tan(theta - theta_r), defined at any speed [-]
+  double d_pprime = 0.0;  ///< d'' = d(d')/ds [1/m]
 };
 
 /// Cartesian vehicle state (the planner's reference point, see docs/architecture.md).
@@ -51,6 +53,22 @@ inline FrenetKinematics frenet_kinematics(const RefPoint& r, double s_dot, doubl
   k.dp = d_dot * inv_s_dot;
   const double dp = k.dp;
   const double dpp = (d_ddot - dp * s_ddot) * inv_s_dot * inv_s_dot;
+  const double g = r.dkappa * d + r.kappa * dp;
+  const double h = std::sqrt(k.q * k.q + dp * dp);
+  const double ih = 1.0 / h;
+  k.v = s_dot * h;
+  k.kappa = (r.kappa + (k.q * dpp + g * dp) * ih * ih) * ih;
+  k.a = s_ddot * h + s_dot * s_dot * (dp * dpp - g * k.q) * ih;
+  return k;
+}
+
+/// The same kinematics from the arc-length derivatives d' and d'' (Werling's low-speed
+/// mode), defined at any s_dot >= 0: a car at rest keeps its heading.
+inline FrenetKinematics frenet_kinematics_s(const RefPoint& r, double s_dot, double s_ddot, double d, double dp,
+                                            double dpp) {
+  FrenetKinematics k;
+  k.q = 1.0 - r.kappa * d;
+  k.dp = dp;
   const double g = r.dkappa * d + r.kappa * dp;
   const double h = std::sqrt(k.q * k.q + dp * dp);
   const double ih = 1.0 / h;

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <span>
 
+#include "rtplan/arc_length_lateral.hpp"
 #include "rtplan/candidate.hpp"
 #include "rtplan/collision_checker.hpp"
 #include "rtplan/obstacle_set.hpp"
@@ -76,7 +77,11 @@ private:
   void evaluate_candidates(double v_des, PlannerOutput& out);
   std::int32_t cheapest_unchecked() const;
   std::int32_t select_collision_free(PlannerOutput& out);
-  CollisionResult check_candidate(std::size_t p, std::size_t q, PlannerOutput& out);
+  void build_arc_lateral(const Candidate& c, ArcLengthLateral& lat) const;
+  void write_candidate(const Candidate& c, ArcLengthLateral& scratch, Trajectory& out) const;
+  CollisionResult check_candidate(const Candidate& c, PlannerOutput& out);
+  CollisionResult check_fallback(PlannerOutput& out);
+  CollisionResult check_geometry(PlannerOutput& out);
   PlanStatus write_fallback(double v_des, PlannerOutput& out);
   void take_latest_collision(PlannerOutput& out);
   void set_measured_start(const EgoState& ego, TrajectoryPoint& p) const;
@@ -93,6 +98,9 @@ private:
   FrenetState start_{};
   LongitudinalProfiles lon_{};
   LateralProfiles lat_{};
+  ArcLengthLateral arc_lat_{};       ///< the candidate's d(s) in low-speed mode
+  ArcLengthLateral fallback_lat_{};  ///< the fallback's settling d(s)
+  bool low_speed_ = false;           ///< this cycle plans in low-speed mode
   FixedVector<Candidate, kMaxCandidates> candidates_{};
   CandidateKinematics kin_{};
   ErrorDetail error_{};

@@ -31,6 +31,10 @@ struct SamplingConfig {
   double v_min = 0.0;               ///< lowest end velocity [m/s]
   double v_max = 20.0;              ///< highest end velocity [m/s]
   std::uint32_t v_count = 4;        ///< number of velocity samples [-]
+  /// Below this start speed the lateral profiles are quintics in arc length, d(s), ending
+  /// where each longitudinal profile is at the horizon's end (Werling's low-speed mode: the
+  /// heading stays defined at a standstill); 0: never [m/s].
+  double low_speed = 2.0;
 };
 
 /// Output horizon: N steps of dt; the trajectory has N + 1 states.
