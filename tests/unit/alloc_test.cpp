@@ -34,6 +34,9 @@ TEST(ZeroAllocation, PlanAllocatesNothing) {
   // The supervisor's verification and the braking manoeuvre too.
   EXPECT_TRUE(planner->verify(out->trajectory, in, 0.0).ok());
   EXPECT_TRUE(is_outcome(planner->brake(in, *out)));
+  // Low-speed mode (lateral profiles in arc length, built per candidate).
+  in.ego.v = 0.5;
+  EXPECT_TRUE(is_outcome(planner->plan(in, *out)));
   // The fallback and error paths too.
   in.ego.v = NAN;
   planner->plan(in, *out);
