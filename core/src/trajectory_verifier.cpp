@@ -37,7 +37,8 @@ VerifyResult check_kinematics(const Trajectory& t, const FeasibilityLimits& lim,
     if (p.v < -margin || p.v > lim.v_max * m) return failed(VerifyCheck::Velocity, idx);
     if (p.a < lim.a_min * m || p.a > lim.a_max * m || (p.v > lim.v_switch && p.a * p.v > lim.power_limit * m))
       return failed(VerifyCheck::Acceleration, idx);
-    if (std::fabs(p.kappa) > lim.kappa_max * m) return failed(VerifyCheck::Curvature, idx);
+    if (std::fabs(p.kappa) > lim.kappa_max * m || std::fabs(p.kappa) * p.v * p.v > lim.a_lat_max * m)
+      return failed(VerifyCheck::Curvature, idx);
     if (std::fabs(p.kappa - q.kappa) > vp.kappa_dot_max * dt * m + margin * lim.kappa_max)
       return failed(VerifyCheck::CurvatureRate, idx);
     const double v_mean = 0.5 * (std::fabs(p.v) + std::fabs(q.v));

@@ -12,7 +12,8 @@ void configure(PlannerConfig& c) {
   c.vehicle.v_switch = 0x1.d46a7ef9db22dp+2;
   c.vehicle.v_max = 0x1.9666666666666p+5;
   c.vehicle.kappa_dot_max = 0x1.999999999999ap-2;
-  c.sampling.t_min = 0x1p+0;
+  c.vehicle.a_lat_max = 0x1.7p+3;
+  c.sampling.t_min = 0x1.999999999999ap-1;
   c.sampling.t_max = 0x1.4p+2;
   c.sampling.t_count = 4u;
   c.sampling.d_min = -0x1.8p+1;
@@ -223,8 +224,8 @@ const RecordedObstacle kc2[] = {
 
 const RecordedCycle kCycles[] = {
     {{-0x1.4249a133c1ce7p+3, 0x1.9d4802a31d7bep-2, -0x1.34a01897592b2p-5, 0x1.68a014dddd965p+2, 0x0p+0, 0x0p+0}, 0x1.03aabb9c076f7p+3, 0x0p+0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}, 5, kc0},
-    {{-0x1.3031956a529fcp+3, 0x1.87a01a319182dp-2, -0x1.2e14cf0122745p-5, 0x1.6d10b4ce35ecdp+2, 0x1.5699b48900506p+0, 0x1.347667572bfcdp-9}, 0x1.04354e935bda2p+3, 0x0p+0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}, 5, kc1},
-    {{-0x1.1db12a1de75d6p+3, 0x1.722d5d6f14abp-2, -0x1.239bbcbefb7c8p-5, 0x1.785b70eb6e0c5p+2, 0x1.13e00aace22f6p+1, 0x1.e5df21658f7f7p-10}, 0x1.04ba763ac493p+3, 0x0p+0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}, 5, kc2},
+    {{-0x1.30272081e72c3p+3, 0x1.87a6d9b88bbabp-2, -0x1.2b45105acc78cp-5, 0x1.6f6ff3723d175p+2, 0x1.0429b7c3e3981p+1, 0x1.a9d862c794fabp-9}, 0x1.043496b5a9473p+3, 0x0p+0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}, 5, kc1},
+    {{-0x1.1d6841e0fb55ap+3, 0x1.724689a38c018p-2, -0x1.1d144f43a0a0ap-5, 0x1.7ff8d733c857bp+2, 0x1.895a7d467c60cp+1, 0x1.341024a4f8aaep-9}, 0x1.04b56b3faf06fp+3, 0x0p+0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}, 5, kc2},
 };
 
 }  // namespace

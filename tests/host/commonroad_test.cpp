@@ -246,7 +246,10 @@ TEST(ClosedLoop, RegressionOutcomesOnAFewScenarios) {
       // Needed the early lane change into the goal's lane:
       {"USA_US101-15_1_T-1", "goal_reached"},
       // Needed a tight turn followed (curvature bound 0.3 1/m) rather than cut off the road:
-      {"DEU_Flensburg-58_1_T-1", "goal_reached"}};
+      {"DEU_Flensburg-58_1_T-1", "goal_reached"},
+      // A swerve around the blocked lane within 3 s at 20 m/s: with end times from 0.8 s
+      // it needs 13 m/s^2 of lateral acceleration, above the 11.5 m/s^2 friction limit:
+      {"ZAM_Over-1_1", "timeout"}};
   for (const auto& [name, outcome] : cases) {
     const Scenario s = load_scenario(kShared + "/" + name + ".xml");
     EXPECT_EQ(sim::run_closed_loop(s, 0, {}).outcome, outcome) << name;

@@ -82,6 +82,19 @@ TEST_F(FeasibilityTest, CurvatureLimit) {
   EXPECT_EQ(check(k).reason, RejectReason::Curvature);
 }
 
+TEST_F(FeasibilityTest, LateralAccelerationIsLimitedByFriction) {
+  // At 20 m/s the friction limit 11.5 m/s^2 allows |kappa| <= 0.02875 1/m, far below the
+  // steering limit (0.71 1/m): a curve that the steering could take but the tyres could not.
+  auto k = straight(n, 20.0);
+  for (std::size_t i = 0; i < n; ++i) k.kappa[i] = 0.028;
+  EXPECT_NE(check(k).reason, RejectReason::Curvature);
+  for (std::size_t i = 0; i < n; ++i) k.kappa[i] = -0.029;
+  EXPECT_EQ(check(k).reason, RejectReason::Curvature);
+  VehicleParams grippy = vehicle;
+  grippy.a_lat_max = 20.0;
+  EXPECT_NE(check_feasibility(k, dtheta, n, FeasibilityLimits::from(grippy, 0.1)).reason, RejectReason::Curvature);
+}
+
 TEST_F(FeasibilityTest, CurvatureRateUsesTheConfiguredLimit) {
   auto k = straight(n, 10.0);
   // A curvature jump of 0.039 1/m in 0.1 s, with the heading turning by kappa v dt per step.

@@ -10,7 +10,7 @@ TEST(Sampler, UniformSamplesOverEachRange) {
   SampleSet s;
   make_samples(c, -3.0, 0.0, 50.0, s, -3.0);  // current values and target coincide with samples
   ASSERT_EQ(s.t.size(), 4u);
-  EXPECT_DOUBLE_EQ(s.t[0], 1.0);
+  EXPECT_DOUBLE_EQ(s.t[0], 0.8);
   EXPECT_DOUBLE_EQ(s.t[3], 5.0);
   EXPECT_DOUBLE_EQ(s.d[0], -3.0);
   EXPECT_DOUBLE_EQ(s.d[1], -1.0);
@@ -55,7 +55,7 @@ TEST(Sampler, SingleSampleIsTheMidpointOrCurrentValue) {
   c.d_count = 1;
   SampleSet s;
   make_samples(c, 0.4, 5.0, 50.0, s);
-  EXPECT_DOUBLE_EQ(s.t[0], 3.0);  // the middle of [1, 5] s
+  EXPECT_DOUBLE_EQ(s.t[0], 2.9);  // the middle of [0.8, 5] s
   EXPECT_DOUBLE_EQ(s.d[0], 0.4);
 }
 

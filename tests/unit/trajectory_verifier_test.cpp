@@ -84,8 +84,15 @@ TEST_F(VerifyTest, Curvature) {
 }
 
 TEST_F(VerifyTest, CurvatureRate) {
-  good[5].kappa += 0.1;  // 1 1/m per s at 0.1 s steps, the limit is 0.4
+  good[5].kappa += 0.05;  // 0.5 1/m per s at 0.1 s steps, the limit is 0.4
   EXPECT_EQ(verify(good).failed, VerifyCheck::CurvatureRate);
+  EXPECT_EQ(verify(good).index, 5);
+}
+
+TEST_F(VerifyTest, LateralAccelerationAboveTheFrictionLimitIsCurvature) {
+  for (std::size_t i = 5; i < good.size(); ++i) good[i].kappa = 1.01 * 11.5 / (good[i].v * good[i].v);
+  EXPECT_LT(good[5].kappa, planner->limits().kappa_max);  // the steering could
+  EXPECT_EQ(verify(good).failed, VerifyCheck::Curvature);
   EXPECT_EQ(verify(good).index, 5);
 }
 

@@ -28,6 +28,7 @@ struct FeasibilityLimits {
   double v_switch = 0.0;       ///< [m/s]
   double v_max = 0.0;          ///< [m/s]
   double kappa_max = 0.0;      ///< tan(delta_max) / wheelbase [1/m]
+  double a_lat_max = 0.0;      ///< |kappa| v^2 <= this [m/s^2]
   double kappa_step_max = 0.0; ///< kappa_dot_max * dt: largest curvature change per step [1/m]
   double yaw_step_gain = 0.0;  ///< kappa_max * dt: heading change per step is <= this * v [rad s/m]
   double q_min = 0.0;          ///< smallest 1 - kappa_r d accepted [-]

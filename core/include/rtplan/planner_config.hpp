@@ -18,11 +18,12 @@ struct VehicleParams {
   double v_switch = 7.319;          ///< speed above which a_max * v_switch / v applies [m/s]
   double v_max = 50.8;              ///< maximum speed [m/s]
   double kappa_dot_max = 0.4;       ///< maximum curvature rate [1/(m s)]
+  double a_lat_max = 11.5;          ///< maximum lateral acceleration |kappa| v^2, the friction limit (CommonRoad's a_max) [m/s^2]
 };
 
 /// Sampling ranges of the end states; every combination is one candidate.
 struct SamplingConfig {
-  double t_min = 1.0;               ///< shortest end time tau [s]
+  double t_min = 0.8;               ///< shortest end time tau [s]
   double t_max = 5.0;               ///< longest end time tau [s]
   std::uint32_t t_count = 4;        ///< number of end-time samples [-]
   double d_min = -3.0;              ///< smallest lateral end offset (right of the path) [m]

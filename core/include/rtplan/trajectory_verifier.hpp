@@ -18,7 +18,7 @@ enum class VerifyCheck : std::uint8_t {
   Start,          ///< point 0 is too far from the ego state (position, heading or speed)
   Velocity,       ///< v < 0 or v > v_max
   Acceleration,   ///< a < a_min, a > a_max, or a v above the power limit
-  Curvature,      ///< |kappa| > tan(delta_max) / L
+  Curvature,      ///< |kappa| > tan(delta_max) / L, or |kappa| v^2 > a_lat_max
   CurvatureRate,  ///< |kappa_i - kappa_i-1| > kappa_dot_max (t_i - t_i-1)
   YawRate,        ///< |theta_i - theta_i-1| > kappa_max v (t_i - t_i-1)
   Collision,      ///< the ego footprint meets a predicted obstacle at t_i
