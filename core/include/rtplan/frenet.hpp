@@ -41,29 +41,11 @@ struct FrenetKinematics {
   double kappa = 0.0;  ///< curvature [1/m]
 };
 
-/// The exact Frenet -> Cartesian kinematics at one point, given 1/s_dot (s_dot > 0).
-/// With d' = d_dot / s_dot, d'' = (d_ddot - d' s_ddot) / s_dot^2, h = sqrt(q^2 + d'^2):
-/// v = s_dot h, kappa = (kappa_r + (q d'' + g d') / h^2) / h with g = kappa_r' d + kappa_r d',
+/// The exact Frenet -> Cartesian kinematics at one point from the arc-length derivatives
+/// d' and d'', defined at any s_dot >= 0 (Werling's low-speed mode: a car at rest keeps
+/// its heading). With h = sqrt(q^2 + d'^2): v = s_dot h,
+/// kappa = (kappa_r + (q d'' + g d') / h^2) / h with g = kappa_r' d + kappa_r d',
 /// a = dv/dt = s_ddot h + s_dot^2 (d' d'' - g q) / h.
-inline FrenetKinematics frenet_kinematics(const RefPoint& r, double s_dot, double s_ddot,
-                                          double inv_s_dot, double d, double d_dot,
-                                          double d_ddot) {
-  FrenetKinematics k;
-  k.q = 1.0 - r.kappa * d;
-  k.dp = d_dot * inv_s_dot;
-  const double dp = k.dp;
-  const double dpp = (d_ddot - dp * s_ddot) * inv_s_dot * inv_s_dot;
-  const double g = r.dkappa * d + r.kappa * dp;
-  const double h = std::sqrt(k.q * k.q + dp * dp);
-  const double ih = 1.0 / h;
-  k.v = s_dot * h;
-  k.kappa = (r.kappa + (k.q * dpp + g * dp) * ih * ih) * ih;
-  k.a = s_ddot * h + s_dot * s_dot * (dp * dpp - g * k.q) * ih;
-  return k;
-}
-
-/// The same kinematics from the arc-length derivatives d' and d'' (Werling's low-speed
-/// mode), defined at any s_dot >= 0: a car at rest keeps its heading.
 inline FrenetKinematics frenet_kinematics_s(const RefPoint& r, double s_dot, double s_ddot, double d, double dp,
                                             double dpp) {
   FrenetKinematics k;
@@ -76,6 +58,16 @@ inline FrenetKinematics frenet_kinematics_s(const RefPoint& r, double s_dot, dou
   k.kappa = (r.kappa + (k.q * dpp + g * dp) * ih * ih) * ih;
   k.a = s_ddot * h + s_dot * s_dot * (dp * dpp - g * k.q) * ih;
   return k;
+}
+
+/// The same from the time derivatives, given 1/s_dot (s_dot > 0): d' = d_dot / s_dot,
+/// d'' = (d_ddot - d' s_ddot) / s_dot^2.
+inline FrenetKinematics frenet_kinematics(const RefPoint& r, double s_dot, double s_ddot,
+                                          double inv_s_dot, double d, double d_dot,
+                                          double d_ddot) {
+  const double dp = d_dot * inv_s_dot;
+  const double dpp = (d_ddot - dp * s_ddot) * inv_s_dot * inv_s_dot;
+  return frenet_kinematics_s(r, s_dot, s_ddot, d, dp, dpp);
 }
 
 /// Cartesian heading theta_r + atan2(d', q), wrapped to (-pi, pi] [rad].
