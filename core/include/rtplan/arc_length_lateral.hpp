@@ -23,7 +23,7 @@ struct ArcLengthLateral {
   double d[kMaxPoints];            ///< [m]
   double d_prime[kMaxPoints];      ///< d' = dd/ds [-]
   double d_pprime[kMaxPoints];     ///< d'' [1/m]
-  double jerk_cost = 0.0;          ///< int d'''(s)^2 ds over the distance driven [1/m^5 * m]
+  double jerk_cost = 0.0;          ///< int d'''(s)^2 ds over the distance driven [1/m^3]
   double ref_cost = 0.0;           ///< J_ref = sum (d_i - d_target)^2 [m^2]
 
   /// A quintic in s from the start state (d, d', d'') to rest at d_end over `span` metres

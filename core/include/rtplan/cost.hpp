@@ -15,7 +15,7 @@ struct CostTerms {
   double lat_acc = 0.0;   ///< J_lat = int (kappa v^2)^2 dt [m^2/s^3]
   double lon_acc = 0.0;   ///< J_lon = int a^2 dt [m^2/s^3]
   double lon_jerk = 0.0;  ///< int s_dddot^2 dt [m^2/s^5]
-  double lat_jerk = 0.0;  ///< int d_dddot^2 dt [m^2/s^5]
+  double lat_jerk = 0.0;  ///< int d_dddot^2 dt [m^2/s^5]; in low-speed mode int d'''(s)^2 ds [1/m^3]
   double prox = 0.0;      ///< J_prox: obstacle proximity [m^2]
   double target = 0.0;    ///< J_target: squared miss of the arrival target [m^2]
   double total = 0.0;     ///< sum omega_i J_i; +inf for a rejected candidate
