@@ -105,8 +105,10 @@ std::string ego_csv(const SimResult& r) {
 std::string trace_csv(const SimResult& r) {
   std::string out = "step,status,s,d,kappa_r,dkappa_r,v_des,d_target,target_s,target_t_lo,target_t_hi,target_v,selected,tau,d_end,v_end,"
                     "cost,cost_ref,cost_vel,cost_prox,cost_target,candidates,feasible";
-  for (std::size_t i = 1; i < kRejectReasonCount; ++i)
-    out += std::string(",rejected_") + to_string(static_cast<RejectReason>(i));
+  for (std::size_t i = 1; i < kRejectReasonCount; ++i) {
+    out += ",rejected_";
+    out += to_string(static_cast<RejectReason>(i));
+  }
   out += ",blocking_obstacle\n";
   char line[512];
   for (const CycleTrace& t : r.trace) {
@@ -115,8 +117,13 @@ std::string trace_csv(const SimResult& r) {
                   t.target.t_lo, t.target.t_hi, t.target.v, t.selected, t.tau, t.d_end, t.v_end, t.cost.total, t.cost.ref,
                   t.cost.vel, t.cost.prox, t.cost.target, t.candidates, t.feasible);
     out += line;
-    for (std::size_t i = 1; i < kRejectReasonCount; ++i) out += "," + std::to_string(t.rejections[i]);
-    out += "," + std::to_string(t.blocking_obstacle) + "\n";
+    // snprintf per number: string concatenation here trips GCC 12's -Wrestrict false positive.
+    for (std::size_t i = 1; i < kRejectReasonCount; ++i) {
+      std::snprintf(line, sizeof line, ",%u", t.rejections[i]);
+      out += line;
+    }
+    std::snprintf(line, sizeof line, ",%d\n", t.blocking_obstacle);
+    out += line;
   }
   return out;
 }
