@@ -6,9 +6,17 @@ from setuptools import setup
 
 ParallelCompile("NPY_NUM_BUILD_JOBS", default=0).install()
 
-HOST = ["config/config_loader.cpp", "io/atomic_file.cpp", "io/plan_io.cpp", "viz/svg_plot.cpp",
-        "viz/candidates_plot.cpp", "viz/replay_html.cpp", "commonroad/loader.cpp", "commonroad/route.cpp",
-        "sim/closed_loop.cpp", "sim/recorded_source.cpp", "sim/results.cpp", "rt/realtime.cpp"]
+
+
+def host_sources():
+    """The sources of CMake's rtplan_host library, read from host/CMakeLists.txt (one list)."""
+    text = open("host/CMakeLists.txt", encoding="utf-8").read()
+    start = text.index("add_library(rtplan_host STATIC")
+    body = text[start:text.index(")", start)]
+    return [tok for tok in body.split() if tok.endswith(".cpp")]
+
+
+HOST = host_sources()
 sources = (["python/rtplan_module.cpp"] + sorted(glob.glob("core/src/*.cpp")) + ["scene/src/default_scene.cpp"]
            + ["host/" + f for f in HOST])
 
