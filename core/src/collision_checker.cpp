@@ -34,6 +34,18 @@ bool shapes_meet(const OrientedBox& ego, const SweptShape& obs) {
   return polygons_intersect(corners, 4, other, 4);
 }
 
+/// Point i of the geometry from the path point r, the offset d and the kinematics k.
+void set_geometry_point(CandidateGeometry& out, std::size_t i, const RefPoint& r, double s, double d,
+                        const FrenetKinematics& k) {
+  const double ih = 1.0 / std::sqrt(k.q * k.q + k.dp * k.dp);
+  out.x[i] = r.x - d * r.sin_theta;
+  out.y[i] = r.y + d * r.cos_theta;
+  out.hx[i] = (r.cos_theta * k.q - r.sin_theta * k.dp) * ih;
+  out.hy[i] = (r.sin_theta * k.q + r.cos_theta * k.dp) * ih;
+  out.kappa[i] = k.kappa;
+  out.s[i] = s;
+}
+
 }  // namespace
 
 void candidate_geometry(const ReferencePath& path, const LongitudinalProfiles& lon, std::size_t p,
@@ -41,16 +53,9 @@ void candidate_geometry(const ReferencePath& path, const LongitudinalProfiles& l
   out.points = lon.points;
   for (std::size_t i = 0; i < lon.points; ++i) {
     const RefPoint r = path.eval(lon.s[p][i]);
-    const double d = lat.d[q][i];
-    const FrenetKinematics k =
-        frenet_kinematics(r, lon.s_dot[p][i], lon.s_ddot[p][i], lon.inv_s_dot[p][i], d, lat.d_dot[q][i], lat.d_ddot[q][i]);
-    const double ih = 1.0 / std::sqrt(k.q * k.q + k.dp * k.dp);
-    out.x[i] = r.x - d * r.sin_theta;
-    out.y[i] = r.y + d * r.cos_theta;
-    out.hx[i] = (r.cos_theta * k.q - r.sin_theta * k.dp) * ih;
-    out.hy[i] = (r.sin_theta * k.q + r.cos_theta * k.dp) * ih;
-    out.kappa[i] = k.kappa;
-    out.s[i] = lon.s[p][i];
+    const FrenetKinematics k = frenet_kinematics(r, lon.s_dot[p][i], lon.s_ddot[p][i], lon.inv_s_dot[p][i],
+                                                 lat.d[q][i], lat.d_dot[q][i], lat.d_ddot[q][i]);
+    set_geometry_point(out, i, r, lon.s[p][i], lat.d[q][i], k);
   }
 }
 
@@ -59,16 +64,9 @@ void candidate_geometry(const ReferencePath& path, const LongitudinalProfiles& l
   out.points = lon.points;
   for (std::size_t i = 0; i < lon.points; ++i) {
     const RefPoint r = path.eval(lon.s[p][i]);
-    const double d = lat.d[i];
-    const double dp = lat.d_prime[i];
-    const FrenetKinematics k = frenet_kinematics_s(r, lon.s_dot[p][i], lon.s_ddot[p][i], d, dp, lat.d_pprime[i]);
-    const double ih = 1.0 / std::sqrt(k.q * k.q + dp * dp);
-    out.x[i] = r.x - d * r.sin_theta;
-    out.y[i] = r.y + d * r.cos_theta;
-    out.hx[i] = (r.cos_theta * k.q - r.sin_theta * dp) * ih;
-    out.hy[i] = (r.sin_theta * k.q + r.cos_theta * dp) * ih;
-    out.kappa[i] = k.kappa;
-    out.s[i] = lon.s[p][i];
+    const FrenetKinematics k =
+        frenet_kinematics_s(r, lon.s_dot[p][i], lon.s_ddot[p][i], lat.d[i], lat.d_prime[i], lat.d_pprime[i]);
+    set_geometry_point(out, i, r, lon.s[p][i], lat.d[i], k);
   }
 }
 
