@@ -53,6 +53,18 @@ PlanStatus Planner::begin_cycle(const PlannerInput& input, PlannerOutput& out) {
   if (start_state(input.ego, out) != PlanStatus::Ok) return out.status;
   // 3. Validate the obstacles.
   out.status = obstacles_.validate(input.obstacles, out.error);
+  // The measured footprint may already reach beyond the road (by less than a judge's
+  // tolerance, or after a disturbance): no plan can undo that at step 0, so this cycle
+  // allows as much as the start needs instead of rejecting every candidate.
+  road_allowance_ = config_.collision.road_tolerance;
+  if (out.status == PlanStatus::Ok && road_.enabled()) {
+    Point2 corners[4];
+    box_corners({input.ego.x, input.ego.y, pm::cos(input.ego.theta), pm::sin(input.ego.theta), footprint_.half_length,
+                 footprint_.half_width},
+                corners);
+    const double excess = road_.excess(path_, corners, 4, start_.s);
+    if (excess > road_allowance_) road_allowance_ = excess + kStartExcessSlack;
+  }
   return out.status;
 }
 
@@ -297,7 +309,9 @@ CollisionResult Planner::check_candidate(const Candidate& c, PlannerOutput& out)
 }
 
 CollisionResult Planner::check_geometry(PlannerOutput& out) {
-  const CollisionResult r = check_collisions(geometry_, obstacles_, road_, path_, footprint_);
+  FootprintSpec spec = footprint_;
+  spec.road_tolerance = road_allowance_;
+  const CollisionResult r = check_collisions(geometry_, obstacles_, road_, path_, spec);
   ++out.collision_checks;
   out.narrow_tests += r.narrow_tests;
   return r;

@@ -93,17 +93,47 @@ void Road::limits(double s, double& d_left, double& d_right) const {
   d_right = d_right_[k] + u * (d_right_[k + 1] - d_right_[k]);
 }
 
+double Road::point_excess(const ReferencePath& path, Point2 p, double s_hint) const {
+  Projection pr;
+  if (path.project_near(p.x, p.y, s_hint, pr) != PlanStatus::Ok) return kUnlimited;
+  double left = 0.0, right = 0.0;
+  limits(pr.s, left, right);
+  return std::fmax(pr.d - left, right - pr.d);
+}
+
+template <class Visit>
+bool Road::visit_points(const Point2* corners, std::size_t n, Visit&& visit) {
+  for (std::size_t c = 0; c < n; ++c) {
+    const Point2 a = corners[c];
+    if (!visit(a)) return false;
+    if (n < 2) continue;
+    // The side to the next corner: in a turn its middle reaches over the inner boundary
+    // while both ends stay inside (the sagitta), so points along it are checked too.
+    const Point2 b = corners[(c + 1) % n];
+    const double len = std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y));
+    const std::size_t pieces = static_cast<std::size_t>(std::ceil(len / kRoadSideSpacing));
+    for (std::size_t j = 1; j < pieces; ++j) {
+      const double u = static_cast<double>(j) / static_cast<double>(pieces);
+      if (!visit(Point2{a.x + u * (b.x - a.x), a.y + u * (b.y - a.y)})) return false;
+    }
+  }
+  return true;
+}
+
 bool Road::contains(const ReferencePath& path, const Point2* corners, std::size_t n, double s_hint,
                     double tolerance) const {
   if (!enabled_) return true;
-  for (std::size_t c = 0; c < n; ++c) {
-    Projection p;
-    if (path.project_near(corners[c].x, corners[c].y, s_hint, p) != PlanStatus::Ok) return false;
-    double left = 0.0, right = 0.0;
-    limits(p.s, left, right);
-    if (p.d > left + tolerance || p.d < right - tolerance) return false;
-  }
-  return true;
+  return visit_points(corners, n, [&](Point2 p) { return point_excess(path, p, s_hint) <= tolerance; });
+}
+
+double Road::excess(const ReferencePath& path, const Point2* corners, std::size_t n, double s_hint) const {
+  if (!enabled_) return -kUnlimited;
+  double worst = -kUnlimited;
+  visit_points(corners, n, [&](Point2 p) {
+    worst = std::fmax(worst, point_excess(path, p, s_hint));
+    return true;
+  });
+  return worst;
 }
 
 }  // namespace rtplan

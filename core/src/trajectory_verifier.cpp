@@ -115,6 +115,8 @@ VerifyResult Planner::verify(const Trajectory& t, const PlannerInput& now, doubl
   if (const VerifyResult r = check_kinematics(t, limits_, config_.vehicle, tol.margin); !r.ok()) return r;
   // 5. Collision with the predicted obstacles, 6. the road, at every point.
   const double ego_radius = std::sqrt(footprint_.half_length * footprint_.half_length + footprint_.half_width * footprint_.half_width);
+  // As in planning: a start already beyond the road allows that much, no more.
+  double road_allowance = footprint_.road_tolerance;
   for (std::size_t i = 0; i < t.size(); ++i) {
     Point2 ego[4];
     box_corners({t[i].x, t[i].y, pm::cos(t[i].theta), pm::sin(t[i].theta), footprint_.half_length, footprint_.half_width}, ego);
@@ -126,7 +128,9 @@ VerifyResult Planner::verify(const Trajectory& t, const PlannerInput& now, doubl
     if (!road_.enabled()) continue;
     Projection pr;
     const double s_hint = path_.project(t[i].x, t[i].y, pr) == PlanStatus::Ok ? pr.s : -1.0;
-    if (!road_.contains(path_, ego, 4, s_hint, footprint_.road_tolerance))
+    if (const double excess = i == 0 ? road_.excess(path_, ego, 4, s_hint) : 0.0; excess > road_allowance)
+      road_allowance = excess + kStartExcessSlack;
+    if (!road_.contains(path_, ego, 4, s_hint, road_allowance))
       return failed(VerifyCheck::OffRoad, static_cast<std::int32_t>(i));
   }
   return {};

@@ -1,5 +1,7 @@
 #include "commonroad/route.hpp"
 
+#include "commonroad/drivable_bounds.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <cmath>
@@ -10,6 +12,10 @@
 
 namespace rtplan::commonroad {
 namespace {
+
+/// Farthest a road boundary is placed from the reference [m]: beyond the planner's
+/// projection tube (at most a few metres) a boundary changes nothing.
+constexpr double kMaxRoadWidth = 8.0;
 
 double length(const std::vector<Point2>& p) {
   double l = 0.0;
@@ -154,15 +160,6 @@ void append(std::vector<Point2>& out, const std::vector<Point2>& pts, std::size_
   }
 }
 
-/// Appends a boundary piece; a NaN point breaks the polyline where the pieces do not meet
-/// (a lane that gains or loses an oncoming neighbour), so no segment crosses the road.
-void append_piece(std::vector<Point2>& out, const std::vector<Point2>& piece) {
-  if (piece.empty()) return;
-  if (!out.empty() && std::hypot(out.back().x - piece.front().x, out.back().y - piece.front().y) > 0.5)
-    out.push_back({NAN, NAN});
-  append(out, piece, 0, piece.size());
-}
-
 std::vector<Point2> straight(Point2 from, Point2 dir_from, double len, bool forward) {
   const double dx = from.x - dir_from.x, dy = from.y - dir_from.y, n = std::hypot(dx, dy);
   std::vector<Point2> out;
@@ -170,24 +167,6 @@ std::vector<Point2> straight(Point2 from, Point2 dir_from, double len, bool forw
   for (double s = 2.0; s <= len; s += 2.0) out.push_back({from.x + dx / n * s, from.y + dy / n * s});
   if (!forward) std::reverse(out.begin(), out.end());
   return out;
-}
-
-/// The outermost bound on one side of lanelet l (side +1 left, -1 right).
-std::vector<Point2> outer_bound(const Scenario& sc, const Lanelet& l, int side) {
-  const Lanelet* cur = &l;
-  for (int guard = 0; guard < 8; ++guard) {
-    const int next = side > 0 ? cur->adjacent_left : cur->adjacent_right;
-    const bool same = side > 0 ? cur->left_same_direction : cur->right_same_direction;
-    if (!next) break;
-    const Lanelet& n = sc.lanelets.at(next);
-    if (!same) {  // an oncoming lane drives the other way: on our left its right bound is the far one
-      std::vector<Point2> far = side > 0 ? n.right : n.left;
-      std::reverse(far.begin(), far.end());
-      return far;
-    }
-    cur = &n;
-  }
-  return side > 0 ? cur->left : cur->right;
 }
 
 }  // namespace
@@ -289,9 +268,6 @@ Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_leng
     } else {
       from = 1;
     }
-    std::vector<Point2> lb = outer_bound(sc, l, 1), rb = outer_bound(sc, l, -1);
-    append_piece(r.left, lb);
-    append_piece(r.right, rb);
   }
   const std::vector<Point2> tail = straight(ref.back(), ref[ref.size() - 2], 30.0, true);
   append(ref, tail, 0, tail.size());
@@ -321,6 +297,8 @@ Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_leng
   while (i1 > i0 + 1 && acc[i1 - 1] >= s_goal + tail_length) --i1;
   const std::vector<Point2> cut(ref.begin() + static_cast<long>(i0), ref.begin() + static_cast<long>(i1) + 1);
   if (cut.size() >= 2) ref = cut;
+  // The road: how far the map's lanelets reach on each side of the reference.
+  drivable_bounds(LaneletUnion(sc), ref, kMaxRoadWidth, r.left, r.right);
   return r;
 }
 

@@ -7,8 +7,8 @@
 /// shape's centre; for a goal without a position, the longest successor chain up to 500 m.
 /// Reference: the route's centre lines (a lane change switches lanes between the middles
 /// of the two lanelets), 10 m of predecessor or straight line before the start, and 60 m of
-/// successors or straight line beyond the goal. Road: the outermost bounds of each route
-/// lanelet's adjacent lanelets (an opposite-direction neighbour counts as drivable).
+/// successors or straight line beyond the goal. Road: how far the map's lanelets (all of
+/// them, open lane ends continued) reach on each side of the reference (drivable_bounds).
 #include <optional>
 #include <string>
 #include <vector>

@@ -10,6 +10,7 @@
 #include "rtplan/geometry.hpp"
 #include "rtplan/portable_math.hpp"
 #include "sim/goal.hpp"
+#include "sim/road_judge.hpp"
 #include "sim/scene_obstacles.hpp"
 
 namespace rtplan::sim {
@@ -75,6 +76,9 @@ public:
   SimResult execute() {
     if (pp_.goals.empty()) return finish("error", "the planning problem has no goal state");
     if (const std::string err = setup(); !err.empty()) return finish("error", err);
+    // Step 0 is judged like every other: a start inside an obstacle or off the road is
+    // what it is, not a goal reached.
+    if (const std::string end = check_step(pp_.initial.step); !end.empty()) return finish(end, end_message_);
     for (int step = pp_.initial.step; step < pp_.initial.step + opt_.max_steps; ++step) {
       if (goal_reached(sc_, pp_, step, ego_)) {
         res_.time_to_goal_s = (step - pp_.initial.step) * sc_.dt;
@@ -146,6 +150,7 @@ private:
     // Time-out: after the goals' time intervals (300 steps for a goal without one).
     for (const auto& g : pp_.goals)
       end_step_ = std::max(end_step_, g.time ? static_cast<int>(g.time->hi) : pp_.initial.step + 300);
+    judge_ = std::make_unique<RoadJudge>(sc_, opt_.road_tolerance);
     target_ = goal_target(sc_, pp_, planner_->reference_path(), route.lanelets);
     ego_ = {0.0, pp_.initial.x, pp_.initial.y, pp_.initial.theta, pp_.initial.v, pp_.initial.a, 0.0};
     res_.ego.push_back(ego_);
@@ -284,13 +289,11 @@ private:
       end_message_ = "ego footprint meets an obstacle at step " + std::to_string(step);
       return "collision";
     }
-    Point2 corners[4];
-    box_corners({ego_.x, ego_.y, std::cos(ego_.theta), std::sin(ego_.theta), cfg_.vehicle.length / 2, cfg_.vehicle.width / 2},
-                corners);
-    Projection p;
-    const double s_hint = planner_->reference_path().project(ego_.x, ego_.y, p) == PlanStatus::Ok ? p.s : -1.0;
-    if (!planner_->road().contains(planner_->reference_path(), corners, 4, s_hint, cfg_.collision.road_tolerance)) {
-      end_message_ = "a footprint corner left the road at step " + std::to_string(step);
+    const double outside = judge_->outside(ego_.x, ego_.y, ego_.theta, cfg_.vehicle.length, cfg_.vehicle.width);
+    if (outside > opt_.road_tolerance) {
+      char buf[120];
+      std::snprintf(buf, sizeof buf, "the footprint is %.2f m outside the lanelets at step %d", outside, step);
+      end_message_ = buf;
       return "off_road";
     }
     return "";
@@ -321,6 +324,7 @@ private:
   std::unique_ptr<Planner> planner_ = std::make_unique<Planner>();
   std::unique_ptr<PlannerOutput> out_ = std::make_unique<PlannerOutput>();
   std::vector<rtplan::Obstacle> obstacles_;
+  std::unique_ptr<RoadJudge> judge_;
   GoalTarget target_{};
   EgoSample ego_{};
   std::vector<double> cycle_us_;

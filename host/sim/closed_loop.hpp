@@ -78,6 +78,9 @@ struct SimOptions {
   /// Plans through this exchange instead of in-process (not owned; nullptr: in-process).
   /// A missed plan keeps the ego on the previous trajectory, one step further each time.
   PlanExchange* exchange = nullptr;
+  /// How far the footprint may reach outside the map's lanelets before the run is off the
+  /// road [m] (the judge's numeric slack; the planner plans with its own road_tolerance).
+  double road_tolerance = 0.1;
 };
 
 /// Runs problem `problem_index` of `scenario` to its end.

@@ -237,8 +237,10 @@ TEST(ClosedLoop, RegressionOutcomesOnAFewScenarios) {
       {"USA_US101-24_2_T-1", "goal_reached"},     {"ZAM_Zip-2_1_T-1", "error"},
       {"ZAM_Intersection-1_1_T-1", "goal_reached"}, {"ZAM_Urban-7_1_S-2", "goal_reached"},
       {"ZAM_Urban-3_3_Repair", "goal_reached"},
-      // Needed the position smoothing (heading smoothing left the path 3 m beside lanelet 14):
-      {"DEU_Flensburg-16_1_T-1", "goal_reached"},
+      // Reached its goal only by cutting a corner 0.4 m off the lanelets (the checker refuted
+      // it); with the whole footprint kept on the road the default grid finds no way through
+      // the turn at the start, brakes, and the recorded follower runs into it:
+      {"DEU_Flensburg-16_1_T-1", "collision"},
       // Needed a cruise speed above 30 m/s and the arrival-time speed feedback:
       {"OSC_Overtake-1_1_T-1", "goal_reached"},
       // Needed obstacles that keep their speed beyond their record (a lead car "stopped" there):

@@ -122,21 +122,32 @@ TEST(Collision, InvalidObstaclesAreRejectedWithTheirIndex) {
   EXPECT_EQ(e.index, 0);
 }
 
-/// A circular road of radius r with boundaries `half` left and right of the centre line.
+/// A circular road of radius r with boundaries `half` left and right of the centre line,
+/// `narrow` instead of `half` from arc length `narrow_from` on [m].
 struct RoundRoad {
   std::vector<Point2> centre, left, right;
-  RoundRoad(double r, double half) {
+  RoundRoad(double r, double half, double narrow = 0.0, double narrow_from = 1e9) {
     centre = test::circle_path(r, 2.0, 0.25);
-    for (const Point2& p : test::circle_path(r - half, 2.0, 0.25)) left.push_back({p.x, p.y + half});
-    for (const Point2& p : test::circle_path(r + half, 2.0, 0.25)) right.push_back({p.x, p.y - half});
+    if (narrow_from > r * 2.0) {  // concentric circles
+      for (const Point2& p : test::circle_path(r - half, 2.0, 0.25)) left.push_back({p.x, p.y + half});
+      for (const Point2& p : test::circle_path(r + half, 2.0, 0.25)) right.push_back({p.x, p.y - half});
+      return;
+    }
+    for (const Point2& p : centre) {
+      const double phi = std::atan2(p.x, r - p.y);  // the circle's centre is (0, r)
+      const double h = phi * r >= narrow_from ? narrow : half;
+      const double nx = -std::sin(phi), ny = std::cos(phi);  // towards the centre: left
+      left.push_back({p.x + h * nx, p.y + h * ny});
+      right.push_back({p.x - h * nx, p.y - h * ny});
+    }
   }
 };
 
-PlanStatus plan_on_round_road(double half_width, PlannerOutput& out) {
+PlanStatus plan_on_round_road(double half_width, PlannerOutput& out, double narrow = 0.0, double narrow_from = 1e9) {
   static Planner planner;
   PlannerConfig config;
   config.sampling = {2.0, 3.0, 2, 0.0, 0.0, 1, 5.0, 6.0, 2};  // stay on the centre line
-  const RoundRoad road(15.0, half_width);
+  const RoundRoad road(15.0, half_width, narrow, narrow_from);
   EXPECT_EQ(planner.init(config, road.centre, road.left, road.right), PlanStatus::Ok) << planner.last_error().what;
   PlannerInput in;
   const RefPoint r = planner.reference_path().eval(5.0);
@@ -148,17 +159,48 @@ TEST(Road, CarThatFitsATightTurnPasses) {
   // Radius 15 m: the BMW's outer front corner lies 0.965 m outside the centre line
   // (sqrt(15.805^2 + 2.254^2) - 15), more than its half width 0.805 m.
   auto out = std::make_unique<PlannerOutput>();
-  EXPECT_EQ(plan_on_round_road(1.0, *out), PlanStatus::Ok);
+  EXPECT_EQ(plan_on_round_road(1.0, *out), PlanStatus::Ok) << out->error.what;
   EXPECT_EQ(out->rejections[static_cast<std::size_t>(RejectReason::OffRoad)], 0u);
   EXPECT_GT(out->collision_checks, 0u);
 }
 
-TEST(Road, CarThatDoesNotFitIsRejected) {
+TEST(Road, CarThatDoesNotFitAheadIsRejected) {
   auto out = std::make_unique<PlannerOutput>();
-  // 0.9 m: the outer corners stick out by 0.065 m, beyond the 0.1 m tolerance? No: 0.965 - 0.9
-  // = 0.065 < 0.1 passes; 0.8 is narrower than the car itself.
-  EXPECT_EQ(plan_on_round_road(0.84, *out), PlanStatus::Emergency);
+  // From 12 m on the road is 0.84 m each side: the outer corners (0.965 m) do not fit;
+  // every candidate reaches it, so the car brakes before it.
+  EXPECT_EQ(plan_on_round_road(1.0, *out, 0.84, 12.0), PlanStatus::Fallback);
   EXPECT_GT(out->rejections[static_cast<std::size_t>(RejectReason::OffRoad)], 0u);
+}
+
+TEST(Road, AStartBeyondTheRoadIsAllowedNoFurther) {
+  auto out = std::make_unique<PlannerOutput>();
+  // 0.84 m everywhere: the start itself reaches 0.125 m beyond, which no plan can undo;
+  // the cycle allows that much, so a plan along the same curve passes...
+  EXPECT_EQ(plan_on_round_road(0.84, *out), PlanStatus::Ok) << out->error.what;
+  // ...but not one that narrows further (0.7 m from 12 m on).
+  EXPECT_EQ(plan_on_round_road(0.84, *out, 0.7, 12.0), PlanStatus::Fallback);
+  EXPECT_GT(out->rejections[static_cast<std::size_t>(RejectReason::OffRoad)], 0u);
+}
+
+TEST(Road, SidesAreCheckedNotOnlyCorners) {
+  // A straight path whose right boundary has a spike pointing in between two corners:
+  // the corners stay inside, the side does not.
+  auto path = std::make_unique<ReferencePath>();
+  ErrorDetail e;
+  const std::vector<Point2> centre{{0, 0}, {50, 0}};
+  ASSERT_EQ(path->init(centre, ReferenceConfig{}, e), PlanStatus::Ok);
+  const std::vector<Point2> left{{0, 3}, {50, 3}};
+  const std::vector<Point2> right{{0, -3}, {24, -3}, {25, -0.6}, {26, -3}, {50, -3}};
+  auto road = std::make_unique<Road>();
+  ASSERT_EQ(road->init(*path, left, right, e), PlanStatus::Ok);
+  // A 4.5 m x 1.6 m box centred at x = 25: its right side at y = -0.8 meets the spike.
+  const Point2 box[4] = {{27.25, 0.8}, {22.75, 0.8}, {22.75, -0.8}, {27.25, -0.8}};
+  EXPECT_FALSE(road->contains(*path, box, 4, 25.0, 0.0));
+  EXPECT_GT(road->excess(*path, box, 4, 25.0), 0.1);
+  // Moved 10 m on, clear of the spike.
+  const Point2 moved[4] = {{37.25, 0.8}, {32.75, 0.8}, {32.75, -0.8}, {37.25, -0.8}};
+  EXPECT_TRUE(road->contains(*path, moved, 4, 35.0, 0.0));
+  EXPECT_LT(road->excess(*path, moved, 4, 35.0), 0.0);
 }
 
 TEST(Road, LimitsAreSampledAlongTheCurve) {

@@ -90,6 +90,7 @@ private:
   PlannerConfig config_{};
   FeasibilityLimits limits_{};
   FootprintSpec footprint_{};
+  double road_allowance_ = 0.0;  ///< this cycle's road tolerance: the config's, or what the start needs [m]
   ReferencePath path_{};
   Road road_{};
   ObstacleSet obstacles_{};

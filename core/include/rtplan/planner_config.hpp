@@ -79,7 +79,10 @@ struct FallbackConfig {
 /// Collision and road checks.
 struct CollisionConfig {
   std::uint32_t check_all = 0;  ///< 1: check every feasible candidate (diagnostics); 0: lazily in cost order [-]
-  double road_tolerance = 0.1;  ///< a footprint corner may be this far beyond a road limit [m]
+  /// How far the footprint may reach beyond a road limit [m]. 0: the road model samples the
+  /// boundaries along the path normals, so planning exactly to the limit leaves its
+  /// approximation error (a few centimetres in tight turns) inside a judge's tolerance.
+  double road_tolerance = 0.0;
 };
 
 /// Everything `Planner::init` needs besides the reference path.

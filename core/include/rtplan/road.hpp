@@ -3,7 +3,8 @@
 /// once in `init` as lateral limits d_left(s) > 0 and d_right(s) < 0 at every path sample
 /// (where the normal meets the boundary). `contains` checks the ego footprint's corners,
 /// each projected exactly into the curvilinear frame, so a car that fits a tight turn
-/// passes. Where a boundary is not met the side is unlimited. A boundary may consist of
+/// passes; the sides between the corners are checked at points at most kRoadSideSpacing
+/// apart (a side cuts the inner edge of a turn while its corners stay inside). Where a boundary is not met the side is unlimited. A boundary may consist of
 /// several pieces: a point with NaN coordinates ends one piece and starts the next (no
 /// segment joins them).
 #include <cstddef>
@@ -14,6 +15,16 @@
 #include "rtplan/reference_path.hpp"
 
 namespace rtplan {
+
+/// Largest distance between the checked points along a footprint side [m]: between two
+/// of them a side bulges over a boundary of radius R by at most spacing^2 / (8 R), 0.05 m
+/// at R = 3 m (below the default road tolerance).
+inline constexpr double kRoadSideSpacing = 1.2;
+
+/// How much more than a start already beyond the road reaches the planner allows along a
+/// plan [m]: the limits between boundary samples vary by a few millimetres, so a plan that
+/// keeps the start's excess exactly would fail on that noise alone.
+inline constexpr double kStartExcessSlack = 0.02;
 
 /// Lateral road limits along the reference path.
 class Road {
@@ -26,12 +37,23 @@ public:
   [[nodiscard]] bool enabled() const { return enabled_; }
   /// Left and right limits at arc length s [m], linearly interpolated.
   void limits(double s, double& d_left, double& d_right) const;
-  /// True if all `n` corners lie within the limits widened by `tolerance` [m]; `s_hint` is
-  /// the arc length of the footprint's centre.
+  /// True if the polygon of `n` corners (closed: the last joins the first) lies within the
+  /// limits widened by `tolerance` [m], its corners and points along its sides; `s_hint`
+  /// is the arc length of the footprint's centre.
   [[nodiscard]] bool contains(const ReferencePath& path, const Point2* corners, std::size_t n, double s_hint,
                               double tolerance) const;
 
+  /// How far the polygon reaches beyond the limits at its worst checked point [m]:
+  /// negative inside, very large where a point does not project onto the path.
+  [[nodiscard]] double excess(const ReferencePath& path, const Point2* corners, std::size_t n, double s_hint) const;
+
 private:
+  /// How far point p lies beyond the limits [m] (negative inside).
+  [[nodiscard]] double point_excess(const ReferencePath& path, Point2 p, double s_hint) const;
+  /// Calls visit(point) for the corners and the points along the sides until it returns false.
+  template <class Visit>
+  static bool visit_points(const Point2* corners, std::size_t n, Visit&& visit);
+
   double d_left_[kMaxReferenceSamples] = {};
   double d_right_[kMaxReferenceSamples] = {};
   std::size_t count_ = 0;

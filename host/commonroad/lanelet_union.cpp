@@ -1,0 +1,76 @@
+#include "commonroad/lanelet_union.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "commonroad/route.hpp"
+
+namespace rtplan::commonroad {
+namespace {
+
+/// Length of the strip that continues an open lane end [m] (the drivability checker
+/// extends open ends without limit; no run goes a kilometre beyond the map).
+constexpr double kOpenEndLength = 1000.0;
+
+double segment_distance(Point2 p, Point2 a, Point2 b) {
+  const double ex = b.x - a.x, ey = b.y - a.y, l2 = ex * ex + ey * ey;
+  const double t = l2 > 0.0 ? std::clamp(((p.x - a.x) * ex + (p.y - a.y) * ey) / l2, 0.0, 1.0) : 0.0;
+  return std::hypot(a.x + t * ex - p.x, a.y + t * ey - p.y);
+}
+
+/// The cross-section l0-r0 continued away from its neighbours l1-r1, as a quadrilateral.
+std::vector<Point2> open_end(Point2 l0, Point2 r0, Point2 l1, Point2 r1) {
+  double tx = (l0.x - l1.x) + (r0.x - r1.x), ty = (l0.y - l1.y) + (r0.y - r1.y);
+  const double n = std::hypot(tx, ty);
+  if (n < 1e-9) return {};
+  tx *= kOpenEndLength / n;
+  ty *= kOpenEndLength / n;
+  return {l0, r0, {r0.x + tx, r0.y + ty}, {l0.x + tx, l0.y + ty}};
+}
+
+}  // namespace
+
+LaneletUnion::LaneletUnion(const Scenario& sc) {
+  std::set<int> has_predecessor;
+  for (const auto& [id, l] : sc.lanelets)
+    for (int s : l.successors) has_predecessor.insert(s);
+  for (const auto& [id, l] : sc.lanelets) {
+    add(l.polygon());
+    if (l.left.size() < 2 || l.right.size() < 2) continue;
+    if (l.predecessors.empty() && !has_predecessor.count(id)) add(open_end(l.left[0], l.right[0], l.left[1], l.right[1]));
+    const std::size_t n = l.left.size(), m = l.right.size();
+    if (l.successors.empty()) add(open_end(l.left[n - 1], l.right[m - 1], l.left[n - 2], l.right[m - 2]));
+  }
+}
+
+void LaneletUnion::add(std::vector<Point2> polygon) {
+  if (polygon.size() < 3) return;
+  Area a{std::move(polygon), INFINITY, -INFINITY, INFINITY, -INFINITY};
+  for (const Point2& p : a.polygon) {
+    a.x_lo = std::min(a.x_lo, p.x);
+    a.x_hi = std::max(a.x_hi, p.x);
+    a.y_lo = std::min(a.y_lo, p.y);
+    a.y_hi = std::max(a.y_hi, p.y);
+  }
+  areas_.push_back(std::move(a));
+}
+
+bool LaneletUnion::contains(Point2 p) const {
+  for (const Area& a : areas_)
+    if (p.x >= a.x_lo && p.x <= a.x_hi && p.y >= a.y_lo && p.y <= a.y_hi && point_in_polygon(p, a.polygon)) return true;
+  return false;
+}
+
+double LaneletUnion::distance(Point2 p, double reach) const {
+  double best = reach;
+  for (const Area& a : areas_) {
+    if (p.x < a.x_lo - best || p.x > a.x_hi + best || p.y < a.y_lo - best || p.y > a.y_hi + best) continue;
+    if (point_in_polygon(p, a.polygon)) return 0.0;
+    for (std::size_t i = 0, j = a.polygon.size() - 1; i < a.polygon.size(); j = i++)
+      best = std::min(best, segment_distance(p, a.polygon[j], a.polygon[i]));
+  }
+  return best;
+}
+
+}  // namespace rtplan::commonroad
