@@ -133,7 +133,7 @@ std::vector<sim::SimResult> run_file(const std::string& file, sim::SimOptions op
     }
     opt.exchange = exchange.get();
     sim::SimResult r = sim::run_closed_loop(sc, i, opt);
-    if (i == 0) sim::write_run_files(out, r, sc, opt.config);
+    sim::write_run_files(out, r, sc, i, opt.config);
     results.push_back(std::move(r));
   }
   return results;

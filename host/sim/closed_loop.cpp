@@ -71,6 +71,7 @@ public:
     res_.scenario = sc.name;
     res_.benchmark_id = sc.benchmark_id;
     res_.planning_problem = pp_.id;
+    res_.run_dir = run_dir(sc, index);
   }
 
   SimResult execute() {
@@ -81,7 +82,8 @@ public:
     if (const std::string end = check_step(pp_.initial.step); !end.empty()) return finish(end, end_message_);
     for (int step = pp_.initial.step; step < pp_.initial.step + opt_.max_steps; ++step) {
       if (goal_reached(sc_, pp_, step, ego_)) {
-        res_.time_to_goal_s = (step - pp_.initial.step) * sc_.dt;
+        // Rounded to the nanosecond: steps x dt in binary is 3.3000000000000003 for 3.3 s.
+        res_.time_to_goal_s = std::round((step - pp_.initial.step) * sc_.dt * 1e9) / 1e9;
         return finish("goal_reached", "");
       }
       if (step >= end_step_) return finish("timeout", timeout_message(step));
@@ -303,7 +305,8 @@ private:
     Projection p;
     const double s_now = planner_->reference_path().project(ego_.x, ego_.y, p) == PlanStatus::Ok ? p.s : -1.0;
     char buf[160];
-    std::snprintf(buf, sizeof buf, "; %.1f m before the goal's middle at %.1f m/s; unmet:", target_.s - s_now, ego_.v);
+    std::snprintf(buf, sizeof buf, "; %.1f m from the goal area (%.1f m along the route before its middle) at %.1f m/s; unmet:",
+                  goal_distance(sc_, pp_, ego_), target_.s - s_now, ego_.v);
     return "the goal's time interval ended at step " + std::to_string(end_step_) + buf + goal_failures(sc_, pp_, step, ego_);
   }
 
@@ -337,6 +340,11 @@ private:
 };
 
 }  // namespace
+
+std::string run_dir(const Scenario& sc, std::size_t index) {
+  if (sc.problems.size() <= 1 || index >= sc.problems.size()) return sc.name;
+  return sc.name + "/pp" + std::to_string(sc.problems[index].id);
+}
 
 SimResult run_closed_loop(const Scenario& sc, std::size_t index, const SimOptions& opt) {
   return Run(sc, index, opt).execute();

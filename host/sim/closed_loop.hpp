@@ -39,6 +39,9 @@ struct SimResult {
   std::string scenario;           ///< file name without .xml
   std::string benchmark_id;
   int planning_problem = 0;
+  /// This run's folder below the output folder: the scenario's name, and below it
+  /// pp<id> when the file has several planning problems (set by run_closed_loop).
+  std::string run_dir;
   std::string outcome;            ///< goal_reached, collision, off_road, timeout, error
   std::string message;            ///< what happened, for error and failures
   int steps = 0;
@@ -82,6 +85,9 @@ struct SimOptions {
   /// road [m] (the judge's numeric slack; the planner plans with its own road_tolerance).
   double road_tolerance = 0.1;
 };
+
+/// The folder of run `index` of `scenario` below the output folder (SimResult::run_dir).
+std::string run_dir(const commonroad::Scenario& scenario, std::size_t index);
 
 /// Runs problem `problem_index` of `scenario` to its end.
 SimResult run_closed_loop(const commonroad::Scenario& scenario, std::size_t problem_index, const SimOptions& options);

@@ -31,7 +31,30 @@ std::string unmet(const Scenario& sc, const commonroad::GoalState& g, int step, 
   return f;
 }
 
+/// Distance from p to polygon poly [m]: 0 inside, else to its nearest edge.
+double polygon_distance(Point2 p, const std::vector<Point2>& poly) {
+  if (poly.size() >= 3 && commonroad::point_in_polygon(p, poly)) return 0.0;
+  double best = INFINITY;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const double ex = poly[i].x - poly[j].x, ey = poly[i].y - poly[j].y, l2 = ex * ex + ey * ey;
+    const double t = l2 > 0.0 ? std::clamp(((p.x - poly[j].x) * ex + (p.y - poly[j].y) * ey) / l2, 0.0, 1.0) : 0.0;
+    best = std::min(best, std::hypot(poly[j].x + t * ex - p.x, poly[j].y + t * ey - p.y));
+  }
+  return best;
+}
+
 }  // namespace
+
+double goal_distance(const Scenario& sc, const commonroad::PlanningProblem& pp, const EgoSample& e) {
+  double best = INFINITY;
+  for (const commonroad::GoalState& g : pp.goals) {
+    if (g.lanelets.empty() && g.shapes.empty()) return 0.0;  // anywhere
+    for (int id : g.lanelets) best = std::min(best, polygon_distance({e.x, e.y}, sc.lanelets.at(id).polygon()));
+    for (const auto& poly : commonroad::place_shapes(g.shapes, 0.0, 0.0, 0.0))
+      best = std::min(best, polygon_distance({e.x, e.y}, poly));
+  }
+  return best;
+}
 
 GoalTarget goal_target(const Scenario& sc, const commonroad::PlanningProblem& pp, const ReferencePath& path,
                        const std::vector<int>& route) {

@@ -29,6 +29,10 @@ GoalTarget goal_target(const commonroad::Scenario& sc, const commonroad::Plannin
 double desired_speed(const GoalTarget& g, const ReferencePath& path, const EgoSample& e, double t, double fallback,
                      double v_cap);
 
+/// Euclidean distance from the ego's centre to the nearest goal position (its shapes or
+/// lanelets) [m]; 0 inside one or for a goal without a position.
+double goal_distance(const commonroad::Scenario& scenario, const commonroad::PlanningProblem& problem, const EgoSample& ego);
+
 /// The conditions of each goal state that `ego` misses at `step` (for messages).
 std::string goal_failures(const commonroad::Scenario& scenario, const commonroad::PlanningProblem& problem, int step,
                           const EgoSample& ego);

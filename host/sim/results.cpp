@@ -21,6 +21,7 @@ nlohmann::json row(const SimResult& r) {
   return {{"scenario", r.scenario},
           {"benchmark_id", r.benchmark_id},
           {"planning_problem", r.planning_problem},
+          {"run_dir", r.run_dir},
           {"outcome", r.outcome},
           {"message", r.message},
           {"steps", r.steps},
@@ -64,6 +65,7 @@ std::vector<SimResult> summary_from_json(const std::string& text) {
     r.scenario = j["scenario"].get<std::string>();
     r.benchmark_id = j.value("benchmark_id", std::string());
     r.planning_problem = j.value("planning_problem", 0);
+    r.run_dir = j.value("run_dir", std::string());
     r.outcome = j["outcome"].get<std::string>();
     r.message = j.value("message", std::string());
     r.steps = j.value("steps", 0);
@@ -128,9 +130,11 @@ std::string trace_csv(const SimResult& r) {
   return out;
 }
 
-std::string solution_xml(const SimResult& r, const std::string& benchmark_id, int initial_step) {
+std::string solution_xml(const SimResult& r, const std::string& benchmark_id, int initial_step, const std::string& version) {
+  // The file's own CommonRoad version (2018b or 2020a), as CommonRoad's tools read the id.
+  const std::string v = version == "2018b" || version == "2020a" ? version : "2020a";
   std::string o = "<?xml version='1.0' encoding='UTF-8'?>\n<CommonRoadSolution benchmark_id=\"KS2:SM1:" + benchmark_id +
-                  ":2020a\">\n  <ksTrajectory planningProblem=\"" + std::to_string(r.planning_problem) + "\">\n";
+                  ":" + v + "\">\n  <ksTrajectory planningProblem=\"" + std::to_string(r.planning_problem) + "\">\n";
   char buf[512];
   for (std::size_t i = 0; i < r.ego.size(); ++i) {
     const EgoSample& e = r.ego[i];
@@ -219,12 +223,13 @@ std::string snapshot_svg(const SimResult& r, const commonroad::Scenario& sc, int
   return plot.render();
 }
 
-void write_run_files(const std::string& dir, const SimResult& r, const commonroad::Scenario& sc, const PlannerConfig& cfg) {
-  const std::string base = dir + "/" + sc.name + "/";
-  const int step = sc.problems.empty() ? 0 : sc.problems[0].initial.step;
+void write_run_files(const std::string& dir, const SimResult& r, const commonroad::Scenario& sc, std::size_t index,
+                     const PlannerConfig& cfg) {
+  const std::string base = dir + "/" + (r.run_dir.empty() ? sc.name : r.run_dir) + "/";
+  const int step = index < sc.problems.size() ? sc.problems[index].initial.step : 0;
   host::write_file_atomic(base + "ego.csv", ego_csv(r));
   host::write_file_atomic(base + "trace.csv", trace_csv(r));
-  host::write_file_atomic(base + "solution.xml", solution_xml(r, sc.benchmark_id, step));
+  host::write_file_atomic(base + "solution.xml", solution_xml(r, sc.benchmark_id, step, sc.version));
   host::write_file_atomic(base + "snapshot.svg", snapshot_svg(r, sc, step, cfg));
   host::write_file_atomic(base + "replay.html", host::replay_html(r, sc, cfg));
 }

@@ -21,12 +21,14 @@ std::string ego_csv(const SimResult& r);
 /// the selected candidate's samples and cost terms, and the rejections per reason.
 std::string trace_csv(const SimResult& r);
 /// A CommonRoad solution file with the driven trajectory (KS2 vehicle model, SM1 cost).
-std::string solution_xml(const SimResult& r, const std::string& benchmark_id, int initial_step);
+/// `version` is the scenario file's CommonRoad version (2018b or 2020a; anything else: 2020a).
+std::string solution_xml(const SimResult& r, const std::string& benchmark_id, int initial_step,
+                         const std::string& version = "2020a");
 /// The scene at the first cycle: road, reference, obstacles, ego and its candidates.
 std::string snapshot_svg(const SimResult& r, const commonroad::Scenario& scenario, int step, const PlannerConfig& config);
-/// Writes every file of one run below dir/<scenario name>/ (atomically): ego.csv, trace.csv,
-/// solution.xml, snapshot.svg and replay.html.
-void write_run_files(const std::string& dir, const SimResult& r, const commonroad::Scenario& scenario,
+/// Writes every file of run `index` (planning problem `index` of `scenario`) below
+/// dir/<r.run_dir>/ (atomically): ego.csv, trace.csv, solution.xml, snapshot.svg and replay.html.
+void write_run_files(const std::string& dir, const SimResult& r, const commonroad::Scenario& scenario, std::size_t index,
                      const PlannerConfig& config);
 
 }  // namespace rtplan::sim

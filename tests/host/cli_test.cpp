@@ -152,6 +152,7 @@ TEST(Cli, SimWritesSummaryAndPerScenarioFiles) {
                         "cycle_time_us_max"})
     EXPECT_TRUE(summary[0].contains(k)) << k;
   EXPECT_EQ(summary[0]["scenario"], "ZAM_Tjunction-1_42_T-1");
+  EXPECT_EQ(summary[0]["run_dir"], "ZAM_Tjunction-1_42_T-1");  // one planning problem: the file's name
   EXPECT_EQ(summary[0]["outcome"], "goal_reached");
   const std::string csv = read(d / "summary.csv");
   EXPECT_EQ(csv.rfind("scenario,planning_problem,outcome,message,steps,", 0), 0u);
@@ -167,6 +168,36 @@ TEST(Cli, SimWritesSummaryAndPerScenarioFiles) {
   EXPECT_NE(sol.find("<CommonRoadSolution benchmark_id=\"KS2:SM1:ZAM_Tjunction-1_42_T-1:2020a\">"), std::string::npos);
   EXPECT_NE(sol.find("<ksTrajectory planningProblem=\"60000\">"), std::string::npos);
   EXPECT_EQ(read(d / "ZAM_Tjunction-1_42_T-1" / "snapshot.svg").rfind("<svg", 0), 0u);
+  fs::remove_all(d);
+}
+
+TEST(Cli, SimGivesEveryPlanningProblemItsOwnFolderAndTheFilesVersion) {
+  const fs::path d = temp_dir("simmulti");
+  fs::create_directories(d);
+  // The shipped T-junction with its planning problem twice (ids 60000 and 60001), as 2018b.
+  std::string xml = read(std::string(RTPLAN_SHIPPED_SCENARIOS) + "/ZAM_Tjunction-1_42_T-1.xml");
+  const std::size_t a = xml.find("<planningProblem"), b = xml.find("</planningProblem>") + 18;
+  ASSERT_NE(a, std::string::npos);
+  std::string second = xml.substr(a, b - a);
+  second.replace(second.find("60000"), 5, "60001");
+  xml.insert(b, "\n" + second);
+  xml.replace(xml.find("commonRoadVersion=\"2020a\""), 25, "commonRoadVersion=\"2018b\"");
+  std::ofstream(d / "two.xml") << xml;
+  ASSERT_EQ(run("sim --out " + (d / "o").string() + " " + (d / "two.xml").string()).code, 0);
+  const auto summary = nlohmann::json::parse(read(d / "o" / "summary.json"));
+  ASSERT_EQ(summary.size(), 2u);
+  EXPECT_EQ(summary[0]["run_dir"], "two/pp60000");
+  EXPECT_EQ(summary[1]["run_dir"], "two/pp60001");
+  for (const auto& row : summary) {
+    EXPECT_EQ(row["outcome"], "goal_reached");
+    EXPECT_EQ(row["time_to_goal_s"].dump(), "14.6");  // no binary noise (14.600000000000001)
+    const fs::path run_dir = d / "o" / row["run_dir"].get<std::string>();
+    for (const char* f : {"ego.csv", "trace.csv", "solution.xml", "snapshot.svg", "replay.html"})
+      EXPECT_TRUE(fs::exists(run_dir / f)) << run_dir / f;
+    const std::string sol = read(run_dir / "solution.xml");
+    EXPECT_NE(sol.find(":2018b\">"), std::string::npos) << sol.substr(0, 200);
+    EXPECT_NE(sol.find("planningProblem=\"" + std::to_string(row["planning_problem"].get<int>()) + "\""), std::string::npos);
+  }
   fs::remove_all(d);
 }
 

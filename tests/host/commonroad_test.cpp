@@ -3,10 +3,13 @@
 
 #include <filesystem>
 
+#include "commonroad/drivable_bounds.hpp"
+#include "commonroad/lanelet_union.hpp"
 #include "commonroad/loader.hpp"
 #include "commonroad/route.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/goal.hpp"
+#include "sim/road_judge.hpp"
 #include "sim/scene_obstacles.hpp"
 
 namespace rtplan::commonroad {
@@ -251,11 +254,68 @@ TEST(ClosedLoop, RegressionOutcomesOnAFewScenarios) {
       {"DEU_Flensburg-58_1_T-1", "goal_reached"},
       // A swerve around the blocked lane within 3 s at 20 m/s: with end times from 0.8 s
       // it needs 13 m/s^2 of lateral acceleration, above the 11.5 m/s^2 friction limit:
-      {"ZAM_Over-1_1", "timeout"}};
+      {"ZAM_Over-1_1", "timeout"},
+      // Starts inside an obstacle: step 0 is judged like every other step.
+      {"test_reading_all", "collision"}};
   for (const auto& [name, outcome] : cases) {
     const Scenario s = load_scenario(kShared + "/" + name + ".xml");
     EXPECT_EQ(sim::run_closed_loop(s, 0, {}).outcome, outcome) << name;
   }
+}
+
+TEST(RoadJudge, TheStartIsOnTheLaneletsAndAStepBesideThemIsNot) {
+  const Scenario s = load_scenario(kShipped + "/ZAM_Tjunction-1_42_T-1.xml");
+  const sim::RoadJudge judge(s, 0.1);
+  const State& e = s.problems[0].initial;
+  EXPECT_EQ(judge.outside(e.x, e.y, e.theta, 4.508, 1.610), 0.0);
+  // 30 m to the side of the road, across it: far outside.
+  const double nx = -std::sin(e.theta), ny = std::cos(e.theta);
+  EXPECT_GT(judge.outside(e.x + 30.0 * nx, e.y + 30.0 * ny, e.theta, 4.508, 1.610), 0.1);
+  EXPECT_GT(judge.outside(e.x - 30.0 * nx, e.y - 30.0 * ny, e.theta, 4.508, 1.610), 0.1);
+  // Turned across the lane, the car's ends stick out over the edges.
+  EXPECT_GT(judge.outside(e.x, e.y, e.theta + M_PI / 2, 12.0, 1.610), 0.1);
+}
+
+TEST(DrivableBounds, BoundsLieOnTheMapsEdgesOnBothSidesOfTheReference) {
+  const Scenario s = load_scenario(kShipped + "/ZAM_Tjunction-1_42_T-1.xml");
+  const Route r = find_route(s, s.problems[0]);
+  const LaneletUnion road(s);
+  ASSERT_GT(r.left.size(), 10u);
+  ASSERT_EQ(r.left.size(), r.right.size());
+  std::size_t at_edge = 0, points = 0;
+  for (std::size_t i = 0; i < r.left.size(); ++i) {
+    if (std::isnan(r.left[i].x)) continue;
+    ++points;
+    const double w = std::hypot(r.left[i].x - r.right[i].x, r.left[i].y - r.right[i].y);
+    ASSERT_GT(w, 1.61) << i;  // wider than the car everywhere on this map
+    const double ux = (r.left[i].x - r.right[i].x) / w, uy = (r.left[i].y - r.right[i].y) / w;
+    // Each bound point is on the map (within the sliver tolerance) ...
+    EXPECT_LE(road.distance(r.left[i], 1.0), 0.03 + 1e-9) << i;
+    EXPECT_LE(road.distance(r.right[i], 1.0), 0.03 + 1e-9) << i;
+    // ... and, unless capped at the largest width, 0.2 m further out is off it.
+    at_edge += road.distance({r.left[i].x + 0.2 * ux, r.left[i].y + 0.2 * uy}, 1.0) > 0.03 ? 1 : 0;
+    at_edge += road.distance({r.right[i].x - 0.2 * ux, r.right[i].y - 0.2 * uy}, 1.0) > 0.03 ? 1 : 0;
+  }
+  EXPECT_GT(at_edge, points);  // most of the 2 x points bounds are the map's edge, not the cap
+  // A boundary from a map without lanelets under the path is all breaks: nothing to limit.
+  std::vector<Point2> left, right;
+  drivable_bounds(road, {{1e5, 1e5}, {1e5 + 50.0, 1e5}}, 8.0, left, right);
+  EXPECT_TRUE(left.empty());
+  EXPECT_TRUE(right.empty());
+}
+
+TEST(Goal, DistanceToTheGoalAreaIsEuclidean) {
+  const Scenario s = load_scenario(kShipped + "/ZAM_Tjunction-1_42_T-1.xml");
+  const PlanningProblem& pp = s.problems[0];
+  const sim::EgoSample start{0.0, pp.initial.x, pp.initial.y, pp.initial.theta, pp.initial.v, 0.0, 0.0};
+  const double d0 = sim::goal_distance(s, pp, start);
+  EXPECT_GT(d0, 1.0);
+  const std::optional<Point2> g = goal_point(s, pp);
+  ASSERT_TRUE(g.has_value());
+  const sim::EgoSample at_goal{0.0, g->x, g->y, 0.0, 0.0, 0.0, 0.0};
+  EXPECT_EQ(sim::goal_distance(s, pp, at_goal), 0.0);
+  // Never more than the straight line to the goal's middle.
+  EXPECT_LE(d0, std::hypot(g->x - pp.initial.x, g->y - pp.initial.y));
 }
 
 }  // namespace
