@@ -6,12 +6,12 @@ DEB_PACKAGES := cmake ninja-build g++ make libgtest-dev libgmock-dev libbenchmar
                 gcc-arm-none-eabi libstdc++-arm-none-eabi-picolibc picolibc-arm-none-eabi qemu-system-arm \
                 python3-pykwalify python3-kconfiglib python3-ruamel.yaml python3-yaml \
                 pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-matplotlib \
-                python3-venv python3-setuptools \
+                python3-venv python3-setuptools python3-shapely \
                 cyclonedds-dev cyclonedds-tools libfastrtps-dev fastddsgen
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps build demo test test-release test-sanitize test-memcheck test-python-install fuzz fuzz-build embedded bench bench-instructions clean
+.PHONY: all deps build demo sim-check test test-release test-sanitize test-memcheck test-python-install fuzz fuzz-build embedded bench bench-instructions clean
 # Seconds each fuzzer runs: short in `make test`, long in `make fuzz`.
 FUZZ_SECONDS ?= 20
 FUZZ_TARGETS := commonroad config planner dds
@@ -33,6 +33,18 @@ build: deps
 demo: build
 	./build/bin/rtplan plan --out out/plan
 	./build/bin/rtplan sim --out out/sim scenarios/ZAM_Tjunction-1_42_T-1.xml
+
+# The closed loop over a whole scenario set (SET: a folder of ../shared, or both with SET=all),
+# judged by the independent checker; the last lines are the solved / planning-problem counts.
+SET ?= all
+SIM_SETS = $(if $(filter all,$(SET)),scenarios scenarios-large,$(SET))
+sim-check: build
+	@for s in $(SIM_SETS); do \
+	  echo "== $$s"; mkdir -p out/check; \
+	  ./build/bin/rtplan sim --jobs $(JOBS) --out out/check/$$s ../shared/$$s/*.xml > out/check/$$s.log 2>&1 || true; \
+	  tail -1 out/check/$$s.log; \
+	  /usr/bin/python3 ../shared/checker/score_sim.py --jobs $(JOBS) out/check/$$s ../shared/$$s/*.xml | tail -2; \
+	done
 
 # Every test: the release suite, the same under ASan + UBSan, the core's unit tests under
 # valgrind memcheck, and each fuzzer for FUZZ_SECONDS.
