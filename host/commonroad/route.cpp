@@ -82,6 +82,42 @@ std::vector<int> goal_lanelets(const Scenario& sc, const PlanningProblem& pp) {
   return out;
 }
 
+/// Two bounds closer than this at a lanelet's middle are one shared bound [m] (maps that
+/// omit the adjacency links still draw neighbouring lanes on one line).
+constexpr double kSharedBound = 0.3;
+/// Largest direction difference of two lanelets that are lanes of one road [rad].
+constexpr double kSameDirection = 0.5;
+
+/// Distance from p to the polyline pts [m].
+double polyline_distance(Point2 p, const std::vector<Point2>& pts) {
+  double best = INFINITY;
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const double ex = pts[i + 1].x - pts[i].x, ey = pts[i + 1].y - pts[i].y, l2 = ex * ex + ey * ey;
+    const double t = l2 > 0 ? std::clamp(((p.x - pts[i].x) * ex + (p.y - pts[i].y) * ey) / l2, 0.0, 1.0) : 0.0;
+    best = std::min(best, std::hypot(pts[i].x + t * ex - p.x, pts[i].y + t * ey - p.y));
+  }
+  return best;
+}
+
+/// The same-direction neighbour of l on side `side` (+1 left, -1 right): its adjacency
+/// link, or where the file gives none, a lanelet whose opposite bound runs along l's bound
+/// at l's middle in l's direction (0: none).
+int neighbour(const Scenario& sc, const Lanelet& l, int side) {
+  const int linked = side > 0 ? l.adjacent_left : l.adjacent_right;
+  if (linked) return (side > 0 ? l.left_same_direction : l.right_same_direction) ? linked : 0;
+  const std::vector<Point2>& bound = side > 0 ? l.left : l.right;
+  if (bound.size() < 2 || l.center.size() < 2) return 0;
+  const Point2 mid = bound[bound.size() / 2];
+  const double heading = heading_near(l, l.center[l.center.size() / 2]);
+  for (const auto& [id, other] : sc.lanelets) {
+    if (id == l.id || other.center.size() < 2) continue;
+    const std::vector<Point2>& shared = side > 0 ? other.right : other.left;
+    if (polyline_distance(mid, shared) < kSharedBound && angle_diff(heading_near(other, mid), heading) < kSameDirection)
+      return id;
+  }
+  return 0;
+}
+
 /// Dijkstra over successors and same-direction lane changes.
 std::vector<int> search(const Scenario& sc, int start, const std::vector<int>& goals) {
   std::map<int, double> dist;
@@ -106,8 +142,8 @@ std::vector<int> search(const Scenario& sc, int start, const std::vector<int>& g
     // A lane change costs 10 m, and more the later it comes: of routes with the same
     // changes, the one that changes first wins (it reaches the goal's lane in time).
     const double change = 10.0 + 0.05 * d;
-    if (l.adjacent_left && l.left_same_direction) edges.push_back({l.adjacent_left, change});
-    if (l.adjacent_right && l.right_same_direction) edges.push_back({l.adjacent_right, change});
+    for (int side : {1, -1})
+      if (const int n = neighbour(sc, l, side)) edges.push_back({n, change});
     for (const auto& [v, w] : edges) {
       if (!dist.count(v) || d + w < dist[v]) {
         dist[v] = d + w;
@@ -132,8 +168,8 @@ std::vector<int> follow(const Scenario& sc, int start, double max_length) {
   return route;
 }
 
-bool adjacent(const Lanelet& a, int b) {
-  return (a.adjacent_left == b && a.left_same_direction) || (a.adjacent_right == b && a.right_same_direction);
+bool adjacent(const Scenario& sc, const Lanelet& a, int b) {
+  return neighbour(sc, a, 1) == b || neighbour(sc, a, -1) == b;
 }
 
 std::size_t nearest_index(const std::vector<Point2>& pts, Point2 p) {
@@ -254,7 +290,7 @@ Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_leng
   std::size_t from = 0;
   for (std::size_t i = 0; i < full.size(); ++i) {
     const Lanelet& l = sc.lanelets.at(full[i]);
-    const bool change_next = i + 1 < full.size() && adjacent(l, full[i + 1]);
+    const bool change_next = i + 1 < full.size() && adjacent(sc, l, full[i + 1]);
     std::size_t to = l.center.size();
     if (change_next) {
       const std::size_t start = i == 0 ? nearest_index(l.center, p0) : from;

@@ -3,8 +3,9 @@
 /// Search: Dijkstra from the lanelet under the initial state (the one whose direction fits
 /// the initial heading best) over successors (cost: length) and lane changes to adjacent
 /// same-direction lanelets (cost: 10 m plus 5 % of the route before it, so the earliest
-/// change wins among equal routes) to a goal lanelet, or to the lanelet under a goal
-/// shape's centre; for a goal without a position, the longest successor chain up to 500 m.
+/// change wins among equal routes; where a file gives no adjacency link, a lanelet whose
+/// bound runs along this one's in its direction is the neighbour) to a goal lanelet, or to
+/// the lanelet under a goal shape's centre; for a goal without a position, the longest successor chain up to 500 m.
 /// Reference: the route's centre lines (a lane change switches lanes between the middles
 /// of the two lanelets), 10 m of predecessor or straight line before the start, and 60 m of
 /// successors or straight line beyond the goal. Road: how far the map's lanelets (all of

@@ -263,6 +263,19 @@ TEST(ClosedLoop, RegressionOutcomesOnAFewScenarios) {
   }
 }
 
+TEST(Route, LanesThatShareABoundWithoutAnAdjacencyLinkAreNeighbours) {
+  // A 2018b file: the start lane (6) and the goal's lane lie side by side on one drawn
+  // line, with no adjacentLeft/adjacentRight given; the route changes lanes by geometry.
+  const std::string file = kShared + "/../scenarios-large/RUS_Bicycle-3_2_T-1.xml";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no shared scenarios-large";
+  const Scenario s = load_scenario(file);
+  const Route r = find_route(s, s.problems[0]);
+  ASSERT_GE(r.lanelets.size(), 2u);
+  EXPECT_EQ(r.lanelets[0], 6);
+  EXPECT_EQ(s.lanelets.at(6).adjacent_right, 0);  // indeed no link in the file
+  EXPECT_EQ(sim::run_closed_loop(s, 0, {}).outcome, "goal_reached");
+}
+
 TEST(RoadJudge, TheStartIsOnTheLaneletsAndAStepBesideThemIsNot) {
   const Scenario s = load_scenario(kShipped + "/ZAM_Tjunction-1_42_T-1.xml");
   const sim::RoadJudge judge(s, 0.1);
