@@ -62,8 +62,7 @@ PlanStatus Planner::begin_cycle(const PlannerInput& input, PlannerOutput& out) {
     box_corners({input.ego.x, input.ego.y, pm::cos(input.ego.theta), pm::sin(input.ego.theta), footprint_.half_length,
                  footprint_.half_width},
                 corners);
-    const double excess = road_.excess(path_, corners, 4, start_.s);
-    if (excess > road_allowance_) road_allowance_ = excess + kStartExcessSlack;
+    road_allowance_ = road_.start_allowance(path_, corners, 4, start_.s, road_allowance_);
   }
   return out.status;
 }

@@ -136,4 +136,10 @@ double Road::excess(const ReferencePath& path, const Point2* corners, std::size_
   return worst;
 }
 
+double Road::start_allowance(const ReferencePath& path, const Point2* corners, std::size_t n, double s_hint,
+                             double tolerance) const {
+  const double start = excess(path, corners, n, s_hint);
+  return start > tolerance ? start + kStartExcessSlack : tolerance;
+}
+
 }  // namespace rtplan

@@ -128,8 +128,7 @@ VerifyResult Planner::verify(const Trajectory& t, const PlannerInput& now, doubl
     if (!road_.enabled()) continue;
     Projection pr;
     const double s_hint = path_.project(t[i].x, t[i].y, pr) == PlanStatus::Ok ? pr.s : -1.0;
-    if (const double excess = i == 0 ? road_.excess(path_, ego, 4, s_hint) : 0.0; excess > road_allowance)
-      road_allowance = excess + kStartExcessSlack;
+    if (i == 0) road_allowance = road_.start_allowance(path_, ego, 4, s_hint, road_allowance);
     if (!road_.contains(path_, ego, 4, s_hint, road_allowance))
       return failed(VerifyCheck::OffRoad, static_cast<std::int32_t>(i));
   }

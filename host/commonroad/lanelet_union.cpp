@@ -13,12 +13,6 @@ namespace {
 /// extends open ends without limit; no run goes a kilometre beyond the map).
 constexpr double kOpenEndLength = 1000.0;
 
-double segment_distance(Point2 p, Point2 a, Point2 b) {
-  const double ex = b.x - a.x, ey = b.y - a.y, l2 = ex * ex + ey * ey;
-  const double t = l2 > 0.0 ? std::clamp(((p.x - a.x) * ex + (p.y - a.y) * ey) / l2, 0.0, 1.0) : 0.0;
-  return std::hypot(a.x + t * ex - p.x, a.y + t * ey - p.y);
-}
-
 /// The cross-section l0-r0 continued away from its neighbours l1-r1, as a quadrilateral.
 std::vector<Point2> open_end(Point2 l0, Point2 r0, Point2 l1, Point2 r1) {
   double tx = (l0.x - l1.x) + (r0.x - r1.x), ty = (l0.y - l1.y) + (r0.y - r1.y);
@@ -54,12 +48,6 @@ void LaneletUnion::add(std::vector<Point2> polygon) {
     a.y_hi = std::max(a.y_hi, p.y);
   }
   areas_.push_back(std::move(a));
-}
-
-bool LaneletUnion::contains(Point2 p) const {
-  for (const Area& a : areas_)
-    if (p.x >= a.x_lo && p.x <= a.x_hi && p.y >= a.y_lo && p.y <= a.y_hi && point_in_polygon(p, a.polygon)) return true;
-  return false;
 }
 
 double LaneletUnion::distance(Point2 p, double reach) const {

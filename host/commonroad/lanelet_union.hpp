@@ -12,8 +12,6 @@ namespace rtplan::commonroad {
 class LaneletUnion {
 public:
   explicit LaneletUnion(const Scenario& sc);
-  /// True if p lies in some lanelet or open-end strip.
-  [[nodiscard]] bool contains(Point2 p) const;
   /// Distance from p to the area [m]: 0 inside, else to the nearest edge, at most `reach`.
   [[nodiscard]] double distance(Point2 p, double reach) const;
   /// True when the map has no lanelet.

@@ -91,11 +91,7 @@ constexpr double kSameDirection = 0.5;
 /// Distance from p to the polyline pts [m].
 double polyline_distance(Point2 p, const std::vector<Point2>& pts) {
   double best = INFINITY;
-  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
-    const double ex = pts[i + 1].x - pts[i].x, ey = pts[i + 1].y - pts[i].y, l2 = ex * ex + ey * ey;
-    const double t = l2 > 0 ? std::clamp(((p.x - pts[i].x) * ex + (p.y - pts[i].y) * ey) / l2, 0.0, 1.0) : 0.0;
-    best = std::min(best, std::hypot(pts[i].x + t * ex - p.x, pts[i].y + t * ey - p.y));
-  }
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) best = std::min(best, segment_distance(p, pts[i], pts[i + 1]));
   return best;
 }
 
@@ -206,6 +202,12 @@ std::vector<Point2> straight(Point2 from, Point2 dir_from, double len, bool forw
 }
 
 }  // namespace
+
+double segment_distance(Point2 p, Point2 a, Point2 b) {
+  const double ex = b.x - a.x, ey = b.y - a.y, l2 = ex * ex + ey * ey;
+  const double t = l2 > 0.0 ? std::clamp(((p.x - a.x) * ex + (p.y - a.y) * ey) / l2, 0.0, 1.0) : 0.0;
+  return std::hypot(a.x + t * ex - p.x, a.y + t * ey - p.y);
+}
 
 bool point_in_polygon(Point2 p, const std::vector<Point2>& poly) {
   bool inside = false;

@@ -37,5 +37,7 @@ std::optional<Point2> goal_point(const Scenario& scenario, const PlanningProblem
 
 /// True if p lies inside the polygon (even-odd rule; any simple polygon).
 bool point_in_polygon(Point2 p, const std::vector<Point2>& poly);
+/// Distance from p to the segment a-b [m].
+double segment_distance(Point2 p, Point2 a, Point2 b);
 
 }  // namespace rtplan::commonroad

@@ -35,11 +35,8 @@ std::string unmet(const Scenario& sc, const commonroad::GoalState& g, int step, 
 double polygon_distance(Point2 p, const std::vector<Point2>& poly) {
   if (poly.size() >= 3 && commonroad::point_in_polygon(p, poly)) return 0.0;
   double best = INFINITY;
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-    const double ex = poly[i].x - poly[j].x, ey = poly[i].y - poly[j].y, l2 = ex * ex + ey * ey;
-    const double t = l2 > 0.0 ? std::clamp(((p.x - poly[j].x) * ex + (p.y - poly[j].y) * ey) / l2, 0.0, 1.0) : 0.0;
-    best = std::min(best, std::hypot(poly[j].x + t * ex - p.x, poly[j].y + t * ey - p.y));
-  }
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+    best = std::min(best, commonroad::segment_distance(p, poly[j], poly[i]));
   return best;
 }
 

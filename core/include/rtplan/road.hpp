@@ -46,6 +46,11 @@ public:
   /// How far the polygon reaches beyond the limits at its worst checked point [m]:
   /// negative inside, very large where a point does not project onto the path.
   [[nodiscard]] double excess(const ReferencePath& path, const Point2* corners, std::size_t n, double s_hint) const;
+  /// The road tolerance for a plan that starts with this footprint [m]: `tolerance`, or,
+  /// where the start already reaches further beyond the road, its excess plus
+  /// kStartExcessSlack (no plan can undo step 0). One policy for planning and verifying.
+  [[nodiscard]] double start_allowance(const ReferencePath& path, const Point2* corners, std::size_t n, double s_hint,
+                                       double tolerance) const;
 
 private:
   /// How far point p lies beyond the limits [m] (negative inside).
