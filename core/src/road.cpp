@@ -138,8 +138,10 @@ double Road::excess(const ReferencePath& path, const Point2* corners, std::size_
 
 double Road::start_allowance(const ReferencePath& path, const Point2* corners, std::size_t n, double s_hint,
                              double tolerance) const {
+  // A point that does not project onto the path has no measurable excess: allowing
+  // "unlimited" would switch the road check off for the whole cycle.
   const double start = excess(path, corners, n, s_hint);
-  return start > tolerance ? start + kStartExcessSlack : tolerance;
+  return start > tolerance && start < kUnlimited ? start + kStartExcessSlack : tolerance;
 }
 
 }  // namespace rtplan

@@ -213,12 +213,16 @@ private:
     res_.trace.push_back(t);
   }
 
-  /// The plan through the exchange; a missed one keeps the previous trajectory (held_ counts
-  /// the steps since it was planned), a status without a trajectory is the planner's error.
+  /// The plan through the exchange; a missed one, or a planner not (yet again) initialised,
+  /// keeps the previous trajectory (held_ counts the steps since it was planned, each counts
+  /// as a deadline miss); any other status without a trajectory is the planner's error.
   PlanStatus exchange_plan(const PlannerInput& in, int step) {
     Trajectory received;
     ExchangeResult r = opt_.exchange->plan(in, (step - pp_.initial.step) * sc_.dt, received);
-    if (r.missed && !out_->trajectory.empty()) {
+    // A planner that restarted says NotInitialized until its reference path arrives again:
+    // like a missed deadline, the car follows the plan it has.
+    const bool no_plan = r.missed || r.status == PlanStatus::NotInitialized;
+    if (no_plan && !out_->trajectory.empty()) {
       ++res_.deadline_misses;
       ++held_;
       return PlanStatus::Ok;

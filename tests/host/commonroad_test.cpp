@@ -9,6 +9,7 @@
 #include "commonroad/route.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/goal.hpp"
+#include "sim/plan_exchange.hpp"
 #include "sim/road_judge.hpp"
 #include "sim/scene_obstacles.hpp"
 
@@ -274,6 +275,45 @@ TEST(Route, LanesThatShareABoundWithoutAnAdjacencyLinkAreNeighbours) {
   EXPECT_EQ(r.lanelets[0], 6);
   EXPECT_EQ(s.lanelets.at(6).adjacent_right, 0);  // indeed no link in the file
   EXPECT_EQ(sim::run_closed_loop(s, 0, {}).outcome, "goal_reached");
+}
+
+/// Plans in process, but answers NotInitialized (a restarted node without its reference
+/// path yet) for the cycles in [from, to).
+class RestartingExchange : public sim::PlanExchange {
+public:
+  RestartingExchange(int from, int to) : from_(from), to_(to) {}
+  std::string start(const PlannerConfig& config, std::span<const Point2> reference, std::span<const Point2> left,
+                    std::span<const Point2> right) override {
+    return planner_->init(config, reference, left, right) == PlanStatus::Ok ? "" : "init failed";
+  }
+  sim::ExchangeResult plan(const PlannerInput& input, double, Trajectory& trajectory) override {
+    const int cycle = cycle_++;
+    if (cycle >= from_ && cycle < to_) return {PlanStatus::NotInitialized, false, "no reference path yet"};
+    const PlanStatus st = planner_->plan(input, *out_);
+    trajectory = out_->trajectory;
+    return {st, false, ""};
+  }
+
+private:
+  int from_, to_, cycle_ = 0;
+  std::unique_ptr<Planner> planner_ = std::make_unique<Planner>();
+  std::unique_ptr<PlannerOutput> out_ = std::make_unique<PlannerOutput>();
+};
+
+TEST(ClosedLoop, APlannerThatRestartsIsFollowedThroughItsUninitialisedCycles) {
+  const Scenario s = load_scenario(kShipped + "/ZAM_Tjunction-1_42_T-1.xml");
+  RestartingExchange restarting(10, 13);
+  sim::SimOptions opt;
+  opt.exchange = &restarting;
+  const sim::SimResult r = sim::run_closed_loop(s, 0, opt);
+  EXPECT_EQ(r.outcome, "goal_reached") << r.message;
+  EXPECT_EQ(r.deadline_misses, 3);
+  // Not initialised before any plan: nothing to follow, the run's error.
+  RestartingExchange never(0, 1000);
+  opt.exchange = &never;
+  const sim::SimResult e = sim::run_closed_loop(s, 0, opt);
+  EXPECT_EQ(e.outcome, "error");
+  EXPECT_NE(e.message.find("no reference path yet"), std::string::npos) << e.message;
 }
 
 TEST(RoadJudge, TheStartIsOnTheLaneletsAndAStepBesideThemIsNot) {

@@ -182,6 +182,26 @@ TEST(Road, AStartBeyondTheRoadIsAllowedNoFurther) {
   EXPECT_GT(out->rejections[static_cast<std::size_t>(RejectReason::OffRoad)], 0u);
 }
 
+TEST(Road, StartAllowanceIsTheStartsExcessNeverUnlimited) {
+  auto path = std::make_unique<ReferencePath>();
+  ErrorDetail e;
+  ReferenceConfig rc;
+  rc.projection_width = 3.0;
+  ASSERT_EQ(path->init(std::vector<Point2>{{0, 0}, {50, 0}}, rc, e), PlanStatus::Ok);
+  auto road = std::make_unique<Road>();
+  ASSERT_EQ(road->init(*path, std::vector<Point2>{{0, 1}, {50, 1}}, std::vector<Point2>{{0, -1}, {50, -1}}, e), PlanStatus::Ok);
+  // Inside: the configured tolerance.
+  const Point2 inside[4] = {{27.25, 0.8}, {22.75, 0.8}, {22.75, -0.8}, {27.25, -0.8}};
+  EXPECT_EQ(road->start_allowance(*path, inside, 4, 25.0, 0.0), 0.0);
+  // 0.3 m beyond the left limit: that much, plus the slack.
+  const Point2 beyond[4] = {{27.25, 1.3}, {22.75, 1.3}, {22.75, -0.3}, {27.25, -0.3}};
+  EXPECT_NEAR(road->start_allowance(*path, beyond, 4, 25.0, 0.0), 0.3 + kStartExcessSlack, 1e-9);
+  // A corner beyond the projection tube (3 m) has no excess to measure: the tolerance, not
+  // an allowance that would switch the road check off.
+  const Point2 far[4] = {{27.25, 3.5}, {22.75, 3.5}, {22.75, 1.9}, {27.25, 1.9}};
+  EXPECT_EQ(road->start_allowance(*path, far, 4, 25.0, 0.0), 0.0);
+}
+
 TEST(Road, SidesAreCheckedNotOnlyCorners) {
   // A straight path whose right boundary has a spike pointing in between two corners:
   // the corners stay inside, the side does not.

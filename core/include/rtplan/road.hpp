@@ -48,7 +48,8 @@ public:
   [[nodiscard]] double excess(const ReferencePath& path, const Point2* corners, std::size_t n, double s_hint) const;
   /// The road tolerance for a plan that starts with this footprint [m]: `tolerance`, or,
   /// where the start already reaches further beyond the road, its excess plus
-  /// kStartExcessSlack (no plan can undo step 0). One policy for planning and verifying.
+  /// kStartExcessSlack (no plan can undo step 0); a start with a point that does not
+  /// project onto the path gets `tolerance`. One policy for planning and verifying.
   [[nodiscard]] double start_allowance(const ReferencePath& path, const Point2* corners, std::size_t n, double s_hint,
                                        double tolerance) const;
 
