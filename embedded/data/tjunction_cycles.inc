@@ -37,8 +37,8 @@ void configure(PlannerConfig& c) {
   c.cost.w_target = 0x1.4p+3;
   c.cost.prox_distance = 0x1p+1;
   c.collision.check_all = 0u;
-  c.reference.keep_curves = 1u;
   c.collision.road_tolerance = 0x0p+0;
+  c.reference.keep_curves = 1u;
   c.reference.ds = 0x1p-1;
   c.reference.min_point_distance = 0x1.47ae147ae147bp-7;
   c.reference.smoothing_length = 0x1p+3;

@@ -2,7 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -16,25 +18,59 @@ std::string where(const std::string& name, const YAML::Node& node) {
   return name + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
 }
 
+/// Longest piece of a bad value echoed in a message [characters].
+constexpr std::size_t kEchoLimit = 40;
+
+std::string echo(const std::string& text) {
+  return text.size() <= kEchoLimit ? text : text.substr(0, kEchoLimit) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
+std::size_t digits(const std::string& t, std::size_t i) {
+  while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i;
+  return i;
+}
+
+/// Plain decimal notation only, [-+]DIGITS[.DIGITS][e[-+]DIGITS]: strtod would also take
+/// hexadecimal floats, "inf" and leading blanks, none of which a configuration means.
+bool is_decimal(const std::string& t) {
+  std::size_t i = (!t.empty() && (t[0] == '-' || t[0] == '+')) ? 1 : 0;
+  const std::size_t int_end = digits(t, i);
+  std::size_t end = int_end;
+  bool any = int_end > i;
+  if (end < t.size() && t[end] == '.') {
+    const std::size_t frac_end = digits(t, end + 1);
+    any = any || frac_end > end + 1;
+    end = frac_end;
+  }
+  if (!any) return false;
+  if (end < t.size() && (t[end] == 'e' || t[end] == 'E')) {
+    std::size_t e = end + 1;
+    if (e < t.size() && (t[e] == '-' || t[e] == '+')) ++e;
+    end = digits(t, e);
+    if (end == e) return false;
+  }
+  return end == t.size();
+}
+
 void set_field(const ConfigField& f, const YAML::Node& value, const std::string& name) {
   const std::string at = where(name, value) + ": " + f.key + ": ";
   if (!value.IsScalar()) throw ConfigError(at + "expected a scalar value");
   const std::string text = value.Scalar();
-  std::size_t used = 0;
   try {
     if (f.real != nullptr) {
-      const double v = std::stod(text, &used);
-      if (used != text.size() || !std::isfinite(v)) throw std::invalid_argument(text);
+      if (!is_decimal(text)) throw std::invalid_argument(text);
+      const double v = std::stod(text);
+      if (!std::isfinite(v)) throw std::invalid_argument(text);
       *f.real = v;
     } else {
-      if (!text.empty() && text[0] == '-') throw std::invalid_argument(text);
-      const unsigned long v = std::stoul(text, &used);
-      if (used != text.size() || v > 1000000UL) throw std::invalid_argument(text);
+      if (text.empty() || digits(text, 0) != text.size()) throw std::invalid_argument(text);
+      const unsigned long v = std::stoul(text);
+      if (v > 1000000UL) throw std::invalid_argument(text);
       *f.count = static_cast<std::uint32_t>(v);
     }
   } catch (const std::logic_error&) {
-    throw ConfigError(at + (f.real != nullptr ? "expected a finite number" : "expected a non-negative integer") +
-                      ", got '" + text + "'");
+    throw ConfigError(at + (f.real != nullptr ? "expected a finite decimal number" : "expected a non-negative integer") +
+                      ", got '" + echo(text) + "'");
   }
 }
 
@@ -63,8 +99,8 @@ std::vector<ConfigField> config_fields(PlannerConfig& c) {
       r("cost.desired_speed", "m/s", c.cost.desired_speed), r("cost.w_prox", "1/m^2", c.cost.w_prox),
       r("cost.w_target", "1/m^2", c.cost.w_target),
       r("cost.prox_distance", "m", c.cost.prox_distance), n("collision.check_all", c.collision.check_all),
-      n("reference.keep_curves", c.reference.keep_curves),
-      r("collision.road_tolerance", "m", c.collision.road_tolerance), r("reference.ds", "m", c.reference.ds),
+      r("collision.road_tolerance", "m", c.collision.road_tolerance),
+      n("reference.keep_curves", c.reference.keep_curves), r("reference.ds", "m", c.reference.ds),
       r("reference.min_point_distance", "m", c.reference.min_point_distance),
       r("reference.smoothing_length", "m", c.reference.smoothing_length),
       r("reference.kappa_max", "1/m", c.reference.kappa_max),
@@ -82,61 +118,96 @@ std::string key_text(const YAML::Node& key, const std::string& name, const std::
   return key.Scalar();
 }
 
+/// Every YAML document of `text` (a configuration must be one; the caller says so after
+/// reading the first, whose own errors are the more useful message).
+std::vector<YAML::Node> load_documents(const std::string& text, const std::string& name) {
+  try {
+    return YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(name + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                      ": invalid YAML: " + e.msg);
+  }
+}
+
+/// A second document (after `---`) is an error: a reader that ignored it would silently
+/// drop its settings.
+void require_one_document(const std::vector<YAML::Node>& docs, const std::string& name) {
+  if (docs.size() > 1) throw ConfigError(where(name, docs[1]) + ": a second YAML document; a configuration is one document");
+}
+
+/// Records `what` at `at`; a second occurrence is an error naming both places (yaml-cpp
+/// keeps duplicate keys, and "the last one wins" would hide a typo or a merge mistake).
+void first_time(std::map<std::string, std::string>& seen, const std::string& what, const std::string& at,
+                const char* kind) {
+  const auto [it, fresh] = seen.emplace(what, at);
+  if (!fresh) throw ConfigError(at + ": " + what + ": " + kind + " given twice (first at " + it->second + ")");
+}
+
 }  // namespace
 
 PlannerConfig parse_config(const std::string& text, const std::string& name) {
   PlannerConfig config;
   std::map<std::string, ConfigField> fields;
   for (ConfigField& f : config_fields(config)) fields.emplace(f.key, f);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(name + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                      ": invalid YAML: " + e.msg);
+  const std::vector<YAML::Node> docs = load_documents(text, name);
+  const YAML::Node root = docs.empty() ? YAML::Node() : docs[0];
+  if (root.IsNull()) {  // an empty file means the defaults
+    require_one_document(docs, name);
+    return config;
   }
-  if (root.IsNull()) return config;  // an empty file means the defaults
   if (!root.IsMap()) throw ConfigError(where(name, root) + ": the configuration must be a mapping of sections");
+  std::map<std::string, std::string> seen;  // section or key -> where it was first given
   for (const auto& section : root) {
     const std::string sec = key_text(section.first, name, "");
     if (!section.second.IsMap())
       throw ConfigError(where(name, section.first) + ": " + sec + ": expected a mapping of keys (unknown section?)");
+    first_time(seen, sec, where(name, section.first), "section");
     for (const auto& item : section.second) {
       const std::string key = sec + "." + key_text(item.first, name, sec + ": ");
       const auto it = fields.find(key);
       if (it == fields.end()) throw ConfigError(where(name, item.first) + ": " + key + ": unknown key");
+      first_time(seen, key, where(name, item.first), "key");
       set_field(it->second, item.second, name);
     }
   }
+  require_one_document(docs, name);
   ErrorDetail detail;
   if (validate(config, detail) != PlanStatus::Ok) throw ConfigError(name + ": " + detail.what);
   return config;
 }
 
 PlannerConfig load_config(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw ConfigError(path + ": is a directory, not a configuration file");
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open the configuration file");
   std::stringstream ss;
   ss << in.rdbuf();
+  if (in.bad()) throw ConfigError(path + ": cannot read the configuration file");
   return parse_config(ss.str(), path);
 }
 
 std::string dump_config(const PlannerConfig& config) {
   PlannerConfig copy = config;
-  std::ostringstream out;
-  out.precision(17);
-  std::string section;
+  // Each section once, its keys in table order: a reader that takes the last of two
+  // equal keys (PyYAML) must see every field.
+  std::vector<std::pair<std::string, std::ostringstream>> sections;
   for (const ConfigField& f : config_fields(copy)) {
     const std::string sec = f.key.substr(0, f.key.find('.'));
-    if (sec != section) {
-      out << sec << ":\n";
-      section = sec;
+    auto it = std::find_if(sections.begin(), sections.end(), [&](const auto& s) { return s.first == sec; });
+    if (it == sections.end()) {
+      sections.emplace_back(sec, std::ostringstream());
+      it = sections.end() - 1;
+      it->second.precision(17);
     }
+    std::ostringstream& out = it->second;
     out << "  " << f.key.substr(sec.size() + 1) << ": ";
     if (f.real != nullptr) out << *f.real; else out << *f.count;
     out << "  # [" << f.unit << "]\n";
   }
-  return out.str();
+  std::string text;
+  for (const auto& [sec, body] : sections) text += sec + ":\n" + body.str();
+  return text;
 }
 
 }  // namespace rtplan::host

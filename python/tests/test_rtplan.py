@@ -65,6 +65,21 @@ def test_config_fields_units_and_yaml_round_trip(tmp_path):
     assert rtplan.PlannerConfig.from_yaml(str(path)).sampling.t_max == 4.0
 
 
+def test_yaml_dump_reads_back_whole_with_a_strict_reader():
+    # PyYAML keeps the last of two equal keys: a section written twice loses fields.
+    import yaml
+    config = rtplan.PlannerConfig()
+    config.collision.check_all = 1
+    config.reference.keep_curves = 0
+    text = config.to_yaml()
+    data = yaml.safe_load(text)
+    units = rtplan.PlannerConfig.units()
+    assert sorted(f"{s}.{k}" for s, keys in data.items() for k in keys) == sorted(units)
+    assert data["collision"]["check_all"] == 1
+    assert data["reference"]["keep_curves"] == 0
+    assert sum(1 for line in text.splitlines() if not line.startswith(" ")) == len(data)
+
+
 def test_bad_input_raises_with_the_core_message(tmp_path):
     scene = rtplan.default_scene()
     config = rtplan.PlannerConfig()
@@ -120,6 +135,34 @@ def test_planners_run_in_threads():
         t.join()
     for r in results:
         assert np.array_equal(r, expected)
+
+
+def test_one_planner_shared_by_threads_gives_each_call_its_own_result():
+    # Issue 19: plan() releases the GIL; two threads on one Planner used to overwrite each
+    # other's obstacles and output (status Ok with 0 or 5 points, positions off by 0.94 m).
+    scene = rtplan.default_scene()
+    config = rtplan.PlannerConfig()
+    planner = rtplan.Planner(config, scene["reference_path"], scene["left"], scene["right"])
+    obstacles = rtplan.default_obstacles(config.horizon.steps, config.horizon.dt)
+    x, y, theta, v, a, kappa = scene["state"]
+    states = [(x, y, theta, v + 0.5 * k, a, kappa) for k in range(4)]
+    cases = [(s, obstacles if k % 2 else None) for k, s in enumerate(states)]
+    expected = [planner.plan(s, obstacles=o)["trajectory"] for s, o in cases]
+    wrong = []
+
+    def work(offset):
+        for n in range(150):
+            k = (n + offset) % len(cases)
+            got = planner.plan(cases[k][0], obstacles=cases[k][1])["trajectory"]
+            if not np.array_equal(got, expected[k]):
+                wrong.append(k)
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert wrong == []
 
 
 def test_example_script_draws_the_left_turn(tmp_path):

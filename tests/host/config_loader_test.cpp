@@ -39,7 +39,7 @@ TEST(ConfigLoader, WrongTypesAreErrors) {
             "test.yaml:2:12: sampling.t_count: expected a non-negative integer, got 'five'");
   EXPECT_EQ(error_of("sampling:\n  t_count: -1\n"),
             "test.yaml:2:12: sampling.t_count: expected a non-negative integer, got '-1'");
-  EXPECT_EQ(error_of("vehicle:\n  length: .nan\n"), "test.yaml:2:11: vehicle.length: expected a finite number, got '.nan'");
+  EXPECT_EQ(error_of("vehicle:\n  length: .nan\n"), "test.yaml:2:11: vehicle.length: expected a finite decimal number, got '.nan'");
   EXPECT_EQ(error_of("vehicle:\n  length: [1, 2]\n"), "test.yaml:2:11: vehicle.length: expected a scalar value");
   EXPECT_EQ(error_of("vehicle: 3\n"), "test.yaml:1:1: vehicle: expected a mapping of keys (unknown section?)");
 }
@@ -76,6 +76,65 @@ TEST(ConfigLoader, DumpParsesBackToTheSameValues) {
     if (fa[i].real) { EXPECT_EQ(*fa[i].real, *fb[i].real) << fa[i].key; }
     if (fa[i].count) { EXPECT_EQ(*fa[i].count, *fb[i].count) << fa[i].key; }
   }
+}
+
+
+// Issue 19 item 7: what yaml-cpp or strtod would accept silently is an error at its place.
+TEST(ConfigLoader, AKeyOrSectionGivenTwiceIsAnError) {
+  EXPECT_EQ(error_of("horizon:\n  dt: 0.1\n  dt: 0.2\n"), "test.yaml:3:3: horizon.dt: key given twice (first at test.yaml:2:3)");
+  EXPECT_EQ(error_of("horizon:\n  dt: 0.1\ncost:\n  w_ref: 2\nhorizon:\n  steps: 20\n"),
+            "test.yaml:5:1: horizon: section given twice (first at test.yaml:1:1)");
+}
+
+TEST(ConfigLoader, ASecondDocumentIsAnError) {
+  EXPECT_EQ(error_of("horizon:\n  dt: 0.1\n---\nhorizon:\n  dt: 0.2\n"),
+            "test.yaml:4:1: a second YAML document; a configuration is one document");
+}
+
+TEST(ConfigLoader, NumbersArePlainDecimals) {
+  for (const char* bad : {"0x0.1p0", "' 0.1'", "'0.1 '", "inf", "1e", "1.2.3", ".", "+-1", "0x10"})
+    EXPECT_NE(error_of(std::string("vehicle:\n  length: ") + bad + "\n").find("expected a finite decimal number"),
+              std::string::npos)
+        << bad;
+  EXPECT_NE(error_of("horizon:\n  steps: '+30'\n").find("expected a non-negative integer"), std::string::npos);
+  EXPECT_NE(error_of("horizon:\n  steps: 0x1e\n").find("expected a non-negative integer"), std::string::npos);
+  const PlannerConfig c = parse_config("vehicle:\n  length: +4.5e0\n  width: .5\n  wheelbase: 3.\n", "x");
+  EXPECT_EQ(c.vehicle.length, 4.5);
+  EXPECT_EQ(c.vehicle.width, 0.5);
+  EXPECT_EQ(c.vehicle.wheelbase, 3.0);
+}
+
+TEST(ConfigLoader, ALongBadValueIsNotEchoedWhole) {
+  const std::string e = error_of("vehicle:\n  length: " + std::string(100000, '7') + "x\n");
+  EXPECT_LT(e.size(), 200u) << e.substr(0, 300);
+  EXPECT_NE(e.find("(100001 characters)"), std::string::npos) << e;
+}
+
+TEST(ConfigLoader, ADirectoryIsNotAConfiguration) {
+  try {
+    load_config("/tmp");
+    ADD_FAILURE() << "a directory was read as a configuration";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "/tmp: is a directory, not a configuration file");
+  }
+}
+
+// Issue 22 item 1: the field table interleaved collision: and reference:, so the dump had
+// each of them twice and a reader keeping the last section lost check_all and keep_curves.
+TEST(ConfigLoader, DumpGivesEverySectionOnce) {
+  PlannerConfig c;
+  c.collision.check_all = 1;
+  c.reference.keep_curves = 0;
+  const std::string text = dump_config(c);
+  for (const char* sec : {"vehicle:", "sampling:", "horizon:", "cost:", "collision:", "reference:", "fallback:"}) {
+    const std::size_t first = text.find(std::string("\n") + sec);
+    const std::size_t at = text.rfind(sec, 0) == 0 ? 0 : first;
+    ASSERT_NE(at, std::string::npos) << sec;
+    EXPECT_EQ(text.find(std::string("\n") + sec, at + 1), std::string::npos) << sec << " twice in\n" << text;
+  }
+  const PlannerConfig back = parse_config(text, "dump");  // now strict: a repeated section would throw
+  EXPECT_EQ(back.collision.check_all, 1u);
+  EXPECT_EQ(back.reference.keep_curves, 0u);
 }
 
 }  // namespace
