@@ -9,6 +9,7 @@
 
 #include <array>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "commonroad/loader.hpp"
@@ -105,6 +106,9 @@ private:
   std::unique_ptr<PlannerOutput> out_ = std::make_unique<PlannerOutput>();
   std::array<Obstacle, kMaxObstacles> obstacles_{};
   std::size_t obstacle_count_ = 0;
+  /// One plan() at a time on this object: plan() releases the GIL while it plans, and a
+  /// second thread would otherwise overwrite the obstacles and the output in use.
+  std::mutex mutex_;
 };
 
 EgoState to_state(const py::object& s) {
@@ -224,6 +228,12 @@ void PyPlanner::set_obstacles(const py::object& obstacles) {
 
 py::dict PyPlanner::plan(const py::object& state, const py::object& obstacles, double desired_speed, double lateral_target,
                          const py::object& target, bool candidates) {
+  // Wait for the object without the GIL: the thread that holds it needs the GIL to finish.
+  std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
+  {
+    py::gil_scoped_release release;
+    lock.lock();
+  }
   PlannerInput in;
   in.ego = to_state(state);
   in.desired_speed = desired_speed;
@@ -415,7 +425,9 @@ PYBIND11_MODULE(rtplan, m) {
            py::arg("reference_path"), py::arg("left") = py::none(), py::arg("right") = py::none())
       .def("plan", &PyPlanner::plan, py::arg("state"), py::arg("obstacles") = py::none(), py::arg("desired_speed") = -1.0,
            py::arg("lateral_target") = 0.0, py::arg("target") = py::none(), py::arg("candidates") = false,
-           "Plans one cycle from state (x, y, theta, v[, a, kappa]) or a dict; returns a dict (see README)");
+           "Plans one cycle from state (x, y, theta, v[, a, kappa]) or a dict; returns a dict (see README). "
+           "Thread-safe: calls on one Planner from several threads run one after the other; "
+           "one Planner per thread plans in parallel.");
 
   m.def("default_scene", [] {
     const PlannerInput in = default_planner_input();

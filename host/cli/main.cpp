@@ -1,6 +1,8 @@
 // rtplan: one CLI with subcommands.
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <functional>
 
@@ -24,10 +26,18 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? rtplan::host::kExitOk : rtplan::host::kExitBadInput;
   }
+  int code = rtplan::host::kExitInternal;
   try {
-    return run();
+    code = run();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rtplan: internal error: %s\n", e.what());
     return rtplan::host::kExitInternal;
   }
+  // A report that did not reach stdout (a full disk, a closed pipe) is lost output, not
+  // success: say so and exit with the output code.
+  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    std::fprintf(stderr, "rtplan: cannot write standard output: %s\n", std::strerror(errno));
+    return code == rtplan::host::kExitOk ? rtplan::host::kExitOutput : code;
+  }
+  return code;
 }

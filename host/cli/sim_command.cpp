@@ -3,6 +3,7 @@
 #include <atomic>
 #include <csignal>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <filesystem>
 #include <cstdio>
@@ -76,13 +77,34 @@ extern "C" void on_stop_signal(int sig) {
   std::signal(sig, SIG_DFL);
 }
 
-/// Where the rows of one scenario file are kept as soon as it finishes.
-std::string run_record(const std::string& out, const std::string& file) {
-  return out + "/runs/" + std::filesystem::path(file).stem().string() + ".json";
+/// A name per scenario file, unique in the batch: the file's stem, and where two files
+/// share a stem (the same name in two folders) the stem and a hash of the path as given.
+/// It names the file's run folder and its record in OUT/runs/.
+std::vector<std::string> run_names(const std::vector<std::string>& files) {
+  std::map<std::string, int> uses;
+  for (const std::string& f : files) ++uses[std::filesystem::path(f).stem().string()];
+  std::vector<std::string> names;
+  for (const std::string& f : files) {
+    const std::string stem = std::filesystem::path(f).stem().string();
+    if (uses[stem] == 1) {
+      names.push_back(stem);
+      continue;
+    }
+    std::uint32_t h = 2166136261u;  // FNV-1a: stable across runs and machines
+    for (const unsigned char c : f) h = (h ^ c) * 16777619u;
+    char tag[16];
+    std::snprintf(tag, sizeof tag, "%08x", static_cast<unsigned>(h));
+    names.push_back(stem + "." + tag);
+  }
+  return names;
 }
 
-/// The rows a previous (interrupted) run kept for `file`, if any and readable.
-bool load_record(const std::string& path, std::vector<sim::SimResult>& rows) {
+/// Where the rows of one scenario file are kept as soon as it finishes.
+std::string run_record(const std::string& out, const std::string& name) { return out + "/runs/" + name + ".json"; }
+
+/// The rows a previous (interrupted) run kept for `file`, if any, readable and of this
+/// very file (a record of another file of the same name is run again, not reused).
+bool load_record(const std::string& path, const std::string& file, std::vector<sim::SimResult>& rows) {
   std::ifstream in(path);
   if (!in) return false;
   std::stringstream text;
@@ -93,50 +115,68 @@ bool load_record(const std::string& path, std::vector<sim::SimResult>& rows) {
     std::fprintf(stderr, "rtplan sim: %s: %s; running it again\n", path.c_str(), e.what());
     return false;
   }
-  return !rows.empty();
+  const bool same = !rows.empty() && std::all_of(rows.begin(), rows.end(), [&](const sim::SimResult& r) { return r.file == file; });
+  if (!rows.empty() && !same)
+    std::fprintf(stderr, "rtplan sim: %s holds the results of another file; running %s again\n", path.c_str(), file.c_str());
+  return same;
+}
+
+sim::SimResult error_row(const std::string& name, const std::string& message) {
+  sim::SimResult r;
+  r.scenario = name;
+  r.outcome = "error";
+  r.message = message;
+  return r;
 }
 
 /// Runs every planning problem of one file (an error outcome when the file is bad).
-std::vector<sim::SimResult> run_file(const std::string& file, sim::SimOptions opt, const SimCommandOptions& cmd) {
-  const std::string& out = cmd.out;
-  std::vector<sim::SimResult> results;
+std::vector<sim::SimResult> run_problems(const std::string& file, const std::string& name, sim::SimOptions opt,
+                                         const SimCommandOptions& cmd) {
   commonroad::Scenario sc;
   try {
     sc = commonroad::load_scenario(file);
   } catch (const commonroad::LoadError& e) {
-    sim::SimResult r;
-    r.scenario = std::filesystem::path(file).stem().string();
-    r.outcome = "error";
-    r.message = e.what();
-    return {r};
+    return {error_row(name, e.what())};
   }
+  sc.name = name;
   if (sc.problems.empty()) {
-    sim::SimResult r;
-    r.scenario = sc.name;
+    sim::SimResult r = error_row(sc.name, "the scenario has no planning problem");
     r.benchmark_id = sc.benchmark_id;
-    r.outcome = "error";
-    r.message = "the scenario has no planning problem";
     return {r};
   }
+  std::vector<sim::SimResult> results;
   for (std::size_t i = 0; i < sc.problems.size(); ++i) {
     std::unique_ptr<sim::PlanExchange> exchange;
     try {
       exchange = make_exchange(cmd, opt.config);
     } catch (const std::exception& e) {
-      sim::SimResult r;
-      r.scenario = sc.name;
+      sim::SimResult r = error_row(sc.name, std::string("exchange: ") + e.what());
       r.planning_problem = sc.problems[i].id;
-      r.outcome = "error";
-      r.message = std::string("exchange: ") + e.what();
       results.push_back(std::move(r));
       continue;
     }
     opt.exchange = exchange.get();
     sim::SimResult r = sim::run_closed_loop(sc, i, opt);
-    sim::write_run_files(out, r, sc, i, opt.config);
+    sim::write_run_files(cmd.out, r, sc, i, opt.config);
     results.push_back(std::move(r));
   }
   return results;
+}
+
+/// run_problems, where anything a run throws (other than an output error, which the batch
+/// reports as such) becomes this file's error row: one bad file never ends the batch.
+std::vector<sim::SimResult> run_file(const std::string& file, const std::string& name, const sim::SimOptions& opt,
+                                     const SimCommandOptions& cmd) {
+  std::vector<sim::SimResult> rows;
+  try {
+    rows = run_problems(file, name, opt, cmd);
+  } catch (const OutputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    rows = {error_row(name, std::string("internal error in this run: ") + e.what())};
+  }
+  for (sim::SimResult& r : rows) r.file = file;
+  return rows;
 }
 
 int run_sim(const SimCommandOptions& opt) {
@@ -153,6 +193,7 @@ int run_sim(const SimCommandOptions& opt) {
     std::fprintf(stderr, "rtplan sim: --dds runs one scenario at a time against one node (no --jobs, no --wire)\n");
     return kExitBadInput;
   }
+  const std::vector<std::string> names = run_names(opt.scenarios);
   std::vector<std::vector<sim::SimResult>> per_file(opt.scenarios.size());
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex print;
@@ -162,10 +203,10 @@ int run_sim(const SimCommandOptions& opt) {
   std::signal(SIGTERM, on_stop_signal);
   auto worker = [&] {
     for (std::size_t i = next++; i < opt.scenarios.size() && !g_stop; i = next++) {
-      const std::string record = run_record(opt.out, opt.scenarios[i]);
+      const std::string record = run_record(opt.out, names[i]);
       try {
-        if (!(opt.resume && load_record(record, per_file[i]))) {
-          per_file[i] = run_file(opt.scenarios[i], so, opt);
+        if (!(opt.resume && load_record(record, opt.scenarios[i], per_file[i]))) {
+          per_file[i] = run_file(opt.scenarios[i], names[i], so, opt);
           write_file_atomic(record, sim::summary_json(per_file[i]));
         }
       } catch (const OutputError& e) {

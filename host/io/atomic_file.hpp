@@ -1,6 +1,9 @@
 #pragma once
 /// Result files are written atomically: to a temporary file beside the target, flushed,
 /// then renamed over it, so that an interrupted run never leaves a half-written file.
+/// A symbolic link is followed (the file it names is written, the link stays); a device,
+/// FIFO or socket at the path is written to as it is, never replaced by a file; a write
+/// error (ENOSPC from /dev/full) is an OutputError.
 #include <stdexcept>
 #include <string>
 

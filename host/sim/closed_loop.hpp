@@ -36,7 +36,8 @@ struct CycleTrace {
 
 /// Outcome and figures of one run (the fields of summary.json).
 struct SimResult {
-  std::string scenario;           ///< file name without .xml
+  std::string scenario;           ///< file name without .xml (made unique in a batch where two files share it)
+  std::string file;               ///< the scenario file as given on the command line
   std::string benchmark_id;
   int planning_problem = 0;
   /// This run's folder below the output folder: the scenario's name, and below it

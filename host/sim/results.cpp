@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.hpp"
+#include "io/output_text.hpp"
 #include "viz/replay_html.hpp"
 #include "viz/svg_plot.hpp"
 
@@ -19,6 +20,7 @@ const char* kColumns[] = {"scenario", "planning_problem", "outcome", "message", 
 nlohmann::json row(const SimResult& r) {
   auto num = [](double v) { return std::isfinite(v) && v >= 0.0 ? nlohmann::json(v) : nlohmann::json(nullptr); };
   return {{"scenario", r.scenario},
+          {"file", r.file},
           {"benchmark_id", r.benchmark_id},
           {"planning_problem", r.planning_problem},
           {"run_dir", r.run_dir},
@@ -37,7 +39,7 @@ nlohmann::json row(const SimResult& r) {
 std::string csv_field(const nlohmann::json& v) {
   if (v.is_null()) return "";
   if (v.is_string()) {
-    std::string s = v.get<std::string>(), o = "\"";
+    std::string s = host::valid_utf8(v.get<std::string>()), o = "\"";
     for (char c : s) o += c == '"' ? std::string("\"\"") : std::string(1, c);
     return o + "\"";
   }
@@ -49,7 +51,7 @@ std::string csv_field(const nlohmann::json& v) {
 std::string summary_json(const std::vector<SimResult>& results) {
   nlohmann::json a = nlohmann::json::array();
   for (const SimResult& r : results) a.push_back(row(r));
-  return a.dump(2) + "\n";
+  return a.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 std::vector<SimResult> summary_from_json(const std::string& text) {
@@ -64,6 +66,7 @@ std::vector<SimResult> summary_from_json(const std::string& text) {
     SimResult r;
     r.scenario = j["scenario"].get<std::string>();
     r.benchmark_id = j.value("benchmark_id", std::string());
+    r.file = j.value("file", std::string());
     r.planning_problem = j.value("planning_problem", 0);
     r.run_dir = j.value("run_dir", std::string());
     r.outcome = j["outcome"].get<std::string>();
@@ -133,7 +136,7 @@ std::string trace_csv(const SimResult& r) {
 std::string solution_xml(const SimResult& r, const std::string& benchmark_id, int initial_step, const std::string& version) {
   // The file's own CommonRoad version (2018b or 2020a), as CommonRoad's tools read the id.
   const std::string v = version == "2018b" || version == "2020a" ? version : "2020a";
-  std::string o = "<?xml version='1.0' encoding='UTF-8'?>\n<CommonRoadSolution benchmark_id=\"KS2:SM1:" + benchmark_id +
+  std::string o = "<?xml version='1.0' encoding='UTF-8'?>\n<CommonRoadSolution benchmark_id=\"KS2:SM1:" + host::xml_escape(benchmark_id) +
                   ":" + v + "\">\n  <ksTrajectory planningProblem=\"" + std::to_string(r.planning_problem) + "\">\n";
   char buf[512];
   for (std::size_t i = 0; i < r.ego.size(); ++i) {

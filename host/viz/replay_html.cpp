@@ -3,6 +3,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "io/output_text.hpp"
+
 namespace rtplan::host {
 namespace {
 
@@ -117,8 +119,10 @@ std::string replay_html(const sim::SimResult& r, const commonroad::Scenario& sc,
   }
   std::string page = kPage;
   const std::string title = sc.name + " (planning problem " + std::to_string(r.planning_problem) + ")";
-  for (std::size_t p = page.find("%TITLE%"); p != std::string::npos; p = page.find("%TITLE%")) page.replace(p, 7, title);
-  page.replace(page.find("%DATA%"), 6, d.dump());
+  const std::string safe_title = xml_escape(title);
+  for (std::size_t p = page.find("%TITLE%"); p != std::string::npos; p = page.find("%TITLE%", p + safe_title.size()))
+    page.replace(p, 7, safe_title);
+  page.replace(page.find("%DATA%"), 6, script_safe_json(d.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)));
   return page;
 }
 

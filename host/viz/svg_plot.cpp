@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "io/output_text.hpp"
+
 namespace rtplan::host {
 namespace {
 
@@ -28,11 +30,7 @@ std::string num(double v) {
   return b;
 }
 
-std::string escape(const std::string& s) {
-  std::string o;
-  for (char c : s) o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
-  return o;
-}
+std::string escape(const std::string& s) { return xml_escape(s); }
 
 }  // namespace
 

@@ -1,7 +1,9 @@
 #include "io/atomic_file.hpp"
 
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -83,6 +85,60 @@ TEST(AtomicFile, FullDiskIsAnErrorAndLeavesNoFile) {
   int files = 0;
   for (const auto& e : fs::directory_iterator(d)) files += e.is_regular_file() ? 1 : 0;
   EXPECT_EQ(files, 1);
+  fs::remove_all(d);
+}
+
+// Issue 19 item 2: the rename must not replace what the path names.
+TEST(AtomicFile, ASymlinkIsFollowedAndStaysALink) {
+  const fs::path d = temp_dir();
+  fs::create_directories(d / "real");
+  fs::create_symlink("real/target.txt", d / "link.txt");  // dangling: the target is created
+  write_file_atomic((d / "link.txt").string(), "through the link");
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(d / "link.txt")));
+  std::ifstream in(d / "real/target.txt");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  EXPECT_EQ(ss.str(), "through the link");
+  write_file_atomic((d / "link.txt").string(), "again");  // an existing target, replaced atomically
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(d / "link.txt")));
+  EXPECT_EQ(fs::file_size(d / "real/target.txt"), 5u);
+  fs::remove_all(d);
+}
+
+TEST(AtomicFile, ADeviceIsWrittenThroughNotReplaced) {
+  write_file_atomic("/dev/null", "discarded");
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  // /dev/full answers every write with ENOSPC: an error, and still a device afterwards.
+  try {
+    write_file_atomic("/dev/full", "lost");
+    ADD_FAILURE() << "a write to /dev/full succeeded";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/dev/full: write failed"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(fs::is_character_file("/dev/full"));
+}
+
+TEST(AtomicFile, AFifoStaysAFifo) {
+  const fs::path d = temp_dir();
+  fs::create_directories(d);
+  const fs::path fifo = d / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);  // so the writer does not block
+  ASSERT_GE(reader, 0);
+  write_file_atomic(fifo.string(), "through");
+  char buf[16] = {};
+  EXPECT_EQ(::read(reader, buf, sizeof buf), 7);
+  EXPECT_STREQ(buf, "through");
+  ::close(reader);
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  fs::remove_all(d);
+}
+
+TEST(AtomicFile, ADirectoryAtThePathIsAnError) {
+  const fs::path d = temp_dir();
+  fs::create_directories(d / "dir");
+  EXPECT_THROW(write_file_atomic((d / "dir").string(), "x"), OutputError);
+  EXPECT_TRUE(fs::is_directory(d / "dir"));
   fs::remove_all(d);
 }
 

@@ -244,6 +244,77 @@ TEST(Cli, SimResumeReusesKeptRowsAndRunsTheRest) {
   fs::remove_all(d);
 }
 
+// Issue 19 item 1: invalid UTF-8 in a benchmark id or a file name aborted the batch
+// (nlohmann::json type_error 316, exit 134) and left a temporary file behind.
+TEST(Cli, SimWithInvalidUtf8InTheFileAndItsIdWritesValidOutputs) {
+  const fs::path d = temp_dir("simutf8");
+  fs::create_directories(d);
+  std::string xml = read(std::string(RTPLAN_SHIPPED_SCENARIOS) + "/ZAM_Tjunction-1_42_T-1.xml");
+  const std::string id = "benchmarkID=\"ZAM_Tjunction-1_42_T-1\"";
+  ASSERT_NE(xml.find(id), std::string::npos);
+  xml.replace(xml.find(id), id.size(), "benchmarkID=\"bad\xff\xc3(&lt;/script&gt;\"");
+  const fs::path file = d / "odd\xfe\xffname.xml";
+  std::ofstream(file) << xml;
+  const CliRun r = run("sim --out " + (d / "o").string() + " '" + file.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto summary = nlohmann::json::parse(read(d / "o" / "summary.json"));  // throws on invalid UTF-8
+  ASSERT_EQ(summary.size(), 1u);
+  EXPECT_EQ(summary[0]["outcome"], "goal_reached");
+  EXPECT_EQ(summary[0]["benchmark_id"], "bad\xef\xbf\xbd\xef\xbf\xbd(</script>");
+  const fs::path run_dir = d / "o" / ("odd\xfe\xffname");
+  for (const char* f : {"replay.html", "snapshot.svg", "solution.xml", "ego.csv"}) EXPECT_TRUE(fs::exists(run_dir / f)) << f;
+  const std::string html = read(run_dir / "replay.html");
+  EXPECT_EQ(html.find("\xff"), std::string::npos);
+  EXPECT_EQ(html.find("(</script>"), std::string::npos) << "a value closed the script element";
+  EXPECT_NE(read(run_dir / "solution.xml").find("KS2:SM1:bad\xef\xbf\xbd\xef\xbf\xbd(&lt;/script&gt;:2020a"),
+            std::string::npos);
+  for (const auto& e : fs::recursive_directory_iterator(d / "o"))
+    EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
+  fs::remove_all(d);
+}
+
+// Issue 19 item 4: files of the same name in two folders shared a record and a run folder;
+// a resume reported both rows as the second file's.
+TEST(Cli, SimKeepsFilesOfTheSameNameApartAlsoOnResume) {
+  const fs::path d = temp_dir("simsame");
+  const std::string xml = read(std::string(RTPLAN_SHIPPED_SCENARIOS) + "/ZAM_Tjunction-1_42_T-1.xml");
+  fs::create_directories(d / "a");
+  fs::create_directories(d / "b");
+  std::ofstream(d / "a" / "same.xml") << xml;
+  std::ofstream(d / "b" / "same.xml") << "not xml";
+  const std::string files = (d / "a" / "same.xml").string() + " " + (d / "b" / "same.xml").string();
+  ASSERT_EQ(run("sim --out " + (d / "o").string() + " " + files).code, 0);
+  for (const char* flags : {"", "--resume "}) {
+    const CliRun r = run(std::string("sim ") + flags + "--out " + (d / "o").string() + " " + files);
+    EXPECT_EQ(r.code, 0) << r.out;
+    const auto summary = nlohmann::json::parse(read(d / "o" / "summary.json"));
+    ASSERT_EQ(summary.size(), 2u) << flags;
+    EXPECT_EQ(summary[0]["outcome"], "goal_reached") << flags;
+    EXPECT_EQ(summary[1]["outcome"], "error") << flags;
+    EXPECT_EQ(summary[0]["file"], (d / "a" / "same.xml").string());
+    EXPECT_EQ(summary[1]["file"], (d / "b" / "same.xml").string());
+    EXPECT_NE(summary[0]["scenario"], summary[1]["scenario"]);
+    EXPECT_TRUE(fs::exists(d / "o" / summary[0]["run_dir"].get<std::string>() / "solution.xml"));
+  }
+  // A record of another file of the same name is not taken for this one.
+  fs::remove_all(d / "o");
+  ASSERT_EQ(run("sim --out " + (d / "o").string() + " " + (d / "a" / "same.xml").string()).code, 0);
+  const CliRun other = run("sim --resume --out " + (d / "o").string() + " " + (d / "b" / "same.xml").string());
+  EXPECT_EQ(other.code, 2) << other.out;
+  EXPECT_NE(other.out.find("holds the results of another file"), std::string::npos) << other.out;
+  fs::remove_all(d);
+}
+
+// Issue 19 item 2: a report that cannot be written is an output error, not success.
+TEST(Cli, StdoutThatCannotBeWrittenIsExitCode3) {
+  const std::string cmd = std::string(RTPLAN_CLI) + " bench --trajectories 16 --cycles 2 > /dev/full 2>/dev/null";
+  const int status = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 3);
+  const CliRun r = run("bench --trajectories 16 --cycles 2 --json /dev/full");
+  EXPECT_EQ(r.code, 3) << r.out;
+  EXPECT_TRUE(fs::is_character_file("/dev/full"));
+}
+
 TEST(Cli, SimInterruptedKeepsWhatFinished) {
   const fs::path d = temp_dir("simint");
   fs::create_directories(d);

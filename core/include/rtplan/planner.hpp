@@ -25,6 +25,11 @@ namespace rtplan {
 
 /// The planner. Large (see docs/architecture.md): give it static storage or allocate it
 /// once outside the cycle.
+///
+/// Threads: one Planner is not safe to call from two threads at once (`plan` writes its
+/// own buffers and the caller's output); calls must be serialised by the caller. Distinct
+/// Planner objects share nothing and may plan in parallel. `verify` and the const
+/// accessors only read and may run concurrently with each other, not with `init`/`plan`.
 class Planner {
 public:
   /// Monotonic clock in nanoseconds, supplied by the host for the timing split.
