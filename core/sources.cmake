@@ -7,6 +7,7 @@ set(RTPLAN_CORE_SOURCE_FILES
   src/fallback.cpp
   src/feasibility.cpp
   src/frenet.cpp
+  src/goal_cost.cpp
   src/lateral_profiles.cpp
   src/longitudinal_profiles.cpp
   src/names.cpp

@@ -13,7 +13,7 @@ rtplan_test(rtplan_unit_test
   SOURCES unit/polynomial_test.cpp unit/portable_math_test.cpp unit/reference_path_test.cpp unit/frenet_test.cpp
           unit/feasibility_test.cpp unit/cost_test.cpp unit/sampler_test.cpp unit/fixed_vector_test.cpp
           unit/planner_test.cpp unit/geometry_test.cpp unit/geometry_oracle_test.cpp unit/collision_test.cpp
-          unit/trajectory_verifier_test.cpp
+          unit/trajectory_verifier_test.cpp unit/goal_cost_test.cpp
   LIBS rtplan::core rtplan::scene GTest::gtest_main)
 gtest_discover_tests(rtplan_unit_test)
 
@@ -32,7 +32,7 @@ rtplan_test(rtplan_property_test SOURCES property/property_test.cpp LIBS rtplan:
 add_test(NAME property.random_plans COMMAND rtplan_property_test --count ${RTPLAN_PROPERTY_COUNT} --seed 1)
 
 rtplan_test(rtplan_host_test
-  SOURCES host/config_loader_test.cpp host/atomic_file_test.cpp host/output_text_test.cpp host/cli_test.cpp host/commonroad_test.cpp
+  SOURCES host/config_loader_test.cpp host/atomic_file_test.cpp host/output_text_test.cpp host/goal_region_test.cpp host/cli_test.cpp host/commonroad_test.cpp
   LIBS rtplan::host GTest::gtest_main)
 target_compile_definitions(rtplan_host_test PRIVATE RTPLAN_CLI="$<TARGET_FILE:rtplan>"
   RTPLAN_SHARED_SCENARIOS="${PROJECT_SOURCE_DIR}/../shared/scenarios"

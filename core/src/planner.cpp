@@ -46,6 +46,7 @@ PlanStatus Planner::begin_cycle(const PlannerInput& input, PlannerOutput& out) {
   out.candidates = {};
   out.error = {};
   out.generation_ns = out.evaluation_ns = 0;
+  goal_ = {};  // set by plan once the input is valid; it refers to the caller's slices
   if (!ready_) return fail(out, PlanStatus::NotInitialized, "plan called before a successful init");
   // 1. Validate the input.
   if (validate_input(input, out) != PlanStatus::Ok) return out.status;
@@ -75,6 +76,8 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   const double v_des = input.desired_speed >= 0.0 ? input.desired_speed : config_.cost.desired_speed;
   lat_.d_target = input.lateral_target;
   low_speed_ = start_.s_dot < config_.sampling.low_speed;
+  goal_ = prepare_goal(input.goal, config_.horizon.steps + 1, config_.horizon.dt, config_.vehicle.length,
+                       config_.cost.goal_speed_time);
   generate_profiles(input, v_des);
   const std::uint64_t t1 = now();
   // 5. The obstacles within reach of some candidate: swept shapes and Frenet positions.
@@ -127,6 +130,7 @@ PlanStatus Planner::validate_input(const PlannerInput& in, PlannerOutput& out) {
     return fail(out, PlanStatus::InvalidInput, "desired_speed is not finite or above vehicle.v_max");
   if (!std::isfinite(in.lateral_target) || std::fabs(in.lateral_target) > path_.projection_width())
     return fail(out, PlanStatus::InvalidInput, "lateral_target is not finite or beyond projection_width");
+  if (const char* bad = goal_error(in.goal)) return fail(out, PlanStatus::InvalidInput, bad);
   return validate_target(in.target, out);
 }
 
@@ -211,7 +215,8 @@ void Planner::evaluate_candidates(double v_des, PlannerOutput& out) {
   // Within capacity: the grid is checked by validate() in init, the target by validate_target.
   candidates_.resize((nv + n_target) * nt * nd);
   const CostContext ctx{v_des, config_.horizon.dt, &obstacles_,
-                        std::sqrt(footprint_.half_length * footprint_.half_length + footprint_.half_width * footprint_.half_width)};
+                        std::sqrt(footprint_.half_length * footprint_.half_length + footprint_.half_width * footprint_.half_width),
+                        &goal_};
   std::size_t index = 0;
   // The (tau, d_end, v_end) grid: longitudinal and lateral profile share tau.
   for (std::size_t it = 0; it < nt; ++it)

@@ -76,6 +76,9 @@ void check_cost(Checker& c, const CostConfig& w) {
   c.non_negative(w.desired_speed, "cost.desired_speed must be finite and >= 0");
   c.non_negative(w.w_prox, "cost.w_prox must be finite and >= 0");
   c.non_negative(w.w_target, "cost.w_target must be finite and >= 0");
+  c.non_negative(w.w_goal, "cost.w_goal must be finite and >= 0");
+  c.require(std::isfinite(w.goal_speed_time) && w.goal_speed_time >= 0.0 && w.goal_speed_time <= 60.0,
+            "cost.goal_speed_time must be in [0, 60] s");
   c.require(std::isfinite(w.prox_distance) && w.prox_distance >= 0.0 && w.prox_distance <= 50.0,
             "cost.prox_distance must be in [0, 50] m");
 }

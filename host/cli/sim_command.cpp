@@ -198,6 +198,7 @@ int run_sim(const SimCommandOptions& opt) {
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex print;
   bool output_failed = false;
+  bool record_refused = false;
   g_stop = false;
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
@@ -230,6 +231,9 @@ int run_sim(const SimCommandOptions& opt) {
     } catch (const OutputError& e) {
       std::fprintf(stderr, "rtplan sim: %s\n", e.what());
       output_failed = true;
+    } catch (const std::runtime_error& e) {
+      std::fprintf(stderr, "rtplan sim: --record-inputs: %s\n", e.what());
+      record_refused = true;
     }
   }
   std::signal(SIGINT, SIG_DFL);
@@ -260,6 +264,7 @@ int run_sim(const SimCommandOptions& opt) {
     return kExitOutput;
   }
   if (output_failed) return kExitOutput;
+  if (record_refused) return kExitBadInput;
   if (finished < opt.scenarios.size()) {
     std::fprintf(stderr,
                  "rtplan sim: interrupted: %zu of %zu scenario files finished (kept in %s/runs/); the same command "

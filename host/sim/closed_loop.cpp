@@ -10,20 +10,12 @@
 #include "rtplan/geometry.hpp"
 #include "rtplan/portable_math.hpp"
 #include "sim/goal.hpp"
+#include "sim/goal_region.hpp"
 #include "sim/road_judge.hpp"
 #include "sim/scene_obstacles.hpp"
 
 namespace rtplan::sim {
-namespace {
 
-using commonroad::Scenario;
-
-/// Initialises the planner on the route, relaxing the reference preparation step by step
-/// when the centre lines need it: more smoothing for kinks (up to 16 m), then a higher
-/// curvature bound with a narrower projection tube (0.19 1/m and 5 m, then 0.3 1/m and
-/// 3 m: a tight turn is followed, not cut), and only then a filter that cuts corners; a
-/// narrower tube for a route that comes back near itself, a coarser step for a long
-/// route. The caller reports the configuration it ran with.
 PlanStatus init_planner(Planner& planner, PlannerConfig& cfg, const commonroad::Route& route) {
   const double base_smoothing = cfg.reference.smoothing_length;
   PlanStatus st = PlanStatus::InvalidConfig;
@@ -51,6 +43,10 @@ PlanStatus init_planner(Planner& planner, PlannerConfig& cfg, const commonroad::
   }
   return st;
 }
+
+namespace {
+
+using commonroad::Scenario;
 
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
@@ -153,7 +149,8 @@ private:
     for (const auto& g : pp_.goals)
       end_step_ = std::max(end_step_, g.time ? static_cast<int>(g.time->hi) : pp_.initial.step + 300);
     judge_ = std::make_unique<RoadJudge>(sc_, opt_.road_tolerance);
-    target_ = goal_target(sc_, pp_, planner_->reference_path(), route.lanelets);
+    goal_slices_ = goal_slices(sc_, pp_.goals[0], planner_->reference_path());
+    target_ = goal_target(sc_, pp_, planner_->reference_path(), route.lanelets, goal_slices_);
     ego_ = {0.0, pp_.initial.x, pp_.initial.y, pp_.initial.theta, pp_.initial.v, pp_.initial.a, 0.0};
     res_.ego.push_back(ego_);
     return "";
@@ -172,8 +169,14 @@ private:
     if (target_.s >= 0.0 && on_path && target_.s - here.s < 80.0)
       in.lateral_target = std::clamp(target_.d, -0.8 * cfg_.reference.projection_width, 0.8 * cfg_.reference.projection_width);
     in.target = arrival_target(step, in.desired_speed);
+    in.goal = goal_region(pp_.goals[0], goal_slices_, step, sc_.dt);
     in.obstacles = obstacles_;
-    if (static_cast<int>(res_.recorded.size()) < opt_.record_cycles) res_.recorded.push_back({in, obstacles_});
+    if (static_cast<int>(res_.recorded.size()) < opt_.record_cycles) {
+      SimResult::RecordedInput rec{in, obstacles_, false};
+      rec.goal_in_horizon = prepare_goal(in.goal, cfg_.horizon.steps + 1, cfg_.horizon.dt, 0.0, 0.0).active;
+      rec.input.goal = {};
+      res_.recorded.push_back(std::move(rec));
+    }
     const auto t0 = std::chrono::steady_clock::now();
     const PlanStatus st = opt_.exchange != nullptr ? exchange_plan(in, step) : planner_->plan(in, *out_);
     cycle_us_.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
@@ -333,6 +336,7 @@ private:
   std::vector<rtplan::Obstacle> obstacles_;
   std::unique_ptr<RoadJudge> judge_;
   GoalTarget target_{};
+  GoalSlices goal_slices_{};  ///< the first goal state's position along the reference
   EgoSample ego_{};
   std::vector<double> cycle_us_;
   std::size_t held_ = 0;  ///< steps the ego follows the previous plan after missed deadlines

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "commonroad/route.hpp"
 #include "commonroad/scenario.hpp"
 #include "sim/ego_sample.hpp"
 #include "sim/plan_exchange.hpp"
@@ -68,8 +69,9 @@ struct SimResult {
   PlannerConfig config{};  ///< the configuration the planner ran with (after the reference retries)
   /// The planner inputs of the first SimOptions::record_cycles cycles (owning their obstacles).
   struct RecordedInput {
-    PlannerInput input;
+    PlannerInput input;  ///< its goal region is cleared (its slices belong to the run)
     std::vector<rtplan::Obstacle> obstacles;
+    bool goal_in_horizon = false;  ///< the cycle had a goal region whose window met the horizon
   };
   std::vector<RecordedInput> recorded;
 };
@@ -86,6 +88,14 @@ struct SimOptions {
   /// road [m] (the judge's numeric slack; the planner plans with its own road_tolerance).
   double road_tolerance = 0.1;
 };
+
+/// Initialises the planner on the route, relaxing the reference preparation step by step
+/// when the centre lines need it: more smoothing for kinks (up to 16 m), then a higher
+/// curvature bound with a narrower projection tube (0.19 1/m and 5 m, then 0.3 1/m and
+/// 3 m: a tight turn is followed, not cut), and only then a filter that cuts corners; a
+/// narrower tube for a route that comes back near itself, a coarser step for a long
+/// route. `cfg` is left as the configuration the planner runs with.
+PlanStatus init_planner(Planner& planner, PlannerConfig& cfg, const commonroad::Route& route);
 
 /// The folder of run `index` of `scenario` below the output folder (SimResult::run_dir).
 std::string run_dir(const commonroad::Scenario& scenario, std::size_t index);

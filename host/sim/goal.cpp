@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "commonroad/route.hpp"
+#include "sim/goal_region.hpp"
 
 namespace rtplan::sim {
 namespace {
@@ -54,7 +55,7 @@ double goal_distance(const Scenario& sc, const commonroad::PlanningProblem& pp, 
 }
 
 GoalTarget goal_target(const Scenario& sc, const commonroad::PlanningProblem& pp, const ReferencePath& path,
-                       const std::vector<int>& route) {
+                       const std::vector<int>& route, const GoalSlices& slices) {
   GoalTarget g;
   if (pp.goals.empty()) return g;
   const commonroad::GoalState& goal = pp.goals[0];
@@ -72,6 +73,12 @@ GoalTarget goal_target(const Scenario& sc, const commonroad::PlanningProblem& pp
   if (c && path.project(c->x, c->y, p) == PlanStatus::Ok) {
     g.s = p.s;
     g.d = p.d;
+  } else if (!slices.slices.empty()) {
+    // The goal's middle is off the path's tube (a goal lanelet beside the route): the
+    // middle of the part of the goal the path passes.
+    const std::size_t k = slices.slices.size() / 2;
+    g.s = slices.s0 + static_cast<double>(k) * slices.ds;
+    g.d = 0.5 * (slices.slices[k].d_lo + slices.slices[k].d_hi);
   }
   return g;
 }

@@ -19,9 +19,12 @@ struct GoalTarget {
   double v_lo = 0.0, v_hi = 1e9;  ///< goal velocity interval [m/s]
 };
 
-/// The first goal state of `pp` on `path` (the route's lanelets place lanelet goals).
+struct GoalSlices;
+
+/// The first goal state of `pp` on `path` (the route's lanelets place lanelet goals; where
+/// that point is off the path's tube, the middle of the goal's `slices`).
 GoalTarget goal_target(const commonroad::Scenario& sc, const commonroad::PlanningProblem& pp, const ReferencePath& path,
-                       const std::vector<int>& route);
+                       const std::vector<int>& route, const GoalSlices& slices);
 
 /// The cruise speed `fallback`, replaced by the speed that reaches the goal's middle at the
 /// middle of its time window while that window lies ahead, and kept within the goal's

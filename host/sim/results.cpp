@@ -109,7 +109,7 @@ std::string ego_csv(const SimResult& r) {
 
 std::string trace_csv(const SimResult& r) {
   std::string out = "step,status,s,d,kappa_r,dkappa_r,v_des,d_target,target_s,target_t_lo,target_t_hi,target_v,selected,tau,d_end,v_end,"
-                    "cost,cost_ref,cost_vel,cost_prox,cost_target,candidates,feasible";
+                    "cost,cost_ref,cost_vel,cost_prox,cost_target,cost_goal,candidates,feasible";
   for (std::size_t i = 1; i < kRejectReasonCount; ++i) {
     out += ",rejected_";
     out += to_string(static_cast<RejectReason>(i));
@@ -117,10 +117,10 @@ std::string trace_csv(const SimResult& r) {
   out += ",blocking_obstacle\n";
   char line[512];
   for (const CycleTrace& t : r.trace) {
-    std::snprintf(line, sizeof line, "%d,%s,%.3f,%.3f,%.5f,%.5f,%.3f,%.3f,%.3f,%.2f,%.2f,%.3f,%d,%.2f,%.3f,%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%u,%u",
+    std::snprintf(line, sizeof line, "%d,%s,%.3f,%.3f,%.5f,%.5f,%.3f,%.3f,%.3f,%.2f,%.2f,%.3f,%d,%.2f,%.3f,%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%u,%u",
                   t.step, to_string(static_cast<PlanStatus>(t.status)), t.s, t.d, t.kappa_r, t.dkappa_r, t.v_des, t.d_target, t.target.s,
                   t.target.t_lo, t.target.t_hi, t.target.v, t.selected, t.tau, t.d_end, t.v_end, t.cost.total, t.cost.ref,
-                  t.cost.vel, t.cost.prox, t.cost.target, t.candidates, t.feasible);
+                  t.cost.vel, t.cost.prox, t.cost.target, t.cost.goal, t.candidates, t.feasible);
     out += line;
     // snprintf per number: string concatenation here trips GCC 12's -Wrestrict false positive.
     for (std::size_t i = 1; i < kRejectReasonCount; ++i) {

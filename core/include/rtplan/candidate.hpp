@@ -7,6 +7,7 @@
 #include "rtplan/arc_length_lateral.hpp"
 #include "rtplan/cost.hpp"
 #include "rtplan/feasibility.hpp"
+#include "rtplan/goal_cost.hpp"
 #include "rtplan/lateral_profiles.hpp"
 #include "rtplan/longitudinal_profiles.hpp"
 #include "rtplan/obstacle_set.hpp"
@@ -43,6 +44,7 @@ struct CostContext {
   double dt = 0.1;                ///< [s]
   const ObstacleSet* obstacles = nullptr;
   double ego_radius = 0.0;        ///< bounding radius of the ego footprint [m]
+  const PreparedGoal* goal = nullptr;  ///< the cycle's goal region (inactive: no J_goal)
 };
 
 CostTerms candidate_cost(const LongitudinalProfiles& lon, std::size_t p, const LateralProfiles& lat,

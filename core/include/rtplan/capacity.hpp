@@ -38,6 +38,10 @@
 #define RTPLAN_MAX_POLYGON_VERTICES 8
 #endif
 
+#ifndef RTPLAN_MAX_GOAL_SLICES
+#define RTPLAN_MAX_GOAL_SLICES 128
+#endif
+
 #ifndef RTPLAN_MAX_GRID_CELLS
 #define RTPLAN_MAX_GRID_CELLS 4096
 #endif
@@ -71,6 +75,8 @@ inline constexpr std::size_t kMaxCandidates = RTPLAN_MAX_CANDIDATES;
 inline constexpr std::size_t kMaxGridCells = RTPLAN_MAX_GRID_CELLS;
 /// Most obstacles per cycle.
 inline constexpr std::size_t kMaxObstacles = RTPLAN_MAX_OBSTACLES;
+/// Most slices of a goal region along the reference path (GoalRegion::slices).
+inline constexpr std::size_t kMaxGoalSlices = RTPLAN_MAX_GOAL_SLICES;
 /// Most vertices of a convex obstacle polygon.
 inline constexpr std::size_t kMaxPolygonVertices = RTPLAN_MAX_POLYGON_VERTICES;
 

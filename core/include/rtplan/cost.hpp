@@ -18,6 +18,7 @@ struct CostTerms {
   double lat_jerk = 0.0;  ///< int d_dddot^2 dt [m^2/s^5]; in low-speed mode int d'''(s)^2 ds [1/m^3]
   double prox = 0.0;      ///< J_prox: obstacle proximity [m^2]
   double target = 0.0;    ///< J_target: squared miss of the arrival target [m^2]
+  double goal = 0.0;      ///< J_goal: squared miss of the goal region at its best step [m^2]
   double total = 0.0;     ///< sum omega_i J_i; +inf for a rejected candidate
 };
 

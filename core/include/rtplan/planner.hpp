@@ -107,6 +107,7 @@ private:
   ArcLengthLateral arc_lat_{};       ///< the candidate's d(s) in low-speed mode
   ArcLengthLateral fallback_lat_{};  ///< the fallback's settling d(s)
   bool low_speed_ = false;           ///< this cycle plans in low-speed mode
+  PreparedGoal goal_{};              ///< this cycle's goal region (inactive without one)
   FixedVector<Candidate, kMaxCandidates> candidates_{};
   CandidateKinematics kin_{};
   ErrorDetail error_{};

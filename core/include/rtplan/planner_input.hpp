@@ -3,6 +3,7 @@
 #include <span>
 
 #include "rtplan/frenet.hpp"
+#include "rtplan/goal_region.hpp"
 #include "rtplan/longitudinal_target.hpp"
 #include "rtplan/obstacle.hpp"
 
@@ -18,6 +19,7 @@ struct PlannerInput {
   double desired_speed = -1.0;  ///< v_des [m/s]; negative: CostConfig::desired_speed
   double lateral_target = 0.0;  ///< d_target of J_ref = sum (d_i - d_target)^2, always sampled [m]
   LongitudinalTarget target{};  ///< optional arrival target
+  GoalRegion goal{};            ///< optional goal region (J_goal); its slices are owned by the caller
   std::span<const Obstacle> obstacles{};  ///< at most kMaxObstacles, owned by the caller
 };
 

@@ -1,0 +1,40 @@
+#pragma once
+/// J_goal: how far a candidate misses the cycle's GoalRegion at its best step.
+#include <cstddef>
+
+#include "rtplan/goal_region.hpp"
+
+namespace rtplan {
+
+/// A GoalRegion prepared for one cycle: the window as step indices and the heading
+/// interval as a unit vector and a cosine, so that no point needs trigonometry.
+struct PreparedGoal {
+  bool active = false;            ///< a region whose window meets the horizon
+  std::size_t step_lo = 0;        ///< first step inside the window
+  std::size_t step_hi = 0;        ///< last step inside the window
+  GoalRegion region{};            ///< the region as given
+  double heading_cx = 1.0;        ///< unit vector of the heading interval's middle
+  double heading_cy = 0.0;
+  double heading_cos_half = -1.0;  ///< cosine of its half width (-1: every heading)
+  double heading_chord_half = 2.0;  ///< 2 sin(half width / 2), the chord of the half width
+  double heading_length = 0.0;    ///< a heading miss counts as this lever arm [m]
+  double speed_time = 0.0;        ///< a speed miss counts as this time [s]
+};
+
+/// What is wrong with `g` (not finite, unordered, beyond capacity), or nullptr if nothing.
+const char* goal_error(const GoalRegion& g);
+
+/// Prepares `g` for a horizon of `points` steps of `dt`; heading misses count with the
+/// lever arm `heading_length` [m], speed misses over `speed_time` [s].
+PreparedGoal prepare_goal(const GoalRegion& g, std::size_t points, double dt, double heading_length,
+                          double speed_time);
+
+/// Squared miss [m^2] of the Frenet path (s_i, d_i) with speed v_i at its best step of the
+/// window: position outside the slices, speed outside [v_lo, v_hi] times speed_time and
+/// heading outside the interval times heading_length; 0 when one step meets all. The
+/// heading is the reference's (ref_cos_i, ref_sin_i) turned by the Frenet direction
+/// (q_i, dp_i) = (1 - kappa_r d, d').
+double goal_miss(const double* s, const double* d, const double* v, const double* ref_cos, const double* ref_sin,
+                 const double* q, const double* dp, const PreparedGoal& goal);
+
+}  // namespace rtplan

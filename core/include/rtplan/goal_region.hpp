@@ -1,0 +1,37 @@
+#pragma once
+/// The optional goal region of a planning cycle: where, when, how fast and in which
+/// heading the ego should be (a CommonRoad goal state), in the reference path's frame.
+/// With it every candidate gets J_goal, the squared miss of the goal at its best step
+/// in the time window, 0 for a candidate that meets every condition at one step.
+#include <span>
+
+namespace rtplan {
+
+/// The lateral extent of the goal's position at one arc length [m].
+struct GoalSlice {
+  double d_lo = 0.0;  ///< rightmost offset inside the goal [m]
+  double d_hi = 0.0;  ///< leftmost offset inside the goal [m]
+};
+
+/// An interval of headings [rad]: theta_lo <= theta <= theta_hi modulo 2 pi.
+struct HeadingInterval {
+  double lo = 0.0;  ///< [rad]
+  double hi = 0.0;  ///< [rad], lo <= hi <= lo + 2 pi
+};
+
+/// The goal as the planner checks it. Position: slice k covers arc length s0 + k ds (to
+/// within ds / 2) and the offsets [d_lo, d_hi]; give the slices already shrunk by the
+/// margin the caller wants kept from the goal's edge. Inactive without slices.
+struct GoalRegion {
+  std::span<const GoalSlice> slices{};  ///< at most kMaxGoalSlices; empty: no goal region
+  double s0 = 0.0;      ///< arc length of slice 0 [m]
+  double ds = 1.0;      ///< slice spacing [m], > 0
+  double t_lo = 0.0;    ///< earliest time in the goal, from now [s]
+  double t_hi = 0.0;    ///< latest time in the goal, from now [s]
+  double v_lo = 0.0;    ///< lowest speed in the goal [m/s]
+  double v_hi = 1e9;    ///< highest speed in the goal [m/s]
+  bool has_heading = false;  ///< whether `heading` applies
+  HeadingInterval heading{};  ///< headings in the goal (when has_heading)
+};
+
+}  // namespace rtplan

@@ -1,0 +1,154 @@
+#include "sim/goal_region.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rtplan/capacity.hpp"
+
+namespace rtplan::sim {
+namespace {
+
+using commonroad::Scenario;
+
+/// Sampling step of the slicing along the path [m].
+constexpr double kSliceStep = 0.5;
+/// Gaps in the goal along the path up to this are bridged (lanelets of one goal that do
+/// not quite touch) [m].
+constexpr double kBridge = 1.0;
+/// A stretch of the goal shorter than this is passed for a later, longer one [m].
+constexpr double kMinStretch = 3.0;
+
+struct Span {
+  double lo, hi;
+};
+
+/// The offsets d at which r + d n lies inside `poly` (even-odd rule), as intervals.
+void crossings(const RefPoint& r, const std::vector<Point2>& poly, std::vector<Span>& out) {
+  const double nx = -r.sin_theta, ny = r.cos_theta;
+  std::vector<double> ds;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Point2 a = poly[j], b = poly[i];
+    const double ex = b.x - a.x, ey = b.y - a.y;
+    const double den = nx * ey - ny * ex;  // cross(n, e)
+    if (std::fabs(den) < 1e-12) continue;
+    const double wx = a.x - r.x, wy = a.y - r.y;
+    const double t = (wx * ny - wy * nx) / den;  // along the edge
+    if (t < 0.0 || t >= 1.0) continue;
+    ds.push_back((wx * ey - wy * ex) / den);  // along the normal
+  }
+  std::sort(ds.begin(), ds.end());
+  for (std::size_t k = 0; k + 1 < ds.size(); k += 2) out.push_back({ds[k], ds[k + 1]});
+}
+
+/// The interval of offsets inside the goal at `s` nearest the path (merged over the
+/// goal's polygons), empty (lo > hi) when the normal line misses them within `width`.
+Span slice_at(const ReferencePath& path, double s, const std::vector<std::vector<Point2>>& polys, double width) {
+  const RefPoint r = path.eval(s);
+  std::vector<Span> spans;
+  for (const auto& p : polys) crossings(r, p, spans);
+  std::sort(spans.begin(), spans.end(), [](const Span& a, const Span& b) { return a.lo < b.lo; });
+  std::vector<Span> merged;
+  for (const Span& sp : spans) {
+    if (!merged.empty() && sp.lo <= merged.back().hi + 0.05) merged.back().hi = std::max(merged.back().hi, sp.hi);
+    else merged.push_back(sp);
+  }
+  Span best{1.0, -1.0};
+  double best_gap = INFINITY;
+  for (const Span& sp : merged) {
+    const double lo = std::max(sp.lo, -width), hi = std::min(sp.hi, width);
+    if (hi < lo) continue;
+    const double gap = lo > 0.0 ? lo : (hi < 0.0 ? -hi : 0.0);
+    if (gap < best_gap) {
+      best_gap = gap;
+      best = {lo, hi};
+    }
+  }
+  return best;
+}
+
+std::vector<std::vector<Point2>> goal_polygons(const Scenario& sc, const commonroad::GoalState& g) {
+  std::vector<std::vector<Point2>> polys = commonroad::place_shapes(g.shapes, 0.0, 0.0, 0.0);
+  for (int id : g.lanelets)
+    if (const auto it = sc.lanelets.find(id); it != sc.lanelets.end()) polys.push_back(it->second.polygon());
+  return polys;
+}
+
+}  // namespace
+
+GoalSlices goal_slices(const Scenario& sc, const commonroad::GoalState& g, const ReferencePath& path) {
+  GoalSlices out;
+  const std::vector<std::vector<Point2>> polys = goal_polygons(sc, g);
+  if (polys.empty()) return out;
+  const double width = path.projection_width();
+  // Stretches of samples with room inside the goal (gaps up to kBridge bridged); the
+  // first one long enough to aim at, else the longest.
+  std::vector<std::vector<double>> stretch_s(1);
+  std::vector<std::vector<Span>> stretch_span(1);
+  for (double s = 0.0; s <= path.length(); s += kSliceStep) {
+    const Span sp = slice_at(path, s, polys, width);
+    if (sp.hi - sp.lo <= 2.0 * kGoalMargin) continue;
+    if (!stretch_s.back().empty() && s - stretch_s.back().back() > kBridge) {
+      stretch_s.emplace_back();
+      stretch_span.emplace_back();
+    }
+    stretch_s.back().push_back(s);
+    stretch_span.back().push_back(sp);
+  }
+  std::size_t pick = 0;
+  auto extent = [&](std::size_t i) { return stretch_s[i].empty() ? 0.0 : stretch_s[i].back() - stretch_s[i].front(); };
+  for (std::size_t i = 0; i < stretch_s.size(); ++i)
+    if (extent(i) > extent(pick)) pick = i;
+  for (std::size_t i = 0; i < stretch_s.size(); ++i)
+    if (extent(i) >= kMinStretch) {
+      pick = i;
+      break;
+    }
+  const std::vector<double>& s_of = stretch_s[pick];
+  const std::vector<Span>& span_of = stretch_span[pick];
+  if (s_of.size() < 2) return out;
+  // Slices of spacing ds, each the intersection of the samples it covers, less the margin.
+  const double s_a = s_of.front() + kGoalMargin, s_b = s_of.back() - kGoalMargin;
+  const double length = s_b - s_a;
+  if (length <= 0.0) return out;
+  out.ds = std::max(kSliceStep, length / static_cast<double>(kMaxGoalSlices));
+  const std::size_t n = std::min(kMaxGoalSlices, static_cast<std::size_t>(length / out.ds));
+  if (n == 0) return out;
+  out.s0 = s_a + 0.5 * out.ds;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double lo_s = out.s0 + (static_cast<double>(k) - 0.5) * out.ds, hi_s = lo_s + out.ds;
+    GoalSlice sl{-INFINITY, INFINITY};
+    std::size_t nearest = 0;
+    for (std::size_t i = 0; i < s_of.size(); ++i) {
+      if (std::fabs(s_of[i] - lo_s - 0.5 * out.ds) < std::fabs(s_of[nearest] - lo_s - 0.5 * out.ds)) nearest = i;
+      if (s_of[i] >= lo_s - kSliceStep && s_of[i] <= hi_s + kSliceStep) {
+        sl.d_lo = std::max(sl.d_lo, span_of[i].lo + kGoalMargin);
+        sl.d_hi = std::min(sl.d_hi, span_of[i].hi - kGoalMargin);
+      }
+    }
+    // Where the goal's sides swerve within one slice, its nearest sample alone (which is
+    // wider than both margins, so never empty).
+    if (!(sl.d_hi >= sl.d_lo)) sl = {span_of[nearest].lo + kGoalMargin, span_of[nearest].hi - kGoalMargin};
+    out.slices.push_back(sl);
+  }
+  return out;
+}
+
+GoalRegion goal_region(const commonroad::GoalState& g, const GoalSlices& slices, int step, double dt) {
+  GoalRegion r;
+  r.slices = slices.slices;
+  r.s0 = slices.s0;
+  r.ds = slices.ds;
+  r.t_lo = g.time ? (g.time->lo - step) * dt : 0.0;
+  r.t_hi = g.time ? (g.time->hi - step) * dt : 1e9;
+  if (g.velocity) {
+    r.v_lo = g.velocity->lo;
+    r.v_hi = g.velocity->hi;
+  }
+  if (g.orientation) {
+    r.has_heading = true;
+    r.heading = {g.orientation->lo, std::min(g.orientation->hi, g.orientation->lo + 2.0 * M_PI)};
+  }
+  return r;
+}
+
+}  // namespace rtplan::sim

@@ -1,0 +1,141 @@
+// J_goal: the miss of a goal region at the best step of its window, and the planner
+// steering into a goal region beside the path.
+#include "rtplan/goal_cost.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "rtplan/default_scene.hpp"
+#include "rtplan/planner.hpp"
+
+namespace rtplan {
+namespace {
+
+constexpr std::size_t kN = 31;
+
+/// A straight Frenet path at offset d, speed v, heading `dtheta` off the reference (0).
+struct Path {
+  double s[kN], d[kN], v[kN], rc[kN], rs[kN], q[kN], dp[kN];
+  Path(double v0, double d0, double dtheta) {
+    for (std::size_t i = 0; i < kN; ++i) {
+      s[i] = v0 * 0.1 * static_cast<double>(i);
+      d[i] = d0;
+      v[i] = v0;
+      rc[i] = 1.0;
+      rs[i] = 0.0;
+      q[i] = std::cos(dtheta);
+      dp[i] = std::sin(dtheta);
+    }
+  }
+  double miss(const PreparedGoal& g) const { return goal_miss(s, d, v, rc, rs, q, dp, g); }
+};
+
+/// 20 slices from s = 20 m, 1 m apart, offsets [1, 2] m.
+struct Region {
+  GoalSlice slices[20];
+  GoalRegion g;
+  Region() {
+    for (GoalSlice& s : slices) s = {1.0, 2.0};
+    g.slices = slices;
+    g.s0 = 20.0;
+    g.ds = 1.0;
+    g.t_lo = 2.0;
+    g.t_hi = 2.5;
+  }
+};
+
+TEST(GoalCost, AWindowOutsideTheHorizonIsInactive) {
+  Region r;
+  r.g.t_lo = 3.5;
+  r.g.t_hi = 5.0;
+  EXPECT_FALSE(prepare_goal(r.g, kN, 0.1, 4.5, 1.0).active);
+  r.g.t_lo = -2.0;
+  r.g.t_hi = -1.0;
+  EXPECT_FALSE(prepare_goal(r.g, kN, 0.1, 4.5, 1.0).active);
+  r.g.t_lo = 2.0;
+  r.g.t_hi = 2.5;
+  const PreparedGoal p = prepare_goal(r.g, kN, 0.1, 4.5, 1.0);
+  EXPECT_TRUE(p.active);
+  EXPECT_EQ(p.step_lo, 20u);
+  EXPECT_EQ(p.step_hi, 25u);
+  r.g.slices = {};
+  EXPECT_FALSE(prepare_goal(r.g, kN, 0.1, 4.5, 1.0).active);
+}
+
+TEST(GoalCost, InsideAtOneStepOfTheWindowIsNoMiss) {
+  Region r;
+  const PreparedGoal p = prepare_goal(r.g, kN, 0.1, 4.5, 1.0);
+  EXPECT_EQ(Path(10.0, 1.5, 0.0).miss(p), 0.0);  // s = 20..25 m in the window: inside
+  EXPECT_NEAR(Path(10.0, 0.5, 0.0).miss(p), 0.25, 1e-12);  // 0.5 m right of the slices
+  EXPECT_NEAR(Path(10.0, 3.0, 0.0).miss(p), 1.0, 1e-12);   // 1 m left of them
+  // Too slow: at 2.5 s it is at s = 15 m, 4.5 m short of the first slice's reach.
+  EXPECT_NEAR(Path(6.0, 1.5, 0.0).miss(p), 4.5 * 4.5, 1e-9);
+}
+
+TEST(GoalCost, SpeedAndHeadingOutsideTheirIntervalsCount) {
+  Region r;
+  r.g.v_lo = 11.0;
+  r.g.v_hi = 12.0;
+  PreparedGoal p = prepare_goal(r.g, kN, 0.1, 4.5, 1.0);
+  EXPECT_NEAR(Path(10.0, 1.5, 0.0).miss(p), 1.0, 1e-12);  // 1 m/s slow over 1 s
+  r.g.v_lo = 0.0;
+  r.g.has_heading = true;
+  r.g.heading = {-0.1, 0.1};
+  p = prepare_goal(r.g, kN, 0.1, 4.5, 1.0);
+  EXPECT_EQ(Path(10.0, 1.5, 0.05).miss(p), 0.0);
+  // 0.1 rad past the edge: about 0.1 rad x 4.5 m.
+  const double m = std::sqrt(Path(10.0, 1.5, 0.2).miss(p));
+  EXPECT_NEAR(m, 0.45, 0.01);
+  // Headings given beyond 2 pi (CommonRoad does not normalise) still compare as angles.
+  r.g.heading = {2.0 * M_PI - 0.1, 2.0 * M_PI + 0.1};
+  p = prepare_goal(r.g, kN, 0.1, 4.5, 1.0);
+  EXPECT_NEAR(Path(10.0, 1.5, 0.05).miss(p), 0.0, 1e-12);
+}
+
+TEST(GoalCost, BadRegionsAreNamed) {
+  Region r;
+  EXPECT_EQ(goal_error(r.g), nullptr);
+  r.g.ds = 0.0;
+  EXPECT_STREQ(goal_error(r.g), "goal.s0/ds is not finite or ds <= 0");
+  r.g.ds = 1.0;
+  r.slices[3] = {2.0, 1.0};
+  EXPECT_STREQ(goal_error(r.g), "goal.slices: d_lo/d_hi is not an interval");
+  r.slices[3] = {1.0, 2.0};
+  r.g.t_hi = NAN;
+  EXPECT_STREQ(goal_error(r.g), "goal.t_lo/t_hi is not a finite window");
+}
+
+TEST(GoalCost, ThePlannerSteersIntoAGoalBesideThePath) {
+  auto planner = std::make_unique<Planner>();
+  auto out = std::make_unique<PlannerOutput>();
+  PlannerConfig config;
+  ASSERT_EQ(planner->init(config, default_reference_path()), PlanStatus::Ok);
+  PlannerInput in = default_planner_input();
+  ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+  const double d_without = out->trajectory[30].d;
+  // A goal 0.7 to 1.3 m left of the path (a lateral sample is 1 m), over the stretch the
+  // car covers in 2 to 3 s.
+  const double s_now = out->start.s, v = in.ego.v;
+  GoalSlice slices[40];
+  for (GoalSlice& s : slices) s = {0.7, 1.3};
+  in.goal.slices = slices;
+  in.goal.s0 = s_now + 2.0 * v - 10.0;
+  in.goal.ds = 1.0;
+  in.goal.t_lo = 2.0;
+  in.goal.t_hi = 3.0;
+  ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+  EXPECT_EQ(out->cost.goal, 0.0);
+  bool inside = false;
+  for (std::size_t i = 20; i <= 30; ++i) inside |= out->trajectory[i].d >= 0.7 && out->trajectory[i].d <= 1.3;
+  EXPECT_TRUE(inside) << "without the goal the plan ends at d = " << d_without;
+  EXPECT_LT(d_without, 0.7);
+  // Invalid regions are InvalidInput, named.
+  slices[5] = {3.0, 1.0};
+  EXPECT_EQ(planner->plan(in, *out), PlanStatus::InvalidInput);
+  EXPECT_STREQ(out->error.what, "goal.slices: d_lo/d_hi is not an interval");
+}
+
+}  // namespace
+}  // namespace rtplan
