@@ -14,7 +14,7 @@ endfunction()
 rtplan_add_core(rtplan_core)
 add_library(rtplan::core ALIAS rtplan_core)
 
-# The embedded capacity profile: 100 candidates x 31 points, 1 km of reference path.
+# The embedded capacity profile: the default configuration (462 candidates x 31 points), 1 km of reference path.
 include(${CMAKE_CURRENT_LIST_DIR}/capacity_profiles.cmake)
 rtplan_add_core(rtplan_core_small)
 target_compile_definitions(rtplan_core_small PUBLIC ${RTPLAN_SMALL_DEFINES})

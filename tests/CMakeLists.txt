@@ -25,7 +25,7 @@ rtplan_test(rtplan_small_profile_test
   SOURCES unit/small_profile_test.cpp ${PROJECT_SOURCE_DIR}/scene/src/default_scene.cpp
   LIBS rtplan::core_small GTest::gtest_main)
 target_include_directories(rtplan_small_profile_test PRIVATE ${PROJECT_SOURCE_DIR}/scene/include)
-add_test(NAME small_profile.fits_256KiB COMMAND rtplan_small_profile_test)
+add_test(NAME small_profile.fits_384KiB COMMAND rtplan_small_profile_test)
 
 set(RTPLAN_PROPERTY_COUNT 3000 CACHE STRING "Random cases of the property test in ctest")
 rtplan_test(rtplan_property_test SOURCES property/property_test.cpp LIBS rtplan::core)

@@ -15,13 +15,13 @@ void configure(PlannerConfig& c) {
   c.vehicle.a_lat_max = 0x1.7p+3;
   c.sampling.t_min = 0x1.999999999999ap-1;
   c.sampling.t_max = 0x1.4p+2;
-  c.sampling.t_count = 4u;
+  c.sampling.t_count = 6u;
   c.sampling.d_min = -0x1.8p+1;
   c.sampling.d_max = 0x1.8p+1;
-  c.sampling.d_count = 4u;
+  c.sampling.d_count = 7u;
   c.sampling.v_min = 0x0p+0;
   c.sampling.v_max = 0x1.4p+4;
-  c.sampling.v_count = 4u;
+  c.sampling.v_count = 8u;
   c.sampling.low_speed = 0x1p+1;
   c.horizon.steps = 30u;
   c.horizon.dt = 0x1.999999999999ap-4;

@@ -55,7 +55,7 @@ def test_candidates_come_as_arrays():
 
 def test_config_fields_units_and_yaml_round_trip(tmp_path):
     config = rtplan.PlannerConfig()
-    assert config.sampling.t_count == 4
+    assert config.sampling.t_count == 6
     config.sampling.t_max = 4.0
     assert config.sampling.t_max == 4.0
     assert rtplan.PlannerConfig.units()["sampling.t_min"] == "s"

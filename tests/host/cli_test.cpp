@@ -55,7 +55,7 @@ TEST(Cli, PlanWritesAllFiles) {
   EXPECT_EQ(traj["status"], "Ok");
   EXPECT_EQ(traj["trajectory"].size(), 31u);
   const auto cand = nlohmann::json::parse(read(d / "candidates.json"));
-  ASSERT_EQ(cand["candidates"].size(), 64u);
+  ASSERT_EQ(cand["candidates"].size(), 336u);
   int selected = 0;
   for (const auto& c : cand["candidates"]) {
     selected += c["selected"].get<bool>() ? 1 : 0;
@@ -68,7 +68,7 @@ TEST(Cli, PlanWritesAllFiles) {
     EXPECT_EQ(s.rfind("<svg", 0), 0u) << svg;
     EXPECT_NE(s.find("infeasible"), std::string::npos) << svg;
     EXPECT_NE(s.find("optimum"), std::string::npos) << svg;
-    EXPECT_GT(std::count(s.begin(), s.end(), '\n'), 60) << svg;  // 64 candidates drawn
+    EXPECT_GT(std::count(s.begin(), s.end(), '\n'), 330) << svg;  // 336 candidates drawn
   }
   fs::remove_all(d);
 }

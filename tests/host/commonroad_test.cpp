@@ -242,9 +242,9 @@ TEST(ClosedLoop, RegressionOutcomesOnAFewScenarios) {
       {"ZAM_Intersection-1_1_T-1", "goal_reached"}, {"ZAM_Urban-7_1_S-2", "goal_reached"},
       {"ZAM_Urban-3_3_Repair", "goal_reached"},
       // Reached its goal only by cutting a corner 0.4 m off the lanelets (the checker refuted
-      // it); with the whole footprint kept on the road the default grid finds no way through
-      // the turn at the start, brakes, and the recorded follower runs into it:
-      {"DEU_Flensburg-16_1_T-1", "collision"},
+      // it); with the whole footprint on the road the 4 x 4 x 4 grid found no way through the
+      // turn at the start and braked into the recorded follower; the 6 x 7 x 8 grid does:
+      {"DEU_Flensburg-16_1_T-1", "goal_reached"},
       // Needed a cruise speed above 30 m/s and the arrival-time speed feedback:
       {"OSC_Overtake-1_1_T-1", "goal_reached"},
       // Needed obstacles that keep their speed beyond their record (a lead car "stopped" there):
@@ -253,9 +253,10 @@ TEST(ClosedLoop, RegressionOutcomesOnAFewScenarios) {
       {"USA_US101-15_1_T-1", "goal_reached"},
       // Needed a tight turn followed (curvature bound 0.3 1/m) rather than cut off the road:
       {"DEU_Flensburg-58_1_T-1", "goal_reached"},
-      // A swerve around the blocked lane within 3 s at 20 m/s: with end times from 0.8 s
-      // it needs 13 m/s^2 of lateral acceleration, above the 11.5 m/s^2 friction limit:
-      {"ZAM_Over-1_1", "timeout"},
+      // A swerve around the blocked lane at 20 m/s: the 4 x 4 x 4 grid's nearest end times
+      // needed 13 m/s^2 of lateral acceleration (above the 11.5 m/s^2 friction limit); six
+      // end times include one that swerves within it:
+      {"ZAM_Over-1_1", "goal_reached"},
       // Starts inside an obstacle: step 0 is judged like every other step.
       {"test_reading_all", "collision"}};
   for (const auto& [name, outcome] : cases) {

@@ -16,7 +16,7 @@ std::string error_of(const std::string& yaml) {
 
 TEST(ConfigLoader, EmptyMeansDefaults) {
   const PlannerConfig c = parse_config("", "empty.yaml");
-  EXPECT_EQ(c.sampling.t_count, 4u);
+  EXPECT_EQ(c.sampling.t_count, 6u);
   EXPECT_DOUBLE_EQ(c.vehicle.wheelbase, 2.578913);
 }
 

@@ -346,7 +346,9 @@ TEST(CollisionPlanner, EmergencyTakesTheCandidateThatCollidesLatest) {
   // candidate that speeds up meets the wall ahead much later, so plan() returns it.
   auto planner = std::make_unique<Planner>();
   auto out = std::make_unique<PlannerOutput>();
-  ASSERT_EQ(planner->init(PlannerConfig{}, test::straight_path(300.0)), PlanStatus::Ok);
+  PlannerConfig grid4;  // the case is worked out on the paper's 4 x 4 x 4 grid
+  grid4.sampling.t_count = grid4.sampling.d_count = grid4.sampling.v_count = 4;
+  ASSERT_EQ(planner->init(grid4, test::straight_path(300.0)), PlanStatus::Ok);
   Obstacle walls[2];
   walls[0].current = {20.0 - 9.5, 0.0, 0.0};
   walls[0].speed = 12.0;

@@ -22,7 +22,7 @@ struct PlannerTest : ::testing::Test {
 TEST_F(PlannerTest, DefaultScenePlansOk) {
   const PlannerInput in = default_planner_input();
   ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
-  EXPECT_EQ(out->candidate_count, 64u);
+  EXPECT_EQ(out->candidate_count, 336u);  // 6 x 7 x 8
   ASSERT_EQ(out->trajectory.size(), 31u);
   EXPECT_GE(out->selected, 0);
   EXPECT_NEAR(out->trajectory[0].x, in.ego.x, 1e-9);
@@ -45,7 +45,7 @@ TEST_F(PlannerTest, CandidateTrajectoryReproducesTheSelection) {
   ASSERT_TRUE(planner->candidate_trajectory(static_cast<std::size_t>(out->selected), t));
   ASSERT_EQ(t.size(), out->trajectory.size());
   EXPECT_EQ(std::memcmp(t.data(), out->trajectory.data(), t.size() * sizeof(TrajectoryPoint)), 0);
-  EXPECT_FALSE(planner->candidate_trajectory(64, t));
+  EXPECT_FALSE(planner->candidate_trajectory(336, t));
 }
 
 TEST_F(PlannerTest, BitIdenticalAcrossRuns) {
@@ -150,6 +150,9 @@ TEST(PlannerFallback, FallbackTrajectoryIsBrakingInLane) {
 
 }  // namespace
 TEST_F(PlannerTest, ArrivalTargetIsReachedInItsWindow) {
+  // Worked out on the paper's 4 x 4 x 4 grid, where the target profile is the cheapest.
+  config.sampling.t_count = config.sampling.d_count = config.sampling.v_count = 4;
+  ASSERT_EQ(planner->init(config, default_reference_path()), PlanStatus::Ok);
   PlannerInput in = default_planner_input();
   in.obstacles = {};
   Projection p;

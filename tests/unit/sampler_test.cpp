@@ -5,8 +5,15 @@
 namespace rtplan {
 namespace {
 
-TEST(Sampler, UniformSamplesOverEachRange) {
+/// 4 samples per dimension (the paper's grid): the cases below are worked out on it.
+SamplingConfig grid4() {
   SamplingConfig c;
+  c.t_count = c.d_count = c.v_count = 4;
+  return c;
+}
+
+TEST(Sampler, UniformSamplesOverEachRange) {
+  SamplingConfig c = grid4();
   SampleSet s;
   make_samples(c, -3.0, 0.0, 50.0, s, -3.0);  // current values and target coincide with samples
   ASSERT_EQ(s.t.size(), 4u);
@@ -20,7 +27,7 @@ TEST(Sampler, UniformSamplesOverEachRange) {
 }
 
 TEST(Sampler, AlwaysIncludesCurrentSpeedAndOffset) {
-  SamplingConfig c;
+  SamplingConfig c = grid4();
   SampleSet s;
   make_samples(c, 0.8, 12.0, 50.0, s);
   EXPECT_EQ(s.d.size(), 4u);
@@ -32,7 +39,7 @@ TEST(Sampler, AlwaysIncludesCurrentSpeedAndOffset) {
 }
 
 TEST(Sampler, LateralTargetIsSampledBesideTheCurrentOffset) {
-  SamplingConfig c;
+  SamplingConfig c = grid4();
   SampleSet s;
   make_samples(c, 0.8, 12.0, 50.0, s);  // default target: the reference (d = 0)
   EXPECT_DOUBLE_EQ(s.d[2], 0.8);         // current offset replaced 1.0
@@ -43,14 +50,14 @@ TEST(Sampler, LateralTargetIsSampledBesideTheCurrentOffset) {
 }
 
 TEST(Sampler, CurrentSpeedOutsideRangeIsStillSampledButCapped) {
-  SamplingConfig c;
+  SamplingConfig c = grid4();
   SampleSet s;
   make_samples(c, 0.0, 30.0, 25.0, s);
   EXPECT_DOUBLE_EQ(s.v[3], 25.0);
 }
 
 TEST(Sampler, SingleSampleIsTheMidpointOrCurrentValue) {
-  SamplingConfig c;
+  SamplingConfig c = grid4();
   c.t_count = 1;
   c.d_count = 1;
   SampleSet s;
@@ -61,7 +68,7 @@ TEST(Sampler, SingleSampleIsTheMidpointOrCurrentValue) {
 
 }  // namespace
 TEST(Sampler, DesiredSpeedIsSampledBesideTheCurrentSpeed) {
-  SamplingConfig c;  // v samples 0, 6.67, 13.33, 20
+  SamplingConfig c = grid4();  // v samples 0, 6.67, 13.33, 20
   SampleSet s;
   make_samples(c, 0.0, 12.0, 50.0, s, 0.0, 5.0);
   EXPECT_DOUBLE_EQ(s.v[2], 12.0);  // the current speed replaced 13.33

@@ -1,7 +1,7 @@
 #pragma once
 /// Compile-time capacities of rtplan::core. Every buffer of the planner is sized from
 /// these constants; nothing grows at run time. Override with -D at build time (CMake
-/// options RTPLAN_MAX_*), e.g. the embedded profile of 100 candidates x 31 points.
+/// options RTPLAN_MAX_*), e.g. the embedded profile (core/capacity_profiles.cmake).
 #include <cstddef>
 
 #ifndef RTPLAN_MAX_PATH_POINTS

@@ -1,6 +1,7 @@
 #pragma once
 /// Configuration aggregate of the planner: every field has a default and a unit.
-/// Defaults: CommonRoad vehicle 2 (BMW 320i), 30 steps x 0.1 s, 4 x 4 x 4 = 64 candidates.
+/// Defaults: CommonRoad vehicle 2 (BMW 320i), 30 steps x 0.1 s, 6 x 7 x 8 = 336 candidates
+/// (462 with an arrival target); see docs/architecture.md for what the grid buys.
 #include <cstdint>
 
 #include "rtplan/plan_status.hpp"
@@ -25,13 +26,13 @@ struct VehicleParams {
 struct SamplingConfig {
   double t_min = 0.8;               ///< shortest end time tau [s]
   double t_max = 5.0;               ///< longest end time tau [s]
-  std::uint32_t t_count = 4;        ///< number of end-time samples [-]
+  std::uint32_t t_count = 6;        ///< number of end-time samples [-]
   double d_min = -3.0;              ///< smallest lateral end offset (right of the path) [m]
   double d_max = 3.0;               ///< largest lateral end offset [m]
-  std::uint32_t d_count = 4;        ///< number of lateral samples [-]
+  std::uint32_t d_count = 7;        ///< number of lateral samples [-]
   double v_min = 0.0;               ///< lowest end velocity [m/s]
   double v_max = 20.0;              ///< highest end velocity [m/s]
-  std::uint32_t v_count = 4;        ///< number of velocity samples [-]
+  std::uint32_t v_count = 8;        ///< number of velocity samples [-]
   /// Below this start speed the lateral profiles are quintics in arc length, d(s), ending
   /// where each longitudinal profile is at the horizon's end (Werling's low-speed mode: the
   /// heading stays defined at a standstill); 0: never [m/s].
