@@ -22,12 +22,20 @@ double normal_hit(double px, double py, double nx, double ny, Point2 a, Point2 b
   return u >= 0.0 && u <= 1.0 ? t : std::numeric_limits<double>::quiet_NaN();
 }
 
-/// The nearest crossing on the side `sign` (+1 left, -1 right) of the normal at sample k.
+/// A boundary that crosses the normal this close behind the path (on the other side) is
+/// taken as the limit [m]: there the path itself is beyond the road's edge (a smoothed
+/// reference that cuts the inside of a tight turn), and the limit is on the far side of it.
+constexpr double kBoundaryBehind = 2.0;
+
+/// The nearest crossing on the side `sign` (+1 left, -1 right) of the normal at sample k,
+/// or a crossing within kBoundaryBehind on the other side if that is nearer.
 double sample_side(const ReferencePath& path, std::size_t k, std::span<const Point2> b, double sign,
                    std::size_t& hint) {
   const RefPoint r = path.eval(static_cast<double>(k) * path.ds());
   const double nx = -r.sin_theta, ny = r.cos_theta;
-  double best = kUnlimited;
+  double best = kUnlimited, behind = kBoundaryBehind;
+  bool any_behind = false;
+  std::size_t hint_behind = hint;
   auto scan = [&](std::size_t lo, std::size_t hi) {
     for (std::size_t j = lo; j + 1 < b.size() && j < hi; ++j) {
       // A segment touching a NaN break point gives NaN, which never counts as a hit.
@@ -35,13 +43,39 @@ double sample_side(const ReferencePath& path, std::size_t k, std::span<const Poi
       if (t >= 0.0 && t < best) {
         best = t;
         hint = j;
+      } else if (t < 0.0 && -t < behind) {
+        behind = -t;
+        any_behind = true;
+        hint_behind = j;
       }
     }
   };
   // Boundaries run along the path: search near the last hit first, then everywhere.
   scan(hint > 20 ? hint - 20 : 0, hint + 40);
-  if (best == kUnlimited) scan(0, b.size());
+  if (best == kUnlimited && !any_behind) scan(0, b.size());
+  if (any_behind && behind < best) {
+    hint = hint_behind;
+    return -sign * behind;
+  }
   return sign * best;
+}
+
+/// Tightens the limits at the samples around each vertex of boundary `b` (side `sign`):
+/// between two samples the limits are interpolated linearly, and a corner of the boundary
+/// that lies between two normals would otherwise be cut by the straight line between them.
+void tighten_at_vertices(const ReferencePath& path, std::span<const Point2> b, double sign, double* limit,
+                         std::size_t count) {
+  double s_hint = 0.0;
+  for (const Point2& v : b) {
+    Projection pr;
+    if (std::isnan(v.x) || path.project_near(v.x, v.y, s_hint, pr) != PlanStatus::Ok) continue;
+    s_hint = pr.s;
+    if (pr.d * sign <= 0.0) continue;  // a vertex on the other side bounds nothing here
+    const double x = pr.s / path.ds();
+    const std::size_t k = x <= 0.0 ? 0 : static_cast<std::size_t>(x);
+    for (std::size_t j = k; j <= k + 1 && j < count; ++j)
+      if (pr.d * sign < limit[j] * sign) limit[j] = pr.d;
+  }
 }
 
 }  // namespace
@@ -71,6 +105,8 @@ PlanStatus Road::init(const ReferencePath& path, std::span<const Point2> left, s
     d_left_[k] = left.empty() ? kUnlimited : sample_side(path, k, left, 1.0, hint_left);
     d_right_[k] = right.empty() ? -kUnlimited : sample_side(path, k, right, -1.0, hint_right);
   }
+  tighten_at_vertices(path, left, 1.0, d_left_, count_);
+  tighten_at_vertices(path, right, -1.0, d_right_, count_);
   enabled_ = true;
   return PlanStatus::Ok;
 }

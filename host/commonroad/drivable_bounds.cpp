@@ -13,6 +13,10 @@ constexpr double kMarch = 0.1;
 /// maps leave slivers of a few millimetres between them, which are no edge of the road.
 constexpr double kGap = 0.03;
 
+/// Halvings of a station gap where the boundary between two samples leaves the map
+/// (0.5 m / 2^4 = 3 cm).
+constexpr int kRefineDepth = 4;
+
 bool on_map(const LaneletUnion& road, Point2 p) { return road.distance(p, 2.0 * kGap) <= kGap; }
 
 /// Distance along unit normal (nx, ny) from p to where the map ends, at most max_width.
@@ -33,13 +37,61 @@ double reach(const LaneletUnion& road, Point2 p, double nx, double ny, double ma
   return max_width;
 }
 
+/// A sample of the reference: its point and unit normal (left of the direction).
+struct Station {
+  Point2 p;
+  double nx, ny;
+};
+
+Point2 edge(const LaneletUnion& road, const Station& st, double side, double max_width) {
+  const double d = reach(road, st.p, side * st.nx, side * st.ny, max_width);
+  return {st.p.x + side * d * st.nx, st.p.y + side * d * st.ny};
+}
+
+/// Appends the boundary between stations a and b (edge points ea, eb; ea already out)
+/// on `side`: where the straight piece between the edge points leaves the map (a corner
+/// of the map between two normals), the station between them is sampled too, down to
+/// kRefineDepth halvings, so the polyline follows the corner instead of cutting it.
+void refine(const LaneletUnion& road, const Station& a, const Station& b, Point2 ea, Point2 eb, double side,
+            double max_width, int depth, std::vector<Point2>& out) {
+  const Point2 mid_edge{0.5 * (ea.x + eb.x), 0.5 * (ea.y + eb.y)};
+  if (depth < kRefineDepth && !on_map(road, mid_edge)) {
+    double nx = a.nx + b.nx, ny = a.ny + b.ny;
+    const double n = std::hypot(nx, ny);
+    if (n > 0.0) {
+      nx /= n;
+      ny /= n;
+      const Station m{{0.5 * (a.p.x + b.p.x), 0.5 * (a.p.y + b.p.y)}, nx, ny};
+      const Point2 em = edge(road, m, side, max_width);
+      refine(road, a, m, ea, em, side, max_width, depth + 1, out);
+      refine(road, m, b, em, eb, side, max_width, depth + 1, out);
+      return;
+    }
+  }
+  out.push_back(eb);
+}
+
+/// One side's boundary over a run of stations on the map.
+void side_bound(const LaneletUnion& road, const std::vector<Station>& run, double side, double max_width,
+                std::vector<Point2>& out) {
+  Point2 prev = edge(road, run[0], side, max_width);
+  out.push_back(prev);
+  for (std::size_t i = 1; i < run.size(); ++i) {
+    const Point2 next = edge(road, run[i], side, max_width);
+    refine(road, run[i - 1], run[i], prev, next, side, max_width, 0, out);
+    prev = next;
+  }
+}
+
 }  // namespace
 
 void drivable_bounds(const LaneletUnion& road, const std::vector<Point2>& reference, double max_width,
                      std::vector<Point2>& left, std::vector<Point2>& right) {
   left.clear();
   right.clear();
-  // The reference densified to kSpacing, with a tangent per point from its segment.
+  // The reference densified to kSpacing, with a normal per point from its segment; runs of
+  // stations on the map, each giving one piece of each boundary.
+  std::vector<std::vector<Station>> runs(1);
   for (std::size_t i = 0; i + 1 < reference.size(); ++i) {
     const Point2 a = reference[i], b = reference[i + 1];
     const double len = std::hypot(b.x - a.x, b.y - a.y);
@@ -50,23 +102,23 @@ void drivable_bounds(const LaneletUnion& road, const std::vector<Point2>& refere
     for (std::size_t j = 0; j < pieces + (last ? 1 : 0); ++j) {
       const double u = static_cast<double>(j) / static_cast<double>(pieces);
       const Point2 p{a.x + u * (b.x - a.x), a.y + u * (b.y - a.y)};
+      // Beyond the map (the straight run-up before the start, the tail after the goal):
+      // no boundary there.
       if (!on_map(road, p)) {
-        // Beyond the map (the straight run-up before the start, the tail after the goal):
-        // no boundary there.
-        if (!left.empty() && !std::isnan(left.back().x)) {
-          left.push_back({NAN, NAN});
-          right.push_back({NAN, NAN});
-        }
+        if (!runs.back().empty()) runs.emplace_back();
         continue;
       }
-      const double dl = reach(road, p, -ty, tx, max_width), dr = reach(road, p, ty, -tx, max_width);
-      left.push_back({p.x - dl * ty, p.y + dl * tx});
-      right.push_back({p.x + dr * ty, p.y - dr * tx});
+      runs.back().push_back({p, -ty, tx});
     }
   }
-  while (!left.empty() && std::isnan(left.back().x)) {
-    left.pop_back();
-    right.pop_back();
+  for (const std::vector<Station>& run : runs) {
+    if (run.empty()) continue;
+    if (!left.empty()) {
+      left.push_back({NAN, NAN});
+      right.push_back({NAN, NAN});
+    }
+    side_bound(road, run, 1.0, max_width, left);
+    side_bound(road, run, -1.0, max_width, right);
   }
 }
 

@@ -242,9 +242,12 @@ TEST(ClosedLoop, RegressionOutcomesOnAFewScenarios) {
       {"ZAM_Intersection-1_1_T-1", "goal_reached"}, {"ZAM_Urban-7_1_S-2", "goal_reached"},
       {"ZAM_Urban-3_3_Repair", "goal_reached"},
       // Reached its goal only by cutting a corner 0.4 m off the lanelets (the checker refuted
-      // it); with the whole footprint on the road the 4 x 4 x 4 grid found no way through the
-      // turn at the start and braked into the recorded follower; the 6 x 7 x 8 grid does:
-      {"DEU_Flensburg-16_1_T-1", "goal_reached"},
+      // it); with the whole footprint on the road the 4 x 4 x 4 grid braked into the recorded
+      // follower. The 6 x 7 x 8 grid got through only while the road model left the right
+      // side unlimited where the smoothed reference runs beyond the road's edge; with that
+      // limit in place it finds nothing feasible in the turn, and the emergency plans (the
+      // candidates that collide latest) leave the road by 0.11 m:
+      {"DEU_Flensburg-16_1_T-1", "off_road"},
       // Needed a cruise speed above 30 m/s and the arrival-time speed feedback:
       {"OSC_Overtake-1_1_T-1", "goal_reached"},
       // Needed obstacles that keep their speed beyond their record (a lead car "stopped" there):
@@ -335,22 +338,34 @@ TEST(DrivableBounds, BoundsLieOnTheMapsEdgesOnBothSidesOfTheReference) {
   const Route r = find_route(s, s.problems[0]);
   const LaneletUnion road(s);
   ASSERT_GT(r.left.size(), 10u);
-  ASSERT_EQ(r.left.size(), r.right.size());
-  std::size_t at_edge = 0, points = 0;
-  for (std::size_t i = 0; i < r.left.size(); ++i) {
-    if (std::isnan(r.left[i].x)) continue;
-    ++points;
-    const double w = std::hypot(r.left[i].x - r.right[i].x, r.left[i].y - r.right[i].y);
-    ASSERT_GT(w, 1.61) << i;  // wider than the car everywhere on this map
-    const double ux = (r.left[i].x - r.right[i].x) / w, uy = (r.left[i].y - r.right[i].y) / w;
-    // Each bound point is on the map (within the sliver tolerance) ...
-    EXPECT_LE(road.distance(r.left[i], 1.0), 0.03 + 1e-9) << i;
-    EXPECT_LE(road.distance(r.right[i], 1.0), 0.03 + 1e-9) << i;
-    // ... and, unless capped at the largest width, 0.2 m further out is off it.
-    at_edge += road.distance({r.left[i].x + 0.2 * ux, r.left[i].y + 0.2 * uy}, 1.0) > 0.03 ? 1 : 0;
-    at_edge += road.distance({r.right[i].x - 0.2 * ux, r.right[i].y - 0.2 * uy}, 1.0) > 0.03 ? 1 : 0;
+  ASSERT_GT(r.right.size(), 10u);
+  double worst_mid = 0.0;
+  for (const std::vector<Point2>* side : {&r.left, &r.right}) {
+    const std::vector<Point2>& b = *side;
+    std::size_t at_edge = 0, points = 0;
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      if (std::isnan(b[i].x)) continue;
+      ++points;
+      // Each bound point is on the map (within the sliver tolerance) ...
+      EXPECT_LE(road.distance(b[i], 1.0), 0.03 + 1e-9) << i;
+      // ... and, unless capped at the largest width, 0.2 m further from the reference is off it.
+      std::size_t k = 0;
+      for (std::size_t j = 1; j < r.reference.size(); ++j)
+        if (std::hypot(r.reference[j].x - b[i].x, r.reference[j].y - b[i].y) <
+            std::hypot(r.reference[k].x - b[i].x, r.reference[k].y - b[i].y))
+          k = j;
+      const double w = std::hypot(b[i].x - r.reference[k].x, b[i].y - r.reference[k].y);
+      if (w > 0.5) {
+        const double ux = (b[i].x - r.reference[k].x) / w, uy = (b[i].y - r.reference[k].y) / w;
+        at_edge += road.distance({b[i].x + 0.2 * ux, b[i].y + 0.2 * uy}, 1.0) > 0.03 ? 1 : 0;
+      }
+      // Between two bound points the boundary does not cut a corner of the map.
+      if (i + 1 < b.size() && !std::isnan(b[i + 1].x))
+        worst_mid = std::max(worst_mid, road.distance({0.5 * (b[i].x + b[i + 1].x), 0.5 * (b[i].y + b[i + 1].y)}, 1.0));
+    }
+    EXPECT_GT(2 * at_edge, points);  // most bounds are the map's edge, not the cap
   }
-  EXPECT_GT(at_edge, points);  // most of the 2 x points bounds are the map's edge, not the cap
+  EXPECT_LE(worst_mid, 0.04) << "a boundary piece cuts a corner of the map";
   // A boundary from a map without lanelets under the path is all breaks: nothing to limit.
   std::vector<Point2> left, right;
   drivable_bounds(road, {{1e5, 1e5}, {1e5 + 50.0, 1e5}}, 8.0, left, right);

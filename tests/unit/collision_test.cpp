@@ -236,9 +236,10 @@ TEST(Road, LimitsAreSampledAlongTheCurve) {
     double left = 0, right = 0;
     r->limits(s, left, right);
     // The boundaries are polygons of 5 m chords (sagitta 0.16 m); the smoothed path stays
-    // within a few millimetres of the circle through their vertices.
-    EXPECT_NEAR(left, 1.75, 5e-3) << s;
-    EXPECT_NEAR(right, -1.75, 5e-3) << s;
+    // within a few millimetres of the circle through their vertices (the limits are held
+    // to the vertices, so those millimetres show).
+    EXPECT_NEAR(left, 1.75, 6e-3) << s;
+    EXPECT_NEAR(right, -1.75, 6e-3) << s;
   }
 }
 
