@@ -76,9 +76,12 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   const double v_des = input.desired_speed >= 0.0 ? input.desired_speed : config_.cost.desired_speed;
   lat_.d_target = input.lateral_target;
   low_speed_ = start_.s_dot < config_.sampling.low_speed;
+  generate_profiles(input, v_des);
   goal_ = prepare_goal(input.goal, config_.horizon.steps + 1, config_.horizon.dt, config_.vehicle.length,
                        config_.cost.goal_speed_time);
-  generate_profiles(input, v_des);
+  // A goal no profile reaches this cycle does not count: its miss would only reward
+  // rushing towards it from afar.
+  if (goal_.active && !goal_within_reach()) goal_.active = false;
   const std::uint64_t t1 = now();
   // 5. The obstacles within reach of some candidate: swept shapes and Frenet positions.
   obstacles_.prepare(input.obstacles, config_.horizon.steps + 1, config_.horizon.dt, path_, {input.ego.x, input.ego.y},
@@ -168,6 +171,16 @@ void Planner::generate_profiles(const PlannerInput& input, double v_target) {
   make_samples(config_.sampling, start_.d, start_.s_dot, config_.vehicle.v_max, samples_, input.lateral_target, v_target);
   lon_.build(start_, samples_, path_, n, config_.horizon.dt, input.target);
   lat_.build(start_, samples_, n, config_.horizon.dt);
+}
+
+bool Planner::goal_within_reach() const {
+  const GoalRegion& g = goal_.region;
+  const double first = g.s0 - 0.5 * g.ds;
+  // The (tau, v_end) grid only: the arrival target's profiles end where they are told,
+  // however far that is.
+  for (std::size_t p = 0; p < lon_.grid_count; ++p)
+    if (lon_.s[p][goal_.step_hi] >= first) return true;
+  return false;
 }
 
 double Planner::ego_reach(bool with_candidates) const {

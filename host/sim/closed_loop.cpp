@@ -124,7 +124,10 @@ private:
     // Desired speed: the middle of the goal's velocity interval, else the initial speed.
     v_des_ = std::max(pp_.initial.v, 8.0);
     for (const auto& g : pp_.goals)
-      if (g.velocity) v_des_ = std::clamp(0.5 * (g.velocity->lo + g.velocity->hi), 1.0, opt_.config.vehicle.v_max);
+      // A goal that asks to be (nearly) stopped is approached at cruise speed; the speed
+      // law brings the speed into its interval near the goal.
+      if (g.velocity && g.velocity->hi >= kStoppedGoalSpeed)
+        v_des_ = std::clamp(0.5 * (g.velocity->lo + g.velocity->hi), 1.0, opt_.config.vehicle.v_max);
     PlannerConfig base = opt_.config;
     base.horizon.dt = sc_.dt;
     base.sampling.v_max = std::min(base.vehicle.v_max, std::max(base.sampling.v_max, v_des_ + 5.0));

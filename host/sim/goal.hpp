@@ -10,6 +10,10 @@
 
 namespace rtplan::sim {
 
+/// A goal whose speed interval ends below this asks the car to stop there [m/s]: it is
+/// approached at cruise speed and then at the interval's lowest speed.
+inline constexpr double kStoppedGoalSpeed = 1.0;
+
 /// Where and when the goal is to be reached along the reference path.
 struct GoalTarget {
   double s = -1.0;        ///< arc length of the goal's middle [m], -1 unknown

@@ -10,6 +10,7 @@
 #include "commonroad/loader.hpp"
 #include "commonroad/route.hpp"
 #include "sim/closed_loop.hpp"
+#include "sim/goal.hpp"
 
 namespace rtplan::sim {
 namespace {
@@ -82,6 +83,20 @@ TEST(GoalRegion, EverySliceOfAGoalLaneletBesideTheRouteLiesInsideIt) {
   // Before: the goal's middle did not project onto the path, so the car cruised and was
   // 1.3 m beside the goal at its one step.
   EXPECT_EQ(run_closed_loop(sc, 0, {}).outcome, "goal_reached");
+}
+
+TEST(GoalSpeed, AGoalThatAsksToBeStoppedIsApproachedAtCruiseThenAtItsLowestSpeed) {
+  const auto path = straight_path();
+  GoalTarget g;
+  g.s = 60.0;
+  g.v_lo = 0.0;
+  g.v_hi = 0.1;
+  const EgoSample far{0.0, 10.0, 0.0, 0.0, 8.0, 0.0, 0.0}, near{0.0, 45.0, 0.0, 0.0, 8.0, 0.0, 0.0};
+  EXPECT_EQ(desired_speed(g, *path, far, 0.0, 8.0, 20.0), 8.0);
+  EXPECT_EQ(desired_speed(g, *path, near, 0.0, 8.0, 20.0), 0.0);  // not the interval's top, 0.1
+  g.v_lo = 5.0;
+  g.v_hi = 6.0;  // an ordinary interval: the cruise speed clamped into it
+  EXPECT_EQ(desired_speed(g, *path, near, 0.0, 8.0, 20.0), 6.0);
 }
 
 }  // namespace

@@ -131,6 +131,15 @@ TEST(GoalCost, ThePlannerSteersIntoAGoalBesideThePath) {
   for (std::size_t i = 20; i <= 30; ++i) inside |= out->trajectory[i].d >= 0.7 && out->trajectory[i].d <= 1.3;
   EXPECT_TRUE(inside) << "without the goal the plan ends at d = " << d_without;
   EXPECT_LT(d_without, 0.7);
+  // A goal no profile reaches this cycle counts for nothing: the plan is the one without it.
+  const PlannerInput near_goal = in;
+  in.goal.s0 = s_now + 200.0;
+  in.goal.t_lo = 0.0;
+  in.goal.t_hi = 100.0;
+  ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+  EXPECT_EQ(out->cost.goal, 0.0);
+  EXPECT_EQ(out->trajectory[30].d, d_without);
+  in = near_goal;
   // Invalid regions are InvalidInput, named.
   slices[5] = {3.0, 1.0};
   EXPECT_EQ(planner->plan(in, *out), PlanStatus::InvalidInput);

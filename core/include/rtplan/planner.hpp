@@ -79,6 +79,7 @@ private:
   void generate_profiles(const PlannerInput& input, double v_target);
   void evaluate_one(Candidate& c, std::size_t p, std::size_t q, const CostContext& ctx, PlannerOutput& out);
   [[nodiscard]] double ego_reach(bool with_candidates) const;
+  [[nodiscard]] bool goal_within_reach() const;
   void evaluate_candidates(double v_des, PlannerOutput& out);
   std::int32_t cheapest_unchecked() const;
   std::int32_t select_collision_free(PlannerOutput& out);
