@@ -119,21 +119,50 @@ std::string key_text(const YAML::Node& key, const std::string& name, const std::
   return key.Scalar();
 }
 
-/// Every YAML document of `text` (a configuration must be one; the caller says so after
-/// reading the first, whose own errors are the more useful message).
-std::vector<YAML::Node> load_documents(const std::string& text, const std::string& name) {
+/// Parses the first YAML document of `text`.
+YAML::Node load_first_document(const std::string& text, const std::string& name) {
   try {
-    return YAML::LoadAll(text);
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw ConfigError(name + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                       ": invalid YAML: " + e.msg);
   }
 }
 
-/// A second document (after `---`) is an error: a reader that ignored it would silently
-/// drop its settings.
-void require_one_document(const std::vector<YAML::Node>& docs, const std::string& name) {
-  if (docs.size() > 1) throw ConfigError(where(name, docs[1]) + ": a second YAML document; a configuration is one document");
+/// True if `text` has a line that is neither blank, a comment nor a document marker.
+bool has_content(const std::string& text) {
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) {
+    const std::size_t first = l.find_first_not_of(" \t\r");
+    if (first == std::string::npos || l[first] == '#' || l.rfind("---", 0) == 0 || l.rfind("...", 0) == 0) continue;
+    return true;
+  }
+  return false;
+}
+
+/// A second document is an error: a reader that ignored it would silently drop its
+/// settings. Found by its marker, a line that starts with "---" or "..." after content
+/// (YAML::LoadAll, which would count documents, loops forever on some malformed input).
+void require_one_document(const std::string& text, const std::string& name) {
+  bool content = false, ended = false;
+  std::size_t line = 0;
+  for (std::size_t at = 0; at < text.size(); ++line) {
+    std::size_t end = text.find('\n', at);
+    if (end == std::string::npos) end = text.size();
+    const std::string l = text.substr(at, end - at);
+    at = end + 1;
+    const bool marker = (l.rfind("---", 0) == 0 || l.rfind("...", 0) == 0) &&
+                        (l.size() == 3 || l[3] == ' ' || l[3] == '\t' || l[3] == '\r');
+    const std::size_t first = l.find_first_not_of(" \t\r");
+    const bool blank = first == std::string::npos || l[first] == '#';
+    if (marker && l[0] == '.') {
+      ended = content;
+      continue;
+    }
+    if ((marker && content) || (ended && !blank))
+      throw ConfigError(name + ":" + std::to_string(line + 1) + ":1: a second YAML document; a configuration is one document");
+    if (!marker && !blank) content = true;
+  }
 }
 
 /// Records `what` at `at`; a second occurrence is an error naming both places (yaml-cpp
@@ -150,10 +179,12 @@ PlannerConfig parse_config(const std::string& text, const std::string& name) {
   PlannerConfig config;
   std::map<std::string, ConfigField> fields;
   for (ConfigField& f : config_fields(config)) fields.emplace(f.key, f);
-  const std::vector<YAML::Node> docs = load_documents(text, name);
-  const YAML::Node root = docs.empty() ? YAML::Node() : docs[0];
-  if (root.IsNull()) {  // an empty file means the defaults
-    require_one_document(docs, name);
+  const YAML::Node root = load_first_document(text, name);
+  require_one_document(text, name);
+  if (root.IsNull()) {
+    // An empty file (or only comments) means the defaults; content that yaml-cpp reads as
+    // nothing (an unterminated quote, found by the fuzzer) is not an empty file.
+    if (has_content(text)) throw ConfigError(name + ":1:1: invalid YAML: the content does not read as a mapping");
     return config;
   }
   if (!root.IsMap()) throw ConfigError(where(name, root) + ": the configuration must be a mapping of sections");
@@ -171,7 +202,6 @@ PlannerConfig parse_config(const std::string& text, const std::string& name) {
       set_field(it->second, item.second, name);
     }
   }
-  require_one_document(docs, name);
   ErrorDetail detail;
   if (validate(config, detail) != PlanStatus::Ok) throw ConfigError(name + ": " + detail.what);
   return config;

@@ -88,7 +88,13 @@ TEST(ConfigLoader, AKeyOrSectionGivenTwiceIsAnError) {
 
 TEST(ConfigLoader, ASecondDocumentIsAnError) {
   EXPECT_EQ(error_of("horizon:\n  dt: 0.1\n---\nhorizon:\n  dt: 0.2\n"),
-            "test.yaml:4:1: a second YAML document; a configuration is one document");
+            "test.yaml:3:1: a second YAML document; a configuration is one document");
+  EXPECT_EQ(error_of("horizon:\n  dt: 0.1\n...\n# a comment\ncost:\n  w_ref: 2\n"),
+            "test.yaml:5:1: a second YAML document; a configuration is one document");
+  // A leading marker and a closing one are one document.
+  EXPECT_EQ(error_of("---\nhorizon:\n  dt: 0.1\n...\n"), "");
+  // Found by the config fuzzer: YAML::LoadAll never returned on this (an unterminated quote).
+  EXPECT_NE(error_of(",orizon:\n  steps: [1, 2]\n  dt: \"fashor").find("invalid YAML"), std::string::npos);
 }
 
 TEST(ConfigLoader, NumbersArePlainDecimals) {

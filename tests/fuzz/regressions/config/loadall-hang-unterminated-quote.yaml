@@ -1,0 +1,3 @@
+,orizon:
+  steps: [1, 2]
+  dt: "fashor
