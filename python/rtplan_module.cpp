@@ -95,21 +95,50 @@ public:
   }
 
   py::dict plan(const py::object& state, const py::object& obstacles, double desired_speed, double lateral_target,
-                const py::object& target, bool candidates);
+                const py::object& target, const py::object& goal, bool candidates);
 
 private:
   void set_obstacles(const py::object& obstacles);
+  GoalRegion to_goal(const py::object& goal);
 
   PlannerConfig config_;
   std::vector<Point2> path_, left_, right_;
   std::unique_ptr<Planner> planner_ = std::make_unique<Planner>();
   std::unique_ptr<PlannerOutput> out_ = std::make_unique<PlannerOutput>();
   std::array<Obstacle, kMaxObstacles> obstacles_{};
+  std::vector<GoalSlice> goal_slices_;  ///< the slices of the last plan's goal region
   std::size_t obstacle_count_ = 0;
   /// One plan() at a time on this object: plan() releases the GIL while it plans, and a
   /// second thread would otherwise overwrite the obstacles and the output in use.
   std::mutex mutex_;
 };
+
+GoalRegion PyPlanner::to_goal(const py::object& goal) {
+  GoalRegion g;
+  goal_slices_.clear();
+  if (goal.is_none()) return g;
+  if (!py::isinstance<py::dict>(goal))
+    throw py::value_error("goal must be a dict: slices (N, 2) [d_lo, d_hi] [m], s0, ds [m], t_lo, t_hi [s], "
+                          "optional v_lo, v_hi [m/s], heading (lo, hi) [rad]");
+  const py::dict d = goal.cast<py::dict>();
+  for (const char* k : {"slices", "s0", "ds", "t_lo", "t_hi"})
+    if (!d.contains(k)) throw py::value_error(std::string("goal lacks '") + k + "'");
+  for (const Point2& p : to_points(d["slices"], "goal.slices")) goal_slices_.push_back({p.x, p.y});
+  g.slices = goal_slices_;
+  g.s0 = d["s0"].cast<double>();
+  g.ds = d["ds"].cast<double>();
+  g.t_lo = d["t_lo"].cast<double>();
+  g.t_hi = d["t_hi"].cast<double>();
+  if (d.contains("v_lo")) g.v_lo = d["v_lo"].cast<double>();
+  if (d.contains("v_hi")) g.v_hi = d["v_hi"].cast<double>();
+  if (d.contains("heading")) {
+    const auto h = d["heading"].cast<std::vector<double>>();
+    if (h.size() != 2) throw py::value_error("goal.heading must be (lo, hi) [rad]");
+    g.has_heading = true;
+    g.heading = {h[0], h[1]};
+  }
+  return g;
+}
 
 EgoState to_state(const py::object& s) {
   if (py::isinstance<py::dict>(s)) {
@@ -160,6 +189,7 @@ py::dict cost_dict(const CostTerms& c) {
   d["lat_jerk"] = c.lat_jerk;
   d["prox"] = c.prox;
   d["target"] = c.target;
+  d["goal"] = c.goal;
   d["total"] = c.total;
   return d;
 }
@@ -227,7 +257,7 @@ void PyPlanner::set_obstacles(const py::object& obstacles) {
 }
 
 py::dict PyPlanner::plan(const py::object& state, const py::object& obstacles, double desired_speed, double lateral_target,
-                         const py::object& target, bool candidates) {
+                         const py::object& target, const py::object& goal, bool candidates) {
   // Wait for the object without the GIL: the thread that holds it needs the GIL to finish.
   std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
   {
@@ -243,6 +273,7 @@ py::dict PyPlanner::plan(const py::object& state, const py::object& obstacles, d
     if (t.size() != 4) throw py::value_error("target must be (s, t_lo, t_hi, v)");
     in.target = {t[0], t[1], t[2], t[3]};
   }
+  in.goal = to_goal(goal);
   set_obstacles(obstacles);
   in.obstacles = {obstacles_.data(), obstacle_count_};
   PlanStatus st;
@@ -424,7 +455,8 @@ PYBIND11_MODULE(rtplan, m) {
       .def(py::init<const ConfigObject&, const py::object&, const py::object&, const py::object&>(), py::arg("config"),
            py::arg("reference_path"), py::arg("left") = py::none(), py::arg("right") = py::none())
       .def("plan", &PyPlanner::plan, py::arg("state"), py::arg("obstacles") = py::none(), py::arg("desired_speed") = -1.0,
-           py::arg("lateral_target") = 0.0, py::arg("target") = py::none(), py::arg("candidates") = false,
+           py::arg("lateral_target") = 0.0, py::arg("target") = py::none(), py::arg("goal") = py::none(),
+           py::arg("candidates") = false,
            "Plans one cycle from state (x, y, theta, v[, a, kappa]) or a dict; returns a dict (see README). "
            "Thread-safe: calls on one Planner from several threads run one after the other; "
            "one Planner per thread plans in parallel.");

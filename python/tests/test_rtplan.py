@@ -137,6 +137,25 @@ def test_planners_run_in_threads():
         assert np.array_equal(r, expected)
 
 
+def test_a_goal_region_steers_the_plan_into_it():
+    scene = rtplan.default_scene()
+    planner = rtplan.Planner(rtplan.PlannerConfig(), scene["reference_path"], scene["left"], scene["right"])
+    free = planner.plan(scene["state"])
+    assert free["cost"]["goal"] == 0.0
+    s_now, v = free["trajectory"]["s"][0], scene["state"][3]
+    # 0.7 to 1.3 m left of the path over the stretch the car covers in 2 to 3 s (as the C++ test).
+    goal = {"slices": np.tile([0.7, 1.3], (40, 1)), "s0": s_now + 2.0 * v - 10.0, "ds": 1.0, "t_lo": 2.0, "t_hi": 3.0}
+    r = planner.plan(scene["state"], goal=goal)
+    assert r["cost"]["goal"] == 0.0
+    d = r["trajectory"]["d"][20:31]
+    assert np.any((d >= 0.7) & (d <= 1.3))
+    assert not np.any((free["trajectory"]["d"][20:31] >= 0.7))
+    with pytest.raises(ValueError, match="goal lacks 'ds'"):
+        planner.plan(scene["state"], goal={"slices": [[0, 1]], "s0": 0.0, "t_lo": 0.0, "t_hi": 1.0})
+    with pytest.raises(ValueError, match="d_lo/d_hi is not an interval"):
+        planner.plan(scene["state"], goal=dict(goal, slices=[[1.0, 0.0]]))
+
+
 def test_one_planner_shared_by_threads_gives_each_call_its_own_result():
     # Issue 19: plan() releases the GIL; two threads on one Planner used to overwrite each
     # other's obstacles and output (status Ok with 0 or 5 points, positions off by 0.94 m).
