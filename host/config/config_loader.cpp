@@ -129,21 +129,11 @@ YAML::Node load_first_document(const std::string& text, const std::string& name)
   }
 }
 
-/// True if `text` has a line that is neither blank, a comment nor a document marker.
-bool has_content(const std::string& text) {
-  std::istringstream in(text);
-  for (std::string l; std::getline(in, l);) {
-    const std::size_t first = l.find_first_not_of(" \t\r");
-    if (first == std::string::npos || l[first] == '#' || l.rfind("---", 0) == 0 || l.rfind("...", 0) == 0) continue;
-    return true;
-  }
-  return false;
-}
-
-/// A second document is an error: a reader that ignored it would silently drop its
-/// settings. Found by its marker, a line that starts with "---" or "..." after content
+/// Whether `text` has content (a line that is neither blank, a comment nor a document
+/// marker). A second document is an error: a reader that ignored it would silently drop
+/// its settings. Found by its marker, a line that starts with "---" or "..." after content
 /// (YAML::LoadAll, which would count documents, loops forever on some malformed input).
-void require_one_document(const std::string& text, const std::string& name) {
+bool one_document_has_content(const std::string& text, const std::string& name) {
   bool content = false, ended = false;
   std::size_t line = 0;
   for (std::size_t at = 0; at < text.size(); ++line) {
@@ -163,6 +153,7 @@ void require_one_document(const std::string& text, const std::string& name) {
       throw ConfigError(name + ":" + std::to_string(line + 1) + ":1: a second YAML document; a configuration is one document");
     if (!marker && !blank) content = true;
   }
+  return content;
 }
 
 /// Records `what` at `at`; a second occurrence is an error naming both places (yaml-cpp
@@ -180,11 +171,11 @@ PlannerConfig parse_config(const std::string& text, const std::string& name) {
   std::map<std::string, ConfigField> fields;
   for (ConfigField& f : config_fields(config)) fields.emplace(f.key, f);
   const YAML::Node root = load_first_document(text, name);
-  require_one_document(text, name);
+  const bool content = one_document_has_content(text, name);
   if (root.IsNull()) {
     // An empty file (or only comments) means the defaults; content that yaml-cpp reads as
     // nothing (an unterminated quote, found by the fuzzer) is not an empty file.
-    if (has_content(text)) throw ConfigError(name + ":1:1: invalid YAML: the content does not read as a mapping");
+    if (content) throw ConfigError(name + ":1:1: invalid YAML: the content does not read as a mapping");
     return config;
   }
   if (!root.IsMap()) throw ConfigError(where(name, root) + ": the configuration must be a mapping of sections");
