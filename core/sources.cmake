@@ -21,6 +21,7 @@ set(RTPLAN_CORE_SOURCE_FILES
   src/geometry.cpp
   src/obstacle_set.cpp
   src/road.cpp
+  src/road_fit.cpp
   src/collision_checker.cpp
   src/trajectory_verifier.cpp)
 

@@ -17,12 +17,45 @@ PlanStatus Planner::init(const PlannerConfig& config, std::span<const Point2> re
   if (st != PlanStatus::Ok) return st;
   st = road_.init(path_, left_boundary, right_boundary, error_);
   if (st != PlanStatus::Ok) return st;
+  if (config.reference.fit_road != 0) fit_path_to_road(config, reference_path, left_boundary, right_boundary);
   config_ = config;
   limits_ = FeasibilityLimits::from(config.vehicle, config.horizon.dt);
   footprint_ = {0.5 * config.vehicle.length, 0.5 * config.vehicle.width, limits_.kappa_step_max,
                 config.collision.road_tolerance};
   ready_ = true;
   return PlanStatus::Ok;
+}
+
+void Planner::fit_path_to_road(const PlannerConfig& config, std::span<const Point2> reference_path,
+                               std::span<const Point2> left, std::span<const Point2> right) {
+  // The fitted points are prepared like the caller's (smoothing pulls them back a little
+  // into the corner, hence more passes). Points that give no valid path (it comes too
+  // near itself, or curves too tightly: an outward bulge sharpens the turn at its apex)
+  // are tried once more with half the shift, then not used: the last valid ones stay.
+  fit_passes_ = 0;
+  std::span<const Point2> base = reference_path;
+  const double hl = 0.5 * config.vehicle.length, hw = 0.5 * config.vehicle.width;
+  for (int pass = 0; pass < kRoadFitPasses; ++pass) {
+    bool valid = false;
+    for (double scale : {1.0, 0.5}) {
+      // (path_ and road_ are those of `base` here.)
+      if (!fit_.fit(path_, base, road_, hl, hw, config.reference, scale)) return;
+      ErrorDetail ignored;
+      valid = path_.init(fit_.shifted(), config.reference, ignored) == PlanStatus::Ok &&
+              road_.init(path_, left, right, ignored) == PlanStatus::Ok;
+      if (valid) break;
+      // Both succeeded on `base` before.
+      (void)path_.init(base, config.reference, ignored);
+      (void)road_.init(path_, left, right, ignored);
+    }
+    if (!valid) {
+      fit_passes_ = -1 - pass;
+      return;
+    }
+    base = fit_.shifted();
+    fit_.accept();
+    ++fit_passes_;
+  }
 }
 
 std::uint32_t Planner::max_candidates() const {

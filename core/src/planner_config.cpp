@@ -98,6 +98,13 @@ void check_reference(Checker& c, const ReferenceConfig& r) {
             "reference.kappa_max * projection_width must be < 1");
   // The arc kernels of the reference path use series valid for kappa * ds <= 0.2.
   c.require(r.kappa_max * r.ds <= 0.2, "reference.kappa_max * ds must be <= 0.2");
+  c.require(r.fit_road <= 1, "reference.fit_road must be 0 or 1");
+  c.require(std::isfinite(r.fit_margin) && r.fit_margin >= 0.0 && r.fit_margin <= 2.0,
+            "reference.fit_margin must be in [0, 2] m");
+  c.require(std::isfinite(r.fit_max_shift) && r.fit_max_shift >= 0.0 && r.fit_max_shift <= 5.0,
+            "reference.fit_max_shift must be in [0, 5] m");
+  c.require(std::isfinite(r.fit_slope) && r.fit_slope > 0.0 && r.fit_slope <= 1.0,
+            "reference.fit_slope must be in (0, 1] m/m");
 }
 
 }  // namespace

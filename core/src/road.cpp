@@ -172,6 +172,21 @@ double Road::excess(const ReferencePath& path, const Point2* corners, std::size_
   return worst;
 }
 
+bool Road::side_excess(const ReferencePath& path, const Point2* corners, std::size_t n, double s_hint, double& left,
+                       double& right) const {
+  left = right = -kUnlimited;
+  if (!enabled_) return true;
+  return visit_points(corners, n, [&](Point2 p) {
+    Projection pr;
+    if (path.project_near(p.x, p.y, s_hint, pr) != PlanStatus::Ok) return false;
+    double d_left = 0.0, d_right = 0.0;
+    limits(pr.s, d_left, d_right);
+    left = std::fmax(left, pr.d - d_left);
+    right = std::fmax(right, d_right - pr.d);
+    return true;
+  });
+}
+
 double Road::start_allowance(const ReferencePath& path, const Point2* corners, std::size_t n, double s_hint,
                              double tolerance) const {
   // A point that does not project onto the path has no measurable excess: allowing

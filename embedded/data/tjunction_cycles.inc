@@ -46,6 +46,10 @@ void configure(PlannerConfig& c) {
   c.reference.smoothing_length = 0x1p+3;
   c.reference.kappa_max = 0x1.3333333333333p-3;
   c.reference.projection_width = 0x1.4p+2;
+  c.reference.fit_road = 1u;
+  c.reference.fit_margin = 0x1.999999999999ap-3;
+  c.reference.fit_max_shift = 0x1.8p+0;
+  c.reference.fit_slope = 0x1.999999999999ap-5;
   c.fallback.comfort_decel = 0x1.8p+1;
   c.fallback.levels = 4u;
   c.fallback.settle_time = 0x1.8p+1;

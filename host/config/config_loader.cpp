@@ -106,6 +106,9 @@ std::vector<ConfigField> config_fields(PlannerConfig& c) {
       r("reference.smoothing_length", "m", c.reference.smoothing_length),
       r("reference.kappa_max", "1/m", c.reference.kappa_max),
       r("reference.projection_width", "m", c.reference.projection_width),
+      n("reference.fit_road", c.reference.fit_road), r("reference.fit_margin", "m", c.reference.fit_margin),
+      r("reference.fit_max_shift", "m", c.reference.fit_max_shift),
+      r("reference.fit_slope", "m/m", c.reference.fit_slope),
       r("fallback.comfort_decel", "m/s^2", c.fallback.comfort_decel), n("fallback.levels", c.fallback.levels),
       r("fallback.settle_time", "s", c.fallback.settle_time),
   };

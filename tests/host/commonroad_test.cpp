@@ -242,12 +242,10 @@ TEST(ClosedLoop, RegressionOutcomesOnAFewScenarios) {
       {"ZAM_Intersection-1_1_T-1", "goal_reached"}, {"ZAM_Urban-7_1_S-2", "goal_reached"},
       {"ZAM_Urban-3_3_Repair", "goal_reached"},
       // Reached its goal only by cutting a corner 0.4 m off the lanelets (the checker refuted
-      // it); with the whole footprint on the road the 4 x 4 x 4 grid braked into the recorded
-      // follower. The 6 x 7 x 8 grid got through only while the road model left the right
-      // side unlimited where the smoothed reference runs beyond the road's edge; with that
-      // limit in place it finds nothing feasible in the turn, and the emergency plans (the
-      // candidates that collide latest) leave the road by 0.11 m:
-      {"DEU_Flensburg-16_1_T-1", "off_road"},
+      // it); with the whole footprint on the road nothing was feasible in the turn, where
+      // the smoothed reference runs beyond the road's inner edge. Needed the reference
+      // fitted to the road (shifted out of the corner in init):
+      {"DEU_Flensburg-16_1_T-1", "goal_reached"},
       // Needed a cruise speed above 30 m/s and the arrival-time speed feedback:
       {"OSC_Overtake-1_1_T-1", "goal_reached"},
       // Needed obstacles that keep their speed beyond their record (a lead car "stopped" there):
@@ -279,6 +277,24 @@ TEST(Route, LanesThatShareABoundWithoutAnAdjacencyLinkAreNeighbours) {
   EXPECT_EQ(r.lanelets[0], 6);
   EXPECT_EQ(s.lanelets.at(6).adjacent_right, 0);  // indeed no link in the file
   EXPECT_EQ(sim::run_closed_loop(s, 0, {}).outcome, "goal_reached");
+}
+
+TEST(ClosedLoop, TightTurnsAreDrivenOnThePathFittedToTheRoad) {
+  // Both turn where the smoothed reference cuts the road's inner edge: centred on it the
+  // footprint left the lanelets, every candidate that followed it was off the road, and
+  // the plans that were left ended off the road too (off_road at steps 83 and 113). The
+  // path shifted out of the corner in init is driven to the goal.
+  const std::string dir = kShared + "/../scenarios-large/";
+  if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no shared scenarios-large";
+  for (const char* name : {"DEU_Muc-28_1_T-1", "CHN_Sha-1_2_T-1"}) {
+    const Scenario s = load_scenario(dir + name + ".xml");
+    PlannerConfig off;
+    off.reference.fit_road = 0;
+    sim::SimOptions opt;
+    opt.config = off;
+    EXPECT_NE(sim::run_closed_loop(s, 0, opt).outcome, "goal_reached") << name << " without the fit";
+    EXPECT_EQ(sim::run_closed_loop(s, 0, {}).outcome, "goal_reached") << name;
+  }
 }
 
 /// Plans in process, but answers NotInitialized (a restarted node without its reference

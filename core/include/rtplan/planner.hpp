@@ -10,6 +10,7 @@
 #include "rtplan/collision_checker.hpp"
 #include "rtplan/obstacle_set.hpp"
 #include "rtplan/road.hpp"
+#include "rtplan/road_fit.hpp"
 #include "rtplan/feasibility.hpp"
 #include "rtplan/lateral_profiles.hpp"
 #include "rtplan/longitudinal_profiles.hpp"
@@ -61,6 +62,10 @@ public:
   [[nodiscard]] const FeasibilityLimits& limits() const { return limits_; }
   [[nodiscard]] const ErrorDetail& last_error() const { return error_; }
   [[nodiscard]] bool initialized() const { return ready_; }
+  /// Fitting passes `init` applied to the path (reference.fit_road): 0 none was needed (or
+  /// fitting is off); -1 - k: pass k gave no valid path, and that of the k passes before
+  /// it is used.
+  [[nodiscard]] int road_fit_passes() const { return fit_passes_; }
   /// Most candidates one cycle evaluates: the (tau, d, v) grid, plus those of the target
   /// profiles when a LongitudinalTarget is given (the worst-case bound of the work).
   [[nodiscard]] std::uint32_t max_candidates() const;
@@ -72,6 +77,8 @@ public:
 
 private:
   PlanStatus fail(PlannerOutput& out, PlanStatus status, const char* what);
+  void fit_path_to_road(const PlannerConfig& config, std::span<const Point2> reference_path,
+                        std::span<const Point2> left, std::span<const Point2> right);
   PlanStatus begin_cycle(const PlannerInput& input, PlannerOutput& out);
   PlanStatus validate_input(const PlannerInput& in, PlannerOutput& out);
   PlanStatus start_state(const EgoState& ego, PlannerOutput& out);
@@ -99,6 +106,8 @@ private:
   double road_allowance_ = 0.0;  ///< this cycle's road tolerance: the config's, or what the start needs [m]
   ReferencePath path_{};
   Road road_{};
+  RoadFit fit_{};                    ///< init's scratch: the path shifted to fit the road
+  int fit_passes_ = 0;               ///< see road_fit_passes()
   ObstacleSet obstacles_{};
   CandidateGeometry geometry_{};
   SampleSet samples_{};

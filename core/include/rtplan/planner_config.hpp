@@ -70,6 +70,12 @@ struct ReferenceConfig {
   std::uint32_t keep_curves = 1;    ///< 1: a filter that keeps lines and circles in place; 0: plain averaging, which also cuts tight corners [-]
   double kappa_max = 0.15;          ///< bound on |kappa_r| after smoothing [1/m]
   double projection_width = 5.0;    ///< half-width of the projection domain |d| [m]
+  /// 1: where the footprint centred on the smoothed path would leave the road (a smoothed
+  /// corner cut short, a narrowing), `init` shifts the path sideways until it fits; 0: off [-]
+  std::uint32_t fit_road = 1;
+  double fit_margin = 0.2;      ///< clearance the fitted path leaves between footprint and road limits [m]
+  double fit_max_shift = 1.5;   ///< largest sideways shift of the path [m] (at most half the projection width)
+  double fit_slope = 0.05;      ///< how fast the shift grows and fades along the path (gentler adds less curvature) [m/m]
 };
 
 /// Braking fallback when no candidate is feasible.

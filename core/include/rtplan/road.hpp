@@ -46,6 +46,11 @@ public:
   /// How far the polygon reaches beyond the limits at its worst checked point [m]:
   /// negative inside, very large where a point does not project onto the path.
   [[nodiscard]] double excess(const ReferencePath& path, const Point2* corners, std::size_t n, double s_hint) const;
+  /// How far the polygon reaches beyond the left and beyond the right limit at its worst
+  /// checked points [m] (negative: inside by that much); false where a point does not
+  /// project onto the path.
+  [[nodiscard]] bool side_excess(const ReferencePath& path, const Point2* corners, std::size_t n, double s_hint,
+                                 double& left, double& right) const;
   /// The road tolerance for a plan that starts with this footprint [m]: `tolerance`, or,
   /// where the start already reaches further beyond the road, its excess plus
   /// kStartExcessSlack (no plan can undo step 0); a start with a point that does not
