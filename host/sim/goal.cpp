@@ -90,11 +90,14 @@ double desired_speed(const GoalTarget& g, const ReferencePath& path, const EgoSa
   double v = fallback;
   // Re-evaluated every cycle, so this is a feedback law: late means faster, early slower.
   if (g.t > 0.0 && g.t - t > 0.5) v = std::max(0.0, remaining_s) / (g.t - t);
-  // Near the goal, inside its speed interval; a goal that asks to be stopped at its lowest
-  // speed (a speed that approaches the interval's top from above reaches it only
-  // asymptotically, cycle after cycle).
-  if (remaining_s < std::max(25.0, 2.5 * e.v))
-    v = g.v_hi < kStoppedGoalSpeed ? g.v_lo : std::clamp(v, g.v_lo, std::min(g.v_hi, v_cap));
+  // A goal that asks to be stopped: braked for, to stand at its middle (a speed asked for
+  // only once near the goal comes too late to stop in it, and one that approaches the
+  // interval's top from above reaches it only asymptotically, cycle after cycle).
+  if (g.v_hi < kStoppedGoalSpeed)
+    v = std::min(v, std::max(g.v_lo, std::sqrt(2.0 * kStopGoalDecel * std::max(0.0, remaining_s))));
+  // Near the goal, inside its speed interval.
+  else if (remaining_s < std::max(25.0, 2.5 * e.v))
+    v = std::clamp(v, g.v_lo, std::min(g.v_hi, v_cap));
   return std::clamp(v, 0.0, v_cap);
 }
 

@@ -11,8 +11,13 @@
 namespace rtplan::sim {
 
 /// A goal whose speed interval ends below this asks the car to stop there [m/s]: it is
-/// approached at cruise speed and then at the interval's lowest speed.
+/// approached at cruise speed and then braked for, to stand at the goal's middle.
 inline constexpr double kStoppedGoalSpeed = 1.0;
+/// The deceleration a stop goal is braked for at [m/s^2]: the speed asked for is the one
+/// that stops at the goal's middle at this rate. Gentle, because the planner's profiles
+/// follow a falling speed with a lag (a lower rate started later ends rolling into the
+/// time limit).
+inline constexpr double kStopGoalDecel = 1.5;
 
 /// Where and when the goal is to be reached along the reference path.
 struct GoalTarget {
@@ -32,7 +37,8 @@ GoalTarget goal_target(const commonroad::Scenario& sc, const commonroad::Plannin
 
 /// The cruise speed `fallback`, replaced by the speed that reaches the goal's middle at the
 /// middle of its time window while that window lies ahead, and kept within the goal's
-/// velocity interval near the goal; `t` is the time since the start [s], result [m/s].
+/// velocity interval near the goal (a stop goal: at most the speed that stops at its
+/// middle at kStopGoalDecel); `t` is the time since the start [s], result [m/s].
 double desired_speed(const GoalTarget& g, const ReferencePath& path, const EgoSample& e, double t, double fallback,
                      double v_cap);
 
