@@ -113,17 +113,21 @@ bool RoadFit::fit(const ReferencePath& path, std::span<const Point2> raw, const 
   // them as it smoothed the caller's (a smoothed path smoothed again cuts its corners
   // further), so the result is about the prepared path plus the shift. Long segments get
   // points in between (on the segment, so the caller's geometry is unchanged) to carry it.
+  // (sqrt, not hypot: correctly rounded on every target, so the count of points is too.)
+  auto distance = [](Point2 a, Point2 b) { return std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y)); };
   double length = 0.0;
-  for (std::size_t i = 1; i < raw.size(); ++i) length += std::hypot(raw[i].x - raw[i - 1].x, raw[i].y - raw[i - 1].y);
+  for (std::size_t i = 1; i < raw.size(); ++i) length += distance(raw[i - 1], raw[i]);
   const std::size_t budget = kMaxPathPoints - raw.size();
   const double step = budget == 0 ? kInfinity : std::fmax(kDenseStep, length / static_cast<double>(budget));
   double s_hint = 0.0;
   for (std::size_t i = 0; i < raw.size(); ++i) {
     const Point2 a = raw[i];
-    const std::size_t pieces = i + 1 < raw.size() && step < kInfinity
-                                   ? static_cast<std::size_t>(std::ceil(std::hypot(raw[i + 1].x - a.x, raw[i + 1].y - a.y) / step))
-                                   : 1;
+    const double pieces_here = i + 1 < raw.size() && step < kInfinity ? std::ceil(distance(a, raw[i + 1]) / step) : 1.0;
+    const std::size_t pieces = pieces_here > 1.0 ? static_cast<std::size_t>(pieces_here) : 1;
     for (std::size_t j = 0; j < pieces; ++j) {
+      // Room is left for the caller's points still to come (the budget above keeps it; this
+      // bounds the rounding of the pieces).
+      if (j > 0 && point_count_ + (raw.size() - i) >= kMaxPathPoints) break;
       const double u = static_cast<double>(j) / static_cast<double>(pieces);
       const Point2 p = j == 0 ? a : Point2{a.x + u * (raw[i + 1].x - a.x), a.y + u * (raw[i + 1].y - a.y)};
       points_[next_][point_count_++] = shifted_point(path, p, s_hint);
