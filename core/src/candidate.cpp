@@ -58,7 +58,7 @@ CostTerms cost_terms(const LongitudinalProfiles& lon, std::size_t p, const doubl
   t.target = lon.target_cost[p];
   kinematic_costs(k.v, k.a, k.kappa, n, ctx.dt, ctx.v_des, static_cast<int>(config.velocity_exponent), t);
   if (ctx.obstacles != nullptr && config.w_prox > 0.0)
-    t.prox = proximity_cost(lon.s[p], d, n, *ctx.obstacles, ctx.ego_radius, config.prox_distance);
+    t.prox = proximity_cost(lon.s[p], d, n, *ctx.obstacles, ctx.ego_half_length, ctx.ego_half_width, config.prox_distance);
   if (ctx.goal != nullptr && ctx.goal->active)
     t.goal = goal_miss(lon.s[p], d, k.v, lon.ref_cos[p], lon.ref_sin[p], k.q, k.dp, *ctx.goal);
   t.total = weighted_total(t, config);

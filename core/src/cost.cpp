@@ -27,8 +27,8 @@ double weighted_total(const CostTerms& t, const CostConfig& c) {
          c.w_goal * t.goal;
 }
 
-double proximity_cost(const double* s, const double* d, std::size_t n, const ObstacleSet& obs, double ego_radius,
-                      double prox_distance) {
+double proximity_cost(const double* s, const double* d, std::size_t n, const ObstacleSet& obs, double ego_half_length,
+                      double ego_half_width, double prox_distance) {
   if (n == 0 || prox_distance <= 0.0 || obs.relevant_count == 0) return 0.0;
   // Per-point sums over the obstacles (a loop without a reduction vectorises), then one
   // sum over the points: a fixed order, so the result is the same on every target.
@@ -36,14 +36,20 @@ double proximity_cost(const double* s, const double* d, std::size_t n, const Obs
   for (std::size_t i = 0; i < n; ++i) acc[i] = 0.0;
   bool any = false;
   for (std::size_t k = 0; k < obs.count; ++k) {
-    const double margin = prox_distance + obs.radius[k] + ego_radius;
+    const double hl = obs.half_length[k] + ego_half_length, hw = obs.half_width[k] + ego_half_width;
+    const double margin = prox_distance + hl;
     if (!obs.relevant[k] || s[n - 1] < obs.s_lo[k] - margin || s[0] > obs.s_hi[k] + margin) continue;  // never near
     const double* __restrict os = obs.s[k];
     const double* __restrict od = obs.d[k];
     double* __restrict a = acc;
     for (std::size_t i = 0; i < n; ++i) {
-      const double ds = s[i] - os[i], dd = d[i] - od[i];
-      const double deficit = margin - std::sqrt(ds * ds + dd * dd);
+      // The boxes' signed distance: outside, the length of the positive gaps; inside
+      // (both gaps negative), the larger gap.
+      const double gs = std::fabs(s[i] - os[i]) - hl, gd = std::fabs(d[i] - od[i]) - hw;
+      const double ps = gs > 0.0 ? gs : 0.0, pd = gd > 0.0 ? gd : 0.0;
+      const double inside = gs > gd ? gs : gd;
+      const double clearance = std::sqrt(ps * ps + pd * pd) + (inside < 0.0 ? inside : 0.0);
+      const double deficit = prox_distance - clearance;
       a[i] += deficit > 0.0 ? deficit * deficit : 0.0;
     }
     any = true;

@@ -82,6 +82,23 @@ double shape_radius(const ObstacleShape& shape) {
   return r;
 }
 
+/// Half extents of the shape along and across its heading [m]: for J_prox, which takes
+/// obstacles as boxes aligned with the path.
+void half_extents(const ObstacleShape& shape, double& along, double& across) {
+  if (shape.type == ShapeType::Circle) {
+    along = across = shape.radius;
+  } else if (shape.type == ShapeType::Rectangle) {
+    along = 0.5 * shape.length;
+    across = 0.5 * shape.width;
+  } else {
+    along = across = 0.0;
+    for (const Point2& v : shape.vertices) {
+      along = std::fmax(along, std::fabs(v.x));
+      across = std::fmax(across, std::fabs(v.y));
+    }
+  }
+}
+
 SweptShape sweep(const Obstacle& o, const StepPose& a, const StepPose& b, double radius) {
   SweptShape sw;
   if (o.shape.type == ShapeType::Circle) {
@@ -132,6 +149,7 @@ void ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t n, do
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
     const Obstacle& o = obstacles[k];
     radius[k] = shape_radius(o.shape);
+    half_extents(o.shape, half_length[k], half_width[k]);
     // Centres only (no trigonometry): the current heading is needed for a
     // constant-velocity prediction alone.
     const double c0 = o.prediction.empty() ? pm::cos(o.current.theta) : 1.0;

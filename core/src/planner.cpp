@@ -260,9 +260,7 @@ void Planner::evaluate_candidates(double v_des, PlannerOutput& out) {
   const std::size_t n_target = lon_.count - lon_.grid_count;
   // Within capacity: the grid is checked by validate() in init, the target by validate_target.
   candidates_.resize((nv + n_target) * nt * nd);
-  const CostContext ctx{v_des, config_.horizon.dt, &obstacles_,
-                        std::sqrt(footprint_.half_length * footprint_.half_length + footprint_.half_width * footprint_.half_width),
-                        &goal_};
+  const CostContext ctx{v_des, config_.horizon.dt, &obstacles_, footprint_.half_length, footprint_.half_width, &goal_};
   std::size_t index = 0;
   // The (tau, d_end, v_end) grid: longitudinal and lateral profile share tau.
   for (std::size_t it = 0; it < nt; ++it)

@@ -46,7 +46,7 @@ PlanStatus Planner::write_fallback(double v_des, PlannerOutput& out) {
     out.collision_obstacle = hit.obstacle;
     out.collision_step = hit.reason == RejectReason::None ? -1 : hit.step;
   }
-  const CostContext ctx{v_des, dt, &obstacles_, 0.0, &goal_};
+  const CostContext ctx{v_des, dt, &obstacles_, footprint_.half_length, footprint_.half_width, &goal_};
   out.cost = candidate_cost(lon_, p, fallback_lat_, kin_, ctx, config_.cost);
   write_trajectory(path_, lon_, p, fallback_lat_, dt, out.trajectory);
   return out.status;

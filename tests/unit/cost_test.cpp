@@ -2,8 +2,43 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "rtplan/obstacle_set.hpp"
+
 namespace rtplan {
 namespace {
+
+/// J_prox of an ego standing at (s, d) = (50, 0) for n points next to one 4.5 x 1.8 car
+/// standing at (50 + ds, dd) (both boxes aligned with the straight path).
+double standing_prox(double ds, double dd, std::size_t n = 3) {
+  auto path = std::make_unique<ReferencePath>();
+  ErrorDetail e;
+  EXPECT_EQ(path->init(std::vector<Point2>{{0, 0}, {100, 0}}, ReferenceConfig{}, e), PlanStatus::Ok);
+  std::vector<Obstacle> obs(1);
+  obs[0].current = {50.0 + ds, dd, 0.0};
+  auto set = std::make_unique<ObstacleSet>();
+  EXPECT_EQ(set->validate(obs, e), PlanStatus::Ok);
+  set->prepare(obs, n, 0.1, *path, {50.0, 0.0}, 1e9);
+  const double s[3] = {50.0, 50.0, 50.0}, d[3] = {0.0, 0.0, 0.0};
+  return proximity_cost(s, d, n, *set, 2.254, 0.805, 2.0);
+}
+
+TEST(Cost, ProximityIsTheClearanceBetweenBoxesNotBoundingCircles) {
+  // A car in the next lane, 3.5 m beside: 3.5 - 0.9 - 0.805 = 1.795 m clear, 0.205 m
+  // inside prox_distance, per point 0.042 (bounding circles would say 1.5 m of overlap).
+  EXPECT_NEAR(standing_prox(0.0, 3.5), 3 * 0.205 * 0.205, 1e-9);
+  // 10 m ahead in the lane: 10 - 2.25 - 2.254 = 5.5 m clear, nothing.
+  EXPECT_EQ(standing_prox(10.0, 0.0), 0.0);
+  // Diagonally off a corner: the gaps 1.0 (along) and 1.0 (across) make 1.414 m.
+  const double diag = 2.0 - std::sqrt(2.0);
+  EXPECT_NEAR(standing_prox(2.25 + 2.254 + 1.0, 0.9 + 0.805 + 1.0), 3 * diag * diag, 1e-9);
+  // Overlapping boxes: the deficit grows beyond prox_distance by the overlap (the larger
+  // of the two negative gaps, here -0.5 m across).
+  EXPECT_NEAR(standing_prox(0.0, 1.205), 3 * 2.5 * 2.5, 1e-9);
+}
 
 TEST(Cost, TrapezoidIsExactForLinearFunctions) {
   const double f[] = {0.0, 1.0, 2.0, 3.0, 4.0};  // f(t) = 10 t on dt = 0.1

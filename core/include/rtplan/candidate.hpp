@@ -43,7 +43,8 @@ struct CostContext {
   double v_des = 0.0;             ///< [m/s]
   double dt = 0.1;                ///< [s]
   const ObstacleSet* obstacles = nullptr;
-  double ego_radius = 0.0;        ///< bounding radius of the ego footprint [m]
+  double ego_half_length = 0.0;   ///< half the ego footprint's length [m]
+  double ego_half_width = 0.0;    ///< half its width [m]
   const PreparedGoal* goal = nullptr;  ///< the cycle's goal region (inactive: no J_goal)
 };
 

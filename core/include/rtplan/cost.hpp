@@ -29,10 +29,13 @@ double sum_squares(const double* f, std::size_t n);
 /// The weighted sum of the terms with the weights of `config`.
 double weighted_total(const CostTerms& terms, const CostConfig& config);
 /// J_prox of the Frenet path (s_i, d_i): sum over steps and obstacles of
-/// max(0, prox_distance - clearance)^2, clearance = centre distance - obstacle radius -
-/// ego_radius; obstacles whose s-range is out of reach are skipped.
+/// max(0, prox_distance - clearance)^2, the clearance between the two boxes taken as
+/// aligned with the path (half extents: the ego's [m], and each obstacle's in `obstacles`),
+/// negative where they overlap. Boxes, not bounding circles: a car in the next lane, 3.5 m
+/// beside, is 1.8 m clear, not 1.5 m into a circle (a circle's cost for driving beside
+/// traffic pushed the ego out of its lane). Obstacles whose s-range is out of reach are skipped.
 double proximity_cost(const double* s, const double* d, std::size_t n, const ObstacleSet& obstacles,
-                      double ego_radius, double prox_distance);
+                      double ego_half_length, double ego_half_width, double prox_distance);
 /// In one pass over n points: J_vel = sum |v_i - v_des|^p (integer p in [1, 8]),
 /// J_lat = int (kappa v^2)^2 dt and J_lon = int a^2 dt (trapezoidal).
 void kinematic_costs(const double* v, const double* a, const double* kappa, std::size_t n, double dt,

@@ -40,6 +40,8 @@ struct ObstacleSet {
   double s[kMaxObstacles][kMaxPoints];          ///< centre arc length [m] (kFarAway: outside)
   double d[kMaxObstacles][kMaxPoints];          ///< centre lateral offset [m]
   double radius[kMaxObstacles];                 ///< bounding radius of the shape [m]
+  double half_length[kMaxObstacles];            ///< half extent along its heading (J_prox) [m]
+  double half_width[kMaxObstacles];             ///< half extent across it [m]
   double s_lo[kMaxObstacles];                   ///< smallest s over the horizon [m]
   double s_hi[kMaxObstacles];                   ///< largest s over the horizon [m]
   bool relevant[kMaxObstacles];                 ///< false: out of every candidate's reach, skipped
