@@ -36,10 +36,11 @@ void Planner::fit_path_to_road(const PlannerConfig& config, std::span<const Poin
   std::span<const Point2> base = reference_path;
   const double hl = 0.5 * config.vehicle.length, hw = 0.5 * config.vehicle.width;
   for (int pass = 0; pass < kRoadFitPasses; ++pass) {
+    if (!fit_.fit(path_, road_, hl, hw, config.reference)) return;
     bool valid = false;
     for (double scale : {1.0, 0.5}) {
-      // (path_ and road_ are those of `base` here.)
-      if (!fit_.fit(path_, base, road_, hl, hw, config.reference, scale)) return;
+      // (path_ and road_ are those of `base` here, the ones fitted.)
+      if (!fit_.shift_points(path_, base, scale)) return;
       ErrorDetail ignored;
       valid = path_.init(fit_.shifted(), config.reference, ignored) == PlanStatus::Ok &&
               road_.init(path_, left, right, ignored) == PlanStatus::Ok;

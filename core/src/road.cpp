@@ -129,12 +129,19 @@ void Road::limits(double s, double& d_left, double& d_right) const {
   d_right = d_right_[k] + u * (d_right_[k + 1] - d_right_[k]);
 }
 
-double Road::point_excess(const ReferencePath& path, Point2 p, double s_hint) const {
+bool Road::point_sides(const ReferencePath& path, Point2 p, double s_hint, double& left, double& right) const {
   Projection pr;
-  if (path.project_near(p.x, p.y, s_hint, pr) != PlanStatus::Ok) return kUnlimited;
+  if (path.project_near(p.x, p.y, s_hint, pr) != PlanStatus::Ok) return false;
+  double d_left = 0.0, d_right = 0.0;
+  limits(pr.s, d_left, d_right);
+  left = pr.d - d_left;
+  right = d_right - pr.d;
+  return true;
+}
+
+double Road::point_excess(const ReferencePath& path, Point2 p, double s_hint) const {
   double left = 0.0, right = 0.0;
-  limits(pr.s, left, right);
-  return std::fmax(pr.d - left, right - pr.d);
+  return point_sides(path, p, s_hint, left, right) ? std::fmax(left, right) : kUnlimited;
 }
 
 template <class Visit>
@@ -177,12 +184,10 @@ bool Road::side_excess(const ReferencePath& path, const Point2* corners, std::si
   left = right = -kUnlimited;
   if (!enabled_) return true;
   return visit_points(corners, n, [&](Point2 p) {
-    Projection pr;
-    if (path.project_near(p.x, p.y, s_hint, pr) != PlanStatus::Ok) return false;
-    double d_left = 0.0, d_right = 0.0;
-    limits(pr.s, d_left, d_right);
-    left = std::fmax(left, pr.d - d_left);
-    right = std::fmax(right, d_right - pr.d);
+    double l = 0.0, r = 0.0;
+    if (!point_sides(path, p, s_hint, l, r)) return false;
+    left = std::fmax(left, l);
+    right = std::fmax(right, r);
     return true;
   });
 }

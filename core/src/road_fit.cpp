@@ -45,14 +45,14 @@ double RoadFit::sample_shift(const ReferencePath& path, const Road& road, std::s
   return delta;
 }
 
-Point2 RoadFit::shifted_point(const ReferencePath& path, Point2 p, double& s_hint) const {
+Point2 RoadFit::shifted_point(const ReferencePath& path, Point2 p, double scale, double& s_hint) const {
   Projection pr;
   if (path.project_near(p.x, p.y, s_hint, pr) != PlanStatus::Ok) return p;  // beyond the path: as it is
   s_hint = pr.s;
   const double x = pr.s / path.ds();
   const std::size_t k = x <= 0.0 ? 0 : (x >= static_cast<double>(count_ - 1) ? count_ - 2 : static_cast<std::size_t>(x));
   const double u = std::fmax(0.0, std::fmin(1.0, x - static_cast<double>(k)));
-  const double shift = shift_[k] + u * (shift_[k + 1] - shift_[k]);
+  const double shift = scale * (shift_[k] + u * (shift_[k + 1] - shift_[k]));
   return {p.x - shift * pr.ref.sin_theta, p.y + shift * pr.ref.cos_theta};
 }
 
@@ -95,11 +95,11 @@ void RoadFit::round_off(double window, double ds) {
   }
 }
 
-bool RoadFit::fit(const ReferencePath& path, std::span<const Point2> raw, const Road& road, double half_length,
-                  double half_width, const ReferenceConfig& config, double scale) {
+bool RoadFit::fit(const ReferencePath& path, const Road& road, double half_length, double half_width,
+                  const ReferenceConfig& config) {
   count_ = path.size();
   point_count_ = 0;
-  if (!road.enabled() || count_ < 2 || raw.size() > kMaxPathPoints) return false;
+  if (!road.enabled() || count_ < 2) return false;
   bool any = false;
   for (std::size_t k = 0; k < count_; ++k) {
     shift_[k] = sample_shift(path, road, k, half_length, half_width, config);
@@ -108,7 +108,12 @@ bool RoadFit::fit(const ReferencePath& path, std::span<const Point2> raw, const 
   if (!any) return false;
   spread(config.fit_slope, path.ds());
   round_off(2.0 * half_length, path.ds());
-  for (std::size_t k = 0; k < count_; ++k) shift_[k] *= scale;
+  return true;
+}
+
+bool RoadFit::shift_points(const ReferencePath& path, std::span<const Point2> raw, double scale) {
+  point_count_ = 0;
+  if (raw.size() > kMaxPathPoints || count_ != path.size()) return false;
   // The caller's points move, not the smoothed samples: preparing the moved points smooths
   // them as it smoothed the caller's (a smoothed path smoothed again cuts its corners
   // further), so the result is about the prepared path plus the shift. Long segments get
@@ -130,7 +135,7 @@ bool RoadFit::fit(const ReferencePath& path, std::span<const Point2> raw, const 
       if (j > 0 && point_count_ + (raw.size() - i) >= kMaxPathPoints) break;
       const double u = static_cast<double>(j) / static_cast<double>(pieces);
       const Point2 p = j == 0 ? a : Point2{a.x + u * (raw[i + 1].x - a.x), a.y + u * (raw[i + 1].y - a.y)};
-      points_[next_][point_count_++] = shifted_point(path, p, s_hint);
+      points_[next_][point_count_++] = shifted_point(path, p, scale, s_hint);
     }
   }
   return true;

@@ -25,11 +25,13 @@ inline constexpr int kRoadFitPasses = 4;
 class RoadFit {
 public:
   /// Computes the shifts of `path`'s samples for a footprint of half length and half width
-  /// [m] on `road`; true when some shift is not zero, and `shifted()` is `raw` (the points
-  /// `path` was prepared from) moved by them times `scale`, the points to prepare the path
-  /// from instead.
-  bool fit(const ReferencePath& path, std::span<const Point2> raw, const Road& road, double half_length,
-           double half_width, const ReferenceConfig& config, double scale = 1.0);
+  /// [m] on `road`; true when some shift is not zero.
+  bool fit(const ReferencePath& path, const Road& road, double half_length, double half_width,
+           const ReferenceConfig& config);
+  /// Writes `raw` (the points `path` was prepared from; `path` as given to `fit`) moved by
+  /// the shifts times `scale` as `shifted()`, the points to prepare the path from instead;
+  /// false when `raw` exceeds kMaxPathPoints or `path` is not the fitted one.
+  bool shift_points(const ReferencePath& path, std::span<const Point2> raw, double scale);
   /// The caller's points, shifted.
   [[nodiscard]] std::span<const Point2> shifted() const { return {points_[next_], point_count_}; }
   /// Keeps `shifted()` as the input of the next fits: they write into the other buffer.
@@ -41,8 +43,8 @@ private:
   /// The shift at sample k alone [m]: 0 where the centred footprint fits.
   [[nodiscard]] static double sample_shift(const ReferencePath& path, const Road& road, std::size_t k,
                                            double half_length, double half_width, const ReferenceConfig& config);
-  /// Point p moved by the shift at its projection (warm-started at s_hint, updated).
-  [[nodiscard]] Point2 shifted_point(const ReferencePath& path, Point2 p, double& s_hint) const;
+  /// Point p moved by `scale` times the shift at its projection (warm-started at s_hint, updated).
+  [[nodiscard]] Point2 shifted_point(const ReferencePath& path, Point2 p, double scale, double& s_hint) const;
   /// Spreads the shifts along the path so that they change by at most `slope` per metre.
   void spread(double slope, double ds);
   /// Rounds the spread shifts off over `window` [m] (the footprint's length).
