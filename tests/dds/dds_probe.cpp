@@ -1,8 +1,9 @@
 // Test tool for the DDS tests: listens to the node's outputs and prints one line per
 // sample, or publishes malformed inputs. Usage:
-//   rtplan_dds_probe listen SECONDS          trajectory and diagnostics lines until SECONDS passed
+//   rtplan_dds_probe listen SECONDS          trajectory and diagnostics lines until SECONDS passed or SIGTERM
 //   rtplan_dds_probe bad-state|too-many-objects|empty-path|good-state X
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -31,13 +32,19 @@ void print_trajectory(const TrajectoryMsg& t) {
   std::printf("\n");
 }
 
+volatile std::sig_atomic_t g_stop = 0;
+void on_stop(int) { g_stop = 1; }
+
 int listen(double seconds) {
+  // A caller that knows when the inputs are done stops the listener with SIGTERM (a fixed
+  // window is too short on a loaded machine); what was read is printed completely.
+  std::signal(SIGTERM, on_stop);
   Participant pp(resolve_domain(-1));
   const TopicNames names;
   const dds_entity_t traj = pp.reader(pp.topic(autoware_planning_msgs_msg_dds__Trajectory__desc, names.trajectory), {64, false});
   const dds_entity_t diag = pp.reader(pp.topic(rtplan_msgs_msg_dds__Diagnostics__desc, names.diagnostics), {64, false});
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < until) {
+  while (g_stop == 0 && std::chrono::steady_clock::now() < until) {
     for (;;) {
       const Loan<TrajectoryMsg> t(traj, true);
       if (t.get() == nullptr) break;

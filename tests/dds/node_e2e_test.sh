@@ -10,8 +10,11 @@
 set -euo pipefail
 rtplan=$1 probe=$2 scenario=$3 work=$4 mode=$5
 source "$(dirname "$0")/loopback_env.sh"
-node_pid=""
-cleanup() { [ -n "$node_pid" ] && kill -9 "$node_pid" 2>/dev/null || true; }
+node_pid="" probe_pid=""
+cleanup() {
+  [ -n "$node_pid" ] && kill -9 "$node_pid" 2>/dev/null || true
+  [ -n "$probe_pid" ] && kill -9 "$probe_pid" 2>/dev/null || true
+}
 trap cleanup EXIT
 start_node() {
   "$rtplan" node --sync-wait-ms 200 --stale-timeout-ms "${1:-500}" --verbose >>"$work/node.log" 2>&1 &
@@ -57,7 +60,8 @@ restart)
   ;;
 faults)
   start_node 200
-  "$probe" listen 6 >"$work/probe.txt" &
+  # Until told to stop (at most 60 s): the simulation in between takes longer on a loaded machine.
+  "$probe" listen 60 >"$work/probe.txt" &
   probe_pid=$!
   sleep 0.5
   "$probe" bad-state          # before any path: not initialised
@@ -66,7 +70,7 @@ faults)
   "$probe" too-many-objects
   "$probe" empty-path
   sleep 1.0                    # no state since: stale
-  wait "$probe_pid"
+  kill -TERM "$probe_pid"; wait "$probe_pid"
   kill -INT "$node_pid"; wait "$node_pid" || fail "node exit code $?"; node_pid=""
   grep -q 'message=rejected input: state.pose.pose is not finite' "$work/probe.txt" || fail "NaN state not reported"
   grep -q 'message=rejected input: objects: more than kMaxObstacles objects' "$work/probe.txt" || fail "oversized objects not reported"
