@@ -8,6 +8,7 @@ set(RTPLAN_CORE_SOURCE_FILES
   src/feasibility.cpp
   src/frenet.cpp
   src/goal_cost.cpp
+  src/goal_pursuit.cpp
   src/lateral_profiles.cpp
   src/longitudinal_profiles.cpp
   src/names.cpp

@@ -118,17 +118,21 @@ GoalRegion PyPlanner::to_goal(const py::object& goal) {
   goal_slices_.clear();
   if (goal.is_none()) return g;
   if (!py::isinstance<py::dict>(goal))
-    throw py::value_error("goal must be a dict: slices (N, 2) [d_lo, d_hi] [m], s0, ds [m], t_lo, t_hi [s], "
-                          "optional v_lo, v_hi [m/s], heading (lo, hi) [rad]");
+    throw py::value_error("goal must be a dict: slices (N, 2) [d_lo, d_hi] [m], s0, ds [m], optional t_lo, t_hi [s] "
+                          "(both or neither: without, any time counts), v_lo, v_hi [m/s], heading (lo, hi) [rad]");
   const py::dict d = goal.cast<py::dict>();
-  for (const char* k : {"slices", "s0", "ds", "t_lo", "t_hi"})
+  for (const char* k : {"slices", "s0", "ds"})
     if (!d.contains(k)) throw py::value_error(std::string("goal lacks '") + k + "'");
+  if (d.contains("t_lo") != d.contains("t_hi")) throw py::value_error("goal has one of 't_lo' and 't_hi': give both or neither");
+  g.has_time = d.contains("t_lo");
   for (const Point2& p : to_points(d["slices"], "goal.slices")) goal_slices_.push_back({p.x, p.y});
   g.slices = goal_slices_;
   g.s0 = d["s0"].cast<double>();
   g.ds = d["ds"].cast<double>();
-  g.t_lo = d["t_lo"].cast<double>();
-  g.t_hi = d["t_hi"].cast<double>();
+  if (g.has_time) {
+    g.t_lo = d["t_lo"].cast<double>();
+    g.t_hi = d["t_hi"].cast<double>();
+  }
   if (d.contains("v_lo")) g.v_lo = d["v_lo"].cast<double>();
   if (d.contains("v_hi")) g.v_hi = d["v_hi"].cast<double>();
   if (d.contains("heading")) {
@@ -296,6 +300,12 @@ py::dict PyPlanner::plan(const py::object& state, const py::object& obstacles, d
   r["candidate_count"] = out_->candidate_count;
   r["feasible_count"] = out_->feasible_count;
   r["collision_checks"] = out_->collision_checks;
+  // What the cycle drove with: the goal's (config.pursuit) or the arguments.
+  const Pursuit& p = out_->pursuit;
+  r["pursuit"] = py::dict(py::arg("desired_speed") = p.desired_speed, py::arg("lateral_target") = p.lateral_target,
+                          py::arg("target") = p.target.s < 0.0 ? py::object(py::none())
+                                                               : py::object(py::make_tuple(p.target.s, p.target.t_lo,
+                                                                                           p.target.t_hi, p.target.v)));
   if (candidates) {
     const auto n = static_cast<py::ssize_t>(out_->candidates.size());
     py::array_t<double> xy({n, static_cast<py::ssize_t>(config_.horizon.steps + 1), py::ssize_t{2}});

@@ -16,7 +16,8 @@ const char* goal_error(const GoalRegion& g) {
   if (g.slices.empty()) return nullptr;  // no goal region
   if (g.slices.size() > kMaxGoalSlices) return "goal.slices exceeds kMaxGoalSlices";
   if (!std::isfinite(g.s0) || !std::isfinite(g.ds) || g.ds <= 0.0) return "goal.s0/ds is not finite or ds <= 0";
-  if (!std::isfinite(g.t_lo) || !std::isfinite(g.t_hi) || g.t_hi < g.t_lo) return "goal.t_lo/t_hi is not a finite window";
+  if (g.has_time && (!std::isfinite(g.t_lo) || !std::isfinite(g.t_hi) || g.t_hi < g.t_lo))
+    return "goal.t_lo/t_hi is not a finite window";
   if (std::isnan(g.v_lo) || std::isnan(g.v_hi) || g.v_hi < g.v_lo) return "goal.v_lo/v_hi is not an interval";
   if (g.has_heading && (!std::isfinite(g.heading.lo) || !std::isfinite(g.heading.hi) || g.heading.hi < g.heading.lo))
     return "goal.heading is not a finite interval";
@@ -30,10 +31,12 @@ PreparedGoal prepare_goal(const GoalRegion& g, std::size_t points, double dt, do
   PreparedGoal p;
   if (g.slices.empty() || points == 0) return p;
   const double horizon = dt * static_cast<double>(points - 1);
-  if (g.t_hi < 0.0 || g.t_lo > horizon) return p;
+  // Without a time window every step of the horizon counts.
+  const double t_lo = g.has_time ? g.t_lo : 0.0, t_hi = g.has_time ? g.t_hi : horizon;
+  if (t_hi < 0.0 || t_lo > horizon) return p;
   p.region = g;
-  p.step_lo = g.t_lo <= 0.0 ? 0 : static_cast<std::size_t>(std::ceil(g.t_lo / dt - 1e-9));
-  p.step_hi = std::fmin(g.t_hi, horizon) >= horizon ? points - 1 : static_cast<std::size_t>(std::floor(g.t_hi / dt + 1e-9));
+  p.step_lo = t_lo <= 0.0 ? 0 : static_cast<std::size_t>(std::ceil(t_lo / dt - 1e-9));
+  p.step_hi = std::fmin(t_hi, horizon) >= horizon ? points - 1 : static_cast<std::size_t>(std::floor(t_hi / dt + 1e-9));
   if (p.step_lo > p.step_hi) return p;
   if (g.has_heading && g.heading.hi - g.heading.lo < 2.0 * pm::kPi) {
     const double mid = 0.5 * (g.heading.lo + g.heading.hi);

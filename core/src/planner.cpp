@@ -80,6 +80,7 @@ PlanStatus Planner::begin_cycle(const PlannerInput& input, PlannerOutput& out) {
   out.candidates = {};
   out.error = {};
   out.generation_ns = out.evaluation_ns = 0;
+  out.pursuit = {};
   goal_ = {};  // set by plan once the input is valid; it refers to the caller's slices
   if (!ready_) return fail(out, PlanStatus::NotInitialized, "plan called before a successful init");
   // 1. Validate the input.
@@ -106,24 +107,29 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   // 1.-3. Validate the input, the Frenet start state, validate the obstacles.
   if (begin_cycle(input, out) != PlanStatus::Ok) return out.status;
   const std::uint64_t t0 = now();
-  // 4. Samples and the 1-D profiles, each computed once.
-  const double v_des = input.desired_speed >= 0.0 ? input.desired_speed : config_.cost.desired_speed;
-  lat_.d_target = input.lateral_target;
+  // 4. What to drive with: the input's speed and targets, or those the goal asks for.
+  out.pursuit = steer(input);
+  PlannerInput in = input;
+  in.lateral_target = out.pursuit.lateral_target;
+  in.target = out.pursuit.target;
+  const double v_des = out.pursuit.desired_speed;
+  // 5. Samples and the 1-D profiles, each computed once.
+  lat_.d_target = in.lateral_target;
   low_speed_ = start_.s_dot < config_.sampling.low_speed;
-  generate_profiles(input, v_des);
+  generate_profiles(in, v_des);
   goal_ = prepare_goal(input.goal, config_.horizon.steps + 1, config_.horizon.dt, config_.vehicle.length,
                        config_.cost.goal_speed_time);
   // A goal no profile reaches this cycle does not count: its miss would only reward
   // rushing towards it from afar.
   if (goal_.active && !goal_within_reach()) goal_.active = false;
   const std::uint64_t t1 = now();
-  // 5. The obstacles within reach of some candidate: swept shapes and Frenet positions.
+  // 6. The obstacles within reach of some candidate: swept shapes and Frenet positions.
   obstacles_.prepare(input.obstacles, config_.horizon.steps + 1, config_.horizon.dt, path_, {input.ego.x, input.ego.y},
                      input.obstacles.empty() ? 0.0 : ego_reach(true));
   const std::uint64_t t_obstacles = now();
-  // 6. Combine, transform, check kinematics and cost every candidate.
+  // 7. Combine, transform, check kinematics and cost every candidate.
   evaluate_candidates(v_des, out);
-  // 7. Collision and road checks in cost order: the cheapest free candidate, 8. or brake.
+  // 8. Collision and road checks in cost order: the cheapest free candidate, 9. or brake.
   const std::uint64_t t_checks = now();
   const std::int32_t best = select_collision_free(out);
   out.collision_ns = (now() - t_checks) + (t_obstacles - t1);
@@ -134,16 +140,35 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
     out.cost = c.cost;
     out.status = PlanStatus::Ok;
   } else if (write_fallback(v_des, out) == PlanStatus::Emergency && out.collision_step >= 0) {
-    // 8b. Braking meets an obstacle too: the candidate that meets one latest, if later.
+    // 9b. Braking meets an obstacle too: the candidate that meets one latest, if later.
     take_latest_collision(out);
   }
-  // 9. State 0 is the measured state, exactly (the Frenet round trip is ill-conditioned
+  // 10. State 0 is the measured state, exactly (the Frenet round trip is ill-conditioned
   // for the heading at a near standstill).
   set_measured_start(input.ego, out.trajectory[0]);
   const std::uint64_t t2 = now();
   out.generation_ns = t1 - t0;
   out.evaluation_ns = t2 - t1;
   return out.status;
+}
+
+Pursuit Planner::steer(const PlannerInput& input) const {
+  const double v_des = input.desired_speed >= 0.0 ? input.desired_speed : config_.cost.desired_speed;
+  if (config_.pursuit.enabled == 0) return {v_des, input.lateral_target, input.target};
+  const PursuitContext x{start_.s,
+                         input.ego.v,
+                         v_des,
+                         input.lateral_target,
+                         config_.sampling.v_max,
+                         limits_.v_max,
+                         config_.horizon.dt * static_cast<double>(config_.horizon.steps),
+                         config_.horizon.dt,
+                         path_.length(),
+                         path_.projection_width()};
+  Pursuit p = pursue(input.goal, config_.pursuit, x);
+  if (input.target.s >= 0.0) p.target = input.target;  // the caller's own arrival target wins
+  else if (!room_for_target()) p.target = {};  // a grid that leaves no room keeps J_goal only
+  return p;
 }
 
 PlanStatus Planner::fail(PlannerOutput& out, PlanStatus status, const char* what) {
@@ -171,6 +196,13 @@ PlanStatus Planner::validate_input(const PlannerInput& in, PlannerOutput& out) {
   return validate_target(in.target, out);
 }
 
+bool Planner::room_for_target() const {
+  const SamplingConfig& s = config_.sampling;
+  const std::size_t lat = std::size_t{s.t_count} * s.d_count;
+  return std::size_t{s.t_count} * s.v_count + kMaxTargetProfiles <= kMaxLonProfiles &&
+         (std::size_t{s.v_count} + kMaxTargetProfiles) * lat <= kMaxCandidates;
+}
+
 PlanStatus Planner::validate_target(const LongitudinalTarget& t, PlannerOutput& out) {
   if (std::isnan(t.s)) return fail(out, PlanStatus::InvalidInput, "target.s is NaN");
   if (t.s < 0.0) return PlanStatus::Ok;  // no target
@@ -180,10 +212,7 @@ PlanStatus Planner::validate_target(const LongitudinalTarget& t, PlannerOutput& 
     return fail(out, PlanStatus::InvalidInput, "target.t_lo/t_hi is not a finite window 0 <= t_lo <= t_hi");
   if (!std::isfinite(t.v) || t.v < 0.0 || t.v > limits_.v_max)
     return fail(out, PlanStatus::InvalidInput, "target.v is not finite or outside [0, vehicle.v_max]");
-  const SamplingConfig& s = config_.sampling;
-  const std::size_t lat = std::size_t{s.t_count} * s.d_count;
-  if (std::size_t{s.t_count} * s.v_count + kMaxTargetProfiles > kMaxLonProfiles ||
-      (std::size_t{s.v_count} + kMaxTargetProfiles) * lat > kMaxCandidates)
+  if (!room_for_target())
     return fail(out, PlanStatus::Capacity,
                 "target: (v_count + kMaxTargetProfiles) * t_count * d_count exceeds kMaxCandidates");
   return PlanStatus::Ok;

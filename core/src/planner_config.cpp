@@ -107,6 +107,30 @@ void check_reference(Checker& c, const ReferenceConfig& r) {
             "reference.fit_slope must be in (0, 1] m/m");
 }
 
+void check_pursuit(Checker& c, const PursuitConfig& p) {
+  c.require(p.enabled <= 1, "pursuit.enabled must be 0 or 1");
+  c.require(std::isfinite(p.stop_speed) && p.stop_speed >= 0.0 && p.stop_speed <= 10.0,
+            "pursuit.stop_speed must be in [0, 10] m/s");
+  c.require(std::isfinite(p.stop_decel) && p.stop_decel > 0.0 && p.stop_decel <= 20.0,
+            "pursuit.stop_decel must be in (0, 20] m/s^2");
+  c.require(std::isfinite(p.approach_distance) && p.approach_distance >= 0.0 && p.approach_distance <= 1000.0,
+            "pursuit.approach_distance must be in [0, 1000] m");
+  c.require(std::isfinite(p.approach_time) && p.approach_time >= 0.0 && p.approach_time <= 60.0,
+            "pursuit.approach_time must be in [0, 60] s");
+  c.require(std::isfinite(p.lateral_distance) && p.lateral_distance >= 0.0 && p.lateral_distance <= 1000.0,
+            "pursuit.lateral_distance must be in [0, 1000] m");
+  c.require(std::isfinite(p.lateral_fraction) && p.lateral_fraction >= 0.0 && p.lateral_fraction <= 1.0,
+            "pursuit.lateral_fraction must be in [0, 1]");
+  c.require(std::isfinite(p.min_cruise) && p.min_cruise >= 0.0 && p.min_cruise <= 50.0,
+            "pursuit.min_cruise must be in [0, 50] m/s");
+  c.require(std::isfinite(p.arrival_band) && p.arrival_band >= 0.0 && p.arrival_band <= 1.0,
+            "pursuit.arrival_band must be in [0, 1]");
+  c.require(std::isfinite(p.speed_margin) && p.speed_margin >= 0.0 && p.speed_margin <= 5.0,
+            "pursuit.speed_margin must be in [0, 5] m/s");
+  c.require(std::isfinite(p.timing_horizon) && p.timing_horizon > 0.0 && p.timing_horizon <= 60.0,
+            "pursuit.timing_horizon must be in (0, 60] s");
+}
+
 }  // namespace
 
 PlanStatus validate(const PlannerConfig& config, ErrorDetail& detail) {
@@ -123,6 +147,7 @@ PlanStatus validate(const PlannerConfig& config, ErrorDetail& detail) {
   c.require(config.sampling.t_min >= config.horizon.dt, "sampling.t_min must be >= horizon.dt");
   check_cost(c, config.cost);
   check_reference(c, config.reference);
+  check_pursuit(c, config.pursuit);
   c.require(std::isfinite(config.fallback.comfort_decel) && config.fallback.comfort_decel > 0.0 &&
                 config.fallback.comfort_decel <= -config.vehicle.a_min,
             "fallback.comfort_decel must be in (0, -vehicle.a_min]");

@@ -79,7 +79,8 @@ void Planner::take_latest_collision(PlannerOutput& out) {
 
 PlanStatus Planner::brake(const PlannerInput& input, PlannerOutput& out) {
   if (begin_cycle(input, out) != PlanStatus::Ok) return out.status;
-  const double v_des = input.desired_speed >= 0.0 ? input.desired_speed : config_.cost.desired_speed;
+  out.pursuit = steer(input);
+  const double v_des = out.pursuit.desired_speed;
   lon_.set_time_grid(config_.horizon.steps + 1, config_.horizon.dt);
   obstacles_.prepare(input.obstacles, config_.horizon.steps + 1, config_.horizon.dt, path_, {input.ego.x, input.ego.y},
                      input.obstacles.empty() ? 0.0 : ego_reach(false));

@@ -53,6 +53,17 @@ void configure(PlannerConfig& c) {
   c.fallback.comfort_decel = 0x1.8p+1;
   c.fallback.levels = 4u;
   c.fallback.settle_time = 0x1.8p+1;
+  c.pursuit.enabled = 1u;
+  c.pursuit.stop_speed = 0x1p+0;
+  c.pursuit.stop_decel = 0x1.8p+0;
+  c.pursuit.approach_distance = 0x1.9p+4;
+  c.pursuit.approach_time = 0x1.4p+1;
+  c.pursuit.lateral_distance = 0x1.4p+6;
+  c.pursuit.lateral_fraction = 0x1.999999999999ap-1;
+  c.pursuit.min_cruise = 0x1p+0;
+  c.pursuit.arrival_band = 0x1.3333333333333p-2;
+  c.pursuit.speed_margin = 0x1.999999999999ap-3;
+  c.pursuit.timing_horizon = 0x1p-1;
 }
 
 const Point2 kPath[] = {
@@ -1067,9 +1078,9 @@ const RecordedObstacle kc2[] = {
 };
 
 const RecordedCycle kCycles[] = {
-    {{-0x1.4249a133c1ce7p+3, 0x1.9d4802a31d7bep-2, -0x1.34a01897592b2p-5, 0x1.68a014dddd965p+2, 0x0p+0, 0x0p+0}, 0x1.03aabb9c076f7p+3, 0x0p+0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}, 5, kc0},
-    {{-0x1.30272081e72c3p+3, 0x1.87a6d9b88bbabp-2, -0x1.2b45105acc78cp-5, 0x1.6f6ff3723d175p+2, 0x1.0429b7c3e3981p+1, 0x1.a9d862c794fabp-9}, 0x1.043496b5a9473p+3, 0x0p+0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}, 5, kc1},
-    {{-0x1.1d6841e0fb55ap+3, 0x1.724689a38c018p-2, -0x1.1d144f43a0a0ap-5, 0x1.7ff8d733c857bp+2, 0x1.895a7d467c60cp+1, 0x1.341024a4f8aaep-9}, 0x1.04b56b3faf06fp+3, 0x0p+0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}, 5, kc2},
+    {{-0x1.4249a133c1ce7p+3, 0x1.9d4802a31d7bep-2, -0x1.34a01897592b2p-5, 0x1.68a014dddd965p+2, 0x0p+0, 0x0p+0}, 0x1.7f2a57098e4f7p+2, 0x0p+0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}, 5, kc0},
+    {{-0x1.3040aa56e176bp+3, 0x1.87b0056552924p-2, -0x1.2e54c662a3492p-5, 0x1.69961b2cc9206p+2, 0x1.26192fc214f98p-2, 0x1.33124c9742aa2p-9}, 0x1.7f51fac6209b5p+2, 0x0p+0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}, 5, kc1},
+    {{-0x1.1e216ca36d233p+3, 0x1.72ae3d54d32dcp-2, -0x1.22eaf0ba39098p-5, 0x1.6bee0387c5f21p+2, 0x1.bee76a96ec2ap-2, 0x1.3437a2bf116aep-9}, 0x1.7f76dc73b735p+2, 0x0p+0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}, 5, kc2},
 };
 
 }  // namespace

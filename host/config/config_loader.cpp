@@ -111,6 +111,15 @@ std::vector<ConfigField> config_fields(PlannerConfig& c) {
       r("reference.fit_slope", "m/m", c.reference.fit_slope),
       r("fallback.comfort_decel", "m/s^2", c.fallback.comfort_decel), n("fallback.levels", c.fallback.levels),
       r("fallback.settle_time", "s", c.fallback.settle_time),
+      n("pursuit.enabled", c.pursuit.enabled), r("pursuit.stop_speed", "m/s", c.pursuit.stop_speed),
+      r("pursuit.stop_decel", "m/s^2", c.pursuit.stop_decel),
+      r("pursuit.approach_distance", "m", c.pursuit.approach_distance),
+      r("pursuit.approach_time", "s", c.pursuit.approach_time),
+      r("pursuit.lateral_distance", "m", c.pursuit.lateral_distance),
+      r("pursuit.lateral_fraction", "-", c.pursuit.lateral_fraction),
+      r("pursuit.min_cruise", "m/s", c.pursuit.min_cruise),
+      r("pursuit.arrival_band", "-", c.pursuit.arrival_band), r("pursuit.speed_margin", "m/s", c.pursuit.speed_margin),
+      r("pursuit.timing_horizon", "s", c.pursuit.timing_horizon),
   };
 }
 

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rtplan/capacity.hpp"
+#include "rtplan/goal_cost.hpp"
+
 namespace rtplan::dds {
 namespace {
 
@@ -158,13 +161,36 @@ bool decode_state(const OdometryMsg& odom, const AccelMsg* accel, EgoState& ego,
   return true;
 }
 
-bool decode_goal(const GoalMsg& g, PlannerInput& in, DecodeError& err) {
+bool decode_goal(const GoalMsg& g, std::span<GoalSlice> slices, PlannerInput& in, DecodeError& err) {
   if (!finite(g.desired_speed_mps) || !finite(g.lateral_target_m) || !finite(g.target_s_m) || !finite(g.target_t_lo_s) ||
       !finite(g.target_t_hi_s) || !finite(g.target_v_mps))
     return reject(err, "goal field is not finite");
   in.desired_speed = g.desired_speed_mps;
   in.lateral_target = g.lateral_target_m;
   in.target = {g.target_s_m, g.target_t_lo_s, g.target_t_hi_s, g.target_v_mps};
+  in.goal = {};
+  const std::size_t n = g.goal_slices._length;
+  if (n == 0) return true;
+  if (n > slices.size() || n > kMaxGoalSlices) return reject(err, "goal: more than kMaxGoalSlices goal_slices");
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto& m = g.goal_slices._buffer[k];
+    if (!finite(m.d_lo_m) || !finite(m.d_hi_m) || m.d_hi_m < m.d_lo_m)
+      return reject(err, "goal.goal_slices[i]: d_lo_m/d_hi_m is not a finite interval", static_cast<std::int32_t>(k));
+    slices[k] = {m.d_lo_m, m.d_hi_m};
+  }
+  GoalRegion& r = in.goal;
+  r.slices = slices.first(n);
+  r.s0 = g.goal_s0_m;
+  r.ds = g.goal_ds_m;
+  r.has_time = g.goal_has_time;
+  r.t_lo = g.goal_t_lo_s;
+  r.t_hi = g.goal_t_hi_s;
+  r.v_lo = g.goal_v_lo_mps;
+  r.v_hi = g.goal_v_hi_mps;
+  r.has_heading = g.goal_has_heading;
+  r.heading = {g.goal_heading_lo_rad, g.goal_heading_hi_rad};
+  // The core's own check says what is wrong (ds <= 0, an empty window, ...).
+  if (const char* bad = goal_error(r)) return reject(err, bad);
   return true;
 }
 
@@ -290,7 +316,7 @@ void encode_state(const EgoState& ego, const TimeMsg& stamp, OdometryMsg& odom, 
   accel.accel.accel.linear = {ego.a, 0.0, 0.0};
 }
 
-void encode_goal(const PlannerInput& in, const TimeMsg& stamp, GoalMsg& goal) {
+void encode_goal(const PlannerInput& in, const TimeMsg& stamp, std::span<GoalSliceMsg> slices, GoalMsg& goal) {
   set_header(goal.header, stamp);
   goal.desired_speed_mps = in.desired_speed;
   goal.lateral_target_m = in.lateral_target;
@@ -298,6 +324,22 @@ void encode_goal(const PlannerInput& in, const TimeMsg& stamp, GoalMsg& goal) {
   goal.target_t_lo_s = in.target.t_lo;
   goal.target_t_hi_s = in.target.t_hi;
   goal.target_v_mps = in.target.v;
+  const GoalRegion& r = in.goal;
+  const std::size_t n = std::min(r.slices.size(), slices.size());
+  for (std::size_t k = 0; k < n; ++k) slices[k] = {r.slices[k].d_lo, r.slices[k].d_hi};
+  goal.goal_slices._buffer = slices.data();
+  goal.goal_slices._length = goal.goal_slices._maximum = static_cast<std::uint32_t>(n);
+  goal.goal_slices._release = false;
+  goal.goal_s0_m = r.s0;
+  goal.goal_ds_m = r.ds;
+  goal.goal_has_time = r.has_time;
+  goal.goal_t_lo_s = r.t_lo;
+  goal.goal_t_hi_s = r.t_hi;
+  goal.goal_v_lo_mps = r.v_lo;
+  goal.goal_v_hi_mps = r.v_hi;
+  goal.goal_has_heading = r.has_heading;
+  goal.goal_heading_lo_rad = r.heading.lo;
+  goal.goal_heading_hi_rad = r.heading.hi;
 }
 
 }  // namespace rtplan::dds

@@ -38,8 +38,9 @@ double quaternion_to_yaw(const QuaternionMsg& q);
 /// when given, the acceleration message (accel.linear.x = a).
 bool decode_state(const OdometryMsg& odom, const AccelMsg* accel, EgoState& ego, DecodeError& err);
 
-/// The per-cycle goal of rtplan_msgs/Goal into `in` (desired speed, lateral and arrival target).
-bool decode_goal(const GoalMsg& goal, PlannerInput& in, DecodeError& err);
+/// The per-cycle goal of rtplan_msgs/Goal into `in`: desired speed, lateral and arrival
+/// target, and the goal region, whose slices are written to `slices` (kMaxGoalSlices).
+bool decode_goal(const GoalMsg& goal, std::span<GoalSlice> slices, PlannerInput& in, DecodeError& err);
 
 /// Obstacles from PredictedObjects: shape from Shape (box, cylinder, polygon footprint),
 /// current pose and speed from the initial kinematics, the prediction from the most
@@ -64,7 +65,8 @@ bool decode_trajectory(const TrajectoryMsg& msg, double wheelbase, Trajectory& o
 
 /// The ego state as Odometry and acceleration messages with `stamp` (frame "map").
 void encode_state(const EgoState& ego, const TimeMsg& stamp, OdometryMsg& odom, AccelMsg& accel);
-/// The goal fields of `in` as rtplan_msgs/Goal.
-void encode_goal(const PlannerInput& in, const TimeMsg& stamp, GoalMsg& goal);
+/// The goal fields of `in` as rtplan_msgs/Goal; the goal region's slices go to `slices`
+/// (the message refers to it; at most its size are sent).
+void encode_goal(const PlannerInput& in, const TimeMsg& stamp, std::span<GoalSliceMsg> slices, GoalMsg& goal);
 
 }  // namespace rtplan::dds

@@ -52,12 +52,15 @@ bool NodeCore::cycle(const NodeInputs& in) {
     if (in.state == nullptr) err = {"no ego state", -1};
     return reject_input(stamp, err);
   }
-  if (in.goal != nullptr && !decode_goal(*in.goal, input, err)) return reject_input(stamp, err);
+  // Decoded into the half not in use, so a rejected message leaves the kept goal intact.
+  const std::size_t scratch = 1 - kept_goal_;
+  if (in.goal != nullptr && !decode_goal(*in.goal, goal_slices_[scratch], input, err)) return reject_input(stamp, err);
   std::size_t count = 0;
   const PlannerConfig& cfg = planner_->config();
   if (in.objects != nullptr && !decode_objects(*in.objects, cfg.horizon.dt, cfg.horizon.steps + 1u, *obstacles_, count, err))
     return reject_input(stamp, err);
   input.obstacles = {obstacles_->data(), count};
+  kept_goal_ = scratch;
   inputs_valid_ = true;
   const auto t0 = std::chrono::steady_clock::now();
   const PlanStatus st = planner_->plan(input, *out_);

@@ -24,6 +24,7 @@ using PredictedPathMsg = autoware_perception_msgs_msg_dds__PredictedPath_;
 using ClassificationMsg = autoware_perception_msgs_msg_dds__ObjectClassification_;
 using ReferencePathMsg = rtplan_msgs_msg_dds__ReferencePath_;
 using GoalMsg = rtplan_msgs_msg_dds__Goal_;
+using GoalSliceMsg = rtplan_msgs_msg_dds__GoalSlice_;
 using DiagnosticsMsg = rtplan_msgs_msg_dds__Diagnostics_;
 using SupervisorStatusMsg = rtplan_msgs_msg_dds__SupervisorStatus_;
 

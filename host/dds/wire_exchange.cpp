@@ -7,7 +7,7 @@ namespace rtplan::dds {
 void InputMessages::fill(const PlannerInput& input, double t, double dt) {
   const TimeMsg stamp = to_time(t);
   encode_state(input.ego, stamp, odometry, acceleration);
-  encode_goal(input, stamp, goal);
+  encode_goal(input, stamp, goal_slices, goal);
   objects.fill(input.obstacles, dt, stamp);
 }
 

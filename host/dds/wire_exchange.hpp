@@ -5,6 +5,7 @@
 /// bit; the difference to the plain in-process run is what the messages round (float32
 /// speeds, headings as quaternions, curvature through the wheel angle).
 #include <memory>
+#include <vector>
 
 #include "dds/message_buffers.hpp"
 #include "dds/node_core.hpp"
@@ -19,6 +20,7 @@ public:
   OdometryMsg odometry{};
   AccelMsg acceleration{};
   GoalMsg goal{};
+  std::vector<GoalSliceMsg> goal_slices = std::vector<GoalSliceMsg>(kMaxGoalSlices);  ///< what `goal` refers to
   ObjectsBuffer objects;
 };
 

@@ -96,23 +96,6 @@ public:
   }
 
 private:
-  /// The goal's middle as the planner's arrival target once its time window is within the
-  /// horizon: arrive inside the window at the desired speed within the goal's interval.
-  LongitudinalTarget arrival_target(int step, double v_des) const {
-    LongitudinalTarget t;
-    const double horizon = cfg_.horizon.dt * static_cast<double>(cfg_.horizon.steps);
-    const double t_lo = std::max(0.0, (target_.step_lo - step) * sc_.dt);
-    const double t_hi = (target_.step_hi - step) * sc_.dt;
-    if (target_.s < 0.0 || target_.step_lo < 0.0 || t_hi < sc_.dt || t_lo > horizon ||
-        target_.s > planner_->reference_path().length())
-      return t;
-    t.s = target_.s;
-    t.t_lo = t_lo;
-    t.t_hi = t_hi;
-    t.v = std::clamp(v_des, target_.v_lo, std::min(target_.v_hi, cfg_.vehicle.v_max));
-    return t;
-  }
-
   /// Route, reference path and planner; an error message, or empty on success.
   std::string setup() {
     commonroad::Route route;
@@ -121,16 +104,15 @@ private:
     } catch (const std::exception& e) {
       return std::string("route: ") + e.what();
     }
-    // Desired speed: the middle of the goal's velocity interval, else the initial speed.
+    // Cruise speed: the initial speed, at least 8 m/s (the planner replaces it by the
+    // middle of the goal's speed interval, PursuitConfig); the sampled speeds reach 5 m/s
+    // beyond the faster of the two.
     v_des_ = std::max(pp_.initial.v, 8.0);
-    for (const auto& g : pp_.goals)
-      // A goal that asks to be (nearly) stopped is approached at cruise speed; the speed
-      // law brings the speed into its interval near the goal.
-      if (g.velocity && g.velocity->hi >= kStoppedGoalSpeed)
-        v_des_ = std::clamp(0.5 * (g.velocity->lo + g.velocity->hi), 1.0, opt_.config.vehicle.v_max);
     PlannerConfig base = opt_.config;
     base.horizon.dt = sc_.dt;
-    base.sampling.v_max = std::min(base.vehicle.v_max, std::max(base.sampling.v_max, v_des_ + 5.0));
+    const double cruise =
+        goal_cruise_speed(goal_region(pp_.goals[0], {}, pp_.initial.step, sc_.dt), base.pursuit, v_des_, base.vehicle.v_max);
+    base.sampling.v_max = std::min(base.vehicle.v_max, std::max(base.sampling.v_max, cruise + 5.0));
     cfg_ = base;
     PlanStatus st = init_planner(*planner_, cfg_, route);
     // A route that comes back near itself beyond the goal (a roundabout): a shorter tail.
@@ -153,7 +135,6 @@ private:
       end_step_ = std::max(end_step_, g.time ? static_cast<int>(g.time->hi) : pp_.initial.step + 300);
     judge_ = std::make_unique<RoadJudge>(sc_, opt_.road_tolerance);
     goal_slices_ = goal_slices(sc_, pp_.goals[0], planner_->reference_path());
-    target_ = goal_target(sc_, pp_, planner_->reference_path(), route.lanelets, goal_slices_);
     ego_ = {0.0, pp_.initial.x, pp_.initial.y, pp_.initial.theta, pp_.initial.v, pp_.initial.a, 0.0};
     res_.ego.push_back(ego_);
     return "";
@@ -162,19 +143,17 @@ private:
   /// Builds the input of cycle `step`, plans, and records the cycle.
   PlanStatus plan_cycle(int step) {
     obstacles_ = obstacles_at(sc_, pp_, step, cfg_.horizon.steps + 1, {ego_.x, ego_.y});
+    // The cruise speed and the goal: the planner derives the speed, lateral target and
+    // arrival target it drives with (PursuitConfig), as it does in `rtplan node`.
     PlannerInput in;
     in.ego = {ego_.x, ego_.y, ego_.theta, ego_.v, ego_.a, ego_.kappa};
-    in.desired_speed = desired_speed(target_, planner_->reference_path(), ego_, (step - pp_.initial.step) * sc_.dt, v_des_,
-                                     cfg_.sampling.v_max);
-    // Within 80 m of a goal that lies beside the reference path, aim at its offset.
-    Projection here{};
-    const bool on_path = planner_->reference_path().project(ego_.x, ego_.y, here) == PlanStatus::Ok;
-    if (target_.s >= 0.0 && on_path && target_.s - here.s < 80.0)
-      in.lateral_target = std::clamp(target_.d, -0.8 * cfg_.reference.projection_width, 0.8 * cfg_.reference.projection_width);
-    in.target = arrival_target(step, in.desired_speed);
+    in.desired_speed = v_des_;
     in.goal = goal_region(pp_.goals[0], goal_slices_, step, sc_.dt);
+    Projection here{};
+    planner_->reference_path().project(ego_.x, ego_.y, here);
     in.obstacles = obstacles_;
-    if (static_cast<int>(res_.recorded.size()) < opt_.record_cycles) {
+    const bool recorded_now = static_cast<int>(res_.recorded.size()) < opt_.record_cycles;
+    if (recorded_now) {
       SimResult::RecordedInput rec{in, obstacles_, false};
       rec.goal_in_horizon = prepare_goal(in.goal, cfg_.horizon.steps + 1, cfg_.horizon.dt, 0.0, 0.0).active;
       rec.input.goal = {};
@@ -184,6 +163,14 @@ private:
     const PlanStatus st = opt_.exchange != nullptr ? exchange_plan(in, step) : planner_->plan(in, *out_);
     cycle_us_.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
     res_.statuses.push_back(static_cast<int>(st));
+    // A recorded input goes without its goal region (the embedded images take no slices):
+    // it carries what the planner derived from the goal instead.
+    if (recorded_now && opt_.exchange == nullptr) {
+      PlannerInput& r = res_.recorded.back().input;
+      r.desired_speed = out_->pursuit.desired_speed;
+      r.lateral_target = out_->pursuit.lateral_target;
+      r.target = out_->pursuit.target;
+    }
     trace_cycle(step, st, in, here);
     if (is_outcome(st) && held_ == 0) record_cycle();
     return st;
@@ -203,6 +190,9 @@ private:
     t.target = in.target;
     const bool own = opt_.exchange == nullptr && is_outcome(st);
     if (own) {
+      t.v_des = out_->pursuit.desired_speed;
+      t.d_target = out_->pursuit.lateral_target;
+      t.target = out_->pursuit.target;
       t.selected = out_->selected;
       if (out_->selected >= 0) {
         const Candidate& c = out_->candidates[static_cast<std::size_t>(out_->selected)];
@@ -311,12 +301,18 @@ private:
     return "";
   }
 
+  /// Arc length of the goal's middle slice [m] (0 for a goal the path does not reach).
+  double goal_middle_s() const {
+    const std::size_t k = goal_slices_.slices.size() / 2;
+    return goal_slices_.slices.empty() ? 0.0 : goal_slices_.s0 + static_cast<double>(k) * goal_slices_.ds;
+  }
+
   std::string timeout_message(int step) const {
     Projection p;
     const double s_now = planner_->reference_path().project(ego_.x, ego_.y, p) == PlanStatus::Ok ? p.s : -1.0;
     char buf[160];
     std::snprintf(buf, sizeof buf, "; %.1f m from the goal area (%.1f m along the route before its middle) at %.1f m/s; unmet:",
-                  goal_distance(sc_, pp_, ego_), target_.s - s_now, ego_.v);
+                  goal_distance(sc_, pp_, ego_), goal_middle_s() - s_now, ego_.v);
     return "the goal's time interval ended at step " + std::to_string(end_step_) + buf + goal_failures(sc_, pp_, step, ego_);
   }
 
@@ -338,7 +334,6 @@ private:
   std::unique_ptr<PlannerOutput> out_ = std::make_unique<PlannerOutput>();
   std::vector<rtplan::Obstacle> obstacles_;
   std::unique_ptr<RoadJudge> judge_;
-  GoalTarget target_{};
   GoalSlices goal_slices_{};  ///< the first goal state's position along the reference
   EgoSample ego_{};
   std::vector<double> cycle_us_;

@@ -138,8 +138,9 @@ GoalRegion goal_region(const commonroad::GoalState& g, const GoalSlices& slices,
   r.slices = slices.slices;
   r.s0 = slices.s0;
   r.ds = slices.ds;
+  r.has_time = g.time.has_value();
   r.t_lo = g.time ? (g.time->lo - step) * dt : 0.0;
-  r.t_hi = g.time ? (g.time->hi - step) * dt : 1e9;
+  r.t_hi = g.time ? (g.time->hi - step) * dt : 0.0;
   if (g.velocity) {
     r.v_lo = g.velocity->lo;
     r.v_hi = g.velocity->hi;

@@ -150,6 +150,15 @@ def test_a_goal_region_steers_the_plan_into_it():
     d = r["trajectory"]["d"][20:31]
     assert np.any((d >= 0.7) & (d <= 1.3))
     assert not np.any((free["trajectory"]["d"][20:31] >= 0.7))
+    # The planner steers to the goal itself (config.pursuit): near it, its offset.
+    assert r["pursuit"]["lateral_target"] == pytest.approx(1.0)
+    # A stop goal 30 m ahead without a time window: braked for at pursuit.stop_decel.
+    stop = {"slices": np.tile([-0.5, 0.5], (9, 1)), "s0": s_now + 26.0, "ds": 1.0, "v_lo": 0.0, "v_hi": 0.1}
+    p = planner.plan(scene["state"], desired_speed=10.0, goal=stop)["pursuit"]
+    assert p["desired_speed"] == pytest.approx((2.0 * 1.5 * 30.0) ** 0.5)
+    assert p["target"] is None
+    with pytest.raises(ValueError, match="give both or neither"):
+        planner.plan(scene["state"], goal=dict(stop, t_lo=0.0))
     with pytest.raises(ValueError, match="goal lacks 'ds'"):
         planner.plan(scene["state"], goal={"slices": [[0, 1]], "s0": 0.0, "t_lo": 0.0, "t_hi": 1.0})
     with pytest.raises(ValueError, match="d_lo/d_hi is not an interval"):

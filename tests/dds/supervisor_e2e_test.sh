@@ -11,7 +11,12 @@ source "$(dirname "$0")/loopback_env.sh"
 sup_pid=$!
 trap 'kill -9 $sup_pid 2>/dev/null || true' EXIT
 fail() { echo "FAIL: $*"; cat "$work/sim.txt"; tail -20 "$work/supervisor.log"; exit 1; }
-"$rtplan" sim --dds --primary "$mode" --fault-at 3 --out "$work/sim" "$scenario" >"$work/sim.txt" || fail "sim exited $?"
+# The collide fault bends the plan into the nearest obstacle: at 3 s that is crossing traffic
+# beyond the road's edge, so the bent plan leaves the road first (reported as OffRoad); at
+# 5 s the nearest obstacle is on the ego's road and the collision check is what must see it.
+fault_at=3
+[ "$mode" = collide ] && fault_at=5
+"$rtplan" sim --dds --primary "$mode" --fault-at $fault_at --out "$work/sim" "$scenario" >"$work/sim.txt" || fail "sim exited $?"
 kill -INT $sup_pid; wait $sup_pid || fail "supervisor exit code $?"
 outcome=$(grep -o '"outcome": "[a-z_]*"' "$work/sim/summary.json" | cut -d'"' -f4)
 summary=$(grep "primary $mode:" "$work/sim.txt" || true)

@@ -85,22 +85,5 @@ TEST(GoalRegion, EverySliceOfAGoalLaneletBesideTheRouteLiesInsideIt) {
   EXPECT_EQ(run_closed_loop(sc, 0, {}).outcome, "goal_reached");
 }
 
-TEST(GoalSpeed, AGoalThatAsksToBeStoppedIsApproachedAtCruiseThenBrakedForToStopAtItsMiddle) {
-  const auto path = straight_path();
-  GoalTarget g;
-  g.s = 60.0;
-  g.v_lo = 0.0;
-  g.v_hi = 0.1;
-  const EgoSample far{0.0, 10.0, 0.0, 0.0, 8.0, 0.0, 0.0}, near{0.0, 45.0, 0.0, 0.0, 8.0, 0.0, 0.0};
-  EXPECT_EQ(desired_speed(g, *path, far, 0.0, 8.0, 20.0), 8.0);  // 50 m before: cruise
-  // 15 m before: the speed that stops in 15 m at kStopGoalDecel, sqrt(2 * 1.5 * 15) = 6.7.
-  EXPECT_NEAR(desired_speed(g, *path, near, 0.0, 8.0, 20.0), std::sqrt(2.0 * kStopGoalDecel * 15.0), 1e-9);
-  const EgoSample past{0.0, 61.0, 0.0, 0.0, 0.5, 0.0, 0.0};
-  EXPECT_EQ(desired_speed(g, *path, past, 0.0, 8.0, 20.0), 0.0);  // not the interval's top, 0.1
-  g.v_lo = 5.0;
-  g.v_hi = 6.0;  // an ordinary interval: the cruise speed clamped into it
-  EXPECT_EQ(desired_speed(g, *path, near, 0.0, 8.0, 20.0), 6.0);
-}
-
 }  // namespace
 }  // namespace rtplan::sim

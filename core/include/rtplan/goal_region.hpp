@@ -26,8 +26,9 @@ struct GoalRegion {
   std::span<const GoalSlice> slices{};  ///< at most kMaxGoalSlices; empty: no goal region
   double s0 = 0.0;      ///< arc length of slice 0 [m]
   double ds = 1.0;      ///< slice spacing [m], > 0
-  double t_lo = 0.0;    ///< earliest time in the goal, from now [s]
-  double t_hi = 0.0;    ///< latest time in the goal, from now [s]
+  bool has_time = true;  ///< whether the goal has a time window; without, any step counts
+  double t_lo = 0.0;    ///< earliest time in the goal, from now [s] (when has_time)
+  double t_hi = 0.0;    ///< latest time in the goal, from now [s] (when has_time)
   double v_lo = 0.0;    ///< lowest speed in the goal [m/s]
   double v_hi = 1e9;    ///< highest speed in the goal [m/s]
   bool has_heading = false;  ///< whether `heading` applies

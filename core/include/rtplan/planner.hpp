@@ -80,6 +80,10 @@ private:
   void fit_path_to_road(const PlannerConfig& config, std::span<const Point2> reference_path,
                         std::span<const Point2> left, std::span<const Point2> right);
   PlanStatus begin_cycle(const PlannerInput& input, PlannerOutput& out);
+  /// The desired speed, lateral target and arrival target of this cycle (after begin_cycle).
+  [[nodiscard]] Pursuit steer(const PlannerInput& input) const;
+  /// Whether the sampling grid leaves room for an arrival target's profiles.
+  [[nodiscard]] bool room_for_target() const;
   PlanStatus validate_input(const PlannerInput& in, PlannerOutput& out);
   PlanStatus start_state(const EgoState& ego, PlannerOutput& out);
   PlanStatus validate_target(const LongitudinalTarget& target, PlannerOutput& out);

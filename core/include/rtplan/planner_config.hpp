@@ -4,6 +4,7 @@
 /// (462 with an arrival target); see docs/architecture.md for what the grid buys.
 #include <cstdint>
 
+#include "rtplan/goal_pursuit.hpp"
 #include "rtplan/plan_status.hpp"
 
 namespace rtplan {
@@ -103,6 +104,7 @@ struct PlannerConfig {
   ReferenceConfig reference{};
   FallbackConfig fallback{};
   CollisionConfig collision{};
+  PursuitConfig pursuit{};
 };
 
 /// Checks every field (finite, in range, within capacity); the first problem is

@@ -6,6 +6,7 @@
 #include <span>
 
 #include "rtplan/candidate.hpp"
+#include "rtplan/goal_pursuit.hpp"
 #include "rtplan/plan_status.hpp"
 #include "rtplan/reject_reason.hpp"
 #include "rtplan/trajectory.hpp"
@@ -28,6 +29,9 @@ struct PlannerOutput {
   std::int32_t collision_obstacle = -1;  ///< for Emergency: index of the obstacle the returned trajectory hits
   std::int32_t collision_step = -1;      ///< for Emergency: the step at which it first hits it, -1 none
   FrenetState start{};            ///< the ego state in the Frenet frame
+  /// What the cycle drove with: the input's desired speed, lateral target and arrival
+  /// target, or those `plan` derived from the goal region (PursuitConfig::enabled).
+  Pursuit pursuit{};
   /// Every candidate of this cycle; a view into the planner, valid until the next plan.
   std::span<const Candidate> candidates{};
   std::uint64_t generation_ns = 0;  ///< sampling + 1-D profiles [ns] (0 without a clock)

@@ -1,0 +1,93 @@
+#include "rtplan/goal_pursuit.hpp"
+
+#include <cmath>
+
+namespace rtplan {
+namespace {
+
+double clamp(double x, double lo, double hi) { return x < lo ? lo : (x > hi ? hi : x); }
+double max(double a, double b) { return a > b ? a : b; }
+double min(double a, double b) { return a < b ? a : b; }
+
+/// Where along the path the car steers to: the goal's middle, and the stretch around the
+/// aim point it may arrive in at the window's middle [m].
+struct Aim {
+  double middle = 0.0;  ///< middle of the goal's slices [m]
+  double s = 0.0;       ///< aim point [m]
+  double lo = 0.0, hi = 0.0;  ///< arrival stretch around it [m]
+};
+
+Aim aim_of(const GoalRegion& g, const PursuitConfig& c, double s_ego) {
+  const double n = static_cast<double>(g.slices.size());
+  const double first = g.s0 - 0.5 * g.ds, last = g.s0 + (n - 0.5) * g.ds;
+  Aim a;
+  a.middle = 0.5 * (first + last);
+  // A goal that reaches back to the path's start is cut there: its middle is unknown, and
+  // the middle of its part ahead of the car is what it can aim at.
+  const double from = first <= g.ds ? max(first, min(s_ego, last)) : first;
+  a.s = 0.5 * (from + last);
+  const double half = 0.5 * c.arrival_band * (last - from);
+  a.lo = a.s - half;
+  a.hi = a.s + half;
+  return a;
+}
+
+/// The goal's speed interval shrunk by speed_margin on each side (the tracking of a
+/// speed asked for at an edge overshoots it); its middle if that leaves nothing [m/s].
+void inner_speeds(const GoalRegion& g, const PursuitConfig& c, double& lo, double& hi) {
+  const double m = min(c.speed_margin, 0.25 * (g.v_hi - g.v_lo));
+  lo = g.v_lo + m;
+  hi = g.v_hi - m;
+}
+
+/// The speed asked for with the car at `s_ego` and the goal at `a` [m/s].
+double goal_speed(const GoalRegion& g, const PursuitConfig& c, const PursuitContext& x, double cruise, const Aim& a) {
+  double v = cruise;
+  // On time: a speed that puts the car in the arrival stretch at the window's middle.
+  // Re-evaluated every cycle, so this is a feedback law: late means faster, early slower.
+  const double t_mid = 0.5 * (g.t_lo + g.t_hi);
+  if (g.has_time && t_mid > c.timing_horizon)
+    v = clamp(cruise, max(0.0, a.lo - x.s) / t_mid, max(0.0, a.hi - x.s) / t_mid);
+  const double remaining = a.middle - x.s;
+  if (g.v_hi < c.stop_speed) {
+    // Braked for, to stand at the middle: a speed asked for only once near the goal comes
+    // too late to stop in it, and one that approaches the interval's top from above
+    // reaches it only asymptotically, cycle after cycle.
+    v = min(v, max(g.v_lo, std::sqrt(2.0 * c.stop_decel * max(0.0, remaining))));
+  } else if (remaining < max(c.approach_distance, c.approach_time * x.v)) {
+    double lo = 0.0, hi = 0.0;
+    inner_speeds(g, c, lo, hi);
+    v = max(lo, min(v, min(hi, x.v_cap)));
+  }
+  return clamp(v, 0.0, x.v_cap);
+}
+
+}  // namespace
+
+double goal_cruise_speed(const GoalRegion& g, const PursuitConfig& c, double cruise, double v_max) {
+  if (g.v_hi < c.stop_speed || g.v_hi > v_max) return cruise;
+  return clamp(0.5 * (g.v_lo + g.v_hi), c.min_cruise, v_max);
+}
+
+Pursuit pursue(const GoalRegion& g, const PursuitConfig& c, const PursuitContext& x) {
+  const double cruise = goal_cruise_speed(g, c, x.cruise, x.v_max);
+  Pursuit p{cruise, x.lateral_target, {}};
+  if (g.slices.empty()) return p;
+  // 1. Where to: the goal's middle (or the middle of its part ahead).
+  const Aim a = aim_of(g, c, x.s);
+  // 2. The speed: on time for the window, inside the speed interval near the goal.
+  p.desired_speed = goal_speed(g, c, x, cruise, a);
+  // 3. Near a goal beside the path, aim at the offset of its middle slice.
+  const GoalSlice& mid = g.slices[g.slices.size() / 2];
+  const double d_limit = c.lateral_fraction * x.projection_width;
+  if (a.middle - x.s < c.lateral_distance) p.lateral_target = clamp(0.5 * (mid.d_lo + mid.d_hi), -d_limit, d_limit);
+  // 4. Arrive at the aim point inside the window once the window is within the horizon.
+  if (g.has_time && g.t_hi >= x.dt && g.t_lo <= x.horizon && a.s <= x.path_length && a.s >= 0.0) {
+    double lo = 0.0, hi = 0.0;
+    inner_speeds(g, c, lo, hi);
+    p.target = {a.s, max(0.0, g.t_lo), g.t_hi, min(x.v_max, max(lo, min(p.desired_speed, hi)))};
+  }
+  return p;
+}
+
+}  // namespace rtplan

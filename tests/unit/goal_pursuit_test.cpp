@@ -1,0 +1,187 @@
+#include "rtplan/goal_pursuit.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <memory>
+
+#include "rtplan/default_scene.hpp"
+#include "rtplan/planner.hpp"
+
+namespace rtplan {
+namespace {
+
+/// A goal 9 slices long at s = 56..64 m (middle 60 m), offsets [1, 2] m beside the path.
+struct GoalPursuitTest : ::testing::Test {
+  std::array<GoalSlice, 9> slices{};
+  GoalRegion goal{};
+  PursuitConfig config{};
+  PursuitContext x{};
+  void SetUp() override {
+    slices.fill({1.0, 2.0});
+    goal.slices = slices;
+    goal.s0 = 56.0;
+    goal.ds = 1.0;
+    goal.has_time = false;
+    x.s = 10.0;
+    x.v = 8.0;
+    x.cruise = 8.0;
+    x.v_cap = 20.0;
+    x.v_max = 50.8;
+    x.horizon = 3.0;
+    x.dt = 0.1;
+    x.path_length = 200.0;
+    x.projection_width = 5.0;
+  }
+};
+
+TEST_F(GoalPursuitTest, AGoalThatAsksToBeStoppedIsApproachedAtCruiseThenBrakedForToStopAtItsMiddle) {
+  goal.v_lo = 0.0;
+  goal.v_hi = 0.1;
+  EXPECT_EQ(pursue(goal, config, x).desired_speed, 8.0);  // 50 m before: cruise
+  x.s = 45.0;  // 15 m before: the speed that stops in 15 m at stop_decel, sqrt(2 * 1.5 * 15) = 6.7
+  EXPECT_NEAR(pursue(goal, config, x).desired_speed, std::sqrt(2.0 * config.stop_decel * 15.0), 1e-12);
+  x.s = 61.0;  // past the middle: the interval's bottom, not its top
+  EXPECT_EQ(pursue(goal, config, x).desired_speed, 0.0);
+}
+
+TEST_F(GoalPursuitTest, AnOrdinarySpeedIntervalSetsTheCruiseToItsMiddleAndBoundsTheSpeedNearTheGoal) {
+  goal.v_lo = 4.0;
+  goal.v_hi = 6.0;
+  EXPECT_EQ(goal_cruise_speed(goal, config, 8.0, x.v_max), 5.0);
+  EXPECT_EQ(pursue(goal, config, x).desired_speed, 5.0);
+  // An interval that bounds nothing below the top speed, or a stop goal, keeps the cruise.
+  goal.v_hi = 60.0;
+  EXPECT_EQ(goal_cruise_speed(goal, config, 8.0, x.v_max), 8.0);
+  goal.v_hi = 0.5;
+  EXPECT_EQ(goal_cruise_speed(goal, config, 8.0, x.v_max), 8.0);
+}
+
+TEST_F(GoalPursuitTest, ATimeWindowAheadSetsASpeedThatIsInTheGoalsMiddleAtTheWindowsMiddleAndLateMeansFaster) {
+  // The goal spans 55.5..64.5 m; arrival_band 0.3 leaves 60 +- 1.35 m at the window's middle.
+  goal.has_time = true;
+  const double half = 0.5 * config.arrival_band * 9.0;
+  goal.t_lo = 8.0;
+  goal.t_hi = 12.0;  // middle in 10 s, 50 m ahead: cruising at 8 m/s would pass it, so the fastest on time
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, (50.0 + half) / 10.0);
+  goal.t_lo = 3.0;
+  goal.t_hi = 7.0;  // middle in 5 s: the cruise is too slow, so the slowest on time
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, (50.0 - half) / 5.0);
+  goal.t_lo = 5.0;
+  goal.t_hi = 7.5;  // middle in 6.25 s: 8 m/s arrives at 60 m, inside the band: the cruise
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 8.0);
+  config.arrival_band = 0.0;  // exactly at the middle
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 8.0);
+  goal.t_lo = goal.t_hi = 100.0;
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 0.5);  // 50 m in 100 s
+  // Almost at the middle of the window the law would divide by nothing: the cruise.
+  goal.t_lo = -1.0;
+  goal.t_hi = 1.0;
+  EXPECT_EQ(pursue(goal, config, x).desired_speed, 8.0);
+}
+
+TEST_F(GoalPursuitTest, ACarInsideAGoalCutAtThePathsStartAimsAtTheMiddleOfWhatLiesAhead) {
+  goal.s0 = 0.5;  // 0..9 m, cut at the path's start
+  goal.has_time = true;
+  goal.t_lo = -1.0;
+  goal.t_hi = 1.0;
+  x.s = 5.0;
+  EXPECT_EQ(pursue(goal, config, x).target.s, 7.0);  // the middle of 5..9 m, not 4.5 m behind the car
+  goal.s0 = 20.5;  // not cut: the goal's own middle
+  EXPECT_EQ(pursue(goal, config, x).target.s, 24.5);
+}
+
+TEST_F(GoalPursuitTest, NearTheGoalTheSpeedKeepsInsideItsSpeedIntervalByTheMargin) {
+  goal.v_lo = 4.0;
+  goal.v_hi = 6.0;
+  x.s = 50.0;
+  x.cruise = 20.0;  // an interval that bounds nothing below the top speed would keep it
+  goal.v_hi = 8.6;
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 6.3);  // the middle, 6.3
+  goal.v_lo = 0.0;
+  goal.v_hi = 60.0;  // bounds nothing: cruise 20, then the top less the margin near the goal
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 20.0);
+  goal.v_lo = 7.0;
+  goal.v_hi = 8.6;
+  goal.has_time = true;
+  goal.t_lo = 0.5;
+  goal.t_hi = 1.5;  // on time would need 10 m/s: capped at 8.6 - 0.2
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 8.4);
+}
+
+TEST_F(GoalPursuitTest, TheLateralTargetIsTheGoalsOffsetOnlyNearItAndStaysInsideTheTube) {
+  x.lateral_target = -0.5;
+  x.s = -30.0;  // 90 m before: the caller's target
+  EXPECT_EQ(pursue(goal, config, x).lateral_target, -0.5);
+  x.s = 0.0;  // 60 m before: the middle of the goal's middle slice
+  EXPECT_EQ(pursue(goal, config, x).lateral_target, 1.5);
+  slices[4] = {4.5, 5.5};  // beyond 0.8 x projection_width = 4 m
+  EXPECT_EQ(pursue(goal, config, x).lateral_target, 4.0);
+}
+
+TEST_F(GoalPursuitTest, TheArrivalTargetIsTheMiddleInsideTheWindowOnceTheWindowIsWithinTheHorizon) {
+  goal.v_lo = 4.0;
+  goal.v_hi = 6.0;
+  EXPECT_LT(pursue(goal, config, x).target.s, 0.0);  // no time window: no arrival target
+  goal.has_time = true;
+  goal.t_lo = 4.0;
+  goal.t_hi = 6.0;  // opens after the 3 s horizon
+  EXPECT_LT(pursue(goal, config, x).target.s, 0.0);
+  goal.t_lo = -1.0;  // already open: from now to 6 s
+  const LongitudinalTarget t = pursue(goal, config, x).target;
+  EXPECT_EQ(t.s, 60.0);
+  EXPECT_EQ(t.t_lo, 0.0);
+  EXPECT_EQ(t.t_hi, 6.0);
+  EXPECT_GE(t.v, 4.0);
+  EXPECT_LE(t.v, 6.0);
+  x.path_length = 59.0;  // a middle beyond the path's end cannot be a target
+  EXPECT_LT(pursue(goal, config, x).target.s, 0.0);
+}
+
+TEST_F(GoalPursuitTest, AGoalWithoutAPositionOnThePathOnlySetsTheCruise) {
+  goal.slices = {};
+  goal.v_lo = 2.0;
+  goal.v_hi = 4.0;
+  x.lateral_target = 0.7;
+  const Pursuit p = pursue(goal, config, x);
+  EXPECT_EQ(p.desired_speed, 3.0);
+  EXPECT_EQ(p.lateral_target, 0.7);
+  EXPECT_LT(p.target.s, 0.0);
+}
+
+/// Through `plan`: what the planner drives with, with pursuit on and off.
+TEST(PlannerPursuit, PlanDrivesWithTheGoalsSpeedAndOffsetUnlessPursuitIsOffOrTheCallerGivesATarget) {
+  auto planner = std::make_unique<Planner>();
+  auto out = std::make_unique<PlannerOutput>();
+  PlannerConfig config{};
+  ASSERT_EQ(planner->init(config, default_reference_path()), PlanStatus::Ok);
+  PlannerInput in = default_planner_input();
+  ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+  const double s = out->start.s;
+  std::array<GoalSlice, 5> slices{};
+  slices.fill({0.5, 1.5});
+  in.goal.slices = slices;
+  in.goal.s0 = s + 20.0;
+  in.goal.ds = 1.0;
+  in.goal.has_time = false;
+  in.goal.v_lo = 0.0;
+  in.goal.v_hi = 0.1;  // stop 22 m ahead
+  in.desired_speed = 10.0;
+  ASSERT_TRUE(is_outcome(planner->plan(in, *out)));
+  EXPECT_NEAR(out->pursuit.desired_speed, std::sqrt(2.0 * config.pursuit.stop_decel * 22.0), 1e-6);
+  EXPECT_EQ(out->pursuit.lateral_target, 1.0);
+  // The caller's own arrival target is kept.
+  in.target = {s + 10.0, 1.0, 2.0, 3.0};
+  ASSERT_TRUE(is_outcome(planner->plan(in, *out)));
+  EXPECT_EQ(out->pursuit.target.s, s + 10.0);
+  // Off: the input as given.
+  config.pursuit.enabled = 0;
+  ASSERT_EQ(planner->init(config, default_reference_path()), PlanStatus::Ok);
+  ASSERT_TRUE(is_outcome(planner->plan(in, *out)));
+  EXPECT_EQ(out->pursuit.desired_speed, 10.0);
+  EXPECT_EQ(out->pursuit.lateral_target, 0.0);
+}
+
+}  // namespace
+}  // namespace rtplan
