@@ -9,11 +9,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# Built as its own project everything is on; vendored (add_subdirectory, FetchContent) the
+# tests, the Python module and the install rules are off unless asked for.
 option(RTPLAN_BUILD_HOST "Build the host side (CLI, config, plots)" ON)
-option(RTPLAN_BUILD_TESTS "Build the tests" ON)
+option(RTPLAN_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(RTPLAN_INSTALL "Install rules and packaging (cmake --install, cpack)" ${PROJECT_IS_TOP_LEVEL})
 option(RTPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RTPLAN_FUZZ "Also build the libFuzzer targets (clang; coverage instrumentation everywhere)" OFF)
-option(RTPLAN_BUILD_PYTHON "Build the Python module (pybind11)" ON)
+option(RTPLAN_BUILD_PYTHON "Build the Python module (pybind11)" ${PROJECT_IS_TOP_LEVEL})
 # Not in sanitizer builds: an ASan-instrumented module cannot load into an uninstrumented
 # Python (the ASan runtime must come first).
 if(RTPLAN_SANITIZE OR RTPLAN_FUZZ)
@@ -80,8 +83,12 @@ if(RTPLAN_BUILD_TESTS AND RTPLAN_BUILD_HOST)
   add_subdirectory(tests)
 endif()
 
+if(RTPLAN_INSTALL)
+  include(cmake/install.cmake)
+endif()
+
 # Examples: small, one idea each, built with everything else.
-if(NOT CMAKE_CROSSCOMPILING)
+if(NOT CMAKE_CROSSCOMPILING AND PROJECT_IS_TOP_LEVEL)
   add_executable(example_01_plan_one_cycle examples/01_plan_one_cycle.cpp)
   target_link_libraries(example_01_plan_one_cycle PRIVATE rtplan::core rtplan::warnings)
 endif()

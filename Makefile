@@ -7,11 +7,11 @@ DEB_PACKAGES := cmake ninja-build g++ make libgtest-dev libgmock-dev libbenchmar
                 python3-pykwalify python3-kconfiglib python3-ruamel.yaml python3-yaml \
                 pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-matplotlib \
                 python3-venv python3-setuptools python3-shapely \
-                cyclonedds-dev cyclonedds-tools libfastrtps-dev fastddsgen
+                cyclonedds-dev cyclonedds-tools libfastrtps-dev fastddsgen pkg-config dpkg-dev
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps build demo sim-check test test-release test-sanitize test-memcheck test-python-install fuzz fuzz-build embedded bench bench-instructions clean
+.PHONY: all deps build package demo sim-check test test-release test-sanitize test-memcheck test-python-install fuzz fuzz-build embedded bench bench-instructions clean
 # Seconds each fuzzer runs: short in `make test`, long in `make fuzz`.
 FUZZ_SECONDS ?= 20
 FUZZ_TARGETS := commonroad config planner dds
@@ -29,6 +29,13 @@ deps:
 build: deps
 	cmake --preset release
 	cmake --build --preset release -j $(JOBS)
+
+# Debian packages for distribution: the baseline x86-64 ISA (the default build may use AVX2,
+# which a package must not assume), no tests; the .deb files land in build-package/.
+package: deps
+	cmake --preset release -B build-package -DRTPLAN_X86_64_V3=OFF -DRTPLAN_BUILD_TESTS=OFF
+	cmake --build build-package -j $(JOBS)
+	cd build-package && cpack -G DEB
 
 demo: build
 	./build/bin/rtplan plan --out out/plan
@@ -91,6 +98,7 @@ embedded: build
 	bash embedded/run_qemu.sh r52 build-arm-r52/bin/rtplan_embedded.elf build/bin/rtplan_embedded_host out/embedded
 	bash embedded/run_qemu.sh r5f build-arm-r5f/bin/rtplan_embedded.elf build/bin/rtplan_embedded_host out/embedded
 	bash tests/zephyr/check_module_test.sh
+	bash tests/packaging/arm_consumer_test.sh build-arm-r52 build/bin/example_01_plan_one_cycle $(CURDIR) build/arm-consumer
 	cmake -S tests/zephyr -B build-zephyr-check -G Ninja --toolchain $(CURDIR)/cmake/arm-none-eabi.cmake -DRTPLAN_ARM_CPU=cortex-r52
 	cmake --build build-zephyr-check -j $(JOBS)
 

@@ -2,9 +2,14 @@
 # RTPLAN_CORE_SOURCE_FILES and RTPLAN_CORE_FLAGS: core/sources.cmake.
 set(RTPLAN_CORE_SOURCES ${RTPLAN_CORE_SOURCE_FILES})
 
+# rtplan/version.hpp: the project's version, generated next to the build's other headers.
+set(RTPLAN_GENERATED_INCLUDE ${PROJECT_BINARY_DIR}/generated/include CACHE INTERNAL "rtplan's generated headers")
+configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in ${RTPLAN_GENERATED_INCLUDE}/rtplan/version.hpp @ONLY)
+
 function(rtplan_add_core name)
   add_library(${name} STATIC ${RTPLAN_CORE_SOURCES})
-  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                             $<BUILD_INTERFACE:${RTPLAN_GENERATED_INCLUDE}> $<INSTALL_INTERFACE:include>)
   target_compile_options(${name} PRIVATE ${RTPLAN_CORE_FLAGS})
   target_compile_options(${name} PUBLIC -ffp-contract=off)
   target_link_libraries(${name} PRIVATE rtplan::warnings)

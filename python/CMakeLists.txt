@@ -11,6 +11,8 @@ find_package(pybind11 CONFIG REQUIRED)
 pybind11_add_module(rtplan_python MODULE rtplan_module.cpp)
 set_target_properties(rtplan_python PROPERTIES OUTPUT_NAME rtplan LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_link_libraries(rtplan_python PRIVATE rtplan::host rtplan::warnings)
+# Debian's layout for a module of every Python 3 (python3-rtplan).
+install(TARGETS rtplan_python LIBRARY DESTINATION lib/python3/dist-packages COMPONENT python)
 
 if(RTPLAN_BUILD_TESTS)
   enable_testing()

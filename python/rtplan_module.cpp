@@ -18,6 +18,7 @@
 #include "io/plan_io.hpp"
 #include "rtplan/default_scene.hpp"
 #include "rtplan/planner.hpp"
+#include "rtplan/version.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/results.hpp"
 
@@ -415,6 +416,7 @@ py::object run_sim(const std::string& path, const py::object& config) {
 }  // namespace
 
 PYBIND11_MODULE(rtplan, m) {
+  m.attr("__version__") = RTPLAN_VERSION;
   m.doc() = "rtplan: deterministic real-time Frenet trajectory planner";
   py::enum_<PlanStatus> status(m, "PlanStatus", "Outcome (>= 0) or error (< 0) of init and plan");
   for (PlanStatus s : {PlanStatus::Ok, PlanStatus::Fallback, PlanStatus::Emergency, PlanStatus::InvalidInput,

@@ -1,6 +1,6 @@
 # rtplan::scene: the built-in default scene (freestanding data, shared by host and target).
 add_library(rtplan_scene STATIC src/default_scene.cpp)
-target_include_directories(rtplan_scene PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_include_directories(rtplan_scene PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_compile_options(rtplan_scene PRIVATE ${RTPLAN_CORE_FLAGS})
 target_link_libraries(rtplan_scene PUBLIC rtplan::core PRIVATE rtplan::warnings)
 add_library(rtplan::scene ALIAS rtplan_scene)

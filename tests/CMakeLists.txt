@@ -142,3 +142,20 @@ if(RTPLAN_DDS)
                      ${PROJECT_SOURCE_DIR}/scenarios/ZAM_Tjunction-1_42_T-1.xml ${CMAKE_CURRENT_BINARY_DIR}/dds_supervisor_${mode} ${mode})
   endforeach()
 endif()
+
+# Installation and packages (issue 23): an installed prefix and the Debian packages, each used
+# from outside the tree (tests/consumer); the Arm install is checked by `make embedded`.
+if(RTPLAN_INSTALL AND NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME packaging.install_and_find_package
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/packaging_install)
+  add_test(NAME packaging.debian_packages
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/deb_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/packaging_deb)
+  add_test(NAME packaging.add_subdirectory
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/vendor_test.sh ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:example_01_plan_one_cycle> ${CMAKE_CURRENT_BINARY_DIR}/packaging_vendor)
+  # Both read the whole build tree: after everything else is built (they are run by ctest,
+  # which comes after the build), one at a time.
+  set_tests_properties(packaging.install_and_find_package packaging.debian_packages PROPERTIES RESOURCE_LOCK packaging)
+endif()

@@ -8,9 +8,11 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
+#include "rtplan/version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"rtplan: a deterministic real-time Frenet trajectory planner"};
+  app.set_version_flag("--version", "rtplan " RTPLAN_VERSION);
   app.require_subcommand(1);
   std::function<int()> run;
   rtplan::host::add_plan_command(app, run);

@@ -199,3 +199,15 @@ def test_example_script_draws_the_left_turn(tmp_path):
                    env=dict(os.environ, MPLBACKEND="Agg"), capture_output=True)
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert out.stat().st_size > 10000
+
+
+def test_the_version_is_the_one_number_in_cmakelists():
+    import pathlib
+    import re
+    text = (pathlib.Path(__file__).resolve().parents[2] / "CMakeLists.txt").read_text()
+    expected = re.search(r"project\(rtplan VERSION ([0-9.]+)", text).group(1)
+    assert rtplan.__version__ == expected
+    cli = os.environ.get("RTPLAN_CLI")
+    if cli:
+        out = subprocess.run([cli, "--version"], capture_output=True, text=True, check=True).stdout.strip()
+        assert out == f"rtplan {expected}"
