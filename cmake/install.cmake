@@ -1,6 +1,6 @@
 # Installation and packaging: `cmake --install build --prefix P` and `cpack -G DEB` (make package).
 # Installed: the core's public headers and rtplan::core / rtplan::core_small (static,
-# freestanding), rtplan::scene, rtplan::host with its headers, the rtplan CLI, the Python
+# freestanding), rtplan::scene, rtplan::host and rtplan::dds with their headers, the rtplan CLI, the Python
 # module, the Zephyr module's sources, docs and licences; rtplanConfig.cmake exporting the
 # namespaced targets, and rtplan.pc for pkg-config users of the core.
 include(GNUInstallDirs)
@@ -8,6 +8,7 @@ include(CMakePackageConfigHelpers)
 
 set(RTPLAN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/rtplan)
 set(RTPLAN_HOST_INCLUDE ${CMAKE_INSTALL_INCLUDEDIR}/rtplan-host)
+set(RTPLAN_BUILT_WITH_DDS FALSE)
 
 # Core and scene (component dev).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/include/rtplan ${RTPLAN_GENERATED_INCLUDE}/rtplan
@@ -23,8 +24,22 @@ set_target_properties(rtplan_warnings PROPERTIES EXPORT_NAME warnings)
 if(TARGET rtplan_host)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/host/ DESTINATION ${RTPLAN_HOST_INCLUDE} COMPONENT dev
           FILES_MATCHING PATTERN "*.hpp" PATTERN "dds" EXCLUDE PATTERN "cli" EXCLUDE)
+  set(RTPLAN_BUILT_WITH_DDS FALSE)
+  if(TARGET rtplan_dds)
+    set(RTPLAN_BUILT_WITH_DDS TRUE)
+  endif()
   set_target_properties(rtplan_host PROPERTIES EXPORT_NAME host)
   list(APPEND rtplan_export_targets rtplan_host)
+  if(TARGET rtplan_dds)
+    # The DDS transport: its headers beside the host's, the generated message headers below.
+    install(DIRECTORY ${PROJECT_SOURCE_DIR}/host/dds DESTINATION ${RTPLAN_HOST_INCLUDE} COMPONENT dev
+            FILES_MATCHING PATTERN "*.hpp" PATTERN "idl" EXCLUDE)
+    install(DIRECTORY ${PROJECT_BINARY_DIR}/host/dds/ DESTINATION ${RTPLAN_HOST_INCLUDE}/dds/messages COMPONENT dev
+            FILES_MATCHING PATTERN "*.h" PATTERN "CMakeFiles" EXCLUDE)
+    set_target_properties(rtplan_dds PROPERTIES EXPORT_NAME dds)
+    set_target_properties(rtplan_dds_msgs PROPERTIES EXPORT_NAME dds_messages)
+    list(APPEND rtplan_export_targets rtplan_dds rtplan_dds_msgs)
+  endif()
   # The CLI (component cli).
   install(TARGETS rtplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT cli)
 endif()
@@ -77,7 +92,7 @@ set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME rtplan-dev)
-set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "libyaml-cpp-dev, nlohmann-json3-dev, libpugixml-dev")
+set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "libyaml-cpp-dev, nlohmann-json3-dev, libpugixml-dev, cyclonedds-dev")
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
 set(CPACK_DEBIAN_CLI_PACKAGE_NAME rtplan)
 set(CPACK_DEBIAN_CLI_PACKAGE_SECTION science)

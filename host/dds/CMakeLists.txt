@@ -14,6 +14,13 @@ idlc_generate(TARGET rtplan_dds_types FILES ${cyclone_idl} DEFAULT_EXTENSIBILITY
 
 add_library(rtplan_dds STATIC message_codec.cpp message_buffers.cpp node_core.cpp dds_entities.cpp input_readers.cpp node_runner.cpp supervisor_core.cpp supervisor_runner.cpp primary_stand_in.cpp
   wire_exchange.cpp dds_exchange.cpp)
-target_include_directories(rtplan_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(rtplan_dds PUBLIC rtplan::core rtplan::host rtplan_dds_types CycloneDDS::ddsc PRIVATE rtplan::warnings)
+# The generated message types as a library of their own (idlc_generate gives an interface
+# target whose sources and headers live in this build tree): what the install exports.
+add_library(rtplan_dds_msgs STATIC)
+target_link_libraries(rtplan_dds_msgs PRIVATE $<BUILD_INTERFACE:rtplan_dds_types> PUBLIC CycloneDDS::ddsc)
+target_include_directories(rtplan_dds_msgs PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>
+                           $<INSTALL_INTERFACE:include/rtplan-host/dds/messages>)
+target_include_directories(rtplan_dds PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>
+                           $<INSTALL_INTERFACE:include/rtplan-host>)
+target_link_libraries(rtplan_dds PUBLIC rtplan::core rtplan::host rtplan_dds_msgs CycloneDDS::ddsc PRIVATE rtplan::warnings)
 add_library(rtplan::dds ALIAS rtplan_dds)

@@ -24,3 +24,9 @@ if(TARGET rtplan::host)
   add_executable(load_scenario load_scenario.cpp)
   target_link_libraries(load_scenario PRIVATE rtplan::host)
 endif()
+
+if(TARGET rtplan::dds)
+  # The DDS transport: a goal region through rtplan_msgs/Goal and back.
+  add_executable(goal_round_trip goal_round_trip.cpp)
+  target_link_libraries(goal_round_trip PRIVATE rtplan::dds)
+endif()

@@ -19,6 +19,8 @@ echo "consumer (installed rtplan::core): $(echo "$installed" | head -1)"
 loaded=$("$work/consumer/load_scenario" "$src/scenarios/ZAM_Tjunction-1_42_T-1.xml") || fail "load_scenario failed"
 echo "$loaded" | grep -q "ZAM_Tjunction-1_42_T-1: .* lanelets, 1 planning problems" || fail "load_scenario said '$loaded'"
 echo "consumer (installed rtplan::host): $loaded"
+goal=$("$work/consumer/goal_round_trip") || fail "goal_round_trip: $goal"
+echo "consumer (installed rtplan::dds): $goal"
 version=$("$work/prefix/bin/rtplan" --version)
 expected=$(sed -n 's/^project(rtplan VERSION \([0-9.]*\).*/\1/p' "$src/CMakeLists.txt")
 [ "$version" = "rtplan $expected" ] || fail "installed rtplan --version says '$version', CMakeLists.txt $expected"
