@@ -43,7 +43,9 @@ if command -v arm-none-eabi-g++ >/dev/null; then
        >"$work/arm.log" 2>&1; then
     fail "an Arm consumer configured against the x86-64 install"
   fi
-  grep -q "was built for" "$work/arm.log" || { cat "$work/arm.log"; fail "no message about the processor"; }
-  echo "an Arm consumer is refused: $(grep -o 'was built for [^;]*' "$work/arm.log" | head -1)"
+  # CMake wraps the message at the path's length: read it as one line.
+  message=$(tr -s ' \n' '  ' <"$work/arm.log")
+  echo "$message" | grep -q "was built for x86_64; this project targets arm" || { cat "$work/arm.log"; fail "no message about the processor"; }
+  echo "an Arm consumer is refused: $(echo "$message" | grep -o 'was built for [^;]*; this project targets [a-z0-9_]*' | head -1)"
 fi
 echo "PASS"
