@@ -17,9 +17,16 @@ struct Aim {
   double lo = 0.0, hi = 0.0;  ///< arrival stretch around it [m]
 };
 
-Aim aim_of(const GoalRegion& g, const PursuitConfig& c, double s_ego) {
+Aim aim_of(const GoalRegion& g, const PursuitConfig& c, const PursuitContext& x) {
   const double n = static_cast<double>(g.slices.size());
-  const double first = g.s0 - 0.5 * g.ds, last = g.s0 + (n - 0.5) * g.ds;
+  double first = g.s0 - 0.5 * g.ds, last = g.s0 + (n - 0.5) * g.ds;
+  // Where the goal's heading can be met on the path: aim there, not at a middle the car
+  // passes with the wrong heading (a lanelet goal whose interval holds at its start).
+  if (x.heading_stretch) {
+    first = max(first, x.heading_s_lo - 0.5 * g.ds);
+    last = min(last, x.heading_s_hi + 0.5 * g.ds);
+  }
+  const double s_ego = x.s;
   Aim a;
   a.middle = 0.5 * (first + last);
   // A goal that reaches back to the path's start is cut there: its middle is unknown, and
@@ -74,11 +81,12 @@ Pursuit pursue(const GoalRegion& g, const PursuitConfig& c, const PursuitContext
   Pursuit p{cruise, x.lateral_target, {}};
   if (g.slices.empty()) return p;
   // 1. Where to: the goal's middle (or the middle of its part ahead).
-  const Aim a = aim_of(g, c, x.s);
+  const Aim a = aim_of(g, c, x);
   // 2. The speed: on time for the window, inside the speed interval near the goal.
   p.desired_speed = goal_speed(g, c, x, cruise, a);
-  // 3. Near a goal beside the path, aim at the offset of its middle slice.
-  const GoalSlice& mid = g.slices[g.slices.size() / 2];
+  // 3. Near a goal beside the path, aim at the offset of the slice at its middle.
+  const double k = clamp((a.middle - g.s0) / g.ds + 0.5, 0.0, static_cast<double>(g.slices.size() - 1));
+  const GoalSlice& mid = g.slices[static_cast<std::size_t>(k)];
   const double d_limit = c.lateral_fraction * x.projection_width;
   if (a.middle - x.s < c.lateral_distance) p.lateral_target = clamp(0.5 * (mid.d_lo + mid.d_hi), -d_limit, d_limit);
   // 4. Arrive at the aim point inside the window once the window is within the horizon.

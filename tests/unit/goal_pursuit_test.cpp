@@ -150,6 +150,20 @@ TEST_F(GoalPursuitTest, AGoalWithoutAPositionOnThePathOnlySetsTheCruise) {
   EXPECT_LT(p.target.s, 0.0);
 }
 
+TEST_F(GoalPursuitTest, AGoalsHeadingIntervalNarrowsTheAimToWhereThePathMeetsIt) {
+  goal.has_time = true;
+  goal.t_lo = 0.5;
+  goal.t_hi = 1.5;  // the window's middle in 1 s
+  x.heading_stretch = true;  // the path's heading fits the goal's interval on 56..58 m only
+  x.heading_s_lo = 56.0;
+  x.heading_s_hi = 58.0;
+  x.s = 50.0;
+  const Pursuit p = pursue(goal, config, x);
+  EXPECT_DOUBLE_EQ(p.target.s, 57.0);  // the middle of 55.5..58.5 m, not the goal's 60 m
+  const double half = 0.5 * config.arrival_band * 3.0;
+  EXPECT_DOUBLE_EQ(p.desired_speed, (57.0 + half - 50.0) / 1.0);  // cruise 8 m/s is early: the fastest on time
+}
+
 /// Through `plan`: what the planner drives with, with pursuit on and off.
 TEST(PlannerPursuit, PlanDrivesWithTheGoalsSpeedAndOffsetUnlessPursuitIsOffOrTheCallerGivesATarget) {
   auto planner = std::make_unique<Planner>();

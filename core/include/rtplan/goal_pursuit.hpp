@@ -58,6 +58,12 @@ struct PursuitContext {
   double dt = 0.1;                ///< step [s]
   double path_length = 0.0;       ///< reference path length [m]
   double projection_width = 0.0;  ///< |d| bound of the reference path [m]
+  /// For a goal with a heading interval: the stretch of its slices where the reference
+  /// path's heading lies inside it (a car that follows the path meets the heading only
+  /// there), from `heading_s_lo` to `heading_s_hi` [m]; false: the whole goal.
+  bool heading_stretch = false;
+  double heading_s_lo = 0.0;  ///< [m]
+  double heading_s_hi = 0.0;  ///< [m]
 };
 
 /// What `plan` drives with this cycle.

@@ -82,6 +82,8 @@ private:
   PlanStatus begin_cycle(const PlannerInput& input, PlannerOutput& out);
   /// The desired speed, lateral target and arrival target of this cycle (after begin_cycle).
   [[nodiscard]] Pursuit steer(const PlannerInput& input) const;
+  /// The stretch of goal `g` where the path's heading meets its heading interval, into `x`.
+  void heading_stretch(const GoalRegion& g, PursuitContext& x) const;
   /// Whether the sampling grid leaves room for an arrival target's profiles.
   [[nodiscard]] bool room_for_target() const;
   PlanStatus validate_input(const PlannerInput& in, PlannerOutput& out);
