@@ -4,7 +4,9 @@
 
 #include <algorithm>
 
+#include <cerrno>
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -38,9 +40,36 @@ int integer_attr(const Ctx& c, const pugi::xml_node& n, const char* attr) {
   if (!a) c.fail(n, std::string("missing attribute ") + attr);
   const std::string text = a.value();
   char* end = nullptr;
-  const long v = std::strtol(text.c_str(), &end, 10);
+  errno = 0;
+  const long long v = std::strtoll(text.c_str(), &end, 10);
   if (text.empty() || *end != '\0') c.fail(n, std::string("attribute ") + attr + " is not an integer: '" + text + "'");
+  // Ids and references are 32-bit here: a larger one would wrap onto another id.
+  if (errno == ERANGE || v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    c.fail(n, std::string("attribute ") + attr + " is outside the 32-bit integer range: '" + text + "'");
   return static_cast<int>(v);
+}
+
+/// A time step: an integer (CommonRoad's nonNegativeInteger) up to kMaxTimeStep.
+double time_step(const Ctx& c, const pugi::xml_node& n, const char* child) {
+  const double v = number(c, n, child);
+  if (v < 0.0 || v > kMaxTimeStep || v != std::floor(v))
+    c.fail(n, std::string("<") + child + "> is not a time step (an integer in [0, " + std::to_string(kMaxTimeStep) +
+                  "]): '" + n.child(child).text().get() + "'");
+  return v;
+}
+
+/// A <time> element: <exact> or <intervalStart>/<intervalEnd>, time steps.
+Interval time_interval(const Ctx& c, const pugi::xml_node& n) {
+  if (n.child("exact")) {
+    const double v = time_step(c, n, "exact");
+    return {v, v};
+  }
+  if (n.child("intervalStart") && n.child("intervalEnd")) {
+    Interval i{time_step(c, n, "intervalStart"), time_step(c, n, "intervalEnd")};
+    if (i.lo > i.hi) c.fail(n, "intervalStart > intervalEnd");
+    return i;
+  }
+  c.fail(n, "expected <exact> or <intervalStart> and <intervalEnd>");
 }
 
 /// <exact> or <intervalStart>/<intervalEnd>.
@@ -111,7 +140,7 @@ State state(const Ctx& c, const pugi::xml_node& n, bool need_time) {
   s.y = number(c, pt, "y");
   if (n.child("orientation")) s.theta = interval(c, n.child("orientation")).lo;
   if (n.child("time")) {
-    s.step = static_cast<int>(std::lround(interval(c, n.child("time")).lo));
+    s.step = static_cast<int>(time_interval(c, n.child("time")).lo);
   } else if (need_time) {
     c.fail(n, "missing <time>");
   }
@@ -175,7 +204,7 @@ Obstacle obstacle(const Ctx& c, const pugi::xml_node& n, bool dynamic) {
   for (const pugi::xml_node occ : n.child("occupancySet").children("occupancy")) {
     Occupancy oc;
     if (!occ.child("time")) c.fail(occ, "missing <time>");
-    oc.time = interval(c, occ.child("time"));
+    oc.time = time_interval(c, occ.child("time"));
     oc.shapes = shapes(c, occ.child("shape"));
     if (oc.shapes.empty()) c.fail(occ, "missing or empty <shape>");
     o.occupancies.push_back(oc);
@@ -191,7 +220,7 @@ Obstacle obstacle(const Ctx& c, const pugi::xml_node& n, bool dynamic) {
 
 GoalState goal(const Ctx& c, const pugi::xml_node& n) {
   GoalState g;
-  if (n.child("time")) g.time = interval(c, n.child("time"));
+  if (n.child("time")) g.time = time_interval(c, n.child("time"));
   if (n.child("velocity")) g.velocity = interval(c, n.child("velocity"));
   if (n.child("orientation")) g.orientation = interval(c, n.child("orientation"));
   if (const pugi::xml_node pos = n.child("position")) {

@@ -9,6 +9,10 @@
 
 namespace rtplan::commonroad {
 
+/// The largest time step a file may name (CommonRoad's times are unbounded integers): 10^8
+/// steps, 115 days at 0.1 s, far below where a step plus a run's length overflows an int.
+inline constexpr int kMaxTimeStep = 100000000;
+
 /// A scenario file could not be read; what() says "FILE: <element id=..>: problem".
 class LoadError : public std::runtime_error {
 public:

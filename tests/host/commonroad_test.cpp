@@ -107,6 +107,36 @@ TEST(Loader, BadInputNamesFileElementAndId) {
             "bad.xml: <dynamicObstacle id=\"7\">: missing <initialState>");
 }
 
+TEST(Loader, NumbersOutsideTheirRangeAreRejectedNotWrapped) {
+  // Before: a goal intervalEnd of 3e9 ended the run "at step 0", an initial time of
+  // 2147483640 overflowed after one step, 1e300 ran as 0 and ref 4294967298 meant lanelet 2.
+  const std::string lane =
+      "<lanelet id=\"2\"><leftBound><point><x>0</x><y>1</y></point><point><x>10</x><y>1</y></point></leftBound>"
+      "<rightBound><point><x>0</x><y>-1</y></point><point><x>10</x><y>-1</y></point></rightBound>REF</lanelet>";
+  auto problem = [&](const std::string& t0, const std::string& goal_end, const std::string& ref) {
+    std::string l = lane;
+    l.replace(l.find("REF"), 3, ref);
+    return "<commonRoad timeStepSize=\"0.1\">" + l +
+           "<planningProblem id=\"9\"><initialState><position><point><x>1</x><y>0</y></point></position>"
+           "<orientation><exact>0</exact></orientation><time><exact>" + t0 + "</exact></time>"
+           "<velocity><exact>5</exact></velocity></initialState><goalState><time><intervalStart>0</intervalStart>"
+           "<intervalEnd>" + goal_end + "</intervalEnd></time></goalState></planningProblem></commonRoad>";
+  };
+  EXPECT_EQ(error_of(problem("0", "50", "")), "");
+  EXPECT_EQ(error_of(problem("0", "3e9", "")),
+            "bad.xml: <time>: <intervalEnd> is not a time step (an integer in [0, 100000000]): '3e9'");
+  EXPECT_EQ(error_of(problem("0", "1e300", "")),
+            "bad.xml: <time>: <intervalEnd> is not a time step (an integer in [0, 100000000]): '1e300'");
+  EXPECT_EQ(error_of(problem("2147483640", "50", "")),
+            "bad.xml: <time>: <exact> is not a time step (an integer in [0, 100000000]): '2147483640'");
+  EXPECT_EQ(error_of(problem("0.5", "50", "")),
+            "bad.xml: <time>: <exact> is not a time step (an integer in [0, 100000000]): '0.5'");
+  EXPECT_EQ(error_of(problem("-1", "50", "")),
+            "bad.xml: <time>: <exact> is not a time step (an integer in [0, 100000000]): '-1'");
+  EXPECT_EQ(error_of(problem("0", "50", "<successor ref=\"4294967298\"/>")),
+            "bad.xml: <successor>: attribute ref is outside the 32-bit integer range: '4294967298'");
+}
+
 TEST(Loader, OccupancySetsAreRead) {
   if (!std::filesystem::exists(kShared)) GTEST_SKIP() << "no shared scenarios";
   const Scenario s = load_scenario(kShared + "/ZAM_Urban-7_1_S-2.xml");
