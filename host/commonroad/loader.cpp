@@ -58,33 +58,25 @@ double time_step(const Ctx& c, const pugi::xml_node& n, const char* child) {
   return v;
 }
 
-/// A <time> element: <exact> or <intervalStart>/<intervalEnd>, time steps.
-Interval time_interval(const Ctx& c, const pugi::xml_node& n) {
+/// <exact> or <intervalStart>/<intervalEnd>, each read by `value`.
+using ValueReader = double (*)(const Ctx&, const pugi::xml_node&, const char*);
+Interval interval_of(const Ctx& c, const pugi::xml_node& n, ValueReader value) {
   if (n.child("exact")) {
-    const double v = time_step(c, n, "exact");
+    const double v = value(c, n, "exact");
     return {v, v};
   }
   if (n.child("intervalStart") && n.child("intervalEnd")) {
-    Interval i{time_step(c, n, "intervalStart"), time_step(c, n, "intervalEnd")};
+    Interval i{value(c, n, "intervalStart"), value(c, n, "intervalEnd")};
     if (i.lo > i.hi) c.fail(n, "intervalStart > intervalEnd");
     return i;
   }
   c.fail(n, "expected <exact> or <intervalStart> and <intervalEnd>");
 }
 
-/// <exact> or <intervalStart>/<intervalEnd>.
-Interval interval(const Ctx& c, const pugi::xml_node& n) {
-  if (n.child("exact")) {
-    const double v = number(c, n, "exact");
-    return {v, v};
-  }
-  if (n.child("intervalStart") && n.child("intervalEnd")) {
-    Interval i{number(c, n, "intervalStart"), number(c, n, "intervalEnd")};
-    if (i.lo > i.hi) c.fail(n, "intervalStart > intervalEnd");
-    return i;
-  }
-  c.fail(n, "expected <exact> or <intervalStart> and <intervalEnd>");
-}
+/// A real interval (orientation, velocity, ...).
+Interval interval(const Ctx& c, const pugi::xml_node& n) { return interval_of(c, n, number); }
+/// A <time> element: time steps.
+Interval time_interval(const Ctx& c, const pugi::xml_node& n) { return interval_of(c, n, time_step); }
 
 std::vector<Point2> points(const Ctx& c, const pugi::xml_node& n) {
   std::vector<Point2> out;
