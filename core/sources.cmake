@@ -14,6 +14,7 @@ set(RTPLAN_CORE_SOURCE_FILES
   src/names.cpp
   src/planner.cpp
   src/planner_fallback.cpp
+  src/planner_pursuit.cpp
   src/planner_config.cpp
   src/polynomial.cpp
   src/portable_math.cpp

@@ -152,41 +152,6 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   return out.status;
 }
 
-void Planner::heading_stretch(const GoalRegion& g, PursuitContext& x) const {
-  if (!g.has_heading || g.slices.empty() || g.heading.hi - g.heading.lo >= 2.0 * pm::kPi) return;
-  const double mid = 0.5 * (g.heading.lo + g.heading.hi);
-  const double cx = pm::cos(mid), cy = pm::sin(mid), cos_half = pm::cos(0.5 * (g.heading.hi - g.heading.lo));
-  for (std::size_t k = 0; k < g.slices.size(); ++k) {
-    const double s = g.s0 + static_cast<double>(k) * g.ds;
-    if (s < 0.0 || s > path_.length()) continue;
-    const RefPoint r = path_.eval_frame(s);
-    if (r.cos_theta * cx + r.sin_theta * cy < cos_half) continue;
-    if (!x.heading_stretch) x.heading_s_lo = s;
-    x.heading_stretch = true;
-    x.heading_s_hi = s;
-  }
-}
-
-Pursuit Planner::steer(const PlannerInput& input) const {
-  const double v_des = input.desired_speed >= 0.0 ? input.desired_speed : config_.cost.desired_speed;
-  if (config_.pursuit.enabled == 0) return {v_des, input.lateral_target, input.target};
-  PursuitContext x{start_.s,
-                         input.ego.v,
-                         v_des,
-                         input.lateral_target,
-                         config_.sampling.v_max,
-                         limits_.v_max,
-                         config_.horizon.dt * static_cast<double>(config_.horizon.steps),
-                         config_.horizon.dt,
-                         path_.length(),
-                         path_.projection_width()};
-  heading_stretch(input.goal, x);
-  Pursuit p = pursue(input.goal, config_.pursuit, x);
-  if (input.target.s >= 0.0) p.target = input.target;  // the caller's own arrival target wins
-  else if (!room_for_target()) p.target = {};  // a grid that leaves no room keeps J_goal only
-  return p;
-}
-
 PlanStatus Planner::fail(PlannerOutput& out, PlanStatus status, const char* what) {
   out.status = status;
   out.error = {what, -1};
@@ -210,13 +175,6 @@ PlanStatus Planner::validate_input(const PlannerInput& in, PlannerOutput& out) {
     return fail(out, PlanStatus::InvalidInput, "lateral_target is not finite or beyond projection_width");
   if (const char* bad = goal_error(in.goal)) return fail(out, PlanStatus::InvalidInput, bad);
   return validate_target(in.target, out);
-}
-
-bool Planner::room_for_target() const {
-  const SamplingConfig& s = config_.sampling;
-  const std::size_t lat = std::size_t{s.t_count} * s.d_count;
-  return std::size_t{s.t_count} * s.v_count + kMaxTargetProfiles <= kMaxLonProfiles &&
-         (std::size_t{s.v_count} + kMaxTargetProfiles) * lat <= kMaxCandidates;
 }
 
 PlanStatus Planner::validate_target(const LongitudinalTarget& t, PlannerOutput& out) {

@@ -1,0 +1,51 @@
+// The goal pursuit of a cycle: what `plan` drives with when the input has a goal region
+// (rtplan/goal_pursuit.hpp), from the planner's reference path and configuration.
+#include "rtplan/capacity.hpp"
+#include "rtplan/planner.hpp"
+#include "rtplan/portable_math.hpp"
+
+namespace rtplan {
+
+void Planner::heading_stretch(const GoalRegion& g, PursuitContext& x) const {
+  if (!g.has_heading || g.slices.empty() || g.heading.hi - g.heading.lo >= 2.0 * pm::kPi) return;
+  const double mid = 0.5 * (g.heading.lo + g.heading.hi);
+  const double cx = pm::cos(mid), cy = pm::sin(mid), cos_half = pm::cos(0.5 * (g.heading.hi - g.heading.lo));
+  for (std::size_t k = 0; k < g.slices.size(); ++k) {
+    const double s = g.s0 + static_cast<double>(k) * g.ds;
+    if (s < 0.0 || s > path_.length()) continue;
+    const RefPoint r = path_.eval_frame(s);
+    if (r.cos_theta * cx + r.sin_theta * cy < cos_half) continue;
+    if (!x.heading_stretch) x.heading_s_lo = s;
+    x.heading_stretch = true;
+    x.heading_s_hi = s;
+  }
+}
+
+Pursuit Planner::steer(const PlannerInput& input) const {
+  const double v_des = input.desired_speed >= 0.0 ? input.desired_speed : config_.cost.desired_speed;
+  if (config_.pursuit.enabled == 0) return {v_des, input.lateral_target, input.target};
+  PursuitContext x{.s = start_.s,
+                   .v = input.ego.v,
+                   .cruise = v_des,
+                   .lateral_target = input.lateral_target,
+                   .v_cap = config_.sampling.v_max,
+                   .v_max = limits_.v_max,
+                   .horizon = config_.horizon.dt * static_cast<double>(config_.horizon.steps),
+                   .dt = config_.horizon.dt,
+                   .path_length = path_.length(),
+                   .projection_width = path_.projection_width()};
+  heading_stretch(input.goal, x);
+  Pursuit p = pursue(input.goal, config_.pursuit, x);
+  if (input.target.s >= 0.0) p.target = input.target;  // the caller's own arrival target wins
+  else if (!room_for_target()) p.target = {};  // a grid that leaves no room keeps J_goal only
+  return p;
+}
+
+bool Planner::room_for_target() const {
+  const SamplingConfig& s = config_.sampling;
+  const std::size_t lat = std::size_t{s.t_count} * s.d_count;
+  return std::size_t{s.t_count} * s.v_count + kMaxTargetProfiles <= kMaxLonProfiles &&
+         (std::size_t{s.v_count} + kMaxTargetProfiles) * lat <= kMaxCandidates;
+}
+
+}  // namespace rtplan
