@@ -144,8 +144,10 @@ if(RTPLAN_DDS)
 endif()
 
 # Installation and packages (issue 23): an installed prefix and the Debian packages, each used
-# from outside the tree (tests/consumer); the Arm install is checked by `make embedded`.
-if(RTPLAN_INSTALL AND NOT CMAKE_CROSSCOMPILING)
+# from outside the tree (tests/consumer); the Arm install is checked by `make embedded`. Not in
+# the sanitizer builds: their instrumented libraries are nothing to install, and a consumer
+# without the sanitizer runtime cannot link them.
+if(RTPLAN_INSTALL AND NOT CMAKE_CROSSCOMPILING AND NOT RTPLAN_SANITIZE AND NOT RTPLAN_FUZZ)
   add_test(NAME packaging.install_and_find_package
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/packaging_install)
