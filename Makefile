@@ -98,7 +98,7 @@ embedded: build
 	bash embedded/run_qemu.sh r52 build-arm-r52/bin/rtplan_embedded.elf build/bin/rtplan_embedded_host out/embedded
 	bash embedded/run_qemu.sh r5f build-arm-r5f/bin/rtplan_embedded.elf build/bin/rtplan_embedded_host out/embedded
 	bash tests/zephyr/check_module_test.sh
-	bash tests/packaging/arm_consumer_test.sh build-arm-r52 build/bin/example_01_plan_one_cycle $(CURDIR) build/arm-consumer
+	bash tests/packaging/arm_consumer_test.sh $(CURDIR)/build-arm-r52 $(CURDIR)/build/bin/example_01_plan_one_cycle $(CURDIR) $(CURDIR)/build/arm-consumer
 	cmake -S tests/zephyr -B build-zephyr-check -G Ninja --toolchain $(CURDIR)/cmake/arm-none-eabi.cmake -DRTPLAN_ARM_CPU=cortex-r52
 	cmake --build build-zephyr-check -j $(JOBS)
 

@@ -6,6 +6,8 @@
 # Usage: arm_consumer_test.sh ARM_BUILD_DIR HOST_EXAMPLE SOURCE_DIR WORKDIR
 set -euo pipefail
 arm_build=$1 host_example=$2 src=$3 work=$4
+# Absolute paths: CMake resolves a relative prefix against the consumer's build folder.
+work=$(realpath -m "$work")
 rm -rf "$work" && mkdir -p "$work"
 fail() { echo "FAIL: $*"; exit 1; }
 cmake --install "$arm_build" --prefix "$work/prefix" >"$work/install.log" || fail "cmake --install $arm_build"

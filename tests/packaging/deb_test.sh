@@ -6,6 +6,8 @@
 # Usage: deb_test.sh BUILD_DIR SOURCE_DIR WORKDIR
 set -euo pipefail
 build=$1 src=$2 work=$3
+# Absolute paths: CMake resolves a relative prefix against the consumer's build folder.
+work=$(realpath -m "$work")
 rm -rf "$work" && mkdir -p "$work"
 fail() { echo "FAIL: $*"; exit 1; }
 cpack -G DEB --config "$build/CPackConfig.cmake" -B "$work/out" >"$work/cpack.log" 2>&1 || { cat "$work/cpack.log"; fail "cpack"; }

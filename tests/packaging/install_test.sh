@@ -5,6 +5,8 @@
 # Usage: install_test.sh BUILD_DIR SOURCE_DIR WORKDIR
 set -euo pipefail
 build=$1 src=$2 work=$3
+# Absolute paths: CMake resolves a relative prefix against the consumer's build folder.
+work=$(realpath -m "$work")
 rm -rf "$work" && mkdir -p "$work"
 fail() { echo "FAIL: $*"; exit 1; }
 cmake --install "$build" --prefix "$work/prefix" >"$work/install.log" || fail "cmake --install"

@@ -5,6 +5,8 @@
 # Usage: vendor_test.sh SOURCE_DIR IN_TREE_EXAMPLE WORKDIR
 set -euo pipefail
 src=$1 example=$2 work=$3
+# Absolute paths: CMake resolves a relative prefix against the consumer's build folder.
+work=$(realpath -m "$work")
 rm -rf "$work" && mkdir -p "$work"
 fail() { echo "FAIL: $*"; exit 1; }
 cmake -S "$src/tests/vendor" -B "$work" -G Ninja -DCMAKE_BUILD_TYPE=Release -DRTPLAN_SOURCE="$src" \
