@@ -18,7 +18,9 @@ struct NodeEndpoints {
   explicit NodeEndpoints(const NodeOptions& opt) : participant(resolve_domain(opt.domain)), in(participant) {
     const TopicNames names;
     trajectory = participant.writer(participant.topic(autoware_planning_msgs_msg_dds__Trajectory__desc, opt.trajectory_topic), {4, false});
-    diagnostics = participant.writer(participant.topic(rtplan_msgs_msg_dds__Diagnostics__desc, names.diagnostics), {4, false});
+    // Diagnostics are events (a rejected input, a stale state): kept until acknowledged, 32
+    // deep, so that a burst on a loaded machine does not overwrite one a reader has not got.
+    diagnostics = participant.writer(participant.topic(rtplan_msgs_msg_dds__Diagnostics__desc, names.diagnostics), {32, false});
   }
   Participant participant;
   InputReaders in;
