@@ -61,7 +61,8 @@ void Planner::fit_path_to_road(const PlannerConfig& config, std::span<const Poin
 
 std::uint32_t Planner::max_candidates() const {
   const SamplingConfig& s = config_.sampling;
-  return (s.v_count + static_cast<std::uint32_t>(kMaxTargetProfiles)) * s.t_count * s.d_count;
+  const std::uint32_t passes = s.refine_width > 0.0 ? 2 : 1;
+  return passes * (s.v_count + static_cast<std::uint32_t>(kMaxTargetProfiles)) * s.t_count * s.d_count;
 }
 
 std::uint32_t Planner::max_collision_checks() const { return max_candidates() + config_.fallback.levels + 1; }
@@ -124,14 +125,15 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   if (goal_.active && !goal_within_reach()) goal_.active = false;
   const std::uint64_t t1 = now();
   // 6. The obstacles within reach of some candidate: swept shapes and Frenet positions.
-  obstacles_.prepare(input.obstacles, config_.horizon.steps + 1, config_.horizon.dt, path_, {input.ego.x, input.ego.y},
-                     input.obstacles.empty() ? 0.0 : ego_reach(true));
+  prepare_obstacles(input);
   const std::uint64_t t_obstacles = now();
   // 7. Combine, transform, check kinematics and cost every candidate.
   evaluate_candidates(v_des, out);
   // 8. Collision and road checks in cost order: the cheapest free candidate, 9. or brake.
   const std::uint64_t t_checks = now();
-  const std::int32_t best = select_collision_free(out);
+  std::int32_t best = select_collision_free(out);
+  // 8b. None is free: once more with the lateral offsets refined around the current one.
+  if (best < 0 && config_.sampling.refine_width > 0.0) best = refine_lateral(input, v_des, out);
   out.collision_ns = (now() - t_checks) + (t_obstacles - t1);
   if (best >= 0) {
     const Candidate& c = candidates_[static_cast<std::size_t>(best)];
@@ -257,6 +259,24 @@ double Planner::ego_reach(bool with_candidates) const {
   return (1.0 + config_.reference.kappa_max * d_max) * ds_max + lateral + ego_radius + config_.cost.prox_distance + 1.0;
 }
 
+void Planner::prepare_obstacles(const PlannerInput& input) {
+  reach_ = input.obstacles.empty() ? 0.0 : ego_reach(true);
+  obstacles_.prepare(input.obstacles, config_.horizon.steps + 1, config_.horizon.dt, path_, {input.ego.x, input.ego.y},
+                     reach_);
+}
+
+std::int32_t Planner::refine_lateral(const PlannerInput& input, double v_des, PlannerOutput& out) {
+  // A gap narrower than the grid's lateral spacing (a parked car on one side, a moving one
+  // on the other) is stepped over by the grid; the longitudinal profiles stay as they are.
+  refine_lateral_samples(config_.sampling, start_.d, samples_);
+  lat_.build(start_, samples_, config_.horizon.steps + 1, config_.horizon.dt);
+  // The refined offsets lie within the grid's envelope, but their lateral travel is not
+  // bounded by the grid's: the obstacles are selected again when it reaches farther.
+  if (!input.obstacles.empty() && ego_reach(true) > reach_) prepare_obstacles(input);
+  evaluate_candidates(v_des, out);
+  return select_collision_free(out);
+}
+
 void Planner::evaluate_candidates(double v_des, PlannerOutput& out) {
   const std::size_t nt = samples_.t.size();
   const std::size_t nv = samples_.v.size();
@@ -285,8 +305,9 @@ void Planner::evaluate_candidates(double v_des, PlannerOutput& out) {
       c.v_end = lon_.s_dot[lon_.grid_count + k][lon_.points - 1];
       evaluate_one(c, lon_.grid_count + k, q, ctx, out);
     }
-  out.candidate_count = static_cast<std::uint32_t>(candidates_.size());
-  out.feasible_count = out.rejections[0];
+  // Summed over the passes of a cycle (the refinement adds its own).
+  out.candidate_count += static_cast<std::uint32_t>(candidates_.size());
+  out.feasible_count += out.rejections[0];
   out.rejections[0] = 0;
   out.candidates = candidates_.span();
 }

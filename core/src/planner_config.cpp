@@ -42,6 +42,8 @@ void check_sampling(Checker& c, const SamplingConfig& s, const VehicleParams& v)
   c.require(std::isfinite(s.t_max) && s.t_max >= s.t_min && s.t_max <= 60.0, "sampling.t_max must be in [t_min, 60] s");
   c.require(std::isfinite(s.low_speed) && s.low_speed >= 0.0 && s.low_speed <= 100.0,
             "sampling.low_speed must be in [0, 100] m/s");
+  c.require(std::isfinite(s.refine_width) && s.refine_width >= 0.0 && s.refine_width <= 100.0,
+            "sampling.refine_width must be in [0, 100] m");
   c.finite(s.d_min, "sampling.d_min must be finite");
   c.require(std::isfinite(s.d_max) && s.d_max >= s.d_min, "sampling.d_max must be >= d_min");
   c.non_negative(s.v_min, "sampling.v_min must be finite and >= 0");

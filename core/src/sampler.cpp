@@ -43,4 +43,11 @@ void make_samples(const SamplingConfig& c, double d_now, double v_now, double v_
   if (out.v.size() >= 2 && v_target >= 0.0 && v_target != v_kept) include_value(std::fmin(v_target, v_cap), out.v, kept_v);
 }
 
+void refine_lateral_samples(const SamplingConfig& c, double d_now, SampleSet& out) {
+  const double lo = std::fmax(std::fmin(c.d_min, d_now), d_now - c.refine_width);
+  const double hi = std::fmin(std::fmax(c.d_max, d_now), d_now + c.refine_width);
+  linspace(lo, hi, c.d_count, out.d);
+  include_value(d_now, out.d);
+}
+
 }  // namespace rtplan

@@ -67,7 +67,8 @@ public:
   /// it is used.
   [[nodiscard]] int road_fit_passes() const { return fit_passes_; }
   /// Most candidates one cycle evaluates: the (tau, d, v) grid, plus those of the target
-  /// profiles when a LongitudinalTarget is given (the worst-case bound of the work).
+  /// profiles when a LongitudinalTarget is given, twice with sampling.refine_width > 0
+  /// (the worst-case bound of the work).
   [[nodiscard]] std::uint32_t max_candidates() const;
   /// Most collision and road checks in one cycle: each candidate at most once, each
   /// fallback level, and the emergency's final check.
@@ -94,6 +95,11 @@ private:
   [[nodiscard]] double ego_reach(bool with_candidates) const;
   [[nodiscard]] bool goal_within_reach() const;
   void evaluate_candidates(double v_des, PlannerOutput& out);
+  /// Selects and prepares the obstacles within ego_reach of this cycle's profiles.
+  void prepare_obstacles(const PlannerInput& input);
+  /// The refinement pass (SamplingConfig::refine_width): the lateral samples around the
+  /// current offset, evaluated and checked like the grid; the free candidate or -1.
+  std::int32_t refine_lateral(const PlannerInput& input, double v_des, PlannerOutput& out);
   std::int32_t cheapest_unchecked() const;
   std::int32_t select_collision_free(PlannerOutput& out);
   void build_arc_lateral(const Candidate& c, ArcLengthLateral& lat) const;
@@ -109,6 +115,7 @@ private:
   PlannerConfig config_{};
   FeasibilityLimits limits_{};
   FootprintSpec footprint_{};
+  double reach_ = 0.0;           ///< how far this cycle's obstacles were selected around the ego [m]
   double road_allowance_ = 0.0;  ///< this cycle's road tolerance: the config's, or what the start needs [m]
   ReferencePath path_{};
   Road road_{};

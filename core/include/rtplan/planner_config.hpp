@@ -38,6 +38,11 @@ struct SamplingConfig {
   /// where each longitudinal profile is at the horizon's end (Werling's low-speed mode: the
   /// heading stays defined at a standstill); 0: never [m/s].
   double low_speed = 2.0;
+  /// When no candidate of the grid is collision-free and on the road, a second pass
+  /// samples d_count lateral offsets in d_now +- refine_width (within [d_min, d_max] and
+  /// d_now): a gap narrower than the grid's spacing (a parked car on one side, a moving one
+  /// on the other) has free candidates the coarse grid steps over; 0: no second pass [m].
+  double refine_width = 1.0;
 };
 
 /// Output horizon: N steps of dt; the trajectory has N + 1 states.

@@ -21,8 +21,8 @@ struct PlannerOutput {
   std::int32_t selected = -1;     ///< index into `candidates`, -1 for the fallback
   CostTerms cost{};               ///< cost terms of the returned trajectory
   std::array<std::uint32_t, kRejectReasonCount> rejections{};  ///< candidates per reason
-  std::uint32_t candidate_count = 0;  ///< candidates generated
-  std::uint32_t feasible_count = 0;   ///< candidates without a rejection
+  std::uint32_t candidate_count = 0;  ///< candidates generated (both passes with a refinement)
+  std::uint32_t feasible_count = 0;   ///< candidates without a rejection (both passes)
   double fallback_decel = 0.0;    ///< deceleration of the fallback, when used [m/s^2]
   std::uint32_t collision_checks = 0;  ///< candidates that ran the collision and road checks
   std::uint32_t narrow_tests = 0;      ///< exact shape tests after the broad phase

@@ -22,4 +22,10 @@ struct SampleSet {
 void make_samples(const SamplingConfig& config, double d_now, double v_now, double v_cap,
                   SampleSet& out, double d_target = 0.0, double v_target = -1.0);
 
+/// The lateral samples of the refinement pass (SamplingConfig::refine_width): d_count
+/// offsets spread over d_now +- refine_width, clipped to [min(d_min, d_now), max(d_max,
+/// d_now)] (the grid's envelope, so no candidate reaches farther than the grid's), with
+/// d_now itself among them. Leaves `out.t` and `out.v` as they are.
+void refine_lateral_samples(const SamplingConfig& config, double d_now, SampleSet& out);
+
 }  // namespace rtplan
