@@ -12,6 +12,7 @@ double min(double a, double b) { return a < b ? a : b; }
 /// Where along the path the car steers to: the goal's middle, and the stretch around the
 /// aim point it may arrive in at the window's middle [m].
 struct Aim {
+  double first = 0.0, last = 0.0;  ///< the goal's stretch along the path [m]
   double middle = 0.0;  ///< middle of the goal's slices [m]
   double s = 0.0;       ///< aim point [m]
   double lo = 0.0, hi = 0.0;  ///< arrival stretch around it [m]
@@ -28,6 +29,8 @@ Aim aim_of(const GoalRegion& g, const PursuitConfig& c, const PursuitContext& x)
   }
   const double s_ego = x.s;
   Aim a;
+  a.first = first;
+  a.last = last;
   a.middle = 0.5 * (first + last);
   // A goal that reaches back to the path's start is cut there: its middle is unknown, and
   // the middle of its part ahead of the car is what it can aim at.
@@ -53,15 +56,23 @@ double goal_speed(const GoalRegion& g, const PursuitConfig& c, const PursuitCont
   // On time: a speed that puts the car in the arrival stretch at the window's middle.
   // Re-evaluated every cycle, so this is a feedback law: late means faster, early slower.
   const double t_mid = 0.5 * (g.t_lo + g.t_hi);
-  if (g.has_time && t_mid > c.timing_horizon)
+  const bool open = !g.has_time || (g.t_lo <= c.timing_horizon && g.t_hi >= 0.0);
+  const bool in_stretch = x.s >= a.first && x.s <= a.last;
+  if (g.has_time && t_mid > c.timing_horizon) {
     v = clamp(cruise, max(0.0, a.lo - x.s) / t_mid, max(0.0, a.hi - x.s) / t_mid);
+  } else if (g.has_time && open && x.s < a.first) {
+    // Late, the window still open: the goal's start before the window ends is what is
+    // left to aim at (the middle would divide by almost nothing).
+    v = max(cruise, (a.first - x.s) / max(g.t_hi, c.timing_horizon));
+  }
   const double remaining = a.middle - x.s;
   if (g.v_hi < c.stop_speed) {
     // Braked for, to stand at the middle: a speed asked for only once near the goal comes
     // too late to stop in it, and one that approaches the interval's top from above
     // reaches it only asymptotically, cycle after cycle.
     v = min(v, max(g.v_lo, std::sqrt(2.0 * c.stop_decel * max(0.0, remaining))));
-  } else if (remaining < max(c.approach_distance, c.approach_time * x.v)) {
+  } else if (remaining < max(c.approach_distance, c.approach_time * x.v) || (open && in_stretch)) {
+    // Near the goal, or in its stretch with the window open: every condition at one step.
     double lo = 0.0, hi = 0.0;
     inner_speeds(g, c, lo, hi);
     v = max(lo, min(v, min(hi, x.v_cap)));

@@ -75,10 +75,32 @@ TEST_F(GoalPursuitTest, ATimeWindowAheadSetsASpeedThatIsInTheGoalsMiddleAtTheWin
   EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 8.0);
   goal.t_lo = goal.t_hi = 100.0;
   EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 0.5);  // 50 m in 100 s
-  // Almost at the middle of the window the law would divide by nothing: the cruise.
-  goal.t_lo = -1.0;
-  goal.t_hi = 1.0;
+  // Late (the window's middle within timing_horizon or past, the window open): the goal's
+  // start before the window ends, 45.5 m in 4 s, not back to the cruise.
+  goal.t_lo = -4.0;
+  goal.t_hi = 4.0;
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 45.5 / 4.0);
+  goal.t_hi = 1.0;  // 45.5 m/s: capped at v_cap
+  EXPECT_EQ(pursue(goal, config, x).desired_speed, 20.0);
+  goal.t_hi = 30.0;  // the cruise is faster than what is needed: the cruise
+  goal.t_lo = -30.0;
   EXPECT_EQ(pursue(goal, config, x).desired_speed, 8.0);
+}
+
+TEST_F(GoalPursuitTest, InsideALongGoalWithItsWindowOpenTheSpeedIsInsideItsIntervalFarFromTheMiddle) {
+  std::array<GoalSlice, 200> long_slices{};
+  long_slices.fill({-1.0, 1.0});
+  goal.slices = long_slices;  // 55.5..255.5 m, middle 155.5 m
+  goal.v_lo = 4.0;
+  goal.v_hi = 6.0;
+  goal.has_time = true;
+  goal.t_lo = -1.0;
+  goal.t_hi = 9.0;  // on time for the band 125.5..185.5 m at 4 s would need 16.4 m/s
+  x.s = 60.0;  // 95 m before the middle, far beyond approach_distance: inside the interval
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 5.8);
+  goal.t_lo = 3.0;  // the window still ahead: the on-time law alone
+  goal.t_hi = 5.0;
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, (155.5 - 30.0 - 60.0) / 4.0);
 }
 
 TEST_F(GoalPursuitTest, ACarInsideAGoalCutAtThePathsStartAimsAtTheMiddleOfWhatLiesAhead) {

@@ -42,7 +42,8 @@ struct PursuitConfig {
   /// (at most a quarter of its width) [m/s].
   double speed_margin = 0.2;
   /// The arrival time law (speed = remaining distance / time to the window's middle) stops
-  /// when the middle is this close, where it would divide by almost nothing [s].
+  /// when the middle is this close, where it would divide by almost nothing; from then on,
+  /// the window still open, the car aims at the goal's start before the window ends [s].
   double timing_horizon = 0.5;
 };
 
