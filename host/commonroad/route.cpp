@@ -1,6 +1,7 @@
 #include "commonroad/route.hpp"
 
 #include "commonroad/drivable_bounds.hpp"
+#include "commonroad/polyline.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -16,12 +17,6 @@ namespace {
 /// Farthest a road boundary is placed from the reference [m]: beyond the planner's
 /// projection tube (at most a few metres) a boundary changes nothing.
 constexpr double kMaxRoadWidth = 8.0;
-
-double length(const std::vector<Point2>& p) {
-  double l = 0.0;
-  for (std::size_t i = 1; i < p.size(); ++i) l += std::hypot(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y);
-  return l;
-}
 
 /// Heading of the centre line near p.
 double heading_near(const Lanelet& l, Point2 p) {
@@ -88,13 +83,6 @@ constexpr double kSharedBound = 0.3;
 /// Largest direction difference of two lanelets that are lanes of one road [rad].
 constexpr double kSameDirection = 0.5;
 
-/// Distance from p to the polyline pts [m].
-double polyline_distance(Point2 p, const std::vector<Point2>& pts) {
-  double best = INFINITY;
-  for (std::size_t i = 0; i + 1 < pts.size(); ++i) best = std::min(best, segment_distance(p, pts[i], pts[i + 1]));
-  return best;
-}
-
 /// The same-direction neighbour of l on side `side` (+1 left, -1 right): its adjacency
 /// link, or where the file gives none, a lanelet whose opposite bound runs along l's bound
 /// at l's middle in l's direction (0: none).
@@ -114,81 +102,176 @@ int neighbour(const Scenario& sc, const Lanelet& l, int side) {
   return 0;
 }
 
-/// Dijkstra over successors and same-direction lane changes.
-std::vector<int> search(const Scenario& sc, int start, const std::vector<int>& goals) {
-  std::map<int, double> dist;
-  std::map<int, int> prev;
-  using Item = std::pair<double, int>;
+/// A lane change leaves its lane this far after where the car entered it (after the car
+/// itself on the first lanelet) [m]: early, so that long lanelets do not delay it.
+constexpr double kChangeKeep = 8.0;
+/// A lane change joins the neighbour this far ahead of where it leaves [m]; where the
+/// neighbour ends first (a goal lanelet, a lane that does not go on), at its end, but
+/// never in less than kMinChangeLength (a sideways jump) [m].
+constexpr double kChangeLength = 20.0;
+constexpr double kMinChangeLength = 8.0;
+/// Spacing of the points of a lane change on the reference [m].
+constexpr double kChangeStep = 1.0;
+/// Route cost per metre a lane change lacks (shortened, squeezed into a lanelet's end, or
+/// running past the end of a lane that does not go on) [m/m]: a route that has the room
+/// wins, one without room is still found.
+constexpr double kSqueezeCost = 50.0;
+
+/// A lanelet on the route, with where the path runs along its centre line [m]. The entry
+/// can lie beyond its end (a lane change that joins on its successor).
+struct Leg {
+  int id = 0;
+  double entry = 0.0, exit = 0.0;
+  bool change_next = false;  ///< the next leg is the neighbour, not a successor
+  double blend_from = 0.0;   ///< entered by a change: where it starts, projected on this lane
+};
+
+/// How the search reached a lanelet: the route's length to its entry (costs included) [m],
+/// the leg it has, and the exit of the leg before it [m].
+/// A search node: a lanelet, and whether it was entered by a change fitted into it (so that
+/// another change can follow inside it) rather than one that may run on past its end.
+using Node = std::pair<int, bool>;
+
+struct Label {
+  double dist = 0.0;
+  Leg leg{};
+  Node node{}, prev{};
+  bool by_change = false;
+  double prev_exit = 0.0;
+};
+
+bool is_goal(const std::vector<int>& goals, int id) { return std::find(goals.begin(), goals.end(), id) != goals.end(); }
+
+/// The legs from `start` to `goal` along the labels' links.
+std::vector<Leg> legs_to(const std::map<Node, Label>& label, Node start, Node goal) {
+  std::vector<Node> ids{goal};
+  while (ids.back() != start) ids.push_back(label.at(ids.back()).prev);
+  std::reverse(ids.begin(), ids.end());
+  std::vector<Leg> legs;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    legs.push_back(label.at(ids[i]).leg);
+    if (i + 1 < ids.size() && label.at(ids[i + 1]).by_change) {
+      legs.back().change_next = true;
+      legs.back().exit = label.at(ids[i + 1]).prev_exit;
+    }
+  }
+  return legs;
+}
+
+/// The change from lanelet `from` (entered at `entry`) to its neighbour `to`, with its cost
+/// beyond the distance driven: shortened where `to` ends (a goal lanelet, a lane that does
+/// not go on, or `fit`), first by leaving at once, then by a shorter change.
+Label change_label(const Scenario& sc, Node from, double entry, int to, bool fit, const std::vector<int>& goals, double d) {
+  const std::vector<Point2>& a = sc.lanelets.at(from.first).center;
+  const Lanelet& n = sc.lanelets.at(to);
+  const double len = polyline_length(a);
+  const double room = fit || n.successors.empty() || is_goal(goals, to) ? polyline_length(n.center) : std::numeric_limits<double>::infinity();
+  double exit = std::min(entry + kChangeKeep, len);
+  double base = arc_of(n.center, point_at(a, exit));
+  if (base + kChangeLength > room) {
+    exit = std::min(entry + std::max(0.0, kChangeKeep - (base + kChangeLength - room)), len);
+    base = arc_of(n.center, point_at(a, exit));
+  }
+  const double change = std::clamp(room - base, kMinChangeLength, kChangeLength);
+  const double lack = (entry + kChangeKeep > len ? entry + kChangeKeep - len : 0.0) + (kChangeLength - change) +
+                      std::max(0.0, base + change - room);
+  // A lane change costs 10 m, and more the later it comes: of routes with the same
+  // changes, the one that changes first wins (it reaches the goal's lane in time).
+  Label l;
+  l.dist = d + std::max(0.0, exit - entry) + change + 10.0 + 0.05 * d + kSqueezeCost * lack;
+  l.leg = {to, base + change, polyline_length(n.center), false, base};
+  l.node = {to, fit};
+  l.prev = from;
+  l.by_change = true;
+  l.prev_exit = exit;
+  return l;
+}
+
+/// Dijkstra over successors and same-direction lane changes, each lanelet reached at an
+/// entry offset, so that consecutive changes are placed where they fit.
+std::vector<Leg> search(const Scenario& sc, int start, double start_s, const std::vector<int>& goals) {
+  std::map<Node, Label> label;
+  using Item = std::pair<double, Node>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  dist[start] = 0.0;
-  open.push({0.0, start});
+  const Node first{start, false};
+  const double len0 = polyline_length(sc.lanelets.at(start).center);
+  label[first] = {0.0, {start, start_s, len0, false, start_s}, first, first, false, 0.0};
+  open.push({0.0, first});
   while (!open.empty()) {
     const auto [d, u] = open.top();
     open.pop();
-    if (d > dist[u]) continue;
-    if (std::find(goals.begin(), goals.end(), u) != goals.end()) {
-      std::vector<int> route{u};
-      while (route.back() != start) route.push_back(prev[route.back()]);
-      std::reverse(route.begin(), route.end());
-      return route;
+    const Label at = label[u];
+    if (d > at.dist) continue;
+    if (is_goal(goals, u.first)) return legs_to(label, first, u);
+    const Lanelet& l = sc.lanelets.at(u.first);
+    const double len = at.leg.exit, e = at.leg.entry;
+    std::vector<Label> edges;
+    for (int s : l.successors) {
+      // Entered where the path arrives: beyond the end of a lane that does not go on (or
+      // of a goal lanelet) held at its end, at a cost.
+      const double n_len = polyline_length(sc.lanelets.at(s).center);
+      const double carry = std::max(0.0, e - len);
+      const double held = sc.lanelets.at(s).successors.empty() || is_goal(goals, s) ? std::min(carry, n_len) : carry;
+      const double w = std::max(0.0, len - e) + kSqueezeCost * (carry - held);
+      edges.push_back({d + w, {s, held, n_len, false, held}, {s, false}, u, false, 0.0});
     }
-    const Lanelet& l = sc.lanelets.at(u);
-    std::vector<std::pair<int, double>> edges;
-    for (int s : l.successors) edges.push_back({s, length(l.center)});
-    // A lane change costs 10 m, and more the later it comes: of routes with the same
-    // changes, the one that changes first wins (it reaches the goal's lane in time).
-    const double change = 10.0 + 0.05 * d;
+    // A change from a lanelet entered beyond its end (or near it) is squeezed into its end;
+    // into a lane that goes on, both a change that may run past its end and one fitted in.
     for (int side : {1, -1})
-      if (const int n = neighbour(sc, l, side)) edges.push_back({n, change});
-    for (const auto& [v, w] : edges) {
-      if (!dist.count(v) || d + w < dist[v]) {
-        dist[v] = d + w;
-        prev[v] = u;
-        open.push({d + w, v});
+      if (const int n = neighbour(sc, l, side))
+        for (bool fit : {false, true}) edges.push_back(change_label(sc, u, e, n, fit, goals, d));
+    for (const Label& edge : edges) {
+      if (edge.node != first && (!label.count(edge.node) || edge.dist < label[edge.node].dist)) {
+        label[edge.node] = edge;
+        open.push({edge.dist, edge.node});
       }
     }
   }
   return {};
 }
 
-/// Longest successor chain from start (first successors), up to max_length metres.
-std::vector<int> follow(const Scenario& sc, int start, double max_length) {
-  std::vector<int> route{start};
-  double total = length(sc.lanelets.at(start).center);
+/// The successor chain (first successors) after `last` for up to max_length metres of
+/// their centre lines, each leg entered where the previous one's path arrives.
+std::vector<Leg> follow(const Scenario& sc, const Leg& last, double max_length) {
+  std::vector<Leg> legs;
+  double carry = std::max(0.0, last.entry - last.exit), total = 0.0;
+  int id = last.id;
   while (total < max_length) {
-    const Lanelet& l = sc.lanelets.at(route.back());
-    if (l.successors.empty() || std::find(route.begin(), route.end(), l.successors[0]) != route.end()) break;
-    route.push_back(l.successors[0]);
-    total += length(sc.lanelets.at(route.back()).center);
+    const Lanelet& l = sc.lanelets.at(id);
+    if (l.successors.empty()) break;
+    id = l.successors[0];
+    if (id == last.id || std::any_of(legs.begin(), legs.end(), [&](const Leg& g) { return g.id == id; })) break;
+    const double len = polyline_length(sc.lanelets.at(id).center);
+    legs.push_back({id, carry, len, false});
+    total += std::max(0.0, len - carry);
+    carry = std::max(0.0, carry - len);
   }
-  return route;
+  return legs;
 }
 
-bool adjacent(const Scenario& sc, const Lanelet& a, int b) {
-  return neighbour(sc, a, 1) == b || neighbour(sc, a, -1) == b;
-}
-
-std::size_t nearest_index(const std::vector<Point2>& pts, Point2 p) {
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < pts.size(); ++i)
-    if (std::hypot(pts[i].x - p.x, pts[i].y - p.y) < std::hypot(pts[best].x - p.x, pts[best].y - p.y)) best = i;
-  return best;
-}
-
-/// The index `distance` metres of polyline ahead of index i (clamped to the end).
-std::size_t index_ahead(const std::vector<Point2>& pts, std::size_t i, double distance) {
-  double run = 0.0;
-  while (i + 1 < pts.size() && run < distance) {
-    run += std::hypot(pts[i + 1].x - pts[i].x, pts[i + 1].y - pts[i].y);
+/// The point `s` metres along leg i's centre line, continued on the legs after it that
+/// are its successors.
+Point2 point_on_legs(const Scenario& sc, const std::vector<Leg>& legs, std::size_t i, double s) {
+  while (i + 1 < legs.size() && !legs[i].change_next && s > polyline_length(sc.lanelets.at(legs[i].id).center)) {
+    s -= polyline_length(sc.lanelets.at(legs[i].id).center);
     ++i;
   }
-  return i;
+  return point_at(sc.lanelets.at(legs[i].id).center, s);
 }
 
-void append(std::vector<Point2>& out, const std::vector<Point2>& pts, std::size_t from, std::size_t to) {
-  for (std::size_t i = from; i < to && i < pts.size(); ++i) {
-    if (!out.empty() && std::hypot(out.back().x - pts[i].x, out.back().y - pts[i].y) < 0.05) continue;
-    out.push_back(pts[i]);
+/// The lane change into leg i: along the new lane, offset by where the old one was left,
+/// the offset fading smoothly (3t^2 - 2t^3) to nothing at the entry; so the path follows a
+/// curving road through the change instead of cutting it with a chord.
+void append_change(const Scenario& sc, const std::vector<Leg>& legs, std::size_t i, std::vector<Point2>& ref) {
+  const Leg& g = legs[i];
+  const Point2 from = point_at(sc.lanelets.at(legs[i - 1].id).center, legs[i - 1].exit);
+  const Point2 foot = point_on_legs(sc, legs, i, g.blend_from);
+  const double span = g.entry - g.blend_from;
+  const int n = std::max(1, static_cast<int>(std::ceil(span / kChangeStep)));
+  for (int k = 1; k < n; ++k) {
+    const double t = static_cast<double>(k) / n, fade = 1.0 - t * t * (3.0 - 2.0 * t);
+    const Point2 q = point_on_legs(sc, legs, i, g.blend_from + t * span);
+    append_point(ref, {q.x + fade * (from.x - foot.x), q.y + fade * (from.y - foot.y)});
   }
 }
 
@@ -202,22 +285,6 @@ std::vector<Point2> straight(Point2 from, Point2 dir_from, double len, bool forw
 }
 
 }  // namespace
-
-double segment_distance(Point2 p, Point2 a, Point2 b) {
-  const double ex = b.x - a.x, ey = b.y - a.y, l2 = ex * ex + ey * ey;
-  const double t = l2 > 0.0 ? std::clamp(((p.x - a.x) * ex + (p.y - a.y) * ey) / l2, 0.0, 1.0) : 0.0;
-  return std::hypot(a.x + t * ex - p.x, a.y + t * ey - p.y);
-}
-
-bool point_in_polygon(Point2 p, const std::vector<Point2>& poly) {
-  bool inside = false;
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-    if ((poly[i].y > p.y) != (poly[j].y > p.y) &&
-        p.x < (poly[j].x - poly[i].x) * (p.y - poly[i].y) / (poly[j].y - poly[i].y) + poly[i].x)
-      inside = !inside;
-  }
-  return inside;
-}
 
 std::optional<Point2> goal_point(const Scenario& sc, const PlanningProblem& pp, const std::vector<int>& route) {
   for (const GoalState& g : pp.goals) {
@@ -264,71 +331,46 @@ Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_leng
   const std::vector<int> starts = lanelets_at(sc, p0, pp.initial.theta);
   if (starts.empty()) throw std::runtime_error(no_start_message(sc, p0));
   const std::vector<int> goals = goal_lanelets(sc, pp);
-  Route r;
+  std::vector<Leg> legs;
   if (goals.empty()) {
-    r.lanelets = follow(sc, starts[0], 500.0);
+    legs = {{starts[0], 0.0, polyline_length(sc.lanelets.at(starts[0]).center), false}};
+    const std::vector<Leg> more = follow(sc, legs[0], 500.0 - legs[0].exit);
+    legs.insert(legs.end(), more.begin(), more.end());
   } else {
     for (int s : starts) {
-      r.lanelets = search(sc, s, goals);
-      if (!r.lanelets.empty()) break;
+      legs = search(sc, s, arc_of(sc.lanelets.at(s).center, p0), goals);
+      if (!legs.empty()) break;
     }
-    if (r.lanelets.empty()) throw std::runtime_error("no route from the initial lanelet to a goal lanelet");
+    if (legs.empty()) throw std::runtime_error("no route from the initial lanelet to a goal lanelet");
   }
+  Route r;
+  for (const Leg& g : legs) r.lanelets.push_back(g.id);
   // Beyond the goal: successors for 60 m.
-  std::vector<int> extension = follow(sc, r.lanelets.back(), 60.0 + length(sc.lanelets.at(r.lanelets.back()).center));
-  std::vector<int> full = r.lanelets;
-  full.insert(full.end(), extension.begin() + 1, extension.end());
-  // Centre lines; a lane change leaves the first lanelet at its middle and joins the next at its middle.
+  const std::vector<Leg> extension = follow(sc, legs.back(), 60.0);
+  legs.insert(legs.end(), extension.begin(), extension.end());
+  // Centre lines from where each leg is entered to where it is left; a lane change is the
+  // chord from one leg's exit to the next one's entry.
   std::vector<Point2>& ref = r.reference;
-  const Lanelet& first = sc.lanelets.at(full[0]);
+  const Lanelet& first = sc.lanelets.at(legs[0].id);
   if (!first.predecessors.empty()) {
-    const Lanelet& pre = sc.lanelets.at(first.predecessors[0]);
-    append(ref, pre.center, pre.center.size() / 2, pre.center.size());
+    const std::vector<Point2>& pre = sc.lanelets.at(first.predecessors[0]).center;
+    const double len = polyline_length(pre);
+    append_between(ref, pre, 0.5 * len, len);
   } else {
     ref = straight(first.center[0], first.center[1], 10.0, false);
   }
-  // A lane change starts early (8 m after the ego, or a quarter into the lanelet) and
-  // joins the new lane 20 m further on: long lanelets must not delay it past the goal.
-  std::size_t from = 0;
-  for (std::size_t i = 0; i < full.size(); ++i) {
-    const Lanelet& l = sc.lanelets.at(full[i]);
-    const bool change_next = i + 1 < full.size() && adjacent(sc, l, full[i + 1]);
-    std::size_t to = l.center.size();
-    if (change_next) {
-      const std::size_t start = i == 0 ? nearest_index(l.center, p0) : from;
-      to = std::max(from + 1, index_ahead(l.center, start, i == 0 ? 8.0 : 0.25 * length(l.center))) + 1;
-      to = std::min(to, l.center.size());
-    }
-    append(ref, l.center, from, to);
-    if (change_next) {
-      const Lanelet& next = sc.lanelets.at(full[i + 1]);
-      from = index_ahead(next.center, nearest_index(next.center, l.center[to - 1]), 20.0);
-    } else {
-      from = 1;
-    }
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    if (i > 0 && legs[i - 1].change_next) append_change(sc, legs, i, ref);
+    append_between(ref, sc.lanelets.at(legs[i].id).center, i == 0 ? 0.0 : legs[i].entry, legs[i].exit);
   }
   const std::vector<Point2> tail = straight(ref.back(), ref[ref.size() - 2], 30.0, true);
-  append(ref, tail, 0, tail.size());
+  ref.insert(ref.end(), tail.begin(), tail.end());
   // Keep [start - 20 m, goal + 60 m] of it (a lanelet can be kilometres long).
   std::vector<double> acc{0.0};
   for (std::size_t i = 1; i < ref.size(); ++i) acc.push_back(acc.back() + std::hypot(ref[i].x - ref[i - 1].x, ref[i].y - ref[i - 1].y));
-  // Arc length of the foot point of p on the polyline (nearest segment).
-  auto arc_of = [&](Point2 p) {
-    double best = std::numeric_limits<double>::infinity(), s_best = 0.0;
-    for (std::size_t i = 0; i + 1 < ref.size(); ++i) {
-      const double ex = ref[i + 1].x - ref[i].x, ey = ref[i + 1].y - ref[i].y, l2 = ex * ex + ey * ey;
-      const double t = l2 > 0 ? std::clamp(((p.x - ref[i].x) * ex + (p.y - ref[i].y) * ey) / l2, 0.0, 1.0) : 0.0;
-      const double d = std::hypot(ref[i].x + t * ex - p.x, ref[i].y + t * ey - p.y);
-      if (d < best) {
-        best = d;
-        s_best = acc[i] + t * (acc[i + 1] - acc[i]);
-      }
-    }
-    return s_best;
-  };
-  const double s_start = arc_of(p0);
+  const double s_start = arc_of(ref, p0);
   double s_goal = s_start + 500.0;
-  if (const auto g = goal_point(sc, pp, r.lanelets)) s_goal = std::max(arc_of(*g), s_start);
+  if (const auto g = goal_point(sc, pp, r.lanelets)) s_goal = std::max(arc_of(ref, *g), s_start);
   // Whole segments only: from the last vertex before start - 20 m to the first after goal + tail.
   std::size_t i0 = 0, i1 = ref.size() - 1;
   while (i0 + 1 < ref.size() && acc[i0 + 1] <= s_start - 20.0) ++i0;

@@ -1,19 +1,26 @@
 #pragma once
 /// Route through the lanelet graph and the planner's reference path along it.
 /// Search: Dijkstra from the lanelet under the initial state (the one whose direction fits
-/// the initial heading best) over successors (cost: length) and lane changes to adjacent
-/// same-direction lanelets (cost: 10 m plus 5 % of the route before it, so the earliest
-/// change wins among equal routes; where a file gives no adjacency link, a lanelet whose
-/// bound runs along this one's in its direction is the neighbour) to a goal lanelet, or to
-/// the lanelet under a goal shape's centre; for a goal without a position, the longest successor chain up to 500 m.
-/// Reference: the route's centre lines (a lane change switches lanes between the middles
-/// of the two lanelets), 10 m of predecessor or straight line before the start, and 60 m of
+/// the initial heading best) over successors and lane changes to adjacent same-direction
+/// lanelets (where a file gives no adjacency link, a lanelet whose bound runs along this
+/// one's in its direction is the neighbour) to a goal lanelet, or to the lanelet under a
+/// goal shape's centre; for a goal without a position, the longest successor chain up to
+/// 500 m. Each lanelet is reached at an entry offset along its centre line: a change leaves
+/// 8 m after the entry (after the car on the first lanelet) and joins the neighbour 20 m on,
+/// possibly on its successor; where the neighbour ends first (a goal lanelet, a lane that
+/// does not go on, or a change fitted in so that another can follow) it is shortened, down
+/// to 8 m. Cost: the distance driven, 10 m plus 5 % of the route before it per change (the
+/// earliest change wins among equal routes), and 50 m per metre a change lacks.
+/// Reference: the centre lines between the legs' entries and exits; a change runs along the
+/// new lane offset by where the old one was left, the offset fading smoothly (it follows a
+/// curving road); 10 m of predecessor or straight line before the start, and 60 m of
 /// successors or straight line beyond the goal. Road: how far the map's lanelets (all of
 /// them, open lane ends continued) reach on each side of the reference (drivable_bounds).
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "commonroad/polyline.hpp"
 #include "commonroad/scenario.hpp"
 
 namespace rtplan::commonroad {
@@ -34,10 +41,5 @@ Route find_route(const Scenario& scenario, const PlanningProblem& problem, doubl
 /// the shape centre), if any.
 std::optional<Point2> goal_point(const Scenario& scenario, const PlanningProblem& problem,
                                  const std::vector<int>& route = {});
-
-/// True if p lies inside the polygon (even-odd rule; any simple polygon).
-bool point_in_polygon(Point2 p, const std::vector<Point2>& poly);
-/// Distance from p to the segment a-b [m].
-double segment_distance(Point2 p, Point2 a, Point2 b);
 
 }  // namespace rtplan::commonroad

@@ -433,5 +433,56 @@ TEST(Goal, DistanceToTheGoalAreaIsEuclidean) {
   EXPECT_LE(d0, std::hypot(g->x - pp.initial.x, g->y - pp.initial.y));
 }
 
+/// The sharpest turn between consecutive segments of a polyline (segments under 0.05 m
+/// skipped) [rad].
+double sharpest_turn(const std::vector<Point2>& p) {
+  double worst = 0.0, prev = NAN;
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    const double dx = p[i].x - p[i - 1].x, dy = p[i].y - p[i - 1].y;
+    if (std::hypot(dx, dy) < 0.05) continue;
+    const double h = std::atan2(dy, dx);
+    if (!std::isnan(prev)) worst = std::max(worst, std::fabs(std::remainder(h - prev, 2.0 * M_PI)));
+    prev = h;
+  }
+  return worst;
+}
+
+TEST(Route, LaneChangesOfTheReferenceTurnGentlyOnEveryExerciseFile) {
+  // Before: a change into a short lanelet, or several in a row, left the lane at a quarter
+  // of it and joined 20 m on, clamped at the lanelet's end: sideways jumps of 90 degrees
+  // (US101-22_1 collided, Lanker-1_11 missed its goal). Consecutive changes are now placed
+  // where they fit, and each follows the road's curve.
+  const std::string large = kShared + "/../scenarios-large/";
+  if (!std::filesystem::exists(large)) GTEST_SKIP() << "no shared scenarios-large";
+  std::vector<std::filesystem::path> files;
+  for (const std::string& dir : {large, kShared})
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      if (e.path().extension() == ".xml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  int kinked = 0;
+  for (const auto& f : files) {
+    const Scenario s = load_scenario(f.string());
+    for (const PlanningProblem& pp : s.problems) {
+      Route r;
+      try {
+        r = find_route(s, pp);
+      } catch (const std::exception&) {
+        continue;
+      }
+      const double turn = sharpest_turn(r.reference);
+      if (turn > 0.6) {
+        ++kinked;
+        std::printf("%s pp %d: %.2f rad\n", f.stem().c_str(), pp.id, turn);
+        if (std::getenv("RTPLAN_DUMP_ROUTE")) {
+          for (int id : r.lanelets) std::printf(" %d", id);
+          std::printf("\n");
+          for (const Point2& q : r.reference) std::printf("  %.2f %.2f\n", q.x, q.y);
+        }
+      }
+    }
+  }
+  EXPECT_EQ(kinked, 0);
+}
+
 }  // namespace
 }  // namespace rtplan::commonroad

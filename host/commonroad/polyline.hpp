@@ -1,0 +1,27 @@
+#pragma once
+/// Plane geometry on polylines for the route: lengths, foot points, sub-polylines.
+#include <vector>
+
+#include "commonroad/scenario.hpp"
+
+namespace rtplan::commonroad {
+
+/// Length of the polyline [m].
+double polyline_length(const std::vector<Point2>& pts);
+/// Distance from p to the segment a-b [m].
+double segment_distance(Point2 p, Point2 a, Point2 b);
+/// Distance from p to the polyline pts [m].
+double polyline_distance(Point2 p, const std::vector<Point2>& pts);
+/// True if p lies inside the polygon (even-odd rule; any simple polygon).
+bool point_in_polygon(Point2 p, const std::vector<Point2>& poly);
+/// Arc length of the foot point of p on the polyline (its nearest segment) [m].
+double arc_of(const std::vector<Point2>& pts, Point2 p);
+/// The point at arc length s, clamped to the polyline's ends.
+Point2 point_at(const std::vector<Point2>& pts, double s);
+/// Appends p unless it lies within 5 cm of out's last point.
+void append_point(std::vector<Point2>& out, Point2 p);
+/// The part between arc lengths s0 < s1, its ends interpolated, appended to out (a point
+/// within 5 cm of out's last one is left out).
+void append_between(std::vector<Point2>& out, const std::vector<Point2>& pts, double s0, double s1);
+
+}  // namespace rtplan::commonroad
