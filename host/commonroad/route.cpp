@@ -60,10 +60,21 @@ std::vector<int> lanelets_at(const Scenario& sc, Point2 p, double heading) {
   return out;
 }
 
-std::vector<int> goal_lanelets(const Scenario& sc, const PlanningProblem& pp) {
-  std::vector<int> out;
+/// The lanelets a route may end in, and how far along each the goal lies: a goal shape's
+/// centre (a lane change must join before it), else the lanelet's end [m].
+struct Goals {
+  std::vector<int> ids;
+  std::map<int, double> room;
+  [[nodiscard]] bool has(int id) const { return std::find(ids.begin(), ids.end(), id) != ids.end(); }
+};
+
+Goals goal_lanelets(const Scenario& sc, const PlanningProblem& pp) {
+  Goals out;
   for (const GoalState& g : pp.goals) {
-    out.insert(out.end(), g.lanelets.begin(), g.lanelets.end());
+    for (int id : g.lanelets) {
+      out.ids.push_back(id);
+      out.room[id] = polyline_length(sc.lanelets.at(id).center);
+    }
     for (const Shape& s : g.shapes) {
       Point2 c = s.center;
       if (s.kind == Shape::Kind::Polygon && !s.vertices.empty()) {
@@ -71,7 +82,11 @@ std::vector<int> goal_lanelets(const Scenario& sc, const PlanningProblem& pp) {
         for (const Point2& v : s.vertices) c = {c.x + v.x / s.vertices.size(), c.y + v.y / s.vertices.size()};
       }
       for (const auto& [id, l] : sc.lanelets)
-        if (point_in_polygon(c, l.polygon())) out.push_back(id);
+        if (point_in_polygon(c, l.polygon())) {
+          out.ids.push_back(id);
+          const double at = arc_of(l.center, c);
+          out.room[id] = out.room.count(id) ? std::max(out.room[id], at) : at;
+        }
     }
   }
   return out;
@@ -140,8 +155,6 @@ struct Label {
   double prev_exit = 0.0;
 };
 
-bool is_goal(const std::vector<int>& goals, int id) { return std::find(goals.begin(), goals.end(), id) != goals.end(); }
-
 /// The legs from `start` to `goal` along the labels' links.
 std::vector<Leg> legs_to(const std::map<Node, Label>& label, Node start, Node goal) {
   std::vector<Node> ids{goal};
@@ -159,13 +172,16 @@ std::vector<Leg> legs_to(const std::map<Node, Label>& label, Node start, Node go
 }
 
 /// The change from lanelet `from` (entered at `entry`) to its neighbour `to`, with its cost
-/// beyond the distance driven: shortened where `to` ends (a goal lanelet, a lane that does
-/// not go on, or `fit`), first by leaving at once, then by a shorter change.
-Label change_label(const Scenario& sc, Node from, double entry, int to, bool fit, const std::vector<int>& goals, double d) {
+/// beyond the distance driven: shortened to join before the goal on a goal lanelet, or
+/// before the end of a lane that does not go on (or of any with `fit`), first by leaving
+/// at once, then by a shorter change.
+Label change_label(const Scenario& sc, Node from, double entry, int to, bool fit, const Goals& goals, double d) {
   const std::vector<Point2>& a = sc.lanelets.at(from.first).center;
   const Lanelet& n = sc.lanelets.at(to);
   const double len = polyline_length(a);
-  const double room = fit || n.successors.empty() || is_goal(goals, to) ? polyline_length(n.center) : std::numeric_limits<double>::infinity();
+  const double room = goals.has(to) ? goals.room.at(to)
+                     : fit || n.successors.empty() ? polyline_length(n.center)
+                                                   : std::numeric_limits<double>::infinity();
   double exit = std::min(entry + kChangeKeep, len);
   double base = arc_of(n.center, point_at(a, exit));
   if (base + kChangeLength > room) {
@@ -189,7 +205,7 @@ Label change_label(const Scenario& sc, Node from, double entry, int to, bool fit
 
 /// Dijkstra over successors and same-direction lane changes, each lanelet reached at an
 /// entry offset, so that consecutive changes are placed where they fit.
-std::vector<Leg> search(const Scenario& sc, int start, double start_s, const std::vector<int>& goals) {
+std::vector<Leg> search(const Scenario& sc, int start, double start_s, const Goals& goals) {
   std::map<Node, Label> label;
   using Item = std::pair<double, Node>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
@@ -202,7 +218,7 @@ std::vector<Leg> search(const Scenario& sc, int start, double start_s, const std
     open.pop();
     const Label at = label[u];
     if (d > at.dist) continue;
-    if (is_goal(goals, u.first)) return legs_to(label, first, u);
+    if (goals.has(u.first)) return legs_to(label, first, u);
     const Lanelet& l = sc.lanelets.at(u.first);
     const double len = at.leg.exit, e = at.leg.entry;
     std::vector<Label> edges;
@@ -211,7 +227,9 @@ std::vector<Leg> search(const Scenario& sc, int start, double start_s, const std
       // of a goal lanelet) held at its end, at a cost.
       const double n_len = polyline_length(sc.lanelets.at(s).center);
       const double carry = std::max(0.0, e - len);
-      const double held = sc.lanelets.at(s).successors.empty() || is_goal(goals, s) ? std::min(carry, n_len) : carry;
+      const double held = goals.has(s)                      ? std::min(carry, goals.room.at(s))
+                          : sc.lanelets.at(s).successors.empty() ? std::min(carry, n_len)
+                                                                 : carry;
       const double w = std::max(0.0, len - e) + kSqueezeCost * (carry - held);
       edges.push_back({d + w, {s, held, n_len, false, held}, {s, false}, u, false, 0.0});
     }
@@ -330,9 +348,9 @@ Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_leng
   const Point2 p0{pp.initial.x, pp.initial.y};
   const std::vector<int> starts = lanelets_at(sc, p0, pp.initial.theta);
   if (starts.empty()) throw std::runtime_error(no_start_message(sc, p0));
-  const std::vector<int> goals = goal_lanelets(sc, pp);
+  const Goals goals = goal_lanelets(sc, pp);
   std::vector<Leg> legs;
-  if (goals.empty()) {
+  if (goals.ids.empty()) {
     legs = {{starts[0], 0.0, polyline_length(sc.lanelets.at(starts[0]).center), false}};
     const std::vector<Leg> more = follow(sc, legs[0], 500.0 - legs[0].exit);
     legs.insert(legs.end(), more.begin(), more.end());
