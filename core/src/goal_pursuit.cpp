@@ -18,7 +18,7 @@ struct Aim {
   double lo = 0.0, hi = 0.0;  ///< arrival stretch around it [m]
 };
 
-Aim aim_of(const GoalRegion& g, const PursuitConfig& c, const PursuitContext& x) {
+Aim aim_of(const GoalRegion& g, const PursuitConfig& c, const PursuitContext& x, double cruise) {
   const double n = static_cast<double>(g.slices.size());
   double first = g.s0 - 0.5 * g.ds, last = g.s0 + (n - 0.5) * g.ds;
   // Where the goal's heading can be met on the path: aim there, not at a middle the car
@@ -32,11 +32,17 @@ Aim aim_of(const GoalRegion& g, const PursuitConfig& c, const PursuitContext& x)
   a.first = first;
   a.last = last;
   a.middle = 0.5 * (first + last);
-  // A goal that reaches back to the path's start is cut there: its middle is unknown, and
-  // the middle of its part ahead of the car is what it can aim at.
-  const double from = first <= g.ds ? max(first, min(s_ego, last)) : first;
+  // A car inside the goal aims at the middle of its part ahead (a goal that reaches back
+  // to the path's start has no known middle; a long goal lanelet the car is on is reached
+  // where the car is, not at a middle far ahead).
+  const double from = max(first, min(s_ego, last));
   a.s = 0.5 * (from + last);
   const double half = 0.5 * c.arrival_band * (last - from);
+  // Inside it with a time window ahead: where the cruise takes the car by the window's
+  // middle, if that is still inside (a long goal lanelet asks for no hurry).
+  const double t_mid = 0.5 * (g.t_lo + g.t_hi);
+  if (g.has_time && s_ego > first && t_mid > 0.0)
+    a.s = clamp(s_ego + cruise * t_mid, min(a.s, from + half), max(a.s, last - half));
   a.lo = a.s - half;
   a.hi = a.s + half;
   return a;
@@ -92,7 +98,7 @@ Pursuit pursue(const GoalRegion& g, const PursuitConfig& c, const PursuitContext
   Pursuit p{cruise, x.lateral_target, {}};
   if (g.slices.empty()) return p;
   // 1. Where to: the goal's middle (or the middle of its part ahead).
-  const Aim a = aim_of(g, c, x);
+  const Aim a = aim_of(g, c, x, cruise);
   // 2. The speed: on time for the window, inside the speed interval near the goal.
   p.desired_speed = goal_speed(g, c, x, cruise, a);
   // 3. Near a goal beside the path, aim at the offset of the slice at its middle.

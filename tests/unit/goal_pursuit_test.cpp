@@ -87,31 +87,36 @@ TEST_F(GoalPursuitTest, ATimeWindowAheadSetsASpeedThatIsInTheGoalsMiddleAtTheWin
   EXPECT_EQ(pursue(goal, config, x).desired_speed, 8.0);
 }
 
-TEST_F(GoalPursuitTest, InsideALongGoalWithItsWindowOpenTheSpeedIsInsideItsIntervalFarFromTheMiddle) {
+TEST_F(GoalPursuitTest, InsideALongGoalTheCruiseThatStaysInsideIsKeptAndTheSpeedKeepsInsideItsInterval) {
   std::array<GoalSlice, 200> long_slices{};
   long_slices.fill({-1.0, 1.0});
   goal.slices = long_slices;  // 55.5..255.5 m, middle 155.5 m
   goal.v_lo = 4.0;
-  goal.v_hi = 6.0;
+  goal.v_hi = 6.0;  // cruise: the interval's middle, 5 m/s
   goal.has_time = true;
+  x.s = 60.0;  // inside, 95 m before the middle, far beyond approach_distance
+  goal.t_lo = 3.0;
+  goal.t_hi = 5.0;  // the cruise is at 80 m at the window's middle, still inside: no hurry
+  EXPECT_EQ(pursue(goal, config, x).desired_speed, 5.0);
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).target.s, 60.0 + 0.5 * config.arrival_band * (255.5 - 60.0));
+  // The window open and its middle in 50 s: the cruise would leave the goal, the on-time
+  // law asks (255.5 - 60) / 50 = 3.9 m/s, and inside the goal the interval's bottom holds.
   goal.t_lo = -1.0;
-  goal.t_hi = 9.0;  // on time for the band 125.5..185.5 m at 4 s would need 16.4 m/s
-  x.s = 60.0;  // 95 m before the middle, far beyond approach_distance: inside the interval
-  EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 5.8);
-  goal.t_lo = 3.0;  // the window still ahead: the on-time law alone
-  goal.t_hi = 5.0;
-  EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, (155.5 - 30.0 - 60.0) / 4.0);
+  goal.t_hi = 101.0;
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 4.0 + config.speed_margin);
 }
 
-TEST_F(GoalPursuitTest, ACarInsideAGoalCutAtThePathsStartAimsAtTheMiddleOfWhatLiesAhead) {
+TEST_F(GoalPursuitTest, ACarInsideAGoalAimsAtTheMiddleOfWhatLiesAhead) {
   goal.s0 = 0.5;  // 0..9 m, cut at the path's start
   goal.has_time = true;
   goal.t_lo = -1.0;
   goal.t_hi = 1.0;
   x.s = 5.0;
   EXPECT_EQ(pursue(goal, config, x).target.s, 7.0);  // the middle of 5..9 m, not 4.5 m behind the car
-  goal.s0 = 20.5;  // not cut: the goal's own middle
+  goal.s0 = 20.5;  // not cut, the car before it: the goal's own middle
   EXPECT_EQ(pursue(goal, config, x).target.s, 24.5);
+  x.s = 25.0;  // inside it (20..29 m): the middle of its part ahead, not 0.5 m behind the car
+  EXPECT_EQ(pursue(goal, config, x).target.s, 27.0);
 }
 
 TEST_F(GoalPursuitTest, NearTheGoalTheSpeedKeepsInsideItsSpeedIntervalByTheMargin) {
