@@ -36,7 +36,7 @@ void configure(PlannerConfig& c) {
   c.cost.desired_speed = 0x1.bc7ae147ae148p+3;
   c.cost.w_prox = 0x1p+0;
   c.cost.w_target = 0x1.4p+3;
-  c.cost.w_goal = 0x1.9p+7;
+  c.cost.w_goal = 0x1.f4p+9;
   c.cost.goal_speed_time = 0x1p+0;
   c.cost.prox_distance = 0x1p+1;
   c.collision.check_all = 0u;

@@ -64,7 +64,7 @@ struct CostConfig {
   double prox_distance = 2.0;  ///< clearance below which J_prox grows [m]
   double w_target = 10.0;     ///< weight of J_target, the squared miss of PlannerInput::target [1/m^2]
   double desired_speed = 13.89;    ///< v_des used when the input gives none [m/s]
-  double w_goal = 200.0;      ///< weight of J_goal, the squared miss of PlannerInput::goal at its best step [1/m^2]
+  double w_goal = 1000.0;     ///< weight of J_goal, the squared miss of PlannerInput::goal at its best step [1/m^2]
   double goal_speed_time = 1.0;  ///< J_goal counts a speed outside the goal's interval over this time as distance [s]
 };
 
