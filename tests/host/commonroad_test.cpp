@@ -484,5 +484,71 @@ TEST(Route, LaneChangesOfTheReferenceTurnGentlyOnEveryExerciseFile) {
   EXPECT_EQ(kinked, 0);
 }
 
+
+/// Four lanes of five 20 m lanelets each (lane k: ids 10 k + 1 .. 10 k + 5, lane 0 on the
+/// left), all neighbours in one direction.
+Scenario four_short_lanes() {
+  Scenario s;
+  for (int k = 0; k < 4; ++k)
+    for (int i = 0; i < 5; ++i) {
+      Lanelet l = straight_lanelet(10 * k + 1 + i, 20.0 * i, 20.0 * (i + 1), -3.5 * k);
+      if (i < 4) l.successors = {l.id + 1};
+      if (k > 0) l.adjacent_left = l.id - 10;
+      if (k < 3) l.adjacent_right = l.id + 10;
+      s.lanelets[l.id] = l;
+    }
+  return s;
+}
+
+/// The reference's y at x (its first segment that spans x).
+double reference_y(const Route& r, double x) {
+  for (std::size_t i = 0; i + 1 < r.reference.size(); ++i)
+    if (r.reference[i].x <= x && r.reference[i + 1].x >= x && r.reference[i + 1].x > r.reference[i].x)
+      return r.reference[i].y + (x - r.reference[i].x) / (r.reference[i + 1].x - r.reference[i].x) *
+                                    (r.reference[i + 1].y - r.reference[i].y);
+  return NAN;
+}
+
+TEST(Route, ThreeLaneChangesOverShortLaneletsAreSpreadAndSmooth) {
+  // Before: each change left its lanelet a quarter in and joined 20 m on, clamped at the
+  // 20 m lanelet's end, so the changes stacked into sideways jumps at the lanelet ends.
+  const Scenario s = four_short_lanes();
+  PlanningProblem pp;
+  pp.initial.x = 2.0;
+  pp.initial.y = 1.75;
+  GoalState g;
+  g.lanelets = {35};  // the rightmost lane's last lanelet, three lanes over
+  pp.goals = {g};
+  const Route r = find_route(s, pp);
+  EXPECT_EQ(r.lanelets.back(), 35);
+  EXPECT_LT(sharpest_turn(r.reference), 0.35);
+  // Nowhere steeper sideways than a change of one lane width over kMinChangeLength (8 m).
+  for (std::size_t i = 1; i < r.reference.size(); ++i) {
+    const double dx = r.reference[i].x - r.reference[i - 1].x, dy = r.reference[i].y - r.reference[i - 1].y;
+    EXPECT_LT(std::fabs(dy), 0.5 * std::fabs(dx) + 0.05) << "segment " << i;
+  }
+  EXPECT_NEAR(reference_y(r, 90.0), -3.5 * 3 + 1.75, 1e-9);  // on the goal lane's centre by its middle
+}
+
+TEST(Route, AChangeIntoAGoalLaneJoinsBeforeTheGoalShape) {
+  // The goal: a 2 m box 12 m ahead in the next lane; the change joins its lane before the
+  // box, not 20 m on (the car would still be between the lanes at the box).
+  const Scenario s = four_short_lanes();
+  PlanningProblem pp;
+  pp.initial.x = 2.0;
+  pp.initial.y = 1.75;
+  GoalState g;
+  Shape box;
+  box.kind = Shape::Kind::Rectangle;
+  box.length = 2.0;
+  box.width = 1.5;
+  box.center = {14.0, -1.75};
+  g.shapes = {box};
+  pp.goals = {g};
+  const Route r = find_route(s, pp);
+  EXPECT_EQ(r.lanelets, (std::vector<int>{1, 11}));
+  EXPECT_NEAR(reference_y(r, 14.0), -1.75, 0.05);
+}
+
 }  // namespace
 }  // namespace rtplan::commonroad
