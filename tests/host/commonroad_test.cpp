@@ -509,17 +509,21 @@ double reference_y(const Route& r, double x) {
   return NAN;
 }
 
-TEST(Route, ThreeLaneChangesOverShortLaneletsAreSpreadAndSmooth) {
-  // Before: each change left its lanelet a quarter in and joined 20 m on, clamped at the
-  // 20 m lanelet's end, so the changes stacked into sideways jumps at the lanelet ends.
-  const Scenario s = four_short_lanes();
+/// A problem that starts in lane 0's first lanelet (x = 2 m, heading +x) with goal `g`.
+PlanningProblem start_in_lane_0(const GoalState& g) {
   PlanningProblem pp;
   pp.initial.x = 2.0;
   pp.initial.y = 1.75;
+  pp.goals = {g};
+  return pp;
+}
+
+TEST(Route, ThreeLaneChangesOverShortLaneletsAreSpreadAndSmooth) {
+  // Before: each change left its lanelet a quarter in and joined 20 m on, clamped at the
+  // 20 m lanelet's end, so the changes stacked into sideways jumps at the lanelet ends.
   GoalState g;
   g.lanelets = {35};  // the rightmost lane's last lanelet, three lanes over
-  pp.goals = {g};
-  const Route r = find_route(s, pp);
+  const Route r = find_route(four_short_lanes(), start_in_lane_0(g));
   EXPECT_EQ(r.lanelets.back(), 35);
   EXPECT_LT(sharpest_turn(r.reference), 0.35);
   // Nowhere steeper sideways than a change of one lane width over kMinChangeLength (8 m).
@@ -533,10 +537,6 @@ TEST(Route, ThreeLaneChangesOverShortLaneletsAreSpreadAndSmooth) {
 TEST(Route, AChangeIntoAGoalLaneJoinsBeforeTheGoalShape) {
   // The goal: a 2 m box 12 m ahead in the next lane; the change joins its lane before the
   // box, not 20 m on (the car would still be between the lanes at the box).
-  const Scenario s = four_short_lanes();
-  PlanningProblem pp;
-  pp.initial.x = 2.0;
-  pp.initial.y = 1.75;
   GoalState g;
   Shape box;
   box.kind = Shape::Kind::Rectangle;
@@ -544,8 +544,7 @@ TEST(Route, AChangeIntoAGoalLaneJoinsBeforeTheGoalShape) {
   box.width = 1.5;
   box.center = {14.0, -1.75};
   g.shapes = {box};
-  pp.goals = {g};
-  const Route r = find_route(s, pp);
+  const Route r = find_route(four_short_lanes(), start_in_lane_0(g));
   EXPECT_EQ(r.lanelets, (std::vector<int>{1, 11}));
   EXPECT_NEAR(reference_y(r, 14.0), -1.75, 0.05);
 }
