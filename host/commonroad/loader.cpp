@@ -339,11 +339,15 @@ Scenario parse_scenario(const std::string& xml, const std::string& name) {
 }
 
 Scenario load_scenario(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw LoadError(path + ": is a directory, not a scenario file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw LoadError(path + ": cannot open the scenario file");
   std::stringstream ss;
   ss << in.rdbuf();
-  return parse_scenario(ss.str(), path);
+  const std::string xml = ss.str();
+  if (xml.find_first_not_of(" \t\r\n") == std::string::npos) throw LoadError(path + ": the scenario file is empty");
+  return parse_scenario(xml, path);
 }
 
 }  // namespace rtplan::commonroad

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "commonroad/drivable_bounds.hpp"
 #include "commonroad/lanelet_union.hpp"
@@ -81,6 +82,25 @@ TEST(Loader, EveryFileOfTheSetLoads) {
     ++files;
   }
   EXPECT_GE(files, 30);
+}
+
+TEST(Loader, ADirectoryOrAnEmptyFileIsNamedAsSuch) {
+  // Before: both said "invalid XML: No document element found".
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "rtplan_loader_dir_test";
+  std::filesystem::create_directories(dir);
+  auto message = [](const std::string& path) {
+    try {
+      (void)load_scenario(path);
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(dir.string()), dir.string() + ": is a directory, not a scenario file");
+  const std::string empty = (dir / "empty.xml").string();
+  std::ofstream(empty) << "  \n";
+  EXPECT_EQ(message(empty), empty + ": the scenario file is empty");
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Loader, BadInputNamesFileElementAndId) {
