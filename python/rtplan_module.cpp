@@ -146,15 +146,32 @@ GoalRegion PyPlanner::to_goal(const py::object& goal) {
 }
 
 EgoState to_state(const py::object& s) {
+  constexpr const char* kForm = "state must be (x, y, theta, v[, a[, kappa]]) or a dict";
+  // pybind's own cast error says only "Unable to cast Python instance to C++ type".
+  const std::string given = py::str(py::type::of(s).attr("__name__"));
   if (py::isinstance<py::dict>(s)) {
     const py::dict d = s.cast<py::dict>();
-    auto get = [&](const char* k, double def) { return d.contains(k) ? d[k].cast<double>() : def; };
+    auto get = [&](const char* k, double def) {
+      if (!d.contains(k)) return def;
+      try {
+        return d[k].cast<double>();
+      } catch (const py::cast_error&) {
+        throw py::value_error(std::string("state['") + k + "'] is not a number");
+      }
+    };
     for (const char* k : {"x", "y", "theta", "v"})
       if (!d.contains(k)) throw py::value_error(std::string("state lacks '") + k + "'");
     return {get("x", 0), get("y", 0), get("theta", 0), get("v", 0), get("a", 0.0), get("kappa", 0.0)};
   }
-  const auto v = s.cast<std::vector<double>>();
-  if (v.size() < 4 || v.size() > 6) throw py::value_error("state must be (x, y, theta, v[, a[, kappa]]) or a dict");
+  // A str is a sequence too, of one-character strings: named as what it is, not cast.
+  if (py::isinstance<py::str>(s)) throw py::value_error(std::string(kForm) + ", not " + given);
+  std::vector<double> v;
+  try {
+    v = s.cast<std::vector<double>>();
+  } catch (const py::cast_error&) {
+    throw py::value_error(std::string(kForm) + ", not " + given);
+  }
+  if (v.size() < 4 || v.size() > 6) throw py::value_error(kForm);
   return {v[0], v[1], v[2], v[3], v.size() > 4 ? v[4] : 0.0, v.size() > 5 ? v[5] : 0.0};
 }
 

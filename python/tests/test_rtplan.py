@@ -96,6 +96,12 @@ def test_bad_input_raises_with_the_core_message(tmp_path):
         planner.plan((float("nan"), 0.0, 0.0, 10.0))
     with pytest.raises(ValueError, match="state lacks 'v'"):
         planner.plan({"x": 30.0, "y": 0.0, "theta": 0.0})
+    # Before: pybind's "Unable to cast Python instance to C++ type" (a RuntimeError).
+    for bad, name in ((None, "NoneType"), ("abc", "str"), (5, "int")):
+        with pytest.raises(ValueError, match=r"state must be \(x, y, theta, v.*or a dict, not " + name):
+            planner.plan(bad)
+    with pytest.raises(ValueError, match=r"state\['v'\] is not a number"):
+        planner.plan({"x": 30.0, "y": 0.0, "theta": 0.0, "v": "fast"})
     with pytest.raises(ValueError, match="kMaxObstacles"):
         planner.plan(scene["state"], obstacles=[{"x": 0.0, "y": 0.0}] * 1000)
     with pytest.raises(ValueError, match=r"prediction must be a \(K, 3\)"):
