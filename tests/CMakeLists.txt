@@ -91,6 +91,10 @@ if(RTPLAN_DDS)
   add_test(NAME alloc.dds_node_cycle_allocates_nothing COMMAND rtplan_dds_alloc_test)
   set_tests_properties(alloc.dds_node_cycle_allocates_nothing PROPERTIES
     ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/host/dds/cyclonedds_loopback.xml;ROS_DOMAIN_ID=231")
+  rtplan_test(rtplan_dds_loan_test SOURCES dds/loan_test.cpp LIBS rtplan::dds GTest::gtest_main)
+  add_test(NAME dds.loan_takes_every_sample COMMAND rtplan_dds_loan_test)
+  set_tests_properties(dds.loan_takes_every_sample PROPERTIES
+    ENVIRONMENT "CYCLONEDDS_URI=file://${PROJECT_SOURCE_DIR}/host/dds/cyclonedds_loopback.xml;ROS_DOMAIN_ID=229")
 endif()
 if(RTPLAN_DDS)
   add_executable(rtplan_dds_probe dds/dds_probe.cpp)

@@ -57,6 +57,11 @@ public:
   Loan& operator=(const Loan&) = delete;
   /// The newest valid sample, or nullptr.
   [[nodiscard]] const Msg* get() const { return sample_; }
+  /// Every sample of the loan, oldest first (a listener that must see each event, not only
+  /// the newest: get() alone drops the others taken with it).
+  [[nodiscard]] int count() const { return n_; }
+  /// Sample i of the loan, or nullptr where it carries no data (a disposal).
+  [[nodiscard]] const Msg* at(int i) const { return info_[i].valid_data ? static_cast<const Msg*>(buf_[i]) : nullptr; }
 
 private:
   static constexpr int kMax = 8;

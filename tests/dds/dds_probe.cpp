@@ -45,17 +45,22 @@ int listen(double seconds) {
   const dds_entity_t diag = pp.reader(pp.topic(rtplan_msgs_msg_dds__Diagnostics__desc, names.diagnostics), {64, false});
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (g_stop == 0 && std::chrono::steady_clock::now() < until) {
+    // Every sample taken is printed: a take returns several at once when the listener was
+    // descheduled, and printing only the newest lost a "rejected input" event that came just
+    // before a "stale ego state" one (CI's dds.node_faults, twice).
     for (;;) {
       const Loan<TrajectoryMsg> t(traj, true);
-      if (t.get() == nullptr) break;
-      print_trajectory(*t.get());
+      if (t.count() <= 0) break;
+      for (int i = 0; i < t.count(); ++i)
+        if (const TrajectoryMsg* m = t.at(i)) print_trajectory(*m);
     }
     for (;;) {
       const Loan<DiagnosticsMsg> d(diag, true);
-      if (d.get() == nullptr) break;
-      std::printf("diagnostics %d.%09u %s stale=%d rejected_inputs=%u message=%s\n", d.get()->header.stamp.sec,
-                  d.get()->header.stamp.nanosec, d.get()->status_name, d.get()->stale_state ? 1 : 0,
-                  d.get()->rejected_inputs, d.get()->message);
+      if (d.count() <= 0) break;
+      for (int i = 0; i < d.count(); ++i)
+        if (const DiagnosticsMsg* m = d.at(i))
+          std::printf("diagnostics %d.%09u %s stale=%d rejected_inputs=%u message=%s\n", m->header.stamp.sec,
+                      m->header.stamp.nanosec, m->status_name, m->stale_state ? 1 : 0, m->rejected_inputs, m->message);
     }
     std::fflush(stdout);
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
