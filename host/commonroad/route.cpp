@@ -141,12 +141,12 @@ struct Leg {
   double blend_from = 0.0;   ///< entered by a change: where it starts, projected on this lane
 };
 
-/// How the search reached a lanelet: the route's length to its entry (costs included) [m],
-/// the leg it has, and the exit of the leg before it [m].
 /// A search node: a lanelet, and whether it was entered by a change fitted into it (so that
 /// another change can follow inside it) rather than one that may run on past its end.
 using Node = std::pair<int, bool>;
 
+/// How the search reached a node: the route's length to its entry (costs included) [m],
+/// the leg it has, and the exit of the leg before it [m].
 struct Label {
   double dist = 0.0;
   Leg leg{};
@@ -270,8 +270,10 @@ std::vector<Leg> follow(const Scenario& sc, const Leg& last, double max_length) 
 /// The point `s` metres along leg i's centre line, continued on the legs after it that
 /// are its successors.
 Point2 point_on_legs(const Scenario& sc, const std::vector<Leg>& legs, std::size_t i, double s) {
-  while (i + 1 < legs.size() && !legs[i].change_next && s > polyline_length(sc.lanelets.at(legs[i].id).center)) {
-    s -= polyline_length(sc.lanelets.at(legs[i].id).center);
+  while (i + 1 < legs.size() && !legs[i].change_next) {
+    const double len = polyline_length(sc.lanelets.at(legs[i].id).center);
+    if (s <= len) break;
+    s -= len;
     ++i;
   }
   return point_at(sc.lanelets.at(legs[i].id).center, s);
@@ -366,8 +368,8 @@ Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_leng
   // Beyond the goal: successors for 60 m.
   const std::vector<Leg> extension = follow(sc, legs.back(), 60.0);
   legs.insert(legs.end(), extension.begin(), extension.end());
-  // Centre lines from where each leg is entered to where it is left; a lane change is the
-  // chord from one leg's exit to the next one's entry.
+  // Centre lines from where each leg is entered to where it is left; a lane change runs
+  // along the new lane from one leg's exit to the next one's entry (append_change).
   std::vector<Point2>& ref = r.reference;
   const Lanelet& first = sc.lanelets.at(legs[0].id);
   if (!first.predecessors.empty()) {
