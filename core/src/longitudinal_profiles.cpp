@@ -10,11 +10,15 @@
 namespace rtplan {
 namespace {
 
-/// The distinct steps in [1, n - 1] at the first, middle and last step of [t_lo, t_hi];
-/// returns their number (0 when the window misses the horizon).
-std::size_t target_steps(const LongitudinalTarget& target, std::size_t n, double dt, std::size_t (&steps)[kMaxTargetProfiles]) {
+/// The distinct steps in [1, n - 1] at the first, middle and last step of [t_lo, t_hi],
+/// none before t_min; returns their number (0 when the window misses the horizon). A
+/// quintic shorter than the shortest sampled end time is not allowed: the feasibility
+/// check sees its acceleration only at the grid points, and one ending a step after the
+/// start moves the car any distance with any speed it likes.
+std::size_t target_steps(const LongitudinalTarget& target, std::size_t n, double dt, double t_min,
+                         std::size_t (&steps)[kMaxTargetProfiles]) {
   if (target.s < 0.0 || n < 2) return 0;
-  const double lo = std::fmax(1.0, std::ceil(target.t_lo / dt - 1e-9));
+  const double lo = std::fmax(1.0, std::ceil(std::fmax(target.t_lo, t_min) / dt - 1e-9));
   const double hi = std::fmin(static_cast<double>(n - 1), std::floor(target.t_hi / dt + 1e-9));
   if (!(lo <= hi)) return 0;
   const auto a = static_cast<std::size_t>(lo), b = static_cast<std::size_t>(hi);
@@ -49,7 +53,9 @@ void LongitudinalProfiles::build(const FrenetState& start, const SampleSet& samp
   }
   grid_count = count;
   std::size_t steps[kMaxTargetProfiles];
-  const std::size_t k_count = target_steps(target, n, dt, steps);
+  double t_min = kInfinity;
+  for (const double t : samples.t) t_min = std::fmin(t_min, t);
+  const std::size_t k_count = target_steps(target, n, dt, samples.t.empty() ? 0.0 : t_min, steps);
   for (std::size_t k = 0; k < k_count; ++k, ++p) {
     target_tau[k] = static_cast<double>(steps[k]) * dt;
     const QuinticPolynomial poly =

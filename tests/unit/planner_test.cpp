@@ -179,6 +179,31 @@ TEST_F(PlannerTest, ArrivalTargetIsReachedInItsWindow) {
   EXPECT_EQ(out->cost.target, 0.0);
 }
 
+TEST_F(PlannerTest, NoArrivalProfileEndsBeforeTheShortestSampledEndTime) {
+  // A quintic one step long moves the car any distance at any speed, and the checks see
+  // its acceleration only at the grid points: target profiles start at sampling.t_min.
+  config.sampling.t_count = config.sampling.d_count = config.sampling.v_count = 4;
+  ASSERT_EQ(planner->init(config, default_reference_path()), PlanStatus::Ok);
+  PlannerInput in = default_planner_input();
+  in.obstacles = {};
+  Projection p;
+  ASSERT_EQ(planner->reference_path().project(in.ego.x, in.ego.y, p), PlanStatus::Ok);
+  in.target = {p.s + 5.0, 0.1, 0.5, 0.0};  // closes before t_min = 0.8 s: no profile
+  ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+  EXPECT_EQ(out->candidate_count, 64u);
+  in.target = {p.s + 5.0, 0.1, 0.8, 0.0};  // reaches t_min: one profile, ending there
+  ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+  EXPECT_EQ(out->candidate_count, 64u + 16u);
+  double v_at_min = INFINITY;  // the profile that arrives at rest does so at 0.8 s, not before
+  for (std::size_t i = 64; i < out->candidate_count; ++i) {
+    Trajectory t;
+    ASSERT_TRUE(planner->candidate_trajectory(i, t));
+    EXPECT_GT(t[7].v, 0.5);
+    v_at_min = std::fmin(v_at_min, t[8].v);
+  }
+  EXPECT_NEAR(v_at_min, 0.0, 1e-9);
+}
+
 TEST_F(PlannerTest, BadArrivalTargetIsRejectedWithItsField) {
   PlannerInput in = default_planner_input();
   in.target = {NAN, 1.0, 2.0, 5.0};
