@@ -9,6 +9,10 @@ double clamp(double x, double lo, double hi) { return x < lo ? lo : (x > hi ? hi
 double max(double a, double b) { return a > b ? a : b; }
 double min(double a, double b) { return a < b ? a : b; }
 
+/// The middle of what is left of the goal's time window, from now [s]: a window that
+/// opened long ago has its middle ahead, not behind the car.
+double window_middle(const GoalRegion& g) { return 0.5 * (max(g.t_lo, 0.0) + g.t_hi); }
+
 /// Where along the path the car steers to: the goal's middle, and the stretch around the
 /// aim point it may arrive in at the window's middle [m].
 struct Aim {
@@ -38,10 +42,15 @@ Aim aim_of(const GoalRegion& g, const PursuitConfig& c, const PursuitContext& x,
   const double from = max(first, min(s_ego, last));
   a.s = 0.5 * (from + last);
   const double half = 0.5 * c.arrival_band * (last - from);
+  // A stop goal is braked for to stand at its middle; a car inside it stands where its
+  // braking takes it (an aim ahead of that would keep it rolling to get there).
+  if (g.v_hi < c.stop_speed && s_ego > first)
+    a.s = clamp(s_ego + x.v * x.v / (2.0 * c.stop_decel), from, last);
   // Inside it with a time window ahead: where the cruise takes the car by the window's
-  // middle, if that is still inside (a long goal lanelet asks for no hurry).
-  const double t_mid = 0.5 * (g.t_lo + g.t_hi);
-  if (g.has_time && s_ego > first && t_mid > 0.0)
+  // middle, if that is still inside (a long goal lanelet asks for no hurry). Not for a
+  // stop goal: its car brakes to stand, it does not cruise.
+  const double t_mid = window_middle(g);
+  if (g.has_time && s_ego > first && t_mid > 0.0 && g.v_hi >= c.stop_speed)
     a.s = clamp(s_ego + cruise * t_mid, min(a.s, from + half), max(a.s, last - half));
   a.lo = a.s - half;
   a.hi = a.s + half;
@@ -61,15 +70,17 @@ double goal_speed(const GoalRegion& g, const PursuitConfig& c, const PursuitCont
   double v = cruise;
   // On time: a speed that puts the car in the arrival stretch at the window's middle.
   // Re-evaluated every cycle, so this is a feedback law: late means faster, early slower.
-  const double t_mid = 0.5 * (g.t_lo + g.t_hi);
+  const double t_mid = window_middle(g);
   const bool open = !g.has_time || (g.t_lo <= c.timing_horizon && g.t_hi >= 0.0);
   const bool in_stretch = x.s >= a.first && x.s <= a.last;
   if (g.has_time && t_mid > c.timing_horizon) {
     v = clamp(cruise, max(0.0, a.lo - x.s) / t_mid, max(0.0, a.hi - x.s) / t_mid);
   } else if (g.has_time && open && x.s < a.first) {
-    // Late, the window still open: the goal's start before the window ends is what is
-    // left to aim at (the middle would divide by almost nothing).
-    v = max(cruise, (a.first - x.s) / max(g.t_hi, c.timing_horizon));
+    // Late, the window still open: the goal's start by the middle of what is left of the
+    // window is what is left to aim at (the middle of the goal would divide by almost
+    // nothing). The speed the car has where that is on time: the cruise would rush it
+    // through a short goal and past the goal's heading.
+    v = max(min(cruise, x.v), (a.first - x.s) / max(t_mid, c.timing_horizon));
   }
   const double remaining = a.middle - x.s;
   if (g.v_hi < c.stop_speed) {

@@ -75,16 +75,45 @@ TEST_F(GoalPursuitTest, ATimeWindowAheadSetsASpeedThatIsInTheGoalsMiddleAtTheWin
   EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 8.0);
   goal.t_lo = goal.t_hi = 100.0;
   EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 0.5);  // 50 m in 100 s
-  // Late (the window's middle within timing_horizon or past, the window open): the goal's
-  // start before the window ends, 45.5 m in 4 s, not back to the cruise.
-  goal.t_lo = -4.0;
-  goal.t_hi = 4.0;
-  EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 45.5 / 4.0);
-  goal.t_hi = 1.0;  // 45.5 m/s: capped at v_cap
-  EXPECT_EQ(pursue(goal, config, x).desired_speed, 20.0);
-  goal.t_hi = 30.0;  // the cruise is faster than what is needed: the cruise
+  // A window open for long: the middle of what is left of it (15 s), not of the whole
+  // (arrival_band still 0: exactly at the goal's middle).
   goal.t_lo = -30.0;
-  EXPECT_EQ(pursue(goal, config, x).desired_speed, 8.0);
+  goal.t_hi = 30.0;
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 50.0 / 15.0);
+}
+
+TEST_F(GoalPursuitTest, LateForAnOpenWindowTheCarReachesTheGoalsStartInTimeAndKeepsItsOwnSpeedWhereThatDoes) {
+  // The window open, 0.8 s of it left: its middle (0.4 s) is within timing_horizon, so the
+  // goal's start (55.5 m) is aimed at by max(middle, timing_horizon) = 0.5 s.
+  goal.has_time = true;
+  goal.t_lo = -4.0;
+  goal.t_hi = 0.8;
+  x.s = 52.0;  // 3.5 m before the start: 7 m/s is on time
+  x.v = 5.0;   // too slow: faster
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 3.5 / 0.5);
+  x.v = 7.5;  // on time: its own speed, not the faster cruise that rushes it through the goal
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 7.5);
+  x.v = 12.0;  // faster than the cruise: the cruise
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 8.0);
+  x.s = 10.0;  // 45.5 m in 0.5 s: capped at v_cap
+  EXPECT_EQ(pursue(goal, config, x).desired_speed, 20.0);
+}
+
+TEST_F(GoalPursuitTest, ACarInsideAStopGoalAimsWhereItsBrakingTakesItNotAheadOfThat) {
+  goal.v_lo = 0.0;
+  goal.v_hi = 0.1;
+  goal.has_time = true;
+  goal.t_lo = -10.0;
+  goal.t_hi = 2.0;
+  x.s = 40.0;  // before the goal (55.5..64.5 m): its middle
+  EXPECT_EQ(pursue(goal, config, x).target.s, 60.0);
+  x.s = 58.0;  // inside at 2 m/s: stands 2^2 / (2 stop_decel) = 1.33 m on, not at 61.25 m
+  x.v = 2.0;
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).target.s, 58.0 + 4.0 / (2.0 * config.stop_decel));
+  x.v = 0.0;  // standing: where it stands
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).target.s, 58.0);
+  x.v = 10.0;  // too fast to stand inside: the goal's end
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).target.s, 64.5);
 }
 
 TEST_F(GoalPursuitTest, InsideALongGoalTheCruiseThatStaysInsideIsKeptAndTheSpeedKeepsInsideItsInterval) {
@@ -112,6 +141,7 @@ TEST_F(GoalPursuitTest, ACarInsideAGoalAimsAtTheMiddleOfWhatLiesAhead) {
   goal.t_lo = -1.0;
   goal.t_hi = 1.0;
   x.s = 5.0;
+  x.cruise = 4.0;  // at the window's middle (0.5 s) the cruise is 2 m on: the aim stays
   EXPECT_EQ(pursue(goal, config, x).target.s, 7.0);  // the middle of 5..9 m, not 4.5 m behind the car
   goal.s0 = 20.5;  // not cut, the car before it: the goal's own middle
   EXPECT_EQ(pursue(goal, config, x).target.s, 24.5);
