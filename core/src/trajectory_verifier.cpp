@@ -48,6 +48,14 @@ VerifyResult check_kinematics(const Trajectory& t, const FeasibilityLimits& lim,
   return {};
 }
 
+/// Positions that the speeds explain: each point may be feasible on its own while the car
+/// jumps between them.
+VerifyResult check_motion(const Trajectory& t, const VerifyTolerances& tol) {
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (motion_excess(t[i - 1], t[i], tol) > 0.0) return failed(VerifyCheck::Motion, static_cast<std::int32_t>(i));
+  return {};
+}
+
 /// Pose of `o` at time `t` (linear between its prediction steps of `dt`; constant velocity
 /// without a prediction); false when it does not exist then.
 bool obstacle_pose(const Obstacle& o, double t, double dt, Pose& out) {
@@ -102,6 +110,11 @@ bool shape_meets(const ObstacleShape& s, const Pose& p, const Point2 ego[4], Poi
 
 }  // namespace
 
+double motion_excess(const TrajectoryPoint& a, const TrajectoryPoint& b, const VerifyTolerances& tol) {
+  const double travel = 0.5 * (std::fabs(a.v) + std::fabs(b.v)) * (b.t - a.t), dx = b.x - a.x, dy = b.y - a.y;
+  return std::fabs(std::sqrt(dx * dx + dy * dy) - travel) - (tol.motion + tol.margin * travel);
+}
+
 VerifyResult Planner::verify(const Trajectory& t, const PlannerInput& now, double age, const VerifyTolerances& tol) const {
   // 1. Well-formed, 2. fresh, 3. starts at the ego state.
   if (const VerifyResult r = check_shape(t, tol); !r.ok()) return r;
@@ -132,7 +145,9 @@ VerifyResult Planner::verify(const Trajectory& t, const PlannerInput& now, doubl
     if (!road_.contains(path_, ego, 4, s_hint, road_allowance))
       return failed(VerifyCheck::OffRoad, static_cast<std::int32_t>(i));
   }
-  return {};
+  // 7. Motion that the speeds explain (last: a trajectory bent into an obstacle or off the
+  // road is reported as what it runs into).
+  return check_motion(t, tol);
 }
 
 const char* to_string(VerifyCheck c) {
@@ -150,6 +165,7 @@ const char* to_string(VerifyCheck c) {
     case VerifyCheck::YawRate: return "YawRate";
     case VerifyCheck::Collision: return "Collision";
     case VerifyCheck::OffRoad: return "OffRoad";
+    case VerifyCheck::Motion: return "Motion";
     case VerifyCheck::Count: break;
   }
   return "Unknown";

@@ -9,6 +9,7 @@
 #include "commonroad/route.hpp"
 #include "rtplan/geometry.hpp"
 #include "rtplan/portable_math.hpp"
+#include "rtplan/trajectory_verifier.hpp"
 #include "sim/goal.hpp"
 #include "sim/goal_region.hpp"
 #include "sim/road_judge.hpp"
@@ -275,13 +276,23 @@ private:
     // The vehicle cannot steer beyond its limit: an emergency plan near a standstill can
     // carry a larger curvature, which the next cycle would reject as input.
     const double k = planner_->limits().kappa_max;
+    // A step of the plan must move the car as far as its speeds drive it (a held plan's
+    // end, where it stands, is the harness's doing, not the plan's).
+    if (index == 1 + held_) {
+      jump_from_ = ego_;
+      const TrajectoryPoint from{0.0, ego_.x, ego_.y, ego_.theta, ego_.v, ego_.a, ego_.kappa};
+      TrajectoryPoint to = next;
+      to.t = sc_.dt;
+      jump_ = motion_excess(from, to);
+    }
     ego_ = {ego_.t + sc_.dt, next.x, next.y, next.theta, next.v, next.a, std::clamp(next.kappa, -k, k)};
     res_.ego.push_back(ego_);
     res_.max_abs_lat_accel = std::max(res_.max_abs_lat_accel, std::fabs(ego_.kappa * ego_.v * ego_.v));
     res_.steps = step + 1 - pp_.initial.step;
   }
 
-  /// "collision" or "off_road" (with end_message_) when the new state ends the run, else "".
+  /// "collision", "off_road" or "invalid_plan" (one that jumps) with end_message_ when the new
+  /// state ends the run, else "".
   std::string check_step(int step) {
     bool collided = false;
     const double d = obstacle_distance(sc_, pp_, step, ego_, cfg_, collided);
@@ -290,6 +301,14 @@ private:
     if (collided) {
       end_message_ = "ego footprint meets an obstacle at step " + std::to_string(step);
       return "collision";
+    }
+    if (jump_ > 0.0) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "the plan moved the ego %.2f m in the step to %d where its speeds drive %.2f m (a jump)",
+                    std::hypot(ego_.x - jump_from_.x, ego_.y - jump_from_.y), step,
+                    0.5 * (std::fabs(jump_from_.v) + std::fabs(ego_.v)) * sc_.dt);
+      end_message_ = buf;
+      return "invalid_plan";
     }
     const double outside = judge_->outside(ego_.x, ego_.y, ego_.theta, cfg_.vehicle.length, cfg_.vehicle.width);
     if (outside > opt_.road_tolerance) {
@@ -341,6 +360,8 @@ private:
   std::string exchange_message_;
   double v_des_ = 8.0;
   double min_dist_ = -1.0;
+  EgoSample jump_from_{};  ///< the state before the last step of a plan
+  double jump_ = 0.0;      ///< that step's motion_excess: > 0 a jump [m]
   int end_step_ = 0;
   std::string end_message_;
 };

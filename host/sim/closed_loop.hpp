@@ -44,7 +44,7 @@ struct SimResult {
   /// This run's folder below the output folder: the scenario's name, and below it
   /// pp<id> when the file has several planning problems (set by run_closed_loop).
   std::string run_dir;
-  std::string outcome;            ///< goal_reached, collision, off_road, timeout, error
+  std::string outcome;            ///< goal_reached, collision, off_road, invalid_plan (a step that jumps), timeout, error
   std::string message;            ///< what happened, for error and failures
   int steps = 0;
   double time_to_goal_s = -1.0;   ///< -1 when the goal was not reached

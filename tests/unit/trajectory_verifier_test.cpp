@@ -102,6 +102,49 @@ TEST_F(VerifyTest, YawRate) {
   EXPECT_EQ(verify(good).index, 5);
 }
 
+TEST_F(VerifyTest, MotionThatTheSpeedsDoNotExplainIsAJump) {
+  // Every point feasible on its own, but from point 5 on the car is 2 m farther along.
+  const double c = std::cos(good[5].theta), sn = std::sin(good[5].theta);
+  for (std::size_t i = 5; i < good.size(); ++i) {
+    good[i].x += 2.0 * c;
+    good[i].y += 2.0 * sn;
+  }
+  EXPECT_EQ(verify(good).failed, VerifyCheck::Motion);
+  EXPECT_EQ(verify(good).index, 5);
+  // A standing car that moves is a jump too; one that stands is not.
+  Trajectory t;
+  for (std::size_t i = 0; i < 4; ++i) {
+    TrajectoryPoint p = good[0];
+    p.t = 0.1 * static_cast<double>(i);
+    p.v = p.a = p.kappa = 0.0;
+    t.push_back(p);
+  }
+  now.ego.v = 0.0;
+  now.ego.a = 0.0;
+  EXPECT_NE(verify(t).failed, VerifyCheck::Motion);
+  t[2].x += 0.06;
+  t[3].x += 0.06;
+  EXPECT_EQ(verify(t).failed, VerifyCheck::Motion);
+  EXPECT_EQ(verify(t).index, 2);
+}
+
+TEST(MotionExcess, IsTheMissOfTheTrapezoidalTravelBeyondTheTolerance) {
+  TrajectoryPoint a{}, b{};
+  a.v = 10.0;
+  b.v = 12.0;
+  b.t = 0.1;
+  b.x = 1.1;  // exactly what 11 m/s drives in 0.1 s
+  const VerifyTolerances tol{};
+  EXPECT_NEAR(motion_excess(a, b, tol), -(tol.motion + tol.margin * 1.1), 1e-12);
+  b.x = 1.1 + tol.motion + tol.margin * 1.1 + 0.01;  // 1 cm beyond: a jump, ahead or back
+  EXPECT_NEAR(motion_excess(a, b, tol), 0.01, 1e-12);
+  b.x = 1.1 - (tol.motion + tol.margin * 1.1 + 0.01);
+  EXPECT_NEAR(motion_excess(a, b, tol), 0.01, 1e-12);
+  b.x = 0.0;  // and sideways counts by distance
+  b.y = 1.1;
+  EXPECT_LT(motion_excess(a, b, tol), 0.0);
+}
+
 TEST_F(VerifyTest, CollisionWithAPredictedObstacle) {
   Obstacle wall;
   wall.id = 9;

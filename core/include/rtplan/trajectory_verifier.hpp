@@ -3,8 +3,11 @@
 /// checks, for a supervisor on the safety island: freestanding, no heap. The checks run in
 /// this order, and the first failure is reported with its point index: well-formed (size,
 /// finite, time from 0 and increasing), fresh, starts at the ego state, kinematically
-/// feasible (the planner's limits), collision-free (predicted obstacles), on the road.
+/// feasible (the planner's limits), collision-free (predicted obstacles), on the road,
+/// moving as its speeds say (no jumps).
 #include <cstdint>
+
+#include "rtplan/trajectory.hpp"
 
 namespace rtplan {
 
@@ -23,6 +26,9 @@ enum class VerifyCheck : std::uint8_t {
   YawRate,        ///< |theta_i - theta_i-1| > kappa_max v (t_i - t_i-1)
   Collision,      ///< the ego footprint meets a predicted obstacle at t_i
   OffRoad,        ///< a footprint corner leaves the road
+  /// The distance between points i-1 and i differs from what their speeds drive in the
+  /// time between (trapezoidal) by more than VerifyTolerances::motion: a jump.
+  Motion,
   Count
 };
 
@@ -37,7 +43,15 @@ struct VerifyTolerances {
   double time_start = 0.05;  ///< |t_0| [s]
   double max_age = 0.3;    ///< age of the trajectory when checked [s]
   double margin = 1e-3;    ///< relative slack on the kinematic limits (float32 on the wire) [-]
+  /// |distance between consecutive points - mean speed x time between| [m], plus `margin`
+  /// of that distance: smooth motion sampled at 0.1 s errs by millimetres.
+  double motion = 0.05;
 };
+
+/// How much farther or shorter than their speeds drive in the time between (trapezoidal)
+/// states `a` and `b` lie apart, beyond tol.motion plus tol.margin of that travel [m]; > 0
+/// is a jump (VerifyCheck::Motion). The simulation judges its steps with it too.
+double motion_excess(const TrajectoryPoint& a, const TrajectoryPoint& b, const VerifyTolerances& tol = {});
 
 /// Verdict: the first failed check, the point index and (Collision) the obstacle index.
 struct VerifyResult {
