@@ -17,6 +17,14 @@ struct PlannerTest : ::testing::Test {
   std::unique_ptr<PlannerOutput> out = std::make_unique<PlannerOutput>();
   PlannerConfig config{};
   void SetUp() override { ASSERT_EQ(planner->init(config, default_reference_path()), PlanStatus::Ok); }
+  /// The paper's 4 x 4 x 4 grid, the default scene without obstacles, the ego's projection.
+  void init_paper_grid(PlannerInput& in, Projection& p) {
+    config.sampling.t_count = config.sampling.d_count = config.sampling.v_count = 4;
+    ASSERT_EQ(planner->init(config, default_reference_path()), PlanStatus::Ok);
+    in = default_planner_input();
+    in.obstacles = {};
+    ASSERT_EQ(planner->reference_path().project(in.ego.x, in.ego.y, p), PlanStatus::Ok);
+  }
 };
 
 TEST_F(PlannerTest, DefaultScenePlansOk) {
@@ -151,12 +159,9 @@ TEST(PlannerFallback, FallbackTrajectoryIsBrakingInLane) {
 }  // namespace
 TEST_F(PlannerTest, ArrivalTargetIsReachedInItsWindow) {
   // Worked out on the paper's 4 x 4 x 4 grid, where the target profile is the cheapest.
-  config.sampling.t_count = config.sampling.d_count = config.sampling.v_count = 4;
-  ASSERT_EQ(planner->init(config, default_reference_path()), PlanStatus::Ok);
-  PlannerInput in = default_planner_input();
-  in.obstacles = {};
+  PlannerInput in;
   Projection p;
-  ASSERT_EQ(planner->reference_path().project(in.ego.x, in.ego.y, p), PlanStatus::Ok);
+  ASSERT_NO_FATAL_FAILURE(init_paper_grid(in, p));
   in.target = {p.s + 20.0, 2.0, 2.0, 8.0};  // 20 m ahead in exactly 2 s, at 8 m/s
   in.desired_speed = 8.0;
   ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
@@ -182,12 +187,9 @@ TEST_F(PlannerTest, ArrivalTargetIsReachedInItsWindow) {
 TEST_F(PlannerTest, NoArrivalProfileEndsBeforeTheShortestSampledEndTime) {
   // A quintic one step long moves the car any distance at any speed, and the checks see
   // its acceleration only at the grid points: target profiles start at sampling.t_min.
-  config.sampling.t_count = config.sampling.d_count = config.sampling.v_count = 4;
-  ASSERT_EQ(planner->init(config, default_reference_path()), PlanStatus::Ok);
-  PlannerInput in = default_planner_input();
-  in.obstacles = {};
+  PlannerInput in;
   Projection p;
-  ASSERT_EQ(planner->reference_path().project(in.ego.x, in.ego.y, p), PlanStatus::Ok);
+  ASSERT_NO_FATAL_FAILURE(init_paper_grid(in, p));
   in.target = {p.s + 5.0, 0.1, 0.5, 0.0};  // closes before t_min = 0.8 s: no profile
   ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
   EXPECT_EQ(out->candidate_count, 64u);
