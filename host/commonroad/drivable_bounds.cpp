@@ -1,12 +1,16 @@
 #include "commonroad/drivable_bounds.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 
 namespace rtplan::commonroad {
 namespace {
 
 /// Spacing of the boundary points along the reference [m].
 constexpr double kSpacing = 0.5;
+/// Longest reference segment that is sampled (100 km: longer than any real road's straight) [m].
+constexpr double kMaxSegment = 1.0e5;
 /// Step of the march outwards along the normal [m]; the edge is then found by bisection.
 constexpr double kMarch = 0.1;
 /// A point this close to some lanelet counts as on the map [m]: adjacent lanelets of real
@@ -98,6 +102,14 @@ void drivable_bounds(const LaneletUnion& road, const std::vector<Point2>& refere
     if (len <= 0.0) continue;
     const double tx = (b.x - a.x) / len, ty = (b.y - a.y) / len;
     const bool last = i + 2 == reference.size();
+    // A segment longer than any road (a broken coordinate) cannot be sampled: say so
+    // instead of converting an astronomic count (or allocating it).
+    if (!(len <= kMaxSegment)) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "the reference has a segment %.3g m long (more than %.0f km): a lanelet's coordinates are broken",
+                    len, kMaxSegment / 1000.0);
+      throw std::runtime_error(buf);
+    }
     const std::size_t pieces = static_cast<std::size_t>(std::ceil(len / kSpacing));
     for (std::size_t j = 0; j < pieces + (last ? 1 : 0); ++j) {
       const double u = static_cast<double>(j) / static_cast<double>(pieces);

@@ -12,7 +12,8 @@ namespace rtplan::commonroad {
 
 /// Left and right boundary polylines along `reference` [m]; a NaN point breaks a boundary
 /// where the reference itself leaves the map (the planner leaves that stretch unlimited),
-/// and a side is capped at `max_width` [m] from the reference.
+/// and a side is capped at `max_width` [m] from the reference. Throws std::runtime_error
+/// for a reference segment longer than 100 km (broken coordinates).
 void drivable_bounds(const LaneletUnion& road, const std::vector<Point2>& reference, double max_width,
                      std::vector<Point2>& left, std::vector<Point2>& right);
 
