@@ -27,7 +27,7 @@ const char* goal_error(const GoalRegion& g) {
 }
 
 PreparedGoal prepare_goal(const GoalRegion& g, std::size_t points, double dt, double heading_length,
-                          double speed_time) {
+                          double speed_time, double heading_margin) {
   PreparedGoal p;
   if (g.slices.empty() || points == 0) return p;
   const double horizon = dt * static_cast<double>(points - 1);
@@ -42,7 +42,10 @@ PreparedGoal prepare_goal(const GoalRegion& g, std::size_t points, double dt, do
     const double mid = 0.5 * (g.heading.lo + g.heading.hi);
     p.heading_cx = pm::cos(mid);
     p.heading_cy = pm::sin(mid);
-    p.heading_cos_half = pm::cos(0.5 * (g.heading.hi - g.heading.lo));
+    // A heading at the interval's very edge is met by the plan and missed by the drive
+    // (the tracking turns a little more or less): aim inside it.
+    const double width = g.heading.hi - g.heading.lo;
+    p.heading_cos_half = pm::cos(0.5 * width - std::fmin(heading_margin, 0.25 * width));
     p.heading_chord_half = std::sqrt(2.0 - 2.0 * p.heading_cos_half);
   }
   p.heading_length = heading_length;

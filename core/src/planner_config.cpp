@@ -81,6 +81,8 @@ void check_cost(Checker& c, const CostConfig& w) {
   c.non_negative(w.w_goal, "cost.w_goal must be finite and >= 0");
   c.require(std::isfinite(w.goal_speed_time) && w.goal_speed_time >= 0.0 && w.goal_speed_time <= 60.0,
             "cost.goal_speed_time must be in [0, 60] s");
+  c.require(std::isfinite(w.goal_heading_margin) && w.goal_heading_margin >= 0.0 && w.goal_heading_margin <= 0.5,
+            "cost.goal_heading_margin must be in [0, 0.5] rad");
   c.require(std::isfinite(w.prox_distance) && w.prox_distance >= 0.0 && w.prox_distance <= 50.0,
             "cost.prox_distance must be in [0, 50] m");
 }

@@ -94,6 +94,21 @@ TEST(GoalCost, SpeedAndHeadingOutsideTheirIntervalsCount) {
   EXPECT_NEAR(Path(10.0, 1.5, 0.05).miss(p), 0.0, 1e-12);
 }
 
+TEST(GoalCost, TheHeadingMarginAimsInsideTheIntervalByAtMostAQuarterOfIt) {
+  Region r;
+  r.g.has_heading = true;
+  r.g.heading = {-0.1, 0.1};
+  // 0.05 rad in from each end: 0.04 is inside, 0.06 misses by about 0.01 rad x 4.5 m.
+  PreparedGoal p = prepare_goal(r.g, kN, 0.1, 4.5, 1.0, 0.05);
+  EXPECT_EQ(Path(10.0, 1.5, 0.04).miss(p), 0.0);
+  EXPECT_NEAR(std::sqrt(Path(10.0, 1.5, 0.06).miss(p)), 0.045, 0.001);
+  EXPECT_EQ(Path(10.0, 1.5, 0.06).miss(prepare_goal(r.g, kN, 0.1, 4.5, 1.0)), 0.0);  // without a margin: met
+  // A margin wider than a quarter of the interval leaves its middle half.
+  p = prepare_goal(r.g, kN, 0.1, 4.5, 1.0, 0.3);
+  EXPECT_EQ(Path(10.0, 1.5, 0.049).miss(p), 0.0);
+  EXPECT_GT(Path(10.0, 1.5, 0.051).miss(p), 0.0);
+}
+
 TEST(GoalCost, BadRegionsAreNamed) {
   Region r;
   EXPECT_EQ(goal_error(r.g), nullptr);

@@ -25,9 +25,10 @@ struct PreparedGoal {
 const char* goal_error(const GoalRegion& g);
 
 /// Prepares `g` for a horizon of `points` steps of `dt`; heading misses count with the
-/// lever arm `heading_length` [m], speed misses over `speed_time` [s].
+/// lever arm `heading_length` [m], speed misses over `speed_time` [s]. The heading interval
+/// counts shrunk by `heading_margin` at each end (at most a quarter of its width) [rad].
 PreparedGoal prepare_goal(const GoalRegion& g, std::size_t points, double dt, double heading_length,
-                          double speed_time);
+                          double speed_time, double heading_margin = 0.0);
 
 /// Squared miss [m^2] of the Frenet path (s_i, d_i) with speed v_i at its best step of the
 /// window: position outside the slices, speed outside [v_lo, v_hi] times speed_time and

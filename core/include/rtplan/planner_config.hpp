@@ -66,6 +66,9 @@ struct CostConfig {
   double desired_speed = 13.89;    ///< v_des used when the input gives none [m/s]
   double w_goal = 1000.0;     ///< weight of J_goal, the squared miss of PlannerInput::goal at its best step [1/m^2]
   double goal_speed_time = 1.0;  ///< J_goal counts a speed outside the goal's interval over this time as distance [s]
+  /// J_goal counts the goal's heading interval shrunk by this at each end (at most a
+  /// quarter of its width): a plan that ends at the very edge is missed by a hair [rad]
+  double goal_heading_margin = 0.05;
 };
 
 /// Reference path preparation (done once in `init`).
