@@ -8,6 +8,7 @@
 #include "commonroad/lanelet_union.hpp"
 #include "commonroad/loader.hpp"
 #include "commonroad/route.hpp"
+#include "rtplan/trajectory_verifier.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/goal.hpp"
 #include "sim/plan_exchange.hpp"
@@ -313,6 +314,31 @@ TEST(ClosedLoop, RegressionOutcomesOnAFewScenarios) {
   for (const auto& [name, outcome] : cases) {
     const Scenario s = load_scenario(kShared + "/" + name + ".xml");
     EXPECT_EQ(sim::run_closed_loop(s, 0, {}).outcome, outcome) << name;
+  }
+}
+
+TEST(ClosedLoop, SmallGoalBoxesAreMetWithEveryConditionAndNoStepJumps) {
+  const std::string large = kShared + "-large";
+  if (!std::filesystem::exists(large)) GTEST_SKIP() << "no shared scenarios-large";
+  const std::pair<const char*, const char*> cases[] = {
+      // A 2.5 m goal box on a turn: the cruise asked for once late rushed the car through
+      // it and past its heading; the car's own speed was on time.
+      {"USA_Lanker-2_9_T-1", "goal_reached"},
+      // Ended 0.008 rad outside the heading interval: J_goal aims inside it now.
+      {"USA_US101-29_1_T-1", "goal_reached"},
+      // Reached its stop goal after a 1.7 m step at 1.2 m/s (a one-step arrival profile).
+      {"ZAM_ACC-1_2_T-1", "goal_reached"}};
+  for (const auto& [name, outcome] : cases) {
+    const Scenario s = load_scenario(large + "/" + name + ".xml");
+    const sim::SimResult r = sim::run_closed_loop(s, 0, {});
+    EXPECT_EQ(r.outcome, outcome) << name << ": " << r.message;
+    // The drive moves as its speeds say (what the sim ends as invalid_plan otherwise).
+    for (std::size_t i = 1; i < r.ego.size(); ++i) {
+      const auto& a = r.ego[i - 1];
+      const auto& b = r.ego[i];
+      EXPECT_LT(motion_excess({a.t, a.x, a.y, a.theta, a.v, a.a, a.kappa}, {b.t, b.x, b.y, b.theta, b.v, b.a, b.kappa}), 0.0)
+          << name << " step " << i;
+    }
   }
 }
 
