@@ -9,6 +9,9 @@ double clamp(double x, double lo, double hi) { return x < lo ? lo : (x > hi ? hi
 double max(double a, double b) { return a > b ? a : b; }
 double min(double a, double b) { return a < b ? a : b; }
 
+/// A goal whose speed interval ends below stop_speed asks the car to stand in it.
+bool is_stop_goal(const GoalRegion& g, const PursuitConfig& c) { return g.v_hi < c.stop_speed; }
+
 /// The middle of what is left of the goal's time window, from now [s]: a window that
 /// opened long ago has its middle ahead, not behind the car.
 double window_middle(const GoalRegion& g) { return 0.5 * (max(g.t_lo, 0.0) + g.t_hi); }
@@ -42,16 +45,16 @@ Aim aim_of(const GoalRegion& g, const PursuitConfig& c, const PursuitContext& x,
   const double from = max(first, min(s_ego, last));
   a.s = 0.5 * (from + last);
   const double half = 0.5 * c.arrival_band * (last - from);
-  // A stop goal is braked for to stand at its middle; a car inside it stands where its
-  // braking takes it (an aim ahead of that would keep it rolling to get there).
-  if (g.v_hi < c.stop_speed && s_ego > first)
-    a.s = clamp(s_ego + x.v * x.v / (2.0 * c.stop_decel), from, last);
-  // Inside it with a time window ahead: where the cruise takes the car by the window's
-  // middle, if that is still inside (a long goal lanelet asks for no hurry). Not for a
-  // stop goal: its car brakes to stand, it does not cruise.
   const double t_mid = window_middle(g);
-  if (g.has_time && s_ego > first && t_mid > 0.0 && g.v_hi >= c.stop_speed)
+  if (is_stop_goal(g, c)) {
+    // A stop goal is braked for to stand at its middle; a car inside it stands where its
+    // braking takes it (an aim ahead of that would keep it rolling to get there).
+    if (s_ego > first) a.s = clamp(s_ego + x.v * x.v / (2.0 * c.stop_decel), from, last);
+  } else if (g.has_time && s_ego > first && t_mid > 0.0) {
+    // Inside it with a time window ahead: where the cruise takes the car by the window's
+    // middle, if that is still inside (a long goal lanelet asks for no hurry).
     a.s = clamp(s_ego + cruise * t_mid, min(a.s, from + half), max(a.s, last - half));
+  }
   a.lo = a.s - half;
   a.hi = a.s + half;
   return a;
@@ -83,7 +86,7 @@ double goal_speed(const GoalRegion& g, const PursuitConfig& c, const PursuitCont
     v = max(min(cruise, x.v), (a.first - x.s) / max(t_mid, c.timing_horizon));
   }
   const double remaining = a.middle - x.s;
-  if (g.v_hi < c.stop_speed) {
+  if (is_stop_goal(g, c)) {
     // Braked for, to stand at the middle: a speed asked for only once near the goal comes
     // too late to stop in it, and one that approaches the interval's top from above
     // reaches it only asymptotically, cycle after cycle.
@@ -100,7 +103,7 @@ double goal_speed(const GoalRegion& g, const PursuitConfig& c, const PursuitCont
 }  // namespace
 
 double goal_cruise_speed(const GoalRegion& g, const PursuitConfig& c, double cruise, double v_max) {
-  if (g.v_hi < c.stop_speed || g.v_hi > v_max) return cruise;
+  if (is_stop_goal(g, c) || g.v_hi > v_max) return cruise;
   return clamp(0.5 * (g.v_lo + g.v_hi), c.min_cruise, v_max);
 }
 
