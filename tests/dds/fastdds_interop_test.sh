@@ -10,12 +10,18 @@ pids=()
 cleanup() { for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done; }
 trap cleanup EXIT
 "$rtplan" node --sync-wait-ms 200 >"$work/node.log" 2>&1 & pids+=($!)
-"$peer" "$ROS_DOMAIN_ID" 8 >"$work/peer.txt" 2>"$work/peer.log" & peer_pid=$!; pids+=($peer_pid)
+# In the sanitizer build, ASan reports a new-delete-type-mismatch inside Debian's
+# libfastrtps 2.9 at shutdown (StatisticsReaderImpl freed as an RTPSReader, all in the
+# library's frames): not rtplan's code, so that one check is off for the peer alone.
+ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}new_delete_type_mismatch=0" \
+  "$peer" "$ROS_DOMAIN_ID" 8 >"$work/peer.txt" 2>"$work/peer.log" & peer_pid=$!; pids+=($peer_pid)
 "$probe" listen 8 >"$work/probe.txt" & probe_pid=$!; pids+=($probe_pid)
 sleep 2  # discovery between the two implementations
 "$rtplan" sim --dds --pace-ms 10 --out "$work/sim" "$scenario" >/dev/null
-wait "$peer_pid" "$probe_pid"
+peer_rc=0; wait "$peer_pid" || peer_rc=$?
+wait "$probe_pid"
 cat "$work/peer.log"
+if (( peer_rc != 0 )); then echo "FAIL: the Fast DDS peer exited with $peer_rc" >&2; exit 1; fi
 # Compare the samples both received (by stamp): each must be decoded to the same values.
 python3 - "$work/peer.txt" "$work/probe.txt" <<'PY'
 import sys
