@@ -212,6 +212,7 @@ py::dict cost_dict(const CostTerms& c) {
   d["prox"] = c.prox;
   d["target"] = c.target;
   d["goal"] = c.goal;
+  d["goal_missed"] = c.goal_missed;
   d["total"] = c.total;
   return d;
 }

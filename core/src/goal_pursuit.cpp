@@ -12,6 +12,15 @@ double min(double a, double b) { return a < b ? a : b; }
 /// A goal whose speed interval ends below stop_speed asks the car to stand in it.
 bool is_stop_goal(const GoalRegion& g, const PursuitConfig& c) { return g.v_hi < c.stop_speed; }
 
+/// How far a car at `v` [m/s] rolls until it stands in a stop goal [m]: braking at
+/// stop_decel, or, the window closing sooner, harder, to stand by stop_time_fraction of the
+/// time left (braked for at stop_decel, a car that entered late stood one step too late).
+double stopping_distance(const GoalRegion& g, const PursuitConfig& c, double v) {
+  const double t_stop = c.stop_time_fraction * g.t_hi;
+  if (g.has_time && t_stop > 0.0 && v > c.stop_decel * t_stop) return 0.5 * v * t_stop;
+  return v * v / (2.0 * c.stop_decel);
+}
+
 /// The middle of what is left of the goal's time window, from now [s]: a window that
 /// opened long ago has its middle ahead, not behind the car.
 double window_middle(const GoalRegion& g) { return 0.5 * (max(g.t_lo, 0.0) + g.t_hi); }
@@ -49,7 +58,7 @@ Aim aim_of(const GoalRegion& g, const PursuitConfig& c, const PursuitContext& x,
   if (is_stop_goal(g, c)) {
     // A stop goal is braked for to stand at its middle; a car inside it stands where its
     // braking takes it (an aim ahead of that would keep it rolling to get there).
-    if (s_ego > first) a.s = clamp(s_ego + x.v * x.v / (2.0 * c.stop_decel), from, last);
+    if (s_ego > first) a.s = clamp(s_ego + stopping_distance(g, c, x.v), from, last);
   } else if (g.has_time && s_ego > first && t_mid > 0.0) {
     // Inside it with a time window ahead: where the cruise takes the car by the window's
     // middle, if that is still inside (a long goal lanelet asks for no hurry).

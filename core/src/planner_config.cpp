@@ -79,6 +79,7 @@ void check_cost(Checker& c, const CostConfig& w) {
   c.non_negative(w.w_prox, "cost.w_prox must be finite and >= 0");
   c.non_negative(w.w_target, "cost.w_target must be finite and >= 0");
   c.non_negative(w.w_goal, "cost.w_goal must be finite and >= 0");
+  c.non_negative(w.w_goal_miss, "cost.w_goal_miss must be finite and >= 0");
   c.require(std::isfinite(w.goal_speed_time) && w.goal_speed_time >= 0.0 && w.goal_speed_time <= 60.0,
             "cost.goal_speed_time must be in [0, 60] s");
   c.require(std::isfinite(w.goal_heading_margin) && w.goal_heading_margin >= 0.0 && w.goal_heading_margin <= 0.5,
@@ -117,6 +118,8 @@ void check_pursuit(Checker& c, const PursuitConfig& p) {
             "pursuit.stop_speed must be in [0, 10] m/s");
   c.require(std::isfinite(p.stop_decel) && p.stop_decel > 0.0 && p.stop_decel <= 20.0,
             "pursuit.stop_decel must be in (0, 20] m/s^2");
+  c.require(std::isfinite(p.stop_time_fraction) && p.stop_time_fraction > 0.0 && p.stop_time_fraction <= 1.0,
+            "pursuit.stop_time_fraction must be in (0, 1]");
   c.require(std::isfinite(p.approach_distance) && p.approach_distance >= 0.0 && p.approach_distance <= 1000.0,
             "pursuit.approach_distance must be in [0, 1000] m");
   c.require(std::isfinite(p.approach_time) && p.approach_time >= 0.0 && p.approach_time <= 60.0,

@@ -37,6 +37,7 @@ void configure(PlannerConfig& c) {
   c.cost.w_prox = 0x1p+0;
   c.cost.w_target = 0x1.4p+3;
   c.cost.w_goal = 0x1.f4p+9;
+  c.cost.w_goal_miss = 0x1.f4p+9;
   c.cost.goal_speed_time = 0x1p+0;
   c.cost.goal_heading_margin = 0x1.999999999999ap-5;
   c.cost.prox_distance = 0x1p+1;
@@ -58,6 +59,7 @@ void configure(PlannerConfig& c) {
   c.pursuit.enabled = 1u;
   c.pursuit.stop_speed = 0x1p+0;
   c.pursuit.stop_decel = 0x1.8p+0;
+  c.pursuit.stop_time_fraction = 0x1p-1;
   c.pursuit.approach_distance = 0x1.9p+4;
   c.pursuit.approach_time = 0x1.4p+1;
   c.pursuit.lateral_distance = 0x1.4p+6;

@@ -326,8 +326,12 @@ TEST(ClosedLoop, SmallGoalBoxesAreMetWithEveryConditionAndNoStepJumps) {
       {"USA_Lanker-2_9_T-1", "goal_reached"},
       // Ended 0.008 rad outside the heading interval: J_goal aims inside it now.
       {"USA_US101-29_1_T-1", "goal_reached"},
-      // Reached its stop goal after a 1.7 m step at 1.2 m/s (a one-step arrival profile).
-      {"ZAM_ACC-1_2_T-1", "goal_reached"}};
+      // Reached its stop goal after a 1.7 m step at 1.2 m/s (a one-step arrival profile),
+      // then a step after its window closed (braked for at stop_decel from inside).
+      {"ZAM_ACC-1_2_T-1", "goal_reached"},
+      // Already in its goal lanelet, which is the goal at one instant 2.7 s on: left it to
+      // pass a slowing car on the right, 0.2 m outside at the end (w_goal_miss).
+      {"USA_US101-10_2_T-1", "goal_reached"}};
   for (const auto& [name, outcome] : cases) {
     const Scenario s = load_scenario(large + "/" + name + ".xml");
     const sim::SimResult r = sim::run_closed_loop(s, 0, {});

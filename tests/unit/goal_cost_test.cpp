@@ -161,5 +161,40 @@ TEST(GoalCost, ThePlannerSteersIntoAGoalBesideThePath) {
   EXPECT_STREQ(out->error.what, "goal.slices: d_lo/d_hi is not an interval");
 }
 
+TEST(GoalCost, MeetingTheGoalOutweighsASmallSquaredMissByWGoalMiss) {
+  // A goal 0.7 to 1.3 m left of the path at 2 to 3 s, and J_ref weighted so that a plan
+  // that stays nearer the path and misses the goal by 0.15 m (w_goal x 0.024 m^2 = 24)
+  // costs less than one that moves into it: w_goal_miss makes meeting it the better plan.
+  auto planner = std::make_unique<Planner>();
+  auto out = std::make_unique<PlannerOutput>();
+  PlannerConfig config;
+  config.pursuit.enabled = 0;
+  config.cost.w_ref = 10.0;
+  PlannerInput in = default_planner_input();
+  GoalSlice slices[40];
+  for (GoalSlice& s : slices) s = {0.7, 1.3};
+  in.goal.slices = slices;
+  in.goal.ds = 1.0;
+  in.goal.t_lo = 2.0;
+  in.goal.t_hi = 3.0;
+  double total[2] = {0.0, 0.0};
+  for (const int with : {0, 1}) {
+    config.cost.w_goal_miss = with * 1000.0;
+    ASSERT_EQ(planner->init(config, default_reference_path()), PlanStatus::Ok);
+    in.goal.s0 = -100.0;  // where the car is found first; then the goal 10 m before 2 s on
+    ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+    in.goal.s0 = out->start.s + 2.0 * in.ego.v - 10.0;
+    ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+    EXPECT_EQ(out->cost.goal_missed, with ? 0.0 : 1.0);
+    EXPECT_EQ(out->cost.goal > 0.0, !with);
+    if (!with) EXPECT_LT(out->cost.goal, 0.1);  // a near miss, not an unreachable goal
+    total[with] = out->cost.total;
+  }
+  // Meeting the goal costs more by the other terms than the miss did, and less than it
+  // with the miss penalty.
+  EXPECT_GT(total[1], total[0]);
+  EXPECT_LT(total[1], total[0] + 1000.0);
+}
+
 }  // namespace
 }  // namespace rtplan

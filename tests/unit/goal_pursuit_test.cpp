@@ -104,16 +104,36 @@ TEST_F(GoalPursuitTest, ACarInsideAStopGoalAimsWhereItsBrakingTakesItNotAheadOfT
   goal.v_hi = 0.1;
   goal.has_time = true;
   goal.t_lo = -10.0;
-  goal.t_hi = 2.0;
+  goal.t_hi = 2.5;
   x.s = 40.0;  // before the goal (55.5..64.5 m): its middle
   EXPECT_EQ(pursue(goal, config, x).target.s, 60.0);
-  x.s = 58.0;  // inside at 2 m/s: stands 2^2 / (2 stop_decel) = 1.33 m on, not at 61.25 m
-  x.v = 2.0;
-  EXPECT_DOUBLE_EQ(pursue(goal, config, x).target.s, 58.0 + 4.0 / (2.0 * config.stop_decel));
+  x.s = 58.0;  // inside at 1.5 m/s: stands 1.5^2 / (2 stop_decel) = 0.75 m on, not at 61.25 m
+  x.v = 1.5;
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).target.s, 58.0 + 2.25 / (2.0 * config.stop_decel));
   x.v = 0.0;  // standing: where it stands
   EXPECT_DOUBLE_EQ(pursue(goal, config, x).target.s, 58.0);
-  x.v = 10.0;  // too fast to stand inside: the goal's end
+  x.v = 12.0;  // too fast to stand inside: the goal's end
   EXPECT_DOUBLE_EQ(pursue(goal, config, x).target.s, 64.5);
+}
+
+TEST_F(GoalPursuitTest, ACarInsideAStopGoalWhoseWindowClosesStandsByAFractionOfTheTimeLeft) {
+  goal.v_lo = 0.0;
+  goal.v_hi = 0.1;
+  goal.has_time = true;
+  goal.t_lo = -10.0;
+  goal.t_hi = 2.5;
+  x.s = 58.0;
+  // At 4 m/s, stop_decel (1.5 m/s^2) would stand it after 2.67 s, past the window's end:
+  // it stands by stop_time_fraction x 2.5 s = 1.25 s, after 4 x 1.25 / 2 = 2.5 m.
+  x.v = 4.0;
+  ASSERT_GT(x.v / config.stop_decel, goal.t_hi);
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).target.s, 58.0 + 0.5 * 4.0 * config.stop_time_fraction * 2.5);
+  // With time enough (1.25 s to stand from 1.5 m/s at stop_decel is 1 s), stop_decel.
+  x.v = 1.5;
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).target.s, 58.0 + 2.25 / (2.0 * config.stop_decel));
+  config.stop_time_fraction = 1.0;  // the whole time left
+  x.v = 4.0;
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).target.s, 58.0 + 0.5 * 4.0 * 2.5);
 }
 
 TEST_F(GoalPursuitTest, InsideALongGoalTheCruiseThatStaysInsideIsKeptAndTheSpeedKeepsInsideItsInterval) {

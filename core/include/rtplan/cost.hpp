@@ -19,6 +19,7 @@ struct CostTerms {
   double prox = 0.0;      ///< J_prox: obstacle proximity [m^2]
   double target = 0.0;    ///< J_target: squared miss of the arrival target [m^2]
   double goal = 0.0;      ///< J_goal: squared miss of the goal region at its best step [m^2]
+  double goal_missed = 0.0;  ///< 1 if the goal is in the horizon and missed at every step of its window, else 0 [-]
   double total = 0.0;     ///< sum omega_i J_i; +inf for a rejected candidate
 };
 

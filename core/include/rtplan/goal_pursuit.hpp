@@ -24,6 +24,9 @@ struct PursuitConfig {
   /// follow a falling speed with a lag (braking harder, started later, rolls into the
   /// time limit).
   double stop_decel = 1.5;
+  /// A car inside a stop goal whose time window ends in T brakes to stand by this
+  /// fraction of T, harder than stop_decel if need be (tracking lags the plan) [-], in (0, 1].
+  double stop_time_fraction = 0.5;
   /// Within max(approach_distance, approach_time x speed) of the goal's middle the speed
   /// asked for stays inside the goal's speed interval [m].
   double approach_distance = 25.0;

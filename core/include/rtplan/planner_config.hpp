@@ -65,6 +65,10 @@ struct CostConfig {
   double w_target = 10.0;     ///< weight of J_target, the squared miss of PlannerInput::target [1/m^2]
   double desired_speed = 13.89;    ///< v_des used when the input gives none [m/s]
   double w_goal = 1000.0;     ///< weight of J_goal, the squared miss of PlannerInput::goal at its best step [1/m^2]
+  /// Added to a candidate that misses the goal at every step of its window while another
+  /// may meet it (J_goal > 0): meeting the goal outweighs a little more speed or comfort,
+  /// which a squared miss of a few decimetres does not [-].
+  double w_goal_miss = 1000.0;
   double goal_speed_time = 1.0;  ///< J_goal counts a speed outside the goal's interval over this time as distance [s]
   /// J_goal counts the goal's heading interval shrunk by this at each end (at most a
   /// quarter of its width): a plan that ends at the very edge is missed by a hair [rad]
