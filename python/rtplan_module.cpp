@@ -90,9 +90,9 @@ public:
       : config_(*config.c), path_(to_points(path, "reference_path")), left_(to_points(left, "left")),
         right_(to_points(right, "right")) {
     const PlanStatus st = planner_->init(config_, path_, left_, right_);
+    char what[256];
     if (st != PlanStatus::Ok)
-      throw py::value_error(std::string("init: ") + to_string(st) + ": " + planner_->last_error().what +
-                            (planner_->last_error().index >= 0 ? " (index " + std::to_string(planner_->last_error().index) + ")" : ""));
+      throw py::value_error(std::string("init: ") + to_string(st) + ": " + describe(planner_->last_error(), what, sizeof what));
   }
 
   py::dict plan(const py::object& state, const py::object& obstacles, double desired_speed, double lateral_target,
@@ -304,9 +304,8 @@ py::dict PyPlanner::plan(const py::object& state, const py::object& obstacles, d
     py::gil_scoped_release release;  // planning touches no Python object
     st = planner_->plan(in, *out_);
   }
-  if (!is_outcome(st))
-    throw py::value_error(std::string("plan: ") + to_string(st) + ": " + out_->error.what +
-                          (out_->error.index >= 0 ? " (index " + std::to_string(out_->error.index) + ")" : ""));
+  char what[256];
+  if (!is_outcome(st)) throw py::value_error(std::string("plan: ") + to_string(st) + ": " + describe(out_->error, what, sizeof what));
   py::dict r;
   r["status"] = st;
   r["trajectory"] = trajectory_array(out_->trajectory);

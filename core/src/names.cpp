@@ -39,4 +39,32 @@ const char* to_string(RejectReason r) {
   return "Unknown";
 }
 
+namespace {
+
+/// Appends `text` to buf[at..size - 1); returns the new end.
+std::size_t append(char* buf, std::size_t size, std::size_t at, const char* text) {
+  for (; text != nullptr && *text != '\0' && at + 1 < size; ++text) buf[at++] = *text;
+  return at;
+}
+
+}  // namespace
+
+char* describe(const ErrorDetail& e, char* buf, std::size_t size) {
+  if (buf == nullptr || size == 0) return buf;
+  std::size_t at = append(buf, size, 0, e.what);
+  if (e.index >= 0) {
+    char digits[12];
+    std::size_t n = 0;
+    for (std::uint32_t v = static_cast<std::uint32_t>(e.index); n == 0 || v > 0; v /= 10) digits[n++] = static_cast<char>('0' + v % 10);
+    char number[12];
+    for (std::size_t i = 0; i < n; ++i) number[i] = digits[n - 1 - i];
+    number[n] = '\0';
+    at = append(buf, size, at, " (index ");
+    at = append(buf, size, at, number);
+    at = append(buf, size, at, ")");
+  }
+  buf[at] = '\0';
+  return buf;
+}
+
 }  // namespace rtplan

@@ -29,8 +29,8 @@ int run_plan(const PlanOptions& opt) {
   auto planner = std::make_unique<Planner>();
   if (planner->init(config, default_reference_path(), default_left_boundary(), default_right_boundary()) !=
       PlanStatus::Ok) {
-    std::fprintf(stderr, "rtplan plan: init failed: %s (index %d)\n", planner->last_error().what,
-                 planner->last_error().index);
+    char what[256];
+    std::fprintf(stderr, "rtplan plan: init failed: %s\n", describe(planner->last_error(), what, sizeof what));
     return kExitPlanError;
   }
   auto out = std::make_unique<PlannerOutput>();
@@ -38,7 +38,8 @@ int run_plan(const PlanOptions& opt) {
   input.obstacles = default_obstacles(config.horizon.steps, config.horizon.dt);
   const PlanStatus st = planner->plan(input, *out);
   if (!is_outcome(st)) {
-    std::fprintf(stderr, "rtplan plan: %s: %s\n", to_string(st), out->error.what);
+    char what[256];
+    std::fprintf(stderr, "rtplan plan: %s: %s\n", to_string(st), describe(out->error, what, sizeof what));
     return kExitPlanError;
   }
   try {

@@ -1,5 +1,6 @@
 #include "config/config_loader.hpp"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -136,6 +137,11 @@ std::string key_text(const YAML::Node& key, const std::string& name, const std::
 YAML::Node load_first_document(const std::string& text, const std::string& name) {
   try {
     return YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp says "bad file" for this.
+    throw ConfigError(name + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                      ": invalid YAML: nested deeper than " + std::to_string(e.depth()) +
+                      " levels (a configuration is sections of keys)");
   } catch (const YAML::Exception& e) {
     throw ConfigError(name + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                       ": invalid YAML: " + e.msg);

@@ -25,8 +25,9 @@ bool NodeCore::on_reference(const ReferencePathMsg& msg) {
     describe(msg.header.stamp, st, "initialised on a new reference path", 0.0);
     return true;
   }
-  char what[128];
-  std::snprintf(what, sizeof what, "%s%s", planner_->last_error().what, have_accepted_ ? "; the previous path stays in use" : "");
+  char error[128], what[160];
+  std::snprintf(what, sizeof what, "%s%s", rtplan::describe(planner_->last_error(), error, sizeof error),
+                have_accepted_ ? "; the previous path stays in use" : "");
   describe(msg.header.stamp, st, what, 0.0);
   // A failed init leaves the planner uninitialised: back to the last accepted path.
   if (have_accepted_) init_on(*accepted_);
@@ -93,7 +94,8 @@ bool NodeCore::brake(const TimeMsg& stamp) {
 }
 
 bool NodeCore::finish_plan(const TimeMsg& stamp, PlanStatus st, double cycle_us) {
-  describe(stamp, st, is_outcome(st) ? "" : out_->error.what, cycle_us);
+  char error[128];
+  describe(stamp, st, is_outcome(st) ? "" : rtplan::describe(out_->error, error, sizeof error), cycle_us);
   diagnostics_.candidates = out_->candidate_count;
   diagnostics_.feasible = out_->feasible_count;
   for (std::size_t i = 0; i < kRejectReasonCount; ++i) diagnostics_.rejected[i] = out_->rejections[i];

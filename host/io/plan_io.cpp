@@ -28,7 +28,8 @@ nlohmann::json cost_json(const CostTerms& c) {
 nlohmann::json output_json(const PlannerOutput& out) {
   nlohmann::json j;
   j["status"] = to_string(out.status);
-  if (!is_outcome(out.status)) j["error"] = out.error.what;
+  char what[256];
+  if (!is_outcome(out.status)) j["error"] = describe(out.error, what, sizeof what);
   j["selected"] = out.selected;
   j["candidate_count"] = out.candidate_count;
   j["feasible_count"] = out.feasible_count;

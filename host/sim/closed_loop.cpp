@@ -87,8 +87,9 @@ public:
       const PlanStatus st = plan_cycle(step);
       if (!is_outcome(st)) {
         res_.steps = step - pp_.initial.step;
+        char what[256];
         return finish("error", std::string("planner at step ") + std::to_string(step) + ": " + to_string(st) + ": " +
-                                   out_->error.what);
+                                   describe(out_->error, what, sizeof what));
       }
       advance(step);
       if (const std::string end = check_step(step + 1); !end.empty()) return finish(end, end_message_);
@@ -127,7 +128,9 @@ private:
     res_.reference = route.reference;
     res_.left = route.left;
     res_.right = route.right;
-    if (st != PlanStatus::Ok) return std::string("reference path: ") + to_string(st) + ": " + planner_->last_error().what;
+    char what[256];
+    if (st != PlanStatus::Ok)
+      return std::string("reference path: ") + to_string(st) + ": " + describe(planner_->last_error(), what, sizeof what);
     if (opt_.exchange != nullptr)
       if (std::string err = opt_.exchange->start(cfg_, route.reference, route.left, route.right); !err.empty())
         return "exchange: " + err;

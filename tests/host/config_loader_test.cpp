@@ -97,6 +97,15 @@ TEST(ConfigLoader, ASecondDocumentIsAnError) {
   EXPECT_NE(error_of(",orizon:\n  steps: [1, 2]\n  dt: \"fashor").find("invalid YAML"), std::string::npos);
 }
 
+TEST(ConfigLoader, DeepNestingIsNamedAsSuch) {
+  // yaml-cpp stops at 500 levels with "bad file"; the message says what is wrong.
+  const std::string deep = "sampling: " + std::string(2000, '[') + std::string(2000, ']') + "\n";
+  const std::string e = error_of(deep);
+  EXPECT_NE(e.find("test.yaml:1:"), std::string::npos) << e;
+  EXPECT_NE(e.find("invalid YAML: nested deeper than"), std::string::npos) << e;
+  EXPECT_EQ(e.find("bad file"), std::string::npos) << e;
+}
+
 TEST(ConfigLoader, NumbersArePlainDecimals) {
   for (const char* bad : {"0x0.1p0", "' 0.1'", "'0.1 '", "inf", "1e", "1.2.3", ".", "+-1", "0x10"})
     EXPECT_NE(error_of(std::string("vehicle:\n  length: ") + bad + "\n").find("expected a finite decimal number"),

@@ -1,5 +1,6 @@
 #pragma once
 /// Result of `Planner::init` and `Planner::plan`: >= 0 an outcome, < 0 an error.
+#include <cstddef>
 #include <cstdint>
 
 namespace rtplan {
@@ -32,5 +33,10 @@ struct ErrorDetail {
   const char* what = "";   ///< e.g. "reference_path point is NaN" (static storage)
   std::int32_t index = -1;  ///< element index the error refers to, -1 when none
 };
+
+/// `e.what`, followed by " (index N)" when it names an element, written into `buf` of
+/// `size` bytes (cut to fit, always terminated); returns `buf`. Every surface that reports
+/// an ErrorDetail (CLI, simulation, DDS diagnostics, Python) says it the same way.
+char* describe(const ErrorDetail& e, char* buf, std::size_t size);
 
 }  // namespace rtplan
