@@ -33,7 +33,7 @@ rtplan_test(rtplan_property_test SOURCES property/property_test.cpp LIBS rtplan:
 add_test(NAME property.random_plans COMMAND rtplan_property_test --count ${RTPLAN_PROPERTY_COUNT} --seed 1)
 
 rtplan_test(rtplan_host_test
-  SOURCES host/config_loader_test.cpp host/atomic_file_test.cpp host/output_text_test.cpp host/goal_region_test.cpp host/cli_test.cpp host/commonroad_test.cpp
+  SOURCES host/config_loader_test.cpp host/atomic_file_test.cpp host/output_text_test.cpp host/goal_region_test.cpp host/cli_test.cpp host/commonroad_test.cpp host/scene_scale_test.cpp
   LIBS rtplan::host GTest::gtest_main)
 target_compile_definitions(rtplan_host_test PRIVATE RTPLAN_CLI="$<TARGET_FILE:rtplan>"
   RTPLAN_SHARED_SCENARIOS="${PROJECT_SOURCE_DIR}/../shared/scenarios"

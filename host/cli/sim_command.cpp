@@ -69,8 +69,9 @@ std::unique_ptr<sim::PlanExchange> make_exchange(const SimCommandOptions& opt, c
   return nullptr;
 }
 
-/// Set by SIGINT/SIGTERM: no further scenario file is started. The handler restores the
-/// default action, so a second signal stops at once.
+/// Set by SIGINT/SIGTERM: no further scenario file is started, and the runs under way end
+/// within a step (as `interrupted`: neither kept nor counted as finished). The handler
+/// restores the default action, so a second signal stops at once.
 std::atomic<bool> g_stop{false};
 extern "C" void on_stop_signal(int sig) {
   g_stop = true;
@@ -157,7 +158,9 @@ std::vector<sim::SimResult> run_problems(const std::string& file, const std::str
     }
     opt.exchange = exchange.get();
     sim::SimResult r = sim::run_closed_loop(sc, i, opt);
+    if (r.outcome == "interrupted") return {std::move(r)};  // the file runs again on --resume
     sim::write_run_files(cmd.out, r, sc, i, opt.config);
+    sim::keep_summary_only(r);
     results.push_back(std::move(r));
   }
   return results;
@@ -181,6 +184,7 @@ std::vector<sim::SimResult> run_file(const std::string& file, const std::string&
 
 int run_sim(const SimCommandOptions& opt) {
   sim::SimOptions so;
+  so.stop = &g_stop;
   const std::optional<PlannerConfig> loaded = load_config_option("sim", opt.config);
   if (!loaded) return kExitBadInput;
   so.config = *loaded;
@@ -208,7 +212,10 @@ int run_sim(const SimCommandOptions& opt) {
       try {
         if (!(opt.resume && load_record(record, opt.scenarios[i], per_file[i]))) {
           per_file[i] = run_file(opt.scenarios[i], names[i], so, opt);
-          write_file_atomic(record, sim::summary_json(per_file[i]));
+          const bool interrupted = std::any_of(per_file[i].begin(), per_file[i].end(),
+                                               [](const sim::SimResult& r) { return r.outcome == "interrupted"; });
+          if (interrupted) per_file[i].clear();
+          else write_file_atomic(record, sim::summary_json(per_file[i]));
         }
       } catch (const OutputError& e) {
         std::lock_guard<std::mutex> lock(print);

@@ -84,6 +84,7 @@ public:
         return finish("goal_reached", "");
       }
       if (step >= end_step_) return finish("timeout", timeout_message(step));
+      if (opt_.stop != nullptr && opt_.stop->load()) return finish("interrupted", "stopped at step " + std::to_string(step));
       const PlanStatus st = plan_cycle(step);
       if (!is_outcome(st)) {
         res_.steps = step - pp_.initial.step;
@@ -146,7 +147,7 @@ private:
 
   /// Builds the input of cycle `step`, plans, and records the cycle.
   PlanStatus plan_cycle(int step) {
-    obstacles_ = obstacles_at(sc_, pp_, step, cfg_.horizon.steps + 1, {ego_.x, ego_.y});
+    obstacles_ = scene_.at(step, cfg_.horizon.steps + 1, {ego_.x, ego_.y}, reach());
     // The cruise speed and the goal: the planner derives the speed, lateral target and
     // arrival target it drives with (PursuitConfig), as it does in `rtplan node`.
     PlannerInput in;
@@ -298,7 +299,7 @@ private:
   /// state ends the run, else "".
   std::string check_step(int step) {
     bool collided = false;
-    const double d = obstacle_distance(sc_, pp_, step, ego_, cfg_, collided);
+    const double d = scene_.distance(step, ego_, cfg_, collided);
     if (d >= 0.0) min_dist_ = min_dist_ < 0.0 ? d : std::min(min_dist_, d);
     res_.min_obstacle_distance_m = min_dist_;
     if (collided) {
@@ -338,6 +339,13 @@ private:
     return "the goal's time interval ended at step " + std::to_string(end_step_) + buf + goal_failures(sc_, pp_, step, ego_);
   }
 
+  /// How far from the ego an obstacle can matter this cycle [m]: the farthest the ego can
+  /// drive in the horizon at v_max, its footprint's radius and the proximity cost's reach.
+  double reach() const {
+    const double horizon_s = cfg_.horizon.steps * cfg_.horizon.dt;
+    return cfg_.vehicle.v_max * horizon_s + std::hypot(cfg_.vehicle.length / 2, cfg_.vehicle.width / 2) + cfg_.cost.prox_distance;
+  }
+
   SimResult finish(const std::string& outcome, const std::string& message) {
     res_.outcome = outcome;
     res_.message = message;
@@ -354,6 +362,7 @@ private:
   PlannerConfig cfg_{};
   std::unique_ptr<Planner> planner_ = std::make_unique<Planner>();
   std::unique_ptr<PlannerOutput> out_ = std::make_unique<PlannerOutput>();
+  SceneObstacles scene_{sc_, pp_};
   std::vector<rtplan::Obstacle> obstacles_;
   std::unique_ptr<RoadJudge> judge_;
   GoalSlices goal_slices_{};  ///< the first goal state's position along the reference

@@ -6,6 +6,7 @@
 /// Obstacles follow their recorded trajectories and exist only within their recorded time
 /// span; the planner gets their recorded future as prediction (beyond it, the last pose).
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -44,7 +45,7 @@ struct SimResult {
   /// This run's folder below the output folder: the scenario's name, and below it
   /// pp<id> when the file has several planning problems (set by run_closed_loop).
   std::string run_dir;
-  std::string outcome;            ///< goal_reached, collision, off_road, invalid_plan (a step that jumps), timeout, error
+  std::string outcome;            ///< goal_reached, collision, off_road, invalid_plan (a step that jumps), timeout, error, interrupted
   std::string message;            ///< what happened, for error and failures
   int steps = 0;
   double time_to_goal_s = -1.0;   ///< -1 when the goal was not reached
@@ -87,6 +88,9 @@ struct SimOptions {
   /// How far the footprint may reach outside the map's lanelets before the run is off the
   /// road [m] (the judge's numeric slack; the planner plans with its own road_tolerance).
   double road_tolerance = 0.1;
+  /// Checked before every step (not owned; nullptr: never): once set, the run ends as
+  /// `interrupted` (SIGTERM during a long run is honoured within a step).
+  const std::atomic<bool>* stop = nullptr;
 };
 
 /// Initialises the planner on the route, relaxing the reference preparation step by step

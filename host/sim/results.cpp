@@ -9,6 +9,7 @@
 #include "io/output_text.hpp"
 #include "viz/replay_html.hpp"
 #include "viz/svg_plot.hpp"
+#include "viz/view_box.hpp"
 
 namespace rtplan::sim {
 namespace {
@@ -152,6 +153,35 @@ std::string solution_xml(const SimResult& r, const std::string& benchmark_id, in
   return o + "  </ksTrajectory>\n</CommonRoadSolution>\n";
 }
 
+void keep_summary_only(SimResult& r) {
+  SimResult row;
+  row.scenario = std::move(r.scenario);
+  row.file = std::move(r.file);
+  row.benchmark_id = std::move(r.benchmark_id);
+  row.planning_problem = r.planning_problem;
+  row.run_dir = std::move(r.run_dir);
+  row.outcome = std::move(r.outcome);
+  row.message = std::move(r.message);
+  row.steps = r.steps;
+  row.time_to_goal_s = r.time_to_goal_s;
+  row.min_obstacle_distance_m = r.min_obstacle_distance_m;
+  row.max_abs_lat_accel = r.max_abs_lat_accel;
+  row.max_abs_jerk = r.max_abs_jerk;
+  row.cycle_time_us_median = r.cycle_time_us_median;
+  row.cycle_time_us_max = r.cycle_time_us_max;
+  row.deadline_misses = r.deadline_misses;
+  row.exchange_summary = std::move(r.exchange_summary);
+  row.config = r.config;
+  // The recorded inputs stay whole (--record-inputs writes them with the path they ran on).
+  if (!r.recorded.empty()) {
+    row.recorded = std::move(r.recorded);
+    row.reference = std::move(r.reference);
+    row.left = std::move(r.left);
+    row.right = std::move(r.right);
+  }
+  r = std::move(row);
+}
+
 std::string snapshot_svg(const SimResult& r, const commonroad::Scenario& sc, int step, const PlannerConfig& cfg) {
   host::SvgPlot plot(sc.name + " (step " + std::to_string(step) + "): outcome " + r.outcome, "x [m]", "y [m]", true);
   for (const auto& [id, l] : sc.lanelets) {
@@ -162,10 +192,14 @@ std::string snapshot_svg(const SimResult& r, const commonroad::Scenario& sc, int
     }
     plot.add_polygon(x, y, "#eeeeee", "#bbbbbb");
   }
+  std::vector<Point2> path;
+  for (const EgoSample& e : r.ego) path.push_back({e.x, e.y});
+  const host::ViewBox view = host::scene_view(sc, path);
   for (const commonroad::Obstacle& o : sc.obstacles) {
     const auto st = o.at(step);
     if (!st) continue;
     for (const auto& poly : commonroad::place_shapes(o.shapes, st->x, st->y, st->theta)) {
+      if (!view.sees(poly)) continue;
       std::vector<double> x, y;
       for (const Point2& p : poly) {
         x.push_back(p.x);

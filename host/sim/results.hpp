@@ -15,6 +15,11 @@ std::string summary_json(const std::vector<SimResult>& results);
 std::vector<SimResult> summary_from_json(const std::string& text);
 /// summary.csv: the same columns.
 std::string summary_csv(const std::vector<SimResult>& results);
+
+/// Frees what only the run's own files need (driven states, traces, plans, candidates),
+/// keeping the summary's fields and any recorded inputs with their path and bounds: a batch holds its rows, not its
+/// runs (a file with 50 planning problems had every run's data in memory to the end).
+void keep_summary_only(SimResult& r);
 /// ego.csv: t,x,y,theta,v,a per driven step (vehicle centre).
 std::string ego_csv(const SimResult& r);
 /// trace.csv: per cycle the planner's input (desired speed, lateral and arrival target),

@@ -60,17 +60,78 @@ rtplan::Obstacle occupancy_obstacle(int id, const std::vector<Point2>& world, st
 }
 
 
+/// The radius about the obstacle's position that holds all of its shapes [m].
+double shapes_radius(const std::vector<commonroad::Shape>& shapes) {
+  double r = 0.0;
+  for (const commonroad::Shape& s : shapes) {
+    double own = 0.0;
+    if (s.kind == commonroad::Shape::Kind::Rectangle) own = std::hypot(s.length / 2, s.width / 2);
+    else if (s.kind == commonroad::Shape::Kind::Circle) own = s.radius;
+    else
+      for (const Point2& p : s.vertices) own = std::max(own, std::hypot(p.x, p.y));
+    r = std::max(r, std::hypot(s.center.x, s.center.y) + own);
+  }
+  return r;
+}
+
+/// The obstacle's shape `s` at its state `now` of step `step`, with `points` predicted
+/// poses. Beyond its record the obstacle keeps its last speed and heading: a vehicle whose
+/// record ends has left the recorded area, it has not stopped there.
+rtplan::Obstacle state_obstacle(const commonroad::Obstacle& o, const commonroad::Shape& s, const commonroad::State& now,
+                                int step, std::size_t points, double dt) {
+  rtplan::Obstacle r;
+  r.id = o.id;
+  const bool centred = s.center.x == 0.0 && s.center.y == 0.0 && s.orientation == 0.0;
+  if (s.kind == commonroad::Shape::Kind::Rectangle && centred) {
+    r.shape.type = ShapeType::Rectangle;
+    r.shape.length = s.length;
+    r.shape.width = s.width;
+  } else if (s.kind == commonroad::Shape::Kind::Circle && centred) {
+    r.shape.type = ShapeType::Circle;
+    r.shape.radius = s.radius;
+  } else {
+    set_polygon_shape(commonroad::place_shapes({s}, 0.0, 0.0, 0.0)[0], r.shape);
+  }
+  commonroad::State last = now;
+  double beyond = 0.0;  // time since the last recorded state [s]
+  for (std::size_t i = 0; i < points; ++i) {
+    if (const auto st = o.at(step + static_cast<int>(i))) {
+      last = *st;
+      beyond = 0.0;
+    } else {
+      beyond += dt;
+    }
+    const double ds = last.v * beyond;
+    r.prediction.push_back({last.x + ds * std::cos(last.theta), last.y + ds * std::sin(last.theta), last.theta});
+  }
+  r.current = {now.x, now.y, now.theta};
+  r.speed = now.v;
+  return r;
+}
+
+
 }  // namespace
 
 bool is_ego_recording(const commonroad::Obstacle& o, const commonroad::PlanningProblem& pp) {
   return o.dynamic && o.initial.step == pp.initial.step && std::hypot(o.initial.x - pp.initial.x, o.initial.y - pp.initial.y) < 0.05;
 }
 
-std::vector<rtplan::Obstacle> obstacles_at(const Scenario& sc, const commonroad::PlanningProblem& pp, int step,
-                                           std::size_t points, Point2 ego) {
-  std::vector<std::pair<double, rtplan::Obstacle>> all;
+SceneObstacles::SceneObstacles(const Scenario& sc, const commonroad::PlanningProblem& pp) : sc_(sc) {
   for (const commonroad::Obstacle& o : sc.obstacles) {
     if (is_ego_recording(o, pp)) continue;
+    obstacles_.push_back(&o);
+    radius_.push_back(shapes_radius(o.shapes));
+    double v = std::fabs(o.initial.v);
+    for (const commonroad::State& st : o.trajectory) v = std::max(v, std::fabs(st.v));
+    max_speed_.push_back(v);
+  }
+}
+
+std::vector<rtplan::Obstacle> SceneObstacles::at(int step, std::size_t points, Point2 ego, double reach) const {
+  const double horizon_s = points > 0 ? static_cast<double>(points - 1) * sc_.dt : 0.0;
+  std::vector<std::pair<double, rtplan::Obstacle>> all;
+  for (std::size_t k = 0; k < obstacles_.size(); ++k) {
+    const commonroad::Obstacle& o = *obstacles_[k];
     const auto now = o.at(step);
     if (!now) {
       for (std::size_t i = 0; i < points && !o.occupancies.empty(); ++i)
@@ -78,38 +139,9 @@ std::vector<rtplan::Obstacle> obstacles_at(const Scenario& sc, const commonroad:
           all.push_back({std::hypot(world[0].x - ego.x, world[0].y - ego.y), occupancy_obstacle(o.id, world, i)});
       continue;
     }
-    for (const commonroad::Shape& s : o.shapes) {
-      rtplan::Obstacle r;
-      r.id = o.id;
-      const bool centred = s.center.x == 0.0 && s.center.y == 0.0 && s.orientation == 0.0;
-      if (s.kind == commonroad::Shape::Kind::Rectangle && centred) {
-        r.shape.type = ShapeType::Rectangle;
-        r.shape.length = s.length;
-        r.shape.width = s.width;
-      } else if (s.kind == commonroad::Shape::Kind::Circle && centred) {
-        r.shape.type = ShapeType::Circle;
-        r.shape.radius = s.radius;
-      } else {
-        set_polygon_shape(commonroad::place_shapes({s}, 0.0, 0.0, 0.0)[0], r.shape);
-      }
-      // Beyond its record the obstacle keeps its last speed and heading: a vehicle whose
-      // record ends has left the recorded area, it has not stopped there.
-      commonroad::State last = *now;
-      double beyond = 0.0;  // time since the last recorded state [s]
-      for (std::size_t i = 0; i < points; ++i) {
-        if (const auto st = o.at(step + static_cast<int>(i))) {
-          last = *st;
-          beyond = 0.0;
-        } else {
-          beyond += sc.dt;
-        }
-        const double ds = last.v * beyond;
-        r.prediction.push_back({last.x + ds * std::cos(last.theta), last.y + ds * std::sin(last.theta), last.theta});
-      }
-      r.current = {now->x, now->y, now->theta};
-      r.speed = now->v;
-      all.push_back({std::hypot(now->x - ego.x, now->y - ego.y), r});
-    }
+    const double distance = std::hypot(now->x - ego.x, now->y - ego.y);
+    if (distance - radius_[k] - max_speed_[k] * horizon_s > reach) continue;  // cannot come near in the horizon
+    for (const commonroad::Shape& shape : o.shapes) all.push_back({distance, state_obstacle(o, shape, *now, step, points, sc_.dt)});
   }
   // The nearest kMaxObstacles when there are more.
   std::stable_sort(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -118,14 +150,19 @@ std::vector<rtplan::Obstacle> obstacles_at(const Scenario& sc, const commonroad:
   return out;
 }
 
-double obstacle_distance(const Scenario& sc, const commonroad::PlanningProblem& pp, int step, const EgoSample& e,
-                         const PlannerConfig& cfg, bool& collided) {
+double SceneObstacles::distance(int step, const EgoSample& e, const PlannerConfig& cfg, bool& collided) const {
   Point2 ego[4];
   box_corners({e.x, e.y, std::cos(e.theta), std::sin(e.theta), cfg.vehicle.length / 2, cfg.vehicle.width / 2}, ego);
+  const double ego_radius = std::hypot(cfg.vehicle.length / 2, cfg.vehicle.width / 2);
   double best = -1.0;
   collided = false;
-  for (const commonroad::Obstacle& o : sc.obstacles) {
-    if (is_ego_recording(o, pp)) continue;
+  for (std::size_t k = 0; k < obstacles_.size(); ++k) {
+    const commonroad::Obstacle& o = *obstacles_[k];
+    if (best >= 0.0 && o.occupancies.empty()) {
+      const auto now = o.at(step);
+      if (!now) continue;
+      if (std::hypot(now->x - e.x, now->y - e.y) - radius_[k] - ego_radius > best) continue;
+    }
     for (const auto& poly : o.occupied_at(step)) {
       if (polygons_intersect(ego, 4, poly.data(), poly.size())) collided = true;
       double d = std::numeric_limits<double>::infinity();

@@ -16,14 +16,32 @@ namespace rtplan::sim {
 /// planning problem), which some files contain; it is not an obstacle of the ego.
 bool is_ego_recording(const commonroad::Obstacle& o, const commonroad::PlanningProblem& pp);
 
-/// The rtplan obstacles of step `step` with `points` predicted poses each (the record,
-/// then its last pose), the nearest kMaxObstacles to `ego` when there are more.
-std::vector<rtplan::Obstacle> obstacles_at(const commonroad::Scenario& sc, const commonroad::PlanningProblem& pp,
-                                           int step, std::size_t points, Point2 ego);
+/// The scenario's obstacles for one planning problem (without the ego's own recording),
+/// with what bounds how far each can reach: prepared once per run, so that a scene of
+/// 100,000 parked cars far off the road costs per step one distance test each.
+class SceneObstacles {
+public:
+  SceneObstacles(const commonroad::Scenario& sc, const commonroad::PlanningProblem& pp);
 
-/// Smallest distance between the ego footprint and any obstacle at `step` [m]; -1 without
-/// obstacles; `collided` tells whether the footprints intersect.
-double obstacle_distance(const commonroad::Scenario& sc, const commonroad::PlanningProblem& pp, int step,
-                         const EgoSample& e, const PlannerConfig& cfg, bool& collided);
+  /// The rtplan obstacles of step `step` with `points` predicted poses each (the record,
+  /// then its last pose), the nearest kMaxObstacles to `ego` when there are more. Left
+  /// out: those that cannot come within `reach` [m] of `ego` in the horizon (their
+  /// distance less their shape's radius and their top recorded speed times the horizon).
+  [[nodiscard]] std::vector<rtplan::Obstacle> at(int step, std::size_t points, Point2 ego, double reach) const;
+
+  /// Smallest distance between the ego footprint and any obstacle at `step` [m]; -1
+  /// without obstacles; `collided` tells whether the footprints intersect. Exact: an
+  /// obstacle whose bounding circle is farther than the nearest so far is skipped.
+  double distance(int step, const EgoSample& e, const PlannerConfig& cfg, bool& collided) const;
+
+  /// How many obstacles the scene has for this problem.
+  [[nodiscard]] std::size_t size() const { return obstacles_.size(); }
+
+private:
+  const commonroad::Scenario& sc_;
+  std::vector<const commonroad::Obstacle*> obstacles_;
+  std::vector<double> radius_;     ///< of each obstacle's shapes about its position [m]
+  std::vector<double> max_speed_;  ///< top speed of its record [m/s]
+};
 
 }  // namespace rtplan::sim

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/output_text.hpp"
+#include "viz/view_box.hpp"
 
 namespace rtplan::host {
 namespace {
@@ -48,6 +49,7 @@ function colour(t) { return `rgb(${Math.round(40 + 200 * t)},${Math.round(190 - 
 function draw(k) {
   g.clearRect(0, 0, cv.width, cv.height);
   D.lanelets.forEach(l => poly(l, '#eeeeee', '#bbbbbb', true));
+  D.static.forEach(o => { g.lineWidth = 1; poly(o, '#6a7fa8', '#203050', true); });
   (D.obstacles[k] || []).forEach(o => { g.lineWidth = 1; poly(o, '#6a7fa8', '#203050', true); });
   const cands = D.candidates[Math.min(k, D.candidates.length - 1)] || [], costs = D.costs[Math.min(k, D.costs.length - 1)] || [];
   const fin = costs.filter(c => c !== null), lo = Math.min(...fin), hi = Math.max(...fin);
@@ -57,7 +59,8 @@ function draw(k) {
   g.setLineDash([6, 4]); g.lineWidth = 1.5; poly(D.ego.map(e => [e[1], e[2]]), null, '#d04090', false); g.setLineDash([]);
   const e = D.ego[k], c = Math.cos(e[3]), s = Math.sin(e[3]), L = D.length / 2, W = D.width / 2;
   poly([[L, W], [-L, W], [-L, -W], [L, -W]].map(q => [e[1] + c * q[0] - s * q[1], e[2] + s * q[0] + c * q[1]]), '#f0a030', '#804000', true);
-  label.textContent = `step ${k}  t = ${e[0].toFixed(1)} s  v = ${e[4].toFixed(2)} m/s  outcome: ${D.outcome}`;
+  label.textContent = `step ${k}  t = ${e[0].toFixed(1)} s  v = ${e[4].toFixed(2)} m/s  outcome: ${D.outcome}` +
+    (D.hidden ? `  (${D.hidden} obstacles outside the view not drawn)` : '');
 }
 slider.addEventListener('input', () => draw(+slider.value));
 let timer = null;
@@ -78,6 +81,40 @@ if (location.hash === '#selftest') {
 </script></body></html>
 )HTML";
 
+/// The obstacles the page draws: those that never move once ("static"), the others per
+/// step ("obstacles"), and none outside the view (ViewBox); "hidden" counts the obstacles
+/// never drawn.
+void add_obstacles(nlohmann::json& d, const sim::SimResult& r, const commonroad::Scenario& sc) {
+  std::vector<Point2> path;
+  for (const sim::EgoSample& e : r.ego) path.push_back({e.x, e.y});
+  const ViewBox view = scene_view(sc, path);
+  const int step0 = sc.problems.empty() ? 0 : sc.problems[0].initial.step;
+  d["static"] = nlohmann::json::array();
+  std::vector<const commonroad::Obstacle*> moving;
+  std::size_t hidden = 0;
+  for (const commonroad::Obstacle& o : sc.obstacles) {
+    if (o.dynamic || !o.trajectory.empty() || !o.occupancies.empty()) {
+      moving.push_back(&o);
+      continue;
+    }
+    bool seen = false;
+    for (const auto& p : commonroad::place_shapes(o.shapes, o.initial.x, o.initial.y, o.initial.theta))
+      if (view.sees(p)) d["static"].push_back(xy(p)), seen = true;
+    hidden += seen ? 0 : 1;
+  }
+  std::vector<bool> seen(moving.size(), false);
+  d["obstacles"] = nlohmann::json::array();
+  for (std::size_t k = 0; k < r.ego.size(); ++k) {
+    nlohmann::json at = nlohmann::json::array();
+    for (std::size_t i = 0; i < moving.size(); ++i)
+      for (const auto& p : moving[i]->occupied_at(step0 + static_cast<int>(k)))
+        if (view.sees(p)) at.push_back(xy(p)), seen[i] = true;
+    d["obstacles"].push_back(at);
+  }
+  for (const bool b : seen) hidden += b ? 0 : 1;
+  d["hidden"] = hidden;
+}
+
 }  // namespace
 
 std::string replay_html(const sim::SimResult& r, const commonroad::Scenario& sc, const PlannerConfig& cfg) {
@@ -90,15 +127,7 @@ std::string replay_html(const sim::SimResult& r, const commonroad::Scenario& sc,
   for (const auto& [id, l] : sc.lanelets) d["lanelets"].push_back(xy(l.polygon()));
   d["ego"] = nlohmann::json::array();
   for (const sim::EgoSample& e : r.ego) d["ego"].push_back({e.t, e.x, e.y, e.theta, e.v});
-  const int step0 = sc.problems.empty() ? 0 : sc.problems[0].initial.step;
-  d["obstacles"] = nlohmann::json::array();
-  for (std::size_t k = 0; k < r.ego.size(); ++k) {
-    nlohmann::json at = nlohmann::json::array();
-    for (const commonroad::Obstacle& o : sc.obstacles)
-      if (const auto st = o.at(step0 + static_cast<int>(k)))
-        for (const auto& p : commonroad::place_shapes(o.shapes, st->x, st->y, st->theta)) at.push_back(xy(p));
-    d["obstacles"].push_back(at);
-  }
+  add_obstacles(d, r, sc);
   d["plans"] = nlohmann::json::array();
   for (const auto& p : r.plans) {
     std::vector<Point2> pts;

@@ -351,6 +351,42 @@ TEST(Cli, SimInterruptedKeepsWhatFinished) {
   fs::remove_all(d);
 }
 
+// Issue 19 item 6: SIGTERM in the middle of a long run ends it within a step; the file
+// is neither kept nor counted as finished (--resume runs it again).
+TEST(Cli, SigtermEndsARunUnderWayNotOnlyTheBatch) {
+  const fs::path d = temp_dir("simterm");
+  fs::create_directories(d);
+  // The shipped scenario with its goal window moved from step 146 to 1900..1990: a run of
+  // about 1900 steps (seconds), which the old code finished before it looked at the signal.
+  std::string xml = read(std::string(RTPLAN_SHIPPED_SCENARIOS) + "/ZAM_Tjunction-1_42_T-1.xml");
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"<intervalStart>146<", "<intervalStart>1900<"},
+                                 {"<intervalEnd>147<", "<intervalEnd>1990<"}}) {
+    const std::size_t at = xml.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    xml.replace(at, from.size(), to);
+  }
+  std::ofstream(d / "long.xml") << xml;
+  const std::string cmd = std::string(RTPLAN_CLI) + " sim --out " + (d / "o").string() + " " + (d / "long.xml").string() +
+                          " > " + (d / "log").string() + " 2>&1";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  usleep(1000000);  // loading takes a fraction of this; the run then has seconds to go
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const std::string log = read(d / "log");
+  ASSERT_TRUE(WIFEXITED(status)) << log;
+  EXPECT_EQ(WEXITSTATUS(status), 130) << log;
+  EXPECT_NE(log.find("interrupted: 0 of 1 scenario files finished"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(d / "o" / "runs" / "long.json"));
+  EXPECT_EQ(nlohmann::json::parse(read(d / "o" / "summary.json")).size(), 0u);
+  fs::remove_all(d);
+}
+
 TEST(Cli, BenchPaperWritesTableSamplesAndPlots) {
   const fs::path d = temp_dir("paper");
   const CliRun r = run("bench --paper --runs 2 --cycles 5 --trajectories 16,32 --period-ms 1 --no-instructions --out " + d.string());

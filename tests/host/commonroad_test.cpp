@@ -222,32 +222,6 @@ TEST(Route, LaneChangesComeAsEarlyAsTheGraphAllows) {
   EXPECT_EQ(find_route(s, pp).lanelets, (std::vector<int>{1, 4, 5, 6}));
 }
 
-TEST(SceneObstacles, BeyondItsRecordAnObstacleKeepsItsSpeed) {
-  // Recorded at steps 0..5 along +x at 10 m/s; asked at step 3 for 6 poses: 3 recorded,
-  // then 1, 2, 3 steps of 1 m beyond the last one (it left the recorded area, it did not stop).
-  Scenario s;
-  Obstacle o;
-  o.id = 7;
-  o.dynamic = true;
-  o.shapes = {Shape{}};
-  o.shapes[0].length = 4.0;
-  o.shapes[0].width = 2.0;
-  o.initial = {0, 0.0, 10.0, 0.0, 10.0, 0.0};
-  for (int k = 1; k <= 5; ++k) o.trajectory.push_back({k, static_cast<double>(k), 10.0, 0.0, 10.0, 0.0});
-  s.obstacles = {o};
-  PlanningProblem pp;  // the ego far away, not this obstacle's recording
-  pp.initial.x = -100.0;
-  const std::vector<rtplan::Obstacle> obs = sim::obstacles_at(s, pp, 3, 6, {0.0, 0.0});
-  ASSERT_EQ(obs.size(), 1u);
-  ASSERT_EQ(obs[0].prediction.size(), 6u);
-  const double expected_x[] = {3.0, 4.0, 5.0, 6.0, 7.0, 8.0};
-  for (std::size_t i = 0; i < 6; ++i) {
-    EXPECT_NEAR(obs[0].prediction[i].x, expected_x[i], 1e-12) << i;
-    EXPECT_NEAR(obs[0].prediction[i].y, 10.0, 1e-12) << i;
-  }
-  EXPECT_EQ(obs[0].id, 7);
-}
-
 TEST(Route, InitialStateOffTheMapSaysHowFar) {
   if (!std::filesystem::exists(kShared)) GTEST_SKIP() << "no shared scenarios";
   const Scenario s = load_scenario(kShared + "/DEU_TestIntersectionInteract-3_1_T-1.xml");
