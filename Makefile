@@ -11,10 +11,10 @@ DEB_PACKAGES := cmake ninja-build g++ make libgtest-dev libgmock-dev libbenchmar
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps build package demo sim-check test test-release test-sanitize test-memcheck test-python-install fuzz fuzz-build embedded bench bench-instructions clean
+.PHONY: all deps build package demo sim-check test test-release test-sanitize test-memcheck test-python-install fuzz fuzz-build embedded bench bench-instructions bench-dds-flood clean
 # Seconds each fuzzer runs: short in `make test`, long in `make fuzz`.
 FUZZ_SECONDS ?= 20
-FUZZ_TARGETS := commonroad config planner dds
+FUZZ_TARGETS := commonroad config planner dds sim
 
 all: build
 
@@ -113,7 +113,7 @@ fuzz: fuzz-build
 	@set -e; for t in $(FUZZ_TARGETS); do \
 	  mkdir -p build-fuzz/corpus/$$t build-fuzz/crashes; \
 	  seeds="tests/fuzz/corpus/$$t"; \
-	  if [ $$t = commonroad ]; then seeds="$$seeds scenarios"; [ -d ../shared/scenarios ] && seeds="$$seeds ../shared/scenarios"; fi; \
+	  if [ $$t = commonroad ] || [ $$t = sim ]; then seeds="$$seeds scenarios"; [ -d ../shared/scenarios ] && seeds="$$seeds ../shared/scenarios"; fi; \
 	  echo "== fuzz $$t for $(FUZZ_SECONDS) s"; \
 	  ./build-fuzz/bin/rtplan_fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 -timeout=10 \
 	    -artifact_prefix=build-fuzz/crashes/$$t- build-fuzz/corpus/$$t $$seeds 2>build-fuzz/fuzz_$$t.log \
@@ -127,6 +127,15 @@ bench: build
 # Executed instructions per trajectory (callgrind; stable on a shared machine).
 bench-instructions: build
 	bash bench/instructions.sh
+
+# The DDS node's memory under a flood of FLOOD_RATE states a second for FLOOD_SECONDS
+# (issue 19 item 9), FLOOD_KIND=objects with as many obstacle lists: RSS every 30 s, then
+# its min and max.
+FLOOD_SECONDS ?= 600
+FLOOD_RATE ?= 6000
+FLOOD_KIND ?=
+bench-dds-flood: build
+	bash tests/dds/flood_rss.sh build/bin/rtplan build/bin/rtplan_dds_probe $(FLOOD_SECONDS) $(FLOOD_RATE) out/dds_flood $(FLOOD_KIND)
 
 clean:
 	rm -rf build build-debug build-asan build-fuzz build-arm-r52 build-arm-r5f build-zephyr-check out

@@ -49,7 +49,7 @@ add_test(NAME browser.replay_html
 # Fuzz targets (tests/fuzz): replayed once on their seed corpora and on every kept
 # regression input in each build, with any compiler; with RTPLAN_FUZZ (clang) they are also
 # linked with libFuzzer for `make fuzz` (see the README).
-set(RTPLAN_FUZZ_TARGETS commonroad config planner)
+set(RTPLAN_FUZZ_TARGETS commonroad config planner sim)
 if(RTPLAN_DDS)
   list(APPEND RTPLAN_FUZZ_TARGETS dds)
 endif()
@@ -63,6 +63,9 @@ foreach(t IN LISTS RTPLAN_FUZZ_TARGETS)
   add_test(NAME fuzz_replay.${t} COMMAND rtplan_fuzz_${t}_replay ${fuzz_dir}/corpus/${t} ${fuzz_dir}/regressions/${t})
   if(t STREQUAL "commonroad")  # the shipped scenarios are the loader's seeds
     add_test(NAME fuzz_replay.commonroad_scenarios COMMAND rtplan_fuzz_commonroad_replay ${PROJECT_SOURCE_DIR}/scenarios)
+  endif()
+  if(t STREQUAL "sim")  # and the simulation's
+    add_test(NAME fuzz_replay.sim_scenarios COMMAND rtplan_fuzz_sim_replay ${PROJECT_SOURCE_DIR}/scenarios)
   endif()
   if(RTPLAN_FUZZ)
     add_executable(rtplan_fuzz_${t} fuzz/fuzz_${t}.cpp)
@@ -84,7 +87,7 @@ add_test(NAME embedded.host_runner_plans_every_scene COMMAND rtplan_embedded_hos
 # The DDS adapter: message conversions and the node's core without DDS; the node over DDS
 # on loopback (tests/dds/*.sh, a domain id per run).
 if(RTPLAN_DDS)
-  rtplan_test(rtplan_dds_test SOURCES dds/message_codec_test.cpp dds/node_core_test.cpp dds/supervisor_core_test.cpp
+  rtplan_test(rtplan_dds_test SOURCES dds/message_codec_test.cpp dds/node_core_test.cpp dds/supervisor_core_test.cpp dds/lockstep_test.cpp
     LIBS rtplan::dds GTest::gtest_main)
   gtest_discover_tests(rtplan_dds_test)
   rtplan_test(rtplan_dds_alloc_test SOURCES dds/node_alloc_test.cpp support/alloc_counter.cpp LIBS rtplan::dds GTest::gtest_main)
@@ -101,7 +104,7 @@ if(RTPLAN_DDS)
   target_link_libraries(rtplan_dds_probe PRIVATE rtplan::dds rtplan::warnings)
 endif()
 if(RTPLAN_DDS)
-  foreach(mode equal restart faults)
+  foreach(mode equal restart faults flood)
     add_test(NAME dds.node_${mode}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds/node_e2e_test.sh $<TARGET_FILE:rtplan> $<TARGET_FILE:rtplan_dds_probe>
                      ${PROJECT_SOURCE_DIR}/scenarios/ZAM_Tjunction-1_42_T-1.xml ${CMAKE_CURRENT_BINARY_DIR}/dds_${mode} ${mode})

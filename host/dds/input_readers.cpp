@@ -36,13 +36,13 @@ void copy_text(char* dst, std::size_t size, const char* src) { std::snprintf(dst
 
 bool InputReaders::wait_for_stamp(const TimeMsg& stamp, double wait_s, dds_entity_t extra) const {
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_s);
-  while (std::chrono::steady_clock::now() < until) {
+  for (;;) {  // one look at least, also with wait_s 0
     if (has_stamp<AccelMsg>(acceleration, stamp) && has_stamp<ObjectsMsg>(objects, stamp) && has_stamp<GoalMsg>(goal, stamp) &&
         (extra == 0 || has_stamp<TrajectoryMsg>(extra, stamp)))
       return true;
+    if (std::chrono::steady_clock::now() >= until) return false;
     dds_sleepfor(DDS_USECS(50));
   }
-  return false;
 }
 
 }  // namespace rtplan::dds

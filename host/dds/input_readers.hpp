@@ -13,7 +13,7 @@ struct InputReaders {
   /// Waits up to `timeout` for a state or a reference path.
   void wait(dds_duration_t timeout) const;
   /// Lockstep: polls until acceleration, obstacles and goal (and the trajectory reader
-  /// `extra`, when not 0) carry `stamp`, or `wait_s` passed. False on time-out.
+  /// `extra`, when not 0) carry `stamp`, or `wait_s` passed (looks once with 0). False on time-out.
   bool wait_for_stamp(const TimeMsg& stamp, double wait_s, dds_entity_t extra = 0) const;
 };
 

@@ -6,6 +6,7 @@
 
 #include "dds/dds_entities.hpp"
 #include "dds/input_readers.hpp"
+#include "dds/lockstep.hpp"
 #include "dds/node_core.hpp"
 
 namespace rtplan::dds {
@@ -56,7 +57,7 @@ private:
     const Loan<OdometryMsg> state(io_.in.state, true);
     if (state.get() == nullptr) return false;
     last_state_ = last_brake_ = Clock::now();
-    if (opt_.sync_wait_s > 0.0) io_.in.wait_for_stamp(state.get()->header.stamp, opt_.sync_wait_s);
+    if (lockstep_.enabled()) lockstep_.found(io_.in.wait_for_stamp(state.get()->header.stamp, lockstep_.wait_s()));
     const Loan<AccelMsg> accel(io_.in.acceleration, false);
     const Loan<ObjectsMsg> objects(io_.in.objects, false);
     const Loan<GoalMsg> goal(io_.in.goal, false);
@@ -92,6 +93,7 @@ private:
   std::unique_ptr<NodeCore> core_;
   NodeStats stats_;
   Clock::time_point last_state_, last_brake_;
+  Lockstep lockstep_{opt_.sync_wait_s};
 };
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "dds/input_readers.hpp"
+#include "dds/lockstep.hpp"
 
 namespace rtplan::dds {
 namespace {
@@ -45,8 +46,10 @@ private:
     if (state.get() == nullptr) return;
     const TimeMsg stamp = state.get()->header.stamp;
     // Lockstep: wait for the primary too while it kept pace with the states.
-    if (opt_.sync_wait_s > 0.0)
-      primary_in_step_ = io_.in.wait_for_stamp(stamp, opt_.sync_wait_s, primary_in_step_ ? io_.primary : 0) && primary_in_step_;
+    if (lockstep_.enabled()) {
+      lockstep_.found(io_.in.wait_for_stamp(stamp, lockstep_.wait_s(), primary_in_step_ ? io_.primary : 0));
+      primary_in_step_ = lockstep_.in_step() && primary_in_step_;
+    }
     const Loan<AccelMsg> accel(io_.in.acceleration, false);
     const Loan<ObjectsMsg> objects(io_.in.objects, false);
     const Loan<GoalMsg> goal(io_.in.goal, false);
@@ -74,6 +77,7 @@ private:
   std::unique_ptr<SupervisorCore> core_;
   SupervisorStats stats_;
   bool primary_in_step_ = true;
+  Lockstep lockstep_{opt_.sync_wait_s};
 };
 
 }  // namespace

@@ -1,6 +1,9 @@
 // Test tool for the DDS tests: listens to the node's outputs and prints one line per
 // sample, or publishes malformed inputs. Usage:
 //   rtplan_dds_probe listen SECONDS          trajectory and diagnostics lines until SECONDS passed or SIGTERM
+//   rtplan_dds_probe flood SECONDS RATE [objects]
+//                                            RATE ego states per second, stamps without companions
+//                                            (and as many obstacle lists of kMaxObstacles / 2)
 //   rtplan_dds_probe bad-state|too-many-objects|empty-path|good-state X
 #include <chrono>
 #include <csignal>
@@ -99,15 +102,56 @@ int publish(const std::string& what) {
   return 0;
 }
 
+/// Floods the node for `seconds` with ego states at `rate` per second whose stamps no
+/// other input carries (a lockstep node waits for companions that never come), with
+/// `objects_too` as many obstacle lists of other stamps, after one reference path; prints
+/// how many states it sent.
+int flood(double seconds, double rate, bool objects_too) {
+  Participant pp(resolve_domain(-1));
+  const TopicNames names;
+  const dds_entity_t state = pp.writer(pp.topic(nav_msgs_msg_dds__Odometry__desc, names.state), {1, false});
+  const dds_entity_t objects = pp.writer(pp.topic(autoware_perception_msgs_msg_dds__PredictedObjects__desc, names.objects), {1, false});
+  ObjectsBuffer obstacles;
+  const std::vector<Obstacle> some(kMaxObstacles / 2);
+  const dds_entity_t ref = pp.writer(pp.topic(rtplan_msgs_msg_dds__ReferencePath__desc, names.reference), {1, true});
+  for (int i = 0; i < 500 && (matched_readers(state) == 0 || matched_readers(ref) == 0); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ReferenceBuffer path;
+  std::vector<Point2> line;
+  for (int i = 0; i <= 200; ++i) line.push_back({static_cast<double>(i), 0.0});
+  path.fill(line, {}, {}, PlannerConfig{}, to_time(1.0));
+  dds_write(ref, &path.msg());
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  OdometryMsg odom{};
+  AccelMsg accel{};
+  const auto start = std::chrono::steady_clock::now();
+  const auto period = std::chrono::duration<double>(1.0 / rate);
+  long sent = 0;
+  for (auto next = start; std::chrono::steady_clock::now() - start < std::chrono::duration<double>(seconds); next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period)) {
+    encode_state({10.0, 0.0, 0.0, 5.0, 0.0, 0.0}, to_time(100.0 + 1e-4 * static_cast<double>(sent)), odom, accel);
+    dds_write(state, &odom);
+    if (objects_too) {
+      obstacles.fill(some, 0.1, to_time(200.0 + 1e-4 * static_cast<double>(sent)));
+      dds_write(objects, &obstacles.msg());
+    }
+    ++sent;
+    std::this_thread::sleep_until(next);
+  }
+  std::printf("flood: %ld states in %.1f s\n", sent, seconds);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: rtplan_dds_probe listen SECONDS | bad-state | too-many-objects | empty-path | good-state\n");
+    std::fprintf(stderr, "usage: rtplan_dds_probe listen SECONDS | flood SECONDS RATE [objects] | bad-state | too-many-objects | empty-path | good-state\n");
     return 2;
   }
   try {
     if (std::strcmp(argv[1], "listen") == 0) return listen(argc > 2 ? std::atof(argv[2]) : 5.0);
+    if (std::strcmp(argv[1], "flood") == 0 && argc > 3)
+      return flood(std::atof(argv[2]), std::atof(argv[3]), argc > 4 && std::strcmp(argv[4], "objects") == 0);
     return publish(argv[1]);
   } catch (const DdsError& e) {
     std::fprintf(stderr, "rtplan_dds_probe: %s\n", e.what());

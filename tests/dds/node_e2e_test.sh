@@ -6,6 +6,8 @@
 #           missed deadlines and goes on to the goal
 #   faults  malformed messages are rejected with a diagnostic (the node lives on); a stale
 #           state makes the node publish the braking fallback and say so
+#   flood   states without companions at 2,000 a second: the lockstep wait does not starve
+#           the output
 # Usage: node_e2e_test.sh RTPLAN PROBE SCENARIO WORKDIR MODE
 set -euo pipefail
 rtplan=$1 probe=$2 scenario=$3 work=$4 mode=$5
@@ -87,6 +89,18 @@ v = [float(last[3 + 7 * i + 4]) for i in range(int(last[2]))]
 assert v[-1] < v[0] and all(b <= a + 1e-6 for a, b in zip(v, v[1:])), v
 print(f"faults: 3 malformed inputs rejected; stale fallback brakes {v[0]:.2f} -> {v[-1]:.2f} m/s")
 PY
+  ;;
+flood)
+  # A lockstep node (--sync-wait-ms 200) under a flood of states whose stamps no other
+  # input carries: it waited 200 ms for each, 5 plans a second of 2,000 states a second.
+  # Now one wait times out and the states after it are planned at once.
+  start_node
+  "$probe" flood 3 2000 >"$work/flood.txt" || fail "flood"
+  rss=$(ps -o rss= -p "$node_pid")
+  kill -INT "$node_pid"; wait "$node_pid" || fail "node exit code $?"; node_pid=""
+  plans=$(grep -o 'stopped after [0-9]* cycles: [0-9]* plans' "$work/node.log" | grep -o '[0-9]* plans' | grep -o '[0-9]*')
+  echo "flood: $(cat "$work/flood.txt"); the node planned $plans of them (RSS $rss kB at the end)"
+  [ "$plans" -ge 100 ] || fail "only $plans plans under the flood: the lockstep wait starves the output"
   ;;
 *) echo "unknown mode $mode"; exit 2 ;;
 esac
