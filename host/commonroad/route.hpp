@@ -33,10 +33,13 @@ struct Route {
   std::vector<Point2> right;      ///< right road boundary [m]
 };
 
+/// How far the reference path reaches beyond the goal by default [m].
+inline constexpr double kRouteTail = 60.0;
+
 /// The route for `problem`, its reference path cut to [start - 20 m, goal + tail_length];
 /// throws std::runtime_error with a message saying why when there is none (no lanelet
 /// under the initial state, goal unreachable).
-Route find_route(const Scenario& scenario, const PlanningProblem& problem, double tail_length = 60.0);
+Route find_route(const Scenario& scenario, const PlanningProblem& problem, double tail_length = kRouteTail);
 /// The middle of the first goal position (the middle of the goal lanelet on `route`, or
 /// the shape centre), if any.
 std::optional<Point2> goal_point(const Scenario& scenario, const PlanningProblem& problem,

@@ -101,12 +101,6 @@ public:
 private:
   /// Route, reference path and planner; an error message, or empty on success.
   std::string setup() {
-    commonroad::Route route;
-    try {
-      route = commonroad::find_route(sc_, pp_);
-    } catch (const std::exception& e) {
-      return std::string("route: ") + e.what();
-    }
     // Cruise speed: the initial speed, at least 8 m/s (the planner replaces it by the
     // middle of the goal's speed interval, PursuitConfig); the sampled speeds reach 5 m/s
     // beyond the faster of the two.
@@ -116,22 +110,8 @@ private:
     const double cruise =
         goal_cruise_speed(goal_region(pp_.goals[0], {}, pp_.initial.step, sc_.dt), base.pursuit, v_des_, base.vehicle.v_max);
     base.sampling.v_max = std::min(base.vehicle.v_max, std::max(base.sampling.v_max, cruise + 5.0));
-    cfg_ = base;
-    PlanStatus st = init_planner(*planner_, cfg_, route);
-    // A route that comes back near itself beyond the goal (a roundabout): a shorter tail.
-    for (double tail : {30.0, 15.0}) {
-      if (st != PlanStatus::PathSelfIntersecting) break;
-      route = commonroad::find_route(sc_, pp_, tail);
-      cfg_ = base;
-      st = init_planner(*planner_, cfg_, route);
-    }
-    res_.config = cfg_;
-    res_.reference = route.reference;
-    res_.left = route.left;
-    res_.right = route.right;
-    char what[256];
-    if (st != PlanStatus::Ok)
-      return std::string("reference path: ") + to_string(st) + ": " + describe(planner_->last_error(), what, sizeof what);
+    commonroad::Route route;
+    if (std::string err = init_on_route(base, route); !err.empty()) return err;
     if (opt_.exchange != nullptr)
       if (std::string err = opt_.exchange->start(cfg_, route.reference, route.left, route.right); !err.empty())
         return "exchange: " + err;
@@ -142,6 +122,31 @@ private:
     goal_slices_ = goal_slices(sc_, pp_.goals[0], planner_->reference_path());
     ego_ = {0.0, pp_.initial.x, pp_.initial.y, pp_.initial.theta, pp_.initial.v, pp_.initial.a, 0.0};
     res_.ego.push_back(ego_);
+    return "";
+  }
+
+  /// Finds the route and initialises the planner on it with `base` (cfg_ is what it ran
+  /// with); an error message, or empty on success.
+  std::string init_on_route(const PlannerConfig& base, commonroad::Route& route) {
+    PlanStatus st = PlanStatus::PathSelfIntersecting;
+    // A route that comes back near itself beyond the goal (a roundabout): a shorter tail.
+    for (const double tail : {commonroad::kRouteTail, 30.0, 15.0}) {
+      if (st != PlanStatus::PathSelfIntersecting) break;
+      try {
+        route = commonroad::find_route(sc_, pp_, tail);
+      } catch (const std::exception& e) {
+        return std::string("route: ") + e.what();
+      }
+      cfg_ = base;
+      st = init_planner(*planner_, cfg_, route);
+    }
+    res_.config = cfg_;
+    res_.reference = route.reference;
+    res_.left = route.left;
+    res_.right = route.right;
+    char what[256];
+    if (st != PlanStatus::Ok)
+      return std::string("reference path: ") + to_string(st) + ": " + describe(planner_->last_error(), what, sizeof what);
     return "";
   }
 
