@@ -260,6 +260,25 @@ std::string snapshot_svg(const SimResult& r, const commonroad::Scenario& sc, int
   return plot.render();
 }
 
+host::ReplayRun replay_run(const SimResult& r, const commonroad::Scenario& sc, int first_step, const PlannerConfig& cfg) {
+  host::ReplayRun run;
+  run.title = sc.name + " (planning problem " + std::to_string(r.planning_problem) + ")";
+  run.outcome = r.outcome;
+  run.dt = sc.dt;
+  run.length = cfg.vehicle.length;
+  run.width = cfg.vehicle.width;
+  run.first_step = first_step;
+  for (const EgoSample& e : r.ego) run.ego.push_back({e.t, e.x, e.y, e.theta, e.v});
+  for (const auto& p : r.plans) {
+    std::vector<Point2> pts;
+    for (const TrajectoryPoint& t : p[0]) pts.push_back({t.x, t.y});
+    run.plans.push_back(std::move(pts));
+  }
+  run.candidates = r.cycle_candidates;
+  run.costs = r.cycle_costs;
+  return run;
+}
+
 void write_run_files(const std::string& dir, const SimResult& r, const commonroad::Scenario& sc, std::size_t index,
                      const PlannerConfig& cfg) {
   const std::string base = dir + "/" + (r.run_dir.empty() ? sc.name : r.run_dir) + "/";
@@ -268,7 +287,7 @@ void write_run_files(const std::string& dir, const SimResult& r, const commonroa
   host::write_file_atomic(base + "trace.csv", trace_csv(r));
   host::write_file_atomic(base + "solution.xml", solution_xml(r, sc.benchmark_id, step, sc.version));
   host::write_file_atomic(base + "snapshot.svg", snapshot_svg(r, sc, step, cfg));
-  host::write_file_atomic(base + "replay.html", host::replay_html(r, sc, cfg));
+  host::write_file_atomic(base + "replay.html", host::replay_html(replay_run(r, sc, step, cfg), sc));
 }
 
 }  // namespace rtplan::sim

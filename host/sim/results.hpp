@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "sim/closed_loop.hpp"
+#include "viz/replay_html.hpp"
 
 namespace rtplan::sim {
 
@@ -17,8 +18,9 @@ std::vector<SimResult> summary_from_json(const std::string& text);
 std::string summary_csv(const std::vector<SimResult>& results);
 
 /// Frees what only the run's own files need (driven states, traces, plans, candidates),
-/// keeping the summary's fields and any recorded inputs with their path and bounds: a batch holds its rows, not its
-/// runs (a file with 50 planning problems had every run's data in memory to the end).
+/// keeping the summary's fields and any recorded inputs with their path and bounds: a
+/// batch holds its rows, not its runs (a file with 50 planning problems had every run's
+/// data in memory to the end).
 void keep_summary_only(SimResult& r);
 /// ego.csv: t,x,y,theta,v,a per driven step (vehicle centre).
 std::string ego_csv(const SimResult& r);
@@ -31,6 +33,9 @@ std::string solution_xml(const SimResult& r, const std::string& benchmark_id, in
                          const std::string& version = "2020a");
 /// The scene at the first cycle: road, reference, obstacles, ego and its candidates.
 std::string snapshot_svg(const SimResult& r, const commonroad::Scenario& scenario, int step, const PlannerConfig& config);
+/// What replay.html shows of `r` (the run of the planning problem starting at `first_step`).
+host::ReplayRun replay_run(const SimResult& r, const commonroad::Scenario& scenario, int first_step,
+                           const PlannerConfig& config);
 /// Writes every file of run `index` (planning problem `index` of `scenario`) below
 /// dir/<r.run_dir>/ (atomically): ego.csv, trace.csv, solution.xml, snapshot.svg and replay.html.
 void write_run_files(const std::string& dir, const SimResult& r, const commonroad::Scenario& scenario, std::size_t index,

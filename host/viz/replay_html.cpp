@@ -84,11 +84,11 @@ if (location.hash === '#selftest') {
 /// The obstacles the page draws: those that never move once ("static"), the others per
 /// step ("obstacles"), and none outside the view (ViewBox); "hidden" counts the obstacles
 /// never drawn.
-void add_obstacles(nlohmann::json& d, const sim::SimResult& r, const commonroad::Scenario& sc) {
+void add_obstacles(nlohmann::json& d, const ReplayRun& r, const commonroad::Scenario& sc) {
   std::vector<Point2> path;
-  for (const sim::EgoSample& e : r.ego) path.push_back({e.x, e.y});
+  for (const ReplayPose& e : r.ego) path.push_back({e.x, e.y});
   const ViewBox view = scene_view(sc, path);
-  const int step0 = sc.problems.empty() ? 0 : sc.problems[0].initial.step;
+  const int step0 = r.first_step;
   d["static"] = nlohmann::json::array();
   std::vector<const commonroad::Obstacle*> moving;
   std::size_t hidden = 0;
@@ -117,38 +117,33 @@ void add_obstacles(nlohmann::json& d, const sim::SimResult& r, const commonroad:
 
 }  // namespace
 
-std::string replay_html(const sim::SimResult& r, const commonroad::Scenario& sc, const PlannerConfig& cfg) {
+std::string replay_html(const ReplayRun& r, const commonroad::Scenario& sc) {
   nlohmann::json d;
-  d["dt"] = sc.dt;
+  d["dt"] = r.dt;
   d["outcome"] = r.outcome;
-  d["length"] = cfg.vehicle.length;
-  d["width"] = cfg.vehicle.width;
+  d["length"] = r.length;
+  d["width"] = r.width;
   d["lanelets"] = nlohmann::json::array();
   for (const auto& [id, l] : sc.lanelets) d["lanelets"].push_back(xy(l.polygon()));
   d["ego"] = nlohmann::json::array();
-  for (const sim::EgoSample& e : r.ego) d["ego"].push_back({e.t, e.x, e.y, e.theta, e.v});
+  for (const ReplayPose& e : r.ego) d["ego"].push_back({e.t, e.x, e.y, e.theta, e.v});
   add_obstacles(d, r, sc);
   d["plans"] = nlohmann::json::array();
-  for (const auto& p : r.plans) {
-    std::vector<Point2> pts;
-    for (const TrajectoryPoint& t : p[0]) pts.push_back({t.x, t.y});
-    d["plans"].push_back(xy(pts));
-  }
+  for (const auto& p : r.plans) d["plans"].push_back(xy(p));
   d["candidates"] = nlohmann::json::array();
   d["costs"] = nlohmann::json::array();
-  for (std::size_t k = 0; k < r.cycle_candidates.size(); ++k) {
+  for (std::size_t k = 0; k < r.candidates.size(); ++k) {
     nlohmann::json cs = nlohmann::json::array(), costs = nlohmann::json::array();
-    for (std::size_t i = 0; i < r.cycle_candidates[k].size(); ++i) {
-      cs.push_back(xy(r.cycle_candidates[k][i]));
-      const double c = r.cycle_costs[k][i];
+    for (std::size_t i = 0; i < r.candidates[k].size(); ++i) {
+      cs.push_back(xy(r.candidates[k][i]));
+      const double c = r.costs[k][i];
       costs.push_back(std::isfinite(c) ? nlohmann::json(std::log1p(c)) : nlohmann::json(nullptr));
     }
     d["candidates"].push_back(cs);
     d["costs"].push_back(costs);
   }
   std::string page = kPage;
-  const std::string title = sc.name + " (planning problem " + std::to_string(r.planning_problem) + ")";
-  const std::string safe_title = xml_escape(title);
+  const std::string safe_title = xml_escape(r.title);
   for (std::size_t p = page.find("%TITLE%"); p != std::string::npos; p = page.find("%TITLE%", p + safe_title.size()))
     page.replace(p, 7, safe_title);
   page.replace(page.find("%DATA%"), 6, script_safe_json(d.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)));

@@ -4,14 +4,34 @@
 /// its footprint, the chosen and the candidate trajectories. Opened with "#selftest" it
 /// steps the slider by itself and reports in <body data-selftest> whether it drew.
 #include <string>
+#include <vector>
 
 #include "commonroad/scenario.hpp"
-#include "rtplan/planner_config.hpp"
-#include "sim/closed_loop.hpp"
 
 namespace rtplan::host {
 
-/// The replay page of one closed-loop run.
-std::string replay_html(const sim::SimResult& result, const commonroad::Scenario& scenario, const PlannerConfig& config);
+/// One pose of the driven ego.
+struct ReplayPose {
+  double t = 0.0;      ///< [s] since the run's start
+  double x = 0.0, y = 0.0;  ///< [m]
+  double theta = 0.0;  ///< heading [rad]
+  double v = 0.0;      ///< [m/s]
+};
+
+/// What the page shows of one run (plain data: the simulation fills it from its result).
+struct ReplayRun {
+  std::string title;    ///< the page's heading
+  std::string outcome;  ///< how the run ended
+  double dt = 0.1;      ///< step [s]
+  double length = 0.0, width = 0.0;  ///< the ego's footprint [m]
+  int first_step = 0;   ///< the scenario step of ego[0]
+  std::vector<ReplayPose> ego;                   ///< one per step
+  std::vector<std::vector<Point2>> plans;        ///< the chosen trajectory of each cycle
+  std::vector<std::vector<std::vector<Point2>>> candidates;  ///< every candidate of each cycle
+  std::vector<std::vector<double>> costs;        ///< their total costs (+inf rejected)
+};
+
+/// The replay page of one run in `scenario` (its lanelets and obstacles).
+std::string replay_html(const ReplayRun& run, const commonroad::Scenario& scenario);
 
 }  // namespace rtplan::host

@@ -92,12 +92,13 @@ TEST(SceneOutputs, FarObstaclesLeaveThePlotsAsTheyWereAndTheRowKeepsTheSummary) 
   ASSERT_EQ(a.ego.size(), b.ego.size());
   for (std::size_t i = 0; i < a.ego.size(); ++i) EXPECT_EQ(a.ego[i].x, b.ego[i].x) << i;
   const PlannerConfig cfg;
-  const std::string page_a = host::replay_html(a, plain, cfg), page_b = host::replay_html(b, crowded, cfg);
+  const int step = plain.problems[0].initial.step;
+  const std::string page_a = host::replay_html(sim::replay_run(a, plain, step, cfg), plain);
+  const std::string page_b = host::replay_html(sim::replay_run(b, crowded, step, cfg), crowded);
   // Drawn once or not at all: the page grows by its count of hidden obstacles, not by
   // 2,000 polygons a step (about 15 MB).
   EXPECT_LT(page_b.size(), page_a.size() + 100);
   EXPECT_NE(page_b.find("\"hidden\":2000"), std::string::npos);
-  const int step = plain.problems[0].initial.step;
   EXPECT_EQ(sim::snapshot_svg(a, plain, step, cfg).size(), sim::snapshot_svg(b, crowded, step, cfg).size());
   // A row without the run's data has the same summary.
   const std::string summary = sim::summary_json({a});
