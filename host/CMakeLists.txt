@@ -16,9 +16,7 @@ add_library(rtplan::host ALIAS rtplan_host)
 find_package(Threads REQUIRED)
 target_link_libraries(rtplan_host PUBLIC Threads::Threads)
 
-add_library(rtplan_bench STATIC ${PROJECT_SOURCE_DIR}/bench/planner_bench.cpp ${PROJECT_SOURCE_DIR}/bench/paper_bench.cpp
-  ${PROJECT_SOURCE_DIR}/bench/paper_plots.cpp)
-target_include_directories(rtplan_bench PUBLIC ${PROJECT_SOURCE_DIR}/bench)
+add_library(rtplan_bench STATIC bench/planner_bench.cpp bench/paper_bench.cpp bench/paper_plots.cpp)
 target_link_libraries(rtplan_bench PUBLIC rtplan::core rtplan::scene rtplan::host nlohmann_json::nlohmann_json PRIVATE rtplan::warnings)
 
 option(RTPLAN_DDS "Build the DDS adapter (Cyclone DDS): rtplan node, sim --dds, bench --dds" ON)

@@ -169,3 +169,9 @@ if(RTPLAN_INSTALL AND NOT CMAKE_CROSSCOMPILING AND NOT RTPLAN_SANITIZE AND NOT R
   # which comes after the build), one at a time.
   set_tests_properties(packaging.install_and_find_package packaging.debian_packages PROPERTIES RESOURCE_LOCK packaging)
 endif()
+
+# The include graph between folders follows docs/architecture.md's table (issue 22), and the
+# check itself finds a disallowed include and a cyclic table.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME house.include_graph COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/house/include_graph.py ${PROJECT_SOURCE_DIR})
+add_test(NAME house.include_graph_self_test COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/house/include_graph.py --self-test)

@@ -13,8 +13,8 @@
 #include "cli/exit_codes.hpp"
 #include "cli/config_option.hpp"
 #include "io/atomic_file.hpp"
-#include "paper_bench.hpp"
-#include "planner_bench.hpp"
+#include "bench/paper_bench.hpp"
+#include "bench/planner_bench.hpp"
 
 namespace rtplan::host {
 namespace {

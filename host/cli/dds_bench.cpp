@@ -17,7 +17,7 @@
 #include "dds/dds_exchange.hpp"
 #include "io/atomic_file.hpp"
 #include "sim/closed_loop.hpp"
-#include "planner_bench.hpp"
+#include "bench/planner_bench.hpp"
 #include "dds/supervisor_core.hpp"
 #include "dds/wire_exchange.hpp"
 #include "rtplan/default_scene.hpp"

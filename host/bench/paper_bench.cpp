@@ -1,4 +1,4 @@
-#include "paper_bench.hpp"
+#include "bench/paper_bench.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "planner_bench.hpp"
+#include "bench/planner_bench.hpp"
 #include "rt/realtime.hpp"
 #include "rtplan/default_scene.hpp"
 #include "rtplan/planner.hpp"

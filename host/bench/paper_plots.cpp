@@ -2,8 +2,8 @@
 #include <algorithm>
 #include <string>
 
-#include "paper_bench.hpp"
-#include "planner_bench.hpp"
+#include "bench/paper_bench.hpp"
+#include "bench/planner_bench.hpp"
 #include "viz/svg_plot.hpp"
 
 namespace rtplan::bench {

@@ -1,4 +1,4 @@
-#include "planner_bench.hpp"
+#include "bench/planner_bench.hpp"
 
 #include <algorithm>
 #include <chrono>
