@@ -12,6 +12,7 @@ set(RTPLAN_CORE_SOURCE_FILES
   src/lateral_profiles.cpp
   src/longitudinal_profiles.cpp
   src/names.cpp
+  src/nearest_obstacles.cpp
   src/planner.cpp
   src/planner_fallback.cpp
   src/planner_pursuit.cpp

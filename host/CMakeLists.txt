@@ -28,6 +28,14 @@ endif()
 
 add_executable(rtplan cli/main.cpp cli/plan_command.cpp cli/bench_command.cpp cli/sim_command.cpp ${rtplan_cli_dds})
 target_link_libraries(rtplan PRIVATE rtplan::host rtplan_bench CLI11::CLI11 Threads::Threads rtplan::warnings)
+# `sim --record-inputs` writes scenes for the embedded profile: its obstacle capacity, from
+# the profile itself (core/capacity_profiles.cmake), not a second literal.
+include(${PROJECT_SOURCE_DIR}/core/capacity_profiles.cmake)
+foreach(d IN LISTS RTPLAN_SMALL_DEFINES)
+  if(d MATCHES "^RTPLAN_MAX_OBSTACLES=([0-9]+)$")
+    target_compile_definitions(rtplan PRIVATE RTPLAN_SMALL_MAX_OBSTACLES=${CMAKE_MATCH_1})
+  endif()
+endforeach()
 if(RTPLAN_DDS)
   target_link_libraries(rtplan PRIVATE rtplan::dds)
   target_compile_definitions(rtplan PRIVATE RTPLAN_HAVE_DDS=1)

@@ -14,7 +14,7 @@ rtplan_test(rtplan_unit_test
           unit/feasibility_test.cpp unit/cost_test.cpp unit/sampler_test.cpp unit/fixed_vector_test.cpp
           unit/planner_test.cpp unit/geometry_test.cpp unit/geometry_oracle_test.cpp unit/collision_test.cpp
           unit/trajectory_verifier_test.cpp unit/goal_cost_test.cpp unit/goal_pursuit_test.cpp unit/road_test.cpp unit/road_fit_test.cpp
-          unit/refinement_test.cpp unit/names_test.cpp
+          unit/refinement_test.cpp unit/names_test.cpp unit/nearest_obstacles_test.cpp
   LIBS rtplan::core rtplan::scene GTest::gtest_main)
 gtest_discover_tests(rtplan_unit_test)
 

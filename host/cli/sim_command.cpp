@@ -234,7 +234,7 @@ int run_sim(const SimCommandOptions& opt) {
   for (auto& t : pool) t.join();
   if (!opt.record_inputs.empty() && !per_file.empty() && !per_file[0].empty()) {
     try {
-      write_file_atomic(opt.record_inputs, sim::recorded_scene_source(per_file[0][0], opt.record_name, 8));
+      write_file_atomic(opt.record_inputs, sim::recorded_scene_source(per_file[0][0], opt.record_name, RTPLAN_SMALL_MAX_OBSTACLES));
     } catch (const OutputError& e) {
       std::fprintf(stderr, "rtplan sim: %s\n", e.what());
       output_failed = true;

@@ -5,6 +5,7 @@
 
 #include "rtplan/capacity.hpp"
 #include "rtplan/goal_cost.hpp"
+#include "rtplan/nearest_obstacles.hpp"
 
 namespace rtplan::dds {
 namespace {
@@ -194,14 +195,20 @@ bool decode_goal(const GoalMsg& g, std::span<GoalSlice> slices, PlannerInput& in
   return true;
 }
 
-bool decode_objects(const ObjectsMsg& msg, double dt, std::size_t points, std::span<Obstacle> out, std::size_t& count,
-                    DecodeError& err) {
+bool decode_objects(const ObjectsMsg& msg, double dt, std::size_t points, Point2 ego, std::span<Obstacle> out,
+                    std::size_t& count, DecodeError& err) {
   count = 0;
-  if (msg.objects._length > out.size()) return reject(err, "objects: more than kMaxObstacles objects");
+  // More objects than fit: the nearest to the ego (the core's policy, by initial position).
+  NearestObstacles nearest(ego, out.size());
   for (std::uint32_t k = 0; k < msg.objects._length; ++k) {
+    const PoseMsg& p = msg.objects._buffer[k].kinematics.initial_pose_with_covariance.pose;
+    if (!finite(p)) return reject(err, "objects[i].kinematics initial pose or twist is not finite", static_cast<std::int32_t>(k));
+    nearest.offer(k, {p.position.x, p.position.y});
+  }
+  for (const std::size_t k : nearest.kept()) {
     const ObjectMsg& o = msg.objects._buffer[k];
     const auto i = static_cast<std::int32_t>(k);
-    Obstacle& r = out[k];
+    Obstacle& r = out[count++];
     r = Obstacle{};
     std::int32_t id = 0;
     for (int b = 0; b < 4; ++b) id |= static_cast<std::int32_t>(o.object_id.uuid[b]) << (8 * b);
@@ -216,7 +223,6 @@ bool decode_objects(const ObjectsMsg& msg, double dt, std::size_t points, std::s
     if (const PredictedPathMsg* path = best_path(o); path != nullptr && !resample_path(*path, dt, points, i, r, err))
       return false;
   }
-  count = msg.objects._length;
   return true;
 }
 

@@ -44,9 +44,10 @@ bool decode_goal(const GoalMsg& goal, std::span<GoalSlice> slices, PlannerInput&
 
 /// Obstacles from PredictedObjects: shape from Shape (box, cylinder, polygon footprint),
 /// current pose and speed from the initial kinematics, the prediction from the most
-/// confident predicted path, resampled to the horizon step `dt` over `points` points.
-bool decode_objects(const ObjectsMsg& msg, double dt, std::size_t points, std::span<Obstacle> out, std::size_t& count,
-                    DecodeError& err);
+/// confident predicted path, resampled to the horizon step `dt` over `points` points. Of
+/// more objects than `out` holds, the nearest to `ego` by initial position (NearestObstacles).
+bool decode_objects(const ObjectsMsg& msg, double dt, std::size_t points, Point2 ego, std::span<Obstacle> out,
+                    std::size_t& count, DecodeError& err);
 
 /// The reference path message: its points and `config` with the message's settings applied.
 struct ReferenceInput {

@@ -58,8 +58,10 @@ bool NodeCore::cycle(const NodeInputs& in) {
   if (in.goal != nullptr && !decode_goal(*in.goal, goal_slices_[scratch], input, err)) return reject_input(stamp, err);
   std::size_t count = 0;
   const PlannerConfig& cfg = planner_->config();
-  if (in.objects != nullptr && !decode_objects(*in.objects, cfg.horizon.dt, cfg.horizon.steps + 1u, *obstacles_, count, err))
+  if (in.objects != nullptr &&
+      !decode_objects(*in.objects, cfg.horizon.dt, cfg.horizon.steps + 1u, {input.ego.x, input.ego.y}, *obstacles_, count, err))
     return reject_input(stamp, err);
+  dropped_objects_ = in.objects != nullptr ? in.objects->objects._length - count : 0;
   input.obstacles = {obstacles_->data(), count};
   kept_goal_ = scratch;
   inputs_valid_ = true;
@@ -95,7 +97,10 @@ bool NodeCore::brake(const TimeMsg& stamp) {
 
 bool NodeCore::finish_plan(const TimeMsg& stamp, PlanStatus st, double cycle_us) {
   char error[128];
-  describe(stamp, st, is_outcome(st) ? "" : rtplan::describe(out_->error, error, sizeof error), cycle_us);
+  char note[96] = "";
+  if (dropped_objects_ > 0)
+    std::snprintf(note, sizeof note, "%zu objects beyond kMaxObstacles left out (the farthest)", dropped_objects_);
+  describe(stamp, st, is_outcome(st) ? note : rtplan::describe(out_->error, error, sizeof error), cycle_us);
   diagnostics_.candidates = out_->candidate_count;
   diagnostics_.feasible = out_->feasible_count;
   for (std::size_t i = 0; i < kRejectReasonCount; ++i) diagnostics_.rejected[i] = out_->rejections[i];

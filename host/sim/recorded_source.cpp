@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "config/config_loader.hpp"
+#include "rtplan/nearest_obstacles.hpp"
 
 namespace rtplan::sim {
 namespace {
@@ -39,21 +40,16 @@ std::string obstacle(const rtplan::Obstacle& o, const std::string& pred) {
   return s;
 }
 
-/// The max_obstacles obstacles nearest to the ego (their order kept).
+/// The max_obstacles obstacles nearest to the ego (their order kept): the core's policy.
 std::vector<rtplan::Obstacle> nearest(const SimResult::RecordedInput& c, std::size_t max_obstacles) {
-  std::vector<rtplan::Obstacle> v = c.obstacles;
-  if (v.size() <= max_obstacles) return v;
-  auto dist = [&](const rtplan::Obstacle& o) {
+  NearestObstacles near({c.input.ego.x, c.input.ego.y}, max_obstacles);
+  for (std::size_t i = 0; i < c.obstacles.size(); ++i) {
+    const rtplan::Obstacle& o = c.obstacles[i];
     const Pose p = o.prediction.empty() ? o.current : o.prediction[0];
-    return std::hypot(p.x - c.input.ego.x, p.y - c.input.ego.y);
-  };
-  std::vector<std::size_t> idx(v.size());
-  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
-  std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return dist(v[a]) < dist(v[b]); });
-  idx.resize(max_obstacles);
-  std::sort(idx.begin(), idx.end());
+    near.offer(i, {p.x, p.y});
+  }
   std::vector<rtplan::Obstacle> out;
-  for (std::size_t i : idx) out.push_back(v[i]);
+  for (const std::size_t i : near.kept()) out.push_back(c.obstacles[i]);
   return out;
 }
 

@@ -86,7 +86,13 @@ int publish(const std::string& what) {
   if (what == "bad-state") odom.pose.pose.position.x = std::nan("");
   if (what == "too-many-objects") {
     ObjectsBuffer buf;
-    const std::vector<Obstacle> many(kMaxObstacles + 1);
+    std::vector<Obstacle> many(kMaxObstacles + 1);  // parked cars along a far-away line
+    for (std::size_t k = 0; k < many.size(); ++k) {
+      many[k].id = static_cast<int>(k);
+      many[k].shape.length = 4.0;
+      many[k].shape.width = 2.0;
+      many[k].current = {500.0 + 10.0 * static_cast<double>(k), 500.0, 0.0};
+    }
     buf.fill(many, 0.1, to_time(42.0));
     dds_write(objects, &buf.msg());
     std::this_thread::sleep_for(std::chrono::milliseconds(100));

@@ -149,7 +149,7 @@ TEST(MessageCodec, ObjectsRoundTripShapesAndPredictions) {
   std::vector<Obstacle> back(kMaxObstacles);
   std::size_t n = 0;
   DecodeError err;
-  ASSERT_TRUE(decode_objects(buf.msg(), 0.1, 31, back, n, err)) << err.what << " " << err.index;
+  ASSERT_TRUE(decode_objects(buf.msg(), 0.1, 31, {0.0, 0.0}, back, n, err)) << err.what << " " << err.index;
   ASSERT_EQ(n, obstacles.size());
   for (std::size_t k = 0; k < n; ++k) {
     EXPECT_EQ(back[k].id, obstacles[k].id);
@@ -175,30 +175,50 @@ TEST(MessageCodec, ObjectsResampleAnotherTimeStep) {
   std::vector<Obstacle> back(kMaxObstacles);
   std::size_t n = 0;
   DecodeError err;
-  ASSERT_TRUE(decode_objects(buf.msg(), 0.1, 31, back, n, err));
+  ASSERT_TRUE(decode_objects(buf.msg(), 0.1, 31, {0.0, 0.0}, back, n, err));
   EXPECT_DOUBLE_EQ(back[0].prediction[3].x, 1.5);
   EXPECT_DOUBLE_EQ(back[0].prediction[30].x, 10.0);  // held beyond the path's end
 }
 
-TEST(MessageCodec, ObjectsRejectCapacityShapesAndNaN) {
-  std::vector<Obstacle> many(kMaxObstacles + 1);
+TEST(MessageCodec, OfMoreObjectsThanFitTheNearestToTheEgoAreKept) {
+  // kMaxObstacles + 3 objects on a line, 10 m apart, the ego at the first: the three at the
+  // far end are left out, the rest kept in their order.
+  std::vector<Obstacle> many(kMaxObstacles + 3);
+  for (std::size_t k = 0; k < many.size(); ++k) {
+    many[k].id = static_cast<int>(k);
+    many[k].current = {10.0 * static_cast<double>(k), 0.0, 0.0};
+  }
   ObjectsBuffer buf;
   buf.fill(many, 0.1, to_time(0.0));
   std::vector<Obstacle> back(kMaxObstacles);
   std::size_t n = 0;
   DecodeError err;
-  EXPECT_FALSE(decode_objects(buf.msg(), 0.1, 31, back, n, err));
-  EXPECT_STREQ(err.what, "objects: more than kMaxObstacles objects");
+  ASSERT_TRUE(decode_objects(buf.msg(), 0.1, 31, {0.0, 0.0}, back, n, err)) << err.what;
+  ASSERT_EQ(n, kMaxObstacles);
+  for (std::size_t k = 0; k < n; ++k) EXPECT_EQ(back[k].id, static_cast<int>(k));  // the 3 farthest out
+  // Seen from the far end, the 3 nearest the start are the ones left out.
+  const double far = 10.0 * static_cast<double>(many.size() - 1);
+  ASSERT_TRUE(decode_objects(buf.msg(), 0.1, 31, {far, 0.0}, back, n, err));
+  ASSERT_EQ(n, kMaxObstacles);
+  EXPECT_EQ(back[0].id, 3);
+  EXPECT_EQ(back[n - 1].id, static_cast<int>(many.size() - 1));
+}
+
+TEST(MessageCodec, ObjectsRejectShapesAndNaN) {
+  ObjectsBuffer buf;
+  std::vector<Obstacle> back(kMaxObstacles);
+  std::size_t n = 0;
+  DecodeError err;
   std::vector<Obstacle> one(1);
   one[0].shape.length = kNaN;
   buf.fill(one, 0.1, to_time(0.0));
-  EXPECT_FALSE(decode_objects(buf.msg(), 0.1, 31, back, n, err));
+  EXPECT_FALSE(decode_objects(buf.msg(), 0.1, 31, {0.0, 0.0}, back, n, err));
   EXPECT_STREQ(err.what, "objects[i].shape.dimensions of a box must be in (0, 1000) m");
   EXPECT_EQ(err.index, 0);
   one[0] = Obstacle{};
   one[0].prediction.push_back({kNaN, 0.0, 0.0});
   buf.fill(one, 0.1, to_time(0.0));
-  EXPECT_FALSE(decode_objects(buf.msg(), 0.1, 31, back, n, err));
+  EXPECT_FALSE(decode_objects(buf.msg(), 0.1, 31, {0.0, 0.0}, back, n, err));
   EXPECT_STREQ(err.what, "objects[i] predicted path pose is not finite");
 }
 

@@ -4,7 +4,8 @@
 #           bit for bit (ego.csv); prints the deviation from the plain in-process run
 #   restart the node is killed (SIGKILL) and restarted mid-scenario: the simulation counts
 #           missed deadlines and goes on to the goal
-#   faults  malformed messages are rejected with a diagnostic (the node lives on); a stale
+#   faults  malformed messages are rejected with a diagnostic (the node lives on), more
+#           objects than fit are planned with the nearest and said so; a stale
 #           state makes the node publish the braking fallback and say so
 #   flood   states without companions at 2,000 a second: the lockstep wait does not starve
 #           the output
@@ -75,7 +76,7 @@ faults)
   kill -TERM "$probe_pid"; wait "$probe_pid"
   kill -INT "$node_pid"; wait "$node_pid" || fail "node exit code $?"; node_pid=""
   grep -q 'message=rejected input: state.pose.pose is not finite' "$work/probe.txt" || fail "NaN state not reported"
-  grep -q 'message=rejected input: objects: more than kMaxObstacles objects' "$work/probe.txt" || fail "oversized objects not reported"
+  grep -q 'message=1 objects beyond kMaxObstacles left out (the farthest)' "$work/probe.txt" || fail "objects beyond capacity not reported"
   grep -q 'message=rejected input: reference.centre_line needs at least 2 points' "$work/probe.txt" || fail "empty path not reported"
   grep -q 'stale=1 rejected_inputs=[0-9]* message=stale ego state: braking fallback' "$work/probe.txt" || fail "no stale diagnostics"
   grep -q 'stale fallbacks' "$work/node.log" && grep -q '[1-9][0-9]* stale fallbacks' "$work/node.log" || fail "node counted no stale fallback"
@@ -87,7 +88,7 @@ assert lines, "no trajectory received"
 last = lines[-1]  # no state arrived after the simulation: the node's stale fallback
 v = [float(last[3 + 7 * i + 4]) for i in range(int(last[2]))]
 assert v[-1] < v[0] and all(b <= a + 1e-6 for a, b in zip(v, v[1:])), v
-print(f"faults: 3 malformed inputs rejected; stale fallback brakes {v[0]:.2f} -> {v[-1]:.2f} m/s")
+print(f"faults: 2 malformed inputs rejected, objects beyond capacity left out; stale fallback brakes {v[0]:.2f} -> {v[-1]:.2f} m/s")
 PY
   ;;
 flood)
