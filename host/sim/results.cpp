@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <type_traits>
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.hpp"
@@ -154,32 +155,22 @@ std::string solution_xml(const SimResult& r, const std::string& benchmark_id, in
 }
 
 void keep_summary_only(SimResult& r) {
-  SimResult row;
-  row.scenario = std::move(r.scenario);
-  row.file = std::move(r.file);
-  row.benchmark_id = std::move(r.benchmark_id);
-  row.planning_problem = r.planning_problem;
-  row.run_dir = std::move(r.run_dir);
-  row.outcome = std::move(r.outcome);
-  row.message = std::move(r.message);
-  row.steps = r.steps;
-  row.time_to_goal_s = r.time_to_goal_s;
-  row.min_obstacle_distance_m = r.min_obstacle_distance_m;
-  row.max_abs_lat_accel = r.max_abs_lat_accel;
-  row.max_abs_jerk = r.max_abs_jerk;
-  row.cycle_time_us_median = r.cycle_time_us_median;
-  row.cycle_time_us_max = r.cycle_time_us_max;
-  row.deadline_misses = r.deadline_misses;
-  row.exchange_summary = std::move(r.exchange_summary);
-  row.config = r.config;
+  // Swapped with empty ones: the memory goes (clear() would keep the capacity).
+  auto release = [](auto& v) { std::remove_reference_t<decltype(v)>().swap(v); };
+  release(r.ego);
+  release(r.statuses);
+  release(r.trace);
+  release(r.candidates);
+  release(r.candidate_costs);
+  release(r.plans);
+  release(r.cycle_candidates);
+  release(r.cycle_costs);
   // The recorded inputs stay whole (--record-inputs writes them with the path they ran on).
-  if (!r.recorded.empty()) {
-    row.recorded = std::move(r.recorded);
-    row.reference = std::move(r.reference);
-    row.left = std::move(r.left);
-    row.right = std::move(r.right);
+  if (r.recorded.empty()) {
+    release(r.reference);
+    release(r.left);
+    release(r.right);
   }
-  r = std::move(row);
 }
 
 std::string snapshot_svg(const SimResult& r, const commonroad::Scenario& sc, int step, const PlannerConfig& cfg) {
