@@ -34,6 +34,14 @@ struct GoalPursuitTest : ::testing::Test {
     x.path_length = 200.0;
     x.projection_width = 5.0;
   }
+  /// A stop goal (speeds 0..0.1 m/s) whose window opened long ago and ends in `t_hi` [s].
+  void stop_goal_open_for(double t_hi) {
+    goal.v_lo = 0.0;
+    goal.v_hi = 0.1;
+    goal.has_time = true;
+    goal.t_lo = -10.0;
+    goal.t_hi = t_hi;
+  }
 };
 
 TEST_F(GoalPursuitTest, AGoalThatAsksToBeStoppedIsApproachedAtCruiseThenBrakedForToStopAtItsMiddle) {
@@ -100,11 +108,7 @@ TEST_F(GoalPursuitTest, LateForAnOpenWindowTheCarReachesTheGoalsStartInTimeAndKe
 }
 
 TEST_F(GoalPursuitTest, ACarInsideAStopGoalAimsWhereItsBrakingTakesItNotAheadOfThat) {
-  goal.v_lo = 0.0;
-  goal.v_hi = 0.1;
-  goal.has_time = true;
-  goal.t_lo = -10.0;
-  goal.t_hi = 2.5;
+  stop_goal_open_for(2.5);
   x.s = 40.0;  // before the goal (55.5..64.5 m): its middle
   EXPECT_EQ(pursue(goal, config, x).target.s, 60.0);
   x.s = 58.0;  // inside at 1.5 m/s: stands 1.5^2 / (2 stop_decel) = 0.75 m on, not at 61.25 m
@@ -117,11 +121,7 @@ TEST_F(GoalPursuitTest, ACarInsideAStopGoalAimsWhereItsBrakingTakesItNotAheadOfT
 }
 
 TEST_F(GoalPursuitTest, ACarInsideAStopGoalWhoseWindowClosesStandsByAFractionOfTheTimeLeft) {
-  goal.v_lo = 0.0;
-  goal.v_hi = 0.1;
-  goal.has_time = true;
-  goal.t_lo = -10.0;
-  goal.t_hi = 2.5;
+  stop_goal_open_for(2.5);
   x.s = 58.0;
   // At 4 m/s, stop_decel (1.5 m/s^2) would stand it after 2.67 s, past the window's end:
   // it stands by stop_time_fraction x 2.5 s = 1.25 s, after 4 x 1.25 / 2 = 2.5 m.
