@@ -182,75 +182,78 @@ std::vector<sim::SimResult> run_file(const std::string& file, const std::string&
   return rows;
 }
 
-int run_sim(const SimCommandOptions& opt) {
-  sim::SimOptions so;
-  so.stop = &g_stop;
-  const std::optional<PlannerConfig> loaded = load_config_option("sim", opt.config);
-  if (!loaded) return kExitBadInput;
-  so.config = *loaded;
-  if (!opt.record_inputs.empty()) so.record_cycles = opt.record_cycles;
-  if (!opt.primary.empty() && !opt.dds) {
-    std::fprintf(stderr, "rtplan sim: --primary needs --dds (and a running rtplan supervisor)\n");
-    return kExitBadInput;
-  }
-  if (opt.dds && (opt.wire || opt.jobs > 1)) {
-    std::fprintf(stderr, "rtplan sim: --dds runs one scenario at a time against one node (no --jobs, no --wire)\n");
-    return kExitBadInput;
-  }
+/// The options that do not go together; an error message, or empty.
+std::string option_conflict(const SimCommandOptions& opt) {
+  if (!opt.primary.empty() && !opt.dds) return "--primary needs --dds (and a running rtplan supervisor)";
+  if (opt.dds && (opt.wire || opt.jobs > 1)) return "--dds runs one scenario at a time against one node (no --jobs, no --wire)";
+  return "";
+}
+
+/// The rows of every scenario file (empty: not finished), run on opt.jobs threads until
+/// done or SIGINT/SIGTERM; each finished file's rows kept in OUT/runs/ at once.
+struct Batch {
+  std::vector<std::vector<sim::SimResult>> per_file;
+  bool output_failed = false;  ///< a file could not be written
+};
+
+Batch run_batch(const SimCommandOptions& opt, const sim::SimOptions& so) {
   const std::vector<std::string> names = run_names(opt.scenarios);
-  std::vector<std::vector<sim::SimResult>> per_file(opt.scenarios.size());
+  Batch b;
+  b.per_file.resize(opt.scenarios.size());
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex print;
-  bool output_failed = false;
-  bool record_refused = false;
-  g_stop = false;
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
   auto worker = [&] {
     for (std::size_t i = next++; i < opt.scenarios.size() && !g_stop; i = next++) {
+      std::vector<sim::SimResult>& rows = b.per_file[i];
       const std::string record = run_record(opt.out, names[i]);
       try {
-        if (!(opt.resume && load_record(record, opt.scenarios[i], per_file[i]))) {
-          per_file[i] = run_file(opt.scenarios[i], names[i], so, opt);
-          const bool interrupted = std::any_of(per_file[i].begin(), per_file[i].end(),
-                                               [](const sim::SimResult& r) { return r.outcome == "interrupted"; });
-          if (interrupted) per_file[i].clear();
-          else write_file_atomic(record, sim::summary_json(per_file[i]));
+        if (!(opt.resume && load_record(record, opt.scenarios[i], rows))) {
+          rows = run_file(opt.scenarios[i], names[i], so, opt);
+          const bool interrupted =
+              std::any_of(rows.begin(), rows.end(), [](const sim::SimResult& r) { return r.outcome == "interrupted"; });
+          if (interrupted) rows.clear();
+          else write_file_atomic(record, sim::summary_json(rows));
         }
       } catch (const OutputError& e) {
         std::lock_guard<std::mutex> lock(print);
         std::fprintf(stderr, "rtplan sim: %s\n", e.what());
-        output_failed = true;
+        b.output_failed = true;
       }
       std::lock_guard<std::mutex> lock(print);
       ++done;
       if (opt.scenarios.size() > 1)
         std::fprintf(stderr, "[%zu/%zu] %s: %s\n", done.load(), opt.scenarios.size(), opt.scenarios[i].c_str(),
-                     per_file[i].empty() ? "?" : per_file[i][0].outcome.c_str());
+                     rows.empty() ? "?" : rows[0].outcome.c_str());
     }
   };
+  g_stop = false;
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
   std::vector<std::thread> pool;
   for (unsigned j = 0; j < std::max(1u, opt.jobs); ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
-  if (!opt.record_inputs.empty() && !per_file.empty() && !per_file[0].empty()) {
-    try {
-      write_file_atomic(opt.record_inputs, sim::recorded_scene_source(per_file[0][0], opt.record_name, RTPLAN_SMALL_MAX_OBSTACLES));
-    } catch (const OutputError& e) {
-      std::fprintf(stderr, "rtplan sim: %s\n", e.what());
-      output_failed = true;
-    } catch (const std::runtime_error& e) {
-      std::fprintf(stderr, "rtplan sim: --record-inputs: %s\n", e.what());
-      record_refused = true;
-    }
-  }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  std::vector<sim::SimResult> all;
-  std::size_t finished = 0;
-  for (auto& v : per_file) {
-    finished += v.empty() ? 0 : 1;
-    for (auto& r : v) all.push_back(std::move(r));
+  return b;
+}
+
+/// --record-inputs: the first run's first cycles as C++ source; the exit code it asks for.
+int write_recorded_inputs(const SimCommandOptions& opt, const Batch& b) {
+  if (opt.record_inputs.empty() || b.per_file.empty() || b.per_file[0].empty()) return kExitOk;
+  try {
+    write_file_atomic(opt.record_inputs, sim::recorded_scene_source(b.per_file[0][0], opt.record_name, RTPLAN_SMALL_MAX_OBSTACLES));
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "rtplan sim: %s\n", e.what());
+    return kExitOutput;
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "rtplan sim: --record-inputs: %s\n", e.what());
+    return kExitBadInput;
   }
+  return kExitOk;
+}
+
+/// The table of rows on stdout and its last line, the goals reached.
+void print_rows(const SimCommandOptions& opt, const std::vector<sim::SimResult>& all) {
   std::printf("%-40s %-8s %-13s %6s %8s %8s  %s\n", "scenario", "problem", "outcome", "steps", "t_goal", "min_d", "message");
   std::size_t reached = 0, with_goal = 0;
   for (const sim::SimResult& r : all) {
@@ -263,6 +266,31 @@ int run_sim(const SimCommandOptions& opt) {
   }
   std::printf("goal reached in %zu of %zu runs with a planning problem and a route (%zu runs in all)\n", reached, with_goal,
               all.size());
+}
+
+int run_sim(const SimCommandOptions& opt) {
+  // 1. Configuration and options.
+  sim::SimOptions so;
+  so.stop = &g_stop;
+  const std::optional<PlannerConfig> loaded = load_config_option("sim", opt.config);
+  if (!loaded) return kExitBadInput;
+  so.config = *loaded;
+  if (!opt.record_inputs.empty()) so.record_cycles = opt.record_cycles;
+  if (const std::string conflict = option_conflict(opt); !conflict.empty()) {
+    std::fprintf(stderr, "rtplan sim: %s\n", conflict.c_str());
+    return kExitBadInput;
+  }
+  // 2. The batch, then what it recorded.
+  Batch b = run_batch(opt, so);
+  const int recorded = write_recorded_inputs(opt, b);
+  // 3. The rows: printed and in summary.json / summary.csv.
+  std::vector<sim::SimResult> all;
+  std::size_t finished = 0;
+  for (auto& v : b.per_file) {
+    finished += v.empty() ? 0 : 1;
+    for (auto& r : v) all.push_back(std::move(r));
+  }
+  print_rows(opt, all);
   try {
     write_file_atomic(opt.out + "/summary.json", sim::summary_json(all));
     write_file_atomic(opt.out + "/summary.csv", sim::summary_csv(all));
@@ -270,8 +298,9 @@ int run_sim(const SimCommandOptions& opt) {
     std::fprintf(stderr, "rtplan sim: %s\n", e.what());
     return kExitOutput;
   }
-  if (output_failed) return kExitOutput;
-  if (record_refused) return kExitBadInput;
+  // 4. The exit code: output errors, a refused recording, an interruption, all errors.
+  if (b.output_failed || recorded == kExitOutput) return kExitOutput;
+  if (recorded != kExitOk) return recorded;
   if (finished < opt.scenarios.size()) {
     std::fprintf(stderr,
                  "rtplan sim: interrupted: %zu of %zu scenario files finished (kept in %s/runs/); the same command "
