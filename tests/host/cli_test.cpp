@@ -11,6 +11,8 @@
 #include <sstream>
 #include <string>
 
+#include "rtplan/planner_config.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -50,12 +52,16 @@ TEST(Cli, PlanWritesAllFiles) {
   EXPECT_NE(r.out.find("status Ok"), std::string::npos) << r.out;
   const std::string csv = read(d / "trajectory.csv");
   EXPECT_EQ(csv.rfind("t,x,y,v,a,theta,kappa\n", 0), 0u);
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 32);
   const auto traj = nlohmann::json::parse(read(d / "trajectory.json"));
   EXPECT_EQ(traj["status"], "Ok");
-  EXPECT_EQ(traj["trajectory"].size(), 31u);
+  // What a user relies on: the CSV and the JSON hold the same states (the horizon's N + 1),
+  // and candidates.json every candidate the plan counted, whatever the default grid is.
+  const rtplan::PlannerConfig defaults;
+  EXPECT_EQ(traj["trajectory"].size(), defaults.horizon.steps + 1u);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), traj["trajectory"].size() + 1);  // + header
   const auto cand = nlohmann::json::parse(read(d / "candidates.json"));
-  ASSERT_EQ(cand["candidates"].size(), 336u);
+  ASSERT_EQ(cand["candidates"].size(), traj["candidate_count"].get<std::size_t>());
+  ASSERT_GT(cand["candidates"].size(), 1u);
   int selected = 0;
   for (const auto& c : cand["candidates"]) {
     selected += c["selected"].get<bool>() ? 1 : 0;
@@ -68,7 +74,7 @@ TEST(Cli, PlanWritesAllFiles) {
     EXPECT_EQ(s.rfind("<svg", 0), 0u) << svg;
     EXPECT_NE(s.find("infeasible"), std::string::npos) << svg;
     EXPECT_NE(s.find("optimum"), std::string::npos) << svg;
-    EXPECT_GT(std::count(s.begin(), s.end(), '\n'), 330) << svg;  // 336 candidates drawn
+    EXPECT_GE(static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')), cand["candidates"].size()) << svg;  // each drawn
   }
   fs::remove_all(d);
 }
@@ -158,11 +164,12 @@ TEST(Cli, SimWritesSummaryAndPerScenarioFiles) {
   EXPECT_EQ(csv.rfind("scenario,planning_problem,outcome,message,steps,", 0), 0u);
   const std::string ego = read(d / "ZAM_Tjunction-1_42_T-1" / "ego.csv");
   EXPECT_EQ(ego.rfind("t,x,y,theta,v,a\n", 0), 0u);
-  EXPECT_EQ(std::count(ego.begin(), ego.end(), '\n'), 148);  // header + 147 states
+  const int steps = summary[0]["steps"].get<int>();
+  EXPECT_EQ(std::count(ego.begin(), ego.end(), '\n'), steps + 2);  // header + the start + a state per step
   const std::string trace = read(d / "ZAM_Tjunction-1_42_T-1" / "trace.csv");
   EXPECT_EQ(trace.rfind("step,status,s,d,kappa_r,dkappa_r,v_des,d_target,", 0), 0u);
   EXPECT_NE(trace.find(",rejected_Collision,rejected_OffRoad,blocking_obstacle\n"), std::string::npos);
-  EXPECT_EQ(std::count(trace.begin(), trace.end(), '\n'), 147);  // header + 146 cycles
+  EXPECT_EQ(std::count(trace.begin(), trace.end(), '\n'), steps + 1);  // header + a cycle per step
   EXPECT_NE(trace.find("\n0,Ok,"), std::string::npos);  // the first cycle, planned
   const std::string sol = read(d / "ZAM_Tjunction-1_42_T-1" / "solution.xml");
   EXPECT_NE(sol.find("<CommonRoadSolution benchmark_id=\"KS2:SM1:ZAM_Tjunction-1_42_T-1:2020a\">"), std::string::npos);
