@@ -122,8 +122,16 @@ SceneObstacles::SceneObstacles(const Scenario& sc, const commonroad::PlanningPro
     if (is_ego_recording(o, pp)) continue;
     obstacles_.push_back(&o);
     radius_.push_back(shapes_radius(o.shapes));
+    // The top speed the record says or moves at (a state's velocity is optional in the
+    // format: a file without it must not make a moving car look parked).
     double v = std::fabs(o.initial.v);
-    for (const commonroad::State& st : o.trajectory) v = std::max(v, std::fabs(st.v));
+    const commonroad::State* before = &o.initial;
+    for (const commonroad::State& st : o.trajectory) {
+      const int steps = st.step - before->step;
+      if (steps > 0) v = std::max(v, std::hypot(st.x - before->x, st.y - before->y) / (steps * sc.dt));
+      v = std::max(v, std::fabs(st.v));
+      before = &st;
+    }
     max_speed_.push_back(v);
   }
 }

@@ -64,13 +64,17 @@ TEST(SceneObstacles, OnlyObstaclesThatCanComeWithinReachInTheHorizonAreGiven) {
   s.obstacles = {car(1, 101.0, 0.0),         // parked, 101 m away: its corner 98.8 m
                  car(2, 103.0, 0.0),         // parked, 100.8 m to its corner: out
                  car(3, 0.0, 160.0, -20.0),  // 160 m away, but 20 m/s x 3 s = 60 m nearer: in
-                 car(4, 0.0, 170.0, 20.0)};  // 170 m away and 60 m of reach: 107.8 m, out
+                 car(4, 0.0, 170.0, 20.0),   // 170 m away and 60 m of reach: 107.8 m, out
+                 car(5, 0.0, -160.0, 20.0)};  // as 3, but its record gives no velocity: in
+  for (State& st : s.obstacles[4].trajectory) st.v = 0.0;
+  s.obstacles[4].initial.v = 0.0;
+  for (State& st : s.obstacles[4].trajectory) st.y = -160.0 + 20.0 * 0.1 * st.step;  // towards the ego
   PlanningProblem pp;
   pp.initial.x = -1000.0;  // no obstacle is the ego's recording
   const std::vector<rtplan::Obstacle> obs = sim::SceneObstacles(s, pp).at(0, 31, {0.0, 0.0}, 100.0);
   std::vector<int> ids;
   for (const rtplan::Obstacle& o : obs) ids.push_back(o.id);
-  EXPECT_EQ(ids, (std::vector<int>{1, 3}));
+  EXPECT_EQ(ids, (std::vector<int>{1, 3, 5}));
   // The judge's distance is exact: the nearest obstacle's footprint distance, whatever
   // the others.
   bool collided = true;
