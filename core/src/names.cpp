@@ -53,14 +53,15 @@ char* describe(const ErrorDetail& e, char* buf, std::size_t size) {
   if (buf == nullptr || size == 0) return buf;
   std::size_t at = append(buf, size, 0, e.what);
   if (e.index >= 0) {
-    char digits[12];
-    std::size_t n = 0;
-    for (std::uint32_t v = static_cast<std::uint32_t>(e.index); n == 0 || v > 0; v /= 10) digits[n++] = static_cast<char>('0' + v % 10);
+    // The digits from the last one back, into the end of a buffer that holds any int32.
     char number[12];
-    for (std::size_t i = 0; i < n; ++i) number[i] = digits[n - 1 - i];
-    number[n] = '\0';
+    char* first = number + sizeof number - 1;
+    *first = '\0';
+    auto v = static_cast<std::uint32_t>(e.index);
+    do *--first = static_cast<char>('0' + v % 10);
+    while ((v /= 10) > 0);
     at = append(buf, size, at, " (index ");
-    at = append(buf, size, at, number);
+    at = append(buf, size, at, first);
     at = append(buf, size, at, ")");
   }
   buf[at] = '\0';

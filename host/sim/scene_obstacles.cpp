@@ -139,7 +139,8 @@ SceneObstacles::SceneObstacles(const Scenario& sc, const commonroad::PlanningPro
 std::vector<rtplan::Obstacle> SceneObstacles::at(int step, std::size_t points, Point2 ego, double reach) const {
   const double horizon_s = points > 0 ? static_cast<double>(points - 1) * sc_.dt : 0.0;
   struct Entry {
-    Point2 at;  ///< where its distance is measured from
+    Point2 at;        ///< where its distance is measured from
+    double distance;  ///< from the ego [m]
     rtplan::Obstacle obstacle;
   };
   std::vector<Entry> all;
@@ -149,18 +150,18 @@ std::vector<rtplan::Obstacle> SceneObstacles::at(int step, std::size_t points, P
     if (!now) {
       for (std::size_t i = 0; i < points && !o.occupancies.empty(); ++i)
         for (const auto& world : o.occupied_at(step + static_cast<int>(i)))
-          all.push_back({world[0], occupancy_obstacle(o.id, world, i)});
+          all.push_back({world[0], std::hypot(world[0].x - ego.x, world[0].y - ego.y), occupancy_obstacle(o.id, world, i)});
       continue;
     }
     const double distance = std::hypot(now->x - ego.x, now->y - ego.y);
     if (distance - radius_[k] - max_speed_[k] * horizon_s > reach) continue;  // cannot come near in the horizon
-    for (const commonroad::Shape& shape : o.shapes) all.push_back({{now->x, now->y}, state_obstacle(o, shape, *now, step, points, sc_.dt)});
+    for (const commonroad::Shape& shape : o.shapes) all.push_back({{now->x, now->y}, distance, state_obstacle(o, shape, *now, step, points, sc_.dt)});
   }
   // The nearest kMaxObstacles when there are more (the core's one policy), nearest first.
   NearestObstacles nearest(ego, kMaxObstacles);
   for (std::size_t i = 0; i < all.size(); ++i) nearest.offer(i, all[i].at);
   std::vector<std::pair<double, std::size_t>> kept;
-  for (const std::size_t i : nearest.kept()) kept.push_back({std::hypot(all[i].at.x - ego.x, all[i].at.y - ego.y), i});
+  for (const std::size_t i : nearest.kept()) kept.push_back({all[i].distance, i});
   std::stable_sort(kept.begin(), kept.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<rtplan::Obstacle> out;
   for (const auto& [d, i] : kept) out.push_back(std::move(all[i].obstacle));
