@@ -4,14 +4,15 @@ DEB_PACKAGES := cmake ninja-build g++ make libgtest-dev libgmock-dev libbenchmar
                 libcli11-dev nlohmann-json3-dev libboost-dev libpugixml-dev valgrind chromium \
                 clang libclang-rt-14-dev \
                 gcc-arm-none-eabi libstdc++-arm-none-eabi-picolibc picolibc-arm-none-eabi qemu-system-arm \
-                python3-pykwalify python3-kconfiglib python3-ruamel.yaml python3-yaml \
+                python3-pykwalify python3-yaml python3-packaging \
                 pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-matplotlib \
                 python3-venv python3-setuptools python3-shapely \
+                device-tree-compiler python3-pyelftools libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib \
                 cyclonedds-dev cyclonedds-tools libfastrtps-dev fastddsgen pkg-config dpkg-dev
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps build package demo sim-check test test-release test-sanitize test-memcheck test-python-install fuzz fuzz-build embedded bench bench-instructions bench-dds-flood clean
+.PHONY: all deps build package demo sim-check test test-release test-sanitize test-memcheck test-python-install fuzz fuzz-build embedded zephyr bench bench-instructions bench-dds-flood clean
 # Seconds each fuzzer runs: short in `make test`, long in `make fuzz`.
 FUZZ_SECONDS ?= 20
 FUZZ_TARGETS := commonroad config planner dds sim
@@ -56,6 +57,7 @@ sim-check: build
 # Every test: the release suite, the same under ASan + UBSan, the core's unit tests under
 # valgrind memcheck, and each fuzzer for FUZZ_SECONDS.
 test: test-release test-sanitize test-memcheck embedded test-python-install
+	ZEPHYR_OPTIONAL=1 $(MAKE) --no-print-directory zephyr
 	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=20
 
 test-release: build
@@ -97,10 +99,13 @@ embedded: build
 	bash embedded/check_image.sh build-arm-r5f/bin/rtplan_embedded.elf build-arm-r5f
 	bash embedded/run_qemu.sh r52 build-arm-r52/bin/rtplan_embedded.elf build/bin/rtplan_embedded_host out/embedded
 	bash embedded/run_qemu.sh r5f build-arm-r5f/bin/rtplan_embedded.elf build/bin/rtplan_embedded_host out/embedded
-	bash tests/zephyr/check_module_test.sh
 	bash tests/packaging/arm_consumer_test.sh $(CURDIR)/build-arm-r52 $(CURDIR)/build/bin/example_01_plan_one_cycle $(CURDIR) $(CURDIR)/build/arm-consumer
-	cmake -S tests/zephyr -B build-zephyr-check -G Ninja --toolchain $(CURDIR)/cmake/arm-none-eabi.cmake -DRTPLAN_ARM_CPU=cortex-r52
-	cmake --build build-zephyr-check -j $(JOBS)
+
+# The Zephyr sample built with Zephyr's own build system for qemu_cortex_r5 (built, checked)
+# and mps2_an521 (built, checked, run in QEMU and compared with the host build bit for bit).
+# The Zephyr tree: ZEPHYR_WORKSPACE or ZEPHYR_TARBALL, else ../shared/zephyr (see the script).
+zephyr: build
+	bash tests/zephyr/build_and_run.sh build-zephyr build/bin/rtplan_embedded_host out/zephyr
 
 fuzz-build: deps
 	cmake --preset fuzz
@@ -138,4 +143,4 @@ bench-dds-flood: build
 	bash tests/dds/flood_rss.sh build/bin/rtplan build/bin/rtplan_dds_probe $(FLOOD_SECONDS) $(FLOOD_RATE) out/dds_flood $(FLOOD_KIND)
 
 clean:
-	rm -rf build build-debug build-asan build-fuzz build-arm-r52 build-arm-r5f build-zephyr-check out
+	rm -rf build build-debug build-asan build-fuzz build-arm-r52 build-arm-r5f build-zephyr out

@@ -73,6 +73,11 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/include ${PROJECT_SOURCE_DIR}/core/
 install(FILES ${PROJECT_SOURCE_DIR}/core/sources.cmake ${PROJECT_SOURCE_DIR}/core/capacity_profiles.cmake
         DESTINATION ${RTPLAN_ZEPHYR_DIR}/core COMPONENT dev)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scene/include ${PROJECT_SOURCE_DIR}/scene/src DESTINATION ${RTPLAN_ZEPHYR_DIR}/scene COMPONENT dev)
+# The scene runner (CONFIG_RTPLAN_SCENE_RUNNER, which the sample uses).
+install(FILES ${PROJECT_SOURCE_DIR}/embedded/scene_runner.hpp ${PROJECT_SOURCE_DIR}/embedded/scene_runner.cpp
+              ${PROJECT_SOURCE_DIR}/embedded/recorded_scene.hpp ${PROJECT_SOURCE_DIR}/embedded/recorded_scene.cpp
+              ${PROJECT_SOURCE_DIR}/embedded/line.hpp DESTINATION ${RTPLAN_ZEPHYR_DIR}/embedded COMPONENT dev)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/embedded/data DESTINATION ${RTPLAN_ZEPHYR_DIR}/embedded COMPONENT dev)
 
 # Docs, the shipped scenario and its licence (component cli: what `rtplan demo` users read).
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT cli)

@@ -1,8 +1,8 @@
 #include "scene_runner.hpp"
 
-#include <cstdio>
 #include <cstring>
 
+#include "line.hpp"
 #include "recorded_scene.hpp"
 #include "rtplan/default_scene.hpp"
 #include "rtplan/planner.hpp"
@@ -34,30 +34,26 @@ std::uint64_t trajectory_hash(const Trajectory& t) {
 }
 
 void print_state(const Sink& sink, const char* tag, const TrajectoryPoint& p) {
-  char line[200];
-  std::snprintf(line, sizeof line, "  %s x %016llx y %016llx theta %016llx v %016llx", tag,
-                static_cast<unsigned long long>(bits(p.x)), static_cast<unsigned long long>(bits(p.y)),
-                static_cast<unsigned long long>(bits(p.theta)), static_cast<unsigned long long>(bits(p.v)));
-  sink.line(line);
+  Line line;
+  line.text("  ").text(tag).text(" x ").hex(bits(p.x)).text(" y ").hex(bits(p.y)).text(" theta ");
+  sink.line(line.hex(bits(p.theta)).text(" v ").hex(bits(p.v)).c_str());
 }
 
 /// Plans once, prints the outcome and returns 1 on an error status.
 int plan_and_print(const Sink& sink, const char* label, const PlannerInput& in) {
+  if (sink.release) sink.release();
   const std::uint64_t i0 = sink.instructions ? sink.instructions() : 0;
   const PlanStatus st = g_planner.plan(in, g_out);
   const std::uint64_t i1 = sink.instructions ? sink.instructions() : 0;
-  char line[200];
-  std::snprintf(line, sizeof line, "%s status %s candidates %u feasible %u selected %d points %u hash %016llx", label,
-                to_string(st), static_cast<unsigned>(g_out.candidate_count), static_cast<unsigned>(g_out.feasible_count),
-                static_cast<int>(g_out.selected), static_cast<unsigned>(g_out.trajectory.size()),
-                static_cast<unsigned long long>(trajectory_hash(g_out.trajectory)));
-  sink.line(line);
+  Line outcome;
+  outcome.text(label).text(" status ").text(to_string(st)).text(" candidates ").dec(g_out.candidate_count);
+  outcome.text(" feasible ").dec(g_out.feasible_count).text(" selected ").dec_signed(g_out.selected);
+  outcome.text(" points ").dec(g_out.trajectory.size()).text(" hash ").hex(trajectory_hash(g_out.trajectory));
+  sink.line(outcome.c_str());
   const FrenetState& f = g_out.start;
-  std::snprintf(line, sizeof line, "  start s %016llx d %016llx s_dot %016llx d_dot %016llx cost %016llx",
-                static_cast<unsigned long long>(bits(f.s)), static_cast<unsigned long long>(bits(f.d)),
-                static_cast<unsigned long long>(bits(f.s_dot)), static_cast<unsigned long long>(bits(f.d_dot)),
-                static_cast<unsigned long long>(bits(g_out.cost.total)));
-  sink.line(line);
+  Line start;
+  start.text("  start s ").hex(bits(f.s)).text(" d ").hex(bits(f.d)).text(" s_dot ").hex(bits(f.s_dot));
+  sink.line(start.text(" d_dot ").hex(bits(f.d_dot)).text(" cost ").hex(bits(g_out.cost.total)).c_str());
   if (!g_out.trajectory.empty()) {
     print_state(sink, "first", g_out.trajectory[0]);
     print_state(sink, "last ", g_out.trajectory[g_out.trajectory.size() - 1]);
@@ -65,15 +61,16 @@ int plan_and_print(const Sink& sink, const char* label, const PlannerInput& in) 
   // The supervisor's online verification, as the safety island runs it, on the plan itself.
   const VerifyResult v = g_planner.verify(g_out.trajectory, in, 0.0);
   const std::uint64_t i2 = sink.instructions ? sink.instructions() : 0;
-  std::snprintf(line, sizeof line, "  verify %s index %d obstacle %d", to_string(v.failed), static_cast<int>(v.index),
-                static_cast<int>(v.obstacle));
-  sink.line(line);
+  Line verified;
+  verified.text("  verify ").text(to_string(v.failed)).text(" index ").dec_signed(v.index);
+  sink.line(verified.text(" obstacle ").dec_signed(v.obstacle).c_str());
   if (sink.instructions) {
-    const unsigned long long n = i1 - i0;
-    std::snprintf(line, sizeof line, "instr %s plan %llu per_trajectory %llu verify %llu", label, n,
-                  g_out.candidate_count ? n / g_out.candidate_count : 0ull, static_cast<unsigned long long>(i2 - i1));
-    sink.line(line);
+    const std::uint64_t n = i1 - i0;
+    Line counts;
+    counts.text(sink.counter_tag).text(" ").text(label).text(" plan ").dec(n).text(" per_trajectory ");
+    sink.line(counts.dec(g_out.candidate_count ? n / g_out.candidate_count : 0).text(" verify ").dec(i2 - i1).c_str());
   }
+  if (sink.complete) sink.complete();
   return is_outcome(st) ? 0 : 1;
 }
 
@@ -103,8 +100,8 @@ int run_default(const Sink& sink) {
   for (const std::uint32_t n : {16u, 32u, 64u, 100u}) {
     PlannerConfig config;
     if (!sampling_for(n, config.sampling)) continue;
-    char label[40];
-    std::snprintf(label, sizeof label, "default n=%u", static_cast<unsigned>(n));
+    Line label;
+    label.text("default n=").dec(n);
     if (g_planner.init(config, default_reference_path(), default_left_boundary(), default_right_boundary()) != PlanStatus::Ok) {
       sink.line("default init failed");
       ++failures;
@@ -112,7 +109,7 @@ int run_default(const Sink& sink) {
     }
     PlannerInput in = default_planner_input();
     in.obstacles = {};
-    failures += plan_and_print(sink, label, in);
+    failures += plan_and_print(sink, label.c_str(), in);
   }
   // The default scene with its two obstacles.
   PlannerConfig config;
@@ -128,14 +125,14 @@ int run_recorded(const Sink& sink, const RecordedScene& scene) {
   scene.configure(config);
   const PlanStatus st = g_planner.init(config, {scene.path, scene.path_count}, {scene.left, scene.left_count},
                                        {scene.right, scene.right_count});
-  char line[120];
-  std::snprintf(line, sizeof line, "%s init %s", scene.name, to_string(st));
-  sink.line(line);
+  Line line;
+  sink.line(line.text(scene.name).text(" init ").text(to_string(st)).c_str());
   if (st != PlanStatus::Ok) return 1;
   int failures = 0;
   for (std::size_t c = 0; c < scene.cycle_count; ++c) {
-    std::snprintf(line, sizeof line, "%s cycle %u", scene.name, static_cast<unsigned>(c));
-    failures += plan_and_print(sink, line, to_input(scene.cycles[c], g_obstacles));
+    Line label;
+    label.text(scene.name).text(" cycle ").dec(c);
+    failures += plan_and_print(sink, label.c_str(), to_input(scene.cycles[c], g_obstacles));
   }
   return failures;
 }
@@ -146,9 +143,8 @@ int run_scenes(const Sink& sink) {
   sink.line("rtplan embedded scene runner");
   int failures = run_default(sink);
   failures += run_recorded(sink, tjunction_scene());
-  char line[60];
-  std::snprintf(line, sizeof line, "failures %d", failures);
-  sink.line(line);
+  Line line;
+  sink.line(line.text("failures ").dec_signed(failures).c_str());
   return failures;
 }
 

@@ -1,4 +1,5 @@
-# rtplan's Zephyr module: the core (and optionally the built-in scene) as a Zephyr library.
+# rtplan's Zephyr module: the core (and optionally the built-in scene and the scene runner)
+# as a Zephyr library.
 if(CONFIG_RTPLAN)
   set(RTPLAN_ROOT ${CMAKE_CURRENT_LIST_DIR}/..)
   include(${RTPLAN_ROOT}/core/sources.cmake)
@@ -12,8 +13,14 @@ if(CONFIG_RTPLAN)
     zephyr_library_sources(${RTPLAN_ROOT}/scene/src/default_scene.cpp)
     zephyr_include_directories(${RTPLAN_ROOT}/scene/include)
   endif()
+  if(CONFIG_RTPLAN_SCENE_RUNNER)
+    zephyr_library_sources(${RTPLAN_ROOT}/embedded/scene_runner.cpp ${RTPLAN_ROOT}/embedded/recorded_scene.cpp)
+    zephyr_include_directories(${RTPLAN_ROOT}/embedded)
+  endif()
   zephyr_include_directories(${RTPLAN_ROOT}/core/include)
-  zephyr_library_compile_options(${RTPLAN_CORE_FLAGS})
+  # -Wno-psabi: GCC notes on every std::span argument that its Arm ABI changed in GCC 7.1;
+  # all of an image is built by one compiler.
+  zephyr_library_compile_options(${RTPLAN_CORE_FLAGS} -Wno-psabi)
   # Every translation unit that includes the core's headers must see the same capacities
   # and must not fuse a*b+c either (bit-identical results).
   zephyr_compile_options(-ffp-contract=off)

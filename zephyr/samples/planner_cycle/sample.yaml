@@ -1,12 +1,11 @@
 sample:
   name: rtplan planning cycle
-  description: The rtplan planner in a fixed-priority thread, one plan per period.
+  description: The rtplan scene runner in a fixed-priority thread on an absolute schedule.
 tests:
   sample.rtplan.planner_cycle:
     tags: rtplan
-    filter: CONFIG_FPU
     harness: console
     harness_config:
       type: one_line
       regex:
-        - "rtplan cycle .* status Ok"
+        - "zephyr cycles [0-9]+, deadline misses [0-9]+, .*failures 0"
