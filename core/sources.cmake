@@ -26,7 +26,9 @@ set(RTPLAN_CORE_SOURCE_FILES
   src/road.cpp
   src/road_fit.cpp
   src/collision_checker.cpp
-  src/trajectory_verifier.cpp)
+  src/trajectory_verifier.cpp
+  src/primary_resample.cpp
+  src/supervisor.cpp)
 
 # Options of every core build: bit-identical arithmetic (no fused multiply-add, no
 # fast-math), the embedded rules, and no errno from sqrt (-fno-math-errno: the result of

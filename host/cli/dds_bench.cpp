@@ -119,7 +119,7 @@ int run_supervisor_bench(std::size_t candidates, std::size_t obstacles, std::siz
   dds::ReferenceBuffer reference;
   reference.fill(default_reference_path(), default_left_boundary(), default_right_boundary(), config, dds::to_time(0.0));
   dds::NodeCore primary(config);
-  dds::SupervisorCore supervisor(config, dds::SupervisorConfig{});
+  dds::SupervisorCore supervisor(config, SupervisorConfig{});
   if (!primary.on_reference(reference.msg()) || !supervisor.on_reference(reference.msg())) {
     std::fprintf(stderr, "rtplan bench --supervisor: the default scene did not initialise\n");
     return kExitInternal;
@@ -146,7 +146,7 @@ int run_supervisor_bench(std::size_t candidates, std::size_t obstacles, std::siz
               "road check on, %zu cycles:\n  median %.1f us   p99 %.1f us   max %.1f us; the verification alone: median %.1f us "
               "(primary passed in %zu of %zu cycles, final state %s)\n",
               candidates, obs.size(), cycles, bench::quantile(cycle_us, 0.5), bench::quantile(cycle_us, 0.99), bench::quantile(cycle_us, 1.0),
-              bench::quantile(verify_us, 0.5), passed, cycles, dds::to_string(supervisor.state()));
+              bench::quantile(verify_us, 0.5), passed, cycles, to_string(supervisor.state()));
   return kExitOk;
 }
 

@@ -45,7 +45,7 @@ int run_supervisor_command(SupervisorCommandOptions& opt) {
 void add_supervisor_command(CLI::App& app, std::function<int()>& run) {
   auto opt = std::make_shared<SupervisorCommandOptions>();
   CLI::App* cmd = app.add_subcommand("supervisor", "Verify a primary planner's trajectory, fall back to rtplan (DDS process)");
-  dds::SupervisorConfig& s = opt->run.supervisor;
+  SupervisorConfig& s = opt->run.supervisor;
   cmd->add_option("--config", opt->config, "YAML planner configuration (limits and rtplan's own plan)");
   cmd->add_option("--domain", opt->run.domain, "DDS domain id (default: ROS_DOMAIN_ID, else 0)")->check(CLI::Range(0, 232));
   cmd->add_option("--primary-topic", opt->run.primary_topic, "ROS topic of the primary trajectory")->capture_default_str();
@@ -54,7 +54,7 @@ void add_supervisor_command(CLI::App& app, std::function<int()>& run) {
       ->capture_default_str()->check(CLI::Range(0.0, 10000.0));
   cmd->add_option("--recover-cycles", s.recover_cycles, "passing primaries in a row before NORMAL again")
       ->capture_default_str()->check(CLI::Range(1, 1000));
-  cmd->add_option("--fallback-timeout", s.fallback_timeout_s, "FALLBACK longer than this starts braking [s]")
+  cmd->add_option("--fallback-timeout", s.fallback_timeout, "FALLBACK longer than this starts braking [s]")
       ->capture_default_str()->check(CLI::Range(0.0, 3600.0));
   cmd->add_option("--max-age", s.tolerances.max_age, "a primary older than this is stale [s]")->capture_default_str()->check(CLI::Range(0.0, 10.0));
   cmd->add_option("--start-tolerance", s.tolerances.position, "primary point 0 within this of the ego [m]")

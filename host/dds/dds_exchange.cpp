@@ -184,7 +184,10 @@ void DdsExchange::publish_primary(double t) {
 /// Records the supervisor's state of this cycle and the first detection after the fault.
 void DdsExchange::observe_state(int state, const std::string& message) {
   if (state != last_state_) {
-    transitions_ += (transitions_.empty() ? "" : " ") + std::to_string(cycle_) + ":" + to_string(static_cast<SupervisorState>(state));
+    if (!transitions_.empty()) transitions_ += ' ';
+    transitions_ += std::to_string(cycle_);
+    transitions_ += ':';
+    transitions_ += to_string(static_cast<SupervisorState>(state));
     last_state_ = state;
   }
   if (fault_cycle_ >= 0 && detect_cycle_ < 0 && state != 0) {

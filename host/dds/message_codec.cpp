@@ -292,11 +292,24 @@ void encode_trajectory(const Trajectory& trajectory, double wheelbase, const Tim
 
 bool decode_trajectory(const TrajectoryMsg& msg, double wheelbase, Trajectory& out, DecodeError& err) {
   out.clear();
-  if (msg.points._length > kMaxPoints) return reject(err, "trajectory: more than kMaxPoints points");
   if (msg.points._length == 0) return reject(err, "trajectory has no points");
+  if (!convert_trajectory_points(msg, wheelbase, {out.data(), kMaxPoints})) return reject(err, "trajectory: more than kMaxPoints points");
+  out.resize(msg.points._length);
+  for (std::uint32_t i = 0; i < msg.points._length; ++i) {
+    const TrajectoryPoint& p = out[i];
+    if (!finite(msg.points._buffer[i].pose) || !finite(p.theta) || !finite(p.v) || !finite(p.a) || !finite(p.kappa))
+      return reject(err, "trajectory point is not finite", static_cast<std::int32_t>(i));
+    if (i > 0 && !(p.t > out[i - 1].t)) return reject(err, "trajectory time_from_start is not increasing", static_cast<std::int32_t>(i));
+  }
+  return true;
+}
+
+std::optional<std::size_t> convert_trajectory_points(const TrajectoryMsg& msg, double wheelbase, std::span<TrajectoryPoint> out) {
+  if (msg.points._length > out.size()) return std::nullopt;
   for (std::uint32_t i = 0; i < msg.points._length; ++i) {
     const TrajectoryPointMsg& m = msg.points._buffer[i];
-    TrajectoryPoint p;
+    TrajectoryPoint& p = out[i];
+    p = TrajectoryPoint{};
     p.t = from_duration(m.time_from_start);
     p.x = m.pose.position.x;
     p.y = m.pose.position.y;
@@ -304,12 +317,8 @@ bool decode_trajectory(const TrajectoryMsg& msg, double wheelbase, Trajectory& o
     p.v = static_cast<double>(m.longitudinal_velocity_mps);
     p.a = static_cast<double>(m.acceleration_mps2);
     p.kappa = std::tan(static_cast<double>(m.front_wheel_angle_rad)) / wheelbase;
-    if (!finite(m.pose) || !finite(p.theta) || !finite(p.v) || !finite(p.a) || !finite(p.kappa))
-      return reject(err, "trajectory point is not finite", static_cast<std::int32_t>(i));
-    if (i > 0 && !(p.t > out[i - 1].t)) return reject(err, "trajectory time_from_start is not increasing", static_cast<std::int32_t>(i));
-    out.push_back(p);
   }
-  return true;
+  return msg.points._length;
 }
 
 void encode_state(const EgoState& ego, const TimeMsg& stamp, OdometryMsg& odom, AccelMsg& accel) {

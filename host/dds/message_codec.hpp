@@ -4,6 +4,7 @@
 /// node-side ones (decode_state, decode_objects, decode_goal, decode_reference and
 /// encode_trajectory) neither allocate nor throw.
 #include <cstdint>
+#include <optional>
 #include <span>
 
 #include "dds/ros_messages.hpp"
@@ -63,6 +64,10 @@ void encode_trajectory(const Trajectory& trajectory, double wheelbase, const Tim
 /// The trajectory of a message (time, pose, speed, acceleration, curvature from the wheel
 /// angle; s and d are not on the wire and stay 0).
 bool decode_trajectory(const TrajectoryMsg& msg, double wheelbase, Trajectory& out, DecodeError& err);
+/// The points of a message as they are (any length and spacing, nothing checked: the
+/// supervisor's resampling rejects what cannot be checked, with the point's index) into
+/// `out`; returns how many, or std::nullopt when there are more than `out` holds.
+std::optional<std::size_t> convert_trajectory_points(const TrajectoryMsg& msg, double wheelbase, std::span<TrajectoryPoint> out);
 
 /// The ego state as Odometry and acceleration messages with `stamp` (frame "map").
 void encode_state(const EgoState& ego, const TimeMsg& stamp, OdometryMsg& odom, AccelMsg& accel);

@@ -44,11 +44,15 @@ public:
   /// True if the last cycle's messages decoded (its cycle_input() is this cycle's).
   [[nodiscard]] bool inputs_valid() const { return inputs_valid_; }
   [[nodiscard]] const Planner& planner() const { return *planner_; }
+  /// The planner itself, for a caller that brakes with it (the supervisor's manoeuvre).
+  [[nodiscard]] Planner& planner() { return *planner_; }
   /// The decoded input of the last cycle whose messages were valid (its obstacles live in
   /// this object, until the next cycle).
   [[nodiscard]] const PlannerInput& cycle_input() const { return cycle_input_; }
   /// The last plan or brake as rtplan's trajectory (valid when cycle or brake returned true).
   [[nodiscard]] const Trajectory& plan() const { return out_->trajectory; }
+  /// The last plan's or brake's whole output (its status and trajectory).
+  [[nodiscard]] const PlannerOutput& output() const { return *out_; }
 
 private:
   PlanStatus init_on(const ReferenceInput& r);

@@ -46,7 +46,9 @@ TEST_F(SupervisorFixture, AGoodPrimaryIsForwarded) {
   EXPECT_EQ(supervisor.state(), SupervisorState::Normal);
   EXPECT_STREQ(supervisor.status().primary_check_name, "None");
   EXPECT_EQ(supervisor.active().points._length, primary_planner.trajectory().points._length);
-  EXPECT_EQ(supervisor.active().points._buffer[10].pose.position.x, primary_planner.trajectory().points._buffer[10].pose.position.x);
+  // Forwarded as verified: resampled onto the check grid, which a 0.1 s primary already is.
+  EXPECT_NEAR(supervisor.active().points._buffer[10].pose.position.x, primary_planner.trajectory().points._buffer[10].pose.position.x, 1e-9);
+  EXPECT_EQ(supervisor.decision().active, ActiveSource::Primary);
 }
 
 TEST_F(SupervisorFixture, ABadPrimarySwitchesToRtplanAtOnceWithTheReason) {
@@ -54,7 +56,11 @@ TEST_F(SupervisorFixture, ABadPrimarySwitchesToRtplanAtOnceWithTheReason) {
   ASSERT_TRUE(step(1.1, "bad"));
   EXPECT_EQ(supervisor.state(), SupervisorState::Fallback);
   EXPECT_STREQ(supervisor.status().reason, "primary failed NotFinite at point 4");
-  EXPECT_EQ(&supervisor.active(), &supervisor.node().trajectory());
+  EXPECT_EQ(supervisor.decision().active, ActiveSource::OwnPlan);
+  const TrajectoryMsg& own = supervisor.node().trajectory();
+  ASSERT_EQ(supervisor.active().points._length, own.points._length);
+  EXPECT_EQ(supervisor.active().points._buffer[own.points._length - 1].pose.position.x,
+            own.points._buffer[own.points._length - 1].pose.position.x);
   EXPECT_EQ(supervisor.status().switches, 1u);
 }
 
@@ -63,14 +69,14 @@ TEST_F(SupervisorFixture, NoFlappingUnderAnAlternatingPrimary) {
   EXPECT_EQ(supervisor.state(), SupervisorState::Fallback);
   EXPECT_EQ(supervisor.status().switches, 1u);
   EXPECT_EQ(supervisor.status().primary_failures, 15u);
-  for (int i = 0; i < config.recover_cycles; ++i) ASSERT_TRUE(step(5.0 + 0.1 * i, "good"));
+  for (std::uint32_t i = 0; i < config.recover_cycles; ++i) ASSERT_TRUE(step(5.0 + 0.1 * i, "good"));
   EXPECT_EQ(supervisor.state(), SupervisorState::Normal);
   EXPECT_EQ(supervisor.status().switches, 2u);
 }
 
 TEST_F(SupervisorFixture, AMissingPrimaryIsStaleAndALongFallbackBrakes) {
   SupervisorConfig quick;
-  quick.fallback_timeout_s = 0.25;
+  quick.fallback_timeout = 0.25;
   SupervisorCore s{PlannerConfig{}, quick};
   ASSERT_TRUE(s.on_reference(reference.msg()));
   messages.fill(input, 1.0, 0.1);

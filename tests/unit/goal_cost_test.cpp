@@ -187,7 +187,9 @@ TEST(GoalCost, MeetingTheGoalOutweighsASmallSquaredMissByWGoalMiss) {
     ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
     EXPECT_EQ(out->cost.goal_missed, with ? 0.0 : 1.0);
     EXPECT_EQ(out->cost.goal > 0.0, !with);
-    if (!with) EXPECT_LT(out->cost.goal, 0.1);  // a near miss, not an unreachable goal
+    if (!with) {
+      EXPECT_LT(out->cost.goal, 0.1);  // a near miss, not an unreachable goal
+    }
     total[with] = out->cost.total;
   }
   // Meeting the goal costs more by the other terms than the miss did, and less than it

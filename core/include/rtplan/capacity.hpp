@@ -42,6 +42,9 @@
 #define RTPLAN_MAX_GOAL_SLICES 128
 #endif
 
+#ifndef RTPLAN_MAX_PRIMARY_POINTS
+#define RTPLAN_MAX_PRIMARY_POINTS 1024
+#endif
 #ifndef RTPLAN_MAX_GRID_CELLS
 #define RTPLAN_MAX_GRID_CELLS 4096
 #endif
@@ -77,6 +80,10 @@ inline constexpr std::size_t kMaxGridCells = RTPLAN_MAX_GRID_CELLS;
 inline constexpr std::size_t kMaxObstacles = RTPLAN_MAX_OBSTACLES;
 /// Most slices of a goal region along the reference path (GoalRegion::slices).
 inline constexpr std::size_t kMaxGoalSlices = RTPLAN_MAX_GOAL_SLICES;
+/// Most points of a primary planner's trajectory a supervisor takes (Autoware sends 100 to
+/// 200 at varying spacing); the core resamples any length onto its check grid, this bounds
+/// the buffers a host decodes into.
+inline constexpr std::size_t kMaxPrimaryPoints = RTPLAN_MAX_PRIMARY_POINTS;
 /// Most vertices of a convex obstacle polygon.
 inline constexpr std::size_t kMaxPolygonVertices = RTPLAN_MAX_POLYGON_VERTICES;
 
