@@ -14,7 +14,8 @@ rtplan_test(rtplan_unit_test
           unit/feasibility_test.cpp unit/cost_test.cpp unit/sampler_test.cpp unit/fixed_vector_test.cpp
           unit/planner_test.cpp unit/geometry_test.cpp unit/geometry_oracle_test.cpp unit/collision_test.cpp
           unit/trajectory_verifier_test.cpp unit/goal_cost_test.cpp unit/goal_pursuit_test.cpp unit/road_test.cpp unit/road_fit_test.cpp
-          unit/refinement_test.cpp unit/names_test.cpp unit/nearest_obstacles_test.cpp
+          unit/refinement_test.cpp unit/names_test.cpp unit/nearest_obstacles_test.cpp unit/primary_resample_test.cpp
+          unit/supervisor_test.cpp
   LIBS rtplan::core rtplan::scene GTest::gtest_main)
 gtest_discover_tests(rtplan_unit_test)
 
@@ -148,6 +149,13 @@ if(RTPLAN_DDS)
     add_test(NAME dds.supervisor_${mode}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds/supervisor_e2e_test.sh $<TARGET_FILE:rtplan>
                      ${PROJECT_SOURCE_DIR}/scenarios/ZAM_Tjunction-1_42_T-1.xml ${CMAKE_CURRENT_BINARY_DIR}/dds_supervisor_${mode} ${mode})
+  endforeach()
+  # A primary that sends 200 points per trajectory at varying spacing (as Autoware's do):
+  # followed when good, its collision seen when bent into an obstacle.
+  foreach(mode ok collide)
+    add_test(NAME dds.supervisor_${mode}_200_points
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds/supervisor_e2e_test.sh $<TARGET_FILE:rtplan>
+                     ${PROJECT_SOURCE_DIR}/scenarios/ZAM_Tjunction-1_42_T-1.xml ${CMAKE_CURRENT_BINARY_DIR}/dds_supervisor_${mode}_200 ${mode} 200)
   endforeach()
 endif()
 

@@ -46,6 +46,7 @@ struct SimCommandOptions {
   double pace_ms = 0.0;
   std::string primary;   ///< --dds with a supervisor and a stand-in primary in this mode
   double fault_at = 3.0;
+  std::size_t primary_points = 0;  ///< --primary-points
 };
 
 /// The exchange of one run for --dds / --wire (nullptr: in-process).
@@ -60,6 +61,7 @@ std::unique_ptr<sim::PlanExchange> make_exchange(const SimCommandOptions& opt, c
     d.pace_s = opt.pace_ms * 1e-3;
     d.primary_mode = opt.primary;
     d.fault_time_s = opt.fault_at;
+    d.primary_points = opt.primary_points;
     return std::make_unique<dds::DdsExchange>(d);
   }
 #else
@@ -185,6 +187,8 @@ std::vector<sim::SimResult> run_file(const std::string& file, const std::string&
 /// The options that do not go together; an error message, or empty.
 std::string option_conflict(const SimCommandOptions& opt) {
   if (!opt.primary.empty() && !opt.dds) return "--primary needs --dds (and a running rtplan supervisor)";
+  if (opt.primary_points == 1) return "--primary-points: 0 (the plan's own grid) or at least 2";
+  if (opt.primary_points > 0 && opt.primary.empty()) return "--primary-points needs --primary";
   if (opt.dds && (opt.wire || opt.jobs > 1)) return "--dds runs one scenario at a time against one node (no --jobs, no --wire)";
   return "";
 }
@@ -338,6 +342,9 @@ void add_sim_command(CLI::App& app, std::function<int()>& run) {
                   "--dds with `rtplan supervisor`: a stand-in primary planner that is ok, stale, infeasible, collide, "
                   "garbage or alternate from --fault-at on")
       ->check(CLI::IsMember({"ok", "stale", "infeasible", "collide", "garbage", "alternate"}));
+  cmd->add_option("--primary-points", opt->primary_points,
+                  "--primary: points per trajectory at varying spacing, as Autoware sends (0: its plan's 0.1 s grid)")
+      ->capture_default_str()->check(CLI::Range(std::size_t{0}, kMaxPrimaryPoints));
   cmd->add_option("--fault-at", opt->fault_at, "--primary: simulated time the fault starts [s]")->capture_default_str()->check(CLI::Range(0.0, 1e6));
   cmd->add_flag("--resume", opt->resume, "reuse the results a previous run kept in OUT/runs/ and run only the rest");
   cmd->callback([opt, &run] { run = [opt] { return run_sim(*opt); }; });

@@ -92,7 +92,7 @@ std::string DdsExchange::start(const PlannerConfig& config, std::span<const Poin
   const TimeMsg stamp = to_time(epoch_ - 1.0);
   reference_.fill(reference, left, right, config, stamp);
   if (io_->supervised) {
-    stand_in_ = std::make_unique<PrimaryStandIn>(opt_.primary_mode, opt_.fault_time_s, PlannerConfig{});
+    stand_in_ = std::make_unique<PrimaryStandIn>(opt_.primary_mode, opt_.fault_time_s, PlannerConfig{}, opt_.primary_points);
     if (!stand_in_->start(reference_.msg())) return "the stand-in primary rejected the reference path";
   }
   dds_write(io_->reference, &reference_.msg());

@@ -26,6 +26,7 @@ struct DdsExchangeOptions {
   /// PrimaryStandIn); the ego follows the supervisor's /control/trajectory.
   std::string primary_mode;
   double fault_time_s = 3.0;  ///< simulated time the stand-in starts misbehaving [s]
+  std::size_t primary_points = 0;  ///< points per stand-in trajectory, varying spacing; 0: its plan's own
 };
 
 /// The simulation's side of the DDS bridge.

@@ -273,21 +273,21 @@ bool decode_reference(const ReferencePathMsg& msg, const PlannerConfig& base, Re
   return true;
 }
 
+void encode_trajectory_point(const TrajectoryPoint& p, double wheelbase, TrajectoryPointMsg& m) {
+  m.time_from_start = to_duration(p.t);
+  m.pose = pose_msg(p.x, p.y, p.theta);
+  m.longitudinal_velocity_mps = static_cast<float>(p.v);
+  m.lateral_velocity_mps = 0.0F;
+  m.acceleration_mps2 = static_cast<float>(p.a);
+  m.heading_rate_rps = static_cast<float>(p.kappa * p.v);
+  m.front_wheel_angle_rad = static_cast<float>(std::atan(p.kappa * wheelbase));
+  m.rear_wheel_angle_rad = 0.0F;
+}
+
 void encode_trajectory(const Trajectory& trajectory, double wheelbase, const TimeMsg& stamp, TrajectoryMsg& msg) {
   set_header(msg.header, stamp);
   msg.points._length = static_cast<std::uint32_t>(std::min<std::size_t>(trajectory.size(), msg.points._maximum));
-  for (std::uint32_t i = 0; i < msg.points._length; ++i) {
-    const TrajectoryPoint& p = trajectory[i];
-    TrajectoryPointMsg& m = msg.points._buffer[i];
-    m.time_from_start = to_duration(p.t);
-    m.pose = pose_msg(p.x, p.y, p.theta);
-    m.longitudinal_velocity_mps = static_cast<float>(p.v);
-    m.lateral_velocity_mps = 0.0F;
-    m.acceleration_mps2 = static_cast<float>(p.a);
-    m.heading_rate_rps = static_cast<float>(p.kappa * p.v);
-    m.front_wheel_angle_rad = static_cast<float>(std::atan(p.kappa * wheelbase));
-    m.rear_wheel_angle_rad = 0.0F;
-  }
+  for (std::uint32_t i = 0; i < msg.points._length; ++i) encode_trajectory_point(trajectory[i], wheelbase, msg.points._buffer[i]);
 }
 
 bool decode_trajectory(const TrajectoryMsg& msg, double wheelbase, Trajectory& out, DecodeError& err) {

@@ -60,6 +60,8 @@ bool decode_reference(const ReferencePathMsg& msg, const PlannerConfig& base, Re
 /// Writes `trajectory` into `msg`, whose points sequence is bound to storage of at least
 /// kMaxPoints (see bind_sequence). front_wheel_angle = atan(kappa L) with L = `wheelbase`.
 void encode_trajectory(const Trajectory& trajectory, double wheelbase, const TimeMsg& stamp, TrajectoryMsg& msg);
+/// One state as an Autoware trajectory point (as encode_trajectory writes each).
+void encode_trajectory_point(const TrajectoryPoint& p, double wheelbase, TrajectoryPointMsg& m);
 
 /// The trajectory of a message (time, pose, speed, acceleration, curvature from the wheel
 /// angle; s and d are not on the wire and stay 0).

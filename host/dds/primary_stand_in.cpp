@@ -2,12 +2,17 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 namespace rtplan::dds {
 
-PrimaryStandIn::PrimaryStandIn(const std::string& mode, double fault_time, const PlannerConfig& node_config)
-    : mode_(mode), fault_time_(fault_time), node_(std::make_unique<NodeCore>(node_config)), points_(kMaxPoints) {
+PrimaryStandIn::PrimaryStandIn(const std::string& mode, double fault_time, const PlannerConfig& node_config, std::size_t points)
+    : mode_(mode), fault_time_(fault_time), node_(std::make_unique<NodeCore>(node_config)), points_(kMaxPoints),
+      dense_count_(points), grid_(kMaxPoints), dense_(points) {
+  if (points == 1 || points > kMaxPrimaryPoints)
+    throw std::invalid_argument("--primary-points " + std::to_string(points) + ": 0 (the plan's own) or 2 to " +
+                                std::to_string(kMaxPrimaryPoints));
   static const char* modes[] = {"ok", "stale", "infeasible", "collide", "garbage", "alternate"};
   bool known = false;
   for (const char* m : modes) known = known || mode == m;
@@ -20,7 +25,10 @@ const TrajectoryMsg* PrimaryStandIn::make(const InputMessages& in, double t) {
   msg_ = plan;
   std::copy(plan.points._buffer, plan.points._buffer + plan.points._length, points_.begin());
   bind_sequence(msg_.points, points_.data(), plan.points._length, points_.size());
-  if (mode_ == "ok" || t < fault_time_) return &msg_;
+  if (mode_ == "ok" || t < fault_time_) {
+    densify();
+    return &msg_;
+  }
   const int k = faults_++;
   faulty_ = faulty_ || mode_ != "alternate" || k % 2 == 1;
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -36,7 +44,37 @@ const TrajectoryMsg* PrimaryStandIn::make(const InputMessages& in, double t) {
   } else if (mode_ == "alternate" && k % 2 == 1) {
     points_[3].pose.position.x = nan;
   }
+  densify();
   return &msg_;
+}
+
+void PrimaryStandIn::densify() {
+  const std::uint32_t n = msg_.points._length;
+  if (dense_count_ == 0 || n < 2) return;
+  const double wheelbase = node_->planner().config().vehicle.wheelbase;
+  convert_trajectory_points(msg_, wheelbase, grid_);
+  const double span = grid_[n - 1].t;
+  std::uint32_t seg = 0;
+  for (std::size_t j = 0; j < dense_count_; ++j) {
+    // Times spread as u^1.5: dense near the start, wider later (spacing varies, as a
+    // distance-spaced trajectory's does when it accelerates).
+    const double u = static_cast<double>(j) / static_cast<double>(dense_count_ - 1);
+    const double t = span * u * std::sqrt(u);
+    while (seg + 2 < n && grid_[seg + 1].t < t) ++seg;
+    const TrajectoryPoint& a = grid_[seg];
+    const TrajectoryPoint& b = grid_[seg + 1];
+    const double f = (t - a.t) / (b.t - a.t);
+    TrajectoryPoint p = a;
+    p.t = t;
+    p.x = a.x + f * (b.x - a.x);
+    p.y = a.y + f * (b.y - a.y);
+    p.theta = a.theta + f * std::remainder(b.theta - a.theta, 2.0 * std::numbers::pi);
+    p.v = a.v + f * (b.v - a.v);
+    p.a = a.a + f * (b.a - a.a);
+    p.kappa = a.kappa + f * (b.kappa - a.kappa);
+    encode_trajectory_point(p, wheelbase, dense_[j]);
+  }
+  bind_sequence(msg_.points, dense_.data(), static_cast<std::uint32_t>(dense_count_), static_cast<std::uint32_t>(dense_count_));
 }
 
 /// Bends the plan into an obstacle where the two come closest: with obstacle k nearest to

@@ -7,6 +7,9 @@
 ///   collide     positions bent into the obstacle where plan and prediction come closest
 ///   garbage     NaN positions and empty messages, alternately
 ///   alternate   good and NaN, alternately (the supervisor must not flap)
+/// With `points` > 0 it sends each trajectory as a real primary does (Autoware: 100 to 200
+/// points at varying spacing): that many points over the plan's time span, spaced more
+/// widely as time goes on, interpolated from the (faulted) plan.
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,7 +23,7 @@ namespace rtplan::dds {
 class PrimaryStandIn {
 public:
   /// Throws std::invalid_argument for an unknown mode.
-  PrimaryStandIn(const std::string& mode, double fault_time, const PlannerConfig& node_config);
+  PrimaryStandIn(const std::string& mode, double fault_time, const PlannerConfig& node_config, std::size_t points = 0);
   bool start(const ReferencePathMsg& reference) { return node_->on_reference(reference); }
   /// The primary of the cycle at simulation time `t`, or nullptr (nothing published).
   const TrajectoryMsg* make(const InputMessages& in, double t);
@@ -30,10 +33,14 @@ public:
 
 private:
   void collide(const InputMessages& in);
+  void densify();
   std::string mode_;
   double fault_time_;
   std::unique_ptr<NodeCore> node_;
   std::vector<TrajectoryPointMsg> points_;
+  std::size_t dense_count_ = 0;  ///< points sent per trajectory; 0: the plan's own
+  std::vector<TrajectoryPoint> grid_;   ///< the plan's points, decoded for densify()
+  std::vector<TrajectoryPointMsg> dense_;
   TrajectoryMsg msg_{};
   int faults_ = 0;
   bool faulty_ = false;

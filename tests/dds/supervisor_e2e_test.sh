@@ -3,9 +3,11 @@
 # in every mode the ego stays collision-free and on the road; in `ok` mode it reaches the
 # goal with no switch; a fault is detected (the supervisor leaves NORMAL); `alternate`
 # (good and bad in turn) switches once and does not flap back.
-# Usage: supervisor_e2e_test.sh RTPLAN SCENARIO WORKDIR MODE
+# With POINTS the stand-in sends that many points per trajectory at varying spacing, as
+# Autoware's primaries do (the supervisor resamples them onto its check grid).
+# Usage: supervisor_e2e_test.sh RTPLAN SCENARIO WORKDIR MODE [POINTS]
 set -euo pipefail
-rtplan=$1 scenario=$2 work=$3 mode=$4
+rtplan=$1 scenario=$2 work=$3 mode=$4 points=${5:-0}
 source "$(dirname "$0")/loopback_env.sh"
 "$rtplan" supervisor --sync-wait-ms 200 --verbose >"$work/supervisor.log" 2>&1 &
 sup_pid=$!
@@ -16,11 +18,11 @@ fail() { echo "FAIL: $*"; cat "$work/sim.txt"; tail -20 "$work/supervisor.log"; 
 # 5 s the nearest obstacle is on the ego's road and the collision check is what must see it.
 fault_at=3
 [ "$mode" = collide ] && fault_at=5
-"$rtplan" sim --dds --primary "$mode" --fault-at $fault_at --out "$work/sim" "$scenario" >"$work/sim.txt" || fail "sim exited $?"
+"$rtplan" sim --dds --primary "$mode" --primary-points "$points" --fault-at $fault_at --out "$work/sim" "$scenario" >"$work/sim.txt" || fail "sim exited $?"
 kill -INT $sup_pid; wait $sup_pid || fail "supervisor exit code $?"
 outcome=$(grep -o '"outcome": "[a-z_]*"' "$work/sim/summary.json" | cut -d'"' -f4)
 summary=$(grep "primary $mode:" "$work/sim.txt" || true)
-echo "$mode: outcome $outcome; $summary"
+echo "$mode ($points points): outcome $outcome; $summary"
 case "$outcome" in collision|off_road|error) fail "the supervisor let the ego reach '$outcome'" ;; esac
 switches=$(grep -o '[0-9]* switches' "$work/supervisor.log" | tail -1 | cut -d' ' -f1)
 if [ "$mode" = ok ]; then

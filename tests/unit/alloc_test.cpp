@@ -1,4 +1,4 @@
-// Proves that Planner::plan performs zero heap allocations (support/alloc_counter.cpp
+// Proves that Planner::plan and Supervisor::cycle perform zero heap allocations (support/alloc_counter.cpp
 // replaces malloc and operator new with counting versions in this test binary).
 #include <gtest/gtest.h>
 
@@ -9,6 +9,7 @@
 
 #include "rtplan/default_scene.hpp"
 #include "rtplan/planner.hpp"
+#include "rtplan/supervisor.hpp"
 #include "support/alloc_counter.hpp"
 #include "support/test_paths.hpp"
 
@@ -53,6 +54,26 @@ TEST(ZeroAllocation, FallbackAllocatesNothing) {
   in.ego = {20.0, 0.5, 0.1, 15.0, 0.0, 0.0};
   const long before = test::allocation_count();
   EXPECT_EQ(planner->plan(in, *out), PlanStatus::Fallback);
+  EXPECT_EQ(test::allocation_count(), before);
+}
+
+TEST(ZeroAllocation, SupervisorCyclesAllocateNothing) {
+  auto planner = std::make_unique<Planner>();
+  auto own = std::make_unique<PlannerOutput>();
+  auto supervisor = std::make_unique<Supervisor>();
+  auto out = std::make_unique<SupervisorOutput>();
+  SupervisorConfig config;
+  config.fallback_timeout = 0.0;  // through Fallback into the braking manoeuvre
+  ASSERT_EQ(planner->init(PlannerConfig{}, default_reference_path()), PlanStatus::Ok);
+  ASSERT_EQ(supervisor->init(config), PlanStatus::Ok);
+  const PlannerInput in = default_planner_input();
+  ASSERT_EQ(planner->plan(in, *own), PlanStatus::Ok);
+  const Trajectory primary = own->trajectory;
+  const long before = test::allocation_count();
+  supervisor->cycle(*planner, in, *own, {true, {primary.begin(), primary.end()}, 0.0}, 1.0, *out);
+  supervisor->cycle(*planner, in, *own, {false, {}, 0.0}, 1.1, *out);
+  supervisor->cycle(*planner, in, *own, {false, {}, 0.0}, 1.2, *out);
+  EXPECT_EQ(out->state, SupervisorState::MrmOperating);
   EXPECT_EQ(test::allocation_count(), before);
 }
 
