@@ -26,12 +26,12 @@ if ! grep -vE '^(instr|target) ' "$target_txt" | cmp -s - "$out/host.txt"; then
   grep -vE '^(instr|target) ' "$target_txt" | diff - "$out/host.txt" | awk 'NR <= 20'
   exit 1
 fi
-echo "cortex-$cpu: $(grep -c ' hash ' "$out/host.txt") plans bit-identical to the host build"
+echo "cortex-$cpu: $(grep -c ' hash ' "$out/host.txt") results bit-identical to the host build ($(grep -c '^supervisor .* hash ' "$out/host.txt") of them supervisor cycles)"
 grep -E '^(instr|target) ' "$target_txt" | sed 's/^/  /'
 if [ "$cpu" = r52 ]; then
   # An estimate, not a measurement: executed instructions at an assumed 1.0 instructions per
   # clock on an 800 MHz Cortex-R52 (an in-order dual-issue core; 0.5 would double the times).
   echo "  estimated time on an 800 MHz Cortex-R52 at an assumed IPC of 1.0:"
-  awk '/^instr .* plan / {for (i = 1; i <= NF; ++i) if ($i == "plan") n = $(i + 1); sub(/ plan .*/, ""); sub(/^instr /, "");
+  awk '/^instr .* plan / && !/^instr supervisor/ {for (i = 1; i <= NF; ++i) if ($i == "plan") n = $(i + 1); sub(/ plan .*/, ""); sub(/^instr /, "");
        printf "    %-34s %8.3f ms\n", $0, n / 800e3}' "$target_txt"
 fi

@@ -1,9 +1,9 @@
 #include "scene_runner.hpp"
 
-#include <cstring>
-
 #include "line.hpp"
 #include "recorded_scene.hpp"
+#include "supervisor_cycles.hpp"
+#include "trajectory_hash.hpp"
 #include "rtplan/default_scene.hpp"
 #include "rtplan/planner.hpp"
 
@@ -13,25 +13,6 @@ namespace {
 Planner g_planner;  // statics: the stack stays small
 PlannerOutput g_out;
 Obstacle g_obstacles[kMaxObstacles];
-
-std::uint64_t bits(double v) {
-  std::uint64_t b = 0;
-  std::memcpy(&b, &v, sizeof b);
-  return b;
-}
-
-/// FNV-1a over the bit patterns of every state of the trajectory.
-std::uint64_t trajectory_hash(const Trajectory& t) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    const TrajectoryPoint& p = t[i];
-    for (double v : {p.t, p.x, p.y, p.theta, p.v, p.a, p.kappa, p.s, p.d}) {
-      std::uint64_t b = bits(v);
-      for (int k = 0; k < 8; ++k, b >>= 8) h = (h ^ (b & 0xffu)) * 1099511628211ull;
-    }
-  }
-  return h;
-}
 
 void print_state(const Sink& sink, const char* tag, const TrajectoryPoint& p) {
   Line line;
@@ -142,6 +123,7 @@ int run_recorded(const Sink& sink, const RecordedScene& scene) {
 int run_scenes(const Sink& sink) {
   sink.line("rtplan embedded scene runner");
   int failures = run_default(sink);
+  failures += run_supervisor_cycles(sink, g_planner, g_out);
   failures += run_recorded(sink, tjunction_scene());
   Line line;
   sink.line(line.text("failures ").dec_signed(failures).c_str());

@@ -15,8 +15,10 @@ bool finite_point(const TrajectoryPoint& p) {
 
 VerifyResult rejected(VerifyCheck c, std::size_t index) { return {c, static_cast<std::int32_t>(index), -1}; }
 
-/// The state between `a` and `b` at fraction `f` in [0, 1], at time `t` [s].
-TrajectoryPoint between(const TrajectoryPoint& a, const TrajectoryPoint& b, double f, double t) {
+}  // namespace
+
+TrajectoryPoint interpolate(const TrajectoryPoint& a, const TrajectoryPoint& b, double t) {
+  const double f = t <= a.t ? 0.0 : (t - a.t) / (b.t - a.t);
   TrajectoryPoint p;
   p.t = t;
   p.x = a.x + f * (b.x - a.x);
@@ -29,8 +31,6 @@ TrajectoryPoint between(const TrajectoryPoint& a, const TrajectoryPoint& b, doub
   p.d = a.d + f * (b.d - a.d);
   return p;
 }
-
-}  // namespace
 
 VerifyResult resample_primary(std::span<const TrajectoryPoint> points, double age, double dt, std::size_t steps,
                               double time_start, Trajectory& out) {
@@ -50,10 +50,9 @@ VerifyResult resample_primary(std::span<const TrajectoryPoint> points, double ag
     const double t = age + static_cast<double>(k) * dt;
     if (t > points[points.size() - 1].t) break;
     while (seg + 2 < points.size() && points[seg + 1].t < t) ++seg;
-    const TrajectoryPoint& a = points[seg];
-    const TrajectoryPoint& b = points[seg + 1];
-    const double f = t <= a.t ? 0.0 : (t - a.t) / (b.t - a.t);
-    out.push_back(between(a, b, f, static_cast<double>(k) * dt));
+    TrajectoryPoint p = interpolate(points[seg], points[seg + 1], t);
+    p.t = static_cast<double>(k) * dt;
+    out.push_back(p);
   }
   if (out.size() < 2) {
     out.clear();

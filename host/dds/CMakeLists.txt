@@ -22,5 +22,5 @@ target_include_directories(rtplan_dds_msgs PUBLIC $<BUILD_INTERFACE:${CMAKE_CURR
                            $<INSTALL_INTERFACE:include/rtplan-host/dds/messages>)
 target_include_directories(rtplan_dds PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>
                            $<INSTALL_INTERFACE:include/rtplan-host>)
-target_link_libraries(rtplan_dds PUBLIC rtplan::core rtplan::host rtplan_dds_msgs CycloneDDS::ddsc PRIVATE rtplan::warnings)
+target_link_libraries(rtplan_dds PUBLIC rtplan::core rtplan::host rtplan_dds_msgs CycloneDDS::ddsc PRIVATE rtplan::scene rtplan::warnings)
 add_library(rtplan::dds ALIAS rtplan_dds)

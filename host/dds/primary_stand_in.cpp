@@ -2,14 +2,15 @@
 
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <stdexcept>
+
+#include "rtplan/default_scene.hpp"
 
 namespace rtplan::dds {
 
 PrimaryStandIn::PrimaryStandIn(const std::string& mode, double fault_time, const PlannerConfig& node_config, std::size_t points)
     : mode_(mode), fault_time_(fault_time), node_(std::make_unique<NodeCore>(node_config)), points_(kMaxPoints),
-      dense_count_(points), grid_(kMaxPoints), dense_(points) {
+      dense_count_(points), grid_(kMaxPoints), dense_points_(points), dense_(points) {
   if (points == 1 || points > kMaxPrimaryPoints)
     throw std::invalid_argument("--primary-points " + std::to_string(points) + ": 0 (the plan's own) or 2 to " +
                                 std::to_string(kMaxPrimaryPoints));
@@ -53,27 +54,8 @@ void PrimaryStandIn::densify() {
   if (dense_count_ == 0 || n < 2) return;
   const double wheelbase = node_->planner().config().vehicle.wheelbase;
   convert_trajectory_points(msg_, wheelbase, grid_);
-  const double span = grid_[n - 1].t;
-  std::uint32_t seg = 0;
-  for (std::size_t j = 0; j < dense_count_; ++j) {
-    // Times spread as u^1.5: dense near the start, wider later (spacing varies, as a
-    // distance-spaced trajectory's does when it accelerates).
-    const double u = static_cast<double>(j) / static_cast<double>(dense_count_ - 1);
-    const double t = span * u * std::sqrt(u);
-    while (seg + 2 < n && grid_[seg + 1].t < t) ++seg;
-    const TrajectoryPoint& a = grid_[seg];
-    const TrajectoryPoint& b = grid_[seg + 1];
-    const double f = (t - a.t) / (b.t - a.t);
-    TrajectoryPoint p = a;
-    p.t = t;
-    p.x = a.x + f * (b.x - a.x);
-    p.y = a.y + f * (b.y - a.y);
-    p.theta = a.theta + f * std::remainder(b.theta - a.theta, 2.0 * std::numbers::pi);
-    p.v = a.v + f * (b.v - a.v);
-    p.a = a.a + f * (b.a - a.a);
-    p.kappa = a.kappa + f * (b.kappa - a.kappa);
-    encode_trajectory_point(p, wheelbase, dense_[j]);
-  }
+  spread_like_a_primary({grid_.data(), n}, dense_points_);
+  for (std::size_t j = 0; j < dense_count_; ++j) encode_trajectory_point(dense_points_[j], wheelbase, dense_[j]);
   bind_sequence(msg_.points, dense_.data(), static_cast<std::uint32_t>(dense_count_), static_cast<std::uint32_t>(dense_count_));
 }
 

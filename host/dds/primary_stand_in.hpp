@@ -40,6 +40,7 @@ private:
   std::vector<TrajectoryPointMsg> points_;
   std::size_t dense_count_ = 0;  ///< points sent per trajectory; 0: the plan's own
   std::vector<TrajectoryPoint> grid_;   ///< the plan's points, decoded for densify()
+  std::vector<TrajectoryPoint> dense_points_;
   std::vector<TrajectoryPointMsg> dense_;
   TrajectoryMsg msg_{};
   int faults_ = 0;

@@ -1,8 +1,10 @@
 #include "rtplan/default_scene.hpp"
 
 #include <array>
+#include <cmath>
 
 #include "rtplan/portable_math.hpp"
+#include "rtplan/primary_resample.hpp"
 
 namespace rtplan {
 namespace {
@@ -85,6 +87,20 @@ std::size_t spread_obstacles(std::size_t k, std::size_t steps, double dt, std::s
     out[n] = car(static_cast<std::int32_t>(n + 1), s0, d, static_cast<double>(n % 4) * 3.0, steps, dt);
   }
   return n;
+}
+
+void spread_like_a_primary(std::span<const TrajectoryPoint> t, std::span<TrajectoryPoint> out) {
+  const std::size_t n = out.size();
+  if (t.size() < 2 || n < 2) return;
+  const double span = t[t.size() - 1].t;
+  std::size_t seg = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    // Dense near the start, wider later, as distance spacing is when the car accelerates.
+    const double u = static_cast<double>(j) / static_cast<double>(n - 1);
+    const double time = span * u * std::sqrt(u);
+    while (seg + 2 < t.size() && t[seg + 1].t < time) ++seg;
+    out[j] = interpolate(t[seg], t[seg + 1], time);
+  }
 }
 
 }  // namespace rtplan

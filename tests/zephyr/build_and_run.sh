@@ -126,9 +126,9 @@ if ! cmp -s "$out/mps2_an521.plans.txt" "$out/host.txt"; then
   exit 1
 fi
 hz=$(sed -n 's/^zephyr board .*, \([0-9]*\) hw cycles per second.*/\1/p' "$console")
-echo "mps2_an521 (Cortex-M33) on Zephyr $zephyr_version in QEMU: $(grep -c ' hash ' "$out/host.txt") plans bit-identical to the host build"
+echo "mps2_an521 (Cortex-M33) on Zephyr $zephyr_version in QEMU: $(grep -c ' hash ' "$out/host.txt") results bit-identical to the host build ($(grep -c '^supervisor .* hash ' "$out/host.txt") of them supervisor cycles)"
 echo "  per plan, kernel hw cycles at $hz Hz (emulated time: QEMU -icount shift=0, not a real M33's speed):"
-awk -v hz="$hz" '/^cycles .* plan / {for (i = 1; i <= NF; ++i) if ($i == "plan") n = $(i + 1); sub(/ plan .*/, ""); sub(/^cycles /, "");
+awk -v hz="$hz" '/^cycles .* (plan|supervisor) [0-9]/ {for (i = 1; i <= NF; ++i) if ($i == "plan" || ($i == "supervisor" && i > 2)) n = $(i + 1); sub(/ (plan|supervisor) [0-9].*/, ""); sub(/^cycles /, "");
      printf "    %-34s %9d cycles %8.2f ms\n", $0, n, n * 1000 / hz}' "$console"
 grep -E '^zephyr (cycles|cycle .* missed)' "$console" | sed 's/^/  /'
 

@@ -13,6 +13,11 @@
 
 namespace rtplan {
 
+/// The state at time `t` [s] on the segment from `a` to `b` (a.t <= t <= b.t, a.t < b.t):
+/// linear in position, speed, acceleration, curvature, s and d; heading along the shorter
+/// arc. The interpolation of the resampling, for hosts that build primaries too.
+TrajectoryPoint interpolate(const TrajectoryPoint& a, const TrajectoryPoint& b, double t);
+
 /// Resamples `points` (times from the primary's stamp [s]) from `age` [s] on at `dt` [s]
 /// for at most `steps` steps into `out`, with times from 0. Rejected: fewer than 2 points or
 /// more than kMaxPrimaryPoints (Shape), a field not finite (NotFinite, its index), times not

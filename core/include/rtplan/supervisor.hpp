@@ -72,7 +72,9 @@ struct SupervisorOutput {
   SupervisorState state = SupervisorState::Normal;
   SupervisorReason reason = SupervisorReason::Start;
   VerifyResult reason_check{};   ///< the failed check a PrimaryFailed reason refers to
-  VerifyResult primary_check{};  ///< this cycle's verification of the primary
+  /// This cycle's verification of the primary. Its index is the received point's for what the
+  /// resampling rejects (Shape, NotFinite, Time), else the check grid's (t = index x dt).
+  VerifyResult primary_check{};
   ActiveSource active = ActiveSource::None;
   Trajectory trajectory{};       ///< the active trajectory (empty for ActiveSource::None)
   std::uint64_t cycles = 0;      ///< cycles since init

@@ -9,6 +9,7 @@
 #include "rtplan/obstacle.hpp"
 #include "rtplan/planner_input.hpp"
 #include "rtplan/reference_path.hpp"
+#include "rtplan/trajectory.hpp"
 
 namespace rtplan {
 
@@ -28,6 +29,10 @@ std::span<const Obstacle> default_obstacles(std::size_t steps, double dt);
 /// Fills `out` with k obstacles spread along the road with constant-speed predictions
 /// (for benchmarks); returns how many were written (at most out.size()).
 std::size_t spread_obstacles(std::size_t k, std::size_t steps, double dt, std::span<Obstacle> out);
+/// `t` as a real primary planner sends it (Autoware: 100 to 200 points spaced by distance):
+/// out.size() (>= 2) points over its time span at times growing as u^1.5, u = j / (n - 1),
+/// interpolated (rtplan::interpolate). For supervisor tests and stand-ins.
+void spread_like_a_primary(std::span<const TrajectoryPoint> t, std::span<TrajectoryPoint> out);
 /// The road's centre-line pose at arc length s [m], offset d [m] to the left.
 Pose default_road_pose(double s, double d);
 
