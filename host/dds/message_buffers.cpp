@@ -5,8 +5,6 @@
 namespace rtplan::dds {
 namespace {
 
-constexpr std::size_t kMaxPathPoses = 100;  // autoware_perception_msgs/PredictedPath bound
-
 std::vector<PointMsg> points_of(std::span<const Point2> pts) {
   std::vector<PointMsg> out;
   for (const Point2& p : pts) out.push_back({p.x, p.y, 0.0});
@@ -51,7 +49,7 @@ void ObjectsBuffer::fill(std::span<const Obstacle> obstacles, double dt, const T
     m.kinematics.initial_twist_with_covariance.twist.linear = {o.speed, 0.0, 0.0};
     encode_shape(o.shape, m.shape, footprints_[k]);
     bind_sequence(m.shape.footprint.points, footprints_[k].data(), footprints_[k].size(), footprints_[k].size());
-    for (std::size_t i = 0; i < o.prediction.size() && i < kMaxPathPoses; ++i) poses_[k].push_back(pose_msg(o.prediction[i]));
+    for (std::size_t i = 0; i < o.prediction.size(); ++i) poses_[k].push_back(pose_msg(o.prediction[i]));
     if (!poses_[k].empty()) {
       paths_[k].time_step = to_duration(dt);
       paths_[k].confidence = 1.0F;

@@ -8,8 +8,7 @@
 namespace rtplan::dds {
 
 /// PredictedObjects for a list of obstacles: one object per obstacle, its prediction as one
-/// path with the horizon step (at most 100 poses, Autoware's bound; the decoder holds the
-/// last). Existence windows (first_step/last_step) have no field in the message and are
+/// path with the horizon step (the decoder holds the last pose beyond its end). Existence windows (first_step/last_step) have no field in the message and are
 /// not sent: such an obstacle is present over the whole horizon at the receiver.
 class ObjectsBuffer {
 public:

@@ -62,6 +62,11 @@ bool NodeCore::cycle(const NodeInputs& in) {
       !decode_objects(*in.objects, cfg.horizon.dt, cfg.horizon.steps + 1u, {input.ego.x, input.ego.y}, *obstacles_, count, err))
     return reject_input(stamp, err);
   dropped_objects_ = in.objects != nullptr ? in.objects->objects._length - count : 0;
+  unused_paths_ = 0;  // the planner predicts each obstacle along one path: the most confident
+  for (std::uint32_t k = 0; in.objects != nullptr && k < in.objects->objects._length; ++k) {
+    const std::uint32_t paths = in.objects->objects._buffer[k].kinematics.predicted_paths._length;
+    unused_paths_ += paths > 1 ? paths - 1 : 0;
+  }
   input.obstacles = {obstacles_->data(), count};
   kept_goal_ = scratch;
   inputs_valid_ = true;
@@ -97,9 +102,13 @@ bool NodeCore::brake(const TimeMsg& stamp) {
 
 bool NodeCore::finish_plan(const TimeMsg& stamp, PlanStatus st, double cycle_us) {
   char error[128];
-  char note[96] = "";
+  char note[128] = "";
+  std::size_t used = 0;
   if (dropped_objects_ > 0)
-    std::snprintf(note, sizeof note, "%zu objects beyond kMaxObstacles left out (the farthest)", dropped_objects_);
+    used = static_cast<std::size_t>(std::snprintf(note, sizeof note, "%zu objects beyond kMaxObstacles left out (the farthest)", dropped_objects_));
+  if (unused_paths_ > 0 && used < sizeof note)
+    std::snprintf(note + used, sizeof note - used, "%s%zu less confident predicted paths not used (one per object)",
+                  used > 0 ? "; " : "", unused_paths_);
   describe(stamp, st, is_outcome(st) ? note : rtplan::describe(out_->error, error, sizeof error), cycle_us);
   diagnostics_.candidates = out_->candidate_count;
   diagnostics_.feasible = out_->feasible_count;

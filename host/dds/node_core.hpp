@@ -74,6 +74,7 @@ private:
   PlannerInput cycle_input_{};  ///< of the last cycle with valid messages
   std::size_t last_obstacles_ = 0;
   std::size_t dropped_objects_ = 0;  ///< this cycle's objects beyond kMaxObstacles, left out
+  std::size_t unused_paths_ = 0;     ///< this cycle's predicted paths beyond each object's most confident
   /// The goal region's slices: decoded into the scratch half, kept once the cycle's
   /// messages are all valid (last_input_ and cycle_input_ refer to the kept half).
   std::array<std::array<GoalSlice, kMaxGoalSlices>, 2> goal_slices_{};

@@ -4,7 +4,9 @@
 //   rtplan_dds_probe flood SECONDS RATE [objects]
 //                                            RATE ego states per second, stamps without companions
 //                                            (and as many obstacle lists of kMaxObstacles / 2)
-//   rtplan_dds_probe bad-state|too-many-objects|empty-path|good-state X
+//   rtplan_dds_probe bad-state|too-many-objects|many-paths|empty-path|good-state X
+//     many-paths: one object with 20 predicted paths of 300 poses (beyond the old bounds of
+//     10 and 100, which made a bounded reader drop the whole message)
 #include <chrono>
 #include <csignal>
 #include <cmath>
@@ -97,6 +99,29 @@ int publish(const std::string& what) {
     dds_write(objects, &buf.msg());
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
+  if (what == "many-paths") {
+    ObjectsBuffer buf;
+    Obstacle car;
+    car.id = 7;
+    car.shape.length = 4.0;
+    car.shape.width = 2.0;
+    car.current = {500.0, 500.0, 0.0};
+    buf.fill({&car, 1}, 0.1, to_time(42.0));
+    ObjectsMsg msg = buf.msg();
+    std::vector<PoseMsg> poses(300);
+    for (std::size_t i = 0; i < poses.size(); ++i) poses[i] = buf.msg().objects._buffer[0].kinematics.initial_pose_with_covariance.pose;
+    std::vector<PredictedPathMsg> paths(20);
+    for (std::size_t k = 0; k < paths.size(); ++k) {
+      paths[k].time_step = to_duration(0.1);
+      paths[k].confidence = static_cast<float>(k) / 20.0F;
+      bind_sequence(paths[k].path, poses.data(), poses.size(), poses.size());
+    }
+    ObjectMsg object = msg.objects._buffer[0];
+    bind_sequence(object.kinematics.predicted_paths, paths.data(), paths.size(), paths.size());
+    bind_sequence(msg.objects, &object, 1, 1);
+    dds_write(objects, &msg);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
   if (what == "empty-path") {
     ReferenceBuffer buf;
     buf.fill({}, {}, {}, PlannerConfig{}, to_time(41.0));
@@ -151,7 +176,7 @@ int flood(double seconds, double rate, bool objects_too) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: rtplan_dds_probe listen SECONDS | flood SECONDS RATE [objects] | bad-state | too-many-objects | empty-path | good-state\n");
+    std::fprintf(stderr, "usage: rtplan_dds_probe listen SECONDS | flood SECONDS RATE [objects] | bad-state | too-many-objects | many-paths | empty-path | good-state\n");
     return 2;
   }
   try {

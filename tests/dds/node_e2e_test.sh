@@ -5,7 +5,8 @@
 #   restart the node is killed (SIGKILL) and restarted mid-scenario: the simulation counts
 #           missed deadlines and goes on to the goal
 #   faults  malformed messages are rejected with a diagnostic (the node lives on), more
-#           objects than fit are planned with the nearest and said so; a stale
+#           objects than fit are planned with the nearest and said so, an object of 20
+#           predicted paths x 300 poses is planned on (its most confident path); a stale
 #           state makes the node publish the braking fallback and say so
 #   flood   states without companions at 2,000 a second: the lockstep wait does not starve
 #           the output
@@ -71,12 +72,14 @@ faults)
   "$rtplan" sim --dds --out "$work/dds" "$scenario" >/dev/null || fail "sim --dds"
   "$probe" bad-state
   "$probe" too-many-objects
+  "$probe" many-paths
   "$probe" empty-path
   sleep 1.0                    # no state since: stale
   kill -TERM "$probe_pid"; wait "$probe_pid"
   kill -INT "$node_pid"; wait "$node_pid" || fail "node exit code $?"; node_pid=""
   grep -q 'message=rejected input: state.pose.pose is not finite' "$work/probe.txt" || fail "NaN state not reported"
   grep -q 'message=1 objects beyond kMaxObstacles left out (the farthest)' "$work/probe.txt" || fail "objects beyond capacity not reported"
+  grep -q 'message=19 less confident predicted paths not used (one per object)' "$work/probe.txt" || fail "an object of 20 paths x 300 poses was not planned on"
   grep -q 'message=rejected input: reference.centre_line needs at least 2 points' "$work/probe.txt" || fail "empty path not reported"
   grep -q 'stale=1 rejected_inputs=[0-9]* message=stale ego state: braking fallback' "$work/probe.txt" || fail "no stale diagnostics"
   grep -q 'stale fallbacks' "$work/node.log" && grep -q '[1-9][0-9]* stale fallbacks' "$work/node.log" || fail "node counted no stale fallback"
