@@ -55,6 +55,9 @@ void add_node_command(CLI::App& app, std::function<int()>& run) {
                   "wait up to this long for obstacles, goal and acceleration with the state's stamp (lockstep) [ms]")
       ->capture_default_str()->check(CLI::Range(0.0, 10000.0));
   cmd->add_option("--trajectory-topic", opt->node.trajectory_topic, "ROS topic of the output trajectory")->capture_default_str();
+  cmd->add_option("--path-topic", opt->node.path_topic,
+                  "ROS topic of an autoware_planning_msgs/Path reference (the other source: rtplan_msgs/ReferencePath)")
+      ->capture_default_str();
   cmd->add_flag("--verbose", opt->node.verbose, "report every rejected input and fallback on stderr");
   cmd->callback([opt, &run] { run = [opt] { return run_node_command(*opt); }; });
 }

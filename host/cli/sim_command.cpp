@@ -47,6 +47,7 @@ struct SimCommandOptions {
   std::string primary;   ///< --dds with a supervisor and a stand-in primary in this mode
   double fault_at = 3.0;
   std::size_t primary_points = 0;  ///< --primary-points
+  std::string reference_source = "rtplan";  ///< --reference-source
 };
 
 /// The exchange of one run for --dds / --wire (nullptr: in-process).
@@ -62,6 +63,7 @@ std::unique_ptr<sim::PlanExchange> make_exchange(const SimCommandOptions& opt, c
     d.primary_mode = opt.primary;
     d.fault_time_s = opt.fault_at;
     d.primary_points = opt.primary_points;
+    d.autoware_path = opt.reference_source == "autoware-path";
     return std::make_unique<dds::DdsExchange>(d);
   }
 #else
@@ -189,6 +191,7 @@ std::string option_conflict(const SimCommandOptions& opt) {
   if (!opt.primary.empty() && !opt.dds) return "--primary needs --dds (and a running rtplan supervisor)";
   if (opt.primary_points == 1) return "--primary-points: 0 (the plan's own grid) or at least 2";
   if (opt.primary_points > 0 && opt.primary.empty()) return "--primary-points needs --primary";
+  if (opt.reference_source != "rtplan" && !opt.dds) return "--reference-source needs --dds";
   if (opt.dds && (opt.wire || opt.jobs > 1)) return "--dds runs one scenario at a time against one node (no --jobs, no --wire)";
   return "";
 }
@@ -342,6 +345,10 @@ void add_sim_command(CLI::App& app, std::function<int()>& run) {
                   "--dds with `rtplan supervisor`: a stand-in primary planner that is ok, stale, infeasible, collide, "
                   "garbage or alternate from --fault-at on")
       ->check(CLI::IsMember({"ok", "stale", "infeasible", "collide", "garbage", "alternate"}));
+  cmd->add_option("--reference-source", opt->reference_source,
+                  "--dds: send the route as rtplan_msgs/ReferencePath (rtplan, with the run's planner settings) or as "
+                  "autoware_planning_msgs/Path (autoware-path, the node's own settings)")
+      ->capture_default_str()->check(CLI::IsMember({"rtplan", "autoware-path"}));
   cmd->add_option("--primary-points", opt->primary_points,
                   "--primary: points per trajectory at varying spacing, as Autoware sends (0: its plan's 0.1 s grid)")
       ->capture_default_str()->check(CLI::Range(std::size_t{0}, kMaxPrimaryPoints));

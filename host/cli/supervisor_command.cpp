@@ -50,6 +50,7 @@ void add_supervisor_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--domain", opt->run.domain, "DDS domain id (default: ROS_DOMAIN_ID, else 0)")->check(CLI::Range(0, 232));
   cmd->add_option("--primary-topic", opt->run.primary_topic, "ROS topic of the primary trajectory")->capture_default_str();
   cmd->add_option("--control-topic", opt->run.control_topic, "ROS topic of the active trajectory")->capture_default_str();
+  cmd->add_option("--path-topic", opt->run.path_topic, "ROS topic of an autoware_planning_msgs/Path reference")->capture_default_str();
   cmd->add_option("--sync-wait-ms", opt->sync_wait_ms, "lockstep: wait for the inputs and the primary with the state's stamp [ms]")
       ->capture_default_str()->check(CLI::Range(0.0, 10000.0));
   cmd->add_option("--recover-cycles", s.recover_cycles, "passing primaries in a row before NORMAL again")

@@ -52,7 +52,8 @@ struct DdsExchange::Endpoints {
     acceleration = participant.writer(participant.topic(geometry_msgs_msg_dds__AccelWithCovarianceStamped__desc, names.acceleration), latest);
     objects = participant.writer(participant.topic(autoware_perception_msgs_msg_dds__PredictedObjects__desc, names.objects), latest);
     goal = participant.writer(participant.topic(rtplan_msgs_msg_dds__Goal__desc, names.goal), latest);
-    reference = participant.writer(participant.topic(rtplan_msgs_msg_dds__ReferencePath__desc, names.reference), latched);
+    reference = opt.autoware_path ? participant.writer(participant.topic(autoware_planning_msgs_msg_dds__Path__desc, names.path), latched)
+                                  : participant.writer(participant.topic(rtplan_msgs_msg_dds__ReferencePath__desc, names.reference), latched);
     const dds_topic_descriptor_t& traj = autoware_planning_msgs_msg_dds__Trajectory__desc;
     if (supervised) {
       primary = participant.writer(participant.topic(traj, names.primary), latest);
@@ -95,7 +96,12 @@ std::string DdsExchange::start(const PlannerConfig& config, std::span<const Poin
     stand_in_ = std::make_unique<PrimaryStandIn>(opt_.primary_mode, opt_.fault_time_s, PlannerConfig{}, opt_.primary_points);
     if (!stand_in_->start(reference_.msg())) return "the stand-in primary rejected the reference path";
   }
-  dds_write(io_->reference, &reference_.msg());
+  if (opt_.autoware_path) {
+    path_.fill(reference, left, right, config.sampling.v_max, stamp);
+    dds_write(io_->reference, &path_.msg());
+  } else {
+    dds_write(io_->reference, &reference_.msg());
+  }
   std::string error;
   return wait_initialised(stamp, error) ? "" : error;
 }

@@ -27,6 +27,9 @@ struct DdsExchangeOptions {
   std::string primary_mode;
   double fault_time_s = 3.0;  ///< simulated time the stand-in starts misbehaving [s]
   std::size_t primary_points = 0;  ///< points per stand-in trajectory, varying spacing; 0: its plan's own
+  /// The route as Autoware's Path (on the node's path topic, every point at the sampled top
+  /// speed) instead of rtplan_msgs/ReferencePath: the node then plans on its own settings.
+  bool autoware_path = false;
 };
 
 /// The simulation's side of the DDS bridge.
@@ -50,6 +53,7 @@ private:
   DdsExchangeOptions opt_;
   std::unique_ptr<Endpoints> io_;
   ReferenceBuffer reference_;
+  PathBuffer path_;  ///< the route as an Autoware Path (DdsExchangeOptions::autoware_path)
   InputMessages inputs_;
   double wheelbase_ = 0.0, dt_ = 0.1;
   double epoch_ = 0.0;  ///< wall-clock origin of this run's stamps [s]

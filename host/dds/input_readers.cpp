@@ -14,7 +14,7 @@ bool has_stamp(dds_entity_t reader, const TimeMsg& stamp) {
 
 }  // namespace
 
-InputReaders::InputReaders(Participant& pp) {
+InputReaders::InputReaders(Participant& pp, const char* path_topic) {
   const TopicNames names;
   const QosSpec latest{1, false}, latched{1, true};
   state = pp.reader(pp.topic(nav_msgs_msg_dds__Odometry__desc, names.state), latest);
@@ -22,14 +22,16 @@ InputReaders::InputReaders(Participant& pp) {
   objects = pp.reader(pp.topic(autoware_perception_msgs_msg_dds__PredictedObjects__desc, names.objects), latest);
   goal = pp.reader(pp.topic(rtplan_msgs_msg_dds__Goal__desc, names.goal), latest);
   reference = pp.reader(pp.topic(rtplan_msgs_msg_dds__ReferencePath__desc, names.reference), latched);
+  path = pp.reader(pp.topic(autoware_planning_msgs_msg_dds__Path__desc, path_topic), latched);
   waitset = dds_create_waitset(pp.id());
   dds_waitset_attach(waitset, dds_create_readcondition(state, DDS_ANY_STATE), state);
   dds_waitset_attach(waitset, dds_create_readcondition(reference, DDS_ANY_STATE), reference);
+  dds_waitset_attach(waitset, dds_create_readcondition(path, DDS_ANY_STATE), path);
 }
 
 void InputReaders::wait(dds_duration_t timeout) const {
-  dds_attach_t triggered[2];
-  dds_waitset_wait(waitset, triggered, 2, timeout);
+  dds_attach_t triggered[3];
+  dds_waitset_wait(waitset, triggered, 3, timeout);
 }
 
 void copy_text(char* dst, std::size_t size, const char* src) { std::snprintf(dst, size, "%s", src); }

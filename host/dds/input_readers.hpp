@@ -5,11 +5,12 @@
 
 namespace rtplan::dds {
 
-/// State, acceleration, obstacles and goal (reliable, volatile, keep last 1) and the
-/// reference path (transient-local), and a waitset that wakes on a state or a path.
+/// State, acceleration, obstacles and goal (reliable, volatile, keep last 1), the reference
+/// path as rtplan_msgs/ReferencePath and as Autoware's Path on `path_topic` (both
+/// transient-local), and a waitset that wakes on a state or either path.
 struct InputReaders {
-  explicit InputReaders(Participant& participant);
-  dds_entity_t state = 0, acceleration = 0, objects = 0, goal = 0, reference = 0, waitset = 0;
+  explicit InputReaders(Participant& participant, const char* path_topic = TopicNames{}.path);
+  dds_entity_t state = 0, acceleration = 0, objects = 0, goal = 0, reference = 0, path = 0, waitset = 0;
   /// Waits up to `timeout` for a state or a reference path.
   void wait(dds_duration_t timeout) const;
   /// Lockstep: polls until acceleration, obstacles and goal (and the trajectory reader

@@ -1,6 +1,7 @@
 #include "dds/message_buffers.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace rtplan::dds {
 namespace {
@@ -80,6 +81,26 @@ void ReferenceBuffer::fill(std::span<const Point2> centre, std::span<const Point
   msg_.projection_width_m = config.reference.projection_width;
   msg_.kappa_max_rpm = config.reference.kappa_max;
   msg_.keep_curves = static_cast<std::uint8_t>(config.reference.keep_curves);
+}
+
+void PathBuffer::fill(std::span<const Point2> centre, std::span<const Point2> left, std::span<const Point2> right,
+                      double speed, const TimeMsg& stamp) {
+  points_.assign(centre.size(), PathPointMsg{});
+  for (std::size_t i = 0; i < centre.size(); ++i) {
+    const std::size_t a = i + 1 < centre.size() ? i : i - 1;  // the last point keeps the last segment's heading
+    const double heading = centre.size() > 1 ? std::atan2(centre[a + 1].y - centre[a].y, centre[a + 1].x - centre[a].x) : 0.0;
+    points_[i].pose = pose_msg({centre[i].x, centre[i].y, heading});
+    points_[i].longitudinal_velocity_mps = static_cast<float>(speed);
+    points_[i].is_final = i + 1 == centre.size();
+  }
+  left_ = points_of(left);
+  right_ = points_of(right);
+  msg_ = {};
+  msg_.header.stamp = stamp;
+  msg_.header.frame_id = const_cast<char*>("map");
+  bind_sequence(msg_.points, points_.data(), points_.size(), points_.size());
+  bind_sequence(msg_.left_bound, left_.data(), left_.size(), left_.size());
+  bind_sequence(msg_.right_bound, right_.data(), right_.size(), right_.size());
 }
 
 TrajectoryBuffer::TrajectoryBuffer() : points(kMaxPoints) {

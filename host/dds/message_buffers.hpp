@@ -35,6 +35,20 @@ private:
   std::vector<PointMsg> centre_, left_, right_;
 };
 
+/// autoware_planning_msgs/Path along `centre` (headings along its segments), every point at
+/// `speed` [m/s], with the road's bounds: the reference as Autoware's behaviour planner sends it.
+class PathBuffer {
+public:
+  void fill(std::span<const Point2> centre, std::span<const Point2> left, std::span<const Point2> right, double speed,
+            const TimeMsg& stamp);
+  [[nodiscard]] const PathMsg& msg() const { return msg_; }
+
+private:
+  PathMsg msg_{};
+  std::vector<PathPointMsg> points_;
+  std::vector<PointMsg> left_, right_;
+};
+
 /// A Trajectory message with its own storage for kMaxPoints points.
 struct TrajectoryBuffer {
   TrajectoryBuffer();

@@ -270,6 +270,30 @@ bool decode_reference(const ReferencePathMsg& msg, const PlannerConfig& base, Re
       !apply_setting(msg.kappa_max_rpm, r.kappa_max, "reference.kappa_max_rpm is not finite", err))
     return false;
   if (msg.keep_curves != 255) r.keep_curves = msg.keep_curves;
+  out.speeds.clear();
+  return true;
+}
+
+bool decode_autoware_path(const PathMsg& msg, const PlannerConfig& base, ReferenceInput& out, DecodeError& err) {
+  out.centre.clear();
+  out.speeds.clear();
+  if (msg.points._length > kMaxPathPoints) return reject(err, "path.points: more than kMaxPathPoints points");
+  for (std::uint32_t k = 0; k < msg.points._length; ++k) {
+    const PathPointMsg& p = msg.points._buffer[k];
+    const auto i = static_cast<std::int32_t>(k);
+    if (!finite(p.pose.position.x) || !finite(p.pose.position.y)) return reject(err, "path.points[i] position is not finite", i);
+    const double v = static_cast<double>(p.longitudinal_velocity_mps);
+    if (!finite(v) || v < 0.0) return reject(err, "path.points[i].longitudinal_velocity_mps is not finite and >= 0", i);
+    out.centre.push_back({p.pose.position.x, p.pose.position.y});
+    out.speeds.push_back(v);
+  }
+  if (out.centre.size() < 2) return reject(err, "path.points needs at least 2 points");
+  if (!decode_points(msg.left_bound, "path.left_bound: more than kMaxPathPoints points",
+                     "path.left_bound point is infinite or half NaN (a break is NaN in x and y)", true, out.left, err) ||
+      !decode_points(msg.right_bound, "path.right_bound: more than kMaxPathPoints points",
+                     "path.right_bound point is infinite or half NaN (a break is NaN in x and y)", true, out.right, err))
+    return false;
+  out.config = base;
   return true;
 }
 

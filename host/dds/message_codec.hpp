@@ -53,9 +53,15 @@ bool decode_objects(const ObjectsMsg& msg, double dt, std::size_t points, Point2
 /// The reference path message: its points and `config` with the message's settings applied.
 struct ReferenceInput {
   FixedVector<Point2, kMaxPathPoints> centre{}, left{}, right{};
+  /// Speed at each centre point [m/s] (an Autoware Path's velocities), empty: no speed cap.
+  FixedVector<double, kMaxPathPoints> speeds{};
   PlannerConfig config{};
 };
 bool decode_reference(const ReferencePathMsg& msg, const PlannerConfig& base, ReferenceInput& out, DecodeError& err);
+/// An autoware_planning_msgs/Path as the reference: the points' positions as the centre line,
+/// their longitudinal velocities as speeds, left_bound and right_bound as the road (empty:
+/// no road check); `base` unchanged (the message carries no planner settings).
+bool decode_autoware_path(const PathMsg& msg, const PlannerConfig& base, ReferenceInput& out, DecodeError& err);
 
 /// Writes `trajectory` into `msg`, whose points sequence is bound to storage of at least
 /// kMaxPoints (see bind_sequence). front_wheel_angle = atan(kappa L) with L = `wheelbase`.

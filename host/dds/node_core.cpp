@@ -1,7 +1,10 @@
 #include "dds/node_core.hpp"
 
 #include "dds/input_readers.hpp"
+#include "dds/path_speed_cap.hpp"
+#include "sim/init_ladder.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -17,18 +20,33 @@ NodeCore::NodeCore(const PlannerConfig& base) : base_(base) {
 bool NodeCore::on_reference(const ReferencePathMsg& msg) {
   DecodeError err;
   if (!decode_reference(msg, base_, *reference_, err)) return reject_input(msg.header.stamp, err);
-  const PlanStatus st = init_on(*reference_);
+  return accept_reference(msg.header.stamp, "initialised on a new reference path", false);
+}
+
+bool NodeCore::on_path(const PathMsg& msg) {
+  DecodeError err;
+  if (!decode_autoware_path(msg, base_, *reference_, err)) return reject_input(msg.header.stamp, err);
+  // The Path carries no planner settings: the simulation's ladder finds the reference
+  // preparation its centre line needs, from the node's configuration on.
+  return accept_reference(msg.header.stamp, "initialised on a new reference path (an Autoware Path)", true);
+}
+
+bool NodeCore::accept_reference(const TimeMsg& stamp, const char* what_ok, bool ladder) {
+  ReferenceInput& r = *reference_;
+  const PlanStatus st = ladder ? sim::init_with_ladder(*planner_, r.config, {r.centre.data(), r.centre.size()},
+                                                       {r.left.data(), r.left.size()}, {r.right.data(), r.right.size()})
+                               : init_on(r);
   has_state_ = false;  // a state of the old path is no base for a fallback on the new one
   if (st == PlanStatus::Ok) {
     *accepted_ = *reference_;
     have_accepted_ = true;
-    describe(msg.header.stamp, st, "initialised on a new reference path", 0.0);
+    describe(stamp, st, what_ok, 0.0);
     return true;
   }
   char error[128], what[160];
   std::snprintf(what, sizeof what, "%s%s", rtplan::describe(planner_->last_error(), error, sizeof error),
                 have_accepted_ ? "; the previous path stays in use" : "");
-  describe(msg.header.stamp, st, what, 0.0);
+  describe(stamp, st, what, 0.0);
   // A failed init leaves the planner uninitialised: back to the last accepted path.
   if (have_accepted_) init_on(*accepted_);
   return false;
@@ -68,6 +86,13 @@ bool NodeCore::cycle(const NodeInputs& in) {
     unused_paths_ += paths > 1 ? paths - 1 : 0;
   }
   input.obstacles = {obstacles_->data(), count};
+  if (have_accepted_ && !accepted_->speeds.empty()) {  // an Autoware Path's velocities cap the desired speed
+    const double cap = path_speed_cap({accepted_->centre.data(), accepted_->centre.size()},
+                                      {accepted_->speeds.data(), accepted_->speeds.size()}, {input.ego.x, input.ego.y},
+                                      cfg.pursuit.stop_decel);
+    const double wanted = input.desired_speed >= 0.0 ? input.desired_speed : cfg.cost.desired_speed;
+    input.desired_speed = std::min(wanted, cap);
+  }
   kept_goal_ = scratch;
   inputs_valid_ = true;
   const auto t0 = std::chrono::steady_clock::now();

@@ -31,6 +31,11 @@ public:
   /// (Re)initialises the planner on a reference path; false (diagnostics say why) keeps
   /// the previous accepted path in use.
   bool on_reference(const ReferencePathMsg& msg);
+  /// The same for an Autoware Path (autoware_planning_msgs/Path), which carries no planner
+  /// settings: the reference preparation is relaxed as the simulation's is
+  /// (sim::init_with_ladder), and the path's velocities cap the desired speed (see
+  /// path_speed_cap, braking at pursuit.stop_decel).
+  bool on_path(const PathMsg& msg);
   /// One cycle on `in`: true when trajectory() holds a new plan (Ok, Fallback, Emergency).
   /// diagnostics() always describes the cycle.
   bool cycle(const NodeInputs& in);
@@ -56,6 +61,9 @@ public:
 
 private:
   PlanStatus init_on(const ReferenceInput& r);
+  /// Initialises on *reference_ (decoded from `stamp`'s message; with `ladder`, relaxing its
+  /// preparation as sim::init_with_ladder does), keeps it as accepted.
+  bool accept_reference(const TimeMsg& stamp, const char* what, bool ladder);
   bool reject_input(const TimeMsg& stamp, const DecodeError& err);
   void describe(const TimeMsg& stamp, PlanStatus st, const char* message, double cycle_us);
   bool finish_plan(const TimeMsg& stamp, PlanStatus st, double cycle_us);

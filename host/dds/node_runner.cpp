@@ -16,7 +16,8 @@ using Clock = std::chrono::steady_clock;
 
 /// The node's DDS entities.
 struct NodeEndpoints {
-  explicit NodeEndpoints(const NodeOptions& opt) : participant(resolve_domain(opt.domain)), in(participant) {
+  explicit NodeEndpoints(const NodeOptions& opt)
+      : participant(resolve_domain(opt.domain)), in(participant, opt.path_topic.c_str()) {
     const TopicNames names;
     trajectory = participant.writer(participant.topic(autoware_planning_msgs_msg_dds__Trajectory__desc, opt.trajectory_topic), {4, false});
     // Diagnostics are events (a rejected input, a stale state): kept until acknowledged, 32
@@ -44,10 +45,18 @@ public:
   }
 
 private:
+  /// A new reference from either source: rtplan's ReferencePath or an Autoware Path.
   void take_reference() {
-    const Loan<ReferencePathMsg> ref(io_.in.reference, true);
-    if (ref.get() == nullptr) return;
-    stats_.reference_inits += core_->on_reference(*ref.get()) ? 1 : 0;
+    if (const Loan<ReferencePathMsg> ref(io_.in.reference, true); ref.get() != nullptr) {
+      stats_.reference_inits += core_->on_reference(*ref.get()) ? 1 : 0;
+      report_reference();
+    }
+    if (const Loan<PathMsg> path(io_.in.path, true); path.get() != nullptr) {
+      stats_.reference_inits += core_->on_path(*path.get()) ? 1 : 0;
+      report_reference();
+    }
+  }
+  void report_reference() {
     publish_diagnostics();
     if (opt_.verbose) std::fprintf(stderr, "rtplan node: reference path: %s\n", core_->diagnostics().message);
   }

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 
+#include "dds/ros_messages.hpp"
 #include "rtplan/planner_config.hpp"
 
 namespace rtplan::dds {
@@ -21,6 +22,7 @@ struct NodeOptions {
   /// (lockstep with a simulation); 0: take the latest, whatever its stamp [s].
   double sync_wait_s = 0.0;
   std::string trajectory_topic = "/planning/trajectory";
+  std::string path_topic = TopicNames{}.path;  ///< the Autoware Path reference source
   bool verbose = false;
 };
 

@@ -18,6 +18,8 @@ using OdometryMsg = nav_msgs_msg_dds__Odometry_;
 using AccelMsg = geometry_msgs_msg_dds__AccelWithCovarianceStamped_;
 using TrajectoryMsg = autoware_planning_msgs_msg_dds__Trajectory_;
 using TrajectoryPointMsg = autoware_planning_msgs_msg_dds__TrajectoryPoint_;
+using PathMsg = autoware_planning_msgs_msg_dds__Path_;
+using PathPointMsg = autoware_planning_msgs_msg_dds__PathPoint_;
 using ObjectsMsg = autoware_perception_msgs_msg_dds__PredictedObjects_;
 using ObjectMsg = autoware_perception_msgs_msg_dds__PredictedObject_;
 using PredictedPathMsg = autoware_perception_msgs_msg_dds__PredictedPath_;
@@ -37,6 +39,8 @@ struct TopicNames {
   const char* acceleration = "/localization/acceleration";      ///< geometry_msgs/msg/AccelWithCovarianceStamped
   const char* objects = "/perception/object_recognition/objects";  ///< autoware_perception_msgs/msg/PredictedObjects
   const char* reference = "/planning/rtplan/reference_path";    ///< rtplan_msgs/msg/ReferencePath
+  /// autoware_planning_msgs/msg/Path, the reference Autoware's motion planners take
+  const char* path = "/planning/scenario_planning/lane_driving/behavior_planning/path";
   const char* goal = "/planning/rtplan/goal";                   ///< rtplan_msgs/msg/Goal
   const char* trajectory = "/planning/trajectory";              ///< autoware_planning_msgs/msg/Trajectory
   const char* diagnostics = "/planning/rtplan/diagnostics";     ///< rtplan_msgs/msg/Diagnostics

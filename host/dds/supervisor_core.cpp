@@ -15,11 +15,14 @@ SupervisorCore::SupervisorCore(const PlannerConfig& planner, const SupervisorCon
   write_status({}, {}, to_string(SupervisorReason::Start), 0.0);
 }
 
-bool SupervisorCore::on_reference(const ReferencePathMsg& msg) {
-  const bool ok = node_.on_reference(msg);
-  if (ok) supervisor_->reset();  // a new route starts a new drive
-  write_status(msg.header.stamp, {}, node_.diagnostics().message, 0.0);
-  return ok;
+bool SupervisorCore::on_reference(const ReferencePathMsg& msg) { return started_on(node_.on_reference(msg), msg.header.stamp); }
+
+bool SupervisorCore::on_path(const PathMsg& msg) { return started_on(node_.on_path(msg), msg.header.stamp); }
+
+bool SupervisorCore::started_on(bool accepted, const TimeMsg& stamp) {
+  if (accepted) supervisor_->reset();  // a new route starts a new drive
+  write_status(stamp, {}, node_.diagnostics().message, 0.0);
+  return accepted;
 }
 
 bool SupervisorCore::cycle(const NodeInputs& in, const TrajectoryMsg* primary, double age) {

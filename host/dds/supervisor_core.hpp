@@ -21,6 +21,8 @@ public:
   /// (Re)initialises rtplan's planner and, when accepted, starts the state machine over in
   /// NORMAL (a new route is a new drive); status() carries the reference's stamp and result.
   bool on_reference(const ReferencePathMsg& msg);
+  /// The same for an Autoware Path (NodeCore::on_path).
+  bool on_path(const PathMsg& msg);
   /// One cycle: `primary` may be nullptr (none received); `age` [s] = state stamp - its stamp.
   /// True when active() holds a trajectory to publish.
   bool cycle(const NodeInputs& in, const TrajectoryMsg* primary, double age);
@@ -32,6 +34,7 @@ public:
   [[nodiscard]] const NodeCore& node() const { return node_; }
 
 private:
+  bool started_on(bool accepted, const TimeMsg& stamp);
   void write_status(const TimeMsg& stamp, const VerifyResult& v, const char* reason, double cycle_us);
 
   NodeCore node_;

@@ -11,7 +11,8 @@ namespace {
 
 /// The supervisor's DDS entities.
 struct SupervisorEndpoints {
-  explicit SupervisorEndpoints(const SupervisorOptions& opt) : participant(resolve_domain(opt.domain)), in(participant) {
+  explicit SupervisorEndpoints(const SupervisorOptions& opt)
+      : participant(resolve_domain(opt.domain)), in(participant, opt.path_topic.c_str()) {
     const TopicNames names;
     primary = participant.reader(participant.topic(autoware_planning_msgs_msg_dds__Trajectory__desc, opt.primary_topic), {1, false});
     control = participant.writer(participant.topic(autoware_planning_msgs_msg_dds__Trajectory__desc, opt.control_topic), {4, false});
@@ -30,17 +31,20 @@ public:
   SupervisorStats run(const std::atomic<bool>& stop) {
     while (!stop.load()) {
       io_.in.wait(DDS_MSECS(20));
-      if (const Loan<ReferencePathMsg> ref(io_.in.reference, true); ref.get() != nullptr) {
-        const bool ok = core_->on_reference(*ref.get());
-        dds_write(io_.status, &core_->status());
-        if (opt_.verbose || !ok) std::fprintf(stderr, "rtplan supervisor: reference path: %s\n", core_->node().diagnostics().message);
-      }
+      if (const Loan<ReferencePathMsg> ref(io_.in.reference, true); ref.get() != nullptr) report(core_->on_reference(*ref.get()));
+      if (const Loan<PathMsg> path(io_.in.path, true); path.get() != nullptr) report(core_->on_path(*path.get()));
       take_state();
     }
     return stats_;
   }
 
 private:
+  void report(bool reference_ok) {
+    dds_write(io_.status, &core_->status());
+    if (opt_.verbose || !reference_ok)
+      std::fprintf(stderr, "rtplan supervisor: reference path: %s\n", core_->node().diagnostics().message);
+  }
+
   void take_state() {
     const Loan<OdometryMsg> state(io_.in.state, true);
     if (state.get() == nullptr) return;

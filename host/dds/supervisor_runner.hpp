@@ -18,6 +18,7 @@ struct SupervisorOptions {
   double sync_wait_s = 0.0;   ///< lockstep wait for the other inputs and the primary (see NodeOptions) [s]
   std::string primary_topic = "/planning/primary/trajectory";
   std::string control_topic = "/control/trajectory";
+  std::string path_topic = TopicNames{}.path;  ///< the Autoware Path reference source
   bool verbose = false;
 };
 

@@ -12,37 +12,14 @@
 #include "rtplan/trajectory_verifier.hpp"
 #include "sim/goal.hpp"
 #include "sim/goal_region.hpp"
+#include "sim/init_ladder.hpp"
 #include "sim/road_judge.hpp"
 #include "sim/scene_obstacles.hpp"
 
 namespace rtplan::sim {
 
 PlanStatus init_planner(Planner& planner, PlannerConfig& cfg, const commonroad::Route& route) {
-  const double base_smoothing = cfg.reference.smoothing_length;
-  PlanStatus st = PlanStatus::InvalidConfig;
-  for (int attempt = 0; attempt < 24; ++attempt) {
-    st = planner.init(cfg, route.reference, route.left, route.right);
-    ReferenceConfig& r = cfg.reference;
-    if (st == PlanStatus::PathCurvatureTooHigh && r.smoothing_length < 16.0) {
-      r.smoothing_length *= 2.0;
-    } else if (st == PlanStatus::PathCurvatureTooHigh && r.keep_curves != 0 && r.kappa_max < 0.3) {
-      r.kappa_max = r.kappa_max < 0.19 ? 0.19 : 0.3;
-      r.projection_width = std::min(r.projection_width, r.kappa_max < 0.3 ? 5.0 : 3.0);
-      r.smoothing_length = base_smoothing;
-    } else if (st == PlanStatus::PathCurvatureTooHigh && r.keep_curves != 0) {
-      r.keep_curves = 0;
-      r.smoothing_length = 4.0;
-    } else if (st == PlanStatus::PathCurvatureTooHigh && r.smoothing_length < 32.0) {
-      r.smoothing_length *= 2.0;
-    } else if (st == PlanStatus::PathSelfIntersecting && r.projection_width > 1.5) {
-      r.projection_width -= 1.0;
-    } else if (st == PlanStatus::PathCapacity && r.ds < 2.0 && r.kappa_max * r.ds * 2 <= 0.2) {
-      r.ds *= 2.0;
-    } else {
-      break;
-    }
-  }
-  return st;
+  return init_with_ladder(planner, cfg, route.reference, route.left, route.right);
 }
 
 namespace {

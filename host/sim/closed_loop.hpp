@@ -93,12 +93,8 @@ struct SimOptions {
   const std::atomic<bool>* stop = nullptr;
 };
 
-/// Initialises the planner on the route, relaxing the reference preparation step by step
-/// when the centre lines need it: more smoothing for kinks (up to 16 m), then a higher
-/// curvature bound with a narrower projection tube (0.19 1/m and 5 m, then 0.3 1/m and
-/// 3 m: a tight turn is followed, not cut), and only then a filter that cuts corners; a
-/// narrower tube for a route that comes back near itself, a coarser step for a long
-/// route. `cfg` is left as the configuration the planner runs with.
+/// Initialises the planner on the route with the ladder of sim/init_ladder.hpp; `cfg` is left
+/// as the configuration the planner runs with.
 PlanStatus init_planner(Planner& planner, PlannerConfig& cfg, const commonroad::Route& route);
 
 /// The folder of run `index` of `scenario` below the output folder (SimResult::run_dir).

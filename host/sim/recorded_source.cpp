@@ -73,7 +73,8 @@ std::string recorded_scene_source(const SimResult& r, const std::string& functio
   for (std::size_t k = 0; k < r.recorded.size(); ++k) {
     const SimResult::RecordedInput& in = r.recorded[k];
     const std::vector<rtplan::Obstacle> obs = nearest(in, max_obstacles);
-    const std::string tag = "c" + std::to_string(k);
+    std::string tag = "c";  // appended, not "c" + ...: GCC 12 warns (-Wrestrict) on that falsely
+    tag += std::to_string(k);
     std::string list = "const RecordedObstacle k" + tag + "[] = {\n";
     for (std::size_t j = 0; j < obs.size(); ++j) {
       const std::string pred = "k" + tag + "p" + std::to_string(j);

@@ -93,6 +93,40 @@ TEST_F(NodeFixture, ABadReferencePathKeepsTheOldOne) {
   EXPECT_TRUE(node.cycle(inputs()));
 }
 
+TEST_F(NodeFixture, AnAutowarePathPlansAsTheReferencePathDoes) {
+  ASSERT_TRUE(node.on_reference(reference.msg()));
+  ASSERT_TRUE(node.cycle(inputs()));
+  const Trajectory via_reference = node.plan();
+  PathBuffer path;
+  path.fill(default_reference_path(), default_left_boundary(), default_right_boundary(), 30.0, to_time(2.0));
+  ASSERT_TRUE(node.on_path(path.msg())) << node.diagnostics().message;
+  EXPECT_STREQ(node.diagnostics().message, "initialised on a new reference path (an Autoware Path)");
+  ASSERT_TRUE(node.cycle(inputs()));
+  ASSERT_EQ(node.plan().size(), via_reference.size());
+  EXPECT_EQ(node.plan().back().x, via_reference.back().x);  // a cap above the desired speed changes nothing
+}
+
+TEST_F(NodeFixture, AnAutowarePathsVelocitiesCapTheDesiredSpeed) {
+  PathBuffer path;
+  path.fill(default_reference_path(), default_left_boundary(), default_right_boundary(), 30.0, to_time(2.0));
+  ASSERT_TRUE(node.on_path(path.msg()));
+  ASSERT_TRUE(node.cycle(inputs()));
+  const double free_end = node.plan().back().v;
+  path.fill(default_reference_path(), default_left_boundary(), default_right_boundary(), 4.0, to_time(3.0));
+  ASSERT_TRUE(node.on_path(path.msg()));
+  ASSERT_TRUE(node.cycle(inputs()));
+  EXPECT_LT(node.plan().back().v, free_end - 3.0) << "the 4 m/s of the path do not slow the plan";
+}
+
+TEST_F(NodeFixture, AMalformedAutowarePathIsRejectedAndTheOldOneKept) {
+  ASSERT_TRUE(node.on_reference(reference.msg()));
+  PathBuffer path;
+  path.fill(default_reference_path(), {}, {}, -1.0, to_time(2.0));
+  EXPECT_FALSE(node.on_path(path.msg()));
+  EXPECT_STREQ(node.diagnostics().message, "rejected input: path.points[i].longitudinal_velocity_mps is not finite and >= 0 (index 0)");
+  EXPECT_TRUE(node.cycle(inputs()));
+}
+
 TEST_F(NodeFixture, BrakeFromTheLastStateWhenStale) {
   ASSERT_TRUE(node.on_reference(reference.msg()));
   EXPECT_FALSE(node.brake(to_time(9.0)));  // no state yet

@@ -10,6 +10,9 @@
 #           state makes the node publish the braking fallback and say so
 #   flood   states without companions at 2,000 a second: the lockstep wait does not starve
 #           the output
+#   autoware-path  the route as autoware_planning_msgs/Path (no planner settings: the node
+#           finds them with the simulation's ladder): the goal, and the same drive bit for bit
+#           as with rtplan_msgs/ReferencePath (the in-process --wire run)
 # Usage: node_e2e_test.sh RTPLAN PROBE SCENARIO WORKDIR MODE
 set -euo pipefail
 rtplan=$1 probe=$2 scenario=$3 work=$4 mode=$5
@@ -105,6 +108,15 @@ flood)
   plans=$(grep -o 'stopped after [0-9]* cycles: [0-9]* plans' "$work/node.log" | grep -o '[0-9]* plans' | grep -o '[0-9]*')
   echo "flood: $(cat "$work/flood.txt"); the node planned $plans of them (RSS $rss kB at the end)"
   [ "$plans" -ge 100 ] || fail "only $plans plans under the flood: the lockstep wait starves the output"
+  ;;
+autoware-path)
+  start_node
+  "$rtplan" sim --dds --reference-source autoware-path --out "$work/dds" "$scenario" >"$work/dds.txt" || fail "sim --dds exited $?"
+  "$rtplan" sim --wire --out "$work/wire" "$scenario" >/dev/null
+  grep -q '"outcome": "goal_reached"' "$work/dds/summary.json" || fail "no goal with the Autoware Path: $(cat "$work/dds.txt")"
+  grep -q 'initialised on a new reference path (an Autoware Path)' "$work/node.log" || fail "the node did not take the Path"
+  cmp "$work/dds/$id/ego.csv" "$work/wire/$id/ego.csv" || fail "the Path drive differs from the ReferencePath drive"
+  echo "autoware-path: goal reached, the drive equals the ReferencePath one"
   ;;
 *) echo "unknown mode $mode"; exit 2 ;;
 esac

@@ -1,0 +1,20 @@
+#pragma once
+/// Initialising the planner on a reference that comes without planner settings (a CommonRoad
+/// route, an Autoware Path): the reference preparation relaxed step by step while the centre
+/// line needs it. The simulation and `rtplan node` (for an Autoware Path) use the same ladder.
+#include <span>
+
+#include "rtplan/planner.hpp"
+
+namespace rtplan::sim {
+
+/// Initialises `planner` on the reference, relaxing the reference preparation step by step
+/// when the centre line needs it: more smoothing for kinks (up to 16 m), then a higher
+/// curvature bound with a narrower projection tube (0.19 1/m and 5 m, then 0.3 1/m and
+/// 3 m: a tight turn is followed, not cut), and only then a filter that cuts corners; a
+/// narrower tube for a reference that comes back near itself, a coarser step for a long one.
+/// `cfg` is left as the configuration the planner runs with (or the last one tried).
+PlanStatus init_with_ladder(Planner& planner, PlannerConfig& cfg, std::span<const Point2> reference,
+                            std::span<const Point2> left, std::span<const Point2> right);
+
+}  // namespace rtplan::sim
