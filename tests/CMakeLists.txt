@@ -89,7 +89,7 @@ add_test(NAME embedded.host_runner_plans_every_scene COMMAND rtplan_embedded_hos
 # The DDS adapter: message conversions and the node's core without DDS; the node over DDS
 # on loopback (tests/dds/*.sh, a domain id per run).
 if(RTPLAN_DDS)
-  rtplan_test(rtplan_dds_test SOURCES dds/message_codec_test.cpp dds/node_core_test.cpp dds/supervisor_core_test.cpp dds/lockstep_test.cpp dds/path_speed_cap_test.cpp
+  rtplan_test(rtplan_dds_test SOURCES dds/message_codec_test.cpp dds/node_core_test.cpp dds/supervisor_core_test.cpp dds/lockstep_test.cpp dds/path_speed_cap_test.cpp dds/diagnostic_array_test.cpp
     LIBS rtplan::dds GTest::gtest_main)
   gtest_discover_tests(rtplan_dds_test)
   rtplan_test(rtplan_dds_alloc_test SOURCES dds/node_alloc_test.cpp support/alloc_counter.cpp LIBS rtplan::dds GTest::gtest_main)

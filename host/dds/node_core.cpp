@@ -134,7 +134,18 @@ bool NodeCore::finish_plan(const TimeMsg& stamp, PlanStatus st, double cycle_us)
   if (unused_paths_ > 0 && used < sizeof note)
     std::snprintf(note + used, sizeof note - used, "%s%zu less confident predicted paths not used (one per object)",
                   used > 0 ? "; " : "", unused_paths_);
-  describe(stamp, st, is_outcome(st) ? note : rtplan::describe(out_->error, error, sizeof error), cycle_us);
+  // A fallback or an emergency says what it is, before the notes on the inputs.
+  char what[256];
+  if (st == PlanStatus::Fallback)
+    std::snprintf(what, sizeof what, "no feasible candidate: braking at %.2f m/s^2%s%s", out_->fallback_decel, note[0] ? "; " : "", note);
+  else if (st == PlanStatus::Emergency && out_->collision_obstacle >= 0)
+    std::snprintf(what, sizeof what, "no feasible candidate and no safe braking: the trajectory meets obstacle %d at step %d%s%s",
+                  static_cast<int>(out_->collision_obstacle), static_cast<int>(out_->collision_step), note[0] ? "; " : "", note);
+  else if (st == PlanStatus::Emergency)
+    std::snprintf(what, sizeof what, "no feasible candidate and the strongest braking violates a check%s%s", note[0] ? "; " : "", note);
+  else
+    std::snprintf(what, sizeof what, "%s", note);
+  describe(stamp, st, is_outcome(st) ? what : rtplan::describe(out_->error, error, sizeof error), cycle_us);
   diagnostics_.candidates = out_->candidate_count;
   diagnostics_.feasible = out_->feasible_count;
   for (std::size_t i = 0; i < kRejectReasonCount; ++i) diagnostics_.rejected[i] = out_->rejections[i];

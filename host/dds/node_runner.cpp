@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "dds/dds_entities.hpp"
+#include "dds/diagnostic_array.hpp"
 #include "dds/input_readers.hpp"
 #include "dds/lockstep.hpp"
 #include "dds/node_core.hpp"
@@ -23,10 +24,12 @@ struct NodeEndpoints {
     // Diagnostics are events (a rejected input, a stale state): kept until acknowledged, 32
     // deep, so that a burst on a loaded machine does not overwrite one a reader has not got.
     diagnostics = participant.writer(participant.topic(rtplan_msgs_msg_dds__Diagnostics__desc, names.diagnostics), {32, false});
+    // The same, as ROS's diagnostic_msgs/DiagnosticArray for the monitoring tools.
+    ros_diagnostics = participant.writer(participant.topic(diagnostic_msgs_msg_dds__DiagnosticArray__desc, names.ros_diagnostics), {32, false});
   }
   Participant participant;
   InputReaders in;
-  dds_entity_t trajectory, diagnostics;
+  dds_entity_t trajectory, diagnostics, ros_diagnostics;
 };
 
 /// One node: endpoints, the decoding and planning core, and the stale-state timer.
@@ -95,12 +98,17 @@ private:
     if (opt_.verbose) std::fprintf(stderr, "rtplan node: %s\n", core_->diagnostics().message);
   }
 
-  void publish_diagnostics() { dds_write(io_.diagnostics, &core_->diagnostics()); }
+  void publish_diagnostics() {
+    dds_write(io_.diagnostics, &core_->diagnostics());
+    ros_diagnostics_.fill(core_->diagnostics());
+    dds_write(io_.ros_diagnostics, &ros_diagnostics_.msg());
+  }
 
   const NodeOptions& opt_;
   NodeEndpoints io_;
   std::unique_ptr<NodeCore> core_;
   NodeStats stats_;
+  DiagnosticArrayBuffer ros_diagnostics_{"rtplan: planner"};
   Clock::time_point last_state_, last_brake_;
   Lockstep lockstep_{opt_.sync_wait_s};
 };

@@ -1,8 +1,12 @@
 #pragma once
 /// The ROS 2 message types of rtplan's topics, as Cyclone's idlc generates them from
 /// idl/*.idl (C structs named <pkg>_msg_dds__<Type>_), and the topic names.
+#include <cstddef>
+#include <cstdint>
+
 #include "autoware_perception_msgs.h"
 #include "autoware_planning_msgs.h"
+#include "diagnostic_msgs.h"
 #include "nav_msgs.h"
 #include "rtplan_msgs.h"
 
@@ -29,6 +33,9 @@ using GoalMsg = rtplan_msgs_msg_dds__Goal_;
 using GoalSliceMsg = rtplan_msgs_msg_dds__GoalSlice_;
 using DiagnosticsMsg = rtplan_msgs_msg_dds__Diagnostics_;
 using SupervisorStatusMsg = rtplan_msgs_msg_dds__SupervisorStatus_;
+using DiagnosticArrayMsg = diagnostic_msgs_msg_dds__DiagnosticArray_;
+using DiagnosticStatusMsg = diagnostic_msgs_msg_dds__DiagnosticStatus_;
+using KeyValueMsg = diagnostic_msgs_msg_dds__KeyValue_;
 
 /// Shape.type values of autoware_perception_msgs/msg/Shape.
 enum ShapeKind : std::uint8_t { kBoundingBox = 0, kCylinder = 1, kPolygon = 2 };
@@ -47,6 +54,7 @@ struct TopicNames {
   const char* primary = "/planning/primary/trajectory";         ///< the supervised planner's Trajectory
   const char* control = "/control/trajectory";                  ///< the supervisor's active Trajectory
   const char* supervisor = "/supervisor/status";                ///< rtplan_msgs/msg/SupervisorStatus
+  const char* ros_diagnostics = "/diagnostics";                 ///< diagnostic_msgs/msg/DiagnosticArray
 };
 
 /// Binds a generated sequence to caller-owned storage (no allocation; DDS will not free it).

@@ -48,6 +48,7 @@ int listen(double seconds) {
   const TopicNames names;
   const dds_entity_t traj = pp.reader(pp.topic(autoware_planning_msgs_msg_dds__Trajectory__desc, names.trajectory), {64, false});
   const dds_entity_t diag = pp.reader(pp.topic(rtplan_msgs_msg_dds__Diagnostics__desc, names.diagnostics), {64, false});
+  const dds_entity_t ros_diag = pp.reader(pp.topic(diagnostic_msgs_msg_dds__DiagnosticArray__desc, names.ros_diagnostics), {64, false});
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (g_stop == 0 && std::chrono::steady_clock::now() < until) {
     // Every sample taken is printed: a take returns several at once when the listener was
@@ -66,6 +67,14 @@ int listen(double seconds) {
         if (const DiagnosticsMsg* m = d.at(i))
           std::printf("diagnostics %d.%09u %s stale=%d rejected_inputs=%u message=%s\n", m->header.stamp.sec,
                       m->header.stamp.nanosec, m->status_name, m->stale_state ? 1 : 0, m->rejected_inputs, m->message);
+    }
+    for (;;) {
+      const Loan<DiagnosticArrayMsg> d(ros_diag, true);
+      if (d.count() <= 0) break;
+      for (int i = 0; i < d.count(); ++i)
+        if (const DiagnosticArrayMsg* m = d.at(i); m != nullptr && m->status._length > 0)
+          std::printf("ros_diagnostics %d.%09u level=%u name=%s message=%s\n", m->header.stamp.sec, m->header.stamp.nanosec,
+                      static_cast<unsigned>(m->status._buffer[0].level), m->status._buffer[0].name, m->status._buffer[0].message);
     }
     std::fflush(stdout);
     std::this_thread::sleep_for(std::chrono::milliseconds(2));

@@ -81,8 +81,12 @@ faults)
   kill -TERM "$probe_pid"; wait "$probe_pid"
   kill -INT "$node_pid"; wait "$node_pid" || fail "node exit code $?"; node_pid=""
   grep -q 'message=rejected input: state.pose.pose is not finite' "$work/probe.txt" || fail "NaN state not reported"
-  grep -q 'message=1 objects beyond kMaxObstacles left out (the farthest)' "$work/probe.txt" || fail "objects beyond capacity not reported"
-  grep -q 'message=19 less confident predicted paths not used (one per object)' "$work/probe.txt" || fail "an object of 20 paths x 300 poses was not planned on"
+  # The same on ROS's /diagnostics (diagnostic_msgs/DiagnosticArray): ERROR for it, OK for plans.
+  grep -q 'ros_diagnostics .* level=2 name=rtplan: planner message=rejected input: state.pose.pose is not finite' "$work/probe.txt" ||
+    fail "NaN state not on /diagnostics"
+  grep -q 'ros_diagnostics .* level=0 name=rtplan: planner' "$work/probe.txt" || fail "no OK cycle on /diagnostics"
+  grep -q 'message=.*1 objects beyond kMaxObstacles left out (the farthest)' "$work/probe.txt" || fail "objects beyond capacity not reported"
+  grep -q 'message=.*19 less confident predicted paths not used (one per object)' "$work/probe.txt" || fail "an object of 20 paths x 300 poses was not planned on"
   grep -q 'message=rejected input: reference.centre_line needs at least 2 points' "$work/probe.txt" || fail "empty path not reported"
   grep -q 'stale=1 rejected_inputs=[0-9]* message=stale ego state: braking fallback' "$work/probe.txt" || fail "no stale diagnostics"
   grep -q 'stale fallbacks' "$work/node.log" && grep -q '[1-9][0-9]* stale fallbacks' "$work/node.log" || fail "node counted no stale fallback"
