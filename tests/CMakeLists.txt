@@ -183,4 +183,5 @@ endif()
 # check itself finds a disallowed include and a cyclic table.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME house.include_graph COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/house/include_graph.py ${PROJECT_SOURCE_DIR})
+add_test(NAME house.ros_msgs_current COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/house/ros_msgs_test.py ${PROJECT_SOURCE_DIR})
 add_test(NAME house.include_graph_self_test COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/house/include_graph.py --self-test)
