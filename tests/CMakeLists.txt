@@ -89,7 +89,7 @@ add_test(NAME embedded.host_runner_plans_every_scene COMMAND rtplan_embedded_hos
 # The DDS adapter: message conversions and the node's core without DDS; the node over DDS
 # on loopback (tests/dds/*.sh, a domain id per run).
 if(RTPLAN_DDS)
-  rtplan_test(rtplan_dds_test SOURCES dds/message_codec_test.cpp dds/node_core_test.cpp dds/supervisor_core_test.cpp dds/lockstep_test.cpp dds/path_speed_cap_test.cpp dds/diagnostic_array_test.cpp
+  rtplan_test(rtplan_dds_test SOURCES dds/message_codec_test.cpp dds/node_core_test.cpp dds/supervisor_core_test.cpp dds/lockstep_test.cpp dds/path_speed_cap_test.cpp dds/diagnostic_array_test.cpp dds/stamp_check_test.cpp
     LIBS rtplan::dds GTest::gtest_main)
   gtest_discover_tests(rtplan_dds_test)
   rtplan_test(rtplan_dds_alloc_test SOURCES dds/node_alloc_test.cpp support/alloc_counter.cpp LIBS rtplan::dds GTest::gtest_main)
@@ -106,7 +106,7 @@ if(RTPLAN_DDS)
   target_link_libraries(rtplan_dds_probe PRIVATE rtplan::dds rtplan::warnings)
 endif()
 if(RTPLAN_DDS)
-  foreach(mode equal restart faults flood autoware-path)
+  foreach(mode equal restart faults flood clock autoware-path)
     add_test(NAME dds.node_${mode}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds/node_e2e_test.sh $<TARGET_FILE:rtplan> $<TARGET_FILE:rtplan_dds_probe>
                      ${PROJECT_SOURCE_DIR}/scenarios/ZAM_Tjunction-1_42_T-1.xml ${CMAKE_CURRENT_BINARY_DIR}/dds_${mode} ${mode})

@@ -1,5 +1,6 @@
 // rtplan node: the planner as a DDS process (ROS 2 wire-compatible topics).
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <memory>
 
@@ -18,7 +19,12 @@ struct NodeCommandOptions {
   dds::NodeOptions node;
   double stale_timeout_ms = 500.0;
   double sync_wait_ms = 0.0;
+  std::string clock = "stamps";
+  double stamp_tolerance_ms = 500.0;
+  double max_input_age_ms = 1000.0;
 };
+
+double wall_clock_s() { return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(); }
 
 int run_node_command(NodeCommandOptions& opt) {
   const std::optional<PlannerConfig> loaded = load_config_option("node", opt.config);
@@ -26,6 +32,7 @@ int run_node_command(NodeCommandOptions& opt) {
   opt.node.config = *loaded;
   opt.node.stale_timeout_s = opt.stale_timeout_ms * 1e-3;
   opt.node.sync_wait_s = opt.sync_wait_ms * 1e-3;
+  opt.node.stamps = {opt.stamp_tolerance_ms * 1e-3, opt.max_input_age_ms * 1e-3, opt.clock == "wall" ? wall_clock_s : nullptr};
   const std::atomic<bool>& stop = install_stop_flag();
   try {
     std::fprintf(stderr, "rtplan node: domain %u, trajectory on %s\n", dds::resolve_domain(opt.node.domain),
@@ -51,6 +58,15 @@ void add_node_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--domain", opt->node.domain, "DDS domain id (default: ROS_DOMAIN_ID, else 0)")->check(CLI::Range(0, 232));
   cmd->add_option("--stale-timeout-ms", opt->stale_timeout_ms, "no ego state for this long: publish the braking fallback [ms]")
       ->capture_default_str()->check(CLI::Range(1.0, 60000.0));
+  cmd->add_option("--clock", opt->clock,
+                  "what judges the state's stamp: wall (the system clock: a state from the future or older than "
+                  "--max-input-age-ms is rejected) or stamps (simulated time: only the companions against the state)")
+      ->capture_default_str()->check(CLI::IsMember({"stamps", "wall"}));
+  cmd->add_option("--stamp-tolerance-ms", opt->stamp_tolerance_ms, "a stamp this far after its reference time is from the future [ms]")
+      ->capture_default_str()->check(CLI::Range(0.0, 60000.0));
+  cmd->add_option("--max-input-age-ms", opt->max_input_age_ms,
+                  "acceleration, objects or goal this much older than the state (with --clock wall: the state than now) is stale [ms]")
+      ->capture_default_str()->check(CLI::Range(1.0, 600000.0));
   cmd->add_option("--sync-wait-ms", opt->sync_wait_ms,
                   "wait up to this long for obstacles, goal and acceleration with the state's stamp (lockstep) [ms]")
       ->capture_default_str()->check(CLI::Range(0.0, 10000.0));

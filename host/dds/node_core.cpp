@@ -11,7 +11,7 @@
 
 namespace rtplan::dds {
 
-NodeCore::NodeCore(const PlannerConfig& base) : base_(base) {
+NodeCore::NodeCore(const PlannerConfig& base, const StampPolicy& stamps) : base_(base), stamps_(stamps) {
   bind_sequence(trajectory_msg_.points, points_.data(), 0, points_.size());
   static_assert(sizeof(DiagnosticsMsg::rejected) / sizeof(std::uint32_t) == kRejectReasonCount,
                 "rtplan_msgs/Diagnostics.rejected has one entry per RejectReason");
@@ -71,6 +71,10 @@ bool NodeCore::cycle(const NodeInputs& in) {
     if (in.state == nullptr) err = {"no ego state", -1};
     return reject_input(stamp, err);
   }
+  // The state's own content first, then whether its companions belong to its time.
+  const CycleStamps stamps{&in.state->header.stamp, in.acceleration ? &in.acceleration->header.stamp : nullptr,
+                           in.objects ? &in.objects->header.stamp : nullptr, in.goal ? &in.goal->header.stamp : nullptr};
+  if (!check_stamps(stamps, stamps_, err)) return reject_input(stamp, err);
   // Decoded into the half not in use, so a rejected message leaves the kept goal intact.
   const std::size_t scratch = 1 - kept_goal_;
   if (in.goal != nullptr && !decode_goal(*in.goal, goal_slices_[scratch], input, err)) return reject_input(stamp, err);

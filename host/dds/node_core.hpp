@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "dds/message_codec.hpp"
+#include "dds/stamp_check.hpp"
 #include "dds/ros_messages.hpp"
 #include "rtplan/planner.hpp"
 
@@ -26,7 +27,8 @@ class NodeCore {
 public:
   /// `base`: the node's configuration (a reference path message may override its reference
   /// settings, horizon step and sampled top speed).
-  explicit NodeCore(const PlannerConfig& base);
+  /// `stamps`: how the inputs' stamps are judged (dds/stamp_check.hpp).
+  explicit NodeCore(const PlannerConfig& base, const StampPolicy& stamps = {});
 
   /// (Re)initialises the planner on a reference path; false (diagnostics say why) keeps
   /// the previous accepted path in use.
@@ -69,6 +71,7 @@ private:
   bool finish_plan(const TimeMsg& stamp, PlanStatus st, double cycle_us);
 
   PlannerConfig base_;
+  StampPolicy stamps_;
   std::unique_ptr<Planner> planner_ = std::make_unique<Planner>();
   std::unique_ptr<PlannerOutput> out_ = std::make_unique<PlannerOutput>();
   std::unique_ptr<ReferenceInput> reference_ = std::make_unique<ReferenceInput>();

@@ -35,14 +35,15 @@ struct NodeEndpoints {
 /// One node: endpoints, the decoding and planning core, and the stale-state timer.
 class Node {
 public:
-  explicit Node(const NodeOptions& opt) : opt_(opt), io_(opt), core_(std::make_unique<NodeCore>(opt.config)) {}
+  explicit Node(const NodeOptions& opt) : opt_(opt), io_(opt), core_(std::make_unique<NodeCore>(opt.config, opt.stamps)) {}
 
   NodeStats run(const std::atomic<bool>& stop) {
     last_state_ = last_brake_ = Clock::now();
     while (!stop.load()) {
       io_.in.wait(DDS_MSECS(20));
       take_reference();
-      if (!take_state()) check_stale();
+      take_state();
+      check_stale();  // also under a stream of states that are all rejected
     }
     return stats_;
   }
@@ -68,13 +69,15 @@ private:
   bool take_state() {
     const Loan<OdometryMsg> state(io_.in.state, true);
     if (state.get() == nullptr) return false;
-    last_state_ = last_brake_ = Clock::now();
     if (lockstep_.enabled()) lockstep_.found(io_.in.wait_for_stamp(state.get()->header.stamp, lockstep_.wait_s()));
     const Loan<AccelMsg> accel(io_.in.acceleration, false);
     const Loan<ObjectsMsg> objects(io_.in.objects, false);
     const Loan<GoalMsg> goal(io_.in.goal, false);
     ++stats_.cycles;
     const bool planned = core_->cycle({state.get(), accel.get(), objects.get(), goal.get()});
+    // Staleness by arrival counts valid states only: a stream of rejected (malformed, stale by
+    // stamp) states must not keep the braking fallback away.
+    if (core_->inputs_valid()) last_state_ = last_brake_ = Clock::now();
     if (planned) {
       ++stats_.plans;
       dds_write(io_.trajectory, &core_->trajectory());

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "dds/ros_messages.hpp"
+#include "dds/stamp_check.hpp"
 #include "rtplan/planner_config.hpp"
 
 namespace rtplan::dds {
@@ -23,6 +24,7 @@ struct NodeOptions {
   double sync_wait_s = 0.0;
   std::string trajectory_topic = "/planning/trajectory";
   std::string path_topic = TopicNames{}.path;  ///< the Autoware Path reference source
+  StampPolicy stamps{};  ///< how the inputs' stamps are judged
   bool verbose = false;
 };
 

@@ -3,6 +3,12 @@
 #include <string>
 
 namespace rtplan::dds {
+namespace {
+
+/// Simulated time t is stamped kEpoch + t [s]: a stamp of zero means "never set" on the wire.
+constexpr double kEpoch = 1.0;
+
+}  // namespace
 
 void InputMessages::fill(const PlannerInput& input, double t, double dt) {
   const TimeMsg stamp = to_time(t);
@@ -22,7 +28,7 @@ std::string WireExchange::start(const PlannerConfig& config, std::span<const Poi
 }
 
 sim::ExchangeResult WireExchange::plan(const PlannerInput& input, double t, Trajectory& trajectory) {
-  inputs_.fill(input, t, dt_);
+  inputs_.fill(input, kEpoch + t, dt_);
   const NodeInputs in{&inputs_.odometry, &inputs_.acceleration, &inputs_.objects.msg(), &inputs_.goal};
   sim::ExchangeResult r;
   const bool planned = node_->cycle(in);

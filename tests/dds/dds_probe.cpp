@@ -4,7 +4,7 @@
 //   rtplan_dds_probe flood SECONDS RATE [objects]
 //                                            RATE ego states per second, stamps without companions
 //                                            (and as many obstacle lists of kMaxObstacles / 2)
-//   rtplan_dds_probe bad-state|too-many-objects|many-paths|empty-path|good-state X
+//   rtplan_dds_probe bad-state|too-many-objects|many-paths|empty-path|line-path|good-state X
 //     many-paths: one object with 20 predicted paths of 300 poses (beyond the old bounds of
 //     10 and 100, which made a bounded reader drop the whole message)
 #include <chrono>
@@ -89,11 +89,21 @@ int publish(const std::string& what) {
   const dds_entity_t state = pp.writer(pp.topic(nav_msgs_msg_dds__Odometry__desc, names.state), {1, false});
   const dds_entity_t objects = pp.writer(pp.topic(autoware_perception_msgs_msg_dds__PredictedObjects__desc, names.objects), {1, false});
   const dds_entity_t ref = pp.writer(pp.topic(rtplan_msgs_msg_dds__ReferencePath__desc, names.reference), {1, true});
-  for (int i = 0; i < 500 && (matched_readers(state) == 0 || matched_readers(objects) == 0 || matched_readers(ref) == 0); ++i)
+  // A coherent publisher: the state's acceleration and goal with its stamp (the node checks
+  // that the companions of a state are not from another time).
+  const dds_entity_t acceleration = pp.writer(pp.topic(geometry_msgs_msg_dds__AccelWithCovarianceStamped__desc, names.acceleration), {1, false});
+  const dds_entity_t goal = pp.writer(pp.topic(rtplan_msgs_msg_dds__Goal__desc, names.goal), {1, false});
+  for (int i = 0; i < 500 && (matched_readers(state) == 0 || matched_readers(objects) == 0 || matched_readers(ref) == 0 ||
+                              matched_readers(acceleration) == 0 || matched_readers(goal) == 0); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   OdometryMsg odom{};
   AccelMsg accel{};
   encode_state({0.0, 0.0, 0.0, 5.0, 0.0, 0.0}, to_time(42.0), odom, accel);
+  GoalMsg goal_msg{};
+  std::vector<GoalSliceMsg> slices(1);
+  encode_goal(PlannerInput{}, to_time(42.0), slices, goal_msg);
+  dds_write(acceleration, &accel);
+  dds_write(goal, &goal_msg);
   if (what == "bad-state") odom.pose.pose.position.x = std::nan("");
   if (what == "too-many-objects") {
     ObjectsBuffer buf;
@@ -131,9 +141,11 @@ int publish(const std::string& what) {
     dds_write(objects, &msg);
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  if (what == "empty-path") {
+  if (what == "empty-path" || what == "line-path") {
     ReferenceBuffer buf;
-    buf.fill({}, {}, {}, PlannerConfig{}, to_time(41.0));
+    std::vector<Point2> line;  // line-path: 200 m along x from the origin
+    for (int i = 0; what == "line-path" && i <= 200; ++i) line.push_back({static_cast<double>(i), 0.0});
+    buf.fill(line, {}, {}, PlannerConfig{}, to_time(41.0));
     dds_write(ref, &buf.msg());
   } else {
     dds_write(state, &odom);
@@ -185,7 +197,7 @@ int flood(double seconds, double rate, bool objects_too) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: rtplan_dds_probe listen SECONDS | flood SECONDS RATE [objects] | bad-state | too-many-objects | many-paths | empty-path | good-state\n");
+    std::fprintf(stderr, "usage: rtplan_dds_probe listen SECONDS | flood SECONDS RATE [objects] | bad-state | too-many-objects | many-paths | empty-path | line-path | good-state\n");
     return 2;
   }
   try {

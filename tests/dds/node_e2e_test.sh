@@ -10,6 +10,7 @@
 #           state makes the node publish the braking fallback and say so
 #   flood   states without companions at 2,000 a second: the lockstep wait does not starve
 #           the output
+#   clock   --clock wall: a state stamped long ago is rejected as stale by the node's clock
 #   autoware-path  the route as autoware_planning_msgs/Path (no planner settings: the node
 #           finds them with the simulation's ladder): the goal, and the same drive bit for bit
 #           as with rtplan_msgs/ReferencePath (the in-process --wire run)
@@ -112,6 +113,22 @@ flood)
   plans=$(grep -o 'stopped after [0-9]* cycles: [0-9]* plans' "$work/node.log" | grep -o '[0-9]* plans' | grep -o '[0-9]*')
   echo "flood: $(cat "$work/flood.txt"); the node planned $plans of them (RSS $rss kB at the end)"
   [ "$plans" -ge 100 ] || fail "only $plans plans under the flood: the lockstep wait starves the output"
+  ;;
+clock)
+  # --clock wall: the state is judged by the system clock; the probe's state of 1970 is stale.
+  "$rtplan" node --clock wall --verbose >>"$work/node.log" 2>&1 &
+  node_pid=$!
+  "$probe" listen 60 >"$work/probe.txt" &
+  probe_pid=$!
+  sleep 0.5
+  "$probe" line-path
+  "$probe" good-state
+  sleep 0.3
+  kill -TERM "$probe_pid"; wait "$probe_pid"
+  kill -INT "$node_pid"; wait "$node_pid" || fail "node exit code $?"; node_pid=""
+  grep -q 'message=rejected input: state.header.stamp is stale by the node.s clock' "$work/probe.txt" ||
+    fail "a state of 1970 was not rejected as stale by the wall clock"
+  echo "clock: a state stamped 42 s after the epoch is stale by the wall clock"
   ;;
 autoware-path)
   start_node
