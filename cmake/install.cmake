@@ -80,6 +80,10 @@ install(FILES ${PROJECT_SOURCE_DIR}/embedded/scene_runner.hpp ${PROJECT_SOURCE_D
               ${PROJECT_SOURCE_DIR}/embedded/trajectory_hash.hpp ${PROJECT_SOURCE_DIR}/embedded/line.hpp DESTINATION ${RTPLAN_ZEPHYR_DIR}/embedded COMPONENT dev)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/embedded/data DESTINATION ${RTPLAN_ZEPHYR_DIR}/embedded COMPONENT dev)
 
+# The Cyclone DDS configurations (one machine on loopback, two machines by unicast).
+install(FILES ${PROJECT_SOURCE_DIR}/host/dds/cyclonedds_loopback.xml ${PROJECT_SOURCE_DIR}/host/dds/cyclonedds_two_hosts.xml
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/rtplan/dds COMPONENT cli)
+
 # Docs, the shipped scenario and its licence (component cli: what `rtplan demo` users read).
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT cli)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs COMPONENT cli)

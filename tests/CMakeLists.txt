@@ -112,6 +112,13 @@ if(RTPLAN_DDS)
                      ${PROJECT_SOURCE_DIR}/scenarios/ZAM_Tjunction-1_42_T-1.xml ${CMAKE_CURRENT_BINARY_DIR}/dds_${mode} ${mode})
   endforeach()
 endif()
+if(RTPLAN_DDS)
+  # Node and simulation as two machines: two network namespaces, unicast discovery.
+  add_test(NAME dds.two_hosts
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds/two_hosts_test.sh $<TARGET_FILE:rtplan>
+                   ${PROJECT_SOURCE_DIR}/scenarios/ZAM_Tjunction-1_42_T-1.xml ${CMAKE_CURRENT_BINARY_DIR}/dds_two_hosts)
+  set_tests_properties(dds.two_hosts PROPERTIES SKIP_RETURN_CODE 77)
+endif()
 # Interop with an independent DDS: Fast DDS with types from `fastddsgen -typeros2` on the
 # same ROS-form IDL (Debian libfastrtps-dev, fastddsgen).
 option(RTPLAN_FASTDDS_INTEROP "Build the Fast DDS interop test" ON)
