@@ -22,7 +22,9 @@ InputReaders::InputReaders(Participant& pp, const char* path_topic) {
   objects = pp.reader(pp.topic(autoware_perception_msgs_msg_dds__PredictedObjects__desc, names.objects), latest);
   goal = pp.reader(pp.topic(rtplan_msgs_msg_dds__Goal__desc, names.goal), latest);
   reference = pp.reader(pp.topic(rtplan_msgs_msg_dds__ReferencePath__desc, names.reference), latched);
-  path = pp.reader(pp.topic(autoware_planning_msgs_msg_dds__Path__desc, path_topic), latched);
+  // Volatile: Autoware's behaviour planner publishes its Path volatile, every cycle, and a
+  // transient-local reader would not match such a writer (it still matches a latched one).
+  path = pp.reader(pp.topic(autoware_planning_msgs_msg_dds__Path__desc, path_topic), latest);
   waitset = dds_create_waitset(pp.id());
   dds_waitset_attach(waitset, dds_create_readcondition(state, DDS_ANY_STATE), state);
   dds_waitset_attach(waitset, dds_create_readcondition(reference, DDS_ANY_STATE), reference);

@@ -6,8 +6,8 @@
 namespace rtplan::dds {
 
 /// State, acceleration, obstacles and goal (reliable, volatile, keep last 1), the reference
-/// path as rtplan_msgs/ReferencePath and as Autoware's Path on `path_topic` (both
-/// transient-local), and a waitset that wakes on a state or either path.
+/// path as rtplan_msgs/ReferencePath (transient-local) and as Autoware's Path on `path_topic`
+/// (volatile, as Autoware publishes it), and a waitset that wakes on a state or either path.
 struct InputReaders {
   explicit InputReaders(Participant& participant, const char* path_topic = TopicNames{}.path);
   dds_entity_t state = 0, acceleration = 0, objects = 0, goal = 0, reference = 0, path = 0, waitset = 0;

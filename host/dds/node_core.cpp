@@ -26,9 +26,24 @@ bool NodeCore::on_reference(const ReferencePathMsg& msg) {
 bool NodeCore::on_path(const PathMsg& msg) {
   DecodeError err;
   if (!decode_autoware_path(msg, base_, *reference_, err)) return reject_input(msg.header.stamp, err);
+  // Autoware sends its Path every cycle: the same one again needs no new preparation.
+  if (have_accepted_ && same_path(*reference_, *accepted_)) {
+    describe(msg.header.stamp, PlanStatus::Ok, "the same Autoware Path again: kept", 0.0);
+    return true;
+  }
   // The Path carries no planner settings: the simulation's ladder finds the reference
   // preparation its centre line needs, from the node's configuration on.
   return accept_reference(msg.header.stamp, "initialised on a new reference path (an Autoware Path)", true);
+}
+
+bool NodeCore::same_path(const ReferenceInput& a, const ReferenceInput& b) {
+  const auto equal = [](const auto& x, const auto& y) {
+    return x.size() == y.size() && std::equal(x.begin(), x.end(), y.begin(), [](const auto& p, const auto& q) {
+             return std::memcmp(&p, &q, sizeof p) == 0;
+           });
+  };
+  return !b.speeds.empty() && equal(a.centre, b.centre) && equal(a.left, b.left) && equal(a.right, b.right) &&
+         equal(a.speeds, b.speeds);
 }
 
 bool NodeCore::accept_reference(const TimeMsg& stamp, const char* what_ok, bool ladder) {

@@ -66,6 +66,8 @@ private:
   /// Initialises on *reference_ (decoded from `stamp`'s message; with `ladder`, relaxing its
   /// preparation as sim::init_with_ladder does), keeps it as accepted.
   bool accept_reference(const TimeMsg& stamp, const char* what, bool ladder);
+  /// True when `a` is the Autoware Path `b` was decoded from (bit for bit).
+  static bool same_path(const ReferenceInput& a, const ReferenceInput& b);
   bool reject_input(const TimeMsg& stamp, const DecodeError& err);
   void describe(const TimeMsg& stamp, PlanStatus st, const char* message, double cycle_us);
   bool finish_plan(const TimeMsg& stamp, PlanStatus st, double cycle_us);

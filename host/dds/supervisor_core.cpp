@@ -17,7 +17,13 @@ SupervisorCore::SupervisorCore(const PlannerConfig& planner, const SupervisorCon
 
 bool SupervisorCore::on_reference(const ReferencePathMsg& msg) { return started_on(node_.on_reference(msg), msg.header.stamp); }
 
-bool SupervisorCore::on_path(const PathMsg& msg) { return started_on(node_.on_path(msg), msg.header.stamp); }
+bool SupervisorCore::on_path(const PathMsg& msg) {
+  // Autoware sends its Path every cycle, moving along with the car: an update of the drive,
+  // not a new one, so the state machine (and its hysteresis) goes on.
+  const bool ok = node_.on_path(msg);
+  write_status(msg.header.stamp, {}, node_.diagnostics().message, 0.0);
+  return ok;
+}
 
 bool SupervisorCore::started_on(bool accepted, const TimeMsg& stamp) {
   if (accepted) supervisor_->reset();  // a new route starts a new drive

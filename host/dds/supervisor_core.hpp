@@ -21,7 +21,8 @@ public:
   /// (Re)initialises rtplan's planner and, when accepted, starts the state machine over in
   /// NORMAL (a new route is a new drive); status() carries the reference's stamp and result.
   bool on_reference(const ReferencePathMsg& msg);
-  /// The same for an Autoware Path (NodeCore::on_path).
+  /// An Autoware Path (NodeCore::on_path). It comes every cycle as the car moves: the state
+  /// machine goes on (only a new rtplan_msgs/ReferencePath starts a new drive).
   bool on_path(const PathMsg& msg);
   /// One cycle: `primary` may be nullptr (none received); `age` [s] = state stamp - its stamp.
   /// True when active() holds a trajectory to publish.

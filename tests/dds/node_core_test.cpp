@@ -104,6 +104,8 @@ TEST_F(NodeFixture, AnAutowarePathPlansAsTheReferencePathDoes) {
   ASSERT_TRUE(node.cycle(inputs()));
   ASSERT_EQ(node.plan().size(), via_reference.size());
   EXPECT_EQ(node.plan().back().x, via_reference.back().x);  // a cap above the desired speed changes nothing
+  ASSERT_TRUE(node.on_path(path.msg()));  // Autoware sends it every cycle
+  EXPECT_STREQ(node.diagnostics().message, "the same Autoware Path again: kept");
 }
 
 TEST_F(NodeFixture, AnAutowarePathsVelocitiesCapTheDesiredSpeed) {
