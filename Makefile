@@ -133,14 +133,16 @@ bench: build
 bench-instructions: build
 	bash bench/instructions.sh
 
-# The DDS node's memory under a flood of FLOOD_RATE states a second for FLOOD_SECONDS
-# (issue 19 item 9), FLOOD_KIND=objects with as many obstacle lists: RSS every 30 s, then
-# its min and max.
+# The DDS node's (FLOOD_PROCESS=supervisor: the supervisor's) memory under a flood of
+# FLOOD_RATE states a second for FLOOD_SECONDS; FLOOD_KIND=objects with as many obstacle
+# lists, FLOOD_KIND=mixed valid and malformed inputs and 200-point primaries: RSS at 5 s and
+# every 30 s, then start, end, min and max.
 FLOOD_SECONDS ?= 600
 FLOOD_RATE ?= 6000
 FLOOD_KIND ?=
+FLOOD_PROCESS ?= node
 bench-dds-flood: build
-	bash tests/dds/flood_rss.sh build/bin/rtplan build/bin/rtplan_dds_probe $(FLOOD_SECONDS) $(FLOOD_RATE) out/dds_flood $(FLOOD_KIND)
+	bash tests/dds/flood_rss.sh build/bin/rtplan build/bin/rtplan_dds_probe $(FLOOD_SECONDS) $(FLOOD_RATE) out/dds_flood_$(FLOOD_PROCESS) "$(FLOOD_KIND)" $(FLOOD_PROCESS)
 
 clean:
 	rm -rf build build-debug build-asan build-fuzz build-arm-r52 build-arm-r5f build-zephyr out

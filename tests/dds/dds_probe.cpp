@@ -1,9 +1,10 @@
 // Test tool for the DDS tests: listens to the node's outputs and prints one line per
 // sample, or publishes malformed inputs. Usage:
 //   rtplan_dds_probe listen SECONDS          trajectory and diagnostics lines until SECONDS passed or SIGTERM
-//   rtplan_dds_probe flood SECONDS RATE [objects]
+//   rtplan_dds_probe flood SECONDS RATE [objects|mixed]
 //                                            RATE ego states per second, stamps without companions
-//                                            (and as many obstacle lists of kMaxObstacles / 2)
+//                                            (and as many obstacle lists of kMaxObstacles / 2;
+//                                            mixed: valid and malformed inputs, primaries too)
 //   rtplan_dds_probe bad-state|too-many-objects|many-paths|empty-path|line-path|good-state X
 //     many-paths: one object with 20 predicted paths of 300 poses (beyond the old bounds of
 //     10 and 100, which made a bounded reader drop the whole message)
@@ -156,15 +157,22 @@ int publish(const std::string& what) {
 
 /// Floods the node for `seconds` with ego states at `rate` per second whose stamps no
 /// other input carries (a lockstep node waits for companions that never come), with
-/// `objects_too` as many obstacle lists of other stamps, after one reference path; prints
-/// how many states it sent.
-int flood(double seconds, double rate, bool objects_too) {
+/// `objects_too` as many obstacle lists of other stamps, after one reference path; with
+/// `mixed`, every other state malformed in turn (NaN, zero stamp, nanoseconds of 1e9), as
+/// many obstacle lists with the state's stamp (every other one with a NaN pose) and primary
+/// trajectories for a supervisor (200 points, every other one with a NaN); prints how many
+/// states it sent.
+int flood(double seconds, double rate, bool objects_too, bool mixed) {
   Participant pp(resolve_domain(-1));
   const TopicNames names;
   const dds_entity_t state = pp.writer(pp.topic(nav_msgs_msg_dds__Odometry__desc, names.state), {1, false});
   const dds_entity_t objects = pp.writer(pp.topic(autoware_perception_msgs_msg_dds__PredictedObjects__desc, names.objects), {1, false});
+  const dds_entity_t primary = pp.writer(pp.topic(autoware_planning_msgs_msg_dds__Trajectory__desc, names.primary), {1, false});
   ObjectsBuffer obstacles;
-  const std::vector<Obstacle> some(kMaxObstacles / 2);
+  std::vector<Obstacle> some(kMaxObstacles / 2);
+  for (std::size_t k = 0; k < some.size(); ++k) some[k].current = {30.0 + 5.0 * static_cast<double>(k), 4.0, 0.0};
+  std::vector<TrajectoryPointMsg> dense(200);
+  TrajectoryMsg primary_msg{};
   const dds_entity_t ref = pp.writer(pp.topic(rtplan_msgs_msg_dds__ReferencePath__desc, names.reference), {1, true});
   for (int i = 0; i < 500 && (matched_readers(state) == 0 || matched_readers(ref) == 0); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -180,11 +188,34 @@ int flood(double seconds, double rate, bool objects_too) {
   const auto period = std::chrono::duration<double>(1.0 / rate);
   long sent = 0;
   for (auto next = start; std::chrono::steady_clock::now() - start < std::chrono::duration<double>(seconds); next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period)) {
-    encode_state({10.0, 0.0, 0.0, 5.0, 0.0, 0.0}, to_time(100.0 + 1e-4 * static_cast<double>(sent)), odom, accel);
+    const TimeMsg stamp = to_time(100.0 + 1e-4 * static_cast<double>(sent));
+    encode_state({10.0, 0.0, 0.0, 5.0, 0.0, 0.0}, stamp, odom, accel);
+    if (mixed && sent % 2 == 1) {  // malformed in turn
+      const long k = (sent / 2) % 3;
+      if (k == 0) odom.pose.pose.position.x = std::nan("");
+      if (k == 1) odom.header.stamp = {0, 0};
+      if (k == 2) odom.header.stamp.nanosec = 1000000000u;
+    }
     dds_write(state, &odom);
-    if (objects_too) {
-      obstacles.fill(some, 0.1, to_time(200.0 + 1e-4 * static_cast<double>(sent)));
-      dds_write(objects, &obstacles.msg());
+    if (objects_too || mixed) {
+      obstacles.fill(some, 0.1, mixed ? stamp : to_time(200.0 + 1e-4 * static_cast<double>(sent)));
+      ObjectsMsg m = obstacles.msg();
+      std::vector<ObjectMsg> bad;
+      if (mixed && sent % 4 == 3) {  // a NaN pose in every other list
+        bad.assign(m.objects._buffer, m.objects._buffer + m.objects._length);
+        bad[0].kinematics.initial_pose_with_covariance.pose.position.y = std::nan("");
+        bind_sequence(m.objects, bad.data(), bad.size(), bad.size());
+      }
+      dds_write(objects, &m);
+    }
+    if (mixed) {  // the supervisor's primary: 200 points, every other one with a NaN
+      for (std::size_t j = 0; j < dense.size(); ++j)
+        encode_trajectory_point({0.015 * static_cast<double>(j), 10.0 + 0.075 * static_cast<double>(j), 0.0, 0.0, 5.0, 0.0, 0.0, 0.0, 0.0},
+                                2.7, dense[j]);
+      if (sent % 2 == 1) dense[57].pose.position.x = std::nan("");
+      primary_msg.header.stamp = stamp;
+      bind_sequence(primary_msg.points, dense.data(), dense.size(), dense.size());
+      dds_write(primary, &primary_msg);
     }
     ++sent;
     std::this_thread::sleep_until(next);
@@ -197,13 +228,14 @@ int flood(double seconds, double rate, bool objects_too) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: rtplan_dds_probe listen SECONDS | flood SECONDS RATE [objects] | bad-state | too-many-objects | many-paths | empty-path | line-path | good-state\n");
+    std::fprintf(stderr, "usage: rtplan_dds_probe listen SECONDS | flood SECONDS RATE [objects|mixed] | bad-state | too-many-objects | many-paths | empty-path | line-path | good-state\n");
     return 2;
   }
   try {
     if (std::strcmp(argv[1], "listen") == 0) return listen(argc > 2 ? std::atof(argv[2]) : 5.0);
     if (std::strcmp(argv[1], "flood") == 0 && argc > 3)
-      return flood(std::atof(argv[2]), std::atof(argv[3]), argc > 4 && std::strcmp(argv[4], "objects") == 0);
+      return flood(std::atof(argv[2]), std::atof(argv[3]), argc > 4 && std::strcmp(argv[4], "objects") == 0,
+                   argc > 4 && std::strcmp(argv[4], "mixed") == 0);
     return publish(argv[1]);
   } catch (const DdsError& e) {
     std::fprintf(stderr, "rtplan_dds_probe: %s\n", e.what());
