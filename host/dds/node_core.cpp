@@ -36,6 +36,25 @@ bool NodeCore::on_path(const PathMsg& msg) {
   return accept_reference(msg.header.stamp, "initialised on a new reference path (an Autoware Path)", true);
 }
 
+std::size_t NodeCore::unused_paths(const ObjectsMsg& objects) {
+  std::size_t n = 0;  // the planner predicts each obstacle along one path: the most confident
+  for (std::uint32_t k = 0; k < objects.objects._length; ++k) {
+    const std::uint32_t paths = objects.objects._buffer[k].kinematics.predicted_paths._length;
+    n += paths > 1 ? paths - 1 : 0;
+  }
+  return n;
+}
+
+void NodeCore::cap_desired_speed(PlannerInput& input) const {
+  if (!have_accepted_ || accepted_->speeds.empty()) return;  // only an Autoware Path has speeds
+  const PlannerConfig& cfg = planner_->config();
+  const double cap = path_speed_cap({accepted_->centre.data(), accepted_->centre.size()},
+                                    {accepted_->speeds.data(), accepted_->speeds.size()}, {input.ego.x, input.ego.y},
+                                    cfg.pursuit.stop_decel);
+  const double wanted = input.desired_speed >= 0.0 ? input.desired_speed : cfg.cost.desired_speed;
+  input.desired_speed = std::min(wanted, cap);
+}
+
 bool NodeCore::same_path(const ReferenceInput& a, const ReferenceInput& b) {
   const auto equal = [](const auto& x, const auto& y) {
     return x.size() == y.size() && std::equal(x.begin(), x.end(), y.begin(), [](const auto& p, const auto& q) {
@@ -99,19 +118,9 @@ bool NodeCore::cycle(const NodeInputs& in) {
       !decode_objects(*in.objects, cfg.horizon.dt, cfg.horizon.steps + 1u, {input.ego.x, input.ego.y}, *obstacles_, count, err))
     return reject_input(stamp, err);
   dropped_objects_ = in.objects != nullptr ? in.objects->objects._length - count : 0;
-  unused_paths_ = 0;  // the planner predicts each obstacle along one path: the most confident
-  for (std::uint32_t k = 0; in.objects != nullptr && k < in.objects->objects._length; ++k) {
-    const std::uint32_t paths = in.objects->objects._buffer[k].kinematics.predicted_paths._length;
-    unused_paths_ += paths > 1 ? paths - 1 : 0;
-  }
+  unused_paths_ = in.objects != nullptr ? unused_paths(*in.objects) : 0;
   input.obstacles = {obstacles_->data(), count};
-  if (have_accepted_ && !accepted_->speeds.empty()) {  // an Autoware Path's velocities cap the desired speed
-    const double cap = path_speed_cap({accepted_->centre.data(), accepted_->centre.size()},
-                                      {accepted_->speeds.data(), accepted_->speeds.size()}, {input.ego.x, input.ego.y},
-                                      cfg.pursuit.stop_decel);
-    const double wanted = input.desired_speed >= 0.0 ? input.desired_speed : cfg.cost.desired_speed;
-    input.desired_speed = std::min(wanted, cap);
-  }
+  cap_desired_speed(input);
   kept_goal_ = scratch;
   inputs_valid_ = true;
   const auto t0 = std::chrono::steady_clock::now();

@@ -66,6 +66,10 @@ private:
   /// Initialises on *reference_ (decoded from `stamp`'s message; with `ladder`, relaxing its
   /// preparation as sim::init_with_ladder does), keeps it as accepted.
   bool accept_reference(const TimeMsg& stamp, const char* what, bool ladder);
+  /// Predicted paths beyond each object's most confident one (not used).
+  static std::size_t unused_paths(const ObjectsMsg& objects);
+  /// An Autoware Path's velocities as a cap on the cycle's desired speed (path_speed_cap).
+  void cap_desired_speed(PlannerInput& input) const;
   /// True when `a` is the Autoware Path `b` was decoded from (bit for bit).
   static bool same_path(const ReferenceInput& a, const ReferenceInput& b);
   bool reject_input(const TimeMsg& stamp, const DecodeError& err);
