@@ -190,5 +190,12 @@ endif()
 # check itself finds a disallowed include and a cyclic table.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME house.include_graph COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/house/include_graph.py ${PROJECT_SOURCE_DIR})
+if(NOT CMAKE_CROSSCOMPILING AND NOT RTPLAN_SANITIZE AND NOT RTPLAN_FUZZ)
+  include(${PROJECT_SOURCE_DIR}/core/capacity_profiles.cmake)  # RTPLAN_SMALL_DEFINES
+  add_test(NAME house.mixed_profile_fails_to_link
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/house/mixed_profile_test.sh ${CMAKE_CXX_COMPILER}
+                   ${PROJECT_SOURCE_DIR}/core/include $<TARGET_FILE:rtplan_core> $<TARGET_FILE:rtplan_core_small>
+                   ${CMAKE_CURRENT_BINARY_DIR}/mixed_profile ${RTPLAN_SMALL_DEFINES})
+endif()
 add_test(NAME house.ros_msgs_current COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/house/ros_msgs_test.py ${PROJECT_SOURCE_DIR})
 add_test(NAME house.include_graph_self_test COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/house/include_graph.py --self-test)

@@ -49,6 +49,27 @@
 #define RTPLAN_MAX_GRID_CELLS 4096
 #endif
 
+/// A mixed link fails to link. The capacities change struct layouts, so a translation unit
+/// built with other capacities than the core it links would silently disagree on every
+/// layout (ODR). Each profile has its own symbol, `rtplan_capacity_<the values>`, which only a
+/// core built with those capacities defines (core/src/capacity.cpp), and every translation
+/// unit that includes this header refers to it: a mismatch is "undefined reference to
+/// rtplan_capacity_...". The overrides must be plain integer literals (they are pasted into
+/// the name). ctest house.mixed_profile_fails_to_link checks it.
+#define RTPLAN_PROFILE_PASTE(a, b, c, d, e, f, g, h, i, j, k, l, m, n) \
+  rtplan_capacity_##a##_##b##_##c##_##d##_##e##_##f##_##g##_##h##_##i##_##j##_##k##_##l##_##m##_##n
+#define RTPLAN_PROFILE_NAME(...) RTPLAN_PROFILE_PASTE(__VA_ARGS__)
+#define RTPLAN_PROFILE_SYMBOL                                                                                          \
+  RTPLAN_PROFILE_NAME(RTPLAN_MAX_PATH_POINTS, RTPLAN_MAX_REFERENCE_SAMPLES, RTPLAN_MAX_STEPS, RTPLAN_MAX_TIME_SAMPLES,   \
+                      RTPLAN_MAX_LATERAL_SAMPLES, RTPLAN_MAX_VELOCITY_SAMPLES, RTPLAN_MAX_LON_PROFILES,                 \
+                      RTPLAN_MAX_LAT_PROFILES, RTPLAN_MAX_CANDIDATES, RTPLAN_MAX_OBSTACLES, RTPLAN_MAX_POLYGON_VERTICES, \
+                      RTPLAN_MAX_GOAL_SLICES, RTPLAN_MAX_PRIMARY_POINTS, RTPLAN_MAX_GRID_CELLS)
+extern "C" const int RTPLAN_PROFILE_SYMBOL;
+namespace rtplan::detail {
+/// This translation unit's reference to its profile's symbol (kept by `used`).
+[[gnu::used]] static const int* const kProfileCheck = &RTPLAN_PROFILE_SYMBOL;
+}  // namespace rtplan::detail
+
 namespace rtplan {
 
 /// Most raw reference-path points accepted by `init`.
