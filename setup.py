@@ -1,59 +1,47 @@
-"""Builds the `rtplan` extension module from the sources (the same files CMake compiles)."""
-import glob
+"""Builds the `rtplan` extension module with the project's own CMake build: the same target
+(rtplan_python, python/CMakeLists.txt), the same sources and flags as `make build` (the
+release preset's configuration), so `pip install .` and `make build` compile the same code
+the same way. Debian 12 has no scikit-build; this build step runs CMake itself."""
 import os
 import re
+import shutil
+import subprocess
+import sys
 
-from pybind11.setup_helpers import ParallelCompile, Pybind11Extension
-from setuptools import setup
+from setuptools import Extension, setup
+from setuptools.command.build_ext import build_ext
 
-ParallelCompile("NPY_NUM_BUILD_JOBS", default=0).install()
-
-
-
-def host_sources():
-    """The sources of CMake's rtplan_host library, read from host/CMakeLists.txt (one list)."""
-    text = open("host/CMakeLists.txt", encoding="utf-8").read()
-    start = text.index("add_library(rtplan_host STATIC")
-    body = text[start:text.index(")", start)]
-    return [tok for tok in body.split() if tok.endswith(".cpp")]
+ROOT = os.path.dirname(os.path.abspath(__file__))
 
 
 def cmake_version():
     """The one version number: project(rtplan VERSION x.y.z) in CMakeLists.txt."""
-    text = open("CMakeLists.txt", encoding="utf-8").read()
+    text = open(os.path.join(ROOT, "CMakeLists.txt"), encoding="utf-8").read()
     return re.search(r"project\(rtplan VERSION ([0-9]+)\.([0-9]+)\.([0-9]+)", text).groups()
 
 
-def generated_include():
-    """rtplan/version.hpp as CMake writes it (cmake/version.hpp.in), under build/setuptools."""
-    major, minor, patch = cmake_version()
-    text = open("cmake/version.hpp.in", encoding="utf-8").read()
-    for key, value in {"PROJECT_VERSION": f"{major}.{minor}.{patch}", "PROJECT_VERSION_MAJOR": major,
-                       "PROJECT_VERSION_MINOR": minor, "PROJECT_VERSION_PATCH": patch}.items():
-        text = text.replace(f"@{key}@", value)
-    out = os.path.join("build", "setuptools", "generated", "include")
-    os.makedirs(os.path.join(out, "rtplan"), exist_ok=True)
-    with open(os.path.join(out, "rtplan", "version.hpp"), "w", encoding="utf-8") as f:
-        f.write(text)
-    return out
+class CMakeBuild(build_ext):
+    """Configures with the release preset into the build folder, builds rtplan_python only,
+    and copies the module to where setuptools expects it."""
 
+    def build_extension(self, ext):
+        build = os.path.abspath(os.path.join(self.build_temp, "cmake"))
+        configure = ["cmake", "--preset", "release", "-S", ROOT, "-B", build, f"-DPython3_EXECUTABLE={sys.executable}",
+                     "-DRTPLAN_BUILD_TESTS=OFF", "-DRTPLAN_INSTALL=OFF", "-DRTPLAN_DDS=OFF"]
+        subprocess.run(configure, cwd=ROOT, check=True)
+        jobs = str(os.cpu_count() or 1)
+        subprocess.run(["cmake", "--build", build, "--target", "rtplan_python", "-j", jobs], cwd=ROOT, check=True)
+        built = [f for f in os.listdir(os.path.join(build, "python")) if f.startswith("rtplan") and f.endswith(".so")]
+        if len(built) != 1:
+            raise RuntimeError(f"CMake built {built} in {build}/python, expected one rtplan module")
+        target = self.get_ext_fullpath(ext.name)
+        os.makedirs(os.path.dirname(target), exist_ok=True)
+        shutil.copyfile(os.path.join(build, "python", built[0]), target)
 
-HOST = host_sources()
-sources = (["python/rtplan_module.cpp"] + sorted(glob.glob("core/src/*.cpp")) + ["scene/src/default_scene.cpp"]
-           + ["host/" + f for f in HOST])
 
 setup(
     version=".".join(cmake_version()),
-    ext_modules=[
-        Pybind11Extension(
-            "rtplan",
-            sources,
-            include_dirs=["core/include", generated_include(), "scene/include", "host"],
-            libraries=["pugixml", "yaml-cpp"],
-            cxx_std=20,
-            # The core's arithmetic rules: results equal the CLI's bit for bit.
-            extra_compile_args=["-ffp-contract=off", "-fno-fast-math", "-fno-math-errno", "-O2"],
-        )
-    ],
+    ext_modules=[Extension("rtplan", sources=[])],
+    cmdclass={"build_ext": CMakeBuild},
     options={"build": {"build_base": "build/setuptools"}},
 )
