@@ -345,32 +345,30 @@ std::string no_start_message(const Scenario& sc, Point2 p) {
   return buf;
 }
 
-Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_length) {
-  if (sc.lanelets.empty()) throw std::runtime_error("the scenario has no lanelets");
-  const Point2 p0{pp.initial.x, pp.initial.y};
-  const std::vector<int> starts = lanelets_at(sc, p0, pp.initial.theta);
-  if (starts.empty()) throw std::runtime_error(no_start_message(sc, p0));
-  const Goals goals = goal_lanelets(sc, pp);
+namespace {
+
+/// The legs from the initial lanelet to a goal lanelet (or 500 m along successors when the
+/// goal has no position).
+std::vector<Leg> route_legs(const Scenario& sc, const std::vector<int>& starts, Point2 p0, const Goals& goals) {
   std::vector<Leg> legs;
   if (goals.ids.empty()) {
     legs = {{starts[0], 0.0, polyline_length(sc.lanelets.at(starts[0]).center), false}};
     const std::vector<Leg> more = follow(sc, legs[0], 500.0 - legs[0].exit);
     legs.insert(legs.end(), more.begin(), more.end());
-  } else {
-    for (int s : starts) {
-      legs = search(sc, s, arc_of(sc.lanelets.at(s).center, p0), goals);
-      if (!legs.empty()) break;
-    }
-    if (legs.empty()) throw std::runtime_error("no route from the initial lanelet to a goal lanelet");
+    return legs;
   }
-  Route r;
-  for (const Leg& g : legs) r.lanelets.push_back(g.id);
-  // Beyond the goal: successors for 60 m.
-  const std::vector<Leg> extension = follow(sc, legs.back(), 60.0);
-  legs.insert(legs.end(), extension.begin(), extension.end());
-  // Centre lines from where each leg is entered to where it is left; a lane change runs
-  // along the new lane from one leg's exit to the next one's entry (append_change).
-  std::vector<Point2>& ref = r.reference;
+  for (int s : starts) {
+    legs = search(sc, s, arc_of(sc.lanelets.at(s).center, p0), goals);
+    if (!legs.empty()) return legs;
+  }
+  throw std::runtime_error("no route from the initial lanelet to a goal lanelet");
+}
+
+/// Centre lines from where each leg is entered to where it is left, a lead-in before the
+/// first and a straight tail after the last; a lane change runs along the new lane from one
+/// leg's exit to the next one's entry (append_change).
+std::vector<Point2> centre_line(const Scenario& sc, const std::vector<Leg>& legs) {
+  std::vector<Point2> ref;
   const Lanelet& first = sc.lanelets.at(legs[0].id);
   if (!first.predecessors.empty()) {
     const std::vector<Point2>& pre = sc.lanelets.at(first.predecessors[0]).center;
@@ -385,20 +383,42 @@ Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_leng
   }
   const std::vector<Point2> tail = straight(ref.back(), ref[ref.size() - 2], 30.0, true);
   ref.insert(ref.end(), tail.begin(), tail.end());
-  // Keep [start - 20 m, goal + 60 m] of it (a lanelet can be kilometres long).
+  return ref;
+}
+
+/// `ref` cut to [start - 20 m, goal + tail_length] in whole segments (a lanelet can be
+/// kilometres long): from the last vertex before the one end to the first after the other.
+void cut_to_problem(std::vector<Point2>& ref, const Scenario& sc, const PlanningProblem& pp, const std::vector<int>& lanelets,
+                    double tail_length) {
   std::vector<double> acc{0.0};
   for (std::size_t i = 1; i < ref.size(); ++i) acc.push_back(acc.back() + std::hypot(ref[i].x - ref[i - 1].x, ref[i].y - ref[i - 1].y));
-  const double s_start = arc_of(ref, p0);
+  const double s_start = arc_of(ref, {pp.initial.x, pp.initial.y});
   double s_goal = s_start + 500.0;
-  if (const auto g = goal_point(sc, pp, r.lanelets)) s_goal = std::max(arc_of(ref, *g), s_start);
-  // Whole segments only: from the last vertex before start - 20 m to the first after goal + tail.
+  if (const auto g = goal_point(sc, pp, lanelets)) s_goal = std::max(arc_of(ref, *g), s_start);
   std::size_t i0 = 0, i1 = ref.size() - 1;
   while (i0 + 1 < ref.size() && acc[i0 + 1] <= s_start - 20.0) ++i0;
   while (i1 > i0 + 1 && acc[i1 - 1] >= s_goal + tail_length) --i1;
   const std::vector<Point2> cut(ref.begin() + static_cast<long>(i0), ref.begin() + static_cast<long>(i1) + 1);
   if (cut.size() >= 2) ref = cut;
-  // The road: how far the map's lanelets reach on each side of the reference.
-  drivable_bounds(LaneletUnion(sc), ref, kMaxRoadWidth, r.left, r.right);
+}
+
+}  // namespace
+
+Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_length) {
+  // 1. The start lanelets, 2. the legs to a goal lanelet and 60 m beyond, 3. their centre
+  // line cut to the problem, 4. the road around it.
+  if (sc.lanelets.empty()) throw std::runtime_error("the scenario has no lanelets");
+  const Point2 p0{pp.initial.x, pp.initial.y};
+  const std::vector<int> starts = lanelets_at(sc, p0, pp.initial.theta);
+  if (starts.empty()) throw std::runtime_error(no_start_message(sc, p0));
+  std::vector<Leg> legs = route_legs(sc, starts, p0, goal_lanelets(sc, pp));
+  Route r;
+  for (const Leg& g : legs) r.lanelets.push_back(g.id);
+  const std::vector<Leg> extension = follow(sc, legs.back(), 60.0);
+  legs.insert(legs.end(), extension.begin(), extension.end());
+  r.reference = centre_line(sc, legs);
+  cut_to_problem(r.reference, sc, pp, r.lanelets, tail_length);
+  drivable_bounds(LaneletUnion(sc), r.reference, kMaxRoadWidth, r.left, r.right);
   return r;
 }
 
