@@ -23,7 +23,7 @@ set_target_properties(rtplan_warnings PROPERTIES EXPORT_NAME warnings)
 # Host library (component dev): its headers keep their folders (commonroad/, sim/, ...).
 if(TARGET rtplan_host)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/host/ DESTINATION ${RTPLAN_HOST_INCLUDE} COMPONENT dev
-          FILES_MATCHING PATTERN "*.hpp" PATTERN "dds" EXCLUDE PATTERN "cli" EXCLUDE)
+          FILES_MATCHING PATTERN "*.hpp" PATTERN "dds" EXCLUDE PATTERN "transport" EXCLUDE PATTERN "cli" EXCLUDE)
   set(RTPLAN_BUILT_WITH_DDS FALSE)
   if(TARGET rtplan_dds)
     set(RTPLAN_BUILT_WITH_DDS TRUE)
@@ -38,7 +38,11 @@ if(TARGET rtplan_host)
             FILES_MATCHING PATTERN "*.h" PATTERN "CMakeFiles" EXCLUDE)
     set_target_properties(rtplan_dds PROPERTIES EXPORT_NAME dds)
     set_target_properties(rtplan_dds_msgs PROPERTIES EXPORT_NAME dds_messages)
-    list(APPEND rtplan_export_targets rtplan_dds rtplan_dds_msgs)
+    # The simulation's transport (rtplan::sim_transport), which needs the DDS adapter's headers.
+    install(DIRECTORY ${PROJECT_SOURCE_DIR}/host/sim/transport DESTINATION ${RTPLAN_HOST_INCLUDE}/sim COMPONENT dev
+            FILES_MATCHING PATTERN "*.hpp")
+    set_target_properties(rtplan_sim_transport PROPERTIES EXPORT_NAME sim_transport)
+    list(APPEND rtplan_export_targets rtplan_dds rtplan_dds_msgs rtplan_sim_transport)
   endif()
   # The CLI (component cli).
   install(TARGETS rtplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT cli)

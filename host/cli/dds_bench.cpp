@@ -14,12 +14,12 @@
 #include "cli/exit_codes.hpp"
 #include "commonroad/loader.hpp"
 #include "dds/dds_entities.hpp"
-#include "dds/dds_exchange.hpp"
+#include "sim/transport/dds_exchange.hpp"
 #include "io/atomic_file.hpp"
 #include "sim/closed_loop.hpp"
 #include "bench/planner_bench.hpp"
 #include "dds/supervisor_core.hpp"
-#include "dds/wire_exchange.hpp"
+#include "sim/transport/wire_exchange.hpp"
 #include "rtplan/default_scene.hpp"
 #include <chrono>
 

@@ -22,8 +22,8 @@
 #include "sim/results.hpp"
 #ifdef RTPLAN_HAVE_DDS
 #include "dds/dds_entities.hpp"
-#include "dds/dds_exchange.hpp"
-#include "dds/wire_exchange.hpp"
+#include "sim/transport/dds_exchange.hpp"
+#include "sim/transport/wire_exchange.hpp"
 #endif
 
 namespace rtplan::host {

@@ -12,8 +12,7 @@ set(RTPLAN_ROS_IDL_FILES ${rtplan_idl_files} CACHE INTERNAL "ROS-form IDL of rtp
 rtplan_cyclone_idl(cyclone_idl ${CMAKE_CURRENT_BINARY_DIR} ${rtplan_idl_files})
 idlc_generate(TARGET rtplan_dds_types FILES ${cyclone_idl} DEFAULT_EXTENSIBILITY final)
 
-add_library(rtplan_dds STATIC message_codec.cpp message_buffers.cpp node_core.cpp dds_entities.cpp input_readers.cpp node_runner.cpp supervisor_core.cpp supervisor_runner.cpp primary_stand_in.cpp path_speed_cap.cpp diagnostic_array.cpp stamp_check.cpp
-  wire_exchange.cpp dds_exchange.cpp)
+add_library(rtplan_dds STATIC message_codec.cpp message_buffers.cpp node_core.cpp dds_entities.cpp input_readers.cpp node_runner.cpp supervisor_core.cpp supervisor_runner.cpp path_speed_cap.cpp diagnostic_array.cpp stamp_check.cpp)
 # The generated message types as a library of their own (idlc_generate gives an interface
 # target whose sources and headers live in this build tree): what the install exports.
 add_library(rtplan_dds_msgs STATIC)

@@ -8,7 +8,7 @@
 #include "dds/dds_entities.hpp"
 #include "dds/message_buffers.hpp"
 #include "dds/node_core.hpp"
-#include "dds/wire_exchange.hpp"
+#include "sim/transport/wire_exchange.hpp"
 #include "rtplan/default_scene.hpp"
 #include "support/alloc_counter.hpp"
 

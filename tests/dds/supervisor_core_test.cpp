@@ -6,7 +6,7 @@
 
 #include "dds/message_buffers.hpp"
 #include "dds/supervisor_core.hpp"
-#include "dds/wire_exchange.hpp"
+#include "sim/transport/wire_exchange.hpp"
 #include "rtplan/default_scene.hpp"
 
 namespace rtplan::dds {

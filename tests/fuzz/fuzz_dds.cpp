@@ -13,7 +13,7 @@
 
 #include "dds/message_buffers.hpp"
 #include "dds/node_core.hpp"
-#include "dds/wire_exchange.hpp"
+#include "sim/transport/wire_exchange.hpp"
 #include "dds/supervisor_core.hpp"
 #include "rtplan/default_scene.hpp"
 #include "byte_reader.hpp"

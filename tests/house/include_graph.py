@@ -11,7 +11,7 @@ import sys
 import tempfile
 
 # Folders as graph nodes: each host/ subfolder is one, the others by their top level.
-NODES = ["core", "scene", "host/io", "host/config", "host/rt", "host/commonroad", "host/viz", "host/sim",
+NODES = ["core", "scene", "host/io", "host/config", "host/rt", "host/commonroad", "host/viz", "host/sim", "host/sim/transport",
          "host/bench", "host/dds", "host/cli", "python", "embedded", "zephyr", "examples"]
 # Where a quoted include is looked for, after the including file's own folder.
 INCLUDE_ROOTS = ["core/include", "scene/include", "host", "embedded"]
@@ -55,6 +55,8 @@ def edges(root):
                 if not f.endswith(SOURCES):
                     continue
                 path = os.path.join(dirpath, f)
+                if node_of(os.path.relpath(path, root).replace(os.sep, "/")) != node:
+                    continue  # a folder of its own inside this one (host/sim/transport in host/sim)
                 for inc in INCLUDE.findall(open(path, encoding="utf-8", errors="replace").read()):
                     for cand in [os.path.join(dirpath, inc)] + [os.path.join(root, r, inc) for r in INCLUDE_ROOTS]:
                         if os.path.isfile(cand):

@@ -8,9 +8,9 @@
 
 #include "dds/dds_entities.hpp"
 #include "dds/message_buffers.hpp"
-#include "dds/primary_stand_in.hpp"
+#include "sim/transport/primary_stand_in.hpp"
 #include "dds/supervisor_core.hpp"
-#include "dds/wire_exchange.hpp"
+#include "sim/transport/wire_exchange.hpp"
 #include "sim/plan_exchange.hpp"
 
 namespace rtplan::dds {

@@ -1,4 +1,4 @@
-#include "dds/wire_exchange.hpp"
+#include "sim/transport/wire_exchange.hpp"
 
 #include <string>
 

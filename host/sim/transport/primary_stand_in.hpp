@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "dds/node_core.hpp"
-#include "dds/wire_exchange.hpp"
+#include "sim/transport/wire_exchange.hpp"
 
 namespace rtplan::dds {
 

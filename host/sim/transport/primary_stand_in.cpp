@@ -1,4 +1,4 @@
-#include "dds/primary_stand_in.hpp"
+#include "sim/transport/primary_stand_in.hpp"
 
 #include <cmath>
 #include <limits>

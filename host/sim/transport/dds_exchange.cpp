@@ -1,4 +1,4 @@
-#include "dds/dds_exchange.hpp"
+#include "sim/transport/dds_exchange.hpp"
 
 #include "dds/input_readers.hpp"
 
