@@ -144,3 +144,5 @@ if ! cmp -s "$out/mps2_an521.bin" "$out/installed_module.bin"; then
   echo "FAIL: the installed module's mps2_an521 image differs from the source tree's"; exit 1
 fi
 echo "installed module (share/rtplan/zephyr-module): the same mps2_an521 image, byte for byte"
+
+echo "make zephyr: Zephyr $zephyr_version, qemu_cortex_r5 built and checked (not run); mps2_an521 run in QEMU, its $(grep -c ' hash ' "$out/host.txt") results equal the host build's bit for bit"
