@@ -132,40 +132,4 @@ ActiveSource Supervisor::select_active(Planner& planner, const PlannerInput& inp
   return ActiveSource::Brake;
 }
 
-const char* to_string(SupervisorState s) {
-  switch (s) {
-    case SupervisorState::Normal: return "NORMAL";
-    case SupervisorState::Fallback: return "FALLBACK";
-    case SupervisorState::MrmOperating: return "MRM_OPERATING";
-    case SupervisorState::MrmSucceeded: return "MRM_SUCCEEDED";
-    case SupervisorState::MrmFailed: return "MRM_FAILED";
-  }
-  return "UNKNOWN";
-}
-
-const char* to_string(SupervisorReason r) {
-  switch (r) {
-    case SupervisorReason::Start: return "start";
-    case SupervisorReason::NewReference: return "new reference path";
-    case SupervisorReason::PrimaryFailed: return "primary failed";
-    case SupervisorReason::Recovered: return "primary passed recover_cycles cycles in a row";
-    case SupervisorReason::OwnPlanFailed: return "rtplan's own plan is not Ok or Fallback";
-    case SupervisorReason::FallbackTimeout: return "fallback_timeout passed";
-    case SupervisorReason::StandingStill: return "standing still";
-    case SupervisorReason::BrakeNotCollisionFree: return "braking now is not collision-free: rtplan's plan until a stop is";
-    case SupervisorReason::NothingPasses: return "no braking level and no plan passes every check";
-  }
-  return "unknown";
-}
-
-const char* to_string(ActiveSource a) {
-  switch (a) {
-    case ActiveSource::None: return "None";
-    case ActiveSource::Primary: return "Primary";
-    case ActiveSource::OwnPlan: return "OwnPlan";
-    case ActiveSource::Brake: return "Brake";
-  }
-  return "unknown";
-}
-
 }  // namespace rtplan
