@@ -216,6 +216,7 @@ private:
       out_->error.what = exchange_message_.c_str();
       return r.missed ? PlanStatus::NotInitialized : r.status;
     }
+    if (r.late) ++res_.deadline_misses;
     held_ = 0;
     out_->trajectory = received;
     out_->candidates = {};

@@ -13,6 +13,9 @@ struct ExchangeResult {
   PlanStatus status = PlanStatus::NotInitialized;  ///< the planner's status (from its diagnostics)
   bool missed = false;   ///< no trajectory arrived within the deadline
   std::string message;   ///< what went wrong, for errors and misses
+  /// It arrived, but after the deadline: only the first cycle is waited for that long (the
+  /// car has no plan to follow before it); a deadline miss all the same.
+  bool late = false;
 };
 
 /// A planner reached through messages.

@@ -138,7 +138,10 @@ sim::ExchangeResult DdsExchange::plan(const PlannerInput& input, double t, Traje
   dds_write(io_->goal, &inputs_.goal);
   if (stand_in_ != nullptr) publish_primary(t);
   const auto t0 = Clock::now();
-  const auto deadline = t0 + std::chrono::duration<double>(opt_.deadline_s);
+  // Before its first plan the car has nothing to follow: that one is waited for as long as
+  // the node's confirmation of the path (node_wait_s), and counted late past the deadline.
+  const double wait_s = cycle_ == 0 ? std::max(opt_.deadline_s, opt_.node_wait_s) : opt_.deadline_s;
+  const auto deadline = t0 + std::chrono::duration<double>(wait_s);
   dds_write(io_->state, &inputs_.odometry);
   sim::ExchangeResult r;
   Reply reply;
@@ -159,6 +162,7 @@ sim::ExchangeResult DdsExchange::plan(const PlannerInput& input, double t, Traje
     const Loan<TrajectoryMsg> msg(io_->trajectory, true);
     if (msg.get() == nullptr || !same_stamp(msg.get()->header.stamp, stamp)) continue;
     round_trips_us_.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    r.late = Clock::now() - t0 > std::chrono::duration<double>(opt_.deadline_s);
     have_trajectory = true;
     DecodeError err;
     if (!decode_trajectory(*msg.get(), wheelbase_, trajectory, err)) {
