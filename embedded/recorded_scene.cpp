@@ -22,9 +22,9 @@ void to_obstacle(const RecordedObstacle& r, Obstacle& o) {
 PlannerInput to_input(const RecordedCycle& c, Obstacle* storage) {
   PlannerInput in;
   in.ego = {c.ego[0], c.ego[1], c.ego[2], c.ego[3], c.ego[4], c.ego[5]};
-  in.desired_speed = c.desired_speed;
+  if (c.has_desired_speed) in.desired_speed = c.desired_speed;
   in.lateral_target = c.lateral_target;
-  in.target = {c.target[0], c.target[1], c.target[2], c.target[3]};
+  if (c.has_target) in.target = LongitudinalTarget{c.target[0], c.target[1], c.target[2], c.target[3]};
   const std::size_t n = c.obstacle_count < kMaxObstacles ? c.obstacle_count : kMaxObstacles;
   for (std::size_t i = 0; i < n; ++i) to_obstacle(c.obstacles[i], storage[i]);
   in.obstacles = {storage, n};

@@ -25,10 +25,12 @@ struct RecordedObstacle {
 
 /// The planner input of one recorded cycle.
 struct RecordedCycle {
-  double ego[6];         ///< x, y, theta, v, a, kappa
-  double desired_speed;  ///< [m/s]
-  double lateral_target;  ///< [m]
-  double target[4];      ///< LongitudinalTarget s, t_lo, t_hi, v
+  double ego[6];           ///< x, y, theta, v, a, kappa
+  bool has_desired_speed;  ///< false: the configuration's
+  double desired_speed;    ///< [m/s]
+  double lateral_target;   ///< [m]
+  bool has_target;         ///< false: no arrival target
+  double target[4];        ///< LongitudinalTarget s, t_lo, t_hi, v
   std::uint16_t obstacle_count;
   const RecordedObstacle* obstacles;
 };

@@ -46,6 +46,7 @@ struct ConfigSectionObject {
 py::object section_get(const ConfigSectionObject& s, const std::string& attr) {
   const host::ConfigField f = s.field(attr);
   if (f.real) return py::float_(*f.real);
+  if (f.flag) return py::bool_(*f.flag);
   return py::int_(*f.count);
 }
 
@@ -53,6 +54,10 @@ void section_set(ConfigSectionObject& s, const std::string& attr, const py::obje
   const host::ConfigField f = s.field(attr);
   if (f.real) {
     *f.real = value.cast<double>();
+  } else if (f.flag) {
+    // A switch takes True / False only: 2 or "yes" would be a guess at what was meant.
+    if (!py::isinstance<py::bool_>(value)) throw py::type_error(s.name + "." + attr + " is a switch: True or False");
+    *f.flag = value.cast<bool>();
   } else {
     const long long v = value.cast<long long>();
     if (v < 0 || v > 0xffffffffLL) throw py::value_error(s.name + "." + attr + " must be a count in [0, 2^32)");
@@ -95,7 +100,7 @@ public:
       throw py::value_error(std::string("init: ") + to_string(st) + ": " + describe(planner_->last_error(), what, sizeof what));
   }
 
-  py::dict plan(const py::object& state, const py::object& obstacles, double desired_speed, double lateral_target,
+  py::dict plan(const py::object& state, const py::object& obstacles, const py::object& desired_speed, double lateral_target,
                 const py::object& target, const py::object& goal, bool candidates);
 
 private:
@@ -279,7 +284,7 @@ void PyPlanner::set_obstacles(const py::object& obstacles) {
   for (std::size_t i = 0; i < l.size(); ++i) to_obstacle(l[i].cast<py::dict>(), i, obstacles_[obstacle_count_++]);
 }
 
-py::dict PyPlanner::plan(const py::object& state, const py::object& obstacles, double desired_speed, double lateral_target,
+py::dict PyPlanner::plan(const py::object& state, const py::object& obstacles, const py::object& desired_speed, double lateral_target,
                          const py::object& target, const py::object& goal, bool candidates) {
   // Wait for the object without the GIL: the thread that holds it needs the GIL to finish.
   std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
@@ -289,12 +294,12 @@ py::dict PyPlanner::plan(const py::object& state, const py::object& obstacles, d
   }
   PlannerInput in;
   in.ego = to_state(state);
-  in.desired_speed = desired_speed;
+  if (!desired_speed.is_none()) in.desired_speed = desired_speed.cast<double>();  // None: config.cost.desired_speed
   in.lateral_target = lateral_target;
   if (!target.is_none()) {
     const auto t = target.cast<std::vector<double>>();
     if (t.size() != 4) throw py::value_error("target must be (s, t_lo, t_hi, v)");
-    in.target = {t[0], t[1], t[2], t[3]};
+    in.target = LongitudinalTarget{t[0], t[1], t[2], t[3]};
   }
   in.goal = to_goal(goal);
   set_obstacles(obstacles);
@@ -321,9 +326,9 @@ py::dict PyPlanner::plan(const py::object& state, const py::object& obstacles, d
   // What the cycle drove with: the goal's (config.pursuit) or the arguments.
   const Pursuit& p = out_->pursuit;
   r["pursuit"] = py::dict(py::arg("desired_speed") = p.desired_speed, py::arg("lateral_target") = p.lateral_target,
-                          py::arg("target") = p.target.s < 0.0 ? py::object(py::none())
-                                                               : py::object(py::make_tuple(p.target.s, p.target.t_lo,
-                                                                                           p.target.t_hi, p.target.v)));
+                          py::arg("target") = !p.target ? py::object(py::none())
+                                                        : py::object(py::make_tuple(p.target->s, p.target->t_lo,
+                                                                                    p.target->t_hi, p.target->v)));
   if (candidates) {
     const auto n = static_cast<py::ssize_t>(out_->candidates.size());
     py::array_t<double> xy({n, static_cast<py::ssize_t>(config_.horizon.steps + 1), py::ssize_t{2}});
@@ -483,7 +488,7 @@ PYBIND11_MODULE(rtplan, m) {
   py::class_<PyPlanner>(m, "Planner", "Planner(config, reference_path, left=None, right=None); arrays (N, 2) [m]")
       .def(py::init<const ConfigObject&, const py::object&, const py::object&, const py::object&>(), py::arg("config"),
            py::arg("reference_path"), py::arg("left") = py::none(), py::arg("right") = py::none())
-      .def("plan", &PyPlanner::plan, py::arg("state"), py::arg("obstacles") = py::none(), py::arg("desired_speed") = -1.0,
+      .def("plan", &PyPlanner::plan, py::arg("state"), py::arg("obstacles") = py::none(), py::arg("desired_speed") = py::none(),
            py::arg("lateral_target") = 0.0, py::arg("target") = py::none(), py::arg("goal") = py::none(),
            py::arg("candidates") = false,
            "Plans one cycle from state (x, y, theta, v[, a, kappa]) or a dict; returns a dict (see README). "
@@ -497,7 +502,7 @@ PYBIND11_MODULE(rtplan, m) {
     d["left"] = points_array(default_left_boundary());
     d["right"] = points_array(default_right_boundary());
     d["state"] = py::make_tuple(in.ego.x, in.ego.y, in.ego.theta, in.ego.v, in.ego.a, in.ego.kappa);
-    d["desired_speed"] = in.desired_speed;
+    d["desired_speed"] = in.desired_speed ? py::object(py::float_(*in.desired_speed)) : py::object(py::none());
     return d;
   }, "The built-in default scene (the one `rtplan plan` plans)");
   m.def("default_obstacles", [](std::size_t steps, double dt) { return obstacles_to_python(default_obstacles(steps, dt)); },

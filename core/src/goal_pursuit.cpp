@@ -133,7 +133,7 @@ Pursuit pursue(const GoalRegion& g, const PursuitConfig& c, const PursuitContext
   if (g.has_time && g.t_hi >= x.dt && g.t_lo <= x.horizon && a.s <= x.path_length && a.s >= 0.0) {
     double lo = 0.0, hi = 0.0;
     inner_speeds(g, c, lo, hi);
-    p.target = {a.s, max(0.0, g.t_lo), g.t_hi, min(x.v_max, max(lo, min(p.desired_speed, hi)))};
+    p.target = LongitudinalTarget{a.s, max(0.0, g.t_lo), g.t_hi, min(x.v_max, max(lo, min(p.desired_speed, hi)))};
   }
   return p;
 }

@@ -17,7 +17,7 @@ namespace {
 /// start moves the car any distance with any speed it likes.
 std::size_t target_steps(const LongitudinalTarget& target, std::size_t n, double dt, double t_min,
                          std::size_t (&steps)[kMaxTargetProfiles]) {
-  if (target.s < 0.0 || n < 2) return 0;
+  if (n < 2) return 0;
   const double lo = std::fmax(1.0, std::ceil(std::fmax(target.t_lo, t_min) / dt - 1e-9));
   const double hi = std::fmin(static_cast<double>(n - 1), std::floor(target.t_hi / dt + 1e-9));
   if (!(lo <= hi)) return 0;
@@ -37,7 +37,7 @@ void LongitudinalProfiles::set_time_grid(std::size_t n, double dt) {
 
 void LongitudinalProfiles::build(const FrenetState& start, const SampleSet& samples,
                                  const ReferencePath& path, std::size_t n, double dt,
-                                 const LongitudinalTarget& target) {
+                                 const std::optional<LongitudinalTarget>& target) {
   set_time_grid(n, dt);
   count = samples.t.size() * samples.v.size();
   std::size_t p = 0;
@@ -55,11 +55,11 @@ void LongitudinalProfiles::build(const FrenetState& start, const SampleSet& samp
   std::size_t steps[kMaxTargetProfiles];
   double t_min = kInfinity;
   for (const double t : samples.t) t_min = std::fmin(t_min, t);
-  const std::size_t k_count = target_steps(target, n, dt, samples.t.empty() ? 0.0 : t_min, steps);
+  const std::size_t k_count = target ? target_steps(*target, n, dt, samples.t.empty() ? 0.0 : t_min, steps) : 0;
   for (std::size_t k = 0; k < k_count; ++k, ++p) {
     target_tau[k] = static_cast<double>(steps[k]) * dt;
     const QuinticPolynomial poly =
-        QuinticPolynomial::to_state(start.s, start.s_dot, start.s_ddot, target.s, target.v, target_tau[k]);
+        QuinticPolynomial::to_state(start.s, start.s_dot, start.s_ddot, target->s, target->v, target_tau[k]);
     poly.sample(time, n, s[p], s_dot[p], s_ddot[p], jerk);
     jerk_cost[p] = trapezoid(jerk, n, dt);
     sample_path(p, path);
@@ -69,7 +69,7 @@ void LongitudinalProfiles::build(const FrenetState& start, const SampleSet& samp
   for (std::size_t j = 0; j < count; ++j) {
     double best = k_count == 0 ? 0.0 : kInfinity;
     for (std::size_t k = 0; k < k_count; ++k) {
-      const double e = s[j][steps[k]] - target.s;
+      const double e = s[j][steps[k]] - target->s;
       best = std::fmin(best, e * e);
     }
     target_cost[j] = best;

@@ -17,7 +17,7 @@ PlanStatus Planner::init(const PlannerConfig& config, std::span<const Point2> re
   if (st != PlanStatus::Ok) return st;
   st = road_.init(path_, left_boundary, right_boundary, error_);
   if (st != PlanStatus::Ok) return st;
-  if (config.reference.fit_road != 0) fit_path_to_road(config, reference_path, left_boundary, right_boundary);
+  if (config.reference.fit_road) fit_path_to_road(config, reference_path, left_boundary, right_boundary);
   config_ = config;
   limits_ = FeasibilityLimits::from(config.vehicle, config.horizon.dt);
   footprint_ = {0.5 * config.vehicle.length, 0.5 * config.vehicle.width, limits_.kappa_step_max,
@@ -171,19 +171,17 @@ PlanStatus Planner::validate_input(const PlannerInput& in, PlannerOutput& out) {
     return fail(out, PlanStatus::InvalidInput, "ego.a is not finite or |a| > 100 m/s^2");
   if (!std::isfinite(e.kappa) || std::fabs(e.kappa) > 10.0)
     return fail(out, PlanStatus::InvalidInput, "ego.kappa is not finite or |kappa| > 10 1/m");
-  if (!std::isfinite(in.desired_speed) || in.desired_speed > limits_.v_max)
-    return fail(out, PlanStatus::InvalidInput, "desired_speed is not finite or above vehicle.v_max");
+  if (in.desired_speed && (!std::isfinite(*in.desired_speed) || *in.desired_speed < 0.0 || *in.desired_speed > limits_.v_max))
+    return fail(out, PlanStatus::InvalidInput, "desired_speed is not finite or outside [0, vehicle.v_max]");
   if (!std::isfinite(in.lateral_target) || std::fabs(in.lateral_target) > path_.projection_width())
     return fail(out, PlanStatus::InvalidInput, "lateral_target is not finite or beyond projection_width");
   if (const char* bad = goal_error(in.goal)) return fail(out, PlanStatus::InvalidInput, bad);
-  return validate_target(in.target, out);
+  return in.target ? validate_target(*in.target, out) : PlanStatus::Ok;
 }
 
 PlanStatus Planner::validate_target(const LongitudinalTarget& t, PlannerOutput& out) {
-  if (std::isnan(t.s)) return fail(out, PlanStatus::InvalidInput, "target.s is NaN");
-  if (t.s < 0.0) return PlanStatus::Ok;  // no target
-  if (!std::isfinite(t.s) || t.s > path_.length())
-    return fail(out, PlanStatus::InvalidInput, "target.s is beyond the reference path's length");
+  if (!std::isfinite(t.s) || t.s < 0.0 || t.s > path_.length())
+    return fail(out, PlanStatus::InvalidInput, "target.s is not finite or outside [0, the reference path's length]");
   if (!std::isfinite(t.t_lo) || !std::isfinite(t.t_hi) || t.t_lo < 0.0 || t.t_hi < t.t_lo)
     return fail(out, PlanStatus::InvalidInput, "target.t_lo/t_hi is not a finite window 0 <= t_lo <= t_hi");
   if (!std::isfinite(t.v) || t.v < 0.0 || t.v > limits_.v_max)
@@ -393,7 +391,7 @@ CollisionResult Planner::check_geometry(PlannerOutput& out) {
 std::int32_t Planner::select_collision_free(PlannerOutput& out) {
   // Lazily in cost order (each candidate at most once, so at most candidate_count checks
   // of at most (N + 1) x obstacles shape tests), or every candidate with check_all.
-  const bool all = config_.collision.check_all != 0;
+  const bool all = config_.collision.check_all;
   std::int32_t selected = -1;
   for (std::int32_t i = cheapest_unchecked(); i >= 0; i = cheapest_unchecked()) {
     Candidate& c = candidates_[static_cast<std::size_t>(i)];

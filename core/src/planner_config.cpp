@@ -95,7 +95,6 @@ void check_reference(Checker& c, const ReferenceConfig& r) {
             "reference.min_point_distance must be in (0, ds)");
   c.require(std::isfinite(r.smoothing_length) && r.smoothing_length >= 0.0 && r.smoothing_length <= 1000.0,
             "reference.smoothing_length must be in [0, 1000] m");
-  c.require(r.keep_curves <= 1, "reference.keep_curves must be 0 or 1");
   c.positive(r.kappa_max, "reference.kappa_max must be finite and > 0");
   c.positive(r.projection_width, "reference.projection_width must be finite and > 0");
   // The tube of half-width w around the path is a unique projection only if w < 1/kappa.
@@ -103,7 +102,6 @@ void check_reference(Checker& c, const ReferenceConfig& r) {
             "reference.kappa_max * projection_width must be < 1");
   // The arc kernels of the reference path use series valid for kappa * ds <= 0.2.
   c.require(r.kappa_max * r.ds <= 0.2, "reference.kappa_max * ds must be <= 0.2");
-  c.require(r.fit_road <= 1, "reference.fit_road must be 0 or 1");
   c.require(std::isfinite(r.fit_margin) && r.fit_margin >= 0.0 && r.fit_margin <= 2.0,
             "reference.fit_margin must be in [0, 2] m");
   c.require(std::isfinite(r.fit_max_shift) && r.fit_max_shift >= 0.0 && r.fit_max_shift <= 5.0,
@@ -113,7 +111,6 @@ void check_reference(Checker& c, const ReferenceConfig& r) {
 }
 
 void check_pursuit(Checker& c, const PursuitConfig& p) {
-  c.require(p.enabled <= 1, "pursuit.enabled must be 0 or 1");
   c.require(std::isfinite(p.stop_speed) && p.stop_speed >= 0.0 && p.stop_speed <= 10.0,
             "pursuit.stop_speed must be in [0, 10] m/s");
   c.require(std::isfinite(p.stop_decel) && p.stop_decel > 0.0 && p.stop_decel <= 20.0,
@@ -163,7 +160,6 @@ PlanStatus validate(const PlannerConfig& config, ErrorDetail& detail) {
   c.require(std::isfinite(config.fallback.settle_time) && config.fallback.settle_time >= 0.1 &&
                 config.fallback.settle_time <= 30.0,
             "fallback.settle_time must be in [0.1, 30] s");
-  c.require(config.collision.check_all <= 1, "collision.check_all must be 0 or 1");
   c.require(std::isfinite(config.collision.road_tolerance) && config.collision.road_tolerance >= 0.0 &&
                 config.collision.road_tolerance <= 2.0,
             "collision.road_tolerance must be in [0, 2] m");

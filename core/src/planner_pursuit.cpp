@@ -22,8 +22,8 @@ void Planner::heading_stretch(const GoalRegion& g, PursuitContext& x) const {
 }
 
 Pursuit Planner::steer(const PlannerInput& input) const {
-  const double v_des = input.desired_speed >= 0.0 ? input.desired_speed : config_.cost.desired_speed;
-  if (config_.pursuit.enabled == 0) return {v_des, input.lateral_target, input.target};
+  const double v_des = input.desired_speed.value_or(config_.cost.desired_speed);
+  if (!config_.pursuit.enabled) return {v_des, input.lateral_target, input.target};
   PursuitContext x{.s = start_.s,
                    .v = input.ego.v,
                    .cruise = v_des,
@@ -36,8 +36,8 @@ Pursuit Planner::steer(const PlannerInput& input) const {
                    .projection_width = path_.projection_width()};
   heading_stretch(input.goal, x);
   Pursuit p = pursue(input.goal, config_.pursuit, x);
-  if (input.target.s >= 0.0) p.target = input.target;  // the caller's own arrival target wins
-  else if (!room_for_target()) p.target = {};  // a grid that leaves no room keeps J_goal only
+  if (input.target) p.target = input.target;  // the caller's own arrival target wins
+  else if (!room_for_target()) p.target.reset();  // a grid that leaves no room keeps J_goal only
   return p;
 }
 

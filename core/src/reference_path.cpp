@@ -157,7 +157,7 @@ PlanStatus ReferencePath::smooth_positions(const ReferenceConfig& config, ErrorD
   const std::size_t n = count_;
   moving_average(x_, y_, theta_, kappa_, n, half);  // scratch arrays here
   moving_average(theta_, kappa_, cos_, sin_, n, half);  // A = S(p)
-  if (config.keep_curves == 0) return resample(cos_, sin_, n, ds_, detail);
+  if (!config.keep_curves) return resample(cos_, sin_, n, ds_, detail);
   moving_average(cos_, sin_, theta_, kappa_, n, half);
   moving_average(theta_, kappa_, x_, y_, n, half);  // B = S(A)
   for (std::size_t k = 0; k < n; ++k) {

@@ -41,22 +41,22 @@ void configure(PlannerConfig& c) {
   c.cost.goal_speed_time = 0x1p+0;
   c.cost.goal_heading_margin = 0x1.999999999999ap-5;
   c.cost.prox_distance = 0x1p+1;
-  c.collision.check_all = 0u;
+  c.collision.check_all = false;
   c.collision.road_tolerance = 0x0p+0;
-  c.reference.keep_curves = 1u;
+  c.reference.keep_curves = true;
   c.reference.ds = 0x1p-1;
   c.reference.min_point_distance = 0x1.47ae147ae147bp-7;
   c.reference.smoothing_length = 0x1p+3;
   c.reference.kappa_max = 0x1.3333333333333p-3;
   c.reference.projection_width = 0x1.4p+2;
-  c.reference.fit_road = 1u;
+  c.reference.fit_road = true;
   c.reference.fit_margin = 0x1.999999999999ap-3;
   c.reference.fit_max_shift = 0x1.8p+0;
   c.reference.fit_slope = 0x1.999999999999ap-5;
   c.fallback.comfort_decel = 0x1.8p+1;
   c.fallback.levels = 4u;
   c.fallback.settle_time = 0x1.8p+1;
-  c.pursuit.enabled = 1u;
+  c.pursuit.enabled = true;
   c.pursuit.stop_speed = 0x1p+0;
   c.pursuit.stop_decel = 0x1.8p+0;
   c.pursuit.stop_time_fraction = 0x1p-1;
@@ -1082,9 +1082,9 @@ const RecordedObstacle kc2[] = {
 };
 
 const RecordedCycle kCycles[] = {
-    {{-0x1.4249a133c1ce7p+3, 0x1.9d4802a31d7bep-2, -0x1.34a01897592b2p-5, 0x1.68a014dddd965p+2, 0x0p+0, 0x0p+0}, 0x1.7f2a57098e4f7p+2, 0x0p+0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}, 5, kc0},
-    {{-0x1.3040aa56e176bp+3, 0x1.87b0056552924p-2, -0x1.2e54c662a347fp-5, 0x1.69961b2cc9206p+2, 0x1.26192fc214f93p-2, 0x1.33124c9742e42p-9}, 0x1.7f51fac6209b5p+2, 0x0p+0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}, 5, kc1},
-    {{-0x1.1e216ca36d235p+3, 0x1.72ae3d54d32e1p-2, -0x1.22eaf0ba3905fp-5, 0x1.6bee0387c5f21p+2, 0x1.bee76a96ec2ap-2, 0x1.3437a2bf119dep-9}, 0x1.7f76dc73b735p+2, 0x0p+0, {-0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0}, 5, kc2},
+    {{-0x1.4249a133c1ce7p+3, 0x1.9d4802a31d7bep-2, -0x1.34a01897592b2p-5, 0x1.68a014dddd965p+2, 0x0p+0, 0x0p+0}, true, 0x1.7f2a57098e4f7p+2, 0x0p+0, false, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}, 5, kc0},
+    {{-0x1.3040aa56e176bp+3, 0x1.87b0056552924p-2, -0x1.2e54c662a347fp-5, 0x1.69961b2cc9206p+2, 0x1.26192fc214f93p-2, 0x1.33124c9742e42p-9}, true, 0x1.7f51fac6209b5p+2, 0x0p+0, false, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}, 5, kc1},
+    {{-0x1.1e216ca36d235p+3, 0x1.72ae3d54d32e1p-2, -0x1.22eaf0ba3905fp-5, 0x1.6bee0387c5f21p+2, 0x1.bee76a96ec2ap-2, 0x1.3437a2bf119dep-9}, true, 0x1.7f76dc73b735p+2, 0x0p+0, false, {0x0p+0, 0x0p+0, 0x0p+0, 0x0p+0}, 5, kc2},
 };
 
 }  // namespace

@@ -25,7 +25,7 @@ int run_plan(const PlanOptions& opt) {
   PlannerConfig config = *loaded;
   // Check every candidate for collisions, so the figure shows each one's verdict; the
   // selection is the same as with lazy checks (the cheapest collision-free candidate).
-  config.collision.check_all = 1;
+  config.collision.check_all = true;
   auto planner = std::make_unique<Planner>();
   if (planner->init(config, default_reference_path(), default_left_boundary(), default_right_boundary()) !=
       PlanStatus::Ok) {

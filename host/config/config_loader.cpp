@@ -53,6 +53,13 @@ bool is_decimal(const std::string& t) {
   return end == t.size();
 }
 
+/// What a field of this kind takes, for messages.
+const char* expected(const ConfigField& f) {
+  if (f.real != nullptr) return "expected a finite decimal number";
+  if (f.flag != nullptr) return "expected true or false";
+  return "expected a non-negative integer";
+}
+
 void set_field(const ConfigField& f, const YAML::Node& value, const std::string& name) {
   const std::string at = where(name, value) + ": " + f.key + ": ";
   if (!value.IsScalar()) throw ConfigError(at + "expected a scalar value");
@@ -63,6 +70,10 @@ void set_field(const ConfigField& f, const YAML::Node& value, const std::string&
       const double v = std::stod(text);
       if (!std::isfinite(v)) throw std::invalid_argument(text);
       *f.real = v;
+    } else if (f.flag != nullptr) {
+      // YAML 1.2's core schema: true / false only (not 1.1's yes, on, y; not 0 / 1).
+      if (text != "true" && text != "false") throw std::invalid_argument(text);
+      *f.flag = text == "true";
     } else {
       if (text.empty() || digits(text, 0) != text.size()) throw std::invalid_argument(text);
       const unsigned long v = std::stoul(text);
@@ -70,8 +81,7 @@ void set_field(const ConfigField& f, const YAML::Node& value, const std::string&
       *f.count = static_cast<std::uint32_t>(v);
     }
   } catch (const std::logic_error&) {
-    throw ConfigError(at + (f.real != nullptr ? "expected a finite decimal number" : "expected a non-negative integer") +
-                      ", got '" + echo(text) + "'");
+    throw ConfigError(at + expected(f) + ", got '" + echo(text) + "'");
   }
 }
 
@@ -80,6 +90,7 @@ void set_field(const ConfigField& f, const YAML::Node& value, const std::string&
 std::vector<ConfigField> config_fields(PlannerConfig& c) {
   auto r = [](const char* key, const char* unit, double& v) { return ConfigField{key, unit, &v, nullptr}; };
   auto n = [](const char* key, std::uint32_t& v) { return ConfigField{key, "-", nullptr, &v}; };
+  auto b = [](const char* key, bool& v) { return ConfigField{key, "-", nullptr, nullptr, &v}; };
   return {
       r("vehicle.length", "m", c.vehicle.length), r("vehicle.width", "m", c.vehicle.width),
       r("vehicle.wheelbase", "m", c.vehicle.wheelbase),
@@ -101,19 +112,19 @@ std::vector<ConfigField> config_fields(PlannerConfig& c) {
       r("cost.desired_speed", "m/s", c.cost.desired_speed), r("cost.w_prox", "1/m^2", c.cost.w_prox),
       r("cost.w_target", "1/m^2", c.cost.w_target), r("cost.w_goal", "1/m^2", c.cost.w_goal), r("cost.w_goal_miss", "-", c.cost.w_goal_miss),
       r("cost.goal_speed_time", "s", c.cost.goal_speed_time), r("cost.goal_heading_margin", "rad", c.cost.goal_heading_margin),
-      r("cost.prox_distance", "m", c.cost.prox_distance), n("collision.check_all", c.collision.check_all),
+      r("cost.prox_distance", "m", c.cost.prox_distance), b("collision.check_all", c.collision.check_all),
       r("collision.road_tolerance", "m", c.collision.road_tolerance),
-      n("reference.keep_curves", c.reference.keep_curves), r("reference.ds", "m", c.reference.ds),
+      b("reference.keep_curves", c.reference.keep_curves), r("reference.ds", "m", c.reference.ds),
       r("reference.min_point_distance", "m", c.reference.min_point_distance),
       r("reference.smoothing_length", "m", c.reference.smoothing_length),
       r("reference.kappa_max", "1/m", c.reference.kappa_max),
       r("reference.projection_width", "m", c.reference.projection_width),
-      n("reference.fit_road", c.reference.fit_road), r("reference.fit_margin", "m", c.reference.fit_margin),
+      b("reference.fit_road", c.reference.fit_road), r("reference.fit_margin", "m", c.reference.fit_margin),
       r("reference.fit_max_shift", "m", c.reference.fit_max_shift),
       r("reference.fit_slope", "m/m", c.reference.fit_slope),
       r("fallback.comfort_decel", "m/s^2", c.fallback.comfort_decel), n("fallback.levels", c.fallback.levels),
       r("fallback.settle_time", "s", c.fallback.settle_time),
-      n("pursuit.enabled", c.pursuit.enabled), r("pursuit.stop_speed", "m/s", c.pursuit.stop_speed),
+      b("pursuit.enabled", c.pursuit.enabled), r("pursuit.stop_speed", "m/s", c.pursuit.stop_speed),
       r("pursuit.stop_decel", "m/s^2", c.pursuit.stop_decel), r("pursuit.stop_time_fraction", "-", c.pursuit.stop_time_fraction),
       r("pursuit.approach_distance", "m", c.pursuit.approach_distance),
       r("pursuit.approach_time", "s", c.pursuit.approach_time),
@@ -243,7 +254,12 @@ std::string dump_config(const PlannerConfig& config) {
     }
     std::ostringstream& out = it->second;
     out << "  " << f.key.substr(sec.size() + 1) << ": ";
-    if (f.real != nullptr) out << *f.real; else out << *f.count;
+    if (f.real != nullptr)
+      out << *f.real;
+    else if (f.flag != nullptr)
+      out << (*f.flag ? "true" : "false");
+    else
+      out << *f.count;
     out << "  # [" << f.unit << "]\n";
   }
   std::string text;

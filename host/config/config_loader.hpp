@@ -22,6 +22,7 @@ struct ConfigField {
   std::string unit;       ///< e.g. "s"
   double* real = nullptr;          ///< set for floating-point fields
   std::uint32_t* count = nullptr;  ///< set for integer fields
+  bool* flag = nullptr;            ///< set for switches (YAML true / false)
 };
 
 /// Every field of `config`, in a fixed order.

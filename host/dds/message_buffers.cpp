@@ -80,7 +80,7 @@ void ReferenceBuffer::fill(std::span<const Point2> centre, std::span<const Point
   msg_.smoothing_length_m = config.reference.smoothing_length;
   msg_.projection_width_m = config.reference.projection_width;
   msg_.kappa_max_rpm = config.reference.kappa_max;
-  msg_.keep_curves = static_cast<std::uint8_t>(config.reference.keep_curves);
+  msg_.keep_curves = config.reference.keep_curves ? 1 : 0;
 }
 
 void PathBuffer::fill(std::span<const Point2> centre, std::span<const Point2> left, std::span<const Point2> right,

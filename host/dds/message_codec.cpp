@@ -11,6 +11,12 @@ namespace rtplan::dds {
 namespace {
 
 constexpr char kFrame[] = "map";
+/// The messages have no optional fields (ROS 2's cannot say "absent"): a negative value
+/// says "none" (Goal's desired speed, arrival target) or "the node's value" (ReferencePath's
+/// settings), and ReferencePath.keep_curves says the latter with 255. Decoding turns them
+/// into optionals and the node's values; nothing past the codec sees them.
+constexpr double kWireNone = -1.0;
+constexpr std::uint8_t kWireKeepNodeValue = 255;
 
 bool finite(double v) { return std::isfinite(v); }
 bool finite(const PoseMsg& p) {
@@ -166,9 +172,12 @@ bool decode_goal(const GoalMsg& g, std::span<GoalSlice> slices, PlannerInput& in
   if (!finite(g.desired_speed_mps) || !finite(g.lateral_target_m) || !finite(g.target_s_m) || !finite(g.target_t_lo_s) ||
       !finite(g.target_t_hi_s) || !finite(g.target_v_mps))
     return reject(err, "goal field is not finite");
-  in.desired_speed = g.desired_speed_mps;
+  // The wire has no optional fields: negative says "none" there and ends here.
+  in.desired_speed.reset();
+  if (g.desired_speed_mps >= 0.0) in.desired_speed = g.desired_speed_mps;
   in.lateral_target = g.lateral_target_m;
-  in.target = {g.target_s_m, g.target_t_lo_s, g.target_t_hi_s, g.target_v_mps};
+  in.target.reset();
+  if (g.target_s_m >= 0.0) in.target = LongitudinalTarget{g.target_s_m, g.target_t_lo_s, g.target_t_hi_s, g.target_v_mps};
   in.goal = {};
   const std::size_t n = g.goal_slices._length;
   if (n == 0) return true;
@@ -251,6 +260,7 @@ bool apply_setting(double value, double& field, const char* what, DecodeError& e
 
 }  // namespace
 
+
 bool decode_reference(const ReferencePathMsg& msg, const PlannerConfig& base, ReferenceInput& out, DecodeError& err) {
   if (!decode_points(msg.centre_line, "reference.centre_line: more than kMaxPathPoints points",
                      "reference.centre_line point is not finite", false, out.centre, err) ||
@@ -269,7 +279,12 @@ bool decode_reference(const ReferencePathMsg& msg, const PlannerConfig& base, Re
       !apply_setting(msg.projection_width_m, r.projection_width, "reference.projection_width_m is not finite", err) ||
       !apply_setting(msg.kappa_max_rpm, r.kappa_max, "reference.kappa_max_rpm is not finite", err))
     return false;
-  if (msg.keep_curves != 255) r.keep_curves = msg.keep_curves;
+  // The wire has no optional field (ROS 2 messages cannot say "absent"), so 255 says "the
+  // node's value"; it ends here, as the config's switch or unchanged.
+  if (msg.keep_curves != kWireKeepNodeValue) {
+    if (msg.keep_curves > 1) return reject(err, "reference.keep_curves must be 0, 1 or 255 (the node's value)");
+    r.keep_curves = msg.keep_curves == 1;
+  }
   out.speeds.clear();
   return true;
 }
@@ -357,12 +372,13 @@ void encode_state(const EgoState& ego, const TimeMsg& stamp, OdometryMsg& odom, 
 
 void encode_goal(const PlannerInput& in, const TimeMsg& stamp, std::span<GoalSliceMsg> slices, GoalMsg& goal) {
   set_header(goal.header, stamp);
-  goal.desired_speed_mps = in.desired_speed;
+  goal.desired_speed_mps = in.desired_speed.value_or(kWireNone);
   goal.lateral_target_m = in.lateral_target;
-  goal.target_s_m = in.target.s;
-  goal.target_t_lo_s = in.target.t_lo;
-  goal.target_t_hi_s = in.target.t_hi;
-  goal.target_v_mps = in.target.v;
+  const LongitudinalTarget t = in.target.value_or(LongitudinalTarget{kWireNone, 0.0, 0.0, 0.0});
+  goal.target_s_m = t.s;
+  goal.target_t_lo_s = t.t_lo;
+  goal.target_t_hi_s = t.t_hi;
+  goal.target_v_mps = t.v;
   const GoalRegion& r = in.goal;
   const std::size_t n = std::min(r.slices.size(), slices.size());
   for (std::size_t k = 0; k < n; ++k) slices[k] = {r.slices[k].d_lo, r.slices[k].d_hi};

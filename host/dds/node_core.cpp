@@ -51,7 +51,7 @@ void NodeCore::cap_desired_speed(PlannerInput& input) const {
   const double cap = path_speed_cap({accepted_->centre.data(), accepted_->centre.size()},
                                     {accepted_->speeds.data(), accepted_->speeds.size()}, {input.ego.x, input.ego.y},
                                     cfg.pursuit.stop_decel);
-  const double wanted = input.desired_speed >= 0.0 ? input.desired_speed : cfg.cost.desired_speed;
+  const double wanted = input.desired_speed.value_or(cfg.cost.desired_speed);
   input.desired_speed = std::min(wanted, cap);
 }
 

@@ -172,7 +172,7 @@ private:
     t.d = here.d;
     t.kappa_r = here.ref.kappa;
     t.dkappa_r = here.ref.dkappa;
-    t.v_des = in.desired_speed;
+    t.v_des = in.desired_speed.value_or(cfg_.cost.desired_speed);
     t.d_target = in.lateral_target;
     t.target = in.target;
     const bool own = opt_.exchange == nullptr && is_outcome(st);

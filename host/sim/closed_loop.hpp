@@ -8,6 +8,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,7 @@ struct CycleTrace {
   double kappa_r = 0.0, dkappa_r = 0.0;  ///< the path's curvature there [1/m] and its slope [1/m^2]
   double v_des = 0.0;             ///< desired speed given to the planner [m/s]
   double d_target = 0.0;          ///< lateral target [m]
-  LongitudinalTarget target{};    ///< arrival target (s < 0: none)
+  std::optional<LongitudinalTarget> target{};  ///< arrival target, if any
   int selected = -1;              ///< selected candidate, -1 the fallback
   double tau = 0.0, d_end = 0.0, v_end = 0.0;  ///< its end-state samples [s, m, m/s]
   CostTerms cost{};               ///< its cost terms

@@ -13,12 +13,12 @@ PlanStatus init_with_ladder(Planner& planner, PlannerConfig& cfg, std::span<cons
     ReferenceConfig& r = cfg.reference;
     if (st == PlanStatus::PathCurvatureTooHigh && r.smoothing_length < 16.0) {
       r.smoothing_length *= 2.0;
-    } else if (st == PlanStatus::PathCurvatureTooHigh && r.keep_curves != 0 && r.kappa_max < 0.3) {
+    } else if (st == PlanStatus::PathCurvatureTooHigh && r.keep_curves && r.kappa_max < 0.3) {
       r.kappa_max = r.kappa_max < 0.19 ? 0.19 : 0.3;
       r.projection_width = std::min(r.projection_width, r.kappa_max < 0.3 ? 5.0 : 3.0);
       r.smoothing_length = base_smoothing;
-    } else if (st == PlanStatus::PathCurvatureTooHigh && r.keep_curves != 0) {
-      r.keep_curves = 0;
+    } else if (st == PlanStatus::PathCurvatureTooHigh && r.keep_curves) {
+      r.keep_curves = false;
       r.smoothing_length = 4.0;
     } else if (st == PlanStatus::PathCurvatureTooHigh && r.smoothing_length < 32.0) {
       r.smoothing_length *= 2.0;

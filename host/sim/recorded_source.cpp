@@ -67,7 +67,7 @@ std::string recorded_scene_source(const SimResult& r, const std::string& functio
   PlannerConfig c = r.config;
   s += "void configure(PlannerConfig& c) {\n";
   for (const host::ConfigField& f : host::config_fields(c))
-    s += "  c." + f.key + " = " + (f.real ? lit(*f.real) : std::to_string(*f.count) + "u") + ";\n";
+    s += "  c." + f.key + " = " + (f.real ? lit(*f.real) : f.flag ? (*f.flag ? "true" : "false") : std::to_string(*f.count) + "u") + ";\n";
   s += "}\n\n" + points("kPath", r.reference) + points("kLeft", r.left) + points("kRight", r.right);
   std::string cycles = "const RecordedCycle kCycles[] = {\n";
   for (std::size_t k = 0; k < r.recorded.size(); ++k) {
@@ -88,10 +88,13 @@ std::string recorded_scene_source(const SimResult& r, const std::string& functio
     }
     s += obs.empty() ? "" : list + "};\n";
     const EgoState& e = in.input.ego;
-    const LongitudinalTarget& t = in.input.target;
+    const LongitudinalTarget t = in.input.target.value_or(LongitudinalTarget{});
+    const auto flag = [](bool b) { return std::string(b ? "true" : "false"); };
     cycles += "    {{" + lit(e.x) + ", " + lit(e.y) + ", " + lit(e.theta) + ", " + lit(e.v) + ", " + lit(e.a) + ", " +
-              lit(e.kappa) + "}, " + lit(in.input.desired_speed) + ", " + lit(in.input.lateral_target) + ", {" +
-              lit(t.s) + ", " + lit(t.t_lo) + ", " + lit(t.t_hi) + ", " + lit(t.v) + "}, " + std::to_string(obs.size()) +
+              lit(e.kappa) + "}, " + flag(in.input.desired_speed.has_value()) + ", " +
+              lit(in.input.desired_speed.value_or(0.0)) + ", " + lit(in.input.lateral_target) + ", " +
+              flag(in.input.target.has_value()) + ", {" + lit(t.s) + ", " + lit(t.t_lo) + ", " + lit(t.t_hi) + ", " +
+              lit(t.v) + "}, " + std::to_string(obs.size()) +
               ", " + (obs.empty() ? "nullptr" : "k" + tag) + "},\n";
   }
   s += "\n" + cycles + "};\n\n}  // namespace\n\n";

@@ -119,10 +119,17 @@ std::string trace_csv(const SimResult& r) {
   out += ",blocking_obstacle\n";
   char line[512];
   for (const CycleTrace& t : r.trace) {
-    std::snprintf(line, sizeof line, "%d,%s,%.3f,%.3f,%.5f,%.5f,%.3f,%.3f,%.3f,%.2f,%.2f,%.3f,%d,%.2f,%.3f,%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%u,%u",
-                  t.step, to_string(static_cast<PlanStatus>(t.status)), t.s, t.d, t.kappa_r, t.dkappa_r, t.v_des, t.d_target, t.target.s,
-                  t.target.t_lo, t.target.t_hi, t.target.v, t.selected, t.tau, t.d_end, t.v_end, t.cost.total, t.cost.ref,
-                  t.cost.vel, t.cost.prox, t.cost.target, t.cost.goal, t.candidates, t.feasible);
+    std::snprintf(line, sizeof line, "%d,%s,%.3f,%.3f,%.5f,%.5f,%.3f,%.3f,", t.step, to_string(static_cast<PlanStatus>(t.status)), t.s,
+                  t.d, t.kappa_r, t.dkappa_r, t.v_des, t.d_target);
+    out += line;
+    // No arrival target: four empty cells (a CSV reader's missing value), not a number.
+    if (t.target)
+      std::snprintf(line, sizeof line, "%.3f,%.2f,%.2f,%.3f,", t.target->s, t.target->t_lo, t.target->t_hi, t.target->v);
+    else
+      std::snprintf(line, sizeof line, ",,,,");
+    out += line;
+    std::snprintf(line, sizeof line, "%d,%.2f,%.3f,%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%u,%u", t.selected, t.tau, t.d_end, t.v_end,
+                  t.cost.total, t.cost.ref, t.cost.vel, t.cost.prox, t.cost.target, t.cost.goal, t.candidates, t.feasible);
     out += line;
     // snprintf per number: string concatenation here trips GCC 12's -Wrestrict false positive.
     for (std::size_t i = 1; i < kRejectReasonCount; ++i) {

@@ -18,7 +18,7 @@ TJUNCTION = os.path.join(ROOT, "scenarios", "ZAM_Tjunction-1_42_T-1.xml")
 def default_plan(candidates=False):
     scene = rtplan.default_scene()
     config = rtplan.PlannerConfig()
-    config.collision.check_all = 1  # as `rtplan plan` does for its figure
+    config.collision.check_all = True  # as `rtplan plan` does for its figure
     planner = rtplan.Planner(config, scene["reference_path"], scene["left"], scene["right"])
     obstacles = rtplan.default_obstacles(config.horizon.steps, config.horizon.dt)
     return planner.plan(scene["state"], obstacles=obstacles, desired_speed=scene["desired_speed"], candidates=candidates)
@@ -69,15 +69,29 @@ def test_yaml_dump_reads_back_whole_with_a_strict_reader():
     # PyYAML keeps the last of two equal keys: a section written twice loses fields.
     import yaml
     config = rtplan.PlannerConfig()
-    config.collision.check_all = 1
-    config.reference.keep_curves = 0
+    config.collision.check_all = True
+    config.reference.keep_curves = False
     text = config.to_yaml()
     data = yaml.safe_load(text)
     units = rtplan.PlannerConfig.units()
     assert sorted(f"{s}.{k}" for s, keys in data.items() for k in keys) == sorted(units)
-    assert data["collision"]["check_all"] == 1
-    assert data["reference"]["keep_curves"] == 0
+    assert data["collision"]["check_all"] is True
+    assert data["reference"]["keep_curves"] is False
     assert sum(1 for line in text.splitlines() if not line.startswith(" ")) == len(data)
+
+
+def test_switches_take_booleans_and_no_desired_speed_means_the_configs():
+    config = rtplan.PlannerConfig()
+    assert config.pursuit.enabled is True
+    with pytest.raises(TypeError, match="True or False"):
+        config.pursuit.enabled = 1
+    config.pursuit.enabled = False
+    scene = rtplan.default_scene()
+    planner = rtplan.Planner(config, scene["reference_path"], scene["left"], scene["right"])
+    assert planner.plan(scene["state"])["pursuit"]["desired_speed"] == config.cost.desired_speed
+    assert planner.plan(scene["state"], desired_speed=5.0)["pursuit"]["desired_speed"] == 5.0
+    with pytest.raises(ValueError, match="desired_speed"):
+        planner.plan(scene["state"], desired_speed=-1.0)
 
 
 def test_bad_input_raises_with_the_core_message(tmp_path):

@@ -226,7 +226,7 @@ TEST(MessageCodec, ReferenceAppliesSettingsAndRejectsBadPaths) {
   PlannerConfig cfg;
   cfg.horizon.dt = 0.04;
   cfg.reference.smoothing_length = 8.0;
-  cfg.reference.keep_curves = 0;
+  cfg.reference.keep_curves = false;
   ReferenceBuffer buf;
   const std::vector<Point2> line{{0.0, 0.0}, {50.0, 0.0}, {100.0, 0.0}};
   buf.fill(line, {}, {}, cfg, to_time(0.0));
@@ -236,13 +236,17 @@ TEST(MessageCodec, ReferenceAppliesSettingsAndRejectsBadPaths) {
   EXPECT_EQ(in.centre.size(), 3u);
   EXPECT_EQ(in.config.horizon.dt, 0.04);
   EXPECT_EQ(in.config.reference.smoothing_length, 8.0);
-  EXPECT_EQ(in.config.reference.keep_curves, 0u);
+  EXPECT_FALSE(in.config.reference.keep_curves);
   ReferencePathMsg m = buf.msg();
   m.smoothing_length_m = -1.0;  // negative: the node's own value
   m.keep_curves = 255;
   ASSERT_TRUE(decode_reference(m, PlannerConfig{}, in, err));
   EXPECT_EQ(in.config.reference.smoothing_length, PlannerConfig{}.reference.smoothing_length);
   EXPECT_EQ(in.config.reference.keep_curves, PlannerConfig{}.reference.keep_curves);
+  m.keep_curves = 2;  // neither a switch nor "the node's value"
+  EXPECT_FALSE(decode_reference(m, PlannerConfig{}, in, err));
+  EXPECT_NE(std::string(err.what).find("keep_curves must be 0, 1 or 255"), std::string::npos) << err.what;
+  m.keep_curves = 255;
   // A boundary may have breaks (NaN in x and y), the centre line may not.
   std::vector<PointMsg> bound{{0.0, 2.0, 0.0}, {kNaN, kNaN, 0.0}, {60.0, 2.0, 0.0}, {100.0, 2.0, 0.0}};
   bind_sequence(m.left_bound, bound.data(), bound.size(), bound.size());

@@ -156,7 +156,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     in.ego.kappa = r.value(-0.5, 0.5);
     in.desired_speed = r.value(-1.0, 40.0);
     in.lateral_target = r.value(-3.0, 3.0);
-    in.target = {r.value(-10.0, 200.0), r.value(0.0, 3.0), r.value(0.0, 6.0), r.value(0.0, 30.0)};
+    in.target = LongitudinalTarget{r.value(-10.0, 200.0), r.value(0.0, 3.0), r.value(0.0, 6.0), r.value(0.0, 30.0)};
     m.in.fill(in, 1.0 + 0.1 * cycle, 0.1);
     m.in.odometry.twist.twist.angular.z = r.value(-2.0, 2.0);
     fill_objects(r, m);

@@ -30,8 +30,8 @@ rtplan::PlannerConfig make_config(ByteReader& in) {
   c.horizon.steps = 1 + in.u8() % 50;
   c.horizon.dt = in.value(0.02, 0.2);
   c.reference.smoothing_length = in.range(0.0, 10.0);
-  c.reference.keep_curves = in.u8() & 1;
-  c.collision.check_all = in.u8() & 1;
+  c.reference.keep_curves = (in.u8() & 1) != 0;
+  c.collision.check_all = (in.u8() & 1) != 0;
   return c;
 }
 
@@ -130,7 +130,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                  in.value(-5.0, 3.0), in.value(-0.2, 0.2)};
     input.desired_speed = in.value(-1.0, 30.0);
     input.lateral_target = in.value(-3.0, 3.0);
-    if (in.u8() & 1) input.target = {in.value(0.0, 200.0), in.range(0.0, 3.0), in.range(0.0, 6.0), in.value(0.0, 20.0)};
+    if (in.u8() & 1) input.target = rtplan::LongitudinalTarget{in.value(0.0, 200.0), in.range(0.0, 3.0), in.range(0.0, 6.0), in.value(0.0, 20.0)};
     input.obstacles = obstacles;
     const rtplan::PlanStatus st = planner.plan(input, out);
     if (st != out.status) broken("returned status differs from out.status", 0, static_cast<double>(st));

@@ -343,7 +343,7 @@ TEST(ClosedLoop, TightTurnsAreDrivenOnThePathFittedToTheRoad) {
   for (const char* name : {"DEU_Muc-28_1_T-1", "CHN_Sha-1_2_T-1"}) {
     const Scenario s = load_scenario(dir + name + ".xml");
     PlannerConfig off;
-    off.reference.fit_road = 0;
+    off.reference.fit_road = false;
     sim::SimOptions opt;
     opt.config = off;
     EXPECT_NE(sim::run_closed_loop(s, 0, opt).outcome, "goal_reached") << name << " without the fit";

@@ -44,6 +44,15 @@ TEST(ConfigLoader, WrongTypesAreErrors) {
   EXPECT_EQ(error_of("vehicle: 3\n"), "test.yaml:1:1: vehicle: expected a mapping of keys (unknown section?)");
 }
 
+TEST(ConfigLoader, SwitchesAreTrueOrFalse) {
+  EXPECT_TRUE(parse_config("collision:\n  check_all: true\n", "test.yaml").collision.check_all);
+  EXPECT_FALSE(parse_config("reference:\n  fit_road: false\n", "test.yaml").reference.fit_road);
+  // A count where a switch is meant (the old 0 / 1), or YAML 1.1's words, say what is expected.
+  EXPECT_EQ(error_of("collision:\n  check_all: 1\n"), "test.yaml:2:14: collision.check_all: expected true or false, got '1'");
+  EXPECT_EQ(error_of("pursuit:\n  enabled: yes\n"), "test.yaml:2:12: pursuit.enabled: expected true or false, got 'yes'");
+  EXPECT_NE(dump_config(PlannerConfig{}).find("  keep_curves: true  # [-]\n"), std::string::npos);
+}
+
 TEST(ConfigLoader, OutOfRangeValuesUseTheCoreRules) {
   EXPECT_EQ(error_of("sampling:\n  t_min: 4\n  t_max: 3\n"), "test.yaml: sampling.t_max must be in [t_min, 60] s");
   // Found by the config fuzzer ("{{}}w"): a mapping as a key escaped as yaml-cpp's exception.
@@ -138,8 +147,8 @@ TEST(ConfigLoader, ADirectoryIsNotAConfiguration) {
 // each of them twice and a reader keeping the last section lost check_all and keep_curves.
 TEST(ConfigLoader, DumpGivesEverySectionOnce) {
   PlannerConfig c;
-  c.collision.check_all = 1;
-  c.reference.keep_curves = 0;
+  c.collision.check_all = true;
+  c.reference.keep_curves = false;
   const std::string text = dump_config(c);
   for (const char* sec : {"vehicle:", "sampling:", "horizon:", "cost:", "collision:", "reference:", "fallback:"}) {
     const std::size_t first = text.find(std::string("\n") + sec);
@@ -148,8 +157,8 @@ TEST(ConfigLoader, DumpGivesEverySectionOnce) {
     EXPECT_EQ(text.find(std::string("\n") + sec, at + 1), std::string::npos) << sec << " twice in\n" << text;
   }
   const PlannerConfig back = parse_config(text, "dump");  // now strict: a repeated section would throw
-  EXPECT_EQ(back.collision.check_all, 1u);
-  EXPECT_EQ(back.reference.keep_curves, 0u);
+  EXPECT_TRUE(back.collision.check_all);
+  EXPECT_FALSE(back.reference.keep_curves);
 }
 
 }  // namespace

@@ -279,7 +279,7 @@ TEST(CollisionProperty, SelectedTrajectoryNeverHitsAnObstacle) {
     PlannerInput in;
     in.ego = {20.0, 0.0, 0.0, 12.0, 0.0, 0.0};
     in.obstacles = obs;
-    if (c % 2 == 1) in.target = {80.0, 2.0, 3.0, 6.0};  // every other case with the target profiles too
+    if (c % 2 == 1) in.target = LongitudinalTarget{80.0, 2.0, 3.0, 6.0};  // every other case with the target profiles too
     const PlanStatus st = planner->plan(in, *out);
     ASSERT_TRUE(is_outcome(st)) << "case " << c << " " << to_string(st);
     // The worst-case bounds of the work hold in every cycle (issue: bounded worst case).
@@ -393,7 +393,7 @@ TEST(CollisionPlanner, LazyChecksStopAtTheFirstFreeCandidateAndCheckAllChecksAll
   in.obstacles = std::span<const Obstacle>(&far, 1);
   ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
   EXPECT_EQ(out->collision_checks, 1u);
-  config.collision.check_all = 1;
+  config.collision.check_all = true;
   ASSERT_EQ(planner->init(config, test::straight_path(300.0)), PlanStatus::Ok);
   ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
   EXPECT_EQ(out->collision_checks, out->feasible_count);

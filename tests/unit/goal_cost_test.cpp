@@ -168,7 +168,7 @@ TEST(GoalCost, MeetingTheGoalOutweighsASmallSquaredMissByWGoalMiss) {
   auto planner = std::make_unique<Planner>();
   auto out = std::make_unique<PlannerOutput>();
   PlannerConfig config;
-  config.pursuit.enabled = 0;
+  config.pursuit.enabled = false;
   config.cost.w_ref = 10.0;
   PlannerInput in = default_planner_input();
   GoalSlice slices[40];

@@ -110,14 +110,14 @@ TEST_F(GoalPursuitTest, LateForAnOpenWindowTheCarReachesTheGoalsStartInTimeAndKe
 TEST_F(GoalPursuitTest, ACarInsideAStopGoalAimsWhereItsBrakingTakesItNotAheadOfThat) {
   stop_goal_open_for(2.5);
   x.s = 40.0;  // before the goal (55.5..64.5 m): its middle
-  EXPECT_EQ(pursue(goal, config, x).target.s, 60.0);
+  EXPECT_EQ(pursue(goal, config, x).target->s, 60.0);
   x.s = 58.0;  // inside at 1.5 m/s: stands 1.5^2 / (2 stop_decel) = 0.75 m on, not at 61.25 m
   x.v = 1.5;
-  EXPECT_DOUBLE_EQ(pursue(goal, config, x).target.s, 58.0 + 2.25 / (2.0 * config.stop_decel));
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).target->s, 58.0 + 2.25 / (2.0 * config.stop_decel));
   x.v = 0.0;  // standing: where it stands
-  EXPECT_DOUBLE_EQ(pursue(goal, config, x).target.s, 58.0);
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).target->s, 58.0);
   x.v = 12.0;  // too fast to stand inside: the goal's end
-  EXPECT_DOUBLE_EQ(pursue(goal, config, x).target.s, 64.5);
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).target->s, 64.5);
 }
 
 TEST_F(GoalPursuitTest, ACarInsideAStopGoalWhoseWindowClosesStandsByAFractionOfTheTimeLeft) {
@@ -127,13 +127,13 @@ TEST_F(GoalPursuitTest, ACarInsideAStopGoalWhoseWindowClosesStandsByAFractionOfT
   // it stands by stop_time_fraction x 2.5 s = 1.25 s, after 4 x 1.25 / 2 = 2.5 m.
   x.v = 4.0;
   ASSERT_GT(x.v / config.stop_decel, goal.t_hi);
-  EXPECT_DOUBLE_EQ(pursue(goal, config, x).target.s, 58.0 + 0.5 * 4.0 * config.stop_time_fraction * 2.5);
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).target->s, 58.0 + 0.5 * 4.0 * config.stop_time_fraction * 2.5);
   // With time enough (1.25 s to stand from 1.5 m/s at stop_decel is 1 s), stop_decel.
   x.v = 1.5;
-  EXPECT_DOUBLE_EQ(pursue(goal, config, x).target.s, 58.0 + 2.25 / (2.0 * config.stop_decel));
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).target->s, 58.0 + 2.25 / (2.0 * config.stop_decel));
   config.stop_time_fraction = 1.0;  // the whole time left
   x.v = 4.0;
-  EXPECT_DOUBLE_EQ(pursue(goal, config, x).target.s, 58.0 + 0.5 * 4.0 * 2.5);
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).target->s, 58.0 + 0.5 * 4.0 * 2.5);
 }
 
 TEST_F(GoalPursuitTest, InsideALongGoalTheCruiseThatStaysInsideIsKeptAndTheSpeedKeepsInsideItsInterval) {
@@ -147,7 +147,7 @@ TEST_F(GoalPursuitTest, InsideALongGoalTheCruiseThatStaysInsideIsKeptAndTheSpeed
   goal.t_lo = 3.0;
   goal.t_hi = 5.0;  // the cruise is at 80 m at the window's middle, still inside: no hurry
   EXPECT_EQ(pursue(goal, config, x).desired_speed, 5.0);
-  EXPECT_DOUBLE_EQ(pursue(goal, config, x).target.s, 60.0 + 0.5 * config.arrival_band * (255.5 - 60.0));
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).target->s, 60.0 + 0.5 * config.arrival_band * (255.5 - 60.0));
   // The window open and its middle in 50 s: the cruise would leave the goal, the on-time
   // law asks (255.5 - 60) / 50 = 3.9 m/s, and inside the goal the interval's bottom holds.
   goal.t_lo = -1.0;
@@ -162,11 +162,11 @@ TEST_F(GoalPursuitTest, ACarInsideAGoalAimsAtTheMiddleOfWhatLiesAhead) {
   goal.t_hi = 1.0;
   x.s = 5.0;
   x.cruise = 4.0;  // at the window's middle (0.5 s) the cruise is 2 m on: the aim stays
-  EXPECT_EQ(pursue(goal, config, x).target.s, 7.0);  // the middle of 5..9 m, not 4.5 m behind the car
+  EXPECT_EQ(pursue(goal, config, x).target->s, 7.0);  // the middle of 5..9 m, not 4.5 m behind the car
   goal.s0 = 20.5;  // not cut, the car before it: the goal's own middle
-  EXPECT_EQ(pursue(goal, config, x).target.s, 24.5);
+  EXPECT_EQ(pursue(goal, config, x).target->s, 24.5);
   x.s = 25.0;  // inside it (20..29 m): the middle of its part ahead, not 0.5 m behind the car
-  EXPECT_EQ(pursue(goal, config, x).target.s, 27.0);
+  EXPECT_EQ(pursue(goal, config, x).target->s, 27.0);
 }
 
 TEST_F(GoalPursuitTest, NearTheGoalTheSpeedKeepsInsideItsSpeedIntervalByTheMargin) {
@@ -200,20 +200,22 @@ TEST_F(GoalPursuitTest, TheLateralTargetIsTheGoalsOffsetOnlyNearItAndStaysInside
 TEST_F(GoalPursuitTest, TheArrivalTargetIsTheMiddleInsideTheWindowOnceTheWindowIsWithinTheHorizon) {
   goal.v_lo = 4.0;
   goal.v_hi = 6.0;
-  EXPECT_LT(pursue(goal, config, x).target.s, 0.0);  // no time window: no arrival target
+  EXPECT_FALSE(pursue(goal, config, x).target.has_value());  // no time window: no arrival target
   goal.has_time = true;
   goal.t_lo = 4.0;
   goal.t_hi = 6.0;  // opens after the 3 s horizon
-  EXPECT_LT(pursue(goal, config, x).target.s, 0.0);
+  EXPECT_FALSE(pursue(goal, config, x).target.has_value());
   goal.t_lo = -1.0;  // already open: from now to 6 s
-  const LongitudinalTarget t = pursue(goal, config, x).target;
+  const std::optional<LongitudinalTarget> target = pursue(goal, config, x).target;
+  ASSERT_TRUE(target.has_value());
+  const LongitudinalTarget t = *target;
   EXPECT_EQ(t.s, 60.0);
   EXPECT_EQ(t.t_lo, 0.0);
   EXPECT_EQ(t.t_hi, 6.0);
   EXPECT_GE(t.v, 4.0);
   EXPECT_LE(t.v, 6.0);
   x.path_length = 59.0;  // a middle beyond the path's end cannot be a target
-  EXPECT_LT(pursue(goal, config, x).target.s, 0.0);
+  EXPECT_FALSE(pursue(goal, config, x).target.has_value());
 }
 
 TEST_F(GoalPursuitTest, AGoalWithoutAPositionOnThePathOnlySetsTheCruise) {
@@ -224,7 +226,7 @@ TEST_F(GoalPursuitTest, AGoalWithoutAPositionOnThePathOnlySetsTheCruise) {
   const Pursuit p = pursue(goal, config, x);
   EXPECT_EQ(p.desired_speed, 3.0);
   EXPECT_EQ(p.lateral_target, 0.7);
-  EXPECT_LT(p.target.s, 0.0);
+  EXPECT_FALSE(p.target.has_value());
 }
 
 TEST_F(GoalPursuitTest, AGoalsHeadingIntervalNarrowsTheAimToWhereThePathMeetsIt) {
@@ -236,7 +238,8 @@ TEST_F(GoalPursuitTest, AGoalsHeadingIntervalNarrowsTheAimToWhereThePathMeetsIt)
   x.heading_s_hi = 58.0;
   x.s = 50.0;
   const Pursuit p = pursue(goal, config, x);
-  EXPECT_DOUBLE_EQ(p.target.s, 57.0);  // the middle of 55.5..58.5 m, not the goal's 60 m
+  ASSERT_TRUE(p.target.has_value());
+  EXPECT_DOUBLE_EQ(p.target->s, 57.0);  // the middle of 55.5..58.5 m, not the goal's 60 m
   const double half = 0.5 * config.arrival_band * 3.0;
   EXPECT_DOUBLE_EQ(p.desired_speed, (57.0 + half - 50.0) / 1.0);  // cruise 8 m/s is early: the fastest on time
 }
@@ -263,11 +266,12 @@ TEST(PlannerPursuit, PlanDrivesWithTheGoalsSpeedAndOffsetUnlessPursuitIsOffOrThe
   EXPECT_NEAR(out->pursuit.desired_speed, std::sqrt(2.0 * config.pursuit.stop_decel * 22.0), 1e-6);
   EXPECT_EQ(out->pursuit.lateral_target, 1.0);
   // The caller's own arrival target is kept.
-  in.target = {s + 10.0, 1.0, 2.0, 3.0};
+  in.target = LongitudinalTarget{s + 10.0, 1.0, 2.0, 3.0};
   ASSERT_TRUE(is_outcome(planner->plan(in, *out)));
-  EXPECT_EQ(out->pursuit.target.s, s + 10.0);
+  ASSERT_TRUE(out->pursuit.target.has_value());
+  EXPECT_EQ(out->pursuit.target->s, s + 10.0);
   // Off: the input as given.
-  config.pursuit.enabled = 0;
+  config.pursuit.enabled = false;
   ASSERT_EQ(planner->init(config, default_reference_path()), PlanStatus::Ok);
   ASSERT_TRUE(is_outcome(planner->plan(in, *out)));
   EXPECT_EQ(out->pursuit.desired_speed, 10.0);

@@ -162,7 +162,7 @@ TEST_F(PlannerTest, ArrivalTargetIsReachedInItsWindow) {
   PlannerInput in;
   Projection p;
   ASSERT_NO_FATAL_FAILURE(init_paper_grid(in, p));
-  in.target = {p.s + 20.0, 2.0, 2.0, 8.0};  // 20 m ahead in exactly 2 s, at 8 m/s
+  in.target = LongitudinalTarget{p.s + 20.0, 2.0, 2.0, 8.0};  // 20 m ahead in exactly 2 s, at 8 m/s
   in.desired_speed = 8.0;
   ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
   EXPECT_EQ(out->candidate_count, 64u + 16u);  // one target profile x 16 lateral profiles
@@ -170,7 +170,7 @@ TEST_F(PlannerTest, ArrivalTargetIsReachedInItsWindow) {
   EXPECT_NEAR(out->trajectory[20].v, 8.0, 0.05);
   EXPECT_NEAR(out->cost.target, 0.0, 1e-9);
   // A window of 1.5 s to 2.5 s: three arrival steps, the cost is the best one's miss.
-  in.target = {p.s + 20.0, 1.5, 2.5, 8.0};
+  in.target = LongitudinalTarget{p.s + 20.0, 1.5, 2.5, 8.0};
   ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
   EXPECT_EQ(out->candidate_count, 64u + 48u);
   double best_miss = INFINITY;  // the candidates on a target profile arrive exactly
@@ -178,7 +178,7 @@ TEST_F(PlannerTest, ArrivalTargetIsReachedInItsWindow) {
     if (c.reason == RejectReason::None) best_miss = std::fmin(best_miss, c.cost.target);
   EXPECT_LT(best_miss, 1e-6);
   // A window beyond the horizon adds nothing.
-  in.target = {p.s + 80.0, 5.0, 6.0, 8.0};
+  in.target = LongitudinalTarget{p.s + 80.0, 5.0, 6.0, 8.0};
   ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
   EXPECT_EQ(out->candidate_count, 64u);
   EXPECT_EQ(out->cost.target, 0.0);
@@ -190,10 +190,10 @@ TEST_F(PlannerTest, NoArrivalProfileEndsBeforeTheShortestSampledEndTime) {
   PlannerInput in;
   Projection p;
   ASSERT_NO_FATAL_FAILURE(init_paper_grid(in, p));
-  in.target = {p.s + 5.0, 0.1, 0.5, 0.0};  // closes before t_min = 0.8 s: no profile
+  in.target = LongitudinalTarget{p.s + 5.0, 0.1, 0.5, 0.0};  // closes before t_min = 0.8 s: no profile
   ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
   EXPECT_EQ(out->candidate_count, 64u);
-  in.target = {p.s + 5.0, 0.1, 0.8, 0.0};  // reaches t_min: one profile, ending there
+  in.target = LongitudinalTarget{p.s + 5.0, 0.1, 0.8, 0.0};  // reaches t_min: one profile, ending there
   ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
   EXPECT_EQ(out->candidate_count, 64u + 16u);
   double v_at_min = INFINITY;  // the profile that arrives at rest does so at 0.8 s, not before
@@ -208,17 +208,34 @@ TEST_F(PlannerTest, NoArrivalProfileEndsBeforeTheShortestSampledEndTime) {
 
 TEST_F(PlannerTest, BadArrivalTargetIsRejectedWithItsField) {
   PlannerInput in = default_planner_input();
-  in.target = {NAN, 1.0, 2.0, 5.0};
+  in.target = LongitudinalTarget{NAN, 1.0, 2.0, 5.0};
   EXPECT_EQ(planner->plan(in, *out), PlanStatus::InvalidInput);
   EXPECT_NE(std::strstr(out->error.what, "target.s"), nullptr);
-  in.target = {10.0, 2.0, 1.0, 5.0};
+  in.target = LongitudinalTarget{10.0, 2.0, 1.0, 5.0};
   EXPECT_EQ(planner->plan(in, *out), PlanStatus::InvalidInput);
   EXPECT_NE(std::strstr(out->error.what, "target.t_lo"), nullptr);
-  in.target = {10.0, 1.0, 2.0, -1.0};
+  in.target = LongitudinalTarget{10.0, 1.0, 2.0, -1.0};
   EXPECT_EQ(planner->plan(in, *out), PlanStatus::InvalidInput);
   EXPECT_NE(std::strstr(out->error.what, "target.v"), nullptr);
-  in.target = {1e6, 1.0, 2.0, 5.0};
+  in.target = LongitudinalTarget{1e6, 1.0, 2.0, 5.0};
   EXPECT_EQ(planner->plan(in, *out), PlanStatus::InvalidInput);
+  in.target = LongitudinalTarget{-1.0, 1.0, 2.0, 5.0};  // "no target" is an empty optional, not a negative s
+  EXPECT_EQ(planner->plan(in, *out), PlanStatus::InvalidInput);
+  EXPECT_NE(std::strstr(out->error.what, "target.s"), nullptr);
+}
+
+TEST_F(PlannerTest, DesiredSpeedIsTheConfigsWhenNoneIsGivenAndANegativeOneIsAnError) {
+  PlannerInput in = default_planner_input();
+  in.goal = {};
+  in.desired_speed.reset();
+  ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+  EXPECT_EQ(out->pursuit.desired_speed, PlannerConfig{}.cost.desired_speed);
+  in.desired_speed = 5.0;
+  ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+  EXPECT_EQ(out->pursuit.desired_speed, 5.0);
+  in.desired_speed = -1.0;
+  EXPECT_EQ(planner->plan(in, *out), PlanStatus::InvalidInput);
+  EXPECT_NE(std::strstr(out->error.what, "desired_speed"), nullptr);
 }
 
 TEST(PlannerCapacity, TargetNeedsRoomInTheCandidateCapacity) {
@@ -229,9 +246,9 @@ TEST(PlannerCapacity, TargetNeedsRoomInTheCandidateCapacity) {
   config.sampling.v_count = 8;
   ASSERT_EQ(planner->init(config, default_reference_path()), PlanStatus::Ok);
   PlannerInput in = default_planner_input();
-  in.target = {50.0, 1.0, 2.0, 5.0};
+  in.target = LongitudinalTarget{50.0, 1.0, 2.0, 5.0};
   EXPECT_EQ(planner->plan(in, *out), PlanStatus::Capacity);
-  in.target = {};
+  in.target.reset();
   EXPECT_EQ(planner->plan(in, *out), PlanStatus::Ok);
 }
 

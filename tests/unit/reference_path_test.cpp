@@ -160,7 +160,7 @@ TEST_F(PathFixture, SmoothedCornerLeavesTheStraightsOnTheirLines) {
   std::vector<Point2> pts = test::straight_path(60.0);
   for (int i = 1; i <= 60; ++i) pts.push_back({59.0, static_cast<double>(i)});
   config.smoothing_length = 16.0;
-  config.keep_curves = 0;
+  config.keep_curves = false;
   config.kappa_max = 0.19;
   ASSERT_EQ(init(pts), PlanStatus::Ok) << detail.what << " " << detail.index;
   // Within 5 cm: the clothoid fit integrates its heading through the bend (33 mm is what
@@ -177,7 +177,7 @@ TEST_F(PathFixture, KeepCurvesPreservesTheRadiusWherePlainAveragingShrinksIt) {
   config.smoothing_length = 8.0;
   ASSERT_EQ(init(test::circle_path(30.0, 1.5)), PlanStatus::Ok);
   const RefPoint kept = path->eval(0.5 * path->length());
-  config.keep_curves = 0;
+  config.keep_curves = false;
   ASSERT_EQ(init(test::circle_path(30.0, 1.5)), PlanStatus::Ok);
   const RefPoint cut = path->eval(0.5 * path->length());
   EXPECT_NEAR(std::hypot(kept.x, kept.y - 30.0), 30.0, 5e-3);

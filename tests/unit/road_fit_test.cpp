@@ -58,7 +58,7 @@ TEST(RoadFit, ANarrowingOnTheLeftShiftsThePathRightByWhatTheFootprintNeeds) {
   // Left edge 0.6 m off the path: a footprint 0.805 m wide on each side needs the path
   // 0.805 + 0.2 (margin) - 0.6 = 0.405 m further right; the right edge is far.
   PlannerConfig off;
-  off.reference.fit_road = 0;
+  off.reference.fit_road = false;
   auto planner = std::make_unique<Planner>();
   ASSERT_EQ(planner->init(off, kStraight, narrowed_left(0.6), kRight), PlanStatus::Ok);
   EXPECT_GT(centred_excess(*planner, 50.0), 0.15);  // the caller's path: off the road
@@ -112,9 +112,6 @@ TEST(RoadFit, BadFitSettingsAreInvalidConfig) {
   cfg.reference.fit_slope = 0.0;
   EXPECT_EQ(planner->init(cfg, kStraight, narrowed_left(0.6), kRight), PlanStatus::InvalidConfig);
   EXPECT_STREQ(planner->last_error().what, "reference.fit_slope must be in (0, 1] m/m");
-  cfg = {};
-  cfg.reference.fit_road = 2;
-  EXPECT_EQ(planner->init(cfg, kStraight, narrowed_left(0.6), kRight), PlanStatus::InvalidConfig);
   cfg = {};
   cfg.reference.fit_margin = NAN;
   EXPECT_EQ(planner->init(cfg, kStraight, narrowed_left(0.6), kRight), PlanStatus::InvalidConfig);

@@ -29,7 +29,7 @@ TEST(SmallProfile, PlansTheDefaultConfigurationWithATarget) {
   ASSERT_EQ(g_planner.plan(in, g_output), PlanStatus::Ok);
   EXPECT_EQ(g_output.candidate_count, 336u);
   EXPECT_EQ(g_output.trajectory.size(), 31u);
-  in.target = {g_output.start.s + 30.0, 2.0, 3.0, 8.0};  // the arrival target's 3 x 42 more
+  in.target = LongitudinalTarget{g_output.start.s + 30.0, 2.0, 3.0, 8.0};  // the arrival target's 3 x 42 more
   ASSERT_EQ(g_planner.plan(in, g_output), PlanStatus::Ok);
   EXPECT_EQ(g_output.candidate_count, 462u);
   PlannerConfig bigger = config;

@@ -6,6 +6,8 @@
 /// simulation, `rtplan node` and the Python module drive with the same behaviour.
 #include <cstdint>
 
+#include <optional>
+
 #include "rtplan/goal_region.hpp"
 #include "rtplan/longitudinal_target.hpp"
 
@@ -13,10 +15,10 @@ namespace rtplan {
 
 /// How `plan` pursues a goal region (PlannerConfig::pursuit).
 struct PursuitConfig {
-  /// 1: `plan` derives desired speed, lateral target and arrival target from the goal
-  /// region (the input's values are what it uses away from the goal); 0: the goal only
-  /// adds J_goal and the input's values are used as given [-]
-  std::uint32_t enabled = 1;
+  /// true: `plan` derives desired speed, lateral target and arrival target from the goal
+  /// region (the input's values are what it uses away from the goal); false: the goal only
+  /// adds J_goal and the input's values are used as given
+  bool enabled = true;
   /// A goal whose speed interval ends below this asks the car to stop in it [m/s]: it is
   /// approached at cruise speed and braked for, to stand at the goal's middle.
   double stop_speed = 1.0;
@@ -74,7 +76,7 @@ struct PursuitContext {
 struct Pursuit {
   double desired_speed = 0.0;   ///< v_des [m/s]
   double lateral_target = 0.0;  ///< d_target [m]
-  LongitudinalTarget target{};  ///< arrival at the goal's middle inside its window (s < 0: none)
+  std::optional<LongitudinalTarget> target{};  ///< arrival at the goal's middle inside its window, if any
 };
 
 /// The cruise speed a goal sets: the middle of its speed interval, unless it asks to stop

@@ -5,6 +5,7 @@
 /// trajectories written out. Structure of arrays: each quantity is contiguous over the
 /// points of a profile, so the kernels vectorise.
 #include <cstddef>
+#include <optional>
 
 #include "rtplan/capacity.hpp"
 #include "rtplan/frenet.hpp"
@@ -40,9 +41,9 @@ struct LongitudinalProfiles {
   /// Sets the time grid t_i = i dt of `n` points (build does; the braking fallback alone needs it too).
   void set_time_grid(std::size_t n, double dt);
   /// Builds every (tau, v_end) profile from the start state over `points` points, then
-  /// the profiles reaching `target` when it is active within the horizon.
+  /// the profiles reaching `target`, if any, when it is active within the horizon.
   void build(const FrenetState& start, const SampleSet& samples, const ReferencePath& path,
-             std::size_t points, double dt, const LongitudinalTarget& target = {});
+             std::size_t points, double dt, const std::optional<LongitudinalTarget>& target = {});
   /// Fills profile p from an explicit s(t) (used by the fallback), then samples the path.
   void sample_path(std::size_t p, const ReferencePath& path);
   /// The reference frame of profile p at step i (position left at zero).

@@ -80,12 +80,12 @@ struct ReferenceConfig {
   double ds = 0.5;                  ///< uniform resampling step [m]
   double min_point_distance = 0.01;  ///< raw points closer than this are dropped [m]
   double smoothing_length = 2.0;    ///< width of the position smoothing window [m]
-  std::uint32_t keep_curves = 1;    ///< 1: a filter that keeps lines and circles in place; 0: plain averaging, which also cuts tight corners [-]
+  bool keep_curves = true;          ///< true: a filter that keeps lines and circles in place; false: plain averaging, which also cuts tight corners
   double kappa_max = 0.15;          ///< bound on |kappa_r| after smoothing [1/m]
   double projection_width = 5.0;    ///< half-width of the projection domain |d| [m]
-  /// 1: where the footprint centred on the smoothed path would leave the road (a smoothed
-  /// corner cut short, a narrowing), `init` shifts the path sideways until it fits; 0: off [-]
-  std::uint32_t fit_road = 1;
+  /// true: where the footprint centred on the smoothed path would leave the road (a smoothed
+  /// corner cut short, a narrowing), `init` shifts the path sideways until it fits
+  bool fit_road = true;
   double fit_margin = 0.2;      ///< clearance the fitted path leaves between footprint and road limits [m]
   double fit_max_shift = 1.5;   ///< largest sideways shift of the path [m] (at most half the projection width)
   double fit_slope = 0.05;      ///< how fast the shift grows and fades along the path (gentler adds less curvature) [m/m]
@@ -100,7 +100,7 @@ struct FallbackConfig {
 
 /// Collision and road checks.
 struct CollisionConfig {
-  std::uint32_t check_all = 0;  ///< 1: check every feasible candidate (diagnostics); 0: lazily in cost order [-]
+  bool check_all = false;  ///< true: check every feasible candidate (diagnostics); false: lazily in cost order
   /// How far the footprint may reach beyond a road limit [m]. 0: the road model samples the
   /// boundaries along the path normals, so planning exactly to the limit leaves its
   /// approximation error (a few centimetres in tight turns) inside a judge's tolerance.

@@ -1,5 +1,6 @@
 #pragma once
 /// Input of one planning cycle.
+#include <optional>
 #include <span>
 
 #include "rtplan/frenet.hpp"
@@ -16,9 +17,9 @@ using EgoState = CartesianState;
 /// Everything `plan` needs for one cycle.
 struct PlannerInput {
   EgoState ego{};               ///< current ego state
-  double desired_speed = -1.0;  ///< v_des [m/s]; negative: CostConfig::desired_speed
+  std::optional<double> desired_speed{};  ///< v_des [m/s]; none: CostConfig::desired_speed
   double lateral_target = 0.0;  ///< d_target of J_ref = sum (d_i - d_target)^2, always sampled [m]
-  LongitudinalTarget target{};  ///< optional arrival target
+  std::optional<LongitudinalTarget> target{};  ///< arrival target, if any
   GoalRegion goal{};            ///< optional goal region (J_goal); its slices are owned by the caller
   std::span<const Obstacle> obstacles{};  ///< at most kMaxObstacles, owned by the caller
 };

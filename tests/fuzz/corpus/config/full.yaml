@@ -26,9 +26,9 @@ cost:
 reference:
   ds: 0.5
   smoothing_length: 2.0
-  keep_curves: 1
+  keep_curves: true
   kappa_max: 0.15
   projection_width: 5.0
 collision:
-  check_all: 0
+  check_all: false
   road_tolerance: 0.1
