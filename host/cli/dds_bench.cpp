@@ -76,10 +76,10 @@ int run_dds_bench(const DdsBenchOptions& opt) {
       sim::SimOptions so;
       so.exchange = &ex;
       const sim::SimResult r = sim::run_closed_loop(sc, 0, so);
-      runs_ok += r.outcome == "goal_reached" ? 1 : 0;
+      runs_ok += r.outcome == sim::RunOutcome::GoalReached ? 1 : 0;
       misses += r.deadline_misses;
       rtt.insert(rtt.end(), ex.round_trips_us().begin(), ex.round_trips_us().end());
-      if (r.outcome == "error") std::fprintf(stderr, "rtplan bench --dds: run %d: %s\n", run, r.message.c_str());
+      if (r.outcome == sim::RunOutcome::Error) std::fprintf(stderr, "rtplan bench --dds: run %d: %s\n", run, r.message.c_str());
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rtplan bench --dds: %s\n", e.what());

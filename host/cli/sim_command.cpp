@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -129,7 +130,7 @@ bool load_record(const std::string& path, const std::string& file, std::vector<s
 sim::SimResult error_row(const std::string& name, const std::string& message) {
   sim::SimResult r;
   r.scenario = name;
-  r.outcome = "error";
+  r.outcome = sim::RunOutcome::Error;
   r.message = message;
   return r;
 }
@@ -162,7 +163,7 @@ std::vector<sim::SimResult> run_problems(const std::string& file, const std::str
     }
     opt.exchange = exchange.get();
     sim::SimResult r = sim::run_closed_loop(sc, i, opt);
-    if (r.outcome == "interrupted") return {std::move(r)};  // the file runs again on --resume
+    if (r.outcome == sim::RunOutcome::Interrupted) return {std::move(r)};  // the file runs again on --resume
     sim::write_run_files(cmd.out, r, sc, i, opt.config);
     sim::keep_summary_only(r);
     results.push_back(std::move(r));
@@ -217,7 +218,7 @@ Batch run_batch(const SimCommandOptions& opt, const sim::SimOptions& so) {
         if (!(opt.resume && load_record(record, opt.scenarios[i], rows))) {
           rows = run_file(opt.scenarios[i], names[i], so, opt);
           const bool interrupted =
-              std::any_of(rows.begin(), rows.end(), [](const sim::SimResult& r) { return r.outcome == "interrupted"; });
+              std::any_of(rows.begin(), rows.end(), [](const sim::SimResult& r) { return r.outcome == sim::RunOutcome::Interrupted; });
           if (interrupted) rows.clear();
           else write_file_atomic(record, sim::summary_json(rows));
         }
@@ -230,7 +231,7 @@ Batch run_batch(const SimCommandOptions& opt, const sim::SimOptions& so) {
       ++done;
       if (opt.scenarios.size() > 1)
         std::fprintf(stderr, "[%zu/%zu] %s: %s\n", done.load(), opt.scenarios.size(), opt.scenarios[i].c_str(),
-                     rows.empty() ? "?" : rows[0].outcome.c_str());
+                     rows.empty() ? "?" : sim::outcome_name(rows[0].outcome));
     }
   };
   g_stop = false;
@@ -259,15 +260,24 @@ int write_recorded_inputs(const SimCommandOptions& opt, const Batch& b) {
   return kExitOk;
 }
 
+/// `value` in `format`, or "-" for none.
+std::string figure(const std::optional<double>& value, const char* format) {
+  if (!value) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, format, *value);
+  return buf;
+}
+
 /// The table of rows on stdout and its last line, the goals reached.
 void print_rows(const SimCommandOptions& opt, const std::vector<sim::SimResult>& all) {
   std::printf("%-40s %-8s %-13s %6s %8s %8s  %s\n", "scenario", "problem", "outcome", "steps", "t_goal", "min_d", "message");
   std::size_t reached = 0, with_goal = 0;
   for (const sim::SimResult& r : all) {
-    std::printf("%-40s %-8d %-13s %6d %8.1f %8.2f  %s\n", r.scenario.c_str(), r.planning_problem, r.outcome.c_str(), r.steps,
-                r.time_to_goal_s, r.min_obstacle_distance_m, r.message.c_str());
-    with_goal += r.outcome != "error" ? 1 : 0;
-    reached += r.outcome == "goal_reached" ? 1 : 0;
+    std::printf("%-40s %-8d %-13s %6d %8s %8s  %s\n", r.scenario.c_str(), r.planning_problem, sim::outcome_name(r.outcome),
+                r.steps, figure(r.time_to_goal_s, "%.1f").c_str(), figure(r.min_obstacle_distance_m, "%.2f").c_str(),
+                r.message.c_str());
+    with_goal += r.outcome != sim::RunOutcome::Error ? 1 : 0;
+    reached += r.outcome == sim::RunOutcome::GoalReached ? 1 : 0;
     if (opt.dds) std::printf("  %s: %d deadline misses\n", r.scenario.c_str(), r.deadline_misses);
     if (!r.exchange_summary.empty()) std::printf("  %s: %s\n", r.scenario.c_str(), r.exchange_summary.c_str());
   }
@@ -315,7 +325,7 @@ int run_sim(const SimCommandOptions& opt) {
                  finished, opt.scenarios.size(), opt.out.c_str());
     return kExitInterrupted;
   }
-  const bool all_errors = std::all_of(all.begin(), all.end(), [](const sim::SimResult& r) { return r.outcome == "error"; });
+  const bool all_errors = std::all_of(all.begin(), all.end(), [](const sim::SimResult& r) { return r.outcome == sim::RunOutcome::Error; });
   return all_errors && !all.empty() ? kExitBadInput : kExitOk;
 }
 

@@ -49,30 +49,30 @@ public:
   }
 
   SimResult execute() {
-    if (pp_.goals.empty()) return finish("error", "the planning problem has no goal state");
-    if (const std::string err = setup(); !err.empty()) return finish("error", err);
+    if (pp_.goals.empty()) return finish(RunOutcome::Error, "the planning problem has no goal state");
+    if (const std::string err = setup(); !err.empty()) return finish(RunOutcome::Error, err);
     // Step 0 is judged like every other: a start inside an obstacle or off the road is
     // what it is, not a goal reached.
-    if (const std::string end = check_step(pp_.initial.step); !end.empty()) return finish(end, end_message_);
+    if (const std::optional<RunOutcome> end = check_step(pp_.initial.step)) return finish(*end, end_message_);
     for (int step = pp_.initial.step; step < pp_.initial.step + opt_.max_steps; ++step) {
       if (goal_reached(sc_, pp_, step, ego_)) {
         // Rounded to the nanosecond: steps x dt in binary is 3.3000000000000003 for 3.3 s.
         res_.time_to_goal_s = std::round((step - pp_.initial.step) * sc_.dt * 1e9) / 1e9;
-        return finish("goal_reached", "");
+        return finish(RunOutcome::GoalReached, "");
       }
-      if (step >= end_step_) return finish("timeout", timeout_message(step));
-      if (opt_.stop != nullptr && opt_.stop->load()) return finish("interrupted", "stopped at step " + std::to_string(step));
+      if (step >= end_step_) return finish(RunOutcome::Timeout, timeout_message(step));
+      if (opt_.stop != nullptr && opt_.stop->load()) return finish(RunOutcome::Interrupted, "stopped at step " + std::to_string(step));
       const PlanStatus st = plan_cycle(step);
       if (!is_outcome(st)) {
         res_.steps = step - pp_.initial.step;
         char what[256];
-        return finish("error", std::string("planner at step ") + std::to_string(step) + ": " + to_string(st) + ": " +
+        return finish(RunOutcome::Error, std::string("planner at step ") + std::to_string(step) + ": " + to_string(st) + ": " +
                                    describe(out_->error, what, sizeof what));
       }
       advance(step);
-      if (const std::string end = check_step(step + 1); !end.empty()) return finish(end, end_message_);
+      if (const std::optional<RunOutcome> end = check_step(step + 1)) return finish(*end, end_message_);
     }
-    return finish("timeout", "max_steps reached");
+    return finish(RunOutcome::Timeout, "max_steps reached");
   }
 
 private:
@@ -278,16 +278,15 @@ private:
     res_.steps = step + 1 - pp_.initial.step;
   }
 
-  /// "collision", "off_road" or "invalid_plan" (one that jumps) with end_message_ when the new
-  /// state ends the run, else "".
-  std::string check_step(int step) {
+  /// Collision, OffRoad or InvalidPlan (one that jumps) with end_message_ when the new state
+  /// ends the run, else none.
+  std::optional<RunOutcome> check_step(int step) {
     bool collided = false;
     const double d = scene_.distance(step, ego_, cfg_, collided);
-    if (d >= 0.0) min_dist_ = min_dist_ < 0.0 ? d : std::min(min_dist_, d);
-    res_.min_obstacle_distance_m = min_dist_;
+    if (d >= 0.0) res_.min_obstacle_distance_m = std::min(res_.min_obstacle_distance_m.value_or(d), d);
     if (collided) {
       end_message_ = "ego footprint meets an obstacle at step " + std::to_string(step);
-      return "collision";
+      return RunOutcome::Collision;
     }
     if (jump_ > 0.0) {
       char buf[160];
@@ -295,16 +294,16 @@ private:
                     std::hypot(ego_.x - jump_from_.x, ego_.y - jump_from_.y), step,
                     0.5 * (std::fabs(jump_from_.v) + std::fabs(ego_.v)) * sc_.dt);
       end_message_ = buf;
-      return "invalid_plan";
+      return RunOutcome::InvalidPlan;
     }
     const double outside = judge_->outside(ego_.x, ego_.y, ego_.theta, cfg_.vehicle.length, cfg_.vehicle.width);
     if (outside > opt_.road_tolerance) {
       char buf[120];
       std::snprintf(buf, sizeof buf, "the footprint is %.2f m outside the lanelets at step %d", outside, step);
       end_message_ = buf;
-      return "off_road";
+      return RunOutcome::OffRoad;
     }
-    return "";
+    return std::nullopt;
   }
 
   /// Arc length of the goal's middle slice [m] (0 for a goal the path does not reach).
@@ -329,7 +328,7 @@ private:
     return cfg_.vehicle.v_max * horizon_s + std::hypot(cfg_.vehicle.length / 2, cfg_.vehicle.width / 2) + cfg_.cost.prox_distance;
   }
 
-  SimResult finish(const std::string& outcome, const std::string& message) {
+  SimResult finish(RunOutcome outcome, const std::string& message) {
     res_.outcome = outcome;
     res_.message = message;
     if (opt_.exchange != nullptr) res_.exchange_summary = opt_.exchange->summary();
@@ -354,7 +353,6 @@ private:
   std::size_t held_ = 0;  ///< steps the ego follows the previous plan after missed deadlines
   std::string exchange_message_;
   double v_des_ = 8.0;
-  double min_dist_ = -1.0;
   EgoSample jump_from_{};  ///< the state before the last step of a plan
   double jump_ = 0.0;      ///< that step's motion_excess: > 0 a jump [m]
   int end_step_ = 0;

@@ -16,6 +16,7 @@
 #include "commonroad/scenario.hpp"
 #include "sim/ego_sample.hpp"
 #include "sim/plan_exchange.hpp"
+#include "sim/run_outcome.hpp"
 #include "rtplan/planner.hpp"
 
 namespace rtplan::sim {
@@ -46,11 +47,11 @@ struct SimResult {
   /// This run's folder below the output folder: the scenario's name, and below it
   /// pp<id> when the file has several planning problems (set by run_closed_loop).
   std::string run_dir;
-  std::string outcome;            ///< goal_reached, collision, off_road, invalid_plan (a step that jumps), timeout, error, interrupted
+  RunOutcome outcome = RunOutcome::Error;  ///< how the run ended
   std::string message;            ///< what happened, for error and failures
   int steps = 0;
-  double time_to_goal_s = -1.0;   ///< -1 when the goal was not reached
-  double min_obstacle_distance_m = -1.0;  ///< -1 without obstacles
+  std::optional<double> time_to_goal_s{};           ///< [s]; none when the goal was not reached
+  std::optional<double> min_obstacle_distance_m{};  ///< [m]; none without an obstacle in reach
   double max_abs_lat_accel = 0.0;  ///< [m/s^2]
   double max_abs_jerk = 0.0;       ///< [m/s^3]
   double cycle_time_us_median = 0.0;

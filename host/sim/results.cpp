@@ -20,13 +20,13 @@ const char* kColumns[] = {"scenario", "planning_problem", "outcome", "message", 
                           "cycle_time_us_max", "deadline_misses"};
 
 nlohmann::json row(const SimResult& r) {
-  auto num = [](double v) { return std::isfinite(v) && v >= 0.0 ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  auto num = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
   return {{"scenario", r.scenario},
           {"file", r.file},
           {"benchmark_id", r.benchmark_id},
           {"planning_problem", r.planning_problem},
           {"run_dir", r.run_dir},
-          {"outcome", r.outcome},
+          {"outcome", outcome_name(r.outcome)},
           {"message", r.message},
           {"steps", r.steps},
           {"time_to_goal_s", num(r.time_to_goal_s)},
@@ -60,7 +60,7 @@ std::vector<SimResult> summary_from_json(const std::string& text) {
   const nlohmann::json a = nlohmann::json::parse(text, nullptr, false);
   if (!a.is_array()) throw std::runtime_error("not a JSON array of summary rows");
   std::vector<SimResult> out;
-  auto num = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : -1.0; };
+  auto num = [](const nlohmann::json& v) { return v.is_number() ? std::optional<double>(v.get<double>()) : std::nullopt; };
   for (const nlohmann::json& j : a) {
     if (!j.is_object() || !j.contains("scenario") || !j["scenario"].is_string() || !j.contains("outcome") ||
         !j["outcome"].is_string())
@@ -71,15 +71,19 @@ std::vector<SimResult> summary_from_json(const std::string& text) {
     r.file = j.value("file", std::string());
     r.planning_problem = j.value("planning_problem", 0);
     r.run_dir = j.value("run_dir", std::string());
-    r.outcome = j["outcome"].get<std::string>();
+    const std::string outcome = j["outcome"].get<std::string>();
+    const std::optional<RunOutcome> o = parse_outcome(outcome);
+    if (!o) throw std::runtime_error("a summary row of " + r.scenario + " with an unknown outcome '" + outcome + "'");
+    r.outcome = *o;
     r.message = j.value("message", std::string());
     r.steps = j.value("steps", 0);
     r.time_to_goal_s = num(j.value("time_to_goal_s", nlohmann::json()));
     r.min_obstacle_distance_m = num(j.value("min_obstacle_distance_m", nlohmann::json()));
-    r.max_abs_lat_accel = num(j.value("max_abs_lat_accel", nlohmann::json()));
-    r.max_abs_jerk = num(j.value("max_abs_jerk", nlohmann::json()));
-    r.cycle_time_us_median = num(j.value("cycle_time_us_median", nlohmann::json()));
-    r.cycle_time_us_max = num(j.value("cycle_time_us_max", nlohmann::json()));
+    // The figures every row of ours has; one a row leaves out reads as 0.
+    r.max_abs_lat_accel = num(j.value("max_abs_lat_accel", nlohmann::json())).value_or(0.0);
+    r.max_abs_jerk = num(j.value("max_abs_jerk", nlohmann::json())).value_or(0.0);
+    r.cycle_time_us_median = num(j.value("cycle_time_us_median", nlohmann::json())).value_or(0.0);
+    r.cycle_time_us_max = num(j.value("cycle_time_us_max", nlohmann::json())).value_or(0.0);
     r.deadline_misses = j.value("deadline_misses", 0);
     out.push_back(std::move(r));
   }
@@ -181,7 +185,7 @@ void keep_summary_only(SimResult& r) {
 }
 
 std::string snapshot_svg(const SimResult& r, const commonroad::Scenario& sc, int step, const PlannerConfig& cfg) {
-  host::SvgPlot plot(sc.name + " (step " + std::to_string(step) + "): outcome " + r.outcome, "x [m]", "y [m]", true);
+  host::SvgPlot plot(sc.name + " (step " + std::to_string(step) + "): outcome " + outcome_name(r.outcome), "x [m]", "y [m]", true);
   for (const auto& [id, l] : sc.lanelets) {
     std::vector<double> x, y;
     for (const Point2& p : l.polygon()) {
@@ -261,7 +265,7 @@ std::string snapshot_svg(const SimResult& r, const commonroad::Scenario& sc, int
 host::ReplayRun replay_run(const SimResult& r, const commonroad::Scenario& sc, int first_step, const PlannerConfig& cfg) {
   host::ReplayRun run;
   run.title = sc.name + " (planning problem " + std::to_string(r.planning_problem) + ")";
-  run.outcome = r.outcome;
+  run.outcome = outcome_name(r.outcome);
   run.dt = sc.dt;
   run.length = cfg.vehicle.length;
   run.width = cfg.vehicle.width;

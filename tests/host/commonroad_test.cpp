@@ -252,9 +252,10 @@ TEST(Goal, AllConditionsOfAGoalStateMustHold) {
 TEST(ClosedLoop, TjunctionLeftTurnReachesTheGoal) {
   const Scenario s = load_scenario(kShipped + "/ZAM_Tjunction-1_42_T-1.xml");
   const sim::SimResult r = sim::run_closed_loop(s, 0, {});
-  EXPECT_EQ(r.outcome, "goal_reached") << r.message;
+  EXPECT_EQ(r.outcome, sim::RunOutcome::GoalReached) << r.message;
   EXPECT_EQ(r.steps, 146);
-  EXPECT_GT(r.min_obstacle_distance_m, 0.5);
+  ASSERT_TRUE(r.min_obstacle_distance_m.has_value());
+  EXPECT_GT(*r.min_obstacle_distance_m, 0.5);
   EXPECT_EQ(r.ego.size(), static_cast<std::size_t>(r.steps) + 1);
   for (int st : r.statuses) EXPECT_GE(st, 0);
 }
@@ -287,7 +288,7 @@ TEST(ClosedLoop, RegressionOutcomesOnAFewScenarios) {
       {"test_reading_all", "collision"}};
   for (const auto& [name, outcome] : cases) {
     const Scenario s = load_scenario(kShared + "/" + name + ".xml");
-    EXPECT_EQ(sim::run_closed_loop(s, 0, {}).outcome, outcome) << name;
+    EXPECT_STREQ(sim::outcome_name(sim::run_closed_loop(s, 0, {}).outcome), outcome) << name;
   }
 }
 
@@ -309,7 +310,7 @@ TEST(ClosedLoop, SmallGoalBoxesAreMetWithEveryConditionAndNoStepJumps) {
   for (const auto& [name, outcome] : cases) {
     const Scenario s = load_scenario(large + "/" + name + ".xml");
     const sim::SimResult r = sim::run_closed_loop(s, 0, {});
-    EXPECT_EQ(r.outcome, outcome) << name << ": " << r.message;
+    EXPECT_STREQ(sim::outcome_name(r.outcome), outcome) << name << ": " << r.message;
     // The drive moves as its speeds say (what the sim ends as invalid_plan otherwise).
     for (std::size_t i = 1; i < r.ego.size(); ++i) {
       const auto& a = r.ego[i - 1];
@@ -330,7 +331,7 @@ TEST(Route, LanesThatShareABoundWithoutAnAdjacencyLinkAreNeighbours) {
   ASSERT_GE(r.lanelets.size(), 2u);
   EXPECT_EQ(r.lanelets[0], 6);
   EXPECT_EQ(s.lanelets.at(6).adjacent_right, 0);  // indeed no link in the file
-  EXPECT_EQ(sim::run_closed_loop(s, 0, {}).outcome, "goal_reached");
+  EXPECT_EQ(sim::run_closed_loop(s, 0, {}).outcome, sim::RunOutcome::GoalReached);
 }
 
 TEST(ClosedLoop, TightTurnsAreDrivenOnThePathFittedToTheRoad) {
@@ -346,8 +347,8 @@ TEST(ClosedLoop, TightTurnsAreDrivenOnThePathFittedToTheRoad) {
     off.reference.fit_road = false;
     sim::SimOptions opt;
     opt.config = off;
-    EXPECT_NE(sim::run_closed_loop(s, 0, opt).outcome, "goal_reached") << name << " without the fit";
-    EXPECT_EQ(sim::run_closed_loop(s, 0, {}).outcome, "goal_reached") << name;
+    EXPECT_NE(sim::run_closed_loop(s, 0, opt).outcome, sim::RunOutcome::GoalReached) << name << " without the fit";
+    EXPECT_EQ(sim::run_closed_loop(s, 0, {}).outcome, sim::RunOutcome::GoalReached) << name;
   }
 }
 
@@ -380,13 +381,13 @@ TEST(ClosedLoop, APlannerThatRestartsIsFollowedThroughItsUninitialisedCycles) {
   sim::SimOptions opt;
   opt.exchange = &restarting;
   const sim::SimResult r = sim::run_closed_loop(s, 0, opt);
-  EXPECT_EQ(r.outcome, "goal_reached") << r.message;
+  EXPECT_EQ(r.outcome, sim::RunOutcome::GoalReached) << r.message;
   EXPECT_EQ(r.deadline_misses, 3);
   // Not initialised before any plan: nothing to follow, the run's error.
   RestartingExchange never(0, 1000);
   opt.exchange = &never;
   const sim::SimResult e = sim::run_closed_loop(s, 0, opt);
-  EXPECT_EQ(e.outcome, "error");
+  EXPECT_EQ(e.outcome, sim::RunOutcome::Error);
   EXPECT_NE(e.message.find("no reference path yet"), std::string::npos) << e.message;
 }
 

@@ -82,7 +82,7 @@ TEST(GoalRegion, EverySliceOfAGoalLaneletBesideTheRouteLiesInsideIt) {
   }
   // Before: the goal's middle did not project onto the path, so the car cruised and was
   // 1.3 m beside the goal at its one step.
-  EXPECT_EQ(run_closed_loop(sc, 0, {}).outcome, "goal_reached");
+  EXPECT_EQ(run_closed_loop(sc, 0, {}).outcome, sim::RunOutcome::GoalReached);
 }
 
 }  // namespace

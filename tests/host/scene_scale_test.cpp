@@ -92,7 +92,7 @@ TEST(SceneOutputs, FarObstaclesLeaveThePlotsAsTheyWereAndTheRowKeepsTheSummary) 
   for (int i = 0; i < 2000; ++i) crowded.obstacles.push_back(car(900000 + i, 300.0 + 3.0 * (i % 50), 300.0 + 3.0 * (i / 50)));
   sim::SimResult a = sim::run_closed_loop(plain, 0, {});
   const sim::SimResult b = sim::run_closed_loop(crowded, 0, {});
-  EXPECT_EQ(a.outcome, "goal_reached");
+  EXPECT_EQ(a.outcome, sim::RunOutcome::GoalReached);
   ASSERT_EQ(a.ego.size(), b.ego.size());
   for (std::size_t i = 0; i < a.ego.size(); ++i) EXPECT_EQ(a.ego[i].x, b.ego[i].x) << i;
   const PlannerConfig cfg;
