@@ -7,8 +7,6 @@
 #include <memory>
 
 #include "commonroad/route.hpp"
-#include "rtplan/geometry.hpp"
-#include "rtplan/portable_math.hpp"
 #include "rtplan/trajectory_verifier.hpp"
 #include "sim/goal.hpp"
 #include "sim/goal_region.hpp"
@@ -281,10 +279,9 @@ private:
   /// Collision, OffRoad or InvalidPlan (one that jumps) with end_message_ when the new state
   /// ends the run, else none.
   std::optional<RunOutcome> check_step(int step) {
-    bool collided = false;
-    const double d = scene_.distance(step, ego_, cfg_, collided);
-    if (d >= 0.0) res_.min_obstacle_distance_m = std::min(res_.min_obstacle_distance_m.value_or(d), d);
-    if (collided) {
+    const Proximity near = scene_.proximity(step, ego_, cfg_);
+    if (near.distance) res_.min_obstacle_distance_m = std::min(res_.min_obstacle_distance_m.value_or(*near.distance), *near.distance);
+    if (near.collided) {
       end_message_ = "ego footprint meets an obstacle at step " + std::to_string(step);
       return RunOutcome::Collision;
     }

@@ -1,11 +1,13 @@
 #include "sim/scene_obstacles.hpp"
 
+#include "sim/polygon_judge.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "rtplan/geometry.hpp"
 #include "rtplan/nearest_obstacles.hpp"
+#include "sim/polygon_judge.hpp"
 
 namespace rtplan::sim {
 namespace {
@@ -168,29 +170,24 @@ std::vector<rtplan::Obstacle> SceneObstacles::at(int step, std::size_t points, P
   return out;
 }
 
-double SceneObstacles::distance(int step, const EgoSample& e, const PlannerConfig& cfg, bool& collided) const {
-  Point2 ego[4];
-  box_corners({e.x, e.y, std::cos(e.theta), std::sin(e.theta), cfg.vehicle.length / 2, cfg.vehicle.width / 2}, ego);
+Proximity SceneObstacles::proximity(int step, const EgoSample& e, const PlannerConfig& cfg) const {
+  const std::array<Point2, 4> ego = footprint_corners(e.x, e.y, e.theta, cfg.vehicle.length, cfg.vehicle.width);
   const double ego_radius = std::hypot(cfg.vehicle.length / 2, cfg.vehicle.width / 2);
-  double best = -1.0;
-  collided = false;
+  Proximity p;
   for (std::size_t k = 0; k < obstacles_.size(); ++k) {
     const commonroad::Obstacle& o = *obstacles_[k];
-    if (best >= 0.0 && o.occupancies.empty()) {
+    if (p.distance && o.occupancies.empty()) {
       const auto now = o.at(step);
       if (!now) continue;
-      if (std::hypot(now->x - e.x, now->y - e.y) - radius_[k] - ego_radius > best) continue;
+      if (std::hypot(now->x - e.x, now->y - e.y) - radius_[k] - ego_radius > *p.distance) continue;
     }
     for (const auto& poly : o.occupied_at(step)) {
-      if (polygons_intersect(ego, 4, poly.data(), poly.size())) collided = true;
-      double d = std::numeric_limits<double>::infinity();
-      for (const Point2& p : poly) d = std::min(d, point_polygon_distance(p, ego, 4));
-      for (const Point2& p : ego) d = std::min(d, point_polygon_distance(p, poly.data(), poly.size()));
-      if (collided) d = 0.0;
-      best = best < 0 ? d : std::min(best, d);
+      const double d = polygon_distance(ego, poly);
+      p.collided = p.collided || d == 0.0;
+      p.distance = std::min(p.distance.value_or(d), d);
     }
   }
-  return best;
+  return p;
 }
 
 }  // namespace rtplan::sim

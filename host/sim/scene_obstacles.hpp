@@ -2,6 +2,7 @@
 /// The scenario's obstacles as the planner sees them (shapes and recorded futures) and as
 /// the simulation judges them (footprint distance and collision at one step).
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "commonroad/scenario.hpp"
@@ -11,6 +12,12 @@
 #include "sim/ego_sample.hpp"
 
 namespace rtplan::sim {
+
+/// How near the obstacles come to the ego footprint at one step.
+struct Proximity {
+  std::optional<double> distance{};  ///< smallest distance [m]; none without an obstacle at the step
+  bool collided = false;             ///< the footprint meets an obstacle
+};
 
 /// True for a dynamic obstacle that is the ego's own recording (same initial state as the
 /// planning problem), which some files contain; it is not an obstacle of the ego.
@@ -29,10 +36,9 @@ public:
   /// distance less their shape's radius and their top recorded speed times the horizon).
   [[nodiscard]] std::vector<rtplan::Obstacle> at(int step, std::size_t points, Point2 ego, double reach) const;
 
-  /// Smallest distance between the ego footprint and any obstacle at `step` [m]; -1
-  /// without obstacles; `collided` tells whether the footprints intersect. Exact: an
-  /// obstacle whose bounding circle is farther than the nearest so far is skipped.
-  double distance(int step, const EgoSample& e, const PlannerConfig& cfg, bool& collided) const;
+  /// How near the obstacles come to the ego footprint at `step` (sim/polygon_judge). Exact:
+  /// an obstacle whose bounding circle is farther than the nearest so far is skipped.
+  [[nodiscard]] Proximity proximity(int step, const EgoSample& e, const PlannerConfig& cfg) const;
 
   /// How many obstacles the scene has for this problem.
   [[nodiscard]] std::size_t size() const { return obstacles_.size(); }

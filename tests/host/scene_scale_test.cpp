@@ -77,12 +77,12 @@ TEST(SceneObstacles, OnlyObstaclesThatCanComeWithinReachInTheHorizonAreGiven) {
   EXPECT_EQ(ids, (std::vector<int>{1, 3, 5}));
   // The judge's distance is exact: the nearest obstacle's footprint distance, whatever
   // the others.
-  bool collided = true;
   const sim::EgoSample ego{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   PlannerConfig cfg;
-  const double d = sim::SceneObstacles(s, pp).distance(0, ego, cfg, collided);
-  EXPECT_FALSE(collided);
-  EXPECT_NEAR(d, 101.0 - 2.0 - cfg.vehicle.length / 2, 1e-9);
+  const sim::Proximity near = sim::SceneObstacles(s, pp).proximity(0, ego, cfg);
+  EXPECT_FALSE(near.collided);
+  ASSERT_TRUE(near.distance.has_value());
+  EXPECT_NEAR(*near.distance, 101.0 - 2.0 - cfg.vehicle.length / 2, 1e-9);
 }
 
 TEST(SceneOutputs, FarObstaclesLeaveThePlotsAsTheyWereAndTheRowKeepsTheSummary) {
