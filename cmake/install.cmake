@@ -73,7 +73,8 @@ install(FILES ${PROJECT_BINARY_DIR}/rtplan.pc DESTINATION ${CMAKE_INSTALL_LIBDIR
 # The Zephyr module as sources (ZEPHYR_EXTRA_MODULES=<prefix>/share/rtplan/zephyr-module).
 set(RTPLAN_ZEPHYR_DIR ${CMAKE_INSTALL_DATADIR}/rtplan/zephyr-module)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/zephyr DESTINATION ${RTPLAN_ZEPHYR_DIR} COMPONENT dev)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/include ${PROJECT_SOURCE_DIR}/core/src DESTINATION ${RTPLAN_ZEPHYR_DIR}/core COMPONENT dev)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/include ${PROJECT_SOURCE_DIR}/core/private ${PROJECT_SOURCE_DIR}/core/src
+        DESTINATION ${RTPLAN_ZEPHYR_DIR}/core COMPONENT dev)
 install(FILES ${PROJECT_SOURCE_DIR}/core/sources.cmake ${PROJECT_SOURCE_DIR}/core/capacity_profiles.cmake
         DESTINATION ${RTPLAN_ZEPHYR_DIR}/core COMPONENT dev)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scene/include ${PROJECT_SOURCE_DIR}/scene/src DESTINATION ${RTPLAN_ZEPHYR_DIR}/scene COMPONENT dev)

@@ -4,7 +4,9 @@ set(RTPLAN_EMBEDDED_SOURCES scene_runner.cpp supervisor_cycles.cpp recorded_scen
 
 function(rtplan_add_runner name main)
   add_executable(${name} ${main} ${RTPLAN_EMBEDDED_SOURCES})
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/scene/include)
+  # The scene's source is compiled here too, with the core's private headers it needs.
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/scene/include
+                             ${RTPLAN_CORE_PRIVATE_INCLUDE})
   target_link_libraries(${name} PRIVATE rtplan::core_small rtplan::warnings)
   target_compile_options(${name} PRIVATE ${RTPLAN_CORE_FLAGS})
 endfunction()

@@ -17,6 +17,8 @@ rtplan_test(rtplan_unit_test
           unit/refinement_test.cpp unit/names_test.cpp unit/nearest_obstacles_test.cpp unit/primary_resample_test.cpp
           unit/supervisor_test.cpp
   LIBS rtplan::core rtplan::scene GTest::gtest_main)
+# White-box tests of the core's internals: its private headers (core/CMakeLists.txt).
+target_include_directories(rtplan_unit_test PRIVATE ${RTPLAN_CORE_PRIVATE_INCLUDE})
 gtest_discover_tests(rtplan_unit_test)
 
 rtplan_test(rtplan_alloc_test SOURCES unit/alloc_test.cpp support/alloc_counter.cpp LIBS rtplan::core rtplan::scene GTest::gtest_main ${CMAKE_DL_LIBS})
@@ -26,11 +28,12 @@ add_test(NAME alloc.plan_allocates_nothing COMMAND rtplan_alloc_test)
 rtplan_test(rtplan_small_profile_test
   SOURCES unit/small_profile_test.cpp ${PROJECT_SOURCE_DIR}/scene/src/default_scene.cpp
   LIBS rtplan::core_small GTest::gtest_main)
-target_include_directories(rtplan_small_profile_test PRIVATE ${PROJECT_SOURCE_DIR}/scene/include)
+target_include_directories(rtplan_small_profile_test PRIVATE ${PROJECT_SOURCE_DIR}/scene/include ${RTPLAN_CORE_PRIVATE_INCLUDE})
 add_test(NAME small_profile.fits_384KiB COMMAND rtplan_small_profile_test)
 
 set(RTPLAN_PROPERTY_COUNT 3000 CACHE STRING "Random cases of the property test in ctest")
 rtplan_test(rtplan_property_test SOURCES property/property_test.cpp LIBS rtplan::core)
+target_include_directories(rtplan_property_test PRIVATE ${RTPLAN_CORE_PRIVATE_INCLUDE})
 add_test(NAME property.random_plans COMMAND rtplan_property_test --count ${RTPLAN_PROPERTY_COUNT} --seed 1)
 
 rtplan_test(rtplan_host_test
@@ -197,5 +200,8 @@ if(NOT CMAKE_CROSSCOMPILING AND NOT RTPLAN_SANITIZE AND NOT RTPLAN_FUZZ)
                    ${PROJECT_SOURCE_DIR}/core/include $<TARGET_FILE:rtplan_core> $<TARGET_FILE:rtplan_core_small>
                    ${CMAKE_CURRENT_BINARY_DIR}/mixed_profile ${RTPLAN_SMALL_DEFINES})
 endif()
+add_test(NAME house.public_headers_stand_alone
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/house/public_headers_test.sh ${CMAKE_CXX_COMPILER}
+                 ${PROJECT_SOURCE_DIR}/core/include ${RTPLAN_GENERATED_INCLUDE} ${CMAKE_CURRENT_BINARY_DIR}/public_headers)
 add_test(NAME house.ros_msgs_current COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/house/ros_msgs_test.py ${PROJECT_SOURCE_DIR})
 add_test(NAME house.include_graph_self_test COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/house/include_graph.py --self-test)

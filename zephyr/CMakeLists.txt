@@ -19,6 +19,8 @@ if(CONFIG_RTPLAN)
     zephyr_include_directories(${RTPLAN_ROOT}/embedded)
   endif()
   zephyr_include_directories(${RTPLAN_ROOT}/core/include)
+  # The core's private headers: for the library's own sources (the core and the scene), not the application.
+  zephyr_library_include_directories(${RTPLAN_ROOT}/core/private)
   # -Wno-psabi: GCC notes on every std::span argument that its Arm ABI changed in GCC 7.1;
   # all of an image is built by one compiler.
   zephyr_library_compile_options(${RTPLAN_CORE_FLAGS} -Wno-psabi)

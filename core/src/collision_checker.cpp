@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rtplan/frenet.hpp"
+#include "rtplan/geometry.hpp"
 
 namespace rtplan {
 namespace {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "rtplan/geometry.hpp"
 #include "rtplan/portable_math.hpp"
 
 namespace rtplan {

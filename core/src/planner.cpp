@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rtplan/fallback.hpp"
+#include "rtplan/geometry.hpp"
 #include "rtplan/portable_math.hpp"
 
 namespace rtplan {

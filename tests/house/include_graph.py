@@ -14,7 +14,12 @@ import tempfile
 NODES = ["core", "scene", "host/io", "host/config", "host/rt", "host/commonroad", "host/viz", "host/sim", "host/sim/transport",
          "host/bench", "host/dds", "host/cli", "python", "embedded", "zephyr", "examples"]
 # Where a quoted include is looked for, after the including file's own folder.
-INCLUDE_ROOTS = ["core/include", "scene/include", "host", "embedded"]
+INCLUDE_ROOTS = ["core/include", "core/private", "scene/include", "host", "embedded"]
+# The core's private headers (core/private) may be included by these folders only: the
+# core's sources and the scene (built with the core). Not by the core's public headers.
+PRIVATE_ROOT = "core/private"
+PRIVATE_USERS = ["core/src", "core/private", "scene/src"]
+WHITE_BOX_TESTS = ["tests/unit", "tests/property"]  # tests of the core's internals
 SOURCES = (".cpp", ".hpp", ".h", ".inc", ".c")
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 
@@ -43,6 +48,27 @@ def allowed_table(root):
     if unknown:
         sys.exit(f"include_graph: the table names folders this check does not know: {sorted(unknown)}")
     return allowed
+
+
+def private_includes(root):
+    """(file, include) for every include of a private core header from where it is not allowed."""
+    out = []
+    for top in NODES + ["tests"]:
+        for dirpath, _, files in os.walk(os.path.join(root, top)):
+            rel_dir = os.path.relpath(dirpath, root).replace(os.sep, "/")
+            if any(rel_dir == u or rel_dir.startswith(u + "/") for u in PRIVATE_USERS):
+                continue
+            if rel_dir in WHITE_BOX_TESTS:
+                continue
+            for f in files:
+                if not f.endswith(SOURCES):
+                    continue
+                path = os.path.join(dirpath, f)
+                for inc in INCLUDE.findall(open(path, encoding="utf-8", errors="replace").read()):
+                    public = [os.path.join(dirpath, inc)] + [os.path.join(root, r, inc) for r in INCLUDE_ROOTS if r != PRIVATE_ROOT]
+                    if not any(os.path.isfile(c) for c in public) and os.path.isfile(os.path.join(root, PRIVATE_ROOT, inc)):
+                        out.append((os.path.relpath(path, root), inc))
+    return out
 
 
 def edges(root):
@@ -100,6 +126,9 @@ def check(root):
     for frm, to, path, inc in edges(root):
         if to not in allowed.get(frm, set()):
             problems.append(f'{path}: #include "{inc}" makes {frm} depend on {to}, which the table does not allow')
+    for path, inc in private_includes(root):
+        problems.append(f'{path}: #include "{inc}" is one of the core\'s private headers ({PRIVATE_ROOT}); '
+                        f'only {", ".join(PRIVATE_USERS[::2] + WHITE_BOX_TESTS)} may include it')
     return problems
 
 
@@ -118,7 +147,16 @@ def self_test():
         open(os.path.join(d, "docs", "architecture.md"), "w").write(table.replace("| `host/viz` | |", "| `host/viz` | `host/sim` |"))
         p = check(d)
         assert any("cycle" in x for x in p), p
-    print("include_graph self-test: a disallowed include and a cyclic table are both found")
+        os.makedirs(os.path.join(d, "core", "private", "rtplan"))
+        os.makedirs(os.path.join(d, "core", "include", "rtplan"))
+        open(os.path.join(d, "core", "private", "rtplan", "inner.hpp"), "w").write("\n")
+        open(os.path.join(d, "core", "include", "rtplan", "api.hpp"), "w").write('#include "rtplan/inner.hpp"\n')
+        open(os.path.join(d, "host", "viz", "b.hpp"), "w").write('#include "rtplan/inner.hpp"\n')
+        p = check(d)
+        assert any("core/include/rtplan/api.hpp" in x and "private" in x for x in p), p
+        assert any("host/viz/b.hpp" in x and "private" in x for x in p), p
+    print("include_graph self-test: a disallowed include, a cyclic table and a private header included "
+          "by a public one and by the host are all found")
 
 
 if __name__ == "__main__":

@@ -10,6 +10,7 @@
 
 #include "rtplan/collision_checker.hpp"
 #include "rtplan/planner.hpp"
+#include "rtplan/geometry.hpp"
 #include "rtplan/portable_math.hpp"
 #include "support/test_paths.hpp"
 

@@ -9,7 +9,7 @@
 #include <span>
 
 #include "rtplan/capacity.hpp"
-#include "rtplan/geometry.hpp"
+#include "rtplan/oriented_box.hpp"
 #include "rtplan/obstacle.hpp"
 #include "rtplan/plan_status.hpp"
 #include "rtplan/reference_path.hpp"

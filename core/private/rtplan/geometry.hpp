@@ -5,6 +5,7 @@
 #include <cstddef>
 
 #include "rtplan/fixed_vector.hpp"
+#include "rtplan/oriented_box.hpp"
 #include "rtplan/reference_path.hpp"
 
 namespace rtplan {
@@ -15,16 +16,6 @@ inline constexpr std::size_t kMaxConvexVertices = 16;
 
 /// A convex polygon, vertices in counter-clockwise or clockwise order [m].
 using ConvexPolygon = FixedVector<Point2, kMaxConvexVertices>;
-
-/// An oriented box: centre, unit axis and half extents along and across it [m].
-struct OrientedBox {
-  double cx = 0.0;   ///< centre x [m]
-  double cy = 0.0;   ///< centre y [m]
-  double ux = 1.0;   ///< unit axis x [-]
-  double uy = 0.0;   ///< unit axis y [-]
-  double half_length = 0.0;  ///< along the axis [m]
-  double half_width = 0.0;   ///< across the axis [m]
-};
 
 /// The four corners of `box`, counter-clockwise.
 void box_corners(const OrientedBox& box, Point2 out[4]);
