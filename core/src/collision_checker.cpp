@@ -45,6 +45,9 @@ void set_geometry_point(CandidateGeometry& out, std::size_t i, const RefPoint& r
   out.hy[i] = (r.sin_theta * k.q + r.cos_theta * k.dp) * ih;
   out.kappa[i] = k.kappa;
   out.s[i] = s;
+  out.d[i] = d;
+  out.rel_sin[i] = k.dp * ih;  // the heading (q, d') in the path's frame
+  out.rel_cos[i] = k.q * ih;
 }
 
 }  // namespace
@@ -95,7 +98,9 @@ CollisionResult check_collisions(const CandidateGeometry& g, ObstacleSet& obstac
         return res;
       }
     }
-    if (road.enabled()) {
+    if (road.enabled() &&
+        !road.surely_contains(g.s[i], g.d[i], {spec.half_length, spec.half_width, g.rel_sin[i], g.rel_cos[i]},
+                              spec.road_tolerance)) {
       Point2 corners[4];
       footprint_corners(g, i, spec, corners);
       if (!road.contains(path, corners, 4, g.s[i], spec.road_tolerance)) {

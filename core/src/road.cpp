@@ -9,6 +9,8 @@ namespace rtplan {
 namespace {
 
 constexpr double kUnlimited = 1e9;
+/// Added to the radius of surely_contains [m].
+constexpr double kSurelyMargin = 1e-9;
 
 /// Signed distance t along the normal (nx, ny) from (px, py) to the first crossing of
 /// segment a-b, or NaN if the normal line does not cross it.
@@ -100,6 +102,15 @@ PlanStatus Road::init(const ReferencePath& path, std::span<const Point2> left, s
   }
   count_ = path.size();
   ds_ = path.ds();
+  length_ = path.length();
+  width_ = path.projection_width();
+  const std::size_t near = static_cast<std::size_t>(std::ceil(kRoadNearWindow / ds_)) + 2;
+  for (std::size_t k = 0; k < count_; ++k) {
+    double kappa = 0.0;
+    for (std::size_t j = k > near ? k - near : 0; j <= k + near && j < count_; ++j)
+      kappa = std::fmax(kappa, std::fabs(path.sample_kappa(j)));
+    kappa_near_[k] = kappa;
+  }
   std::size_t hint_left = 0, hint_right = 0;
   for (std::size_t k = 0; k < count_; ++k) {
     d_left_[k] = left.empty() ? kUnlimited : sample_side(path, k, left, 1.0, hint_left);
@@ -127,6 +138,34 @@ void Road::limits(double s, double& d_left, double& d_right) const {
   const double u = x - static_cast<double>(k);
   d_left = d_left_[k] + u * (d_left_[k + 1] - d_left_[k]);
   d_right = d_right_[k] + u * (d_right_[k + 1] - d_right_[k]);
+}
+
+bool Road::surely_contains(double s, double d, const FootprintInFrame& box, double tolerance) const {
+  if (!enabled_) return true;
+  if (!(s >= 0.0 && s <= length_)) return false;
+  // Rounding in the exact projections is far below this; it keeps "surely" sure.
+  const double r = std::sqrt(box.half_length * box.half_length + box.half_width * box.half_width) + kSurelyMargin;
+  const std::size_t centre = static_cast<std::size_t>(s / ds_);
+  const double kappa = kappa_near_[centre < count_ ? centre : count_ - 1];
+  const double stretch = 1.0 - kappa * (std::fabs(d) + r);
+  // Every point must project inside the tube and between the ends, as `contains` requires,
+  // and reach no farther than the stretch whose curvature bounds it.
+  if (!(std::fabs(d) + r <= width_) || !(stretch > 0.0)) return false;
+  const double reach = r / stretch;
+  if (!(reach <= kRoadNearWindow && s - reach >= 0.0 && s + reach <= length_)) return false;
+  const double offset = box.half_length * std::fabs(box.rel_sin) + box.half_width * std::fabs(box.rel_cos) +
+                        0.5 * kappa * r * r / stretch + kSurelyMargin;
+  // The limits interpolate linearly between samples: their extremes over the stretch are
+  // at the samples that bracket it.
+  const std::size_t lo = static_cast<std::size_t>((s - reach) / ds_);
+  std::size_t hi = static_cast<std::size_t>((s + reach) / ds_) + 1;
+  if (hi >= count_) hi = count_ - 1;
+  double left = kUnlimited, right = -kUnlimited;
+  for (std::size_t k = lo; k <= hi; ++k) {
+    left = std::fmin(left, d_left_[k]);
+    right = std::fmax(right, d_right_[k]);
+  }
+  return d + offset - left <= tolerance && right - (d - offset) <= tolerance;
 }
 
 bool Road::point_sides(const ReferencePath& path, Point2 p, double s_hint, double& left, double& right) const {

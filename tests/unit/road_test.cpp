@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
+#include <random>
 #include <vector>
 
 namespace rtplan {
@@ -52,6 +54,55 @@ TEST(RoadLimits, APathBeyondItsBoundaryGetsTheLimitOnItsFarSide) {
   EXPECT_FALSE(road->contains(*path, on_path, 4, 25.0, 0.1));
   const Point2 left_of_it[4] = {{27.25, 2.2}, {22.75, 2.2}, {22.75, 0.6}, {27.25, 0.6}};
   EXPECT_TRUE(road->contains(*path, left_of_it, 4, 25.0, 0.0));
+}
+
+TEST(RoadQuickCheck, WhatItCallsSurelyInsideTheExactCheckAcceptsOnCurvesAndNarrowings) {
+  // Seeded property: footprints at random (s, d, relative heading) on an S-curve of radius
+  // 8 m (kappa 0.125, near reference.kappa_max) with a road that narrows and widens. Every
+  // one surely_contains accepts must pass `contains` (the exact corner projections); and it
+  // must accept most of those, or it saves nothing.
+  std::vector<Point2> centre, left, right;
+  const double kappa = 1.0 / 8.0, step = 0.25;
+  double x = 0.0, y = 0.0, th = 0.0;
+  for (int i = 0; i <= 400; ++i) {  // 100 m: straight, left arc, right arc, straight
+    const double s = step * i;
+    centre.push_back({x, y});
+    const double w_left = 3.0 + 0.8 * std::sin(0.21 * s), w_right = 2.6 + 0.6 * std::cos(0.17 * s);
+    left.push_back({x - std::sin(th) * w_left, y + std::cos(th) * w_left});
+    right.push_back({x + std::sin(th) * w_right, y - std::cos(th) * w_right});
+    const double k = s < 20.0 ? 0.0 : s < 30.0 ? kappa : s < 40.0 ? -kappa : 0.0;
+    const double mid = th + 0.5 * k * step;
+    x += step * std::cos(mid);
+    y += step * std::sin(mid);
+    th += k * step;
+  }
+  auto path = std::make_unique<ReferencePath>();
+  ErrorDetail e;
+  ReferenceConfig rc;
+  ASSERT_EQ(path->init(centre, rc, e), PlanStatus::Ok) << e.what;
+  auto road = std::make_unique<Road>();
+  ASSERT_EQ(road->init(*path, left, right, e), PlanStatus::Ok);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> us(0.0, path->length()), ud(-3.0, 3.0), uh(-0.5, 0.5), ut(0.0, 0.3);
+  const double hl = 2.4, hw = 0.9;
+  int sure = 0, exact = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double s = us(rng), d = ud(rng), rel = uh(rng), tol = ut(rng);
+    const RefPoint r = path->eval(s);
+    const double cx = r.x - d * r.sin_theta, cy = r.y + d * r.cos_theta;
+    const double c = std::cos(r.theta + rel), sn = std::sin(r.theta + rel);
+    const Point2 corners[4] = {{cx + c * hl - sn * hw, cy + sn * hl + c * hw}, {cx - c * hl - sn * hw, cy - sn * hl + c * hw},
+                               {cx - c * hl + sn * hw, cy - sn * hl - c * hw}, {cx + c * hl + sn * hw, cy + sn * hl - c * hw}};
+    const bool quick = road->surely_contains(s, d, {hl, hw, std::sin(rel), std::cos(rel)}, tol);
+    const bool full = road->contains(*path, corners, 4, s, tol);
+    if (quick) {
+      EXPECT_TRUE(full) << "s " << s << " d " << d << " rel " << rel << " tol " << tol;
+    }
+    sure += quick ? 1 : 0;
+    exact += full ? 1 : 0;
+  }
+  EXPECT_GT(exact, 2000);           // the sample has footprints on the road, not only beyond it
+  EXPECT_GT(sure, exact / 2);  // and the quick check settles most of them (62 % here)
 }
 
 }  // namespace

@@ -17,7 +17,8 @@
 
 namespace rtplan {
 
-/// Cartesian geometry of one candidate: centre, heading unit vector, curvature, arc length.
+/// Cartesian geometry of one candidate: centre, heading unit vector, curvature, and the
+/// centre's (s, d) on the path.
 struct CandidateGeometry {
   std::size_t points = 0;
   double x[kMaxPoints];      ///< [m]
@@ -25,7 +26,10 @@ struct CandidateGeometry {
   double hx[kMaxPoints];     ///< heading unit vector [-]
   double hy[kMaxPoints];     ///< heading unit vector [-]
   double kappa[kMaxPoints];  ///< [1/m]
-  double s[kMaxPoints];      ///< [m]
+  double s[kMaxPoints];      ///< arc length of the centre on the path [m]
+  double d[kMaxPoints];      ///< lateral offset of the centre from the path [m]
+  double rel_sin[kMaxPoints];  ///< sin of the heading relative to the path's [-]
+  double rel_cos[kMaxPoints];  ///< cos of the heading relative to the path's [-]
 };
 
 /// The ego footprint and the tolerances of the checks.

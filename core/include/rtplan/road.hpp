@@ -26,6 +26,19 @@ inline constexpr double kRoadSideSpacing = 1.2;
 /// keeps the start's excess exactly would fail on that noise alone.
 inline constexpr double kStartExcessSlack = 0.02;
 
+/// Stretch of path around a point over which Road keeps the largest |kappa_r| [m]: a
+/// footprint is judged without projections when it reaches no farther along the path.
+inline constexpr double kRoadNearWindow = 8.0;
+
+/// A footprint as the road's quick check sees it: its half extents [m] and its heading
+/// relative to the path at its centre (sin and cos of theta - theta_r) [-].
+struct FootprintInFrame {
+  double half_length = 0.0;  ///< [m]
+  double half_width = 0.0;   ///< [m]
+  double rel_sin = 0.0;      ///< [-]
+  double rel_cos = 1.0;      ///< [-]
+};
+
 /// Lateral road limits along the reference path.
 class Road {
 public:
@@ -42,6 +55,16 @@ public:
   /// is the arc length of the footprint's centre.
   [[nodiscard]] bool contains(const ReferencePath& path, const Point2* corners, std::size_t n, double s_hint,
                               double tolerance) const;
+
+  /// True when the footprint `box` centred at the path point (s, d) lies within the
+  /// limits widened by `tolerance` [m] at every point `contains` checks; false says
+  /// nothing (check with `contains`). No projection: inside the projection tube a point
+  /// at distance r from the centre lies within r / (1 - kappa (|d| + r)) of s along the
+  /// path, and its offset differs from d by its offset along the path's normal at s plus
+  /// at most kappa r^2 / (2 (1 - kappa (|d| + r))) (d's second derivative), with kappa the
+  /// largest |kappa_r| within kRoadNearWindow; the limits over that stretch decide. Most
+  /// footprints a road check sees pass here and skip the corner projections.
+  [[nodiscard]] bool surely_contains(double s, double d, const FootprintInFrame& box, double tolerance) const;
 
   /// How far the polygon reaches beyond the limits at its worst checked point [m]:
   /// negative inside, very large where a point does not project onto the path.
@@ -68,6 +91,11 @@ private:
   template <class Visit>
   static bool visit_points(const Point2* corners, std::size_t n, Visit&& visit);
 
+  /// Largest |kappa_r| within kRoadNearWindow (and two samples) of each sample [1/m]; the
+  /// path's curvature is piecewise linear, so its extremes are at samples.
+  double kappa_near_[kMaxReferenceSamples] = {};
+  double length_ = 0.0;       ///< the path's length [m]
+  double width_ = 0.0;        ///< the path's projection half-width [m]
   double d_left_[kMaxReferenceSamples] = {};
   double d_right_[kMaxReferenceSamples] = {};
   std::size_t count_ = 0;
