@@ -177,6 +177,7 @@ void ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t n, do
     s_hi[k] = -kInfinity;
     if (!relevant[k]) {
       for (std::size_t i = 0; i < n; ++i) s[k][i] = d[k][i] = kFarAway;
+      for (std::size_t c = 0; c < kMaxChunks; ++c) chunk_r[k][c] = -1.0;
       continue;
     }
     ++relevant_count;
@@ -207,6 +208,35 @@ void ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t n, do
         s_hi[k] = std::fmax(s_hi[k], pr.s);
       }
     }
+    prepare_chunks(k);
+  }
+}
+
+void ObstacleSet::prepare_chunks(std::size_t k) {
+  for (std::size_t c = 0; c < kMaxChunks; ++c) {
+    const std::size_t first = c * kBroadChunk, last = first + kBroadChunk < points ? first + kBroadChunk : points;
+    double lo_x = kInfinity, hi_x = -kInfinity, lo_y = kInfinity, hi_y = -kInfinity;
+    for (std::size_t i = first; i < last; ++i) {
+      const SweptShape& sw = swept[k][i];
+      if (sw.br < 0.0) continue;
+      lo_x = sw.bx < lo_x ? sw.bx : lo_x;
+      hi_x = sw.bx > hi_x ? sw.bx : hi_x;
+      lo_y = sw.by < lo_y ? sw.by : lo_y;
+      hi_y = sw.by > hi_y ? sw.by : hi_y;
+    }
+    chunk_r[k][c] = -1.0;
+    if (!(lo_x <= hi_x)) continue;  // absent throughout (or beyond the horizon)
+    const double x = 0.5 * (lo_x + hi_x), y = 0.5 * (lo_y + hi_y);
+    double r = 0.0;
+    for (std::size_t i = first; i < last; ++i) {
+      const SweptShape& sw = swept[k][i];
+      if (sw.br < 0.0) continue;
+      const double e = std::sqrt((sw.bx - x) * (sw.bx - x) + (sw.by - y) * (sw.by - y)) + sw.br;
+      r = e > r ? e : r;
+    }
+    chunk_x[k][c] = x;
+    chunk_y[k][c] = y;
+    chunk_r[k][c] = r;
   }
 }
 

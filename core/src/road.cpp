@@ -104,12 +104,12 @@ PlanStatus Road::init(const ReferencePath& path, std::span<const Point2> left, s
   ds_ = path.ds();
   length_ = path.length();
   width_ = path.projection_width();
-  const std::size_t near = static_cast<std::size_t>(std::ceil(kRoadNearWindow / ds_)) + 2;
-  for (std::size_t k = 0; k < count_; ++k) {
+  near_samples_ = static_cast<std::size_t>(std::ceil(kRoadNearWindow / ds_)) + 2;
+  for (std::size_t b = 0; b * kKappaBlock < count_; ++b) {
     double kappa = 0.0;
-    for (std::size_t j = k > near ? k - near : 0; j <= k + near && j < count_; ++j)
+    for (std::size_t j = b * kKappaBlock; j < (b + 1) * kKappaBlock && j < count_; ++j)
       kappa = std::fmax(kappa, std::fabs(path.sample_kappa(j)));
-    kappa_near_[k] = kappa;
+    kappa_block_[b] = kappa;
   }
   std::size_t hint_left = 0, hint_right = 0;
   for (std::size_t k = 0; k < count_; ++k) {
@@ -140,13 +140,21 @@ void Road::limits(double s, double& d_left, double& d_right) const {
   d_right = d_right_[k] + u * (d_right_[k + 1] - d_right_[k]);
 }
 
+double Road::kappa_near(std::size_t k) const {
+  const std::size_t near = near_samples_;
+  const std::size_t lo = k > near ? k - near : 0;
+  const std::size_t hi = k + near < count_ ? k + near : count_ - 1;
+  double kappa = 0.0;
+  for (std::size_t b = lo / kKappaBlock; b <= hi / kKappaBlock; ++b) kappa = kappa_block_[b] > kappa ? kappa_block_[b] : kappa;
+  return kappa;
+}
+
 bool Road::surely_contains(double s, double d, const FootprintInFrame& box, double tolerance) const {
   if (!enabled_) return true;
   if (!(s >= 0.0 && s <= length_)) return false;
   // Rounding in the exact projections is far below this; it keeps "surely" sure.
   const double r = std::sqrt(box.half_length * box.half_length + box.half_width * box.half_width) + kSurelyMargin;
-  const std::size_t centre = static_cast<std::size_t>(s / ds_);
-  const double kappa = kappa_near_[centre < count_ ? centre : count_ - 1];
+  const double kappa = kappa_near(static_cast<std::size_t>(s / ds_));
   const double stretch = 1.0 - kappa * (std::fabs(d) + r);
   // Every point must project inside the tube and between the ends, as `contains` requires,
   // and reach no farther than the stretch whose curvature bounds it.
@@ -161,9 +169,9 @@ bool Road::surely_contains(double s, double d, const FootprintInFrame& box, doub
   std::size_t hi = static_cast<std::size_t>((s + reach) / ds_) + 1;
   if (hi >= count_) hi = count_ - 1;
   double left = kUnlimited, right = -kUnlimited;
-  for (std::size_t k = lo; k <= hi; ++k) {
-    left = std::fmin(left, d_left_[k]);
-    right = std::fmax(right, d_right_[k]);
+  for (std::size_t k = lo; k <= hi; ++k) {  // the limits are finite: no fmin / fmax (library calls)
+    left = d_left_[k] < left ? d_left_[k] : left;
+    right = d_right_[k] > right ? d_right_[k] : right;
   }
   return d + offset - left <= tolerance && right - (d - offset) <= tolerance;
 }

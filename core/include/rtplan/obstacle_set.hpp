@@ -26,6 +26,13 @@ struct SweptShape {
   double br = 0.0;        ///< bounding circle radius [m]
 };
 
+/// Steps per chunk of the broad phase's first stage: a candidate's chunk of swept
+/// footprints is tested against each obstacle's chunk circle, and only the obstacles it
+/// meets are tested step by step.
+inline constexpr std::size_t kBroadChunk = 8;
+/// Chunks of a horizon.
+inline constexpr std::size_t kMaxChunks = (kMaxPoints + kBroadChunk - 1) / kBroadChunk;
+
 /// Frenet position used by the proximity cost when the obstacle is outside the frame.
 inline constexpr double kFarAway = 1e9;
 
@@ -44,6 +51,11 @@ struct ObstacleSet {
   double half_width[kMaxObstacles];             ///< half extent across it [m]
   double s_lo[kMaxObstacles];                   ///< smallest s over the horizon [m]
   double s_hi[kMaxObstacles];                   ///< largest s over the horizon [m]
+  /// [k][c]: a circle around the step circles (bx, by, br) of chunk c [m]; r < 0: absent
+  /// throughout the chunk, or not relevant.
+  double chunk_x[kMaxObstacles][kMaxChunks];
+  double chunk_y[kMaxObstacles][kMaxChunks];  ///< see chunk_x [m]
+  double chunk_r[kMaxObstacles][kMaxChunks];  ///< see chunk_x [m]
   bool relevant[kMaxObstacles];                 ///< false: out of every candidate's reach, skipped
   std::size_t relevant_count = 0;               ///< obstacles prepared
 
@@ -59,6 +71,9 @@ struct ObstacleSet {
   const SweptShape& swept_shape(std::size_t k, std::size_t i);
 
 private:
+  /// The chunk circles of obstacle k from its step circles.
+  void prepare_chunks(std::size_t k);
+
   std::span<const Obstacle> input_{};
   double dt_ = 0.1;
 };

@@ -91,9 +91,13 @@ private:
   template <class Visit>
   static bool visit_points(const Point2* corners, std::size_t n, Visit&& visit);
 
-  /// Largest |kappa_r| within kRoadNearWindow (and two samples) of each sample [1/m]; the
-  /// path's curvature is piecewise linear, so its extremes are at samples.
-  double kappa_near_[kMaxReferenceSamples] = {};
+  /// Largest |kappa_r| per block of kKappaBlock samples [1/m] (the path's curvature is
+  /// piecewise linear, so its extremes are at samples); kappa_near combines the blocks.
+  static constexpr std::size_t kKappaBlock = 16;
+  double kappa_block_[kMaxReferenceSamples / kKappaBlock + 1] = {};
+  std::size_t near_samples_ = 0;  ///< kRoadNearWindow in samples, and two
+  /// Largest |kappa_r| within kRoadNearWindow and two samples of sample k [1/m] (or more).
+  [[nodiscard]] double kappa_near(std::size_t k) const;
   double length_ = 0.0;       ///< the path's length [m]
   double width_ = 0.0;        ///< the path's projection half-width [m]
   double d_left_[kMaxReferenceSamples] = {};
