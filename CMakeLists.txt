@@ -32,29 +32,33 @@ add_library(rtplan_warnings INTERFACE)
 add_library(rtplan::warnings ALIAS rtplan_warnings)
 target_compile_options(rtplan_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wdouble-promotion)
 
-# x86-64-v3 (AVX2) doubles the vector width of the candidate kernels. Results are
-# bit-identical to the baseline build: the kernels use only + - * / sqrt and comparisons,
-# and -ffp-contract=off keeps FMA from being used. AUTO enables it when the build machine
-# can run it.
-set(RTPLAN_X86_64_V3 AUTO CACHE STRING "Build for x86-64-v3 (AVX2): ON, OFF or AUTO")
+# x86-64: the build targets the baseline ISA, so a binary runs on any x86-64 CPU, and the
+# hot kernels get an AVX2 clone chosen at start-up (core/private/rtplan/dispatch.hpp):
+# DISPATCH, the default. ON builds everything for x86-64-v3 (AVX2; such a binary dies with
+# SIGILL on a CPU without it), OFF the baseline alone. Results are bit-identical in all
+# three: the kernels use only + - * / sqrt and comparisons, and FMA is never used.
+set(RTPLAN_X86_64_V3 DISPATCH CACHE STRING "x86-64 code: DISPATCH (baseline + AVX2 kernels chosen at run time), ON (x86-64-v3 only), OFF (baseline only)")
+set_property(CACHE RTPLAN_X86_64_V3 PROPERTY STRINGS DISPATCH ON OFF)
+set(RTPLAN_DISPATCH OFF)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT CMAKE_CROSSCOMPILING)
-  if(RTPLAN_X86_64_V3 STREQUAL "AUTO")
-    try_run(rtplan_v3_run rtplan_v3_compile ${CMAKE_BINARY_DIR}/v3check ${PROJECT_SOURCE_DIR}/cmake/check_x86_64_v3.cpp
-            COMPILE_DEFINITIONS -march=x86-64-v3)
-    if(rtplan_v3_compile AND rtplan_v3_run EQUAL 0)
-      set(rtplan_use_v3 ON)
+  if(RTPLAN_X86_64_V3 STREQUAL "DISPATCH" OR RTPLAN_X86_64_V3 STREQUAL "AUTO")  # AUTO: the old default
+    # ifunc needs glibc's loader; the sanitizers and libFuzzer get the baseline alone.
+    if(NOT RTPLAN_SANITIZE AND NOT RTPLAN_FUZZ)
+      set(RTPLAN_DISPATCH ON)
     endif()
   elseif(RTPLAN_X86_64_V3)
     set(rtplan_use_v3 ON)
   endif()
 endif()
 if(rtplan_use_v3)
-  message(STATUS "rtplan: building for x86-64-v3 (AVX2)")
+  message(STATUS "rtplan: building for x86-64-v3 (AVX2): the binaries need a CPU with it")
   # -mno-fma: rtplan never wants fused multiply-add (results must equal the baseline and the
   # Arm build bit for bit), and -ffp-contract=off alone is not enough: GCC 12's SLP
   # vectorizer emitted vfmsubadd132pd for QuinticPolynomial::to_rest at -O3 (found by the
   # embedded host/target comparison).
   add_compile_options(-march=x86-64-v3 -mno-fma)
+elseif(RTPLAN_DISPATCH)
+  message(STATUS "rtplan: building for the baseline ISA, hot kernels with an AVX2 clone chosen at run time")
 else()
   message(STATUS "rtplan: building for the baseline ISA")
 endif()

@@ -3,7 +3,7 @@ SHELL := /bin/bash
 DEB_PACKAGES := cmake ninja-build g++ make libgtest-dev libgmock-dev libbenchmark-dev libyaml-cpp-dev \
                 libcli11-dev nlohmann-json3-dev libboost-dev libpugixml-dev valgrind chromium \
                 clang libclang-rt-14-dev \
-                gcc-arm-none-eabi libstdc++-arm-none-eabi-picolibc picolibc-arm-none-eabi qemu-system-arm \
+                gcc-arm-none-eabi libstdc++-arm-none-eabi-picolibc picolibc-arm-none-eabi qemu-system-arm qemu-user \
                 python3-pykwalify python3-yaml python3-packaging \
                 pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-matplotlib \
                 python3-venv python3-setuptools python3-shapely \
@@ -31,10 +31,11 @@ build: deps
 	cmake --preset release
 	cmake --build --preset release -j $(JOBS)
 
-# Debian packages for distribution: the baseline x86-64 ISA (the default build may use AVX2,
-# which a package must not assume), no tests; the .deb files land in build-package/.
+# Debian packages for distribution: the default build's baseline x86-64 code with the AVX2
+# kernels chosen at run time (a package runs on any x86-64), no tests; the .deb files land
+# in build-package/.
 package: deps
-	cmake --preset release -B build-package -DRTPLAN_X86_64_V3=OFF -DRTPLAN_BUILD_TESTS=OFF
+	cmake --preset release -B build-package -DRTPLAN_X86_64_V3=DISPATCH -DRTPLAN_BUILD_TESTS=OFF
 	cmake --build build-package -j $(JOBS)
 	cd build-package && cpack -G DEB
 

@@ -200,6 +200,12 @@ if(NOT CMAKE_CROSSCOMPILING AND NOT RTPLAN_SANITIZE AND NOT RTPLAN_FUZZ)
                    ${PROJECT_SOURCE_DIR}/core/include $<TARGET_FILE:rtplan_core> $<TARGET_FILE:rtplan_core_small>
                    ${CMAKE_CURRENT_BINARY_DIR}/mixed_profile ${RTPLAN_SMALL_DEFINES})
 endif()
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT CMAKE_CROSSCOMPILING AND NOT RTPLAN_SANITIZE AND NOT RTPLAN_FUZZ)
+  add_test(NAME packaging.runs_on_any_x86_64
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/any_x86_64_test.sh $<TARGET_FILE:rtplan>
+                   ${PROJECT_SOURCE_DIR}/scenarios/ZAM_Tjunction-1_42_T-1.xml ${CMAKE_CURRENT_BINARY_DIR}/any_x86_64)
+  set_tests_properties(packaging.runs_on_any_x86_64 PROPERTIES SKIP_RETURN_CODE 77)
+endif()
 add_test(NAME house.public_headers_stand_alone
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/house/public_headers_test.sh ${CMAKE_CXX_COMPILER}
                  ${PROJECT_SOURCE_DIR}/core/include ${RTPLAN_GENERATED_INCLUDE} ${CMAKE_CURRENT_BINARY_DIR}/public_headers)

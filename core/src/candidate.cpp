@@ -2,10 +2,11 @@
 
 #include "rtplan/frenet.hpp"
 #include "rtplan/portable_math.hpp"
+#include "rtplan/dispatch.hpp"
 
 namespace rtplan {
 
-void compute_kinematics(const LongitudinalProfiles& lon, std::size_t p, const LateralProfiles& lat,
+RTPLAN_KERNEL void compute_kinematics(const LongitudinalProfiles& lon, std::size_t p, const LateralProfiles& lat,
                         std::size_t q, CandidateKinematics& out) {
   const std::size_t n = lon.points;
   // Restrict-qualified locals let the compiler vectorise the loop.
@@ -30,7 +31,7 @@ void compute_kinematics(const LongitudinalProfiles& lon, std::size_t p, const La
   }
 }
 
-void compute_kinematics(const LongitudinalProfiles& lon, std::size_t p, const ArcLengthLateral& lat,
+RTPLAN_KERNEL void compute_kinematics(const LongitudinalProfiles& lon, std::size_t p, const ArcLengthLateral& lat,
                         CandidateKinematics& out) {
   for (std::size_t i = 0; i < lon.points; ++i) {
     const RefPoint r{0.0, 0.0, 0.0, lon.ref_cos[p][i], lon.ref_sin[p][i], lon.ref_kappa[p][i], lon.ref_dkappa[p][i]};

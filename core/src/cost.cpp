@@ -4,6 +4,7 @@
 
 #include "rtplan/capacity.hpp"
 #include "rtplan/obstacle_set.hpp"
+#include "rtplan/dispatch.hpp"
 
 
 namespace rtplan {
@@ -27,7 +28,7 @@ double weighted_total(const CostTerms& t, const CostConfig& c) {
          c.w_goal * t.goal + c.w_goal_miss * t.goal_missed;
 }
 
-double proximity_cost(const double* s, const double* d, std::size_t n, const ObstacleSet& obs, double ego_half_length,
+RTPLAN_KERNEL double proximity_cost(const double* s, const double* d, std::size_t n, const ObstacleSet& obs, double ego_half_length,
                       double ego_half_width, double prox_distance) {
   if (n == 0 || prox_distance <= 0.0 || obs.relevant_count == 0) return 0.0;
   // Per-point sums over the obstacles (a loop without a reduction vectorises), then one
@@ -72,7 +73,7 @@ double power_abs(double e, int p) {
 
 }  // namespace
 
-void kinematic_costs(const double* v, const double* a, const double* kappa, std::size_t n, double dt,
+RTPLAN_KERNEL void kinematic_costs(const double* v, const double* a, const double* kappa, std::size_t n, double dt,
                      double v_des, int p, CostTerms& terms) {
   if (n == 0) return;
   // Two interleaved partial sums (even and odd points) so the compiler can pair them in

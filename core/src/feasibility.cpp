@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rtplan/portable_math.hpp"
+#include "rtplan/dispatch.hpp"
 
 namespace rtplan {
 namespace {
@@ -35,7 +36,7 @@ RejectReason check_point(const CandidateKinematics& k, const double* dtheta_r, s
 /// reduced, the form GCC 12 vectorises on SSE2). flag[i] is 0 where point i surely
 /// passes. Conservative: the yaw part uses |dtheta_r| + tan|phi| >= |dtheta_r + phi|, so a
 /// flagged point is settled by the exact check.
-void flag_points(const CandidateKinematics& k, const double* __restrict dth, std::size_t n,
+RTPLAN_KERNEL void flag_points(const CandidateKinematics& k, const double* __restrict dth, std::size_t n,
                  const FeasibilityLimits& lim, double* __restrict flag) {
   const double* __restrict v = k.v;
   const double* __restrict a = k.a;

@@ -4,6 +4,7 @@
 
 #include "rtplan/cost.hpp"
 #include "rtplan/polynomial.hpp"
+#include "rtplan/dispatch.hpp"
 
 #include <cmath>
 
@@ -76,7 +77,7 @@ void LongitudinalProfiles::build(const FrenetState& start, const SampleSet& samp
   }
 }
 
-void LongitudinalProfiles::sample_path(std::size_t p, const ReferencePath& path) {
+RTPLAN_KERNEL void LongitudinalProfiles::sample_path(std::size_t p, const ReferencePath& path) {
   const std::size_t n = points;
   // Reversing (s_dot < 0) or leaving the path ends rejects every candidate built on it;
   // step 0 is the measured state and is not judged.

@@ -1,4 +1,5 @@
 #include "rtplan/polynomial.hpp"
+#include "rtplan/dispatch.hpp"
 
 namespace rtplan {
 
@@ -80,7 +81,7 @@ std::size_t points_before(double tau, const double* t, std::size_t n) {
 
 }  // namespace
 
-void QuarticPolynomial::sample(const double* time, std::size_t n, double* __restrict p, double* __restrict v,
+RTPLAN_KERNEL void QuarticPolynomial::sample(const double* time, std::size_t n, double* __restrict p, double* __restrict v,
                                double* __restrict a, double* __restrict jerk_sq) const {
   const std::size_t m = points_before(tau, time, n);
   const double c2 = 2.0 * c[2], c3 = 3.0 * c[3], c4 = 4.0 * c[4];
@@ -103,7 +104,7 @@ void QuarticPolynomial::sample(const double* time, std::size_t n, double* __rest
   }
 }
 
-void QuinticPolynomial::sample(const double* time, std::size_t n, double* __restrict p, double* __restrict v,
+RTPLAN_KERNEL void QuinticPolynomial::sample(const double* time, std::size_t n, double* __restrict p, double* __restrict v,
                                double* __restrict a, double* __restrict jerk_sq) const {
   const std::size_t m = points_before(tau, time, n);
   const double c2 = 2.0 * c[2], c3 = 3.0 * c[3], c4 = 4.0 * c[4], c5 = 5.0 * c[5];

@@ -59,8 +59,10 @@ TEST(PolygonJudge, DistanceAgreesWithSampledBoundariesOnRandomBoxes) {
         const Point2 p = walk(a, i), q = walk(b, j);
         sampled = std::fmin(sampled, std::hypot(p.x - q.x, p.y - q.y));
       }
-    if (d > 0.0) EXPECT_LE(d, sampled + 1e-9) << k;
-    if (d > 0.0) EXPECT_GE(d, sampled - 0.2) << k;  // the samples are at most 0.1 m apart
+    if (d > 0.0) {
+      EXPECT_LE(d, sampled + 1e-9) << k;
+      EXPECT_GE(d, sampled - 0.2) << k;  // the samples are at most 0.1 m apart
+    }
     EXPECT_EQ(d == 0.0, polygons_meet(a, b)) << k;
   }
 }
