@@ -5,6 +5,7 @@
 #include "rtplan/capacity.hpp"
 #include "rtplan/obstacle_set.hpp"
 #include "rtplan/dispatch.hpp"
+#include "rtplan/portable_math.hpp"
 
 
 namespace rtplan {
@@ -28,6 +29,11 @@ double weighted_total(const CostTerms& t, const CostConfig& c) {
          c.w_goal * t.goal + c.w_goal_miss * t.goal_missed;
 }
 
+namespace {
+/// Added to the gaps beyond which proximity_cost skips a chunk [m].
+constexpr double kProxSkipSlack = 1e-6;
+}  // namespace
+
 RTPLAN_KERNEL double proximity_cost(const double* s, const double* d, std::size_t n, const ObstacleSet& obs, double ego_half_length,
                       double ego_half_width, double prox_distance) {
   if (n == 0 || prox_distance <= 0.0 || obs.relevant_count == 0) return 0.0;
@@ -35,25 +41,48 @@ RTPLAN_KERNEL double proximity_cost(const double* s, const double* d, std::size_
   // sum over the points: a fixed order, so the result is the same on every target.
   double acc[kMaxPoints];
   for (std::size_t i = 0; i < n; ++i) acc[i] = 0.0;
+  // The candidate's s and d range per chunk of steps (ObstacleSet's chunks).
+  double s_lo[kMaxChunks], s_hi[kMaxChunks], d_lo[kMaxChunks], d_hi[kMaxChunks];
+  const std::size_t chunks = (n + kBroadChunk - 1) / kBroadChunk;
+  for (std::size_t c = 0; c < chunks; ++c) {
+    s_lo[c] = d_lo[c] = kInfinity;
+    s_hi[c] = d_hi[c] = -kInfinity;
+    for (std::size_t i = c * kBroadChunk; i < n && i < (c + 1) * kBroadChunk; ++i) {
+      s_lo[c] = s[i] < s_lo[c] ? s[i] : s_lo[c];
+      s_hi[c] = s[i] > s_hi[c] ? s[i] : s_hi[c];
+      d_lo[c] = d[i] < d_lo[c] ? d[i] : d_lo[c];
+      d_hi[c] = d[i] > d_hi[c] ? d[i] : d_hi[c];
+    }
+  }
   bool any = false;
   for (std::size_t k = 0; k < obs.count; ++k) {
     const double hl = obs.half_length[k] + ego_half_length, hw = obs.half_width[k] + ego_half_width;
     const double margin = prox_distance + hl;
     if (!obs.relevant[k] || s[n - 1] < obs.s_lo[k] - margin || s[0] > obs.s_hi[k] + margin) continue;  // never near
+    any = true;
     const double* __restrict os = obs.s[k];
     const double* __restrict od = obs.d[k];
     double* __restrict a = acc;
-    for (std::size_t i = 0; i < n; ++i) {
-      // The boxes' signed distance: outside, the length of the positive gaps; inside
-      // (both gaps negative), the larger gap.
-      const double gs = std::fabs(s[i] - os[i]) - hl, gd = std::fabs(d[i] - od[i]) - hw;
-      const double ps = gs > 0.0 ? gs : 0.0, pd = gd > 0.0 ? gd : 0.0;
-      const double inside = gs > gd ? gs : gd;
-      const double clearance = std::sqrt(ps * ps + pd * pd) + (inside < 0.0 ? inside : 0.0);
-      const double deficit = prox_distance - clearance;
-      a[i] += deficit > 0.0 ? deficit * deficit : 0.0;
+    for (std::size_t c = 0; c < chunks; ++c) {
+      // A chunk whose s or d ranges stay farther apart than prox_distance beyond the half
+      // extents adds exactly 0 at every step: skipped. The slack keeps "exactly" exact
+      // under rounding (prox_distance + hl - hl need not be prox_distance).
+      const double s_gap = margin + kProxSkipSlack, d_gap = prox_distance + hw + kProxSkipSlack;
+      if (s_lo[c] - obs.chunk_s_hi[k][c] >= s_gap || obs.chunk_s_lo[k][c] - s_hi[c] >= s_gap ||
+          d_lo[c] - obs.chunk_d_hi[k][c] >= d_gap || obs.chunk_d_lo[k][c] - d_hi[c] >= d_gap)
+        continue;
+      const std::size_t last = (c + 1) * kBroadChunk < n ? (c + 1) * kBroadChunk : n;
+      for (std::size_t i = c * kBroadChunk; i < last; ++i) {
+        // The boxes' signed distance: outside, the length of the positive gaps; inside
+        // (both gaps negative), the larger gap.
+        const double gs = std::fabs(s[i] - os[i]) - hl, gd = std::fabs(d[i] - od[i]) - hw;
+        const double ps = gs > 0.0 ? gs : 0.0, pd = gd > 0.0 ? gd : 0.0;
+        const double inside = gs > gd ? gs : gd;
+        const double clearance = std::sqrt(ps * ps + pd * pd) + (inside < 0.0 ? inside : 0.0);
+        const double deficit = prox_distance - clearance;
+        a[i] += deficit > 0.0 ? deficit * deficit : 0.0;
+      }
     }
-    any = true;
   }
   if (!any) return 0.0;
   double sum = 0.0;

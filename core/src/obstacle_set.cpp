@@ -177,7 +177,11 @@ void ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t n, do
     s_hi[k] = -kInfinity;
     if (!relevant[k]) {
       for (std::size_t i = 0; i < n; ++i) s[k][i] = d[k][i] = kFarAway;
-      for (std::size_t c = 0; c < kMaxChunks; ++c) chunk_r[k][c] = -1.0;
+      for (std::size_t c = 0; c < kMaxChunks; ++c) {
+        chunk_r[k][c] = -1.0;
+        chunk_s_lo[k][c] = chunk_d_lo[k][c] = kInfinity;
+        chunk_s_hi[k][c] = chunk_d_hi[k][c] = -kInfinity;
+      }
       continue;
     }
     ++relevant_count;
@@ -224,6 +228,18 @@ void ObstacleSet::prepare_chunks(std::size_t k) {
       lo_y = sw.by < lo_y ? sw.by : lo_y;
       hi_y = sw.by > hi_y ? sw.by : hi_y;
     }
+    double s_lo_c = kInfinity, s_hi_c = -kInfinity, d_lo_c = kInfinity, d_hi_c = -kInfinity;
+    for (std::size_t i = first; i < last; ++i) {
+      if (!(s[k][i] < kFarAway)) continue;  // outside the frame (or absent): no proximity cost
+      s_lo_c = s[k][i] < s_lo_c ? s[k][i] : s_lo_c;
+      s_hi_c = s[k][i] > s_hi_c ? s[k][i] : s_hi_c;
+      d_lo_c = d[k][i] < d_lo_c ? d[k][i] : d_lo_c;
+      d_hi_c = d[k][i] > d_hi_c ? d[k][i] : d_hi_c;
+    }
+    chunk_s_lo[k][c] = s_lo_c;
+    chunk_s_hi[k][c] = s_hi_c;
+    chunk_d_lo[k][c] = d_lo_c;
+    chunk_d_hi[k][c] = d_hi_c;
     chunk_r[k][c] = -1.0;
     if (!(lo_x <= hi_x)) continue;  // absent throughout (or beyond the horizon)
     const double x = 0.5 * (lo_x + hi_x), y = 0.5 * (lo_y + hi_y);

@@ -56,6 +56,12 @@ struct ObstacleSet {
   double chunk_x[kMaxObstacles][kMaxChunks];
   double chunk_y[kMaxObstacles][kMaxChunks];  ///< see chunk_x [m]
   double chunk_r[kMaxObstacles][kMaxChunks];  ///< see chunk_x [m]
+  /// [k][c]: the range of the centre's s and d over chunk c's steps inside the frame, for
+  /// the proximity cost [m]; lo > hi: none inside the frame.
+  double chunk_s_lo[kMaxObstacles][kMaxChunks];
+  double chunk_s_hi[kMaxObstacles][kMaxChunks];  ///< see chunk_s_lo [m]
+  double chunk_d_lo[kMaxObstacles][kMaxChunks];  ///< see chunk_s_lo [m]
+  double chunk_d_hi[kMaxObstacles][kMaxChunks];  ///< see chunk_s_lo [m]
   bool relevant[kMaxObstacles];                 ///< false: out of every candidate's reach, skipped
   std::size_t relevant_count = 0;               ///< obstacles prepared
 
