@@ -131,8 +131,9 @@ bench: build
 	./build/bin/rtplan bench --json out/bench/bench.json
 
 # Executed instructions per trajectory (callgrind; stable on a shared machine).
+# Executed instructions per trajectory for each case of issue 20's table, with its target.
 bench-instructions: build
-	bash bench/instructions.sh
+	bash bench/instruction_table.sh
 
 # The DDS node's (FLOOD_PROCESS=supervisor: the supervisor's) memory under a flood of
 # FLOOD_RATE states a second for FLOOD_SECONDS; FLOOD_KIND=objects with as many obstacle

@@ -132,7 +132,8 @@ VerifyResult Planner::verify(const Trajectory& t, const PlannerInput& now, doubl
   double road_allowance = footprint_.road_tolerance;
   for (std::size_t i = 0; i < t.size(); ++i) {
     Point2 ego[4];
-    box_corners({t[i].x, t[i].y, pm::cos(t[i].theta), pm::sin(t[i].theta), footprint_.half_length, footprint_.half_width}, ego);
+    const double c = pm::cos(t[i].theta), sn = pm::sin(t[i].theta);
+    box_corners({t[i].x, t[i].y, c, sn, footprint_.half_length, footprint_.half_width}, ego);
     for (std::size_t k = 0; k < now.obstacles.size(); ++k) {
       Pose p;
       if (obstacle_pose(now.obstacles[k], t[i].t, config_.horizon.dt, p) && shape_meets(now.obstacles[k].shape, p, ego, {t[i].x, t[i].y}, ego_radius))
@@ -140,8 +141,14 @@ VerifyResult Planner::verify(const Trajectory& t, const PlannerInput& now, doubl
     }
     if (!road_.enabled()) continue;
     Projection pr;
-    const double s_hint = path_.project(t[i].x, t[i].y, pr) == PlanStatus::Ok ? pr.s : -1.0;
+    const bool projected = path_.project(t[i].x, t[i].y, pr) == PlanStatus::Ok;
+    const double s_hint = projected ? pr.s : -1.0;
     if (i == 0) road_allowance = road_.start_allowance(path_, ego, 4, s_hint, road_allowance);
+    // The quick check in the path's frame first (the heading relative to the path's), the
+    // corner projections only where it cannot tell: the same verdicts, far fewer projections.
+    const FootprintInFrame box{footprint_.half_length, footprint_.half_width, sn * pr.ref.cos_theta - c * pr.ref.sin_theta,
+                               c * pr.ref.cos_theta + sn * pr.ref.sin_theta};
+    if (projected && road_.surely_contains(pr.s, pr.d, box, road_allowance)) continue;
     if (!road_.contains(path_, ego, 4, s_hint, road_allowance))
       return failed(VerifyCheck::OffRoad, static_cast<std::int32_t>(i));
   }
