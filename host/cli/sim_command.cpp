@@ -14,11 +14,14 @@
 #include <thread>
 #include <vector>
 
+#include <unistd.h>
+
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "commonroad/loader.hpp"
 #include "cli/config_option.hpp"
 #include "io/atomic_file.hpp"
+#include "io/batch_progress.hpp"
 #include "sim/recorded_source.hpp"
 #include "sim/results.hpp"
 #ifdef RTPLAN_HAVE_DDS
@@ -49,6 +52,7 @@ struct SimCommandOptions {
   double fault_at = 3.0;
   std::size_t primary_points = 0;  ///< --primary-points
   std::string reference_source = "rtplan";  ///< --reference-source
+  bool quiet = false;  ///< --quiet: no progress on stderr
 };
 
 /// The exchange of one run for --dds / --wire (nullptr: in-process).
@@ -208,8 +212,13 @@ Batch run_batch(const SimCommandOptions& opt, const sim::SimOptions& so) {
   const std::vector<std::string> names = run_names(opt.scenarios);
   Batch b;
   b.per_file.resize(opt.scenarios.size());
-  std::atomic<std::size_t> next{0}, done{0};
+  std::atomic<std::size_t> next{0};
   std::mutex print;
+  // A line per finished file when there are several; on a terminal a status line under them.
+  const host::ProgressStyle style = opt.quiet || opt.scenarios.size() < 2 ? host::ProgressStyle::Quiet
+                                    : isatty(fileno(stderr)) != 0       ? host::ProgressStyle::Terminal
+                                                                        : host::ProgressStyle::Lines;
+  host::BatchProgress progress(opt.scenarios.size(), style, stderr);
   auto worker = [&] {
     for (std::size_t i = next++; i < opt.scenarios.size() && !g_stop; i = next++) {
       std::vector<sim::SimResult>& rows = b.per_file[i];
@@ -228,10 +237,10 @@ Batch run_batch(const SimCommandOptions& opt, const sim::SimOptions& so) {
         b.output_failed = true;
       }
       std::lock_guard<std::mutex> lock(print);
-      ++done;
-      if (opt.scenarios.size() > 1)
-        std::fprintf(stderr, "[%zu/%zu] %s: %s\n", done.load(), opt.scenarios.size(), opt.scenarios[i].c_str(),
-                     rows.empty() ? "?" : sim::outcome_name(rows[0].outcome));
+      const bool reached = !rows.empty() && std::all_of(rows.begin(), rows.end(), [](const sim::SimResult& r) {
+        return r.outcome == sim::RunOutcome::GoalReached;
+      });
+      progress.finished(opt.scenarios[i], rows.empty() ? "?" : sim::outcome_name(rows[0].outcome), reached);
     }
   };
   g_stop = false;
@@ -240,6 +249,7 @@ Batch run_batch(const SimCommandOptions& opt, const sim::SimOptions& so) {
   std::vector<std::thread> pool;
   for (unsigned j = 0; j < std::max(1u, opt.jobs); ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
+  progress.close();
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   return b;
@@ -363,6 +373,7 @@ void add_sim_command(CLI::App& app, std::function<int()>& run) {
                   "--primary: points per trajectory at varying spacing, as Autoware sends (0: its plan's 0.1 s grid)")
       ->capture_default_str()->check(CLI::Range(std::size_t{0}, kMaxPrimaryPoints));
   cmd->add_option("--fault-at", opt->fault_at, "--primary: simulated time the fault starts [s]")->capture_default_str()->check(CLI::Range(0.0, 1e6));
+  cmd->add_flag("--quiet", opt->quiet, "no progress on stderr (a line per finished file; on a terminal also a status line)");
   cmd->add_flag("--resume", opt->resume, "reuse the results a previous run kept in OUT/runs/ and run only the rest");
   cmd->callback([opt, &run] { run = [opt] { return run_sim(*opt); }; });
 }

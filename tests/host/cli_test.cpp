@@ -224,6 +224,23 @@ TEST(Cli, SimBadFilesAreErrorsNotCrashes) {
   fs::remove_all(d);
 }
 
+TEST(Cli, SimReportsEachFinishedFileUnlessQuiet) {
+  // Bad files end at once: the progress is what is tested, not the planner.
+  const fs::path d = temp_dir("simprogress");
+  fs::create_directories(d);
+  std::ofstream(d / "a.xml") << "not xml";
+  std::ofstream(d / "b.xml") << "not xml";
+  const std::string files = (d / "a.xml").string() + " " + (d / "b.xml").string();
+  const CliRun loud = run("sim --out " + (d / "o1").string() + " " + files);
+  EXPECT_NE(loud.out.find("[1/2] "), std::string::npos) << loud.out;
+  EXPECT_NE(loud.out.find("[2/2] "), std::string::npos) << loud.out;
+  EXPECT_EQ(loud.out.find("\033[K"), std::string::npos) << "a pipe is not a terminal: no status line";
+  const CliRun quiet = run("sim --quiet --out " + (d / "o2").string() + " " + files);
+  EXPECT_EQ(quiet.out.find("[1/2] "), std::string::npos) << quiet.out;
+  EXPECT_NE(quiet.out.find("goal reached in 0 of 0 runs"), std::string::npos) << quiet.out;  // the table stays
+  fs::remove_all(d);
+}
+
 TEST(Cli, SimResumeReusesKeptRowsAndRunsTheRest) {
   const fs::path d = temp_dir("simresume");
   fs::create_directories(d);
