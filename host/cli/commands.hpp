@@ -11,6 +11,8 @@ void add_plan_command(CLI::App& app, std::function<int()>& run);
 void add_bench_command(CLI::App& app, std::function<int()>& run);
 /// Registers `rtplan sim`; `run` is set to its action.
 void add_sim_command(CLI::App& app, std::function<int()>& run);
+/// Registers `rtplan report`; `run` is set to its action.
+void add_report_command(CLI::App& app, std::function<int()>& run);
 /// Registers `rtplan node` (only in builds with DDS); `run` is set to its action.
 void add_node_command(CLI::App& app, std::function<int()>& run);
 /// Registers `rtplan supervisor` (only in builds with DDS); `run` is set to its action.

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   rtplan::host::add_plan_command(app, run);
   rtplan::host::add_bench_command(app, run);
   rtplan::host::add_sim_command(app, run);
+  rtplan::host::add_report_command(app, run);
 #ifdef RTPLAN_HAVE_DDS
   rtplan::host::add_node_command(app, run);
   rtplan::host::add_supervisor_command(app, run);

@@ -241,6 +241,41 @@ TEST(Cli, SimReportsEachFinishedFileUnlessQuiet) {
   fs::remove_all(d);
 }
 
+TEST(Cli, ReportCountsOutcomesAndFamiliesAndSaysWhatGotBetterOrWorse) {
+  const fs::path d = temp_dir("report");
+  fs::create_directories(d / "base");
+  fs::create_directories(d / "now");
+  auto row = [](const std::string& name, const std::string& outcome, const std::string& message) {
+    return nlohmann::json{{"scenario", name}, {"planning_problem", 1}, {"run_dir", name}, {"outcome", outcome},
+                          {"message", message}, {"steps", 10}, {"max_abs_lat_accel", 1.0}, {"max_abs_jerk", 2.0},
+                          {"cycle_time_us_median", 100.0}, {"min_obstacle_distance_m", 3.0}};
+  };
+  std::ofstream(d / "base" / "summary.json")
+      << nlohmann::json::array({row("DEU_A-1_1_T-1", "goal_reached", ""), row("DEU_A-2_1_T-1", "collision", "hit"),
+                                row("USA_B-1_1_T-1", "timeout", "late")}).dump();
+  std::ofstream(d / "now" / "summary.json")
+      << nlohmann::json::array({row("DEU_A-1_1_T-1", "collision", "hit <b>|x"), row("DEU_A-2_1_T-1", "goal_reached", ""),
+                                row("USA_B-1_1_T-1", "off_road", "out"), row("USA_B-2_1_T-1", "goal_reached", "")}).dump();
+  const CliRun r = run("report " + (d / "now").string() + " " + (d / "base").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("goal reached in 2 of 4 runs"), std::string::npos) << r.out;
+  const std::string md = read(d / "now" / "report.md");
+  EXPECT_NE(md.find("| DEU_A | 1 of 2 (50.0 %) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| USA_B | 1 of 2 (50.0 %) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("[DEU_A-1_1_T-1](DEU_A-1_1_T-1/replay.html)"), std::string::npos) << md;  // a failure links its replay
+  EXPECT_NE(md.find("hit <b>\\|x"), std::string::npos) << md;  // a "|" in a message does not split its cell
+  for (const char* line : {"| better | 1 |", "| worse | 1 |", "| another failure | 1 |", "| new | 1 |", "| gone | 0 |"})
+    EXPECT_NE(md.find(line), std::string::npos) << line << "\n" << md;
+  const std::string html = read(d / "now" / "report.html");
+  EXPECT_NE(html.find("hit &lt;b&gt;"), std::string::npos);  // escaped in the page
+  EXPECT_NE(html.find("<svg"), std::string::npos);
+  // A folder without a summary is an error that says where.
+  const CliRun bad = run("report " + (d / "missing").string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("missing/summary.json: cannot open"), std::string::npos) << bad.out;
+  fs::remove_all(d);
+}
+
 TEST(Cli, SimResumeReusesKeptRowsAndRunsTheRest) {
   const fs::path d = temp_dir("simresume");
   fs::create_directories(d);

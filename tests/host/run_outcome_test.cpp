@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sim/closed_loop.hpp"
+#include "sim/campaign_report.hpp"
 #include "sim/results.hpp"
 
 namespace rtplan::sim {
@@ -45,6 +46,14 @@ TEST(RunOutcome, SummaryRowsKeepOutcomeAndMissingFiguresAndRejectAnUnknownOutcom
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("unknown outcome 'crashed'"), std::string::npos) << e.what();
   }
+}
+
+TEST(CampaignReport, FamiliesAreCountryAndMap) {
+  EXPECT_EQ(scenario_family("DEU_Flensburg-58_1_T-1"), "DEU_Flensburg");
+  EXPECT_EQ(scenario_family("C-DEU_B471-1_3_T-1"), "C-DEU_B471");
+  EXPECT_EQ(scenario_family("ZAM_Tjunction-1_42_T-1.a29dcd6b"), "ZAM_Tjunction");
+  EXPECT_EQ(scenario_family("test_reading_all"), "test_reading_all");
+  EXPECT_EQ(scenario_family("plain"), "plain");
 }
 
 }  // namespace
