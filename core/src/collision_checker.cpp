@@ -51,22 +51,26 @@ void set_geometry_point(CandidateGeometry& out, std::size_t i, const RefPoint& r
 
 }  // namespace
 
-void candidate_geometry(const ReferencePath& path, const LongitudinalProfiles& lon, std::size_t p,
+void reference_points(const ReferencePath& path, const LongitudinalProfiles& lon, std::size_t p, RefPoint* out) {
+  for (std::size_t i = 0; i < lon.points; ++i) out[i] = path.eval(lon.s[p][i]);
+}
+
+void candidate_geometry(const RefPoint* refs, const LongitudinalProfiles& lon, std::size_t p,
                         const LateralProfiles& lat, std::size_t q, CandidateGeometry& out) {
   out.points = lon.points;
   for (std::size_t i = 0; i < lon.points; ++i) {
-    const RefPoint r = path.eval(lon.s[p][i]);
+    const RefPoint& r = refs[i];
     const FrenetKinematics k = frenet_kinematics(r, lon.s_dot[p][i], lon.s_ddot[p][i], lon.inv_s_dot[p][i],
                                                  lat.d[q][i], lat.d_dot[q][i], lat.d_ddot[q][i]);
     set_geometry_point(out, i, r, lon.s[p][i], lat.d[q][i], k);
   }
 }
 
-void candidate_geometry(const ReferencePath& path, const LongitudinalProfiles& lon, std::size_t p,
+void candidate_geometry(const RefPoint* refs, const LongitudinalProfiles& lon, std::size_t p,
                         const ArcLengthLateral& lat, CandidateGeometry& out) {
   out.points = lon.points;
   for (std::size_t i = 0; i < lon.points; ++i) {
-    const RefPoint r = path.eval(lon.s[p][i]);
+    const RefPoint& r = refs[i];
     const FrenetKinematics k =
         frenet_kinematics_s(r, lon.s_dot[p][i], lon.s_ddot[p][i], lat.d[i], lat.d_prime[i], lat.d_pprime[i]);
     set_geometry_point(out, i, r, lon.s[p][i], lat.d[i], k);

@@ -204,7 +204,16 @@ PlanStatus Planner::start_state(const EgoState& ego, PlannerOutput& out) {
   return PlanStatus::Ok;
 }
 
+const RefPoint* Planner::refs_of(std::size_t p) {
+  if (refs_lon_ != p) {
+    reference_points(path_, lon_, p, refs_);
+    refs_lon_ = p;
+  }
+  return refs_;
+}
+
 void Planner::generate_profiles(const PlannerInput& input, double v_target) {
+  refs_lon_.reset();  // new profiles: the path points of the last checked one are stale
   const std::size_t n = config_.horizon.steps + 1;
   make_samples(config_.sampling, start_.d, start_.s_dot, config_.vehicle.v_max, samples_, input.lateral_target, v_target);
   lon_.build(start_, samples_, path_, n, config_.horizon.dt, input.target);
@@ -373,9 +382,9 @@ CollisionResult Planner::check_candidate(const Candidate& c, PlannerOutput& out)
   if (obstacles_.count == 0 && !road_.enabled()) return {};
   if (low_speed_) {
     build_arc_lateral(c, arc_lat_);
-    candidate_geometry(path_, lon_, c.lon, arc_lat_, geometry_);
+    candidate_geometry(refs_of(c.lon), lon_, c.lon, arc_lat_, geometry_);
   } else {
-    candidate_geometry(path_, lon_, c.lon, lat_, c.lat, geometry_);
+    candidate_geometry(refs_of(c.lon), lon_, c.lon, lat_, c.lat, geometry_);
   }
   return check_geometry(out);
 }
@@ -389,26 +398,39 @@ CollisionResult Planner::check_geometry(PlannerOutput& out) {
   return r;
 }
 
+bool Planner::check_and_mark(Candidate& c, PlannerOutput& out) {
+  const CollisionResult r = check_candidate(c, out);
+  c.collision_checked = true;
+  if (r.reason == RejectReason::None) return true;
+  c.reason = r.reason;
+  c.fail_step = r.step;
+  c.obstacle = static_cast<std::int16_t>(r.obstacle);
+  c.cost.total = kInfinity;
+  ++out.rejections[static_cast<std::size_t>(r.reason)];
+  --out.feasible_count;
+  return false;
+}
+
 std::int32_t Planner::select_collision_free(PlannerOutput& out) {
-  // Lazily in cost order (each candidate at most once, so at most candidate_count checks
-  // of at most (N + 1) x obstacles shape tests), or every candidate with check_all.
-  const bool all = config_.collision.check_all;
+  if (!config_.collision.check_all) {
+    // Lazily in cost order: each candidate at most once, so at most candidate_count checks
+    // of at most (N + 1) x obstacles shape tests.
+    for (std::int32_t i = cheapest_unchecked(); i >= 0; i = cheapest_unchecked())
+      if (check_and_mark(candidates_[static_cast<std::size_t>(i)], out)) return i;
+    return -1;
+  }
+  // Every feasible candidate, in index order (the candidates of one longitudinal profile
+  // follow each other and share its path points); the cheapest free one is selected, ties
+  // to the lower index: what the lazy order would select.
   std::int32_t selected = -1;
-  for (std::int32_t i = cheapest_unchecked(); i >= 0; i = cheapest_unchecked()) {
-    Candidate& c = candidates_[static_cast<std::size_t>(i)];
-    const CollisionResult r = check_candidate(c, out);
-    c.collision_checked = true;
-    if (r.reason == RejectReason::None) {
-      if (selected < 0) selected = i;
-      if (!all) break;
-      continue;
+  double best = kInfinity;
+  for (std::size_t i = 0; i < candidates_.size(); ++i) {
+    Candidate& c = candidates_[i];
+    if (c.reason != RejectReason::None || c.collision_checked) continue;
+    if (check_and_mark(c, out) && c.cost.total < best) {
+      best = c.cost.total;
+      selected = static_cast<std::int32_t>(i);
     }
-    c.reason = r.reason;
-    c.fail_step = r.step;
-    c.obstacle = static_cast<std::int16_t>(r.obstacle);
-    c.cost.total = kInfinity;
-    ++out.rejections[static_cast<std::size_t>(r.reason)];
-    --out.feasible_count;
   }
   return selected;
 }

@@ -7,7 +7,10 @@ namespace rtplan {
 
 CollisionResult Planner::check_fallback(PlannerOutput& out) {
   if (obstacles_.count == 0 && !road_.enabled()) return {};
-  candidate_geometry(path_, lon_, kMaxLonProfiles, fallback_lat_, geometry_);
+  // The fallback's profile slot changes with every level: its path points are not kept.
+  reference_points(path_, lon_, kMaxLonProfiles, refs_);
+  refs_lon_.reset();
+  candidate_geometry(refs_, lon_, kMaxLonProfiles, fallback_lat_, geometry_);
   return check_geometry(out);
 }
 

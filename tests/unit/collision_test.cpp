@@ -9,6 +9,7 @@
 #include <random>
 
 #include "rtplan/collision_checker.hpp"
+#include "rtplan/default_scene.hpp"
 #include "rtplan/planner.hpp"
 #include "rtplan/geometry.hpp"
 #include "rtplan/portable_math.hpp"
@@ -401,6 +402,32 @@ TEST(CollisionPlanner, LazyChecksStopAtTheFirstFreeCandidateAndCheckAllChecksAll
   std::uint32_t checked = 0;
   for (const Candidate& c : out->candidates) checked += c.collision_checked ? 1 : 0;
   EXPECT_EQ(checked, out->collision_checks);
+}
+
+TEST(CollisionPlanner, CheckAllSelectsWhatTheLazyOrderSelects) {
+  // check_all checks in index order (the candidates of a longitudinal profile share its path
+  // points); the selection must be the lazy order's, the cheapest free one, for any traffic.
+  auto lazy = std::make_unique<Planner>();
+  auto all = std::make_unique<Planner>();
+  auto a = std::make_unique<PlannerOutput>();
+  auto b = std::make_unique<PlannerOutput>();
+  PlannerConfig config;
+  ASSERT_EQ(lazy->init(config, default_reference_path(), default_left_boundary(), default_right_boundary()), PlanStatus::Ok);
+  config.collision.check_all = true;
+  ASSERT_EQ(all->init(config, default_reference_path(), default_left_boundary(), default_right_boundary()), PlanStatus::Ok);
+  std::vector<Obstacle> obstacles(kMaxObstacles);
+  int differing_counts = 0;
+  for (std::size_t k = 0; k <= 20 && k <= kMaxObstacles; k += 4) {
+    PlannerInput in = default_planner_input();
+    in.obstacles = {obstacles.data(), spread_obstacles(k, config.horizon.steps, config.horizon.dt, obstacles)};
+    const PlanStatus sa = lazy->plan(in, *a), sb = all->plan(in, *b);
+    ASSERT_EQ(sa, sb) << k;
+    EXPECT_EQ(a->selected, b->selected) << k << " obstacles";
+    ASSERT_EQ(a->trajectory.size(), b->trajectory.size());
+    for (std::size_t i = 0; i < a->trajectory.size(); ++i) EXPECT_EQ(a->trajectory[i].x, b->trajectory[i].x) << k << " " << i;
+    differing_counts += b->collision_checks > a->collision_checks ? 1 : 0;
+  }
+  EXPECT_GT(differing_counts, 0);  // check_all did check more than the lazy order somewhere
 }
 
 TEST(CollisionPlanner, TooManyObstaclesIsCapacity) {

@@ -48,11 +48,15 @@ struct CollisionResult {
   std::uint32_t narrow_tests = 0;            ///< exact shape tests run
 };
 
-/// Fills `out` for (lon profile p) x (lat profile q) on `path`.
-void candidate_geometry(const ReferencePath& path, const LongitudinalProfiles& lon, std::size_t p,
+/// The path at the arc lengths of longitudinal profile p, into `out` (lon.points of them):
+/// what every candidate of that profile shares.
+void reference_points(const ReferencePath& path, const LongitudinalProfiles& lon, std::size_t p, RefPoint* out);
+/// Fills `out` for (lon profile p) x (lat profile q); `refs` the path at p's arc lengths
+/// (reference_points).
+void candidate_geometry(const RefPoint* refs, const LongitudinalProfiles& lon, std::size_t p,
                         const LateralProfiles& lat, std::size_t q, CandidateGeometry& out);
 /// The same for a lateral profile in arc length.
-void candidate_geometry(const ReferencePath& path, const LongitudinalProfiles& lon, std::size_t p,
+void candidate_geometry(const RefPoint* refs, const LongitudinalProfiles& lon, std::size_t p,
                         const ArcLengthLateral& lat, CandidateGeometry& out);
 
 /// The four footprint corners at step i of `g`.

@@ -3,6 +3,7 @@
 /// prepares the reference path and derives the limits (once); `plan` only computes, with
 /// no allocation, no exception and no system call. All memory is inside this object.
 #include <cstdint>
+#include <optional>
 #include <span>
 
 #include "rtplan/arc_length_lateral.hpp"
@@ -102,9 +103,14 @@ private:
   std::int32_t refine_lateral(const PlannerInput& input, double v_des, PlannerOutput& out);
   std::int32_t cheapest_unchecked() const;
   std::int32_t select_collision_free(PlannerOutput& out);
+  /// Collision- and road-checks candidate c; a failed one gets its reason and is counted.
+  bool check_and_mark(Candidate& c, PlannerOutput& out);
   void build_arc_lateral(const Candidate& c, ArcLengthLateral& lat) const;
   void write_candidate(const Candidate& c, ArcLengthLateral& scratch, Trajectory& out) const;
   CollisionResult check_candidate(const Candidate& c, PlannerOutput& out);
+  /// The path at the arc lengths of longitudinal profile p (refs_), computed when another
+  /// profile's are there: the candidates of one profile share them.
+  const RefPoint* refs_of(std::size_t p);
   CollisionResult check_fallback(PlannerOutput& out);
   CollisionResult check_geometry(PlannerOutput& out);
   PlanStatus write_fallback(double v_des, PlannerOutput& out);
@@ -123,6 +129,8 @@ private:
   int fit_passes_ = 0;               ///< see road_fit_passes()
   ObstacleSet obstacles_{};
   CandidateGeometry geometry_{};
+  RefPoint refs_[kMaxPoints]{};      ///< the path at profile refs_lon_'s arc lengths
+  std::optional<std::size_t> refs_lon_{};  ///< the profile refs_ belongs to, if any
   SampleSet samples_{};
   FrenetState start_{};
   LongitudinalProfiles lon_{};
