@@ -76,7 +76,11 @@ std::string body(const std::vector<SimResult>& rows, const std::vector<SimResult
                  const std::function<std::string(const std::string&)>& text) {
   std::string s;
   const std::size_t solved = static_cast<std::size_t>(std::count_if(rows.begin(), rows.end(), reached));
-  s += "Goal reached in " + rate(solved, rows.size()) + " runs.\n\n## Outcomes\n\n| outcome | runs |\n|---|---:|\n";
+  const std::size_t errors =
+      static_cast<std::size_t>(std::count_if(rows.begin(), rows.end(), [](const SimResult& r) { return r.outcome == RunOutcome::Error; }));
+  s += "Goal reached in " + rate(solved, rows.size()) + " runs; " + rate(solved, rows.size() - errors) +
+       " of those that ran (" + std::to_string(errors) + " errors: no planning problem, goal or route, or a bad file).\n\n"
+       "## Outcomes\n\n| outcome | runs |\n|---|---:|\n";
   std::map<std::string, std::size_t> by_outcome;
   for (const SimResult& r : rows) ++by_outcome[outcome_name(r.outcome)];
   for (const auto& [o, n] : by_outcome) s += "| " + o + " | " + std::to_string(n) + " |\n";
