@@ -22,10 +22,11 @@ const char* kPage = R"HTML(<!DOCTYPE html>
 </head><body>
 <h3>%TITLE%</h3>
 <div id="bar"><button id="play">Play</button> <input id="slider" type="range" min="0" value="0" style="width:600px">
-<span id="label"></span></div>
+<label><input id="follow" type="checkbox" checked> follow the car</label> <span id="label"></span></div>
 <canvas id="view" width="1000" height="640"></canvas>
 <p>Gray: lanelets; blue: obstacles; orange: ego footprint; black: chosen trajectory; green to red: feasible
-candidates by cost; light gray: rejected candidates; dashed: driven path.</p>
+candidates by cost; light gray: rejected candidates; dashed: driven path. Wheel: zoom; drag: pan;
+F: the whole map; C: follow the car.</p>
 <script>
 const D = %DATA%;
 const cv = document.getElementById('view'), g = cv.getContext('2d');
@@ -35,8 +36,13 @@ let xs = [], ys = [];
 D.lanelets.forEach(l => l.forEach(p => { xs.push(p[0]); ys.push(p[1]); }));
 D.ego.forEach(e => { xs.push(e[1]); ys.push(e[2]); });
 const x0 = Math.min(...xs), x1 = Math.max(...xs), y0 = Math.min(...ys), y1 = Math.max(...ys);
-const sc = Math.min((cv.width - 20) / (x1 - x0 || 1), (cv.height - 20) / (y1 - y0 || 1));
-const P = p => [10 + (p[0] - x0) * sc, cv.height - 10 - (p[1] - y0) * sc];
+// The view: a centre [m] and a scale [px/m]. Following the car (the default) centres it at
+// 8 px/m or more, so a 400 m map does not shrink it to a few pixels.
+const fitScale = Math.min((cv.width - 20) / (x1 - x0 || 1), (cv.height - 20) / (y1 - y0 || 1));
+const view = {follow: true, scale: Math.max(fitScale, 8), cx: D.ego[0][1], cy: D.ego[0][2]};
+const followBox = document.getElementById('follow');
+const P = p => [cv.width / 2 + (p[0] - view.cx) * view.scale, cv.height / 2 - (p[1] - view.cy) * view.scale];
+function fit() { view.follow = false; view.scale = fitScale; view.cx = (x0 + x1) / 2; view.cy = (y0 + y1) / 2; }
 function poly(pts, fill, stroke, close) {
   if (!pts.length) return;
   g.beginPath(); const a = P(pts[0]); g.moveTo(a[0], a[1]);
@@ -47,6 +53,8 @@ function poly(pts, fill, stroke, close) {
 }
 function colour(t) { return `rgb(${Math.round(40 + 200 * t)},${Math.round(190 - 150 * t)},40)`; }
 function draw(k) {
+  followBox.checked = view.follow;
+  if (view.follow) { view.cx = D.ego[k][1]; view.cy = D.ego[k][2]; }
   g.clearRect(0, 0, cv.width, cv.height);
   D.lanelets.forEach(l => poly(l, '#eeeeee', '#bbbbbb', true));
   D.static.forEach(o => { g.lineWidth = 1; poly(o, '#6a7fa8', '#203050', true); });
@@ -63,6 +71,30 @@ function draw(k) {
     (D.hidden ? `  (${D.hidden} obstacles outside the view not drawn)` : '');
 }
 slider.addEventListener('input', () => draw(+slider.value));
+cv.addEventListener('wheel', ev => {
+  ev.preventDefault();
+  // Zoom about the point under the mouse (about the car while following it).
+  const r = cv.getBoundingClientRect(), mx = ev.clientX - r.left, my = ev.clientY - r.top;
+  const wx = view.cx + (mx - cv.width / 2) / view.scale, wy = view.cy - (my - cv.height / 2) / view.scale;
+  view.scale = Math.min(500, Math.max(fitScale / 4, view.scale * Math.exp(-ev.deltaY * 0.002)));
+  if (!view.follow) { view.cx = wx - (mx - cv.width / 2) / view.scale; view.cy = wy + (my - cv.height / 2) / view.scale; }
+  draw(+slider.value);
+}, {passive: false});
+let drag = null;
+cv.addEventListener('mousedown', ev => { drag = [ev.clientX, ev.clientY]; });
+window.addEventListener('mouseup', () => { drag = null; });
+cv.addEventListener('mousemove', ev => {
+  if (!drag) return;
+  view.follow = false;
+  view.cx -= (ev.clientX - drag[0]) / view.scale; view.cy += (ev.clientY - drag[1]) / view.scale;
+  drag = [ev.clientX, ev.clientY];
+  draw(+slider.value);
+});
+followBox.addEventListener('change', () => { view.follow = followBox.checked; draw(+slider.value); });
+window.addEventListener('keydown', ev => {
+  if (ev.key === 'f' || ev.key === 'F') { fit(); draw(+slider.value); }
+  if (ev.key === 'c' || ev.key === 'C') { view.follow = true; draw(+slider.value); }
+});
 let timer = null;
 document.getElementById('play').addEventListener('click', () => {
   if (timer) { clearInterval(timer); timer = null; return; }
@@ -76,7 +108,15 @@ if (location.hash === '#selftest') {
   const px = g.getImageData(0, 0, cv.width, cv.height).data;
   let drawn = 0;
   for (let i = 0; i < px.length; i += 4) if (px[i + 3] > 0) drawn++;
-  document.body.setAttribute('data-selftest', `ok step=${slider.value} drawn=${drawn} label=${label.textContent}`);
+  // The car's own colour at three zooms: the whole map, following (the default), 4x closer.
+  const egoPixels = () => { const q = g.getImageData(0, 0, cv.width, cv.height).data; let n = 0;
+    for (let i = 0; i < q.length; i += 4) if (q[i] === 240 && q[i + 1] === 160 && q[i + 2] === 48) n++; return n; };
+  const following = egoPixels();
+  fit(); draw(+slider.value); const whole = egoPixels();
+  view.follow = true; view.scale = Math.max(fitScale, 8) * 4; draw(+slider.value); const close = egoPixels();
+  view.scale = Math.max(fitScale, 8); draw(+slider.value);
+  document.body.setAttribute('data-selftest',
+    `ok step=${slider.value} drawn=${drawn} ego=${whole}/${following}/${close} label=${label.textContent}`);
 }
 </script></body></html>
 )HTML";

@@ -22,7 +22,13 @@ step=$(sed -E 's/.*step=([0-9]+).*/\1/' <<<"$result")
 drawn=$(sed -E 's/.*drawn=([0-9]+).*/\1/' <<<"$result")
 [ "$step" -gt 0 ] || { echo "FAIL: the slider did not move"; exit 1; }
 [ "$drawn" -gt 10000 ] || { echo "FAIL: only $drawn pixels drawn"; exit 1; }
+# The car in its own colour at the whole map's zoom, following it, and 4x closer: visible in
+# each, and larger the closer the view.
+read -r whole following close < <(sed -E 's/.*ego=([0-9]+)\/([0-9]+)\/([0-9]+).*/\1 \2 \3/' <<<"$result")
+[ "$whole" -gt 0 ] || { echo "FAIL: the car is not visible at the whole map's zoom"; exit 1; }
+[ "$following" -gt "$whole" ] || [ "$following" -ge 200 ] || { echo "FAIL: following, the car is $following pixels"; exit 1; }
+[ "$close" -gt "$following" ] || { echo "FAIL: 4x closer the car is $close pixels, following $following"; exit 1; }
 chrome --window-size=1100,800 --screenshot="$work/replay.png" "file://$page#selftest" >/dev/null
 size=$(stat -c %s "$work/replay.png")
 [ "$size" -gt 20000 ] || { echo "FAIL: screenshot of $size bytes"; exit 1; }
-echo "PASS: slider at step $step, $drawn pixels drawn, screenshot $size bytes"
+echo "PASS: slider at step $step, $drawn pixels drawn, the car $whole / $following / $close pixels (map / following / 4x), screenshot $size bytes"
