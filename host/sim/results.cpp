@@ -270,7 +270,13 @@ host::ReplayRun replay_run(const SimResult& r, const commonroad::Scenario& sc, i
   run.length = cfg.vehicle.length;
   run.width = cfg.vehicle.width;
   run.first_step = first_step;
-  for (const EgoSample& e : r.ego) run.ego.push_back({e.t, e.x, e.y, e.theta, e.v});
+  for (const EgoSample& e : r.ego) run.ego.push_back({e.t, e.x, e.y, e.theta, e.v, e.a, e.kappa});
+  for (const CycleTrace& t : r.trace) {
+    run.v_des.push_back(t.v_des);
+    run.status.push_back(to_string(static_cast<PlanStatus>(t.status)));
+  }
+  const FeasibilityLimits lim = FeasibilityLimits::from(cfg.vehicle, cfg.horizon.dt);
+  run.limits = {lim.a_min, lim.a_max, lim.a_lat_max, lim.kappa_max};
   for (const auto& p : r.plans) {
     std::vector<Point2> pts;
     for (const TrajectoryPoint& t : p[0]) pts.push_back({t.x, t.y});

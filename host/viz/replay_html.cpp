@@ -23,10 +23,13 @@ const char* kPage = R"HTML(<!DOCTYPE html>
 <h3>%TITLE%</h3>
 <div id="bar"><button id="play">Play</button> <input id="slider" type="range" min="0" value="0" style="width:600px">
 <label><input id="follow" type="checkbox" checked> follow the car</label> <span id="label"></span></div>
-<canvas id="view" width="1000" height="640"></canvas>
+<canvas id="view" width="1000" height="640"></canvas><br>
+<canvas id="plots" width="1000" height="360"></canvas>
 <p>Gray: lanelets; blue: obstacles; orange: ego footprint; black: chosen trajectory; green to red: feasible
 candidates by cost; light gray: rejected candidates; dashed: driven path. Wheel: zoom; drag: pan;
-F: the whole map; C: follow the car.</p>
+F: the whole map; C: follow the car. Under it, over time: the cycle's status (green Ok, orange
+Fallback, red Emergency or an error), speed (dashed: desired), longitudinal and lateral
+acceleration and curvature, with their limits in red; the gray line is the slider's step.</p>
 <script>
 const D = %DATA%;
 const cv = document.getElementById('view'), g = cv.getContext('2d');
@@ -70,7 +73,35 @@ function draw(k) {
   label.textContent = `step ${k}  t = ${e[0].toFixed(1)} s  v = ${e[4].toFixed(2)} m/s  outcome: ${D.outcome}` +
     (D.hidden ? `  (${D.hidden} obstacles outside the view not drawn)` : '');
 }
-slider.addEventListener('input', () => draw(+slider.value));
+// The time plots: strips sharing the time axis, the slider's step as a line.
+const pc = document.getElementById('plots'), h = pc.getContext('2d');
+const strips = [
+  {name: 'v [m/s]', f: e => e[4], extra: D.v_des, lines: []},
+  {name: 'a [m/s^2]', f: e => e[5], lines: [D.limits.a_min, D.limits.a_max]},
+  {name: 'a_lat [m/s^2]', f: e => e[6] * e[4] * e[4], lines: [-D.limits.a_lat_max, D.limits.a_lat_max]},
+  {name: 'kappa [1/m]', f: e => e[6], lines: [-D.limits.kappa_max, D.limits.kappa_max]}];
+const band = 14, sh = (pc.height - band) / strips.length, n = D.ego.length;
+const tx = i => 60 + (pc.width - 70) * (n > 1 ? i / (n - 1) : 0);
+function plots(k) {
+  h.clearRect(0, 0, pc.width, pc.height);
+  D.status.forEach((s, i) => { h.fillStyle = s === 'Ok' ? '#3a3' : s === 'Fallback' ? '#e90' : '#d22';
+    h.fillRect(tx(i), 0, Math.max(1, tx(i + 1) - tx(i)), band - 4); });
+  strips.forEach((st, j) => {
+    const top = band + j * sh, vals = D.ego.map(st.f).concat(st.extra || []).concat(st.lines.filter(isFinite));
+    let lo = Math.min(...vals), hi = Math.max(...vals); if (hi - lo < 1e-9) { lo -= 1; hi += 1; }
+    const ty = v => top + sh - 6 - (sh - 12) * (v - lo) / (hi - lo);
+    h.strokeStyle = '#ddd'; h.strokeRect(60, top, pc.width - 70, sh - 2);
+    h.fillStyle = '#333'; h.font = '11px sans-serif'; h.fillText(st.name, 2, top + 12);
+    h.fillText(hi.toPrecision(3), 2, top + 24); h.fillText(lo.toPrecision(3), 2, top + sh - 6);
+    const line = (ys, colour, dash) => { h.beginPath(); h.setLineDash(dash || []); h.strokeStyle = colour;
+      ys.forEach((y, i) => i ? h.lineTo(tx(i), ty(y)) : h.moveTo(tx(i), ty(y))); h.stroke(); h.setLineDash([]); };
+    st.lines.forEach(l => { if (isFinite(l)) line([l, l].concat(Array(Math.max(0, n - 2)).fill(l)), '#e33', [4, 3]); });
+    if (st.extra && st.extra.length) line(st.extra, '#36c', [6, 4]);
+    h.lineWidth = 1.5; line(D.ego.map(st.f), '#000'); h.lineWidth = 1;
+  });
+  h.strokeStyle = '#888'; h.beginPath(); h.moveTo(tx(k), 0); h.lineTo(tx(k), pc.height); h.stroke();
+}
+slider.addEventListener('input', () => { draw(+slider.value); plots(+slider.value); });
 cv.addEventListener('wheel', ev => {
   ev.preventDefault();
   // Zoom about the point under the mouse (about the car while following it).
@@ -101,6 +132,7 @@ document.getElementById('play').addEventListener('click', () => {
   timer = setInterval(() => { slider.value = (+slider.value + 1) % (+slider.max + 1); draw(+slider.value); }, 1000 * D.dt);
 });
 draw(0);
+plots(0);
 if (location.hash === '#selftest') {
   // Step the slider as a person would, then count the pixels that are not background.
   slider.value = Math.floor(slider.max / 2);
@@ -115,8 +147,11 @@ if (location.hash === '#selftest') {
   fit(); draw(+slider.value); const whole = egoPixels();
   view.follow = true; view.scale = Math.max(fitScale, 8) * 4; draw(+slider.value); const close = egoPixels();
   view.scale = Math.max(fitScale, 8); draw(+slider.value);
+  const pp = h.getImageData(0, 0, pc.width, pc.height).data;
+  let plotted = 0;
+  for (let i = 0; i < pp.length; i += 4) if (pp[i + 3] > 0) plotted++;
   document.body.setAttribute('data-selftest',
-    `ok step=${slider.value} drawn=${drawn} ego=${whole}/${following}/${close} label=${label.textContent}`);
+    `ok step=${slider.value} drawn=${drawn} ego=${whole}/${following}/${close} plotted=${plotted} label=${label.textContent}`);
 }
 </script></body></html>
 )HTML";
@@ -166,7 +201,11 @@ std::string replay_html(const ReplayRun& r, const commonroad::Scenario& sc) {
   d["lanelets"] = nlohmann::json::array();
   for (const auto& [id, l] : sc.lanelets) d["lanelets"].push_back(xy(l.polygon()));
   d["ego"] = nlohmann::json::array();
-  for (const ReplayPose& e : r.ego) d["ego"].push_back({e.t, e.x, e.y, e.theta, e.v});
+  for (const ReplayPose& e : r.ego) d["ego"].push_back({e.t, e.x, e.y, e.theta, e.v, e.a, e.kappa});
+  d["v_des"] = r.v_des;
+  d["status"] = r.status;
+  d["limits"] = {{"a_min", r.limits.a_min}, {"a_max", r.limits.a_max}, {"a_lat_max", r.limits.a_lat_max},
+                 {"kappa_max", r.limits.kappa_max}};
   add_obstacles(d, r, sc);
   d["plans"] = nlohmann::json::array();
   for (const auto& p : r.plans) d["plans"].push_back(xy(p));

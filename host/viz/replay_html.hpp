@@ -16,6 +16,15 @@ struct ReplayPose {
   double x = 0.0, y = 0.0;  ///< [m]
   double theta = 0.0;  ///< heading [rad]
   double v = 0.0;      ///< [m/s]
+  double a = 0.0;      ///< longitudinal acceleration [m/s^2]
+  double kappa = 0.0;  ///< curvature [1/m]
+};
+
+/// The limits the time plots draw as lines.
+struct ReplayLimits {
+  double a_min = 0.0, a_max = 0.0;  ///< longitudinal acceleration [m/s^2]
+  double a_lat_max = 0.0;           ///< lateral acceleration [m/s^2]
+  double kappa_max = 0.0;           ///< curvature [1/m]
 };
 
 /// What the page shows of one run (plain data: the simulation fills it from its result).
@@ -29,6 +38,9 @@ struct ReplayRun {
   std::vector<std::vector<Point2>> plans;        ///< the chosen trajectory of each cycle
   std::vector<std::vector<std::vector<Point2>>> candidates;  ///< every candidate of each cycle
   std::vector<std::vector<double>> costs;        ///< their total costs (+inf rejected)
+  std::vector<double> v_des;                     ///< the desired speed of each cycle [m/s]
+  std::vector<std::string> status;               ///< each cycle's status (Ok, Fallback, Emergency, an error)
+  ReplayLimits limits{};
 };
 
 /// The replay page of one run in `scenario` (its lanelets and obstacles).

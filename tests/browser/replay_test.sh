@@ -28,7 +28,9 @@ read -r whole following close < <(sed -E 's/.*ego=([0-9]+)\/([0-9]+)\/([0-9]+).*
 [ "$whole" -gt 0 ] || { echo "FAIL: the car is not visible at the whole map's zoom"; exit 1; }
 [ "$following" -gt "$whole" ] || [ "$following" -ge 200 ] || { echo "FAIL: following, the car is $following pixels"; exit 1; }
 [ "$close" -gt "$following" ] || { echo "FAIL: 4x closer the car is $close pixels, following $following"; exit 1; }
+plotted=$(sed -E 's/.*plotted=([0-9]+).*/\1/' <<<"$result")
+[ "$plotted" -gt 5000 ] || { echo "FAIL: the time plots drew $plotted pixels"; exit 1; }
 chrome --window-size=1100,800 --screenshot="$work/replay.png" "file://$page#selftest" >/dev/null
 size=$(stat -c %s "$work/replay.png")
 [ "$size" -gt 20000 ] || { echo "FAIL: screenshot of $size bytes"; exit 1; }
-echo "PASS: slider at step $step, $drawn pixels drawn, the car $whole / $following / $close pixels (map / following / 4x), screenshot $size bytes"
+echo "PASS: slider at step $step, $drawn pixels drawn, the car $whole / $following / $close pixels (map / following / 4x), $plotted in the time plots, screenshot $size bytes"
