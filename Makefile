@@ -6,7 +6,7 @@ DEB_PACKAGES := cmake ninja-build g++ make libgtest-dev libgmock-dev libbenchmar
                 gcc-arm-none-eabi libstdc++-arm-none-eabi-picolibc picolibc-arm-none-eabi qemu-system-arm qemu-user \
                 python3-pykwalify python3-yaml python3-packaging \
                 pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-matplotlib \
-                python3-venv python3-setuptools python3-shapely \
+                python3-venv python3-setuptools python3-shapely python3-distributed \
                 device-tree-compiler python3-pyelftools libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib \
                 cyclonedds-dev cyclonedds-tools libfastrtps-dev fastddsgen pkg-config dpkg-dev
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)

@@ -22,7 +22,7 @@ def cmake_version():
 
 class CMakeBuild(build_ext):
     """Configures with the release preset into the build folder, builds rtplan_python only,
-    and copies the module to where setuptools expects it."""
+    and copies the extension to where setuptools expects it."""
 
     def build_extension(self, ext):
         build = os.path.abspath(os.path.join(self.build_temp, "cmake"))
@@ -31,17 +31,18 @@ class CMakeBuild(build_ext):
         subprocess.run(configure, cwd=ROOT, check=True)
         jobs = str(os.cpu_count() or 1)
         subprocess.run(["cmake", "--build", build, "--target", "rtplan_python", "-j", jobs], cwd=ROOT, check=True)
-        built = [f for f in os.listdir(os.path.join(build, "python")) if f.startswith("rtplan") and f.endswith(".so")]
+        folder = os.path.join(build, "python", "rtplan")
+        built = [f for f in os.listdir(folder) if f.startswith("_rtplan") and f.endswith(".so")]
         if len(built) != 1:
-            raise RuntimeError(f"CMake built {built} in {build}/python, expected one rtplan module")
+            raise RuntimeError(f"CMake built {built} in {folder}, expected one rtplan._rtplan module")
         target = self.get_ext_fullpath(ext.name)
         os.makedirs(os.path.dirname(target), exist_ok=True)
-        shutil.copyfile(os.path.join(build, "python", built[0]), target)
+        shutil.copyfile(os.path.join(folder, built[0]), target)
 
 
 setup(
     version=".".join(cmake_version()),
-    ext_modules=[Extension("rtplan", sources=[])],
+    ext_modules=[Extension("rtplan._rtplan", sources=[])],
     cmdclass={"build_ext": CMakeBuild},
     options={"build": {"build_base": "build/setuptools"}},
 )

@@ -113,6 +113,8 @@ set(CPACK_DEBIAN_CLI_PACKAGE_NAME rtplan)
 set(CPACK_DEBIAN_CLI_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PYTHON_PACKAGE_NAME python3-rtplan)
 set(CPACK_DEBIAN_PYTHON_PACKAGE_DEPENDS "python3, python3-numpy")
+# rtplan.campaign runs on Dask; the planner itself does not need it.
+set(CPACK_DEBIAN_PYTHON_PACKAGE_RECOMMENDS "python3-distributed, rtplan")
 set(CPACK_DEBIAN_PYTHON_PACKAGE_SECTION python)
 set(CPACK_COMPONENTS_ALL dev cli)
 if(TARGET rtplan_python)

@@ -435,9 +435,23 @@ py::object run_sim(const std::string& path, const py::object& config) {
   return py::module_::import("json").attr("loads")(sim::summary_json(results));
 }
 
+/// summary.json and summary.csv of `rows` (dicts with summary.json's fields), written by the
+/// code that writes `rtplan sim`'s: a campaign's files are the same as a batch's.
+py::tuple summary_text(const py::list& rows) {
+  const std::string text = py::module_::import("json").attr("dumps")(rows).cast<std::string>();
+  std::vector<sim::SimResult> results;
+  try {
+    results = sim::summary_from_json(text);
+  } catch (const std::exception& e) {
+    throw py::value_error(std::string("summary rows: ") + e.what());
+  }
+  return py::make_tuple(sim::summary_json(results), sim::summary_csv(results));
+}
+
 }  // namespace
 
-PYBIND11_MODULE(rtplan, m) {
+// The extension behind the package `rtplan` (python/rtplan/__init__.py re-exports it).
+PYBIND11_MODULE(_rtplan, m) {
   m.attr("__version__") = RTPLAN_VERSION;
   m.doc() = "rtplan: deterministic real-time Frenet trajectory planner";
   py::enum_<PlanStatus> status(m, "PlanStatus", "Outcome (>= 0) or error (< 0) of init and plan");
@@ -515,4 +529,6 @@ PYBIND11_MODULE(rtplan, m) {
   py::module_ sim = m.def_submodule("sim", "The closed-loop simulation");
   sim.def("run", &run_sim, py::arg("path"), py::arg("config") = py::none(),
           "Runs every planning problem of a scenario; a list of dicts with the fields of summary.json");
+  sim.def("summary_text", &summary_text, py::arg("rows"),
+          "(summary.json, summary.csv) of a list of summary rows, as `rtplan sim` writes them");
 }

@@ -70,6 +70,29 @@ const char* change_name(Change c) {
 
 std::string outcome_or_dash(const std::optional<RunOutcome>& o) { return o ? outcome_name(*o) : "-"; }
 
+/// A campaign's configurations in the order of their first row, each with its settings and
+/// goal rate ("" when the rows have none, as `rtplan sim`'s).
+std::string configurations(const std::vector<SimResult>& rows, const std::function<std::string(const std::string&)>& text) {
+  std::vector<const RunConfig*> order;
+  std::map<std::string, std::pair<std::size_t, std::size_t>> by_id;  // goal reached, runs
+  for (const SimResult& r : rows) {
+    if (!r.campaign_config) continue;
+    auto [it, fresh] = by_id.try_emplace(r.campaign_config->id);
+    if (fresh) order.push_back(&*r.campaign_config);
+    it->second.first += reached(r) ? 1 : 0;
+    ++it->second.second;
+  }
+  if (order.empty()) return "";
+  std::string s = "\n## Configurations\n\n| configuration | settings | goal reached |\n|---|---|---:|\n";
+  for (const RunConfig* c : order) {
+    std::string settings;
+    for (const auto& [key, literal] : c->values) settings += (settings.empty() ? "" : ", ") + key + " = " + literal;
+    const auto& [k, n] = by_id[c->id];
+    s += "| " + text(c->id) + " | " + (settings.empty() ? "(the base configuration)" : text(settings)) + " | " + rate(k, n) + " |\n";
+  }
+  return s;
+}
+
 /// The report's content as Markdown tables; `link` writes a run's replay link.
 std::string body(const std::vector<SimResult>& rows, const std::vector<SimResult>* base, const std::string& base_name,
                  const std::function<std::string(const SimResult&)>& link,
@@ -84,6 +107,7 @@ std::string body(const std::vector<SimResult>& rows, const std::vector<SimResult
   std::map<std::string, std::size_t> by_outcome;
   for (const SimResult& r : rows) ++by_outcome[outcome_name(r.outcome)];
   for (const auto& [o, n] : by_outcome) s += "| " + o + " | " + std::to_string(n) + " |\n";
+  s += configurations(rows, text);
   s += "\n## Scenario families\n\n| family | goal reached |\n|---|---:|\n";
   std::map<std::string, std::pair<std::size_t, std::size_t>> by_family;
   for (const SimResult& r : rows) {
@@ -124,7 +148,7 @@ std::string body(const std::vector<SimResult>& rows, const std::vector<SimResult
     if (c.change == Change::Same) continue;
     if (!any) s += "\n| run | problem | before | now | change |\n|---|---:|---|---|---|\n";
     any = true;
-    s += "| " + text(c.scenario) + " | " + std::to_string(c.planning_problem) + " | " + outcome_or_dash(c.base) +
+    s += "| " + text(c.run) + " | " + std::to_string(c.planning_problem) + " | " + outcome_or_dash(c.base) +
          " | " + outcome_or_dash(c.now) + " | " + change_name(c.change) + " |\n";
   }
   return s;
@@ -218,15 +242,17 @@ std::string scenario_family(const std::string& name) {
   return dash == std::string::npos ? name : name.substr(0, dash);
 }
 
+std::string run_name(const SimResult& r) { return r.campaign_config ? r.campaign_config->id + "/" + r.scenario : r.scenario; }
+
 std::vector<ProblemChange> compare_campaigns(const std::vector<SimResult>& base, const std::vector<SimResult>& now) {
   std::map<std::pair<std::string, int>, RunOutcome> before;
-  for (const SimResult& r : base) before[{r.scenario, r.planning_problem}] = r.outcome;
+  for (const SimResult& r : base) before[{run_name(r), r.planning_problem}] = r.outcome;
   std::vector<ProblemChange> out;
   std::map<std::pair<std::string, int>, bool> seen;
   for (const SimResult& r : now) {
-    ProblemChange c{r.scenario, r.planning_problem, std::nullopt, r.outcome, Change::New};
-    const auto it = before.find({r.scenario, r.planning_problem});
-    seen[{r.scenario, r.planning_problem}] = true;
+    ProblemChange c{run_name(r), r.planning_problem, std::nullopt, r.outcome, Change::New};
+    const auto it = before.find({run_name(r), r.planning_problem});
+    seen[{run_name(r), r.planning_problem}] = true;
     if (it != before.end()) {
       c.base = it->second;
       const bool was = it->second == RunOutcome::GoalReached, is = r.outcome == RunOutcome::GoalReached;
@@ -235,14 +261,14 @@ std::vector<ProblemChange> compare_campaigns(const std::vector<SimResult>& base,
     out.push_back(c);
   }
   for (const SimResult& r : base)
-    if (!seen.count({r.scenario, r.planning_problem})) out.push_back({r.scenario, r.planning_problem, r.outcome, std::nullopt, Change::Gone});
+    if (!seen.count({run_name(r), r.planning_problem})) out.push_back({run_name(r), r.planning_problem, r.outcome, std::nullopt, Change::Gone});
   return out;
 }
 
 std::string report_markdown(const std::vector<SimResult>& rows, const std::vector<SimResult>* base,
                             const std::string& base_name) {
   return "# Campaign report\n\n" + body(rows, base, cell_text(base_name), [](const SimResult& r) {
-           const std::string name = cell_text(r.scenario);
+           const std::string name = cell_text(run_name(r));
            return r.run_dir.empty() ? name : "[" + name + "](" + r.run_dir + "/replay.html)";
          }, cell_text);
 }
@@ -250,7 +276,7 @@ std::string report_markdown(const std::vector<SimResult>& rows, const std::vecto
 std::string report_html(const std::vector<SimResult>& rows, const std::vector<SimResult>* base,
                         const std::string& base_name) {
   const std::string md = body(rows, base, escape_html(base_name), [](const SimResult& r) {
-    const std::string name = escape_html(r.scenario);
+    const std::string name = escape_html(run_name(r));
     return r.run_dir.empty() ? name : "<a href=\"" + escape_html(r.run_dir) + "/replay.html\">" + name + "</a>";
   }, [](const std::string& t) { return escape_html(cell_text(t)); });
   std::string html =

@@ -21,13 +21,16 @@ enum class Change { Better, Worse, Other, Same, New, Gone };
 
 /// One planning problem in both campaigns.
 struct ProblemChange {
-  std::string scenario;  ///< the run's name
+  std::string run;  ///< the run's name: its scenario, after its configuration's id and "/" in a campaign's grid
   int planning_problem = 0;
   std::optional<RunOutcome> base, now;  ///< none: not in that campaign
   Change change = Change::Same;
 };
 
-/// The planning problems of `base` and `now` matched by scenario and problem id, in the
+/// A row's name in a report: its scenario, after "<configuration>/" when it has one.
+std::string run_name(const SimResult& r);
+
+/// The planning problems of `base` and `now` matched by run name and problem id, in the
 /// order of `now` then those only in `base`.
 std::vector<ProblemChange> compare_campaigns(const std::vector<SimResult>& base, const std::vector<SimResult>& now);
 

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "commonroad/route.hpp"
@@ -38,6 +39,14 @@ struct CycleTrace {
   int blocking_obstacle = -1;     ///< CommonRoad id of the obstacle most candidates collide with, -1 none
 };
 
+/// The configuration of a campaign's row (`python3 -m rtplan.campaign --grid`): its folder
+/// in the campaign and the values it set; `rtplan sim`'s rows have none.
+struct RunConfig {
+  std::string id;  ///< the configuration's folder below the campaign's output ("c0", "c1", ...)
+  /// The grid's settings, key ("sampling.t_max") and value as a JSON literal ("4.5", "true").
+  std::vector<std::pair<std::string, std::string>> values;
+};
+
 /// Outcome and figures of one run (the fields of summary.json).
 struct SimResult {
   std::string scenario;           ///< file name without .xml (made unique in a batch where two files share it)
@@ -58,6 +67,7 @@ struct SimResult {
   double cycle_time_us_max = 0.0;
   int deadline_misses = 0;        ///< cycles whose plan did not arrive in time (exchange only)
   std::string exchange_summary;   ///< PlanExchange::summary() at the end of the run
+  std::optional<RunConfig> campaign_config{};  ///< a campaign's configuration of this row, if any
   std::vector<EgoSample> ego;     ///< driven states, one per step
   std::vector<int> statuses;      ///< PlanStatus per cycle
   std::vector<CycleTrace> trace;  ///< one per cycle

@@ -1,5 +1,6 @@
 #include "sim/results.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -21,7 +22,7 @@ const char* kColumns[] = {"scenario", "planning_problem", "outcome", "message", 
 
 nlohmann::json row(const SimResult& r) {
   auto num = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
-  return {{"scenario", r.scenario},
+  nlohmann::json j = {{"scenario", r.scenario},
           {"file", r.file},
           {"benchmark_id", r.benchmark_id},
           {"planning_problem", r.planning_problem},
@@ -36,6 +37,24 @@ nlohmann::json row(const SimResult& r) {
           {"cycle_time_us_median", r.cycle_time_us_median},
           {"cycle_time_us_max", r.cycle_time_us_max},
           {"deadline_misses", r.deadline_misses}};
+  if (r.campaign_config) {
+    nlohmann::json values = nlohmann::json::object();
+    for (const auto& [key, literal] : r.campaign_config->values) values[key] = nlohmann::json::parse(literal);
+    j["config"] = {{"id", r.campaign_config->id}, {"values", values}};
+  }
+  return j;
+}
+
+/// A row's "config" object ({"id": ..., "values": {key: literal}}), if it has one.
+std::optional<RunConfig> config_from_json(const nlohmann::json& j, const std::string& scenario) {
+  if (!j.contains("config") || j["config"].is_null()) return std::nullopt;
+  const nlohmann::json& c = j["config"];
+  if (!c.is_object() || !c.contains("id") || !c["id"].is_string() || (c.contains("values") && !c["values"].is_object()))
+    throw std::runtime_error("a summary row of " + scenario + " whose config is not {\"id\": text, \"values\": {...}}");
+  RunConfig rc{c["id"].get<std::string>(), {}};
+  if (c.contains("values"))
+    for (const auto& [key, value] : c["values"].items()) rc.values.emplace_back(key, value.dump());
+  return rc;
 }
 
 std::string csv_field(const nlohmann::json& v) {
@@ -85,19 +104,24 @@ std::vector<SimResult> summary_from_json(const std::string& text) {
     r.cycle_time_us_median = num(j.value("cycle_time_us_median", nlohmann::json())).value_or(0.0);
     r.cycle_time_us_max = num(j.value("cycle_time_us_max", nlohmann::json())).value_or(0.0);
     r.deadline_misses = j.value("deadline_misses", 0);
+    r.campaign_config = config_from_json(j, r.scenario);
     out.push_back(std::move(r));
   }
   return out;
 }
 
 std::string summary_csv(const std::vector<SimResult>& results) {
+  // A campaign's rows also name their configuration (its id; the values are in summary.json).
+  const bool configs = std::any_of(results.begin(), results.end(), [](const SimResult& r) { return r.campaign_config.has_value(); });
   std::string out;
   for (const char* c : kColumns) out += std::string(out.empty() ? "" : ",") + c;
-  out += "\n";
+  out += configs ? ",config\n" : "\n";
   for (const SimResult& r : results) {
     const nlohmann::json j = row(r);
     std::string line;
     for (const char* c : kColumns) line += std::string(line.empty() ? "" : ",") + csv_field(j[c]);
+    if (configs) line += ',';
+    if (r.campaign_config) line += csv_field(r.campaign_config->id);
     out += line + "\n";
   }
   return out;

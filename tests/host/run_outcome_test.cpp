@@ -56,5 +56,55 @@ TEST(CampaignReport, FamiliesAreCountryAndMap) {
   EXPECT_EQ(scenario_family("plain"), "plain");
 }
 
+SimResult campaign_row(const std::string& scenario, RunOutcome o, const std::string& config, const std::string& t_max) {
+  SimResult r;
+  r.scenario = scenario;
+  r.outcome = o;
+  r.campaign_config = RunConfig{config, {{"sampling.t_max", t_max}}};
+  return r;
+}
+
+TEST(CampaignRows, ConfigurationReadsBackAndIsACsvColumnOnlyWhenAnyRowHasOne) {
+  const SimResult a = campaign_row("a", RunOutcome::GoalReached, "c1", "4.5");
+  const std::vector<SimResult> back = summary_from_json(summary_json({a}));
+  ASSERT_EQ(back.size(), 1u);
+  ASSERT_TRUE(back[0].campaign_config.has_value());
+  EXPECT_EQ(back[0].campaign_config->id, "c1");
+  ASSERT_EQ(back[0].campaign_config->values.size(), 1u);
+  EXPECT_EQ(back[0].campaign_config->values[0].first, "sampling.t_max");
+  EXPECT_EQ(back[0].campaign_config->values[0].second, "4.5");
+  EXPECT_NE(summary_json({a}).find("\"sampling.t_max\": 4.5"), std::string::npos);  // a number, not a string
+  EXPECT_NE(summary_csv({a}).find(",deadline_misses,config\n"), std::string::npos);
+  EXPECT_NE(summary_csv({a}).find(",\"c1\"\n"), std::string::npos);
+  SimResult plain;
+  plain.scenario = "p";
+  EXPECT_EQ(summary_csv({plain}).find("config"), std::string::npos);  // `rtplan sim`'s columns unchanged
+  EXPECT_EQ(summary_json({plain}).find("config"), std::string::npos);
+  EXPECT_FALSE(summary_from_json(summary_json({plain}))[0].campaign_config.has_value());
+  try {
+    summary_from_json(R"([{"scenario": "b", "outcome": "error", "config": "c0"}])");
+    FAIL() << "a config that is not an object was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("a summary row of b whose config is not"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CampaignReport, ConfigurationsGetTheirRatesAndAreComparedEachWithItself) {
+  const std::vector<SimResult> base = {campaign_row("a", RunOutcome::GoalReached, "c0", "5.0"),
+                                       campaign_row("a", RunOutcome::Collision, "c1", "4.0")};
+  const std::vector<SimResult> now = {campaign_row("a", RunOutcome::GoalReached, "c0", "5.0"),
+                                      campaign_row("a", RunOutcome::GoalReached, "c1", "4.0")};
+  const std::string md = report_markdown(now, &base, "base");
+  EXPECT_NE(md.find("| c0 | sampling.t_max = 5.0 | 1 of 1 (100.0 %) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| c1 | sampling.t_max = 4.0 | 1 of 1 (100.0 %) |"), std::string::npos) << md;
+  const std::vector<ProblemChange> c = compare_campaigns(base, now);
+  ASSERT_EQ(c.size(), 2u);  // matched per configuration: c1's collision became a goal, c0 stayed
+  EXPECT_EQ(c[0].run, "c0/a");
+  EXPECT_EQ(c[0].change, Change::Same);
+  EXPECT_EQ(c[1].run, "c1/a");
+  EXPECT_EQ(c[1].change, Change::Better);
+  EXPECT_EQ(report_markdown({SimResult{}}, nullptr, "").find("## Configurations"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace rtplan::sim

@@ -20,13 +20,14 @@ for p in rtplan rtplan-dev python3-rtplan; do
 done
 dpkg-deb -f "$work/out/rtplan_${version}_"*.deb Depends | grep -q libyaml-cpp || fail "rtplan does not depend on libyaml-cpp"
 dpkg-deb -f "$work/out/python3-rtplan_${version}_"*.deb Depends | grep -q python3-numpy || fail "python3-rtplan lacks python3-numpy"
+dpkg-deb -f "$work/out/python3-rtplan_${version}_"*.deb Recommends | grep -q python3-distributed || fail "python3-rtplan does not recommend python3-distributed"
 root=$work/root/usr
 [ "$("$root/bin/rtplan" --version)" = "rtplan $version" ] || fail "packaged rtplan --version"
 "$root/bin/rtplan" plan --out "$work/plan" >/dev/null || fail "packaged rtplan plan"
 [ -s "$work/plan/trajectory.json" ] || fail "packaged rtplan plan wrote no trajectory.json"
 [ -f "$root/share/rtplan/scenarios/ZAM_Tjunction-1_42_T-1.xml" ] || fail "the shipped scenario is not packaged"
 py=$(cd "$work" && PYTHONPATH="$root/lib/python3/dist-packages" /usr/bin/python3 -c \
-  "import rtplan; print(rtplan.__version__, rtplan.__file__)") || fail "import rtplan from the package"
+  "import rtplan, rtplan.campaign; print(rtplan.__version__, rtplan.__file__)") || fail "import rtplan from the package"
 case "$py" in "$version $root/lib/python3/dist-packages/"*) ;; *) fail "python3-rtplan: '$py'" ;; esac
 cmake -S "$src/tests/consumer" -B "$work/consumer" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$root" \
   -DRTPLAN_EXAMPLES="$src/examples" >"$work/configure.log" 2>&1 || { cat "$work/configure.log"; fail "consumer against rtplan-dev"; }

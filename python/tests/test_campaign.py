@@ -1,0 +1,182 @@
+"""rtplan.campaign on a real Dask cluster: a dask-scheduler and two dask-worker processes on
+127.0.0.1, started and stopped here; one worker is killed mid-campaign."""
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+CLI = os.environ.get("RTPLAN_CLI", os.path.join(ROOT, "build", "bin", "rtplan"))
+SHARED = os.path.join(ROOT, "..", "shared", "scenarios")
+# Six files of several outcomes (goal reached, collision, a file without a planning problem).
+FILES = [os.path.join(SHARED, f + ".xml") for f in
+         ("ZAM_Tutorial-1_1_T-1", "DEU_Test-1_1_T-1", "ZAM_Over-1_1", "BEL_Zaventem-1_2_T-1", "ZAM_Zip-2_1_T-1",
+          "test_reading_all")]
+GRID = ["--grid", "sampling.t_max=5,4"]  # c0 is the default configuration: it must equal `rtplan sim`
+TIMING = ("cycle_time_us_median", "cycle_time_us_max")  # wall-clock figures: differ run to run
+RUN_FILES = ("ego.csv", "trace.csv", "solution.xml", "snapshot.svg", "replay.html")
+
+
+def campaign(*args, **kw):
+    return subprocess.run([sys.executable, "-m", "rtplan.campaign", "--rtplan", CLI, *args],
+                          capture_output=True, text=True, timeout=300, **kw)
+
+
+def rows_without_timing(path):
+    with open(path, encoding="utf-8") as f:
+        return [{k: v for k, v in r.items() if k not in TIMING} for r in json.load(f)]
+
+
+def wait_for(predicate, seconds, what):
+    end = time.monotonic() + seconds
+    while time.monotonic() < end:
+        if predicate():
+            return
+        time.sleep(0.05)
+    raise AssertionError(f"timed out waiting for {what}")
+
+
+@pytest.fixture
+def cluster(tmp_path):
+    """A scheduler and two single-threaded workers without a nanny (a killed worker stays
+    dead). The workers get no PYTHONPATH: the task goes by value, the package is not needed."""
+    sched_file = tmp_path / "scheduler.json"
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    procs = [subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1", "--port", "0",
+                               "--no-dashboard", "--scheduler-file", str(sched_file)],
+                              env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
+    try:
+        wait_for(sched_file.exists, 60, "the scheduler's file")
+        wait_for(lambda: "address" in sched_file.read_text() and sched_file.read_text().endswith("}"), 10, "its address")
+        address = json.loads(sched_file.read_text())["address"]
+        for i in range(2):
+            procs.append(subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_worker", address, "--nthreads", "1",
+                                           "--no-nanny", "--no-dashboard", "--name", f"w{i}"],
+                                          env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+        from distributed import Client
+        with Client(address, timeout=30) as c:
+            c.wait_for_workers(2, timeout=60)
+        yield address, procs[1:]
+    finally:
+        for p in reversed(procs):
+            if p.poll() is None:
+                p.terminate()
+        for p in procs:
+            try:
+                p.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                p.kill()
+
+
+def test_campaign_on_a_cluster_equals_rtplan_sim_and_survives_a_killed_worker(tmp_path, cluster):
+    address, workers = cluster
+    for f in FILES:
+        assert os.path.isfile(f), f
+    sim = tmp_path / "sim"
+    ref = subprocess.run([CLI, "sim", "--quiet", "--jobs", "2", "--out", str(sim), *FILES], capture_output=True, text=True)
+    assert ref.returncode == 0, ref.stderr
+    out = tmp_path / "campaign"
+    proc = subprocess.Popen([sys.executable, "-m", "rtplan.campaign", "--rtplan", CLI, "--scheduler", address,
+                             "--out", str(out), *GRID, *FILES], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    # Kill one worker while it runs a pair, once two pairs are finished.
+    records = lambda: sum(len(os.listdir(out / c / "runs")) for c in ("c0", "c1") if (out / c / "runs").is_dir())
+    from distributed import Client
+    with Client(address, timeout=30) as watcher:
+        victim = next(a for a, w in watcher.scheduler_info()["workers"].items() if w["name"] == "w1")
+        in_flight = []
+
+        def ready():
+            in_flight[:] = watcher.processing().get(victim, [])
+            return proc.poll() is not None or (records() >= 2 and in_flight)
+        wait_for(ready, 120, "two finished pairs and a pair on w1")
+        assert proc.poll() is None, "the campaign ended before a worker could be killed: give it more work"
+        os.kill(workers[1].pid, signal.SIGKILL)
+        workers[1].wait(timeout=20)
+    assert in_flight and all(k.startswith("rtplan-") for k in in_flight), in_flight
+    stdout, stderr = proc.communicate(timeout=300)
+    assert proc.returncode == 0, stderr
+    assert "12 of 12 pairs finished" in stdout, stdout
+    for key in in_flight:  # rtplan-<config>-<name>-<tag>: the pairs w1 had were run again on w0
+        config, name = key.split("-", 2)[1], key.split("-", 2)[2].rsplit("-", 1)[0]
+        assert any(line.startswith("[") and f" {config} " in line and f"/{name}.xml: " in line and "(w0 on " in line
+                   for line in stderr.splitlines()), (key, stderr)
+    # The default configuration's folder is what `rtplan sim` writes, run file by run file.
+    assert rows_without_timing(out / "c0" / "summary.json") == rows_without_timing(sim / "summary.json")
+    with open(sim / "summary.json", encoding="utf-8") as f:
+        run_dirs = [r["run_dir"] for r in json.load(f) if r["run_dir"]]
+    assert len(run_dirs) >= 4
+    for d in run_dirs:
+        for name in RUN_FILES:
+            assert (out / "c0" / d / name).read_bytes() == (sim / d / name).read_bytes(), f"{d}/{name}"
+    # OUT's summary: every row with its configuration and its run folder below OUT.
+    every = rows_without_timing(out / "summary.json")
+    assert [r["config"]["id"] for r in every] == ["c0"] * 6 + ["c1"] * 6
+    assert {r["config"]["values"]["sampling.t_max"] for r in every} == {5.0, 4.0}
+    assert all(r["run_dir"] == "" or r["run_dir"].startswith(r["config"]["id"] + "/") for r in every)
+    assert open(out / "summary.csv", encoding="utf-8").readline().rstrip().endswith(",config")
+    # The report reads it and names the configurations.
+    rep = subprocess.run([CLI, "report", str(out)], capture_output=True, text=True)
+    assert rep.returncode == 0, rep.stderr
+    report = (out / "report.md").read_text()
+    assert "| c1 | sampling.t_max = 4.0 |" in report, report
+
+    # --resume (on a local cluster) runs only the pair whose record is gone, to the same result.
+    victim = next(r for r in every if r["config"]["id"] == "c1" and r["run_dir"])
+    os.remove(out / "c1" / "runs" / (victim["scenario"] + ".json"))
+    os.remove(out / victim["run_dir"] / "ego.csv")
+    again = campaign("--jobs", "1", "--out", str(out), "--resume", *GRID, *FILES)
+    assert again.returncode == 0, again.stderr
+    assert "11 finished before, 1 to run" in again.stderr, again.stderr
+    assert rows_without_timing(out / "summary.json") == every
+    assert (out / victim["run_dir"] / "ego.csv").is_file()
+
+
+def test_resume_refuses_a_folder_of_another_configuration(tmp_path):
+    out = tmp_path / "c"
+    first = campaign("--jobs", "1", "--out", str(out), "--grid", "sampling.t_max=4.5", FILES[1])
+    assert first.returncode == 0, first.stderr
+    other = campaign("--jobs", "1", "--out", str(out), "--resume", "--grid", "sampling.t_max=4.0", FILES[1])
+    assert other.returncode == 2
+    assert "c0/config.yaml is another configuration" in other.stderr, other.stderr
+    same = campaign("--jobs", "1", "--out", str(out), "--resume", "--grid", "sampling.t_max=4.5", FILES[1])
+    assert same.returncode == 0 and "1 finished before, 0 to run" in same.stderr, same.stderr
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--grid", "sampling.no_such_key=1"], "--grid sampling.no_such_key=1:"),
+    (["--grid", "nosection.t_max=1"], "--grid nosection.t_max=1:"),
+    (["--grid", "sampling.t_max=fast"], "--grid sampling.t_max: 'fast' is not true, false or a number"),
+    (["--grid", "sampling.t_max"], "expected section.key=value"),
+    (["--grid", "collision.check_all=1"], "--grid collision.check_all=1:"),
+    (["--grid", "sampling.t_min=9"], "configuration c0 (sampling.t_min=9.0): InvalidConfig: sampling.t_max must be in [t_min, 60] s"),
+    (["--config", "/nonexistent/base.yaml"], "--config /nonexistent/base.yaml:"),
+    (["--scheduler", "tcp://127.0.0.1:9", "--connect-timeout", "2"], "--scheduler tcp://127.0.0.1:9: cannot connect"),
+])
+def test_bad_input_is_a_clear_error_before_any_task(tmp_path, args, message):
+    r = campaign("--out", str(tmp_path / "o"), *args, FILES[1])
+    assert r.returncode == 2, r.stderr
+    assert message in r.stderr, r.stderr
+    assert not (tmp_path / "o" / "summary.json").exists()
+
+
+def test_a_missing_scenario_file_is_named(tmp_path):
+    r = campaign("--out", str(tmp_path / "o"), FILES[1], str(tmp_path / "missing.xml"))
+    assert r.returncode == 2 and f"{tmp_path / 'missing.xml'}: no such scenario file" in r.stderr, r.stderr
+
+
+def test_run_names_are_those_of_rtplan_sim(tmp_path):
+    """Two files of one name in two folders: the same names (stem and path hash) as the CLI."""
+    from rtplan.campaign import run_names
+    a, b = tmp_path / "a", tmp_path / "b"
+    for d in (a, b):
+        d.mkdir()
+        (d / "x.xml").write_bytes(open(FILES[1], "rb").read())
+    files = [str(a / "x.xml"), str(b / "x.xml")]
+    r = subprocess.run([CLI, "sim", "--quiet", "--out", str(tmp_path / "s"), *files], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    with open(tmp_path / "s" / "summary.json", encoding="utf-8") as f:
+        assert run_names(files) == [row["scenario"] for row in json.load(f)]
