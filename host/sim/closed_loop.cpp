@@ -237,6 +237,7 @@ private:
     res_.plans.push_back({out_->trajectory});
     res_.cycle_candidates.emplace_back();
     res_.cycle_costs.emplace_back();
+    res_.cycle_reasons.emplace_back();
     for (std::size_t i = 0; i < out_->candidates.size(); ++i) {
       Trajectory t;
       planner_->candidate_trajectory(i, t);
@@ -244,6 +245,7 @@ private:
       for (std::size_t j = 0; j < t.size(); j += 2) xy.push_back({t[j].x, t[j].y});
       res_.cycle_candidates.back().push_back(std::move(xy));
       res_.cycle_costs.back().push_back(out_->candidates[i].cost.total);
+      res_.cycle_reasons.back().push_back(static_cast<std::uint8_t>(out_->candidates[i].reason));
       if (first) {
         res_.candidates.push_back(t);
         res_.candidate_costs.push_back(out_->candidates[i].cost.total);

@@ -79,6 +79,7 @@ struct SimResult {
   /// Per cycle: every candidate's (x, y) polyline and its total cost (+inf rejected), for the replay.
   std::vector<std::vector<std::vector<Point2>>> cycle_candidates;
   std::vector<std::vector<double>> cycle_costs;
+  std::vector<std::vector<std::uint8_t>> cycle_reasons;  ///< per cycle each candidate's RejectReason (0: feasible)
   PlannerConfig config{};  ///< the configuration the planner ran with (after the reference retries)
   /// The planner inputs of the first SimOptions::record_cycles cycles (owning their obstacles).
   struct RecordedInput {

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.hpp"
+#include "sim/replay_run.hpp"
 #include "io/output_text.hpp"
 #include "viz/replay_html.hpp"
 #include "viz/svg_plot.hpp"
@@ -200,6 +201,7 @@ void keep_summary_only(SimResult& r) {
   release(r.plans);
   release(r.cycle_candidates);
   release(r.cycle_costs);
+  release(r.cycle_reasons);
   // The recorded inputs stay whole (--record-inputs writes them with the path they ran on).
   if (r.recorded.empty()) {
     release(r.reference);
@@ -284,31 +286,6 @@ std::string snapshot_svg(const SimResult& r, const commonroad::Scenario& sc, int
   plot.add_legend("optimum", "#000", 3);
   plot.add_legend("driven path", "#d04090", 1);
   return plot.render();
-}
-
-host::ReplayRun replay_run(const SimResult& r, const commonroad::Scenario& sc, int first_step, const PlannerConfig& cfg) {
-  host::ReplayRun run;
-  run.title = sc.name + " (planning problem " + std::to_string(r.planning_problem) + ")";
-  run.outcome = outcome_name(r.outcome);
-  run.dt = sc.dt;
-  run.length = cfg.vehicle.length;
-  run.width = cfg.vehicle.width;
-  run.first_step = first_step;
-  for (const EgoSample& e : r.ego) run.ego.push_back({e.t, e.x, e.y, e.theta, e.v, e.a, e.kappa});
-  for (const CycleTrace& t : r.trace) {
-    run.v_des.push_back(t.v_des);
-    run.status.push_back(to_string(static_cast<PlanStatus>(t.status)));
-  }
-  const FeasibilityLimits lim = FeasibilityLimits::from(cfg.vehicle, cfg.horizon.dt);
-  run.limits = {lim.a_min, lim.a_max, lim.a_lat_max, lim.kappa_max};
-  for (const auto& p : r.plans) {
-    std::vector<Point2> pts;
-    for (const TrajectoryPoint& t : p[0]) pts.push_back({t.x, t.y});
-    run.plans.push_back(std::move(pts));
-  }
-  run.candidates = r.cycle_candidates;
-  run.costs = r.cycle_costs;
-  return run;
 }
 
 void write_run_files(const std::string& dir, const SimResult& r, const commonroad::Scenario& sc, std::size_t index,

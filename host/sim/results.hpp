@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "sim/closed_loop.hpp"
-#include "viz/replay_html.hpp"
 
 namespace rtplan::sim {
 
@@ -33,9 +32,6 @@ std::string solution_xml(const SimResult& r, const std::string& benchmark_id, in
                          const std::string& version = "2020a");
 /// The scene at the first cycle: road, reference, obstacles, ego and its candidates.
 std::string snapshot_svg(const SimResult& r, const commonroad::Scenario& scenario, int step, const PlannerConfig& config);
-/// What replay.html shows of `r` (the run of the planning problem starting at `first_step`).
-host::ReplayRun replay_run(const SimResult& r, const commonroad::Scenario& scenario, int first_step,
-                           const PlannerConfig& config);
 /// Writes every file of run `index` (planning problem `index` of `scenario`) below
 /// dir/<r.run_dir>/ (atomically): ego.csv, trace.csv, solution.xml, snapshot.svg and replay.html.
 void write_run_files(const std::string& dir, const SimResult& r, const commonroad::Scenario& scenario, std::size_t index,

@@ -1,8 +1,12 @@
 #pragma once
 /// replay.html: a self-contained page (data and script inline, no network) with a time
 /// slider and a play button showing the scene over time: lanelets, obstacles, the ego and
-/// its footprint, the chosen and the candidate trajectories. Opened with "#selftest" it
-/// steps the slider by itself and reports in <body data-selftest> whether it drew.
+/// its footprint, the chosen and the candidate trajectories (by cost, or by rejection reason
+/// with a toggle per reason), the obstacles' predictions, the goal, and time plots. Opened
+/// with "#selftest" it steps the slider and the toggles by itself and reports in
+/// <body data-selftest> what it drew.
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +31,24 @@ struct ReplayLimits {
   double kappa_max = 0.0;           ///< curvature [1/m]
 };
 
+/// A closed interval [lo, hi].
+struct ReplayInterval {
+  double lo = 0.0, hi = 0.0;
+};
+
+/// One named series over the cycles; none where the cycle has no value.
+struct ReplaySeries {
+  std::string name;
+  std::vector<std::optional<double>> values;
+};
+
+/// The goal of the run's planning problem as the page draws it.
+struct ReplayGoal {
+  std::vector<std::vector<Point2>> areas;  ///< its positions as world polygons (none: anywhere)
+  std::optional<ReplayInterval> speed;     ///< its speed interval [m/s]
+  std::optional<ReplayInterval> time;      ///< its time window [s since the run's start]
+};
+
 /// What the page shows of one run (plain data: the simulation fills it from its result).
 struct ReplayRun {
   std::string title;    ///< the page's heading
@@ -38,6 +60,13 @@ struct ReplayRun {
   std::vector<std::vector<Point2>> plans;        ///< the chosen trajectory of each cycle
   std::vector<std::vector<std::vector<Point2>>> candidates;  ///< every candidate of each cycle
   std::vector<std::vector<double>> costs;        ///< their total costs (+inf rejected)
+  std::vector<std::vector<std::uint8_t>> reasons;  ///< each candidate's RejectReason value (0: feasible)
+  std::vector<std::string> reason_names;         ///< RejectReason names by value (the toggles' labels)
+  /// The chosen candidate's weighted cost terms (w_i J_i) per cycle; none in a cycle
+  /// without a chosen candidate (fallback, error).
+  std::vector<ReplaySeries> cost_terms;
+  ReplayGoal goal{};
+  int prediction_steps = 0;  ///< scenario steps of the obstacles' futures drawn ahead of the slider (the plan's horizon)
   std::vector<double> v_des;                     ///< the desired speed of each cycle [m/s]
   std::vector<std::string> status;               ///< each cycle's status (Ok, Fallback, Emergency, an error)
   ReplayLimits limits{};

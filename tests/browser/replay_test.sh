@@ -30,7 +30,16 @@ read -r whole following close < <(sed -E 's/.*ego=([0-9]+)\/([0-9]+)\/([0-9]+).*
 [ "$close" -gt "$following" ] || { echo "FAIL: 4x closer the car is $close pixels, following $following"; exit 1; }
 plotted=$(sed -E 's/.*plotted=([0-9]+).*/\1/' <<<"$result")
 [ "$plotted" -gt 5000 ] || { echo "FAIL: the time plots drew $plotted pixels"; exit 1; }
+# The goal area, the candidates (their toggles off change this many pixels), the obstacles'
+# predictions (the same), and no script error.
+field() { sed -E "s/.* $1=([0-9]+).*/\1/" <<<"$result"; }
+goal=$(field goal); candidates=$(field candidates); predictions=$(field predictions); toggles=$(field toggles); errors=$(field errors)
+[ "$goal" -gt 0 ] || { echo "FAIL: the goal area is not drawn"; exit 1; }
+[ "$candidates" -gt 1000 ] || { echo "FAIL: the candidate toggles change $candidates pixels"; exit 1; }
+[ "$predictions" -gt 0 ] || { echo "FAIL: the prediction toggle changes no pixel"; exit 1; }
+[ "$toggles" -ge 4 ] || { echo "FAIL: $toggles toggles (feasible, a reason, predictions, goal at least)"; exit 1; }
+[ "$errors" -eq 0 ] || { echo "FAIL: $errors script errors"; exit 1; }
 chrome --window-size=1100,800 --screenshot="$work/replay.png" "file://$page#selftest" >/dev/null
 size=$(stat -c %s "$work/replay.png")
 [ "$size" -gt 20000 ] || { echo "FAIL: screenshot of $size bytes"; exit 1; }
-echo "PASS: slider at step $step, $drawn pixels drawn, the car $whole / $following / $close pixels (map / following / 4x), $plotted in the time plots, screenshot $size bytes"
+echo "PASS: slider at step $step, $drawn pixels drawn, the car $whole / $following / $close pixels (map / following / 4x), $plotted in the time plots, goal $goal, candidates $candidates, predictions $predictions pixels, $toggles toggles, no script error, screenshot $size bytes"

@@ -9,6 +9,7 @@
 #include "sim/closed_loop.hpp"
 #include "sim/results.hpp"
 #include "sim/scene_obstacles.hpp"
+#include "sim/replay_run.hpp"
 #include "viz/replay_html.hpp"
 
 namespace rtplan::commonroad {
@@ -86,10 +87,12 @@ TEST(SceneObstacles, OnlyObstaclesThatCanComeWithinReachInTheHorizonAreGiven) {
 }
 
 TEST(SceneOutputs, FarObstaclesLeaveThePlotsAsTheyWereAndTheRowKeepsTheSummary) {
-  // The shipped scenario, and the same with 2,000 parked cars 300 m and more off the road.
+  // The shipped scenario, and the same with 10,000 cars 300 m and more off the road, every
+  // other one driving.
   const Scenario plain = load_scenario(kShipped + "/ZAM_Tjunction-1_42_T-1.xml");
   Scenario crowded = plain;
-  for (int i = 0; i < 2000; ++i) crowded.obstacles.push_back(car(900000 + i, 300.0 + 3.0 * (i % 50), 300.0 + 3.0 * (i / 50)));
+  for (int i = 0; i < 10000; ++i)
+    crowded.obstacles.push_back(car(900000 + i, 300.0 + 3.0 * (i % 100), 300.0 + 3.0 * (i / 100), i % 2 ? 5.0 : 0.0));
   sim::SimResult a = sim::run_closed_loop(plain, 0, {});
   const sim::SimResult b = sim::run_closed_loop(crowded, 0, {});
   EXPECT_EQ(a.outcome, sim::RunOutcome::GoalReached);
@@ -100,9 +103,15 @@ TEST(SceneOutputs, FarObstaclesLeaveThePlotsAsTheyWereAndTheRowKeepsTheSummary) 
   const std::string page_a = host::replay_html(sim::replay_run(a, plain, step, cfg), plain);
   const std::string page_b = host::replay_html(sim::replay_run(b, crowded, step, cfg), crowded);
   // Drawn once or not at all: the page grows by its count of hidden obstacles, not by
-  // 2,000 polygons a step (about 15 MB).
+  // 10,000 polygons a step (about 75 MB).
   EXPECT_LT(page_b.size(), page_a.size() + 100);
-  EXPECT_NE(page_b.find("\"hidden\":2000"), std::string::npos);
+  EXPECT_NE(page_b.find("\"hidden\":10000"), std::string::npos);
+  // What the page shows besides: each candidate's reason, the obstacles in view as tracks
+  // (their predictions), the goal area and the chosen candidates' weighted cost terms.
+  for (const char* key : {"\"reason_names\":[\"None\",\"OutsidePath\"", "\"reasons\":[[", "\"tracks\":[{\"k0\":",
+                          "\"goal\":{\"areas\":[[[", "\"cost_terms\":[{\"name\":\"ref\",\"values\":[",
+                          "\"prediction_steps\":30"})
+    EXPECT_NE(page_a.find(key), std::string::npos) << key;
   EXPECT_EQ(sim::snapshot_svg(a, plain, step, cfg).size(), sim::snapshot_svg(b, crowded, step, cfg).size());
   // A row without the run's data has the same summary.
   const std::string summary = sim::summary_json({a});

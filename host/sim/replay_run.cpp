@@ -1,0 +1,82 @@
+#include "sim/replay_run.hpp"
+
+#include <cmath>
+
+#include "rtplan/feasibility.hpp"
+#include "rtplan/reject_reason.hpp"
+
+namespace rtplan::sim {
+namespace {
+
+/// The chosen candidate's cost terms, each times its weight (what it adds to the total).
+std::vector<host::ReplaySeries> weighted_cost_terms(const std::vector<CycleTrace>& trace, const CostConfig& w) {
+  struct Term {
+    const char* name;
+    double CostTerms::*term;
+    double weight;
+  };
+  const Term terms[] = {{"ref", &CostTerms::ref, w.w_ref},           {"vel", &CostTerms::vel, w.w_vel},
+                        {"lat_acc", &CostTerms::lat_acc, w.w_lat_acc}, {"lon_acc", &CostTerms::lon_acc, w.w_lon_acc},
+                        {"lon_jerk", &CostTerms::lon_jerk, w.w_lon_jerk}, {"lat_jerk", &CostTerms::lat_jerk, w.w_lat_jerk},
+                        {"prox", &CostTerms::prox, w.w_prox},        {"target", &CostTerms::target, w.w_target},
+                        {"goal", &CostTerms::goal, w.w_goal},        {"goal_missed", &CostTerms::goal_missed, w.w_goal_miss}};
+  std::vector<host::ReplaySeries> out;
+  for (const Term& t : terms) {
+    host::ReplaySeries s{t.name, {}};
+    for (const CycleTrace& c : trace)
+      s.values.push_back(c.selected >= 0 ? std::optional<double>(t.weight * (c.cost.*t.term)) : std::nullopt);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+/// The first goal state of planning problem `id` (positions, speed and time window).
+host::ReplayGoal goal_of(const commonroad::Scenario& sc, int id, int first_step) {
+  host::ReplayGoal g;
+  for (const commonroad::PlanningProblem& p : sc.problems) {
+    if (p.id != id || p.goals.empty()) continue;
+    const commonroad::GoalState& gs = p.goals.front();
+    g.areas = commonroad::place_shapes(gs.shapes, 0.0, 0.0, 0.0);
+    for (const int l : gs.lanelets)
+      if (const auto it = sc.lanelets.find(l); it != sc.lanelets.end()) g.areas.push_back(it->second.polygon());
+    if (gs.velocity) g.speed = host::ReplayInterval{gs.velocity->lo, gs.velocity->hi};
+    if (gs.time)
+      g.time = host::ReplayInterval{(gs.time->lo - first_step) * sc.dt, (gs.time->hi - first_step) * sc.dt};
+    break;
+  }
+  return g;
+}
+
+}  // namespace
+
+host::ReplayRun replay_run(const SimResult& r, const commonroad::Scenario& sc, int first_step, const PlannerConfig& cfg) {
+  host::ReplayRun run;
+  run.title = sc.name + " (planning problem " + std::to_string(r.planning_problem) + ")";
+  run.outcome = outcome_name(r.outcome);
+  run.dt = sc.dt;
+  run.length = cfg.vehicle.length;
+  run.width = cfg.vehicle.width;
+  run.first_step = first_step;
+  for (const EgoSample& e : r.ego) run.ego.push_back({e.t, e.x, e.y, e.theta, e.v, e.a, e.kappa});
+  for (const CycleTrace& t : r.trace) {
+    run.v_des.push_back(t.v_des);
+    run.status.push_back(to_string(static_cast<PlanStatus>(t.status)));
+  }
+  const FeasibilityLimits lim = FeasibilityLimits::from(cfg.vehicle, cfg.horizon.dt);
+  run.limits = {lim.a_min, lim.a_max, lim.a_lat_max, lim.kappa_max};
+  for (const auto& p : r.plans) {
+    std::vector<Point2> pts;
+    for (const TrajectoryPoint& t : p[0]) pts.push_back({t.x, t.y});
+    run.plans.push_back(std::move(pts));
+  }
+  run.candidates = r.cycle_candidates;
+  run.costs = r.cycle_costs;
+  run.reasons = r.cycle_reasons;
+  for (std::size_t i = 0; i < kRejectReasonCount; ++i) run.reason_names.push_back(to_string(static_cast<RejectReason>(i)));
+  run.cost_terms = weighted_cost_terms(r.trace, cfg.cost);
+  run.goal = goal_of(sc, r.planning_problem, first_step);
+  run.prediction_steps = static_cast<int>(std::lround(cfg.horizon.steps * cfg.horizon.dt / sc.dt));
+  return run;
+}
+
+}  // namespace rtplan::sim
