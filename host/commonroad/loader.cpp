@@ -245,6 +245,12 @@ std::vector<Point2> Lanelet::polygon() const {
 std::optional<State> Obstacle::at(int step) const {
   if (step == initial.step) return initial;
   if (!dynamic) return step >= initial.step ? std::optional<State>(initial) : std::nullopt;
+  // A record of consecutive steps (the usual one, and a multi-agent run's live one) is
+  // indexed directly; any other is searched.
+  if (!trajectory.empty() && step >= trajectory.front().step) {
+    const auto i = static_cast<std::size_t>(step - trajectory.front().step);
+    if (i < trajectory.size() && trajectory[i].step == step) return trajectory[i];
+  }
   for (const State& s : trajectory)
     if (s.step == step) return s;
   return std::nullopt;

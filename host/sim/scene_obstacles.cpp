@@ -183,6 +183,11 @@ Proximity SceneObstacles::proximity(int step, const EgoSample& e, const PlannerC
     }
     for (const auto& poly : o.occupied_at(step)) {
       const double d = polygon_distance(ego, poly);
+      if (d == 0.0 && !p.collided) {
+        p.collided_with = o.id;
+        const auto now = o.at(step);
+        p.other_centre = now ? Point2{now->x, now->y} : poly[0];
+      }
       p.collided = p.collided || d == 0.0;
       p.distance = std::min(p.distance.value_or(d), d);
     }

@@ -17,6 +17,8 @@ namespace rtplan::sim {
 struct Proximity {
   std::optional<double> distance{};  ///< smallest distance [m]; none without an obstacle at the step
   bool collided = false;             ///< the footprint meets an obstacle
+  std::optional<int> collided_with{};   ///< the CommonRoad id of the first obstacle it meets
+  std::optional<Point2> other_centre{};  ///< that obstacle's position at the step [m]
 };
 
 /// True for a dynamic obstacle that is the ego's own recording (same initial state as the

@@ -1,0 +1,373 @@
+#include "sim/vehicle_run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "rtplan/trajectory_verifier.hpp"
+#include "sim/goal.hpp"
+
+namespace rtplan::sim {
+namespace {
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
+}
+
+}  // namespace
+
+VehicleRun::VehicleRun(const commonroad::Scenario& sc, const commonroad::PlanningProblem& pp, std::string run_dir,
+                       const SimOptions& opt, VehicleRole role)
+    : sc_(sc), pp_(pp), opt_(opt), role_(std::move(role)) {
+  res_.scenario = sc.name;
+  res_.benchmark_id = sc.benchmark_id;
+  res_.planning_problem = pp_.id;
+  res_.run_dir = std::move(run_dir);
+}
+
+bool VehicleRun::start() {
+  if (pp_.goals.empty()) {
+    end(RunOutcome::Error, "the planning problem has no goal state");
+    return false;
+  }
+  if (const std::string err = setup(); !err.empty()) {
+    end(RunOutcome::Error, err);
+    return false;
+  }
+  // Step 0 is judged like every other: a start inside an obstacle or off the road is
+  // what it is, not a goal reached.
+  if (const std::optional<RunOutcome> e = check_step(pp_.initial.step)) {
+    end(*e, end_message_);
+    return false;
+  }
+  return true;
+}
+
+bool VehicleRun::prepare(int step) {
+  if (step >= pp_.initial.step + opt_.max_steps) {
+    end(RunOutcome::Timeout, "max_steps reached");
+  } else if (goal_reached(sc_, pp_, step, ego_)) {
+    // Rounded to the nanosecond: steps x dt in binary is 3.3000000000000003 for 3.3 s.
+    res_.time_to_goal_s = std::round((step - pp_.initial.step) * sc_.dt * 1e9) / 1e9;
+    end(RunOutcome::GoalReached, "");
+  } else if (step >= end_step_) {
+    end(RunOutcome::Timeout, timeout_message(step));
+  } else if (opt_.stop != nullptr && opt_.stop->load()) {
+    end(RunOutcome::Interrupted, "stopped at step " + std::to_string(step));
+  }
+  return !ended_;
+}
+
+bool VehicleRun::plan(int step) {
+  const PlanStatus st = plan_cycle(step);
+  if (is_outcome(st)) return true;
+  res_.steps = step - pp_.initial.step;
+  char what[256];
+  end(RunOutcome::Error, std::string("planner at step ") + std::to_string(step) + ": " + to_string(st) + ": " +
+                             describe(out_->error, what, sizeof what));
+  return false;
+}
+
+bool VehicleRun::judge(int step) {
+  if (const std::optional<RunOutcome> e = check_step(step + 1)) end(*e, end_message_);
+  return !ended_;
+}
+
+void VehicleRun::end(RunOutcome outcome, const std::string& message) {
+  if (ended_) return;
+  ended_ = true;
+  res_.outcome = outcome;
+  res_.message = message;
+  if (opt_.exchange != nullptr) res_.exchange_summary = opt_.exchange->summary();
+  res_.cycle_time_us_median = quantile(cycle_us_, 0.5);
+  res_.cycle_time_us_max = quantile(cycle_us_, 1.0);
+}
+
+SimResult VehicleRun::result() { return std::move(res_); }
+
+double VehicleRun::desired_speed(int step) const {
+  if (role_.desired_speeds.empty()) return v_des_;
+  const auto i = static_cast<std::size_t>(std::clamp(step - role_.speeds_from_step, 0, static_cast<int>(role_.desired_speeds.size()) - 1));
+  return role_.desired_speeds[i];
+}
+
+/// Route, reference path and planner; an error message, or empty on success.
+std::string VehicleRun::setup() {
+  // Cruise speed: the initial speed, at least 8 m/s (the planner replaces it by the
+  // middle of the goal's speed interval, PursuitConfig); the sampled speeds reach 5 m/s
+  // beyond the faster of the two.
+  v_des_ = std::max(pp_.initial.v, 8.0);
+  for (const double v : role_.desired_speeds) v_des_ = std::max(v_des_, v);  // an agent's top recorded speed
+  PlannerConfig base = opt_.config;
+  base.horizon.dt = sc_.dt;
+  if (role_.length) base.vehicle.length = *role_.length;
+  if (role_.width) base.vehicle.width = *role_.width;
+  const double cruise =
+      goal_cruise_speed(goal_region(pp_.goals[0], {}, pp_.initial.step, sc_.dt), base.pursuit, v_des_, base.vehicle.v_max);
+  base.sampling.v_max = std::min(base.vehicle.v_max, std::max(base.sampling.v_max, cruise + 5.0));
+  commonroad::Route route;
+  if (std::string err = init_on_route(base, route); !err.empty()) return err;
+  if (opt_.exchange != nullptr)
+    if (std::string err = opt_.exchange->start(cfg_, route.reference, route.left, route.right); !err.empty())
+      return "exchange: " + err;
+  // Time-out: after the goals' time intervals (300 steps for a goal without one).
+  for (const auto& g : pp_.goals)
+    end_step_ = std::max(end_step_, g.time ? static_cast<int>(g.time->hi) : pp_.initial.step + 300);
+  judge_ = std::make_unique<RoadJudge>(sc_, opt_.road_tolerance);
+  goal_slices_ = goal_slices(sc_, pp_.goals[0], planner_->reference_path());
+  ego_ = {0.0, pp_.initial.x, pp_.initial.y, pp_.initial.theta, pp_.initial.v, pp_.initial.a, 0.0};
+  res_.ego.push_back(ego_);
+  return "";
+}
+
+/// Finds the route and initialises the planner on it with `base` (cfg_ is what it ran
+/// with); an error message, or empty on success.
+std::string VehicleRun::init_on_route(const PlannerConfig& base, commonroad::Route& route) {
+  PlanStatus st = PlanStatus::PathSelfIntersecting;
+  // A route that comes back near itself beyond the goal (a roundabout): a shorter tail.
+  for (const double tail : {commonroad::kRouteTail, 30.0, 15.0}) {
+    if (st != PlanStatus::PathSelfIntersecting) break;
+    try {
+      route = commonroad::find_route(sc_, pp_, tail);
+    } catch (const std::exception& e) {
+      return std::string("route: ") + e.what();
+    }
+    cfg_ = base;
+    st = init_planner(*planner_, cfg_, route);
+  }
+  res_.config = cfg_;
+  res_.reference = route.reference;
+  res_.left = route.left;
+  res_.right = route.right;
+  char what[256];
+  if (st != PlanStatus::Ok)
+    return std::string("reference path: ") + to_string(st) + ": " + describe(planner_->last_error(), what, sizeof what);
+  return "";
+}
+
+/// Builds the input of cycle `step`, plans, and records the cycle.
+PlanStatus VehicleRun::plan_cycle(int step) {
+  obstacles_ = scene_.at(step, cfg_.horizon.steps + 1, {ego_.x, ego_.y}, reach());
+  // The cruise speed and the goal: the planner derives the speed, lateral target and
+  // arrival target it drives with (PursuitConfig), as it does in `rtplan node`.
+  PlannerInput in;
+  in.ego = {ego_.x, ego_.y, ego_.theta, ego_.v, ego_.a, ego_.kappa};
+  in.desired_speed = desired_speed(step);
+  in.goal = goal_region(pp_.goals[0], goal_slices_, step, sc_.dt);
+  Projection here{};
+  planner_->reference_path().project(ego_.x, ego_.y, here);
+  in.obstacles = obstacles_;
+  const bool recorded_now = static_cast<int>(res_.recorded.size()) < opt_.record_cycles;
+  if (recorded_now) {
+    SimResult::RecordedInput rec{in, obstacles_, false};
+    rec.goal_in_horizon = prepare_goal(in.goal, cfg_.horizon.steps + 1, cfg_.horizon.dt, 0.0, 0.0).active;
+    rec.input.goal = {};
+    res_.recorded.push_back(std::move(rec));
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const PlanStatus st = opt_.exchange != nullptr ? exchange_plan(in, step) : planner_->plan(in, *out_);
+  cycle_us_.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+  res_.statuses.push_back(static_cast<int>(st));
+  // A recorded input goes without its goal region (the embedded images take no slices):
+  // it carries what the planner derived from the goal instead.
+  if (recorded_now && opt_.exchange == nullptr) {
+    PlannerInput& r = res_.recorded.back().input;
+    r.desired_speed = out_->pursuit.desired_speed;
+    r.lateral_target = out_->pursuit.lateral_target;
+    r.target = out_->pursuit.target;
+  }
+  trace_cycle(step, st, in, here);
+  if (is_outcome(st) && held_ == 0) record_cycle();
+  return st;
+}
+
+/// What cycle `step` was asked (`in`, the ego at `here`) and what it chose.
+void VehicleRun::trace_cycle(int step, PlanStatus st, const PlannerInput& in, const Projection& here) {
+  CycleTrace t;
+  t.step = step;
+  t.status = static_cast<int>(st);
+  t.s = here.s;
+  t.d = here.d;
+  t.kappa_r = here.ref.kappa;
+  t.dkappa_r = here.ref.dkappa;
+  t.v_des = in.desired_speed.value_or(cfg_.cost.desired_speed);
+  t.d_target = in.lateral_target;
+  t.target = in.target;
+  const bool own = opt_.exchange == nullptr && is_outcome(st);
+  if (own) {
+    t.v_des = out_->pursuit.desired_speed;
+    t.d_target = out_->pursuit.lateral_target;
+    t.target = out_->pursuit.target;
+    t.selected = out_->selected;
+    if (out_->selected >= 0) {
+      const Candidate& c = out_->candidates[static_cast<std::size_t>(out_->selected)];
+      t.tau = c.tau;
+      t.d_end = c.d_end;
+      t.v_end = c.v_end;
+    }
+    t.cost = out_->cost;
+    t.candidates = out_->candidate_count;
+    t.feasible = out_->feasible_count;
+    t.rejections = out_->rejections;
+    t.blocking_obstacle = blocking_obstacle();
+  }
+  res_.trace.push_back(t);
+}
+
+/// The plan through the exchange; a missed one, or a planner not (yet again) initialised,
+/// keeps the previous trajectory (held_ counts the steps since it was planned, each counts
+/// as a deadline miss); any other status without a trajectory is the planner's error.
+PlanStatus VehicleRun::exchange_plan(const PlannerInput& in, int step) {
+  Trajectory received;
+  ExchangeResult r = opt_.exchange->plan(in, (step - pp_.initial.step) * sc_.dt, received);
+  // A planner that restarted says NotInitialized until its reference path arrives again:
+  // like a missed deadline, the car follows the plan it has.
+  const bool no_plan = r.missed || r.status == PlanStatus::NotInitialized;
+  if (no_plan && !out_->trajectory.empty()) {
+    ++res_.deadline_misses;
+    ++held_;
+    return PlanStatus::Ok;
+  }
+  if (r.missed) out_->error.what = "no plan arrived before the first deadline";
+  if (r.missed || !is_outcome(r.status)) {
+    exchange_message_ = r.message;
+    out_->error.what = exchange_message_.c_str();
+    return r.missed ? PlanStatus::NotInitialized : r.status;
+  }
+  if (r.late) ++res_.deadline_misses;
+  held_ = 0;
+  out_->trajectory = received;
+  out_->candidates = {};
+  return r.status;
+}
+
+/// The CommonRoad id of the obstacle that most of this cycle's candidates collide with, -1 none.
+int VehicleRun::blocking_obstacle() const {
+  std::vector<int> hits(obstacles_.size(), 0);
+  for (const Candidate& c : out_->candidates)
+    if (c.reason == RejectReason::Collision && c.obstacle >= 0 && static_cast<std::size_t>(c.obstacle) < hits.size())
+      ++hits[static_cast<std::size_t>(c.obstacle)];
+  const auto most = std::max_element(hits.begin(), hits.end());
+  return most == hits.end() || *most == 0 ? -1 : obstacles_[static_cast<std::size_t>(most - hits.begin())].id;
+}
+
+/// Keeps the chosen trajectory and every candidate (for the snapshot and the replay).
+void VehicleRun::record_cycle() {
+  const bool first = res_.candidates.empty();
+  res_.plans.push_back({out_->trajectory});
+  if (!role_.keep_candidates) return;
+  res_.cycle_candidates.emplace_back();
+  res_.cycle_costs.emplace_back();
+  res_.cycle_reasons.emplace_back();
+  for (std::size_t i = 0; i < out_->candidates.size(); ++i) {
+    Trajectory t;
+    planner_->candidate_trajectory(i, t);
+    std::vector<Point2> xy;
+    for (std::size_t j = 0; j < t.size(); j += 2) xy.push_back({t[j].x, t[j].y});
+    res_.cycle_candidates.back().push_back(std::move(xy));
+    res_.cycle_costs.back().push_back(out_->candidates[i].cost.total);
+    res_.cycle_reasons.back().push_back(static_cast<std::uint8_t>(out_->candidates[i].reason));
+    if (first) {
+      res_.candidates.push_back(t);
+      res_.candidate_costs.push_back(out_->candidates[i].cost.total);
+    }
+  }
+}
+
+/// The ego reaches step 1 of the plan (a perfect tracking controller).
+void VehicleRun::advance(int step) {
+  // Step 1 of the plan, or further along a held one (a missed deadline); at its end, stop.
+  const std::size_t index = std::min<std::size_t>(1 + held_, out_->trajectory.size() - 1);
+  TrajectoryPoint next = out_->trajectory[index];
+  if (index < 1 + held_) next.v = next.a = 0.0;
+  res_.max_abs_jerk = std::max(res_.max_abs_jerk, std::fabs(next.a - ego_.a) / sc_.dt);
+  // The vehicle cannot steer beyond its limit: an emergency plan near a standstill can
+  // carry a larger curvature, which the next cycle would reject as input.
+  const double k = planner_->limits().kappa_max;
+  // A step of the plan must move the car as far as its speeds drive it (a held plan's
+  // end, where it stands, is the harness's doing, not the plan's).
+  if (index == 1 + held_) {
+    jump_from_ = ego_;
+    const TrajectoryPoint from{0.0, ego_.x, ego_.y, ego_.theta, ego_.v, ego_.a, ego_.kappa};
+    TrajectoryPoint to = next;
+    to.t = sc_.dt;
+    jump_ = motion_excess(from, to);
+  }
+  ego_ = {ego_.t + sc_.dt, next.x, next.y, next.theta, next.v, next.a, std::clamp(next.kappa, -k, k)};
+  res_.ego.push_back(ego_);
+  res_.max_abs_lat_accel = std::max(res_.max_abs_lat_accel, std::fabs(ego_.kappa * ego_.v * ego_.v));
+  res_.steps = step + 1 - pp_.initial.step;
+}
+
+/// Collision, OffRoad or InvalidPlan (one that jumps) with end_message_ when the new state
+/// ends the run, else none.
+std::optional<RunOutcome> VehicleRun::check_step(int step) {
+  const Proximity near = scene_.proximity(step, ego_, cfg_);
+  if (near.distance) res_.min_obstacle_distance_m = std::min(res_.min_obstacle_distance_m.value_or(*near.distance), *near.distance);
+  if (near.collided) {
+    collided_with_ = near.collided_with;
+    end_message_ = collision_message(step, near);
+    return RunOutcome::Collision;
+  }
+  if (jump_ > 0.0) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "the plan moved the ego %.2f m in the step to %d where its speeds drive %.2f m (a jump)",
+                  std::hypot(ego_.x - jump_from_.x, ego_.y - jump_from_.y), step,
+                  0.5 * (std::fabs(jump_from_.v) + std::fabs(ego_.v)) * sc_.dt);
+    end_message_ = buf;
+    return RunOutcome::InvalidPlan;
+  }
+  const double outside = judge_->outside(ego_.x, ego_.y, ego_.theta, cfg_.vehicle.length, cfg_.vehicle.width);
+  if (outside > opt_.road_tolerance) {
+    char buf[120];
+    std::snprintf(buf, sizeof buf, "the footprint is %.2f m outside the lanelets at step %d", outside, step);
+    end_message_ = buf;
+    return RunOutcome::OffRoad;
+  }
+  return std::nullopt;
+}
+
+/// "<name> footprint meets obstacle <id> at step <step>", and where the other was: ahead (a
+/// rear-end collision this vehicle drove into), behind (it was hit from behind) or beside.
+std::string VehicleRun::collision_message(int step, const Proximity& near) const {
+  std::string m = std::string(role_.name) + " footprint meets ";
+  if (!near.collided_with) return m + "an obstacle at step " + std::to_string(step);
+  m += "obstacle " + std::to_string(*near.collided_with) + " at step " + std::to_string(step);
+  if (!near.other_centre) return m;
+  // The other's centre in this vehicle's frame: its bearing says which side met.
+  const double dx = near.other_centre->x - ego_.x, dy = near.other_centre->y - ego_.y;
+  const double ahead = std::cos(ego_.theta) * dx + std::sin(ego_.theta) * dy;
+  const double left = -std::sin(ego_.theta) * dx + std::cos(ego_.theta) * dy;
+  const double bearing = std::atan2(left, ahead);
+  constexpr double kQuarter = 0.7853981633974483;  // 45 degrees: front and rear sectors
+  if (std::fabs(bearing) <= kQuarter) return m + " (it is ahead: a rear-end collision into it)";
+  if (std::fabs(bearing) >= 3 * kQuarter) return m + " (it is behind: hit from behind)";
+  return m + (left > 0 ? " (it is on the left: a side collision)" : " (it is on the right: a side collision)");
+}
+
+/// Arc length of the goal's middle slice [m] (0 for a goal the path does not reach).
+double VehicleRun::goal_middle_s() const {
+  const std::size_t k = goal_slices_.slices.size() / 2;
+  return goal_slices_.slices.empty() ? 0.0 : goal_slices_.s0 + static_cast<double>(k) * goal_slices_.ds;
+}
+
+std::string VehicleRun::timeout_message(int step) const {
+  Projection p;
+  const double s_now = planner_->reference_path().project(ego_.x, ego_.y, p) == PlanStatus::Ok ? p.s : -1.0;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "; %.1f m from the goal area (%.1f m along the route before its middle) at %.1f m/s; unmet:",
+                goal_distance(sc_, pp_, ego_), goal_middle_s() - s_now, ego_.v);
+  return "the goal's time interval ended at step " + std::to_string(end_step_) + buf + goal_failures(sc_, pp_, step, ego_);
+}
+
+/// How far from the ego an obstacle can matter this cycle [m]: the farthest the ego can
+/// drive in the horizon at v_max, its footprint's radius and the proximity cost's reach.
+double VehicleRun::reach() const {
+  const double horizon_s = cfg_.horizon.steps * cfg_.horizon.dt;
+  return cfg_.vehicle.v_max * horizon_s + std::hypot(cfg_.vehicle.length / 2, cfg_.vehicle.width / 2) + cfg_.cost.prox_distance;
+}
+
+}  // namespace rtplan::sim

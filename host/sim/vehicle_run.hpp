@@ -1,0 +1,101 @@
+#pragma once
+/// One vehicle's closed loop, in steps: the ego of `rtplan sim`, or an agent of a
+/// multi-agent run (sim/multi_agent.hpp), which drives every vehicle step by step from one
+/// snapshot of the scene.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "commonroad/route.hpp"
+#include "commonroad/scenario.hpp"
+#include "sim/closed_loop.hpp"
+#include "sim/goal_region.hpp"
+#include "sim/road_judge.hpp"
+#include "sim/scene_obstacles.hpp"
+
+namespace rtplan::sim {
+
+/// What differs between the ego and an agent.
+struct VehicleRole {
+  /// The desired speed per scenario step from `speeds_from_step` on, the last one beyond
+  /// (an agent's recorded speeds) [m/s]; empty: the ego's cruise speed.
+  std::vector<double> desired_speeds;
+  int speeds_from_step = 0;
+  bool keep_candidates = true;  ///< every cycle's candidates for the replay (the ego's, not an agent's)
+  std::optional<double> length{}, width{};  ///< the footprint when not the configuration's [m]
+  const char* name = "ego";  ///< how its messages name it
+};
+
+/// The closed loop of one vehicle: start(), then per step prepare(), plan(), advance() and
+/// judge() until one says the run ended; result() then gives it.
+class VehicleRun {
+public:
+  VehicleRun(const commonroad::Scenario& sc, const commonroad::PlanningProblem& pp, std::string run_dir,
+             const SimOptions& opt, VehicleRole role = {});
+
+  /// Route, planner and the first state's judgement; false: the run ended.
+  bool start();
+  /// Goal reached, time-out or stop before the cycle of `step`; false: the run ended.
+  bool prepare(int step);
+  /// The cycle of `step`: input, plan, record; false: the planner's error ended the run.
+  bool plan(int step);
+  /// The vehicle reaches step 1 of its plan (a perfect tracking controller).
+  void advance(int step);
+  /// The state of step + 1: collision, a jump or off the road; false: the run ended.
+  bool judge(int step);
+  /// Ends the run now (with `outcome` and `message`) unless it has ended.
+  void end(RunOutcome outcome, const std::string& message);
+
+  [[nodiscard]] bool running() const { return !ended_; }
+  [[nodiscard]] const EgoSample& state() const { return ego_; }
+  /// The trajectory of the last cycle's plan (empty before the first).
+  [[nodiscard]] const Trajectory& last_plan() const { return out_->trajectory; }
+  [[nodiscard]] const commonroad::PlanningProblem& problem() const { return pp_; }
+  [[nodiscard]] const PlannerConfig& config() const { return cfg_; }
+  /// The obstacle its last judged step collided with, if any.
+  [[nodiscard]] std::optional<int> collided_with() const { return collided_with_; }
+  /// The result; once, after the run ended.
+  SimResult result();
+
+private:
+  std::string setup();
+  std::string init_on_route(const PlannerConfig& base, commonroad::Route& route);
+  double desired_speed(int step) const;
+  PlanStatus plan_cycle(int step);
+  void trace_cycle(int step, PlanStatus st, const PlannerInput& in, const Projection& here);
+  PlanStatus exchange_plan(const PlannerInput& in, int step);
+  int blocking_obstacle() const;
+  void record_cycle();
+  std::optional<RunOutcome> check_step(int step);
+  std::string collision_message(int step, const Proximity& near) const;
+  double goal_middle_s() const;
+  std::string timeout_message(int step) const;
+  double reach() const;
+
+  const commonroad::Scenario& sc_;
+  const commonroad::PlanningProblem& pp_;
+  const SimOptions& opt_;
+  VehicleRole role_;
+  SimResult res_;
+  PlannerConfig cfg_{};
+  std::unique_ptr<Planner> planner_ = std::make_unique<Planner>();
+  std::unique_ptr<PlannerOutput> out_ = std::make_unique<PlannerOutput>();
+  SceneObstacles scene_{sc_, pp_};
+  std::vector<rtplan::Obstacle> obstacles_;
+  std::unique_ptr<RoadJudge> judge_;
+  GoalSlices goal_slices_{};  ///< the first goal state's position along the reference
+  EgoSample ego_{};
+  std::vector<double> cycle_us_;
+  std::size_t held_ = 0;  ///< steps the ego follows the previous plan after missed deadlines
+  std::string exchange_message_;
+  double v_des_ = 8.0;
+  EgoSample jump_from_{};  ///< the state before the last step of a plan
+  double jump_ = 0.0;      ///< that step's motion_excess: > 0 a jump [m]
+  int end_step_ = 0;
+  std::string end_message_;
+  std::optional<int> collided_with_{};
+  bool ended_ = false;
+};
+
+}  // namespace rtplan::sim
