@@ -22,6 +22,8 @@
 #include "cli/config_option.hpp"
 #include "io/atomic_file.hpp"
 #include "io/batch_progress.hpp"
+#include "sim/agent_results.hpp"
+#include "sim/multi_agent.hpp"
 #include "sim/recorded_source.hpp"
 #include "sim/results.hpp"
 #ifdef RTPLAN_HAVE_DDS
@@ -53,7 +55,39 @@ struct SimCommandOptions {
   std::size_t primary_points = 0;  ///< --primary-points
   std::string reference_source = "rtplan";  ///< --reference-source
   bool quiet = false;  ///< --quiet: no progress on stderr
+  std::optional<std::string> agents;  ///< --agents: all, a count or ids (none: recorded traffic)
 };
+
+/// --agents TEXT as a selection: "all", a count N (the N nearest to the ego's start) or
+/// obstacle ids "12,30"; an error message in `error` when it is none of them.
+std::optional<sim::AgentSelection> parse_agents(const std::string& text, std::string& error) {
+  sim::AgentSelection sel;
+  if (text == "all") return sel;
+  const bool list = text.find(',') != std::string::npos;
+  std::vector<long> values;
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    const std::size_t end = std::min(text.find(',', at), text.size());
+    const std::string item = text.substr(at, end - at);
+    if (item.empty() && list && end == text.size()) break;  // "12," names one id
+    char* stop = nullptr;
+    const long v = std::strtol(item.c_str(), &stop, 10);
+    if (item.empty() || *stop != '\0' || v < 0 || v > 1000000000) {
+      error = "--agents " + text + ": '" + item + "' is not all, a count or an obstacle id";
+      return std::nullopt;
+    }
+    values.push_back(v);
+    at = end + 1;
+  }
+  if (list) {
+    sel.kind = sim::AgentSelection::Kind::Ids;
+    for (const long v : values) sel.ids.push_back(static_cast<int>(v));
+  } else {
+    sel.kind = sim::AgentSelection::Kind::Nearest;
+    sel.count = static_cast<std::size_t>(values[0]);
+  }
+  return sel;
+}
 
 /// The exchange of one run for --dds / --wire (nullptr: in-process).
 std::unique_ptr<sim::PlanExchange> make_exchange(const SimCommandOptions& opt, const PlannerConfig& config) {
@@ -166,9 +200,18 @@ std::vector<sim::SimResult> run_problems(const std::string& file, const std::str
       continue;
     }
     opt.exchange = exchange.get();
-    sim::SimResult r = sim::run_closed_loop(sc, i, opt);
-    if (r.outcome == sim::RunOutcome::Interrupted) return {std::move(r)};  // the file runs again on --resume
-    sim::write_run_files(cmd.out, r, sc, i, opt.config);
+    sim::SimResult r;
+    if (opt.agents) {
+      // The files draw the scene as it happened: the agents where they drove.
+      sim::MultiAgentRun m = sim::run_multi_agent(sc, i, opt);
+      r = std::move(m.ego);
+      if (r.outcome == sim::RunOutcome::Interrupted) return {std::move(r)};
+      sim::write_run_files(cmd.out, r, m.scene, i, opt.config);
+    } else {
+      r = sim::run_closed_loop(sc, i, opt);
+      if (r.outcome == sim::RunOutcome::Interrupted) return {std::move(r)};  // the file runs again on --resume
+      sim::write_run_files(cmd.out, r, sc, i, opt.config);
+    }
     sim::keep_summary_only(r);
     results.push_back(std::move(r));
   }
@@ -197,6 +240,7 @@ std::string option_conflict(const SimCommandOptions& opt) {
   if (opt.primary_points == 1) return "--primary-points: 0 (the plan's own grid) or at least 2";
   if (opt.primary_points > 0 && opt.primary.empty()) return "--primary-points needs --primary";
   if (opt.reference_source != "rtplan" && !opt.dds) return "--reference-source needs --dds";
+  if (opt.agents && (opt.dds || opt.wire)) return "--agents drives the agents in-process: no --dds or --wire";
   if (opt.dds && (opt.wire || opt.jobs > 1)) return "--dds runs one scenario at a time against one node (no --jobs, no --wire)";
   return "";
 }
@@ -290,6 +334,7 @@ void print_rows(const SimCommandOptions& opt, const std::vector<sim::SimResult>&
     reached += r.outcome == sim::RunOutcome::GoalReached ? 1 : 0;
     if (opt.dds) std::printf("  %s: %d deadline misses\n", r.scenario.c_str(), r.deadline_misses);
     if (!r.exchange_summary.empty()) std::printf("  %s: %s\n", r.scenario.c_str(), r.exchange_summary.c_str());
+    if (r.throughput) std::printf("  %s: %s\n", r.scenario.c_str(), sim::agents_summary(r).c_str());
   }
   std::printf("goal reached in %zu of %zu runs with a planning problem and a route (%zu runs in all)\n", reached, with_goal,
               all.size());
@@ -306,6 +351,14 @@ int run_sim(const SimCommandOptions& opt) {
   if (const std::string conflict = option_conflict(opt); !conflict.empty()) {
     std::fprintf(stderr, "rtplan sim: %s\n", conflict.c_str());
     return kExitBadInput;
+  }
+  if (opt.agents) {
+    std::string error;
+    so.agents = parse_agents(*opt.agents, error);
+    if (!so.agents) {
+      std::fprintf(stderr, "rtplan sim: %s\n", error.c_str());
+      return kExitBadInput;
+    }
   }
   // 2. The batch, then what it recorded.
   Batch b = run_batch(opt, so);
@@ -374,6 +427,9 @@ void add_sim_command(CLI::App& app, std::function<int()>& run) {
       ->capture_default_str()->check(CLI::Range(std::size_t{0}, kMaxPrimaryPoints));
   cmd->add_option("--fault-at", opt->fault_at, "--primary: simulated time the fault starts [s]")->capture_default_str()->check(CLI::Range(0.0, 1e6));
   cmd->add_flag("--quiet", opt->quiet, "no progress on stderr (a line per finished file; on a terminal also a status line)");
+  cmd->add_option("--agents", opt->agents,
+                  "drive dynamic obstacles by planners of their own: all, N (the N nearest to the ego's start) or ids "
+                  "12,30 (cars, trucks, buses, motorcycles; the rest stay recorded)");
   cmd->add_flag("--resume", opt->resume, "reuse the results a previous run kept in OUT/runs/ and run only the rest");
   cmd->callback([opt, &run] { run = [opt] { return run_sim(*opt); }; });
 }

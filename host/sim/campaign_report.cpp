@@ -70,6 +70,43 @@ const char* change_name(Change c) {
 
 std::string outcome_or_dash(const std::optional<RunOutcome>& o) { return o ? outcome_name(*o) : "-"; }
 
+/// The agents of a campaign's multi-agent runs: their outcomes and rate, those not driven,
+/// and the work ("" when no run had agents).
+std::string agents_section(const std::vector<SimResult>& rows) {
+  std::size_t runs = 0, driven = 0, reached_n = 0, recorded = 0, vehicles = 0, cycles = 0;
+  std::uint64_t candidates = 0;
+  double plan_s = 0.0, worst_step = 0.0;
+  std::map<std::string, std::size_t> by_outcome;
+  for (const SimResult& r : rows) {
+    if (!r.throughput) continue;
+    ++runs;
+    vehicles = std::max(vehicles, r.throughput->vehicles);
+    cycles += r.throughput->vehicle_cycles;
+    candidates += r.throughput->candidates;
+    plan_s += r.throughput->plan_s;
+    worst_step = std::max(worst_step, r.throughput->step_ms_max);
+    for (const AgentResult& a : r.agents) {
+      if (!a.driven) {
+        ++recorded;
+        continue;
+      }
+      ++driven;
+      reached_n += a.outcome == RunOutcome::GoalReached ? 1 : 0;
+      ++by_outcome[outcome_name(a.outcome)];
+    }
+  }
+  if (runs == 0) return "";
+  std::string s = "\n## Agents\n\n" + std::to_string(runs) + " runs with agents: " + std::to_string(driven) +
+                  " agents driven, goal reached by " + rate(reached_n, driven) + "; " + std::to_string(recorded) +
+                  " not driven (their type, shape, record or route). Up to " + std::to_string(vehicles) + " vehicles in a run, " +
+                  std::to_string(cycles) + " planner cycles, " +
+                  number(plan_s > 0 ? static_cast<double>(candidates) / plan_s * 1e-6 : 0.0, 2) +
+                  " M candidates per second of the steps, the slowest step " + number(worst_step, 1) + " ms.\n\n"
+                  "| agent outcome | agents |\n|---|---:|\n";
+  for (const auto& [o, n] : by_outcome) s += "| " + o + " | " + std::to_string(n) + " |\n";
+  return s;
+}
+
 /// A campaign's configurations in the order of their first row, each with its settings and
 /// goal rate ("" when the rows have none, as `rtplan sim`'s).
 std::string configurations(const std::vector<SimResult>& rows, const std::function<std::string(const std::string&)>& text) {
@@ -108,6 +145,7 @@ std::string body(const std::vector<SimResult>& rows, const std::vector<SimResult
   for (const SimResult& r : rows) ++by_outcome[outcome_name(r.outcome)];
   for (const auto& [o, n] : by_outcome) s += "| " + o + " | " + std::to_string(n) + " |\n";
   s += configurations(rows, text);
+  s += agents_section(rows);
   s += "\n## Scenario families\n\n| family | goal reached |\n|---|---:|\n";
   std::map<std::string, std::pair<std::size_t, std::size_t>> by_family;
   for (const SimResult& r : rows) {

@@ -47,6 +47,30 @@ struct RunConfig {
   std::vector<std::pair<std::string, std::string>> values;
 };
 
+/// One agent of a multi-agent run (sim/multi_agent.hpp): a dynamic obstacle driven by its
+/// own planner, or one that stays recorded (`driven` false, `message` says why).
+struct AgentResult {
+  int id = 0;         ///< its CommonRoad obstacle id
+  std::string type;   ///< its CommonRoad obstacle type ("car", "pedestrian", ...)
+  bool driven = false;
+  RunOutcome outcome = RunOutcome::Error;  ///< how its run ended (driven ones)
+  std::string message;
+  int steps = 0;      ///< steps it drove
+  std::optional<double> time_to_goal_s{};  ///< [s]
+  std::vector<EgoSample> states;           ///< its driven states, one per step from its first
+  int first_step = 0;                      ///< the scenario step of states[0]
+  std::vector<std::vector<Point2>> plans;  ///< its chosen trajectory per cycle (every other point)
+};
+
+/// The work of a multi-agent run: every vehicle's cycles and the wall time of the steps.
+struct AgentThroughput {
+  std::size_t vehicles = 0;        ///< the ego and the driven agents
+  std::size_t vehicle_cycles = 0;  ///< planner cycles of all of them
+  std::uint64_t candidates = 0;    ///< candidates of those cycles
+  double plan_s = 0.0;             ///< wall time of the planning of all steps [s]
+  double step_ms_median = 0.0, step_ms_max = 0.0;  ///< per simulated step, all vehicles planned [ms]
+};
+
 /// Outcome and figures of one run (the fields of summary.json).
 struct SimResult {
   std::string scenario;           ///< file name without .xml (made unique in a batch where two files share it)
@@ -68,6 +92,8 @@ struct SimResult {
   int deadline_misses = 0;        ///< cycles whose plan did not arrive in time (exchange only)
   std::string exchange_summary;   ///< PlanExchange::summary() at the end of the run
   std::optional<RunConfig> campaign_config{};  ///< a campaign's configuration of this row, if any
+  std::vector<AgentResult> agents;  ///< a multi-agent run's agents (empty: recorded traffic)
+  std::optional<AgentThroughput> throughput{};  ///< a multi-agent run's work
   std::vector<EgoSample> ego;     ///< driven states, one per step
   std::vector<int> statuses;      ///< PlanStatus per cycle
   std::vector<CycleTrace> trace;  ///< one per cycle
@@ -90,6 +116,17 @@ struct SimResult {
   std::vector<RecordedInput> recorded;
 };
 
+/// Which dynamic obstacles a multi-agent run drives, and their goals' tolerances.
+struct AgentSelection {
+  enum class Kind { All, Nearest, Ids } kind = Kind::All;
+  std::size_t count = 0;  ///< Nearest: how many, nearest to the ego's start first
+  std::vector<int> ids;   ///< Ids: these obstacles
+  double goal_length = 10.0;  ///< the goal area about the record's last pose, along its heading [m]
+  double goal_width = 4.0;    ///< across it [m]
+  double goal_time = 2.0;     ///< the goal's time window: the record's end +- this [s]
+  std::size_t min_record_steps = 10;  ///< a shorter record stays recorded
+};
+
 /// Options of the closed loop.
 struct SimOptions {
   PlannerConfig config{};
@@ -104,6 +141,8 @@ struct SimOptions {
   /// Checked before every step (not owned; nullptr: never): once set, the run ends as
   /// `interrupted` (SIGTERM during a long run is honoured within a step).
   const std::atomic<bool>* stop = nullptr;
+  /// Drive these dynamic obstacles by their own planners (run_multi_agent); none: recorded.
+  std::optional<AgentSelection> agents{};
 };
 
 /// Initialises the planner on the route with the ladder of sim/init_ladder.hpp; `cfg` is left

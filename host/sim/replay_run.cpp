@@ -75,6 +75,8 @@ host::ReplayRun replay_run(const SimResult& r, const commonroad::Scenario& sc, i
   for (std::size_t i = 0; i < kRejectReasonCount; ++i) run.reason_names.push_back(to_string(static_cast<RejectReason>(i)));
   run.cost_terms = weighted_cost_terms(r.trace, cfg.cost);
   run.goal = goal_of(sc, r.planning_problem, first_step);
+  for (const AgentResult& a : r.agents)
+    if (a.driven) run.agents.push_back({a.id, a.first_step - first_step, a.plans});
   run.prediction_steps = static_cast<int>(std::lround(cfg.horizon.steps * cfg.horizon.dt / sc.dt));
   return run;
 }

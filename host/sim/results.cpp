@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.hpp"
+#include "sim/agent_results.hpp"
 #include "sim/replay_run.hpp"
 #include "io/output_text.hpp"
 #include "viz/replay_html.hpp"
@@ -43,6 +44,7 @@ nlohmann::json row(const SimResult& r) {
     for (const auto& [key, literal] : r.campaign_config->values) values[key] = nlohmann::json::parse(literal);
     j["config"] = {{"id", r.campaign_config->id}, {"values", values}};
   }
+  add_agents_json(r, j);
   return j;
 }
 
@@ -106,6 +108,7 @@ std::vector<SimResult> summary_from_json(const std::string& text) {
     r.cycle_time_us_max = num(j.value("cycle_time_us_max", nlohmann::json())).value_or(0.0);
     r.deadline_misses = j.value("deadline_misses", 0);
     r.campaign_config = config_from_json(j, r.scenario);
+    agents_from_json(j, r);
     out.push_back(std::move(r));
   }
   return out;
@@ -202,6 +205,10 @@ void keep_summary_only(SimResult& r) {
   release(r.cycle_candidates);
   release(r.cycle_costs);
   release(r.cycle_reasons);
+  for (AgentResult& a : r.agents) {  // the table stays, the states and plans go
+    release(a.states);
+    release(a.plans);
+  }
   // The recorded inputs stay whole (--record-inputs writes them with the path they ran on).
   if (r.recorded.empty()) {
     release(r.reference);
@@ -296,6 +303,10 @@ void write_run_files(const std::string& dir, const SimResult& r, const commonroa
   host::write_file_atomic(base + "trace.csv", trace_csv(r));
   host::write_file_atomic(base + "solution.xml", solution_xml(r, sc.benchmark_id, step, sc.version));
   host::write_file_atomic(base + "snapshot.svg", snapshot_svg(r, sc, step, cfg));
+  if (r.throughput) {
+    host::write_file_atomic(base + "agents.csv", agents_csv(r));
+    host::write_file_atomic(base + "agent_states.csv", agent_states_csv(r));
+  }
   host::write_file_atomic(base + "replay.html", host::replay_html(replay_run(r, sc, step, cfg), sc));
 }
 

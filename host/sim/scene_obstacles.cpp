@@ -138,6 +138,11 @@ SceneObstacles::SceneObstacles(const Scenario& sc, const commonroad::PlanningPro
   }
 }
 
+void SceneObstacles::assume_speed(int id, double v) {
+  for (std::size_t k = 0; k < obstacles_.size(); ++k)
+    if (obstacles_[k]->id == id) max_speed_[k] = std::max(max_speed_[k], v);
+}
+
 std::vector<rtplan::Obstacle> SceneObstacles::at(int step, std::size_t points, Point2 ego, double reach) const {
   const double horizon_s = points > 0 ? static_cast<double>(points - 1) * sc_.dt : 0.0;
   struct Entry {

@@ -42,6 +42,9 @@ public:
   /// an obstacle whose bounding circle is farther than the nearest so far is skipped.
   [[nodiscard]] Proximity proximity(int step, const EgoSample& e, const PlannerConfig& cfg) const;
 
+  /// Obstacle `id` may move at up to `v` [m/s], whatever its record says (a live vehicle).
+  void assume_speed(int id, double v);
+
   /// How many obstacles the scene has for this problem.
   [[nodiscard]] std::size_t size() const { return obstacles_.size(); }
 

@@ -335,7 +335,8 @@ std::optional<RunOutcome> VehicleRun::check_step(int step) {
 std::string VehicleRun::collision_message(int step, const Proximity& near) const {
   std::string m = std::string(role_.name) + " footprint meets ";
   if (!near.collided_with) return m + "an obstacle at step " + std::to_string(step);
-  m += "obstacle " + std::to_string(*near.collided_with) + " at step " + std::to_string(step);
+  m += (*near.collided_with == role_.ego_obstacle ? std::string("the ego") : "obstacle " + std::to_string(*near.collided_with)) +
+       " at step " + std::to_string(step);
   if (!near.other_centre) return m;
   // The other's centre in this vehicle's frame: its bearing says which side met.
   const double dx = near.other_centre->x - ego_.x, dy = near.other_centre->y - ego_.y;

@@ -25,6 +25,7 @@ struct VehicleRole {
   bool keep_candidates = true;  ///< every cycle's candidates for the replay (the ego's, not an agent's)
   std::optional<double> length{}, width{};  ///< the footprint when not the configuration's [m]
   const char* name = "ego";  ///< how its messages name it
+  int ego_obstacle = -1;     ///< the ego's obstacle id in a multi-agent scene (messages name it "the ego")
 };
 
 /// The closed loop of one vehicle: start(), then per step prepare(), plan(), advance() and
@@ -53,8 +54,18 @@ public:
   [[nodiscard]] const Trajectory& last_plan() const { return out_->trajectory; }
   [[nodiscard]] const commonroad::PlanningProblem& problem() const { return pp_; }
   [[nodiscard]] const PlannerConfig& config() const { return cfg_; }
+  /// The last step its run may reach (its goals' time windows' end).
+  [[nodiscard]] int end_step() const { return end_step_; }
+  /// Candidates of the last cycle.
+  [[nodiscard]] std::uint32_t candidate_count() const { return out_->candidate_count; }
   /// The obstacle its last judged step collided with, if any.
   [[nodiscard]] std::optional<int> collided_with() const { return collided_with_; }
+  /// How the run ended and why (once it has).
+  [[nodiscard]] RunOutcome outcome() const { return res_.outcome; }
+  [[nodiscard]] const std::string& message() const { return res_.message; }
+  /// Obstacle `id` may drive up to `v` [m/s] (a live vehicle of a multi-agent scene, whose
+  /// record does not bound it): the reach filter keeps it in view accordingly.
+  void assume_speed(int id, double v) { scene_.assume_speed(id, v); }
   /// The result; once, after the run ended.
   SimResult result();
 

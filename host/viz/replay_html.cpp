@@ -56,7 +56,7 @@ void add_obstacles(nlohmann::json& d, const ReplayRun& r, const commonroad::Scen
       continue;
     }
     steps.erase(steps.begin() + static_cast<std::ptrdiff_t>(last), steps.end());
-    d["tracks"].push_back({{"k0", k0}, {"p", std::move(steps)}});
+    d["tracks"].push_back({{"id", o.id}, {"k0", k0}, {"p", std::move(steps)}});
   }
   d["hidden"] = hidden;
 }
@@ -117,6 +117,12 @@ std::string replay_html(const ReplayRun& r, const commonroad::Scenario& sc) {
   }
   d["goal"] = goal_json(r.goal);
   d["prediction_steps"] = r.prediction_steps;
+  d["agents"] = nlohmann::json::array();
+  for (const ReplayAgent& a : r.agents) {
+    nlohmann::json plans = nlohmann::json::array();
+    for (const auto& p : a.plans) plans.push_back(xy(p));
+    d["agents"].push_back({{"id", a.id}, {"k0", a.k0}, {"plans", std::move(plans)}});
+  }
   std::string page = replay_page_template();
   const std::string safe_title = xml_escape(r.title);
   for (std::size_t p = page.find("%TITLE%"); p != std::string::npos; p = page.find("%TITLE%", p + safe_title.size()))

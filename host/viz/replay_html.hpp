@@ -49,6 +49,13 @@ struct ReplayGoal {
   std::optional<ReplayInterval> time;      ///< its time window [s since the run's start]
 };
 
+/// An agent of a multi-agent run: drawn in its own colour with its plan of each cycle.
+struct ReplayAgent {
+  int id = 0;  ///< its obstacle id (its track in the scene)
+  int k0 = 0;  ///< the run's step of its first plan
+  std::vector<std::vector<Point2>> plans;  ///< its chosen trajectory per cycle
+};
+
 /// What the page shows of one run (plain data: the simulation fills it from its result).
 struct ReplayRun {
   std::string title;    ///< the page's heading
@@ -66,6 +73,7 @@ struct ReplayRun {
   /// without a chosen candidate (fallback, error).
   std::vector<ReplaySeries> cost_terms;
   ReplayGoal goal{};
+  std::vector<ReplayAgent> agents;  ///< a multi-agent run's driven agents
   int prediction_steps = 0;  ///< scenario steps of the obstacles' futures drawn ahead of the slider (the plan's horizon)
   std::vector<double> v_des;                     ///< the desired speed of each cycle [m/s]
   std::vector<std::string> status;               ///< each cycle's status (Ok, Fallback, Emergency, an error)

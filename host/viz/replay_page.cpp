@@ -18,7 +18,7 @@ const char* replay_page_template() {
 <canvas id="view" width="1000" height="640"></canvas><br>
 <canvas id="plots" width="1000" height="470"></canvas>
 <p>Gray: lanelets; light green: the goal; blue: obstacles, dashed purple their predicted path over the
-plan's horizon; orange: ego footprint; black: chosen trajectory; green to red: feasible candidates
+plan's horizon; green: agents of a multi-agent run (their own planners), with their plans; orange: ego footprint; black: chosen trajectory; green to red: feasible candidates
 by cost; other colours: rejected candidates by reason (toggles above, with the run's counts;
 under them the current cycle's). Wheel: zoom; drag: pan; F: the whole map; C: follow the car.
 Under it, over time: the cycle's status (green Ok, orange Fallback, red Emergency or an error),
@@ -54,7 +54,8 @@ function poly(pts, fill, stroke, close) {
 function colour(t) { return `rgb(${Math.round(40 + 200 * t)},${Math.round(190 - 150 * t)},40)`; }
 // Rejected candidates by reason (RejectReason's values; 0 is feasible).
 const reasonColour = ['', '#9a7d0a', '#7d3c98', '#c0397f', '#17a589', '#5d8c1e', '#ca6f1e', '#a93226', '#2e86c1'];
-const shown = {feasible: true, predictions: true, goal: true};
+const shown = {feasible: true, predictions: true, goal: true, plans: true};
+const agents = new Map(D.agents.map(a => [a.id, a]));
 const runCount = D.reason_names.map(() => 0);
 D.reasons.forEach(c => c.forEach(r => runCount[r]++));
 const toggles = document.getElementById('toggles');
@@ -70,6 +71,7 @@ toggle('feasible', `feasible (${runCount[0]})`, colour(0));
 D.reason_names.forEach((n, i) => { if (i && runCount[i]) { shown[n] = true; toggle(n, `${n} (${runCount[i]})`, reasonColour[i]); } });
 toggle('predictions', 'obstacle predictions', '#8e44ad');
 toggle('goal', 'goal', '#bfe8bf');
+if (D.agents.length) toggle('plans', `agents' plans (${D.agents.length} agents)`, '#3aa876');
 const track = (t, k) => { const i = k - t.k0; return i >= 0 && i < t.p.length ? t.p[i] : null; };
 function centre(polys) {
   let sx = 0, sy = 0, n = 0;
@@ -80,9 +82,13 @@ function drawObstacles(k) {
   g.lineWidth = 1;
   D.static.forEach(o => poly(o, '#6a7fa8', '#203050', true));
   D.tracks.forEach(t => {
-    const now = track(t, k);
+    const now = track(t, k), agent = agents.get(t.id);
     if (!now || !now.length) return;
-    now.forEach(o => poly(o, '#6a7fa8', '#203050', true));
+    now.forEach(o => poly(o, agent ? '#3aa876' : '#6a7fa8', agent ? '#145a32' : '#203050', true));
+    if (agent && shown.plans && agent.plans[k - agent.k0]) {  // an agent: its own plan, not a prediction
+      g.lineWidth = 2; poly(agent.plans[k - agent.k0], null, '#1e8449', false); g.lineWidth = 1;
+      return;
+    }
     if (!shown.predictions) return;
     const path = [];
     for (let j = k; j <= k + D.prediction_steps; j++) { const at = track(t, j); if (!at || !at.length) break; path.push(centre(at)); }
@@ -216,7 +222,7 @@ if (location.hash === '#selftest') {
   const image = () => g.getImageData(0, 0, cv.width, cv.height).data;
   const changed = (a, b) => { let m = 0; for (let i = 0; i < a.length; i += 4)
     if (a[i] !== b[i] || a[i + 1] !== b[i + 1] || a[i + 2] !== b[i + 2] || a[i + 3] !== b[i + 3]) m++; return m; };
-  const isCandidate = k => k !== 'predictions' && k !== 'goal';
+  const isCandidate = k => k !== 'predictions' && k !== 'goal' && k !== 'plans';
   const all = image();
   click(isCandidate); const candidates = changed(all, image()); click(isCandidate);
   click(k => k === 'predictions'); const predictions = changed(all, image()); click(k => k === 'predictions');

@@ -1,0 +1,334 @@
+#include "sim/multi_agent.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "sim/scene_obstacles.hpp"
+#include "sim/vehicle_run.hpp"
+
+namespace rtplan::sim {
+namespace {
+
+using commonroad::Obstacle;
+using commonroad::PlanningProblem;
+using commonroad::Scenario;
+
+/// The obstacle types a planner for cars can drive.
+constexpr const char* kAgentTypes[] = {"car", "truck", "bus", "motorcycle"};
+
+bool candidate(const Obstacle& o) { return o.dynamic && !o.trajectory.empty(); }
+
+/// The obstacles (indices into sc.obstacles) the selection asks for, in the scene's order;
+/// `missing` gets the ids it names that are no such obstacle.
+std::vector<std::size_t> chosen(const Scenario& sc, const PlanningProblem& pp, const AgentSelection& sel,
+                                std::vector<int>& missing) {
+  std::vector<std::size_t> all;
+  for (std::size_t i = 0; i < sc.obstacles.size(); ++i)
+    if (candidate(sc.obstacles[i]) && !is_ego_recording(sc.obstacles[i], pp)) all.push_back(i);
+  if (sel.kind == AgentSelection::Kind::All) return all;
+  if (sel.kind == AgentSelection::Kind::Ids) {
+    std::vector<std::size_t> out;
+    for (const int id : sel.ids) {
+      const auto it = std::find_if(all.begin(), all.end(), [&](std::size_t i) { return sc.obstacles[i].id == id; });
+      if (it == all.end()) missing.push_back(id);
+      else if (std::find(out.begin(), out.end(), *it) == out.end()) out.push_back(*it);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+  // The nearest to the ego's start, ties to the lower id.
+  auto distance = [&](std::size_t i) { return std::hypot(sc.obstacles[i].initial.x - pp.initial.x, sc.obstacles[i].initial.y - pp.initial.y); };
+  std::stable_sort(all.begin(), all.end(), [&](std::size_t a, std::size_t b) { return distance(a) < distance(b); });
+  all.resize(std::min(all.size(), sel.count));
+  std::sort(all.begin(), all.end());
+  return all;
+}
+
+/// The speed of every recorded step from the initial one [m/s]: the record's, or where it
+/// gives none (0 while the obstacle moves) the distance it moved over the step's time.
+std::vector<double> recorded_speeds(const Obstacle& o, double dt) {
+  std::vector<double> v{std::fabs(o.initial.v)};
+  const commonroad::State* before = &o.initial;
+  for (const commonroad::State& st : o.trajectory) {
+    const int steps = std::max(1, st.step - before->step);
+    const double moved = std::hypot(st.x - before->x, st.y - before->y) / (steps * dt);
+    v.push_back(st.v != 0.0 ? std::fabs(st.v) : moved);
+    before = &st;
+  }
+  return v;
+}
+
+/// An agent's problem: from its initial state to its record's last pose, a rectangle of
+/// goal_length x goal_width along its heading, within goal_time of the record's end.
+PlanningProblem agent_problem(const Obstacle& o, const AgentSelection& sel, double dt) {
+  PlanningProblem p;
+  p.id = o.id;
+  p.initial = o.initial;
+  const commonroad::State& last = o.trajectory.back();
+  commonroad::GoalState g;
+  const double window = std::round(sel.goal_time / dt);
+  g.time = commonroad::Interval{std::max(static_cast<double>(o.initial.step + 1), last.step - window), last.step + window};
+  commonroad::Shape area;
+  area.kind = commonroad::Shape::Kind::Rectangle;
+  area.length = sel.goal_length;
+  area.width = sel.goal_width;
+  area.center = {last.x, last.y};
+  area.orientation = last.theta;
+  g.shapes = {area};
+  p.goals = {g};
+  return p;
+}
+
+/// One vehicle of the run: the ego (agent == nullptr) or an agent.
+struct Vehicle {
+  std::unique_ptr<PlanningProblem> problem;  ///< stable: the run keeps a reference
+  std::unique_ptr<VehicleRun> run;
+  std::size_t obstacle = 0;  ///< its obstacle in the live scene
+  std::size_t driven = 0;    ///< driven states in that obstacle's trajectory (after the initial one)
+  bool started = false;
+  bool settled = false;      ///< its end is in the scene
+  bool recorded = false;     ///< an agent that could not start: it stays recorded
+  AgentResult* agent = nullptr;
+};
+
+/// The vehicle's obstacle after it advanced to step + 1: its driven states, then its plan
+/// from step + 2 on (what the others predict).
+void show_plan(Obstacle& o, Vehicle& v, int step) {
+  o.trajectory.resize(v.driven);
+  const EgoSample& s = v.run->state();
+  o.trajectory.push_back({step + 1, s.x, s.y, s.theta, s.v, s.a});
+  ++v.driven;
+  const Trajectory& plan = v.run->last_plan();
+  for (std::size_t j = 2; j < plan.size(); ++j)
+    o.trajectory.push_back({step + static_cast<int>(j), plan[j].x, plan[j].y, plan[j].theta, plan[j].v, plan[j].a});
+}
+
+/// The vehicle's obstacle once its run ended: gone after its goal or its goal's time (as a
+/// record that ends: a late car does not freeze in the road), else (a collision, off the
+/// road, an error) standing where it ended up to step `until`.
+void settle(Obstacle& o, Vehicle& v, int until) {
+  o.trajectory.resize(v.driven);
+  if (v.run->outcome() == RunOutcome::GoalReached || v.run->outcome() == RunOutcome::Timeout) return;
+  commonroad::State last = o.trajectory.empty() ? o.initial : o.trajectory.back();
+  last.v = last.a = 0.0;
+  for (int k = last.step + 1; k <= until; ++k) {
+    last.step = k;
+    o.trajectory.push_back(last);
+  }
+}
+
+/// The obstacle that stands for the ego in the agents' scene: a box of the configured
+/// size from the ego's initial state, its id above every id of the scenario.
+Obstacle ego_as_obstacle(const Scenario& sc, const PlanningProblem& pp, const PlannerConfig& cfg) {
+  Obstacle o;
+  o.id = pp.id;
+  for (const Obstacle& x : sc.obstacles) o.id = std::max(o.id, x.id);
+  for (const auto& [id, l] : sc.lanelets) o.id = std::max(o.id, id);
+  ++o.id;
+  o.dynamic = true;
+  o.type = "car";
+  o.shapes = {commonroad::Shape{}};
+  o.shapes[0].length = cfg.vehicle.length;
+  o.shapes[0].width = cfg.vehicle.width;
+  o.initial = pp.initial;
+  return o;
+}
+
+/// The run's steps over the live scene (see the header): every vehicle plans from one
+/// snapshot, advances, the snapshot follows, every vehicle is judged.
+class Lockstep {
+public:
+  Lockstep(const Scenario& sc, std::size_t index, const SimOptions& opt) : opt_(opt), sel_(*opt.agents), agent_opt_(opt), m_{{}, sc} {
+    const PlanningProblem& pp = sc.problems.at(index);
+    // The ego's own recordings go: the agents would see the ego twice.
+    std::erase_if(m_.scene.obstacles, [&](const Obstacle& o) { return is_ego_recording(o, pp); });
+    std::vector<int> missing;
+    const std::vector<std::size_t> picked = chosen(m_.scene, pp, sel_, missing);
+    m_.scene.obstacles.push_back(ego_as_obstacle(m_.scene, pp, opt.config));  // no reallocation after this: runs keep pointers
+    ego_id_ = m_.scene.obstacles.back().id;
+    agents_.reserve(picked.size() + missing.size());  // no reallocation: the vehicles point at their rows
+    agent_opt_.agents.reset();
+    agent_opt_.exchange = nullptr;
+    agent_opt_.record_cycles = 0;
+    add_ego(pp, run_dir(sc, index));
+    for (const std::size_t i : picked) add_agent(i);
+    for (const int id : missing) {
+      AgentResult& a = agents_.emplace_back();
+      a.id = id;
+      a.message = "no dynamic obstacle with this id";
+    }
+    // Every live vehicle may drive at up to v_max: every run keeps it in view accordingly.
+    for (Vehicle& v : vehicles_)
+      for (const Vehicle& other : vehicles_) v.run->assume_speed(m_.scene.obstacles[other.obstacle].id, opt.config.vehicle.v_max);
+  }
+
+  MultiAgentRun run() {
+    int first = vehicles_[0].problem->initial.step;
+    for (const Vehicle& v : vehicles_) first = std::min(first, v.problem->initial.step);
+    int step = first;
+    for (; running() && step < first + opt_.max_steps + 1; ++step) {
+      if (!start_due(step)) break;  // no run of the ego: nothing to drive it with
+      const auto t0 = std::chrono::steady_clock::now();  // the planning step proper, without the starts
+      advance_all(step);
+      step_ms_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+    collect(step);
+    m_.ego = vehicles_[0].run->result();
+    m_.ego.agents = std::move(agents_);
+    m_.ego.throughput = throughput();
+    m_.scene.obstacles.pop_back();  // the ego: the run's files draw it themselves
+    return std::move(m_);
+  }
+
+private:
+  void add_ego(const PlanningProblem& pp, std::string dir) {
+    Vehicle& v = vehicles_.emplace_back();
+    v.problem = std::make_unique<PlanningProblem>(pp);
+    v.obstacle = m_.scene.obstacles.size() - 1;
+    VehicleRole role;
+    role.ego_obstacle = ego_id_;
+    v.run = std::make_unique<VehicleRun>(m_.scene, *v.problem, std::move(dir), opt_, role);
+  }
+
+  /// Obstacle `i` as an agent, or as a row that says why it stays recorded.
+  void add_agent(std::size_t i) {
+    const Obstacle& o = m_.scene.obstacles[i];
+    AgentResult& a = agents_.emplace_back();
+    a.id = o.id;
+    a.type = o.type;
+    a.message = agent_refusal(o, sel_);
+    if (!a.message.empty()) {
+      a.message += ": stays recorded";
+      return;
+    }
+    VehicleRole role;
+    role.desired_speeds = recorded_speeds(o, m_.scene.dt);
+    role.speeds_from_step = o.initial.step;
+    role.keep_candidates = false;
+    role.length = o.shapes[0].length;
+    role.width = o.shapes[0].width;
+    role.name = "agent";
+    role.ego_obstacle = ego_id_;
+    Vehicle& v = vehicles_.emplace_back();
+    v.problem = std::make_unique<PlanningProblem>(agent_problem(o, sel_, m_.scene.dt));
+    v.obstacle = i;
+    v.agent = &a;
+    v.run = std::make_unique<VehicleRun>(m_.scene, *v.problem, "", agent_opt_, std::move(role));
+  }
+
+  bool running() const {
+    return std::any_of(vehicles_.begin(), vehicles_.end(), [](const Vehicle& v) { return !v.started || v.run->running(); });
+  }
+
+  /// Starts the vehicles whose first step `step` is; false: the ego could not start.
+  bool start_due(int step) {
+    for (Vehicle& v : vehicles_) {
+      if (v.started || v.problem->initial.step != step) continue;
+      v.started = true;
+      const bool ok = v.run->start();
+      until_ = std::max(until_, v.run->end_step() + static_cast<int>(opt_.config.horizon.steps) + 1);
+      if (v.agent == nullptr && !ok) return !(ego_failed_ = true);
+      if (ok || v.agent == nullptr) continue;
+      // No route, or a start off the road or in another vehicle: it stays recorded.
+      v.agent->message = v.run->message() + ": stays recorded";
+      v.recorded = v.settled = true;
+    }
+    return true;
+  }
+
+  /// One step of every running vehicle, each phase for all before the next.
+  void advance_all(int step) {
+    std::vector<Vehicle*> live;
+    for (Vehicle& v : vehicles_)
+      if (v.started && v.run->running()) live.push_back(&v);
+    for (Vehicle* v : live)
+      if (v->run->prepare(step) && v->run->plan(step)) {
+        ++work_.vehicle_cycles;
+        work_.candidates += v->run->candidate_count();
+      }
+    for (Vehicle* v : live)
+      if (v->run->running()) {
+        v->run->advance(step);
+        show_plan(m_.scene.obstacles[v->obstacle], *v, step);
+      }
+    for (Vehicle* v : live)
+      if (v->run->running()) v->run->judge(step);
+    for (Vehicle* v : live)
+      if (!v->run->running()) {
+        settle(m_.scene.obstacles[v->obstacle], *v, until_);
+        v->settled = true;
+      }
+  }
+
+  /// Each agent's row from its run (ended at `step` if it still ran).
+  void collect(int step) {
+    for (Vehicle& v : vehicles_) {
+      if (v.agent == nullptr || v.recorded) continue;
+      if (ego_failed_ || !v.started) {
+        v.agent->message = ego_failed_ ? "not driven: the ego's run did not start" : "not driven: the run ended before its start";
+        continue;
+      }
+      v.run->end(RunOutcome::Timeout, "the multi-agent run ended at step " + std::to_string(step));
+      SimResult r = v.run->result();
+      AgentResult& a = *v.agent;
+      a.driven = true;
+      a.outcome = r.outcome;
+      a.message = r.message;
+      a.steps = r.steps;
+      a.time_to_goal_s = r.time_to_goal_s;
+      a.states = std::move(r.ego);
+      a.first_step = v.problem->initial.step;
+      for (const auto& p : r.plans) {
+        std::vector<Point2> pts;
+        for (std::size_t j = 0; j < p[0].size(); j += 2) pts.push_back({p[0][j].x, p[0][j].y});
+        a.plans.push_back(std::move(pts));
+      }
+    }
+  }
+
+  AgentThroughput throughput() {
+    AgentThroughput t = work_;
+    t.vehicles = 1 + static_cast<std::size_t>(std::count_if(m_.ego.agents.begin(), m_.ego.agents.end(), [](const AgentResult& a) { return a.driven; }));
+    for (const double ms : step_ms_) t.plan_s += ms / 1000.0;
+    std::sort(step_ms_.begin(), step_ms_.end());
+    if (!step_ms_.empty()) {
+      t.step_ms_median = step_ms_[step_ms_.size() / 2];
+      t.step_ms_max = step_ms_.back();
+    }
+    return t;
+  }
+
+  const SimOptions& opt_;
+  const AgentSelection& sel_;
+  SimOptions agent_opt_;  ///< the agents': in-process, no recording
+  MultiAgentRun m_;
+  int ego_id_ = 0;
+  std::vector<AgentResult> agents_;
+  std::vector<Vehicle> vehicles_;  ///< the ego first
+  AgentThroughput work_{};
+  std::vector<double> step_ms_;
+  int until_ = 0;  ///< the last step a standing vehicle must be in the scene
+  bool ego_failed_ = false;
+};
+
+}  // namespace
+
+std::string agent_refusal(const Obstacle& o, const AgentSelection& sel) {
+  if (std::find(std::begin(kAgentTypes), std::end(kAgentTypes), o.type) == std::end(kAgentTypes))
+    return "a " + (o.type.empty() ? std::string("obstacle of no type") : o.type) + ", not a car, truck, bus or motorcycle";
+  const bool one_box = o.shapes.size() == 1 && o.shapes[0].kind == commonroad::Shape::Kind::Rectangle &&
+                       o.shapes[0].center.x == 0.0 && o.shapes[0].center.y == 0.0 && o.shapes[0].orientation == 0.0;
+  if (!one_box) return "its shape is not one rectangle about its position";
+  if (o.trajectory.size() < sel.min_record_steps)
+    return "its record has " + std::to_string(o.trajectory.size()) + " steps, fewer than " + std::to_string(sel.min_record_steps);
+  return "";
+}
+
+MultiAgentRun run_multi_agent(const Scenario& sc, std::size_t index, const SimOptions& opt) {
+  if (!opt.agents) return {run_closed_loop(sc, index, opt), sc};
+  return Lockstep(sc, index, opt).run();
+}
+
+}  // namespace rtplan::sim
