@@ -108,7 +108,7 @@ TEST(SceneOutputs, FarObstaclesLeaveThePlotsAsTheyWereAndTheRowKeepsTheSummary) 
   EXPECT_NE(page_b.find("\"hidden\":10000"), std::string::npos);
   // What the page shows besides: each candidate's reason, the obstacles in view as tracks
   // (their predictions), the goal area and the chosen candidates' weighted cost terms.
-  for (const char* key : {"\"reason_names\":[\"None\",\"OutsidePath\"", "\"reasons\":[[", "\"tracks\":[{\"k0\":",
+  for (const char* key : {"\"reason_names\":[\"None\",\"OutsidePath\"", "\"reasons\":[[", "\"tracks\":[{\"id\":",
                           "\"goal\":{\"areas\":[[[", "\"cost_terms\":[{\"name\":\"ref\",\"values\":[",
                           "\"prediction_steps\":30"})
     EXPECT_NE(page_a.find(key), std::string::npos) << key;
