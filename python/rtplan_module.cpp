@@ -20,6 +20,7 @@
 #include "rtplan/planner.hpp"
 #include "rtplan/version.hpp"
 #include "sim/closed_loop.hpp"
+#include "sim/multi_agent.hpp"
 #include "sim/results.hpp"
 
 namespace py = pybind11;
@@ -423,14 +424,35 @@ py::dict route(const std::string& path, std::size_t problem) {
   return d;
 }
 
-py::object run_sim(const std::string& path, const py::object& config) {
+/// `agents` of sim.run: None (recorded traffic), "all", a count, or a list of obstacle ids.
+std::optional<sim::AgentSelection> agent_selection(const py::object& agents) {
+  if (agents.is_none()) return std::nullopt;
+  sim::AgentSelection sel;
+  if (py::isinstance<py::str>(agents)) {
+    if (agents.cast<std::string>() != "all") throw py::value_error("agents: 'all', a count or a list of obstacle ids");
+  } else if (py::isinstance<py::int_>(agents) && !py::isinstance<py::bool_>(agents)) {
+    const long long n = agents.cast<long long>();
+    if (n < 0) throw py::value_error("agents: a count must not be negative");
+    sel.kind = sim::AgentSelection::Kind::Nearest;
+    sel.count = static_cast<std::size_t>(n);
+  } else {
+    sel.kind = sim::AgentSelection::Kind::Ids;
+    for (const py::handle id : agents) sel.ids.push_back(id.cast<int>());
+  }
+  return sel;
+}
+
+py::object run_sim(const std::string& path, const py::object& config, const py::object& agents) {
   sim::SimOptions opt;
   if (!config.is_none()) opt.config = *config.cast<const ConfigObject&>().c;
+  opt.agents = agent_selection(agents);
   const commonroad::Scenario sc = load_or_raise(path);
   std::vector<sim::SimResult> results;
   {
     py::gil_scoped_release release;
-    for (std::size_t i = 0; i < sc.problems.size(); ++i) results.push_back(sim::run_closed_loop(sc, i, opt));
+    // The code `rtplan sim` runs: in lockstep with the agents when there are any.
+    for (std::size_t i = 0; i < sc.problems.size(); ++i)
+      results.push_back(opt.agents ? sim::run_multi_agent(sc, i, opt).ego : sim::run_closed_loop(sc, i, opt));
   }
   return py::module_::import("json").attr("loads")(sim::summary_json(results));
 }
@@ -527,8 +549,10 @@ PYBIND11_MODULE(_rtplan, m) {
   cr.def("route", &route, py::arg("path"), py::arg("problem") = 0,
          "The route of planning problem `problem`: lanelet ids, reference path and road boundaries, (N, 2) arrays [m]");
   py::module_ sim = m.def_submodule("sim", "The closed-loop simulation");
-  sim.def("run", &run_sim, py::arg("path"), py::arg("config") = py::none(),
-          "Runs every planning problem of a scenario; a list of dicts with the fields of summary.json");
+  sim.def("run", &run_sim, py::arg("path"), py::arg("config") = py::none(), py::arg("agents") = py::none(),
+          "Runs every planning problem of a scenario; a list of dicts with the fields of summary.json. "
+          "agents: None (recorded traffic), 'all', a count (the nearest) or a list of obstacle ids driven by "
+          "planners of their own (`rtplan sim --agents`)");
   sim.def("summary_text", &summary_text, py::arg("rows"),
           "(summary.json, summary.csv) of a list of summary rows, as `rtplan sim` writes them");
 }

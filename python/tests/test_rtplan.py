@@ -138,6 +138,26 @@ def test_commonroad_load_and_sim_run():
     for key in ("scenario", "planning_problem", "message", "steps", "time_to_goal_s", "min_obstacle_distance_m",
                 "max_abs_lat_accel", "max_abs_jerk", "cycle_time_us_median", "cycle_time_us_max"):
         assert key in rows[0]
+    assert "agents" not in rows[0]  # recorded traffic
+
+
+def test_sim_run_with_agents_is_the_cli_run(tmp_path):
+    """The module drives agents through the code `rtplan sim --agents` runs: the same rows."""
+    rows = rtplan.sim.run(TJUNCTION, agents="all")
+    assert [a["outcome"] for a in rows[0]["agents"]] == ["goal_reached"] * 5
+    assert rows[0]["throughput"]["vehicles"] == 6
+    assert len(rtplan.sim.run(TJUNCTION, agents=2)[0]["agents"]) == 2
+    only = rtplan.sim.run(TJUNCTION, agents=[4, 424242])[0]["agents"]
+    assert [a["id"] for a in only] == [4, 424242] and only[1]["driven"] is False
+    with pytest.raises(ValueError, match="agents"):
+        rtplan.sim.run(TJUNCTION, agents="some")
+    cli = subprocess.run([CLI, "sim", "--quiet", "--agents", "all", "--out", str(tmp_path), TJUNCTION],
+                         capture_output=True, text=True)
+    assert cli.returncode == 0, cli.stderr
+    with open(tmp_path / "summary.json", encoding="utf-8") as f:
+        cli_rows = json.load(f)
+    strip = lambda r: {k: v for k, v in r.items() if k not in ("cycle_time_us_median", "cycle_time_us_max", "throughput", "file")}
+    assert strip(rows[0]) == strip(cli_rows[0])
 
 
 def test_planners_run_in_threads():
