@@ -56,6 +56,7 @@ struct SimCommandOptions {
   std::string reference_source = "rtplan";  ///< --reference-source
   bool quiet = false;  ///< --quiet: no progress on stderr
   std::optional<std::string> agents;  ///< --agents: all, a count or ids (none: recorded traffic)
+  unsigned agent_threads = 1;         ///< --agent-threads
 };
 
 /// --agents TEXT as a selection: "all", a count N (the N nearest to the ego's start) or
@@ -352,6 +353,7 @@ int run_sim(const SimCommandOptions& opt) {
     std::fprintf(stderr, "rtplan sim: %s\n", conflict.c_str());
     return kExitBadInput;
   }
+  so.agent_threads = opt.agent_threads;
   if (opt.agents) {
     std::string error;
     so.agents = parse_agents(*opt.agents, error);
@@ -430,6 +432,9 @@ void add_sim_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--agents", opt->agents,
                   "drive dynamic obstacles by planners of their own: all, N (the N nearest to the ego's start) or ids "
                   "12,30 (cars, trucks, buses, motorcycles; the rest stay recorded)");
+  cmd->add_option("--agent-threads", opt->agent_threads,
+                  "--agents: threads each step plans and judges the vehicles on (the same result for any number)")
+      ->capture_default_str()->check(CLI::Range(1, 64));
   cmd->add_flag("--resume", opt->resume, "reuse the results a previous run kept in OUT/runs/ and run only the rest");
   cmd->callback([opt, &run] { run = [opt] { return run_sim(*opt); }; });
 }

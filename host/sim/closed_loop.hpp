@@ -143,6 +143,8 @@ struct SimOptions {
   const std::atomic<bool>* stop = nullptr;
   /// Drive these dynamic obstacles by their own planners (run_multi_agent); none: recorded.
   std::optional<AgentSelection> agents{};
+  /// Threads a multi-agent step plans and judges its vehicles on (the result is the same for any).
+  unsigned agent_threads = 1;
 };
 
 /// Initialises the planner on the route with the ladder of sim/init_ladder.hpp; `cfg` is left

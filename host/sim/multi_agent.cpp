@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <memory>
+#include <thread>
 
 #include "sim/scene_obstacles.hpp"
 #include "sim/vehicle_run.hpp"
@@ -79,6 +81,30 @@ PlanningProblem agent_problem(const Obstacle& o, const AgentSelection& sel, doub
   g.shapes = {area};
   p.goals = {g};
   return p;
+}
+
+/// f(0) .. f(n - 1) on `threads` threads (item i on thread i mod threads); what one throws
+/// is thrown here once all are done.
+template <typename F>
+void in_parallel(std::size_t n, unsigned threads, F&& f) {
+  if (threads <= 1 || n <= 1) {
+    for (std::size_t i = 0; i < n; ++i) f(i);
+    return;
+  }
+  const std::size_t k = std::min<std::size_t>(threads, n);
+  std::vector<std::exception_ptr> errors(k);
+  std::vector<std::thread> pool;
+  for (std::size_t t = 0; t < k; ++t)
+    pool.emplace_back([&, t] {
+      try {
+        for (std::size_t i = t; i < n; i += k) f(i);
+      } catch (...) {
+        errors[t] = std::current_exception();
+      }
+    });
+  for (std::thread& th : pool) th.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
 }
 
 /// One vehicle of the run: the ego (agent == nullptr) or an agent.
@@ -243,18 +269,24 @@ private:
     std::vector<Vehicle*> live;
     for (Vehicle& v : vehicles_)
       if (v.started && v.run->running()) live.push_back(&v);
-    for (Vehicle* v : live)
-      if (v->run->prepare(step) && v->run->plan(step)) {
+    // Planning and judging read the snapshot only: each vehicle on any thread, the same result.
+    std::vector<char> planned(live.size(), 0);
+    in_parallel(live.size(), opt_.agent_threads, [&](std::size_t i) {
+      planned[i] = live[i]->run->prepare(step) && live[i]->run->plan(step) ? 1 : 0;
+    });
+    for (std::size_t i = 0; i < live.size(); ++i)
+      if (planned[i] != 0) {
         ++work_.vehicle_cycles;
-        work_.candidates += v->run->candidate_count();
+        work_.candidates += live[i]->run->candidate_count();
       }
-    for (Vehicle* v : live)
+    for (Vehicle* v : live)  // the snapshot changes: one vehicle after the other
       if (v->run->running()) {
         v->run->advance(step);
         show_plan(m_.scene.obstacles[v->obstacle], *v, step);
       }
-    for (Vehicle* v : live)
-      if (v->run->running()) v->run->judge(step);
+    in_parallel(live.size(), opt_.agent_threads, [&](std::size_t i) {
+      if (live[i]->run->running()) live[i]->run->judge(step);
+    });
     for (Vehicle* v : live)
       if (!v->run->running()) {
         settle(m_.scene.obstacles[v->obstacle], *v, until_);

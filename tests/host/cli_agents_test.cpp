@@ -1,5 +1,6 @@
 // `rtplan sim --agents`: the multi-agent regression on real files (fixed outcomes), the
-// same files with --jobs 1 and --jobs 2 (the same bytes), and bad selections.
+// same files with --jobs 1 and with --jobs 2 --agent-threads 2 (the same bytes), and bad
+// selections.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -13,13 +14,13 @@ using namespace rtplan::cli_test;
 const std::string kShipped = RTPLAN_SHIPPED_SCENARIOS;
 const std::string kShared = RTPLAN_SHARED_SCENARIOS;
 
-TEST(CliAgents, EveryAgentOfThreeFilesReachesItsGoalWithAnyNumberOfJobs) {
+TEST(CliAgents, EveryAgentOfThreeFilesReachesItsGoalWithAnyNumberOfThreads) {
   const std::string files = kShipped + "/ZAM_Tjunction-1_42_T-1.xml " + kShared + "/ZAM_Tutorial-1_2_T-1.xml " + kShared +
                             "/FRA_Anglet-1_1_T-1.xml";
   const fs::path one = temp_dir("agents_j1"), two = temp_dir("agents_j2");
   const CliRun a = run("sim --quiet --agents all --jobs 1 --out " + one.string() + " " + files);
   ASSERT_EQ(a.code, 0) << a.out;
-  const CliRun b = run("sim --quiet --agents all --jobs 2 --out " + two.string() + " " + files);
+  const CliRun b = run("sim --quiet --agents all --jobs 2 --agent-threads 2 --out " + two.string() + " " + files);
   ASSERT_EQ(b.code, 0) << b.out;
   EXPECT_NE(a.out.find("ZAM_Tjunction-1_42_T-1: 5 agents driven (5 goal_reached), 0 not driven; 6 vehicles"), std::string::npos) << a.out;
   const auto rows = nlohmann::json::parse(read(one / "summary.json"));
@@ -32,7 +33,7 @@ TEST(CliAgents, EveryAgentOfThreeFilesReachesItsGoalWithAnyNumberOfJobs) {
     EXPECT_EQ(rows[i]["throughput"]["vehicles"], agents[i] + 1);
     const std::string dir = rows[i]["run_dir"];
     for (const char* f : {"ego.csv", "agents.csv", "agent_states.csv", "trace.csv", "solution.xml"})
-      EXPECT_EQ(read(one / dir / f), read(two / dir / f)) << dir << "/" << f << ": --jobs 1 and --jobs 2 differ";
+      EXPECT_EQ(read(one / dir / f), read(two / dir / f)) << dir << "/" << f << ": one thread and two differ";
     EXPECT_NE(read(one / dir / "replay.html").find("\"agents\":[{\"id\":"), std::string::npos) << dir;
   }
   // The report counts the agents.
