@@ -125,6 +125,11 @@ struct AgentSelection {
   double goal_width = 4.0;    ///< across it [m]
   double goal_time = 2.0;     ///< the goal's time window: the record's end +- this [s]
   std::size_t min_record_steps = 10;  ///< a shorter record stays recorded
+  /// Where two vehicles' plans meet, the first to get there goes and predicts the other to
+  /// hold its position (false: each sees every other's plan, and crossing routes can stall).
+  bool right_of_way = true;
+  /// Plans that meet at headings closer than this follow each other: no right of way [rad] (30 degrees).
+  double same_direction = 0.5235987755982988;
 };
 
 /// Options of the closed loop.

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <exception>
 #include <memory>
+#include <numbers>
+#include <optional>
 #include <thread>
 
 #include "sim/scene_obstacles.hpp"
@@ -81,6 +83,40 @@ PlanningProblem agent_problem(const Obstacle& o, const AgentSelection& sel, doub
   g.shapes = {area};
   p.goals = {g};
   return p;
+}
+
+/// The first point of plan `a` within `reach` [m] of some point of plan `b` (the same time
+/// grid) and that point of `b`; none when they never come that near.
+std::optional<std::pair<std::size_t, std::size_t>> first_meeting(const Trajectory& a, const Trajectory& b, double reach) {
+  const double r2 = reach * reach;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j) {
+      const double dx = a[i].x - b[j].x, dy = a[i].y - b[j].y;
+      if (dx * dx + dy * dy < r2) return std::pair{i, j};
+    }
+  return std::nullopt;
+}
+
+/// Whether two headings [rad] are within `limit` [rad] of each other.
+bool alike(double a, double b, double limit) {
+  const double d = std::remainder(a - b, 2.0 * std::numbers::pi);
+  return std::fabs(d) < limit;
+}
+
+/// Whether plans `a` and `b` can come within `reach` [m]: their boxes, grown by it, meet.
+bool boxes_meet(const Trajectory& a, const Trajectory& b, double reach) {
+  auto box = [](const Trajectory& t, double (&lo)[2], double (&hi)[2]) {
+    lo[0] = hi[0] = t[0].x;
+    lo[1] = hi[1] = t[0].y;
+    for (std::size_t i = 1; i < t.size(); ++i) {
+      lo[0] = std::min(lo[0], t[i].x), hi[0] = std::max(hi[0], t[i].x);
+      lo[1] = std::min(lo[1], t[i].y), hi[1] = std::max(hi[1], t[i].y);
+    }
+  };
+  double alo[2], ahi[2], blo[2], bhi[2];
+  box(a, alo, ahi);
+  box(b, blo, bhi);
+  return alo[0] - reach < bhi[0] && blo[0] - reach < ahi[0] && alo[1] - reach < bhi[1] && blo[1] - reach < ahi[1];
 }
 
 /// f(0) .. f(n - 1) on `threads` threads (item i on thread i mod threads); what one throws
@@ -269,6 +305,7 @@ private:
     std::vector<Vehicle*> live;
     for (Vehicle& v : vehicles_)
       if (v.started && v.run->running()) live.push_back(&v);
+    if (sel_.right_of_way) give_way(live);
     // Planning and judging read the snapshot only: each vehicle on any thread, the same result.
     std::vector<char> planned(live.size(), 0);
     in_parallel(live.size(), opt_.agent_threads, [&](std::size_t i) {
@@ -293,6 +330,33 @@ private:
         v->settled = true;
       }
   }
+
+  /// Who goes first where two last plans meet (within the two footprints' radii): the one
+  /// that reaches the meeting first, at a tie the lower obstacle id. It predicts the other
+  /// to hold its position (the other yields); the other sees its plan. Without this, two
+  /// vehicles whose routes cross each slow down for the other's plan, and neither goes.
+  void give_way(const std::vector<Vehicle*>& live) {
+    std::vector<std::vector<int>> holds(live.size());
+    for (std::size_t i = 0; i < live.size(); ++i)
+      for (std::size_t j = i + 1; j < live.size(); ++j) {
+        const Trajectory &a = live[i]->run->last_plan(), &b = live[j]->run->last_plan();
+        if (a.empty() || b.empty()) continue;
+        const double reach = radius(*live[i]) + radius(*live[j]);
+        if (!boxes_meet(a, b, reach)) continue;
+        const auto ma = first_meeting(a, b, reach);
+        if (!ma) continue;
+        // One behind the other in about the same direction: the follower sees the leader's
+        // plan, the leader has nothing to yield to (a "hold" would stop the follower).
+        if (alike(a[ma->first].theta, b[ma->second].theta, sel_.same_direction)) continue;
+        const std::size_t ka = ma->first, kb = first_meeting(b, a, reach)->first;  // they meet: both have a first point
+        const int ia = m_.scene.obstacles[live[i]->obstacle].id, ib = m_.scene.obstacles[live[j]->obstacle].id;
+        const bool a_first = ka < kb || (ka == kb && ia < ib);
+        holds[a_first ? i : j].push_back(a_first ? ib : ia);
+      }
+    for (std::size_t i = 0; i < live.size(); ++i) live[i]->run->hold(std::move(holds[i]));
+  }
+
+  static double radius(const Vehicle& v) { return std::hypot(v.run->config().vehicle.length / 2, v.run->config().vehicle.width / 2); }
 
   /// Each agent's row from its run (ended at `step` if it still ran).
   void collect(int step) {

@@ -162,7 +162,15 @@ std::vector<rtplan::Obstacle> SceneObstacles::at(int step, std::size_t points, P
     }
     const double distance = std::hypot(now->x - ego.x, now->y - ego.y);
     if (distance - radius_[k] - max_speed_[k] * horizon_s > reach) continue;  // cannot come near in the horizon
-    for (const commonroad::Shape& shape : o.shapes) all.push_back({{now->x, now->y}, distance, state_obstacle(o, shape, *now, step, points, sc_.dt)});
+    const bool held = std::find(held_.begin(), held_.end(), o.id) != held_.end();
+    for (const commonroad::Shape& shape : o.shapes)
+      all.push_back({{now->x, now->y}, distance, state_obstacle(o, shape, *now, step, held ? 1 : points, sc_.dt)});
+    if (held)  // its current pose at every point, standing
+      for (std::size_t j = all.size() - o.shapes.size(); j < all.size(); ++j) {
+        rtplan::Obstacle& r = all[j].obstacle;
+        while (r.prediction.size() < points) r.prediction.push_back(r.prediction.back());
+        r.speed = 0.0;
+      }
   }
   // The nearest kMaxObstacles when there are more (the core's one policy), nearest first.
   NearestObstacles nearest(ego, kMaxObstacles);

@@ -45,6 +45,11 @@ public:
   /// Obstacle `id` may move at up to `v` [m/s], whatever its record says (a live vehicle).
   void assume_speed(int id, double v);
 
+  /// The obstacles predicted to hold their position from now on (at() gives them their
+  /// current pose at every point and no speed): in a multi-agent step, the vehicles that
+  /// yield to this one. Replaces the previous set.
+  void hold(std::vector<int> ids) { held_ = std::move(ids); }
+
   /// How many obstacles the scene has for this problem.
   [[nodiscard]] std::size_t size() const { return obstacles_.size(); }
 
@@ -53,6 +58,7 @@ private:
   std::vector<const commonroad::Obstacle*> obstacles_;
   std::vector<double> radius_;     ///< of each obstacle's shapes about its position [m]
   std::vector<double> max_speed_;  ///< top speed of its record [m/s]
+  std::vector<int> held_;          ///< ids predicted to hold their position (hold())
 };
 
 }  // namespace rtplan::sim

@@ -66,6 +66,8 @@ public:
   /// Obstacle `id` may drive up to `v` [m/s] (a live vehicle of a multi-agent scene, whose
   /// record does not bound it): the reach filter keeps it in view accordingly.
   void assume_speed(int id, double v) { scene_.assume_speed(id, v); }
+  /// These obstacles are predicted to hold their position in the next cycles (SceneObstacles::hold).
+  void hold(std::vector<int> ids) { scene_.hold(std::move(ids)); }
   /// The result; once, after the run ended.
   SimResult result();
 

@@ -31,6 +31,28 @@ Obstacle car(int id, double x, double y, double v = 0.0) {
   return o;
 }
 
+TEST(SceneObstacles, AHeldObstacleStandsAtItsCurrentPoseInThePrediction) {
+  // A car recorded along +x at 10 m/s; held (a multi-agent vehicle that yields), the
+  // planner is told it stays where it is now, with no speed.
+  Scenario s;
+  s.obstacles = {car(7, 0.0, 10.0, 10.0), car(8, 0.0, -10.0, 10.0)};
+  PlanningProblem pp;
+  pp.initial.x = -100.0;
+  sim::SceneObstacles scene(s, pp);
+  scene.hold({7});
+  const std::vector<rtplan::Obstacle> obs = scene.at(3, 6, {0.0, 0.0}, 100.0);
+  ASSERT_EQ(obs.size(), 2u);
+  for (const rtplan::Obstacle& o : obs) {
+    ASSERT_EQ(o.prediction.size(), 6u) << o.id;
+    const double expected_last = o.id == 7 ? 3.0 : 8.0;  // held: step 3's x at every point; else moving on
+    EXPECT_NEAR(o.prediction[5].x, expected_last, 1e-12) << o.id;
+    EXPECT_NEAR(o.prediction[0].x, 3.0, 1e-12) << o.id;
+    EXPECT_EQ(o.speed, o.id == 7 ? 0.0 : 10.0) << o.id;
+  }
+  scene.hold({});
+  EXPECT_NEAR(scene.at(3, 6, {0.0, 0.0}, 100.0)[0].prediction[5].x, 8.0, 1e-12);
+}
+
 TEST(SceneObstacles, BeyondItsRecordAnObstacleKeepsItsSpeed) {
   // Recorded at steps 0..5 along +x at 10 m/s; asked at step 3 for 6 poses: 3 recorded,
   // then 1, 2, 3 steps of 1 m beyond the last one (it left the recorded area, it did not stop).
