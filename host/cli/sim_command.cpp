@@ -57,6 +57,7 @@ struct SimCommandOptions {
   bool quiet = false;  ///< --quiet: no progress on stderr
   std::optional<std::string> agents;  ///< --agents: all, a count or ids (none: recorded traffic)
   unsigned agent_threads = 1;         ///< --agent-threads
+  bool no_right_of_way = false;       ///< --no-right-of-way
 };
 
 /// --agents TEXT as a selection: "all", a count N (the N nearest to the ego's start) or
@@ -361,6 +362,7 @@ int run_sim(const SimCommandOptions& opt) {
       std::fprintf(stderr, "rtplan sim: %s\n", error.c_str());
       return kExitBadInput;
     }
+    so.agents->right_of_way = !opt.no_right_of_way;
   }
   // 2. The batch, then what it recorded.
   Batch b = run_batch(opt, so);
@@ -435,6 +437,8 @@ void add_sim_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--agent-threads", opt->agent_threads,
                   "--agents: threads each step plans and judges the vehicles on (the same result for any number)")
       ->capture_default_str()->check(CLI::Range(1, 64));
+  cmd->add_flag("--no-right-of-way", opt->no_right_of_way,
+                 "--agents: every vehicle sees every other's plan (no first-come right of way where plans cross)");
   cmd->add_flag("--resume", opt->resume, "reuse the results a previous run kept in OUT/runs/ and run only the rest");
   cmd->callback([opt, &run] { run = [opt] { return run_sim(*opt); }; });
 }
