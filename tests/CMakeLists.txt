@@ -42,6 +42,7 @@ rtplan_test(rtplan_host_test
   LIBS rtplan::host GTest::gtest_main)
 target_compile_definitions(rtplan_host_test PRIVATE RTPLAN_CLI="$<TARGET_FILE:rtplan>"
   RTPLAN_SHARED_SCENARIOS="${PROJECT_SOURCE_DIR}/../shared/scenarios"
+  RTPLAN_SHARED_LARGE_SCENARIOS="${PROJECT_SOURCE_DIR}/../shared/scenarios-large"
   RTPLAN_SHIPPED_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
 add_dependencies(rtplan_host_test rtplan)
 gtest_discover_tests(rtplan_host_test)

@@ -107,6 +107,24 @@ TEST(MultiAgent, TheNearestAreChosenAndOnlyVehiclesWithOneBoxAndARecordDrive) {
   EXPECT_EQ(agent_refusal(o, sel), "its record has 3 steps, fewer than 10");
 }
 
+TEST(MultiAgent, TheFirstToWhereTwoPlansCrossGoesFirstAndNobodyStalls) {
+  // DEU_Muc-7_1 (scenarios-large): with every vehicle yielding to every other's plan the ego
+  // waits at the junction until its time is up and two of the eight agents do too; with
+  // the first to the crossing going first, all nine get there.
+  const commonroad::Scenario sc = commonroad::load_scenario(std::string(RTPLAN_SHARED_LARGE_SCENARIOS) + "/DEU_Muc-7_1_T-1.xml");
+  auto goals = [](const SimResult& r) {
+    return std::count_if(r.agents.begin(), r.agents.end(), [](const AgentResult& a) { return a.outcome == RunOutcome::GoalReached; });
+  };
+  const SimResult first = run_multi_agent(sc, 0, with_agents()).ego;
+  EXPECT_EQ(first.outcome, RunOutcome::GoalReached) << first.message;
+  EXPECT_EQ(goals(first), 8);
+  AgentSelection all_plans;
+  all_plans.right_of_way = false;
+  const SimResult stall = run_multi_agent(sc, 0, with_agents(all_plans)).ego;
+  EXPECT_EQ(stall.outcome, RunOutcome::Timeout) << stall.message;
+  EXPECT_EQ(goals(stall), 6);
+}
+
 TEST(MultiAgent, ACollisionSaysWhomAndWhere) {
   commonroad::Scenario sc = commonroad::load_scenario(kTjunction);
   const commonroad::State start = sc.problems[0].initial;
