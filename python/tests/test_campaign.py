@@ -11,11 +11,26 @@ import pytest
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 CLI = os.environ.get("RTPLAN_CLI", os.path.join(ROOT, "build", "bin", "rtplan"))
-SHARED = os.path.join(ROOT, "..", "shared", "scenarios")
-# Six files of several outcomes (goal reached, collision, a file without a planning problem).
-FILES = [os.path.join(SHARED, f + ".xml") for f in
-         ("ZAM_Tutorial-1_1_T-1", "DEU_Test-1_1_T-1", "ZAM_Over-1_1", "BEL_Zaventem-1_2_T-1", "ZAM_Zip-2_1_T-1",
-          "test_reading_all")]
+TJUNCTION = os.path.join(ROOT, "scenarios", "ZAM_Tjunction-1_42_T-1.xml")
+# Six files that are always there: the shipped scenario under five names (two of them the same
+# name in two folders: the names get the path's hash, as in `rtplan sim`) and a broken file
+# (an error row).
+NAMES = ("a/ZAM_Tjunction-1_42_T-1", "b/ZAM_Tjunction-1_42_T-1", "c/left", "c/right", "c/straight")
+
+
+@pytest.fixture
+def files(tmp_path):
+    out = []
+    for name in NAMES:
+        path = tmp_path / "scenarios" / (name + ".xml")
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_bytes(open(TJUNCTION, "rb").read())
+        out.append(str(path))
+    broken = tmp_path / "scenarios" / "c" / "broken.xml"
+    broken.write_text("<commonRoad>not a scenario")
+    return out[:3] + [str(broken)] + out[3:]
+
+
 GRID = ["--grid", "sampling.t_max=5,4"]  # c0 is the default configuration: it must equal `rtplan sim`
 TIMING = ("cycle_time_us_median", "cycle_time_us_max")  # wall-clock figures: differ run to run
 RUN_FILES = ("ego.csv", "trace.csv", "solution.xml", "snapshot.svg", "replay.html")
@@ -72,16 +87,14 @@ def cluster(tmp_path):
                 p.kill()
 
 
-def test_campaign_on_a_cluster_equals_rtplan_sim_and_survives_a_killed_worker(tmp_path, cluster):
+def test_campaign_on_a_cluster_equals_rtplan_sim_and_survives_a_killed_worker(tmp_path, cluster, files):
     address, workers = cluster
-    for f in FILES:
-        assert os.path.isfile(f), f
     sim = tmp_path / "sim"
-    ref = subprocess.run([CLI, "sim", "--quiet", "--jobs", "2", "--out", str(sim), *FILES], capture_output=True, text=True)
+    ref = subprocess.run([CLI, "sim", "--quiet", "--jobs", "2", "--out", str(sim), *files], capture_output=True, text=True)
     assert ref.returncode == 0, ref.stderr
     out = tmp_path / "campaign"
     proc = subprocess.Popen([sys.executable, "-m", "rtplan.campaign", "--rtplan", CLI, "--scheduler", address,
-                             "--out", str(out), *GRID, *FILES], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                             "--out", str(out), *GRID, *files], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     # Kill one worker while it runs a pair, once two pairs are finished.
     records = lambda: sum(len(os.listdir(out / c / "runs")) for c in ("c0", "c1") if (out / c / "runs").is_dir())
     from distributed import Client
@@ -108,7 +121,8 @@ def test_campaign_on_a_cluster_equals_rtplan_sim_and_survives_a_killed_worker(tm
     assert rows_without_timing(out / "c0" / "summary.json") == rows_without_timing(sim / "summary.json")
     with open(sim / "summary.json", encoding="utf-8") as f:
         run_dirs = [r["run_dir"] for r in json.load(f) if r["run_dir"]]
-    assert len(run_dirs) >= 4
+    assert len(run_dirs) == 5
+    assert any("broken.xml" in r["message"] for r in rows_without_timing(out / "c0" / "summary.json"))  # named as given
     for d in run_dirs:
         for name in RUN_FILES:
             assert (out / "c0" / d / name).read_bytes() == (sim / d / name).read_bytes(), f"{d}/{name}"
@@ -128,7 +142,7 @@ def test_campaign_on_a_cluster_equals_rtplan_sim_and_survives_a_killed_worker(tm
     victim = next(r for r in every if r["config"]["id"] == "c1" and r["run_dir"])
     os.remove(out / "c1" / "runs" / (victim["scenario"] + ".json"))
     os.remove(out / victim["run_dir"] / "ego.csv")
-    again = campaign("--jobs", "1", "--out", str(out), "--resume", *GRID, *FILES)
+    again = campaign("--jobs", "1", "--out", str(out), "--resume", *GRID, *files)
     assert again.returncode == 0, again.stderr
     assert "11 finished before, 1 to run" in again.stderr, again.stderr
     assert rows_without_timing(out / "summary.json") == every
@@ -137,12 +151,12 @@ def test_campaign_on_a_cluster_equals_rtplan_sim_and_survives_a_killed_worker(tm
 
 def test_resume_refuses_a_folder_of_another_configuration(tmp_path):
     out = tmp_path / "c"
-    first = campaign("--jobs", "1", "--out", str(out), "--grid", "sampling.t_max=4.5", FILES[1])
+    first = campaign("--jobs", "1", "--out", str(out), "--grid", "sampling.t_max=4.5", TJUNCTION)
     assert first.returncode == 0, first.stderr
-    other = campaign("--jobs", "1", "--out", str(out), "--resume", "--grid", "sampling.t_max=4.0", FILES[1])
+    other = campaign("--jobs", "1", "--out", str(out), "--resume", "--grid", "sampling.t_max=4.0", TJUNCTION)
     assert other.returncode == 2
     assert "c0/config.yaml is another configuration" in other.stderr, other.stderr
-    same = campaign("--jobs", "1", "--out", str(out), "--resume", "--grid", "sampling.t_max=4.5", FILES[1])
+    same = campaign("--jobs", "1", "--out", str(out), "--resume", "--grid", "sampling.t_max=4.5", TJUNCTION)
     assert same.returncode == 0 and "1 finished before, 0 to run" in same.stderr, same.stderr
 
 
@@ -157,14 +171,14 @@ def test_resume_refuses_a_folder_of_another_configuration(tmp_path):
     (["--scheduler", "tcp://127.0.0.1:9", "--connect-timeout", "2"], "--scheduler tcp://127.0.0.1:9: cannot connect"),
 ])
 def test_bad_input_is_a_clear_error_before_any_task(tmp_path, args, message):
-    r = campaign("--out", str(tmp_path / "o"), *args, FILES[1])
+    r = campaign("--out", str(tmp_path / "o"), *args, TJUNCTION)
     assert r.returncode == 2, r.stderr
     assert message in r.stderr, r.stderr
     assert not (tmp_path / "o" / "summary.json").exists()
 
 
 def test_a_missing_scenario_file_is_named(tmp_path):
-    r = campaign("--out", str(tmp_path / "o"), FILES[1], str(tmp_path / "missing.xml"))
+    r = campaign("--out", str(tmp_path / "o"), TJUNCTION, str(tmp_path / "missing.xml"))
     assert r.returncode == 2 and f"{tmp_path / 'missing.xml'}: no such scenario file" in r.stderr, r.stderr
 
 
@@ -174,7 +188,7 @@ def test_run_names_are_those_of_rtplan_sim(tmp_path):
     a, b = tmp_path / "a", tmp_path / "b"
     for d in (a, b):
         d.mkdir()
-        (d / "x.xml").write_bytes(open(FILES[1], "rb").read())
+        (d / "x.xml").write_bytes(open(TJUNCTION, "rb").read())
     files = [str(a / "x.xml"), str(b / "x.xml")]
     r = subprocess.run([CLI, "sim", "--quiet", "--out", str(tmp_path / "s"), *files], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr

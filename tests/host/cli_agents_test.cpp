@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <utility>
+#include <vector>
 
 #include "cli_run.hpp"
 
@@ -15,22 +17,25 @@ const std::string kShipped = RTPLAN_SHIPPED_SCENARIOS;
 const std::string kShared = RTPLAN_SHARED_SCENARIOS;
 
 TEST(CliAgents, EveryAgentOfThreeFilesReachesItsGoalWithAnyNumberOfThreads) {
-  const std::string files = kShipped + "/ZAM_Tjunction-1_42_T-1.xml " + kShared + "/ZAM_Tutorial-1_2_T-1.xml " + kShared +
-                            "/FRA_Anglet-1_1_T-1.xml";
+  // The shipped file always; two of ../shared/scenarios where it is there. Each file's cars.
+  std::vector<std::pair<std::string, std::size_t>> cases = {{kShipped + "/ZAM_Tjunction-1_42_T-1.xml", 5}};
+  if (fs::exists(kShared)) cases.insert(cases.end(), {{kShared + "/ZAM_Tutorial-1_2_T-1.xml", 2}, {kShared + "/FRA_Anglet-1_1_T-1.xml", 8}});
+  std::string files;
+  std::size_t all_agents = 0;
+  for (const auto& [f, n] : cases) files += " " + f, all_agents += n;
   const fs::path one = temp_dir("agents_j1"), two = temp_dir("agents_j2");
-  const CliRun a = run("sim --quiet --agents all --jobs 1 --out " + one.string() + " " + files);
+  const CliRun a = run("sim --quiet --agents all --jobs 1 --out " + one.string() + files);
   ASSERT_EQ(a.code, 0) << a.out;
-  const CliRun b = run("sim --quiet --agents all --jobs 2 --agent-threads 2 --out " + two.string() + " " + files);
+  const CliRun b = run("sim --quiet --agents all --jobs 2 --agent-threads 2 --out " + two.string() + files);
   ASSERT_EQ(b.code, 0) << b.out;
   EXPECT_NE(a.out.find("ZAM_Tjunction-1_42_T-1: 5 agents driven (5 goal_reached), 0 not driven; 6 vehicles"), std::string::npos) << a.out;
   const auto rows = nlohmann::json::parse(read(one / "summary.json"));
-  ASSERT_EQ(rows.size(), 3u);
-  const std::size_t agents[] = {5, 2, 8};  // the files' cars
-  for (std::size_t i = 0; i < 3; ++i) {
+  ASSERT_EQ(rows.size(), cases.size());
+  for (std::size_t i = 0; i < cases.size(); ++i) {
     EXPECT_EQ(rows[i]["outcome"], "goal_reached") << rows[i];
-    ASSERT_EQ(rows[i]["agents"].size(), agents[i]) << rows[i]["scenario"];
+    ASSERT_EQ(rows[i]["agents"].size(), cases[i].second) << rows[i]["scenario"];
     for (const auto& x : rows[i]["agents"]) EXPECT_EQ(x["outcome"], "goal_reached") << rows[i]["scenario"] << " " << x;
-    EXPECT_EQ(rows[i]["throughput"]["vehicles"], agents[i] + 1);
+    EXPECT_EQ(rows[i]["throughput"]["vehicles"], cases[i].second + 1);
     const std::string dir = rows[i]["run_dir"];
     for (const char* f : {"ego.csv", "agents.csv", "agent_states.csv", "trace.csv", "solution.xml"})
       EXPECT_EQ(read(one / dir / f), read(two / dir / f)) << dir << "/" << f << ": one thread and two differ";
@@ -39,7 +44,8 @@ TEST(CliAgents, EveryAgentOfThreeFilesReachesItsGoalWithAnyNumberOfThreads) {
   // The report counts the agents.
   const CliRun rep = run("report " + one.string());
   ASSERT_EQ(rep.code, 0) << rep.out;
-  EXPECT_NE(read(one / "report.md").find("15 agents driven, goal reached by 15 of 15 (100.0 %)"), std::string::npos)
+  const std::string n = std::to_string(all_agents);
+  EXPECT_NE(read(one / "report.md").find(n + " agents driven, goal reached by " + n + " of " + n + " (100.0 %)"), std::string::npos)
       << read(one / "report.md");
   fs::remove_all(one);
   fs::remove_all(two);

@@ -111,7 +111,9 @@ TEST(MultiAgent, TheFirstToWhereTwoPlansCrossGoesFirstAndNobodyStalls) {
   // DEU_Muc-7_1 (scenarios-large): with every vehicle yielding to every other's plan the ego
   // waits at the junction until its time is up and two of the eight agents do too; with
   // the first to the crossing going first, all nine get there.
-  const commonroad::Scenario sc = commonroad::load_scenario(std::string(RTPLAN_SHARED_LARGE_SCENARIOS) + "/DEU_Muc-7_1_T-1.xml");
+  const std::string file = std::string(RTPLAN_SHARED_LARGE_SCENARIOS) + "/DEU_Muc-7_1_T-1.xml";
+  if (!fs::exists(file)) GTEST_SKIP() << "no shared scenarios-large";
+  const commonroad::Scenario sc = commonroad::load_scenario(file);
   auto goals = [](const SimResult& r) {
     return std::count_if(r.agents.begin(), r.agents.end(), [](const AgentResult& a) { return a.outcome == RunOutcome::GoalReached; });
   };
