@@ -113,9 +113,11 @@ def test_campaign_on_a_cluster_equals_rtplan_sim_and_survives_a_killed_worker(tm
     stdout, stderr = proc.communicate(timeout=300)
     assert proc.returncode == 0, stderr
     assert "12 of 12 pairs finished" in stdout, stdout
-    for key in in_flight:  # rtplan-<config>-<name>-<tag>: the pairs w1 had were run again on w0
+    from rtplan.campaign import run_names
+    file_of = dict(zip(run_names(files), files))
+    for key in in_flight:  # rtplan-<config>-<run name>-<tag>: the pairs w1 had were run again on w0
         config, name = key.split("-", 2)[1], key.split("-", 2)[2].rsplit("-", 1)[0]
-        assert any(line.startswith("[") and f" {config} " in line and f"/{name}.xml: " in line and "(w0 on " in line
+        assert any(line.startswith("[") and f" {config} {file_of[name]}: " in line and "(w0 on " in line
                    for line in stderr.splitlines()), (key, stderr)
     # The default configuration's folder is what `rtplan sim` writes, run file by run file.
     assert rows_without_timing(out / "c0" / "summary.json") == rows_without_timing(sim / "summary.json")
