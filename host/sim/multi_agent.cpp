@@ -230,6 +230,8 @@ public:
     int first = vehicles_[0].problem->initial.step;
     for (const Vehicle& v : vehicles_) first = std::min(first, v.problem->initial.step);
     int step = first;
+    // A vehicle that stands stays to the end of the last step any run can reach, and a horizon.
+    until_ = first + opt_.max_steps + 1 + static_cast<int>(opt_.config.horizon.steps);
     for (; running() && step < first + opt_.max_steps + 1; ++step) {
       if (!start_due(step)) break;  // no run of the ego: nothing to drive it with
       const auto t0 = std::chrono::steady_clock::now();  // the planning step proper, without the starts
@@ -290,7 +292,6 @@ private:
       if (v.started || v.problem->initial.step != step) continue;
       v.started = true;
       const bool ok = v.run->start();
-      until_ = std::max(until_, v.run->end_step() + static_cast<int>(opt_.config.horizon.steps) + 1);
       if (v.agent == nullptr && !ok) return !(ego_failed_ = true);
       if (ok || v.agent == nullptr) continue;
       // No route, or a start off the road or in another vehicle: it stays recorded.
