@@ -51,6 +51,12 @@ std::string valid_utf8(std::string_view text) {
   return out;
 }
 
+std::string csv_quoted(std::string_view text) {
+  std::string o = "\"";
+  for (const char c : valid_utf8(text)) o += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return o + "\"";
+}
+
 std::string xml_escape(std::string_view text) {
   std::string out;
   for (const char c : valid_utf8(text)) {

@@ -15,6 +15,9 @@ std::string valid_utf8(std::string_view text);
 /// element or a quoted attribute.
 std::string xml_escape(std::string_view text);
 
+/// `text` as one quoted CSV field: valid UTF-8, in double quotes, each quote doubled.
+std::string csv_quoted(std::string_view text);
+
 /// JSON text made safe inside an HTML <script> element: "</" becomes "<\/" (the same
 /// string to a JSON reader), so that no value can close the element.
 std::string script_safe_json(std::string json);

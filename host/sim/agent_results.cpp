@@ -6,15 +6,6 @@
 #include "io/output_text.hpp"
 
 namespace rtplan::sim {
-namespace {
-
-std::string csv_text(const std::string& s) {
-  std::string o = "\"";
-  for (const char c : host::valid_utf8(s)) o += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return o + "\"";
-}
-
-}  // namespace
 
 void add_agents_json(const SimResult& r, nlohmann::json& row) {
   if (!r.throughput) return;
@@ -65,8 +56,8 @@ std::string agents_csv(const SimResult& r) {
   char line[128];
   for (const AgentResult& a : r.agents) {
     std::snprintf(line, sizeof line, "%d,", a.id);
-    out += line + csv_text(a.type) + (a.driven ? ",true," : ",false,") + (a.driven ? outcome_name(a.outcome) : "") + "," +
-           csv_text(a.message);
+    out += line + host::csv_quoted(a.type) + (a.driven ? ",true," : ",false,") + (a.driven ? outcome_name(a.outcome) : "") + "," +
+           host::csv_quoted(a.message);
     std::snprintf(line, sizeof line, ",%d,", a.steps);
     out += line;
     if (a.time_to_goal_s) {

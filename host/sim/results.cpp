@@ -62,11 +62,7 @@ std::optional<RunConfig> config_from_json(const nlohmann::json& j, const std::st
 
 std::string csv_field(const nlohmann::json& v) {
   if (v.is_null()) return "";
-  if (v.is_string()) {
-    std::string s = host::valid_utf8(v.get<std::string>()), o = "\"";
-    for (char c : s) o += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return o + "\"";
-  }
+  if (v.is_string()) return host::csv_quoted(v.get<std::string>());
   return v.dump();
 }
 
