@@ -21,12 +21,14 @@ set(RTPLAN_CORE_SOURCE_FILES
   src/polynomial.cpp
   src/portable_math.cpp
   src/reference_path.cpp
+  src/reference_path_batch.cpp
   src/sampler.cpp
   src/geometry.cpp
   src/obstacle_set.cpp
   src/road.cpp
   src/road_fit.cpp
   src/collision_checker.cpp
+  src/swept_footprints.cpp
   src/trajectory_verifier.cpp
   src/primary_resample.cpp
   src/supervisor.cpp)

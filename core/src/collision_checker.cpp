@@ -2,41 +2,25 @@
 
 #include <cmath>
 
+#include "rtplan/dispatch.hpp"
 #include "rtplan/frenet.hpp"
 #include "rtplan/geometry.hpp"
 #include "rtplan/portable_math.hpp"
+#include "rtplan/swept_footprints.hpp"
 
 namespace rtplan {
 namespace {
 
-/// The ego box swept over [t_{i-1}, t_i] (i = 0: the footprint at t_0) from the footprint
-/// corners at t_i (pts[0..3]) and t_{i-1} (pts[4..7]).
-OrientedBox swept_ego_box(const CandidateGeometry& g, std::size_t i, const FootprintSpec& spec, const Point2 pts[8]) {
-  if (i == 0) return enclosing_box(pts, 4, g.hx[0], g.hy[0]);
-  OrientedBox box = enclosing_box(pts, 8, g.hx[i], g.hy[i]);
-  const double radius = std::sqrt(spec.half_length * spec.half_length + spec.half_width * spec.half_width);
-  const double cos_dth = g.hx[i - 1] * g.hx[i] + g.hy[i - 1] * g.hy[i];
-  const double bulge = radius * (1.0 - std::sqrt(std::fmax(0.0, 0.5 * (1.0 + cos_dth))));
-  const double dx = g.x[i] - g.x[i - 1], dy = g.y[i] - g.y[i - 1];
-  const double kappa = std::fmax(std::fabs(g.kappa[i - 1]), std::fabs(g.kappa[i])) + spec.kappa_step;
-  const double sagitta = kappa * (dx * dx + dy * dy) * 0.125;
-  box.half_length += bulge + sagitta;
-  box.half_width += bulge + sagitta;
-  return box;
-}
-
 bool shapes_meet(const OrientedBox& ego, const SweptShape& obs) {
+  if (!obs.capsule) return boxes_intersect(ego, obs.box);
   Point2 corners[4];
   box_corners(ego, corners);
-  if (obs.capsule) return capsule_intersects_polygon({obs.box.cx, obs.box.cy}, {obs.box.ux, obs.box.uy}, obs.box.half_width, corners, 4);
-  Point2 other[4];
-  box_corners(obs.box, other);
-  return polygons_intersect(corners, 4, other, 4);
+  return capsule_intersects_polygon({obs.box.cx, obs.box.cy}, {obs.box.ux, obs.box.uy}, obs.box.half_width, corners, 4);
 }
 
 /// Point i of the geometry from the path point r, the offset d and the kinematics k.
-void set_geometry_point(CandidateGeometry& out, std::size_t i, const RefPoint& r, double s, double d,
-                        const FrenetKinematics& k) {
+inline void set_geometry_point(CandidateGeometry& out, std::size_t i, const RefPoint& r, double s, double d,
+                               const FrenetKinematics& k) {
   const double ih = 1.0 / std::sqrt(k.q * k.q + k.dp * k.dp);
   out.x[i] = r.x - d * r.sin_theta;
   out.y[i] = r.y + d * r.cos_theta;
@@ -49,28 +33,35 @@ void set_geometry_point(CandidateGeometry& out, std::size_t i, const RefPoint& r
   out.rel_cos[i] = k.q * ih;
 }
 
-}  // namespace
-
-void reference_points(const ReferencePath& path, const LongitudinalProfiles& lon, std::size_t p, RefPoint* out) {
-  for (std::size_t i = 0; i < lon.points; ++i) out[i] = path.eval(lon.s[p][i]);
+/// The path point of profile p at step i: the shared positions and the profile's frame.
+inline RefPoint profile_point(const ProfilePositions& refs, const LongitudinalProfiles& lon, std::size_t p,
+                              std::size_t i) {
+  return {refs.x[i], refs.y[i], 0.0, lon.ref_cos[p][i], lon.ref_sin[p][i], lon.ref_kappa[p][i], lon.ref_dkappa[p][i]};
 }
 
-void candidate_geometry(const RefPoint* refs, const LongitudinalProfiles& lon, std::size_t p,
-                        const LateralProfiles& lat, std::size_t q, CandidateGeometry& out) {
+}  // namespace
+
+void reference_positions(const ReferencePath& path, const LongitudinalProfiles& lon, std::size_t p,
+                         ProfilePositions& out) {
+  path.eval_positions(lon.s[p], lon.points, out.x, out.y);
+}
+
+RTPLAN_KERNEL void candidate_geometry(const ProfilePositions& refs, const LongitudinalProfiles& lon, std::size_t p,
+                                      const LateralProfiles& lat, std::size_t q, CandidateGeometry& out) {
   out.points = lon.points;
   for (std::size_t i = 0; i < lon.points; ++i) {
-    const RefPoint& r = refs[i];
+    const RefPoint r = profile_point(refs, lon, p, i);
     const FrenetKinematics k = frenet_kinematics(r, lon.s_dot[p][i], lon.s_ddot[p][i], lon.inv_s_dot[p][i],
                                                  lat.d[q][i], lat.d_dot[q][i], lat.d_ddot[q][i]);
     set_geometry_point(out, i, r, lon.s[p][i], lat.d[q][i], k);
   }
 }
 
-void candidate_geometry(const RefPoint* refs, const LongitudinalProfiles& lon, std::size_t p,
+void candidate_geometry(const ProfilePositions& refs, const LongitudinalProfiles& lon, std::size_t p,
                         const ArcLengthLateral& lat, CandidateGeometry& out) {
   out.points = lon.points;
   for (std::size_t i = 0; i < lon.points; ++i) {
-    const RefPoint& r = refs[i];
+    const RefPoint r = profile_point(refs, lon, p, i);
     const FrenetKinematics k =
         frenet_kinematics_s(r, lon.s_dot[p][i], lon.s_ddot[p][i], lat.d[i], lat.d_prime[i], lat.d_pprime[i]);
     set_geometry_point(out, i, r, lon.s[p][i], lat.d[i], k);
@@ -83,33 +74,23 @@ void footprint_corners(const CandidateGeometry& g, std::size_t i, const Footprin
 
 namespace {
 
-/// The swept footprints of steps [first, last) into `ego` and `er` (their circumradii), and
-/// into `near` the relevant obstacles whose chunk circle `chunk` meets the circle around
-/// them (ascending, so the step-by-step tests keep the index order); returns their count.
-/// Conservative: an obstacle left out is farther from every step's footprint circle than
-/// its own step circles reach.
-std::size_t sweep_chunk(const CandidateGeometry& g, const FootprintSpec& spec, std::size_t first, std::size_t last,
-                        const ObstacleSet& obstacles, std::size_t chunk, OrientedBox* ego, double* er,
-                        std::uint16_t* near) {
+/// The relevant obstacles whose chunk circle `chunk` meets the circle around the swept
+/// footprints `ego` of that chunk, into `near` (ascending, so the step-by-step tests keep
+/// the index order); returns their count. Conservative: an obstacle left out is farther
+/// from every step's footprint circle than its own step circles reach.
+std::size_t near_obstacles(const SweptFootprints& ego, const ObstacleSet& obstacles, std::size_t chunk,
+                           std::uint16_t* near) {
   double lo_x = kInfinity, hi_x = -kInfinity, lo_y = kInfinity, hi_y = -kInfinity;
-  Point2 pts[8];  // the corners at t_i, then at t_{i-1}: each step's are the next one's "before"
-  if (first > 0) footprint_corners(g, first - 1, spec, pts);
-  for (std::size_t i = first; i < last; ++i) {
-    for (int c = 0; c < 4; ++c) pts[4 + c] = pts[c];
-    footprint_corners(g, i, spec, pts);
-    OrientedBox& b = ego[i - first];
-    b = swept_ego_box(g, i, spec, pts);
-    er[i - first] = std::sqrt(b.half_length * b.half_length + b.half_width * b.half_width);
-    lo_x = b.cx < lo_x ? b.cx : lo_x;
-    hi_x = b.cx > hi_x ? b.cx : hi_x;
-    lo_y = b.cy < lo_y ? b.cy : lo_y;
-    hi_y = b.cy > hi_y ? b.cy : hi_y;
+  for (std::size_t j = 0; j < ego.count; ++j) {
+    lo_x = ego.cx[j] < lo_x ? ego.cx[j] : lo_x;
+    hi_x = ego.cx[j] > hi_x ? ego.cx[j] : hi_x;
+    lo_y = ego.cy[j] < lo_y ? ego.cy[j] : lo_y;
+    hi_y = ego.cy[j] > hi_y ? ego.cy[j] : hi_y;
   }
   const double x = 0.5 * (lo_x + hi_x), y = 0.5 * (lo_y + hi_y);
   double r = 0.0;
-  for (std::size_t i = first; i < last; ++i) {
-    const OrientedBox& b = ego[i - first];
-    const double e = std::sqrt((b.cx - x) * (b.cx - x) + (b.cy - y) * (b.cy - y)) + er[i - first];
+  for (std::size_t j = 0; j < ego.count; ++j) {
+    const double e = std::sqrt((ego.cx[j] - x) * (ego.cx[j] - x) + (ego.cy[j] - y) * (ego.cy[j] - y)) + ego.radius[j];
     r = e > r ? e : r;
   }
   std::size_t count = 0;
@@ -122,31 +103,55 @@ std::size_t sweep_chunk(const CandidateGeometry& g, const FootprintSpec& spec, s
   return count;
 }
 
+/// True when the footprint at step i of `g` lies within `road`: the quick check on the
+/// profile's shared look-ups (made on first use), the corner projections where it cannot tell.
+bool road_holds(const CandidateGeometry& g, std::size_t i, const Road& road, const ReferencePath& path,
+                const FootprintSpec& spec, RoadStretches& stretches) {
+  if (!stretches.ready[i]) {
+    stretches.at[i] = road.stretch_at(g.s[i], stretches.d_max[i], spec.half_length, spec.half_width);
+    stretches.ready[i] = true;
+  }
+  if (road.surely_contains(stretches.at[i], g.s[i], g.d[i],
+                           {spec.half_length, spec.half_width, g.rel_sin[i], g.rel_cos[i]}, spec.road_tolerance))
+    return true;
+  Point2 corners[4];
+  footprint_corners(g, i, spec, corners);
+  return road.contains(path, corners, 4, g.s[i], spec.road_tolerance);
+}
+
 }  // namespace
 
+void RoadStretches::reset(const double* d_max_per_step, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    d_max[i] = d_max_per_step[i];
+    ready[i] = false;
+  }
+}
+
 CollisionResult check_collisions(const CandidateGeometry& g, ObstacleSet& obstacles, const Road& road,
-                                 const ReferencePath& path, const FootprintSpec& spec) {
+                                 const ReferencePath& path, const FootprintSpec& spec, RoadStretches& stretches) {
   CollisionResult res;
-  OrientedBox ego[kBroadChunk];
-  double er[kBroadChunk];
+  SweptFootprints ego;
   std::uint16_t near[kMaxObstacles];
   for (std::size_t first = 0; first < g.points; first += kBroadChunk) {
     const std::size_t last = first + kBroadChunk < g.points ? first + kBroadChunk : g.points;
     // 1. Broad phase, first stage: the obstacles near this chunk of steps at all.
-    const std::size_t near_count = obstacles.relevant_count == 0
-                                       ? 0
-                                       : sweep_chunk(g, spec, first, last, obstacles, first / kBroadChunk, ego, er, near);
+    std::size_t near_count = 0;
+    if (obstacles.relevant_count > 0) {
+      sweep_footprints(g, spec, first, last, ego);
+      near_count = near_obstacles(ego, obstacles, first / kBroadChunk, near);
+    }
     for (std::size_t i = first; i < last; ++i) {
       // 2. Per step: bounding circles, then the exact shapes.
       for (std::size_t j = 0; j < near_count; ++j) {
         const std::size_t k = near[j];
         const SweptShape& circle = obstacles.swept[k][i];
         if (circle.br < 0.0) continue;  // the obstacle does not exist at this step
-        const OrientedBox& box = ego[i - first];
-        const double dx = circle.bx - box.cx, dy = circle.by - box.cy, r = circle.br + er[i - first];
+        const double dx = circle.bx - ego.cx[i - first], dy = circle.by - ego.cy[i - first];
+        const double r = circle.br + ego.radius[i - first];
         if (dx * dx + dy * dy > r * r) continue;  // bounding circles apart
         ++res.narrow_tests;
-        if (shapes_meet(box, obstacles.swept_shape(k, i))) {
+        if (shapes_meet(ego.box(g, i - first), obstacles.swept_shape(k, i))) {
           res.reason = RejectReason::Collision;
           res.step = static_cast<std::uint8_t>(i);
           res.obstacle = static_cast<std::int32_t>(k);
@@ -154,16 +159,10 @@ CollisionResult check_collisions(const CandidateGeometry& g, ObstacleSet& obstac
         }
       }
       // 3. The road: the quick check, the corner projections where it cannot tell.
-      if (road.enabled() &&
-          !road.surely_contains(g.s[i], g.d[i], {spec.half_length, spec.half_width, g.rel_sin[i], g.rel_cos[i]},
-                                spec.road_tolerance)) {
-        Point2 corners[4];
-        footprint_corners(g, i, spec, corners);
-        if (!road.contains(path, corners, 4, g.s[i], spec.road_tolerance)) {
-          res.reason = RejectReason::OffRoad;
-          res.step = static_cast<std::uint8_t>(i);
-          return res;
-        }
+      if (road.enabled() && !road_holds(g, i, road, path, spec, stretches)) {
+        res.reason = RejectReason::OffRoad;
+        res.step = static_cast<std::uint8_t>(i);
+        return res;
       }
     }
   }

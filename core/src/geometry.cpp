@@ -90,10 +90,17 @@ bool polygons_intersect(const Point2* a, std::size_t n, const Point2* b, std::si
 }
 
 bool boxes_intersect(const OrientedBox& a, const OrientedBox& b) {
-  Point2 ca[4], cb[4];
-  box_corners(a, ca);
-  box_corners(b, cb);
-  return polygons_intersect(ca, 4, cb, 4);
+  // Separating axes: the four box axes. On a unit axis L a box reaches
+  // half_length |u.L| + half_width |n.L| from its centre; with c = u_a.u_b and
+  // s = u_a x u_b every such product is +-c or +-s. Touching boxes intersect.
+  const double tx = b.cx - a.cx, ty = b.cy - a.cy;
+  const double c = std::fabs(a.ux * b.ux + a.uy * b.uy), s = std::fabs(a.ux * b.uy - a.uy * b.ux);
+  const double ta_u = std::fabs(tx * a.ux + ty * a.uy), ta_n = std::fabs(ty * a.ux - tx * a.uy);
+  const double tb_u = std::fabs(tx * b.ux + ty * b.uy), tb_n = std::fabs(ty * b.ux - tx * b.uy);
+  return !(ta_u > a.half_length + (b.half_length * c + b.half_width * s) ||
+           ta_n > a.half_width + (b.half_length * s + b.half_width * c) ||
+           tb_u > b.half_length + (a.half_length * c + a.half_width * s) ||
+           tb_n > b.half_width + (a.half_length * s + a.half_width * c));
 }
 
 double point_polygon_distance(Point2 p, const Point2* poly, std::size_t n) {

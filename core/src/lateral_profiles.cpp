@@ -1,5 +1,7 @@
 #include "rtplan/lateral_profiles.hpp"
 
+#include <cmath>
+
 #include "rtplan/cost.hpp"
 #include "rtplan/polynomial.hpp"
 
@@ -14,6 +16,11 @@ void LateralProfiles::build(const FrenetState& start, const SampleSet& samples, 
   for (std::size_t it = 0; it < samples.t.size(); ++it)
     for (std::size_t id = 0; id < samples.d.size(); ++id, ++q)
       build_one(q, start, samples.d[id], samples.t[it], dt);
+  for (std::size_t i = 0; i < n; ++i) {
+    double m = 0.0;
+    for (std::size_t k = 0; k < count; ++k) m = std::fabs(d[k][i]) > m ? std::fabs(d[k][i]) : m;
+    d_abs_max[i] = m;
+  }
 }
 
 void LateralProfiles::build_one(std::size_t q, const FrenetState& start, double d_end, double tau,

@@ -97,16 +97,11 @@ RTPLAN_KERNEL void LongitudinalProfiles::sample_path(std::size_t p, const Refere
   const double* __restrict sd = s_dot[p];
   double* __restrict inv = inv_s_dot[p];
   for (std::size_t i = 0; i < n; ++i) inv[i] = 1.0 / (sd[i] > kMinSDot ? sd[i] : kMinSDot);  // vectorises
-  double theta_prev = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const RefPoint r = path.eval_frame(s[p][i]);
-    ref_dtheta[p][i] = i == 0 ? 0.0 : r.theta - theta_prev;
-    theta_prev = r.theta;
-    ref_cos[p][i] = r.cos_theta;
-    ref_sin[p][i] = r.sin_theta;
-    ref_kappa[p][i] = r.kappa;
-    ref_dkappa[p][i] = r.dkappa;
-  }
+  double theta[kMaxPoints];
+  ProfileFrames frames{theta, ref_cos[p], ref_sin[p], ref_kappa[p], ref_dkappa[p]};
+  path.eval_frames(s[p], n, frames);
+  ref_dtheta[p][0] = 0.0;
+  for (std::size_t i = 1; i < n; ++i) ref_dtheta[p][i] = theta[i] - theta[i - 1];
 }
 
 }  // namespace rtplan

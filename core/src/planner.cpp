@@ -204,9 +204,10 @@ PlanStatus Planner::start_state(const EgoState& ego, PlannerOutput& out) {
   return PlanStatus::Ok;
 }
 
-const RefPoint* Planner::refs_of(std::size_t p) {
+const ProfilePositions& Planner::refs_of(std::size_t p) {
   if (refs_lon_ != p) {
-    reference_points(path_, lon_, p, refs_);
+    reference_positions(path_, lon_, p, refs_);
+    stretches_.reset(lat_.d_abs_max, lon_.points);
     refs_lon_ = p;
   }
   return refs_;
@@ -392,7 +393,7 @@ CollisionResult Planner::check_candidate(const Candidate& c, PlannerOutput& out)
 CollisionResult Planner::check_geometry(PlannerOutput& out) {
   FootprintSpec spec = footprint_;
   spec.road_tolerance = road_allowance_;
-  const CollisionResult r = check_collisions(geometry_, obstacles_, road_, path_, spec);
+  const CollisionResult r = check_collisions(geometry_, obstacles_, road_, path_, spec, stretches_);
   ++out.collision_checks;
   out.narrow_tests += r.narrow_tests;
   return r;

@@ -8,7 +8,8 @@ namespace rtplan {
 CollisionResult Planner::check_fallback(PlannerOutput& out) {
   if (obstacles_.count == 0 && !road_.enabled()) return {};
   // The fallback's profile slot changes with every level: its path points are not kept.
-  reference_points(path_, lon_, kMaxLonProfiles, refs_);
+  reference_positions(path_, lon_, kMaxLonProfiles, refs_);
+  stretches_.reset(lat_.d_abs_max, lon_.points);
   refs_lon_.reset();
   candidate_geometry(refs_, lon_, kMaxLonProfiles, fallback_lat_, geometry_);
   return check_geometry(out);

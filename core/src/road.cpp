@@ -149,11 +149,20 @@ double Road::kappa_near(std::size_t k) const {
   return kappa;
 }
 
+double Road::quick_radius(double half_length, double half_width) {
+  // Rounding in the exact projections is far below this; it keeps "surely" sure.
+  return std::sqrt(half_length * half_length + half_width * half_width) + kSurelyMargin;
+}
+
+double Road::quick_offset(const FootprintInFrame& box, double kappa, double r, double stretch) {
+  return box.half_length * std::fabs(box.rel_sin) + box.half_width * std::fabs(box.rel_cos) +
+         0.5 * kappa * r * r / stretch + kSurelyMargin;
+}
+
 bool Road::surely_contains(double s, double d, const FootprintInFrame& box, double tolerance) const {
   if (!enabled_) return true;
   if (!(s >= 0.0 && s <= length_)) return false;
-  // Rounding in the exact projections is far below this; it keeps "surely" sure.
-  const double r = std::sqrt(box.half_length * box.half_length + box.half_width * box.half_width) + kSurelyMargin;
+  const double r = quick_radius(box.half_length, box.half_width);
   const double kappa = kappa_near(static_cast<std::size_t>(s / ds_));
   const double stretch = 1.0 - kappa * (std::fabs(d) + r);
   // Every point must project inside the tube and between the ends, as `contains` requires,
@@ -161,8 +170,7 @@ bool Road::surely_contains(double s, double d, const FootprintInFrame& box, doub
   if (!(std::fabs(d) + r <= width_) || !(stretch > 0.0)) return false;
   const double reach = r / stretch;
   if (!(reach <= kRoadNearWindow && s - reach >= 0.0 && s + reach <= length_)) return false;
-  const double offset = box.half_length * std::fabs(box.rel_sin) + box.half_width * std::fabs(box.rel_cos) +
-                        0.5 * kappa * r * r / stretch + kSurelyMargin;
+  const double offset = quick_offset(box, kappa, r, stretch);
   // The limits interpolate linearly between samples: their extremes over the stretch are
   // at the samples that bracket it.
   const std::size_t lo = static_cast<std::size_t>((s - reach) / ds_);
@@ -174,6 +182,47 @@ bool Road::surely_contains(double s, double d, const FootprintInFrame& box, doub
     right = d_right_[k] > right ? d_right_[k] : right;
   }
   return d + offset - left <= tolerance && right - (d - offset) <= tolerance;
+}
+
+RoadStretch Road::stretch_at(double s, double d_max, double half_length, double half_width) const {
+  RoadStretch st;
+  if (!enabled_ || !(s >= 0.0 && s <= length_) || !(d_max >= 0.0)) return st;
+  // The same bounds as surely_contains at |d| = d_max: a footprint nearer the path reaches
+  // a sub-stretch of this one.
+  const double r = quick_radius(half_length, half_width);
+  // Footprints whose corners may leave the projection tube are never settled quickly:
+  // beyond width - r the stretch need not hold.
+  if (!(d_max + r <= width_)) d_max = width_ - r - kSurelyMargin;
+  st.kappa = kappa_near(static_cast<std::size_t>(s / ds_));
+  const double stretch = 1.0 - st.kappa * (d_max + r);
+  if (!(d_max >= 0.0) || !(d_max + r <= width_) || !(stretch > 0.0)) return st;
+  const double reach = r / stretch;
+  if (!(reach <= kRoadNearWindow && s - reach >= 0.0 && s + reach <= length_)) return st;
+  const std::size_t lo = static_cast<std::size_t>((s - reach) / ds_);
+  std::size_t hi = static_cast<std::size_t>((s + reach) / ds_) + 1;
+  if (hi >= count_) hi = count_ - 1;
+  st.left = kUnlimited;
+  st.right = -kUnlimited;
+  for (std::size_t k = lo; k <= hi; ++k) {
+    st.left = d_left_[k] < st.left ? d_left_[k] : st.left;
+    st.right = d_right_[k] > st.right ? d_right_[k] : st.right;
+  }
+  st.d_max = d_max;
+  st.valid = true;
+  return st;
+}
+
+bool Road::stretch_contains(const RoadStretch& st, double d, const FootprintInFrame& box, double tolerance) const {
+  if (!enabled_) return true;
+  if (!st.valid || !(std::fabs(d) <= st.d_max)) return false;
+  const double r = quick_radius(box.half_length, box.half_width);
+  const double offset = quick_offset(box, st.kappa, r, 1.0 - st.kappa * (std::fabs(d) + r));
+  return d + offset - st.left <= tolerance && st.right - (d - offset) <= tolerance;
+}
+
+bool Road::surely_contains(const RoadStretch& st, double s, double d, const FootprintInFrame& box,
+                           double tolerance) const {
+  return stretch_contains(st, d, box, tolerance) || surely_contains(s, d, box, tolerance);
 }
 
 bool Road::point_sides(const ReferencePath& path, Point2 p, double s_hint, double& left, double& right) const {

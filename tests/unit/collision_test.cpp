@@ -76,7 +76,8 @@ TEST(Collision, ThinObstacleCrossingBetweenTwoSamplesIsDetected) {
     EXPECT_FALSE(polygons_intersect(ec, 4, oc, 4)) << "step " << i;
   }
   Road no_road;
-  const CollisionResult r = check_collisions(ego, set, no_road, *path, spec);
+  RoadStretches stretches;  // unused without a road
+  const CollisionResult r = check_collisions(ego, set, no_road, *path, spec, stretches);
   EXPECT_EQ(r.reason, RejectReason::Collision);
   EXPECT_EQ(r.step, 11);
   EXPECT_EQ(r.obstacle, 0);
@@ -94,10 +95,11 @@ TEST(Collision, SeparatedObstacleIsFreeAndStaticObstacleIsHit) {
   ErrorDetail e;
   const FootprintSpec spec{4.508 / 2, 1.610 / 2, 0.04, 0.1};
   Road no_road;
+  RoadStretches stretches;  // unused without a road
   ASSERT_EQ(prepare_all(set, std::span<const Obstacle>(both, 1), 31, 0.1, *path, e), PlanStatus::Ok);
-  EXPECT_EQ(check_collisions(ego, set, no_road, *path, spec).reason, RejectReason::None);
+  EXPECT_EQ(check_collisions(ego, set, no_road, *path, spec, stretches).reason, RejectReason::None);
   ASSERT_EQ(prepare_all(set, std::span<const Obstacle>(both, 2), 31, 0.1, *path, e), PlanStatus::Ok);
-  const CollisionResult r = check_collisions(ego, set, no_road, *path, spec);
+  const CollisionResult r = check_collisions(ego, set, no_road, *path, spec, stretches);
   EXPECT_EQ(r.reason, RejectReason::Collision);
   EXPECT_EQ(r.obstacle, 1);
   // The ego front (x + 2.25) meets the obstacle rear (40 - 2.25) at x = 35.5: step 25 or 26.
@@ -484,14 +486,15 @@ TEST(CollisionPlanner, ObstacleExistsOnlyInItsStepWindow) {
   ErrorDetail e;
   const FootprintSpec spec{4.508 / 2, 1.610 / 2, 0.04, 0.1};
   Road no_road;
+  RoadStretches stretches;  // unused without a road
   box.first_step = 0;
   box.last_step = 5;
   ASSERT_EQ(prepare_all(set, std::span<const Obstacle>(&box, 1), 31, 0.1, *path, e), PlanStatus::Ok);
-  EXPECT_EQ(check_collisions(ego, set, no_road, *path, spec).reason, RejectReason::None);
+  EXPECT_EQ(check_collisions(ego, set, no_road, *path, spec, stretches).reason, RejectReason::None);
   box.first_step = 12;
   box.last_step = 30;
   ASSERT_EQ(prepare_all(set, std::span<const Obstacle>(&box, 1), 31, 0.1, *path, e), PlanStatus::Ok);
-  const CollisionResult r = check_collisions(ego, set, no_road, *path, spec);
+  const CollisionResult r = check_collisions(ego, set, no_road, *path, spec, stretches);
   EXPECT_EQ(r.reason, RejectReason::Collision);
   EXPECT_GE(r.step, 12);
   box.first_step = 9;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 namespace rtplan {
 namespace {
@@ -60,6 +61,40 @@ TEST(Geometry, EnclosingBoxContainsAllPoints) {
   Point2 c[4];
   box_corners(b, c);
   for (const Point2& p : pts) EXPECT_NEAR(point_polygon_distance(p, c, 4), 0.0, 1e-12);
+}
+
+TEST(Geometry, BoxesIntersectAsTheirCornerPolygonsDo) {
+  // Seeded property: the closed-form box test (four axes) against the polygon test on the
+  // boxes' corners, for boxes of random size, heading and place; they may differ only
+  // where the boxes are within rounding of touching (moving one by 1e-9 m along the line
+  // of centres, either way, changes the polygons' answer).
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> pos(-6.0, 6.0), ang(-M_PI, M_PI), half(0.05, 3.0);
+  int hits = 0, misses = 0;
+  for (int k = 0; k < 50000; ++k) {
+    const OrientedBox a = box(pos(rng), pos(rng), ang(rng), half(rng), half(rng));
+    const OrientedBox b = box(pos(rng), pos(rng), ang(rng), half(rng), half(rng));
+    Point2 ca[4], cb[4];
+    box_corners(a, ca);
+    box_corners(b, cb);
+    const bool polygons = polygons_intersect(ca, 4, cb, 4);
+    const bool closed = boxes_intersect(a, b);
+    if (closed != polygons) {
+      const double dx = b.cx - a.cx, dy = b.cy - a.cy, len = std::sqrt(dx * dx + dy * dy);
+      OrientedBox nearer = b, farther = b;
+      nearer.cx -= 1e-9 * dx / len;
+      nearer.cy -= 1e-9 * dy / len;
+      farther.cx += 1e-9 * dx / len;
+      farther.cy += 1e-9 * dy / len;
+      Point2 cn[4], cf[4];
+      box_corners(nearer, cn);
+      box_corners(farther, cf);
+      EXPECT_TRUE(polygons_intersect(ca, 4, cn, 4) && !polygons_intersect(ca, 4, cf, 4)) << "pair " << k;
+    }
+    (closed ? hits : misses) += 1;
+  }
+  EXPECT_GT(hits, 5000);  // both outcomes are well represented
+  EXPECT_GT(misses, 5000);
 }
 
 }  // namespace

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <memory>
+#include <vector>
 
 #include "support/test_paths.hpp"
 
@@ -202,6 +204,29 @@ TEST_F(PathFixture, FarPointsProjectNowhereAndQuickly) {
   for (double far : {1e20, -1e20, 1e300})
     for (auto [x, y] : {std::pair{far, 0.0}, std::pair{0.0, far}, std::pair{far, far}})
       EXPECT_EQ(path->project(x, y, p), PlanStatus::OutsideProjectionDomain) << x << " " << y;
+}
+
+TEST_F(PathFixture, ManyPointsAtOnceAreEachPointBitForBit) {
+  // The batch evaluations (a profile's points in vectorised loops) against eval_frame and
+  // eval one point at a time, to the bit: inside, at and beyond both ends, NaN.
+  ASSERT_EQ(init(test::circle_path(40.0, 1.5)), PlanStatus::Ok);
+  std::vector<double> s;
+  for (double v = -3.0; v < path->length() + 3.0; v += 0.377) s.push_back(v);
+  for (const double v : {0.0, path->length(), std::nextafter(path->length(), 0.0), 1e-300, std::nan("")}) s.push_back(v);
+  const std::size_t n = s.size();
+  std::vector<double> theta(n), c(n), sn(n), k(n), dk(n), x(n), y(n);
+  ProfileFrames frames{theta.data(), c.data(), sn.data(), k.data(), dk.data()};
+  path->eval_frames(s.data(), n, frames);
+  path->eval_positions(s.data(), n, x.data(), y.data());
+  auto same = [](double a, double b) { return (std::isnan(a) && std::isnan(b)) || std::memcmp(&a, &b, sizeof a) == 0; };
+  for (std::size_t i = 0; i < n; ++i) {
+    const RefPoint f = path->eval_frame(s[i]);
+    const RefPoint p = path->eval(s[i]);
+    EXPECT_TRUE(same(theta[i], f.theta) && same(c[i], f.cos_theta) && same(sn[i], f.sin_theta) &&
+                same(k[i], f.kappa) && same(dk[i], f.dkappa))
+        << "frame at s = " << s[i];
+    EXPECT_TRUE(same(x[i], p.x) && same(y[i], p.y)) << "position at s = " << s[i];
+  }
 }
 
 }  // namespace rtplan

@@ -56,15 +56,19 @@ TEST(RoadLimits, APathBeyondItsBoundaryGetsTheLimitOnItsFarSide) {
   EXPECT_TRUE(road->contains(*path, left_of_it, 4, 25.0, 0.0));
 }
 
-TEST(RoadQuickCheck, WhatItCallsSurelyInsideTheExactCheckAcceptsOnCurvesAndNarrowings) {
-  // Seeded property: footprints at random (s, d, relative heading) on an S-curve of radius
-  // 8 m (kappa 0.125, near reference.kappa_max) with a road that narrows and widens. Every
-  // one surely_contains accepts must pass `contains` (the exact corner projections); and it
-  // must accept most of those, or it saves nothing.
+/// An S-curve of radius 8 m (kappa 0.125, near reference.kappa_max), 100 m long, with a
+/// road that narrows and widens: straight, left arc, right arc, straight.
+struct SCurve {
+  std::unique_ptr<ReferencePath> path;
+  std::unique_ptr<Road> road;
+};
+
+SCurve s_curve_road() {
+  SCurve out;
   std::vector<Point2> centre, left, right;
   const double kappa = 1.0 / 8.0, step = 0.25;
   double x = 0.0, y = 0.0, th = 0.0;
-  for (int i = 0; i <= 400; ++i) {  // 100 m: straight, left arc, right arc, straight
+  for (int i = 0; i <= 400; ++i) {
     const double s = step * i;
     centre.push_back({x, y});
     const double w_left = 3.0 + 0.8 * std::sin(0.21 * s), w_right = 2.6 + 0.6 * std::cos(0.17 * s);
@@ -76,12 +80,22 @@ TEST(RoadQuickCheck, WhatItCallsSurelyInsideTheExactCheckAcceptsOnCurvesAndNarro
     y += step * std::sin(mid);
     th += k * step;
   }
-  auto path = std::make_unique<ReferencePath>();
+  out.path = std::make_unique<ReferencePath>();
   ErrorDetail e;
-  ReferenceConfig rc;
-  ASSERT_EQ(path->init(centre, rc, e), PlanStatus::Ok) << e.what;
-  auto road = std::make_unique<Road>();
-  ASSERT_EQ(road->init(*path, left, right, e), PlanStatus::Ok);
+  EXPECT_EQ(out.path->init(centre, ReferenceConfig{}, e), PlanStatus::Ok) << e.what;
+  out.road = std::make_unique<Road>();
+  EXPECT_EQ(out.road->init(*out.path, left, right, e), PlanStatus::Ok);
+  return out;
+}
+
+TEST(RoadQuickCheck, WhatItCallsSurelyInsideTheExactCheckAcceptsOnCurvesAndNarrowings) {
+  // Seeded property: footprints at random (s, d, relative heading) on the S-curve. Every
+  // one surely_contains accepts must pass `contains` (the exact corner projections); and it
+  // must accept most of those, or it saves nothing.
+  const SCurve sc = s_curve_road();
+  ASSERT_TRUE(sc.path && sc.road);
+  const ReferencePath* path = sc.path.get();
+  const Road* road = sc.road.get();
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> us(0.0, path->length()), ud(-3.0, 3.0), uh(-0.5, 0.5), ut(0.0, 0.3);
   const double hl = 2.4, hw = 0.9;
@@ -103,6 +117,39 @@ TEST(RoadQuickCheck, WhatItCallsSurelyInsideTheExactCheckAcceptsOnCurvesAndNarro
   }
   EXPECT_GT(exact, 2000);           // the sample has footprints on the road, not only beyond it
   EXPECT_GT(sure, exact / 2);  // and the quick check settles most of them (62 % here)
+}
+
+TEST(RoadQuickCheck, ThroughAStretchItGivesWhatItGivesAlone) {
+  // Seeded property: a stretch made at s for offsets up to d_max (what the candidates of one
+  // longitudinal profile share at a step) gives surely_contains's answer for every
+  // footprint at s, within d_max or beyond it; and it settles most of them by itself.
+  const SCurve sc = s_curve_road();
+  ASSERT_TRUE(sc.path && sc.road);
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> us(-2.0, sc.path->length() + 2.0), ud(-3.5, 3.5), uh(-0.5, 0.5),
+      ut(0.0, 0.3), um(0.0, 4.0);
+  const double hl = 2.4, hw = 0.9;
+  int valid = 0, agree = 0, by_stretch = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double s = us(rng), d_max = um(rng), rel = uh(rng), tol = ut(rng);
+    const RoadStretch st = sc.road->stretch_at(s, d_max, hl, hw);
+    valid += st.valid ? 1 : 0;
+    for (int j = 0; j < 4; ++j) {
+      const double d = j < 2 ? d_max * (2.0 * (std::uniform_real_distribution<double>(0.0, 1.0)(rng)) - 1.0) : ud(rng);
+      const FootprintInFrame box{hl, hw, std::sin(rel), std::cos(rel)};
+      const bool alone = sc.road->surely_contains(s, d, box, tol);
+      const bool shared = sc.road->surely_contains(st, s, d, box, tol);
+      EXPECT_EQ(shared, alone) << "s " << s << " d " << d << " d_max " << d_max << " tol " << tol;
+      agree += shared == alone ? 1 : 0;
+      if (sc.road->stretch_contains(st, d, box, tol)) {
+        EXPECT_TRUE(alone) << "s " << s << " d " << d << " d_max " << d_max << " tol " << tol;
+        ++by_stretch;
+      }
+    }
+  }
+  EXPECT_EQ(agree, 80000);
+  EXPECT_GT(valid, 10000);     // most stretches hold for some offsets (not off the path's ends)
+  EXPECT_GT(by_stretch, 8000);  // and they settle many footprints without a look-up of their own
 }
 
 }  // namespace

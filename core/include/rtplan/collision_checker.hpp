@@ -48,22 +48,42 @@ struct CollisionResult {
   std::uint32_t narrow_tests = 0;            ///< exact shape tests run
 };
 
-/// The path at the arc lengths of longitudinal profile p, into `out` (lon.points of them):
-/// what every candidate of that profile shares.
-void reference_points(const ReferencePath& path, const LongitudinalProfiles& lon, std::size_t p, RefPoint* out);
-/// Fills `out` for (lon profile p) x (lat profile q); `refs` the path at p's arc lengths
-/// (reference_points).
-void candidate_geometry(const RefPoint* refs, const LongitudinalProfiles& lon, std::size_t p,
+/// The road's quick-check look-ups per step of one longitudinal profile, made on first use
+/// and shared by the candidates of that profile (Road::stretch_at for footprints within
+/// d_max of the path: the largest |d| of the lateral profiles at that step).
+struct RoadStretches {
+  double d_max[kMaxPoints] = {};  ///< per step [m]
+  RoadStretch at[kMaxPoints];     ///< per step, where ready
+  bool ready[kMaxPoints] = {};    ///< at[i] is made
+
+  /// Forgets the look-ups (a new profile) and keeps the bounds d_max[0..n) [m].
+  void reset(const double* d_max_per_step, std::size_t n);
+};
+
+/// The path's positions at the arc lengths of one longitudinal profile: what every
+/// candidate of that profile shares (the profile keeps the path's frame itself).
+struct ProfilePositions {
+  double x[kMaxPoints];  ///< [m]
+  double y[kMaxPoints];  ///< [m]
+};
+
+/// The path's positions at the arc lengths of longitudinal profile p, into `out`.
+void reference_positions(const ReferencePath& path, const LongitudinalProfiles& lon, std::size_t p,
+                         ProfilePositions& out);
+/// Fills `out` for (lon profile p) x (lat profile q); `refs` the path's positions at p's
+/// arc lengths (reference_positions).
+void candidate_geometry(const ProfilePositions& refs, const LongitudinalProfiles& lon, std::size_t p,
                         const LateralProfiles& lat, std::size_t q, CandidateGeometry& out);
 /// The same for a lateral profile in arc length.
-void candidate_geometry(const RefPoint* refs, const LongitudinalProfiles& lon, std::size_t p,
+void candidate_geometry(const ProfilePositions& refs, const LongitudinalProfiles& lon, std::size_t p,
                         const ArcLengthLateral& lat, CandidateGeometry& out);
 
 /// The four footprint corners at step i of `g`.
 void footprint_corners(const CandidateGeometry& g, std::size_t i, const FootprintSpec& spec, Point2 out[4]);
 
-/// Checks `g` against every obstacle of `obstacles` and against `road`.
+/// Checks `g` against every obstacle of `obstacles` and against `road`; `stretches` holds
+/// the road's look-ups of g's longitudinal profile (made here where missing).
 CollisionResult check_collisions(const CandidateGeometry& g, ObstacleSet& obstacles, const Road& road,
-                                 const ReferencePath& path, const FootprintSpec& spec);
+                                 const ReferencePath& path, const FootprintSpec& spec, RoadStretches& stretches);
 
 }  // namespace rtplan

@@ -20,6 +20,7 @@ struct LateralProfiles {
   double jerk_cost[kMaxLatProfiles + 1];           ///< int d_dddot^2 dt
   double ref_cost[kMaxLatProfiles + 1];            ///< J_ref = sum (d_i - d_target)^2
   double d_target = 0.0;                           ///< lateral target of J_ref [m]
+  double d_abs_max[kMaxPoints] = {};                 ///< largest |d| of the profiles at step i [m]
 
   /// Builds every (tau, d_end) profile from the start state over `points` points.
   void build(const FrenetState& start, const SampleSet& samples, std::size_t points, double dt);

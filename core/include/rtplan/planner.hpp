@@ -110,7 +110,7 @@ private:
   CollisionResult check_candidate(const Candidate& c, PlannerOutput& out);
   /// The path at the arc lengths of longitudinal profile p (refs_), computed when another
   /// profile's are there: the candidates of one profile share them.
-  const RefPoint* refs_of(std::size_t p);
+  const ProfilePositions& refs_of(std::size_t p);
   CollisionResult check_fallback(PlannerOutput& out);
   CollisionResult check_geometry(PlannerOutput& out);
   PlanStatus write_fallback(double v_des, PlannerOutput& out);
@@ -129,8 +129,9 @@ private:
   int fit_passes_ = 0;               ///< see road_fit_passes()
   ObstacleSet obstacles_{};
   CandidateGeometry geometry_{};
-  RefPoint refs_[kMaxPoints]{};      ///< the path at profile refs_lon_'s arc lengths
+  ProfilePositions refs_{};          ///< the path at profile refs_lon_'s arc lengths
   std::optional<std::size_t> refs_lon_{};  ///< the profile refs_ belongs to, if any
+  RoadStretches stretches_{};              ///< the road's look-ups of the profile of refs_
   SampleSet samples_{};
   FrenetState start_{};
   LongitudinalProfiles lon_{};

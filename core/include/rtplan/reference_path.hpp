@@ -33,6 +33,15 @@ struct RefPoint {
   double dkappa = 0.0;  ///< curvature derivative kappa_r' [1/m^2]
 };
 
+/// The reference frame at many arc lengths, structure of arrays (kMaxPoints of each).
+struct ProfileFrames {
+  double* theta;      ///< theta_r [rad]
+  double* cos_theta;  ///< [-]
+  double* sin_theta;  ///< [-]
+  double* kappa;      ///< kappa_r [1/m]
+  double* dkappa;     ///< kappa_r' [1/m^2]
+};
+
 /// Foot point of a Cartesian point on the path.
 struct Projection {
   double s = 0.0;  ///< arc length of the foot point [m]
@@ -64,6 +73,10 @@ public:
     return {0.0, 0.0, theta_[k] + alpha, cos_[k] * c - sin_[k] * sn, sin_[k] * c + cos_[k] * sn,
             kappa_[k] + dkappa_[k] * u, dkappa_[k]};
   }
+  /// eval_frame at each of the n arc lengths s, into `out` (bit for bit the same values).
+  void eval_frames(const double* s, std::size_t n, ProfileFrames& out) const;
+  /// The positions of eval at each of the n arc lengths s [m] (bit for bit the same).
+  void eval_positions(const double* s, std::size_t n, double* x, double* y) const;
   /// cos(a) and sin(a) by series, valid for |a| <= 0.2 (truncation error < 1e-15).
   static void rotation_series(double a, double& c, double& s) {
     const double z = a * a;

@@ -39,6 +39,17 @@ struct FootprintInFrame {
   double rel_cos = 1.0;      ///< [-]
 };
 
+/// The quick check's look-ups at one arc length, valid for every footprint of one size
+/// whose centre lies at most d_max off the path there (`Road::stretch_at`): what the
+/// candidates of one longitudinal profile share at a step.
+struct RoadStretch {
+  bool valid = false;  ///< false: no footprint is settled by it (surely_contains decides)
+  double d_max = 0.0;  ///< the largest |d| it holds for [m]
+  double kappa = 0.0;  ///< the largest |kappa_r| near s [1/m]
+  double left = 0.0;   ///< the smallest left limit over the stretch such a footprint reaches [m]
+  double right = 0.0;  ///< the largest right limit over it [m]
+};
+
 /// Lateral road limits along the reference path.
 class Road {
 public:
@@ -65,6 +76,19 @@ public:
   /// largest |kappa_r| within kRoadNearWindow; the limits over that stretch decide. Most
   /// footprints a road check sees pass here and skip the corner projections.
   [[nodiscard]] bool surely_contains(double s, double d, const FootprintInFrame& box, double tolerance) const;
+  /// The look-ups of surely_contains at s for footprints of these half extents [m] whose
+  /// centre is at most d_max [m] off the path: the stretch the farthest of them reaches.
+  [[nodiscard]] RoadStretch stretch_at(double s, double d_max, double half_length, double half_width) const;
+  /// True when `stretch` alone (made by stretch_at at the footprint's s for its size) shows
+  /// the footprint at offset d within the limits widened by `tolerance` [m]; false when
+  /// |d| exceeds its d_max or its limits are too tight. Only where surely_contains is true:
+  /// the wider stretch's limits are at least as tight, and the rest is the same arithmetic.
+  [[nodiscard]] bool stretch_contains(const RoadStretch& stretch, double d, const FootprintInFrame& box,
+                                      double tolerance) const;
+  /// surely_contains(s, d, box, tolerance), settled by stretch_contains where it can: the
+  /// same answer, mostly without a look-up of its own.
+  [[nodiscard]] bool surely_contains(const RoadStretch& stretch, double s, double d, const FootprintInFrame& box,
+                                     double tolerance) const;
 
   /// How far the polygon reaches beyond the limits at its worst checked point [m]:
   /// negative inside, very large where a point does not project onto the path.
@@ -87,6 +111,11 @@ private:
   /// How far p lies beyond the left and beyond the right limit [m]; false where it does
   /// not project onto the path.
   bool point_sides(const ReferencePath& path, Point2 p, double s_hint, double& left, double& right) const;
+  /// The footprint's circumradius, widened by the quick check's margin [m].
+  [[nodiscard]] static double quick_radius(double half_length, double half_width);
+  /// How far the footprint reaches beyond its centre's offset across the path [m], given
+  /// its radius r and the stretch factor 1 - kappa (|d| + r).
+  [[nodiscard]] static double quick_offset(const FootprintInFrame& box, double kappa, double r, double stretch);
   /// Calls visit(point) for the corners and the points along the sides until it returns false.
   template <class Visit>
   static bool visit_points(const Point2* corners, std::size_t n, Visit&& visit);
