@@ -26,6 +26,7 @@ set(RTPLAN_CORE_SOURCE_FILES
   src/geometry.cpp
   src/obstacle_set.cpp
   src/road.cpp
+  src/road_stretches.cpp
   src/road_fit.cpp
   src/collision_checker.cpp
   src/swept_footprints.cpp

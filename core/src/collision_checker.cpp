@@ -46,14 +46,44 @@ void reference_positions(const ReferencePath& path, const LongitudinalProfiles& 
   path.eval_positions(lon.s[p], lon.points, out.x, out.y);
 }
 
-RTPLAN_KERNEL void candidate_geometry(const ProfilePositions& refs, const LongitudinalProfiles& lon, std::size_t p,
-                                      const LateralProfiles& lat, std::size_t q, CandidateGeometry& out) {
-  out.points = lon.points;
-  for (std::size_t i = 0; i < lon.points; ++i) {
-    const RefPoint r = profile_point(refs, lon, p, i);
-    const FrenetKinematics k = frenet_kinematics(r, lon.s_dot[p][i], lon.s_ddot[p][i], lon.inv_s_dot[p][i],
-                                                 lat.d[q][i], lat.d_dot[q][i], lat.d_ddot[q][i]);
-    set_geometry_point(out, i, r, lon.s[p][i], lat.d[q][i], k);
+namespace {
+
+/// candidate_geometry's loop over raw arrays: restrict parameters (GCC honours those, not
+/// restrict locals beyond its alias-check limit), so it vectorises.
+RTPLAN_KERNEL void geometry_kernel(std::size_t n, const double* __restrict rx, const double* __restrict ry,
+                                   const double* __restrict rc, const double* __restrict rs,
+                                   const double* __restrict rk, const double* __restrict rdk,
+                                   const double* __restrict sd, const double* __restrict sdd,
+                                   const double* __restrict isd, const double* __restrict d,
+                                   const double* __restrict dd, const double* __restrict ddd, double* __restrict x,
+                                   double* __restrict y, double* __restrict hx, double* __restrict hy,
+                                   double* __restrict kappa, double* __restrict rel_sin, double* __restrict rel_cos) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const RefPoint r{rx[i], ry[i], 0.0, rc[i], rs[i], rk[i], rdk[i]};
+    const FrenetKinematics k = frenet_kinematics(r, sd[i], sdd[i], isd[i], d[i], dd[i], ddd[i]);
+    const double ih = 1.0 / std::sqrt(k.q * k.q + k.dp * k.dp);
+    x[i] = r.x - d[i] * r.sin_theta;
+    y[i] = r.y + d[i] * r.cos_theta;
+    hx[i] = (r.cos_theta * k.q - r.sin_theta * k.dp) * ih;
+    hy[i] = (r.sin_theta * k.q + r.cos_theta * k.dp) * ih;
+    kappa[i] = k.kappa;
+    rel_sin[i] = k.dp * ih;  // the heading (q, d') in the path's frame
+    rel_cos[i] = k.q * ih;
+  }
+}
+
+}  // namespace
+
+void candidate_geometry(const ProfilePositions& refs, const LongitudinalProfiles& lon, std::size_t p,
+                        const LateralProfiles& lat, std::size_t q, CandidateGeometry& out) {
+  const std::size_t n = lon.points;
+  out.points = n;
+  geometry_kernel(n, refs.x, refs.y, lon.ref_cos[p], lon.ref_sin[p], lon.ref_kappa[p], lon.ref_dkappa[p],
+                  lon.s_dot[p], lon.s_ddot[p], lon.inv_s_dot[p], lat.d[q], lat.d_dot[q], lat.d_ddot[q], out.x, out.y,
+                  out.hx, out.hy, out.kappa, out.rel_sin, out.rel_cos);
+  for (std::size_t i = 0; i < n; ++i) {
+    out.s[i] = lon.s[p][i];
+    out.d[i] = lat.d[q][i];
   }
 }
 
@@ -103,16 +133,12 @@ std::size_t near_obstacles(const SweptFootprints& ego, const ObstacleSet& obstac
   return count;
 }
 
-/// True when the footprint at step i of `g` lies within `road`: the quick check on the
-/// profile's shared look-ups (made on first use), the corner projections where it cannot tell.
+/// True when the footprint at step i of `g` lies within `road`, where the profile's shared
+/// look-ups could not tell: the quick check on its own look-ups, then the corner projections.
 bool road_holds(const CandidateGeometry& g, std::size_t i, const Road& road, const ReferencePath& path,
-                const FootprintSpec& spec, RoadStretches& stretches) {
-  if (!stretches.ready[i]) {
-    stretches.at[i] = road.stretch_at(g.s[i], stretches.d_max[i], spec.half_length, spec.half_width);
-    stretches.ready[i] = true;
-  }
-  if (road.surely_contains(stretches.at[i], g.s[i], g.d[i],
-                           {spec.half_length, spec.half_width, g.rel_sin[i], g.rel_cos[i]}, spec.road_tolerance))
+                const FootprintSpec& spec) {
+  if (road.surely_contains(g.s[i], g.d[i], {spec.half_length, spec.half_width, g.rel_sin[i], g.rel_cos[i]},
+                           spec.road_tolerance))
     return true;
   Point2 corners[4];
   footprint_corners(g, i, spec, corners);
@@ -121,18 +147,18 @@ bool road_holds(const CandidateGeometry& g, std::size_t i, const Road& road, con
 
 }  // namespace
 
-void RoadStretches::reset(const double* d_max_per_step, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) {
-    d_max[i] = d_max_per_step[i];
-    ready[i] = false;
-  }
-}
-
 CollisionResult check_collisions(const CandidateGeometry& g, ObstacleSet& obstacles, const Road& road,
                                  const ReferencePath& path, const FootprintSpec& spec, RoadStretches& stretches) {
   CollisionResult res;
   SweptFootprints ego;
   std::uint16_t near[kMaxObstacles];
+  // The road's quick check of every step at once, on the look-ups the profile shares.
+  double road_sure[kMaxPoints];
+  if (road.enabled()) {
+    stretches.make(road, g.s, g.points, spec.half_length, spec.half_width);
+    stretches.contain(g.points, g.d, g.rel_sin, g.rel_cos, spec.half_length, spec.half_width, spec.road_tolerance,
+                      road_sure);
+  }
   for (std::size_t first = 0; first < g.points; first += kBroadChunk) {
     const std::size_t last = first + kBroadChunk < g.points ? first + kBroadChunk : g.points;
     // 1. Broad phase, first stage: the obstacles near this chunk of steps at all.
@@ -159,7 +185,7 @@ CollisionResult check_collisions(const CandidateGeometry& g, ObstacleSet& obstac
         }
       }
       // 3. The road: the quick check, the corner projections where it cannot tell.
-      if (road.enabled() && !road_holds(g, i, road, path, spec, stretches)) {
+      if (road.enabled() && !(road_sure[i] > 0.0) && !road_holds(g, i, road, path, spec)) {
         res.reason = RejectReason::OffRoad;
         res.step = static_cast<std::uint8_t>(i);
         return res;

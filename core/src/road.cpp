@@ -9,8 +9,6 @@ namespace rtplan {
 namespace {
 
 constexpr double kUnlimited = 1e9;
-/// Added to the radius of surely_contains [m].
-constexpr double kSurelyMargin = 1e-9;
 
 /// Signed distance t along the normal (nx, ny) from (px, py) to the first crossing of
 /// segment a-b, or NaN if the normal line does not cross it.
@@ -150,13 +148,12 @@ double Road::kappa_near(std::size_t k) const {
 }
 
 double Road::quick_radius(double half_length, double half_width) {
-  // Rounding in the exact projections is far below this; it keeps "surely" sure.
-  return std::sqrt(half_length * half_length + half_width * half_width) + kSurelyMargin;
+  return std::sqrt(half_length * half_length + half_width * half_width) + kRoadQuickMargin;
 }
 
 double Road::quick_offset(const FootprintInFrame& box, double kappa, double r, double stretch) {
   return box.half_length * std::fabs(box.rel_sin) + box.half_width * std::fabs(box.rel_cos) +
-         0.5 * kappa * r * r / stretch + kSurelyMargin;
+         0.5 * kappa * r * r / stretch + kRoadQuickMargin;
 }
 
 bool Road::surely_contains(double s, double d, const FootprintInFrame& box, double tolerance) const {
@@ -192,7 +189,7 @@ RoadStretch Road::stretch_at(double s, double d_max, double half_length, double 
   const double r = quick_radius(half_length, half_width);
   // Footprints whose corners may leave the projection tube are never settled quickly:
   // beyond width - r the stretch need not hold.
-  if (!(d_max + r <= width_)) d_max = width_ - r - kSurelyMargin;
+  if (!(d_max + r <= width_)) d_max = width_ - r - kRoadQuickMargin;
   st.kappa = kappa_near(static_cast<std::size_t>(s / ds_));
   const double stretch = 1.0 - st.kappa * (d_max + r);
   if (!(d_max >= 0.0) || !(d_max + r <= width_) || !(stretch > 0.0)) return st;
@@ -218,11 +215,6 @@ bool Road::stretch_contains(const RoadStretch& st, double d, const FootprintInFr
   const double r = quick_radius(box.half_length, box.half_width);
   const double offset = quick_offset(box, st.kappa, r, 1.0 - st.kappa * (std::fabs(d) + r));
   return d + offset - st.left <= tolerance && st.right - (d - offset) <= tolerance;
-}
-
-bool Road::surely_contains(const RoadStretch& st, double s, double d, const FootprintInFrame& box,
-                           double tolerance) const {
-  return stretch_contains(st, d, box, tolerance) || surely_contains(s, d, box, tolerance);
 }
 
 bool Road::point_sides(const ReferencePath& path, Point2 p, double s_hint, double& left, double& right) const {

@@ -1,6 +1,7 @@
 // The road model's limits where the boundaries are not smooth lines beside the path: a
 // corner between two samples, and a path beyond its own boundary.
 #include "rtplan/road.hpp"
+#include "rtplan/road_stretches.hpp"
 
 #include <gtest/gtest.h>
 
@@ -119,37 +120,42 @@ TEST(RoadQuickCheck, WhatItCallsSurelyInsideTheExactCheckAcceptsOnCurvesAndNarro
   EXPECT_GT(sure, exact / 2);  // and the quick check settles most of them (62 % here)
 }
 
-TEST(RoadQuickCheck, ThroughAStretchItGivesWhatItGivesAlone) {
+TEST(RoadQuickCheck, AStretchSettlesOnlyWhatTheQuickCheckAloneAccepts) {
   // Seeded property: a stretch made at s for offsets up to d_max (what the candidates of one
-  // longitudinal profile share at a step) gives surely_contains's answer for every
-  // footprint at s, within d_max or beyond it; and it settles most of them by itself.
+  // longitudinal profile share at a step) accepts a footprint at s only where
+  // surely_contains accepts it, within d_max or beyond; RoadStretches::contain (a whole
+  // candidate at once) says exactly what stretch_contains says; and the stretches settle
+  // many footprints, or they save nothing.
   const SCurve sc = s_curve_road();
   ASSERT_TRUE(sc.path && sc.road);
   std::mt19937 rng(12);
   std::uniform_real_distribution<double> us(-2.0, sc.path->length() + 2.0), ud(-3.5, 3.5), uh(-0.5, 0.5),
-      ut(0.0, 0.3), um(0.0, 4.0);
+      ut(0.0, 0.3), um(0.0, 4.0), unit(-1.0, 1.0);
   const double hl = 2.4, hw = 0.9;
-  int valid = 0, agree = 0, by_stretch = 0;
+  int valid = 0, settled = 0, accepted = 0;
   for (int k = 0; k < 20000; ++k) {
-    const double s = us(rng), d_max = um(rng), rel = uh(rng), tol = ut(rng);
-    const RoadStretch st = sc.road->stretch_at(s, d_max, hl, hw);
+    const double s[1] = {us(rng)}, d_max[1] = {um(rng)}, tol = ut(rng);
+    const RoadStretch st = sc.road->stretch_at(s[0], d_max[0], hl, hw);
+    auto stretches = std::make_unique<RoadStretches>();
+    stretches->reset(d_max, 1);
+    stretches->make(*sc.road, s, 1, hl, hw);
     valid += st.valid ? 1 : 0;
     for (int j = 0; j < 4; ++j) {
-      const double d = j < 2 ? d_max * (2.0 * (std::uniform_real_distribution<double>(0.0, 1.0)(rng)) - 1.0) : ud(rng);
-      const FootprintInFrame box{hl, hw, std::sin(rel), std::cos(rel)};
-      const bool alone = sc.road->surely_contains(s, d, box, tol);
-      const bool shared = sc.road->surely_contains(st, s, d, box, tol);
-      EXPECT_EQ(shared, alone) << "s " << s << " d " << d << " d_max " << d_max << " tol " << tol;
-      agree += shared == alone ? 1 : 0;
-      if (sc.road->stretch_contains(st, d, box, tol)) {
-        EXPECT_TRUE(alone) << "s " << s << " d " << d << " d_max " << d_max << " tol " << tol;
-        ++by_stretch;
-      }
+      const double d[1] = {j < 2 ? d_max[0] * unit(rng) : ud(rng)}, rel = uh(rng);
+      const double rs[1] = {std::sin(rel)}, rc[1] = {std::cos(rel)};
+      const FootprintInFrame box{hl, hw, rs[0], rc[0]};
+      const bool alone = sc.road->surely_contains(s[0], d[0], box, tol);
+      const bool by_stretch = sc.road->stretch_contains(st, d[0], box, tol);
+      double sure[1] = {-1.0};
+      stretches->contain(1, d, rs, rc, hl, hw, tol, sure);
+      EXPECT_EQ(sure[0], by_stretch ? 1.0 : 0.0) << "s " << s[0] << " d " << d[0];
+      if (by_stretch) EXPECT_TRUE(alone) << "s " << s[0] << " d " << d[0] << " d_max " << d_max[0] << " tol " << tol;
+      settled += by_stretch ? 1 : 0;
+      accepted += alone ? 1 : 0;
     }
   }
-  EXPECT_EQ(agree, 80000);
-  EXPECT_GT(valid, 10000);     // most stretches hold for some offsets (not off the path's ends)
-  EXPECT_GT(by_stretch, 8000);  // and they settle many footprints without a look-up of their own
+  EXPECT_GT(valid, 10000);          // most stretches hold for some offsets (not off the path's ends)
+  EXPECT_GT(settled, accepted / 2);  // and they settle most of what the quick check accepts
 }
 
 }  // namespace

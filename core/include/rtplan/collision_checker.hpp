@@ -14,6 +14,7 @@
 #include "rtplan/obstacle_set.hpp"
 #include "rtplan/reject_reason.hpp"
 #include "rtplan/road.hpp"
+#include "rtplan/road_stretches.hpp"
 
 namespace rtplan {
 
@@ -46,18 +47,6 @@ struct CollisionResult {
   std::uint8_t step = 0;                     ///< first failing step
   std::int32_t obstacle = -1;                ///< index of the obstacle hit, -1 for none
   std::uint32_t narrow_tests = 0;            ///< exact shape tests run
-};
-
-/// The road's quick-check look-ups per step of one longitudinal profile, made on first use
-/// and shared by the candidates of that profile (Road::stretch_at for footprints within
-/// d_max of the path: the largest |d| of the lateral profiles at that step).
-struct RoadStretches {
-  double d_max[kMaxPoints] = {};  ///< per step [m]
-  RoadStretch at[kMaxPoints];     ///< per step, where ready
-  bool ready[kMaxPoints] = {};    ///< at[i] is made
-
-  /// Forgets the look-ups (a new profile) and keeps the bounds d_max[0..n) [m].
-  void reset(const double* d_max_per_step, std::size_t n);
 };
 
 /// The path's positions at the arc lengths of one longitudinal profile: what every

@@ -30,6 +30,10 @@ inline constexpr double kStartExcessSlack = 0.02;
 /// footprint is judged without projections when it reaches no farther along the path.
 inline constexpr double kRoadNearWindow = 8.0;
 
+/// Added to the radius and to the offset of the quick check [m]: rounding in the exact
+/// projections is far below it, and it keeps "surely" sure.
+inline constexpr double kRoadQuickMargin = 1e-9;
+
 /// A footprint as the road's quick check sees it: its half extents [m] and its heading
 /// relative to the path at its centre (sin and cos of theta - theta_r) [-].
 struct FootprintInFrame {
@@ -83,12 +87,14 @@ public:
   /// the footprint at offset d within the limits widened by `tolerance` [m]; false when
   /// |d| exceeds its d_max or its limits are too tight. Only where surely_contains is true:
   /// the wider stretch's limits are at least as tight, and the rest is the same arithmetic.
+  /// (RoadStretches::contain is this for every step of a candidate at once.)
   [[nodiscard]] bool stretch_contains(const RoadStretch& stretch, double d, const FootprintInFrame& box,
                                       double tolerance) const;
-  /// surely_contains(s, d, box, tolerance), settled by stretch_contains where it can: the
-  /// same answer, mostly without a look-up of its own.
-  [[nodiscard]] bool surely_contains(const RoadStretch& stretch, double s, double d, const FootprintInFrame& box,
-                                     double tolerance) const;
+  /// The footprint's circumradius, widened by the quick check's margin [m].
+  [[nodiscard]] static double quick_radius(double half_length, double half_width);
+  /// How far the footprint reaches beyond its centre's offset across the path [m], given
+  /// its radius r and the stretch factor 1 - kappa (|d| + r).
+  [[nodiscard]] static double quick_offset(const FootprintInFrame& box, double kappa, double r, double stretch);
 
   /// How far the polygon reaches beyond the limits at its worst checked point [m]:
   /// negative inside, very large where a point does not project onto the path.
@@ -111,11 +117,6 @@ private:
   /// How far p lies beyond the left and beyond the right limit [m]; false where it does
   /// not project onto the path.
   bool point_sides(const ReferencePath& path, Point2 p, double s_hint, double& left, double& right) const;
-  /// The footprint's circumradius, widened by the quick check's margin [m].
-  [[nodiscard]] static double quick_radius(double half_length, double half_width);
-  /// How far the footprint reaches beyond its centre's offset across the path [m], given
-  /// its radius r and the stretch factor 1 - kappa (|d| + r).
-  [[nodiscard]] static double quick_offset(const FootprintInFrame& box, double kappa, double r, double stretch);
   /// Calls visit(point) for the corners and the points along the sides until it returns false.
   template <class Visit>
   static bool visit_points(const Point2* corners, std::size_t n, Visit&& visit);
