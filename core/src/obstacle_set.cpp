@@ -8,6 +8,10 @@
 namespace rtplan {
 namespace {
 
+/// Added to the broad phase's step circles [m]: rounding stays far below it, so a circle
+/// surely holds its swept shape.
+constexpr double kStepCircleSlack = 1e-6;
+
 PlanStatus validate_obstacle(const Obstacle& o, ErrorDetail& detail, std::int32_t k) {
   auto fail = [&](const char* what) {
     detail = {what, k};
@@ -187,15 +191,12 @@ void ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t n, do
     ++relevant_count;
     double s_hint = -1.0;
     for (std::size_t i = 0; i < n; ++i) {
-      // Broad phase: every vertex of both footprints lies within radius of the segment
-      // between the centres; their enclosing box reaches at most sqrt(2) radius from it,
-      // and the rotation bulge adds at most radius: 2.5 radius bounds it all.
       const std::size_t j = i == 0 || i == o.first_step ? i : i - 1;  // no sweep from before it exists
       const double hx = 0.5 * (cx[k][i] - cx[k][j]), hy = 0.5 * (cy[k][i] - cy[k][j]);
       SweptShape& sw = swept[k][i];
       sw.bx = cx[k][j] + hx;
       sw.by = cy[k][j] + hy;
-      sw.br = std::sqrt(hx * hx + hy * hy) + 2.5 * radius[k];
+      sw.br = step_circle_radius(o, k, i, j, std::sqrt(hx * hx + hy * hy));
       swept_ready[k][i] = false;
       if (i < o.first_step || i > o.last_step) {  // absent: never met, no cost
         sw.br = -1.0;
@@ -214,6 +215,28 @@ void ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t n, do
     }
     prepare_chunks(k);
   }
+}
+
+double ObstacleSet::step_circle_radius(const Obstacle& o, std::size_t k, std::size_t i, std::size_t j,
+                                       double half_move) const {
+  // A capsule reaches its radius beyond the segment between the centres.
+  if (o.shape.type == ShapeType::Circle) return half_move + radius[k] + kStepCircleSlack;
+  // The swept box is aligned with the heading at t_i; in its frame the footprint at t_j has
+  // its centre within 2 half_move of that at t_i and its vertices within
+  // hl |cos dth| + hw |sin dth| along and hl |sin dth| + hw |cos dth| across it, so from the
+  // midpoint of the centres the box reaches at most half_move + hl + hw sigma along and
+  // half_move + hw + hl sigma across (sigma = min(1, |dth|) >= |sin dth|); the rotation
+  // bulge radius (1 - cos(dth / 2)) <= radius dth^2 / 8 grows both. No trigonometry.
+  double dth = 0.0;
+  if (!o.prediction.empty() && i != j) {
+    const std::size_t last = o.prediction.size() - 1;
+    dth = pm::wrap_angle(o.prediction[i < last ? i : last].theta - o.prediction[j < last ? j : last].theta);
+  }
+  const double sigma = std::fabs(dth) < 1.0 ? std::fabs(dth) : 1.0;
+  const double bulge = radius[k] * dth * dth * 0.125;
+  const double along = half_move + half_length[k] + half_width[k] * sigma + bulge;
+  const double across = half_move + half_width[k] + half_length[k] * sigma + bulge;
+  return std::sqrt(along * along + across * across) + kStepCircleSlack;
 }
 
 void ObstacleSet::prepare_chunks(std::size_t k) {

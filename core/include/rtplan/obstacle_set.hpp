@@ -79,6 +79,11 @@ struct ObstacleSet {
 private:
   /// The chunk circles of obstacle k from its step circles.
   void prepare_chunks(std::size_t k);
+  /// The radius about the midpoint of its centres at steps j and i (j = i - 1, or i where
+  /// it starts) of a circle holding obstacle k's swept shape over that step [m];
+  /// `half_move` is half the distance between the centres [m].
+  [[nodiscard]] double step_circle_radius(const Obstacle& o, std::size_t k, std::size_t i, std::size_t j,
+                                          double half_move) const;
 
   std::span<const Obstacle> input_{};
   double dt_ = 0.1;
