@@ -76,12 +76,18 @@ FeasibilityLimits FeasibilityLimits::from(const VehicleParams& vp, double dt) {
 
 Feasibility check_feasibility(const CandidateKinematics& k, const double* dtheta_r, std::size_t n,
                               const FeasibilityLimits& lim) {
-  double flag[kMaxPoints];
+  double flag[kMaxPoints + 3];
   flag_points(k, dtheta_r, n, lim, flag);
-  for (std::size_t i = 1; i < n; ++i) {
-    if (flag[i] == 0.0) continue;
-    const RejectReason r = check_point(k, dtheta_r, i, lim);
-    if (r != RejectReason::None) return {r, static_cast<std::uint8_t>(i)};
+  flag[0] = 0.0;
+  for (std::size_t i = n; i < n + 3; ++i) flag[i] = 0.0;
+  // Four flags at a time (a sum of zeros and ones is exact): most blocks pass unflagged.
+  for (std::size_t b = 0; b < n; b += 4) {
+    if (flag[b] + flag[b + 1] + flag[b + 2] + flag[b + 3] == 0.0) continue;
+    for (std::size_t i = b == 0 ? 1 : b; i < b + 4 && i < n; ++i) {
+      if (flag[i] == 0.0) continue;
+      const RejectReason r = check_point(k, dtheta_r, i, lim);
+      if (r != RejectReason::None) return {r, static_cast<std::uint8_t>(i)};
+    }
   }
   return {};
 }
