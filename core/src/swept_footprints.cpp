@@ -7,23 +7,21 @@
 namespace rtplan {
 namespace {
 
-/// Steps [from, last) of the chunk, from >= 1: each step's box from its own and the previous
+/// Entries [from, last) of a chunk, from >= 1 or the chunk not at step 0 (the inputs
+/// start at its first step, entry i - 1 is the step before): each step's box from its own and the previous
 /// step's pose. In the frame of the heading u at t_i (normal n), the footprint at t_{i-1}
 /// has its centre at (a, b) and its axis at angle phi (cos c = u'.u, sin s = u' x u), so
 /// its corners reach a +- (hl |c| + hw |s|) along u and b +- (hl |s| + hw |c|) along n; the
 /// box spans these and the footprint at t_i, [-hl, hl] x [-hw, hw].
-RTPLAN_KERNEL void sweep_steps(const CandidateGeometry& g, const FootprintSpec& spec, std::size_t from,
-                               std::size_t last, double radius, SweptFootprints& out) {
-  const double hl = spec.half_length, hw = spec.half_width;
-  const std::size_t off = out.first;
-  double* __restrict ocx = out.cx;
-  double* __restrict ocy = out.cy;
-  double* __restrict ohl = out.half_length;
-  double* __restrict ohw = out.half_width;
-  double* __restrict orr = out.radius;
+RTPLAN_KERNEL void sweep_steps(std::size_t from, std::size_t last, const double* __restrict x,
+                               const double* __restrict y, const double* __restrict hx, const double* __restrict hy,
+                               const double* __restrict kap, double hl, double hw, double kappa_step, double radius,
+                               double* __restrict ocx, double* __restrict ocy, double* __restrict ohl,
+                               double* __restrict ohw, double* __restrict orr) {
+  // Restrict parameters: no run-time alias checks per chunk, and the loop vectorises.
   for (std::size_t i = from; i < last; ++i) {
-    const double ux = g.hx[i], uy = g.hy[i], px = g.hx[i - 1], py = g.hy[i - 1];
-    const double dx = g.x[i - 1] - g.x[i], dy = g.y[i - 1] - g.y[i];
+    const double ux = hx[i], uy = hy[i], px = hx[i - 1], py = hy[i - 1];
+    const double dx = x[i - 1] - x[i], dy = y[i - 1] - y[i];
     const double a = dx * ux + dy * uy, b = dy * ux - dx * uy;
     const double c = px * ux + py * uy, s = px * uy - py * ux;
     const double ac = std::fabs(c), as = std::fabs(s);
@@ -36,15 +34,15 @@ RTPLAN_KERNEL void sweep_steps(const CandidateGeometry& g, const FootprintSpec& 
     // c >= -1 but for rounding: |.| keeps the root real without a branch (a clamp becomes
     // one, and the loop would not vectorise).
     const double bulge = radius * (1.0 - std::sqrt(std::fabs(0.5 * (1.0 + c))));
-    const double k0 = std::fabs(g.kappa[i - 1]), k1 = std::fabs(g.kappa[i]);
-    const double kappa = (k0 > k1 ? k0 : k1) + spec.kappa_step;
+    const double k0 = std::fabs(kap[i - 1]), k1 = std::fabs(kap[i]);
+    const double kappa = (k0 > k1 ? k0 : k1) + kappa_step;
     const double grow = bulge + kappa * (dx * dx + dy * dy) * 0.125;
     const double l = 0.5 * (hi_u - lo_u) + grow, w = 0.5 * (hi_n - lo_n) + grow;
-    ocx[i - off] = g.x[i] + mu * ux - mn * uy;
-    ocy[i - off] = g.y[i] + mu * uy + mn * ux;
-    ohl[i - off] = l;
-    ohw[i - off] = w;
-    orr[i - off] = std::sqrt(l * l + w * w);
+    ocx[i] = x[i] + mu * ux - mn * uy;
+    ocy[i] = y[i] + mu * uy + mn * ux;
+    ohl[i] = l;
+    ohw[i] = w;
+    orr[i] = std::sqrt(l * l + w * w);
   }
 }
 
@@ -64,7 +62,11 @@ void sweep_footprints(const CandidateGeometry& g, const FootprintSpec& spec, std
     from = 1;
   }
   const double radius = std::sqrt(spec.half_length * spec.half_length + spec.half_width * spec.half_width);
-  sweep_steps(g, spec, from, last, radius, out);
+  // Entry j is step first + j: the inputs start at step first, so the step before entry 0
+  // is g's step first - 1 (entry 0 of the first chunk, step 0, is done above).
+  sweep_steps(from - first, last - first, g.x + first, g.y + first, g.hx + first, g.hy + first, g.kappa + first,
+              spec.half_length, spec.half_width, spec.kappa_step, radius, out.cx, out.cy, out.half_length,
+              out.half_width, out.radius);
 }
 
 }  // namespace rtplan
