@@ -59,7 +59,11 @@ CostTerms cost_terms(const LongitudinalProfiles& lon, std::size_t p, const doubl
   t.target = lon.target_cost[p];
   kinematic_costs(k.v, k.a, k.kappa, n, ctx.dt, ctx.v_des, static_cast<int>(config.velocity_exponent), t);
   if (ctx.obstacles != nullptr && config.w_prox > 0.0)
-    t.prox = proximity_cost(lon.s[p], d, n, *ctx.obstacles, ctx.ego_half_length, ctx.ego_half_width, config.prox_distance);
+    t.prox = ctx.prox_chunks != nullptr
+                 ? proximity_cost(lon.s[p], d, n, *ctx.obstacles, ctx.ego_half_length, ctx.ego_half_width,
+                                  config.prox_distance, ctx.prox_chunks->mask[p])
+                 : proximity_cost(lon.s[p], d, n, *ctx.obstacles, ctx.ego_half_length, ctx.ego_half_width,
+                                  config.prox_distance);
   if (ctx.goal != nullptr && ctx.goal->active) {
     t.goal = goal_miss(lon.s[p], d, k.v, lon.ref_cos[p], lon.ref_sin[p], k.q, k.dp, *ctx.goal);
     t.goal_missed = t.goal > 0.0 ? 1.0 : 0.0;

@@ -1,8 +1,10 @@
 #include "rtplan/cost.hpp"
 
 #include <cmath>
+#include <cstdint>
 
 #include "rtplan/capacity.hpp"
+#include "rtplan/longitudinal_profiles.hpp"
 #include "rtplan/obstacle_set.hpp"
 #include "rtplan/dispatch.hpp"
 #include "rtplan/portable_math.hpp"
@@ -32,44 +34,75 @@ double weighted_total(const CostTerms& t, const CostConfig& c) {
 namespace {
 /// Added to the gaps beyond which proximity_cost skips a chunk [m].
 constexpr double kProxSkipSlack = 1e-6;
+static_assert(kMaxChunks <= 32, "a chunk mask must fit in uint32_t");
 }  // namespace
 
-RTPLAN_KERNEL double proximity_cost(const double* s, const double* d, std::size_t n, const ObstacleSet& obs, double ego_half_length,
-                      double ego_half_width, double prox_distance) {
+void proximity_chunks(const double* s, std::size_t n, const ObstacleSet& obs, double ego_half_length,
+                      double prox_distance, std::uint32_t* out) {
+  const std::size_t chunks = (n + kBroadChunk - 1) / kBroadChunk;
+  double s_lo[kMaxChunks], s_hi[kMaxChunks];
+  for (std::size_t c = 0; c < chunks; ++c) {
+    s_lo[c] = kInfinity;
+    s_hi[c] = -kInfinity;
+    for (std::size_t i = c * kBroadChunk; i < n && i < (c + 1) * kBroadChunk; ++i) {
+      s_lo[c] = s[i] < s_lo[c] ? s[i] : s_lo[c];
+      s_hi[c] = s[i] > s_hi[c] ? s[i] : s_hi[c];
+    }
+  }
+  for (std::size_t k = 0; k < obs.count; ++k) {
+    out[k] = 0;
+    const double hl = obs.half_length[k] + ego_half_length;
+    const double margin = prox_distance + hl;
+    if (n == 0 || !obs.relevant[k] || s[n - 1] < obs.s_lo[k] - margin || s[0] > obs.s_hi[k] + margin) continue;
+    // A chunk whose s range stays farther from the obstacle's than prox_distance beyond
+    // the half extents adds exactly 0 at every step. The slack keeps "exactly" exact under
+    // rounding (prox_distance + hl - hl need not be prox_distance).
+    const double s_gap = margin + kProxSkipSlack;
+    for (std::size_t c = 0; c < chunks; ++c)
+      if (!(s_lo[c] - obs.chunk_s_hi[k][c] >= s_gap || obs.chunk_s_lo[k][c] - s_hi[c] >= s_gap))
+        out[k] |= std::uint32_t{1} << c;
+  }
+}
+
+void ProximityChunks::prepare(const LongitudinalProfiles& lon, const ObstacleSet& obs, double ego_half_length,
+                              double prox_distance) {
+  for (std::size_t p = 0; p < lon.count; ++p)
+    proximity_chunks(lon.s[p], lon.points, obs, ego_half_length, prox_distance, mask[p]);
+}
+
+RTPLAN_KERNEL double proximity_cost(const double* s, const double* d, std::size_t n, const ObstacleSet& obs,
+                                   double ego_half_length, double ego_half_width, double prox_distance,
+                                   const std::uint32_t* s_chunks) {
   if (n == 0 || prox_distance <= 0.0 || obs.relevant_count == 0) return 0.0;
   // Per-point sums over the obstacles (a loop without a reduction vectorises), then one
   // sum over the points: a fixed order, so the result is the same on every target.
   double acc[kMaxPoints];
   for (std::size_t i = 0; i < n; ++i) acc[i] = 0.0;
-  // The candidate's s and d range per chunk of steps (ObstacleSet's chunks).
-  double s_lo[kMaxChunks], s_hi[kMaxChunks], d_lo[kMaxChunks], d_hi[kMaxChunks];
+  // The candidate's d range per chunk of steps (ObstacleSet's chunks); the s side is the
+  // longitudinal profile's, in s_chunks.
+  double d_lo[kMaxChunks], d_hi[kMaxChunks];
   const std::size_t chunks = (n + kBroadChunk - 1) / kBroadChunk;
   for (std::size_t c = 0; c < chunks; ++c) {
-    s_lo[c] = d_lo[c] = kInfinity;
-    s_hi[c] = d_hi[c] = -kInfinity;
+    d_lo[c] = kInfinity;
+    d_hi[c] = -kInfinity;
     for (std::size_t i = c * kBroadChunk; i < n && i < (c + 1) * kBroadChunk; ++i) {
-      s_lo[c] = s[i] < s_lo[c] ? s[i] : s_lo[c];
-      s_hi[c] = s[i] > s_hi[c] ? s[i] : s_hi[c];
       d_lo[c] = d[i] < d_lo[c] ? d[i] : d_lo[c];
       d_hi[c] = d[i] > d_hi[c] ? d[i] : d_hi[c];
     }
   }
   bool any = false;
   for (std::size_t k = 0; k < obs.count; ++k) {
-    const double hl = obs.half_length[k] + ego_half_length, hw = obs.half_width[k] + ego_half_width;
-    const double margin = prox_distance + hl;
-    if (!obs.relevant[k] || s[n - 1] < obs.s_lo[k] - margin || s[0] > obs.s_hi[k] + margin) continue;  // never near
+    const std::uint32_t near = s_chunks[k];
+    if (near == 0) continue;  // never near in s (or not relevant): adds exactly 0
     any = true;
+    const double hl = obs.half_length[k] + ego_half_length, hw = obs.half_width[k] + ego_half_width;
+    const double d_gap = prox_distance + hw + kProxSkipSlack;
     const double* __restrict os = obs.s[k];
     const double* __restrict od = obs.d[k];
     double* __restrict a = acc;
     for (std::size_t c = 0; c < chunks; ++c) {
-      // A chunk whose s or d ranges stay farther apart than prox_distance beyond the half
-      // extents adds exactly 0 at every step: skipped. The slack keeps "exactly" exact
-      // under rounding (prox_distance + hl - hl need not be prox_distance).
-      const double s_gap = margin + kProxSkipSlack, d_gap = prox_distance + hw + kProxSkipSlack;
-      if (s_lo[c] - obs.chunk_s_hi[k][c] >= s_gap || obs.chunk_s_lo[k][c] - s_hi[c] >= s_gap ||
-          d_lo[c] - obs.chunk_d_hi[k][c] >= d_gap || obs.chunk_d_lo[k][c] - d_hi[c] >= d_gap)
+      // A chunk whose s or d range stays too far from the obstacle's adds exactly 0.
+      if (!(near >> c & 1U) || d_lo[c] - obs.chunk_d_hi[k][c] >= d_gap || obs.chunk_d_lo[k][c] - d_hi[c] >= d_gap)
         continue;
       const std::size_t last = (c + 1) * kBroadChunk < n ? (c + 1) * kBroadChunk : n;
       for (std::size_t i = c * kBroadChunk; i < last; ++i) {
@@ -88,6 +121,14 @@ RTPLAN_KERNEL double proximity_cost(const double* s, const double* d, std::size_
   double sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) sum += acc[i];
   return sum;
+}
+
+double proximity_cost(const double* s, const double* d, std::size_t n, const ObstacleSet& obs, double ego_half_length,
+                      double ego_half_width, double prox_distance) {
+  if (n == 0 || prox_distance <= 0.0 || obs.relevant_count == 0) return 0.0;
+  std::uint32_t s_chunks[kMaxObstacles];
+  proximity_chunks(s, n, obs, ego_half_length, prox_distance, s_chunks);
+  return proximity_cost(s, d, n, obs, ego_half_length, ego_half_width, prox_distance, s_chunks);
 }
 
 namespace {

@@ -272,6 +272,9 @@ void Planner::prepare_obstacles(const PlannerInput& input) {
   reach_ = input.obstacles.empty() ? 0.0 : ego_reach(true);
   obstacles_.prepare(input.obstacles, config_.horizon.steps + 1, config_.horizon.dt, path_, {input.ego.x, input.ego.y},
                      reach_);
+  // The proximity cost's culling in s, once per longitudinal profile: its candidates share it.
+  if (obstacles_.relevant_count > 0 && config_.cost.w_prox > 0.0)
+    prox_chunks_.prepare(lon_, obstacles_, footprint_.half_length, config_.cost.prox_distance);
 }
 
 std::int32_t Planner::refine_lateral(const PlannerInput& input, double v_des, PlannerOutput& out) {
@@ -293,7 +296,9 @@ void Planner::evaluate_candidates(double v_des, PlannerOutput& out) {
   const std::size_t n_target = lon_.count - lon_.grid_count;
   // Within capacity: the grid is checked by validate() in init, the target by validate_target.
   candidates_.resize((nv + n_target) * nt * nd);
-  const CostContext ctx{v_des, config_.horizon.dt, &obstacles_, footprint_.half_length, footprint_.half_width, &goal_};
+  const bool shared_prox = obstacles_.relevant_count > 0 && config_.cost.w_prox > 0.0;  // prepare_obstacles made it
+  const CostContext ctx{v_des,  config_.horizon.dt, &obstacles_, footprint_.half_length, footprint_.half_width,
+                        &goal_, shared_prox ? &prox_chunks_ : nullptr};
   std::size_t index = 0;
   // The (tau, d_end, v_end) grid: longitudinal and lateral profile share tau.
   for (std::size_t it = 0; it < nt; ++it)

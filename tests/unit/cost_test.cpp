@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <random>
 #include <memory>
 #include <vector>
 
@@ -89,6 +92,57 @@ TEST(Cost, WeightedTotalUsesEveryWeight) {
 TEST(Cost, SumSquares) {
   const double d[] = {1.0, -2.0, 0.5};
   EXPECT_DOUBLE_EQ(sum_squares(d, 3), 5.25);
+}
+
+TEST(Cost, ProximityCullingChangesNoBit) {
+  // Seeded property: 200 random drives past 12 random moving obstacles; the proximity
+  // cost with its culling (per obstacle and chunk, the s side shared per profile) equals
+  // the sum over every obstacle at every point in the same order, to the bit.
+  auto path = std::make_unique<ReferencePath>();
+  ErrorDetail e;
+  ASSERT_EQ(path->init(std::vector<Point2>{{0, 0}, {300, 0}}, ReferenceConfig{}, e), PlanStatus::Ok);
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> pos(0.0, 200.0), lat(-6.0, 6.0), speed(-5.0, 20.0), len(1.0, 12.0);
+  const std::size_t n = 31;
+  auto set = std::make_unique<ObstacleSet>();
+  int nonzero = 0;
+  for (int run = 0; run < 200; ++run) {
+    std::vector<Obstacle> obs(12);
+    for (Obstacle& o : obs) {
+      o.shape.length = len(rng);
+      o.shape.width = 0.2 * len(rng);
+      o.current = {pos(rng), lat(rng), 0.0};
+      o.speed = speed(rng);
+    }
+    ASSERT_EQ(set->validate(obs, e), PlanStatus::Ok);
+    set->prepare(obs, n, 0.1, *path, {100.0, 0.0}, 1e9);
+    double s[n], d[n];
+    const double s0 = pos(rng), v = 20.0 * std::uniform_real_distribution<double>(0.0, 1.0)(rng), d0 = lat(rng);
+    for (std::size_t i = 0; i < n; ++i) {
+      s[i] = s0 + v * 0.1 * static_cast<double>(i);
+      d[i] = d0 * (1.0 - static_cast<double>(i) / 30.0);
+    }
+    const double hl = 2.254, hw = 0.805, prox = 2.0;
+    double acc[n] = {};
+    for (std::size_t k = 0; k < set->count; ++k)
+      for (std::size_t i = 0; i < n; ++i) {
+        const double gs = std::fabs(s[i] - set->s[k][i]) - (set->half_length[k] + hl);
+        const double gd = std::fabs(d[i] - set->d[k][i]) - (set->half_width[k] + hw);
+        const double ps = gs > 0.0 ? gs : 0.0, pd = gd > 0.0 ? gd : 0.0, inside = gs > gd ? gs : gd;
+        const double deficit = prox - (std::sqrt(ps * ps + pd * pd) + (inside < 0.0 ? inside : 0.0));
+        acc[i] += deficit > 0.0 ? deficit * deficit : 0.0;
+      }
+    double brute = 0.0;
+    for (const double a : acc) brute += a;
+    std::uint32_t chunks[kMaxObstacles];
+    proximity_chunks(s, n, *set, hl, prox, chunks);
+    const double culled = proximity_cost(s, d, n, *set, hl, hw, prox);
+    const double shared = proximity_cost(s, d, n, *set, hl, hw, prox, chunks);
+    EXPECT_EQ(std::memcmp(&culled, &brute, sizeof brute), 0) << "run " << run << ": " << culled << " vs " << brute;
+    EXPECT_EQ(std::memcmp(&shared, &brute, sizeof brute), 0) << "run " << run;
+    nonzero += brute > 0.0 ? 1 : 0;
+  }
+  EXPECT_GT(nonzero, 50);  // the drives do come near the traffic
 }
 
 }  // namespace

@@ -46,6 +46,9 @@ struct CostContext {
   double ego_half_length = 0.0;   ///< half the ego footprint's length [m]
   double ego_half_width = 0.0;    ///< half its width [m]
   const PreparedGoal* goal = nullptr;  ///< the cycle's goal region (inactive: no J_goal)
+  /// The proximity cost's culling in s per longitudinal profile of this cycle, if made
+  /// (without it each candidate makes its own: the same result).
+  const ProximityChunks* prox_chunks = nullptr;
 };
 
 CostTerms candidate_cost(const LongitudinalProfiles& lon, std::size_t p, const LateralProfiles& lat,

@@ -1,12 +1,16 @@
 #pragma once
 /// Cost terms of a candidate (the paper's J_i) and their weighted sum.
 #include <cstddef>
+#include <cstdint>
+
+#include "rtplan/capacity.hpp"
 
 #include "rtplan/planner_config.hpp"
 
 namespace rtplan {
 
 struct ObstacleSet;
+struct LongitudinalProfiles;
 
 /// Per-term costs of one trajectory over the full horizon, and the weighted total.
 struct CostTerms {
@@ -37,6 +41,26 @@ double weighted_total(const CostTerms& terms, const CostConfig& config);
 /// traffic pushed the ego out of its lane). Obstacles whose s-range is out of reach are skipped.
 double proximity_cost(const double* s, const double* d, std::size_t n, const ObstacleSet& obstacles,
                       double ego_half_length, double ego_half_width, double prox_distance);
+/// The same, with the part of its culling that depends on s alone given: `s_chunks[k]` of
+/// proximity_chunks for these s (bit for bit the same result, without redoing that part).
+double proximity_cost(const double* s, const double* d, std::size_t n, const ObstacleSet& obstacles,
+                      double ego_half_length, double ego_half_width, double prox_distance,
+                      const std::uint32_t* s_chunks);
+/// For each obstacle k, into out[k]: bit c set where chunk c of the steps (kBroadChunk
+/// each) may add proximity cost as far as s tells (the s ranges come within prox_distance
+/// beyond the half extents); 0 for an obstacle that is never near or not relevant. Depends
+/// on the longitudinal profile alone, so its candidates share it.
+void proximity_chunks(const double* s, std::size_t n, const ObstacleSet& obstacles, double ego_half_length,
+                      double prox_distance, std::uint32_t* out);
+
+/// proximity_chunks of every longitudinal profile of a cycle.
+struct ProximityChunks {
+  std::uint32_t mask[kMaxLonProfiles + 1][kMaxObstacles];  ///< [p][k]: out of proximity_chunks
+
+  /// Fills mask[p] for the profiles of `lon` against the prepared `obstacles`.
+  void prepare(const LongitudinalProfiles& lon, const ObstacleSet& obstacles, double ego_half_length,
+               double prox_distance);
+};
 /// In one pass over n points: J_vel = sum |v_i - v_des|^p (integer p in [1, 8]),
 /// J_lat = int (kappa v^2)^2 dt and J_lon = int a^2 dt (trapezoidal).
 void kinematic_costs(const double* v, const double* a, const double* kappa, std::size_t n, double dt,

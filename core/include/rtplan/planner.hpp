@@ -128,6 +128,7 @@ private:
   RoadFit fit_{};                    ///< init's scratch: the path shifted to fit the road
   int fit_passes_ = 0;               ///< see road_fit_passes()
   ObstacleSet obstacles_{};
+  ProximityChunks prox_chunks_{};  ///< the proximity cost's culling in s per profile, this cycle
   CandidateGeometry geometry_{};
   ProfilePositions refs_{};          ///< the path at profile refs_lon_'s arc lengths
   std::optional<std::size_t> refs_lon_{};  ///< the profile refs_ belongs to, if any
