@@ -414,12 +414,12 @@ PlanStatus ReferencePath::project(double x, double y, Projection& out) const {
   bool found = false;
   const std::size_t best = nearest_sample(x, y, found);
   if (!found) return PlanStatus::OutsideProjectionDomain;  // farther than width from every sample
-  return newton_project(x, y, static_cast<double>(best) * ds_, out);
+  const double s0 = static_cast<double>(best) * ds_;
+  return newton_project(x, y, s0, eval(s0), out);
 }
 
-PlanStatus ReferencePath::newton_project(double x, double y, double s, Projection& out) const {
-  // Newton on f(s) = (p - r(s)) . t(s); f'(s) = -(1 - kappa d).
-  RefPoint r = eval(s);
+PlanStatus ReferencePath::newton_project(double x, double y, double s, RefPoint r, Projection& out) const {
+  // Newton on f(s) = (p - r(s)) . t(s); f'(s) = -(1 - kappa d), from r = eval(s).
   for (int it = 0; it < 20; ++it) {
     const double dx = x - r.x;
     const double dy = y - r.y;
@@ -471,7 +471,18 @@ PlanStatus ReferencePath::project_near(double x, double y, double s_hint, Projec
   if (count_ < 2) return PlanStatus::NotInitialized;
   // Inside the tube |d| <= width every foot point is the unique projection (init's
   // clearance check), so a warm-started Newton result that lands there is the answer.
-  if (s_hint >= 0.0 && newton_project(x, y, s_hint, out) == PlanStatus::Ok) return PlanStatus::Ok;
+  if (s_hint >= 0.0 && newton_project(x, y, s_hint, eval(s_hint), out) == PlanStatus::Ok) return PlanStatus::Ok;
+  return project(x, y, out);
+}
+
+ProjectionHint ReferencePath::hint_at(double s_hint) const {
+  if (!(s_hint >= 0.0)) return {};
+  return {s_hint, eval(s_hint)};
+}
+
+PlanStatus ReferencePath::project_near(double x, double y, const ProjectionHint& hint, Projection& out) const {
+  if (count_ < 2) return PlanStatus::NotInitialized;
+  if (hint.s >= 0.0 && newton_project(x, y, hint.s, hint.ref, out) == PlanStatus::Ok) return PlanStatus::Ok;
   return project(x, y, out);
 }
 

@@ -217,9 +217,10 @@ bool Road::stretch_contains(const RoadStretch& st, double d, const FootprintInFr
   return d + offset - st.left <= tolerance && st.right - (d - offset) <= tolerance;
 }
 
-bool Road::point_sides(const ReferencePath& path, Point2 p, double s_hint, double& left, double& right) const {
+bool Road::point_sides(const ReferencePath& path, Point2 p, const ProjectionHint& hint, double& left,
+                       double& right) const {
   Projection pr;
-  if (path.project_near(p.x, p.y, s_hint, pr) != PlanStatus::Ok) return false;
+  if (path.project_near(p.x, p.y, hint, pr) != PlanStatus::Ok) return false;
   double d_left = 0.0, d_right = 0.0;
   limits(pr.s, d_left, d_right);
   left = pr.d - d_left;
@@ -227,9 +228,9 @@ bool Road::point_sides(const ReferencePath& path, Point2 p, double s_hint, doubl
   return true;
 }
 
-double Road::point_excess(const ReferencePath& path, Point2 p, double s_hint) const {
+double Road::point_excess(const ReferencePath& path, Point2 p, const ProjectionHint& hint) const {
   double left = 0.0, right = 0.0;
-  return point_sides(path, p, s_hint, left, right) ? std::fmax(left, right) : kUnlimited;
+  return point_sides(path, p, hint, left, right) ? std::fmax(left, right) : kUnlimited;
 }
 
 template <class Visit>
@@ -254,14 +255,16 @@ bool Road::visit_points(const Point2* corners, std::size_t n, Visit&& visit) {
 bool Road::contains(const ReferencePath& path, const Point2* corners, std::size_t n, double s_hint,
                     double tolerance) const {
   if (!enabled_) return true;
-  return visit_points(corners, n, [&](Point2 p) { return point_excess(path, p, s_hint) <= tolerance; });
+  const ProjectionHint hint = path.hint_at(s_hint);  // one evaluation for every point
+  return visit_points(corners, n, [&](Point2 p) { return point_excess(path, p, hint) <= tolerance; });
 }
 
 double Road::excess(const ReferencePath& path, const Point2* corners, std::size_t n, double s_hint) const {
   if (!enabled_) return -kUnlimited;
   double worst = -kUnlimited;
+  const ProjectionHint hint = path.hint_at(s_hint);
   visit_points(corners, n, [&](Point2 p) {
-    worst = std::fmax(worst, point_excess(path, p, s_hint));
+    worst = std::fmax(worst, point_excess(path, p, hint));
     return true;
   });
   return worst;
@@ -271,9 +274,10 @@ bool Road::side_excess(const ReferencePath& path, const Point2* corners, std::si
                        double& right) const {
   left = right = -kUnlimited;
   if (!enabled_) return true;
+  const ProjectionHint hint = path.hint_at(s_hint);
   return visit_points(corners, n, [&](Point2 p) {
     double l = 0.0, r = 0.0;
-    if (!point_sides(path, p, s_hint, l, r)) return false;
+    if (!point_sides(path, p, hint, l, r)) return false;
     left = std::fmax(left, l);
     right = std::fmax(right, r);
     return true;

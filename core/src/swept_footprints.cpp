@@ -7,13 +7,12 @@
 namespace rtplan {
 namespace {
 
-/// Entries [from, last) of a chunk, from >= 1 or the chunk not at step 0 (the inputs
-/// start at its first step, entry i - 1 is the step before): each step's box from its own and the previous
-/// step's pose. In the frame of the heading u at t_i (normal n), the footprint at t_{i-1}
-/// has its centre at (a, b) and its axis at angle phi (cos c = u'.u, sin s = u' x u), so
-/// its corners reach a +- (hl |c| + hw |s|) along u and b +- (hl |s| + hw |c|) along n; the
+/// Steps [from, last), from >= 1, into the entries i - off: each step's box from its own
+/// and the previous step's pose. In the frame of the heading u at t_i (normal n), the
+/// footprint at t_{i-1} has its centre at (a, b) and its axis at angle phi (cos c = u'.u,
+/// sin s = u' x u), so its corners reach a +- (hl |c| + hw |s|) along u and b +- (hl |s| + hw |c|) along n; the
 /// box spans these and the footprint at t_i, [-hl, hl] x [-hw, hw].
-RTPLAN_KERNEL void sweep_steps(std::size_t from, std::size_t last, const double* __restrict x,
+RTPLAN_KERNEL void sweep_steps(std::size_t from, std::size_t last, std::size_t off, const double* __restrict x,
                                const double* __restrict y, const double* __restrict hx, const double* __restrict hy,
                                const double* __restrict kap, double hl, double hw, double kappa_step, double radius,
                                double* __restrict ocx, double* __restrict ocy, double* __restrict ohl,
@@ -38,11 +37,11 @@ RTPLAN_KERNEL void sweep_steps(std::size_t from, std::size_t last, const double*
     const double kappa = (k0 > k1 ? k0 : k1) + kappa_step;
     const double grow = bulge + kappa * (dx * dx + dy * dy) * 0.125;
     const double l = 0.5 * (hi_u - lo_u) + grow, w = 0.5 * (hi_n - lo_n) + grow;
-    ocx[i] = x[i] + mu * ux - mn * uy;
-    ocy[i] = y[i] + mu * uy + mn * ux;
-    ohl[i] = l;
-    ohw[i] = w;
-    orr[i] = std::sqrt(l * l + w * w);
+    ocx[i - off] = x[i] + mu * ux - mn * uy;
+    ocy[i - off] = y[i] + mu * uy + mn * ux;
+    ohl[i - off] = l;
+    ohw[i - off] = w;
+    orr[i - off] = std::sqrt(l * l + w * w);
   }
 }
 
@@ -62,11 +61,9 @@ void sweep_footprints(const CandidateGeometry& g, const FootprintSpec& spec, std
     from = 1;
   }
   const double radius = std::sqrt(spec.half_length * spec.half_length + spec.half_width * spec.half_width);
-  // Entry j is step first + j: the inputs start at step first, so the step before entry 0
-  // is g's step first - 1 (entry 0 of the first chunk, step 0, is done above).
-  sweep_steps(from - first, last - first, g.x + first, g.y + first, g.hx + first, g.hy + first, g.kappa + first,
-              spec.half_length, spec.half_width, spec.kappa_step, radius, out.cx, out.cy, out.half_length,
-              out.half_width, out.radius);
+  // Steps from >= 1 (step 0 is done above), so step i - 1 exists; entry i - first is step i.
+  sweep_steps(from, last, first, g.x, g.y, g.hx, g.hy, g.kappa, spec.half_length, spec.half_width, spec.kappa_step,
+              radius, out.cx, out.cy, out.half_length, out.half_width, out.radius);
 }
 
 }  // namespace rtplan

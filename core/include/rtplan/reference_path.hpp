@@ -49,6 +49,12 @@ struct Projection {
   RefPoint ref{};  ///< the path at s
 };
 
+/// A warm start for projections: an arc length and the path there.
+struct ProjectionHint {
+  double s = -1.0;  ///< [m]; < 0: no warm start
+  RefPoint ref{};   ///< the path at s, when s >= 0
+};
+
 /// Reference path Gamma with its curvilinear frame.
 class ReferencePath {
 public:
@@ -89,6 +95,12 @@ public:
   /// As `project`, starting Newton from s_hint [m] when s_hint >= 0 (a warm start for a
   /// point that moved a little); falls back to the full search when that fails.
   PlanStatus project_near(double x, double y, double s_hint, Projection& out) const;
+  /// The warm start of project_near at s_hint [m] (s_hint < 0: none), with the path there
+  /// evaluated once for many points near it (a footprint's corners).
+  [[nodiscard]] ProjectionHint hint_at(double s_hint) const;
+  /// project_near(x, y, hint.s, out), the same result, without evaluating the path at the
+  /// hint again.
+  PlanStatus project_near(double x, double y, const ProjectionHint& hint, Projection& out) const;
   /// Approximate (s, d) on the chord polyline of the samples (error <= kappa ds^2 / 8),
   /// warm-started at s_hint when >= 0: for cost terms, not for checks. `out.ref` is unset.
   PlanStatus project_chord(double x, double y, double s_hint, Projection& out) const;
@@ -115,7 +127,7 @@ private:
   [[nodiscard]] std::size_t nearest_sample(double x, double y, bool& found) const;
   [[nodiscard]] RefPoint eval_segment(std::size_t k, double u, bool position) const;
   [[nodiscard]] RefPoint eval_at(double s, bool position) const;  // out of line, complete
-  PlanStatus newton_project(double x, double y, double s, Projection& out) const;
+  PlanStatus newton_project(double x, double y, double s, RefPoint r, Projection& out) const;
 
   // Scratch for init: distinct raw points.
   double raw_x_[kMaxPathPoints] = {};

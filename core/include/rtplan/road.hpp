@@ -113,10 +113,10 @@ public:
 
 private:
   /// How far point p lies beyond the limits [m] (negative inside).
-  [[nodiscard]] double point_excess(const ReferencePath& path, Point2 p, double s_hint) const;
+  [[nodiscard]] double point_excess(const ReferencePath& path, Point2 p, const ProjectionHint& hint) const;
   /// How far p lies beyond the left and beyond the right limit [m]; false where it does
   /// not project onto the path.
-  bool point_sides(const ReferencePath& path, Point2 p, double s_hint, double& left, double& right) const;
+  bool point_sides(const ReferencePath& path, Point2 p, const ProjectionHint& hint, double& left, double& right) const;
   /// Calls visit(point) for the corners and the points along the sides until it returns false.
   template <class Visit>
   static bool visit_points(const Point2* corners, std::size_t n, Visit&& visit);
