@@ -108,8 +108,8 @@ namespace {
 /// footprints `ego` of that chunk, into `near` (ascending, so the step-by-step tests keep
 /// the index order); returns their count. Conservative: an obstacle left out is farther
 /// from every step's footprint circle than its own step circles reach.
-std::size_t near_obstacles(const SweptFootprints& ego, const ObstacleSet& obstacles, std::size_t chunk,
-                           std::uint16_t* near) {
+RTPLAN_KERNEL std::size_t near_obstacles(const SweptFootprints& ego, const ObstacleSet& obstacles,
+                                         std::size_t chunk, std::uint16_t* near) {
   double lo_x = kInfinity, hi_x = -kInfinity, lo_y = kInfinity, hi_y = -kInfinity;
   for (std::size_t j = 0; j < ego.count; ++j) {
     lo_x = ego.cx[j] < lo_x ? ego.cx[j] : lo_x;
@@ -123,13 +123,19 @@ std::size_t near_obstacles(const SweptFootprints& ego, const ObstacleSet& obstac
     const double e = std::sqrt((ego.cx[j] - x) * (ego.cx[j] - x) + (ego.cy[j] - y) * (ego.cy[j] - y)) + ego.radius[j];
     r = e > r ? e : r;
   }
-  std::size_t count = 0;
+  // The test over every obstacle at once (it vectorises; an obstacle that is not relevant,
+  // or absent throughout the chunk, has r < 0), then the list in index order.
+  const double* __restrict cx = obstacles.chunk_x[chunk];
+  const double* __restrict cy = obstacles.chunk_y[chunk];
+  const double* __restrict cr = obstacles.chunk_r[chunk];
+  double hit[kMaxObstacles];
   for (std::size_t k = 0; k < obstacles.count; ++k) {
-    const double ro = obstacles.chunk_r[k][chunk];
-    if (!obstacles.relevant[k] || ro < 0.0) continue;
-    const double dx = obstacles.chunk_x[k][chunk] - x, dy = obstacles.chunk_y[k][chunk] - y, rr = ro + r;
-    if (dx * dx + dy * dy <= rr * rr) near[count++] = static_cast<std::uint16_t>(k);
+    const double dx = cx[k] - x, dy = cy[k] - y, rr = cr[k] + r;
+    hit[k] = (cr[k] >= 0.0) & (dx * dx + dy * dy <= rr * rr) ? 1.0 : 0.0;
   }
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < obstacles.count; ++k)
+    if (hit[k] > 0.0) near[count++] = static_cast<std::uint16_t>(k);
   return count;
 }
 

@@ -182,7 +182,7 @@ void ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t n, do
     if (!relevant[k]) {
       for (std::size_t i = 0; i < n; ++i) s[k][i] = d[k][i] = kFarAway;
       for (std::size_t c = 0; c < kMaxChunks; ++c) {
-        chunk_r[k][c] = -1.0;
+        chunk_r[c][k] = -1.0;
         chunk_s_lo[k][c] = chunk_d_lo[k][c] = kInfinity;
         chunk_s_hi[k][c] = chunk_d_hi[k][c] = -kInfinity;
       }
@@ -263,7 +263,7 @@ void ObstacleSet::prepare_chunks(std::size_t k) {
     chunk_s_hi[k][c] = s_hi_c;
     chunk_d_lo[k][c] = d_lo_c;
     chunk_d_hi[k][c] = d_hi_c;
-    chunk_r[k][c] = -1.0;
+    chunk_r[c][k] = -1.0;
     if (!(lo_x <= hi_x)) continue;  // absent throughout (or beyond the horizon)
     const double x = 0.5 * (lo_x + hi_x), y = 0.5 * (lo_y + hi_y);
     double r = 0.0;
@@ -273,9 +273,9 @@ void ObstacleSet::prepare_chunks(std::size_t k) {
       const double e = std::sqrt((sw.bx - x) * (sw.bx - x) + (sw.by - y) * (sw.by - y)) + sw.br;
       r = e > r ? e : r;
     }
-    chunk_x[k][c] = x;
-    chunk_y[k][c] = y;
-    chunk_r[k][c] = r;
+    chunk_x[c][k] = x;
+    chunk_y[c][k] = y;
+    chunk_r[c][k] = r;
   }
 }
 

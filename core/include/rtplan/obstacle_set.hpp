@@ -51,11 +51,12 @@ struct ObstacleSet {
   double half_width[kMaxObstacles];             ///< half extent across it [m]
   double s_lo[kMaxObstacles];                   ///< smallest s over the horizon [m]
   double s_hi[kMaxObstacles];                   ///< largest s over the horizon [m]
-  /// [k][c]: a circle around the step circles (bx, by, br) of chunk c [m]; r < 0: absent
-  /// throughout the chunk, or not relevant.
-  double chunk_x[kMaxObstacles][kMaxChunks];
-  double chunk_y[kMaxObstacles][kMaxChunks];  ///< see chunk_x [m]
-  double chunk_r[kMaxObstacles][kMaxChunks];  ///< see chunk_x [m]
+  /// [c][k]: a circle around the step circles (bx, by, br) of chunk c [m]; r < 0: absent
+  /// throughout the chunk, or not relevant. Chunk-major: a chunk's test against every
+  /// obstacle reads contiguous memory and vectorises.
+  double chunk_x[kMaxChunks][kMaxObstacles];
+  double chunk_y[kMaxChunks][kMaxObstacles];  ///< see chunk_x [m]
+  double chunk_r[kMaxChunks][kMaxObstacles];  ///< see chunk_x [m]
   /// [k][c]: the range of the centre's s and d over chunk c's steps inside the frame, for
   /// the proximity cost [m]; lo > hi: none inside the frame.
   double chunk_s_lo[kMaxObstacles][kMaxChunks];
