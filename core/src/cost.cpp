@@ -35,20 +35,26 @@ namespace {
 /// Added to the gaps beyond which proximity_cost skips a chunk [m].
 constexpr double kProxSkipSlack = 1e-6;
 static_assert(kMaxChunks <= 32, "a chunk mask must fit in uint32_t");
+
+/// The range [lo[c], hi[c]] of v over each chunk c of kBroadChunk steps; returns the count.
+inline std::size_t chunk_ranges(const double* v, std::size_t n, double* lo, double* hi) {
+  const std::size_t chunks = (n + kBroadChunk - 1) / kBroadChunk;
+  for (std::size_t c = 0; c < chunks; ++c) {
+    lo[c] = kInfinity;
+    hi[c] = -kInfinity;
+    for (std::size_t i = c * kBroadChunk; i < n && i < (c + 1) * kBroadChunk; ++i) {
+      lo[c] = v[i] < lo[c] ? v[i] : lo[c];
+      hi[c] = v[i] > hi[c] ? v[i] : hi[c];
+    }
+  }
+  return chunks;
+}
 }  // namespace
 
 void proximity_chunks(const double* s, std::size_t n, const ObstacleSet& obs, double ego_half_length,
                       double prox_distance, std::uint32_t* out) {
-  const std::size_t chunks = (n + kBroadChunk - 1) / kBroadChunk;
   double s_lo[kMaxChunks], s_hi[kMaxChunks];
-  for (std::size_t c = 0; c < chunks; ++c) {
-    s_lo[c] = kInfinity;
-    s_hi[c] = -kInfinity;
-    for (std::size_t i = c * kBroadChunk; i < n && i < (c + 1) * kBroadChunk; ++i) {
-      s_lo[c] = s[i] < s_lo[c] ? s[i] : s_lo[c];
-      s_hi[c] = s[i] > s_hi[c] ? s[i] : s_hi[c];
-    }
-  }
+  const std::size_t chunks = chunk_ranges(s, n, s_lo, s_hi);
   for (std::size_t k = 0; k < obs.count; ++k) {
     out[k] = 0;
     const double hl = obs.half_length[k] + ego_half_length;
@@ -81,15 +87,7 @@ RTPLAN_KERNEL double proximity_cost(const double* s, const double* d, std::size_
   // The candidate's d range per chunk of steps (ObstacleSet's chunks); the s side is the
   // longitudinal profile's, in s_chunks.
   double d_lo[kMaxChunks], d_hi[kMaxChunks];
-  const std::size_t chunks = (n + kBroadChunk - 1) / kBroadChunk;
-  for (std::size_t c = 0; c < chunks; ++c) {
-    d_lo[c] = kInfinity;
-    d_hi[c] = -kInfinity;
-    for (std::size_t i = c * kBroadChunk; i < n && i < (c + 1) * kBroadChunk; ++i) {
-      d_lo[c] = d[i] < d_lo[c] ? d[i] : d_lo[c];
-      d_hi[c] = d[i] > d_hi[c] ? d[i] : d_hi[c];
-    }
-  }
+  const std::size_t chunks = chunk_ranges(d, n, d_lo, d_hi);
   bool any = false;
   for (std::size_t k = 0; k < obs.count; ++k) {
     const std::uint32_t near = s_chunks[k];
