@@ -51,16 +51,16 @@ void sweep_footprints(const CandidateGeometry& g, const FootprintSpec& spec, std
                       SweptFootprints& out) {
   out.first = first;
   out.count = last - first;
+  const double radius = std::sqrt(spec.half_length * spec.half_length + spec.half_width * spec.half_width);
   std::size_t from = first;
   if (first == 0 && last > 0) {  // the footprint at t_0 itself
     out.cx[0] = g.x[0];
     out.cy[0] = g.y[0];
     out.half_length[0] = spec.half_length;
     out.half_width[0] = spec.half_width;
-    out.radius[0] = std::sqrt(spec.half_length * spec.half_length + spec.half_width * spec.half_width);
+    out.radius[0] = radius;
     from = 1;
   }
-  const double radius = std::sqrt(spec.half_length * spec.half_length + spec.half_width * spec.half_width);
   // Steps from >= 1 (step 0 is done above), so step i - 1 exists; entry i - first is step i.
   sweep_steps(from, last, first, g.x, g.y, g.hx, g.hy, g.kappa, spec.half_length, spec.half_width, spec.kappa_step,
               radius, out.cx, out.cy, out.half_length, out.half_width, out.radius);
