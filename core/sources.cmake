@@ -36,6 +36,10 @@ set(RTPLAN_CORE_SOURCE_FILES
 
 # Options of every core build: bit-identical arithmetic (no fused multiply-add, no
 # fast-math), the embedded rules, and no errno from sqrt (-fno-math-errno: the result of
-# sqrt is unchanged, but loops that call it can vectorise).
-set(RTPLAN_CORE_FLAGS -fno-exceptions -fno-rtti -fno-threadsafe-statics -ffp-contract=off -fno-fast-math -fno-math-errno)
+# sqrt is unchanged, but loops that call it can vectorise). -fno-trapping-math: the core
+# never enables floating-point traps nor reads the exception flags, so GCC may evaluate
+# an operation both sides of a select need not (the results are IEEE's all the same;
+# clang assumes this by default). Without it GCC 12 kept the proximity cost's loop scalar:
+# it had turned max(0, g)^2 into "g > 0 ? g * g : 0", a product it may not speculate.
+set(RTPLAN_CORE_FLAGS -fno-exceptions -fno-rtti -fno-threadsafe-statics -ffp-contract=off -fno-fast-math -fno-math-errno -fno-trapping-math)
 

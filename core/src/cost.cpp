@@ -51,6 +51,25 @@ inline std::size_t chunk_ranges(const double* v, std::size_t n, double* lo, doub
 }
 }  // namespace
 
+namespace {
+/// Adds to acc[i], i < n, the proximity term of one obstacle: max(0, prox - clearance)^2 of
+/// the boxes' signed distance (outside, the length of the positive gaps; inside, both gaps
+/// negative, the larger gap). Inlined, so that a constant n unrolls into vector code.
+[[gnu::always_inline]] inline void add_proximity(const double* __restrict s, const double* __restrict d,
+                                                 const double* __restrict os, const double* __restrict od,
+                                                 std::size_t n, double hl, double hw, double prox_distance,
+                                                 double* __restrict acc) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double gs = std::fabs(s[i] - os[i]) - hl, gd = std::fabs(d[i] - od[i]) - hw;
+    const double ps = gs > 0.0 ? gs : 0.0, pd = gd > 0.0 ? gd : 0.0;
+    const double inside = gs > gd ? gs : gd;
+    const double clearance = std::sqrt(ps * ps + pd * pd) + (inside < 0.0 ? inside : 0.0);
+    const double deficit = prox_distance - clearance;
+    acc[i] += deficit > 0.0 ? deficit * deficit : 0.0;
+  }
+}
+}  // namespace
+
 void proximity_chunks(const double* s, std::size_t n, const ObstacleSet& obs, double ego_half_length,
                       double prox_distance, std::uint32_t* out) {
   double s_lo[kMaxChunks], s_hi[kMaxChunks];
@@ -95,24 +114,19 @@ RTPLAN_KERNEL double proximity_cost(const double* s, const double* d, std::size_
     any = true;
     const double hl = obs.half_length[k] + ego_half_length, hw = obs.half_width[k] + ego_half_width;
     const double d_gap = prox_distance + hw + kProxSkipSlack;
-    const double* __restrict os = obs.s[k];
-    const double* __restrict od = obs.d[k];
-    double* __restrict a = acc;
+    const double* os = obs.s[k];
+    const double* od = obs.d[k];
+    double* a = acc;
     for (std::size_t c = 0; c < chunks; ++c) {
       // A chunk whose s or d range stays too far from the obstacle's adds exactly 0.
       if (!(near >> c & 1U) || d_lo[c] - obs.chunk_d_hi[k][c] >= d_gap || obs.chunk_d_lo[k][c] - d_hi[c] >= d_gap)
         continue;
-      const std::size_t last = (c + 1) * kBroadChunk < n ? (c + 1) * kBroadChunk : n;
-      for (std::size_t i = c * kBroadChunk; i < last; ++i) {
-        // The boxes' signed distance: outside, the length of the positive gaps; inside
-        // (both gaps negative), the larger gap.
-        const double gs = std::fabs(s[i] - os[i]) - hl, gd = std::fabs(d[i] - od[i]) - hw;
-        const double ps = gs > 0.0 ? gs : 0.0, pd = gd > 0.0 ? gd : 0.0;
-        const double inside = gs > gd ? gs : gd;
-        const double clearance = std::sqrt(ps * ps + pd * pd) + (inside < 0.0 ? inside : 0.0);
-        const double deficit = prox_distance - clearance;
-        a[i] += deficit > 0.0 ? deficit * deficit : 0.0;
-      }
+      // A whole chunk is a loop of a fixed count, which compiles to straight vector code.
+      const std::size_t first = c * kBroadChunk;
+      if (first + kBroadChunk <= n)
+        add_proximity(s + first, d + first, os + first, od + first, kBroadChunk, hl, hw, prox_distance, a + first);
+      else
+        add_proximity(s + first, d + first, os + first, od + first, n - first, hl, hw, prox_distance, a + first);
     }
   }
   if (!any) return 0.0;
