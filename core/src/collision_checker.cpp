@@ -177,10 +177,10 @@ CollisionResult check_collisions(const CandidateGeometry& g, ObstacleSet& obstac
       // 2. Per step: bounding circles, then the exact shapes.
       for (std::size_t j = 0; j < near_count; ++j) {
         const std::size_t k = near[j];
-        const SweptShape& circle = obstacles.swept[k][i];
-        if (circle.br < 0.0) continue;  // the obstacle does not exist at this step
-        const double dx = circle.bx - ego.cx[i - first], dy = circle.by - ego.cy[i - first];
-        const double r = circle.br + ego.radius[i - first];
+        const double br = obstacles.step_r[k][i];
+        if (br < 0.0) continue;  // the obstacle does not exist at this step
+        const double dx = obstacles.step_x[k][i] - ego.cx[i - first], dy = obstacles.step_y[k][i] - ego.cy[i - first];
+        const double r = br + ego.radius[i - first];
         if (dx * dx + dy * dy > r * r) continue;  // bounding circles apart
         ++res.narrow_tests;
         if (shapes_meet(ego.box(g, i - first), obstacles.swept_shape(k, i))) {

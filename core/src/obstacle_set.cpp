@@ -109,9 +109,6 @@ SweptShape sweep(const Obstacle& o, const StepPose& a, const StepPose& b, double
   if (o.shape.type == ShapeType::Circle) {
     sw.capsule = true;
     sw.box = {a.x, a.y, b.x, b.y, 0.0, o.shape.radius};
-    sw.bx = 0.5 * (a.x + b.x);
-    sw.by = 0.5 * (a.y + b.y);
-    sw.br = 0.5 * std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y)) + o.shape.radius;
     return sw;
   }
   Point2 pts[2 * kMaxPolygonVertices];
@@ -124,9 +121,6 @@ SweptShape sweep(const Obstacle& o, const StepPose& a, const StepPose& b, double
   const double bulge = radius * (1.0 - std::sqrt(std::fmax(0.0, 0.5 * (1.0 + cos_dth))));
   sw.box.half_length += bulge;
   sw.box.half_width += bulge;
-  sw.bx = sw.box.cx;
-  sw.by = sw.box.cy;
-  sw.br = std::sqrt(sw.box.half_length * sw.box.half_length + sw.box.half_width * sw.box.half_width);
   return sw;
 }
 
@@ -193,13 +187,12 @@ void ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t n, do
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t j = i == 0 || i == o.first_step ? i : i - 1;  // no sweep from before it exists
       const double hx = 0.5 * (cx[k][i] - cx[k][j]), hy = 0.5 * (cy[k][i] - cy[k][j]);
-      SweptShape& sw = swept[k][i];
-      sw.bx = cx[k][j] + hx;
-      sw.by = cy[k][j] + hy;
-      sw.br = step_circle_radius(o, k, i, j, std::sqrt(hx * hx + hy * hy));
+      step_x[k][i] = cx[k][j] + hx;
+      step_y[k][i] = cy[k][j] + hy;
+      step_r[k][i] = step_circle_radius(o, k, i, j, std::sqrt(hx * hx + hy * hy));
       swept_ready[k][i] = false;
       if (i < o.first_step || i > o.last_step) {  // absent: never met, no cost
-        sw.br = -1.0;
+        step_r[k][i] = -1.0;
         s[k][i] = d[k][i] = kFarAway;
         continue;
       }
@@ -244,12 +237,11 @@ void ObstacleSet::prepare_chunks(std::size_t k) {
     const std::size_t first = c * kBroadChunk, last = first + kBroadChunk < points ? first + kBroadChunk : points;
     double lo_x = kInfinity, hi_x = -kInfinity, lo_y = kInfinity, hi_y = -kInfinity;
     for (std::size_t i = first; i < last; ++i) {
-      const SweptShape& sw = swept[k][i];
-      if (sw.br < 0.0) continue;
-      lo_x = sw.bx < lo_x ? sw.bx : lo_x;
-      hi_x = sw.bx > hi_x ? sw.bx : hi_x;
-      lo_y = sw.by < lo_y ? sw.by : lo_y;
-      hi_y = sw.by > hi_y ? sw.by : hi_y;
+      if (step_r[k][i] < 0.0) continue;
+      lo_x = step_x[k][i] < lo_x ? step_x[k][i] : lo_x;
+      hi_x = step_x[k][i] > hi_x ? step_x[k][i] : hi_x;
+      lo_y = step_y[k][i] < lo_y ? step_y[k][i] : lo_y;
+      hi_y = step_y[k][i] > hi_y ? step_y[k][i] : hi_y;
     }
     double s_lo_c = kInfinity, s_hi_c = -kInfinity, d_lo_c = kInfinity, d_hi_c = -kInfinity;
     for (std::size_t i = first; i < last; ++i) {
@@ -268,9 +260,9 @@ void ObstacleSet::prepare_chunks(std::size_t k) {
     const double x = 0.5 * (lo_x + hi_x), y = 0.5 * (lo_y + hi_y);
     double r = 0.0;
     for (std::size_t i = first; i < last; ++i) {
-      const SweptShape& sw = swept[k][i];
-      if (sw.br < 0.0) continue;
-      const double e = std::sqrt((sw.bx - x) * (sw.bx - x) + (sw.by - y) * (sw.by - y)) + sw.br;
+      if (step_r[k][i] < 0.0) continue;
+      const double ex = step_x[k][i] - x, ey = step_y[k][i] - y;
+      const double e = std::sqrt(ex * ex + ey * ey) + step_r[k][i];
       r = e > r ? e : r;
     }
     chunk_x[c][k] = x;
@@ -286,10 +278,8 @@ const SweptShape& ObstacleSet::swept_shape(std::size_t k, std::size_t i) {
   const double c0 = pm::cos(o.current.theta), s0 = pm::sin(o.current.theta);
   const StepPose b = pose_at(o, i, dt_, c0, s0);
   const StepPose a = i == 0 || i == o.first_step ? b : pose_at(o, i - 1, dt_, c0, s0);
-  const SweptShape exact = sweep(o, a, b, radius[k]);
-  sw.box = exact.box;
-  sw.capsule = exact.capsule;
-  swept_ready[k][i] = true;  // the broad-phase circle (bx, by, br) stays as prepared
+  sw = sweep(o, a, b, radius[k]);
+  swept_ready[k][i] = true;
   return sw;
 }
 

@@ -54,7 +54,7 @@ TEST(ObstacleSet, EachStepCircleHoldsItsSweptShape) {
     for (std::size_t k = 0; k < obs.size(); ++k)
       for (std::size_t i = 0; i < n; ++i) {
         const SweptShape& sh = set->swept_shape(k, i);
-        const double bx = sh.bx, by = sh.by, br = sh.br;
+        const double bx = set->step_x[k][i], by = set->step_y[k][i], br = set->step_r[k][i];
         ASSERT_GE(br, 0.0);
         if (sh.capsule) {  // both ends' discs
           for (const Point2 p : {Point2{sh.box.cx, sh.box.cy}, Point2{sh.box.ux, sh.box.uy}})

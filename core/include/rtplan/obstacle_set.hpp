@@ -21,9 +21,6 @@ namespace rtplan {
 struct SweptShape {
   OrientedBox box{};      ///< box, or capsule encoded as described above
   bool capsule = false;   ///< true for a capsule
-  double bx = 0.0;        ///< bounding circle centre x [m]
-  double by = 0.0;        ///< bounding circle centre y [m]
-  double br = 0.0;        ///< bounding circle radius [m]
 };
 
 /// Steps per chunk of the broad phase's first stage: a candidate's chunk of swept
@@ -41,7 +38,12 @@ struct ObstacleSet {
   std::size_t count = 0;   ///< obstacles
   std::size_t points = 0;  ///< steps + 1
   SweptShape swept[kMaxObstacles][kMaxPoints];  ///< [k][i]: over [t_{i-1}, t_i]; i = 0 static
-  bool swept_ready[kMaxObstacles][kMaxPoints];  ///< swept[k][i].box is built
+  bool swept_ready[kMaxObstacles][kMaxPoints];  ///< swept[k][i] is built
+  /// [k][i]: a circle holding swept[k][i] (the broad phase's step circle), structure of
+  /// arrays so that a chunk of steps is tested at once [m]; r < 0: absent at step i.
+  double step_x[kMaxObstacles][kMaxPoints];
+  double step_y[kMaxObstacles][kMaxPoints];  ///< see step_x [m]
+  double step_r[kMaxObstacles][kMaxPoints];  ///< see step_x [m]
   double cx[kMaxObstacles][kMaxPoints];         ///< centre x at step i [m]
   double cy[kMaxObstacles][kMaxPoints];         ///< centre y at step i [m]
   double s[kMaxObstacles][kMaxPoints];          ///< centre arc length [m] (kFarAway: outside)
@@ -51,7 +53,7 @@ struct ObstacleSet {
   double half_width[kMaxObstacles];             ///< half extent across it [m]
   double s_lo[kMaxObstacles];                   ///< smallest s over the horizon [m]
   double s_hi[kMaxObstacles];                   ///< largest s over the horizon [m]
-  /// [c][k]: a circle around the step circles (bx, by, br) of chunk c [m]; r < 0: absent
+  /// [c][k]: a circle around the step circles of chunk c [m]; r < 0: absent
   /// throughout the chunk, or not relevant. Chunk-major: a chunk's test against every
   /// obstacle reads contiguous memory and vectorises.
   double chunk_x[kMaxChunks][kMaxObstacles];
