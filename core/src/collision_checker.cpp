@@ -11,6 +11,9 @@
 namespace rtplan {
 namespace {
 
+/// Added to the ego's chunk circle [m]: it covers the rounding of its centre and radius.
+constexpr double kChunkCircleSlack = 1e-6;
+
 bool shapes_meet(const OrientedBox& ego, const SweptShape& obs) {
   if (!obs.capsule) return boxes_intersect(ego, obs.box);
   Point2 corners[4];
@@ -110,19 +113,20 @@ namespace {
 /// from every step's footprint circle than its own step circles reach.
 RTPLAN_KERNEL std::size_t near_obstacles(const SweptFootprints& ego, const ObstacleSet& obstacles,
                                          std::size_t chunk, std::uint16_t* near) {
-  double lo_x = kInfinity, hi_x = -kInfinity, lo_y = kInfinity, hi_y = -kInfinity;
+  // The circle about the centres' bounding box: its half diagonal plus the largest
+  // footprint circle holds every step's footprint circle (one square root, where the
+  // smallest such circle about that centre takes one per step; the per-step tests decide).
+  double lo_x = kInfinity, hi_x = -kInfinity, lo_y = kInfinity, hi_y = -kInfinity, r_max = 0.0;
   for (std::size_t j = 0; j < ego.count; ++j) {
     lo_x = ego.cx[j] < lo_x ? ego.cx[j] : lo_x;
     hi_x = ego.cx[j] > hi_x ? ego.cx[j] : hi_x;
     lo_y = ego.cy[j] < lo_y ? ego.cy[j] : lo_y;
     hi_y = ego.cy[j] > hi_y ? ego.cy[j] : hi_y;
+    r_max = ego.radius[j] > r_max ? ego.radius[j] : r_max;
   }
   const double x = 0.5 * (lo_x + hi_x), y = 0.5 * (lo_y + hi_y);
-  double r = 0.0;
-  for (std::size_t j = 0; j < ego.count; ++j) {
-    const double e = std::sqrt((ego.cx[j] - x) * (ego.cx[j] - x) + (ego.cy[j] - y) * (ego.cy[j] - y)) + ego.radius[j];
-    r = e > r ? e : r;
-  }
+  const double hx = 0.5 * (hi_x - lo_x), hy = 0.5 * (hi_y - lo_y);
+  const double r = std::sqrt(hx * hx + hy * hy) + r_max + kChunkCircleSlack;
   // The test over every obstacle at once (it vectorises; an obstacle that is not relevant,
   // or absent throughout the chunk, has r < 0), then the list in index order.
   const double* __restrict cx = obstacles.chunk_x[chunk];
@@ -134,8 +138,10 @@ RTPLAN_KERNEL std::size_t near_obstacles(const SweptFootprints& ego, const Obsta
     hit[k] = (cr[k] >= 0.0) & (dx * dx + dy * dy <= rr * rr) ? 1.0 : 0.0;
   }
   std::size_t count = 0;
-  for (std::size_t k = 0; k < obstacles.count; ++k)
-    if (hit[k] > 0.0) near[count++] = static_cast<std::uint16_t>(k);
+  for (std::size_t k = 0; k < obstacles.count; ++k) {  // no branch: an entry is kept or overwritten
+    near[count] = static_cast<std::uint16_t>(k);
+    count += hit[k] > 0.0 ? 1 : 0;
+  }
   return count;
 }
 
