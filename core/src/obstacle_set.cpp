@@ -201,9 +201,9 @@ void ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t n, do
       s_hint = inside ? pr.s : -1.0;
       s[k][i] = inside ? pr.s : kFarAway;
       d[k][i] = inside ? pr.d : kFarAway;
-      if (inside) {
-        s_lo[k] = std::fmin(s_lo[k], pr.s);
-        s_hi[k] = std::fmax(s_hi[k], pr.s);
+      if (inside) {  // finite: no fmin / fmax (library calls)
+        s_lo[k] = pr.s < s_lo[k] ? pr.s : s_lo[k];
+        s_hi[k] = pr.s > s_hi[k] ? pr.s : s_hi[k];
       }
     }
     prepare_chunks(k);

@@ -245,11 +245,12 @@ double Planner::ego_reach(bool with_candidates) const {
   double d_max = std::fabs(start_.d), lateral = 0.0;
   for (std::size_t q = 0; q < lat_count; ++q) {
     double travel = 0.0;
-    for (std::size_t i = 1; i < lat_.points; ++i) {
+    for (std::size_t i = 1; i < lat_.points; ++i) {  // finite offsets: no fmax (a library call)
       travel += std::fabs(lat_.d[q][i] - lat_.d[q][i - 1]);
-      d_max = std::fmax(d_max, std::fabs(lat_.d[q][i]));
+      const double ad = std::fabs(lat_.d[q][i]);
+      d_max = ad > d_max ? ad : d_max;
     }
-    lateral = std::fmax(lateral, travel);
+    lateral = travel > lateral ? travel : lateral;
   }
   // Low-speed mode: d(s) from d_0 to a sample within the distance driven (at least
   // kLowSpeedMinSpan); the start slope and curvature add at most |d'_0| S + |d''_0| S^2.
