@@ -61,7 +61,7 @@ CostTerms cost_terms(const LongitudinalProfiles& lon, std::size_t p, const doubl
   if (ctx.obstacles != nullptr && config.w_prox > 0.0)
     t.prox = ctx.prox_chunks != nullptr
                  ? proximity_cost(lon.s[p], d, n, *ctx.obstacles, ctx.ego_half_length, ctx.ego_half_width,
-                                  config.prox_distance, ctx.prox_chunks->mask[p])
+                                  config.prox_distance, ctx.prox_chunks->near[p])
                  : proximity_cost(lon.s[p], d, n, *ctx.obstacles, ctx.ego_half_length, ctx.ego_half_width,
                                   config.prox_distance);
   if (ctx.goal != nullptr && ctx.goal->active) {

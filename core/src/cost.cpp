@@ -36,16 +36,27 @@ namespace {
 constexpr double kProxSkipSlack = 1e-6;
 static_assert(kMaxChunks <= 32, "a chunk mask must fit in uint32_t");
 
+/// The range [lo, hi] of v[0..n) (one min and one max instruction per value); inlined, so
+/// that a whole chunk's constant n unrolls.
+[[gnu::always_inline]] inline void value_range(const double* v, std::size_t n, double& lo, double& hi) {
+  double l = kInfinity, h = -kInfinity;
+  for (std::size_t i = 0; i < n; ++i) {
+    l = v[i] < l ? v[i] : l;
+    h = v[i] > h ? v[i] : h;
+  }
+  lo = l;
+  hi = h;
+}
+
 /// The range [lo[c], hi[c]] of v over each chunk c of kBroadChunk steps; returns the count.
 inline std::size_t chunk_ranges(const double* v, std::size_t n, double* lo, double* hi) {
   const std::size_t chunks = (n + kBroadChunk - 1) / kBroadChunk;
   for (std::size_t c = 0; c < chunks; ++c) {
-    lo[c] = kInfinity;
-    hi[c] = -kInfinity;
-    for (std::size_t i = c * kBroadChunk; i < n && i < (c + 1) * kBroadChunk; ++i) {
-      lo[c] = v[i] < lo[c] ? v[i] : lo[c];
-      hi[c] = v[i] > hi[c] ? v[i] : hi[c];
-    }
+    const std::size_t first = c * kBroadChunk;
+    if (first + kBroadChunk <= n)
+      value_range(v + first, kBroadChunk, lo[c], hi[c]);
+    else
+      value_range(v + first, n - first, lo[c], hi[c]);
   }
   return chunks;
 }
@@ -71,11 +82,11 @@ namespace {
 }  // namespace
 
 void proximity_chunks(const double* s, std::size_t n, const ObstacleSet& obs, double ego_half_length,
-                      double prox_distance, std::uint32_t* out) {
+                      double prox_distance, ProximityNear& out) {
   double s_lo[kMaxChunks], s_hi[kMaxChunks];
   const std::size_t chunks = chunk_ranges(s, n, s_lo, s_hi);
+  out.count = 0;
   for (std::size_t k = 0; k < obs.count; ++k) {
-    out[k] = 0;
     const double hl = obs.half_length[k] + ego_half_length;
     const double margin = prox_distance + hl;
     if (n == 0 || !obs.relevant[k] || s[n - 1] < obs.s_lo[k] - margin || s[0] > obs.s_hi[k] + margin) continue;
@@ -83,35 +94,37 @@ void proximity_chunks(const double* s, std::size_t n, const ObstacleSet& obs, do
     // the half extents adds exactly 0 at every step. The slack keeps "exactly" exact under
     // rounding (prox_distance + hl - hl need not be prox_distance).
     const double s_gap = margin + kProxSkipSlack;
+    std::uint32_t mask = 0;
     for (std::size_t c = 0; c < chunks; ++c)
       if (!(s_lo[c] - obs.chunk_s_hi[k][c] >= s_gap || obs.chunk_s_lo[k][c] - s_hi[c] >= s_gap))
-        out[k] |= std::uint32_t{1} << c;
+        mask |= std::uint32_t{1} << c;
+    out.index[out.count] = static_cast<std::uint16_t>(k);
+    out.mask[out.count] = mask;
+    out.count += mask != 0 ? 1 : 0;
   }
 }
 
 void ProximityChunks::prepare(const LongitudinalProfiles& lon, const ObstacleSet& obs, double ego_half_length,
                               double prox_distance) {
   for (std::size_t p = 0; p < lon.count; ++p)
-    proximity_chunks(lon.s[p], lon.points, obs, ego_half_length, prox_distance, mask[p]);
+    proximity_chunks(lon.s[p], lon.points, obs, ego_half_length, prox_distance, near[p]);
 }
 
 RTPLAN_KERNEL double proximity_cost(const double* s, const double* d, std::size_t n, const ObstacleSet& obs,
                                    double ego_half_length, double ego_half_width, double prox_distance,
-                                   const std::uint32_t* s_chunks) {
-  if (n == 0 || prox_distance <= 0.0 || obs.relevant_count == 0) return 0.0;
+                                   const ProximityNear& near) {
+  if (n == 0 || prox_distance <= 0.0 || near.count == 0) return 0.0;  // adds exactly 0
   // Per-point sums over the obstacles (a loop without a reduction vectorises), then one
   // sum over the points: a fixed order, so the result is the same on every target.
   double acc[kMaxPoints];
   for (std::size_t i = 0; i < n; ++i) acc[i] = 0.0;
   // The candidate's d range per chunk of steps (ObstacleSet's chunks); the s side is the
-  // longitudinal profile's, in s_chunks.
+  // longitudinal profile's, in `near`.
   double d_lo[kMaxChunks], d_hi[kMaxChunks];
   const std::size_t chunks = chunk_ranges(d, n, d_lo, d_hi);
-  bool any = false;
-  for (std::size_t k = 0; k < obs.count; ++k) {
-    const std::uint32_t near = s_chunks[k];
-    if (near == 0) continue;  // never near in s (or not relevant): adds exactly 0
-    any = true;
+  for (std::size_t j = 0; j < near.count; ++j) {
+    const std::size_t k = near.index[j];
+    const std::uint32_t chunks_near = near.mask[j];
     const double hl = obs.half_length[k] + ego_half_length, hw = obs.half_width[k] + ego_half_width;
     const double d_gap = prox_distance + hw + kProxSkipSlack;
     const double* os = obs.s[k];
@@ -119,7 +132,7 @@ RTPLAN_KERNEL double proximity_cost(const double* s, const double* d, std::size_
     double* a = acc;
     for (std::size_t c = 0; c < chunks; ++c) {
       // A chunk whose s or d range stays too far from the obstacle's adds exactly 0.
-      if (!(near >> c & 1U) || d_lo[c] - obs.chunk_d_hi[k][c] >= d_gap || obs.chunk_d_lo[k][c] - d_hi[c] >= d_gap)
+      if (!(chunks_near >> c & 1U) || d_lo[c] - obs.chunk_d_hi[k][c] >= d_gap || obs.chunk_d_lo[k][c] - d_hi[c] >= d_gap)
         continue;
       // A whole chunk is a loop of a fixed count, which compiles to straight vector code.
       const std::size_t first = c * kBroadChunk;
@@ -129,7 +142,6 @@ RTPLAN_KERNEL double proximity_cost(const double* s, const double* d, std::size_
         add_proximity(s + first, d + first, os + first, od + first, n - first, hl, hw, prox_distance, a + first);
     }
   }
-  if (!any) return 0.0;
   double sum = 0.0;
   for (std::size_t i = 0; i < n; ++i) sum += acc[i];
   return sum;
@@ -138,9 +150,9 @@ RTPLAN_KERNEL double proximity_cost(const double* s, const double* d, std::size_
 double proximity_cost(const double* s, const double* d, std::size_t n, const ObstacleSet& obs, double ego_half_length,
                       double ego_half_width, double prox_distance) {
   if (n == 0 || prox_distance <= 0.0 || obs.relevant_count == 0) return 0.0;
-  std::uint32_t s_chunks[kMaxObstacles];
-  proximity_chunks(s, n, obs, ego_half_length, prox_distance, s_chunks);
-  return proximity_cost(s, d, n, obs, ego_half_length, ego_half_width, prox_distance, s_chunks);
+  ProximityNear near;
+  proximity_chunks(s, n, obs, ego_half_length, prox_distance, near);
+  return proximity_cost(s, d, n, obs, ego_half_length, ego_half_width, prox_distance, near);
 }
 
 namespace {

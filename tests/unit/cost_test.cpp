@@ -134,7 +134,7 @@ TEST(Cost, ProximityCullingChangesNoBit) {
       }
     double brute = 0.0;
     for (const double a : acc) brute += a;
-    std::uint32_t chunks[kMaxObstacles];
+    ProximityNear chunks;
     proximity_chunks(s, n, *set, hl, prox, chunks);
     const double culled = proximity_cost(s, d, n, *set, hl, hw, prox);
     const double shared = proximity_cost(s, d, n, *set, hl, hw, prox, chunks);

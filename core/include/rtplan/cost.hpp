@@ -41,23 +41,31 @@ double weighted_total(const CostTerms& terms, const CostConfig& config);
 /// traffic pushed the ego out of its lane). Obstacles whose s-range is out of reach are skipped.
 double proximity_cost(const double* s, const double* d, std::size_t n, const ObstacleSet& obstacles,
                       double ego_half_length, double ego_half_width, double prox_distance);
-/// The same, with the part of its culling that depends on s alone given: `s_chunks[k]` of
-/// proximity_chunks for these s (bit for bit the same result, without redoing that part).
+/// The obstacles a longitudinal profile comes near in s: the proximity cost's culling that
+/// depends on s alone, which the profile's candidates share.
+struct ProximityNear {
+  std::size_t count = 0;                  ///< obstacles near in some chunk
+  std::uint16_t index[kMaxObstacles];     ///< their indices, ascending
+  /// mask[j]: bit c set where chunk c of the steps (kBroadChunk each) of obstacle index[j]
+  /// may add proximity cost as far as s tells (the s ranges come within prox_distance
+  /// beyond the half extents).
+  std::uint32_t mask[kMaxObstacles];
+};
+/// The same as above, with the culling in s given: `near` from proximity_chunks for these
+/// s (bit for bit the same result, without redoing that part).
 double proximity_cost(const double* s, const double* d, std::size_t n, const ObstacleSet& obstacles,
                       double ego_half_length, double ego_half_width, double prox_distance,
-                      const std::uint32_t* s_chunks);
-/// For each obstacle k, into out[k]: bit c set where chunk c of the steps (kBroadChunk
-/// each) may add proximity cost as far as s tells (the s ranges come within prox_distance
-/// beyond the half extents); 0 for an obstacle that is never near or not relevant. Depends
-/// on the longitudinal profile alone, so its candidates share it.
+                      const ProximityNear& near);
+/// The obstacles near the steps s in some chunk, into `out`; an obstacle that is never
+/// near, or not relevant, is left out.
 void proximity_chunks(const double* s, std::size_t n, const ObstacleSet& obstacles, double ego_half_length,
-                      double prox_distance, std::uint32_t* out);
+                      double prox_distance, ProximityNear& out);
 
 /// proximity_chunks of every longitudinal profile of a cycle.
 struct ProximityChunks {
-  std::uint32_t mask[kMaxLonProfiles + 1][kMaxObstacles];  ///< [p][k]: out of proximity_chunks
+  ProximityNear near[kMaxLonProfiles + 1];  ///< [p]: out of proximity_chunks
 
-  /// Fills mask[p] for the profiles of `lon` against the prepared `obstacles`.
+  /// Fills near[p] for the profiles of `lon` against the prepared `obstacles`.
   void prepare(const LongitudinalProfiles& lon, const ObstacleSet& obstacles, double ego_half_length,
                double prox_distance);
 };
