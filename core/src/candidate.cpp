@@ -3,32 +3,39 @@
 #include "rtplan/frenet.hpp"
 #include "rtplan/portable_math.hpp"
 #include "rtplan/dispatch.hpp"
+#include "rtplan/vector_count.hpp"
 
 namespace rtplan {
 
-RTPLAN_KERNEL void compute_kinematics(const LongitudinalProfiles& lon, std::size_t p, const LateralProfiles& lat,
-                        std::size_t q, CandidateKinematics& out) {
-  const std::size_t n = lon.points;
-  // Restrict-qualified locals let the compiler vectorise the loop.
-  const double* __restrict sd = lon.s_dot[p];
-  const double* __restrict sdd = lon.s_ddot[p];
-  const double* __restrict isd = lon.inv_s_dot[p];
-  const double* __restrict rc = lon.ref_cos[p];
-  const double* __restrict rs = lon.ref_sin[p];
-  const double* __restrict rk = lon.ref_kappa[p];
-  const double* __restrict rdk = lon.ref_dkappa[p];
-  const double* __restrict d = lat.d[q];
-  const double* __restrict dd = lat.d_dot[q];
-  const double* __restrict ddd = lat.d_ddot[q];
+namespace {
+
+/// compute_kinematics' loop over raw arrays: restrict parameters, so it vectorises without
+/// run-time alias checks (GCC honours restrict parameters, not restrict locals, there).
+RTPLAN_KERNEL void kinematics_kernel(std::size_t n, const double* __restrict sd, const double* __restrict sdd,
+                                     const double* __restrict isd, const double* __restrict rc,
+                                     const double* __restrict rs, const double* __restrict rk,
+                                     const double* __restrict rdk, const double* __restrict d,
+                                     const double* __restrict dd, const double* __restrict ddd,
+                                     double* __restrict q, double* __restrict dp, double* __restrict v,
+                                     double* __restrict a, double* __restrict kappa) {
   for (std::size_t i = 0; i < n; ++i) {
     const RefPoint r{0.0, 0.0, 0.0, rc[i], rs[i], rk[i], rdk[i]};
     const FrenetKinematics k = frenet_kinematics(r, sd[i], sdd[i], isd[i], d[i], dd[i], ddd[i]);
-    out.q[i] = k.q;
-    out.dp[i] = k.dp;
-    out.v[i] = k.v;
-    out.a[i] = k.a;
-    out.kappa[i] = k.kappa;
+    q[i] = k.q;
+    dp[i] = k.dp;
+    v[i] = k.v;
+    a[i] = k.a;
+    kappa[i] = k.kappa;
   }
+}
+
+}  // namespace
+
+void compute_kinematics(const LongitudinalProfiles& lon, std::size_t p, const LateralProfiles& lat, std::size_t q,
+                        CandidateKinematics& out) {
+  kinematics_kernel(vector_count(lon.points), lon.s_dot[p], lon.s_ddot[p], lon.inv_s_dot[p], lon.ref_cos[p], lon.ref_sin[p],
+                    lon.ref_kappa[p], lon.ref_dkappa[p], lat.d[q], lat.d_dot[q], lat.d_ddot[q], out.q, out.dp, out.v,
+                    out.a, out.kappa);
 }
 
 RTPLAN_KERNEL void compute_kinematics(const LongitudinalProfiles& lon, std::size_t p, const ArcLengthLateral& lat,

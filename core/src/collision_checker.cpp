@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rtplan/dispatch.hpp"
+#include "rtplan/vector_count.hpp"
 #include "rtplan/frenet.hpp"
 #include "rtplan/geometry.hpp"
 #include "rtplan/portable_math.hpp"
@@ -46,7 +47,7 @@ inline RefPoint profile_point(const ProfilePositions& refs, const LongitudinalPr
 
 void reference_positions(const ReferencePath& path, const LongitudinalProfiles& lon, std::size_t p,
                          ProfilePositions& out) {
-  path.eval_positions(lon.s[p], lon.points, out.x, out.y);
+  path.eval_positions(lon.s[p], lon.points, out.x, out.y, kMaxPoints);
 }
 
 namespace {
@@ -81,7 +82,7 @@ void candidate_geometry(const ProfilePositions& refs, const LongitudinalProfiles
                         const LateralProfiles& lat, std::size_t q, CandidateGeometry& out) {
   const std::size_t n = lon.points;
   out.points = n;
-  geometry_kernel(n, refs.x, refs.y, lon.ref_cos[p], lon.ref_sin[p], lon.ref_kappa[p], lon.ref_dkappa[p],
+  geometry_kernel(vector_count(n), refs.x, refs.y, lon.ref_cos[p], lon.ref_sin[p], lon.ref_kappa[p], lon.ref_dkappa[p],
                   lon.s_dot[p], lon.s_ddot[p], lon.inv_s_dot[p], lat.d[q], lat.d_dot[q], lat.d_ddot[q], out.x, out.y,
                   out.hx, out.hy, out.kappa, out.rel_sin, out.rel_cos);
   for (std::size_t i = 0; i < n; ++i) {

@@ -4,6 +4,7 @@
 
 #include "rtplan/portable_math.hpp"
 #include "rtplan/dispatch.hpp"
+#include "rtplan/vector_count.hpp"
 
 namespace rtplan {
 namespace {
@@ -77,7 +78,7 @@ FeasibilityLimits FeasibilityLimits::from(const VehicleParams& vp, double dt) {
 Feasibility check_feasibility(const CandidateKinematics& k, const double* dtheta_r, std::size_t n,
                               const FeasibilityLimits& lim) {
   double flag[kMaxPoints + 3];
-  flag_points(k, dtheta_r, n, lim, flag);
+  flag_points(k, dtheta_r, vector_count(n, 1), lim, flag);  // at most n + 3: the tail is reset below
   flag[0] = 0.0;
   for (std::size_t i = n; i < n + 3; ++i) flag[i] = 0.0;
   // Four flags at a time (a sum of zeros and ones is exact): most blocks pass unflagged.

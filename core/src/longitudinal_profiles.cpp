@@ -99,7 +99,7 @@ RTPLAN_KERNEL void LongitudinalProfiles::sample_path(std::size_t p, const Refere
   for (std::size_t i = 0; i < n; ++i) inv[i] = 1.0 / (sd[i] > kMinSDot ? sd[i] : kMinSDot);  // vectorises
   double theta[kMaxPoints];
   ProfileFrames frames{theta, ref_cos[p], ref_sin[p], ref_kappa[p], ref_dkappa[p]};
-  path.eval_frames(s[p], n, frames);
+  path.eval_frames(s[p], n, frames, kMaxPoints);
   ref_dtheta[p][0] = 0.0;
   for (std::size_t i = 1; i < n; ++i) ref_dtheta[p][i] = theta[i] - theta[i - 1];
 }

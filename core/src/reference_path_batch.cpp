@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "rtplan/dispatch.hpp"
+#include "rtplan/vector_count.hpp"
 #include "rtplan/reference_path.hpp"
 
 namespace rtplan {
@@ -42,10 +43,36 @@ RTPLAN_KERNEL void frames_kernel(const double* __restrict s, std::size_t n, doub
   }
 }
 
+/// eval_positions' loop (restrict parameters, so it vectorises; gathers on AVX2).
+RTPLAN_KERNEL void positions_kernel(const double* __restrict s, std::size_t n, double inv_ds, double ds, double top,
+                                    const double* __restrict node_x, const double* __restrict node_y,
+                                    const double* __restrict node_cos, const double* __restrict node_sin,
+                                    const double* __restrict node_kappa, const double* __restrict node_dkappa,
+                                    double* __restrict x, double* __restrict y) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t k = segment_index(s[i], inv_ds, top);
+    const double u = s[i] - static_cast<double>(k) * ds;
+    const double k0 = node_kappa[k];
+    const double half_dk = 0.5 * node_dkappa[k];
+    double ix = 0.0, iy = 0.0;
+    for (int j = 0; j < 3; ++j) {
+      const double w = kNode[j] * u;
+      double c = 0.0, sn = 0.0;
+      ReferencePath::rotation_series(w * (k0 + half_dk * w), c, sn);
+      ix += kWeight[j] * c;
+      iy += kWeight[j] * sn;
+    }
+    ix *= u;
+    iy *= u;
+    x[i] = node_x[k] + node_cos[k] * ix - node_sin[k] * iy;
+    y[i] = node_y[k] + node_sin[k] * ix + node_cos[k] * iy;
+  }
+}
+
 }  // namespace
 
-void ReferencePath::eval_frames(const double* s, std::size_t n, ProfileFrames& out) const {
-  frames_kernel(s, n, inv_ds_, ds_, static_cast<double>(count_ - 2), theta_, cos_, sin_, kappa_, dkappa_, out.theta,
+void ReferencePath::eval_frames(const double* s, std::size_t n, ProfileFrames& out, std::size_t room) const {
+  frames_kernel(s, vector_count(n, 0, room), inv_ds_, ds_, static_cast<double>(count_ - 2), theta_, cos_, sin_, kappa_, dkappa_, out.theta,
                 out.cos_theta, out.sin_theta, out.kappa, out.dkappa);
   double* theta = out.theta;
   double* cos_t = out.cos_theta;
@@ -63,33 +90,9 @@ void ReferencePath::eval_frames(const double* s, std::size_t n, ProfileFrames& o
   }
 }
 
-RTPLAN_KERNEL void ReferencePath::eval_positions(const double* __restrict s, std::size_t n, double* __restrict x,
-                                                 double* __restrict y) const {
-  const double top = static_cast<double>(count_ - 2), inv_ds = inv_ds_, ds = ds_;
-  const double* __restrict node_kappa = kappa_;
-  const double* __restrict node_dkappa = dkappa_;
-  const double* __restrict node_x = x_;
-  const double* __restrict node_y = y_;
-  const double* __restrict node_cos = cos_;
-  const double* __restrict node_sin = sin_;
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::int32_t k = segment_index(s[i], inv_ds, top);
-    const double u = s[i] - static_cast<double>(k) * ds;
-    const double k0 = node_kappa[k];
-    const double half_dk = 0.5 * node_dkappa[k];
-    double ix = 0.0, iy = 0.0;
-    for (int j = 0; j < 3; ++j) {
-      const double w = kNode[j] * u;
-      double c = 0.0, sn = 0.0;
-      rotation_series(w * (k0 + half_dk * w), c, sn);
-      ix += kWeight[j] * c;
-      iy += kWeight[j] * sn;
-    }
-    ix *= u;
-    iy *= u;
-    x[i] = node_x[k] + node_cos[k] * ix - node_sin[k] * iy;
-    y[i] = node_y[k] + node_sin[k] * ix + node_cos[k] * iy;
-  }
+void ReferencePath::eval_positions(const double* s, std::size_t n, double* x, double* y, std::size_t room) const {
+  positions_kernel(s, vector_count(n, 0, room), inv_ds_, ds_, static_cast<double>(count_ - 2), x_, y_, cos_, sin_,
+                   kappa_, dkappa_, x, y);
   for (std::size_t i = 0; i < n; ++i) {
     if (s[i] > 0.0 && s[i] < length_) continue;
     const RefPoint r = eval_at(s[i], true);

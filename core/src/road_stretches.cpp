@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rtplan/dispatch.hpp"
+#include "rtplan/vector_count.hpp"
 
 namespace rtplan {
 namespace {
@@ -49,7 +50,7 @@ void RoadStretches::make(const Road& road, const double* s, std::size_t n, doubl
 
 void RoadStretches::contain(std::size_t n, const double* d, const double* rel_sin, const double* rel_cos,
                             double half_length, double half_width, double tolerance, double* sure) const {
-  contain_kernel(n, valid, d_max, kappa, left, right, d, rel_sin, rel_cos, half_length, half_width,
+  contain_kernel(vector_count(n), valid, d_max, kappa, left, right, d, rel_sin, rel_cos, half_length, half_width,
                  Road::quick_radius(half_length, half_width), kRoadQuickMargin, tolerance, sure);
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "support/test_paths.hpp"
+#include "rtplan/vector_count.hpp"
 
 namespace rtplan {
 namespace {
@@ -227,6 +228,39 @@ TEST_F(PathFixture, ManyPointsAtOnceAreEachPointBitForBit) {
         << "frame at s = " << s[i];
     EXPECT_TRUE(same(x[i], p.x) && same(y[i], p.y)) << "position at s = " << s[i];
   }
+}
+
+}  // namespace rtplan
+
+namespace rtplan {
+
+TEST_F(PathFixture, WithRoomTheBatchRunsToWholeVectorsAndNoFarther) {
+  // Given room, the loops may run on to whole vectors of four: the first n values are the
+  // same bits as without room, and nothing at or beyond the room is written.
+  ASSERT_EQ(init(test::circle_path(40.0, 1.5)), PlanStatus::Ok);
+  constexpr std::size_t n = 29, room = 32, size = 40;
+  const double canary = -12345.0;
+  double s[size];
+  for (std::size_t i = 0; i < size; ++i) s[i] = 0.7 * static_cast<double>(i) + 0.1;
+  std::vector<std::vector<double>> with(7, std::vector<double>(size, canary)), without = with;
+  auto run = [&](std::vector<std::vector<double>>& o, std::size_t r) {
+    ProfileFrames f{o[0].data(), o[1].data(), o[2].data(), o[3].data(), o[4].data()};
+    path->eval_frames(s, n, f, r);
+    path->eval_positions(s, n, o[5].data(), o[6].data(), r);
+  };
+  run(with, room);
+  run(without, 0);
+  for (std::size_t a = 0; a < 7; ++a) {
+    EXPECT_EQ(std::memcmp(with[a].data(), without[a].data(), n * sizeof(double)), 0) << "array " << a;
+    for (std::size_t i = n; i < size; ++i) EXPECT_EQ(without[a][i], canary) << "array " << a << " at " << i;
+    for (std::size_t i = room; i < size; ++i) EXPECT_EQ(with[a][i], canary) << "array " << a << " at " << i;
+    EXPECT_NE(with[a][n], canary) << "array " << a << ": the loop ran to the whole vector";
+  }
+  EXPECT_EQ(vector_count(31, 0, 32), 32u);
+  EXPECT_EQ(vector_count(31, 1, 33), 33u);  // 32 points from index 1
+  EXPECT_EQ(vector_count(31, 0, 31), 31u);  // no room: n itself
+  EXPECT_EQ(vector_count(0), 0u);
+  EXPECT_EQ(vector_count(1, 1), 1u);
 }
 
 }  // namespace rtplan

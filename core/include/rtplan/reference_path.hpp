@@ -80,9 +80,12 @@ public:
             kappa_[k] + dkappa_[k] * u, dkappa_[k]};
   }
   /// eval_frame at each of the n arc lengths s, into `out` (bit for bit the same values).
-  void eval_frames(const double* s, std::size_t n, ProfileFrames& out) const;
-  /// The positions of eval at each of the n arc lengths s [m] (bit for bit the same).
-  void eval_positions(const double* s, std::size_t n, double* x, double* y) const;
+  /// `room` [-]: the length of s and of the outputs when they are longer than n; the loop
+  /// may then run on to n rounded up to whole vectors (values beyond n are not defined).
+  void eval_frames(const double* s, std::size_t n, ProfileFrames& out, std::size_t room = 0) const;
+  /// The positions of eval at each of the n arc lengths s [m] (bit for bit the same);
+  /// `room` as for eval_frames.
+  void eval_positions(const double* s, std::size_t n, double* x, double* y, std::size_t room = 0) const;
   /// cos(a) and sin(a) by series, valid for |a| <= 0.2 (truncation error < 1e-15).
   static void rotation_series(double a, double& c, double& s) {
     const double z = a * a;
