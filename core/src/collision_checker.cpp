@@ -150,12 +150,11 @@ RTPLAN_KERNEL std::size_t near_obstacles(const SweptFootprints& ego, const Obsta
 /// look-ups could not tell: the quick check on its own look-ups, then the corner projections.
 bool road_holds(const CandidateGeometry& g, std::size_t i, const Road& road, const ReferencePath& path,
                 const FootprintSpec& spec) {
-  if (road.surely_contains(g.s[i], g.d[i], {spec.half_length, spec.half_width, g.rel_sin[i], g.rel_cos[i]},
-                           spec.road_tolerance))
-    return true;
+  const FootprintInFrame box{spec.half_length, spec.half_width, g.rel_sin[i], g.rel_cos[i]};
+  if (road.surely_contains(g.s[i], g.d[i], box, spec.road_tolerance)) return true;
   Point2 corners[4];
   footprint_corners(g, i, spec, corners);
-  return road.contains(path, corners, 4, g.s[i], spec.road_tolerance);
+  return road.contains_near(path, corners, 4, g.s[i], g.d[i], box, spec.road_tolerance);
 }
 
 }  // namespace

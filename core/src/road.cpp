@@ -156,29 +156,55 @@ double Road::quick_offset(const FootprintInFrame& box, double kappa, double r, d
          0.5 * kappa * r * r / stretch + kRoadQuickMargin;
 }
 
-bool Road::surely_contains(double s, double d, const FootprintInFrame& box, double tolerance) const {
-  if (!enabled_) return true;
+inline bool Road::quick_window(double s, double d, double r, QuickWindow& w) const {
   if (!(s >= 0.0 && s <= length_)) return false;
-  const double r = quick_radius(box.half_length, box.half_width);
-  const double kappa = kappa_near(static_cast<std::size_t>(s / ds_));
-  const double stretch = 1.0 - kappa * (std::fabs(d) + r);
+  w.kappa = kappa_near(static_cast<std::size_t>(s / ds_));
+  w.stretch = 1.0 - w.kappa * (std::fabs(d) + r);
   // Every point must project inside the tube and between the ends, as `contains` requires,
   // and reach no farther than the stretch whose curvature bounds it.
-  if (!(std::fabs(d) + r <= width_) || !(stretch > 0.0)) return false;
-  const double reach = r / stretch;
+  if (!(std::fabs(d) + r <= width_) || !(w.stretch > 0.0)) return false;
+  const double reach = r / w.stretch;
   if (!(reach <= kRoadNearWindow && s - reach >= 0.0 && s + reach <= length_)) return false;
-  const double offset = quick_offset(box, kappa, r, stretch);
   // The limits interpolate linearly between samples: their extremes over the stretch are
   // at the samples that bracket it.
   const std::size_t lo = static_cast<std::size_t>((s - reach) / ds_);
   std::size_t hi = static_cast<std::size_t>((s + reach) / ds_) + 1;
   if (hi >= count_) hi = count_ - 1;
-  double left = kUnlimited, right = -kUnlimited;
+  w.left = kUnlimited;
+  w.right = -kUnlimited;
   for (std::size_t k = lo; k <= hi; ++k) {  // the limits are finite: no fmin / fmax (library calls)
-    left = d_left_[k] < left ? d_left_[k] : left;
-    right = d_right_[k] > right ? d_right_[k] : right;
+    w.left = d_left_[k] < w.left ? d_left_[k] : w.left;
+    w.right = d_right_[k] > w.right ? d_right_[k] : w.right;
   }
-  return d + offset - left <= tolerance && right - (d - offset) <= tolerance;
+  return true;
+}
+
+bool Road::surely_contains(double s, double d, const FootprintInFrame& box, double tolerance) const {
+  if (!enabled_) return true;
+  const double r = quick_radius(box.half_length, box.half_width);
+  QuickWindow w;
+  if (!quick_window(s, d, r, w)) return false;
+  const double offset = quick_offset(box, w.kappa, r, w.stretch);
+  return d + offset - w.left <= tolerance && w.right - (d - offset) <= tolerance;
+}
+
+bool Road::contains_near(const ReferencePath& path, const Point2* corners, std::size_t n, double s, double d,
+                         const FootprintInFrame& box, double tolerance) const {
+  if (!enabled_) return true;
+  const double r = quick_radius(box.half_length, box.half_width);
+  QuickWindow w;
+  const bool bounded = quick_window(s, d, r, w);
+  // A point p of the footprint has the offset d + n_p +- bend, n_p its offset from the
+  // centre along the path's normal at s (the derivation of surely_contains, point by point).
+  const double bend = 0.5 * w.kappa * r * r / w.stretch + kRoadQuickMargin;
+  const ProjectionHint hint = path.hint_at(s);  // one evaluation for every point
+  const double nx = -hint.ref.sin_theta, ny = hint.ref.cos_theta;
+  const double cx = hint.ref.x + d * nx, cy = hint.ref.y + d * ny;
+  return visit_points(corners, n, [&](Point2 p) {
+    const double np = (p.x - cx) * nx + (p.y - cy) * ny;
+    if (bounded && d + np + bend - w.left <= tolerance && w.right - (d + np - bend) <= tolerance) return true;
+    return point_excess(path, p, hint) <= tolerance;
+  });
 }
 
 RoadStretch Road::stretch_at(double s, double d_max, double half_length, double half_width) const {

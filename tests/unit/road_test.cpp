@@ -158,5 +158,42 @@ TEST(RoadQuickCheck, AStretchSettlesOnlyWhatTheQuickCheckAloneAccepts) {
   EXPECT_GT(settled, accepted / 2);  // and they settle most of what the quick check accepts
 }
 
+
+TEST(RoadQuickCheck, PointByPointBoundsGiveTheExactAnswer) {
+  // Seeded property: contains_near (each checked point first judged by the quick check's
+  // bounds with its own offset) says exactly what contains (every point projected) says,
+  // for footprints and for single points on the S-curve, inside, across and beyond its
+  // narrowing limits.
+  const SCurve sc = s_curve_road();
+  ASSERT_TRUE(sc.path && sc.road);
+  const ReferencePath* path = sc.path.get();
+  const Road* road = sc.road.get();
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> us(-1.0, path->length() + 1.0), ud(-3.8, 3.8), uh(-0.6, 0.6), ut(0.0, 0.3);
+  const double hl = 2.4, hw = 0.9;
+  int inside = 0, outside = 0, unsure = 0;
+  for (int k = 0; k < 40000; ++k) {
+    const double s = us(rng), d = ud(rng), rel = uh(rng), tol = ut(rng);
+    const RefPoint r = path->eval(s);
+    const double cx = r.x - d * r.sin_theta, cy = r.y + d * r.cos_theta;
+    const double c = std::cos(r.theta + rel), sn = std::sin(r.theta + rel);
+    const Point2 corners[4] = {{cx + c * hl - sn * hw, cy + sn * hl + c * hw}, {cx - c * hl - sn * hw, cy - sn * hl + c * hw},
+                               {cx - c * hl + sn * hw, cy - sn * hl - c * hw}, {cx + c * hl + sn * hw, cy + sn * hl - c * hw}};
+    const FootprintInFrame box{hl, hw, std::sin(rel), std::cos(rel)};
+    const bool exact = road->contains(*path, corners, 4, s, tol);
+    ASSERT_EQ(road->contains_near(*path, corners, 4, s, d, box, tol), exact)
+        << "s " << s << " d " << d << " rel " << rel << " tol " << tol;
+    for (const Point2& p : corners)
+      ASSERT_EQ(road->contains_near(*path, &p, 1, s, d, box, tol), road->contains(*path, &p, 1, s, tol))
+          << "corner of s " << s << " d " << d << " rel " << rel << " tol " << tol;
+    inside += exact ? 1 : 0;
+    outside += exact ? 0 : 1;
+    unsure += exact && !road->surely_contains(s, d, box, tol) ? 1 : 0;
+  }
+  EXPECT_GT(inside, 5000);
+  EXPECT_GT(outside, 5000);
+  EXPECT_GT(unsure, 1000);  // footprints inside that the footprint-wide quick check cannot settle
+}
+
 }  // namespace
 }  // namespace rtplan

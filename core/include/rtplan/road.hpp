@@ -80,6 +80,13 @@ public:
   /// largest |kappa_r| within kRoadNearWindow; the limits over that stretch decide. Most
   /// footprints a road check sees pass here and skip the corner projections.
   [[nodiscard]] bool surely_contains(double s, double d, const FootprintInFrame& box, double tolerance) const;
+  /// `contains` for the footprint `box` centred at the path point (s, d) with these corners:
+  /// the same answer, with fewer projections. Where surely_contains' bounds hold (the
+  /// stretch, its curvature and its limits), each checked point is first judged by them on
+  /// its own, with its own offset along the path's normal at s in place of the footprint's
+  /// largest; only the points they cannot settle are projected.
+  [[nodiscard]] bool contains_near(const ReferencePath& path, const Point2* corners, std::size_t n, double s, double d,
+                                   const FootprintInFrame& box, double tolerance) const;
   /// The look-ups of surely_contains at s for footprints of these half extents [m] whose
   /// centre is at most d_max [m] off the path: the stretch the farthest of them reaches.
   [[nodiscard]] RoadStretch stretch_at(double s, double d_max, double half_length, double half_width) const;
@@ -112,6 +119,15 @@ public:
                                        double tolerance) const;
 
 private:
+  /// surely_contains' look-ups for a footprint of radius r centred at (s, d).
+  struct QuickWindow {
+    double kappa = 0.0;    ///< the largest |kappa_r| near s [1/m]
+    double stretch = 1.0;  ///< 1 - kappa (|d| + r) [-]
+    double left = 0.0;     ///< the smallest left limit the footprint's points may reach [m]
+    double right = 0.0;    ///< the largest right limit [m]
+  };
+  /// Fills `w`; false where the bounds do not hold (off the tube, too curved, near the ends).
+  bool quick_window(double s, double d, double r, QuickWindow& w) const;
   /// How far point p lies beyond the limits [m] (negative inside).
   [[nodiscard]] double point_excess(const ReferencePath& path, Point2 p, const ProjectionHint& hint) const;
   /// How far p lies beyond the left and beyond the right limit [m]; false where it does
