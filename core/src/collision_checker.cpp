@@ -1,6 +1,8 @@
 #include "rtplan/collision_checker.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "rtplan/dispatch.hpp"
 #include "rtplan/vector_count.hpp"
@@ -138,10 +140,14 @@ RTPLAN_KERNEL std::size_t near_obstacles(const SweptFootprints& ego, const Obsta
     const double dx = cx[k] - x, dy = cy[k] - y, rr = cr[k] + r;
     hit[k] = (cr[k] >= 0.0) & (dx * dx + dy * dy <= rr * rr) ? 1.0 : 0.0;
   }
+  // Bit k of word w: obstacle 64 w + k meets; the list is read off the set bits.
   std::size_t count = 0;
-  for (std::size_t k = 0; k < obstacles.count; ++k) {  // no branch: an entry is kept or overwritten
-    near[count] = static_cast<std::uint16_t>(k);
-    count += hit[k] > 0.0 ? 1 : 0;
+  for (std::size_t first = 0; first < obstacles.count; first += 64) {
+    const std::size_t last = first + 64 < obstacles.count ? first + 64 : obstacles.count;
+    std::uint64_t bits = 0;
+    for (std::size_t k = first; k < last; ++k) bits |= static_cast<std::uint64_t>(hit[k] > 0.0) << (k - first);
+    for (; bits != 0; bits &= bits - 1)
+      near[count++] = static_cast<std::uint16_t>(first + static_cast<std::size_t>(std::countr_zero(bits)));
   }
   return count;
 }
