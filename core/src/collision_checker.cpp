@@ -152,6 +152,13 @@ RTPLAN_KERNEL std::size_t near_obstacles(const SweptFootprints& ego, const Obsta
   return count;
 }
 
+/// True when every one of the n flags (1: settled, 0: not) is set; a sum of ones is exact.
+inline bool all_settled(const double* sure, std::size_t n) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) sum += sure[i];
+  return sum == static_cast<double>(n);
+}
+
 /// True when the footprint at step i of `g` lies within `road`, where the profile's shared
 /// look-ups could not tell: the quick check on its own look-ups, then the corner projections.
 bool road_holds(const CandidateGeometry& g, std::size_t i, const Road& road, const ReferencePath& path,
@@ -185,6 +192,9 @@ CollisionResult check_collisions(const CandidateGeometry& g, ObstacleSet& obstac
       sweep_footprints(g, spec, first, last, ego);
       near_count = near_obstacles(ego, obstacles, first / kBroadChunk, near);
     }
+    // A chunk without near obstacles whose steps the road's quick check all settled has
+    // nothing left to test step by step.
+    if (near_count == 0 && (!road.enabled() || all_settled(road_sure + first, last - first))) continue;
     for (std::size_t i = first; i < last; ++i) {
       // 2. Per step: bounding circles, then the exact shapes.
       for (std::size_t j = 0; j < near_count; ++j) {

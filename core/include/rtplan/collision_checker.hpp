@@ -19,18 +19,19 @@
 namespace rtplan {
 
 /// Cartesian geometry of one candidate: centre, heading unit vector, curvature, and the
-/// centre's (s, d) on the path.
+/// centre's (s, d) on the path. The arrays start as zeros: the kernels may read on past
+/// `points` to whole vectors (vector_count), and must find defined values there.
 struct CandidateGeometry {
   std::size_t points = 0;
-  double x[kMaxPoints];      ///< [m]
-  double y[kMaxPoints];      ///< [m]
-  double hx[kMaxPoints];     ///< heading unit vector [-]
-  double hy[kMaxPoints];     ///< heading unit vector [-]
-  double kappa[kMaxPoints];  ///< [1/m]
-  double s[kMaxPoints];      ///< arc length of the centre on the path [m]
-  double d[kMaxPoints];      ///< lateral offset of the centre from the path [m]
-  double rel_sin[kMaxPoints];  ///< sin of the heading relative to the path's [-]
-  double rel_cos[kMaxPoints];  ///< cos of the heading relative to the path's [-]
+  double x[kMaxPoints] = {};      ///< [m]
+  double y[kMaxPoints] = {};      ///< [m]
+  double hx[kMaxPoints] = {};     ///< heading unit vector [-]
+  double hy[kMaxPoints] = {};     ///< heading unit vector [-]
+  double kappa[kMaxPoints] = {};  ///< [1/m]
+  double s[kMaxPoints] = {};      ///< arc length of the centre on the path [m]
+  double d[kMaxPoints] = {};      ///< lateral offset of the centre from the path [m]
+  double rel_sin[kMaxPoints] = {};  ///< sin of the heading relative to the path's [-]
+  double rel_cos[kMaxPoints] = {};  ///< cos of the heading relative to the path's [-]
 };
 
 /// The ego footprint and the tolerances of the checks.

@@ -13,11 +13,11 @@ namespace rtplan {
 /// Cartesian kinematics of one candidate, structure of arrays over its points. The
 /// heading is the reference heading plus the angle of (q, dp).
 struct CandidateKinematics {
-  double v[kMaxPoints];      ///< speed [m/s]
-  double a[kMaxPoints];      ///< tangential acceleration [m/s^2]
-  double kappa[kMaxPoints];  ///< curvature [1/m]
-  double q[kMaxPoints];      ///< 1 - kappa_r d [-]
-  double dp[kMaxPoints];     ///< d' = dd/ds [-]
+  double v[kMaxPoints] = {};      ///< speed [m/s]
+  double a[kMaxPoints] = {};      ///< tangential acceleration [m/s^2]
+  double kappa[kMaxPoints] = {};  ///< curvature [1/m]
+  double q[kMaxPoints] = {};      ///< 1 - kappa_r d [-]
+  double dp[kMaxPoints] = {};     ///< d' = dd/ds [-]
 };
 
 /// The limits, derived once from the vehicle parameters in `init`.

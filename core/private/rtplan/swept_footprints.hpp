@@ -14,13 +14,15 @@ namespace rtplan {
 /// The swept boxes of the steps [first, first + count) of a chunk; the box of step
 /// first + j has the heading (g.hx, g.hy) of that step as its axis.
 struct SweptFootprints {
+  /// Entries: a chunk and room for the kernel to run on to whole vectors of four.
+  static constexpr std::size_t kRoom = kBroadChunk + 3;
   std::size_t first = 0;           ///< step of entry 0
   std::size_t count = 0;           ///< entries
-  double cx[kBroadChunk];          ///< centre x [m]
-  double cy[kBroadChunk];          ///< centre y [m]
-  double half_length[kBroadChunk]; ///< along the heading [m]
-  double half_width[kBroadChunk];  ///< across it [m]
-  double radius[kBroadChunk];      ///< circumradius [m]
+  double cx[kRoom];                ///< centre x [m]
+  double cy[kRoom];                ///< centre y [m]
+  double half_length[kRoom];       ///< along the heading [m]
+  double half_width[kRoom];        ///< across it [m]
+  double radius[kRoom];            ///< circumradius [m]
 
   /// The box of entry j.
   [[nodiscard]] OrientedBox box(const CandidateGeometry& g, std::size_t j) const {
