@@ -177,12 +177,13 @@ CollisionResult check_collisions(const CandidateGeometry& g, ObstacleSet& obstac
   CollisionResult res;
   SweptFootprints ego;
   std::uint16_t near[kMaxObstacles];
-  // The road's quick check of every step at once, on the look-ups the profile shares.
+  // The road's quick check of every step at once, on the look-ups the profile shares (at
+  // once: made chunk by chunk they cost more than the early failures save, measured).
   double road_sure[kMaxPoints];
   if (road.enabled()) {
-    stretches.make(road, g.s, g.points, spec.half_length, spec.half_width);
-    stretches.contain(g.points, g.d, g.rel_sin, g.rel_cos, spec.half_length, spec.half_width, spec.road_tolerance,
-                      road_sure);
+    stretches.make(road, g.s, 0, g.points, spec.half_length, spec.half_width);
+    stretches.contain(0, g.points, g.d, g.rel_sin, g.rel_cos, spec.half_length, spec.half_width,
+                      spec.road_tolerance, road_sure);
   }
   for (std::size_t first = 0; first < g.points; first += kBroadChunk) {
     const std::size_t last = first + kBroadChunk < g.points ? first + kBroadChunk : g.points;

@@ -134,20 +134,23 @@ TEST(RoadQuickCheck, AStretchSettlesOnlyWhatTheQuickCheckAloneAccepts) {
   const double hl = 2.4, hw = 0.9;
   int valid = 0, settled = 0, accepted = 0;
   for (int k = 0; k < 20000; ++k) {
-    const double s[1] = {us(rng)}, d_max[1] = {um(rng)}, tol = ut(rng);
+    // Arrays of a whole profile's length: contain may run on to whole vectors.
+    double s[kMaxPoints] = {us(rng)}, d_max[kMaxPoints] = {um(rng)};
+    const double tol = ut(rng);
     const RoadStretch st = sc.road->stretch_at(s[0], d_max[0], hl, hw);
     auto stretches = std::make_unique<RoadStretches>();
     stretches->reset(d_max, 1);
-    stretches->make(*sc.road, s, 1, hl, hw);
+    stretches->make(*sc.road, s, 0, 1, hl, hw);
     valid += st.valid ? 1 : 0;
     for (int j = 0; j < 4; ++j) {
-      const double d[1] = {j < 2 ? d_max[0] * unit(rng) : ud(rng)}, rel = uh(rng);
-      const double rs[1] = {std::sin(rel)}, rc[1] = {std::cos(rel)};
+      const double rel = uh(rng);
+      double d[kMaxPoints] = {j < 2 ? d_max[0] * unit(rng) : ud(rng)};
+      double rs[kMaxPoints] = {std::sin(rel)}, rc[kMaxPoints] = {std::cos(rel)};
       const FootprintInFrame box{hl, hw, rs[0], rc[0]};
       const bool alone = sc.road->surely_contains(s[0], d[0], box, tol);
       const bool by_stretch = sc.road->stretch_contains(st, d[0], box, tol);
-      double sure[1] = {-1.0};
-      stretches->contain(1, d, rs, rc, hl, hw, tol, sure);
+      double sure[kMaxPoints] = {-1.0};
+      stretches->contain(0, 1, d, rs, rc, hl, hw, tol, sure);
       EXPECT_EQ(sure[0], by_stretch ? 1.0 : 0.0) << "s " << s[0] << " d " << d[0];
       if (by_stretch) EXPECT_TRUE(alone) << "s " << s[0] << " d " << d[0] << " d_max " << d_max[0] << " tol " << tol;
       settled += by_stretch ? 1 : 0;
