@@ -138,7 +138,7 @@ RTPLAN_KERNEL std::size_t near_obstacles(const SweptFootprints& ego, const Obsta
   double hit[kMaxObstacles];
   for (std::size_t k = 0; k < obstacles.count; ++k) {
     const double dx = cx[k] - x, dy = cy[k] - y, rr = cr[k] + r;
-    hit[k] = (cr[k] >= 0.0) & (dx * dx + dy * dy <= rr * rr) ? 1.0 : 0.0;
+    hit[k] = ((cr[k] >= 0.0) & (dx * dx + dy * dy <= rr * rr)) ? 1.0 : 0.0;
   }
   // Bit k of word w: obstacle 64 w + k meets; the list is read off the set bits.
   std::size_t count = 0;
