@@ -153,6 +153,8 @@ void ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t n, do
     // constant-velocity prediction alone.
     const double c0 = o.prediction.empty() ? pm::cos(o.current.theta) : 1.0;
     const double s0 = o.prediction.empty() ? pm::sin(o.current.theta) : 0.0;
+    heading_cos_[k] = c0;
+    heading_sin_[k] = s0;
     const double limit = reach + radius[k];
     relevant[k] = false;
     for (std::size_t i = 0; i < n; ++i) {
@@ -275,7 +277,7 @@ const SweptShape& ObstacleSet::swept_shape(std::size_t k, std::size_t i) {
   SweptShape& sw = swept[k][i];
   if (swept_ready[k][i]) return sw;
   const Obstacle& o = input_[k];
-  const double c0 = pm::cos(o.current.theta), s0 = pm::sin(o.current.theta);
+  const double c0 = heading_cos_[k], s0 = heading_sin_[k];  // used without a prediction alone
   const StepPose b = pose_at(o, i, dt_, c0, s0);
   const StepPose a = i == 0 || i == o.first_step ? b : pose_at(o, i - 1, dt_, c0, s0);
   sw = sweep(o, a, b, radius[k]);

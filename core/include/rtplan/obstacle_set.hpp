@@ -90,6 +90,10 @@ private:
 
   std::span<const Obstacle> input_{};
   double dt_ = 0.1;
+  /// The current heading of obstacle k as a unit vector, for a constant-velocity prediction
+  /// (set where there is no predicted path) [-].
+  double heading_cos_[kMaxObstacles] = {};
+  double heading_sin_[kMaxObstacles] = {};
 };
 
 }  // namespace rtplan
