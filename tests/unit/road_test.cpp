@@ -89,6 +89,19 @@ SCurve s_curve_road() {
   return out;
 }
 
+/// The corners of a footprint of half extents hl, hw [m] centred at the path point (s, d),
+/// its heading rel [rad] off the path's.
+void footprint_corners_at(const ReferencePath& path, double s, double d, double rel, double hl, double hw,
+                          Point2 out[4]) {
+  const RefPoint r = path.eval(s);
+  const double cx = r.x - d * r.sin_theta, cy = r.y + d * r.cos_theta;
+  const double c = std::cos(r.theta + rel), sn = std::sin(r.theta + rel);
+  out[0] = {cx + c * hl - sn * hw, cy + sn * hl + c * hw};
+  out[1] = {cx - c * hl - sn * hw, cy - sn * hl + c * hw};
+  out[2] = {cx - c * hl + sn * hw, cy - sn * hl - c * hw};
+  out[3] = {cx + c * hl + sn * hw, cy + sn * hl - c * hw};
+}
+
 TEST(RoadQuickCheck, WhatItCallsSurelyInsideTheExactCheckAcceptsOnCurvesAndNarrowings) {
   // Seeded property: footprints at random (s, d, relative heading) on the S-curve. Every
   // one surely_contains accepts must pass `contains` (the exact corner projections); and it
@@ -103,11 +116,8 @@ TEST(RoadQuickCheck, WhatItCallsSurelyInsideTheExactCheckAcceptsOnCurvesAndNarro
   int sure = 0, exact = 0;
   for (int k = 0; k < 20000; ++k) {
     const double s = us(rng), d = ud(rng), rel = uh(rng), tol = ut(rng);
-    const RefPoint r = path->eval(s);
-    const double cx = r.x - d * r.sin_theta, cy = r.y + d * r.cos_theta;
-    const double c = std::cos(r.theta + rel), sn = std::sin(r.theta + rel);
-    const Point2 corners[4] = {{cx + c * hl - sn * hw, cy + sn * hl + c * hw}, {cx - c * hl - sn * hw, cy - sn * hl + c * hw},
-                               {cx - c * hl + sn * hw, cy - sn * hl - c * hw}, {cx + c * hl + sn * hw, cy + sn * hl - c * hw}};
+    Point2 corners[4];
+    footprint_corners_at(*path, s, d, rel, hl, hw, corners);
     const bool quick = road->surely_contains(s, d, {hl, hw, std::sin(rel), std::cos(rel)}, tol);
     const bool full = road->contains(*path, corners, 4, s, tol);
     if (quick) {
@@ -161,7 +171,6 @@ TEST(RoadQuickCheck, AStretchSettlesOnlyWhatTheQuickCheckAloneAccepts) {
   EXPECT_GT(settled, accepted / 2);  // and they settle most of what the quick check accepts
 }
 
-
 TEST(RoadQuickCheck, PointByPointBoundsGiveTheExactAnswer) {
   // Seeded property: contains_near (each checked point first judged by the quick check's
   // bounds with its own offset) says exactly what contains (every point projected) says,
@@ -177,11 +186,8 @@ TEST(RoadQuickCheck, PointByPointBoundsGiveTheExactAnswer) {
   int inside = 0, outside = 0, unsure = 0;
   for (int k = 0; k < 40000; ++k) {
     const double s = us(rng), d = ud(rng), rel = uh(rng), tol = ut(rng);
-    const RefPoint r = path->eval(s);
-    const double cx = r.x - d * r.sin_theta, cy = r.y + d * r.cos_theta;
-    const double c = std::cos(r.theta + rel), sn = std::sin(r.theta + rel);
-    const Point2 corners[4] = {{cx + c * hl - sn * hw, cy + sn * hl + c * hw}, {cx - c * hl - sn * hw, cy - sn * hl + c * hw},
-                               {cx - c * hl + sn * hw, cy - sn * hl - c * hw}, {cx + c * hl + sn * hw, cy + sn * hl - c * hw}};
+    Point2 corners[4];
+    footprint_corners_at(*path, s, d, rel, hl, hw, corners);
     const FootprintInFrame box{hl, hw, std::sin(rel), std::cos(rel)};
     const bool exact = road->contains(*path, corners, 4, s, tol);
     ASSERT_EQ(road->contains_near(*path, corners, 4, s, d, box, tol), exact)
