@@ -33,9 +33,9 @@ RTPLAN_KERNEL void kinematics_kernel(std::size_t n, const double* __restrict sd,
 
 void compute_kinematics(const LongitudinalProfiles& lon, std::size_t p, const LateralProfiles& lat, std::size_t q,
                         CandidateKinematics& out) {
-  kinematics_kernel(vector_count(lon.points), lon.s_dot[p], lon.s_ddot[p], lon.inv_s_dot[p], lon.ref_cos[p], lon.ref_sin[p],
-                    lon.ref_kappa[p], lon.ref_dkappa[p], lat.d[q], lat.d_dot[q], lat.d_ddot[q], out.q, out.dp, out.v,
-                    out.a, out.kappa);
+  kinematics_kernel(vector_count(lon.points), lon.s_dot[p], lon.s_ddot[p], lon.inv_s_dot[p], lon.ref_cos[p],
+                    lon.ref_sin[p], lon.ref_kappa[p], lon.ref_dkappa[p], lat.d[q], lat.d_dot[q], lat.d_ddot[q], out.q,
+                    out.dp, out.v, out.a, out.kappa);
 }
 
 RTPLAN_KERNEL void compute_kinematics(const LongitudinalProfiles& lon, std::size_t p, const ArcLengthLateral& lat,

@@ -84,9 +84,9 @@ void candidate_geometry(const ProfilePositions& refs, const LongitudinalProfiles
                         const LateralProfiles& lat, std::size_t q, CandidateGeometry& out) {
   const std::size_t n = lon.points;
   out.points = n;
-  geometry_kernel(vector_count(n), refs.x, refs.y, lon.ref_cos[p], lon.ref_sin[p], lon.ref_kappa[p], lon.ref_dkappa[p],
-                  lon.s_dot[p], lon.s_ddot[p], lon.inv_s_dot[p], lat.d[q], lat.d_dot[q], lat.d_ddot[q], out.x, out.y,
-                  out.hx, out.hy, out.kappa, out.rel_sin, out.rel_cos);
+  geometry_kernel(vector_count(n), refs.x, refs.y, lon.ref_cos[p], lon.ref_sin[p], lon.ref_kappa[p],
+                  lon.ref_dkappa[p], lon.s_dot[p], lon.s_ddot[p], lon.inv_s_dot[p], lat.d[q], lat.d_dot[q],
+                  lat.d_ddot[q], out.x, out.y, out.hx, out.hy, out.kappa, out.rel_sin, out.rel_cos);
   for (std::size_t i = 0; i < n; ++i) {
     out.s[i] = lon.s[p][i];
     out.d[i] = lat.d[q][i];
@@ -181,9 +181,9 @@ CollisionResult check_collisions(const CandidateGeometry& g, ObstacleSet& obstac
   // once: made chunk by chunk they cost more than the early failures save, measured).
   double road_sure[kMaxPoints];
   if (road.enabled()) {
-    stretches.make(road, g.s, 0, g.points, spec.half_length, spec.half_width);
-    stretches.contain(0, g.points, g.d, g.rel_sin, g.rel_cos, spec.half_length, spec.half_width,
-                      spec.road_tolerance, road_sure);
+    stretches.make(road, g.s, g.points, spec.half_length, spec.half_width);
+    stretches.contain(g.points, g.d, g.rel_sin, g.rel_cos, spec.half_length, spec.half_width, spec.road_tolerance,
+                      road_sure);
   }
   for (std::size_t first = 0; first < g.points; first += kBroadChunk) {
     const std::size_t last = first + kBroadChunk < g.points ? first + kBroadChunk : g.points;

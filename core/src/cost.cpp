@@ -129,17 +129,17 @@ RTPLAN_KERNEL double proximity_cost(const double* s, const double* d, std::size_
     const double d_gap = prox_distance + hw + kProxSkipSlack;
     const double* os = obs.s[k];
     const double* od = obs.d[k];
-    double* a = acc;
     for (std::size_t c = 0; c < chunks; ++c) {
       // A chunk whose s or d range stays too far from the obstacle's adds exactly 0.
-      if (!(chunks_near >> c & 1U) || d_lo[c] - obs.chunk_d_hi[k][c] >= d_gap || obs.chunk_d_lo[k][c] - d_hi[c] >= d_gap)
+      if (!(chunks_near >> c & 1U) || d_lo[c] - obs.chunk_d_hi[k][c] >= d_gap ||
+          obs.chunk_d_lo[k][c] - d_hi[c] >= d_gap)
         continue;
       // A whole chunk is a loop of a fixed count, which compiles to straight vector code.
       const std::size_t first = c * kBroadChunk;
       if (first + kBroadChunk <= n)
-        add_proximity(s + first, d + first, os + first, od + first, kBroadChunk, hl, hw, prox_distance, a + first);
+        add_proximity(s + first, d + first, os + first, od + first, kBroadChunk, hl, hw, prox_distance, acc + first);
       else
-        add_proximity(s + first, d + first, os + first, od + first, n - first, hl, hw, prox_distance, a + first);
+        add_proximity(s + first, d + first, os + first, od + first, n - first, hl, hw, prox_distance, acc + first);
     }
   }
   double sum = 0.0;

@@ -72,8 +72,8 @@ RTPLAN_KERNEL void positions_kernel(const double* __restrict s, std::size_t n, d
 }  // namespace
 
 void ReferencePath::eval_frames(const double* s, std::size_t n, ProfileFrames& out, std::size_t room) const {
-  frames_kernel(s, vector_count(n, 0, room), inv_ds_, ds_, static_cast<double>(count_ - 2), theta_, cos_, sin_, kappa_, dkappa_, out.theta,
-                out.cos_theta, out.sin_theta, out.kappa, out.dkappa);
+  frames_kernel(s, vector_count(n, 0, room), inv_ds_, ds_, static_cast<double>(count_ - 2), theta_, cos_, sin_,
+                kappa_, dkappa_, out.theta, out.cos_theta, out.sin_theta, out.kappa, out.dkappa);
   double* theta = out.theta;
   double* cos_t = out.cos_theta;
   double* sin_t = out.sin_theta;

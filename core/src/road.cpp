@@ -196,7 +196,7 @@ bool Road::contains_near(const ReferencePath& path, const Point2* corners, std::
   const bool bounded = quick_window(s, d, r, w);
   // A point p of the footprint has the offset d + n_p +- bend, n_p its offset from the
   // centre along the path's normal at s (the derivation of surely_contains, point by point).
-  const double bend = 0.5 * w.kappa * r * r / w.stretch + kRoadQuickMargin;
+  const double bend = bounded ? 0.5 * w.kappa * r * r / w.stretch + kRoadQuickMargin : 0.0;
   const ProjectionHint hint = path.hint_at(s);  // one evaluation for every point
   const double nx = -hint.ref.sin_theta, ny = hint.ref.cos_theta;
   const double cx = hint.ref.x + d * nx, cy = hint.ref.y + d * ny;

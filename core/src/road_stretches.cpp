@@ -35,9 +35,8 @@ void RoadStretches::reset(const double* d_max_per_step, std::size_t n) {
   }
 }
 
-void RoadStretches::make(const Road& road, const double* s, std::size_t first, std::size_t last, double half_length,
-                         double half_width) {
-  for (std::size_t i = first; i < last; ++i) {
+void RoadStretches::make(const Road& road, const double* s, std::size_t n, double half_length, double half_width) {
+  for (std::size_t i = 0; i < n; ++i) {
     if (ready[i]) continue;
     const RoadStretch st = road.stretch_at(s[i], d_max[i], half_length, half_width);
     valid[i] = st.valid ? 1.0 : 0.0;
@@ -49,13 +48,10 @@ void RoadStretches::make(const Road& road, const double* s, std::size_t first, s
   }
 }
 
-void RoadStretches::contain(std::size_t first, std::size_t last, const double* d, const double* rel_sin,
-                            const double* rel_cos, double half_length, double half_width, double tolerance,
-                            double* sure) const {
-  const std::size_t count = vector_count(last, first) - first;
-  contain_kernel(count, valid + first, d_max + first, kappa + first, left + first, right + first, d + first,
-                 rel_sin + first, rel_cos + first, half_length, half_width, Road::quick_radius(half_length, half_width),
-                 kRoadQuickMargin, tolerance, sure + first);
+void RoadStretches::contain(std::size_t n, const double* d, const double* rel_sin, const double* rel_cos,
+                            double half_length, double half_width, double tolerance, double* sure) const {
+  contain_kernel(vector_count(n), valid, d_max, kappa, left, right, d, rel_sin, rel_cos, half_length, half_width,
+                 Road::quick_radius(half_length, half_width), kRoadQuickMargin, tolerance, sure);
 }
 
 }  // namespace rtplan

@@ -64,8 +64,8 @@ void sweep_footprints(const CandidateGeometry& g, const FootprintSpec& spec, std
   }
   // Steps from >= 1 (step 0 is done above), so step i - 1 exists; entry i - first is step i.
   // The kernel may run on to whole vectors (entries below kRoom, steps below kMaxPoints).
-  sweep_steps(from, vector_count(last, from), first, g.x, g.y, g.hx, g.hy, g.kappa, spec.half_length, spec.half_width, spec.kappa_step,
-              radius, out.cx, out.cy, out.half_length, out.half_width, out.radius);
+  sweep_steps(from, vector_count(last, from), first, g.x, g.y, g.hx, g.hy, g.kappa, spec.half_length,
+              spec.half_width, spec.kappa_step, radius, out.cx, out.cy, out.half_length, out.half_width, out.radius);
 }
 
 }  // namespace rtplan

@@ -150,7 +150,7 @@ TEST(RoadQuickCheck, AStretchSettlesOnlyWhatTheQuickCheckAloneAccepts) {
     const RoadStretch st = sc.road->stretch_at(s[0], d_max[0], hl, hw);
     auto stretches = std::make_unique<RoadStretches>();
     stretches->reset(d_max, 1);
-    stretches->make(*sc.road, s, 0, 1, hl, hw);
+    stretches->make(*sc.road, s, 1, hl, hw);
     valid += st.valid ? 1 : 0;
     for (int j = 0; j < 4; ++j) {
       const double rel = uh(rng);
@@ -160,9 +160,11 @@ TEST(RoadQuickCheck, AStretchSettlesOnlyWhatTheQuickCheckAloneAccepts) {
       const bool alone = sc.road->surely_contains(s[0], d[0], box, tol);
       const bool by_stretch = sc.road->stretch_contains(st, d[0], box, tol);
       double sure[kMaxPoints] = {-1.0};
-      stretches->contain(0, 1, d, rs, rc, hl, hw, tol, sure);
+      stretches->contain(1, d, rs, rc, hl, hw, tol, sure);
       EXPECT_EQ(sure[0], by_stretch ? 1.0 : 0.0) << "s " << s[0] << " d " << d[0];
-      if (by_stretch) EXPECT_TRUE(alone) << "s " << s[0] << " d " << d[0] << " d_max " << d_max[0] << " tol " << tol;
+      if (by_stretch) {
+        EXPECT_TRUE(alone) << "s " << s[0] << " d " << d[0] << " d_max " << d_max[0] << " tol " << tol;
+      }
       settled += by_stretch ? 1 : 0;
       accepted += alone ? 1 : 0;
     }

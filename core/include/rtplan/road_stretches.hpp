@@ -22,16 +22,15 @@ struct RoadStretches {
 
   /// Forgets the look-ups (a new profile) and keeps the bounds d_max[0..n) [m].
   void reset(const double* d_max_per_step, std::size_t n);
-  /// Makes the look-ups of the steps [first, last) not made yet, at the profile's arc
-  /// lengths s [m], for footprints of these half extents [m].
-  void make(const Road& road, const double* s, std::size_t first, std::size_t last, double half_length,
-            double half_width);
-  /// sure[i] = 1 where Road::stretch_contains holds for the footprint at step i of
-  /// [first, last) (offset d[i], heading rel_sin[i], rel_cos[i] relative to the path), else
-  /// 0: the same arithmetic, for those steps at once (the arrays are indexed by step; sure
-  /// may be written on to whole vectors, below kMaxPoints). Their look-ups must be made.
-  void contain(std::size_t first, std::size_t last, const double* d, const double* rel_sin, const double* rel_cos,
-               double half_length, double half_width, double tolerance, double* sure) const;
+  /// Makes the look-ups of the steps [0, n) not made yet, at the profile's arc lengths s
+  /// [m], for footprints of these half extents [m].
+  void make(const Road& road, const double* s, std::size_t n, double half_length, double half_width);
+  /// sure[i] = 1 where Road::stretch_contains holds for the footprint at step i (offset
+  /// d[i], heading rel_sin[i], rel_cos[i] relative to the path), else 0: the same
+  /// arithmetic, for every step at once. The look-ups of [0, n) must be made. The arrays
+  /// are a profile's length (kMaxPoints): the pass may run on to whole vectors.
+  void contain(std::size_t n, const double* d, const double* rel_sin, const double* rel_cos, double half_length,
+               double half_width, double tolerance, double* sure) const;
 };
 
 }  // namespace rtplan
