@@ -5,6 +5,7 @@ set(RTPLAN_CORE_SOURCE_FILES
   src/capacity.cpp
   src/candidate.cpp
   src/cost.cpp
+  src/cost_bound.cpp
   src/fallback.cpp
   src/feasibility.cpp
   src/frenet.cpp
@@ -17,6 +18,7 @@ set(RTPLAN_CORE_SOURCE_FILES
   src/planner.cpp
   src/planner_fallback.cpp
   src/planner_pursuit.cpp
+  src/planner_selection.cpp
   src/planner_config.cpp
   src/polynomial.cpp
   src/portable_math.cpp

@@ -35,6 +35,7 @@ const char* to_string(RejectReason r) {
     case RejectReason::YawRate: return "YawRate";
     case RejectReason::Collision: return "Collision";
     case RejectReason::OffRoad: return "OffRoad";
+    case RejectReason::Pruned: return "Pruned";
     case RejectReason::Count: break;
   }
   return "Unknown";

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "rtplan/cost_bound.hpp"
 #include "rtplan/fallback.hpp"
 #include "rtplan/geometry.hpp"
 #include "rtplan/portable_math.hpp"
@@ -132,7 +133,7 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   evaluate_candidates(v_des, out);
   // 8. Collision and road checks in cost order: the cheapest free candidate, 9. or brake.
   const std::uint64_t t_checks = now();
-  std::int32_t best = select_collision_free(out);
+  std::int32_t best = select_collision_free(v_des, out);
   // 8b. None is free: once more with the lateral offsets refined around the current one.
   if (best < 0 && config_.sampling.refine_width > 0.0) best = refine_lateral(input, v_des, out);
   out.collision_ns = (now() - t_checks) + (t_obstacles - t1);
@@ -287,7 +288,7 @@ std::int32_t Planner::refine_lateral(const PlannerInput& input, double v_des, Pl
   // bounded by the grid's: the obstacles are selected again when it reaches farther.
   if (!input.obstacles.empty() && ego_reach(true) > reach_) prepare_obstacles(input);
   evaluate_candidates(v_des, out);
-  return select_collision_free(out);
+  return select_collision_free(v_des, out);
 }
 
 void Planner::evaluate_candidates(double v_des, PlannerOutput& out) {
@@ -297,43 +298,61 @@ void Planner::evaluate_candidates(double v_des, PlannerOutput& out) {
   const std::size_t n_target = lon_.count - lon_.grid_count;
   // Within capacity: the grid is checked by validate() in init, the target by validate_target.
   candidates_.resize((nv + n_target) * nt * nd);
-  const bool shared_prox = obstacles_.relevant_count > 0 && config_.cost.w_prox > 0.0;  // prepare_obstacles made it
-  const CostContext ctx{v_des,  config_.horizon.dt, &obstacles_, footprint_.half_length, footprint_.half_width,
-                        &goal_, shared_prox ? &prox_chunks_ : nullptr};
+  const CostContext ctx = cost_context(v_des);
+  const CostBoundContext bound_ctx{v_des, kSpeedBoundSlack * config_.vehicle.v_max, &config_.cost};
+  pending_.reset(candidates_.data());
   std::size_t index = 0;
+  // Evaluated now, or (pruning) given its cost's bound and evaluated in bound order later.
+  const auto visit = [&](std::size_t p, std::size_t q) {
+    Candidate& c = candidates_[index];
+    if (pruning())
+      defer_one(c, static_cast<std::uint16_t>(index), p, q, bound_ctx, out);
+    else
+      evaluate_one(c, p, q, ctx, out);
+    ++index;
+  };
   // The (tau, d_end, v_end) grid: longitudinal and lateral profile share tau.
   for (std::size_t it = 0; it < nt; ++it)
     for (std::size_t iv = 0; iv < nv; ++iv)
       for (std::size_t id = 0; id < nd; ++id) {
-        Candidate& c = candidates_[index++];
+        Candidate& c = candidates_[index];
         c.tau = samples_.t[it];
         c.d_end = samples_.d[id];
         c.v_end = samples_.v[iv];
-        evaluate_one(c, it * nv + iv, it * nd + id, ctx, out);
+        visit(it * nv + iv, it * nd + id);
       }
   // Each target profile with every lateral profile; tau is the lateral end time here.
   for (std::size_t k = 0; k < n_target; ++k)
     for (std::size_t q = 0; q < nt * nd; ++q) {
-      Candidate& c = candidates_[index++];
+      Candidate& c = candidates_[index];
       c.tau = samples_.t[q / nd];
       c.d_end = samples_.d[q % nd];
       c.v_end = lon_.s_dot[lon_.grid_count + k][lon_.points - 1];
-      evaluate_one(c, lon_.grid_count + k, q, ctx, out);
+      visit(lon_.grid_count + k, q);
     }
+  pending_.build();
   // Summed over the passes of a cycle (the refinement adds its own).
   out.candidate_count += static_cast<std::uint32_t>(candidates_.size());
-  out.feasible_count += out.rejections[0];
-  out.rejections[0] = 0;
   out.candidates = candidates_.span();
 }
 
-void Planner::evaluate_one(Candidate& c, std::size_t p, std::size_t q, const CostContext& ctx, PlannerOutput& out) {
+CostContext Planner::cost_context(double v_des) const {
+  const bool shared_prox = obstacles_.relevant_count > 0 && config_.cost.w_prox > 0.0;  // prepare_obstacles made it
+  return {v_des, config_.horizon.dt, &obstacles_, footprint_.half_length, footprint_.half_width,
+          &goal_, shared_prox ? &prox_chunks_ : nullptr};
+}
+
+void Planner::start_candidate(Candidate& c, std::size_t p, std::size_t q) const {
   c.reason = lon_.reason[p];
   c.fail_step = lon_.fail_step[p];
   c.lon = static_cast<std::uint16_t>(p);
   c.lat = static_cast<std::uint16_t>(q);
   c.collision_checked = false;
   c.obstacle = -1;
+}
+
+void Planner::evaluate_one(Candidate& c, std::size_t p, std::size_t q, const CostContext& ctx, PlannerOutput& out) {
+  start_candidate(c, p, q);
   if (c.reason == RejectReason::None) {
     if (low_speed_) {
       build_arc_lateral(c, arc_lat_);
@@ -351,22 +370,10 @@ void Planner::evaluate_one(Candidate& c, std::size_t p, std::size_t q, const Cos
   if (c.reason != RejectReason::None) {
     c.cost = {};
     c.cost.total = kInfinity;
+    ++out.rejections[static_cast<std::size_t>(c.reason)];
+  } else {
+    ++out.feasible_count;
   }
-  ++out.rejections[static_cast<std::size_t>(c.reason)];
-}
-
-std::int32_t Planner::cheapest_unchecked() const {
-  std::int32_t best = -1;
-  double best_cost = kInfinity;
-  for (std::size_t i = 0; i < candidates_.size(); ++i) {
-    const Candidate& c = candidates_[i];
-    // Strict < keeps the lowest index on ties: deterministic.
-    if (c.reason == RejectReason::None && !c.collision_checked && c.cost.total < best_cost) {
-      best_cost = c.cost.total;
-      best = static_cast<std::int32_t>(i);
-    }
-  }
-  return best;
 }
 
 void Planner::build_arc_lateral(const Candidate& c, ArcLengthLateral& lat) const {
@@ -403,43 +410,6 @@ CollisionResult Planner::check_geometry(PlannerOutput& out) {
   ++out.collision_checks;
   out.narrow_tests += r.narrow_tests;
   return r;
-}
-
-bool Planner::check_and_mark(Candidate& c, PlannerOutput& out) {
-  const CollisionResult r = check_candidate(c, out);
-  c.collision_checked = true;
-  if (r.reason == RejectReason::None) return true;
-  c.reason = r.reason;
-  c.fail_step = r.step;
-  c.obstacle = static_cast<std::int16_t>(r.obstacle);
-  c.cost.total = kInfinity;
-  ++out.rejections[static_cast<std::size_t>(r.reason)];
-  --out.feasible_count;
-  return false;
-}
-
-std::int32_t Planner::select_collision_free(PlannerOutput& out) {
-  if (!config_.collision.check_all) {
-    // Lazily in cost order: each candidate at most once, so at most candidate_count checks
-    // of at most (N + 1) x obstacles shape tests.
-    for (std::int32_t i = cheapest_unchecked(); i >= 0; i = cheapest_unchecked())
-      if (check_and_mark(candidates_[static_cast<std::size_t>(i)], out)) return i;
-    return -1;
-  }
-  // Every feasible candidate, in index order (the candidates of one longitudinal profile
-  // follow each other and share its path points); the cheapest free one is selected, ties
-  // to the lower index: what the lazy order would select.
-  std::int32_t selected = -1;
-  double best = kInfinity;
-  for (std::size_t i = 0; i < candidates_.size(); ++i) {
-    Candidate& c = candidates_[i];
-    if (c.reason != RejectReason::None || c.collision_checked) continue;
-    if (check_and_mark(c, out) && c.cost.total < best) {
-      best = c.cost.total;
-      selected = static_cast<std::int32_t>(i);
-    }
-  }
-  return selected;
 }
 
 void Planner::set_measured_start(const EgoState& ego, TrajectoryPoint& p) const {

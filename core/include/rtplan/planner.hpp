@@ -7,6 +7,7 @@
 #include <span>
 
 #include "rtplan/arc_length_lateral.hpp"
+#include "rtplan/bound_order.hpp"
 #include "rtplan/candidate.hpp"
 #include "rtplan/collision_checker.hpp"
 #include "rtplan/obstacle_set.hpp"
@@ -24,6 +25,8 @@
 #include "rtplan/sampler.hpp"
 
 namespace rtplan {
+
+struct CostBoundContext;  // core/private/rtplan/cost_bound.hpp
 
 /// The planner. Large (see docs/architecture.md): give it static storage or allocate it
 /// once outside the cycle.
@@ -92,7 +95,16 @@ private:
   PlanStatus start_state(const EgoState& ego, PlannerOutput& out);
   PlanStatus validate_target(const LongitudinalTarget& target, PlannerOutput& out);
   void generate_profiles(const PlannerInput& input, double v_target);
+  [[nodiscard]] CostContext cost_context(double v_des) const;
+  /// Sets the candidate's profiles and what its longitudinal profile alone decides.
+  void start_candidate(Candidate& c, std::size_t p, std::size_t q) const;
   void evaluate_one(Candidate& c, std::size_t p, std::size_t q, const CostContext& ctx, PlannerOutput& out);
+  /// Pruning: the candidate's cost bound, and it joins pending_ (unless its profile rejects it).
+  void defer_one(Candidate& c, std::uint16_t index, std::size_t p, std::size_t q, const CostBoundContext& ctx,
+                 PlannerOutput& out);
+  /// Lazy checks with collision.prune: candidates are evaluated in bound order.
+  [[nodiscard]] bool pruning() const;
+  std::int32_t select_in_bound_order(const CostContext& ctx, PlannerOutput& out);
   [[nodiscard]] double ego_reach(bool with_candidates) const;
   [[nodiscard]] bool goal_within_reach() const;
   void evaluate_candidates(double v_des, PlannerOutput& out);
@@ -102,7 +114,7 @@ private:
   /// current offset, evaluated and checked like the grid; the free candidate or -1.
   std::int32_t refine_lateral(const PlannerInput& input, double v_des, PlannerOutput& out);
   std::int32_t cheapest_unchecked() const;
-  std::int32_t select_collision_free(PlannerOutput& out);
+  std::int32_t select_collision_free(double v_des, PlannerOutput& out);
   /// Collision- and road-checks candidate c; a failed one gets its reason and is counted.
   bool check_and_mark(Candidate& c, PlannerOutput& out);
   void build_arc_lateral(const Candidate& c, ArcLengthLateral& lat) const;
@@ -142,6 +154,7 @@ private:
   bool low_speed_ = false;           ///< this cycle plans in low-speed mode
   PreparedGoal goal_{};              ///< this cycle's goal region (inactive without one)
   FixedVector<Candidate, kMaxCandidates> candidates_{};
+  BoundOrder pending_{};             ///< pruning: the candidates not yet evaluated, least bound first
   CandidateKinematics kin_{};
   ErrorDetail error_{};
   ClockFn clock_ = nullptr;

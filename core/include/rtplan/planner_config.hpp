@@ -101,6 +101,10 @@ struct FallbackConfig {
 /// Collision and road checks.
 struct CollisionConfig {
   bool check_all = false;  ///< true: check every feasible candidate (diagnostics); false: lazily in cost order
+  /// With lazy checks: candidates are evaluated in the order of a lower bound of their cost,
+  /// and those whose bound exceeds the selected candidate's cost are not evaluated at all
+  /// (reason Pruned; the same selection). false: every candidate's kinematics and cost.
+  bool prune = true;
   /// How far the footprint may reach beyond a road limit [m]. 0: the road model samples the
   /// boundaries along the path normals, so planning exactly to the limit leaves its
   /// approximation error (a few centimetres in tight turns) inside a judge's tolerance.

@@ -16,6 +16,7 @@ enum class RejectReason : std::uint8_t {
   YawRate,        ///< |psi_dot| > kappa_max v
   Collision,      ///< the swept footprint meets a predicted obstacle
   OffRoad,        ///< a footprint corner leaves the road limits
+  Pruned,         ///< not evaluated: the lower bound of its cost exceeds the selected candidate's cost
   Count
 };
 

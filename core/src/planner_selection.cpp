@@ -1,0 +1,112 @@
+/// The planner's step 8: which candidate is selected, and which are checked against the
+/// traffic and the road on the way (lazily in cost order, in the order of cost bounds, or
+/// every feasible one).
+#include "rtplan/planner.hpp"
+
+#include "rtplan/cost_bound.hpp"
+#include "rtplan/portable_math.hpp"
+
+namespace rtplan {
+
+bool Planner::pruning() const { return config_.collision.prune && !config_.collision.check_all; }
+
+void Planner::defer_one(Candidate& c, std::uint16_t index, std::size_t p, std::size_t q,
+                        const CostBoundContext& ctx, PlannerOutput& out) {
+  start_candidate(c, p, q);
+  c.cost = {};
+  if (c.reason != RejectReason::None) {  // the longitudinal profile alone rejects it
+    c.cost.total = kInfinity;
+    ++out.rejections[static_cast<std::size_t>(c.reason)];
+    return;
+  }
+  // Pending: its cost.total holds the bound until it is evaluated (or pruned).
+  const double bound = low_speed_ ? cost_lower_bound(lon_, p, ctx) : cost_lower_bound(lon_, p, lat_, q, ctx);
+  c.reason = RejectReason::Pruned;
+  c.cost.total = bound >= 0.0 ? bound : 0.0;  // a NaN bound bounds nothing: evaluated first
+  pending_.add(index);
+}
+
+std::int32_t Planner::cheapest_unchecked() const {
+  std::int32_t best = -1;
+  double best_cost = kInfinity;
+  for (std::size_t i = 0; i < candidates_.size(); ++i) {
+    const Candidate& c = candidates_[i];
+    // Strict < keeps the lowest index on ties: deterministic.
+    if (c.reason == RejectReason::None && !c.collision_checked && c.cost.total < best_cost) {
+      best_cost = c.cost.total;
+      best = static_cast<std::int32_t>(i);
+    }
+  }
+  return best;
+}
+
+bool Planner::check_and_mark(Candidate& c, PlannerOutput& out) {
+  const CollisionResult r = check_candidate(c, out);
+  c.collision_checked = true;
+  if (r.reason == RejectReason::None) return true;
+  c.reason = r.reason;
+  c.fail_step = r.step;
+  c.obstacle = static_cast<std::int16_t>(r.obstacle);
+  c.cost.total = kInfinity;
+  ++out.rejections[static_cast<std::size_t>(r.reason)];
+  --out.feasible_count;
+  return false;
+}
+
+std::int32_t Planner::select_collision_free(double v_des, PlannerOutput& out) {
+  if (pruning()) return select_in_bound_order(cost_context(v_des), out);
+  if (!config_.collision.check_all) {
+    // Lazily in cost order: each candidate at most once, so at most candidate_count checks
+    // of at most (N + 1) x obstacles shape tests.
+    for (std::int32_t i = cheapest_unchecked(); i >= 0; i = cheapest_unchecked())
+      if (check_and_mark(candidates_[static_cast<std::size_t>(i)], out)) return i;
+    return -1;
+  }
+  // Every feasible candidate, in index order (the candidates of one longitudinal profile
+  // follow each other and share its path points); the cheapest free one is selected, ties
+  // to the lower index: what the lazy order would select.
+  std::int32_t selected = -1;
+  double best = kInfinity;
+  for (std::size_t i = 0; i < candidates_.size(); ++i) {
+    Candidate& c = candidates_[i];
+    if (c.reason != RejectReason::None || c.collision_checked) continue;
+    if (check_and_mark(c, out) && c.cost.total < best) {
+      best = c.cost.total;
+      selected = static_cast<std::int32_t>(i);
+    }
+  }
+  return selected;
+}
+
+std::int32_t Planner::select_in_bound_order(const CostContext& ctx, PlannerOutput& out) {
+  // The lazy selection's result, evaluating only what it needs: `best` is the cheapest
+  // evaluated, feasible and unchecked candidate (ties to the lower index). Once it costs
+  // less than the least bound still pending, no pending candidate can cost as little, so
+  // it is the one the lazy order checks next.
+  std::int32_t best = -1;
+  for (;;) {
+    const double next = pending_.empty() ? kInfinity : pending_.least_bound();
+    if (best >= 0 && candidates_[static_cast<std::size_t>(best)].cost.total < next) {
+      if (check_and_mark(candidates_[static_cast<std::size_t>(best)], out)) break;
+      best = cheapest_unchecked();  // pending candidates have reason Pruned: not among them
+      continue;
+    }
+    if (pending_.empty()) return -1;  // every candidate evaluated, none feasible and free
+    const std::uint16_t i = pending_.pop();
+    Candidate& c = candidates_[i];
+    evaluate_one(c, c.lon, c.lat, ctx, out);
+    if (c.reason != RejectReason::None) continue;
+    const double limit = best >= 0 ? candidates_[static_cast<std::size_t>(best)].cost.total : kInfinity;
+    if (c.cost.total < limit || (c.cost.total == limit && best >= 0 && i < best)) best = i;
+  }
+  // The rest are pruned: their bounds exceed the selected candidate's cost.
+  for (std::size_t k = 0; k < pending_.size(); ++k) {
+    Candidate& c = candidates_[pending_.left()[k]];
+    c.cost = {};
+    c.cost.total = kInfinity;
+  }
+  out.rejections[static_cast<std::size_t>(RejectReason::Pruned)] += static_cast<std::uint32_t>(pending_.size());
+  return best;
+}
+
+}  // namespace rtplan
