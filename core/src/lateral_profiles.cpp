@@ -17,9 +17,13 @@ void LateralProfiles::build(const FrenetState& start, const SampleSet& samples, 
     for (std::size_t id = 0; id < samples.d.size(); ++id, ++q)
       build_one(q, start, samples.d[id], samples.t[it], dt);
   for (std::size_t i = 0; i < n; ++i) {
-    double m = 0.0;
-    for (std::size_t k = 0; k < count; ++k) m = std::fabs(d[k][i]) > m ? std::fabs(d[k][i]) : m;
+    double m = 0.0, m_dot = 0.0;
+    for (std::size_t k = 0; k < count; ++k) {
+      m = std::fabs(d[k][i]) > m ? std::fabs(d[k][i]) : m;
+      m_dot = std::fabs(d_dot[k][i]) > m_dot ? std::fabs(d_dot[k][i]) : m_dot;
+    }
     d_abs_max[i] = m;
+    d_dot_abs_max[i] = m_dot;
   }
 }
 

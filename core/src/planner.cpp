@@ -299,14 +299,17 @@ void Planner::evaluate_candidates(double v_des, PlannerOutput& out) {
   // Within capacity: the grid is checked by validate() in init, the target by validate_target.
   candidates_.resize((nv + n_target) * nt * nd);
   const CostContext ctx = cost_context(v_des);
-  const CostBoundContext bound_ctx{v_des, kSpeedBoundSlack * config_.vehicle.v_max, &config_.cost};
+  const CostBoundContext bound_ctx = bound_context(v_des);
   pending_.reset(candidates_.data());
+  // The coarse bounds' J_vel share, once per longitudinal profile (for all lateral ones).
+  if (pruning() && !low_speed_)
+    for (std::size_t p = 0; p < lon_.count; ++p) speed_envelope_[p] = envelope_speed_bound(lon_, p, lat_, bound_ctx);
   std::size_t index = 0;
   // Evaluated now, or (pruning) given its cost's bound and evaluated in bound order later.
   const auto visit = [&](std::size_t p, std::size_t q) {
     Candidate& c = candidates_[index];
     if (pruning())
-      defer_one(c, static_cast<std::uint16_t>(index), p, q, bound_ctx, out);
+      defer_one(c, static_cast<std::uint16_t>(index), p, q, out);
     else
       evaluate_one(c, p, q, ctx, out);
     ++index;

@@ -10,8 +10,11 @@ namespace rtplan {
 
 bool Planner::pruning() const { return config_.collision.prune && !config_.collision.check_all; }
 
-void Planner::defer_one(Candidate& c, std::uint16_t index, std::size_t p, std::size_t q,
-                        const CostBoundContext& ctx, PlannerOutput& out) {
+CostBoundContext Planner::bound_context(double v_des) const {
+  return {v_des, kSpeedBoundSlack * config_.vehicle.v_max, static_cast<int>(config_.cost.velocity_exponent)};
+}
+
+void Planner::defer_one(Candidate& c, std::uint16_t index, std::size_t p, std::size_t q, PlannerOutput& out) {
   start_candidate(c, p, q);
   c.cost = {};
   if (c.reason != RejectReason::None) {  // the longitudinal profile alone rejects it
@@ -19,11 +22,22 @@ void Planner::defer_one(Candidate& c, std::uint16_t index, std::size_t p, std::s
     ++out.rejections[static_cast<std::size_t>(c.reason)];
     return;
   }
-  // Pending: its cost.total holds the bound until it is evaluated (or pruned).
-  const double bound = low_speed_ ? cost_lower_bound(lon_, p, ctx) : cost_lower_bound(lon_, p, lat_, q, ctx);
+  // Pending: its cost.total holds the coarse bound until it is refined, evaluated or pruned.
+  const double bound = low_speed_ ? cost_lower_bound(lon_, p, config_.cost)
+                                  : cost_lower_bound(lon_, p, lat_, q, speed_envelope_[p], config_.cost);
   c.reason = RejectReason::Pruned;
   c.cost.total = bound >= 0.0 ? bound : 0.0;  // a NaN bound bounds nothing: evaluated first
   pending_.add(index);
+}
+
+bool Planner::refine_bound(Candidate& c, std::uint16_t index, const CostBoundContext& ctx) {
+  if (low_speed_ || pending_.refined(index)) return false;  // low speed: no finer bound
+  const double fine =
+      cost_lower_bound(lon_, c.lon, lat_, c.lat, pair_speed_bound(lon_, c.lon, lat_, c.lat, ctx), config_.cost);
+  if (!(fine > c.cost.total)) return false;  // no tighter (rounding): evaluate it
+  c.cost.total = fine;
+  pending_.push_refined(index);
+  return true;
 }
 
 std::int32_t Planner::cheapest_unchecked() const {
@@ -54,7 +68,7 @@ bool Planner::check_and_mark(Candidate& c, PlannerOutput& out) {
 }
 
 std::int32_t Planner::select_collision_free(double v_des, PlannerOutput& out) {
-  if (pruning()) return select_in_bound_order(cost_context(v_des), out);
+  if (pruning()) return select_in_bound_order(cost_context(v_des), bound_context(v_des), out);
   if (!config_.collision.check_all) {
     // Lazily in cost order: each candidate at most once, so at most candidate_count checks
     // of at most (N + 1) x obstacles shape tests.
@@ -78,7 +92,8 @@ std::int32_t Planner::select_collision_free(double v_des, PlannerOutput& out) {
   return selected;
 }
 
-std::int32_t Planner::select_in_bound_order(const CostContext& ctx, PlannerOutput& out) {
+std::int32_t Planner::select_in_bound_order(const CostContext& ctx, const CostBoundContext& bound_ctx,
+                                            PlannerOutput& out) {
   // The lazy selection's result, evaluating only what it needs: `best` is the cheapest
   // evaluated, feasible and unchecked candidate (ties to the lower index). Once it costs
   // less than the least bound still pending, no pending candidate can cost as little, so
@@ -94,6 +109,7 @@ std::int32_t Planner::select_in_bound_order(const CostContext& ctx, PlannerOutpu
     if (pending_.empty()) return -1;  // every candidate evaluated, none feasible and free
     const std::uint16_t i = pending_.pop();
     Candidate& c = candidates_[i];
+    if (refine_bound(c, i, bound_ctx)) continue;  // back in the order with its own bound
     evaluate_one(c, c.lon, c.lat, ctx, out);
     if (c.reason != RejectReason::None) continue;
     const double limit = best >= 0 ? candidates_[static_cast<std::size_t>(best)].cost.total : kInfinity;

@@ -2,7 +2,8 @@
 /// The candidates still to evaluate, least cost bound first: a binary min-heap of indices
 /// over a fixed array (no allocation), ordered by (bound, index) so that the order is the
 /// same on every target. A pending candidate's bound is its cost.total until it is
-/// evaluated (Planner's lazy selection).
+/// evaluated (Planner's lazy selection). A bound starts coarse (cheap, shared by many
+/// candidates) and may be refined once: the candidate is then pushed back with the tighter one.
 #include <cstddef>
 #include <cstdint>
 
@@ -17,9 +18,25 @@ public:
   void reset(const Candidate* candidates) {
     candidates_ = candidates;
     size_ = 0;
+    for (std::uint32_t& w : refined_) w = 0;
   }
   /// Adds candidate i (before build) [-].
   void add(std::uint16_t i) { heap_[size_++] = i; }
+  /// Adds candidate i to the ordered heap again, its bound refined (after pop).
+  void push_refined(std::uint16_t i) {
+    refined_[i / 32] |= 1u << (i % 32);
+    std::size_t k = size_++;
+    heap_[k] = i;
+    while (k > 0 && before(heap_[k], heap_[(k - 1) / 2])) {
+      const std::size_t up = (k - 1) / 2;
+      const std::uint16_t t = heap_[k];
+      heap_[k] = heap_[up];
+      heap_[up] = t;
+      k = up;
+    }
+  }
+  /// Candidate i's bound was refined.
+  [[nodiscard]] bool refined(std::uint16_t i) const { return (refined_[i / 32] >> (i % 32)) & 1u; }
   /// Orders what was added: O(n).
   void build() {
     for (std::size_t k = size_ / 2; k-- > 0;) sift_down(k);
@@ -61,6 +78,7 @@ private:
 
   const Candidate* candidates_ = nullptr;
   std::uint16_t heap_[kMaxCandidates] = {};
+  std::uint32_t refined_[(kMaxCandidates + 31) / 32] = {};
   std::size_t size_ = 0;
 };
 

@@ -21,6 +21,7 @@ struct LateralProfiles {
   double ref_cost[kMaxLatProfiles + 1];            ///< J_ref = sum (d_i - d_target)^2
   double d_target = 0.0;                           ///< lateral target of J_ref [m]
   double d_abs_max[kMaxPoints] = {};                 ///< largest |d| of the profiles at step i [m]
+  double d_dot_abs_max[kMaxPoints] = {};             ///< largest |d_dot| of the profiles at step i [m/s]
 
   /// Builds every (tau, d_end) profile from the start state over `points` points.
   void build(const FrenetState& start, const SampleSet& samples, std::size_t points, double dt);

@@ -99,12 +99,16 @@ private:
   /// Sets the candidate's profiles and what its longitudinal profile alone decides.
   void start_candidate(Candidate& c, std::size_t p, std::size_t q) const;
   void evaluate_one(Candidate& c, std::size_t p, std::size_t q, const CostContext& ctx, PlannerOutput& out);
-  /// Pruning: the candidate's cost bound, and it joins pending_ (unless its profile rejects it).
-  void defer_one(Candidate& c, std::uint16_t index, std::size_t p, std::size_t q, const CostBoundContext& ctx,
-                 PlannerOutput& out);
+  [[nodiscard]] CostBoundContext bound_context(double v_des) const;
+  /// Pruning: the candidate's coarse cost bound, and it joins pending_ (unless its profile
+  /// rejects it).
+  void defer_one(Candidate& c, std::uint16_t index, std::size_t p, std::size_t q, PlannerOutput& out);
+  /// A popped candidate's bound refined from its own lateral profile; true: it is tighter,
+  /// and the candidate is pending again.
+  bool refine_bound(Candidate& c, std::uint16_t index, const CostBoundContext& ctx);
   /// Lazy checks with collision.prune: candidates are evaluated in bound order.
   [[nodiscard]] bool pruning() const;
-  std::int32_t select_in_bound_order(const CostContext& ctx, PlannerOutput& out);
+  std::int32_t select_in_bound_order(const CostContext& ctx, const CostBoundContext& bound_ctx, PlannerOutput& out);
   [[nodiscard]] double ego_reach(bool with_candidates) const;
   [[nodiscard]] bool goal_within_reach() const;
   void evaluate_candidates(double v_des, PlannerOutput& out);
@@ -155,6 +159,7 @@ private:
   PreparedGoal goal_{};              ///< this cycle's goal region (inactive without one)
   FixedVector<Candidate, kMaxCandidates> candidates_{};
   BoundOrder pending_{};             ///< pruning: the candidates not yet evaluated, least bound first
+  double speed_envelope_[kMaxLonProfiles + 1] = {};  ///< pruning: J_vel's bound of profile p with any lateral one
   CandidateKinematics kin_{};
   ErrorDetail error_{};
   ClockFn clock_ = nullptr;
