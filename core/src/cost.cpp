@@ -106,8 +106,19 @@ void proximity_chunks(const double* s, std::size_t n, const ObstacleSet& obs, do
 
 void ProximityChunks::prepare(const LongitudinalProfiles& lon, const ObstacleSet& obs, double ego_half_length,
                               double prox_distance) {
-  for (std::size_t p = 0; p < lon.count; ++p)
-    proximity_chunks(lon.s[p], lon.points, obs, ego_half_length, prox_distance, near[p]);
+  reset(lon.count);
+  for (std::size_t p = 0; p < lon.count; ++p) ensure(p, lon, obs, ego_half_length, prox_distance);
+}
+
+void ProximityChunks::reset(std::size_t count) {
+  for (std::size_t p = 0; p < count; ++p) ready[p] = false;
+}
+
+void ProximityChunks::ensure(std::size_t p, const LongitudinalProfiles& lon, const ObstacleSet& obs,
+                             double ego_half_length, double prox_distance) {
+  if (ready[p]) return;
+  proximity_chunks(lon.s[p], lon.points, obs, ego_half_length, prox_distance, near[p]);
+  ready[p] = true;
 }
 
 RTPLAN_KERNEL double proximity_cost(const double* s, const double* d, std::size_t n, const ObstacleSet& obs,

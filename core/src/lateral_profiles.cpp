@@ -7,6 +7,20 @@
 
 namespace rtplan {
 
+namespace {
+
+/// d_max[i] = max(d_max[i], |d[i]|), and the same for d_dot into d_dot_max.
+void envelope(const double* __restrict d, const double* __restrict d_dot, std::size_t n, double* __restrict d_max,
+              double* __restrict d_dot_max) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = std::fabs(d[i]), b = std::fabs(d_dot[i]);
+    d_max[i] = a > d_max[i] ? a : d_max[i];
+    d_dot_max[i] = b > d_dot_max[i] ? b : d_dot_max[i];
+  }
+}
+
+}  // namespace
+
 void LateralProfiles::build(const FrenetState& start, const SampleSet& samples, std::size_t n,
                             double dt) {
   points = n;
@@ -16,15 +30,9 @@ void LateralProfiles::build(const FrenetState& start, const SampleSet& samples, 
   for (std::size_t it = 0; it < samples.t.size(); ++it)
     for (std::size_t id = 0; id < samples.d.size(); ++id, ++q)
       build_one(q, start, samples.d[id], samples.t[it], dt);
-  for (std::size_t i = 0; i < n; ++i) {
-    double m = 0.0, m_dot = 0.0;
-    for (std::size_t k = 0; k < count; ++k) {
-      m = std::fabs(d[k][i]) > m ? std::fabs(d[k][i]) : m;
-      m_dot = std::fabs(d_dot[k][i]) > m_dot ? std::fabs(d_dot[k][i]) : m_dot;
-    }
-    d_abs_max[i] = m;
-    d_dot_abs_max[i] = m_dot;
-  }
+  // Profile by profile, step by step (the inner loop vectorises; a maximum is exact in any order).
+  for (std::size_t i = 0; i < n; ++i) d_abs_max[i] = d_dot_abs_max[i] = 0.0;
+  for (std::size_t k = 0; k < count; ++k) envelope(d[k], d_dot[k], n, d_abs_max, d_dot_abs_max);
 }
 
 void LateralProfiles::build_one(std::size_t q, const FrenetState& start, double d_end, double tau,
@@ -36,6 +44,9 @@ void LateralProfiles::build_one(std::size_t q, const FrenetState& start, double 
   double e[kMaxPoints];
   for (std::size_t i = 0; i < points; ++i) e[i] = d[q][i] - d_target;
   ref_cost[q] = sum_squares(e, points);
+  double way = 0.0;
+  for (std::size_t i = 1; i < points; ++i) way += std::fabs(d[q][i] - d[q][i - 1]);
+  travel[q] = way;
 }
 
 }  // namespace rtplan

@@ -244,15 +244,10 @@ double Planner::ego_reach(bool with_candidates) const {
   const std::size_t lat_count = with_candidates ? lat_.count : 0;
   for (std::size_t p = 0; p < lon_count; ++p) ds_max = std::fmax(ds_max, lon_.s[p][lon_.points - 1] - lon_.s[p][0]);
   double d_max = std::fabs(start_.d), lateral = 0.0;
-  for (std::size_t q = 0; q < lat_count; ++q) {
-    double travel = 0.0;
-    for (std::size_t i = 1; i < lat_.points; ++i) {  // finite offsets: no fmax (a library call)
-      travel += std::fabs(lat_.d[q][i] - lat_.d[q][i - 1]);
-      const double ad = std::fabs(lat_.d[q][i]);
-      d_max = ad > d_max ? ad : d_max;
-    }
-    lateral = travel > lateral ? travel : lateral;
-  }
+  for (std::size_t q = 0; q < lat_count; ++q) lateral = lat_.travel[q] > lateral ? lat_.travel[q] : lateral;
+  // Finite offsets: no fmax (a library call). Step 0 is the start's |d| for every profile.
+  for (std::size_t i = 0; lat_count > 0 && i < lat_.points; ++i)
+    d_max = lat_.d_abs_max[i] > d_max ? lat_.d_abs_max[i] : d_max;
   // Low-speed mode: d(s) from d_0 to a sample within the distance driven (at least
   // kLowSpeedMinSpan); the start slope and curvature add at most |d'_0| S + |d''_0| S^2.
   const double span = std::fmax(ds_max, kLowSpeedMinSpan);
@@ -276,7 +271,7 @@ void Planner::prepare_obstacles(const PlannerInput& input) {
                      reach_);
   // The proximity cost's culling in s, once per longitudinal profile: its candidates share it.
   if (obstacles_.relevant_count > 0 && config_.cost.w_prox > 0.0)
-    prox_chunks_.prepare(lon_, obstacles_, footprint_.half_length, config_.cost.prox_distance);
+    prox_chunks_.reset(lon_.count);  // filled per profile on first use (evaluate_one)
 }
 
 std::int32_t Planner::refine_lateral(const PlannerInput& input, double v_des, PlannerOutput& out) {
@@ -366,6 +361,8 @@ void Planner::evaluate_one(Candidate& c, std::size_t p, std::size_t q, const Cos
     const Feasibility f = check_feasibility(kin_, lon_.ref_dtheta[p], lon_.points, limits_);
     c.reason = f.reason;
     c.fail_step = f.step;
+    if (c.reason == RejectReason::None && ctx.prox_chunks != nullptr)
+      prox_chunks_.ensure(p, lon_, obstacles_, footprint_.half_length, config_.cost.prox_distance);
     if (c.reason == RejectReason::None)
       c.cost = low_speed_ ? candidate_cost(lon_, p, arc_lat_, kin_, ctx, config_.cost)
                           : candidate_cost(lon_, p, lat_, q, kin_, ctx, config_.cost);

@@ -16,13 +16,14 @@ CostBoundContext Planner::bound_context(double v_des) const {
 
 void Planner::defer_one(Candidate& c, std::uint16_t index, std::size_t p, std::size_t q, PlannerOutput& out) {
   start_candidate(c, p, q);
-  c.cost = {};
   if (c.reason != RejectReason::None) {  // the longitudinal profile alone rejects it
+    c.cost = {};
     c.cost.total = kInfinity;
     ++out.rejections[static_cast<std::size_t>(c.reason)];
     return;
   }
-  // Pending: its cost.total holds the coarse bound until it is refined, evaluated or pruned.
+  // Pending: its cost.total holds the coarse bound until it is refined, evaluated or pruned
+  // (the other terms are set then).
   const double bound = low_speed_ ? cost_lower_bound(lon_, p, config_.cost)
                                   : cost_lower_bound(lon_, p, lat_, q, speed_envelope_[p], config_.cost);
   c.reason = RejectReason::Pruned;

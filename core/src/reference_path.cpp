@@ -451,12 +451,23 @@ PlanStatus ReferencePath::project_chord(double x, double y, double s_hint, Proje
   }
   auto dist2 = [&](std::size_t j) { return (x - x_[j]) * (x - x_[j]) + (y - y_[j]) * (y - y_[j]); };
   // Walk downhill to the nearest sample (a few steps from a warm start), each sample's
-  // distance computed once.
+  // distance computed once; a missing neighbour counts as infinitely far.
   double here = dist2(k);
-  for (double next = 0.0; k + 1 < count_ && (next = dist2(k + 1)) < here; ++k) here = next;
-  for (double prev = 0.0; k > 0 && (prev = dist2(k - 1)) < here; --k) here = prev;
-  // Project on the better of the two chords at sample k.
-  const std::size_t a = (k + 1 < count_ && (k == 0 || dist2(k + 1) < dist2(k - 1))) ? k : k - 1;
+  double up = k + 1 < count_ ? dist2(k + 1) : kInfinity;
+  while (up < here) {
+    ++k;
+    here = up;
+    up = k + 1 < count_ ? dist2(k + 1) : kInfinity;
+  }
+  double down = k > 0 ? dist2(k - 1) : kInfinity;
+  while (down < here) {
+    --k;
+    up = here;
+    here = down;
+    down = k > 0 ? dist2(k - 1) : kInfinity;
+  }
+  // Project on the better of the two chords at sample k (there are at least two samples).
+  const std::size_t a = up < down ? k : k - 1;
   const double ex = x_[a + 1] - x_[a], ey = y_[a + 1] - y_[a];
   const double len = std::sqrt(ex * ex + ey * ey);
   double t = ((x - x_[a]) * ex + (y - y_[a]) * ey) / (len * len);

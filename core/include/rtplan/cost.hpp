@@ -63,11 +63,18 @@ void proximity_chunks(const double* s, std::size_t n, const ObstacleSet& obstacl
 
 /// proximity_chunks of every longitudinal profile of a cycle.
 struct ProximityChunks {
-  ProximityNear near[kMaxLonProfiles + 1];  ///< [p]: out of proximity_chunks
+  ProximityNear near[kMaxLonProfiles + 1];  ///< [p]: out of proximity_chunks, where ready[p]
+  bool ready[kMaxLonProfiles + 1] = {};     ///< near[p] is this cycle's
 
   /// Fills near[p] for the profiles of `lon` against the prepared `obstacles`.
   void prepare(const LongitudinalProfiles& lon, const ObstacleSet& obstacles, double ego_half_length,
                double prox_distance);
+  /// Marks the first `count` profiles' lists stale (new profiles or obstacles).
+  void reset(std::size_t count);
+  /// Fills near[p] unless it is ready: a cycle that evaluates few candidates (pruning)
+  /// culls for their profiles alone.
+  void ensure(std::size_t p, const LongitudinalProfiles& lon, const ObstacleSet& obstacles, double ego_half_length,
+              double prox_distance);
 };
 /// In one pass over n points: J_vel = sum |v_i - v_des|^p (integer p in [1, 8]),
 /// J_lat = int (kappa v^2)^2 dt and J_lon = int a^2 dt (trapezoidal).

@@ -19,6 +19,7 @@ struct LateralProfiles {
   double d_ddot[kMaxLatProfiles + 1][kMaxPoints];  ///< [m/s^2]
   double jerk_cost[kMaxLatProfiles + 1];           ///< int d_dddot^2 dt
   double ref_cost[kMaxLatProfiles + 1];            ///< J_ref = sum (d_i - d_target)^2
+  double travel[kMaxLatProfiles + 1];              ///< sum |d_i - d_{i-1}|, the lateral distance driven [m]
   double d_target = 0.0;                           ///< lateral target of J_ref [m]
   double d_abs_max[kMaxPoints] = {};                 ///< largest |d| of the profiles at step i [m]
   double d_dot_abs_max[kMaxPoints] = {};             ///< largest |d_dot| of the profiles at step i [m/s]
