@@ -225,7 +225,9 @@ double ObstacleSet::step_circle_radius(const Obstacle& o, std::size_t k, std::si
   double dth = 0.0;
   if (!o.prediction.empty() && i != j) {
     const std::size_t last = o.prediction.size() - 1;
-    dth = pm::wrap_angle(o.prediction[i < last ? i : last].theta - o.prediction[j < last ? j : last].theta);
+    // wrap_angle returns an angle in (-pi, pi] unchanged: that, the usual case, inline.
+    const double raw = o.prediction[i < last ? i : last].theta - o.prediction[j < last ? j : last].theta;
+    dth = raw > -pm::kPi && raw <= pm::kPi ? raw : pm::wrap_angle(raw);
   }
   const double sigma = std::fabs(dth) < 1.0 ? std::fabs(dth) : 1.0;
   const double bulge = radius[k] * dth * dth * 0.125;

@@ -31,4 +31,5 @@ reference:
   projection_width: 5.0
 collision:
   check_all: false
+  prune: true
   road_tolerance: 0.1
