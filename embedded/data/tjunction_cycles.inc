@@ -42,6 +42,7 @@ void configure(PlannerConfig& c) {
   c.cost.goal_heading_margin = 0x1.999999999999ap-5;
   c.cost.prox_distance = 0x1p+1;
   c.collision.check_all = false;
+  c.collision.prune = true;
   c.collision.road_tolerance = 0x0p+0;
   c.reference.keep_curves = true;
   c.reference.ds = 0x1p-1;

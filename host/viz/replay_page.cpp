@@ -19,7 +19,7 @@ const char* replay_page_template() {
 <canvas id="plots" width="1000" height="470"></canvas>
 <p>Gray: lanelets; light green: the goal; blue: obstacles, dashed purple their predicted path over the
 plan's horizon; green: agents of a multi-agent run (their own planners), with their plans; orange: ego footprint; black: chosen trajectory; green to red: feasible candidates
-by cost; other colours: rejected candidates by reason (toggles above, with the run's counts;
+by cost; other colours: rejected candidates by reason, light grey: pruned ones (not evaluated; toggles above, with the run's counts;
 under them the current cycle's). Wheel: zoom; drag: pan; F: the whole map; C: follow the car.
 Under it, over time: the cycle's status (green Ok, orange Fallback, red Emergency or an error),
 speed (dashed: desired; green: the goal's speed interval and time window), longitudinal
@@ -53,7 +53,7 @@ function poly(pts, fill, stroke, close) {
 }
 function colour(t) { return `rgb(${Math.round(40 + 200 * t)},${Math.round(190 - 150 * t)},40)`; }
 // Rejected candidates by reason (RejectReason's values; 0 is feasible).
-const reasonColour = ['', '#9a7d0a', '#7d3c98', '#c0397f', '#17a589', '#5d8c1e', '#ca6f1e', '#a93226', '#2e86c1'];
+const reasonColour = ['', '#9a7d0a', '#7d3c98', '#c0397f', '#17a589', '#5d8c1e', '#ca6f1e', '#a93226', '#2e86c1', '#c8c8c8'];
 const shown = {feasible: true, predictions: true, goal: true, plans: true};
 const agents = new Map(D.agents.map(a => [a.id, a]));
 const runCount = D.reason_names.map(() => 0);
