@@ -35,11 +35,9 @@ PlanStatus validate_obstacle(const Obstacle& o, ErrorDetail& detail, std::int32_
     }
     if (sign == 0.0) return fail("obstacle polygon is degenerate (no area)");
   }
-  // Every pose at once, without branches (a NaN fails each comparison).
-  bool poses_ok = true;
   for (const Pose& p : o.prediction)
-    poses_ok &= (std::fabs(p.x) < kInfinity) & (std::fabs(p.y) < kInfinity) & (std::fabs(p.theta) <= 1e6);
-  if (!poses_ok) return fail("obstacle prediction pose is not finite");
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta) || std::fabs(p.theta) > 1e6)
+      return fail("obstacle prediction pose is not finite");
   if (o.first_step > o.last_step) return fail("obstacle first_step is after last_step");
   if (o.prediction.empty() && (!std::isfinite(o.current.x) || !std::isfinite(o.current.y) ||
                                !std::isfinite(o.current.theta) || std::fabs(o.current.theta) > 1e6 ||
