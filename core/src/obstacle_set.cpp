@@ -198,8 +198,15 @@ void ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t n, do
         s[k][i] = d[k][i] = kFarAway;
         continue;
       }
+      // A standing obstacle keeps its projection (the walk from it would end where it
+      // started); after one outside the frame the search starts afresh, as before.
+      // (s_hint >= 0: step i - 1 is present and inside, its projection s_hint.)
       Projection pr;
-      const bool inside = path.project_chord(cx[k][i], cy[k][i], s_hint, pr) == PlanStatus::Ok;
+      bool inside = true;
+      if (s_hint >= 0.0 && cx[k][i] == cx[k][i - 1] && cy[k][i] == cy[k][i - 1])
+        pr = {s_hint, d[k][i - 1]};
+      else
+        inside = path.project_chord(cx[k][i], cy[k][i], s_hint, pr) == PlanStatus::Ok;
       s_hint = inside ? pr.s : -1.0;
       s[k][i] = inside ? pr.s : kFarAway;
       d[k][i] = inside ? pr.d : kFarAway;
