@@ -70,5 +70,50 @@ TEST(ObstacleSet, EachStepCircleHoldsItsSweptShape) {
   EXPECT_EQ(tested, 300 * 3 * 31);
 }
 
+TEST(ObstacleSet, AStandingObstacleHasEachStepsOwnProjection) {
+  // Standing obstacles keep their projection from step to step: the same s and d as a fresh
+  // projection of each step's centre, on a curved path, for obstacles that stand throughout,
+  // stop half way, leave the frame and come back, or exist for some steps only.
+  auto path = std::make_unique<ReferencePath>();
+  ErrorDetail e;
+  ASSERT_EQ(path->init(test::sine_path(6.0, 60.0, 200.0), ReferenceConfig{}, e), PlanStatus::Ok);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> along(10.0, 180.0), across(-7.0, 7.0), unit(0.0, 1.0);
+  const std::size_t n = 31;
+  auto set = std::make_unique<ObstacleSet>();
+  int standing = 0;
+  for (int run = 0; run < 200; ++run) {
+    std::vector<Obstacle> obs(4);
+    for (std::size_t k = 0; k < obs.size(); ++k) {
+      Obstacle& o = obs[k];
+      double x = along(rng), y = across(rng);
+      const std::size_t stop = k == 0 ? 0 : static_cast<std::size_t>(unit(rng) * n);
+      for (std::size_t i = 0; i < n; ++i) {
+        o.prediction.push_back({x, y, 0.3});
+        if (i < stop) x += 1.0;
+        if (k == 2 && i == 10) y += 9.0;  // out of the projection tube
+        if (k == 2 && i == 20) y -= 9.0;  // and back
+      }
+      if (k == 3) {
+        o.first_step = static_cast<std::uint8_t>(unit(rng) * 10);
+        o.last_step = static_cast<std::uint8_t>(20 + unit(rng) * 10);
+      }
+    }
+    ASSERT_EQ(set->validate(obs, e), PlanStatus::Ok) << e.what;
+    set->prepare(obs, n, 0.1, *path, {100.0, 0.0}, 1e9);
+    for (std::size_t k = 0; k < obs.size(); ++k)
+      for (std::size_t i = obs[k].first_step; i < n && i <= obs[k].last_step; ++i) {
+        Projection pr;
+        const bool inside = path->project_chord(set->cx[k][i], set->cy[k][i], -1.0, pr) == PlanStatus::Ok;
+        ASSERT_EQ(set->s[k][i] < kFarAway, inside) << "run " << run << " obstacle " << k << " step " << i;
+        if (!inside) continue;
+        EXPECT_EQ(set->s[k][i], pr.s) << "run " << run << " obstacle " << k << " step " << i;
+        EXPECT_EQ(set->d[k][i], pr.d) << "run " << run << " obstacle " << k << " step " << i;
+        standing += i > 0 && set->cx[k][i] == set->cx[k][i - 1] ? 1 : 0;
+      }
+  }
+  EXPECT_GT(standing, 2000);
+}
+
 }  // namespace
 }  // namespace rtplan
