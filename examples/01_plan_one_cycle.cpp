@@ -19,10 +19,13 @@ int main() {
   rtplan::PlannerInput input;
   input.ego = {10.0, 0.5, 0.0, 10.0, 0.0, 0.0};  // x, y [m], theta [rad], v [m/s], a [m/s^2], kappa [1/m]
   const rtplan::PlanStatus st = planner.plan(input, output);
-  std::printf("status %s: candidate %d, %u of %u feasible, cost %.3f\n", rtplan::to_string(st), output.selected,
-              output.feasible_count, output.candidate_count, output.cost.total);
+  // Pruned candidates were not evaluated: their cost's lower bound exceeds the selected one's.
+  const std::uint32_t pruned = output.rejections[static_cast<std::size_t>(rtplan::RejectReason::Pruned)];
+  std::printf("status %s: candidate %d of %u, %u feasible of %u evaluated (%u pruned), cost %.3f\n",
+              rtplan::to_string(st), output.selected, output.candidate_count, output.feasible_count,
+              output.candidate_count - pruned, pruned, output.cost.total);
   for (std::size_t r = 1; r < rtplan::kRejectReasonCount; ++r)
-    if (output.rejections[r] > 0)
+    if (output.rejections[r] > 0 && r != static_cast<std::size_t>(rtplan::RejectReason::Pruned))
       std::printf("  rejected for %s: %u\n", rtplan::to_string(static_cast<rtplan::RejectReason>(r)), output.rejections[r]);
   const rtplan::TrajectoryPoint& end = output.trajectory.back();
   std::printf("after %.1f s: x %.2f m, y %.2f m, v %.2f m/s\n", end.t, end.x, end.y, end.v);
