@@ -17,6 +17,7 @@ set(RTPLAN_CORE_SOURCE_FILES
   src/nearest_obstacles.cpp
   src/planner.cpp
   src/planner_fallback.cpp
+  src/planner_obstacles.cpp
   src/planner_pursuit.cpp
   src/planner_selection.cpp
   src/planner_config.cpp
