@@ -97,7 +97,10 @@ void run_count(const PaperOptions& o, const PlannerConfig& base, const Condition
       planner.plan(in, out);
       cycle[i].generation_ms = static_cast<double>(out.generation_ns) * 1e-6;
       cycle[i].evaluation_ms = static_cast<double>(out.evaluation_ns) * 1e-6;
-      bounds.max_evaluations = std::max(bounds.max_evaluations, out.candidate_count);
+      // Evaluated: the candidates less those pruned unevaluated (collision.prune).
+      const std::uint32_t evaluated =
+          out.candidate_count - out.rejections[static_cast<std::size_t>(RejectReason::Pruned)];
+      bounds.max_evaluations = std::max(bounds.max_evaluations, evaluated);
       bounds.max_collision_checks = std::max(bounds.max_collision_checks, out.collision_checks);
     });
     for (std::size_t i = 0; i < o.cycles; ++i) {
