@@ -46,6 +46,18 @@ bool sampling_for(std::size_t n, SamplingConfig& s) {
   return found && n <= kMaxCandidates;
 }
 
+void append_wall(std::vector<Obstacle>& obstacles) {
+  // Discs of 0.6 m every 0.8 m from 3.2 m right to 3.2 m left of the path, 45 m along it.
+  for (int j = -4; j <= 4; ++j) {
+    Obstacle o;
+    o.id = 100 + j;
+    o.shape.type = ShapeType::Circle;
+    o.shape.radius = 0.6;
+    o.current = default_road_pose(45.0, 0.8 * j);
+    obstacles.push_back(o);
+  }
+}
+
 std::vector<BenchResult> run_bench(const std::vector<std::size_t>& counts, std::size_t cycles,
                                    const PlannerConfig& base, const BenchScene& scene) {
   std::vector<BenchResult> results;
@@ -55,6 +67,7 @@ std::vector<BenchResult> run_bench(const std::vector<std::size_t>& counts, std::
   PlannerInput input = default_planner_input();
   std::vector<Obstacle> obstacles(scene.obstacles);
   obstacles.resize(spread_obstacles(scene.obstacles, base.horizon.steps, base.horizon.dt, obstacles));
+  if (scene.wall) append_wall(obstacles);
   input.obstacles = obstacles;
   const std::span<const Point2> left = scene.road ? default_left_boundary() : std::span<const Point2>{};
   const std::span<const Point2> right = scene.road ? default_right_boundary() : std::span<const Point2>{};
@@ -115,7 +128,8 @@ std::string format_json(const std::vector<BenchResult>& results) {
     arr.push_back({{"trajectories", r.trajectories}, {"cycles", r.cycles}, {"cycle_us_median", r.cycle_us_median},
                    {"cycle_us_p99", r.cycle_us_p99}, {"cycle_us_max", r.cycle_us_max},
                    {"us_per_traj", r.us_per_traj}, {"generation_us", r.generation_us},
-                   {"evaluation_us", r.evaluation_us}, {"collision_us", r.collision_us}, {"obstacles", r.obstacles}});
+                   {"evaluation_us", r.evaluation_us}, {"collision_us", r.collision_us}, {"obstacles", r.obstacles},
+                   {"collision_checks", r.collision_checks}, {"feasible", r.feasible}});
   return arr.dump(2) + "\n";
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "rtplan/obstacle.hpp"
 #include "rtplan/planner_config.hpp"
 
 namespace rtplan::bench {
@@ -37,7 +38,13 @@ bool sampling_for(std::size_t n, SamplingConfig& sampling);
 struct BenchScene {
   std::size_t obstacles = 0;  ///< obstacles spread along the road, with predictions
   bool road = false;          ///< road boundary check on
+  /// A wall of standing obstacles across the road ahead: no candidate is free, every one is
+  /// evaluated and checked (the worst case of lazy checks and pruning).
+  bool wall = false;
 };
+
+/// Adds BenchScene::wall's obstacles.
+void append_wall(std::vector<Obstacle>& obstacles);
 
 /// Runs `cycles` cycles for each count in `counts` on the default scene.
 std::vector<BenchResult> run_bench(const std::vector<std::size_t>& counts, std::size_t cycles,

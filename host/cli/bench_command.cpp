@@ -26,6 +26,7 @@ struct BenchOptions {
   std::string config;
   std::size_t obstacles = 0;
   bool road = false;
+  bool wall = false;
   bool paper = false;
   std::string out = "out/bench_paper";
   std::size_t runs = 4;
@@ -130,7 +131,7 @@ int run_bench_command(const BenchOptions& opt) {
   if (opt.paper) return run_paper(opt, config);
   std::vector<bench::BenchResult> results;
   try {
-    results = bench::run_bench(opt.trajectories, opt.cycles, config, {opt.obstacles, opt.road || opt.obstacles > 0});
+    results = bench::run_bench(opt.trajectories, opt.cycles, config, {opt.obstacles, opt.road || opt.obstacles > 0 || opt.wall, opt.wall});
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "rtplan bench: %s\n", e.what());
     return kExitBadInput;
@@ -160,6 +161,8 @@ void add_bench_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--obstacles", opt->obstacles, "obstacles with predictions spread along the road (enables --road)")
       ->check(CLI::Range(0, 64));
   cmd->add_flag("--road", opt->road, "check the footprint against the road boundaries");
+  cmd->add_flag("--wall", opt->wall,
+                "a wall of standing obstacles across the road: no candidate is free (enables --road)");
   cmd->add_flag("--paper", opt->paper,
                 "the paper's evaluation: 4 conditions (idle/load x real-time off/on), --runs x --cycles per count");
   cmd->add_option("--out", opt->out, "output directory of --paper")->capture_default_str();

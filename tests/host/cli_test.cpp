@@ -114,6 +114,19 @@ TEST(Cli, BenchPrintsAndWritesJson) {
   fs::remove_all(d);
 }
 
+TEST(Cli, BenchWallLeavesNoCandidateFree) {
+  // --wall: every candidate is evaluated and the feasible ones all checked (none pruned: none
+  // is free), the worst case of bench/instruction_table.sh.
+  const fs::path d = temp_dir("bench_wall");
+  ASSERT_EQ(run("bench --trajectories 100 --cycles 2 --wall --json " + (d / "wall.json").string()).code, 0);
+  const auto j = nlohmann::json::parse(read(d / "wall.json"));
+  ASSERT_EQ(j.size(), 1u);
+  EXPECT_EQ(j[0]["obstacles"], 9);
+  EXPECT_EQ(j[0]["feasible"], 0);  // every feasible one met the wall
+  EXPECT_GT(j[0]["collision_checks"].get<int>(), 50);
+  fs::remove_all(d);
+}
+
 }  // namespace
 
 namespace {
