@@ -7,6 +7,7 @@
 #include "rtplan/longitudinal_profiles.hpp"
 #include "rtplan/obstacle_set.hpp"
 #include "rtplan/dispatch.hpp"
+#include "rtplan/power_abs.hpp"
 #include "rtplan/portable_math.hpp"
 
 
@@ -165,18 +166,6 @@ double proximity_cost(const double* s, const double* d, std::size_t n, const Obs
   proximity_chunks(s, n, obs, ego_half_length, prox_distance, near);
   return proximity_cost(s, d, n, obs, ego_half_length, ego_half_width, prox_distance, near);
 }
-
-namespace {
-
-/// |e|^p for an integer p >= 1.
-double power_abs(double e, int p) {
-  const double ae = std::fabs(e);
-  double term = ae;
-  for (int k = 1; k < p; ++k) term *= ae;
-  return term;
-}
-
-}  // namespace
 
 RTPLAN_KERNEL void kinematic_costs(const double* v, const double* a, const double* kappa, std::size_t n, double dt,
                      double v_des, int p, CostTerms& terms) {

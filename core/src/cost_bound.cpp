@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rtplan/dispatch.hpp"
+#include "rtplan/power_abs.hpp"
 #include "rtplan/vector_count.hpp"
 
 namespace rtplan {
@@ -27,12 +28,7 @@ RTPLAN_KERNEL double speed_cost_bound(const double* s_dot, const double* kappa_r
   const double lo = v_des + slack, hi = v_des - slack;
   if (p != 2) {  // rare: a general integer power
     double sum = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double e = speed_error_bound(s_dot[i], kappa_r[i], d[i], d_dot[i], lo, hi);
-      double term = e;
-      for (int k = 1; k < p; ++k) term *= e;
-      sum += term;
-    }
+    for (std::size_t i = 0; i < n; ++i) sum += power_abs(speed_error_bound(s_dot[i], kappa_r[i], d[i], d_dot[i], lo, hi), p);
     return sum;
   }
   // Four interleaved partial sums in a fixed order: one vector register, the same bits on
