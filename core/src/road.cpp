@@ -3,12 +3,17 @@
 #include "rtplan/portable_math.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace rtplan {
 namespace {
 
 constexpr double kUnlimited = 1e9;
+
+/// floor(x) as an index, for 0 <= x < 2^53 (arc lengths over ds): the signed conversion is
+/// one instruction, the unsigned one a comparison and a branch more; the same value.
+inline std::size_t sample_floor(double x) { return static_cast<std::size_t>(static_cast<std::int64_t>(x)); }
 
 /// Signed distance t along the normal (nx, ny) from (px, py) to the first crossing of
 /// segment a-b, or NaN if the normal line does not cross it.
@@ -116,6 +121,15 @@ PlanStatus Road::init(const ReferencePath& path, std::span<const Point2> left, s
   }
   tighten_at_vertices(path, left, 1.0, d_left_, count_);
   tighten_at_vertices(path, right, -1.0, d_right_, count_);
+  for (std::size_t k = 0; k < count_; ++k) {
+    std::size_t jl = 0, jr = 0;
+    for (std::size_t j = 1; j < kLimitRun && k + j < count_; ++j) {
+      jl = d_left_[k + j] < d_left_[k + jl] ? j : jl;
+      jr = d_right_[k + j] > d_right_[k + jr] ? j : jr;
+    }
+    left_run_[k] = static_cast<std::uint8_t>(jl);
+    right_run_[k] = static_cast<std::uint8_t>(jr);
+  }
   enabled_ = true;
   return PlanStatus::Ok;
 }
@@ -139,11 +153,18 @@ void Road::limits(double s, double& d_left, double& d_right) const {
 }
 
 double Road::kappa_near(std::size_t k) const {
+  StretchMemo fresh;
+  return kappa_near(k, fresh);
+}
+
+double Road::kappa_near(std::size_t k, StretchMemo& memo) const {
   const std::size_t near = near_samples_;
-  const std::size_t lo = k > near ? k - near : 0;
-  const std::size_t hi = k + near < count_ ? k + near : count_ - 1;
+  const std::size_t lo = (k > near ? k - near : 0) / kKappaBlock;
+  const std::size_t hi = (k + near < count_ ? k + near : count_ - 1) / kKappaBlock;
+  if (lo == memo.block_lo && hi == memo.block_hi) return memo.kappa;
   double kappa = 0.0;
-  for (std::size_t b = lo / kKappaBlock; b <= hi / kKappaBlock; ++b) kappa = kappa_block_[b] > kappa ? kappa_block_[b] : kappa;
+  for (std::size_t b = lo; b <= hi; ++b) kappa = kappa_block_[b] > kappa ? kappa_block_[b] : kappa;
+  memo = {lo, hi, kappa};
   return kappa;
 }
 
@@ -156,9 +177,30 @@ double Road::quick_offset(const FootprintInFrame& box, double kappa, double r, d
          0.5 * kappa * r * r / stretch + kRoadQuickMargin;
 }
 
+void Road::window_limits(std::size_t lo, std::size_t hi, double& left, double& right) const {
+  double l = kUnlimited, r = -kUnlimited;  // the limits are finite: no fmin / fmax (library calls)
+  if (hi < lo + kLimitRun) {  // fewer than a run (or none)
+    for (std::size_t k = lo; k <= hi; ++k) {
+      l = d_left_[k] < l ? d_left_[k] : l;
+      r = d_right_[k] > r ? d_right_[k] : r;
+    }
+  } else {
+    // Runs from lo on, then the run that ends at hi (overlaps are harmless for extremes).
+    for (std::size_t k = lo;; k += kLimitRun) {
+      const std::size_t run = k + kLimitRun - 1 <= hi ? k : hi + 1 - kLimitRun;
+      const double a = d_left_[run + left_run_[run]], b = d_right_[run + right_run_[run]];
+      l = a < l ? a : l;
+      r = b > r ? b : r;
+      if (run + kLimitRun - 1 >= hi) break;
+    }
+  }
+  left = l;
+  right = r;
+}
+
 inline bool Road::quick_window(double s, double d, double r, QuickWindow& w) const {
   if (!(s >= 0.0 && s <= length_)) return false;
-  w.kappa = kappa_near(static_cast<std::size_t>(s / ds_));
+  w.kappa = kappa_near(sample_floor(s / ds_));
   w.stretch = 1.0 - w.kappa * (std::fabs(d) + r);
   // Every point must project inside the tube and between the ends, as `contains` requires,
   // and reach no farther than the stretch whose curvature bounds it.
@@ -167,15 +209,10 @@ inline bool Road::quick_window(double s, double d, double r, QuickWindow& w) con
   if (!(reach <= kRoadNearWindow && s - reach >= 0.0 && s + reach <= length_)) return false;
   // The limits interpolate linearly between samples: their extremes over the stretch are
   // at the samples that bracket it.
-  const std::size_t lo = static_cast<std::size_t>((s - reach) / ds_);
-  std::size_t hi = static_cast<std::size_t>((s + reach) / ds_) + 1;
+  const std::size_t lo = sample_floor((s - reach) / ds_);
+  std::size_t hi = sample_floor((s + reach) / ds_) + 1;
   if (hi >= count_) hi = count_ - 1;
-  w.left = kUnlimited;
-  w.right = -kUnlimited;
-  for (std::size_t k = lo; k <= hi; ++k) {  // the limits are finite: no fmin / fmax (library calls)
-    w.left = d_left_[k] < w.left ? d_left_[k] : w.left;
-    w.right = d_right_[k] > w.right ? d_right_[k] : w.right;
-  }
+  window_limits(lo, hi, w.left, w.right);
   return true;
 }
 
@@ -208,28 +245,27 @@ bool Road::contains_near(const ReferencePath& path, const Point2* corners, std::
 }
 
 RoadStretch Road::stretch_at(double s, double d_max, double half_length, double half_width) const {
+  StretchMemo fresh;
+  return stretch_at(s, d_max, quick_radius(half_length, half_width), fresh);
+}
+
+RoadStretch Road::stretch_at(double s, double d_max, double r, StretchMemo& memo) const {
   RoadStretch st;
-  if (!enabled_ || !(s >= 0.0 && s <= length_) || !(d_max >= 0.0)) return st;
   // The same bounds as surely_contains at |d| = d_max: a footprint nearer the path reaches
   // a sub-stretch of this one.
-  const double r = quick_radius(half_length, half_width);
+  if (!enabled_ || !(s >= 0.0 && s <= length_) || !(d_max >= 0.0)) return st;
   // Footprints whose corners may leave the projection tube are never settled quickly:
   // beyond width - r the stretch need not hold.
   if (!(d_max + r <= width_)) d_max = width_ - r - kRoadQuickMargin;
-  st.kappa = kappa_near(static_cast<std::size_t>(s / ds_));
+  st.kappa = kappa_near(sample_floor(s / ds_), memo);
   const double stretch = 1.0 - st.kappa * (d_max + r);
   if (!(d_max >= 0.0) || !(d_max + r <= width_) || !(stretch > 0.0)) return st;
   const double reach = r / stretch;
   if (!(reach <= kRoadNearWindow && s - reach >= 0.0 && s + reach <= length_)) return st;
-  const std::size_t lo = static_cast<std::size_t>((s - reach) / ds_);
-  std::size_t hi = static_cast<std::size_t>((s + reach) / ds_) + 1;
+  const std::size_t lo = sample_floor((s - reach) / ds_);
+  std::size_t hi = sample_floor((s + reach) / ds_) + 1;
   if (hi >= count_) hi = count_ - 1;
-  st.left = kUnlimited;
-  st.right = -kUnlimited;
-  for (std::size_t k = lo; k <= hi; ++k) {
-    st.left = d_left_[k] < st.left ? d_left_[k] : st.left;
-    st.right = d_right_[k] > st.right ? d_right_[k] : st.right;
-  }
+  window_limits(lo, hi, st.left, st.right);
   st.d_max = d_max;
   st.valid = true;
   return st;

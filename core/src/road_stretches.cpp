@@ -36,9 +36,11 @@ void RoadStretches::reset(const double* d_max_per_step, std::size_t n) {
 }
 
 void RoadStretches::make(const Road& road, const double* s, std::size_t n, double half_length, double half_width) {
+  const double r = Road::quick_radius(half_length, half_width);
+  Road::StretchMemo memo;
   for (std::size_t i = 0; i < n; ++i) {
     if (ready[i]) continue;
-    const RoadStretch st = road.stretch_at(s[i], d_max[i], half_length, half_width);
+    const RoadStretch st = road.stretch_at(s[i], d_max[i], r, memo);
     valid[i] = st.valid ? 1.0 : 0.0;
     d_max[i] = st.valid ? st.d_max : d_max[i];
     kappa[i] = st.kappa;

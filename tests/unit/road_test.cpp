@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -171,6 +172,79 @@ TEST(RoadQuickCheck, AStretchSettlesOnlyWhatTheQuickCheckAloneAccepts) {
   }
   EXPECT_GT(valid, 10000);          // most stretches hold for some offsets (not off the path's ends)
   EXPECT_GT(settled, accepted / 2);  // and they settle most of what the quick check accepts
+}
+
+TEST(RoadQuickCheck, AStretchHoldsTheExtremeLimitsOfEverySampleItReaches) {
+  // Seeded property: on a straight road with jagged edges (a new width every 0.3 m), the
+  // stretch's left limit is the smallest and its right limit the largest of the limits at
+  // every sample of its window, the samples around [s - reach, s + reach] with reach =
+  // r / (1 - kappa (d_max + r)), for windows of one to some twenty samples (the runs of
+  // extremes must cover each window exactly).
+  auto path = straight(60.0);
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> uw(1.5, 4.0);
+  std::vector<Point2> left, right;
+  for (double x = -1.0; x <= 61.0; x += 0.3) {
+    left.push_back({x, uw(rng)});
+    right.push_back({x, -uw(rng)});
+  }
+  auto road = std::make_unique<Road>();
+  ErrorDetail e;
+  ASSERT_EQ(road->init(*path, left, right, e), PlanStatus::Ok) << e.what;
+  const double ds = path->ds();
+  std::uniform_real_distribution<double> us(0.0, 60.0), uh(0.05, 9.0), um(0.0, 1.0);
+  int checked = 0, long_windows = 0;
+  for (int k = 0; k < 5000; ++k) {
+    const double s = us(rng), hl = uh(rng), hw = 0.5 * uh(rng), d_max = um(rng);
+    const RoadStretch st = road->stretch_at(s, d_max, hl, hw);
+    if (!st.valid) continue;
+    const double r = Road::quick_radius(hl, hw);
+    const double reach = r / (1.0 - st.kappa * (st.d_max + r));
+    const auto lo = static_cast<std::size_t>((s - reach) / ds);
+    const std::size_t hi = std::min(static_cast<std::size_t>((s + reach) / ds) + 1, path->size() - 1);
+    double l = 1e9, rt = -1e9;
+    for (std::size_t j = lo; j <= hi; ++j) {
+      double dl = 0.0, dr = 0.0;
+      road->limits(static_cast<double>(j) * ds, dl, dr);
+      l = std::min(l, dl);
+      rt = std::max(rt, dr);
+    }
+    ASSERT_EQ(st.left, l) << "s " << s << " window " << lo << ".." << hi;
+    ASSERT_EQ(st.right, rt) << "s " << s << " window " << lo << ".." << hi;
+    ++checked;
+    long_windows += hi - lo + 1 > 16 ? 1 : 0;
+  }
+  EXPECT_GT(checked, 1000);
+  EXPECT_GT(long_windows, 100);  // windows of three runs and more, not only of one or two
+}
+
+TEST(RoadQuickCheck, StretchesAlongAProfileAreTheStretchesOneByOne) {
+  // The memo that neighbouring steps share (the curvature blocks) changes no answer: along
+  // the S-curve, forwards, backwards and at random, stretch_at with a shared memo gives what
+  // a fresh call gives.
+  const SCurve sc = s_curve_road();
+  ASSERT_TRUE(sc.path && sc.road);
+  std::mt19937 rng(15);
+  std::uniform_real_distribution<double> ujump(-0.5, 40.0), um(0.0, 3.0);
+  const double hl = 2.4, hw = 0.9, r = Road::quick_radius(hl, hw);
+  Road::StretchMemo memo;
+  double s = -1.0;
+  int reused = 0;
+  for (int k = 0; k < 4000; ++k) {
+    s = k % 3 == 2 ? ujump(rng) : s + (k % 2 == 0 ? 0.37 : -0.11);
+    if (s > sc.path->length() + 1.0) s = -1.0;
+    const double d_max = um(rng);
+    const Road::StretchMemo before = memo;
+    const RoadStretch shared = sc.road->stretch_at(s, d_max, r, memo);
+    const RoadStretch fresh = sc.road->stretch_at(s, d_max, hl, hw);
+    ASSERT_EQ(shared.valid, fresh.valid) << "s " << s;
+    ASSERT_EQ(shared.kappa, fresh.kappa) << "s " << s;
+    ASSERT_EQ(shared.left, fresh.left) << "s " << s;
+    ASSERT_EQ(shared.right, fresh.right) << "s " << s;
+    ASSERT_EQ(shared.d_max, fresh.d_max) << "s " << s;
+    reused += before.block_lo == memo.block_lo && before.block_hi == memo.block_hi ? 1 : 0;
+  }
+  EXPECT_GT(reused, 1000);  // the memo is used, or the test says nothing
 }
 
 TEST(RoadQuickCheck, PointByPointBoundsGiveTheExactAnswer) {

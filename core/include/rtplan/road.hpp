@@ -8,6 +8,7 @@
 /// several pieces: a point with NaN coordinates ends one piece and starts the next (no
 /// segment joins them).
 #include <cstddef>
+#include <cstdint>
 #include <span>
 
 #include "rtplan/capacity.hpp"
@@ -90,6 +91,17 @@ public:
   /// The look-ups of surely_contains at s for footprints of these half extents [m] whose
   /// centre is at most d_max [m] off the path: the stretch the farthest of them reaches.
   [[nodiscard]] RoadStretch stretch_at(double s, double d_max, double half_length, double half_width) const;
+  /// What consecutive stretch_at calls along a profile share: the curvature blocks the
+  /// last one combined, and their largest |kappa_r| (neighbouring steps mostly ask for the
+  /// same blocks).
+  struct StretchMemo {
+    std::size_t block_lo = 1;  ///< first block of the last look-up (lo > hi: none yet)
+    std::size_t block_hi = 0;  ///< last block of it
+    double kappa = 0.0;        ///< their largest |kappa_r| [1/m]
+  };
+  /// stretch_at for footprints of circumradius r = quick_radius(half_length, half_width)
+  /// [m], the same answer, sharing `memo` with the calls before it.
+  [[nodiscard]] RoadStretch stretch_at(double s, double d_max, double r, StretchMemo& memo) const;
   /// True when `stretch` alone (made by stretch_at at the footprint's s for its size) shows
   /// the footprint at offset d within the limits widened by `tolerance` [m]; false when
   /// |d| exceeds its d_max or its limits are too tight. Only where surely_contains is true:
@@ -128,6 +140,9 @@ private:
   };
   /// Fills `w`; false where the bounds do not hold (off the tube, too curved, near the ends).
   bool quick_window(double s, double d, double r, QuickWindow& w) const;
+  /// The smallest left and the largest right limit over the samples [lo, hi] [m]: runs of
+  /// kLimitRun samples where the window holds them, the samples one by one where not.
+  void window_limits(std::size_t lo, std::size_t hi, double& left, double& right) const;
   /// How far point p lies beyond the limits [m] (negative inside).
   [[nodiscard]] double point_excess(const ReferencePath& path, Point2 p, const ProjectionHint& hint) const;
   /// How far p lies beyond the left and beyond the right limit [m]; false where it does
@@ -144,10 +159,21 @@ private:
   std::size_t near_samples_ = 0;  ///< kRoadNearWindow in samples, and two
   /// Largest |kappa_r| within kRoadNearWindow and two samples of sample k [1/m] (or more).
   [[nodiscard]] double kappa_near(std::size_t k) const;
+  /// kappa_near, reusing `memo` where it holds the same blocks.
+  [[nodiscard]] double kappa_near(std::size_t k, StretchMemo& memo) const;
   double length_ = 0.0;       ///< the path's length [m]
   double width_ = 0.0;        ///< the path's projection half-width [m]
   double d_left_[kMaxReferenceSamples] = {};
   double d_right_[kMaxReferenceSamples] = {};
+  /// Samples per run of the limits' extremes: a window of w >= kLimitRun samples takes
+  /// ceil(w / kLimitRun) look-ups in place of w (the quick check's windows span a footprint's
+  /// reach, some 10 to 30 samples).
+  static constexpr std::size_t kLimitRun = 8;
+  /// For each sample k, the offset j < kLimitRun of the smallest left limit (of the largest
+  /// right one) among the samples [k, k + kLimitRun) (cut at the last sample). One byte
+  /// each, not the limit itself: the embedded profile's memory budget.
+  std::uint8_t left_run_[kMaxReferenceSamples] = {};
+  std::uint8_t right_run_[kMaxReferenceSamples] = {};
   std::size_t count_ = 0;
   double ds_ = 1.0;
   bool enabled_ = false;
