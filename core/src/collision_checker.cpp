@@ -130,26 +130,23 @@ RTPLAN_KERNEL std::size_t near_obstacles(const SweptFootprints& ego, const Obsta
   const double x = 0.5 * (lo_x + hi_x), y = 0.5 * (lo_y + hi_y);
   const double hx = 0.5 * (hi_x - lo_x), hy = 0.5 * (hi_y - lo_y);
   const double r = std::sqrt(hx * hx + hy * hy) + r_max + kChunkCircleSlack;
-  // The test over every obstacle at once (it vectorises; an obstacle that is not relevant,
-  // or absent throughout the chunk, has r < 0), then the list in index order.
+  // The test over every relevant obstacle (one absent throughout the chunk has r < 0) as
+  // the bits of one word (kMaxObstacles <= 64), then the list in index order (the
+  // relevant ones are ascending).
+  static_assert(kMaxObstacles <= 64, "one bit per obstacle in a 64-bit word");
+  const std::size_t n = obstacles.relevant_count;
   const double* __restrict cx = obstacles.chunk_x[chunk];
   const double* __restrict cy = obstacles.chunk_y[chunk];
   const double* __restrict cr = obstacles.chunk_r[chunk];
-  double hit[kMaxObstacles];
-  for (std::size_t k = 0; k < obstacles.count; ++k) {
-    const double dx = cx[k] - x, dy = cy[k] - y, rr = cr[k] + r;
-    hit[k] = ((cr[k] >= 0.0) & (dx * dx + dy * dy <= rr * rr)) ? 1.0 : 0.0;
+  std::uint64_t bits = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double dx = cx[j] - x, dy = cy[j] - y, rr = cr[j] + r;
+    bits |= static_cast<std::uint64_t>((cr[j] >= 0.0) & (dx * dx + dy * dy <= rr * rr)) << j;
   }
-  // Bit k of word w: obstacle 64 w + k meets; the list is read off the set bits.
-  std::size_t count = 0;
-  for (std::size_t first = 0; first < obstacles.count; first += 64) {
-    const std::size_t last = first + 64 < obstacles.count ? first + 64 : obstacles.count;
-    std::uint64_t bits = 0;
-    for (std::size_t k = first; k < last; ++k) bits |= static_cast<std::uint64_t>(hit[k] > 0.0) << (k - first);
-    for (; bits != 0; bits &= bits - 1)
-      near[count++] = static_cast<std::uint16_t>(first + static_cast<std::size_t>(std::countr_zero(bits)));
-  }
-  return count;
+  std::size_t found = 0;
+  for (; bits != 0; bits &= bits - 1)
+    near[found++] = obstacles.relevant_index[static_cast<std::size_t>(std::countr_zero(bits))];
+  return found;
 }
 
 /// True when every one of the n flags (1: settled, 0: not) is set; a sum of ones is exact.

@@ -178,13 +178,12 @@ void ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t n, do
     if (!relevant[k]) {
       for (std::size_t i = 0; i < n; ++i) s[k][i] = d[k][i] = kFarAway;
       for (std::size_t c = 0; c < kMaxChunks; ++c) {
-        chunk_r[c][k] = -1.0;
         chunk_s_lo[k][c] = chunk_d_lo[k][c] = kInfinity;
         chunk_s_hi[k][c] = chunk_d_hi[k][c] = -kInfinity;
       }
       continue;
     }
-    ++relevant_count;
+    relevant_index[relevant_count++] = static_cast<std::uint16_t>(k);
     double s_hint = -1.0;
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t j = i == 0 || i == o.first_step ? i : i - 1;  // no sweep from before it exists
@@ -215,7 +214,7 @@ void ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t n, do
         s_hi[k] = pr.s > s_hi[k] ? pr.s : s_hi[k];
       }
     }
-    prepare_chunks(k);
+    prepare_chunks(k, relevant_count - 1);
   }
 }
 
@@ -243,7 +242,7 @@ double ObstacleSet::step_circle_radius(const Obstacle& o, std::size_t k, std::si
   return std::sqrt(along * along + across * across) + kStepCircleSlack;
 }
 
-void ObstacleSet::prepare_chunks(std::size_t k) {
+void ObstacleSet::prepare_chunks(std::size_t k, std::size_t j) {
   for (std::size_t c = 0; c < kMaxChunks; ++c) {
     const std::size_t first = c * kBroadChunk, last = first + kBroadChunk < points ? first + kBroadChunk : points;
     double lo_x = kInfinity, hi_x = -kInfinity, lo_y = kInfinity, hi_y = -kInfinity;
@@ -266,7 +265,7 @@ void ObstacleSet::prepare_chunks(std::size_t k) {
     chunk_s_hi[k][c] = s_hi_c;
     chunk_d_lo[k][c] = d_lo_c;
     chunk_d_hi[k][c] = d_hi_c;
-    chunk_r[c][k] = -1.0;
+    chunk_r[c][j] = -1.0;
     if (!(lo_x <= hi_x)) continue;  // absent throughout (or beyond the horizon)
     const double x = 0.5 * (lo_x + hi_x), y = 0.5 * (lo_y + hi_y);
     double r = 0.0;
@@ -276,9 +275,9 @@ void ObstacleSet::prepare_chunks(std::size_t k) {
       const double e = std::sqrt(ex * ex + ey * ey) + step_r[k][i];
       r = e > r ? e : r;
     }
-    chunk_x[c][k] = x;
-    chunk_y[c][k] = y;
-    chunk_r[c][k] = r;
+    chunk_x[c][j] = x;
+    chunk_y[c][j] = y;
+    chunk_r[c][j] = r;
   }
 }
 

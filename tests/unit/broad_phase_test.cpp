@@ -81,7 +81,7 @@ TEST(BroadPhase, FindsTheFirstHitAnExhaustiveSearchFinds) {
   RoadStretches stretches;  // unused without a road
   std::mt19937_64 rng(20);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  int hits = 0, late_hits = 0;
+  int hits = 0, late_hits = 0, skipped = 0;
   for (int c = 0; c < 3000; ++c) {
     const CandidateGeometry g = arc_drive(-2.0 + 4.0 * u(rng), -0.3 + 0.6 * u(rng), 3.0 + 20.0 * u(rng),
                                           -0.08 + 0.16 * u(rng), n, dt);
@@ -104,7 +104,11 @@ TEST(BroadPhase, FindsTheFirstHitAnExhaustiveSearchFinds) {
       }
     }
     ASSERT_EQ(set->validate(obs, e), PlanStatus::Ok) << e.what;
-    set->prepare(obs, n, dt, path, {10.0, 0.0}, 1e9);
+    // Half the cases with every obstacle in reach, half with a reach that leaves some out
+    // (the broad phase runs over the relevant ones only and must name the right index).
+    const double reach = c % 2 == 0 ? 1e9 : 20.0 + 40.0 * u(rng);
+    set->prepare(obs, n, dt, path, {10.0, 0.0}, reach);
+    skipped += set->relevant_count < set->count ? 1 : 0;
     const CollisionResult want = exhaustive(g, *set, spec);
     const CollisionResult got = check_collisions(g, *set, no_road, path, spec, stretches);
     ASSERT_EQ(got.reason, want.reason) << "case " << c;
@@ -117,6 +121,7 @@ TEST(BroadPhase, FindsTheFirstHitAnExhaustiveSearchFinds) {
   EXPECT_GT(hits, 300);
   EXPECT_LT(hits, 2700);
   EXPECT_GT(late_hits, 100);
+  EXPECT_GT(skipped, 500);  // cases with obstacles out of reach among those in reach
 }
 
 }  // namespace

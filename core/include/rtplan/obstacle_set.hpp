@@ -6,6 +6,7 @@
 /// a capsule for circles) is built on first use by the narrow phase and kept for the cycle.
 /// Between two predicted poses an obstacle is assumed to move straight.
 #include <cstddef>
+#include <cstdint>
 #include <span>
 
 #include "rtplan/capacity.hpp"
@@ -53,9 +54,10 @@ struct ObstacleSet {
   double half_width[kMaxObstacles];             ///< half extent across it [m]
   double s_lo[kMaxObstacles];                   ///< smallest s over the horizon [m]
   double s_hi[kMaxObstacles];                   ///< largest s over the horizon [m]
-  /// [c][k]: a circle around the step circles of chunk c [m]; r < 0: absent
-  /// throughout the chunk, or not relevant. Chunk-major: a chunk's test against every
-  /// obstacle reads contiguous memory and vectorises.
+  /// [c][j]: a circle around the step circles of chunk c of the relevant obstacle
+  /// relevant_index[j] [m]; r < 0: absent throughout the chunk. Chunk-major and over the
+  /// relevant obstacles only: a chunk's test reads contiguous memory, vectorises, and skips
+  /// the obstacles out of reach.
   double chunk_x[kMaxChunks][kMaxObstacles];
   double chunk_y[kMaxChunks][kMaxObstacles];  ///< see chunk_x [m]
   double chunk_r[kMaxChunks][kMaxObstacles];  ///< see chunk_x [m]
@@ -67,6 +69,7 @@ struct ObstacleSet {
   double chunk_d_hi[kMaxObstacles][kMaxChunks];  ///< see chunk_s_lo [m]
   bool relevant[kMaxObstacles];                 ///< false: out of every candidate's reach, skipped
   std::size_t relevant_count = 0;               ///< obstacles prepared
+  std::uint16_t relevant_index[kMaxObstacles];  ///< [j]: the j-th relevant obstacle, ascending
 
   /// Validates `obstacles` (InvalidInput or Capacity with `detail` naming the index).
   PlanStatus validate(std::span<const Obstacle> obstacles, ErrorDetail& detail) const;
@@ -80,8 +83,8 @@ struct ObstacleSet {
   const SweptShape& swept_shape(std::size_t k, std::size_t i);
 
 private:
-  /// The chunk circles of obstacle k from its step circles.
-  void prepare_chunks(std::size_t k);
+  /// The chunk circles of obstacle k, the j-th relevant one, from its step circles.
+  void prepare_chunks(std::size_t k, std::size_t j);
   /// The radius about the midpoint of its centres at steps j and i (j = i - 1, or i where
   /// it starts) of a circle holding obstacle k's swept shape over that step [m];
   /// `half_move` is half the distance between the centres [m].
