@@ -1,5 +1,7 @@
 #include "rtplan/road.hpp"
 
+#include "rtplan/road_stretches.hpp"
+
 #include "rtplan/portable_math.hpp"
 
 #include <cmath>
@@ -157,7 +159,7 @@ double Road::kappa_near(std::size_t k) const {
   return kappa_near(k, fresh);
 }
 
-double Road::kappa_near(std::size_t k, StretchMemo& memo) const {
+inline double Road::kappa_near(std::size_t k, StretchMemo& memo) const {
   const std::size_t near = near_samples_;
   const std::size_t lo = (k > near ? k - near : 0) / kKappaBlock;
   const std::size_t hi = (k + near < count_ ? k + near : count_ - 1) / kKappaBlock;
@@ -177,7 +179,7 @@ double Road::quick_offset(const FootprintInFrame& box, double kappa, double r, d
          0.5 * kappa * r * r / stretch + kRoadQuickMargin;
 }
 
-void Road::window_limits(std::size_t lo, std::size_t hi, double& left, double& right) const {
+inline void Road::window_limits(std::size_t lo, std::size_t hi, double& left, double& right) const {
   double l = kUnlimited, r = -kUnlimited;  // the limits are finite: no fmin / fmax (library calls)
   if (hi < lo + kLimitRun) {  // fewer than a run (or none)
     for (std::size_t k = lo; k <= hi; ++k) {
@@ -244,12 +246,8 @@ bool Road::contains_near(const ReferencePath& path, const Point2* corners, std::
   });
 }
 
-RoadStretch Road::stretch_at(double s, double d_max, double half_length, double half_width) const {
-  StretchMemo fresh;
-  return stretch_at(s, d_max, quick_radius(half_length, half_width), fresh);
-}
-
-RoadStretch Road::stretch_at(double s, double d_max, double r, StretchMemo& memo) const {
+[[gnu::always_inline]] inline RoadStretch Road::stretch_inline(double s, double d_max, double r,
+                                                               StretchMemo& memo) const {
   RoadStretch st;
   // The same bounds as surely_contains at |d| = d_max: a footprint nearer the path reaches
   // a sub-stretch of this one.
@@ -269,6 +267,31 @@ RoadStretch Road::stretch_at(double s, double d_max, double r, StretchMemo& memo
   st.d_max = d_max;
   st.valid = true;
   return st;
+}
+
+RoadStretch Road::stretch_at(double s, double d_max, double half_length, double half_width) const {
+  StretchMemo fresh;
+  return stretch_inline(s, d_max, quick_radius(half_length, half_width), fresh);
+}
+
+RoadStretch Road::stretch_at(double s, double d_max, double r, StretchMemo& memo) const {
+  return stretch_inline(s, d_max, r, memo);
+}
+
+void Road::make_stretches(const double* s, std::size_t n, double half_length, double half_width,
+                          RoadStretches& out) const {
+  const double r = quick_radius(half_length, half_width);
+  StretchMemo memo;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (out.ready[i]) continue;
+    const RoadStretch st = stretch_inline(s[i], out.d_max[i], r, memo);
+    out.valid[i] = st.valid ? 1.0 : 0.0;
+    out.d_max[i] = st.valid ? st.d_max : out.d_max[i];
+    out.kappa[i] = st.kappa;
+    out.left[i] = st.left;
+    out.right[i] = st.right;
+    out.ready[i] = true;
+  }
 }
 
 bool Road::stretch_contains(const RoadStretch& st, double d, const FootprintInFrame& box, double tolerance) const {

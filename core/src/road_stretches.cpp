@@ -36,18 +36,7 @@ void RoadStretches::reset(const double* d_max_per_step, std::size_t n) {
 }
 
 void RoadStretches::make(const Road& road, const double* s, std::size_t n, double half_length, double half_width) {
-  const double r = Road::quick_radius(half_length, half_width);
-  Road::StretchMemo memo;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (ready[i]) continue;
-    const RoadStretch st = road.stretch_at(s[i], d_max[i], r, memo);
-    valid[i] = st.valid ? 1.0 : 0.0;
-    d_max[i] = st.valid ? st.d_max : d_max[i];
-    kappa[i] = st.kappa;
-    left[i] = st.left;
-    right[i] = st.right;
-    ready[i] = true;
-  }
+  road.make_stretches(s, n, half_length, half_width, *this);
 }
 
 void RoadStretches::contain(std::size_t n, const double* d, const double* rel_sin, const double* rel_cos,

@@ -55,6 +55,8 @@ struct RoadStretch {
   double right = 0.0;  ///< the largest right limit over it [m]
 };
 
+struct RoadStretches;
+
 /// Lateral road limits along the reference path.
 class Road {
 public:
@@ -102,6 +104,10 @@ public:
   /// stretch_at for footprints of circumradius r = quick_radius(half_length, half_width)
   /// [m], the same answer, sharing `memo` with the calls before it.
   [[nodiscard]] RoadStretch stretch_at(double s, double d_max, double r, StretchMemo& memo) const;
+  /// RoadStretches::make: stretch_at for every step of `out` not made yet, at the arc
+  /// lengths s[0..n) [m], for footprints of these half extents [m], in one loop.
+  void make_stretches(const double* s, std::size_t n, double half_length, double half_width,
+                      RoadStretches& out) const;
   /// True when `stretch` alone (made by stretch_at at the footprint's s for its size) shows
   /// the footprint at offset d within the limits widened by `tolerance` [m]; false when
   /// |d| exceeds its d_max or its limits are too tight. Only where surely_contains is true:
@@ -161,6 +167,8 @@ private:
   [[nodiscard]] double kappa_near(std::size_t k) const;
   /// kappa_near, reusing `memo` where it holds the same blocks.
   [[nodiscard]] double kappa_near(std::size_t k, StretchMemo& memo) const;
+  /// stretch_at's body, inlined into its loops (road.cpp only).
+  [[nodiscard]] RoadStretch stretch_inline(double s, double d_max, double r, StretchMemo& memo) const;
   double length_ = 0.0;       ///< the path's length [m]
   double width_ = 0.0;        ///< the path's projection half-width [m]
   double d_left_[kMaxReferenceSamples] = {};
