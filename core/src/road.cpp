@@ -116,6 +116,13 @@ PlanStatus Road::init(const ReferencePath& path, std::span<const Point2> left, s
       kappa = std::fmax(kappa, std::fabs(path.sample_kappa(j)));
     kappa_block_[b] = kappa;
   }
+  for (std::size_t k = 0; k < count_; ++k) {
+    const std::size_t lo = (k > near_samples_ ? k - near_samples_ : 0) / kKappaBlock;
+    const std::size_t hi = (k + near_samples_ < count_ ? k + near_samples_ : count_ - 1) / kKappaBlock;
+    std::size_t best = lo;
+    for (std::size_t b = lo + 1; b <= hi; ++b) best = kappa_block_[b] > kappa_block_[best] ? b : best;
+    kappa_near_block_[k] = static_cast<KappaBlockIndex>(best);
+  }
   std::size_t hint_left = 0, hint_right = 0;
   for (std::size_t k = 0; k < count_; ++k) {
     d_left_[k] = left.empty() ? kUnlimited : sample_side(path, k, left, 1.0, hint_left);
@@ -154,20 +161,8 @@ void Road::limits(double s, double& d_left, double& d_right) const {
   d_right = d_right_[k] + u * (d_right_[k + 1] - d_right_[k]);
 }
 
-double Road::kappa_near(std::size_t k) const {
-  StretchMemo fresh;
-  return kappa_near(k, fresh);
-}
-
-inline double Road::kappa_near(std::size_t k, StretchMemo& memo) const {
-  const std::size_t near = near_samples_;
-  const std::size_t lo = (k > near ? k - near : 0) / kKappaBlock;
-  const std::size_t hi = (k + near < count_ ? k + near : count_ - 1) / kKappaBlock;
-  if (lo == memo.block_lo && hi == memo.block_hi) return memo.kappa;
-  double kappa = 0.0;
-  for (std::size_t b = lo; b <= hi; ++b) kappa = kappa_block_[b] > kappa ? kappa_block_[b] : kappa;
-  memo = {lo, hi, kappa};
-  return kappa;
+inline double Road::kappa_near(std::size_t k) const {
+  return kappa_block_[kappa_near_block_[k < count_ ? k : count_ - 1]];
 }
 
 double Road::quick_radius(double half_length, double half_width) {
@@ -246,8 +241,7 @@ bool Road::contains_near(const ReferencePath& path, const Point2* corners, std::
   });
 }
 
-[[gnu::always_inline]] inline RoadStretch Road::stretch_inline(double s, double d_max, double r,
-                                                               StretchMemo& memo) const {
+[[gnu::always_inline]] inline RoadStretch Road::stretch_inline(double s, double d_max, double r) const {
   RoadStretch st;
   // The same bounds as surely_contains at |d| = d_max: a footprint nearer the path reaches
   // a sub-stretch of this one.
@@ -255,7 +249,7 @@ bool Road::contains_near(const ReferencePath& path, const Point2* corners, std::
   // Footprints whose corners may leave the projection tube are never settled quickly:
   // beyond width - r the stretch need not hold.
   if (!(d_max + r <= width_)) d_max = width_ - r - kRoadQuickMargin;
-  st.kappa = kappa_near(sample_floor(s / ds_), memo);
+  st.kappa = kappa_near(sample_floor(s / ds_));
   const double stretch = 1.0 - st.kappa * (d_max + r);
   if (!(d_max >= 0.0) || !(d_max + r <= width_) || !(stretch > 0.0)) return st;
   const double reach = r / stretch;
@@ -270,21 +264,15 @@ bool Road::contains_near(const ReferencePath& path, const Point2* corners, std::
 }
 
 RoadStretch Road::stretch_at(double s, double d_max, double half_length, double half_width) const {
-  StretchMemo fresh;
-  return stretch_inline(s, d_max, quick_radius(half_length, half_width), fresh);
-}
-
-RoadStretch Road::stretch_at(double s, double d_max, double r, StretchMemo& memo) const {
-  return stretch_inline(s, d_max, r, memo);
+  return stretch_inline(s, d_max, quick_radius(half_length, half_width));
 }
 
 void Road::make_stretches(const double* s, std::size_t n, double half_length, double half_width,
                           RoadStretches& out) const {
   const double r = quick_radius(half_length, half_width);
-  StretchMemo memo;
   for (std::size_t i = 0; i < n; ++i) {
     if (out.ready[i]) continue;
-    const RoadStretch st = stretch_inline(s[i], out.d_max[i], r, memo);
+    const RoadStretch st = stretch_inline(s[i], out.d_max[i], r);
     out.valid[i] = st.valid ? 1.0 : 0.0;
     out.d_max[i] = st.valid ? st.d_max : out.d_max[i];
     out.kappa[i] = st.kappa;

@@ -218,33 +218,29 @@ TEST(RoadQuickCheck, AStretchHoldsTheExtremeLimitsOfEverySampleItReaches) {
   EXPECT_GT(long_windows, 100);  // windows of three runs and more, not only of one or two
 }
 
-TEST(RoadQuickCheck, StretchesAlongAProfileAreTheStretchesOneByOne) {
-  // The memo that neighbouring steps share (the curvature blocks) changes no answer: along
-  // the S-curve, forwards, backwards and at random, stretch_at with a shared memo gives what
-  // a fresh call gives.
+TEST(RoadQuickCheck, AStretchBoundsTheCurvatureWithinItsWindow) {
+  // The quick check's bounds hold only if its curvature is at least the path's largest
+  // |kappa_r| within kRoadNearWindow of s (its reach): on the S-curve, at every s along
+  // it, over the straight (0), the arcs (1 / 8 m) and the transitions between them.
   const SCurve sc = s_curve_road();
   ASSERT_TRUE(sc.path && sc.road);
-  std::mt19937 rng(15);
-  std::uniform_real_distribution<double> ujump(-0.5, 40.0), um(0.0, 3.0);
-  const double hl = 2.4, hw = 0.9, r = Road::quick_radius(hl, hw);
-  Road::StretchMemo memo;
-  double s = -1.0;
-  int reused = 0;
-  for (int k = 0; k < 4000; ++k) {
-    s = k % 3 == 2 ? ujump(rng) : s + (k % 2 == 0 ? 0.37 : -0.11);
-    if (s > sc.path->length() + 1.0) s = -1.0;
-    const double d_max = um(rng);
-    const Road::StretchMemo before = memo;
-    const RoadStretch shared = sc.road->stretch_at(s, d_max, r, memo);
-    const RoadStretch fresh = sc.road->stretch_at(s, d_max, hl, hw);
-    ASSERT_EQ(shared.valid, fresh.valid) << "s " << s;
-    ASSERT_EQ(shared.kappa, fresh.kappa) << "s " << s;
-    ASSERT_EQ(shared.left, fresh.left) << "s " << s;
-    ASSERT_EQ(shared.right, fresh.right) << "s " << s;
-    ASSERT_EQ(shared.d_max, fresh.d_max) << "s " << s;
-    reused += before.block_lo == memo.block_lo && before.block_hi == memo.block_hi ? 1 : 0;
+  const ReferencePath& path = *sc.path;
+  double kappa_max = 0.0;
+  for (std::size_t j = 0; j < path.size(); ++j) kappa_max = std::max(kappa_max, std::fabs(path.sample_kappa(j)));
+  int curved = 0, straight_ends = 0;
+  for (double s = 0.0; s <= path.length(); s += 0.173) {
+    const RoadStretch st = sc.road->stretch_at(s, 0.5, 2.4, 0.9);
+    double want = 0.0;
+    for (std::size_t j = 0; j < path.size(); ++j)
+      if (std::fabs(static_cast<double>(j) * path.ds() - s) <= kRoadNearWindow)
+        want = std::max(want, std::fabs(path.sample_kappa(j)));
+    ASSERT_GE(st.kappa, want) << "s " << s;
+    ASSERT_LE(st.kappa, kappa_max) << "s " << s;  // the path's own largest, not more
+    curved += want > 0.1 ? 1 : 0;
+    straight_ends += st.kappa < 1e-6 ? 1 : 0;
   }
-  EXPECT_GT(reused, 1000);  // the memo is used, or the test says nothing
+  EXPECT_GT(curved, 100);
+  EXPECT_GT(straight_ends, 50);  // far from the arcs the bound stays 0
 }
 
 TEST(RoadQuickCheck, PointByPointBoundsGiveTheExactAnswer) {

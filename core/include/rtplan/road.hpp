@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <type_traits>
 
 #include "rtplan/capacity.hpp"
 #include "rtplan/plan_status.hpp"
@@ -93,17 +94,6 @@ public:
   /// The look-ups of surely_contains at s for footprints of these half extents [m] whose
   /// centre is at most d_max [m] off the path: the stretch the farthest of them reaches.
   [[nodiscard]] RoadStretch stretch_at(double s, double d_max, double half_length, double half_width) const;
-  /// What consecutive stretch_at calls along a profile share: the curvature blocks the
-  /// last one combined, and their largest |kappa_r| (neighbouring steps mostly ask for the
-  /// same blocks).
-  struct StretchMemo {
-    std::size_t block_lo = 1;  ///< first block of the last look-up (lo > hi: none yet)
-    std::size_t block_hi = 0;  ///< last block of it
-    double kappa = 0.0;        ///< their largest |kappa_r| [1/m]
-  };
-  /// stretch_at for footprints of circumradius r = quick_radius(half_length, half_width)
-  /// [m], the same answer, sharing `memo` with the calls before it.
-  [[nodiscard]] RoadStretch stretch_at(double s, double d_max, double r, StretchMemo& memo) const;
   /// RoadStretches::make: stretch_at for every step of `out` not made yet, at the arc
   /// lengths s[0..n) [m], for footprints of these half extents [m], in one loop.
   void make_stretches(const double* s, std::size_t n, double half_length, double half_width,
@@ -159,16 +149,20 @@ private:
   static bool visit_points(const Point2* corners, std::size_t n, Visit&& visit);
 
   /// Largest |kappa_r| per block of kKappaBlock samples [1/m] (the path's curvature is
-  /// piecewise linear, so its extremes are at samples); kappa_near combines the blocks.
+  /// piecewise linear, so its extremes are at samples).
   static constexpr std::size_t kKappaBlock = 16;
   double kappa_block_[kMaxReferenceSamples / kKappaBlock + 1] = {};
   std::size_t near_samples_ = 0;  ///< kRoadNearWindow in samples, and two
+  /// Per sample k: the block whose curvature kappa_near(k) is, found at init (a look-up
+  /// per step, not a loop over blocks); one byte where the profile's blocks fit in one.
+  using KappaBlockIndex =
+      std::conditional_t<(kMaxReferenceSamples / kKappaBlock + 1 <= 256), std::uint8_t, std::uint16_t>;
+  KappaBlockIndex kappa_near_block_[kMaxReferenceSamples] = {};
   /// Largest |kappa_r| within kRoadNearWindow and two samples of sample k [1/m] (or more).
   [[nodiscard]] double kappa_near(std::size_t k) const;
-  /// kappa_near, reusing `memo` where it holds the same blocks.
-  [[nodiscard]] double kappa_near(std::size_t k, StretchMemo& memo) const;
-  /// stretch_at's body, inlined into its loops (road.cpp only).
-  [[nodiscard]] RoadStretch stretch_inline(double s, double d_max, double r, StretchMemo& memo) const;
+  /// stretch_at's body for footprints of circumradius r [m], inlined into its loops
+  /// (road.cpp only).
+  [[nodiscard]] RoadStretch stretch_inline(double s, double d_max, double r) const;
   double length_ = 0.0;       ///< the path's length [m]
   double width_ = 0.0;        ///< the path's projection half-width [m]
   double d_left_[kMaxReferenceSamples] = {};
