@@ -60,11 +60,15 @@ RTPLAN_KERNEL void geometry_kernel(std::size_t n, const double* __restrict rx, c
                                    const double* __restrict rc, const double* __restrict rs,
                                    const double* __restrict rk, const double* __restrict rdk,
                                    const double* __restrict sd, const double* __restrict sdd,
-                                   const double* __restrict isd, const double* __restrict d,
-                                   const double* __restrict dd, const double* __restrict ddd, double* __restrict x,
-                                   double* __restrict y, double* __restrict hx, double* __restrict hy,
-                                   double* __restrict kappa, double* __restrict rel_sin, double* __restrict rel_cos) {
+                                   const double* __restrict isd, const double* __restrict s,
+                                   const double* __restrict d, const double* __restrict dd,
+                                   const double* __restrict ddd, double* __restrict x, double* __restrict y,
+                                   double* __restrict hx, double* __restrict hy, double* __restrict kappa,
+                                   double* __restrict rel_sin, double* __restrict rel_cos, double* __restrict s_out,
+                                   double* __restrict d_out) {
   for (std::size_t i = 0; i < n; ++i) {
+    s_out[i] = s[i];  // copied here: a loop of its own does not vectorise (aliasing)
+    d_out[i] = d[i];
     const RefPoint r{rx[i], ry[i], 0.0, rc[i], rs[i], rk[i], rdk[i]};
     const FrenetKinematics k = frenet_kinematics(r, sd[i], sdd[i], isd[i], d[i], dd[i], ddd[i]);
     const double ih = 1.0 / std::sqrt(k.q * k.q + k.dp * k.dp);
@@ -85,12 +89,9 @@ void candidate_geometry(const ProfilePositions& refs, const LongitudinalProfiles
   const std::size_t n = lon.points;
   out.points = n;
   geometry_kernel(vector_count(n), refs.x, refs.y, lon.ref_cos[p], lon.ref_sin[p], lon.ref_kappa[p],
-                  lon.ref_dkappa[p], lon.s_dot[p], lon.s_ddot[p], lon.inv_s_dot[p], lat.d[q], lat.d_dot[q],
-                  lat.d_ddot[q], out.x, out.y, out.hx, out.hy, out.kappa, out.rel_sin, out.rel_cos);
-  for (std::size_t i = 0; i < n; ++i) {
-    out.s[i] = lon.s[p][i];
-    out.d[i] = lat.d[q][i];
-  }
+                  lon.ref_dkappa[p], lon.s_dot[p], lon.s_ddot[p], lon.inv_s_dot[p], lon.s[p], lat.d[q],
+                  lat.d_dot[q], lat.d_ddot[q], out.x, out.y, out.hx, out.hy, out.kappa, out.rel_sin, out.rel_cos,
+                  out.s, out.d);
 }
 
 void candidate_geometry(const ProfilePositions& refs, const LongitudinalProfiles& lon, std::size_t p,
