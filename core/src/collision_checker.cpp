@@ -111,6 +111,23 @@ void footprint_corners(const CandidateGeometry& g, std::size_t i, const Footprin
 
 namespace {
 
+/// The smallest and the largest of v[0..8): a tree of element-wise steps (they vectorise;
+/// a running minimum does not).
+[[gnu::always_inline]] inline void chunk_extremes(const double* v, double& lo, double& hi) {
+  static_assert(kBroadChunk == 8, "the tree halves 8 entries three times");
+  double a[4], b[4];
+  for (std::size_t l = 0; l < 4; ++l) {
+    a[l] = v[l] < v[l + 4] ? v[l] : v[l + 4];
+    b[l] = v[l] > v[l + 4] ? v[l] : v[l + 4];
+  }
+  for (std::size_t l = 0; l < 2; ++l) {
+    a[l] = a[l] < a[l + 2] ? a[l] : a[l + 2];
+    b[l] = b[l] > b[l + 2] ? b[l] : b[l + 2];
+  }
+  lo = a[0] < a[1] ? a[0] : a[1];
+  hi = b[0] > b[1] ? b[0] : b[1];
+}
+
 /// The relevant obstacles whose chunk circle `chunk` meets the circle around the swept
 /// footprints `ego` of that chunk, into `near` (ascending, so the step-by-step tests keep
 /// the index order); returns their count. Conservative: an obstacle left out is farther
@@ -120,14 +137,12 @@ RTPLAN_KERNEL std::size_t near_obstacles(const SweptFootprints& ego, const Obsta
   // The circle about the centres' bounding box: its half diagonal plus the largest
   // footprint circle holds every step's footprint circle (one square root, where the
   // smallest such circle about that centre takes one per step; the per-step tests decide).
-  double lo_x = kInfinity, hi_x = -kInfinity, lo_y = kInfinity, hi_y = -kInfinity, r_max = 0.0;
-  for (std::size_t j = 0; j < ego.count; ++j) {
-    lo_x = ego.cx[j] < lo_x ? ego.cx[j] : lo_x;
-    hi_x = ego.cx[j] > hi_x ? ego.cx[j] : hi_x;
-    lo_y = ego.cy[j] < lo_y ? ego.cy[j] : lo_y;
-    hi_y = ego.cy[j] > hi_y ? ego.cy[j] : hi_y;
-    r_max = ego.radius[j] > r_max ? ego.radius[j] : r_max;
-  }
+  // The entries of a short chunk are padded with its first (SweptFootprints), so the
+  // extremes are over all kBroadChunk entries.
+  double lo_x = 0.0, hi_x = 0.0, lo_y = 0.0, hi_y = 0.0, lo_r = 0.0, r_max = 0.0;
+  chunk_extremes(ego.cx, lo_x, hi_x);
+  chunk_extremes(ego.cy, lo_y, hi_y);
+  chunk_extremes(ego.radius, lo_r, r_max);
   const double x = 0.5 * (lo_x + hi_x), y = 0.5 * (lo_y + hi_y);
   const double hx = 0.5 * (hi_x - lo_x), hy = 0.5 * (hi_y - lo_y);
   const double r = std::sqrt(hx * hx + hy * hy) + r_max + kChunkCircleSlack;

@@ -66,6 +66,11 @@ void sweep_footprints(const CandidateGeometry& g, const FootprintSpec& spec, std
   // The kernel may run on to whole vectors (entries below kRoom, steps below kMaxPoints).
   sweep_steps(from, vector_count(last, from), first, g.x, g.y, g.hx, g.hy, g.kappa, spec.half_length,
               spec.half_width, spec.kappa_step, radius, out.cx, out.cy, out.half_length, out.half_width, out.radius);
+  for (std::size_t j = out.count; j < kBroadChunk; ++j) {  // a short chunk: padded with its first
+    out.cx[j] = out.cx[0];
+    out.cy[j] = out.cy[0];
+    out.radius[j] = out.radius[0];
+  }
 }
 
 }  // namespace rtplan

@@ -17,7 +17,7 @@ struct SweptFootprints {
   /// Entries: a chunk and room for the kernel to run on to whole vectors of four.
   static constexpr std::size_t kRoom = kBroadChunk + 3;
   std::size_t first = 0;           ///< step of entry 0
-  std::size_t count = 0;           ///< entries
+  std::size_t count = 0;           ///< entries (those up to kBroadChunk repeat entry 0's circle)
   double cx[kRoom];                ///< centre x [m]
   double cy[kRoom];                ///< centre y [m]
   double half_length[kRoom];       ///< along the heading [m]
