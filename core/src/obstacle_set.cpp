@@ -218,7 +218,7 @@ void ObstacleSet::prepare(std::span<const Obstacle> obstacles, std::size_t n, do
   }
 }
 
-double ObstacleSet::step_circle_radius(const Obstacle& o, std::size_t k, std::size_t i, std::size_t j,
+inline double ObstacleSet::step_circle_radius(const Obstacle& o, std::size_t k, std::size_t i, std::size_t j,
                                        double half_move) const {
   // A capsule reaches its radius beyond the segment between the centres.
   if (o.shape.type == ShapeType::Circle) return half_move + radius[k] + kStepCircleSlack;
