@@ -5,6 +5,7 @@
 #include "rtplan/portable_math.hpp"
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 
@@ -13,9 +14,11 @@ namespace {
 
 constexpr double kUnlimited = 1e9;
 
-/// floor(x) as an index, for 0 <= x < 2^53 (arc lengths over ds): the signed conversion is
-/// one instruction, the unsigned one a comparison and a branch more; the same value.
-inline std::size_t sample_floor(double x) { return static_cast<std::size_t>(static_cast<std::int64_t>(x)); }
+/// floor(x) as an index, for 0 <= x < 2^31 (arc lengths over ds, at most a reference's
+/// samples): the conversion to the signed integer of pointer width is one instruction (on
+/// x86-64 and on 32-bit Arm alike), the unsigned one a comparison and a branch more, and a
+/// 64-bit one on 32-bit Arm a library call; the same value.
+inline std::size_t sample_floor(double x) { return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(x)); }
 
 /// Signed distance t along the normal (nx, ny) from (px, py) to the first crossing of
 /// segment a-b, or NaN if the normal line does not cross it.
