@@ -4,7 +4,7 @@ DEB_PACKAGES := cmake ninja-build g++ make libgtest-dev libgmock-dev libbenchmar
                 libcli11-dev nlohmann-json3-dev libboost-dev libpugixml-dev valgrind chromium \
                 clang libclang-rt-14-dev \
                 gcc-arm-none-eabi libstdc++-arm-none-eabi-picolibc picolibc-arm-none-eabi qemu-system-arm qemu-user \
-                python3-pykwalify python3-yaml python3-packaging \
+                python3-pykwalify python3-ruamel.yaml python3-yaml python3-packaging \
                 pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-matplotlib \
                 python3-venv python3-setuptools python3-shapely python3-distributed \
                 device-tree-compiler python3-pyelftools libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib \
