@@ -169,7 +169,7 @@ private:
   double d_right_[kMaxReferenceSamples] = {};
   /// Samples per run of the limits' extremes: a window of w >= kLimitRun samples takes
   /// ceil(w / kLimitRun) look-ups in place of w (the quick check's windows span a footprint's
-  /// reach, some 10 to 30 samples).
+  /// reach, some 10 to 20 samples at the default ds of 0.5 m).
   static constexpr std::size_t kLimitRun = 8;
   /// For each sample k, the offset j < kLimitRun of the smallest left limit (of the largest
   /// right one) among the samples [k, k + kLimitRun) (cut at the last sample). One byte
