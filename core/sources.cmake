@@ -30,6 +30,7 @@ set(RTPLAN_CORE_SOURCE_FILES
   src/obstacle_set.cpp
   src/road.cpp
   src/road_stretches.cpp
+  src/steered_stop.cpp
   src/road_fit.cpp
   src/collision_checker.cpp
   src/swept_footprints.cpp

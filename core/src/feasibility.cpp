@@ -25,7 +25,9 @@ RejectReason check_point(const CandidateKinematics& k, const double* dtheta_r, s
   if (!(v <= lim.v_max)) return RejectReason::Velocity;
   if (!(a >= lim.a_min && a <= lim.a_max && (v <= lim.v_switch || a * v <= lim.power_limit)))
     return RejectReason::Acceleration;
-  if (!(std::fabs(k.kappa[i]) <= lim.kappa_max && std::fabs(k.kappa[i]) * v * v <= lim.a_lat_max))
+  const double a_lat = k.kappa[i] * v * v;
+  if (!(std::fabs(k.kappa[i]) <= lim.kappa_max && std::fabs(a_lat) <= lim.a_lat_max &&
+        a * a + a_lat * a_lat <= lim.friction_sq))
     return RejectReason::Curvature;
   if (!(std::fabs(k.kappa[i] - k.kappa[i - 1]) <= lim.kappa_step_max)) return RejectReason::CurvatureRate;
   const double v_step = v > k.v[i - 1] ? v : k.v[i - 1];
@@ -48,9 +50,11 @@ RTPLAN_KERNEL void flag_points(const CandidateKinematics& k, const double* __res
     const double v_step = v[i] > v[i - 1] ? v[i] : v[i - 1];
     const double cross = std::fabs(q[i - 1] * dp[i] - dp[i - 1] * q[i]);
     const double dot = q[i - 1] * q[i] + dp[i - 1] * dp[i];
+    const double a_lat = kappa[i] * v[i] * v[i];
     const bool ok = (q[i] > lim.q_min) & (v[i] <= lim.v_max) & (a[i] >= lim.a_min) & (a[i] <= lim.a_max) &
                     ((v[i] <= lim.v_switch) | (a[i] * v[i] <= lim.power_limit)) &
-                    (std::fabs(kappa[i]) <= lim.kappa_max) & (std::fabs(kappa[i]) * v[i] * v[i] <= lim.a_lat_max) &
+                    (std::fabs(kappa[i]) <= lim.kappa_max) & (std::fabs(a_lat) <= lim.a_lat_max) &
+                    (a[i] * a[i] + a_lat * a_lat <= lim.friction_sq) &
                     (std::fabs(kappa[i] - kappa[i - 1]) <= lim.kappa_step_max) & (dot > 0.0) &
                     (std::fabs(dth[i]) * dot + cross <= lim.yaw_step_gain * v_step * dot);
     flag[i] = ok ? 0.0 : 1.0;
@@ -69,6 +73,8 @@ FeasibilityLimits FeasibilityLimits::from(const VehicleParams& vp, double dt) {
   // tan via the portable sin/cos, so that host and target agree to the bit.
   l.kappa_max = pm::sin(vp.max_steering_angle) / pm::cos(vp.max_steering_angle) / vp.wheelbase;
   l.a_lat_max = vp.a_lat_max;
+  l.friction_max = vp.friction_max;
+  l.friction_sq = vp.friction_max * vp.friction_max;
   l.kappa_step_max = vp.kappa_dot_max * dt;
   l.yaw_step_gain = l.kappa_max * dt;
   l.q_min = 1e-3;

@@ -67,7 +67,7 @@ std::uint32_t Planner::max_candidates() const {
   return passes * (s.v_count + static_cast<std::uint32_t>(kMaxTargetProfiles)) * s.t_count * s.d_count;
 }
 
-std::uint32_t Planner::max_collision_checks() const { return max_candidates() + config_.fallback.levels + 1; }
+std::uint32_t Planner::max_collision_checks() const { return max_candidates() + 2 * config_.fallback.levels; }
 
 /// Resets `out` and runs the steps every cycle starts with (validate, Frenet start, obstacles).
 PlanStatus Planner::begin_cycle(const PlannerInput& input, PlannerOutput& out) {
@@ -77,6 +77,7 @@ PlanStatus Planner::begin_cycle(const PlannerInput& input, PlannerOutput& out) {
   out.rejections = {};
   out.candidate_count = out.feasible_count = 0;
   out.fallback_decel = 0.0;
+  out.fallback_steered = false;
   out.collision_checks = out.narrow_tests = 0;
   out.collision_obstacle = out.collision_step = -1;
   out.collision_ns = 0;
@@ -89,6 +90,7 @@ PlanStatus Planner::begin_cycle(const PlannerInput& input, PlannerOutput& out) {
   // 1. Validate the input.
   if (validate_input(input, out) != PlanStatus::Ok) return out.status;
   // 2. The ego state in the Frenet frame.
+  ego_ = input.ego;
   if (start_state(input.ego, out) != PlanStatus::Ok) return out.status;
   // 3. Validate the obstacles.
   out.status = obstacles_.validate(input.obstacles, out.error);

@@ -35,6 +35,7 @@ void check_vehicle(Checker& c, const VehicleParams& v) {
   c.positive(v.v_max, "vehicle.v_max must be finite and > 0");
   c.positive(v.kappa_dot_max, "vehicle.kappa_dot_max must be finite and > 0");
   c.positive(v.a_lat_max, "vehicle.a_lat_max must be finite and > 0");
+  c.positive(v.friction_max, "vehicle.friction_max must be finite and > 0");
 }
 
 void check_sampling(Checker& c, const SamplingConfig& s, const VehicleParams& v) {

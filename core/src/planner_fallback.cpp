@@ -2,6 +2,7 @@
 // braking collides, the candidate that collides latest.
 #include "rtplan/fallback.hpp"
 #include "rtplan/planner.hpp"
+#include "rtplan/steered_stop.hpp"
 
 namespace rtplan {
 
@@ -15,41 +16,81 @@ CollisionResult Planner::check_fallback(PlannerOutput& out) {
   return check_geometry(out);
 }
 
+void Planner::make_steered_stop(double decel) {
+  // Back to the offset it starts at, as the braking profiles settle.
+  const SteeredStopSpec spec{decel,  start_.d, config_.fallback.settle_time, config_.vehicle.wheelbase,
+                             config_.horizon.dt, lon_.points, start_.s};
+  build_steered_stop(ego_, path_, limits_, spec, steered_, geometry_, steered_d_abs_);
+}
+
+CollisionResult Planner::check_steered_stop(double decel, PlannerOutput& out) {
+  make_steered_stop(decel);
+  if (obstacles_.count == 0 && !road_.enabled()) return {};
+  stretches_.reset(steered_d_abs_, lon_.points);
+  refs_lon_.reset();
+  return check_geometry(out);
+}
+
+namespace {
+
+/// A drivable plan's collision: none (-1 step) beats any, a later one an earlier one.
+bool later_collision(const CollisionResult& r, std::int32_t than_step) {
+  const std::int32_t step = r.reason == RejectReason::None ? kMaxPoints : r.step;
+  return step > than_step;
+}
+
+}  // namespace
+
 PlanStatus Planner::write_fallback(double v_des, PlannerOutput& out) {
   const std::size_t p = kMaxLonProfiles;
   const double dt = config_.horizon.dt;
   const std::size_t levels = config_.fallback.levels;
-  // The first deceleration that passes the kinematic and the collision checks is used;
-  // otherwise (Emergency) the first collision-free one, otherwise the strongest.
-  std::size_t chosen = levels - 1;
-  bool found_free = false;
+  const auto decel_of = [&](std::size_t l) {
+    return fallback_decel(config_.fallback.comfort_decel, -config_.vehicle.a_min, l, levels);
+  };
+  // Only drivable plans count. First the braking profiles (gentlest first) that pass the
+  // kinematic checks, friction circle included; then the steered stops, drivable by
+  // construction. The first collision-free one is the Fallback; if none is free
+  // (Emergency), the drivable one whose collision comes latest (ties: the first tried).
+  // Index l < levels: braking profile l; l >= levels: steered stop l - levels.
+  std::size_t chosen = 2 * levels - 1;
+  std::int32_t chosen_step = -1;
+  CollisionResult chosen_hit{};
   out.status = PlanStatus::Emergency;
-  for (std::size_t l = 0; l < levels; ++l) {
-    const double decel = fallback_decel(config_.fallback.comfort_decel, -config_.vehicle.a_min, l, levels);
-    build_braking_profile(start_, decel, path_, dt, p, lon_);
-    build_settling_lateral(start_, lon_, p, config_.fallback.settle_time, lat_.d_target, fallback_lat_);
-    compute_kinematics(lon_, p, fallback_lat_, kin_);
-    const bool kinematic_ok = check_feasibility(kin_, lon_.ref_dtheta[p], lon_.points, limits_).reason == RejectReason::None;
-    const bool collision_free = check_fallback(out).reason == RejectReason::None;
-    if (collision_free && kinematic_ok) {
-      chosen = l;
-      out.status = PlanStatus::Fallback;
-      break;
+  for (std::size_t l = 0; l < 2 * levels && out.status == PlanStatus::Emergency; ++l) {
+    CollisionResult hit{};
+    if (l < levels) {
+      build_braking_profile(start_, decel_of(l), path_, dt, p, lon_);
+      build_settling_lateral(start_, lon_, p, config_.fallback.settle_time, lat_.d_target, fallback_lat_);
+      compute_kinematics(lon_, p, fallback_lat_, kin_);
+      if (check_feasibility(kin_, lon_.ref_dtheta[p], lon_.points, limits_).reason != RejectReason::None) continue;
+      hit = check_fallback(out);
+    } else {
+      hit = check_steered_stop(decel_of(l - levels), out);
     }
-    if (collision_free && !found_free) {
-      chosen = l;
-      found_free = true;
-    }
+    if (!later_collision(hit, chosen_step)) continue;
+    chosen = l;
+    chosen_hit = hit;
+    chosen_step = hit.reason == RejectReason::None ? kMaxPoints : hit.step;
+    if (hit.reason == RejectReason::None) out.status = PlanStatus::Fallback;
   }
-  out.fallback_decel = fallback_decel(config_.fallback.comfort_decel, -config_.vehicle.a_min, chosen, levels);
+  const bool steered = chosen >= levels;
+  out.fallback_decel = decel_of(steered ? chosen - levels : chosen);
+  out.fallback_steered = steered;
+  if (out.status == PlanStatus::Emergency) {
+    out.collision_obstacle = chosen_hit.obstacle;
+    out.collision_step = chosen_hit.reason == RejectReason::None ? -1 : chosen_hit.step;
+  }
+  if (steered) {
+    // Not a sampled candidate: it has no cost of the candidates' kind.
+    make_steered_stop(out.fallback_decel);
+    out.trajectory = steered_;
+    out.cost = {};
+    return out.status;
+  }
   build_braking_profile(start_, out.fallback_decel, path_, dt, p, lon_);
   build_settling_lateral(start_, lon_, p, config_.fallback.settle_time, lat_.d_target, fallback_lat_);
   compute_kinematics(lon_, p, fallback_lat_, kin_);
-  if (!found_free && out.status == PlanStatus::Emergency) {
-    const CollisionResult hit = check_fallback(out);
-    out.collision_obstacle = hit.obstacle;
-    out.collision_step = hit.reason == RejectReason::None ? -1 : hit.step;
-  }
   const CostContext ctx{v_des, dt, &obstacles_, footprint_.half_length, footprint_.half_width, &goal_};
   out.cost = candidate_cost(lon_, p, fallback_lat_, kin_, ctx, config_.cost);
   write_trajectory(path_, lon_, p, fallback_lat_, dt, out.trajectory);

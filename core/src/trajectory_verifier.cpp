@@ -27,7 +27,9 @@ VerifyResult check_shape(const Trajectory& t, const VerifyTolerances& tol) {
 }
 
 /// The planner's limits at points 1..n-1, the rates between consecutive points.
-VerifyResult check_kinematics(const Trajectory& t, const FeasibilityLimits& lim, const VehicleParams& vp, double margin) {
+VerifyResult check_kinematics(const Trajectory& t, const FeasibilityLimits& lim, const VehicleParams& vp,
+                              const VerifyTolerances& tol) {
+  const double margin = tol.margin;
   const double m = 1.0 + margin;
   for (std::size_t i = 1; i < t.size(); ++i) {
     const TrajectoryPoint& p = t[i];
@@ -37,13 +39,18 @@ VerifyResult check_kinematics(const Trajectory& t, const FeasibilityLimits& lim,
     if (p.v < -margin || p.v > lim.v_max * m) return failed(VerifyCheck::Velocity, idx);
     if (p.a < lim.a_min * m || p.a > lim.a_max * m || (p.v > lim.v_switch && p.a * p.v > lim.power_limit * m))
       return failed(VerifyCheck::Acceleration, idx);
-    if (std::fabs(p.kappa) > lim.kappa_max * m || std::fabs(p.kappa) * p.v * p.v > lim.a_lat_max * m)
+    const double a_lat = p.kappa * p.v * p.v;
+    if (std::fabs(p.kappa) > lim.kappa_max * m || std::fabs(a_lat) > lim.a_lat_max * m)
       return failed(VerifyCheck::Curvature, idx);
+    // The friction circle at the point.
+    if (p.a * p.a + a_lat * a_lat > lim.friction_sq * m * m) return failed(VerifyCheck::Friction, idx);
     if (std::fabs(p.kappa - q.kappa) > vp.kappa_dot_max * dt * m + margin * lim.kappa_max)
       return failed(VerifyCheck::CurvatureRate, idx);
     const double v_mean = 0.5 * (std::fabs(p.v) + std::fabs(q.v));
     if (std::fabs(pm::wrap_angle(p.theta - q.theta)) > lim.kappa_max * v_mean * dt * m + margin)
       return failed(VerifyCheck::YawRate, idx);
+    // ... and as the step between the two states needs it.
+    if (step_acceleration(q, p) > lim.friction_max * (1.0 + tol.friction)) return failed(VerifyCheck::Friction, idx);
   }
   return {};
 }
@@ -115,6 +122,14 @@ double motion_excess(const TrajectoryPoint& a, const TrajectoryPoint& b, const V
   return std::fabs(std::sqrt(dx * dx + dy * dy) - travel) - (tol.motion + tol.margin * travel);
 }
 
+double step_acceleration(const TrajectoryPoint& a, const TrajectoryPoint& b) {
+  const double dt = b.t - a.t;
+  if (!(dt > 0.0)) return 0.0;
+  const double a_lon = (b.v - a.v) / dt;
+  const double a_lat = 0.5 * (a.v + b.v) * pm::wrap_angle(b.theta - a.theta) / dt;
+  return std::sqrt(a_lon * a_lon + a_lat * a_lat);
+}
+
 VerifyResult Planner::verify(const Trajectory& t, const PlannerInput& now, double age, const VerifyTolerances& tol) const {
   // 1. Well-formed, 2. fresh, 3. starts at the ego state.
   if (const VerifyResult r = check_shape(t, tol); !r.ok()) return r;
@@ -125,7 +140,7 @@ VerifyResult Planner::verify(const Trajectory& t, const PlannerInput& now, doubl
       std::fabs(t[0].v - e.v) > tol.speed)
     return failed(VerifyCheck::Start, 0);
   // 4. The planner's kinematic limits.
-  if (const VerifyResult r = check_kinematics(t, limits_, config_.vehicle, tol.margin); !r.ok()) return r;
+  if (const VerifyResult r = check_kinematics(t, limits_, config_.vehicle, tol); !r.ok()) return r;
   // 5. Collision with the predicted obstacles, 6. the road, at every point.
   const double ego_radius = std::sqrt(footprint_.half_length * footprint_.half_length + footprint_.half_width * footprint_.half_width);
   // As in planning: a start already beyond the road allows that much, no more.
@@ -170,6 +185,7 @@ const char* to_string(VerifyCheck c) {
     case VerifyCheck::Curvature: return "Curvature";
     case VerifyCheck::CurvatureRate: return "CurvatureRate";
     case VerifyCheck::YawRate: return "YawRate";
+    case VerifyCheck::Friction: return "Friction";
     case VerifyCheck::Collision: return "Collision";
     case VerifyCheck::OffRoad: return "OffRoad";
     case VerifyCheck::Motion: return "Motion";

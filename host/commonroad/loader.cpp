@@ -138,6 +138,7 @@ State state(const Ctx& c, const pugi::xml_node& n, bool need_time) {
   }
   if (n.child("velocity")) s.v = interval(c, n.child("velocity")).lo;
   if (n.child("acceleration")) s.a = interval(c, n.child("acceleration")).lo;
+  if (n.child("yawRate")) s.yaw_rate = interval(c, n.child("yawRate")).lo;
   return s;
 }
 

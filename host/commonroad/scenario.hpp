@@ -45,6 +45,7 @@ struct Lanelet {
 struct State {
   int step = 0;
   double x = 0.0, y = 0.0, theta = 0.0, v = 0.0, a = 0.0;
+  std::optional<double> yaw_rate;  ///< [rad/s], where the file gives one
 };
 
 /// A set-based prediction entry: world-frame shapes occupied during a time interval.

@@ -98,6 +98,7 @@ std::vector<ConfigField> config_fields(PlannerConfig& c) {
       r("vehicle.a_max", "m/s^2", c.vehicle.a_max), r("vehicle.a_min", "m/s^2", c.vehicle.a_min),
       r("vehicle.v_switch", "m/s", c.vehicle.v_switch), r("vehicle.v_max", "m/s", c.vehicle.v_max),
       r("vehicle.kappa_dot_max", "1/(m s)", c.vehicle.kappa_dot_max), r("vehicle.a_lat_max", "m/s^2", c.vehicle.a_lat_max),
+      r("vehicle.friction_max", "m/s^2", c.vehicle.friction_max),
       r("sampling.t_min", "s", c.sampling.t_min), r("sampling.t_max", "s", c.sampling.t_max),
       n("sampling.t_count", c.sampling.t_count), r("sampling.d_min", "m", c.sampling.d_min),
       r("sampling.d_max", "m", c.sampling.d_max), n("sampling.d_count", c.sampling.d_count),

@@ -143,6 +143,10 @@ struct SimOptions {
   /// How far the footprint may reach outside the map's lanelets before the run is off the
   /// road [m] (the judge's numeric slack; the planner plans with its own road_tolerance).
   double road_tolerance = 0.1;
+  /// Relative slack on the friction circle when the judge measures a step between two
+  /// states (speed and heading change over dt) [-]: a smooth plan sampled at dt measures a
+  /// little above its points' own accelerations.
+  double friction_slack = 0.05;
   /// Checked before every step (not owned; nullptr: never): once set, the run ends as
   /// `interrupted` (SIGTERM during a long run is honoured within a step).
   const std::atomic<bool>* stop = nullptr;

@@ -160,11 +160,11 @@ struct Vehicle {
 void show_plan(Obstacle& o, Vehicle& v, int step) {
   o.trajectory.resize(v.driven);
   const EgoSample& s = v.run->state();
-  o.trajectory.push_back({step + 1, s.x, s.y, s.theta, s.v, s.a});
+  o.trajectory.push_back({step + 1, s.x, s.y, s.theta, s.v, s.a, std::nullopt});
   ++v.driven;
   const Trajectory& plan = v.run->last_plan();
   for (std::size_t j = 2; j < plan.size(); ++j)
-    o.trajectory.push_back({step + static_cast<int>(j), plan[j].x, plan[j].y, plan[j].theta, plan[j].v, plan[j].a});
+    o.trajectory.push_back({step + static_cast<int>(j), plan[j].x, plan[j].y, plan[j].theta, plan[j].v, plan[j].a, std::nullopt});
 }
 
 /// The vehicle's obstacle once its run ended: gone after its goal or its goal's time (as a

@@ -19,6 +19,13 @@ double quantile(std::vector<double> v, double q) {
 
 }  // namespace
 
+double initial_curvature(const commonroad::State& s, double kappa_max) {
+  // The path's curvature is the yaw rate over the speed; standing, the yaw rate says
+  // nothing of the steering: straight.
+  if (!s.yaw_rate || !(s.v > 0.0)) return 0.0;
+  return std::clamp(*s.yaw_rate / s.v, -kappa_max, kappa_max);
+}
+
 VehicleRun::VehicleRun(const commonroad::Scenario& sc, const commonroad::PlanningProblem& pp, std::string run_dir,
                        const SimOptions& opt, VehicleRole role)
     : sc_(sc), pp_(pp), opt_(opt), role_(std::move(role)) {
@@ -118,7 +125,8 @@ std::string VehicleRun::setup() {
     end_step_ = std::max(end_step_, g.time ? static_cast<int>(g.time->hi) : pp_.initial.step + 300);
   judge_ = std::make_unique<RoadJudge>(sc_, opt_.road_tolerance);
   goal_slices_ = goal_slices(sc_, pp_.goals[0], planner_->reference_path());
-  ego_ = {0.0, pp_.initial.x, pp_.initial.y, pp_.initial.theta, pp_.initial.v, pp_.initial.a, 0.0};
+  ego_ = {0.0, pp_.initial.x, pp_.initial.y, pp_.initial.theta, pp_.initial.v, pp_.initial.a,
+          initial_curvature(pp_.initial, planner_->limits().kappa_max)};
   res_.ego.push_back(ego_);
   return "";
 }
@@ -295,6 +303,7 @@ void VehicleRun::advance(int step) {
     TrajectoryPoint to = next;
     to.t = sc_.dt;
     jump_ = motion_excess(from, to);
+    step_accel_ = step_acceleration(from, to);
   }
   ego_ = {ego_.t + sc_.dt, next.x, next.y, next.theta, next.v, next.a, std::clamp(next.kappa, -k, k)};
   res_.ego.push_back(ego_);
@@ -317,6 +326,18 @@ std::optional<RunOutcome> VehicleRun::check_step(int step) {
     std::snprintf(buf, sizeof buf, "the plan moved the ego %.2f m in the step to %d where its speeds drive %.2f m (a jump)",
                   std::hypot(ego_.x - jump_from_.x, ego_.y - jump_from_.y), step,
                   0.5 * (std::fabs(jump_from_.v) + std::fabs(ego_.v)) * sc_.dt);
+    end_message_ = buf;
+    return RunOutcome::InvalidPlan;
+  }
+  // The tyres carry what the friction circle allows: a step that needs more is one no car
+  // drives (the judge's slack covers a smooth motion's sampling, as the verifier's does).
+  const double friction = cfg_.vehicle.friction_max;
+  if (step_accel_ > friction * (1.0 + opt_.friction_slack)) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "the step to %d needs %.2f m/s^2 of acceleration, beyond the friction circle of %.2f m/s^2 "
+                  "(vehicle.friction_max)",
+                  step, step_accel_, friction);
     end_message_ = buf;
     return RunOutcome::InvalidPlan;
   }

@@ -28,6 +28,10 @@ struct VehicleRole {
   int ego_obstacle = -1;     ///< the ego's obstacle id in a multi-agent scene (messages name it "the ego")
 };
 
+/// The curvature [1/m] a CommonRoad state starts with: its yaw rate over its speed, within
+/// +-kappa_max; 0 without a yaw rate or at a standstill.
+double initial_curvature(const commonroad::State& s, double kappa_max);
+
 /// The closed loop of one vehicle: start(), then per step prepare(), plan(), advance() and
 /// judge() until one says the run ended; result() then gives it.
 class VehicleRun {
@@ -105,6 +109,7 @@ private:
   double v_des_ = 8.0;
   EgoSample jump_from_{};  ///< the state before the last step of a plan
   double jump_ = 0.0;      ///< that step's motion_excess: > 0 a jump [m]
+  double step_accel_ = 0.0;  ///< the acceleration that step needed (step_acceleration) [m/s^2]
   int end_step_ = 0;
   std::string end_message_;
   std::optional<int> collided_with_{};

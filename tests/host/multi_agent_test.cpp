@@ -145,7 +145,7 @@ TEST(MultiAgent, ACollisionSaysWhomAndWhere) {
     o.shapes = {commonroad::Shape{}};
     o.shapes[0].length = 4.0;
     o.shapes[0].width = 1.8;
-    o.initial = {0, start.x + c * k.ahead - s * k.left, start.y + s * k.ahead + c * k.left, start.theta, 0.0, 0.0};
+    o.initial = {0, start.x + c * k.ahead - s * k.left, start.y + s * k.ahead + c * k.left, start.theta, 0.0, 0.0, std::nullopt};
     one.obstacles.push_back(o);
     const SimResult r = run_closed_loop(one, 0, {});
     EXPECT_EQ(r.outcome, RunOutcome::Collision);

@@ -25,9 +25,9 @@ Obstacle car(int id, double x, double y, double v = 0.0) {
   o.shapes = {Shape{}};
   o.shapes[0].length = 4.0;
   o.shapes[0].width = 2.0;
-  o.initial = {0, x, y, 0.0, v, 0.0};
+  o.initial = {0, x, y, 0.0, v, 0.0, std::nullopt};
   if (o.dynamic)
-    for (int k = 1; k <= 30; ++k) o.trajectory.push_back({k, x + v * 0.1 * k, y, 0.0, v, 0.0});
+    for (int k = 1; k <= 30; ++k) o.trajectory.push_back({k, x + v * 0.1 * k, y, 0.0, v, 0.0, std::nullopt});
   return o;
 }
 
@@ -63,8 +63,8 @@ TEST(SceneObstacles, BeyondItsRecordAnObstacleKeepsItsSpeed) {
   o.shapes = {Shape{}};
   o.shapes[0].length = 4.0;
   o.shapes[0].width = 2.0;
-  o.initial = {0, 0.0, 10.0, 0.0, 10.0, 0.0};
-  for (int k = 1; k <= 5; ++k) o.trajectory.push_back({k, static_cast<double>(k), 10.0, 0.0, 10.0, 0.0});
+  o.initial = {0, 0.0, 10.0, 0.0, 10.0, 0.0, std::nullopt};
+  for (int k = 1; k <= 5; ++k) o.trajectory.push_back({k, static_cast<double>(k), 10.0, 0.0, 10.0, 0.0, std::nullopt});
   s.obstacles = {o};
   PlanningProblem pp;  // the ego far away, not this obstacle's recording
   pp.initial.x = -100.0;

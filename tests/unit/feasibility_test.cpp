@@ -92,7 +92,30 @@ TEST_F(FeasibilityTest, LateralAccelerationIsLimitedByFriction) {
   EXPECT_EQ(check(k).reason, RejectReason::Curvature);
   VehicleParams grippy = vehicle;
   grippy.a_lat_max = 20.0;
+  grippy.friction_max = 20.0;
   EXPECT_NE(check_feasibility(k, dtheta, n, FeasibilityLimits::from(grippy, 0.1)).reason, RejectReason::Curvature);
+  // A higher lateral limit alone does not lend the tyres more grip.
+  grippy.friction_max = vehicle.friction_max;
+  EXPECT_EQ(check_feasibility(k, dtheta, n, FeasibilityLimits::from(grippy, 0.1)).reason, RejectReason::Curvature);
+}
+
+TEST_F(FeasibilityTest, BrakingAndTurningShareTheFrictionCircle) {
+  // 8 m/s^2 of braking and 8 m/s^2 sideways: each within its own limit (11.5), together
+  // 11.3 m/s^2 passes; 9 and 8 (12.0 m/s^2) do not.
+  auto k = straight(n, 20.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    k.kappa[i] = 8.0 / 400.0;
+    k.a[i] = -8.0;
+  }
+  EXPECT_EQ(check(k).reason, RejectReason::None);
+  for (std::size_t i = 0; i < n; ++i) k.a[i] = -9.0;
+  const Feasibility f = check(k);
+  EXPECT_EQ(f.reason, RejectReason::Curvature);
+  EXPECT_EQ(f.step, 1);
+  // Braking alone at the limit passes.
+  for (std::size_t i = 0; i < n; ++i) k.kappa[i] = 0.0;
+  for (std::size_t i = 0; i < n; ++i) k.a[i] = -11.5;
+  EXPECT_EQ(check(k).reason, RejectReason::None);
 }
 
 TEST_F(FeasibilityTest, CurvatureRateUsesTheConfiguredLimit) {

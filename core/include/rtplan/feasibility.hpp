@@ -29,6 +29,8 @@ struct FeasibilityLimits {
   double v_max = 0.0;          ///< [m/s]
   double kappa_max = 0.0;      ///< tan(delta_max) / wheelbase [1/m]
   double a_lat_max = 0.0;      ///< |kappa| v^2 <= this [m/s^2]
+  double friction_max = 0.0;   ///< sqrt(a^2 + (kappa v^2)^2) <= this: the friction circle [m/s^2]
+  double friction_sq = 0.0;    ///< friction_max^2 [m^2/s^4]
   double kappa_step_max = 0.0; ///< kappa_dot_max * dt: largest curvature change per step [1/m]
   double yaw_step_gain = 0.0;  ///< kappa_max * dt: heading change per step is <= this * v [rad s/m]
   double q_min = 0.0;          ///< smallest 1 - kappa_r d accepted [-]

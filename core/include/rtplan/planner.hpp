@@ -75,7 +75,7 @@ public:
   /// (the worst-case bound of the work).
   [[nodiscard]] std::uint32_t max_candidates() const;
   /// Most collision and road checks in one cycle: each candidate at most once, each
-  /// fallback level, and the emergency's final check.
+  /// fallback level's braking profile and its steered stop.
   [[nodiscard]] std::uint32_t max_collision_checks() const;
   /// Sets the clock used to time generation and evaluation (nullptr: no timing).
   void set_clock(ClockFn clock) { clock_ = clock; }
@@ -128,6 +128,10 @@ private:
   /// profile's are there: the candidates of one profile share them.
   const ProfilePositions& refs_of(std::size_t p);
   CollisionResult check_fallback(PlannerOutput& out);
+  /// Builds the steered stop at deceleration `decel` [m/s^2] from ego_ into steered_ and
+  /// geometry_ (check_steered_stop: and checks it).
+  void make_steered_stop(double decel);
+  CollisionResult check_steered_stop(double decel, PlannerOutput& out);
   CollisionResult check_geometry(PlannerOutput& out);
   PlanStatus write_fallback(double v_des, PlannerOutput& out);
   void take_latest_collision(PlannerOutput& out);
@@ -151,10 +155,13 @@ private:
   RoadStretches stretches_{};              ///< the road's look-ups of the profile of refs_
   SampleSet samples_{};
   FrenetState start_{};
+  EgoState ego_{};                   ///< this cycle's measured ego state
   LongitudinalProfiles lon_{};
   LateralProfiles lat_{};
   ArcLengthLateral arc_lat_{};       ///< the candidate's d(s) in low-speed mode
   ArcLengthLateral fallback_lat_{};  ///< the fallback's settling d(s)
+  Trajectory steered_{};             ///< the last steered stop built (fallback)
+  double steered_d_abs_[kMaxPoints] = {};  ///< its |d| per step [m]
   bool low_speed_ = false;           ///< this cycle plans in low-speed mode
   PreparedGoal goal_{};              ///< this cycle's goal region (inactive without one)
   FixedVector<Candidate, kMaxCandidates> candidates_{};

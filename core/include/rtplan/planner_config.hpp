@@ -20,7 +20,10 @@ struct VehicleParams {
   double v_switch = 7.319;          ///< speed above which a_max * v_switch / v applies [m/s]
   double v_max = 50.8;              ///< maximum speed [m/s]
   double kappa_dot_max = 0.4;       ///< maximum curvature rate [1/(m s)]
-  double a_lat_max = 11.5;          ///< maximum lateral acceleration |kappa| v^2, the friction limit (CommonRoad's a_max) [m/s^2]
+  double a_lat_max = 11.5;          ///< maximum lateral acceleration |kappa| v^2 [m/s^2]
+  /// The friction circle's radius: the tyres carry sqrt(a^2 + (kappa v^2)^2) <= this, the
+  /// longitudinal and the lateral acceleration together (CommonRoad's a_max) [m/s^2].
+  double friction_max = 11.5;
 };
 
 /// Sampling ranges of the end states; every combination is one candidate.

@@ -24,6 +24,9 @@ struct PlannerOutput {
   std::uint32_t candidate_count = 0;  ///< candidates generated (both passes with a refinement)
   std::uint32_t feasible_count = 0;   ///< candidates without a rejection (both passes)
   double fallback_decel = 0.0;    ///< deceleration of the fallback, when used [m/s^2]
+  /// The fallback is the steered stop (no sampled braking profile was drivable or free);
+  /// it has no candidate cost.
+  bool fallback_steered = false;
   std::uint32_t collision_checks = 0;  ///< candidates that ran the collision and road checks
   std::uint32_t narrow_tests = 0;      ///< exact shape tests after the broad phase
   std::int32_t collision_obstacle = -1;  ///< for Emergency: index of the obstacle the returned trajectory hits

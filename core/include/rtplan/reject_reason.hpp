@@ -11,7 +11,9 @@ enum class RejectReason : std::uint8_t {
   OutsidePath,    ///< s beyond the reference path, or 1 - kappa_r d <= 0 (singular frame)
   Velocity,       ///< v < 0 (reversing) or v > v_max
   Acceleration,   ///< a < a_min or a > a_max(v) (power limit above v_switch)
-  Curvature,      ///< |kappa| > tan(delta_max) / L, or |kappa| v^2 > a_lat_max (friction)
+  /// |kappa| > tan(delta_max) / L, |kappa| v^2 > a_lat_max, or the acceleration beyond the
+  /// friction circle: a^2 + (kappa v^2)^2 > friction_max^2
+  Curvature,
   CurvatureRate,  ///< |kappa_dot| > kappa_dot_max
   YawRate,        ///< |psi_dot| > kappa_max v
   Collision,      ///< the swept footprint meets a predicted obstacle

@@ -29,6 +29,9 @@ enum class VerifyCheck : std::uint8_t {
   /// The distance between points i-1 and i differs from what their speeds drive in the
   /// time between (trapezoidal) by more than VerifyTolerances::motion: a jump.
   Motion,
+  /// sqrt(a^2 + (kappa v^2)^2) > friction_max at a point, or the step from point i-1 to i
+  /// needs more (step_acceleration) than friction_max (1 + VerifyTolerances::friction).
+  Friction,
   Count
 };
 
@@ -46,12 +49,21 @@ struct VerifyTolerances {
   /// |distance between consecutive points - mean speed x time between| [m], plus `margin`
   /// of that distance: smooth motion sampled at 0.1 s errs by millimetres.
   double motion = 0.05;
+  /// Relative slack on the friction circle for the step between two states (a smooth motion
+  /// sampled at 0.1 s measures a little above its points' own accelerations) [-].
+  double friction = 0.05;
 };
 
 /// How much farther or shorter than their speeds drive in the time between (trapezoidal)
 /// states `a` and `b` lie apart, beyond tol.motion plus tol.margin of that travel [m]; > 0
 /// is a jump (VerifyCheck::Motion). The simulation judges its steps with it too.
 double motion_excess(const TrajectoryPoint& a, const TrajectoryPoint& b, const VerifyTolerances& tol = {});
+
+/// The acceleration the step from `a` to `b` needs, as a judge measures it between two
+/// states: the speed change over the time between and the mean speed times the heading's
+/// rate, combined, sqrt(a_lon^2 + a_lat^2) [m/s^2] (0 when b is not later than a). The
+/// simulation judges its steps with it too.
+double step_acceleration(const TrajectoryPoint& a, const TrajectoryPoint& b);
 
 /// Verdict: the first failed check, the point index and (Collision) the obstacle index.
 struct VerifyResult {
