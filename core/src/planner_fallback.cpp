@@ -16,84 +16,105 @@ CollisionResult Planner::check_fallback(PlannerOutput& out) {
   return check_geometry(out);
 }
 
-void Planner::make_steered_stop(double decel) {
+void Planner::make_steered_stop(double decel, Trajectory& trajectory, double* d_abs) {
   // Back to the offset it starts at, as the braking profiles settle.
   const SteeredStopSpec spec{decel,  start_.d, config_.fallback.settle_time, config_.vehicle.wheelbase,
                              config_.horizon.dt, lon_.points, start_.s};
-  build_steered_stop(ego_, path_, limits_, spec, steered_, geometry_, steered_d_abs_);
+  build_steered_stop(ego_, path_, limits_, spec, trajectory, geometry_, d_abs);
 }
 
 CollisionResult Planner::check_steered_stop(double decel, PlannerOutput& out) {
-  make_steered_stop(decel);
+  double d_abs[kMaxPoints];
+  make_steered_stop(decel, out.trajectory, d_abs);
   if (obstacles_.count == 0 && !road_.enabled()) return {};
-  stretches_.reset(steered_d_abs_, lon_.points);
+  stretches_.reset(d_abs, lon_.points);
   refs_lon_.reset();
   return check_geometry(out);
 }
 
 namespace {
 
-/// A drivable plan's collision: none (-1 step) beats any, a later one an earlier one.
-bool later_collision(const CollisionResult& r, std::int32_t than_step) {
-  const std::int32_t step = r.reason == RejectReason::None ? kMaxPoints : r.step;
-  return step > than_step;
+/// When a drivable plan meets an obstacle: its step (none: past the horizon) and its speed
+/// then, the emergency's order: the later the better, at the same step the slower.
+struct Impact {
+  std::int32_t step = -1;  ///< -1: no plan yet
+  double speed = 0.0;      ///< [m/s]
+
+  [[nodiscard]] bool better_than(const Impact& o) const { return step > o.step || (step == o.step && speed < o.speed); }
+};
+
+/// The impact of a plan with collision result r and speed speeds[i] at step i [m/s].
+template <class Speeds>
+Impact impact_of(const CollisionResult& r, const Speeds& speed_at) {
+  if (r.reason == RejectReason::None) return {static_cast<std::int32_t>(kMaxPoints), 0.0};
+  return {r.step, speed_at(r.step)};
 }
 
 }  // namespace
 
-PlanStatus Planner::write_fallback(double v_des, PlannerOutput& out) {
+double Planner::fallback_level_decel(std::size_t l) const {
+  return fallback_decel(config_.fallback.comfort_decel, -config_.vehicle.a_min, l, config_.fallback.levels);
+}
+
+void Planner::make_braking_profile(std::size_t l) {
   const std::size_t p = kMaxLonProfiles;
-  const double dt = config_.horizon.dt;
-  const std::size_t levels = config_.fallback.levels;
-  const auto decel_of = [&](std::size_t l) {
-    return fallback_decel(config_.fallback.comfort_decel, -config_.vehicle.a_min, l, levels);
-  };
+  build_braking_profile(start_, fallback_level_decel(l), path_, config_.horizon.dt, p, lon_);
+  build_settling_lateral(start_, lon_, p, config_.fallback.settle_time, lat_.d_target, fallback_lat_);
+  compute_kinematics(lon_, p, fallback_lat_, kin_);
+}
+
+std::size_t Planner::choose_fallback(PlannerOutput& out) {
   // Only drivable plans count. First the braking profiles (gentlest first) that pass the
   // kinematic checks, friction circle included; then the steered stops, drivable by
   // construction. The first collision-free one is the Fallback; if none is free
-  // (Emergency), the drivable one whose collision comes latest (ties: the first tried).
-  // Index l < levels: braking profile l; l >= levels: steered stop l - levels.
+  // (Emergency), the drivable one whose collision comes latest, at the same step the one
+  // that is slowest then. Index l < levels: braking profile l; else steered stop l - levels.
+  const std::size_t levels = config_.fallback.levels;
   std::size_t chosen = 2 * levels - 1;
-  std::int32_t chosen_step = -1;
+  Impact chosen_impact{};
   CollisionResult chosen_hit{};
   out.status = PlanStatus::Emergency;
   for (std::size_t l = 0; l < 2 * levels && out.status == PlanStatus::Emergency; ++l) {
     CollisionResult hit{};
     if (l < levels) {
-      build_braking_profile(start_, decel_of(l), path_, dt, p, lon_);
-      build_settling_lateral(start_, lon_, p, config_.fallback.settle_time, lat_.d_target, fallback_lat_);
-      compute_kinematics(lon_, p, fallback_lat_, kin_);
-      if (check_feasibility(kin_, lon_.ref_dtheta[p], lon_.points, limits_).reason != RejectReason::None) continue;
+      make_braking_profile(l);
+      if (check_feasibility(kin_, lon_.ref_dtheta[kMaxLonProfiles], lon_.points, limits_).reason != RejectReason::None)
+        continue;
       hit = check_fallback(out);
     } else {
-      hit = check_steered_stop(decel_of(l - levels), out);
+      hit = check_steered_stop(fallback_level_decel(l - levels), out);
     }
-    if (!later_collision(hit, chosen_step)) continue;
+    const Impact impact = impact_of(hit, [&](std::size_t i) { return l < levels ? kin_.v[i] : out.trajectory[i].v; });
+    if (!impact.better_than(chosen_impact)) continue;
     chosen = l;
     chosen_hit = hit;
-    chosen_step = hit.reason == RejectReason::None ? kMaxPoints : hit.step;
+    chosen_impact = impact;
     if (hit.reason == RejectReason::None) out.status = PlanStatus::Fallback;
   }
-  const bool steered = chosen >= levels;
-  out.fallback_decel = decel_of(steered ? chosen - levels : chosen);
-  out.fallback_steered = steered;
   if (out.status == PlanStatus::Emergency) {
     out.collision_obstacle = chosen_hit.obstacle;
     out.collision_step = chosen_hit.reason == RejectReason::None ? -1 : chosen_hit.step;
   }
-  if (steered) {
+  return chosen;
+}
+
+PlanStatus Planner::write_fallback(double v_des, PlannerOutput& out) {
+  const std::size_t levels = config_.fallback.levels;
+  const std::size_t chosen = choose_fallback(out);
+  out.fallback_steered = chosen >= levels;
+  out.fallback_decel = fallback_level_decel(out.fallback_steered ? chosen - levels : chosen);
+  if (out.fallback_steered) {
     // Not a sampled candidate: it has no cost of the candidates' kind.
-    make_steered_stop(out.fallback_decel);
-    out.trajectory = steered_;
+    double d_abs[kMaxPoints];
+    make_steered_stop(out.fallback_decel, out.trajectory, d_abs);
     out.cost = {};
     return out.status;
   }
-  build_braking_profile(start_, out.fallback_decel, path_, dt, p, lon_);
-  build_settling_lateral(start_, lon_, p, config_.fallback.settle_time, lat_.d_target, fallback_lat_);
-  compute_kinematics(lon_, p, fallback_lat_, kin_);
-  const CostContext ctx{v_des, dt, &obstacles_, footprint_.half_length, footprint_.half_width, &goal_};
+  const std::size_t p = kMaxLonProfiles;
+  make_braking_profile(chosen);
+  const CostContext ctx{v_des, config_.horizon.dt, &obstacles_, footprint_.half_length, footprint_.half_width, &goal_};
   out.cost = candidate_cost(lon_, p, fallback_lat_, kin_, ctx, config_.cost);
-  write_trajectory(path_, lon_, p, fallback_lat_, dt, out.trajectory);
+  write_trajectory(path_, lon_, p, fallback_lat_, config_.horizon.dt, out.trajectory);
   return out.status;
 }
 

@@ -13,6 +13,7 @@ void configure(PlannerConfig& c) {
   c.vehicle.v_max = 0x1.9666666666666p+5;
   c.vehicle.kappa_dot_max = 0x1.999999999999ap-2;
   c.vehicle.a_lat_max = 0x1.7p+3;
+  c.vehicle.friction_max = 0x1.7p+3;
   c.sampling.t_min = 0x1.999999999999ap-1;
   c.sampling.t_max = 0x1.4p+2;
   c.sampling.t_count = 6u;

@@ -128,11 +128,19 @@ private:
   /// profile's are there: the candidates of one profile share them.
   const ProfilePositions& refs_of(std::size_t p);
   CollisionResult check_fallback(PlannerOutput& out);
-  /// Builds the steered stop at deceleration `decel` [m/s^2] from ego_ into steered_ and
-  /// geometry_ (check_steered_stop: and checks it).
-  void make_steered_stop(double decel);
+  /// Builds the steered stop at deceleration `decel` [m/s^2] from ego_ into `trajectory`,
+  /// geometry_ and d_abs (|d| per step [m]); check_steered_stop builds it into
+  /// out.trajectory and checks it.
+  void make_steered_stop(double decel, Trajectory& trajectory, double* d_abs);
   CollisionResult check_steered_stop(double decel, PlannerOutput& out);
   CollisionResult check_geometry(PlannerOutput& out);
+  /// Deceleration of fallback level l [m/s^2].
+  [[nodiscard]] double fallback_level_decel(std::size_t l) const;
+  /// Braking profile of level l into the fallback's slot, with its kinematics in kin_.
+  void make_braking_profile(std::size_t l);
+  /// The fallback's choice among its options (see planner_fallback.cpp); sets out.status
+  /// (Fallback or Emergency) and, for Emergency, the collision it meets.
+  std::size_t choose_fallback(PlannerOutput& out);
   PlanStatus write_fallback(double v_des, PlannerOutput& out);
   void take_latest_collision(PlannerOutput& out);
   void set_measured_start(const EgoState& ego, TrajectoryPoint& p) const;
@@ -160,8 +168,6 @@ private:
   LateralProfiles lat_{};
   ArcLengthLateral arc_lat_{};       ///< the candidate's d(s) in low-speed mode
   ArcLengthLateral fallback_lat_{};  ///< the fallback's settling d(s)
-  Trajectory steered_{};             ///< the last steered stop built (fallback)
-  double steered_d_abs_[kMaxPoints] = {};  ///< its |d| per step [m]
   bool low_speed_ = false;           ///< this cycle plans in low-speed mode
   PreparedGoal goal_{};              ///< this cycle's goal region (inactive without one)
   FixedVector<Candidate, kMaxCandidates> candidates_{};
