@@ -14,6 +14,7 @@
 #include "sim/plan_exchange.hpp"
 #include "sim/road_judge.hpp"
 #include "sim/scene_obstacles.hpp"
+#include "sim/vehicle_run.hpp"
 
 namespace rtplan::commonroad {
 namespace {
@@ -319,6 +320,45 @@ TEST(ClosedLoop, SmallGoalBoxesAreMetWithEveryConditionAndNoStepJumps) {
           << name << " step " << i;
     }
   }
+}
+
+TEST(ClosedLoop, TheStartCurvatureIsTheYawRateOverTheSpeed) {
+  commonroad::State st;
+  st.v = 5.0;
+  EXPECT_EQ(sim::initial_curvature(st, 0.7), 0.0);  // no yaw rate: straight
+  st.yaw_rate = 0.5;
+  EXPECT_DOUBLE_EQ(sim::initial_curvature(st, 0.7), 0.1);
+  st.yaw_rate = -5.0;
+  EXPECT_DOUBLE_EQ(sim::initial_curvature(st, 0.7), -0.7);  // within the steering limit
+  st.v = 0.0;
+  EXPECT_EQ(sim::initial_curvature(st, 0.7), 0.0);  // standing: the yaw rate says nothing of the steering
+  // Read from the file: USA_Lanker-1_6's problem 1664 starts at 7.495 m/s turning at -0.100786 rad/s.
+  const std::string file = kShared + "/../scenarios-large/USA_Lanker-1_6_T-1.xml";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no shared scenarios-large";
+  const Scenario sc = load_scenario(file);
+  ASSERT_FALSE(sc.problems.empty());
+  ASSERT_TRUE(sc.problems[0].initial.yaw_rate.has_value());
+  EXPECT_DOUBLE_EQ(*sc.problems[0].initial.yaw_rate, -0.100786);
+  const sim::SimResult r = sim::run_closed_loop(sc, 0, {});
+  ASSERT_FALSE(r.ego.empty());
+  EXPECT_DOUBLE_EQ(r.ego[0].kappa, -0.100786 / 7.495);
+}
+
+TEST(ClosedLoop, AStepBeyondTheFrictionCircleEndsTheRunAsAnInvalidPlan) {
+  // The judge measures each step between two states (speed change, heading change times
+  // the mean speed) against vehicle.friction_max. With its slack at -80 % it allows 2.3
+  // m/s^2, and the T-junction's braking for the turn needs more: the run ends there, with
+  // the step and the value; at the default slack the same drive reaches its goal.
+  const std::string file = kShared + "/ZAM_Tjunction-1_42_T-1.xml";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no shared scenarios";
+  const Scenario s = load_scenario(file);
+  sim::SimOptions strict;
+  strict.friction_slack = -0.8;
+  const sim::SimResult r = sim::run_closed_loop(s, 0, strict);
+  EXPECT_EQ(r.outcome, sim::RunOutcome::InvalidPlan) << r.message;
+  EXPECT_NE(r.message.find("beyond the friction circle of 11.50 m/s^2"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("the step to "), std::string::npos) << r.message;
+  EXPECT_EQ(sim::run_closed_loop(s, 0, {}).outcome, sim::RunOutcome::GoalReached);
 }
 
 TEST(Route, LanesThatShareABoundWithoutAnAdjacencyLinkAreNeighbours) {

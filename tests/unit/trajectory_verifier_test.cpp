@@ -96,6 +96,39 @@ TEST_F(VerifyTest, LateralAccelerationAboveTheFrictionLimitIsCurvature) {
   EXPECT_EQ(verify(good).index, 5);
 }
 
+TEST_F(VerifyTest, BrakingWhileTurningBeyondTheFrictionCircleIsFriction) {
+  // Each within its own limit (9 m/s^2 braking, 9 m/s^2 sideways), together 12.7 m/s^2:
+  // more than the tyres carry (11.5).
+  for (std::size_t i = 5; i < good.size(); ++i) {
+    good[i].a = -9.0;
+    good[i].kappa = 9.0 / (good[i].v * good[i].v);
+  }
+  EXPECT_EQ(verify(good).failed, VerifyCheck::Friction);
+  EXPECT_EQ(verify(good).index, 5);
+}
+
+TEST_F(VerifyTest, AStepThatNeedsMoreThanTheFrictionCircleIsFriction) {
+  // The points' own accelerations are fine, but from point 5 on the speed drops by 1.3 m/s
+  // a step (13 m/s^2 between the states; positions follow the speeds, no jump).
+  const double dv = 1.3;
+  for (std::size_t i = 5; i < good.size(); ++i) {
+    const double v = std::max(0.0, good[4].v - dv * static_cast<double>(i - 4));
+    const TrajectoryPoint& q = good[i - 1];
+    const double step = 0.5 * (q.v + v) * (good[i].t - q.t);
+    good[i] = q;
+    good[i].t = good[i - 1].t + 0.1;
+    good[i].x = q.x + step * std::cos(q.theta);
+    good[i].y = q.y + step * std::sin(q.theta);
+    good[i].v = v;
+    good[i].a = 0.0;
+    good[i].kappa = 0.0;
+  }
+  good[5].kappa = good[4].kappa;  // no curvature step either
+  const VerifyResult r = verify(good);
+  EXPECT_EQ(r.failed, VerifyCheck::Friction) << to_string(r.failed);
+  EXPECT_EQ(r.index, 5);
+}
+
 TEST_F(VerifyTest, YawRate) {
   for (std::size_t i = 5; i < good.size(); ++i) good[i].theta += 2.0;  // the limit is kappa_max v dt, about 1 rad here
   EXPECT_EQ(verify(good).failed, VerifyCheck::YawRate);
