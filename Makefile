@@ -43,16 +43,26 @@ demo: build
 	./build/bin/rtplan plan --out out/plan
 	./build/bin/rtplan sim --out out/sim scenarios/ZAM_Tjunction-1_42_T-1.xml
 
-# The closed loop over a whole scenario set (SET: a folder of ../shared, or both with SET=all),
-# judged by the independent checker; the last lines are the solved / planning-problem counts.
+# The closed loop over a whole scenario set (SET: a folder of ../shared, or all three with
+# SET=all; scenarios-pool is unpacked into build/scenarios-pool first), judged by the
+# independent checker (goal, collision, road, motion; then the traffic rules, reported); the
+# last lines of each are the solved / planning-problem counts.
 SET ?= all
-SIM_SETS = $(if $(filter all,$(SET)),scenarios scenarios-large,$(SET))
+SIM_SETS = $(if $(filter all,$(SET)),scenarios scenarios-large scenarios-pool,$(SET))
+POOL_DIR := build/scenarios-pool
 sim-check: build
 	@for s in $(SIM_SETS); do \
 	  echo "== $$s"; mkdir -p out/check; \
-	  ./build/bin/rtplan sim --jobs $(JOBS) --out out/check/$$s ../shared/$$s/*.xml > out/check/$$s.log 2>&1 || true; \
+	  src=../shared/$$s; \
+	  if [ $$s = scenarios-pool ]; then \
+	    if [ ! -f $(POOL_DIR)/.unpacked ]; then \
+	      mkdir -p $(POOL_DIR) && tar -xJf ../shared/scenarios-pool/scenarios-pool.tar.xz -C $(POOL_DIR) && touch $(POOL_DIR)/.unpacked; \
+	    fi; src=$(POOL_DIR); \
+	  fi; \
+	  ./build/bin/rtplan sim --jobs $(JOBS) --out out/check/$$s $$src/*.xml > out/check/$$s.log 2>&1 || true; \
 	  tail -1 out/check/$$s.log; \
-	  /usr/bin/python3 ../shared/checker/score_sim.py --jobs $(JOBS) out/check/$$s ../shared/$$s/*.xml | tail -2; \
+	  /usr/bin/python3 ../shared/checker/score_sim.py --jobs $(JOBS) out/check/$$s $$src/*.xml | tail -2; \
+	  /usr/bin/python3 ../shared/checker/rules.py --jobs $(JOBS) out/check/$$s $$src/*.xml | tail -1; \
 	done
 
 # Every test: the release suite, the same under ASan + UBSan, the core's unit tests under
