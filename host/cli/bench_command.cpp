@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/path_option.hpp"
 #include "cli/commands.hpp"
 #ifdef RTPLAN_HAVE_DDS
 #include "cli/dds_bench.hpp"
@@ -157,7 +158,7 @@ void add_bench_command(CLI::App& app, std::function<int()>& run) {
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--cycles", opt->cycles, "cycles per candidate count")->capture_default_str()->check(CLI::Range(1, 10000000));
-  cmd->add_option("--json", opt->json, "also write the results as JSON to this file");
+  cmd->add_option("--json", opt->json, "also write the results as JSON to this file")->check(output_path());
   cmd->add_option("--obstacles", opt->obstacles, "obstacles with predictions spread along the road (enables --road)")
       ->check(CLI::Range(0, 64));
   cmd->add_flag("--road", opt->road, "check the footprint against the road boundaries");
@@ -165,7 +166,7 @@ void add_bench_command(CLI::App& app, std::function<int()>& run) {
                 "a wall of standing obstacles across the road: no candidate is free (enables --road)");
   cmd->add_flag("--paper", opt->paper,
                 "the paper's evaluation: 4 conditions (idle/load x real-time off/on), --runs x --cycles per count");
-  cmd->add_option("--out", opt->out, "output directory of --paper")->capture_default_str();
+  cmd->add_option("--out", opt->out, "output directory of --paper")->check(output_path())->capture_default_str();
   cmd->add_option("--runs", opt->runs, "runs per count with --paper")->capture_default_str()->check(CLI::Range(1, 100));
   cmd->add_option("--period-ms", opt->period_ms, "cycle period with --paper [ms]")->capture_default_str()->check(CLI::Range(0.05, 1000.0));
   cmd->add_option("--rt-priority", opt->priority, "SCHED_FIFO priority with real-time on")->capture_default_str()->check(CLI::Range(1, 99));

@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "cli/path_option.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "cli/config_option.hpp"
@@ -66,7 +67,7 @@ void add_plan_command(CLI::App& app, std::function<int()>& run) {
   auto opt = std::make_shared<PlanOptions>();
   CLI::App* cmd = app.add_subcommand("plan", "Plan one cycle on the built-in default scene and write the results");
   cmd->add_option("--config", opt->config, "YAML configuration file (defaults: BMW 320i, 64 candidates)");
-  cmd->add_option("--out", opt->out, "output directory")->capture_default_str();
+  cmd->add_option("--out", opt->out, "output directory")->check(output_path())->capture_default_str();
   cmd->callback([opt, &run] { run = [opt] { return run_plan(*opt); }; });
 }
 

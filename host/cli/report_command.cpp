@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/path_option.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "io/atomic_file.hpp"
@@ -76,7 +77,7 @@ void add_report_command(CLI::App& app, std::function<int()>& run) {
   CLI::App* cmd = app.add_subcommand("report", "Report of a campaign: success per outcome and family, failures, figures; beside BASE what got better or worse");
   cmd->add_option("campaign", opt->campaign, "output folder of `rtplan sim` (or its summary.json)")->required();
   cmd->add_option("base", opt->base, "a campaign to compare with (folder or summary.json)");
-  cmd->add_option("--out", opt->out, "folder for report.md and report.html (default: the campaign's)");
+  cmd->add_option("--out", opt->out, "folder for report.md and report.html (default: the campaign's)")->check(output_path());
   cmd->callback([opt, &run] { run = [opt] { return run_report(*opt); }; });
 }
 

@@ -16,6 +16,7 @@
 
 #include <unistd.h>
 
+#include "cli/path_option.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "commonroad/loader.hpp"
@@ -402,11 +403,12 @@ void add_sim_command(CLI::App& app, std::function<int()>& run) {
   auto opt = std::make_shared<SimCommandOptions>();
   CLI::App* cmd = app.add_subcommand("sim", "Closed-loop CommonRoad simulation of one or many scenarios");
   cmd->add_option("scenarios", opt->scenarios, "CommonRoad scenario files")->required();
-  cmd->add_option("--out", opt->out, "output directory")->capture_default_str();
+  cmd->add_option("--out", opt->out, "output directory")->check(output_path())->capture_default_str();
   cmd->add_option("--config", opt->config, "YAML planner configuration");
   cmd->add_option("--jobs", opt->jobs, "scenarios run in parallel")->capture_default_str()->check(CLI::Range(1, 64));
   cmd->add_option("--record-inputs", opt->record_inputs,
-                  "write the planner inputs of the first run's first cycles as C++ source (embedded/data)");
+                  "write the planner inputs of the first run's first cycles as C++ source (embedded/data)")
+      ->check(output_path());
   cmd->add_option("--record-name", opt->record_name, "function name in that source")->capture_default_str();
   cmd->add_option("--record-cycles", opt->record_cycles, "cycles recorded")->capture_default_str()->check(CLI::Range(1, 50));
   cmd->add_flag("--dds", opt->dds, "plan through `rtplan node` over DDS (ROS_DOMAIN_ID or --domain; CYCLONEDDS_URI)");

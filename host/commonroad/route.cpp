@@ -4,12 +4,15 @@
 #include "commonroad/polyline.hpp"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdio>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <queue>
 #include <stdexcept>
+#include <string>
 
 namespace rtplan::commonroad {
 namespace {
@@ -17,6 +20,35 @@ namespace {
 /// Farthest a road boundary is placed from the reference [m]: beyond the planner's
 /// projection tube (at most a few metres) a boundary changes nothing.
 constexpr double kMaxRoadWidth = 8.0;
+/// The first point of `pts` from index i on in direction `step` (+1 or -1) that differs from
+/// pts[i]; pts[i] itself when there is none (repeated points give no direction).
+Point2 distinct_from(const std::vector<Point2>& pts, std::size_t i, int step) {
+  for (auto j = static_cast<std::ptrdiff_t>(i) + step; j >= 0 && j < static_cast<std::ptrdiff_t>(pts.size()); j += step) {
+    const Point2& q = pts[static_cast<std::size_t>(j)];
+    if (q.x != pts[i].x || q.y != pts[i].y) return q;
+  }
+  return pts[i];
+}
+
+/// A lanelet whose centre line is shorter than this has no direction to drive in: its
+/// bound points (all but) coincide [m].
+constexpr double kMinLaneletLength = 0.01;
+
+bool degenerate(const Lanelet& l) { return polyline_length(l.center) < kMinLaneletLength; }
+
+/// The first vertex where lanelet l's left bound lies on or right of its right bound (the
+/// bounds cross), seen along its centre line; none when they do not.
+std::optional<std::size_t> crossed_bounds(const Lanelet& l) {
+  const std::size_t n = std::min({l.left.size(), l.right.size(), l.center.size()});
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2 a = i == 0 ? l.center[0] : l.center[i - 1];
+    const Point2 b = i == 0 ? distinct_from(l.center, 0, 1) : l.center[i];
+    const double tx = b.x - a.x, ty = b.y - a.y;
+    const double wx = l.left[i].x - l.right[i].x, wy = l.left[i].y - l.right[i].y;
+    if ((tx != 0.0 || ty != 0.0) && tx * wy - ty * wx < 0.0) return i;
+  }
+  return std::nullopt;
+}
 
 /// Heading of the centre line near p.
 double heading_near(const Lanelet& l, Point2 p) {
@@ -375,13 +407,18 @@ std::vector<Point2> centre_line(const Scenario& sc, const std::vector<Leg>& legs
     const double len = polyline_length(pre);
     append_between(ref, pre, 0.5 * len, len);
   } else {
-    ref = straight(first.center[0], first.center[1], 10.0, false);
+    ref = straight(first.center[0], distinct_from(first.center, 0, 1), 10.0, false);
   }
   for (std::size_t i = 0; i < legs.size(); ++i) {
     if (i > 0 && legs[i - 1].change_next) append_change(sc, legs, i, ref);
     append_between(ref, sc.lanelets.at(legs[i].id).center, i == 0 ? 0.0 : legs[i].entry, legs[i].exit);
   }
-  const std::vector<Point2> tail = straight(ref.back(), ref[ref.size() - 2], 30.0, true);
+  if (ref.empty() || polyline_length(ref) < kMinLaneletLength) {
+    std::string ids;
+    for (const Leg& g : legs) ids += (ids.empty() ? "" : ", ") + std::to_string(g.id);
+    throw std::runtime_error("the route's lanelets (" + ids + ") have no length: their bound points coincide");
+  }
+  const std::vector<Point2> tail = straight(ref.back(), distinct_from(ref, ref.size() - 1, -1), 30.0, true);
   ref.insert(ref.end(), tail.begin(), tail.end());
   return ref;
 }
@@ -409,11 +446,21 @@ Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_leng
   // line cut to the problem, 4. the road around it.
   if (sc.lanelets.empty()) throw std::runtime_error("the scenario has no lanelets");
   const Point2 p0{pp.initial.x, pp.initial.y};
-  const std::vector<int> starts = lanelets_at(sc, p0, pp.initial.theta);
+  std::vector<int> starts = lanelets_at(sc, p0, pp.initial.theta);
   if (starts.empty()) throw std::runtime_error(no_start_message(sc, p0));
+  // A degenerate lanelet under the start gives no direction to drive in: one of the others.
+  const int first_start = starts[0];
+  std::erase_if(starts, [&](int id) { return degenerate(sc.lanelets.at(id)); });
+  if (starts.empty())
+    throw std::runtime_error("the start lies on lanelet " + std::to_string(first_start) +
+                             " only, which is degenerate: its centre line is shorter than 0.01 m (the bound points coincide)");
   std::vector<Leg> legs = route_legs(sc, starts, p0, goal_lanelets(sc, pp));
   Route r;
-  for (const Leg& g : legs) r.lanelets.push_back(g.id);
+  for (const Leg& g : legs) {
+    if (const auto i = crossed_bounds(sc.lanelets.at(g.id)))
+      throw std::runtime_error("lanelet " + std::to_string(g.id) + " on the route has crossing bounds: its left bound lies right of its right bound at vertex " + std::to_string(*i));
+    r.lanelets.push_back(g.id);
+  }
   const std::vector<Leg> extension = follow(sc, legs.back(), 60.0);
   legs.insert(legs.end(), extension.begin(), extension.end());
   r.reference = centre_line(sc, legs);

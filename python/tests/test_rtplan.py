@@ -128,6 +128,13 @@ def test_bad_input_raises_with_the_core_message(tmp_path):
         rtplan.commonroad.load(str(tmp_path / "missing.xml"))
 
 
+def test_commonroad_route_on_degenerate_geometry_is_a_located_error():
+    # A zero-length lanelet under the start killed the interpreter (SIGSEGV, issue 42).
+    degenerate = os.path.join(ROOT, "tests", "fuzz", "corpus", "commonroad", "degenerate_zero_length.xml")
+    with pytest.raises(ValueError, match="lanelet 1 only, which is degenerate"):
+        rtplan.commonroad.route(degenerate, 0)
+
+
 def test_commonroad_load_and_sim_run():
     sc = rtplan.commonroad.load(TJUNCTION)
     assert sc["dt"] == pytest.approx(0.1)

@@ -90,6 +90,35 @@ TEST(Cli, UnwritableOutputIsExitCode3) {
   fs::remove_all(d);
 }
 
+TEST(Cli, AnEmptyOutputPathIsAUsageErrorThatNamesTheOption) {
+  // `--out ""` had written /trajectory.json, /summary.json and /runs/ with exit 0 (issue 42).
+  // Run from a fresh folder: nothing may appear there either.
+  const fs::path d = temp_dir("empty_out");
+  fs::create_directories(d);
+  const std::string scenario = std::string(RTPLAN_SHIPPED_SCENARIOS) + "/ZAM_Tjunction-1_42_T-1.xml";
+  const std::pair<const char*, std::string> cases[] = {
+      {"--out", "plan --out ''"},
+      {"--out", "sim --out '' " + scenario},
+      {"--out", "sim --out ' ' " + scenario},
+      {"--record-inputs", "sim --out " + (d / "o").string() + " --record-inputs '' " + scenario},
+      {"--json", "bench --json ''"},
+      {"--out", "bench --paper --out ''"},
+      {"--out", "report --out '' " + (d / "o").string()},
+  };
+  for (const auto& [option, args] : cases) {
+    const std::string cmd = "cd " + d.string() + " && " + std::string(RTPLAN_CLI) + " " + args + " 2>&1";
+    FILE* p = popen(cmd.c_str(), "r");
+    std::string out;
+    char buf[4096];
+    while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+    const int status = pclose(p);
+    EXPECT_EQ(WEXITSTATUS(status), 2) << args << ": " << out;
+    EXPECT_NE(out.find(std::string(option) + ": an empty path names no output"), std::string::npos) << args << ": " << out;
+  }
+  EXPECT_TRUE(fs::is_empty(d)) << "something was written where the command ran";
+  fs::remove_all(d);
+}
+
 TEST(Cli, HelpOnEverySubcommand) {
   for (const char* sub : {"", "plan ", "bench "}) {
     const CliRun r = run(std::string(sub) + "--help");

@@ -322,6 +322,31 @@ TEST(ClosedLoop, SmallGoalBoxesAreMetWithEveryConditionAndNoStepJumps) {
   }
 }
 
+TEST(Route, DegenerateGeometryIsAnErrorNamingTheLaneletOrIsDrivenPast) {
+  // Issue 42: a lanelet whose bound points all coincide under the start crashed find_route
+  // (SIGSEGV); it is a located error now, as are bounds that cross on the route. Repeated
+  // points and a zero-length successor beyond the route's need are driven past.
+  const std::string dir = std::string(RTPLAN_SHIPPED_SCENARIOS) + "/../tests/fuzz/corpus/commonroad/";
+  auto route_error = [&](const std::string& name) -> std::string {
+    const Scenario s = load_scenario(dir + name);
+    try {
+      (void)find_route(s, s.problems.at(0));
+    } catch (const std::runtime_error& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(route_error("degenerate_zero_length.xml"),
+            "the start lies on lanelet 1 only, which is degenerate: its centre line is shorter than 0.01 m (the bound "
+            "points coincide)");
+  EXPECT_EQ(route_error("degenerate_crossing_bounds.xml"),
+            "lanelet 1 on the route has crossing bounds: its left bound lies right of its right bound at vertex 1");
+  EXPECT_EQ(route_error("degenerate_repeated_points.xml"), "");
+  EXPECT_EQ(route_error("degenerate_zero_length_successor.xml"), "");
+  const Scenario repeated = load_scenario(dir + "degenerate_repeated_points.xml");
+  EXPECT_EQ(sim::run_closed_loop(repeated, 0, {}).outcome, sim::RunOutcome::GoalReached);
+}
+
 TEST(ClosedLoop, TheStartCurvatureIsTheYawRateOverTheSpeed) {
   commonroad::State st;
   st.v = 5.0;
