@@ -16,6 +16,8 @@ namespace {
 
 /// Added to the ego's chunk circle [m]: it covers the rounding of its centre and radius.
 constexpr double kChunkCircleSlack = 1e-6;
+/// A box grown by g on each side has a circumradius at most g sqrt(2) larger.
+constexpr double kSqrt2 = 1.4142135623730951;
 
 bool shapes_meet(const OrientedBox& ego, const SweptShape& obs) {
   if (!obs.capsule) return boxes_intersect(ego, obs.box);
@@ -43,6 +45,40 @@ inline void set_geometry_point(CandidateGeometry& out, std::size_t i, const RefP
 inline RefPoint profile_point(const ProfilePositions& refs, const LongitudinalProfiles& lon, std::size_t p,
                               std::size_t i) {
   return {refs.x[i], refs.y[i], 0.0, lon.ref_cos[p][i], lon.ref_sin[p][i], lon.ref_kappa[p][i], lon.ref_dkappa[p][i]};
+}
+
+/// Whether ego and obstacle k still meet in step i when both are seen in the same step:
+/// the ego's footprint at t_i, grown by what its turn and its path's bend over the step
+/// can add, against the obstacle's motion relative to the ego's over the step. Called
+/// where the two swept shapes meet; those hold each one's motion over the whole step, so
+/// a car closely behind or ahead in the same lane meets them though it never comes near.
+bool meet_in_step(const CandidateGeometry& g, const FootprintSpec& spec, const ObstacleSet& obstacles, std::size_t k,
+                  std::size_t i) {
+  if (i == 0) return true;  // the swept shapes are the footprints at t_0 then
+  // An obstacle that stands over the step sweeps nothing: the ego's swept box against it
+  // is already what happens in the step.
+  if (obstacles.cx[k][i] == obstacles.cx[k][i - 1] && obstacles.cy[k][i] == obstacles.cy[k][i - 1]) return true;
+  const double dx = g.x[i] - g.x[i - 1], dy = g.y[i] - g.y[i - 1];
+  const double c = g.hx[i - 1] * g.hx[i] + g.hy[i - 1] * g.hy[i];
+  const double radius = std::sqrt(spec.half_length * spec.half_length + spec.half_width * spec.half_width);
+  // As the ego's swept box grows (sweep_steps): the bulge of its turn, the sagitta of its path.
+  const double bulge = radius * (1.0 - std::sqrt(std::fabs(0.5 * (1.0 + c))));
+  const double k0 = std::fabs(g.kappa[i - 1]), k1 = std::fabs(g.kappa[i]);
+  const double kappa = (k0 > k1 ? k0 : k1) + spec.kappa_step;
+  const double grow = bulge + kappa * (dx * dx + dy * dy) * 0.125;
+  const OrientedBox ego{g.x[i], g.y[i], g.hx[i], g.hy[i], spec.half_length + grow, spec.half_width + grow};
+  // Touching at t_i itself settles it without the relative sweep; bounding circles apart
+  // (the obstacle's radius about its relative motion's midpoint) settle the opposite.
+  OrientedBox at_i;
+  if (obstacles.rectangle_at(k, i, at_i) && boxes_intersect(ego, at_i)) return true;
+  if (i > obstacles.input_first_step(k)) {
+    const double ax = obstacles.cx[k][i - 1] + dx, ay = obstacles.cy[k][i - 1] + dy;
+    const double hx = 0.5 * (obstacles.cx[k][i] - ax), hy = 0.5 * (obstacles.cy[k][i] - ay);
+    const double mx = ax + hx - g.x[i], my = ay + hy - g.y[i];
+    const double r = obstacles.radius[k] + std::sqrt(hx * hx + hy * hy) + radius + grow * kSqrt2;
+    if (mx * mx + my * my > r * r) return false;
+  }
+  return shapes_meet(ego, obstacles.relative_swept_shape(k, i, dx, dy));
 }
 
 }  // namespace
@@ -219,7 +255,7 @@ CollisionResult check_collisions(const CandidateGeometry& g, ObstacleSet& obstac
         const double r = br + ego.radius[i - first];
         if (dx * dx + dy * dy > r * r) continue;  // bounding circles apart
         ++res.narrow_tests;
-        if (shapes_meet(ego.box(g, i - first), obstacles.swept_shape(k, i))) {
+        if (shapes_meet(ego.box(g, i - first), obstacles.swept_shape(k, i)) && meet_in_step(g, spec, obstacles, k, i)) {
           res.reason = RejectReason::Collision;
           res.step = static_cast<std::uint8_t>(i);
           res.obstacle = static_cast<std::int32_t>(k);

@@ -293,4 +293,30 @@ const SweptShape& ObstacleSet::swept_shape(std::size_t k, std::size_t i) {
   return sw;
 }
 
+bool ObstacleSet::rectangle_at(std::size_t k, std::size_t i, OrientedBox& out) const {
+  const Obstacle& o = input_[k];
+  if (o.shape.type != ShapeType::Rectangle || !swept_ready[k][i]) return false;
+  const OrientedBox& b = swept[k][i].box;
+  out = {cx[k][i], cy[k][i], b.ux, b.uy, 0.5 * o.shape.length, 0.5 * o.shape.width};
+  return true;
+}
+
+SweptShape ObstacleSet::relative_swept_shape(std::size_t k, std::size_t i, double dx, double dy) const {
+  const Obstacle& o = input_[k];
+  const double c0 = heading_cos_[k], s0 = heading_sin_[k];
+  // The poses as prepare and swept_shape computed them: the centres, and the heading that
+  // a built swept box carries as its axis (a circle needs none), the same bits.
+  const auto pose = [&](std::size_t j) {
+    if (o.shape.type == ShapeType::Circle) return StepPose{cx[k][j], cy[k][j], 1.0, 0.0};
+    if (swept_ready[k][j]) return StepPose{cx[k][j], cy[k][j], swept[k][j].box.ux, swept[k][j].box.uy};
+    return pose_at(o, j, dt_, c0, s0);
+  };
+  const StepPose b = pose(i);
+  if (i == 0 || i == o.first_step) return sweep(o, b, b, radius[k]);
+  StepPose a = pose(i - 1);
+  a.x += dx;
+  a.y += dy;
+  return sweep(o, a, b, radius[k]);
+}
+
 }  // namespace rtplan

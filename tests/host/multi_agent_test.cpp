@@ -108,11 +108,10 @@ TEST(MultiAgent, TheNearestAreChosenAndOnlyVehiclesWithOneBoxAndARecordDrive) {
 }
 
 TEST(MultiAgent, TheFirstToWhereTwoPlansCrossGoesFirstAndNobodyStalls) {
-  // DEU_Muc-7_1 (scenarios-large): with the first to the crossing going first, all nine
-  // get there. With every vehicle yielding to every other's plan, the ego and two of the
-  // eight agents used to wait at the junction until their time was up; since the
-  // fallback and emergency plans are only drivable ones (issue 45) they all get there in
-  // that mode too (measured; the mechanism was not traced).
+  // DEU_Muc-7_1 (scenarios-large): with every vehicle yielding to every other's plan the ego
+  // waits at the junction until its time is up and one of the eight agents does too (two
+  // before the fallback took drivable plans only and the collision check saw both vehicles
+  // in the same step); with the first to the crossing going first, all nine get there.
   const std::string file = std::string(RTPLAN_SHARED_LARGE_SCENARIOS) + "/DEU_Muc-7_1_T-1.xml";
   if (!fs::exists(file)) GTEST_SKIP() << "no shared scenarios-large";
   const commonroad::Scenario sc = commonroad::load_scenario(file);
@@ -124,9 +123,9 @@ TEST(MultiAgent, TheFirstToWhereTwoPlansCrossGoesFirstAndNobodyStalls) {
   EXPECT_EQ(goals(first), 8);
   AgentSelection all_plans;
   all_plans.right_of_way = false;
-  const SimResult yielding = run_multi_agent(sc, 0, with_agents(all_plans)).ego;
-  EXPECT_EQ(yielding.outcome, RunOutcome::GoalReached) << yielding.message;
-  EXPECT_EQ(goals(yielding), 8);
+  const SimResult stall = run_multi_agent(sc, 0, with_agents(all_plans)).ego;
+  EXPECT_EQ(stall.outcome, RunOutcome::Timeout) << stall.message;
+  EXPECT_EQ(goals(stall), 7);
 }
 
 TEST(MultiAgent, ACollisionSaysWhomAndWhere) {

@@ -3,6 +3,7 @@
 // step against every obstacle.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -35,6 +36,24 @@ CollisionResult exhaustive(const CandidateGeometry& g, ObstacleSet& set, const F
           meet = capsule_intersects_polygon({sh.box.cx, sh.box.cy}, {sh.box.ux, sh.box.uy}, sh.box.half_width, c, 4);
         } else {
           meet = boxes_intersect(box, sh.box);
+        }
+        if (meet && i > 0) {
+          // Both seen in the same step: the footprint at t_i grown by its turn and bend,
+          // against the obstacle's motion relative to the ego's.
+          const double dx = g.x[i] - g.x[i - 1], dy = g.y[i] - g.y[i - 1];
+          const double r = std::hypot(spec.half_length, spec.half_width);
+          const double cth = g.hx[i - 1] * g.hx[i] + g.hy[i - 1] * g.hy[i];
+          const double kap = std::max(std::fabs(g.kappa[i - 1]), std::fabs(g.kappa[i])) + spec.kappa_step;
+          const double grow = r * (1.0 - std::sqrt(std::fabs(0.5 * (1.0 + cth)))) + kap * (dx * dx + dy * dy) * 0.125;
+          const OrientedBox now{g.x[i], g.y[i], g.hx[i], g.hy[i], spec.half_length + grow, spec.half_width + grow};
+          const SweptShape rel = set.relative_swept_shape(k, i, dx, dy);
+          if (rel.capsule) {
+            Point2 c[4];
+            box_corners(now, c);
+            meet = capsule_intersects_polygon({rel.box.cx, rel.box.cy}, {rel.box.ux, rel.box.uy}, rel.box.half_width, c, 4);
+          } else {
+            meet = boxes_intersect(now, rel.box);
+          }
         }
         if (meet) {
           res.reason = RejectReason::Collision;

@@ -348,7 +348,7 @@ TEST(CollisionPlanner, FallbackThatCollidesIsEmergency) {
 TEST(CollisionPlanner, EmergencyTakesTheCandidateThatCollidesLatest) {
   // A 10 m wide wall closing from behind at 12 m/s (gap 5 m) and a wall across the road
   // 25 m ahead: every option collides. Braking is hit from behind within a second; a
-  // candidate that speeds up meets the wall ahead much later, so plan() returns it.
+  // candidate that keeps its speed meets the wall ahead much later, so plan() returns it.
   auto planner = std::make_unique<Planner>();
   auto out = std::make_unique<PlannerOutput>();
   PlannerConfig grid4;  // the case is worked out on the paper's 4 x 4 x 4 grid
@@ -372,7 +372,7 @@ TEST(CollisionPlanner, EmergencyTakesTheCandidateThatCollidesLatest) {
   EXPECT_EQ(out->collision_step, c.fail_step);
   EXPECT_EQ(out->collision_obstacle, 1);  // the wall ahead, not the one from behind
   EXPECT_GT(out->collision_step, 10);
-  EXPECT_GT(out->trajectory[10].v, in.ego.v);  // away from the wall behind
+  EXPECT_GE(out->trajectory[10].v, in.ego.v);  // not braking towards the wall behind
   EXPECT_EQ(out->fallback_decel, 0.0);
   // Every collision-checked candidate meets an obstacle no later than the one returned.
   for (const Candidate& k : out->candidates)

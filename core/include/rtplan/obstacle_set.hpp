@@ -81,6 +81,18 @@ struct ObstacleSet {
   /// The swept shape of obstacle k over step i, built on first use (valid while the
   /// obstacles given to `prepare` are).
   const SweptShape& swept_shape(std::size_t k, std::size_t i);
+  /// The shape obstacle k sweeps over step i relative to an ego that moves by (dx, dy) [m]
+  /// in that step: from its pose at t_{i-1} shifted by the ego's motion to its pose at t_i.
+  /// Both move during the same step: two cars a metre apart at 30 m/s, one behind the
+  /// other, never meet, though each one's own swept shape reaches over the other's. Built
+  /// per call (it depends on the candidate); swept_shape(k, i) when the obstacle does not
+  /// exist at t_{i-1}.
+  [[nodiscard]] SweptShape relative_swept_shape(std::size_t k, std::size_t i, double dx, double dy) const;
+  /// The footprint of obstacle k at step i when it is a rectangle whose swept shape over
+  /// step i is built (its axis is the heading at t_i); false otherwise.
+  [[nodiscard]] bool rectangle_at(std::size_t k, std::size_t i, OrientedBox& out) const;
+  /// The first step at which obstacle k exists [-].
+  [[nodiscard]] std::size_t input_first_step(std::size_t k) const { return input_[k].first_step; }
 
 private:
   /// The chunk circles of obstacle k, the j-th relevant one, from its step circles.
