@@ -121,15 +121,33 @@ std::vector<Shape> shapes(const Ctx& c, const pugi::xml_node& n) {
   return out;
 }
 
-/// A state: position as a point (an exact position), orientation, time, velocity.
+/// A state: position as a point (an exact position) or a region (its centre), orientation,
+/// time, velocity, acceleration, yaw rate.
 State state(const Ctx& c, const pugi::xml_node& n, bool need_time) {
   State s;
   const pugi::xml_node pos = n.child("position");
   if (!pos) c.fail(n, "missing <position>");
-  const pugi::xml_node pt = pos.child("point");
-  if (!pt) c.fail(pos, "only an exact <point> position is supported in an obstacle or initial state");
-  s.x = number(c, pt, "x");
-  s.y = number(c, pt, "y");
+  if (const pugi::xml_node pt = pos.child("point")) {
+    s.x = number(c, pt, "x");
+    s.y = number(c, pt, "y");
+  } else {
+    // A position known as a region (CommonRoad allows shapes): its centre, the middle of
+    // the shapes' centres (a polygon's: the middle of its vertices' extent).
+    const std::vector<Shape> region = shapes(c, pos);
+    if (region.empty()) c.fail(pos, "a position needs a <point> or a shape (rectangle, circle, polygon)");
+    for (const Shape& r : region) {
+      Point2 m = r.center;
+      if (r.kind == Shape::Kind::Polygon) {
+        double lo_x = r.vertices[0].x, hi_x = lo_x, lo_y = r.vertices[0].y, hi_y = lo_y;
+        for (const Point2& v : r.vertices) {
+          lo_x = std::min(lo_x, v.x), hi_x = std::max(hi_x, v.x), lo_y = std::min(lo_y, v.y), hi_y = std::max(hi_y, v.y);
+        }
+        m = {0.5 * (lo_x + hi_x), 0.5 * (lo_y + hi_y)};
+      }
+      s.x += m.x / static_cast<double>(region.size());
+      s.y += m.y / static_cast<double>(region.size());
+    }
+  }
   if (n.child("orientation")) s.theta = interval(c, n.child("orientation")).lo;
   if (n.child("time")) {
     s.step = static_cast<int>(time_interval(c, n.child("time")).lo);

@@ -84,6 +84,7 @@ rtplan::Obstacle state_obstacle(const commonroad::Obstacle& o, const commonroad:
                                 int step, std::size_t points, double dt) {
   rtplan::Obstacle r;
   r.id = o.id;
+  Point2 offset{0.0, 0.0};  // where the shape's own centre lies in the obstacle's frame [m]
   const bool centred = s.center.x == 0.0 && s.center.y == 0.0 && s.orientation == 0.0;
   if (s.kind == commonroad::Shape::Kind::Rectangle && centred) {
     r.shape.type = ShapeType::Rectangle;
@@ -93,8 +94,22 @@ rtplan::Obstacle state_obstacle(const commonroad::Obstacle& o, const commonroad:
     r.shape.type = ShapeType::Circle;
     r.shape.radius = s.radius;
   } else {
-    set_polygon_shape(commonroad::place_shapes({s}, 0.0, 0.0, 0.0)[0], r.shape);
+    // Its points about their centre: a shape given in map coordinates (a static obstacle at
+    // the origin, its polygon kilometres away) is the same shape at its centre's pose.
+    std::vector<Point2> local = commonroad::place_shapes({s}, 0.0, 0.0, 0.0)[0];
+    double lo_x = local[0].x, hi_x = local[0].x, lo_y = local[0].y, hi_y = local[0].y;
+    for (const Point2& p : local) {
+      lo_x = std::min(lo_x, p.x), hi_x = std::max(hi_x, p.x), lo_y = std::min(lo_y, p.y), hi_y = std::max(hi_y, p.y);
+    }
+    offset = {0.5 * (lo_x + hi_x), 0.5 * (lo_y + hi_y)};
+    for (Point2& p : local) p = {p.x - offset.x, p.y - offset.y};
+    set_polygon_shape(local, r.shape);
   }
+  // The obstacle's pose moved by `offset` in its own frame.
+  const auto place = [&](double x, double y, double theta) {
+    const double c = std::cos(theta), sn = std::sin(theta);
+    return Pose{x + c * offset.x - sn * offset.y, y + sn * offset.x + c * offset.y, theta};
+  };
   commonroad::State last = now;
   double beyond = 0.0;  // time since the last recorded state [s]
   for (std::size_t i = 0; i < points; ++i) {
@@ -105,9 +120,9 @@ rtplan::Obstacle state_obstacle(const commonroad::Obstacle& o, const commonroad:
       beyond += dt;
     }
     const double ds = last.v * beyond;
-    r.prediction.push_back({last.x + ds * std::cos(last.theta), last.y + ds * std::sin(last.theta), last.theta});
+    r.prediction.push_back(place(last.x + ds * std::cos(last.theta), last.y + ds * std::sin(last.theta), last.theta));
   }
-  r.current = {now.x, now.y, now.theta};
+  r.current = place(now.x, now.y, now.theta);
   r.speed = now.v;
   return r;
 }

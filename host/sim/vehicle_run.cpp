@@ -73,8 +73,13 @@ bool VehicleRun::plan(int step) {
   if (is_outcome(st)) return true;
   res_.steps = step - pp_.initial.step;
   char what[256];
-  end(RunOutcome::Error, std::string("planner at step ") + std::to_string(step) + ": " + to_string(st) + ": " +
-                             describe(out_->error, what, sizeof what));
+  std::string why = describe(out_->error, what, sizeof what);
+  // An obstacle's index means nothing to the user: name its CommonRoad id.
+  const std::int32_t k = out_->error.index;
+  if (std::string(out_->error.what != nullptr ? out_->error.what : "").rfind("obstacle", 0) == 0 && k >= 0 &&
+      static_cast<std::size_t>(k) < obstacles_.size())
+    why = std::string(out_->error.what) + " (obstacle " + std::to_string(obstacles_[static_cast<std::size_t>(k)].id) + ")";
+  end(RunOutcome::Error, std::string("planner at step ") + std::to_string(step) + ": " + to_string(st) + ": " + why);
   return false;
 }
 

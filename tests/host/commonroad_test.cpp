@@ -60,6 +60,66 @@ TEST(Loader, TjunctionCountsMatchTheFile) {
   EXPECT_FALSE(o.at(100000).has_value());  // only within its recorded time span
 }
 
+TEST(Loader, APositionGivenAsARegionIsItsCentre) {
+  // CommonRoad's schema allows a state's position as shapes (DEU_A9-3_1 has such
+  // obstacles); it was rejected with "only an exact <point> position is supported".
+  const std::string obstacle = R"(<dynamicObstacle id="7"><type>car</type>
+      <shape><rectangle><length>4</length><width>2</width></rectangle></shape>
+      <initialState><position><rectangle><length>0.6</length><width>0.4</width><orientation>0.3</orientation>
+        <center><x>10</x><y>4</y></center></rectangle></position><orientation><exact>0</exact></orientation>
+        <time><exact>0</exact></time><velocity><exact>1</exact></velocity></initialState>
+      <trajectory><state><position><polygon><point><x>1</x><y>1</y></point><point><x>3</x><y>1</y></point>
+        <point><x>3</x><y>5</y></point></polygon></position><orientation><exact>0</exact></orientation>
+        <time><exact>1</exact></time><velocity><exact>1</exact></velocity></state></trajectory></dynamicObstacle>)";
+  const Scenario s = parse_scenario(
+      "<commonRoad benchmarkID=\"ZAM_Region-1_1_T-1\" commonRoadVersion=\"2020a\" timeStepSize=\"0.1\">" + obstacle +
+          "</commonRoad>",
+      "region.xml");
+  ASSERT_EQ(s.obstacles.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.obstacles[0].initial.x, 10.0);
+  EXPECT_DOUBLE_EQ(s.obstacles[0].initial.y, 4.0);
+  ASSERT_EQ(s.obstacles[0].trajectory.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.obstacles[0].trajectory[0].x, 2.0);
+  EXPECT_DOUBLE_EQ(s.obstacles[0].trajectory[0].y, 3.0);
+  // A position with neither is still an error that says what it needs.
+  EXPECT_THROW(parse_scenario("<commonRoad benchmarkID=\"ZAM_Region-1_1_T-1\" commonRoadVersion=\"2020a\" "
+                              "timeStepSize=\"0.1\"><dynamicObstacle id=\"7\"><type>car</type><shape><circle>"
+                              "<radius>1</radius></circle></shape><initialState><position/><time><exact>0</exact>"
+                              "</time></initialState></dynamicObstacle></commonRoad>",
+                              "bad.xml"),
+               LoadError);
+}
+
+TEST(ClosedLoop, AnObstaclePolygonInMapCoordinatesFarFromTheOriginIsPlannedAround) {
+  // A static obstacle at the origin whose polygon lies 5 km away (map coordinates): the
+  // planner takes shapes about their own centre, so it is the same obstacle there, not an
+  // "obstacle polygon vertex ... beyond 1000 m" error for every cycle.
+  const double x0 = 5000.0;
+  auto pts = [&](double y) {
+    std::string out;
+    for (double x : {0.0, 100.0, 200.0}) out += "<point><x>" + std::to_string(x0 + x) + "</x><y>" + std::to_string(y) + "</y></point>";
+    return out;
+  };
+  const std::string xml =
+      "<commonRoad benchmarkID=\"ZAM_Far-1_1_T-1\" commonRoadVersion=\"2020a\" timeStepSize=\"0.1\">"
+      "<lanelet id=\"1\"><leftBound>" + pts(3.5) + "</leftBound><rightBound>" + pts(-3.5) + "</rightBound></lanelet>"
+      "<staticObstacle id=\"5\"><type>parkedVehicle</type><shape><polygon>"
+      "<point><x>" + std::to_string(x0 + 60) + "</x><y>-3.4</y></point><point><x>" + std::to_string(x0 + 64.5) +
+      "</x><y>-3.4</y></point><point><x>" + std::to_string(x0 + 64.5) + "</x><y>-1.6</y></point><point><x>" +
+      std::to_string(x0 + 60) + "</x><y>-1.6</y></point></polygon></shape><initialState><position><point><x>0</x>"
+      "<y>0</y></point></position><orientation><exact>0</exact></orientation><time><exact>0</exact></time></initialState>"
+      "</staticObstacle><planningProblem id=\"1\"><initialState><position><point><x>" + std::to_string(x0 + 20) +
+      "</x><y>-1.75</y></point></position><orientation><exact>0</exact></orientation><time><exact>0</exact></time>"
+      "<velocity><exact>8</exact></velocity></initialState><goalState><time><intervalStart>80</intervalStart>"
+      "<intervalEnd>80</intervalEnd></time></goalState></planningProblem></commonRoad>";
+  const Scenario s = parse_scenario(xml, "far.xml");
+  const sim::SimResult r = sim::run_closed_loop(s, 0, {});
+  EXPECT_EQ(r.outcome, sim::RunOutcome::GoalReached) << r.message;
+  ASSERT_TRUE(r.min_obstacle_distance_m.has_value());
+  EXPECT_GT(*r.min_obstacle_distance_m, 0.0);
+  EXPECT_LT(*r.min_obstacle_distance_m, 5.0);  // it passed the parked car
+}
+
 TEST(Loader, GoalKindsAndOldFormat) {
   if (!std::filesystem::exists(kShared)) GTEST_SKIP() << "no shared scenarios";
   // A rectangle goal with orientation and time, and a 2018b file with <obstacle role>.
@@ -320,6 +380,17 @@ TEST(ClosedLoop, SmallGoalBoxesAreMetWithEveryConditionAndNoStepJumps) {
           << name << " step " << i;
     }
   }
+}
+
+TEST(ClosedLoop, AFollowerClosingInIsNotBrakedInFrontOf) {
+  // Issue 39's largest class: hit from behind after braking in front of a recorded follower
+  // (which does not react). Two straight lanes, the follower 8 m behind closing at 4 m/s,
+  // the ego at 14 m/s with a goal speed of 19-23 m/s: it must get away, not brake.
+  const Scenario s = load_scenario(kShipped + "/ZAM_Follower-1_1_T-1.xml");
+  const sim::SimResult r = sim::run_closed_loop(s, 0, {});
+  EXPECT_EQ(r.outcome, sim::RunOutcome::GoalReached) << r.message;
+  ASSERT_TRUE(r.min_obstacle_distance_m.has_value());
+  EXPECT_GT(*r.min_obstacle_distance_m, 1.0);
 }
 
 TEST(Route, DegenerateGeometryIsAnErrorNamingTheLaneletOrIsDrivenPast) {
