@@ -17,6 +17,14 @@
 namespace rtplan {
 namespace {
 
+/// The box and the swept shape share a point.
+bool meets(const OrientedBox& box, const SweptShape& sh) {
+  if (!sh.capsule) return boxes_intersect(box, sh.box);
+  Point2 c[4];
+  box_corners(box, c);
+  return capsule_intersects_polygon({sh.box.cx, sh.box.cy}, {sh.box.ux, sh.box.uy}, sh.box.half_width, c, 4);
+}
+
 /// The first (step, obstacle) whose exact shapes meet, steps in order, obstacles by index.
 CollisionResult exhaustive(const CandidateGeometry& g, ObstacleSet& set, const FootprintSpec& spec) {
   CollisionResult res;
@@ -28,15 +36,7 @@ CollisionResult exhaustive(const CandidateGeometry& g, ObstacleSet& set, const F
       for (std::size_t k = 0; k < set.count; ++k) {
         if (!set.relevant[k] || set.step_r[k][i] < 0.0) continue;  // absent at this step
         const OrientedBox box = ego.box(g, i - first);
-        const SweptShape& sh = set.swept_shape(k, i);
-        bool meet = false;
-        if (sh.capsule) {
-          Point2 c[4];
-          box_corners(box, c);
-          meet = capsule_intersects_polygon({sh.box.cx, sh.box.cy}, {sh.box.ux, sh.box.uy}, sh.box.half_width, c, 4);
-        } else {
-          meet = boxes_intersect(box, sh.box);
-        }
+        bool meet = meets(box, set.swept_shape(k, i));
         if (meet && i > 0) {
           // Both seen in the same step: the footprint at t_i grown by its turn and bend,
           // against the obstacle's motion relative to the ego's.
@@ -46,14 +46,7 @@ CollisionResult exhaustive(const CandidateGeometry& g, ObstacleSet& set, const F
           const double kap = std::max(std::fabs(g.kappa[i - 1]), std::fabs(g.kappa[i])) + spec.kappa_step;
           const double grow = r * (1.0 - std::sqrt(std::fabs(0.5 * (1.0 + cth)))) + kap * (dx * dx + dy * dy) * 0.125;
           const OrientedBox now{g.x[i], g.y[i], g.hx[i], g.hy[i], spec.half_length + grow, spec.half_width + grow};
-          const SweptShape rel = set.relative_swept_shape(k, i, dx, dy);
-          if (rel.capsule) {
-            Point2 c[4];
-            box_corners(now, c);
-            meet = capsule_intersects_polygon({rel.box.cx, rel.box.cy}, {rel.box.ux, rel.box.uy}, rel.box.half_width, c, 4);
-          } else {
-            meet = boxes_intersect(now, rel.box);
-          }
+          meet = meets(now, set.relative_swept_shape(k, i, dx, dy));
         }
         if (meet) {
           res.reason = RejectReason::Collision;

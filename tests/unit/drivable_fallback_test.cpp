@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <memory>
+#include <span>
 
 #include "rtplan/planner.hpp"
 #include "rtplan/portable_math.hpp"
@@ -44,17 +45,21 @@ struct Highway : ::testing::Test {
   std::unique_ptr<PlannerOutput> out = std::make_unique<PlannerOutput>();
   PlannerConfig config{};
   void SetUp() override { ASSERT_EQ(planner->init(config, test::straight_path(600.0)), PlanStatus::Ok); }
+  /// One cycle at 30 m/s in the middle lane among `obs`.
+  PlanStatus plan_at_30(std::span<const Obstacle> obs) {
+    PlannerInput in;
+    in.ego = {30.0, 0.0, 0.0, 30.0, 0.0, 0.0};
+    in.desired_speed = 30.0;
+    in.obstacles = obs;
+    return planner->plan(in, *out);
+  }
 };
 
 TEST_F(Highway, AStoppedCarCloseAheadAndOneBesideGiveADrivablePlan) {
   // 30 m/s; a stopped car 20 m ahead (braking takes 39 m), cars alongside on both sides
   // keeping pace: no plan avoids it, and none may ask more of the tyres than they have.
   const Obstacle obs[3] = {box(52.0, 0.0, 0.0), box(30.0, 3.5, 30.0), box(30.0, -3.5, 30.0)};
-  PlannerInput in;
-  in.ego = {30.0, 0.0, 0.0, 30.0, 0.0, 0.0};
-  in.desired_speed = 30.0;
-  in.obstacles = obs;
-  const PlanStatus st = planner->plan(in, *out);
+  const PlanStatus st = plan_at_30(obs);
   EXPECT_EQ(st, PlanStatus::Emergency) << to_string(st);
   EXPECT_GE(out->collision_step, 0);  // the collision that happens is reported
   expect_drivable(out->trajectory, config.vehicle, config.horizon.dt);
@@ -67,11 +72,7 @@ TEST_F(Highway, AStoppedCarFartherAheadWithBothSidesBlockedGivesADrivablePlan) {
   // both lanes. Whatever stops the car (a candidate or the fallback) stays within the
   // friction circle.
   const Obstacle obs[3] = {box(80.0, 0.0, 0.0), box(30.0, 3.5, 30.0), box(30.0, -3.5, 30.0)};
-  PlannerInput in;
-  in.ego = {30.0, 0.0, 0.0, 30.0, 0.0, 0.0};
-  in.desired_speed = 30.0;
-  in.obstacles = obs;
-  const PlanStatus st = planner->plan(in, *out);
+  const PlanStatus st = plan_at_30(obs);
   ASSERT_TRUE(is_outcome(st)) << to_string(st);
   EXPECT_EQ(out->collision_step, -1);
   expect_drivable(out->trajectory, config.vehicle, config.horizon.dt);
