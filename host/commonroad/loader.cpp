@@ -25,14 +25,50 @@ struct Ctx {
   }
 };
 
+/// XSD's lexical form of a decimal or double without INF and NaN: [+-] digits [. digits]
+/// [(e|E) [+-] digits], a digit somewhere in the mantissa. strtod alone takes "1.5.5" as
+/// 1.5, "15abc" as 15 and "0x23" as 35.
+bool is_xsd_number(const std::string& t) {
+  std::size_t i = 0, digits = 0;
+  const auto digit = [&] { return i < t.size() && t[i] >= '0' && t[i] <= '9'; };
+  if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+  for (; digit(); ++i) ++digits;
+  if (i < t.size() && t[i] == '.')
+    for (++i; digit(); ++i) ++digits;
+  if (digits == 0) return false;
+  if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+    ++i;
+    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+    std::size_t exponent = 0;
+    for (; digit(); ++i) ++exponent;
+    if (exponent == 0) return false;
+  }
+  return i == t.size();
+}
+
+/// The text of element e as XML reads it: its character data (comments aside), without the
+/// white space around it; an element inside makes it no number.
+std::string element_text(const Ctx& c, const pugi::xml_node& e) {
+  std::string text;
+  for (const pugi::xml_node k : e.children()) {
+    if (k.type() == pugi::node_pcdata || k.type() == pugi::node_cdata) text += k.value();
+    else if (k.type() == pugi::node_element) c.fail(e, std::string("<") + k.name() + "> inside a number");
+  }
+  const std::size_t first = text.find_first_not_of(" \t\r\n"), last = text.find_last_not_of(" \t\r\n");
+  return first == std::string::npos ? std::string() : text.substr(first, last - first + 1);
+}
+
+/// `text` as a finite number, or the error naming element n, what and the text.
+double parse_number(const Ctx& c, const pugi::xml_node& n, const std::string& what, const std::string& text) {
+  const double v = is_xsd_number(text) ? std::strtod(text.c_str(), nullptr) : std::numeric_limits<double>::quiet_NaN();
+  if (!std::isfinite(v)) c.fail(n, what + " is not a finite number: '" + text + "'");
+  return v;
+}
+
 double number(const Ctx& c, const pugi::xml_node& n, const char* child) {
   const pugi::xml_node e = n.child(child);
   if (!e) c.fail(n, std::string("missing <") + child + ">");
-  const std::string text = e.text().get();
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end == text.c_str() || !std::isfinite(v)) c.fail(n, std::string("<") + child + "> is not a finite number: '" + text + "'");
-  return v;
+  return parse_number(c, n, std::string("<") + child + ">", element_text(c, e));
 }
 
 int integer_attr(const Ctx& c, const pugi::xml_node& n, const char* attr) {
@@ -54,7 +90,7 @@ double time_step(const Ctx& c, const pugi::xml_node& n, const char* child) {
   const double v = number(c, n, child);
   if (v < 0.0 || v > kMaxTimeStep || v != std::floor(v))
     c.fail(n, std::string("<") + child + "> is not a time step (an integer in [0, " + std::to_string(kMaxTimeStep) +
-                  "]): '" + n.child(child).text().get() + "'");
+                  "]): '" + element_text(c, n.child(child)) + "'");
   return v;
 }
 
@@ -325,7 +361,7 @@ Scenario parse_scenario(const std::string& xml, const std::string& name) {
   sc.name = std::filesystem::path(name).stem().string();
   sc.benchmark_id = root.attribute("benchmarkID").value();
   sc.version = root.attribute("commonRoadVersion").value();
-  sc.dt = root.attribute("timeStepSize").as_double(0.1);
+  sc.dt = root.attribute("timeStepSize") ? parse_number(c, root, "timeStepSize", root.attribute("timeStepSize").value()) : 0.1;
   if (!(sc.dt > 0.0 && sc.dt <= 1.0)) c.fail(root, "timeStepSize must be in (0, 1] s");
   for (const pugi::xml_node n : root.children("lanelet")) {
     Lanelet l = lanelet(c, n);

@@ -60,6 +60,37 @@ TEST(Loader, TjunctionCountsMatchTheFile) {
   EXPECT_FALSE(o.at(100000).has_value());  // only within its recorded time span
 }
 
+TEST(Loader, ANumberIsTheWholeTextOfItsElement) {
+  // Issue 42: strtod read "1.5.5" as 1.5, "15abc" and "15 16" as 15, "0x23" as 35, and
+  // <x>1<!-- c -->5</x> as 1. A number is its element's whole character data (XML's:
+  // comments aside, white space around it trimmed) in XSD's lexical form.
+  auto x_of = [](const std::string& x, const std::string& dt = "0.1") {
+    const std::string xml = "<commonRoad benchmarkID=\"ZAM_Num-1_1_T-1\" commonRoadVersion=\"2020a\" timeStepSize=\"" + dt +
+                            "\"><staticObstacle id=\"3\"><type>unknown</type><shape><circle><radius>1</radius></circle>"
+                            "</shape><initialState><position><point><x>" + x + "</x><y>0</y></point></position>"
+                            "<orientation><exact>0</exact></orientation><time><exact>0</exact></time></initialState>"
+                            "</staticObstacle></commonRoad>";
+    return parse_scenario(xml, "num.xml").obstacles.at(0).initial.x;
+  };
+  EXPECT_EQ(x_of("1.5"), 1.5);
+  EXPECT_EQ(x_of(" \n -2.5e1 \t"), -25.0);
+  EXPECT_EQ(x_of(".5"), 0.5);
+  EXPECT_EQ(x_of("+3."), 3.0);
+  EXPECT_EQ(x_of("1<!-- c -->5"), 15.0);
+  for (const char* bad : {"1.5.5", "15abc", "15 16", "1_5", "0x23", "inf", "nan", "", "e5", "1e", "--1"}) {
+    try {
+      (void)x_of(bad);
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const LoadError& e) {
+      EXPECT_NE(std::string(e.what()).find("num.xml: <point>: <x> is not a finite number: '" + std::string(bad) + "'"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_THROW((void)x_of("1", "0.1abc"), LoadError);
+  EXPECT_THROW((void)x_of("1<b/>"), LoadError);
+}
+
 TEST(Loader, APositionGivenAsARegionIsItsCentre) {
   // CommonRoad's schema allows a state's position as shapes (DEU_A9-3_1 has such
   // obstacles); it was rejected with "only an exact <point> position is supported".
