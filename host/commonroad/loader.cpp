@@ -411,4 +411,12 @@ Scenario load_scenario(const std::string& path) {
   return parse_scenario(xml, path);
 }
 
+Interval normalised_orientation(const Interval& iv) {
+  const double turn = 2.0 * M_PI;
+  const double width = std::min(iv.hi - iv.lo, turn);
+  double lo = std::remainder(iv.lo, turn);  // in [-pi, pi]
+  if (lo <= -M_PI) lo += turn;
+  return {lo, lo + width};
+}
+
 }  // namespace rtplan::commonroad

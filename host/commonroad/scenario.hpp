@@ -17,6 +17,11 @@ struct Interval {
   [[nodiscard]] bool contains(double v) const { return v >= lo && v <= hi; }
 };
 
+/// An orientation interval [rad] moved by a whole number of turns so that lo lies in
+/// (-pi, pi]: CommonRoad does not normalise them, a file may give one any number of 2 pi
+/// away. One of 2 pi or more is the full turn from lo.
+Interval normalised_orientation(const Interval& iv);
+
 /// One shape: rectangle (length, width), circle (radius) or polygon, placed at `center`
 /// rotated by `orientation` in the frame it belongs to (obstacle frame or world).
 struct Shape {

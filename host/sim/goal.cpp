@@ -11,10 +11,11 @@ namespace {
 using commonroad::Scenario;
 
 bool angle_in(double theta, const commonroad::Interval& iv) {
-  // Orientations are not normalised: try theta + 2 pi k.
-  for (int k = -3; k <= 3; ++k)
-    if (iv.contains(theta + 2.0 * M_PI * k)) return true;
-  return false;
+  // Orientations are not normalised: theta + 2 pi k for the k that puts it at or after lo.
+  const commonroad::Interval n = commonroad::normalised_orientation(iv);
+  double t = std::remainder(theta - n.lo, 2.0 * M_PI);  // in [-pi, pi]
+  if (t < 0.0) t += 2.0 * M_PI;
+  return n.lo + t <= n.hi || n.contains(theta);
 }
 
 /// The conditions of goal state g that `e` misses at `step`, as " time velocity(..) ..."; empty if none.

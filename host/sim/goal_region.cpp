@@ -147,7 +147,8 @@ GoalRegion goal_region(const commonroad::GoalState& g, const GoalSlices& slices,
   }
   if (g.orientation) {
     r.has_heading = true;
-    r.heading = {g.orientation->lo, std::min(g.orientation->hi, g.orientation->lo + 2.0 * M_PI)};
+    const commonroad::Interval h = commonroad::normalised_orientation(*g.orientation);
+    r.heading = {h.lo, h.hi};
   }
   return r;
 }

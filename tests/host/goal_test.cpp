@@ -53,6 +53,23 @@ TEST_F(GoalTest, OrientationsAreNotNormalised) {
   EXPECT_TRUE(goal_reached(scenario, problem, 30, at(50.0, 0.0, 7.0, -2.0 * std::numbers::pi - 0.1)));
 }
 
+TEST_F(GoalTest, AnOrientationIntervalAnyNumberOfTurnsAwayIsTheSame) {
+  // Issue 42: an interval given 5 x 2 pi away was unmet at heading 0 (3 x 2 pi passed).
+  const double turn = 2.0 * std::numbers::pi;
+  for (const int k : {-7, -5, -1, 1, 3, 5, 7, 40}) {
+    problem.goals[0].orientation = Interval{-0.2 + k * turn, 0.2 + k * turn};
+    EXPECT_TRUE(goal_reached(scenario, problem, 30, at(50.0, 0.0))) << k;
+    EXPECT_FALSE(goal_reached(scenario, problem, 30, at(50.0, 0.0, 7.0, 0.5))) << k;
+    const Interval n = commonroad::normalised_orientation(*problem.goals[0].orientation);
+    EXPECT_NEAR(n.lo, -0.2, 1e-9) << k;
+    EXPECT_NEAR(n.hi, 0.2, 1e-9) << k;
+  }
+  // Wider than a turn: every heading.
+  problem.goals[0].orientation = Interval{-4.0, 4.0};
+  EXPECT_TRUE(goal_reached(scenario, problem, 30, at(50.0, 0.0, 7.0, 3.1)));
+  EXPECT_NEAR(commonroad::normalised_orientation(Interval{-4.0, 4.0}).hi - commonroad::normalised_orientation(Interval{-4.0, 4.0}).lo, turn, 1e-12);
+}
+
 TEST_F(GoalTest, AnyGoalStateCountsAndTheFailuresOfEachAreListed) {
   GoalState later = problem.goals[0];
   later.time = Interval{60.0, 80.0};
