@@ -382,9 +382,17 @@ Scenario parse_scenario(const std::string& xml, const std::string& name) {
   // 2018b: <obstacle> with <role>static|dynamic</role>.
   for (const pugi::xml_node n : root.children("obstacle"))
     sc.obstacles.push_back(obstacle(c, n, std::string(n.child("role").text().get()) == "dynamic"));
+  // Ids are unique in a file (the schema's key): two obstacles or two planning problems of
+  // one id would share a run folder, a solution and a verdict. (Files at hand repeat an id
+  // across kinds, a lanelet's as a sign's: that much is read.)
+  std::set<int> obstacle_ids, problem_ids;
+  for (const Obstacle& o : sc.obstacles)
+    if (!obstacle_ids.insert(o.id).second)
+      throw LoadError(name + ": obstacle id " + std::to_string(o.id) + " is given twice (CommonRoad ids are unique in a file)");
   for (const pugi::xml_node n : root.children("planningProblem")) {
     PlanningProblem p;
     p.id = integer_attr(c, n, "id");
+    if (!problem_ids.insert(p.id).second) c.fail(n, "planning problem id given twice (CommonRoad ids are unique in a file)");
     const pugi::xml_node init = n.child("initialState");
     if (!init) c.fail(n, "missing <initialState>");
     p.initial = state(c, init, false);

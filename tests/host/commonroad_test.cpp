@@ -91,6 +91,24 @@ TEST(Loader, ANumberIsTheWholeTextOfItsElement) {
   EXPECT_THROW((void)x_of("1<b/>"), LoadError);
 }
 
+TEST(Loader, AnIdGivenTwiceToObstaclesOrPlanningProblemsIsAnError) {
+  // Two planning problems of one id shared a run folder, the second overwriting the first.
+  const std::string pp = "<planningProblem id=\"100\"><initialState><position><point><x>0</x><y>0</y></point></position>"
+                         "<time><exact>0</exact></time></initialState></planningProblem>";
+  const std::string head = "<commonRoad benchmarkID=\"ZAM_Dup-1_1_T-1\" commonRoadVersion=\"2020a\" timeStepSize=\"0.1\">";
+  try {
+    (void)parse_scenario(head + pp + pp + "</commonRoad>", "dup.xml");
+    ADD_FAILURE() << "accepted";
+  } catch (const LoadError& e) {
+    EXPECT_STREQ(e.what(), "dup.xml: <planningProblem id=\"100\">: planning problem id given twice (CommonRoad ids are unique in a file)");
+  }
+  const std::string obstacle = "<staticObstacle id=\"7\"><type>unknown</type><shape><circle><radius>1</radius></circle></shape>"
+                               "<initialState><position><point><x>0</x><y>0</y></point></position><orientation><exact>0"
+                               "</exact></orientation><time><exact>0</exact></time></initialState></staticObstacle>";
+  EXPECT_THROW((void)parse_scenario(head + obstacle + obstacle + "</commonRoad>", "dup.xml"), LoadError);
+  EXPECT_NO_THROW((void)parse_scenario(head + obstacle + pp + "</commonRoad>", "dup.xml"));
+}
+
 TEST(Loader, APositionGivenAsARegionIsItsCentre) {
   // CommonRoad's schema allows a state's position as shapes (DEU_A9-3_1 has such
   // obstacles); it was rejected with "only an exact <point> position is supported".
