@@ -20,22 +20,29 @@ struct Checker {
   void positive(double v, const char* what) { require(std::isfinite(v) && v > 0.0, what); }
   void non_negative(double v, const char* what) { require(std::isfinite(v) && v >= 0.0, what); }
   void finite(double v, const char* what) { require(std::isfinite(v), what); }
+  /// lo < v <= hi: a physical range (no loop may run for as long as a value allows).
+  void within(double v, double lo, double hi, const char* what) { require(std::isfinite(v) && v > lo && v <= hi, what); }
 };
 
+/// The largest cost weight: every weighted term stays many orders below overflow.
+constexpr double kMaxWeight = 1e6;
+
 void check_vehicle(Checker& c, const VehicleParams& v) {
-  c.positive(v.length, "vehicle.length must be finite and > 0");
-  c.positive(v.width, "vehicle.width must be finite and > 0");
-  c.positive(v.wheelbase, "vehicle.wheelbase must be finite and > 0");
+  // Physical ranges: a road vehicle, not a kilometre-long one (vehicle.length 1e9 had made
+  // one cycle run for ever).
+  c.within(v.length, 0.0, 30.0, "vehicle.length must be in (0, 30] m");
+  c.within(v.width, 0.0, 5.0, "vehicle.width must be in (0, 5] m");
+  c.within(v.wheelbase, 0.0, 20.0, "vehicle.wheelbase must be in (0, 20] m");
   c.require(std::isfinite(v.max_steering_angle) && v.max_steering_angle > 0.0 &&
                 v.max_steering_angle < 1.5,
             "vehicle.max_steering_angle must be in (0, 1.5) rad");
-  c.positive(v.a_max, "vehicle.a_max must be finite and > 0");
-  c.require(std::isfinite(v.a_min) && v.a_min < 0.0, "vehicle.a_min must be finite and < 0");
-  c.positive(v.v_switch, "vehicle.v_switch must be finite and > 0");
-  c.positive(v.v_max, "vehicle.v_max must be finite and > 0");
-  c.positive(v.kappa_dot_max, "vehicle.kappa_dot_max must be finite and > 0");
-  c.positive(v.a_lat_max, "vehicle.a_lat_max must be finite and > 0");
-  c.positive(v.friction_max, "vehicle.friction_max must be finite and > 0");
+  c.within(v.a_max, 0.0, 30.0, "vehicle.a_max must be in (0, 30] m/s^2");
+  c.require(std::isfinite(v.a_min) && v.a_min < 0.0 && v.a_min >= -30.0, "vehicle.a_min must be in [-30, 0) m/s^2");
+  c.within(v.v_switch, 0.0, 100.0, "vehicle.v_switch must be in (0, 100] m/s");
+  c.within(v.v_max, 0.0, 100.0, "vehicle.v_max must be in (0, 100] m/s");
+  c.within(v.kappa_dot_max, 0.0, 1000.0, "vehicle.kappa_dot_max must be in (0, 1000] 1/(m s)");
+  c.within(v.a_lat_max, 0.0, 30.0, "vehicle.a_lat_max must be in (0, 30] m/s^2");
+  c.within(v.friction_max, 0.0, 30.0, "vehicle.friction_max must be in (0, 30] m/s^2");
 }
 
 void check_sampling(Checker& c, const SamplingConfig& s, const VehicleParams& v) {
@@ -68,19 +75,19 @@ void check_sampling(Checker& c, const SamplingConfig& s, const VehicleParams& v)
 }
 
 void check_cost(Checker& c, const CostConfig& w) {
-  c.non_negative(w.w_ref, "cost.w_ref must be finite and >= 0");
-  c.non_negative(w.w_vel, "cost.w_vel must be finite and >= 0");
-  c.non_negative(w.w_lat_acc, "cost.w_lat_acc must be finite and >= 0");
-  c.non_negative(w.w_lon_acc, "cost.w_lon_acc must be finite and >= 0");
-  c.non_negative(w.w_lon_jerk, "cost.w_lon_jerk must be finite and >= 0");
-  c.non_negative(w.w_lat_jerk, "cost.w_lat_jerk must be finite and >= 0");
+  c.require(std::isfinite(w.w_ref) && w.w_ref >= 0.0 && w.w_ref <= kMaxWeight, "cost.w_ref must be in [0, 1e6]");
+  c.require(std::isfinite(w.w_vel) && w.w_vel >= 0.0 && w.w_vel <= kMaxWeight, "cost.w_vel must be in [0, 1e6]");
+  c.require(std::isfinite(w.w_lat_acc) && w.w_lat_acc >= 0.0 && w.w_lat_acc <= kMaxWeight, "cost.w_lat_acc must be in [0, 1e6]");
+  c.require(std::isfinite(w.w_lon_acc) && w.w_lon_acc >= 0.0 && w.w_lon_acc <= kMaxWeight, "cost.w_lon_acc must be in [0, 1e6]");
+  c.require(std::isfinite(w.w_lon_jerk) && w.w_lon_jerk >= 0.0 && w.w_lon_jerk <= kMaxWeight, "cost.w_lon_jerk must be in [0, 1e6]");
+  c.require(std::isfinite(w.w_lat_jerk) && w.w_lat_jerk >= 0.0 && w.w_lat_jerk <= kMaxWeight, "cost.w_lat_jerk must be in [0, 1e6]");
   c.require(w.velocity_exponent >= 1 && w.velocity_exponent <= 8,
             "cost.velocity_exponent must be an integer in [1, 8]");
-  c.non_negative(w.desired_speed, "cost.desired_speed must be finite and >= 0");
-  c.non_negative(w.w_prox, "cost.w_prox must be finite and >= 0");
-  c.non_negative(w.w_target, "cost.w_target must be finite and >= 0");
-  c.non_negative(w.w_goal, "cost.w_goal must be finite and >= 0");
-  c.non_negative(w.w_goal_miss, "cost.w_goal_miss must be finite and >= 0");
+  c.require(std::isfinite(w.desired_speed) && w.desired_speed >= 0.0 && w.desired_speed <= 100.0, "cost.desired_speed must be in [0, 100] m/s");
+  c.require(std::isfinite(w.w_prox) && w.w_prox >= 0.0 && w.w_prox <= kMaxWeight, "cost.w_prox must be in [0, 1e6]");
+  c.require(std::isfinite(w.w_target) && w.w_target >= 0.0 && w.w_target <= kMaxWeight, "cost.w_target must be in [0, 1e6]");
+  c.require(std::isfinite(w.w_goal) && w.w_goal >= 0.0 && w.w_goal <= kMaxWeight, "cost.w_goal must be in [0, 1e6]");
+  c.require(std::isfinite(w.w_goal_miss) && w.w_goal_miss >= 0.0 && w.w_goal_miss <= kMaxWeight, "cost.w_goal_miss must be in [0, 1e6]");
   c.require(std::isfinite(w.goal_speed_time) && w.goal_speed_time >= 0.0 && w.goal_speed_time <= 60.0,
             "cost.goal_speed_time must be in [0, 60] s");
   c.require(std::isfinite(w.goal_heading_margin) && w.goal_heading_margin >= 0.0 && w.goal_heading_margin <= 0.5,

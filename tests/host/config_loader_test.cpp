@@ -58,7 +58,14 @@ TEST(ConfigLoader, OutOfRangeValuesUseTheCoreRules) {
   // Found by the config fuzzer ("{{}}w"): a mapping as a key escaped as yaml-cpp's exception.
   EXPECT_EQ(error_of("{{}}w"), "test.yaml:1:2: a key must be a plain name");
   EXPECT_EQ(error_of("sampling:\n  [a]: 1\n"), "test.yaml:2:3: sampling: a key must be a plain name");
-  EXPECT_EQ(error_of("vehicle:\n  a_min: 2\n"), "test.yaml: vehicle.a_min must be finite and < 0");
+  EXPECT_EQ(error_of("vehicle:\n  a_min: 2\n"), "test.yaml: vehicle.a_min must be in [-30, 0) m/s^2");
+  // Physical ranges (issue 42: vehicle.length 4294967297 made a cycle run for ever; a weight
+  // of 1e308 overflowed the costs).
+  EXPECT_EQ(error_of("vehicle:\n  length: 4294967297\n"), "test.yaml: vehicle.length must be in (0, 30] m");
+  EXPECT_EQ(error_of("vehicle:\n  length: 1e9\n"), "test.yaml: vehicle.length must be in (0, 30] m");
+  EXPECT_EQ(error_of("vehicle:\n  friction_max: 100\n"), "test.yaml: vehicle.friction_max must be in (0, 30] m/s^2");
+  EXPECT_EQ(error_of("cost:\n  w_ref: 1e308\n"), "test.yaml: cost.w_ref must be in [0, 1e6]");
+  EXPECT_EQ(error_of("vehicle:\n  length: 30\n"), "");  // a bus with its trailer fits
   EXPECT_EQ(error_of("horizon:\n  steps: 500\n"), "test.yaml: horizon.steps exceeds kMaxSteps");
 }
 
