@@ -134,6 +134,19 @@ def parse_grid(items):
     return grid
 
 
+def check_type(key, current, value):
+    """A grid value of the field's own kind: a flag takes true / false, a count an integer,
+    a real number a number (not a flag: true is not 1.0)."""
+    if isinstance(current, bool):
+        ok, kind = isinstance(value, bool), "true or false"
+    elif isinstance(current, int):
+        ok, kind = isinstance(value, int) and not isinstance(value, bool), "an integer"
+    else:
+        ok, kind = isinstance(value, (int, float)) and not isinstance(value, bool), "a number"
+    if not ok:
+        raise CampaignError(f"--grid {key}={json.dumps(value)}: {key} takes {kind}")
+
+
 def configurations(base, grid):
     """Every combination of the grid's values on the base configuration, in order (the
     last key varies fastest): [{"id", "values", "yaml"}]; each one validated here, so a bad
@@ -152,8 +165,13 @@ def configurations(base, grid):
         for (key, _), value in zip(grid, combo):
             section, field = key.split(".", 1)
             try:
+                current = getattr(getattr(cfg, section), field)
+            except AttributeError as e:
+                raise CampaignError(f"--grid {key}={json.dumps(value)}: {e}") from None
+            check_type(key, current, value)
+            try:
                 setattr(getattr(cfg, section), field, value)
-            except (AttributeError, TypeError, ValueError) as e:
+            except (AttributeError, TypeError, ValueError, RuntimeError) as e:
                 raise CampaignError(f"--grid {key}={json.dumps(value)}: {e}") from None
             values[key] = getattr(getattr(cfg, section), field)  # as the field holds it (5 -> 5.0)
         cid = f"c{i:0{width}d}"

@@ -167,7 +167,10 @@ def test_resume_refuses_a_folder_of_another_configuration(tmp_path):
     (["--grid", "nosection.t_max=1"], "--grid nosection.t_max=1:"),
     (["--grid", "sampling.t_max=fast"], "--grid sampling.t_max: 'fast' is not true, false or a number"),
     (["--grid", "sampling.t_max"], "expected section.key=value"),
-    (["--grid", "collision.check_all=1"], "--grid collision.check_all=1:"),
+    (["--grid", "collision.check_all=1"], "--grid collision.check_all=1: collision.check_all takes true or false"),
+    # Issue 42: 2.5 for a count ended in a traceback, true for a real number became 1.0.
+    (["--grid", "sampling.t_count=2.5"], "--grid sampling.t_count=2.5: sampling.t_count takes an integer"),
+    (["--grid", "sampling.t_max=true"], "--grid sampling.t_max=true: sampling.t_max takes a number"),
     (["--grid", "sampling.t_min=9"], "configuration c0 (sampling.t_min=9.0): InvalidConfig: sampling.t_max must be in [t_min, 60] s"),
     (["--config", "/nonexistent/base.yaml"], "--config /nonexistent/base.yaml:"),
     (["--scheduler", "tcp://127.0.0.1:9", "--connect-timeout", "2"], "--scheduler tcp://127.0.0.1:9: cannot connect"),
