@@ -1,6 +1,7 @@
 #include "sim/results.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -74,35 +75,71 @@ std::string summary_json(const std::vector<SimResult>& results) {
   return a.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
+namespace {
+
+/// Reads the fields of summary row `index` (of `scenario`): each of the type it has in our
+/// rows, its default where the row leaves it out or gives null; another type is an error
+/// that names the row and the field.
+struct RowReader {
+  const nlohmann::json& j;
+  std::size_t index;
+  std::string scenario;
+
+  [[noreturn]] void wrong(const char* key, const char* kind) const {
+    throw std::runtime_error("summary row " + std::to_string(index + 1) + " (" + scenario + "): field '" + key +
+                             "' must be " + kind + ", not " + j[key].dump());
+  }
+  [[nodiscard]] bool absent(const char* key) const { return !j.contains(key) || j[key].is_null(); }
+  [[nodiscard]] std::string text(const char* key) const {
+    if (absent(key)) return "";
+    if (!j[key].is_string()) wrong(key, "a string");
+    return j[key].get<std::string>();
+  }
+  [[nodiscard]] int integer(const char* key) const {
+    if (absent(key)) return 0;
+    const nlohmann::json& v = j[key];
+    if (!v.is_number_integer() || v.get<long long>() < INT_MIN || v.get<long long>() > INT_MAX) wrong(key, "an integer");
+    return v.get<int>();
+  }
+  [[nodiscard]] std::optional<double> number(const char* key) const {
+    if (absent(key)) return std::nullopt;
+    if (!j[key].is_number()) wrong(key, "a number or null");
+    return j[key].get<double>();
+  }
+};
+
+}  // namespace
+
 std::vector<SimResult> summary_from_json(const std::string& text) {
   const nlohmann::json a = nlohmann::json::parse(text, nullptr, false);
   if (!a.is_array()) throw std::runtime_error("not a JSON array of summary rows");
   std::vector<SimResult> out;
-  auto num = [](const nlohmann::json& v) { return v.is_number() ? std::optional<double>(v.get<double>()) : std::nullopt; };
-  for (const nlohmann::json& j : a) {
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const nlohmann::json& j = a[i];
     if (!j.is_object() || !j.contains("scenario") || !j["scenario"].is_string() || !j.contains("outcome") ||
         !j["outcome"].is_string())
-      throw std::runtime_error("a summary row without a scenario and an outcome");
+      throw std::runtime_error("summary row " + std::to_string(i + 1) + ": without a scenario and an outcome");
     SimResult r;
     r.scenario = j["scenario"].get<std::string>();
-    r.benchmark_id = j.value("benchmark_id", std::string());
-    r.file = j.value("file", std::string());
-    r.planning_problem = j.value("planning_problem", 0);
-    r.run_dir = j.value("run_dir", std::string());
+    const RowReader f{j, i, r.scenario};
+    r.benchmark_id = f.text("benchmark_id");
+    r.file = f.text("file");
+    r.planning_problem = f.integer("planning_problem");
+    r.run_dir = f.text("run_dir");
     const std::string outcome = j["outcome"].get<std::string>();
     const std::optional<RunOutcome> o = parse_outcome(outcome);
     if (!o) throw std::runtime_error("a summary row of " + r.scenario + " with an unknown outcome '" + outcome + "'");
     r.outcome = *o;
-    r.message = j.value("message", std::string());
-    r.steps = j.value("steps", 0);
-    r.time_to_goal_s = num(j.value("time_to_goal_s", nlohmann::json()));
-    r.min_obstacle_distance_m = num(j.value("min_obstacle_distance_m", nlohmann::json()));
+    r.message = f.text("message");
+    r.steps = f.integer("steps");
+    r.time_to_goal_s = f.number("time_to_goal_s");
+    r.min_obstacle_distance_m = f.number("min_obstacle_distance_m");
     // The figures every row of ours has; one a row leaves out reads as 0.
-    r.max_abs_lat_accel = num(j.value("max_abs_lat_accel", nlohmann::json())).value_or(0.0);
-    r.max_abs_jerk = num(j.value("max_abs_jerk", nlohmann::json())).value_or(0.0);
-    r.cycle_time_us_median = num(j.value("cycle_time_us_median", nlohmann::json())).value_or(0.0);
-    r.cycle_time_us_max = num(j.value("cycle_time_us_max", nlohmann::json())).value_or(0.0);
-    r.deadline_misses = j.value("deadline_misses", 0);
+    r.max_abs_lat_accel = f.number("max_abs_lat_accel").value_or(0.0);
+    r.max_abs_jerk = f.number("max_abs_jerk").value_or(0.0);
+    r.cycle_time_us_median = f.number("cycle_time_us_median").value_or(0.0);
+    r.cycle_time_us_max = f.number("cycle_time_us_max").value_or(0.0);
+    r.deadline_misses = f.integer("deadline_misses");
     r.campaign_config = config_from_json(j, r.scenario);
     agents_from_json(j, r);
     out.push_back(std::move(r));

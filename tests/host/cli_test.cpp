@@ -119,6 +119,27 @@ TEST(Cli, AnEmptyOutputPathIsAUsageErrorThatNamesTheOption) {
   fs::remove_all(d);
 }
 
+TEST(Cli, AReportOnARowWithAWronglyTypedFieldNamesTheRowAndTheField) {
+  // Issue 42: "internal error ... type_error.302" for a string `steps`; a string where a
+  // number belongs elsewhere was read silently.
+  const fs::path d = temp_dir("report_types");
+  fs::create_directories(d);
+  const std::pair<const char*, const char*> cases[] = {
+      {R"("steps": "x")", "summary row 2 (B): field 'steps' must be an integer, not \"x\""},
+      {R"("max_abs_jerk": "3")", "summary row 2 (B): field 'max_abs_jerk' must be a number or null, not \"3\""},
+      {R"("message": 5)", "summary row 2 (B): field 'message' must be a string, not 5"},
+  };
+  for (const auto& [field, message] : cases) {
+    std::ofstream(d / "summary.json") << R"([{"scenario": "A", "outcome": "goal_reached", "steps": 3},)"
+                                      << R"( {"scenario": "B", "outcome": "timeout", )" << field << "}]\n";
+    const CliRun r = run("report " + d.string());
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("internal error"), std::string::npos) << r.out;
+  }
+  fs::remove_all(d);
+}
+
 TEST(Cli, HelpOnEverySubcommand) {
   for (const char* sub : {"", "plan ", "bench "}) {
     const CliRun r = run(std::string(sub) + "--help");
