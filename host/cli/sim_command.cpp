@@ -409,7 +409,9 @@ void add_sim_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--record-inputs", opt->record_inputs,
                   "write the planner inputs of the first run's first cycles as C++ source (embedded/data)")
       ->check(output_path());
-  cmd->add_option("--record-name", opt->record_name, "function name in that source")->capture_default_str();
+  cmd->add_option("--record-name", opt->record_name, "function name in that source")
+      ->check(cpp_identifier())
+      ->capture_default_str();
   cmd->add_option("--record-cycles", opt->record_cycles, "cycles recorded")->capture_default_str()->check(CLI::Range(1, 50));
   cmd->add_flag("--dds", opt->dds, "plan through `rtplan node` over DDS (ROS_DOMAIN_ID or --domain; CYCLONEDDS_URI)");
   cmd->add_flag("--wire", opt->wire, "plan in-process through the same messages as --dds (its reference run)");

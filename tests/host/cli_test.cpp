@@ -105,6 +105,11 @@ TEST(Cli, AnEmptyOutputPathIsAUsageErrorThatNamesTheOption) {
       {"--out", "bench --paper --out ''"},
       {"--out", "report --out '' " + (d / "o").string()},
   };
+  // A --record-name that is no identifier would be pasted into the generated C++ source.
+  const CliRun name = run("sim --out " + (d / "o").string() + " --record-inputs " + (d / "x.inc").string() +
+                          " --record-name 'f(); system(\"x\")' " + scenario);
+  EXPECT_EQ(name.code, 2) << name.out;
+  EXPECT_NE(name.out.find("--record-name: 'f(); system(\"x\")' is not a C++ identifier"), std::string::npos) << name.out;
   for (const auto& [option, args] : cases) {
     const std::string cmd = "cd " + d.string() + " && " + std::string(RTPLAN_CLI) + " " + args + " 2>&1";
     FILE* p = popen(cmd.c_str(), "r");
