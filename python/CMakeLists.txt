@@ -12,6 +12,12 @@ find_package(pybind11 CONFIG REQUIRED)
 pybind11_add_module(rtplan_python MODULE rtplan_module.cpp)
 set_target_properties(rtplan_python PROPERTIES OUTPUT_NAME _rtplan LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/rtplan)
 target_link_libraries(rtplan_python PRIVATE rtplan::host rtplan::warnings)
+# pybind11 links its modules with a plain -flto, which makes GCC's lto-wrapper note "using
+# serial compilation of N LTRANS jobs" at every build; the jobserver's count says the same
+# thing without the note.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_link_options(rtplan_python PRIVATE -flto=auto)
+endif()
 # The package's Python files, copied beside the extension (configure_file re-copies on change).
 set(RTPLAN_PY_FILES __init__.py campaign.py)
 foreach(f IN LISTS RTPLAN_PY_FILES)

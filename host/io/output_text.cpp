@@ -73,8 +73,17 @@ std::string xml_escape(std::string_view text) {
 }
 
 std::string script_safe_json(std::string json) {
-  for (std::size_t p = json.find("</"); p != std::string::npos; p = json.find("</", p + 3)) json.insert(p + 1, "\\");
-  return json;
+  // Built by appending (GCC 12 warns -Wrestrict, falsely, on string::insert of a literal).
+  std::string out;
+  out.reserve(json.size());
+  std::size_t from = 0;
+  for (std::size_t p = json.find("</"); p != std::string::npos; p = json.find("</", p + 2)) {
+    out.append(json, from, p + 1 - from);
+    out += '\\';
+    from = p + 1;
+  }
+  out.append(json, from, std::string::npos);
+  return out;
 }
 
 }  // namespace rtplan::host
