@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <limits>
 #include <array>
 #include <memory>
 #include <mutex>
@@ -253,7 +254,7 @@ void to_obstacle(const py::dict& d, std::size_t index, Obstacle& o) {
   auto get = [&](const char* k, double def) { return d.contains(k) ? d[k].cast<double>() : def; };
   o = Obstacle{};
   o.id = d.contains("id") ? d["id"].cast<int>() : static_cast<int>(index);
-  o.current = {get("x", NAN), get("y", NAN), get("theta", 0.0)};
+  o.current = {get("x", std::numeric_limits<double>::quiet_NaN()), get("y", std::numeric_limits<double>::quiet_NaN()), get("theta", 0.0)};
   o.speed = get("speed", 0.0);
   if (d.contains("radius")) {
     o.shape.type = ShapeType::Circle;

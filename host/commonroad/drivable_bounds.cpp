@@ -1,5 +1,6 @@
 #include "commonroad/drivable_bounds.hpp"
 
+#include <limits>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -126,8 +127,8 @@ void drivable_bounds(const LaneletUnion& road, const std::vector<Point2>& refere
   for (const std::vector<Station>& run : runs) {
     if (run.empty()) continue;
     if (!left.empty()) {
-      left.push_back({NAN, NAN});
-      right.push_back({NAN, NAN});
+      left.push_back({std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()});
+      right.push_back({std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()});
     }
     side_bound(road, run, 1.0, max_width, left);
     side_bound(road, run, -1.0, max_width, right);

@@ -1,5 +1,6 @@
 #include "commonroad/lanelet_union.hpp"
 
+#include <limits>
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -40,7 +41,7 @@ LaneletUnion::LaneletUnion(const Scenario& sc) {
 
 void LaneletUnion::add(std::vector<Point2> polygon) {
   if (polygon.size() < 3) return;
-  Area a{std::move(polygon), INFINITY, -INFINITY, INFINITY, -INFINITY};
+  Area a{std::move(polygon), std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   for (const Point2& p : a.polygon) {
     a.x_lo = std::min(a.x_lo, p.x);
     a.x_hi = std::max(a.x_hi, p.x);

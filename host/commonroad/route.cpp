@@ -361,7 +361,7 @@ std::optional<Point2> goal_point(const Scenario& sc, const PlanningProblem& pp, 
 /// Why no lanelet starts the route: where the initial state is and how far the nearest
 /// centre line is (an initial state off the map lacks what planning needs).
 std::string no_start_message(const Scenario& sc, Point2 p) {
-  double best = INFINITY;
+  double best = std::numeric_limits<double>::infinity();
   int id = 0;
   for (const auto& [lid, l] : sc.lanelets)
     for (const Point2& c : l.center)

@@ -1,5 +1,6 @@
 #include "sim/goal.hpp"
 
+#include <limits>
 #include <algorithm>
 #include <cmath>
 
@@ -35,7 +36,7 @@ std::string unmet(const Scenario& sc, const commonroad::GoalState& g, int step, 
 /// Distance from p to polygon poly [m]: 0 inside, else to its nearest edge.
 double polygon_distance(Point2 p, const std::vector<Point2>& poly) {
   if (poly.size() >= 3 && commonroad::point_in_polygon(p, poly)) return 0.0;
-  double best = INFINITY;
+  double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
     best = std::min(best, commonroad::segment_distance(p, poly[j], poly[i]));
   return best;
@@ -44,7 +45,7 @@ double polygon_distance(Point2 p, const std::vector<Point2>& poly) {
 }  // namespace
 
 double goal_distance(const Scenario& sc, const commonroad::PlanningProblem& pp, const EgoSample& e) {
-  double best = INFINITY;
+  double best = std::numeric_limits<double>::infinity();
   for (const commonroad::GoalState& g : pp.goals) {
     if (g.lanelets.empty() && g.shapes.empty()) return 0.0;  // anywhere
     for (int id : g.lanelets) best = std::min(best, polygon_distance({e.x, e.y}, sc.lanelets.at(id).polygon()));

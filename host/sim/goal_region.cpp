@@ -1,5 +1,6 @@
 #include "sim/goal_region.hpp"
 
+#include <limits>
 #include <algorithm>
 #include <cmath>
 
@@ -53,7 +54,7 @@ Span slice_at(const ReferencePath& path, double s, const std::vector<std::vector
     else merged.push_back(sp);
   }
   Span best{1.0, -1.0};
-  double best_gap = INFINITY;
+  double best_gap = std::numeric_limits<double>::infinity();
   for (const Span& sp : merged) {
     const double lo = std::max(sp.lo, -width), hi = std::min(sp.hi, width);
     if (hi < lo) continue;
@@ -116,7 +117,7 @@ GoalSlices goal_slices(const Scenario& sc, const commonroad::GoalState& g, const
   out.s0 = s_a + 0.5 * out.ds;
   for (std::size_t k = 0; k < n; ++k) {
     const double lo_s = out.s0 + (static_cast<double>(k) - 0.5) * out.ds, hi_s = lo_s + out.ds;
-    GoalSlice sl{-INFINITY, INFINITY};
+    GoalSlice sl{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
     std::size_t nearest = 0;
     for (std::size_t i = 0; i < s_of.size(); ++i) {
       if (std::fabs(s_of[i] - lo_s - 0.5 * out.ds) < std::fabs(s_of[nearest] - lo_s - 0.5 * out.ds)) nearest = i;

@@ -1,5 +1,6 @@
 #include "sim/results.hpp"
 
+#include <limits>
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -276,7 +277,7 @@ std::string snapshot_svg(const SimResult& r, const commonroad::Scenario& sc, int
       plot.add_polygon(x, y, "#6a7fa8", "#203050");
     }
   }
-  double lo = INFINITY, hi = -INFINITY;
+  double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
   for (double c : r.candidate_costs)
     if (std::isfinite(c)) lo = std::min(lo, std::log1p(c)), hi = std::max(hi, std::log1p(c));
   for (int pass = 0; pass < 2; ++pass)

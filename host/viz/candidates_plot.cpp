@@ -1,5 +1,6 @@
 #include "viz/candidates_plot.hpp"
 
+#include <limits>
 #include <algorithm>
 #include <cmath>
 
@@ -27,7 +28,7 @@ void obstacle_outline(const Obstacle& o, const Pose& p, std::vector<double>& x, 
 
 /// The region of the figure: the candidates' bounding box with a margin [m].
 struct Region {
-  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -std::numeric_limits<double>::infinity(), y0 = std::numeric_limits<double>::infinity(), y1 = -std::numeric_limits<double>::infinity();
   void add(double x, double y) {
     x0 = std::min(x0, x); x1 = std::max(x1, x); y0 = std::min(y0, y); y1 = std::max(y1, y);
   }
@@ -76,7 +77,7 @@ std::string render(const Planner& planner, const PlannerOutput& out, bool cartes
                    std::span<const Point2> right = {}) {
   SvgPlot plot(cartesian ? "Candidates (Cartesian)" : "Candidates (curvilinear)",
                cartesian ? "x [m]" : "s [m]", cartesian ? "y [m]" : "d [m]", cartesian);
-  double lo = INFINITY, hi = -INFINITY;
+  double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
   for (const Candidate& c : out.candidates)
     if (c.reason == RejectReason::None) {
       lo = std::min(lo, std::log(1.0 + c.cost.total));
@@ -84,7 +85,7 @@ std::string render(const Planner& planner, const PlannerOutput& out, bool cartes
     }
   if (cartesian) {
     // The reference path around the candidates (20 m before and after them).
-    double s_lo = INFINITY, s_hi = -INFINITY;
+    double s_lo = std::numeric_limits<double>::infinity(), s_hi = -std::numeric_limits<double>::infinity();
     for (const TrajectoryPoint& p : out.trajectory) {
       s_lo = std::min(s_lo, p.s);
       s_hi = std::max(s_hi, p.s);

@@ -1,6 +1,7 @@
 // SupervisorCore: verification of the primary, the state machine and its hysteresis.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <cmath>
 #include <vector>
 
@@ -29,7 +30,7 @@ struct SupervisorFixture : ::testing::Test {
                       primary_planner.trajectory().points._buffer + primary_planner.trajectory().points._length);
     bad.msg = primary_planner.trajectory();
     bind_sequence(bad.msg.points, bad.points.data(), bad.points.size(), bad.points.size());
-    if (std::string(primary) == "bad") bad.points[4].pose.position.x = NAN;
+    if (std::string(primary) == "bad") bad.points[4].pose.position.x = std::numeric_limits<double>::quiet_NaN();
     return supervisor.cycle(in, &bad.msg, 0.0);
   }
   ReferenceBuffer reference;
@@ -96,7 +97,7 @@ TEST_F(SupervisorFixture, AMissingPrimaryIsStaleAndALongFallbackBrakes) {
 
 TEST_F(SupervisorFixture, AnInvalidStateGivesNoOutput) {
   messages.fill(input, 1.0, 0.1);
-  messages.odometry.pose.pose.position.x = NAN;
+  messages.odometry.pose.pose.position.x = std::numeric_limits<double>::quiet_NaN();
   const NodeInputs in{&messages.odometry, &messages.acceleration, &messages.objects.msg(), &messages.goal};
   EXPECT_FALSE(supervisor.cycle(in, nullptr, 0.0));
   EXPECT_STREQ(supervisor.status().reason, "rejected input: state.pose.pose is not finite");

@@ -4,6 +4,7 @@
 // predicted paths of any step), a Goal and a primary Trajectory; NodeCore and SupervisorCore
 // run cycles on them. Whatever the contents, nothing crashes, and a published trajectory
 // has finite poses and speeds and at most kMaxPoints points. A violation aborts.
+#include <limits>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -75,7 +76,7 @@ void fill_reference(ByteReader& r, Messages& m) {
     for (auto* v : {&m.centre, &m.left, &m.right}) {
       const std::size_t n = r.u8() % 40;
       for (std::size_t i = 0; i < n; ++i)
-        v->push_back((r.u8() & 15) == 0 ? PointMsg{NAN, NAN, 0.0} : PointMsg{r.value(-200.0, 200.0), r.value(-200.0, 200.0), 0.0});
+        v->push_back((r.u8() & 15) == 0 ? PointMsg{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(), 0.0} : PointMsg{r.value(-200.0, 200.0), r.value(-200.0, 200.0), 0.0});
     }
     m.reference.time_step_s = r.value(-1.0, 0.3);
     m.reference.resample_step_m = r.value(-1.0, 2.0);

@@ -1,6 +1,7 @@
 // CommonRoad loader, route, goal check and closed loop on real scenario files.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <filesystem>
 #include <fstream>
 
@@ -646,7 +647,7 @@ TEST(Goal, DistanceToTheGoalAreaIsEuclidean) {
 /// The sharpest turn between consecutive segments of a polyline (segments under 0.05 m
 /// skipped) [rad].
 double sharpest_turn(const std::vector<Point2>& p) {
-  double worst = 0.0, prev = NAN;
+  double worst = 0.0, prev = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t i = 1; i < p.size(); ++i) {
     const double dx = p[i].x - p[i - 1].x, dy = p[i].y - p[i - 1].y;
     if (std::hypot(dx, dy) < 0.05) continue;
@@ -716,7 +717,7 @@ double reference_y(const Route& r, double x) {
     if (r.reference[i].x <= x && r.reference[i + 1].x >= x && r.reference[i + 1].x > r.reference[i].x)
       return r.reference[i].y + (x - r.reference[i].x) / (r.reference[i + 1].x - r.reference[i].x) *
                                     (r.reference[i + 1].y - r.reference[i].y);
-  return NAN;
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 /// A problem that starts in lane 0's first lanelet (x = 2 m, heading +x) with goal `g`.

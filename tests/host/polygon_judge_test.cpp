@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -48,7 +49,7 @@ TEST(PolygonJudge, DistanceAgreesWithSampledBoundariesOnRandomBoxes) {
     const auto b = footprint_corners(pos(rng), pos(rng), ang(rng), len(rng), len(rng));
     const double d = polygon_distance(a, b);
     // The distance between boundary samples bounds it from above and meets it within the spacing.
-    double sampled = INFINITY;
+    double sampled = std::numeric_limits<double>::infinity();
     const auto walk = [](const std::array<Point2, 4>& p, int i) {
       const int e = i / 200, j = (e + 1) % 4;
       const double u = (i % 200) / 200.0;

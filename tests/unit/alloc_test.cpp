@@ -2,6 +2,7 @@
 // replaces malloc and operator new with counting versions in this test binary).
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <atomic>
 #include <cstdlib>
 #include <memory>
@@ -39,7 +40,7 @@ TEST(ZeroAllocation, PlanAllocatesNothing) {
   in.ego.v = 0.5;
   EXPECT_TRUE(is_outcome(planner->plan(in, *out)));
   // The fallback and error paths too.
-  in.ego.v = NAN;
+  in.ego.v = std::numeric_limits<double>::quiet_NaN();
   planner->plan(in, *out);
   EXPECT_EQ(test::allocation_count(), before);
 }

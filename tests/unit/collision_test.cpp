@@ -3,6 +3,7 @@
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
+#include <limits>
 #include <cmath>
 #include <memory>
 #include <cstring>
@@ -121,7 +122,7 @@ TEST(Collision, InvalidObstaclesAreRejectedWithTheirIndex) {
   o[1].shape.vertices.clear();
   for (Point2 v : {Point2{0, 0}, Point2{2, 0}, Point2{1, 0.2}, Point2{1, 2}}) o[1].shape.vertices.push_back(v);  // concave
   EXPECT_EQ(prepare_all(set, std::span<const Obstacle>(o, 2), 31, 0.1, *path, e), PlanStatus::InvalidInput);
-  o[0].current.x = NAN;
+  o[0].current.x = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(prepare_all(set, std::span<const Obstacle>(o, 1), 31, 0.1, *path, e), PlanStatus::InvalidInput);
   EXPECT_EQ(e.index, 0);
 }

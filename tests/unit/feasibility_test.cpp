@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <cmath>
 
 namespace rtplan {
@@ -177,10 +178,10 @@ TEST_F(FeasibilityTest, SingularFrameIsOutsidePath) {
 
 TEST_F(FeasibilityTest, NaNIsNeverFeasible) {
   auto k = straight(n, 10.0);
-  k.a[4] = NAN;
+  k.a[4] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_NE(check(k).reason, RejectReason::None);
   k = straight(n, 10.0);
-  k.kappa[4] = NAN;
+  k.kappa[4] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_NE(check(k).reason, RejectReason::None);
 }
 

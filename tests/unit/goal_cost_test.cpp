@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <cmath>
 #include <memory>
 
@@ -118,7 +119,7 @@ TEST(GoalCost, BadRegionsAreNamed) {
   r.slices[3] = {2.0, 1.0};
   EXPECT_STREQ(goal_error(r.g), "goal.slices: d_lo/d_hi is not an interval");
   r.slices[3] = {1.0, 2.0};
-  r.g.t_hi = NAN;
+  r.g.t_hi = std::numeric_limits<double>::quiet_NaN();
   EXPECT_STREQ(goal_error(r.g), "goal.t_lo/t_hi is not a finite window");
 }
 

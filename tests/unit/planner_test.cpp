@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -71,7 +72,7 @@ TEST_F(PlannerTest, NaNStateIsInvalidInput) {
   for (int field = 0; field < 6; ++field) {
     PlannerInput in = default_planner_input();
     double* f[] = {&in.ego.x, &in.ego.y, &in.ego.theta, &in.ego.v, &in.ego.a, &in.ego.kappa};
-    *f[field] = NAN;
+    *f[field] = std::numeric_limits<double>::quiet_NaN();
     EXPECT_EQ(planner->plan(in, *out), PlanStatus::InvalidInput) << field;
     EXPECT_TRUE(out->trajectory.empty());
     EXPECT_GT(std::strlen(out->error.what), 0u);
@@ -107,7 +108,7 @@ TEST(PlannerInit, BadPathsAndConfigsHaveExactStatus) {
   EXPECT_EQ(p->init(config, default_reference_path()), PlanStatus::InvalidConfig);
   EXPECT_STREQ(p->last_error().what, "sampling.t_count must be >= 1");
   config = {};
-  config.vehicle.wheelbase = NAN;
+  config.vehicle.wheelbase = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(p->init(config, default_reference_path()), PlanStatus::InvalidConfig);
   config = {};
   config.sampling.t_count = kMaxTimeSamples + 1;
@@ -173,7 +174,7 @@ TEST_F(PlannerTest, ArrivalTargetIsReachedInItsWindow) {
   in.target = LongitudinalTarget{p.s + 20.0, 1.5, 2.5, 8.0};
   ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
   EXPECT_EQ(out->candidate_count, 64u + 48u);
-  double best_miss = INFINITY;  // the candidates on a target profile arrive exactly
+  double best_miss = std::numeric_limits<double>::infinity();  // the candidates on a target profile arrive exactly
   for (const Candidate& c : out->candidates)
     if (c.reason == RejectReason::None) best_miss = std::fmin(best_miss, c.cost.target);
   EXPECT_LT(best_miss, 1e-6);
@@ -196,7 +197,7 @@ TEST_F(PlannerTest, NoArrivalProfileEndsBeforeTheShortestSampledEndTime) {
   in.target = LongitudinalTarget{p.s + 5.0, 0.1, 0.8, 0.0};  // reaches t_min: one profile, ending there
   ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
   EXPECT_EQ(out->candidate_count, 64u + 16u);
-  double v_at_min = INFINITY;  // the profile that arrives at rest does so at 0.8 s, not before
+  double v_at_min = std::numeric_limits<double>::infinity();  // the profile that arrives at rest does so at 0.8 s, not before
   for (std::size_t i = 64; i < out->candidate_count; ++i) {
     Trajectory t;
     ASSERT_TRUE(planner->candidate_trajectory(i, t));
@@ -208,7 +209,7 @@ TEST_F(PlannerTest, NoArrivalProfileEndsBeforeTheShortestSampledEndTime) {
 
 TEST_F(PlannerTest, BadArrivalTargetIsRejectedWithItsField) {
   PlannerInput in = default_planner_input();
-  in.target = LongitudinalTarget{NAN, 1.0, 2.0, 5.0};
+  in.target = LongitudinalTarget{std::numeric_limits<double>::quiet_NaN(), 1.0, 2.0, 5.0};
   EXPECT_EQ(planner->plan(in, *out), PlanStatus::InvalidInput);
   EXPECT_NE(std::strstr(out->error.what, "target.s"), nullptr);
   in.target = LongitudinalTarget{10.0, 2.0, 1.0, 5.0};
@@ -282,8 +283,8 @@ TEST(ReferencePathEval, NaNArcLengthGivesNaNNotAnIndex) {
   auto path = std::make_unique<ReferencePath>();
   ErrorDetail e;
   ASSERT_EQ(path->init(default_reference_path(), ReferenceConfig{}, e), PlanStatus::Ok);
-  EXPECT_TRUE(std::isnan(path->eval(NAN).x));
-  EXPECT_TRUE(std::isnan(path->eval_frame(NAN).kappa) || path->eval_frame(NAN).kappa == 0.0);
+  EXPECT_TRUE(std::isnan(path->eval(std::numeric_limits<double>::quiet_NaN()).x));
+  EXPECT_TRUE(std::isnan(path->eval_frame(std::numeric_limits<double>::quiet_NaN()).kappa) || path->eval_frame(std::numeric_limits<double>::quiet_NaN()).kappa == 0.0);
 }
 
 }  // namespace rtplan
@@ -351,7 +352,7 @@ TEST(PlannerBrake, BrakesToAStandstillWithinTheLimitsAndChecksObstacles) {
   in.obstacles = walls;
   EXPECT_EQ(planner->brake(in, *out), PlanStatus::Emergency);
   EXPECT_EQ(out->collision_obstacle, 0);
-  in.ego.v = NAN;
+  in.ego.v = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(planner->brake(in, *out), PlanStatus::InvalidInput);
 }
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <cmath>
 #include <random>
 
@@ -32,8 +33,8 @@ TEST(PortableMath, Atan2SpecialCases) {
   EXPECT_DOUBLE_EQ(pm::atan2(0.0, -1.0), pm::kPi);
   EXPECT_DOUBLE_EQ(pm::atan2(1.0, 0.0), pm::kHalfPi);
   EXPECT_DOUBLE_EQ(pm::atan2(-1.0, 0.0), -pm::kHalfPi);
-  EXPECT_TRUE(std::isnan(pm::atan2(NAN, 1.0)));
-  EXPECT_TRUE(std::isnan(pm::sin(INFINITY)));
+  EXPECT_TRUE(std::isnan(pm::atan2(std::numeric_limits<double>::quiet_NaN(), 1.0)));
+  EXPECT_TRUE(std::isnan(pm::sin(std::numeric_limits<double>::infinity())));
 }
 
 TEST(PortableMath, WrapAngleIntoHalfOpenInterval) {

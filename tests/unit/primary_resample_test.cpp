@@ -2,6 +2,7 @@
 // rejected with the check and the received point's index.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -85,7 +86,7 @@ TEST(PrimaryResample, WhatCannotBeCheckedIsRejectedWithItsIndex) {
   std::vector<TrajectoryPoint> pts = varying(50, 3.0);
   EXPECT_EQ(resample_primary({pts.data(), 1}, 0.0, kDt, kSteps, 0.05, out).failed, VerifyCheck::Shape);
   std::vector<TrajectoryPoint> nan = pts;
-  nan[17].kappa = NAN;
+  nan[17].kappa = std::numeric_limits<double>::quiet_NaN();
   const VerifyResult r = resample_primary(nan, 0.0, kDt, kSteps, 0.05, out);
   EXPECT_EQ(r.failed, VerifyCheck::NotFinite);
   EXPECT_EQ(r.index, 17);

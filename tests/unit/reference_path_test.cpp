@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -80,10 +81,10 @@ TEST_F(PathFixture, RejectsTooFewPoints) {
 
 TEST_F(PathFixture, RejectsNonFinitePointAndNamesIt) {
   std::vector<Point2> pts = test::straight_path(10.0);
-  pts[4].y = NAN;
+  pts[4].y = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(init(pts), PlanStatus::PathNotFinite);
   EXPECT_EQ(detail.index, 4);
-  pts[4].y = INFINITY;
+  pts[4].y = std::numeric_limits<double>::infinity();
   EXPECT_EQ(init(pts), PlanStatus::PathNotFinite);
 }
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -113,7 +114,7 @@ TEST(RoadFit, BadFitSettingsAreInvalidConfig) {
   EXPECT_EQ(planner->init(cfg, kStraight, narrowed_left(0.6), kRight), PlanStatus::InvalidConfig);
   EXPECT_STREQ(planner->last_error().what, "reference.fit_slope must be in (0, 1] m/m");
   cfg = {};
-  cfg.reference.fit_margin = NAN;
+  cfg.reference.fit_margin = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(planner->init(cfg, kStraight, narrowed_left(0.6), kRight), PlanStatus::InvalidConfig);
 }
 

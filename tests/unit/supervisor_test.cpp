@@ -2,6 +2,7 @@
 // its named reason, the active trajectory's source, the hysteresis, the configuration check.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -29,7 +30,7 @@ struct SupervisorTest : ::testing::Test {
   }
   std::vector<TrajectoryPoint> bad() const {
     std::vector<TrajectoryPoint> b = good;
-    b[4].x = NAN;
+    b[4].x = std::numeric_limits<double>::quiet_NaN();
     return b;
   }
   std::unique_ptr<Planner> planner = std::make_unique<Planner>();
@@ -128,7 +129,7 @@ TEST_F(SupervisorTest, InitRejectsWhatCannotWork) {
   EXPECT_EQ(s.init(c), PlanStatus::InvalidConfig);
   EXPECT_STREQ(s.last_error().what, "supervisor.recover_cycles is less than 1");
   c = {};
-  c.fallback_timeout = NAN;
+  c.fallback_timeout = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(s.init(c), PlanStatus::InvalidConfig);
   c = {};
   c.standstill_speed = -1.0;

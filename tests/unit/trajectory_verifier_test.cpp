@@ -1,6 +1,7 @@
 // Planner::verify on hand-built good and bad trajectories: one test per check.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <cmath>
 #include <memory>
 
@@ -39,7 +40,7 @@ TEST_F(VerifyTest, Shape) {
 }
 
 TEST_F(VerifyTest, NotFinite) {
-  good[3].y = NAN;
+  good[3].y = std::numeric_limits<double>::quiet_NaN();
   const VerifyResult r = verify(good);
   EXPECT_EQ(r.failed, VerifyCheck::NotFinite);
   EXPECT_EQ(r.index, 3);
