@@ -423,7 +423,8 @@ TEST(Cli, SimInterruptedKeepsWhatFinished) {
   for (int i = 0; i < 200; ++i) {
     const fs::path f = d / ("copy" + std::to_string(i) + ".xml");
     fs::copy_file(scenario, f);
-    files += " " + f.string();
+    files += ' ';  // (not " " + f.string(): GCC 12 warns -Wrestrict, falsely, on that insert)
+    files += f.string();
   }
   const std::string cmd = std::string(RTPLAN_CLI) + " sim --out " + (d / "o").string() + files + " > " +
                           (d / "log").string() + " 2>&1";
