@@ -36,7 +36,8 @@ set(RTPLAN_CORE_SOURCE_FILES
   src/swept_footprints.cpp
   src/trajectory_verifier.cpp
   src/primary_resample.cpp
-  src/supervisor.cpp)
+  src/supervisor.cpp
+  src/traffic_rules.cpp)
 
 # Options of every core build: bit-identical arithmetic (no fused multiply-add, no
 # fast-math), the embedded rules, and no errno from sqrt (-fno-math-errno: the result of

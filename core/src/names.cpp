@@ -35,6 +35,8 @@ const char* to_string(RejectReason r) {
     case RejectReason::YawRate: return "YawRate";
     case RejectReason::Collision: return "Collision";
     case RejectReason::OffRoad: return "OffRoad";
+    case RejectReason::SpeedLimit: return "SpeedLimit";
+    case RejectReason::StopLine: return "StopLine";
     case RejectReason::Pruned: return "Pruned";
     case RejectReason::Count: break;
   }

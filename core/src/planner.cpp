@@ -112,6 +112,9 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   // 1.-3. Validate the input, the Frenet start state, validate the obstacles.
   if (begin_cycle(input, out) != PlanStatus::Ok) return out.status;
   const std::uint64_t t0 = now();
+  rules_ = input.rules;
+  lines_passed_ = unstoppable_lines(rules_, start_.s + footprint_.half_length, start_.s_dot, config_.rules.stop_decel_max);
+  out.stop_lines_passed = lines_passed_;
   // 4. What to drive with: the input's speed and targets, or those the goal asks for.
   out.pursuit = steer(input);
   PlannerInput in = input;
@@ -146,8 +149,21 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
     out.cost = c.cost;
     out.status = PlanStatus::Ok;
   } else if (write_fallback(v_des, out) == PlanStatus::Emergency && out.collision_step >= 0) {
-    // 9b. Braking meets an obstacle too: the candidate that meets one latest, if later.
-    take_latest_collision(out);
+    // 9a. Braking meets an obstacle too: a free candidate that breaks a traffic rule to
+    // avoid it, 9b. else the candidate that meets one latest, if later.
+    best = break_rules(v_des, out);
+    if (best >= 0) {
+      const Candidate& c = candidates_[static_cast<std::size_t>(best)];
+      write_candidate(c, arc_lat_, out.trajectory);
+      out.selected = best;
+      out.cost = c.cost;
+      out.status = PlanStatus::Ok;
+      out.fallback_decel = 0.0;
+      out.fallback_steered = false;
+      out.collision_obstacle = out.collision_step = -1;
+    } else {
+      take_latest_collision(out);
+    }
   }
   // 10. State 0 is the measured state, exactly (the Frenet round trip is ill-conditioned
   // for the heading at a near standstill).
@@ -180,6 +196,7 @@ PlanStatus Planner::validate_input(const PlannerInput& in, PlannerOutput& out) {
   if (!std::isfinite(in.lateral_target) || std::fabs(in.lateral_target) > path_.projection_width())
     return fail(out, PlanStatus::InvalidInput, "lateral_target is not finite or beyond projection_width");
   if (const char* bad = goal_error(in.goal)) return fail(out, PlanStatus::InvalidInput, bad);
+  if (const char* bad = rules_error(in.rules)) return fail(out, PlanStatus::InvalidInput, bad);
   return in.target ? validate_target(*in.target, out) : PlanStatus::Ok;
 }
 
@@ -221,7 +238,33 @@ void Planner::generate_profiles(const PlannerInput& input, double v_target) {
   const std::size_t n = config_.horizon.steps + 1;
   make_samples(config_.sampling, start_.d, start_.s_dot, config_.vehicle.v_max, samples_, input.lateral_target, v_target);
   lon_.build(start_, samples_, path_, n, config_.horizon.dt, input.target);
+  check_profile_rules();
   lat_.build(start_, samples_, n, config_.horizon.dt);
+}
+
+void Planner::check_profile_rules() {
+  if (rules_.stop_lines.empty()) {
+    for (std::size_t p = 0; p < lon_.count; ++p) profile_rule_[p] = {};
+    return;
+  }
+  for (std::size_t p = 0; p < lon_.count; ++p)
+    profile_rule_[p] = lon_.reason[p] != RejectReason::None
+                           ? Feasibility{}
+                           : check_stop_lines(lon_.s[p], lon_.s_dot[p], lon_.time, lon_.points, footprint_.half_length,
+                                              rules_, config_.rules.stop_decel_max, lines_passed_);
+}
+
+std::int32_t Planner::break_rules(double v_des, PlannerOutput& out) {
+  // When the rules rejected nothing, the same candidates again would change nothing.
+  if (out.rejections[static_cast<std::size_t>(RejectReason::SpeedLimit)] +
+          out.rejections[static_cast<std::size_t>(RejectReason::StopLine)] == 0)
+    return -1;
+  rules_relaxed_ = true;
+  evaluate_candidates(v_des, out);
+  const std::int32_t best = select_collision_free(v_des, out);
+  rules_relaxed_ = false;
+  out.rules_broken = best >= 0;
+  return best;
 }
 
 bool Planner::goal_within_reach() const {
@@ -303,6 +346,10 @@ CostContext Planner::cost_context(double v_des) const {
 void Planner::start_candidate(Candidate& c, std::size_t p, std::size_t q) const {
   c.reason = lon_.reason[p];
   c.fail_step = lon_.fail_step[p];
+  if (c.reason == RejectReason::None && !rules_relaxed_) {
+    c.reason = profile_rule_[p].reason;
+    c.fail_step = profile_rule_[p].step;
+  }
   c.lon = static_cast<std::uint16_t>(p);
   c.lat = static_cast<std::uint16_t>(q);
   c.collision_checked = false;
@@ -318,7 +365,9 @@ void Planner::evaluate_one(Candidate& c, std::size_t p, std::size_t q, const Cos
     } else {
       compute_kinematics(lon_, p, lat_, q, kin_);
     }
-    const Feasibility f = check_feasibility(kin_, lon_.ref_dtheta[p], lon_.points, limits_);
+    Feasibility f = check_feasibility(kin_, lon_.ref_dtheta[p], lon_.points, limits_);
+    if (f.reason == RejectReason::None && !rules_.speed_limits.empty() && !rules_relaxed_)
+      f = check_speed_limits(lon_.s[p], kin_.v, lon_.time, lon_.points, rules_, config_.rules.limit_decel);
     c.reason = f.reason;
     c.fail_step = f.step;
     if (c.reason == RejectReason::None && ctx.prox_chunks != nullptr)

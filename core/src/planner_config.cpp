@@ -143,6 +143,16 @@ void check_pursuit(Checker& c, const PursuitConfig& p) {
             "pursuit.timing_horizon must be in (0, 60] s");
 }
 
+void check_rules(Checker& c, const RulesConfig& r) {
+  c.require(std::isfinite(r.speed_margin) && r.speed_margin >= 0.0 && r.speed_margin <= 5.0,
+            "rules.speed_margin must be in [0, 5] m/s");
+  c.require(std::isfinite(r.limit_decel) && r.limit_decel > 0.0 && r.limit_decel <= 20.0,
+            "rules.limit_decel must be in (0, 20] m/s^2");
+  c.require(std::isfinite(r.stop_gap) && r.stop_gap >= 0.0 && r.stop_gap <= 5.0, "rules.stop_gap must be in [0, 5] m");
+  c.require(std::isfinite(r.stop_decel_max) && r.stop_decel_max > 0.0 && r.stop_decel_max <= 20.0,
+            "rules.stop_decel_max must be in (0, 20] m/s^2");
+}
+
 }  // namespace
 
 PlanStatus validate(const PlannerConfig& config, ErrorDetail& detail) {
@@ -160,6 +170,7 @@ PlanStatus validate(const PlannerConfig& config, ErrorDetail& detail) {
   check_cost(c, config.cost);
   check_reference(c, config.reference);
   check_pursuit(c, config.pursuit);
+  check_rules(c, config.rules);
   c.require(std::isfinite(config.fallback.comfort_decel) && config.fallback.comfort_decel > 0.0 &&
                 config.fallback.comfort_decel <= -config.vehicle.a_min,
             "fallback.comfort_decel must be in (0, -vehicle.a_min]");

@@ -1,5 +1,7 @@
 // The goal pursuit of a cycle: what `plan` drives with when the input has a goal region
 // (rtplan/goal_pursuit.hpp), from the planner's reference path and configuration.
+#include <cmath>
+
 #include "rtplan/capacity.hpp"
 #include "rtplan/planner.hpp"
 #include "rtplan/portable_math.hpp"
@@ -22,6 +24,18 @@ void Planner::heading_stretch(const GoalRegion& g, PursuitContext& x) const {
 }
 
 Pursuit Planner::steer(const PlannerInput& input) const {
+  Pursuit p = steer_to_goal(input);
+  // The rules bound what any goal asks for (a goal that needs one broken is not met).
+  const RulesContext r{start_.s, input.ego.v, footprint_.half_length, config_.pursuit.stop_decel, lines_passed_};
+  p.desired_speed = rules_speed(input.rules, config_.rules, r, p.desired_speed);
+  if (p.target) {
+    const double limit = limit_at(input.rules, p.target->s);
+    if (limit >= 0.0) p.target->v = std::fmin(p.target->v, std::fmax(0.0, limit - config_.rules.speed_margin));
+  }
+  return p;
+}
+
+Pursuit Planner::steer_to_goal(const PlannerInput& input) const {
   const double v_des = input.desired_speed.value_or(config_.cost.desired_speed);
   if (!config_.pursuit.enabled) return {v_des, input.lateral_target, input.target};
   PursuitContext x{.s = start_.s,

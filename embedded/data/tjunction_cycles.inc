@@ -70,6 +70,10 @@ void configure(PlannerConfig& c) {
   c.pursuit.arrival_band = 0x1.3333333333333p-2;
   c.pursuit.speed_margin = 0x1.999999999999ap-3;
   c.pursuit.timing_horizon = 0x1p-1;
+  c.rules.speed_margin = 0x1.999999999999ap-4;
+  c.rules.limit_decel = 0x1.8p+0;
+  c.rules.stop_gap = 0x1p+0;
+  c.rules.stop_decel_max = 0x1.8p+2;
 }
 
 const Point2 kPath[] = {

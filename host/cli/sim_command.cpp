@@ -59,6 +59,7 @@ struct SimCommandOptions {
   std::optional<std::string> agents;  ///< --agents: all, a count or ids (none: recorded traffic)
   unsigned agent_threads = 1;         ///< --agent-threads
   bool no_right_of_way = false;       ///< --no-right-of-way
+  bool ignore_rules = false;          ///< --ignore-rules
 };
 
 /// --agents TEXT as a selection: "all", a count N (the N nearest to the ego's start) or
@@ -356,6 +357,7 @@ int run_sim(const SimCommandOptions& opt) {
     return kExitBadInput;
   }
   so.agent_threads = opt.agent_threads;
+  so.traffic_rules = !opt.ignore_rules;
   if (opt.agents) {
     std::string error;
     so.agents = parse_agents(*opt.agents, error);
@@ -441,6 +443,8 @@ void add_sim_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--agent-threads", opt->agent_threads,
                   "--agents: threads each step plans and judges the vehicles on (the same result for any number)")
       ->capture_default_str()->check(CLI::Range(1, 64));
+  cmd->add_flag("--ignore-rules", opt->ignore_rules,
+                "drive as if the map had no speed limits, traffic lights or stop signs (for comparison)");
   cmd->add_flag("--no-right-of-way", opt->no_right_of_way,
                  "--agents: every vehicle sees every other's plan (no first-come right of way where plans cross)");
   cmd->add_flag("--resume", opt->resume, "reuse the results a previous run kept in OUT/runs/ and run only the rest");

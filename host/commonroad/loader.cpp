@@ -1,5 +1,7 @@
 #include "commonroad/loader.hpp"
 
+#include "commonroad/rules_reader.hpp"
+
 #include <pugixml.hpp>
 
 #include <algorithm>
@@ -377,6 +379,7 @@ Scenario parse_scenario(const std::string& xml, const std::string& name) {
       if (!sc.lanelets.count(r))
         throw LoadError(name + ": <lanelet id=\"" + std::to_string(id) + "\">: reference to missing lanelet " + std::to_string(r));
   }
+  read_traffic_rules(root, name, sc);
   for (const pugi::xml_node n : root.children("staticObstacle")) sc.obstacles.push_back(obstacle(c, n, false));
   for (const pugi::xml_node n : root.children("dynamicObstacle")) sc.obstacles.push_back(obstacle(c, n, true));
   // 2018b: <obstacle> with <role>static|dynamic</role>.

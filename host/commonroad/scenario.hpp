@@ -35,6 +35,13 @@ struct Shape {
 /// The world polygon(s) of a set of shapes at a pose (circles as 16-gons).
 std::vector<std::vector<Point2>> place_shapes(const std::vector<Shape>& shapes, double x, double y, double theta);
 
+/// A lanelet's stop line: two points (none: the lanelet's end), and what it names.
+struct StopLineDef {
+  std::vector<Point2> points;  ///< the line's ends, or empty
+  std::vector<int> signs;      ///< trafficSignRef
+  std::vector<int> lights;     ///< trafficLightRef
+};
+
 /// A lanelet: bounds in driving direction, centre line = mean of the bounds.
 struct Lanelet {
   int id = 0;
@@ -43,7 +50,57 @@ struct Lanelet {
   int adjacent_left = 0, adjacent_right = 0;  ///< 0: none
   bool left_same_direction = true, right_same_direction = true;
   std::vector<std::string> types;
+  std::vector<int> signs;   ///< trafficSignRef
+  std::vector<int> lights;  ///< trafficLightRef
+  std::optional<StopLineDef> stop_line;
+  std::optional<double> speed_limit;  ///< the 2018b <speedLimit> [m/s]
   [[nodiscard]] std::vector<Point2> polygon() const;  ///< left bound, then right bound reversed
+};
+
+/// One element of a traffic sign: its id as the file gives it ("274", "R2-1", "206") and
+/// its additional values (a limit in m/s, ...). Unknown ids are kept as they are.
+struct TrafficSignElement {
+  std::string id;
+  std::vector<std::string> values;
+};
+
+/// A traffic sign: its elements (a post may carry several).
+struct TrafficSign {
+  int id = 0;
+  std::vector<TrafficSignElement> elements;
+  /// The smallest maximum speed among its elements (274 and the 274.x of every country,
+  /// R2-1) [m/s], if it has one.
+  [[nodiscard]] std::optional<double> max_speed() const;
+  /// Whether an element is a stop sign (206, R1-1).
+  [[nodiscard]] bool is_stop() const;
+};
+
+/// A traffic light's colour.
+enum class LightColor { Red, RedYellow, Green, Yellow, Inactive };
+
+/// A phase of a light's cycle: its colour for `duration` steps.
+struct LightPhase {
+  LightColor color = LightColor::Red;
+  int duration = 0;  ///< [steps], > 0
+};
+
+/// A traffic light: its cycle repeats from step `offset`; `direction` the turns it governs.
+struct TrafficLight {
+  int id = 0;
+  std::vector<LightPhase> cycle;  ///< not empty
+  int offset = 0;                 ///< [steps]
+  bool active = true;
+  std::string direction = "all";  ///< left, straight, right, leftStraight, straightRight, leftRight, all
+  /// The colour at scenario step k (Inactive for an inactive light).
+  [[nodiscard]] LightColor color_at(long long k) const;
+  /// Whether the light governs a turn ("left", "straight", "right"; empty: unknown, so yes).
+  [[nodiscard]] bool governs(const std::string& turn) const;
+};
+
+/// An intersection's incoming: its lanelets and the successors by turn.
+struct Incoming {
+  std::vector<int> lanelets;
+  std::vector<int> left, straight, right;
 };
 
 /// An obstacle state at an integer time step.
@@ -99,6 +156,9 @@ struct Scenario {
   std::string version;
   double dt = 0.1;             ///< time step size [s]
   std::map<int, Lanelet> lanelets;
+  std::map<int, TrafficSign> signs;
+  std::map<int, TrafficLight> lights;
+  std::vector<Incoming> incomings;
   std::vector<Obstacle> obstacles;
   std::vector<PlanningProblem> problems;
 };

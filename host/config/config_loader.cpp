@@ -134,6 +134,8 @@ std::vector<ConfigField> config_fields(PlannerConfig& c) {
       r("pursuit.min_cruise", "m/s", c.pursuit.min_cruise),
       r("pursuit.arrival_band", "-", c.pursuit.arrival_band), r("pursuit.speed_margin", "m/s", c.pursuit.speed_margin),
       r("pursuit.timing_horizon", "s", c.pursuit.timing_horizon),
+      r("rules.speed_margin", "m/s", c.rules.speed_margin), r("rules.limit_decel", "m/s^2", c.rules.limit_decel),
+      r("rules.stop_gap", "m", c.rules.stop_gap), r("rules.stop_decel_max", "m/s^2", c.rules.stop_decel_max),
   };
 }
 

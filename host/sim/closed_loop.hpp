@@ -37,6 +37,10 @@ struct CycleTrace {
   std::uint32_t candidates = 0, feasible = 0;  ///< generated and feasible candidates
   std::array<std::uint32_t, kRejectReasonCount> rejections{};  ///< rejected per reason
   int blocking_obstacle = -1;     ///< CommonRoad id of the obstacle most candidates collide with, -1 none
+  std::optional<double> speed_limit{};  ///< the posted limit at the ego's position, if any [m/s]
+  int closed_lines = 0;           ///< closed windows of stop lines ahead given to the planner
+  bool rules_broken = false;      ///< the plan breaks a rule to avoid a collision (PlannerOutput::rules_broken)
+  int lines_passed = 0;           ///< stop lines too close to stand before, driven through (PlannerOutput::stop_lines_passed)
 };
 
 /// The configuration of a campaign's row (`python3 -m rtplan.campaign --grid`): its folder
@@ -147,6 +151,9 @@ struct SimOptions {
   /// states (speed and heading change over dt) [-]: a smooth plan sampled at dt measures a
   /// little above its points' own accelerations.
   double friction_slack = 0.05;
+  /// Obey the map's traffic rules (speed limits, lights, stop signs: commonroad/route_rules);
+  /// false drives as if the map had none (`rtplan sim --ignore-rules`, for comparison).
+  bool traffic_rules = true;
   /// Checked before every step (not owned; nullptr: never): once set, the run ends as
   /// `interrupted` (SIGTERM during a long run is honoured within a step).
   const std::atomic<bool>* stop = nullptr;

@@ -182,7 +182,7 @@ std::string trace_csv(const SimResult& r) {
     out += ",rejected_";
     out += to_string(static_cast<RejectReason>(i));
   }
-  out += ",blocking_obstacle\n";
+  out += ",blocking_obstacle,speed_limit,closed_lines,rules_broken,lines_passed\n";
   char line[512];
   for (const CycleTrace& t : r.trace) {
     std::snprintf(line, sizeof line, "%d,%s,%.3f,%.3f,%.5f,%.5f,%.3f,%.3f,", t.step, to_string(static_cast<PlanStatus>(t.status)), t.s,
@@ -202,7 +202,13 @@ std::string trace_csv(const SimResult& r) {
       std::snprintf(line, sizeof line, ",%u", t.rejections[i]);
       out += line;
     }
-    std::snprintf(line, sizeof line, ",%d\n", t.blocking_obstacle);
+    std::snprintf(line, sizeof line, ",%d,", t.blocking_obstacle);
+    out += line;
+    if (t.speed_limit) {
+      std::snprintf(line, sizeof line, "%.3f", *t.speed_limit);
+      out += line;
+    }
+    std::snprintf(line, sizeof line, ",%d,%d,%d\n", t.closed_lines, t.rules_broken ? 1 : 0, t.lines_passed);
     out += line;
   }
   return out;

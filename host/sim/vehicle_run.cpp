@@ -1,5 +1,7 @@
 #include "sim/vehicle_run.hpp"
 
+#include <bit>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -130,6 +132,7 @@ std::string VehicleRun::setup() {
     end_step_ = std::max(end_step_, g.time ? static_cast<int>(g.time->hi) : pp_.initial.step + 300);
   judge_ = std::make_unique<RoadJudge>(sc_, opt_.road_tolerance);
   goal_slices_ = goal_slices(sc_, pp_.goals[0], planner_->reference_path());
+  if (opt_.traffic_rules) rules_ = commonroad::RouteRules(sc_, route, planner_->reference_path());
   ego_ = {0.0, pp_.initial.x, pp_.initial.y, pp_.initial.theta, pp_.initial.v, pp_.initial.a,
           initial_curvature(pp_.initial, planner_->limits().kappa_max)};
   res_.ego.push_back(ego_);
@@ -173,11 +176,16 @@ PlanStatus VehicleRun::plan_cycle(int step) {
   Projection here{};
   planner_->reference_path().project(ego_.x, ego_.y, here);
   in.obstacles = obstacles_;
+  const double half_length = 0.5 * cfg_.vehicle.length;
+  rules_.observe(here.s + half_length, ego_.v);
+  rules_.cycle(step, sc_.dt, here.s, half_length, cycle_rules_);
+  in.rules = cycle_rules_.view();
   const bool recorded_now = static_cast<int>(res_.recorded.size()) < opt_.record_cycles;
   if (recorded_now) {
     SimResult::RecordedInput rec{in, obstacles_, false};
     rec.goal_in_horizon = prepare_goal(in.goal, cfg_.horizon.steps + 1, cfg_.horizon.dt, 0.0, 0.0).active;
     rec.input.goal = {};
+    rec.input.rules = {};  // the recorded cycles' sources hold no rules yet (their spans end with the cycle)
     res_.recorded.push_back(std::move(rec));
   }
   const auto t0 = std::chrono::steady_clock::now();
@@ -209,6 +217,8 @@ void VehicleRun::trace_cycle(int step, PlanStatus st, const PlannerInput& in, co
   t.v_des = in.desired_speed.value_or(cfg_.cost.desired_speed);
   t.d_target = in.lateral_target;
   t.target = in.target;
+  if (const double limit = limit_at(in.rules, here.s); limit >= 0.0) t.speed_limit = limit;
+  t.closed_lines = static_cast<int>(in.rules.stop_lines.size());
   const bool own = opt_.exchange == nullptr && is_outcome(st);
   if (own) {
     t.v_des = out_->pursuit.desired_speed;
@@ -226,6 +236,8 @@ void VehicleRun::trace_cycle(int step, PlanStatus st, const PlannerInput& in, co
     t.feasible = out_->feasible_count;
     t.rejections = out_->rejections;
     t.blocking_obstacle = blocking_obstacle();
+    t.rules_broken = out_->rules_broken;
+    t.lines_passed = std::popcount(out_->stop_lines_passed);
   }
   res_.trace.push_back(t);
 }

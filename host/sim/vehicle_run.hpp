@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "commonroad/route.hpp"
+#include "commonroad/route_rules.hpp"
 #include "commonroad/scenario.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/goal_region.hpp"
@@ -101,6 +102,8 @@ private:
   SceneObstacles scene_{sc_, pp_};
   std::vector<rtplan::Obstacle> obstacles_;
   std::unique_ptr<RoadJudge> judge_;
+  commonroad::RouteRules rules_{};     ///< the map's rules along the route (none with traffic_rules off)
+  commonroad::CycleRules cycle_rules_{};  ///< this cycle's, which the planner's input views
   GoalSlices goal_slices_{};  ///< the first goal state's position along the reference
   EgoSample ego_{};
   std::vector<double> cycle_us_;

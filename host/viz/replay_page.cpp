@@ -52,8 +52,11 @@ function poly(pts, fill, stroke, close) {
   if (stroke) { g.strokeStyle = stroke; g.stroke(); }
 }
 function colour(t) { return `rgb(${Math.round(40 + 200 * t)},${Math.round(190 - 150 * t)},40)`; }
-// Rejected candidates by reason (RejectReason's values; 0 is feasible).
-const reasonColour = ['', '#9a7d0a', '#7d3c98', '#c0397f', '#17a589', '#5d8c1e', '#ca6f1e', '#a93226', '#2e86c1', '#c8c8c8'];
+// Rejected candidates by reason, by name (D.reason_names gives RejectReason's values; 0 is feasible).
+const byName = {OutsidePath: '#9a7d0a', Velocity: '#7d3c98', Acceleration: '#c0397f', Curvature: '#17a589',
+  CurvatureRate: '#5d8c1e', YawRate: '#ca6f1e', Collision: '#a93226', OffRoad: '#2e86c1', SpeedLimit: '#1a5276',
+  StopLine: '#e67e22', Pruned: '#c8c8c8'};
+const reasonColour = D.reason_names.map((n, i) => i ? byName[n] || '#808080' : '');
 const shown = {feasible: true, predictions: true, goal: true, plans: true};
 const agents = new Map(D.agents.map(a => [a.id, a]));
 const runCount = D.reason_names.map(() => 0);

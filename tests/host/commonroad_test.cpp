@@ -383,8 +383,10 @@ TEST(ClosedLoop, RegressionOutcomesOnAFewScenarios) {
       // the smoothed reference runs beyond the road's inner edge. Needed the reference
       // fitted to the road (shifted out of the corner in init):
       {"DEU_Flensburg-16_1_T-1", "goal_reached"},
-      // Needed a cruise speed above 30 m/s and the arrival-time speed feedback:
-      {"OSC_Overtake-1_1_T-1", "goal_reached"},
+      // Its goal asks for 37-47 m/s on a road signed 33.3 m/s (sign 274): the rule wins
+      // (issue 40); with the rules ignored it needed a cruise speed above 30 m/s and the
+      // arrival-time speed feedback.
+      {"OSC_Overtake-1_1_T-1", "timeout"},
       // Needed obstacles that keep their speed beyond their record (a lead car "stopped" there):
       {"USA_US101-6_1_T-1", "goal_reached"},
       // Needed the early lane change into the goal's lane:
@@ -531,10 +533,15 @@ TEST(ClosedLoop, TightTurnsAreDrivenOnThePathFittedToTheRoad) {
     const Scenario s = load_scenario(dir + name + ".xml");
     PlannerConfig off;
     off.reference.fit_road = false;
+    // Without the map's rules: DEU_Muc-28_1's goal lies at a lanelet of 2.78 m/s (2018b
+    // speedLimit), reached in time only above it; the test is about the road.
     sim::SimOptions opt;
     opt.config = off;
+    opt.traffic_rules = false;
     EXPECT_NE(sim::run_closed_loop(s, 0, opt).outcome, sim::RunOutcome::GoalReached) << name << " without the fit";
-    EXPECT_EQ(sim::run_closed_loop(s, 0, {}).outcome, sim::RunOutcome::GoalReached) << name;
+    sim::SimOptions fit;
+    fit.traffic_rules = false;
+    EXPECT_EQ(sim::run_closed_loop(s, 0, fit).outcome, sim::RunOutcome::GoalReached) << name;
   }
 }
 

@@ -118,12 +118,18 @@ TEST(MultiAgent, TheFirstToWhereTwoPlansCrossGoesFirstAndNobodyStalls) {
   auto goals = [](const SimResult& r) {
     return std::count_if(r.agents.begin(), r.agents.end(), [](const AgentResult& a) { return a.outcome == RunOutcome::GoalReached; });
   };
-  const SimResult first = run_multi_agent(sc, 0, with_agents()).ego;
+  // Without the map's rules: its turning lanelets carry a 2018b limit of 2.78 m/s, at which
+  // no vehicle reaches its goal in time (issue 40: the rule wins); the test is about yielding.
+  SimOptions first_opt = with_agents();
+  first_opt.traffic_rules = false;
+  const SimResult first = run_multi_agent(sc, 0, first_opt).ego;
   EXPECT_EQ(first.outcome, RunOutcome::GoalReached) << first.message;
   EXPECT_EQ(goals(first), 8);
   AgentSelection all_plans;
   all_plans.right_of_way = false;
-  const SimResult stall = run_multi_agent(sc, 0, with_agents(all_plans)).ego;
+  SimOptions stall_opt = with_agents(all_plans);
+  stall_opt.traffic_rules = false;
+  const SimResult stall = run_multi_agent(sc, 0, stall_opt).ego;
   EXPECT_EQ(stall.outcome, RunOutcome::Timeout) << stall.message;
   EXPECT_EQ(goals(stall), 7);
 }

@@ -42,6 +42,13 @@
 #define RTPLAN_MAX_GOAL_SLICES 128
 #endif
 
+#ifndef RTPLAN_MAX_SPEED_LIMITS
+#define RTPLAN_MAX_SPEED_LIMITS 32
+#endif
+#ifndef RTPLAN_MAX_STOP_LINES
+#define RTPLAN_MAX_STOP_LINES 16
+#endif
+
 #ifndef RTPLAN_MAX_PRIMARY_POINTS
 #define RTPLAN_MAX_PRIMARY_POINTS 1024
 #endif
@@ -56,14 +63,15 @@
 /// unit that includes this header refers to it: a mismatch is "undefined reference to
 /// rtplan_capacity_...". The overrides must be plain integer literals (they are pasted into
 /// the name). ctest house.mixed_profile_fails_to_link checks it.
-#define RTPLAN_PROFILE_PASTE(a, b, c, d, e, f, g, h, i, j, k, l, m, n) \
-  rtplan_capacity_##a##_##b##_##c##_##d##_##e##_##f##_##g##_##h##_##i##_##j##_##k##_##l##_##m##_##n
+#define RTPLAN_PROFILE_PASTE(a, b, c, d, e, f, g, h, i, j, k, l, m, n, o, p) \
+  rtplan_capacity_##a##_##b##_##c##_##d##_##e##_##f##_##g##_##h##_##i##_##j##_##k##_##l##_##m##_##n##_##o##_##p
 #define RTPLAN_PROFILE_NAME(...) RTPLAN_PROFILE_PASTE(__VA_ARGS__)
 #define RTPLAN_PROFILE_SYMBOL                                                                                          \
   RTPLAN_PROFILE_NAME(RTPLAN_MAX_PATH_POINTS, RTPLAN_MAX_REFERENCE_SAMPLES, RTPLAN_MAX_STEPS, RTPLAN_MAX_TIME_SAMPLES,   \
                       RTPLAN_MAX_LATERAL_SAMPLES, RTPLAN_MAX_VELOCITY_SAMPLES, RTPLAN_MAX_LON_PROFILES,                 \
                       RTPLAN_MAX_LAT_PROFILES, RTPLAN_MAX_CANDIDATES, RTPLAN_MAX_OBSTACLES, RTPLAN_MAX_POLYGON_VERTICES, \
-                      RTPLAN_MAX_GOAL_SLICES, RTPLAN_MAX_PRIMARY_POINTS, RTPLAN_MAX_GRID_CELLS)
+                      RTPLAN_MAX_GOAL_SLICES, RTPLAN_MAX_PRIMARY_POINTS, RTPLAN_MAX_GRID_CELLS,     \
+                      RTPLAN_MAX_SPEED_LIMITS, RTPLAN_MAX_STOP_LINES)
 extern "C" const int RTPLAN_PROFILE_SYMBOL;
 namespace rtplan::detail {
 /// This translation unit's reference to its profile's symbol (kept by `used`).
@@ -101,6 +109,10 @@ inline constexpr std::size_t kMaxGridCells = RTPLAN_MAX_GRID_CELLS;
 inline constexpr std::size_t kMaxObstacles = RTPLAN_MAX_OBSTACLES;
 /// Most slices of a goal region along the reference path (GoalRegion::slices).
 inline constexpr std::size_t kMaxGoalSlices = RTPLAN_MAX_GOAL_SLICES;
+/// Most speed limits along the reference path in one cycle (TrafficRules::speed_limits).
+inline constexpr std::size_t kMaxSpeedLimits = RTPLAN_MAX_SPEED_LIMITS;
+/// Most stop lines (each with one closed window) in one cycle (TrafficRules::stop_lines).
+inline constexpr std::size_t kMaxStopLines = RTPLAN_MAX_STOP_LINES;
 /// Most points of a primary planner's trajectory a supervisor takes (Autoware sends 100 to
 /// 200 at varying spacing); the core resamples any length onto its check grid, this bounds
 /// the buffers a host decodes into.

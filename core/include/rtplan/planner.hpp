@@ -87,6 +87,8 @@ private:
   PlanStatus begin_cycle(const PlannerInput& input, PlannerOutput& out);
   /// The desired speed, lateral target and arrival target of this cycle (after begin_cycle).
   [[nodiscard]] Pursuit steer(const PlannerInput& input) const;
+  /// What the goal region (or the input) asks for, before the rules bound it.
+  [[nodiscard]] Pursuit steer_to_goal(const PlannerInput& input) const;
   /// The stretch of goal `g` where the path's heading meets its heading interval, into `x`.
   void heading_stretch(const GoalRegion& g, PursuitContext& x) const;
   /// Whether the sampling grid leaves room for an arrival target's profiles.
@@ -95,6 +97,12 @@ private:
   PlanStatus start_state(const EgoState& ego, PlannerOutput& out);
   PlanStatus validate_target(const LongitudinalTarget& target, PlannerOutput& out);
   void generate_profiles(const PlannerInput& input, double v_target);
+  /// The stop lines' verdict on each longitudinal profile (profile_rule_).
+  void check_profile_rules();
+  /// Step 9a: no candidate within the rules is free and braking meets an obstacle; once more
+  /// without the rules (one broken to avoid a collision, PlannerOutput::rules_broken); the
+  /// free candidate or -1.
+  std::int32_t break_rules(double v_des, PlannerOutput& out);
   [[nodiscard]] CostContext cost_context(double v_des) const;
   /// Sets the candidate's profiles and what its longitudinal profile alone decides.
   void start_candidate(Candidate& c, std::size_t p, std::size_t q) const;
@@ -169,6 +177,10 @@ private:
   ArcLengthLateral arc_lat_{};       ///< the candidate's d(s) in low-speed mode
   ArcLengthLateral fallback_lat_{};  ///< the fallback's settling d(s)
   bool low_speed_ = false;           ///< this cycle plans in low-speed mode
+  TrafficRules rules_{};             ///< this cycle's rules (the input's spans)
+  bool rules_relaxed_ = false;       ///< this pass looks for a plan that breaks a rule to avoid a collision
+  Feasibility profile_rule_[kMaxLonProfiles + 1] = {};  ///< the stop lines' verdict on each longitudinal profile
+  std::uint32_t lines_passed_ = 0;   ///< stop lines not held this cycle (PlannerOutput::stop_lines_passed)
   PreparedGoal goal_{};              ///< this cycle's goal region (inactive without one)
   FixedVector<Candidate, kMaxCandidates> candidates_{};
   BoundOrder pending_{};             ///< pruning: the candidates not yet evaluated, least bound first

@@ -6,6 +6,7 @@
 
 #include "rtplan/goal_pursuit.hpp"
 #include "rtplan/plan_status.hpp"
+#include "rtplan/rules_config.hpp"
 
 namespace rtplan {
 
@@ -124,6 +125,7 @@ struct PlannerConfig {
   FallbackConfig fallback{};
   CollisionConfig collision{};
   PursuitConfig pursuit{};
+  RulesConfig rules{};
 };
 
 /// Checks every field (finite, in range, within capacity); the first problem is

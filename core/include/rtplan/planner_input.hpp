@@ -7,6 +7,7 @@
 #include "rtplan/goal_region.hpp"
 #include "rtplan/longitudinal_target.hpp"
 #include "rtplan/obstacle.hpp"
+#include "rtplan/traffic_rules.hpp"
 
 namespace rtplan {
 
@@ -22,6 +23,7 @@ struct PlannerInput {
   std::optional<LongitudinalTarget> target{};  ///< arrival target, if any
   GoalRegion goal{};            ///< optional goal region (J_goal); its slices are owned by the caller
   std::span<const Obstacle> obstacles{};  ///< at most kMaxObstacles, owned by the caller
+  TrafficRules rules{};         ///< speed limits and stop lines along the path (none: no rules)
 };
 
 }  // namespace rtplan

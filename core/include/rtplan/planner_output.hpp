@@ -27,6 +27,12 @@ struct PlannerOutput {
   /// The fallback is the steered stop (no sampled braking profile was drivable or free);
   /// it has no candidate cost.
   bool fallback_steered = false;
+  /// Bit k set: stop line k of the input was not held this cycle, the car being too close
+  /// to stand before it at RulesConfig::stop_decel_max (it is driven through).
+  std::uint32_t stop_lines_passed = 0;
+  /// The plan breaks a traffic rule to avoid a collision: no candidate within the rules was
+  /// free (the candidates' SpeedLimit and StopLine counts say which rules were in the way).
+  bool rules_broken = false;
   std::uint32_t collision_checks = 0;  ///< candidates that ran the collision and road checks
   std::uint32_t narrow_tests = 0;      ///< exact shape tests after the broad phase
   std::int32_t collision_obstacle = -1;  ///< for Emergency: index of the obstacle the returned trajectory hits

@@ -18,6 +18,8 @@ enum class RejectReason : std::uint8_t {
   YawRate,        ///< |psi_dot| > kappa_max v
   Collision,      ///< the swept footprint meets a predicted obstacle
   OffRoad,        ///< a footprint corner leaves the road limits
+  SpeedLimit,     ///< faster than a posted limit (TrafficRules), and not coming down from above it
+  StopLine,       ///< the front passes a closed stop line, or could no longer stand before one
   Pruned,         ///< not evaluated: the lower bound of its cost exceeds the selected candidate's cost
   Count
 };

@@ -1,0 +1,187 @@
+// The traffic rules along a route's reference path (route_rules.hpp).
+#include "commonroad/route_rules.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "commonroad/polyline.hpp"
+#include "rtplan/capacity.hpp"
+
+namespace rtplan::commonroad {
+namespace {
+
+constexpr double kLimitSpacing = 1.0;  // the path is looked at every metre for limits [m]
+constexpr double kStandSpeed = 0.1;    // standing, for a stop sign [m/s]
+constexpr double kStandWindow = 5.0;   // the front stands at most this far before its line [m]
+
+/// A lanelet's polygon and bounding box, for the look-up of the lanelets under a point.
+struct Area {
+  const Lanelet* lanelet = nullptr;
+  std::vector<Point2> polygon;
+  double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
+};
+
+std::vector<Area> areas_of(const Scenario& sc) {
+  std::vector<Area> out;
+  for (const auto& [id, l] : sc.lanelets) {
+    Area a{&l, l.polygon(), 1e300, 1e300, -1e300, -1e300};
+    for (const Point2& p : a.polygon) {
+      a.x0 = std::min(a.x0, p.x), a.y0 = std::min(a.y0, p.y);
+      a.x1 = std::max(a.x1, p.x), a.y1 = std::max(a.y1, p.y);
+    }
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
+/// The limit of one source (the signs, or the 2018b element) at a point under `under`:
+/// the largest of theirs where every one has one.
+std::optional<double> limit_of(const Scenario& sc, const std::vector<const Lanelet*>& under, bool signs) {
+  if (under.empty()) return std::nullopt;
+  double out = 0.0;
+  for (const Lanelet* l : under) {
+    // Plain values, not optionals: GCC 12 sees an optional's value as maybe uninitialised here.
+    bool limited = !signs && l->speed_limit.has_value();
+    double own = limited ? l->speed_limit.value_or(0.0) : 0.0;
+    if (signs)
+      for (const int id : l->signs)
+        if (const auto it = sc.signs.find(id); it != sc.signs.end())
+          if (const std::optional<double> v = it->second.max_speed()) {
+            own = limited ? std::min(own, v.value_or(0.0)) : v.value_or(0.0);
+            limited = true;
+          }
+    if (!limited) return std::nullopt;
+    out = std::max(out, own);
+  }
+  return out;
+}
+
+/// The limit at each metre of the path (none: no limit there).
+std::vector<std::optional<double>> sampled_limits(const Scenario& sc, const ReferencePath& path) {
+  const std::vector<Area> areas = areas_of(sc);
+  std::vector<std::optional<double>> out;
+  for (double s = 0.0; s <= path.length(); s += kLimitSpacing) {
+    const RefPoint r = path.eval(s);
+    std::vector<const Lanelet*> under;
+    for (const Area& a : areas)
+      if (r.x >= a.x0 && r.x <= a.x1 && r.y >= a.y0 && r.y <= a.y1 && point_in_polygon({r.x, r.y}, a.polygon))
+        under.push_back(a.lanelet);
+    const std::optional<double> by_sign = limit_of(sc, under, true), by_element = limit_of(sc, under, false);
+    if (by_sign && by_element) out.push_back(std::min(*by_sign, *by_element));
+    else out.push_back(by_sign ? by_sign : by_element);
+  }
+  return out;
+}
+
+/// The limits as stretches: each sample's is the lowest within a sample of it (a limit
+/// starts up to a sample early, never late), equal neighbours merged.
+std::vector<SpeedLimit> limit_stretches(const std::vector<std::optional<double>>& at, double length) {
+  std::vector<SpeedLimit> out;
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    std::optional<double> v;
+    for (std::size_t j = k == 0 ? 0 : k - 1; j <= std::min(k + 1, at.size() - 1); ++j)
+      if (at[j]) v = v ? std::min(*v, *at[j]) : *at[j];
+    if (!v) continue;
+    const double lo = std::max(0.0, (static_cast<double>(k) - 0.5) * kLimitSpacing);
+    const double hi = std::min(length, (static_cast<double>(k) + 0.5) * kLimitSpacing);
+    if (!(lo < hi)) continue;
+    if (!out.empty() && out.back().v == *v && out.back().s_hi >= lo) out.back().s_hi = hi;
+    else out.push_back({lo, hi, *v});
+  }
+  return out;
+}
+
+/// The turn the route takes after lanelet `i` of `route` at an intersection ("" unknown).
+std::string turn_after(const Scenario& sc, const Route& route, std::size_t i) {
+  if (i + 1 >= route.lanelets.size()) return "";
+  const int here = route.lanelets[i], next = route.lanelets[i + 1];
+  const auto has = [](const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); };
+  for (const Incoming& in : sc.incomings) {
+    if (!has(in.lanelets, here)) continue;
+    if (has(in.left, next)) return "left";
+    if (has(in.straight, next)) return "straight";
+    if (has(in.right, next)) return "right";
+  }
+  return "";
+}
+
+/// Lanelet i of the route's stop line, if it has one with a light governing its turn or a
+/// stop sign and the line lies on the path.
+std::optional<RouteStopLine> stop_line_of(const Scenario& sc, const Route& route, std::size_t i, const ReferencePath& path) {
+  const Lanelet& l = sc.lanelets.at(route.lanelets[i]);
+  std::vector<int> signs = l.signs, lights = l.lights;
+  if (l.stop_line) {
+    signs.insert(signs.end(), l.stop_line->signs.begin(), l.stop_line->signs.end());
+    lights.insert(lights.end(), l.stop_line->lights.begin(), l.stop_line->lights.end());
+  }
+  RouteStopLine line;
+  line.lanelet = l.id;
+  for (const int id : signs)
+    if (const auto it = sc.signs.find(id); it != sc.signs.end() && it->second.is_stop()) line.stop_sign = true;
+  const std::string turn = turn_after(sc, route, i);
+  for (const int id : lights)
+    if (const auto it = sc.lights.find(id); it != sc.lights.end() && it->second.governs(turn) &&
+                                            std::find(line.lights.begin(), line.lights.end(), id) == line.lights.end())
+      line.lights.push_back(id);
+  if (line.lights.empty() && !line.stop_sign) return std::nullopt;
+  const bool own_points = l.stop_line && l.stop_line->points.size() == 2;
+  const Point2 a = own_points ? l.stop_line->points[0] : l.left.back();
+  const Point2 b = own_points ? l.stop_line->points[1] : l.right.back();
+  Projection p;
+  if (path.project(0.5 * (a.x + b.x), 0.5 * (a.y + b.y), p) != PlanStatus::Ok) return std::nullopt;
+  line.s = p.s;
+  return line;
+}
+
+}  // namespace
+
+RouteRules::RouteRules(const Scenario& sc, const Route& route, const ReferencePath& path, RulesReach reach)
+    : sc_(&sc), reach_(reach) {
+  limits_ = limit_stretches(sampled_limits(sc, path), path.length());
+  for (std::size_t i = 0; i < route.lanelets.size(); ++i)
+    if (std::optional<RouteStopLine> line = stop_line_of(sc, route, i, path)) lines_.push_back(*line);
+  std::sort(lines_.begin(), lines_.end(), [](const RouteStopLine& x, const RouteStopLine& y) { return x.s < y.s; });
+}
+
+void RouteRules::add_closed_windows(const RouteStopLine& line, long long step, double dt, CycleRules& out) const {
+  // Windows of whole steps, widened by a quarter step: the planner compares its points'
+  // times i dt, which lie a step apart.
+  const double slack = 0.25 * dt;
+  const long long steps = static_cast<long long>(std::ceil(reach_.lookahead / dt));
+  const auto closed = [&](long long i) {
+    if (line.stop_sign && !line.stood) return true;
+    for (const int id : line.lights) {
+      const LightColor c = sc_->lights.at(id).color_at(step + i);
+      if (c == LightColor::Red || c == LightColor::RedYellow) return true;
+    }
+    return false;
+  };
+  for (long long i = 0; i <= steps && out.lines.size() < kMaxStopLines; ++i) {
+    if (!closed(i)) continue;
+    long long j = i;
+    while (j < steps && closed(j + 1)) ++j;
+    out.lines.push_back({line.s, static_cast<double>(i) * dt - slack, static_cast<double>(j) * dt + slack});
+    i = j;
+  }
+}
+
+void RouteRules::cycle(long long step, double dt, double s, double half_length, CycleRules& out) const {
+  out.limits.clear();
+  out.lines.clear();
+  for (const SpeedLimit& l : limits_)
+    if (l.s_hi >= s - reach_.behind && l.s_lo <= s + reach_.ahead && out.limits.size() < kMaxSpeedLimits)
+      out.limits.push_back(l);
+  for (const RouteStopLine& line : lines_)
+    if (line.s >= s + half_length - 1.0 && line.s <= s + reach_.ahead) add_closed_windows(line, step, dt, out);
+}
+
+void RouteRules::observe(double s_front, double v) {
+  for (RouteStopLine& line : lines_) {
+    const double gap = line.s - s_front;
+    if (line.stop_sign && v <= kStandSpeed && gap >= 0.0 && gap <= kStandWindow) line.stood = true;
+  }
+}
+
+}  // namespace rtplan::commonroad

@@ -1,0 +1,71 @@
+#pragma once
+/// The traffic rules along one route's reference path, in the planner's terms: the posted
+/// limits as stretches of arc length, and the stop lines of the route's lanelets (their
+/// lights, or a stop sign) at arc lengths, with the times each is closed from a scenario
+/// step on. Prepared once per run; `cycle` gives one cycle's rtplan::TrafficRules.
+///
+/// Semantics as CommonRoad 2020a gives them (and ../shared/checker/rules.py reads them):
+/// a lanelet's limit is the smallest max-speed sign it names (274, 274.x, R2-1) or its
+/// 2018b <speedLimit>; a point on the path is limited where every lanelet under it has a
+/// limit, by the largest of theirs. A stop line is the lanelet's <stopLine> or, without
+/// points, its end; it is closed while a light that governs the route's turn there is red
+/// or red-yellow, and for a stop sign (206, R1-1) until the car has stood before it.
+#include <vector>
+
+#include "commonroad/route.hpp"
+#include "commonroad/scenario.hpp"
+#include "rtplan/reference_path.hpp"
+#include "rtplan/traffic_rules.hpp"
+
+namespace rtplan::commonroad {
+
+/// How far ahead a cycle's rules reach.
+struct RulesReach {
+  double behind = 10.0;     ///< limits that end up to this far behind the car are kept [m]
+  double ahead = 300.0;     ///< limits and lines up to this far ahead [m]
+  double lookahead = 20.0;  ///< a light's closed windows up to this far from now [s]
+};
+
+/// One stop line along the path.
+struct RouteStopLine {
+  double s = 0.0;            ///< arc length on the reference path [m]
+  int lanelet = 0;           ///< the lanelet whose line it is
+  std::vector<int> lights;   ///< the lights that govern the route's turn there
+  bool stop_sign = false;    ///< a stop sign: closed until the car has stood before it
+  bool stood = false;        ///< (stop sign) the car has stood before it
+};
+
+/// One cycle's rules, owned here, with the view the planner takes.
+struct CycleRules {
+  std::vector<SpeedLimit> limits;
+  std::vector<StopLine> lines;
+  [[nodiscard]] TrafficRules view() const { return {limits, lines}; }
+};
+
+/// The rules along a route.
+class RouteRules {
+public:
+  RouteRules() = default;
+  /// From the scenario's signs, lights and stop lines, along `path` (the planner's prepared
+  /// reference on `route`), for a car whose front is half_length ahead of its centre.
+  RouteRules(const Scenario& sc, const Route& route, const ReferencePath& path, RulesReach reach = {});
+  /// The rules of the cycle at scenario step `step` (time step dt [s]) with the car's centre
+  /// at arc length s [m], into `out`.
+  void cycle(long long step, double dt, double s, double half_length, CycleRules& out) const;
+  /// After a step: a car standing (v <= 0.1 m/s) with its front 0 to 5 m before a stop
+  /// sign's line has stood there.
+  void observe(double s_front, double v);
+  [[nodiscard]] const std::vector<SpeedLimit>& limits() const { return limits_; }  ///< along the whole path
+  [[nodiscard]] const std::vector<RouteStopLine>& lines() const { return lines_; }
+  [[nodiscard]] bool empty() const { return limits_.empty() && lines_.empty(); }
+
+private:
+  void add_closed_windows(const RouteStopLine& line, long long step, double dt, CycleRules& out) const;
+
+  const Scenario* sc_ = nullptr;
+  RulesReach reach_{};
+  std::vector<SpeedLimit> limits_;
+  std::vector<RouteStopLine> lines_;
+};
+
+}  // namespace rtplan::commonroad
