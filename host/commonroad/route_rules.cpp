@@ -58,19 +58,36 @@ std::optional<double> limit_of(const Scenario& sc, const std::vector<const Lanel
   return out;
 }
 
-/// The limit at each metre of the path (none: no limit there).
-std::vector<std::optional<double>> sampled_limits(const Scenario& sc, const ReferencePath& path) {
+/// The limit at a point (none: no limit there).
+std::optional<double> limit_at_point(const Scenario& sc, const std::vector<Area>& areas, Point2 p) {
+  std::vector<const Lanelet*> under;
+  for (const Area& a : areas)
+    if (p.x >= a.x0 && p.x <= a.x1 && p.y >= a.y0 && p.y <= a.y1 && point_in_polygon(p, a.polygon))
+      under.push_back(a.lanelet);
+  const std::optional<double> by_sign = limit_of(sc, under, true), by_element = limit_of(sc, under, false);
+  if (by_sign && by_element) return std::min(*by_sign, *by_element);
+  return by_sign ? by_sign : by_element;
+}
+
+/// The limit at each metre of the path (none: no limit there): the lowest at the points
+/// across it, every metre out to `lateral` on each side (the car may drive beside the path,
+/// in a lane with a limit of its own).
+std::vector<std::optional<double>> sampled_limits(const Scenario& sc, const ReferencePath& path, double lateral) {
   const std::vector<Area> areas = areas_of(sc);
   std::vector<std::optional<double>> out;
+  const int across = static_cast<int>(std::floor(lateral / kLimitSpacing));
   for (double s = 0.0; s <= path.length(); s += kLimitSpacing) {
     const RefPoint r = path.eval(s);
-    std::vector<const Lanelet*> under;
-    for (const Area& a : areas)
-      if (r.x >= a.x0 && r.x <= a.x1 && r.y >= a.y0 && r.y <= a.y1 && point_in_polygon({r.x, r.y}, a.polygon))
-        under.push_back(a.lanelet);
-    const std::optional<double> by_sign = limit_of(sc, under, true), by_element = limit_of(sc, under, false);
-    if (by_sign && by_element) out.push_back(std::min(*by_sign, *by_element));
-    else out.push_back(by_sign ? by_sign : by_element);
+    bool limited = false;
+    double lowest = 0.0;
+    for (int k = -across; k <= across; ++k) {
+      const double d = k * kLimitSpacing;
+      if (const std::optional<double> v = limit_at_point(sc, areas, {r.x - d * r.sin_theta, r.y + d * r.cos_theta})) {
+        lowest = limited ? std::min(lowest, v.value_or(0.0)) : v.value_or(0.0);
+        limited = true;
+      }
+    }
+    out.push_back(limited ? std::optional<double>(lowest) : std::nullopt);
   }
   return out;
 }
@@ -139,7 +156,7 @@ std::optional<RouteStopLine> stop_line_of(const Scenario& sc, const Route& route
 
 RouteRules::RouteRules(const Scenario& sc, const Route& route, const ReferencePath& path, RulesReach reach)
     : sc_(&sc), reach_(reach) {
-  limits_ = limit_stretches(sampled_limits(sc, path), path.length());
+  limits_ = limit_stretches(sampled_limits(sc, path, reach.lateral), path.length());
   for (std::size_t i = 0; i < route.lanelets.size(); ++i)
     if (std::optional<RouteStopLine> line = stop_line_of(sc, route, i, path)) lines_.push_back(*line);
   std::sort(lines_.begin(), lines_.end(), [](const RouteStopLine& x, const RouteStopLine& y) { return x.s < y.s; });

@@ -6,8 +6,8 @@
 ///
 /// Semantics as CommonRoad 2020a gives them (and ../shared/checker/rules.py reads them):
 /// a lanelet's limit is the smallest max-speed sign it names (274, 274.x, R2-1) or its
-/// 2018b <speedLimit>; a point on the path is limited where every lanelet under it has a
-/// limit, by the largest of theirs. A stop line is the lanelet's <stopLine> or, without
+/// 2018b <speedLimit>; a point is limited where every lanelet under it has a limit, by the
+/// largest of theirs, and the path at s by the lowest limit across it (RulesReach::lateral). A stop line is the lanelet's <stopLine> or, without
 /// points, its end; it is closed while a light that governs the route's turn there is red
 /// or red-yellow, and for a stop sign (206, R1-1) until the car has stood before it.
 #include <vector>
@@ -24,6 +24,9 @@ struct RulesReach {
   double behind = 10.0;     ///< limits that end up to this far behind the car are kept [m]
   double ahead = 300.0;     ///< limits and lines up to this far ahead [m]
   double lookahead = 20.0;  ///< a light's closed windows up to this far from now [s]
+  /// A limit holds at s where it holds anywhere across the path within this offset (the
+  /// sampled lateral offsets reach 3 m: the car may drive in the lane beside the path) [m].
+  double lateral = 3.0;
 };
 
 /// One stop line along the path.

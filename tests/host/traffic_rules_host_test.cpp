@@ -120,6 +120,33 @@ TEST(RouteRules, TheLimitsAreStretchesThatStartNoLaterThanTheirLanelet) {
   EXPECT_TRUE(rules.lines().empty());
 }
 
+TEST(RouteRules, ALimitOfTheLaneBesideThePathHoldsThere) {
+  // Two lanes side by side, the limit on the left one only; the path runs along the right one.
+  const Scenario sc = parse_scenario(
+      "<commonRoad commonRoadVersion=\"2020a\" timeStepSize=\"0.1\">"
+      "<lanelet id=\"1\"><leftBound><point><x>0</x><y>1.75</y></point><point><x>100</x><y>1.75</y></point></leftBound>"
+      "<rightBound><point><x>0</x><y>-1.75</y></point><point><x>100</x><y>-1.75</y></point></rightBound>"
+      "<adjacentLeft ref=\"2\" drivingDir=\"same\"/></lanelet>"
+      "<lanelet id=\"2\"><leftBound><point><x>0</x><y>5.25</y></point><point><x>100</x><y>5.25</y></point></leftBound>"
+      "<rightBound><point><x>0</x><y>1.75</y></point><point><x>100</x><y>1.75</y></point></rightBound>"
+      "<adjacentRight ref=\"1\" drivingDir=\"same\"/><trafficSignRef ref=\"5\"/></lanelet>"
+      "<trafficSign id=\"5\"><trafficSignElement><trafficSignID>274</trafficSignID><additionalValue>8</additionalValue>"
+      "</trafficSignElement></trafficSign></commonRoad>",
+      "two_lanes.xml");
+  Route route;
+  route.lanelets = {1};
+  route.reference = {{0.0, 0.0}, {100.0, 0.0}};
+  ReferencePath path;
+  ErrorDetail detail;
+  ASSERT_EQ(path.init(route.reference, ReferenceConfig{}, detail), PlanStatus::Ok);
+  const RouteRules across(sc, route, path);
+  EXPECT_NEAR(limit_at(TrafficRules{across.limits(), {}}, 50.0), 8.0, 1e-12);
+  RulesReach on_path_only;
+  on_path_only.lateral = 0.0;
+  const RouteRules along(sc, route, path, on_path_only);
+  EXPECT_TRUE(along.limits().empty());
+}
+
 TEST(RouteRules, ALightsLineIsClosedWhileItIsRed) {
   const ShippedRoute r("ZAM_RedLight-1_1_T-1.xml");
   const RouteRules rules(r.sc, r.route, r.path);
