@@ -103,9 +103,11 @@ public:
   }
 
   py::dict plan(const py::object& state, const py::object& obstacles, const py::object& desired_speed, double lateral_target,
-                const py::object& target, const py::object& goal, bool candidates);
+                const py::object& target, const py::object& goal, bool candidates, const py::object& speed_limits,
+                const py::object& stop_lines);
 
 private:
+  TrafficRules to_rules(const py::object& speed_limits, const py::object& stop_lines);
   void set_obstacles(const py::object& obstacles);
   GoalRegion to_goal(const py::object& goal);
 
@@ -115,6 +117,8 @@ private:
   std::unique_ptr<PlannerOutput> out_ = std::make_unique<PlannerOutput>();
   std::array<Obstacle, kMaxObstacles> obstacles_{};
   std::vector<GoalSlice> goal_slices_;  ///< the slices of the last plan's goal region
+  std::vector<SpeedLimit> limits_;      ///< the last plan's speed limits
+  std::vector<StopLine> lines_;         ///< the last plan's stop lines
   std::size_t obstacle_count_ = 0;
   /// One plan() at a time on this object: plan() releases the GIL while it plans, and a
   /// second thread would otherwise overwrite the obstacles and the output in use.
@@ -275,7 +279,26 @@ void to_obstacle(const py::dict& d, std::size_t index, Obstacle& o) {
   }
 }
 
+/// Rows of a (K, 3) array, or nothing for None; a ValueError names `what` and `columns`.
+std::vector<std::array<double, 3>> rows3(const py::object& o, const char* what, const char* columns) {
+  std::vector<std::array<double, 3>> out;
+  if (o.is_none()) return out;
+  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(o);
+  if (!a || a.ndim() != 2 || a.shape(1) != 3) throw py::value_error(std::string(what) + " must be a (K, 3) array of " + columns);
+  const auto r = a.unchecked<2>();
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) out.push_back({r(i, 0), r(i, 1), r(i, 2)});
+  return out;
+}
+
 }  // namespace
+
+TrafficRules PyPlanner::to_rules(const py::object& speed_limits, const py::object& stop_lines) {
+  limits_.clear();
+  lines_.clear();
+  for (const auto& r : rows3(speed_limits, "speed_limits", "s_lo, s_hi [m], v [m/s]")) limits_.push_back({r[0], r[1], r[2]});
+  for (const auto& r : rows3(stop_lines, "stop_lines", "s [m], t_lo, t_hi [s from now]")) lines_.push_back({r[0], r[1], r[2]});
+  return {limits_, lines_};
+}
 
 void PyPlanner::set_obstacles(const py::object& obstacles) {
   obstacle_count_ = 0;
@@ -287,7 +310,8 @@ void PyPlanner::set_obstacles(const py::object& obstacles) {
 }
 
 py::dict PyPlanner::plan(const py::object& state, const py::object& obstacles, const py::object& desired_speed, double lateral_target,
-                         const py::object& target, const py::object& goal, bool candidates) {
+                         const py::object& target, const py::object& goal, bool candidates, const py::object& speed_limits,
+                         const py::object& stop_lines) {
   // Wait for the object without the GIL: the thread that holds it needs the GIL to finish.
   std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
   {
@@ -304,6 +328,7 @@ py::dict PyPlanner::plan(const py::object& state, const py::object& obstacles, c
     in.target = LongitudinalTarget{t[0], t[1], t[2], t[3]};
   }
   in.goal = to_goal(goal);
+  in.rules = to_rules(speed_limits, stop_lines);  // the core validates them (InvalidInput names what is wrong)
   set_obstacles(obstacles);
   in.obstacles = {obstacles_.data(), obstacle_count_};
   PlanStatus st;
@@ -325,6 +350,8 @@ py::dict PyPlanner::plan(const py::object& state, const py::object& obstacles, c
   r["candidate_count"] = out_->candidate_count;
   r["feasible_count"] = out_->feasible_count;
   r["collision_checks"] = out_->collision_checks;
+  r["rules_broken"] = out_->rules_broken;
+  r["stop_lines_passed"] = out_->stop_lines_passed;
   // What the cycle drove with: the goal's (config.pursuit) or the arguments.
   const Pursuit& p = out_->pursuit;
   r["pursuit"] = py::dict(py::arg("desired_speed") = p.desired_speed, py::arg("lateral_target") = p.lateral_target,
@@ -527,8 +554,10 @@ PYBIND11_MODULE(_rtplan, m) {
            py::arg("reference_path"), py::arg("left") = py::none(), py::arg("right") = py::none())
       .def("plan", &PyPlanner::plan, py::arg("state"), py::arg("obstacles") = py::none(), py::arg("desired_speed") = py::none(),
            py::arg("lateral_target") = 0.0, py::arg("target") = py::none(), py::arg("goal") = py::none(),
-           py::arg("candidates") = false,
+           py::arg("candidates") = false, py::arg("speed_limits") = py::none(), py::arg("stop_lines") = py::none(),
            "Plans one cycle from state (x, y, theta, v[, a, kappa]) or a dict; returns a dict (see README). "
+           "speed_limits: (K, 3) s_lo, s_hi [m], v [m/s] along the path; stop_lines: (K, 3) s [m], t_lo, t_hi "
+           "[s from now] (docs/traffic_rules.md). "
            "Thread-safe: calls on one Planner from several threads run one after the other; "
            "one Planner per thread plans in parallel.");
 

@@ -212,6 +212,34 @@ def test_a_goal_region_steers_the_plan_into_it():
         planner.plan(scene["state"], goal=dict(goal, slices=[[1.0, 0.0]]))
 
 
+def test_speed_limits_and_stop_lines_are_obeyed_as_in_the_cli():
+    # The core's rules (docs/traffic_rules.md) through the module: the same plan() as rtplan sim.
+    scene = rtplan.default_scene()
+    config = rtplan.PlannerConfig()
+    planner = rtplan.Planner(config, scene["reference_path"], scene["left"], scene["right"])
+    state = scene["state"]
+    free = planner.plan(state, desired_speed=12.0)
+    s0 = free["trajectory"]["s"][0]
+    assert free["rejections"]["SpeedLimit"] == 0 and free["rejections"]["StopLine"] == 0
+    # 6 m/s from here on: every point of the plan within it (the car starts below it).
+    slow_state = (state[0], state[1], state[2], 5.0)
+    limited = planner.plan(slow_state, desired_speed=12.0, speed_limits=[[s0 - 5.0, s0 + 500.0, 6.0]])
+    assert limited["status"] == rtplan.PlanStatus.Ok
+    assert np.all(limited["trajectory"]["v"][1:] <= 6.0 + 1e-9)
+    assert limited["pursuit"]["desired_speed"] == pytest.approx(6.0 - config.rules.speed_margin)
+    assert np.max(planner.plan(slow_state, desired_speed=12.0)["trajectory"]["v"]) > 6.5  # without, it speeds up
+    # A line 25 m ahead of the front, closed for the whole horizon: the front stays before it.
+    half = 0.5 * config.vehicle.length
+    line = s0 + half + 25.0
+    stopped = planner.plan(slow_state, desired_speed=12.0, stop_lines=[[line, -0.025, 60.0]])
+    assert np.all(stopped["trajectory"]["s"] + half <= line)
+    assert stopped["rules_broken"] is False and stopped["stop_lines_passed"] == 0
+    with pytest.raises(ValueError, match="rules.speed_limits: not sorted by s_lo, or overlapping"):
+        planner.plan(state, speed_limits=[[10.0, 20.0, 5.0], [0.0, 10.0, 5.0]])
+    with pytest.raises(ValueError, match=r"stop_lines must be a \(K, 3\) array"):
+        planner.plan(state, stop_lines=[[1.0, 2.0]])
+
+
 def test_one_planner_shared_by_threads_gives_each_call_its_own_result():
     # Issue 19: plan() releases the GIL; two threads on one Planner used to overwrite each
     # other's obstacles and output (status Ok with 0 or 5 points, positions off by 0.94 m).
