@@ -97,6 +97,7 @@ add_test(NAME embedded.host_runner_plans_every_scene COMMAND rtplan_embedded_hos
 if(RTPLAN_DDS)
   rtplan_test(rtplan_dds_test SOURCES dds/message_codec_test.cpp dds/node_core_test.cpp dds/supervisor_core_test.cpp dds/lockstep_test.cpp dds/path_speed_cap_test.cpp dds/diagnostic_array_test.cpp dds/stamp_check_test.cpp
     LIBS rtplan::dds rtplan::sim_transport GTest::gtest_main)
+  target_compile_definitions(rtplan_dds_test PRIVATE RTPLAN_SHIPPED_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
   gtest_discover_tests(rtplan_dds_test)
   rtplan_test(rtplan_dds_alloc_test SOURCES dds/node_alloc_test.cpp support/alloc_counter.cpp LIBS rtplan::dds rtplan::sim_transport GTest::gtest_main)
   add_test(NAME alloc.dds_node_cycle_allocates_nothing COMMAND rtplan_dds_alloc_test)

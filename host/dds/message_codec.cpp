@@ -204,6 +204,25 @@ bool decode_goal(const GoalMsg& g, std::span<GoalSlice> slices, PlannerInput& in
   return true;
 }
 
+bool decode_rules(const GoalMsg& g, std::span<SpeedLimit> limits, std::span<StopLine> lines, PlannerInput& in,
+                  DecodeError& err) {
+  in.rules = {};
+  const std::size_t nl = g.speed_limits._length, ns = g.stop_lines._length;
+  if (nl > limits.size()) return reject(err, "goal: more than kMaxSpeedLimits speed_limits");
+  if (ns > lines.size()) return reject(err, "goal: more than kMaxStopLines stop_lines");
+  for (std::size_t k = 0; k < nl; ++k) {
+    const auto& m = g.speed_limits._buffer[k];
+    limits[k] = {m.s_lo_m, m.s_hi_m, m.v_mps};
+  }
+  for (std::size_t k = 0; k < ns; ++k) {
+    const auto& m = g.stop_lines._buffer[k];
+    lines[k] = {m.s_m, m.t_lo_s, m.t_hi_s};
+  }
+  in.rules = {limits.first(nl), lines.first(ns)};
+  if (const char* bad = rules_error(in.rules)) return reject(err, bad);
+  return true;
+}
+
 bool decode_objects(const ObjectsMsg& msg, double dt, std::size_t points, Point2 ego, std::span<Obstacle> out,
                     std::size_t& count, DecodeError& err) {
   count = 0;
@@ -395,6 +414,26 @@ void encode_goal(const PlannerInput& in, const TimeMsg& stamp, std::span<GoalSli
   goal.goal_has_heading = r.has_heading;
   goal.goal_heading_lo_rad = r.heading.lo;
   goal.goal_heading_hi_rad = r.heading.hi;
+  encode_rules({}, {}, {}, goal);
+}
+
+void encode_rules(const TrafficRules& rules, std::span<SpeedLimitMsg> limits, std::span<StopLineMsg> lines, GoalMsg& goal) {
+  const std::size_t nl = std::min(rules.speed_limits.size(), limits.size());
+  const std::size_t ns = std::min(rules.stop_lines.size(), lines.size());
+  for (std::size_t k = 0; k < nl; ++k) {
+    const SpeedLimit& l = rules.speed_limits[k];
+    limits[k] = {l.s_lo, l.s_hi, l.v};
+  }
+  for (std::size_t k = 0; k < ns; ++k) {
+    const StopLine& l = rules.stop_lines[k];
+    lines[k] = {l.s, l.t_lo, l.t_hi};
+  }
+  goal.speed_limits._buffer = nl > 0 ? limits.data() : nullptr;
+  goal.speed_limits._length = goal.speed_limits._maximum = static_cast<std::uint32_t>(nl);
+  goal.speed_limits._release = false;
+  goal.stop_lines._buffer = ns > 0 ? lines.data() : nullptr;
+  goal.stop_lines._length = goal.stop_lines._maximum = static_cast<std::uint32_t>(ns);
+  goal.stop_lines._release = false;
 }
 
 }  // namespace rtplan::dds

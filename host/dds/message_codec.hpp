@@ -42,6 +42,10 @@ bool decode_state(const OdometryMsg& odom, const AccelMsg* accel, EgoState& ego,
 /// The per-cycle goal of rtplan_msgs/Goal into `in`: desired speed, lateral and arrival
 /// target, and the goal region, whose slices are written to `slices` (kMaxGoalSlices).
 bool decode_goal(const GoalMsg& goal, std::span<GoalSlice> slices, PlannerInput& in, DecodeError& err);
+/// The traffic rules of rtplan_msgs/Goal into in.rules, written to `limits` and `lines`
+/// (kMaxSpeedLimits, kMaxStopLines); the core's own check says what is wrong.
+bool decode_rules(const GoalMsg& goal, std::span<SpeedLimit> limits, std::span<StopLine> lines, PlannerInput& in,
+                  DecodeError& err);
 
 /// Obstacles from PredictedObjects: shape from Shape (box, cylinder, polygon footprint),
 /// current pose and speed from the initial kinematics, the prediction from the most
@@ -82,5 +86,8 @@ void encode_state(const EgoState& ego, const TimeMsg& stamp, OdometryMsg& odom, 
 /// The goal fields of `in` as rtplan_msgs/Goal; the goal region's slices go to `slices`
 /// (the message refers to it; at most its size are sent).
 void encode_goal(const PlannerInput& in, const TimeMsg& stamp, std::span<GoalSliceMsg> slices, GoalMsg& goal);
+/// in.rules into the Goal message's speed_limits and stop_lines, stored in `limits` and
+/// `lines` (the message refers to them; at most their sizes are sent). encode_goal sends none.
+void encode_rules(const TrafficRules& rules, std::span<SpeedLimitMsg> limits, std::span<StopLineMsg> lines, GoalMsg& goal);
 
 }  // namespace rtplan::dds

@@ -111,7 +111,9 @@ bool NodeCore::cycle(const NodeInputs& in) {
   if (!check_stamps(stamps, stamps_, err)) return reject_input(stamp, err);
   // Decoded into the half not in use, so a rejected message leaves the kept goal intact.
   const std::size_t scratch = 1 - kept_goal_;
-  if (in.goal != nullptr && !decode_goal(*in.goal, goal_slices_[scratch], input, err)) return reject_input(stamp, err);
+  if (in.goal != nullptr && (!decode_goal(*in.goal, goal_slices_[scratch], input, err) ||
+                             !decode_rules(*in.goal, speed_limits_[scratch], stop_lines_[scratch], input, err)))
+    return reject_input(stamp, err);
   std::size_t count = 0;
   const PlannerConfig& cfg = planner_->config();
   if (in.objects != nullptr &&

@@ -95,6 +95,8 @@ private:
   /// The goal region's slices: decoded into the scratch half, kept once the cycle's
   /// messages are all valid (last_input_ and cycle_input_ refer to the kept half).
   std::array<std::array<GoalSlice, kMaxGoalSlices>, 2> goal_slices_{};
+  std::array<std::array<SpeedLimit, kMaxSpeedLimits>, 2> speed_limits_{};  ///< the rules' limits, kept as the slices
+  std::array<std::array<StopLine, kMaxStopLines>, 2> stop_lines_{};       ///< the rules' stop lines, kept as the slices
   std::size_t kept_goal_ = 0;
   bool has_state_ = false;
   bool inputs_valid_ = false;

@@ -12,6 +12,8 @@ find_package(geometry_msgs REQUIRED)
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/ReferencePath.msg"
   "msg/GoalSlice.msg"
+  "msg/SpeedLimit.msg"
+  "msg/StopLine.msg"
   "msg/Goal.msg"
   "msg/Diagnostics.msg"
   "msg/SupervisorStatus.msg"

@@ -7,6 +7,8 @@
 
 #include "dds/message_buffers.hpp"
 #include "dds/node_core.hpp"
+#include "commonroad/loader.hpp"
+#include "sim/closed_loop.hpp"
 #include "sim/transport/wire_exchange.hpp"
 #include "rtplan/default_scene.hpp"
 
@@ -158,6 +160,63 @@ TEST(WireExchange, PlansThroughTheNodeCore) {
   const std::vector<Point2> one{{0.0, 0.0}};
   WireExchange bad{PlannerConfig{}};
   EXPECT_NE(bad.start(PlannerConfig{}, one, {}, {}), "");
+}
+
+TEST(WireExchange, TheTrafficRulesScenariosDriveThroughTheNodeAsInProcess) {
+  // Issue 40: the rules travel in rtplan_msgs/Goal (speed_limits, stop_lines) and the node
+  // obeys them with the same plan(): the closed loop through the node's messages is the
+  // in-process one, state for state, on the hand-made limit, red, yellow and stop scenarios.
+  for (const char* name : {"ZAM_SpeedLimit-1_1_T-1", "ZAM_RedLight-1_1_T-1", "ZAM_YellowLight-1_1_T-1", "ZAM_StopSign-1_1_T-1"}) {
+    const commonroad::Scenario sc = commonroad::load_scenario(std::string(RTPLAN_SHIPPED_SCENARIOS) + "/" + name + ".xml");
+    const sim::SimResult own = sim::run_closed_loop(sc, 0, {});
+    WireExchange wire{PlannerConfig{}};
+    sim::SimOptions through;
+    through.exchange = &wire;
+    const sim::SimResult node = sim::run_closed_loop(sc, 0, through);
+    EXPECT_EQ(own.outcome, sim::RunOutcome::GoalReached) << name << ": " << own.message;
+    EXPECT_EQ(node.outcome, own.outcome) << name << ": " << node.message;
+    // The trajectory message carries float speeds: the same drive to within rounding, so
+    // the front reaches the line (x = 100 m) within a step of the in-process run, and never
+    // faster than the limit beyond it.
+    const auto crossing = [](const sim::SimResult& r) {
+      for (std::size_t i = 0; i < r.ego.size(); ++i)
+        if (r.ego[i].x + 2.254 > 100.0) return static_cast<int>(i);
+      return -1;
+    };
+    EXPECT_NEAR(crossing(node), crossing(own), 1) << name;
+    if (std::string(name) != "ZAM_SpeedLimit-1_1_T-1") continue;
+    for (const sim::EgoSample& e : node.ego) {
+      if (e.x >= 100.0) {
+        EXPECT_LE(e.v, 8.33 + 1e-6) << "at x " << e.x;
+      }
+    }
+  }
+}
+
+TEST(MessageCodec, TrafficRulesRoundTripAndBadOnesAreNamed) {
+  const std::vector<SpeedLimit> limits{{0.0, 50.0, 13.9}, {50.0, 200.0, 8.3}};
+  const std::vector<StopLine> lines{{80.0, 1.0, 11.0}};
+  PlannerInput in;
+  in.rules = {limits, lines};
+  GoalMsg msg{};
+  std::vector<GoalSliceMsg> slices(1);
+  encode_goal(in, to_time(1.0), slices, msg);
+  EXPECT_EQ(msg.speed_limits._length, 0u);  // encode_goal alone sends no rules
+  std::vector<SpeedLimitMsg> wl(kMaxSpeedLimits);
+  std::vector<StopLineMsg> ws(kMaxStopLines);
+  encode_rules(in.rules, wl, ws, msg);
+  std::array<SpeedLimit, kMaxSpeedLimits> bl{};
+  std::array<StopLine, kMaxStopLines> bs{};
+  PlannerInput out;
+  DecodeError err;
+  ASSERT_TRUE(decode_rules(msg, bl, bs, out, err)) << err.what;
+  ASSERT_EQ(out.rules.speed_limits.size(), 2u);
+  EXPECT_EQ(out.rules.speed_limits[1].v, 8.3);
+  ASSERT_EQ(out.rules.stop_lines.size(), 1u);
+  EXPECT_EQ(out.rules.stop_lines[0].t_hi, 11.0);
+  wl[1].s_lo_m = 10.0;  // overlaps the first
+  EXPECT_FALSE(decode_rules(msg, bl, bs, out, err));
+  EXPECT_STREQ(err.what, "rules.speed_limits: not sorted by s_lo, or overlapping");
 }
 
 }  // namespace

@@ -14,6 +14,7 @@ void InputMessages::fill(const PlannerInput& input, double t, double dt) {
   const TimeMsg stamp = to_time(t);
   encode_state(input.ego, stamp, odometry, acceleration);
   encode_goal(input, stamp, goal_slices, goal);
+  encode_rules(input.rules, speed_limits, stop_lines, goal);
   objects.fill(input.obstacles, dt, stamp);
 }
 

@@ -21,6 +21,8 @@ public:
   AccelMsg acceleration{};
   GoalMsg goal{};
   std::vector<GoalSliceMsg> goal_slices = std::vector<GoalSliceMsg>(kMaxGoalSlices);  ///< what `goal` refers to
+  std::vector<SpeedLimitMsg> speed_limits = std::vector<SpeedLimitMsg>(kMaxSpeedLimits);  ///< likewise
+  std::vector<StopLineMsg> stop_lines = std::vector<StopLineMsg>(kMaxStopLines);          ///< likewise
   ObjectsBuffer objects;
 };
 
