@@ -16,26 +16,6 @@ constexpr double kLimitSpacing = 1.0;  // the path is looked at every metre for 
 constexpr double kStandSpeed = 0.1;    // standing, for a stop sign [m/s]
 constexpr double kStandWindow = 5.0;   // the front stands at most this far before its line [m]
 
-/// A lanelet's polygon and bounding box, for the look-up of the lanelets under a point.
-struct Area {
-  const Lanelet* lanelet = nullptr;
-  std::vector<Point2> polygon;
-  double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
-};
-
-std::vector<Area> areas_of(const Scenario& sc) {
-  std::vector<Area> out;
-  for (const auto& [id, l] : sc.lanelets) {
-    Area a{&l, l.polygon(), 1e300, 1e300, -1e300, -1e300};
-    for (const Point2& p : a.polygon) {
-      a.x0 = std::min(a.x0, p.x), a.y0 = std::min(a.y0, p.y);
-      a.x1 = std::max(a.x1, p.x), a.y1 = std::max(a.y1, p.y);
-    }
-    out.push_back(std::move(a));
-  }
-  return out;
-}
-
 /// The limit of one source (the signs, or the 2018b element) at a point under `under`:
 /// the largest of theirs where every one has one.
 std::optional<double> limit_of(const Scenario& sc, const std::vector<const Lanelet*>& under, bool signs) {
@@ -58,22 +38,11 @@ std::optional<double> limit_of(const Scenario& sc, const std::vector<const Lanel
   return out;
 }
 
-/// The limit at a point (none: no limit there).
-std::optional<double> limit_at_point(const Scenario& sc, const std::vector<Area>& areas, Point2 p) {
-  std::vector<const Lanelet*> under;
-  for (const Area& a : areas)
-    if (p.x >= a.x0 && p.x <= a.x1 && p.y >= a.y0 && p.y <= a.y1 && point_in_polygon(p, a.polygon))
-      under.push_back(a.lanelet);
-  const std::optional<double> by_sign = limit_of(sc, under, true), by_element = limit_of(sc, under, false);
-  if (by_sign && by_element) return std::min(*by_sign, *by_element);
-  return by_sign ? by_sign : by_element;
-}
-
 /// The limit at each metre of the path (none: no limit there): the lowest at the points
 /// across it, every metre out to `lateral` on each side (the car may drive beside the path,
 /// in a lane with a limit of its own).
 std::vector<std::optional<double>> sampled_limits(const Scenario& sc, const ReferencePath& path, double lateral) {
-  const std::vector<Area> areas = areas_of(sc);
+  const MapLimits map(sc);
   std::vector<std::optional<double>> out;
   const int across = static_cast<int>(std::floor(lateral / kLimitSpacing));
   for (double s = 0.0; s <= path.length(); s += kLimitSpacing) {
@@ -82,7 +51,7 @@ std::vector<std::optional<double>> sampled_limits(const Scenario& sc, const Refe
     double lowest = 0.0;
     for (int k = -across; k <= across; ++k) {
       const double d = k * kLimitSpacing;
-      if (const std::optional<double> v = limit_at_point(sc, areas, {r.x - d * r.sin_theta, r.y + d * r.cos_theta})) {
+      if (const std::optional<double> v = map.at({r.x - d * r.sin_theta, r.y + d * r.cos_theta})) {
         lowest = limited ? std::min(lowest, v.value_or(0.0)) : v.value_or(0.0);
         limited = true;
       }
@@ -153,6 +122,27 @@ std::optional<RouteStopLine> stop_line_of(const Scenario& sc, const Route& route
 }
 
 }  // namespace
+
+MapLimits::MapLimits(const Scenario& sc) : sc_(&sc) {
+  for (const auto& [id, l] : sc.lanelets) {
+    Area a{&l, l.polygon(), 1e300, 1e300, -1e300, -1e300};
+    for (const Point2& p : a.polygon) {
+      a.x0 = std::min(a.x0, p.x), a.y0 = std::min(a.y0, p.y);
+      a.x1 = std::max(a.x1, p.x), a.y1 = std::max(a.y1, p.y);
+    }
+    areas_.push_back(std::move(a));
+  }
+}
+
+std::optional<double> MapLimits::at(Point2 p) const {
+  std::vector<const Lanelet*> under;
+  for (const Area& a : areas_)
+    if (p.x >= a.x0 && p.x <= a.x1 && p.y >= a.y0 && p.y <= a.y1 && point_in_polygon(p, a.polygon))
+      under.push_back(a.lanelet);
+  const std::optional<double> by_sign = limit_of(*sc_, under, true), by_element = limit_of(*sc_, under, false);
+  if (by_sign && by_element) return std::min(by_sign.value_or(0.0), by_element.value_or(0.0));
+  return by_sign ? by_sign : by_element;
+}
 
 RouteRules::RouteRules(const Scenario& sc, const Route& route, const ReferencePath& path, RulesReach reach)
     : sc_(&sc), reach_(reach) {

@@ -10,6 +10,7 @@
 /// largest of theirs, and the path at s by the lowest limit across it (RulesReach::lateral). A stop line is the lanelet's <stopLine> or, without
 /// points, its end; it is closed while a light that governs the route's turn there is red
 /// or red-yellow, and for a stop sign (206, R1-1) until the car has stood before it.
+#include <optional>
 #include <vector>
 
 #include "commonroad/route.hpp"
@@ -18,6 +19,25 @@
 #include "rtplan/traffic_rules.hpp"
 
 namespace rtplan::commonroad {
+
+/// The posted limit at a point of the map: where every lanelet under it has one, the largest
+/// of theirs (a lanelet's: its smallest max-speed sign, or its 2018b <speedLimit>, the lower
+/// of the two sources).
+class MapLimits {
+public:
+  explicit MapLimits(const Scenario& sc);
+  /// The limit at p [m/s], if one applies there.
+  [[nodiscard]] std::optional<double> at(Point2 p) const;
+
+private:
+  struct Area {
+    const Lanelet* lanelet = nullptr;
+    std::vector<Point2> polygon;
+    double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;  ///< its bounding box [m]
+  };
+  const Scenario* sc_;
+  std::vector<Area> areas_;
+};
 
 /// How far ahead a cycle's rules reach.
 struct RulesReach {

@@ -16,6 +16,7 @@
 #include "commonroad/route.hpp"
 #include "commonroad/scenario.hpp"
 #include "sim/ego_sample.hpp"
+#include "sim/rules_judge.hpp"
 #include "sim/plan_exchange.hpp"
 #include "sim/run_outcome.hpp"
 #include "rtplan/planner.hpp"
@@ -94,6 +95,7 @@ struct SimResult {
   double cycle_time_us_median = 0.0;
   double cycle_time_us_max = 0.0;
   int deadline_misses = 0;        ///< cycles whose plan did not arrive in time (exchange only)
+  RuleCounts rules{};             ///< the traffic rules the drive broke, by the sim's own judge (sim/rules_judge.hpp)
   std::string exchange_summary;   ///< PlanExchange::summary() at the end of the run
   std::optional<RunConfig> campaign_config{};  ///< a campaign's configuration of this row, if any
   std::vector<AgentResult> agents;  ///< a multi-agent run's agents (empty: recorded traffic)

@@ -22,7 +22,7 @@ namespace {
 
 const char* kColumns[] = {"scenario", "planning_problem", "outcome", "message", "steps", "time_to_goal_s",
                           "min_obstacle_distance_m", "max_abs_lat_accel", "max_abs_jerk", "cycle_time_us_median",
-                          "cycle_time_us_max", "deadline_misses"};
+                          "cycle_time_us_max", "deadline_misses", "rule_violations"};
 
 nlohmann::json row(const SimResult& r) {
   auto num = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
@@ -40,7 +40,10 @@ nlohmann::json row(const SimResult& r) {
           {"max_abs_jerk", r.max_abs_jerk},
           {"cycle_time_us_median", r.cycle_time_us_median},
           {"cycle_time_us_max", r.cycle_time_us_max},
-          {"deadline_misses", r.deadline_misses}};
+          {"deadline_misses", r.deadline_misses},
+          {"rule_violations", r.rules.total()},
+          {"rules", {{"speed_steps", r.rules.speed_steps}, {"start_over", r.rules.start_over},
+                     {"red_crossings", r.rules.red_crossings}, {"stop_sign_misses", r.rules.stop_sign_misses}}}};
   if (r.campaign_config) {
     nlohmann::json values = nlohmann::json::object();
     for (const auto& [key, literal] : r.campaign_config->values) values[key] = nlohmann::json::parse(literal);
@@ -141,6 +144,13 @@ std::vector<SimResult> summary_from_json(const std::string& text) {
     r.cycle_time_us_median = f.number("cycle_time_us_median").value_or(0.0);
     r.cycle_time_us_max = f.number("cycle_time_us_max").value_or(0.0);
     r.deadline_misses = f.integer("deadline_misses");
+    if (j.contains("rules") && j["rules"].is_object()) {
+      const RowReader g{j["rules"], i, r.scenario};
+      r.rules.speed_steps = g.integer("speed_steps");
+      r.rules.red_crossings = g.integer("red_crossings");
+      r.rules.stop_sign_misses = g.integer("stop_sign_misses");
+      r.rules.start_over = j["rules"].value("start_over", false);
+    }
     r.campaign_config = config_from_json(j, r.scenario);
     agents_from_json(j, r);
     out.push_back(std::move(r));

@@ -86,6 +86,8 @@ bool VehicleRun::plan(int step) {
 }
 
 bool VehicleRun::judge(int step) {
+  rules_judge_->observe(step + 1, ego_);
+  res_.rules = rules_judge_->counts();
   if (const std::optional<RunOutcome> e = check_step(step + 1)) end(*e, end_message_);
   return !ended_;
 }
@@ -133,9 +135,14 @@ std::string VehicleRun::setup() {
   judge_ = std::make_unique<RoadJudge>(sc_, opt_.road_tolerance);
   goal_slices_ = goal_slices(sc_, pp_.goals[0], planner_->reference_path());
   if (opt_.traffic_rules) rules_ = commonroad::RouteRules(sc_, route, planner_->reference_path());
+  // The judge sees the map's rules whether or not the planner obeys them (--ignore-rules).
+  const commonroad::RouteRules judged = opt_.traffic_rules ? rules_ : commonroad::RouteRules(sc_, route, planner_->reference_path());
+  rules_judge_ = std::make_unique<RulesJudge>(sc_, judged, planner_->reference_path(), 0.5 * cfg_.vehicle.length);
   ego_ = {0.0, pp_.initial.x, pp_.initial.y, pp_.initial.theta, pp_.initial.v, pp_.initial.a,
           initial_curvature(pp_.initial, planner_->limits().kappa_max)};
   res_.ego.push_back(ego_);
+  rules_judge_->observe(pp_.initial.step, ego_);
+  res_.rules = rules_judge_->counts();
   return "";
 }
 

@@ -104,6 +104,7 @@ private:
   std::unique_ptr<RoadJudge> judge_;
   commonroad::RouteRules rules_{};     ///< the map's rules along the route (none with traffic_rules off)
   commonroad::CycleRules cycle_rules_{};  ///< this cycle's, which the planner's input views
+  std::unique_ptr<RulesJudge> rules_judge_;  ///< the sim's own judge of them
   GoalSlices goal_slices_{};  ///< the first goal state's position along the reference
   EgoSample ego_{};
   std::vector<double> cycle_us_;

@@ -64,6 +64,18 @@ SimResult campaign_row(const std::string& scenario, RunOutcome o, const std::str
   return r;
 }
 
+TEST(SummaryRows, TheRuleCountsReadBack) {
+  SimResult a = campaign_row("a", RunOutcome::GoalReached, "c1", "4.5");
+  a.rules = {12, true, 1, 2};
+  const std::vector<SimResult> back = summary_from_json(summary_json({a}));
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].rules.speed_steps, 12);
+  EXPECT_TRUE(back[0].rules.start_over);
+  EXPECT_EQ(back[0].rules.red_crossings, 1);
+  EXPECT_EQ(back[0].rules.stop_sign_misses, 2);
+  EXPECT_NE(summary_json({a}).find("\"rule_violations\": 15"), std::string::npos);
+}
+
 TEST(CampaignRows, ConfigurationReadsBackAndIsACsvColumnOnlyWhenAnyRowHasOne) {
   const SimResult a = campaign_row("a", RunOutcome::GoalReached, "c1", "4.5");
   const std::vector<SimResult> back = summary_from_json(summary_json({a}));
@@ -74,7 +86,7 @@ TEST(CampaignRows, ConfigurationReadsBackAndIsACsvColumnOnlyWhenAnyRowHasOne) {
   EXPECT_EQ(back[0].campaign_config->values[0].first, "sampling.t_max");
   EXPECT_EQ(back[0].campaign_config->values[0].second, "4.5");
   EXPECT_NE(summary_json({a}).find("\"sampling.t_max\": 4.5"), std::string::npos);  // a number, not a string
-  EXPECT_NE(summary_csv({a}).find(",deadline_misses,config\n"), std::string::npos);
+  EXPECT_NE(summary_csv({a}).find(",deadline_misses,rule_violations,config\n"), std::string::npos);
   EXPECT_NE(summary_csv({a}).find(",\"c1\"\n"), std::string::npos);
   SimResult plain;
   plain.scenario = "p";

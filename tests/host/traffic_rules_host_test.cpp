@@ -16,7 +16,7 @@
 namespace rtplan::commonroad {
 namespace {
 
-const std::string kShipped = RTPLAN_SHIPPED_SCENARIOS;
+const std::string kShipped = RTPLAN_SHIPPED_SCENARIOS;  // scenarios/ in the repository
 
 /// A one-lanelet map with the elements given.
 std::string map_with(const std::string& lanelet_extra, const std::string& elements) {
@@ -242,3 +242,30 @@ TEST(RulesClosedLoop, AStopSignIsStoodAtThenPassed) {
 
 }  // namespace
 }  // namespace rtplan::commonroad
+
+namespace rtplan::sim {
+namespace {
+
+TEST(RulesJudge, CountsWhatADriveWithoutTheRulesBreaksAndNothingWithThem) {
+  // The sim's own judge (summary row: rule_violations, rules) on the hand-made scenarios:
+  // driven as if the map had no rules each breaks its rule; obeying, none does.
+  struct Case {
+    const char* name;
+    int RuleCounts::*count;
+  };
+  for (const Case& c : {Case{"ZAM_SpeedLimit-1_1_T-1", &RuleCounts::speed_steps}, Case{"ZAM_RedLight-1_1_T-1", &RuleCounts::red_crossings},
+                        Case{"ZAM_StopSign-1_1_T-1", &RuleCounts::stop_sign_misses}}) {
+    const commonroad::Scenario sc = commonroad::load_scenario(commonroad::kShipped + "/" + c.name + ".xml");
+    SimOptions ignore;
+    ignore.traffic_rules = false;
+    const SimResult broke = run_closed_loop(sc, 0, ignore);
+    EXPECT_GT(broke.rules.*c.count, 0) << c.name;
+    EXPECT_EQ(broke.rules.total(), broke.rules.*c.count) << c.name;
+    const SimResult kept = run_closed_loop(sc, 0, {});
+    EXPECT_EQ(kept.rules.total(), 0) << c.name;
+    EXPECT_FALSE(kept.rules.start_over) << c.name;
+  }
+}
+
+}  // namespace
+}  // namespace rtplan::sim
