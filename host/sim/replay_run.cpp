@@ -1,5 +1,6 @@
 #include "sim/replay_run.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "rtplan/feasibility.hpp"
@@ -47,6 +48,37 @@ host::ReplayGoal goal_of(const commonroad::Scenario& sc, int id, int first_step)
   return g;
 }
 
+/// The name of a light's colour as CommonRoad spells it.
+const char* colour_name(commonroad::LightColor c) {
+  switch (c) {
+    case commonroad::LightColor::Red: return "red";
+    case commonroad::LightColor::RedYellow: return "redYellow";
+    case commonroad::LightColor::Green: return "green";
+    case commonroad::LightColor::Yellow: return "yellow";
+    case commonroad::LightColor::Inactive: break;
+  }
+  return "inactive";
+}
+
+/// Each lanelet's lights at its stop line (its stopLine's middle, else its end's), with the
+/// colour of the first of them at each of `steps` steps from `first_step`.
+std::vector<host::ReplayLight> lights_of(const commonroad::Scenario& sc, int first_step, std::size_t steps) {
+  std::vector<host::ReplayLight> out;
+  for (const auto& [id, l] : sc.lanelets) {
+    std::vector<int> ids = l.lights;
+    if (l.stop_line) ids.insert(ids.end(), l.stop_line->lights.begin(), l.stop_line->lights.end());
+    const auto light = std::find_if(ids.begin(), ids.end(), [&](int k) { return sc.lights.count(k) > 0; });
+    if (light == ids.end()) continue;
+    const bool own = l.stop_line && l.stop_line->points.size() == 2;
+    const Point2 a = own ? l.stop_line->points[0] : l.left.back(), b = own ? l.stop_line->points[1] : l.right.back();
+    host::ReplayLight r{0.5 * (a.x + b.x), 0.5 * (a.y + b.y), {}};
+    for (std::size_t i = 0; i < steps; ++i)
+      r.colours.push_back(colour_name(sc.lights.at(*light).color_at(first_step + static_cast<long long>(i))));
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
 }  // namespace
 
 host::ReplayRun replay_run(const SimResult& r, const commonroad::Scenario& sc, int first_step, const PlannerConfig& cfg) {
@@ -59,6 +91,7 @@ host::ReplayRun replay_run(const SimResult& r, const commonroad::Scenario& sc, i
   run.first_step = first_step;
   for (const EgoSample& e : r.ego) run.ego.push_back({e.t, e.x, e.y, e.theta, e.v, e.a, e.kappa});
   for (const CycleTrace& t : r.trace) {
+    run.speed_limit.push_back(t.speed_limit);
     run.v_des.push_back(t.v_des);
     run.status.push_back(to_string(static_cast<PlanStatus>(t.status)));
   }
@@ -78,6 +111,7 @@ host::ReplayRun replay_run(const SimResult& r, const commonroad::Scenario& sc, i
   for (const AgentResult& a : r.agents)
     if (a.driven) run.agents.push_back({a.id, a.first_step - first_step, a.plans});
   run.prediction_steps = static_cast<int>(std::lround(cfg.horizon.steps * cfg.horizon.dt / sc.dt));
+  run.lights = lights_of(sc, first_step, r.ego.size());
   return run;
 }
 

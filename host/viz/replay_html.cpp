@@ -102,6 +102,10 @@ std::string replay_html(const ReplayRun& r, const commonroad::Scenario& sc) {
   d["ego"] = nlohmann::json::array();
   for (const ReplayPose& e : r.ego) d["ego"].push_back({e.t, e.x, e.y, e.theta, e.v, e.a, e.kappa});
   d["v_des"] = r.v_des;
+  d["speed_limit"] = nlohmann::json::array();
+  for (const std::optional<double>& v : r.speed_limit) d["speed_limit"].push_back(v ? nlohmann::json(*v) : nlohmann::json(nullptr));
+  d["lights"] = nlohmann::json::array();
+  for (const ReplayLight& l : r.lights) d["lights"].push_back({{"x", l.x}, {"y", l.y}, {"colours", l.colours}});
   d["status"] = r.status;
   d["limits"] = {{"a_min", r.limits.a_min}, {"a_max", r.limits.a_max}, {"a_lat_max", r.limits.a_lat_max},
                  {"kappa_max", r.limits.kappa_max}};

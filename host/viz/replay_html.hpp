@@ -31,6 +31,12 @@ struct ReplayLimits {
   double kappa_max = 0.0;           ///< curvature [1/m]
 };
 
+/// A traffic light's stop line on the map and its colour at each step of the run.
+struct ReplayLight {
+  double x = 0.0, y = 0.0;            ///< the line's middle [m]
+  std::vector<std::string> colours;   ///< "red", "redYellow", "green", "yellow", "inactive", one per step
+};
+
 /// A closed interval [lo, hi].
 struct ReplayInterval {
   double lo = 0.0, hi = 0.0;
@@ -78,6 +84,8 @@ struct ReplayRun {
   std::vector<double> v_des;                     ///< the desired speed of each cycle [m/s]
   std::vector<std::string> status;               ///< each cycle's status (Ok, Fallback, Emergency, an error)
   ReplayLimits limits{};
+  std::vector<std::optional<double>> speed_limit;  ///< the posted limit at the ego each cycle, if any [m/s]
+  std::vector<ReplayLight> lights;                 ///< the map's traffic lights
 };
 
 /// The replay page of one run in `scenario` (its lanelets and obstacles).

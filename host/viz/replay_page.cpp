@@ -20,9 +20,9 @@ const char* replay_page_template() {
 <p>Gray: lanelets; light green: the goal; blue: obstacles, dashed purple their predicted path over the
 plan's horizon; green: agents of a multi-agent run (their own planners), with their plans; orange: ego footprint; black: chosen trajectory; green to red: feasible candidates
 by cost; other colours: rejected candidates by reason, light grey: pruned ones (not evaluated; toggles above, with the run's counts;
-under them the current cycle's). Wheel: zoom; drag: pan; F: the whole map; C: follow the car.
+under them the current cycle's); dots at stop lines: the traffic lights' colour at the step. Wheel: zoom; drag: pan; F: the whole map; C: follow the car.
 Under it, over time: the cycle's status (green Ok, orange Fallback, red Emergency or an error),
-speed (dashed: desired; green: the goal's speed interval and time window), longitudinal
+speed (dashed: desired; dotted red: the posted limit at the car; green: the goal's speed interval and time window), longitudinal
 acceleration, jerk, lateral acceleration and curvature, with their limits in red, and the
 chosen candidate's weighted cost terms (log10(1 + w J)); the gray line is the slider's step.</p>
 <script>
@@ -120,6 +120,9 @@ function draw(k) {
   D.lanelets.forEach(l => poly(l, '#eeeeee', '#bbbbbb', true));
   if (shown.goal) D.goal.areas.forEach(a => poly(a, '#bfe8bf', null, true));
   drawObstacles(k);
+  const lightColour = {red: '#d01010', redYellow: '#f08000', yellow: '#f0d000', green: '#10a010', inactive: '#909090'};
+  D.lights.forEach(l => { const q = P([l.x, l.y]); g.beginPath(); g.arc(q[0], q[1], Math.max(3, 1.2 * view.scale), 0, 2 * Math.PI);
+    g.fillStyle = lightColour[l.colours[Math.min(k, l.colours.length - 1)]] || '#909090'; g.fill(); });
   drawCandidates(k);
   if (D.plans[k]) { g.lineWidth = 3; poly(D.plans[k], null, '#000', false); }
   g.setLineDash([6, 4]); g.lineWidth = 1.5; poly(D.ego.map(e => [e[1], e[2]]), null, '#d04090', false); g.setLineDash([]);
@@ -134,7 +137,7 @@ const pc = document.getElementById('plots'), h = pc.getContext('2d');
 const jerk = D.ego.map((e, i) => i ? (e[5] - D.ego[i - 1][5]) / D.dt : 0);
 const termColour = ['#1f77b4', '#ff7f0e', '#2ca02c', '#d62728', '#9467bd', '#8c564b', '#e377c2', '#7f7f7f', '#bcbd22', '#17becf'];
 const strips = [
-  {name: 'v [m/s]', f: e => e[4], extra: D.v_des, lines: [], goal: D.goal.speed},
+  {name: 'v [m/s]', f: e => e[4], extra: D.v_des, limit: D.speed_limit, lines: [], goal: D.goal.speed},
   {name: 'a [m/s^2]', f: e => e[5], lines: [D.limits.a_min, D.limits.a_max]},
   {name: 'jerk [m/s^3]', f: (e, i) => jerk[i], lines: []},
   {name: 'a_lat [m/s^2]', f: e => e[6] * e[4] * e[4], lines: [-D.limits.a_lat_max, D.limits.a_lat_max]},
@@ -144,7 +147,7 @@ const band = 14, sh = (pc.height - band) / strips.length, n = D.ego.length;
 const tx = i => 60 + (pc.width - 70) * (n > 1 ? i / (n - 1) : 0);
 function strip(st, j) {
   const top = band + j * sh, series = st.terms || [D.ego.map(st.f)];
-  const vals = [].concat(...series, st.extra || [], st.lines.filter(isFinite), st.goal ? [st.goal[0], st.goal[1]] : [])
+  const vals = [].concat(...series, st.extra || [], st.limit || [], st.lines.filter(isFinite), st.goal ? [st.goal[0], st.goal[1]] : [])
     .filter(v => v !== null && isFinite(v));
   let lo = Math.min(...vals), hi = Math.max(...vals); if (!(hi - lo > 1e-9)) { lo = (isFinite(lo) ? lo : 0) - 1; hi = lo + 2; }
   const ty = v => top + sh - 6 - (sh - 12) * (v - lo) / (hi - lo);
@@ -161,6 +164,7 @@ function strip(st, j) {
     h.stroke(); h.setLineDash([]); };
   st.lines.forEach(l => { if (isFinite(l)) line(Array(Math.max(2, n)).fill(l), '#e33', [4, 3]); });
   if (st.extra && st.extra.length) line(st.extra, '#36c', [6, 4]);
+  if (st.limit && st.limit.some(v => v !== null)) { h.lineWidth = 2; line(st.limit, '#c0392b', [2, 2]); h.lineWidth = 1; }
   h.lineWidth = 1.5;
   series.forEach((ys, m) => line(ys, st.terms ? termColour[m % termColour.length] : '#000'));
   h.lineWidth = 1;
