@@ -98,6 +98,15 @@ int run_default(const Sink& sink) {
   PlannerInput in = default_planner_input();
   in.obstacles = default_obstacles(config.horizon.steps + 1, config.horizon.dt);
   failures += plan_and_print(sink, "default obstacles", in);
+  // The default scene with traffic rules (issue 40): the limit drops from 13.9 to 8.3 m/s
+  // 20 m ahead, and a light 45 m ahead is red for the next 10 s.
+  in.obstacles = {};
+  Projection here;
+  if (g_planner.reference_path().project(in.ego.x, in.ego.y, here) != PlanStatus::Ok) return failures + 1;
+  const SpeedLimit limits[] = {{0.0, here.s + 20.0, 13.9}, {here.s + 20.0, here.s + 1000.0, 8.3}};
+  const StopLine lines[] = {{here.s + 45.0, -0.025, 10.0}};
+  in.rules = {limits, lines};
+  failures += plan_and_print(sink, "default rules", in);
   return failures;
 }
 
