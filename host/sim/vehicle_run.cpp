@@ -406,7 +406,40 @@ std::string VehicleRun::timeout_message(int step) const {
   char buf[160];
   std::snprintf(buf, sizeof buf, "; %.1f m from the goal area (%.1f m along the route before its middle) at %.1f m/s; unmet:",
                 goal_distance(sc_, pp_, ego_), goal_middle_s() - s_now, ego_.v);
-  return "the goal's time interval ended at step " + std::to_string(end_step_) + buf + goal_failures(sc_, pp_, step, ego_);
+  return "the goal's time interval ended at step " + std::to_string(end_step_) + buf + goal_failures(sc_, pp_, step, ego_) +
+         rule_conflict();
+}
+
+/// Why the goal needs a traffic rule broken, if it does (issue 40: the rule wins): its speed
+/// interval lies above the posted limit at its middle, or even at the posted limits along the
+/// route (from the start, at the vehicle's top speed where none applies, without the time to
+/// speed up) it is reached only after its time interval; empty otherwise.
+std::string VehicleRun::rule_conflict() const {
+  if (rules_.limits().empty() || goal_slices_.slices.empty()) return "";
+  const TrafficRules along{rules_.limits(), {}};
+  char buf[200];
+  const double at_goal = limit_at(along, goal_middle_s());
+  const commonroad::GoalState& g = pp_.goals[0];
+  if (at_goal >= 0.0 && g.velocity && g.velocity->lo > at_goal) {
+    std::snprintf(buf, sizeof buf, "; the goal needs a rule broken: its speed interval starts at %.2f m/s, above the posted %.2f m/s",
+                  g.velocity->lo, at_goal);
+    return buf;
+  }
+  Projection start;
+  if (!g.time || planner_->reference_path().project(pp_.initial.x, pp_.initial.y, start) != PlanStatus::Ok) return "";
+  const double first = goal_slices_.s0 - 0.5 * goal_slices_.ds;
+  double t = 0.0;
+  for (double s = start.s; s < first; s += 1.0) {
+    const double limit = limit_at(along, s);
+    t += std::fmin(1.0, first - s) / (limit >= 0.0 ? std::fmin(limit, cfg_.vehicle.v_max) : cfg_.vehicle.v_max);
+  }
+  const double window_end = (g.time->hi - pp_.initial.step) * sc_.dt;
+  if (t <= window_end) return "";
+  std::snprintf(buf, sizeof buf,
+                "; the goal needs a rule broken: at the posted limits its area is %.1f s away from the start, its time "
+                "interval ends at %.1f s",
+                t, window_end);
+  return buf;
 }
 
 /// How far from the ego an obstacle can matter this cycle [m]: the farthest the ego can

@@ -269,3 +269,31 @@ TEST(RulesJudge, CountsWhatADriveWithoutTheRulesBreaksAndNothingWithThem) {
 
 }  // namespace
 }  // namespace rtplan::sim
+
+namespace rtplan::sim {
+namespace {
+
+TEST(RulesClosedLoop, AGoalThatNeedsARuleBrokenIsNotMetAndTheMessageSaysWhich) {
+  commonroad::Scenario sc = commonroad::load_scenario(commonroad::kShipped + "/ZAM_SpeedLimit-1_1_T-1.xml");
+  // Its goal (300-340 m, on the 8.33 m/s lanelet) asked to be reached at 12 to 14 m/s.
+  sc.problems[0].goals[0].velocity = commonroad::Interval{12.0, 14.0};
+  const SimResult fast = run_closed_loop(sc, 0, {});
+  EXPECT_EQ(fast.outcome, RunOutcome::Timeout);
+  EXPECT_NE(fast.message.find("the goal needs a rule broken: its speed interval starts at 12.00 m/s, above the posted 8.33 m/s"),
+            std::string::npos)
+      << fast.message;
+  EXPECT_EQ(fast.rules.total(), 0);
+  // Or within 15 s: 90 m at 13.89 m/s and 200 m at 8.33 m/s take 30 s.
+  sc.problems[0].goals[0].velocity.reset();
+  sc.problems[0].goals[0].time = commonroad::Interval{0.0, 150.0};
+  const SimResult soon = run_closed_loop(sc, 0, {});
+  EXPECT_EQ(soon.outcome, RunOutcome::Timeout);
+  EXPECT_NE(soon.message.find("the goal needs a rule broken: at the posted limits its area is 3"), std::string::npos) << soon.message;
+  EXPECT_NE(soon.message.find("its time interval ends at 15.0 s"), std::string::npos) << soon.message;
+  // A goal the rules allow says nothing of them.
+  const commonroad::Scenario kept = commonroad::load_scenario(commonroad::kShipped + "/ZAM_SpeedLimit-1_1_T-1.xml");
+  EXPECT_EQ(run_closed_loop(kept, 0, {}).message.find("rule broken"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rtplan::sim
