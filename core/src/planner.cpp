@@ -143,27 +143,13 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   if (best < 0 && config_.sampling.refine_width > 0.0) best = refine_lateral(input, v_des, out);
   out.collision_ns = (now() - t_checks) + (t_obstacles - t1);
   if (best >= 0) {
-    const Candidate& c = candidates_[static_cast<std::size_t>(best)];
-    write_candidate(c, arc_lat_, out.trajectory);
-    out.selected = best;
-    out.cost = c.cost;
-    out.status = PlanStatus::Ok;
+    take_free_candidate(best, out);
   } else if (write_fallback(v_des, out) == PlanStatus::Emergency && out.collision_step >= 0) {
     // 9a. Braking meets an obstacle too: a free candidate that breaks a traffic rule to
     // avoid it, 9b. else the candidate that meets one latest, if later.
     best = break_rules(v_des, out);
-    if (best >= 0) {
-      const Candidate& c = candidates_[static_cast<std::size_t>(best)];
-      write_candidate(c, arc_lat_, out.trajectory);
-      out.selected = best;
-      out.cost = c.cost;
-      out.status = PlanStatus::Ok;
-      out.fallback_decel = 0.0;
-      out.fallback_steered = false;
-      out.collision_obstacle = out.collision_step = -1;
-    } else {
-      take_latest_collision(out);
-    }
+    if (best >= 0) take_free_candidate(best, out);
+    else take_latest_collision(out);
   }
   // 10. State 0 is the measured state, exactly (the Frenet round trip is ill-conditioned
   // for the heading at a near standstill).
@@ -172,6 +158,17 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   out.generation_ns = t1 - t0;
   out.evaluation_ns = t2 - t1;
   return out.status;
+}
+
+void Planner::take_free_candidate(std::int32_t best, PlannerOutput& out) {
+  const Candidate& c = candidates_[static_cast<std::size_t>(best)];
+  write_candidate(c, arc_lat_, out.trajectory);
+  out.selected = best;
+  out.cost = c.cost;
+  out.status = PlanStatus::Ok;
+  out.fallback_decel = 0.0;
+  out.fallback_steered = false;
+  out.collision_obstacle = out.collision_step = -1;
 }
 
 PlanStatus Planner::fail(PlannerOutput& out, PlanStatus status, const char* what) {

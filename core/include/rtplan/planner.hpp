@@ -151,6 +151,8 @@ private:
   std::size_t choose_fallback(PlannerOutput& out);
   PlanStatus write_fallback(double v_des, PlannerOutput& out);
   void take_latest_collision(PlannerOutput& out);
+  /// The free candidate `best` as the cycle's plan (status Ok; no fallback, no collision).
+  void take_free_candidate(std::int32_t best, PlannerOutput& out);
   void set_measured_start(const EgoState& ego, TrajectoryPoint& p) const;
   [[nodiscard]] std::uint64_t now() const { return clock_ != nullptr ? clock_() : 0; }
 
