@@ -4,6 +4,7 @@
 #include "rtplan/geometry.hpp"
 #include "rtplan/planner.hpp"
 #include "rtplan/portable_math.hpp"
+#include "rtplan/traffic_rules.hpp"
 
 namespace rtplan {
 namespace {
@@ -115,6 +116,29 @@ bool shape_meets(const ObstacleShape& s, const Pose& p, const Point2 ego[4], Poi
   return polygons_intersect(poly, n, ego, 4);
 }
 
+/// The cycle's traffic rules along the path, as plan() holds its own candidates to them:
+/// points projected onto the reference path (speed taken along it: the stop-line check
+/// is then on the safe side), a start above the limit coming down at limit_decel, lines the
+/// start cannot stop before waived. Points the path does not cover are not subject to them.
+VerifyResult check_rules(const Trajectory& t, const TrafficRules& rules, const ReferencePath& path, double half_length,
+                         const RulesConfig& config) {
+  if (rules.speed_limits.empty() && rules.stop_lines.empty()) return {};
+  double s[kMaxPoints], v[kMaxPoints], time[kMaxPoints];
+  std::size_t n = 0;
+  for (; n < t.size(); ++n) {
+    Projection pr;
+    if (path.project(t[n].x, t[n].y, pr) != PlanStatus::Ok) break;
+    s[n] = pr.s, v[n] = std::fabs(t[n].v), time[n] = t[n].t;
+  }
+  if (n < 2) return {};
+  const Feasibility speed = check_speed_limits(s, v, time, n, rules, config.limit_decel);
+  if (speed.reason != RejectReason::None) return failed(VerifyCheck::SpeedLimit, static_cast<std::int32_t>(speed.step));
+  const std::uint32_t waived = unstoppable_lines(rules, s[0] + half_length, v[0], config.stop_decel_max);
+  const Feasibility line = check_stop_lines(s, v, time, n, half_length, rules, config.stop_decel_max, waived);
+  if (line.reason != RejectReason::None) return failed(VerifyCheck::StopLine, static_cast<std::int32_t>(line.step));
+  return {};
+}
+
 }  // namespace
 
 double motion_excess(const TrajectoryPoint& a, const TrajectoryPoint& b, const VerifyTolerances& tol) {
@@ -167,7 +191,9 @@ VerifyResult Planner::verify(const Trajectory& t, const PlannerInput& now, doubl
     if (!road_.contains(path_, ego, 4, s_hint, road_allowance))
       return failed(VerifyCheck::OffRoad, static_cast<std::int32_t>(i));
   }
-  // 7. Motion that the speeds explain (last: a trajectory bent into an obstacle or off the
+  // 7. The traffic rules: the posted limits and the closed stop lines.
+  if (const VerifyResult r = check_rules(t, now.rules, path_, footprint_.half_length, config_.rules); !r.ok()) return r;
+  // 8. Motion that the speeds explain (last: a trajectory bent into an obstacle or off the
   // road is reported as what it runs into).
   return check_motion(t, tol);
 }
@@ -189,6 +215,8 @@ const char* to_string(VerifyCheck c) {
     case VerifyCheck::Collision: return "Collision";
     case VerifyCheck::OffRoad: return "OffRoad";
     case VerifyCheck::Motion: return "Motion";
+    case VerifyCheck::SpeedLimit: return "SpeedLimit";
+    case VerifyCheck::StopLine: return "StopLine";
     case VerifyCheck::Count: break;
   }
   return "Unknown";

@@ -65,6 +65,21 @@ TEST_F(SupervisorTest, AFailedPrimaryFallsBackAtOnceNamingTheCheckAndPoint) {
   EXPECT_EQ(o.primary_failures, 1u);
 }
 
+TEST_F(SupervisorTest, APrimaryThatRunsARedLightFallsBackToTheOwnPlanThatStops) {
+  // A red light the primary (planned without it) drives through; rtplan's own plan of the
+  // cycle, given the same rules, stops before it and becomes the active trajectory.
+  const double half_length = 0.5 * PlannerConfig{}.vehicle.length;
+  const StopLine red[] = {{good.back().s + half_length - 2.0, 0.0, 30.0}};
+  input.rules.stop_lines = red;
+  ASSERT_GE(static_cast<int>(planner->plan(input, *own)), 0);
+  const SupervisorOutput& o = step(1.0, &good);
+  EXPECT_EQ(o.state, SupervisorState::Fallback);
+  EXPECT_EQ(o.reason_check.failed, VerifyCheck::StopLine) << to_string(o.reason_check.failed);
+  EXPECT_EQ(o.active, ActiveSource::OwnPlan);
+  ASSERT_FALSE(o.trajectory.empty());
+  EXPECT_LT(o.trajectory.back().s + half_length, red[0].s);
+}
+
 TEST_F(SupervisorTest, NormalOnlyAfterRecoverCyclesPassingPrimariesInARow) {
   const std::vector<TrajectoryPoint> b = bad();
   step(1.0, &b);

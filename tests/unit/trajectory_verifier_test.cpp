@@ -162,6 +162,53 @@ TEST_F(VerifyTest, MotionThatTheSpeedsDoNotExplainIsAJump) {
   EXPECT_EQ(verify(t).index, 2);
 }
 
+TEST_F(VerifyTest, SpeedAboveThePostedLimit) {
+  ASSERT_GT(good.back().v, 5.0);
+  // A limit above every speed of the trajectory passes; one it keeps driving into fails at
+  // the first point beyond the limit's start; a limit beyond the last point is not reached.
+  const double s_mid = good[good.size() / 2].s, s_end = good.back().s;
+  const SpeedLimit high[] = {{0.0, 1e4, 1.5 * good.back().v + 1.0}};
+  now.rules.speed_limits = high;
+  EXPECT_TRUE(verify(good).ok());
+  const SpeedLimit drop[] = {{0.0, s_mid, 1.5 * good.back().v + 1.0}, {s_mid, 1e4, 2.0}};
+  now.rules.speed_limits = drop;
+  const VerifyResult r = verify(good);
+  EXPECT_EQ(r.failed, VerifyCheck::SpeedLimit) << to_string(r.failed);
+  EXPECT_GT(good[static_cast<std::size_t>(r.index)].s, s_mid - 0.5);
+  const SpeedLimit beyond[] = {{s_end + 20.0, 1e4, 2.0}};
+  now.rules.speed_limits = beyond;
+  EXPECT_TRUE(verify(good).ok());
+}
+
+TEST_F(VerifyTest, PassingAClosedStopLine) {
+  const double half_length = 0.5 * PlannerConfig{}.vehicle.length;
+  const double s_front_end = good.back().s + half_length;
+  // A line the trajectory's front passes, closed all the time: StopLine at the crossing.
+  const StopLine red[] = {{s_front_end - 1.0, 0.0, 30.0}};
+  now.rules.stop_lines = red;
+  const VerifyResult r = verify(good);
+  EXPECT_EQ(r.failed, VerifyCheck::StopLine) << to_string(r.failed);
+  EXPECT_GE(r.index, 1);
+  // Closed only after the trajectory has passed it: fine; one the start cannot stop
+  // before (just ahead of the front, at speed) is waived, as in plan().
+  const StopLine later[] = {{good[1].s + half_length + 0.01, good.back().t + 5.0, good.back().t + 30.0}};
+  now.rules.stop_lines = later;
+  EXPECT_TRUE(verify(good).ok()) << to_string(verify(good).failed);
+  const StopLine unstoppable[] = {{good[0].s + half_length + 0.5, 0.0, 30.0}};
+  now.rules.stop_lines = unstoppable;
+  EXPECT_TRUE(verify(good).ok()) << to_string(verify(good).failed);
+}
+
+TEST_F(VerifyTest, ASupervisorsRulesHoldThePlannersOwnPlan) {
+  // The planner plans for the rules it is given; its plan passes them.
+  const SpeedLimit limit[] = {{0.0, 1e4, 0.8 * now.ego.v}};
+  now.rules.speed_limits = limit;
+  ASSERT_GE(static_cast<int>(planner->plan(now, *out)), 0);
+  EXPECT_EQ(out->rules_broken, false);
+  const VerifyResult r = verify(out->trajectory);
+  EXPECT_TRUE(r.ok()) << to_string(r.failed) << " at " << r.index;
+}
+
 TEST(MotionExcess, IsTheMissOfTheTrapezoidalTravelBeyondTheTolerance) {
   TrajectoryPoint a{}, b{};
   a.v = 10.0;

@@ -4,7 +4,8 @@
 /// this order, and the first failure is reported with its point index: well-formed (size,
 /// finite, time from 0 and increasing), fresh, starts at the ego state, kinematically
 /// feasible (the planner's limits), collision-free (predicted obstacles), on the road,
-/// moving as its speeds say (no jumps).
+/// within the traffic rules of the cycle (posted limits, closed stop lines), moving as its
+/// speeds say (no jumps).
 #include <cstdint>
 
 #include "rtplan/trajectory.hpp"
@@ -32,6 +33,12 @@ enum class VerifyCheck : std::uint8_t {
   /// sqrt(a^2 + (kappa v^2)^2) > friction_max at a point, or the step from point i-1 to i
   /// needs more (step_acceleration) than friction_max (1 + VerifyTolerances::friction).
   Friction,
+  /// Above the cycle's posted limit at a point (PlannerInput::rules), beyond what a start
+  /// above it may keep while coming down at RulesConfig::limit_decel.
+  SpeedLimit,
+  /// The front passes a stop line while it is closed, or the last point cannot stop before
+  /// one closed then (lines the start cannot stop before are waived, as in plan()).
+  StopLine,
   Count
 };
 
