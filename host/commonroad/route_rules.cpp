@@ -39,18 +39,20 @@ std::optional<double> limit_of(const Scenario& sc, const std::vector<const Lanel
 }
 
 /// The limit at each metre of the path (none: no limit there): the lowest at the points
-/// across it, every metre out to `lateral` on each side (the car may drive beside the path,
-/// in a lane with a limit of its own).
+/// across it, out to `lateral` on each side (a car beside the path, its centre already in
+/// the next lane, is subject to that lane's limit).
 std::vector<std::optional<double>> sampled_limits(const Scenario& sc, const ReferencePath& path, double lateral) {
   const MapLimits map(sc);
   std::vector<std::optional<double>> out;
-  const int across = static_cast<int>(std::floor(lateral / kLimitSpacing));
+  // Offsets at most a sample apart, out to exactly `lateral` on each side.
+  const int across = static_cast<int>(std::ceil(lateral / kLimitSpacing));
+  const double step = across > 0 ? lateral / across : 0.0;
   for (double s = 0.0; s <= path.length(); s += kLimitSpacing) {
     const RefPoint r = path.eval(s);
     bool limited = false;
     double lowest = 0.0;
     for (int k = -across; k <= across; ++k) {
-      const double d = k * kLimitSpacing;
+      const double d = k * step;
       if (const std::optional<double> v = map.at({r.x - d * r.sin_theta, r.y + d * r.cos_theta})) {
         lowest = limited ? std::min(lowest, v.value_or(0.0)) : v.value_or(0.0);
         limited = true;

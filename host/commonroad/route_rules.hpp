@@ -44,9 +44,11 @@ struct RulesReach {
   double behind = 10.0;     ///< limits that end up to this far behind the car are kept [m]
   double ahead = 300.0;     ///< limits and lines up to this far ahead [m]
   double lookahead = 20.0;  ///< a light's closed windows up to this far from now [s]
-  /// A limit holds at s where it holds anywhere across the path within this offset (the
-  /// sampled lateral offsets reach 3 m: the car may drive in the lane beside the path) [m].
-  double lateral = 3.0;
+  /// A limit holds at s where it holds anywhere across the path within this offset [m]: a
+  /// centre 1.5 m off a path in the middle of a 3.5 m lane is at the lane's edge, where the
+  /// lane beside begins. Farther, a lane beside that the car does not drive in would bind it
+  /// (3 m cost 5 goals of the pool on lanelets without a limit beside limited ones).
+  double lateral = 1.5;
 };
 
 /// One stop line along the path.

@@ -133,18 +133,23 @@ TEST(RouteRules, ALimitOfTheLaneBesideThePathHoldsThere) {
       "<trafficSign id=\"5\"><trafficSignElement><trafficSignID>274</trafficSignID><additionalValue>8</additionalValue>"
       "</trafficSignElement></trafficSign></commonRoad>",
       "two_lanes.xml");
-  Route route;
-  route.lanelets = {1};
-  route.reference = {{0.0, 0.0}, {100.0, 0.0}};
-  ReferencePath path;
-  ErrorDetail detail;
-  ASSERT_EQ(path.init(route.reference, ReferenceConfig{}, detail), PlanStatus::Ok);
-  const RouteRules across(sc, route, path);
-  EXPECT_NEAR(limit_at(TrafficRules{across.limits(), {}}, 50.0), 8.0, 1e-12);
+  // A path 1.25 m from the left lane (within RulesReach::lateral, 1.5 m): its limit holds;
+  // one in the middle of the right lane, 1.75 m from it, is not subject to it.
+  const auto limits_with_path_at = [&](double y, RulesReach reach) {
+    Route route;
+    route.lanelets = {1};
+    route.reference = {{0.0, y}, {100.0, y}};
+    ReferencePath path;
+    ErrorDetail detail;
+    EXPECT_EQ(path.init(route.reference, ReferenceConfig{}, detail), PlanStatus::Ok);
+    return RouteRules(sc, route, path, reach).limits();
+  };
+  const std::vector<SpeedLimit> near_edge = limits_with_path_at(0.5, {});
+  EXPECT_NEAR(limit_at(TrafficRules{near_edge, {}}, 50.0), 8.0, 1e-12);
+  EXPECT_TRUE(limits_with_path_at(0.0, {}).empty());
   RulesReach on_path_only;
   on_path_only.lateral = 0.0;
-  const RouteRules along(sc, route, path, on_path_only);
-  EXPECT_TRUE(along.limits().empty());
+  EXPECT_TRUE(limits_with_path_at(0.5, on_path_only).empty());
 }
 
 TEST(RouteRules, ALightsLineIsClosedWhileItIsRed) {
