@@ -1,6 +1,7 @@
 // Traffic signs, lights, stop lines and incomings of a CommonRoad file (rules_reader.hpp).
 #include "commonroad/rules_reader.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -149,6 +150,19 @@ bool TrafficSign::is_stop() const {
   for (const TrafficSignElement& e : elements)
     if (e.id == "206" || e.id == "R1-1") return true;
   return false;
+}
+
+std::optional<SignPriority> TrafficSign::priority() const {
+  // A post with a give-way sign and a priority sign under it (a priority road turning)
+  // gives way: the lower right of way wins.
+  std::optional<SignPriority> out;
+  const auto lower = [&](SignPriority p) { out = out ? std::min(*out, p) : p; };
+  for (const TrafficSignElement& e : elements) {
+    if (e.id == "205" || e.id == "R1-2" || e.id == "206" || e.id == "R1-1") lower(SignPriority::Yield);
+    else if (e.id == "102") lower(SignPriority::RightBeforeLeft);
+    else if (e.id == "306" || e.id == "301") lower(SignPriority::Priority);
+  }
+  return out;
 }
 
 LightColor TrafficLight::color_at(long long k) const {

@@ -64,6 +64,13 @@ struct TrafficSignElement {
   std::vector<std::string> values;
 };
 
+/// The right of way a sign gives the lanelet it stands on at the junction ahead.
+enum class SignPriority {
+  Yield,            ///< give way: 205, R1-2, and the stop signs 206, R1-1
+  RightBeforeLeft,  ///< 102: the vehicle from the right goes first
+  Priority,         ///< a priority road or the right of way at the next junction: 306, 301
+};
+
 /// A traffic sign: its elements (a post may carry several).
 struct TrafficSign {
   int id = 0;
@@ -73,6 +80,8 @@ struct TrafficSign {
   [[nodiscard]] std::optional<double> max_speed() const;
   /// Whether an element is a stop sign (206, R1-1).
   [[nodiscard]] bool is_stop() const;
+  /// What it says about the right of way at the junction ahead, if anything.
+  [[nodiscard]] std::optional<SignPriority> priority() const;
 };
 
 /// A traffic light's colour.

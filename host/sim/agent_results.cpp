@@ -97,10 +97,11 @@ std::string agents_summary(const SimResult& r) {
   s += "), " + std::to_string(r.agents.size() - driven) + " not driven";
   if (!r.throughput) return s;
   const AgentThroughput& t = *r.throughput;
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "; %zu vehicles, %zu cycles, %.2f M candidates/s, step median %.2f ms, max %.2f ms", t.vehicles,
-                t.vehicle_cycles, t.plan_s > 0 ? static_cast<double>(t.candidates) / t.plan_s * 1e-6 : 0.0, t.step_ms_median,
-                t.step_ms_max);
+  char buf[240];
+  std::snprintf(buf, sizeof buf,
+                "; %zu vehicles, %zu cycles, %.2f M candidates/s, step median %.2f ms, max %.2f ms; right of way by sign in %zu pair-cycles",
+                t.vehicles, t.vehicle_cycles, t.plan_s > 0 ? static_cast<double>(t.candidates) / t.plan_s * 1e-6 : 0.0,
+                t.step_ms_median, t.step_ms_max, t.yields_by_sign);
   return s + buf;
 }
 

@@ -74,6 +74,9 @@ struct AgentThroughput {
   std::uint64_t candidates = 0;    ///< candidates of those cycles
   double plan_s = 0.0;             ///< wall time of the planning of all steps [s]
   double step_ms_median = 0.0, step_ms_max = 0.0;  ///< per simulated step, all vehicles planned [ms]
+  /// Vehicle-pair cycles where the signs of their approaches gave the right of way (the rest:
+  /// the first to arrive).
+  std::size_t yields_by_sign = 0;
 };
 
 /// Outcome and figures of one run (the fields of summary.json).

@@ -333,6 +333,7 @@ private:
   }
 
   /// Who goes first where two last plans meet (within the two footprints' radii): the one
+  /// the signs of their approaches give the right of way (RoutePriorities), else the one
   /// that reaches the meeting first, at a tie the lower obstacle id. It predicts the other
   /// to hold its position (the other yields); the other sees its plan. Without this, two
   /// vehicles whose routes cross each slow down for the other's plan, and neither goes.
@@ -351,7 +352,11 @@ private:
         if (alike(a[ma->first].theta, b[ma->second].theta, sel_.same_direction)) continue;
         const std::size_t ka = ma->first, kb = first_meeting(b, a, reach)->first;  // they meet: both have a first point
         const int ia = m_.scene.obstacles[live[i]->obstacle].id, ib = m_.scene.obstacles[live[j]->obstacle].id;
-        const bool a_first = ka < kb || (ka == kb && ia < ib);
+        // The signs first (issue 40: the right of way of the map), then the first to arrive.
+        const std::optional<bool> by_sign = commonroad::goes_first(live[i]->run->approach_rank(a[ka].s), a[ka].theta,
+                                                                   live[j]->run->approach_rank(b[kb].s), b[kb].theta);
+        if (by_sign) ++work_.yields_by_sign;
+        const bool a_first = by_sign ? *by_sign : ka < kb || (ka == kb && ia < ib);
         holds[a_first ? i : j].push_back(a_first ? ib : ia);
       }
     for (std::size_t i = 0; i < live.size(); ++i) live[i]->run->hold(std::move(holds[i]));

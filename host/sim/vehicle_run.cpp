@@ -134,7 +134,10 @@ std::string VehicleRun::setup() {
     end_step_ = std::max(end_step_, g.time ? static_cast<int>(g.time->hi) : pp_.initial.step + 300);
   judge_ = std::make_unique<RoadJudge>(sc_, opt_.road_tolerance);
   goal_slices_ = goal_slices(sc_, pp_.goals[0], planner_->reference_path());
-  if (opt_.traffic_rules) rules_ = commonroad::RouteRules(sc_, route, planner_->reference_path());
+  if (opt_.traffic_rules) {
+    rules_ = commonroad::RouteRules(sc_, route, planner_->reference_path());
+    priorities_ = commonroad::RoutePriorities(sc_, route, planner_->reference_path());
+  }
   // The judge sees the map's rules whether or not the planner obeys them (--ignore-rules).
   const commonroad::RouteRules judged = opt_.traffic_rules ? rules_ : commonroad::RouteRules(sc_, route, planner_->reference_path());
   rules_judge_ = std::make_unique<RulesJudge>(sc_, judged, planner_->reference_path(), 0.5 * cfg_.vehicle.length);

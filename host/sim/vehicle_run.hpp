@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "commonroad/route.hpp"
+#include "commonroad/junction_priority.hpp"
 #include "commonroad/route_rules.hpp"
 #include "commonroad/scenario.hpp"
 #include "sim/closed_loop.hpp"
@@ -73,6 +74,9 @@ public:
   void assume_speed(int id, double v) { scene_.assume_speed(id, v); }
   /// These obstacles are predicted to hold their position in the next cycles (SceneObstacles::hold).
   void hold(std::vector<int> ids) { scene_.hold(std::move(ids)); }
+  /// The right of way its route's signs give a meeting at arc length s of its path (Unsigned
+  /// with traffic_rules off).
+  [[nodiscard]] commonroad::ApproachRank approach_rank(double s) const { return priorities_.at(s); }
   /// The result; once, after the run ended.
   SimResult result();
 
@@ -104,6 +108,7 @@ private:
   std::vector<rtplan::Obstacle> obstacles_;
   std::unique_ptr<RoadJudge> judge_;
   commonroad::RouteRules rules_{};     ///< the map's rules along the route (none with traffic_rules off)
+  commonroad::RoutePriorities priorities_{};  ///< the right of way at its junctions (none with traffic_rules off)
   commonroad::CycleRules cycle_rules_{};  ///< this cycle's, which the planner's input views
   std::unique_ptr<RulesJudge> rules_judge_;  ///< the sim's own judge of them
   GoalSlices goal_slices_{};  ///< the first goal state's position along the reference

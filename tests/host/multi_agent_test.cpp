@@ -4,11 +4,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "commonroad/loader.hpp"
@@ -132,6 +134,42 @@ TEST(MultiAgent, TheFirstToWhereTwoPlansCrossGoesFirstAndNobodyStalls) {
   const SimResult stall = run_multi_agent(sc, 0, stall_opt).ego;
   EXPECT_EQ(stall.outcome, RunOutcome::Timeout) << stall.message;
   EXPECT_EQ(goals(stall), 7);
+}
+
+/// The first time (s) at which `rows` (one vehicle's states, 0.1 s apart) meet `pred`.
+template <class Pred>
+std::optional<double> first_time(const std::vector<EgoSample>& rows, Pred pred) {
+  for (const EgoSample& r : rows)
+    if (pred(r)) return r.t;
+  return std::nullopt;
+}
+
+TEST(MultiAgent, AtASignedJunctionThePriorityRoadGoesFirst) {
+  // ZAM_Intersection-1_1 (../shared/scenarios): the ego comes from the south on a give-way
+  // approach (205), agent 38 from the west on the priority road (306). The first to the
+  // crossing is the ego (it goes first without the map's rules); by the signs it waits.
+  const std::string file = std::string(RTPLAN_SHARED_SCENARIOS) + "/ZAM_Intersection-1_1_T-1.xml";
+  if (!fs::exists(file)) GTEST_SKIP() << "no shared scenarios";
+  const commonroad::Scenario sc = commonroad::load_scenario(file);
+  const auto order = [&](bool rules, std::size_t& by_sign) {
+    SimOptions opt = with_agents();
+    opt.traffic_rules = rules;
+    const SimResult r = run_multi_agent(sc, 0, opt).ego;
+    EXPECT_EQ(r.outcome, RunOutcome::GoalReached) << r.message;
+    by_sign = r.throughput ? r.throughput->yields_by_sign : 0;
+    const auto agent = std::find_if(r.agents.begin(), r.agents.end(), [](const AgentResult& a) { return a.id == 38; });
+    EXPECT_NE(agent, r.agents.end());
+    if (agent == r.agents.end()) return 0.0;
+    const std::optional<double> ego_in = first_time(r.ego, [](const EgoSample& e) { return e.y > 0.0; });
+    const std::optional<double> car_in = first_time(agent->states, [](const EgoSample& e) { return e.x > 44.5; });
+    EXPECT_TRUE(ego_in && car_in);
+    return ego_in && car_in ? *ego_in - *car_in : 0.0;  // > 0: the car crossed the ego's lane first
+  };
+  std::size_t by_sign = 0;
+  EXPECT_LT(order(false, by_sign), 0.0);
+  EXPECT_EQ(by_sign, 0u);
+  EXPECT_GT(order(true, by_sign), 0.0);
+  EXPECT_GT(by_sign, 0u);
 }
 
 TEST(MultiAgent, ACollisionSaysWhomAndWhere) {
