@@ -85,6 +85,8 @@ PlanStatus Planner::begin_cycle(const PlannerInput& input, PlannerOutput& out) {
   out.error = {};
   out.generation_ns = out.evaluation_ns = 0;
   out.pursuit = {};
+  out.stop_lines_passed = 0;
+  out.rules_broken = false;
   goal_ = {};  // set by plan once the input is valid; it refers to the caller's slices
   if (!ready_) return fail(out, PlanStatus::NotInitialized, "plan called before a successful init");
   // 1. Validate the input.

@@ -214,6 +214,33 @@ TEST_F(RulesLoop, AYellowTooLateToStopForIsDrivenThrough) {
   EXPECT_GT(ego.v, 0.8 * crossing_v);
 }
 
+TEST_F(RulesLoop, ARuleIsBrokenOnlyWhileKeepingItMeetsAnObstacleAndIsReportedThatCycleOnly) {
+  // A red line 30 m ahead, closed beyond the horizon; behind, 8 m back, something as wide as
+  // the samples' lateral reach closing at 14 m/s: every plan that stands before the line is
+  // hit, so this cycle's plan drives through (Ok, rules_broken). The next cycle without the
+  // follower keeps the rule again, and says so.
+  const std::vector<StopLine> red{{front() + 30.0, 0.0, 30.0}};
+  Obstacle follower;
+  follower.id = 7;
+  follower.shape.length = 4.5;
+  follower.shape.width = 12.0;
+  follower.current = {ego.x - 8.0, 0.0, 0.0};
+  follower.speed = 14.0;
+  PlannerInput in;
+  in.ego = ego;
+  in.desired_speed = 14.0;
+  in.rules = rules_of({}, red);
+  const Obstacle behind[] = {follower};
+  in.obstacles = behind;
+  ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+  EXPECT_TRUE(out->rules_broken);
+  EXPECT_GT(out->trajectory.back().x + 0.5 * config.vehicle.length, red[0].s);
+  in.obstacles = {};
+  ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+  EXPECT_FALSE(out->rules_broken);
+  EXPECT_LT(out->trajectory.back().x + 0.5 * config.vehicle.length, red[0].s);
+}
+
 TEST(TrafficRulesProperty, NoOkPlanBreaksARule) {
   auto planner = std::make_unique<Planner>();
   auto out = std::make_unique<PlannerOutput>();
