@@ -13,6 +13,7 @@ namespace rtplan::commonroad {
 namespace {
 
 constexpr double kLimitSpacing = 1.0;  // the path is looked at every metre for limits [m]
+constexpr double kLateralSpacing = 0.5;  // and across it at most this far apart [m]
 constexpr double kStandSpeed = 0.1;    // standing, for a stop sign [m/s]
 constexpr double kStandWindow = 5.0;   // the front stands at most this far before its line [m]
 
@@ -38,42 +39,32 @@ std::optional<double> limit_of(const Scenario& sc, const std::vector<const Lanel
   return out;
 }
 
-/// The limit at each metre of the path (none: no limit there): the lowest at the points
-/// across it, out to `lateral` on each side (a car beside the path, its centre already in
-/// the next lane, is subject to that lane's limit).
-std::vector<std::optional<double>> sampled_limits(const Scenario& sc, const ReferencePath& path, double lateral) {
+/// The limit at each metre of the path (the rows) at offsets across it `step` apart out to
+/// `half` steps on each side (the columns), row by row; none: no limit there.
+std::vector<std::optional<double>> limit_grid(const Scenario& sc, const ReferencePath& path, double step, int half) {
   const MapLimits map(sc);
   std::vector<std::optional<double>> out;
-  // Offsets at most a sample apart, out to exactly `lateral` on each side.
-  const int across = static_cast<int>(std::ceil(lateral / kLimitSpacing));
-  const double step = across > 0 ? lateral / across : 0.0;
   for (double s = 0.0; s <= path.length(); s += kLimitSpacing) {
     const RefPoint r = path.eval(s);
-    bool limited = false;
-    double lowest = 0.0;
-    for (int k = -across; k <= across; ++k) {
-      const double d = k * step;
-      if (const std::optional<double> v = map.at({r.x - d * r.sin_theta, r.y + d * r.cos_theta})) {
-        lowest = limited ? std::min(lowest, v.value_or(0.0)) : v.value_or(0.0);
-        limited = true;
-      }
+    for (int j = -half; j <= half; ++j) {
+      const double d = j * step;
+      out.push_back(map.at({r.x - d * r.sin_theta, r.y + d * r.cos_theta}));
     }
-    out.push_back(limited ? std::optional<double>(lowest) : std::nullopt);
   }
   return out;
 }
 
-/// The limits as stretches: each sample's is the lowest within a sample of it (a limit
-/// starts up to a sample early, never late), equal neighbours merged.
-std::vector<SpeedLimit> limit_stretches(const std::vector<std::optional<double>>& at, double length) {
+/// The limits of samples first.. (`at`) as stretches: each sample's is the lowest within a
+/// sample of it (a limit starts up to a sample early, never late), equal neighbours merged.
+std::vector<SpeedLimit> limit_stretches(const std::vector<std::optional<double>>& at, std::size_t first, double length) {
   std::vector<SpeedLimit> out;
   for (std::size_t k = 0; k < at.size(); ++k) {
     std::optional<double> v;
     for (std::size_t j = k == 0 ? 0 : k - 1; j <= std::min(k + 1, at.size() - 1); ++j)
       if (at[j]) v = v ? std::min(*v, *at[j]) : *at[j];
     if (!v) continue;
-    const double lo = std::max(0.0, (static_cast<double>(k) - 0.5) * kLimitSpacing);
-    const double hi = std::min(length, (static_cast<double>(k) + 0.5) * kLimitSpacing);
+    const double at_s = static_cast<double>(first + k) * kLimitSpacing;
+    const double lo = std::max(0.0, at_s - 0.5 * kLimitSpacing), hi = std::min(length, at_s + 0.5 * kLimitSpacing);
     if (!(lo < hi)) continue;
     if (!out.empty() && out.back().v == *v && out.back().s_hi >= lo) out.back().s_hi = hi;
     else out.push_back({lo, hi, *v});
@@ -148,7 +139,14 @@ std::optional<double> MapLimits::at(Point2 p) const {
 
 RouteRules::RouteRules(const Scenario& sc, const Route& route, const ReferencePath& path, RulesReach reach)
     : sc_(&sc), reach_(reach) {
-  limits_ = limit_stretches(sampled_limits(sc, path, reach.lateral), path.length());
+  // Offsets at most half a metre apart, out to exactly `lateral` (the path's own) and to
+  // `beside` + `lateral` (a car beside the path) on each side.
+  const int per_lateral = std::max(1, static_cast<int>(std::ceil(reach.lateral / kLateralSpacing)));
+  d_step_ = reach.lateral > 0.0 ? reach.lateral / per_lateral : kLateralSpacing;
+  d_half_ = static_cast<int>(std::ceil((reach.lateral + reach.beside) / d_step_));
+  length_ = path.length();
+  grid_ = limit_grid(sc, path, d_step_, d_half_);
+  limits_ = stretches_near(0, grid_.size() / row(), 0.0);
   for (std::size_t i = 0; i < route.lanelets.size(); ++i)
     if (std::optional<RouteStopLine> line = stop_line_of(sc, route, i, path)) lines_.push_back(*line);
   std::sort(lines_.begin(), lines_.end(), [](const RouteStopLine& x, const RouteStopLine& y) { return x.s < y.s; });
@@ -176,10 +174,33 @@ void RouteRules::add_closed_windows(const RouteStopLine& line, long long step, d
   }
 }
 
-void RouteRules::cycle(long long step, double dt, double s, double half_length, CycleRules& out) const {
+std::vector<SpeedLimit> RouteRules::stretches_near(std::size_t first, std::size_t last, double d) const {
+  // The lowest limit at each sample within `lateral` of the path or of d.
+  std::vector<std::optional<double>> at;
+  const double reach = reach_.lateral + 1e-9;
+  for (std::size_t k = first; k < last; ++k) {
+    std::optional<double> lowest;
+    for (int j = -d_half_; j <= d_half_; ++j) {
+      const double dj = j * d_step_;
+      const std::optional<double>& v = grid_[k * row() + static_cast<std::size_t>(j + d_half_)];
+      if (v && (std::fabs(dj) <= reach || std::fabs(dj - d) <= reach)) lowest = lowest ? std::min(*lowest, *v) : *v;
+    }
+    at.push_back(lowest);
+  }
+  return limit_stretches(at, first, length_);
+}
+
+void RouteRules::cycle(long long step, double dt, double s, double d, double half_length, CycleRules& out) const {
   out.limits.clear();
   out.lines.clear();
-  for (const SpeedLimit& l : limits_)
+  const std::size_t samples = grid_.size() / row();
+  const auto sample = [&](double x) {
+    return static_cast<std::size_t>(std::clamp(std::floor(x / kLimitSpacing), 0.0, static_cast<double>(samples)));
+  };
+  // A sample more on each side: the stretches start up to a sample early.
+  const std::size_t first = sample(s - reach_.behind) > 0 ? sample(s - reach_.behind) - 1 : 0;
+  const std::size_t last = std::min(samples, sample(s + reach_.ahead) + 2);
+  for (const SpeedLimit& l : stretches_near(first, last, d))
     if (l.s_hi >= s - reach_.behind && l.s_lo <= s + reach_.ahead && out.limits.size() < kMaxSpeedLimits)
       out.limits.push_back(l);
   for (const RouteStopLine& line : lines_)

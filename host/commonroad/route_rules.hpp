@@ -49,6 +49,9 @@ struct RulesReach {
   /// lane beside begins. Farther, a lane beside that the car does not drive in would bind it
   /// (3 m cost 5 goals of the pool on lanelets without a limit beside limited ones).
   double lateral = 1.5;
+  /// How far beside the path the car's centre may be: the limits within `lateral` of where
+  /// it is hold too (RouteRules::cycle) [m]. The planner's lateral samples reach 3 m.
+  double beside = 3.5;
 };
 
 /// One stop line along the path.
@@ -75,20 +78,30 @@ public:
   /// reference on `route`), for a car whose front is half_length ahead of its centre.
   RouteRules(const Scenario& sc, const Route& route, const ReferencePath& path, RulesReach reach = {});
   /// The rules of the cycle at scenario step `step` (time step dt [s]) with the car's centre
-  /// at arc length s [m], into `out`.
-  void cycle(long long step, double dt, double s, double half_length, CycleRules& out) const;
+  /// at arc length s [m] and offset d [m] from the path, into `out`: the limits within
+  /// RulesReach::lateral of the path and of the car's offset (the lane it drives in).
+  void cycle(long long step, double dt, double s, double d, double half_length, CycleRules& out) const;
   /// After a step: a car standing (v <= 0.1 m/s) with its front 0 to 5 m before a stop
   /// sign's line has stood there.
   void observe(double s_front, double v);
-  [[nodiscard]] const std::vector<SpeedLimit>& limits() const { return limits_; }  ///< along the whole path
+  /// Along the whole path, within RulesReach::lateral of it.
+  [[nodiscard]] const std::vector<SpeedLimit>& limits() const { return limits_; }
   [[nodiscard]] const std::vector<RouteStopLine>& lines() const { return lines_; }
   [[nodiscard]] bool empty() const { return limits_.empty() && lines_.empty(); }
 
 private:
   void add_closed_windows(const RouteStopLine& line, long long step, double dt, CycleRules& out) const;
 
+  /// The stretches of samples first..last-1 within `lateral` of the path or of offset d.
+  [[nodiscard]] std::vector<SpeedLimit> stretches_near(std::size_t first, std::size_t last, double d) const;
+  [[nodiscard]] std::size_t row() const { return static_cast<std::size_t>(2 * d_half_ + 1); }
+
   const Scenario* sc_ = nullptr;
   RulesReach reach_{};
+  double d_step_ = 0.5;  ///< the grid's spacing across the path [m]
+  int d_half_ = 0;       ///< its offsets on each side
+  double length_ = 0.0;  ///< the path's [m]
+  std::vector<std::optional<double>> grid_;  ///< the limit at each metre (rows) and offset (columns)
   std::vector<SpeedLimit> limits_;
   std::vector<RouteStopLine> lines_;
 };

@@ -188,7 +188,7 @@ PlanStatus VehicleRun::plan_cycle(int step) {
   in.obstacles = obstacles_;
   const double half_length = 0.5 * cfg_.vehicle.length;
   rules_.observe(here.s + half_length, ego_.v);
-  rules_.cycle(step, sc_.dt, here.s, half_length, cycle_rules_);
+  rules_.cycle(step, sc_.dt, here.s, here.d, half_length, cycle_rules_);
   in.rules = cycle_rules_.view();
   const bool recorded_now = static_cast<int>(res_.recorded.size()) < opt_.record_cycles;
   if (recorded_now) {

@@ -120,7 +120,7 @@ TEST(RouteRules, TheLimitsAreStretchesThatStartNoLaterThanTheirLanelet) {
   EXPECT_TRUE(rules.lines().empty());
 }
 
-TEST(RouteRules, ALimitOfTheLaneBesideThePathHoldsThere) {
+TEST(RouteRules, ALimitOfTheLaneBesideThePathOrTheCarHoldsThere) {
   // Two lanes side by side, the limit on the left one only; the path runs along the right one.
   const Scenario sc = parse_scenario(
       "<commonRoad commonRoadVersion=\"2020a\" timeStepSize=\"0.1\">"
@@ -147,6 +147,24 @@ TEST(RouteRules, ALimitOfTheLaneBesideThePathHoldsThere) {
   const std::vector<SpeedLimit> near_edge = limits_with_path_at(0.5, {});
   EXPECT_NEAR(limit_at(TrafficRules{near_edge, {}}, 50.0), 8.0, 1e-12);
   EXPECT_TRUE(limits_with_path_at(0.0, {}).empty());
+  // A cycle's rules add the limits within 1.5 m of where the car is: 2.5 m left of the path
+  // (its centre in the left lane) the left lane's limit binds; on the path it does not.
+  Route route;
+  route.lanelets = {1};
+  route.reference = {{0.0, 0.0}, {100.0, 0.0}};
+  ReferencePath path;
+  ErrorDetail detail;
+  ASSERT_EQ(path.init(route.reference, ReferenceConfig{}, detail), PlanStatus::Ok);
+  const RouteRules rules(sc, route, path);
+  CycleRules c;
+  rules.cycle(0, 0.1, 50.0, 2.5, 2.25, c);
+  EXPECT_NEAR(limit_at(c.view(), 50.0), 8.0, 1e-12);
+  EXPECT_NEAR(limit_at(c.view(), 95.0), 8.0, 1e-12);
+  EXPECT_LT(limit_at(c.view(), 30.0), 0.0);  // behind RulesReach::behind: not in this cycle's rules
+  rules.cycle(0, 0.1, 50.0, 0.0, 2.25, c);
+  EXPECT_TRUE(c.limits.empty());
+  rules.cycle(0, 0.1, 50.0, -2.5, 2.25, c);  // beside on the other side: no lane there
+  EXPECT_TRUE(c.limits.empty());
   RulesReach on_path_only;
   on_path_only.lateral = 0.0;
   EXPECT_TRUE(limits_with_path_at(0.5, on_path_only).empty());
@@ -160,12 +178,12 @@ TEST(RouteRules, ALightsLineIsClosedWhileItIsRed) {
   CycleRules c;
   // Green 20 steps, yellow 30, red 100, red-yellow 20: from step 10 the line is closed from
   // 4 s (step 50) to 15.9 s (step 169), widened by a quarter step.
-  rules.cycle(10, 0.1, r.s_of(20.0), 2.25, c);
+  rules.cycle(10, 0.1, r.s_of(20.0), 0.0, 2.25, c);
   ASSERT_EQ(c.lines.size(), 1u);
   EXPECT_NEAR(c.lines[0].t_lo, 4.0 - 0.025, 1e-9);
   EXPECT_NEAR(c.lines[0].t_hi, 15.9 + 0.025, 1e-9);
   // Past the line, it is not given any more.
-  rules.cycle(10, 0.1, r.s_of(120.0), 2.25, c);
+  rules.cycle(10, 0.1, r.s_of(120.0), 0.0, 2.25, c);
   EXPECT_TRUE(c.lines.empty());
 }
 
@@ -175,19 +193,19 @@ TEST(RouteRules, AStopSignIsClosedUntilTheCarHasStoodBeforeIt) {
   ASSERT_EQ(rules.lines().size(), 1u);
   EXPECT_TRUE(rules.lines()[0].stop_sign);
   CycleRules c;
-  rules.cycle(0, 0.1, r.s_of(20.0), 2.25, c);
+  rules.cycle(0, 0.1, r.s_of(20.0), 0.0, 2.25, c);
   ASSERT_EQ(c.lines.size(), 1u);
   EXPECT_LE(c.lines[0].t_lo, 0.0);
   EXPECT_GE(c.lines[0].t_hi, 20.0);
   const double line = rules.lines()[0].s;
   rules.observe(line - 8.0, 0.0);  // standing, but too far back
-  rules.cycle(0, 0.1, r.s_of(20.0), 2.25, c);
+  rules.cycle(0, 0.1, r.s_of(20.0), 0.0, 2.25, c);
   EXPECT_EQ(c.lines.size(), 1u);
   rules.observe(line - 2.0, 0.5);  // near, but rolling
-  rules.cycle(0, 0.1, r.s_of(20.0), 2.25, c);
+  rules.cycle(0, 0.1, r.s_of(20.0), 0.0, 2.25, c);
   EXPECT_EQ(c.lines.size(), 1u);
   rules.observe(line - 2.0, 0.05);  // stood
-  rules.cycle(0, 0.1, r.s_of(20.0), 2.25, c);
+  rules.cycle(0, 0.1, r.s_of(20.0), 0.0, 2.25, c);
   EXPECT_TRUE(c.lines.empty());
 }
 
