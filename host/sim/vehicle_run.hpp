@@ -12,7 +12,7 @@
 #include "commonroad/route_rules.hpp"
 #include "commonroad/scenario.hpp"
 #include "sim/closed_loop.hpp"
-#include "sim/goal_region.hpp"
+#include "sim/goal_slices.hpp"
 #include "sim/road_judge.hpp"
 #include "sim/scene_obstacles.hpp"
 

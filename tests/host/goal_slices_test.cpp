@@ -1,5 +1,5 @@
 // The goal state as slices along the reference path, and the closed loop that aims at it.
-#include "sim/goal_region.hpp"
+#include "sim/goal_slices.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "sim/goal_region.hpp"
+#include "sim/goal_slices.hpp"
 
 #include <limits>
 #include <algorithm>
