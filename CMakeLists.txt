@@ -31,6 +31,13 @@ endif()
 add_library(rtplan_warnings INTERFACE)
 add_library(rtplan::warnings ALIAS rtplan_warnings)
 target_compile_options(rtplan_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wdouble-promotion)
+# The project's own code builds without a warning: `make` turns them into errors (issue 44),
+# so a new one fails the build and CI. Third-party headers are included as system headers
+# and stay out of it; a plain `cmake` build (a consumer's, a newer compiler) only warns.
+option(RTPLAN_WERROR "Treat warnings in rtplan's own code as errors" OFF)
+if(RTPLAN_WERROR)
+  target_compile_options(rtplan_warnings INTERFACE -Werror)
+endif()
 
 # x86-64: the build targets the baseline ISA, so a binary runs on any x86-64 CPU, and the
 # hot kernels get an AVX2 clone chosen at start-up (core/private/rtplan/dispatch.hpp):

@@ -16,6 +16,9 @@ JOBS ?= $(shell nproc)
 # Seconds each fuzzer runs: short in `make test`, long in `make fuzz`.
 FUZZ_SECONDS ?= 20
 FUZZ_TARGETS := commonroad config planner dds sim
+# Warnings in the project's own code are errors in every build made here (WERROR=OFF to
+# only see them); the packages keep the CMake default (warn only).
+WERROR ?= ON
 
 all: build
 
@@ -28,7 +31,7 @@ deps:
 	fi
 
 build: deps
-	cmake --preset release
+	cmake --preset release -DRTPLAN_WERROR=$(WERROR)
 	cmake --build --preset release -j $(JOBS)
 
 # Debian packages for distribution: the default build's baseline x86-64 code with the AVX2
@@ -80,7 +83,7 @@ test-release: build
 # the browser test (it only drives Chromium) and the Python module (an ASan module cannot
 # load into an uninstrumented interpreter); all three run in the release suite.
 test-sanitize: deps
-	cmake --preset fuzz
+	cmake --preset fuzz -DRTPLAN_WERROR=$(WERROR)
 	cmake --build --preset fuzz -j $(JOBS)
 	ctest --test-dir build-fuzz -j $(JOBS) --output-on-failure -E 'alloc\.|browser\.'
 
@@ -102,9 +105,9 @@ test-memcheck: build
 # no exceptions, no soft-float doubles; sizes, stack frames), then the scene runner in QEMU,
 # compared bit for bit with the host build; prints instruction counts per plan.
 embedded: build
-	cmake --preset arm-r52
+	cmake --preset arm-r52 -DRTPLAN_WERROR=$(WERROR)
 	cmake --build --preset arm-r52 -j $(JOBS)
-	cmake --preset arm-r5f
+	cmake --preset arm-r5f -DRTPLAN_WERROR=$(WERROR)
 	cmake --build --preset arm-r5f -j $(JOBS)
 	bash embedded/check_image.sh build-arm-r52/bin/rtplan_embedded.elf build-arm-r52
 	bash embedded/check_image.sh build-arm-r5f/bin/rtplan_embedded.elf build-arm-r5f
@@ -119,7 +122,7 @@ zephyr: build
 	bash tests/zephyr/build_and_run.sh build-zephyr build/bin/rtplan_embedded_host out/zephyr
 
 fuzz-build: deps
-	cmake --preset fuzz
+	cmake --preset fuzz -DRTPLAN_WERROR=$(WERROR)
 	cmake --build --preset fuzz -j $(JOBS) $(addprefix --target rtplan_fuzz_,$(FUZZ_TARGETS))
 
 # libFuzzer on each target for FUZZ_SECONDS (make fuzz FUZZ_SECONDS=3600 for a long run).
