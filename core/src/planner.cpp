@@ -63,7 +63,8 @@ void Planner::fit_path_to_road(const PlannerConfig& config, std::span<const Poin
 
 std::uint32_t Planner::max_candidates() const {
   const SamplingConfig& s = config_.sampling;
-  const std::uint32_t passes = s.refine_width > 0.0 ? 2 : 1;
+  // The grid, each refinement pass, and the pass that may break a traffic rule (9a).
+  const std::uint32_t passes = 2 + (s.refine_width > 0.0 ? 1 : 0) + (s.refine_speed > 0.0 && s.v_count >= 2 ? 1 : 0);
   return passes * (s.v_count + static_cast<std::uint32_t>(kMaxTargetProfiles)) * s.t_count * s.d_count;
 }
 
@@ -143,6 +144,11 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   std::int32_t best = select_collision_free(v_des, out);
   // 8b. None is free: once more with the lateral offsets refined around the current one.
   if (best < 0 && config_.sampling.refine_width > 0.0) best = refine_lateral(input, v_des, out);
+  // 8c. Still none, and obstacles are why: once more with the end speeds refined around
+  // the current one (the speed between a follower and a leader).
+  if (best < 0 && config_.sampling.refine_speed > 0.0 && config_.sampling.v_count >= 2 &&
+      out.rejections[static_cast<std::size_t>(RejectReason::Collision)] > 0)
+    best = refine_speed(in, v_des, out);
   out.collision_ns = (now() - t_checks) + (t_obstacles - t1);
   if (best >= 0) {
     take_free_candidate(best, out);
@@ -284,6 +290,24 @@ std::int32_t Planner::refine_lateral(const PlannerInput& input, double v_des, Pl
   // The refined offsets lie within the grid's envelope, but their lateral travel is not
   // bounded by the grid's: the obstacles are selected again when it reaches farther.
   if (!input.obstacles.empty() && ego_reach(true) > reach_) prepare_obstacles(input);
+  evaluate_candidates(v_des, out);
+  return select_collision_free(v_des, out);
+}
+
+std::int32_t Planner::refine_speed(const PlannerInput& input, double v_des, PlannerOutput& out) {
+  // A follower closing in, or a leader braking, may leave free only end speeds between two
+  // of the grid's (2.9 m/s apart by default): the grid's end times and offsets again, with
+  // the end speeds spread finely around the current one.
+  make_samples(config_.sampling, start_.d, start_.s_dot, config_.vehicle.v_max, samples_, input.lateral_target);
+  refine_speed_samples(config_.sampling, start_.s_dot, config_.vehicle.v_max, samples_);
+  refs_lon_.reset();
+  lon_.build(start_, samples_, path_, config_.horizon.steps + 1, config_.horizon.dt, input.target);
+  check_profile_rules();
+  lat_.build(start_, samples_, config_.horizon.steps + 1, config_.horizon.dt);
+  // New profiles: the obstacles again where they reach farther, else the proximity
+  // culling per profile anew.
+  if (!input.obstacles.empty() && ego_reach(true) > reach_) prepare_obstacles(input);
+  else if (obstacles_.relevant_count > 0 && config_.cost.w_prox > 0.0) prox_chunks_.reset(lon_.count);
   evaluate_candidates(v_des, out);
   return select_collision_free(v_des, out);
 }

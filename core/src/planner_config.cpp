@@ -52,6 +52,8 @@ void check_sampling(Checker& c, const SamplingConfig& s, const VehicleParams& v)
             "sampling.low_speed must be in [0, 100] m/s");
   c.require(std::isfinite(s.refine_width) && s.refine_width >= 0.0 && s.refine_width <= 100.0,
             "sampling.refine_width must be in [0, 100] m");
+  c.require(std::isfinite(s.refine_speed) && s.refine_speed >= 0.0 && s.refine_speed <= 100.0,
+            "sampling.refine_speed must be in [0, 100] m/s");
   c.finite(s.d_min, "sampling.d_min must be finite");
   c.require(std::isfinite(s.d_max) && s.d_max >= s.d_min, "sampling.d_max must be >= d_min");
   c.non_negative(s.v_min, "sampling.v_min must be finite and >= 0");

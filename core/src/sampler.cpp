@@ -50,4 +50,10 @@ void refine_lateral_samples(const SamplingConfig& c, double d_now, SampleSet& ou
   include_value(d_now, out.d);
 }
 
+void refine_speed_samples(const SamplingConfig& c, double v_now, double v_cap, SampleSet& out) {
+  const double v = std::fmin(std::fmax(v_now, 0.0), v_cap);
+  linspace(std::fmax(0.0, v - c.refine_speed), std::fmin(v_cap, v + c.refine_speed), c.v_count, out.v);
+  include_value(v, out.v);
+}
+
 }  // namespace rtplan

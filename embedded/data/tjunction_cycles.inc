@@ -25,6 +25,7 @@ void configure(PlannerConfig& c) {
   c.sampling.v_count = 8u;
   c.sampling.low_speed = 0x1p+1;
   c.sampling.refine_width = 0x1p+0;
+  c.sampling.refine_speed = 0x1p+2;
   c.horizon.steps = 30u;
   c.horizon.dt = 0x1.999999999999ap-4;
   c.cost.w_ref = 0x1p+0;

@@ -105,6 +105,7 @@ std::vector<ConfigField> config_fields(PlannerConfig& c) {
       r("sampling.v_min", "m/s", c.sampling.v_min), r("sampling.v_max", "m/s", c.sampling.v_max),
       n("sampling.v_count", c.sampling.v_count), r("sampling.low_speed", "m/s", c.sampling.low_speed),
       r("sampling.refine_width", "m", c.sampling.refine_width),
+      r("sampling.refine_speed", "m/s", c.sampling.refine_speed),
       n("horizon.steps", c.horizon.steps),
       r("horizon.dt", "s", c.horizon.dt), r("cost.w_ref", "1/m^2", c.cost.w_ref),
       r("cost.w_vel", "-", c.cost.w_vel), r("cost.w_lat_acc", "-", c.cost.w_lat_acc),

@@ -111,9 +111,9 @@ TEST(MultiAgent, TheNearestAreChosenAndOnlyVehiclesWithOneBoxAndARecordDrive) {
 
 TEST(MultiAgent, TheFirstToWhereTwoPlansCrossGoesFirstAndNobodyStalls) {
   // DEU_Muc-7_1 (scenarios-large): with every vehicle yielding to every other's plan the ego
-  // waits at the junction until its time is up and one of the eight agents does too (two
-  // before the fallback took drivable plans only and the collision check saw both vehicles
-  // in the same step); with the first to the crossing going first, all nine get there.
+  // waits at the junction until its time is up and two of the eight agents do too (one with
+  // the grid alone: the speed refinement lets a third vehicle creep closer and block); with
+  // the first to the crossing going first, all nine get there.
   const std::string file = std::string(RTPLAN_SHARED_LARGE_SCENARIOS) + "/DEU_Muc-7_1_T-1.xml";
   if (!fs::exists(file)) GTEST_SKIP() << "no shared scenarios-large";
   const commonroad::Scenario sc = commonroad::load_scenario(file);
@@ -133,7 +133,7 @@ TEST(MultiAgent, TheFirstToWhereTwoPlansCrossGoesFirstAndNobodyStalls) {
   stall_opt.traffic_rules = false;
   const SimResult stall = run_multi_agent(sc, 0, stall_opt).ego;
   EXPECT_EQ(stall.outcome, RunOutcome::Timeout) << stall.message;
-  EXPECT_EQ(goals(stall), 7);
+  EXPECT_EQ(goals(stall), 6);
 }
 
 /// The first time (s) at which `rows` (one vehicle's states, 0.1 s apart) meet `pred`.

@@ -71,7 +71,8 @@ public:
   /// it is used.
   [[nodiscard]] int road_fit_passes() const { return fit_passes_; }
   /// Most candidates one cycle evaluates: the (tau, d, v) grid, plus those of the target
-  /// profiles when a LongitudinalTarget is given, twice with sampling.refine_width > 0
+  /// profiles when a LongitudinalTarget is given, once more for each refinement pass
+  /// (sampling.refine_width, refine_speed) and for the pass that may break a traffic rule
   /// (the worst-case bound of the work).
   [[nodiscard]] std::uint32_t max_candidates() const;
   /// Most collision and road checks in one cycle: each candidate at most once, each
@@ -125,6 +126,7 @@ private:
   /// The refinement pass (SamplingConfig::refine_width): the lateral samples around the
   /// current offset, evaluated and checked like the grid; the free candidate or -1.
   std::int32_t refine_lateral(const PlannerInput& input, double v_des, PlannerOutput& out);
+  std::int32_t refine_speed(const PlannerInput& input, double v_des, PlannerOutput& out);
   std::int32_t cheapest_unchecked() const;
   std::int32_t select_collision_free(double v_des, PlannerOutput& out);
   /// Collision- and road-checks candidate c; a failed one gets its reason and is counted.

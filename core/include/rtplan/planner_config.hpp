@@ -47,6 +47,11 @@ struct SamplingConfig {
   /// d_now): a gap narrower than the grid's spacing (a parked car on one side, a moving one
   /// on the other) has free candidates the coarse grid steps over; 0: no second pass [m].
   double refine_width = 1.0;
+  /// When the lateral pass finds nothing free either, a third samples v_count end speeds in
+  /// v_now +- refine_speed (within [0, vehicle.v_max]) with the grid's end times and
+  /// offsets: the speed that stays ahead of a follower (or behind a leader) may lie between
+  /// two of the grid's coarse end speeds; 0: no third pass [m/s].
+  double refine_speed = 4.0;
 };
 
 /// Output horizon: N steps of dt; the trajectory has N + 1 states.

@@ -28,4 +28,9 @@ void make_samples(const SamplingConfig& config, double d_now, double v_now, doub
 /// d_now itself among them. Leaves `out.t` and `out.v` as they are.
 void refine_lateral_samples(const SamplingConfig& config, double d_now, SampleSet& out);
 
+/// The end speeds of the speed refinement pass (SamplingConfig::refine_speed): v_count
+/// speeds spread over v_now +- refine_speed, clipped to [0, v_cap], with v_now (clamped to
+/// it) among them. Leaves `out.t` and `out.d` as they are.
+void refine_speed_samples(const SamplingConfig& config, double v_now, double v_cap, SampleSet& out);
+
 }  // namespace rtplan
