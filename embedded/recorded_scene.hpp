@@ -33,6 +33,17 @@ struct RecordedCycle {
   double target[4];        ///< LongitudinalTarget s, t_lo, t_hi, v
   std::uint16_t obstacle_count;
   const RecordedObstacle* obstacles;
+  std::uint16_t limit_count;  ///< the cycle's traffic rules: speed limits ...
+  const double* limits;       ///< s_lo, s_hi, v per limit [m, m, m/s]
+  std::uint16_t line_count;   ///< ... and stop lines
+  const double* lines;        ///< s, t_lo, t_hi per line [m, s, s]
+  /// The goal region, where its window meets the horizon (else none, and the cycle carries
+  /// what pursuit derived from it: desired speed, lateral target, arrival target).
+  bool has_goal;
+  /// s0, ds, has_time (0 / 1), t_lo, t_hi, v_lo, v_hi, has_heading (0 / 1), heading lo, hi
+  double goal[10];
+  std::uint16_t goal_slice_count;
+  const double* goal_slices;  ///< d_lo, d_hi per slice [m]
 };
 
 /// A recorded scene.
@@ -51,10 +62,21 @@ struct RecordedScene {
 
 /// The planner's obstacle for a recorded one (predictions beyond kMaxPoints are cut).
 void to_obstacle(const RecordedObstacle& r, Obstacle& out);
-/// The planner input of cycle c; its obstacles are written to `storage` (capacity kMaxObstacles).
-PlannerInput to_input(const RecordedCycle& c, Obstacle* storage);
+/// Where to_input writes a cycle's obstacles and rules.
+struct CycleStorage {
+  Obstacle obstacles[kMaxObstacles];
+  SpeedLimit limits[kMaxSpeedLimits];
+  StopLine lines[kMaxStopLines];
+  GoalSlice goal_slices[kMaxGoalSlices];
+};
+
+/// The planner input of cycle c; its obstacles and rules are written to `storage`.
+PlannerInput to_input(const RecordedCycle& c, CycleStorage& storage);
 
 /// The left-turn scenario ZAM_Tjunction-1_42_T-1 (embedded/data/tjunction_cycles.inc).
 const RecordedScene& tjunction_scene();
+/// The hand-made scenario ZAM_RedLight-1_1_T-1, its light's stop line closed ahead
+/// (embedded/data/redlight_cycles.inc).
+const RecordedScene& redlight_scene();
 
 }  // namespace rtplan::embedded

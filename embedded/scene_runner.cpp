@@ -12,7 +12,7 @@ namespace {
 
 Planner g_planner;  // statics: the stack stays small
 PlannerOutput g_out;
-Obstacle g_obstacles[kMaxObstacles];
+CycleStorage g_cycle;  // a recorded cycle's obstacles and rules
 
 void print_state(const Sink& sink, const char* tag, const TrajectoryPoint& p) {
   Line line;
@@ -122,7 +122,7 @@ int run_recorded(const Sink& sink, const RecordedScene& scene) {
   for (std::size_t c = 0; c < scene.cycle_count; ++c) {
     Line label;
     label.text(scene.name).text(" cycle ").dec(c);
-    failures += plan_and_print(sink, label.c_str(), to_input(scene.cycles[c], g_obstacles));
+    failures += plan_and_print(sink, label.c_str(), to_input(scene.cycles[c], g_cycle));
   }
   return failures;
 }
@@ -134,6 +134,7 @@ int run_scenes(const Sink& sink) {
   int failures = run_default(sink);
   failures += run_supervisor_cycles(sink, g_planner, g_out);
   failures += run_recorded(sink, tjunction_scene());
+  failures += run_recorded(sink, redlight_scene());
   Line line;
   sink.line(line.text("failures ").dec_signed(failures).c_str());
   return failures;

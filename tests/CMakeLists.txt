@@ -39,7 +39,7 @@ target_include_directories(rtplan_property_test PRIVATE ${RTPLAN_CORE_PRIVATE_IN
 add_test(NAME property.random_plans COMMAND rtplan_property_test --count ${RTPLAN_PROPERTY_COUNT} --seed 1)
 
 rtplan_test(rtplan_host_test
-  SOURCES host/config_loader_test.cpp host/atomic_file_test.cpp host/output_text_test.cpp host/goal_slices_test.cpp host/cli_test.cpp host/commonroad_test.cpp host/traffic_rules_host_test.cpp host/junction_priority_test.cpp host/scene_scale_test.cpp
+  SOURCES host/config_loader_test.cpp host/atomic_file_test.cpp host/output_text_test.cpp host/goal_slices_test.cpp host/cli_test.cpp host/commonroad_test.cpp host/traffic_rules_host_test.cpp host/junction_priority_test.cpp host/recorded_source_test.cpp host/scene_scale_test.cpp
           host/init_ladder_test.cpp host/goal_test.cpp host/run_outcome_test.cpp host/polygon_judge_test.cpp host/batch_progress_test.cpp host/multi_agent_test.cpp host/cli_agents_test.cpp
   LIBS rtplan::host GTest::gtest_main)
 target_compile_definitions(rtplan_host_test PRIVATE RTPLAN_CLI="$<TARGET_FILE:rtplan>"
@@ -91,6 +91,11 @@ add_test(NAME embedded.recorded_inputs_are_current
   COMMAND sh -c "$<TARGET_FILE:rtplan> sim --out \"$1/o\" --record-inputs \"$1/t.inc\" --record-name tjunction_scene --record-cycles 3 \"$2\" >/dev/null && cmp \"$1/t.inc\" \"$3\""
           sh ${CMAKE_CURRENT_BINARY_DIR}/recorded_inputs ${PROJECT_SOURCE_DIR}/scenarios/ZAM_Tjunction-1_42_T-1.xml
           ${PROJECT_SOURCE_DIR}/embedded/data/tjunction_cycles.inc)
+# The same for the red light's cycles (with their stop line and goal region).
+add_test(NAME embedded.recorded_rules_inputs_are_current
+  COMMAND sh -c "$<TARGET_FILE:rtplan> sim --out \"$1/o\" --record-inputs \"$1/t.inc\" --record-name redlight_scene --record-cycles 3 \"$2\" >/dev/null && cmp \"$1/t.inc\" \"$3\""
+          sh ${CMAKE_CURRENT_BINARY_DIR}/recorded_rules_inputs ${PROJECT_SOURCE_DIR}/scenarios/ZAM_RedLight-1_1_T-1.xml
+          ${PROJECT_SOURCE_DIR}/embedded/data/redlight_cycles.inc)
 add_test(NAME embedded.host_runner_plans_every_scene COMMAND rtplan_embedded_host)
 # The DDS adapter: message conversions and the node's core without DDS; the node over DDS
 # on loopback (tests/dds/*.sh, a domain id per run).

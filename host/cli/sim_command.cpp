@@ -307,7 +307,9 @@ Batch run_batch(const SimCommandOptions& opt, const sim::SimOptions& so) {
 int write_recorded_inputs(const SimCommandOptions& opt, const Batch& b) {
   if (opt.record_inputs.empty() || b.per_file.empty() || b.per_file[0].empty()) return kExitOk;
   try {
-    write_file_atomic(opt.record_inputs, sim::recorded_scene_source(b.per_file[0][0], opt.record_name, RTPLAN_SMALL_MAX_OBSTACLES));
+    write_file_atomic(opt.record_inputs, sim::recorded_scene_source(b.per_file[0][0], opt.record_name,
+                                                                        {RTPLAN_SMALL_MAX_OBSTACLES, RTPLAN_SMALL_MAX_SPEED_LIMITS,
+                                                                         RTPLAN_SMALL_MAX_STOP_LINES, RTPLAN_SMALL_MAX_GOAL_SLICES}));
   } catch (const OutputError& e) {
     std::fprintf(stderr, "rtplan sim: %s\n", e.what());
     return kExitOutput;

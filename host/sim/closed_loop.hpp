@@ -120,7 +120,12 @@ struct SimResult {
   struct RecordedInput {
     PlannerInput input;  ///< its goal region is cleared (its slices belong to the run)
     std::vector<rtplan::Obstacle> obstacles;
+    std::vector<SpeedLimit> limits;  ///< the cycle's rules (input.rules is cleared: its spans end with the cycle)
+    std::vector<StopLine> lines;
     bool goal_in_horizon = false;  ///< the cycle had a goal region whose window met the horizon
+    /// With goal_in_horizon: input.goal's slices (its span is cleared: the slices belong to
+    /// the run); without, input.goal is cleared and the input carries what pursuit derived.
+    std::vector<GoalSlice> goal_slices;
   };
   std::vector<RecordedInput> recorded;
 };

@@ -53,53 +53,86 @@ std::vector<rtplan::Obstacle> nearest(const SimResult::RecordedInput& c, std::si
   return out;
 }
 
+/// What the embedded profile cannot hold is refused rather than written cut (the target
+/// would plan differently).
+void check_capacity(const SimResult& r, const RecordCapacity& cap) {
+  for (std::size_t k = 0; k < r.recorded.size(); ++k) {
+    const SimResult::RecordedInput& in = r.recorded[k];
+    if (in.limits.size() > cap.speed_limits || in.lines.size() > cap.stop_lines || in.goal_slices.size() > cap.goal_slices)
+      throw std::runtime_error("recorded cycle " + std::to_string(k) + " has " + std::to_string(in.limits.size()) +
+                               " speed limits, " + std::to_string(in.lines.size()) + " stop lines and " +
+                               std::to_string(in.goal_slices.size()) + " goal slices, more than the embedded profile holds (" +
+                               std::to_string(cap.speed_limits) + ", " + std::to_string(cap.stop_lines) + ", " +
+                               std::to_string(cap.goal_slices) + "); record fewer cycles");
+  }
+}
+
+/// `const double name[] = {a, b, ...};` of the given values (already literals).
+std::string array(const std::string& name, const std::vector<std::string>& values) {
+  std::string s = "const double " + name + "[] = {";
+  for (const std::string& x : values) s += x + ", ";
+  return s + "};\n";
+}
+
+/// Cycle k's data arrays into `s` (its obstacles, their predictions, its rules and goal
+/// slices, named k<tag>...), and its RecordedCycle initializer as the result.
+std::string cycle_source(const SimResult::RecordedInput& in, std::size_t k, std::size_t max_obstacles, std::string& s) {
+  const std::vector<rtplan::Obstacle> obs = nearest(in, max_obstacles);
+  std::string tag = "kc";  // appended, not "c" + ...: GCC 12 warns (-Wrestrict) on that falsely
+  tag += std::to_string(k);
+  std::string list = "const RecordedObstacle " + tag + "[] = {\n";
+  for (std::size_t j = 0; j < obs.size(); ++j) {
+    const std::string pred = tag + "p" + std::to_string(j);
+    std::vector<std::string> poses;
+    for (const Pose& p : obs[j].prediction) poses.push_back(lit(p.x) + ", " + lit(p.y) + ", " + lit(p.theta));
+    if (!poses.empty()) s += array(pred, poses);
+    list += obstacle(obs[j], pred);
+  }
+  s += obs.empty() ? "" : list + "};\n";
+  // The rules: s_lo, s_hi, v per limit; s, t_lo, t_hi per stop line; d_lo, d_hi per goal slice.
+  std::vector<std::string> limits, lines, slices;
+  for (const SpeedLimit& l : in.limits) limits.push_back(lit(l.s_lo) + ", " + lit(l.s_hi) + ", " + lit(l.v));
+  for (const StopLine& l : in.lines) lines.push_back(lit(l.s) + ", " + lit(l.t_lo) + ", " + lit(l.t_hi));
+  for (const GoalSlice& g : in.goal_slices) slices.push_back(lit(g.d_lo) + ", " + lit(g.d_hi));
+  const auto named = [&](const std::vector<std::string>& v, const std::string& suffix) {
+    if (!v.empty()) s += array(tag + suffix, v);
+    return std::to_string(v.size()) + ", " + (v.empty() ? std::string("nullptr") : tag + suffix);
+  };
+  const std::string rules = named(limits, "l") + ", " + named(lines, "s");
+  const GoalRegion& g = in.input.goal;
+  const auto bit = [](bool b) { return std::string(b ? "1.0" : "0.0"); };
+  const std::string goal = in.goal_in_horizon ? "true, {" + lit(g.s0) + ", " + lit(g.ds) + ", " + bit(g.has_time) + ", " + lit(g.t_lo) +
+                                                    ", " + lit(g.t_hi) + ", " + lit(g.v_lo) + ", " + lit(g.v_hi) + ", " +
+                                                    bit(g.has_heading) + ", " + lit(g.heading.lo) + ", " + lit(g.heading.hi) +
+                                                    "}, " + named(slices, "g")
+                                              : "false, {}, 0, nullptr";
+  const EgoState& e = in.input.ego;
+  const LongitudinalTarget t = in.input.target.value_or(LongitudinalTarget{});
+  const auto flag = [](bool b) { return std::string(b ? "true" : "false"); };
+  return "    {{" + lit(e.x) + ", " + lit(e.y) + ", " + lit(e.theta) + ", " + lit(e.v) + ", " + lit(e.a) + ", " + lit(e.kappa) +
+         "}, " + flag(in.input.desired_speed.has_value()) + ", " + lit(in.input.desired_speed.value_or(0.0)) + ", " +
+         lit(in.input.lateral_target) + ", " + flag(in.input.target.has_value()) + ", {" + lit(t.s) + ", " + lit(t.t_lo) +
+         ", " + lit(t.t_hi) + ", " + lit(t.v) + "}, " + std::to_string(obs.size()) + ", " + (obs.empty() ? "nullptr" : tag) +
+         ", " + rules + ", " + goal + "},\n";
+}
+
 }  // namespace
 
-std::string recorded_scene_source(const SimResult& r, const std::string& function, std::size_t max_obstacles) {
-  // The embedded runner's cycles carry no goal region: a recording that needs one would
-  // plan differently there, so it is refused rather than written wrong.
-  for (const SimResult::RecordedInput& in : r.recorded)
-    if (in.goal_in_horizon)
-      throw std::runtime_error("a recorded cycle plans with a goal region, which RecordedCycle cannot carry; record fewer cycles");
+std::string recorded_scene_source(const SimResult& r, const std::string& function, RecordCapacity cap) {
+  check_capacity(r, cap);
   std::string s = "// Generated by `rtplan sim --record-inputs`: " + r.scenario + ", planning problem " +
                   std::to_string(r.planning_problem) + ", first " + std::to_string(r.recorded.size()) +
-                  " cycles. Do not edit.\nnamespace rtplan::embedded {\nnamespace {\n\n";
+                  " cycles. Do not edit.\nnamespace rtplan::embedded {\nnamespace " + function + "_data {\nnamespace {\n\n";
   PlannerConfig c = r.config;
   s += "void configure(PlannerConfig& c) {\n";
   for (const host::ConfigField& f : host::config_fields(c))
     s += "  c." + f.key + " = " + (f.real ? lit(*f.real) : f.flag ? (*f.flag ? "true" : "false") : std::to_string(*f.count) + "u") + ";\n";
   s += "}\n\n" + points("kPath", r.reference) + points("kLeft", r.left) + points("kRight", r.right);
   std::string cycles = "const RecordedCycle kCycles[] = {\n";
-  for (std::size_t k = 0; k < r.recorded.size(); ++k) {
-    const SimResult::RecordedInput& in = r.recorded[k];
-    const std::vector<rtplan::Obstacle> obs = nearest(in, max_obstacles);
-    std::string tag = "c";  // appended, not "c" + ...: GCC 12 warns (-Wrestrict) on that falsely
-    tag += std::to_string(k);
-    std::string list = "const RecordedObstacle k" + tag + "[] = {\n";
-    for (std::size_t j = 0; j < obs.size(); ++j) {
-      const std::string pred = "k" + tag + "p" + std::to_string(j);
-      if (!obs[j].prediction.empty()) {
-        s += "const double " + pred + "[] = {";
-        for (std::size_t i = 0; i < obs[j].prediction.size(); ++i)
-          s += lit(obs[j].prediction[i].x) + ", " + lit(obs[j].prediction[i].y) + ", " + lit(obs[j].prediction[i].theta) + ", ";
-        s += "};\n";
-      }
-      list += obstacle(obs[j], pred);
-    }
-    s += obs.empty() ? "" : list + "};\n";
-    const EgoState& e = in.input.ego;
-    const LongitudinalTarget t = in.input.target.value_or(LongitudinalTarget{});
-    const auto flag = [](bool b) { return std::string(b ? "true" : "false"); };
-    cycles += "    {{" + lit(e.x) + ", " + lit(e.y) + ", " + lit(e.theta) + ", " + lit(e.v) + ", " + lit(e.a) + ", " +
-              lit(e.kappa) + "}, " + flag(in.input.desired_speed.has_value()) + ", " +
-              lit(in.input.desired_speed.value_or(0.0)) + ", " + lit(in.input.lateral_target) + ", " +
-              flag(in.input.target.has_value()) + ", {" + lit(t.s) + ", " + lit(t.t_lo) + ", " + lit(t.t_hi) + ", " +
-              lit(t.v) + "}, " + std::to_string(obs.size()) +
-              ", " + (obs.empty() ? "nullptr" : "k" + tag) + "},\n";
-  }
-  s += "\n" + cycles + "};\n\n}  // namespace\n\n";
-  s += "const RecordedScene& " + function + "() {\n  static const RecordedScene scene{\"" + r.scenario +
-       "\", configure, kPath, " + std::to_string(r.reference.size()) + ", kLeft, " + std::to_string(r.left.size()) +
+  for (std::size_t k = 0; k < r.recorded.size(); ++k) cycles += cycle_source(r.recorded[k], k, cap.obstacles, s);
+  s += "\n" + cycles + "};\n\n}  // namespace\n}  // namespace " + function + "_data\n\n";
+  s += "const RecordedScene& " + function + "() {\n  using namespace " + function + "_data;\n  static const RecordedScene scene{\"" +
+       r.scenario + "\", configure, kPath, " + std::to_string(r.reference.size()) + ", kLeft, " + std::to_string(r.left.size()) +
        ", kRight, " + std::to_string(r.right.size()) + ",\n      kCycles, " + std::to_string(r.recorded.size()) +
        "};\n  return scene;\n}\n\n"
        "}  // namespace rtplan::embedded\n";

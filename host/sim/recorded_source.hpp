@@ -7,8 +7,18 @@
 
 namespace rtplan::sim {
 
-/// The source defining `const RecordedScene& <function>()`; at most max_obstacles obstacles
-/// per cycle (the nearest to the ego), so that the embedded capacity holds them.
-std::string recorded_scene_source(const SimResult& r, const std::string& function, std::size_t max_obstacles);
+/// The embedded profile's capacities the recorded cycles must fit.
+struct RecordCapacity {
+  std::size_t obstacles = 0;  ///< the nearest to the ego are kept
+  std::size_t speed_limits = 0;  ///< more in a cycle: std::runtime_error naming the cycle
+  std::size_t stop_lines = 0;    ///< likewise
+  std::size_t goal_slices = 0;   ///< likewise
+};
+
+/// The source defining `const RecordedScene& <function>()` (its data in namespace
+/// <function>_data, so that several scenes share a translation unit): each cycle's ego,
+/// targets, obstacles (at most cap.obstacles, the nearest to the ego), traffic rules and
+/// goal region (where its window meets the horizon).
+std::string recorded_scene_source(const SimResult& r, const std::string& function, RecordCapacity cap);
 
 }  // namespace rtplan::sim

@@ -192,19 +192,24 @@ PlanStatus VehicleRun::plan_cycle(int step) {
   in.rules = cycle_rules_.view();
   const bool recorded_now = static_cast<int>(res_.recorded.size()) < opt_.record_cycles;
   if (recorded_now) {
-    SimResult::RecordedInput rec{in, obstacles_, false};
+    SimResult::RecordedInput rec{in, obstacles_, cycle_rules_.limits, cycle_rules_.lines, false, {}};
     rec.goal_in_horizon = prepare_goal(in.goal, cfg_.horizon.steps + 1, cfg_.horizon.dt, 0.0, 0.0).active;
-    rec.input.goal = {};
-    rec.input.rules = {};  // the recorded cycles' sources hold no rules yet (their spans end with the cycle)
+    if (rec.goal_in_horizon) {
+      rec.goal_slices.assign(in.goal.slices.begin(), in.goal.slices.end());
+      rec.input.goal.slices = {};
+    } else {
+      rec.input.goal = {};
+    }
+    rec.input.rules = {};  // its spans end with the cycle: rec.limits and rec.lines own them
     res_.recorded.push_back(std::move(rec));
   }
   const auto t0 = std::chrono::steady_clock::now();
   const PlanStatus st = opt_.exchange != nullptr ? exchange_plan(in, step) : planner_->plan(in, *out_);
   cycle_us_.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
   res_.statuses.push_back(static_cast<int>(st));
-  // A recorded input goes without its goal region (the embedded images take no slices):
-  // it carries what the planner derived from the goal instead.
-  if (recorded_now && opt_.exchange == nullptr) {
+  // A recorded input whose goal does not meet the horizon goes without it: it carries what
+  // the planner derived from the goal instead (one that does is recorded whole).
+  if (recorded_now && opt_.exchange == nullptr && !res_.recorded.back().goal_in_horizon) {
     PlannerInput& r = res_.recorded.back().input;
     r.desired_speed = out_->pursuit.desired_speed;
     r.lateral_target = out_->pursuit.lateral_target;
