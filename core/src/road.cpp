@@ -88,6 +88,22 @@ void tighten_at_vertices(const ReferencePath& path, std::span<const Point2> b, d
   }
 }
 
+/// Whether boundary `b` is malformed (one point; a point infinite or half NaN), into detail.
+bool boundary_error(std::span<const Point2> b, ErrorDetail& detail) {
+  if (b.size() == 1) {
+    detail = {"road boundary needs at least 2 points", 1};
+    return true;
+  }
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    const bool nan_break = std::isnan(b[i].x) && std::isnan(b[i].y);
+    if (!nan_break && (!std::isfinite(b[i].x) || !std::isfinite(b[i].y))) {
+      detail = {"road boundary point is infinite or half NaN (a break is NaN in x and y)", static_cast<std::int32_t>(i)};
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 PlanStatus Road::init(const ReferencePath& path, std::span<const Point2> left, std::span<const Point2> right,
@@ -95,24 +111,27 @@ PlanStatus Road::init(const ReferencePath& path, std::span<const Point2> left, s
   enabled_ = false;
   count_ = 0;
   if (left.empty() && right.empty()) return PlanStatus::Ok;
-  for (std::span<const Point2> b : {left, right}) {
-    if (b.size() == 1) {
-      detail = {"road boundary needs at least 2 points", 1};
-      return PlanStatus::InvalidInput;
-    }
-    for (std::size_t i = 0; i < b.size(); ++i) {
-      const bool nan_break = std::isnan(b[i].x) && std::isnan(b[i].y);
-      if (!nan_break && (!std::isfinite(b[i].x) || !std::isfinite(b[i].y))) {
-        detail = {"road boundary point is infinite or half NaN (a break is NaN in x and y)", static_cast<std::int32_t>(i)};
-        return PlanStatus::InvalidInput;
-      }
-    }
-  }
+  for (std::span<const Point2> b : {left, right})
+    if (boundary_error(b, detail)) return PlanStatus::InvalidInput;
   count_ = path.size();
   ds_ = path.ds();
   length_ = path.length();
   width_ = path.projection_width();
   near_samples_ = static_cast<std::size_t>(std::ceil(kRoadNearWindow / ds_)) + 2;
+  prepare_kappa_blocks(path);
+  std::size_t hint_left = 0, hint_right = 0;
+  for (std::size_t k = 0; k < count_; ++k) {
+    d_left_[k] = left.empty() ? kUnlimited : sample_side(path, k, left, 1.0, hint_left);
+    d_right_[k] = right.empty() ? -kUnlimited : sample_side(path, k, right, -1.0, hint_right);
+  }
+  tighten_at_vertices(path, left, 1.0, d_left_, count_);
+  tighten_at_vertices(path, right, -1.0, d_right_, count_);
+  prepare_limit_runs();
+  enabled_ = true;
+  return PlanStatus::Ok;
+}
+
+void Road::prepare_kappa_blocks(const ReferencePath& path) {
   for (std::size_t b = 0; b * kKappaBlock < count_; ++b) {
     double kappa = 0.0;
     for (std::size_t j = b * kKappaBlock; j < (b + 1) * kKappaBlock && j < count_; ++j)
@@ -126,13 +145,9 @@ PlanStatus Road::init(const ReferencePath& path, std::span<const Point2> left, s
     for (std::size_t b = lo + 1; b <= hi; ++b) best = kappa_block_[b] > kappa_block_[best] ? b : best;
     kappa_near_block_[k] = static_cast<KappaBlockIndex>(best);
   }
-  std::size_t hint_left = 0, hint_right = 0;
-  for (std::size_t k = 0; k < count_; ++k) {
-    d_left_[k] = left.empty() ? kUnlimited : sample_side(path, k, left, 1.0, hint_left);
-    d_right_[k] = right.empty() ? -kUnlimited : sample_side(path, k, right, -1.0, hint_right);
-  }
-  tighten_at_vertices(path, left, 1.0, d_left_, count_);
-  tighten_at_vertices(path, right, -1.0, d_right_, count_);
+}
+
+void Road::prepare_limit_runs() {
   for (std::size_t k = 0; k < count_; ++k) {
     std::size_t jl = 0, jr = 0;
     for (std::size_t j = 1; j < kLimitRun && k + j < count_; ++j) {
@@ -142,8 +157,6 @@ PlanStatus Road::init(const ReferencePath& path, std::span<const Point2> left, s
     left_run_[k] = static_cast<std::uint8_t>(jl);
     right_run_[k] = static_cast<std::uint8_t>(jr);
   }
-  enabled_ = true;
-  return PlanStatus::Ok;
 }
 
 void Road::limits(double s, double& d_left, double& d_right) const {

@@ -127,6 +127,10 @@ public:
                                        double tolerance) const;
 
 private:
+  /// init's steps: the largest |kappa_r| per block of kKappaBlock samples and the block of
+  /// the largest near each sample; the runs of kLimitRun samples' extreme limits.
+  void prepare_kappa_blocks(const ReferencePath& path);
+  void prepare_limit_runs();
   /// surely_contains' look-ups for a footprint of radius r centred at (s, d).
   struct QuickWindow {
     double kappa = 0.0;    ///< the largest |kappa_r| near s [1/m]
