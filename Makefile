@@ -12,7 +12,7 @@ DEB_PACKAGES := cmake ninja-build g++ make libgtest-dev libgmock-dev libbenchmar
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps build package demo sim-check test test-release test-sanitize test-memcheck test-python-install fuzz fuzz-build embedded zephyr bench bench-instructions bench-dds-flood clean
+.PHONY: all deps build package demo sim-check test test-long test-release test-sanitize test-memcheck test-python-install fuzz fuzz-build embedded zephyr bench bench-instructions bench-dds-flood clean
 # Seconds each fuzzer runs: short in `make test`, long in `make fuzz`.
 FUZZ_SECONDS ?= 20
 FUZZ_TARGETS := commonroad config planner dds sim
@@ -73,6 +73,13 @@ sim-check: build
 test: test-release test-sanitize test-memcheck embedded test-python-install
 	ZEPHYR_OPTIONAL=1 $(MAKE) --no-print-directory zephyr
 	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=20
+
+# The long runs, outside `make test` (which stays within 25 minutes on a 2-core machine): the
+# three scenario sets in closed loop judged by the checkers (sim-check), then each fuzzer for
+# LONG_FUZZ_SECONDS.
+LONG_FUZZ_SECONDS ?= 600
+test-long: sim-check
+	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=$(LONG_FUZZ_SECONDS)
 
 test-release: build
 	ctest --preset release -j $(JOBS)
