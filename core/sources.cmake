@@ -16,7 +16,7 @@ set(RTPLAN_CORE_SOURCE_FILES
   src/names.cpp
   src/nearest_obstacles.cpp
   src/planner.cpp
-  src/planner_fallback.cpp
+  src/planner_fallback.cpp src/planner_refinement.cpp src/planner_rules.cpp
   src/planner_obstacles.cpp
   src/planner_pursuit.cpp
   src/planner_selection.cpp

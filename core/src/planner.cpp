@@ -247,31 +247,6 @@ void Planner::generate_profiles(const PlannerInput& input, double v_target) {
   lat_.build(start_, samples_, n, config_.horizon.dt);
 }
 
-void Planner::check_profile_rules() {
-  if (rules_.stop_lines.empty()) {
-    for (std::size_t p = 0; p < lon_.count; ++p) profile_rule_[p] = {};
-    return;
-  }
-  for (std::size_t p = 0; p < lon_.count; ++p)
-    profile_rule_[p] = lon_.reason[p] != RejectReason::None
-                           ? Feasibility{}
-                           : check_stop_lines(lon_.s[p], lon_.s_dot[p], lon_.time, lon_.points, footprint_.half_length,
-                                              rules_, config_.rules.stop_decel_max, lines_passed_);
-}
-
-std::int32_t Planner::break_rules(double v_des, PlannerOutput& out) {
-  // When the rules rejected nothing, the same candidates again would change nothing.
-  if (out.rejections[static_cast<std::size_t>(RejectReason::SpeedLimit)] +
-          out.rejections[static_cast<std::size_t>(RejectReason::StopLine)] == 0)
-    return -1;
-  rules_relaxed_ = true;
-  evaluate_candidates(v_des, out);
-  const std::int32_t best = select_collision_free(v_des, out);
-  rules_relaxed_ = false;
-  out.rules_broken = best >= 0;
-  return best;
-}
-
 bool Planner::goal_within_reach() const {
   const GoalRegion& g = goal_.region;
   const double first = g.s0 - 0.5 * g.ds;
@@ -280,36 +255,6 @@ bool Planner::goal_within_reach() const {
   for (std::size_t p = 0; p < lon_.grid_count; ++p)
     if (lon_.s[p][goal_.step_hi] >= first) return true;
   return false;
-}
-
-std::int32_t Planner::refine_lateral(const PlannerInput& input, double v_des, PlannerOutput& out) {
-  // A gap narrower than the grid's lateral spacing (a parked car on one side, a moving one
-  // on the other) is stepped over by the grid; the longitudinal profiles stay as they are.
-  refine_lateral_samples(config_.sampling, start_.d, samples_);
-  lat_.build(start_, samples_, config_.horizon.steps + 1, config_.horizon.dt);
-  // The refined offsets lie within the grid's envelope, but their lateral travel is not
-  // bounded by the grid's: the obstacles are selected again when it reaches farther.
-  if (!input.obstacles.empty() && ego_reach(true) > reach_) prepare_obstacles(input);
-  evaluate_candidates(v_des, out);
-  return select_collision_free(v_des, out);
-}
-
-std::int32_t Planner::refine_speed(const PlannerInput& input, double v_des, PlannerOutput& out) {
-  // A follower closing in, or a leader braking, may leave free only end speeds between two
-  // of the grid's (2.9 m/s apart by default): the grid's end times and offsets again, with
-  // the end speeds spread finely around the current one.
-  make_samples(config_.sampling, start_.d, start_.s_dot, config_.vehicle.v_max, samples_, input.lateral_target);
-  refine_speed_samples(config_.sampling, start_.s_dot, config_.vehicle.v_max, samples_);
-  refs_lon_.reset();
-  lon_.build(start_, samples_, path_, config_.horizon.steps + 1, config_.horizon.dt, input.target);
-  check_profile_rules();
-  lat_.build(start_, samples_, config_.horizon.steps + 1, config_.horizon.dt);
-  // New profiles: the obstacles again where they reach farther, else the proximity
-  // culling per profile anew.
-  if (!input.obstacles.empty() && ego_reach(true) > reach_) prepare_obstacles(input);
-  else if (obstacles_.relevant_count > 0 && config_.cost.w_prox > 0.0) prox_chunks_.reset(lon_.count);
-  evaluate_candidates(v_des, out);
-  return select_collision_free(v_des, out);
 }
 
 void Planner::evaluate_candidates(double v_des, PlannerOutput& out) {
