@@ -6,7 +6,7 @@ find_package(pugixml REQUIRED)
 
 add_library(rtplan_host STATIC
   config/config_loader.cpp io/atomic_file.cpp io/batch_progress.cpp io/output_text.cpp io/plan_io.cpp viz/svg_plot.cpp viz/candidates_plot.cpp
-  commonroad/loader.cpp commonroad/rules_reader.cpp commonroad/route_rules.cpp commonroad/junction_priority.cpp commonroad/route.cpp commonroad/polyline.cpp commonroad/lanelet_union.cpp commonroad/drivable_bounds.cpp sim/closed_loop.cpp sim/vehicle_run.cpp sim/multi_agent.cpp sim/agent_results.cpp sim/run_outcome.cpp sim/init_ladder.cpp sim/goal.cpp sim/goal_slices.cpp sim/rules_judge.cpp sim/scene_obstacles.cpp sim/polygon_judge.cpp sim/road_judge.cpp sim/recorded_source.cpp sim/results.cpp sim/replay_run.cpp sim/campaign_report.cpp viz/replay_html.cpp viz/replay_page.cpp
+  commonroad/loader.cpp commonroad/rules_reader.cpp commonroad/route_rules.cpp commonroad/junction_priority.cpp commonroad/route.cpp commonroad/polyline.cpp commonroad/lanelet_union.cpp commonroad/drivable_bounds.cpp sim/closed_loop.cpp sim/vehicle_run.cpp sim/vehicle_run_messages.cpp sim/multi_agent.cpp sim/agent_results.cpp sim/run_outcome.cpp sim/init_ladder.cpp sim/goal.cpp sim/goal_slices.cpp sim/rules_judge.cpp sim/scene_obstacles.cpp sim/polygon_judge.cpp sim/road_judge.cpp sim/recorded_source.cpp sim/results.cpp sim/replay_run.cpp sim/campaign_report.cpp viz/replay_html.cpp viz/replay_page.cpp
   rt/realtime.cpp)
 target_include_directories(rtplan_host PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/rtplan-host>)
 target_link_libraries(rtplan_host PUBLIC rtplan::core rtplan::scene yaml-cpp nlohmann_json::nlohmann_json pugixml::pugixml
