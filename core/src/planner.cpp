@@ -238,10 +238,11 @@ const ProfilePositions& Planner::refs_of(std::size_t p) {
   return refs_;
 }
 
-void Planner::generate_profiles(const PlannerInput& input, double v_target) {
+void Planner::generate_profiles(const PlannerInput& input, double v_target, bool refined_speeds) {
   refs_lon_.reset();  // new profiles: the path points of the last checked one are stale
   const std::size_t n = config_.horizon.steps + 1;
   make_samples(config_.sampling, start_.d, start_.s_dot, config_.vehicle.v_max, samples_, input.lateral_target, v_target);
+  if (refined_speeds) refine_speed_samples(config_.sampling, start_.s_dot, config_.vehicle.v_max, samples_);
   lon_.build(start_, samples_, path_, n, config_.horizon.dt, input.target);
   check_profile_rules();
   lat_.build(start_, samples_, n, config_.horizon.dt);

@@ -21,12 +21,7 @@ std::int32_t Planner::refine_speed(const PlannerInput& input, double v_des, Plan
   // A follower closing in, or a leader braking, may leave free only end speeds between two
   // of the grid's (2.9 m/s apart by default): the grid's end times and offsets again, with
   // the end speeds spread finely around the current one.
-  make_samples(config_.sampling, start_.d, start_.s_dot, config_.vehicle.v_max, samples_, input.lateral_target);
-  refine_speed_samples(config_.sampling, start_.s_dot, config_.vehicle.v_max, samples_);
-  refs_lon_.reset();
-  lon_.build(start_, samples_, path_, config_.horizon.steps + 1, config_.horizon.dt, input.target);
-  check_profile_rules();
-  lat_.build(start_, samples_, config_.horizon.steps + 1, config_.horizon.dt);
+  generate_profiles(input, v_des, true);
   // New profiles: the obstacles again where they reach farther, else the proximity
   // culling per profile anew.
   if (!input.obstacles.empty() && ego_reach(true) > reach_) prepare_obstacles(input);

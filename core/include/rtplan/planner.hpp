@@ -97,7 +97,9 @@ private:
   PlanStatus validate_input(const PlannerInput& in, PlannerOutput& out);
   PlanStatus start_state(const EgoState& ego, PlannerOutput& out);
   PlanStatus validate_target(const LongitudinalTarget& target, PlannerOutput& out);
-  void generate_profiles(const PlannerInput& input, double v_target);
+  /// Step 5: the samples and the 1-D profiles; with refined_speeds the end speeds of the
+  /// speed refinement pass (refine_speed_samples) instead of the grid's.
+  void generate_profiles(const PlannerInput& input, double v_target, bool refined_speeds = false);
   /// The stop lines' verdict on each longitudinal profile (profile_rule_).
   void check_profile_rules();
   /// Step 9a: no candidate within the rules is free and braking meets an obstacle; once more
