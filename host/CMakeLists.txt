@@ -6,7 +6,7 @@ find_package(pugixml REQUIRED)
 
 add_library(rtplan_host STATIC
   config/config_loader.cpp io/atomic_file.cpp io/batch_progress.cpp io/output_text.cpp io/plan_io.cpp viz/svg_plot.cpp viz/candidates_plot.cpp
-  commonroad/loader.cpp commonroad/rules_reader.cpp commonroad/route_rules.cpp commonroad/junction_priority.cpp commonroad/route.cpp commonroad/polyline.cpp commonroad/lanelet_union.cpp commonroad/drivable_bounds.cpp sim/closed_loop.cpp sim/vehicle_run.cpp sim/vehicle_run_messages.cpp sim/multi_agent.cpp sim/agent_results.cpp sim/run_outcome.cpp sim/init_ladder.cpp sim/goal.cpp sim/goal_slices.cpp sim/rules_judge.cpp sim/scene_obstacles.cpp sim/polygon_judge.cpp sim/road_judge.cpp sim/recorded_source.cpp sim/results.cpp sim/replay_run.cpp sim/campaign_report.cpp viz/replay_html.cpp viz/replay_page.cpp
+  commonroad/loader.cpp commonroad/rules_reader.cpp commonroad/route_rules.cpp commonroad/junction_priority.cpp commonroad/route.cpp commonroad/polyline.cpp commonroad/lanelet_union.cpp commonroad/drivable_bounds.cpp sim/closed_loop.cpp sim/vehicle_run.cpp sim/vehicle_run_messages.cpp sim/multi_agent.cpp sim/agent_results.cpp sim/run_outcome.cpp sim/init_ladder.cpp sim/goal.cpp sim/goal_slices.cpp sim/rules_judge.cpp sim/scene_obstacles.cpp sim/lane_prediction.cpp sim/traffic_results.cpp commonroad/driven_scenario.cpp sumo/interactive_scenario.cpp sim/polygon_judge.cpp sim/road_judge.cpp sim/recorded_source.cpp sim/results.cpp sim/replay_run.cpp sim/campaign_report.cpp viz/replay_html.cpp viz/replay_page.cpp
   rt/realtime.cpp)
 target_include_directories(rtplan_host PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/rtplan-host>)
 target_link_libraries(rtplan_host PUBLIC rtplan::core rtplan::scene yaml-cpp nlohmann_json::nlohmann_json pugixml::pugixml
@@ -27,7 +27,31 @@ if(RTPLAN_DDS)
   set(rtplan_cli_dds cli/node_command.cpp cli/supervisor_command.cpp cli/dds_bench.cpp)
 endif()
 
-add_executable(rtplan cli/main.cpp cli/plan_command.cpp cli/bench_command.cpp cli/sim_command.cpp cli/report_command.cpp ${rtplan_cli_dds})
+# --traffic sumo: Eclipse SUMO's libsumo (Debian's sumo package ships the library and its
+# headers, no CMake package), built when it is there.
+option(RTPLAN_SUMO "Build rtplan sim --traffic sumo when libsumo is installed" ON)
+if(RTPLAN_SUMO)
+  find_path(SUMO_INCLUDE_DIR libsumo/libsumo.h)
+  find_library(SUMO_LIBRARY sumocpp)
+endif()
+set(RTPLAN_HAVE_SUMO OFF)
+if(RTPLAN_SUMO AND SUMO_INCLUDE_DIR AND SUMO_LIBRARY)
+  set(RTPLAN_HAVE_SUMO ON)
+  add_library(rtplan_sumo STATIC sumo/sumo_traffic.cpp sumo/sumo_run.cpp)
+  target_include_directories(rtplan_sumo SYSTEM PRIVATE ${SUMO_INCLUDE_DIR})
+  target_link_libraries(rtplan_sumo PUBLIC rtplan::host PRIVATE ${SUMO_LIBRARY} rtplan::warnings)
+  add_library(rtplan::sumo ALIAS rtplan_sumo)
+  message(STATUS "rtplan: SUMO found (${SUMO_LIBRARY}): sim --traffic sumo is built")
+elseif(RTPLAN_SUMO)
+  message(STATUS "rtplan: libsumo not found: sim --traffic sumo is not built (Debian: apt-get install sumo)")
+endif()
+set(RTPLAN_HAVE_SUMO ${RTPLAN_HAVE_SUMO} PARENT_SCOPE)
+
+add_executable(rtplan cli/main.cpp cli/plan_command.cpp cli/bench_command.cpp cli/sim_command.cpp cli/sim_sumo.cpp cli/child_process.cpp cli/report_command.cpp ${rtplan_cli_dds})
+if(RTPLAN_HAVE_SUMO)
+  target_link_libraries(rtplan PRIVATE rtplan::sumo)
+  target_compile_definitions(rtplan PRIVATE RTPLAN_HAVE_SUMO=1)
+endif()
 target_link_libraries(rtplan PRIVATE rtplan::host rtplan_bench CLI11::CLI11 Threads::Threads rtplan::warnings)
 # `sim --record-inputs` writes scenes for the embedded profile: its obstacle capacity, from
 # the profile itself (core/capacity_profiles.cmake), not a second literal.

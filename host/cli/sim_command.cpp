@@ -20,13 +20,16 @@
 #include "cli/commands.hpp"
 #include "cli/exit_codes.hpp"
 #include "commonroad/loader.hpp"
+#include "cli/child_process.hpp"
 #include "cli/config_option.hpp"
+#include "cli/sim_sumo.hpp"
 #include "io/atomic_file.hpp"
 #include "io/batch_progress.hpp"
 #include "sim/agent_results.hpp"
 #include "sim/multi_agent.hpp"
 #include "sim/recorded_source.hpp"
 #include "sim/results.hpp"
+#include "sim/traffic_results.hpp"
 #ifdef RTPLAN_HAVE_DDS
 #include "dds/dds_entities.hpp"
 #include "sim/transport/dds_exchange.hpp"
@@ -60,6 +63,9 @@ struct SimCommandOptions {
   unsigned agent_threads = 1;         ///< --agent-threads
   bool no_right_of_way = false;       ///< --no-right-of-way
   bool ignore_rules = false;          ///< --ignore-rules
+  std::string prediction = "recorded";  ///< --prediction
+  std::string traffic = "recorded";     ///< --traffic
+  bool prediction_given = false;        ///< --prediction was on the command line
 };
 
 /// --agents TEXT as a selection: "all", a count N (the N nearest to the ego's start) or
@@ -128,12 +134,19 @@ extern "C" void on_stop_signal(int sig) {
 /// A name per scenario file, unique in the batch: the file's stem, and where two files
 /// share a stem (the same name in two folders) the stem and a hash of the path as given.
 /// It names the file's run folder and its record in OUT/runs/.
+/// The name a file or folder stands for: its stem ("a/b.xml": b), a folder's name with or
+/// without a trailing slash ("dir/DEU_X-1_I-1/": DEU_X-1_I-1).
+std::string stem_of(std::string f) {
+  while (f.size() > 1 && f.back() == '/') f.pop_back();
+  return std::filesystem::is_directory(f) ? std::filesystem::path(f).filename().string() : std::filesystem::path(f).stem().string();
+}
+
 std::vector<std::string> run_names(const std::vector<std::string>& files) {
   std::map<std::string, int> uses;
-  for (const std::string& f : files) ++uses[std::filesystem::path(f).stem().string()];
+  for (const std::string& f : files) ++uses[stem_of(f)];
   std::vector<std::string> names;
   for (const std::string& f : files) {
-    const std::string stem = std::filesystem::path(f).stem().string();
+    const std::string stem = stem_of(f);
     if (uses[stem] == 1) {
       names.push_back(stem);
       continue;
@@ -150,6 +163,14 @@ std::vector<std::string> run_names(const std::vector<std::string>& files) {
 /// Where the rows of one scenario file are kept as soon as it finishes.
 std::string run_record(const std::string& out, const std::string& name) { return out + "/runs/" + name + ".json"; }
 
+/// Whether a row whose file is `row_file` belongs to the argument `arg`: the same file, or
+/// a file in the folder `arg` (an interactive scenario's rows name its CommonRoad file).
+bool row_of(const std::string& row_file, std::string arg) {
+  if (row_file == arg) return true;
+  while (arg.size() > 1 && arg.back() == '/') arg.pop_back();
+  return std::filesystem::is_directory(arg) && row_file.rfind(arg + "/", 0) == 0;
+}
+
 /// The rows a previous (interrupted) run kept for `file`, if any, readable and of this
 /// very file (a record of another file of the same name is run again, not reused).
 bool load_record(const std::string& path, const std::string& file, std::vector<sim::SimResult>& rows) {
@@ -163,7 +184,7 @@ bool load_record(const std::string& path, const std::string& file, std::vector<s
     std::fprintf(stderr, "rtplan sim: %s: %s; running it again\n", path.c_str(), e.what());
     return false;
   }
-  const bool same = !rows.empty() && std::all_of(rows.begin(), rows.end(), [&](const sim::SimResult& r) { return r.file == file; });
+  const bool same = !rows.empty() && std::all_of(rows.begin(), rows.end(), [&](const sim::SimResult& r) { return row_of(r.file, file); });
   if (!rows.empty() && !same)
     std::fprintf(stderr, "rtplan sim: %s holds the results of another file; running %s again\n", path.c_str(), file.c_str());
   return same;
@@ -238,8 +259,44 @@ std::vector<sim::SimResult> run_file(const std::string& file, const std::string&
   return rows;
 }
 
+/// The rows of an interactive scenario folder, run in a child process of its own (libsumo:
+/// one simulation per process); the child keeps them in `record`, where this process reads
+/// them (empty: interrupted).
+std::vector<sim::SimResult> run_folder(const std::string& dir, const std::string& name, const std::string& record,
+                                       const sim::SimOptions& opt, const SimCommandOptions& cmd) {
+  constexpr int kChildOutputError = 3, kChildInterrupted = 4;
+  const ChildEnd end = run_in_child(
+      [&] {
+        std::vector<sim::SimResult> rows;
+        try {
+          rows = host::run_interactive(dir, name, opt, cmd.out);
+        } catch (const OutputError& e) {
+          std::fprintf(stderr, "rtplan sim: %s\n", e.what());
+          return kChildOutputError;
+        }
+        if (std::any_of(rows.begin(), rows.end(), [](const sim::SimResult& r) { return r.outcome == sim::RunOutcome::Interrupted; }))
+          return kChildInterrupted;
+        write_file_atomic(record, sim::summary_json(rows));
+        return 0;
+      },
+      g_stop);
+  if (end.signal == 0 && end.exit_code == kChildInterrupted) return {};
+  if (end.signal == 0 && end.exit_code == kChildOutputError) throw OutputError("the run of " + dir + " could not write its files");
+  std::vector<sim::SimResult> rows;
+  if (end.signal == 0 && end.exit_code == 0 && load_record(record, dir, rows)) return rows;
+  sim::SimResult r = error_row(name, "the run's process ended with " + end.describe() + " before it kept its result");
+  r.file = dir;
+  return {r};
+}
+
 /// The options that do not go together; an error message, or empty.
 std::string option_conflict(const SimCommandOptions& opt) {
+  if (opt.traffic == "sumo" && (opt.agents || opt.dds || opt.wire || !opt.record_inputs.empty()))
+    return "--traffic sumo drives the ego in-process among SUMO's vehicles: no --agents, --dds, --wire or --record-inputs";
+  if (opt.traffic == "sumo" && !host::have_sumo())
+    return "--traffic sumo: this rtplan was built without SUMO (libsumo was not found when it was configured; make deps installs sumo)";
+  if (opt.traffic == "sumo" && opt.prediction == "recorded" && opt.prediction_given)
+    return "--traffic sumo: live traffic has no recorded future (--prediction model is what it gets)";
   if (!opt.primary.empty() && !opt.dds) return "--primary needs --dds (and a running rtplan supervisor)";
   if (opt.primary_points == 1) return "--primary-points: 0 (the plan's own grid) or at least 2";
   if (opt.primary_points > 0 && opt.primary.empty()) return "--primary-points needs --primary";
@@ -272,7 +329,9 @@ Batch run_batch(const SimCommandOptions& opt, const sim::SimOptions& so) {
       std::vector<sim::SimResult>& rows = b.per_file[i];
       const std::string record = run_record(opt.out, names[i]);
       try {
-        if (!(opt.resume && load_record(record, opt.scenarios[i], rows))) {
+        if (opt.traffic == "sumo" && !(opt.resume && load_record(record, opt.scenarios[i], rows))) {
+          rows = run_folder(opt.scenarios[i], names[i], record, so, opt);
+        } else if (!(opt.resume && load_record(record, opt.scenarios[i], rows))) {
           rows = run_file(opt.scenarios[i], names[i], so, opt);
           const bool interrupted =
               std::any_of(rows.begin(), rows.end(), [](const sim::SimResult& r) { return r.outcome == sim::RunOutcome::Interrupted; });
@@ -341,6 +400,7 @@ void print_rows(const SimCommandOptions& opt, const std::vector<sim::SimResult>&
     if (opt.dds) std::printf("  %s: %d deadline misses\n", r.scenario.c_str(), r.deadline_misses);
     if (!r.exchange_summary.empty()) std::printf("  %s: %s\n", r.scenario.c_str(), r.exchange_summary.c_str());
     if (r.throughput) std::printf("  %s: %s\n", r.scenario.c_str(), sim::agents_summary(r).c_str());
+    if (r.traffic) std::printf("  %s: %s\n", r.scenario.c_str(), sim::traffic_summary(*r.traffic).c_str());
   }
   std::printf("goal reached in %zu of %zu runs with a planning problem and a route (%zu runs in all)\n", reached, with_goal,
               all.size());
@@ -360,6 +420,7 @@ int run_sim(const SimCommandOptions& opt) {
   }
   so.agent_threads = opt.agent_threads;
   so.traffic_rules = !opt.ignore_rules;
+  so.prediction = opt.prediction == "model" || opt.traffic == "sumo" ? sim::PredictionSource::Model : sim::PredictionSource::Recorded;
   if (opt.agents) {
     std::string error;
     so.agents = parse_agents(*opt.agents, error);
@@ -406,7 +467,7 @@ int run_sim(const SimCommandOptions& opt) {
 void add_sim_command(CLI::App& app, std::function<int()>& run) {
   auto opt = std::make_shared<SimCommandOptions>();
   CLI::App* cmd = app.add_subcommand("sim", "Closed-loop CommonRoad simulation of one or many scenarios");
-  cmd->add_option("scenarios", opt->scenarios, "CommonRoad scenario files")->required();
+  cmd->add_option("scenarios", opt->scenarios, "CommonRoad scenario files (--traffic sumo: interactive scenario folders)")->required();
   cmd->add_option("--out", opt->out, "output directory")->check(output_path())->capture_default_str();
   cmd->add_option("--config", opt->config, "YAML planner configuration");
   cmd->add_option("--jobs", opt->jobs, "scenarios run in parallel")->capture_default_str()->check(CLI::Range(1, 64));
@@ -447,6 +508,15 @@ void add_sim_command(CLI::App& app, std::function<int()>& run) {
       ->capture_default_str()->check(CLI::Range(1, 64));
   cmd->add_flag("--ignore-rules", opt->ignore_rules,
                 "drive as if the map had no speed limits, traffic lights or stop signs (for comparison)");
+  cmd->add_option("--prediction", opt->prediction,
+                  "the obstacles' future the planner gets: recorded (the file's) or model (predicted along their "
+                  "lanelets from their present state, as live traffic gets)")
+      ->capture_default_str()->check(CLI::IsMember({"recorded", "model"}))
+      ->each([opt](const std::string&) { opt->prediction_given = true; });
+  cmd->add_option("--traffic", opt->traffic,
+                  "the other vehicles: recorded (the files' records) or sumo (SUMO's, reacting to the ego; the "
+                  "arguments are CommonRoad interactive scenario folders)")
+      ->capture_default_str()->check(CLI::IsMember({"recorded", "sumo"}));
   cmd->add_flag("--no-right-of-way", opt->no_right_of_way,
                  "--agents: every vehicle sees every other's plan (no first-come right of way where plans cross)");
   cmd->add_flag("--resume", opt->resume, "reuse the results a previous run kept in OUT/runs/ and run only the rest");

@@ -16,6 +16,7 @@
 #include "commonroad/route.hpp"
 #include "commonroad/scenario.hpp"
 #include "sim/ego_sample.hpp"
+#include "sim/lane_prediction.hpp"
 #include "sim/rules_judge.hpp"
 #include "sim/plan_exchange.hpp"
 #include "sim/run_outcome.hpp"
@@ -79,6 +80,25 @@ struct AgentThroughput {
   std::size_t yields_by_sign = 0;
 };
 
+/// A run among live traffic (`rtplan sim --traffic sumo`): what the simulator did with its
+/// vehicles and what its steps cost apart from the planning.
+struct TrafficReport {
+  std::string simulator = "sumo";
+  int seed = 0;                    ///< the simulator's random seed
+  std::size_t vehicles = 0;        ///< vehicles seen during the run (the ego not counted)
+  std::size_t most_vehicles = 0;   ///< the most in one step
+  std::size_t arrived = 0;         ///< left the network at their routes' end
+  /// "id@step" of each vehicle the simulator teleported (it leaves and comes back elsewhere:
+  /// a new obstacle from then on).
+  std::vector<std::string> teleported;
+  /// SUMO ids of the vehicles taken out where the ego was inserted (within the protection
+  /// margin of its footprint: the simulator had put them where the planning problem starts).
+  std::vector<std::string> removed_at_start;
+  int ego_insertions = 0;          ///< more than one: the simulator dropped the ego at its route's end
+  double traffic_ms_median = 0.0, traffic_ms_max = 0.0;  ///< per step: the ego moved, a step, every vehicle read [ms]
+  double plan_ms_median = 0.0, plan_ms_max = 0.0;        ///< per step: prediction and planning [ms]
+};
+
 /// Outcome and figures of one run (the fields of summary.json).
 struct SimResult {
   std::string scenario;           ///< file name without .xml (made unique in a batch where two files share it)
@@ -103,6 +123,7 @@ struct SimResult {
   std::optional<RunConfig> campaign_config{};  ///< a campaign's configuration of this row, if any
   std::vector<AgentResult> agents;  ///< a multi-agent run's agents (empty: recorded traffic)
   std::optional<AgentThroughput> throughput{};  ///< a multi-agent run's work
+  std::optional<TrafficReport> traffic{};       ///< a run among live traffic
   std::vector<EgoSample> ego;     ///< driven states, one per step
   std::vector<int> statuses;      ///< PlanStatus per cycle
   std::vector<CycleTrace> trace;  ///< one per cycle
@@ -171,6 +192,10 @@ struct SimOptions {
   std::optional<AgentSelection> agents{};
   /// Threads a multi-agent step plans and judges its vehicles on (the result is the same for any).
   unsigned agent_threads = 1;
+  /// The obstacles' future the planner gets: the record's, or the prediction model's from
+  /// each present state (`--prediction model`; live traffic always has the model).
+  PredictionSource prediction = PredictionSource::Recorded;
+  PredictionSettings prediction_settings{};  ///< the model's
 };
 
 /// Initialises the planner on the route with the ladder of sim/init_ladder.hpp; `cfg` is left

@@ -11,6 +11,7 @@
 
 #include "io/atomic_file.hpp"
 #include "sim/agent_results.hpp"
+#include "sim/traffic_results.hpp"
 #include "sim/replay_run.hpp"
 #include "io/output_text.hpp"
 #include "viz/replay_html.hpp"
@@ -50,6 +51,7 @@ nlohmann::json row(const SimResult& r) {
     j["config"] = {{"id", r.campaign_config->id}, {"values", values}};
   }
   add_agents_json(r, j);
+  add_traffic_json(r, j);
   return j;
 }
 
@@ -153,6 +155,11 @@ std::vector<SimResult> summary_from_json(const std::string& text) {
     }
     r.campaign_config = config_from_json(j, r.scenario);
     agents_from_json(j, r);
+    try {
+      traffic_from_json(j, r);
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error("row " + std::to_string(i) + " (" + r.scenario + "): " + e.what());
+    }
     out.push_back(std::move(r));
   }
   return out;

@@ -78,10 +78,11 @@ double shapes_radius(const std::vector<commonroad::Shape>& shapes) {
 }
 
 /// The obstacle's shape `s` at its state `now` of step `step`, with `points` predicted
-/// poses. Beyond its record the obstacle keeps its last speed and heading: a vehicle whose
-/// record ends has left the recorded area, it has not stopped there.
+/// poses: those of `future` where given (a prediction model's), else its record's. Beyond
+/// its record the obstacle keeps its last speed and heading: a vehicle whose record ends
+/// has left the recorded area, it has not stopped there.
 rtplan::Obstacle state_obstacle(const commonroad::Obstacle& o, const commonroad::Shape& s, const commonroad::State& now,
-                                int step, std::size_t points, double dt) {
+                                int step, std::size_t points, double dt, const std::vector<Pose>* future) {
   rtplan::Obstacle r;
   r.id = o.id;
   Point2 offset{0.0, 0.0};  // where the shape's own centre lies in the obstacle's frame [m]
@@ -112,7 +113,8 @@ rtplan::Obstacle state_obstacle(const commonroad::Obstacle& o, const commonroad:
   };
   commonroad::State last = now;
   double beyond = 0.0;  // time since the last recorded state [s]
-  for (std::size_t i = 0; i < points; ++i) {
+  for (std::size_t i = 0; future != nullptr && i < points; ++i) r.prediction.push_back(place((*future)[i].x, (*future)[i].y, (*future)[i].theta));
+  for (std::size_t i = 0; future == nullptr && i < points; ++i) {
     if (const auto st = o.at(step + static_cast<int>(i))) {
       last = *st;
       beyond = 0.0;
@@ -178,8 +180,15 @@ std::vector<rtplan::Obstacle> SceneObstacles::at(int step, std::size_t points, P
     const double distance = std::hypot(now->x - ego.x, now->y - ego.y);
     if (distance - radius_[k] - max_speed_[k] * horizon_s > reach) continue;  // cannot come near in the horizon
     const bool held = std::find(held_.begin(), held_.end(), o.id) != held_.end();
+    if (predictor_ != nullptr && o.dynamic && !held) {
+      // One obstacle per hypothesis of the model: the planner keeps clear of each.
+      for (const std::vector<Pose>& future : predictor_->predict(*now, points, sc_.dt))
+        for (const commonroad::Shape& shape : o.shapes)
+          all.push_back({{now->x, now->y}, distance, state_obstacle(o, shape, *now, step, points, sc_.dt, &future)});
+      continue;
+    }
     for (const commonroad::Shape& shape : o.shapes)
-      all.push_back({{now->x, now->y}, distance, state_obstacle(o, shape, *now, step, held ? 1 : points, sc_.dt)});
+      all.push_back({{now->x, now->y}, distance, state_obstacle(o, shape, *now, step, held ? 1 : points, sc_.dt, nullptr)});
     if (held)  // its current pose at every point, standing
       for (std::size_t j = all.size() - o.shapes.size(); j < all.size(); ++j) {
         rtplan::Obstacle& r = all[j].obstacle;

@@ -10,6 +10,7 @@
 #include "rtplan/obstacle.hpp"
 #include "rtplan/reference_path.hpp"
 #include "sim/ego_sample.hpp"
+#include "sim/lane_prediction.hpp"
 
 namespace rtplan::sim {
 
@@ -50,6 +51,10 @@ public:
   /// yield to this one. Replaces the previous set.
   void hold(std::vector<int> ids) { held_ = std::move(ids); }
 
+  /// Predict the dynamic obstacles with `p` from their present state instead of handing
+  /// the planner their recorded future (not owned; nullptr: the record).
+  void predict_with(const LanePredictor* p) { predictor_ = p; }
+
   /// How many obstacles the scene has for this problem.
   [[nodiscard]] std::size_t size() const { return obstacles_.size(); }
 
@@ -59,6 +64,7 @@ private:
   std::vector<double> radius_;     ///< of each obstacle's shapes about its position [m]
   std::vector<double> max_speed_;  ///< top speed of its record [m/s]
   std::vector<int> held_;          ///< ids predicted to hold their position (hold())
+  const LanePredictor* predictor_ = nullptr;  ///< predict_with()
 };
 
 }  // namespace rtplan::sim

@@ -104,6 +104,11 @@ void VehicleRun::end(RunOutcome outcome, const std::string& message) {
 
 SimResult VehicleRun::result() { return std::move(res_); }
 
+void VehicleRun::scene_changed() {
+  scene_ = std::make_unique<SceneObstacles>(sc_, pp_);
+  scene_->predict_with(predictor_.get());
+}
+
 double VehicleRun::desired_speed(int step) const {
   if (role_.desired_speeds.empty()) return v_des_;
   const auto i = static_cast<std::size_t>(std::clamp(step - role_.speeds_from_step, 0, static_cast<int>(role_.desired_speeds.size()) - 1));
@@ -133,6 +138,10 @@ std::string VehicleRun::setup() {
   for (const auto& g : pp_.goals)
     end_step_ = std::max(end_step_, g.time ? static_cast<int>(g.time->hi) : pp_.initial.step + 300);
   judge_ = std::make_unique<RoadJudge>(sc_, opt_.road_tolerance);
+  if (opt_.prediction == PredictionSource::Model) {
+    predictor_ = std::make_unique<LanePredictor>(sc_, opt_.prediction_settings);
+    scene_->predict_with(predictor_.get());
+  }
   goal_slices_ = goal_slices(sc_, pp_.goals[0], planner_->reference_path());
   if (opt_.traffic_rules) {
     rules_ = commonroad::RouteRules(sc_, route, planner_->reference_path());
@@ -176,7 +185,7 @@ std::string VehicleRun::init_on_route(const PlannerConfig& base, commonroad::Rou
 
 /// Builds the input of cycle `step`, plans, and records the cycle.
 PlanStatus VehicleRun::plan_cycle(int step) {
-  obstacles_ = scene_.at(step, cfg_.horizon.steps + 1, {ego_.x, ego_.y}, reach());
+  obstacles_ = scene_->at(step, cfg_.horizon.steps + 1, {ego_.x, ego_.y}, reach());
   // The cruise speed and the goal: the planner derives the speed, lateral target and
   // arrival target it drives with (PursuitConfig), as it does in `rtplan node`.
   PlannerInput in;
@@ -346,7 +355,7 @@ void VehicleRun::advance(int step) {
 /// Collision, OffRoad or InvalidPlan (one that jumps) with end_message_ when the new state
 /// ends the run, else none.
 std::optional<RunOutcome> VehicleRun::check_step(int step) {
-  const Proximity near = scene_.proximity(step, ego_, cfg_);
+  const Proximity near = scene_->proximity(step, ego_, cfg_);
   if (near.distance) res_.min_obstacle_distance_m = std::min(res_.min_obstacle_distance_m.value_or(*near.distance), *near.distance);
   if (near.collided) {
     collided_with_ = near.collided_with;

@@ -71,9 +71,12 @@ public:
   [[nodiscard]] const std::string& message() const { return res_.message; }
   /// Obstacle `id` may drive up to `v` [m/s] (a live vehicle of a multi-agent scene, whose
   /// record does not bound it): the reach filter keeps it in view accordingly.
-  void assume_speed(int id, double v) { scene_.assume_speed(id, v); }
+  void assume_speed(int id, double v) { scene_->assume_speed(id, v); }
   /// These obstacles are predicted to hold their position in the next cycles (SceneObstacles::hold).
-  void hold(std::vector<int> ids) { scene_.hold(std::move(ids)); }
+  void hold(std::vector<int> ids) { scene_->hold(std::move(ids)); }
+  /// The scenario's obstacles changed (vehicles came or went: live traffic): its view of
+  /// them is prepared again (the prediction model stays; assume_speed and hold do not).
+  void scene_changed();
   /// The right of way its route's signs give a meeting at arc length s of its path (Unsigned
   /// with traffic_rules off).
   [[nodiscard]] commonroad::ApproachRank approach_rank(double s) const { return priorities_.at(s); }
@@ -104,7 +107,8 @@ private:
   PlannerConfig cfg_{};
   std::unique_ptr<Planner> planner_ = std::make_unique<Planner>();
   std::unique_ptr<PlannerOutput> out_ = std::make_unique<PlannerOutput>();
-  SceneObstacles scene_{sc_, pp_};
+  std::unique_ptr<SceneObstacles> scene_ = std::make_unique<SceneObstacles>(sc_, pp_);
+  std::unique_ptr<LanePredictor> predictor_;  ///< the prediction model (SimOptions::prediction), else none
   std::vector<rtplan::Obstacle> obstacles_;
   std::unique_ptr<RoadJudge> judge_;
   commonroad::RouteRules rules_{};     ///< the map's rules along the route (none with traffic_rules off)

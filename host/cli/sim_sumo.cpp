@@ -1,0 +1,75 @@
+#include "cli/sim_sumo.hpp"
+
+#include "commonroad/loader.hpp"
+#include "io/atomic_file.hpp"
+#include "sim/results.hpp"
+#ifdef RTPLAN_HAVE_SUMO
+#include "commonroad/driven_scenario.hpp"
+#include "sumo/sumo_run.hpp"
+#include "sumo/sumo_traffic.hpp"
+#endif
+
+namespace rtplan::host {
+namespace {
+
+/// The error row of folder `file` (its CommonRoad file where it has one).
+sim::SimResult folder_error(const std::string& name, const std::string& message, const std::string& file) {
+  sim::SimResult r;
+  r.scenario = name;
+  r.file = file;
+  r.outcome = sim::RunOutcome::Error;
+  r.message = message;
+  return r;
+}
+
+}  // namespace
+
+#ifdef RTPLAN_HAVE_SUMO
+bool have_sumo() { return true; }
+
+std::vector<sim::SimResult> run_interactive(const std::string& dir, const std::string& name, const sim::SimOptions& opt,
+                                            const std::string& out) {
+  sumo::InteractiveScenario isc;
+  commonroad::Scenario sc;
+  try {
+    isc = sumo::read_interactive(dir);
+    sc = commonroad::load_scenario(isc.commonroad);
+  } catch (const sumo::InteractiveError& e) {
+    return {folder_error(name, e.what(), dir)};
+  } catch (const commonroad::LoadError& e) {
+    return {folder_error(name, e.what(), isc.commonroad)};
+  }
+  sc.name = name;
+  if (sc.problems.empty()) return {folder_error(name, isc.commonroad + ": the scenario has no planning problem", dir)};
+  std::vector<sim::SimResult> rows;
+  for (std::size_t i = 0; i < sc.problems.size(); ++i) {
+    sim::MultiAgentRun m;
+    try {
+      m = sumo::run_among_sumo(isc, sc, i, opt);
+    } catch (const sumo::SumoError& e) {
+      sim::SimResult r = folder_error(name, e.what(), isc.commonroad);
+      r.planning_problem = sc.problems[i].id;
+      rows.push_back(std::move(r));
+      continue;
+    }
+    sim::SimResult& r = m.ego;
+    r.file = isc.commonroad;  // the rows name the CommonRoad file, as a recorded run's do
+    if (r.outcome == sim::RunOutcome::Interrupted) return {std::move(r)};
+    sim::write_run_files(out, r, m.scene, i, opt.config);
+    std::size_t left_out = 0;
+    write_file_atomic(out + "/" + r.run_dir + "/driven.xml", commonroad::driven_scenario_xml(isc.commonroad, m.scene.obstacles, left_out));
+    sim::keep_summary_only(r);
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+#else
+bool have_sumo() { return false; }
+
+std::vector<sim::SimResult> run_interactive(const std::string& dir, const std::string& name, const sim::SimOptions&,
+                                            const std::string&) {
+  return {folder_error(name, "this rtplan was built without SUMO (libsumo not found when it was configured; make deps installs sumo)", dir)};
+}
+#endif
+
+}  // namespace rtplan::host

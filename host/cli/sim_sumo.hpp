@@ -1,0 +1,21 @@
+#pragma once
+/// `rtplan sim --traffic sumo`: interactive scenario folders run among SUMO's traffic, each
+/// in a process of its own (cli/child_process.hpp).
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "sim/closed_loop.hpp"
+
+namespace rtplan::host {
+
+/// Whether this rtplan was built with SUMO (libsumo found at configure time).
+bool have_sumo();
+
+/// Every planning problem of the interactive scenario folder `dir` among SUMO's traffic
+/// (its run files below `out`, with driven.xml); the folder's error row when it is not one
+/// or SUMO refuses it. Runs in this process: call it in a child (run_in_child).
+std::vector<sim::SimResult> run_interactive(const std::string& dir, const std::string& name, const sim::SimOptions& opt,
+                                            const std::string& out);
+
+}  // namespace rtplan::host

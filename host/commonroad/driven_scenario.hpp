@@ -1,0 +1,20 @@
+#pragma once
+/// The drive as a CommonRoad scenario (`driven.xml` of a run among live traffic): the map,
+/// the rules and the planning problems of the source file as they are, its dynamic
+/// obstacles replaced by the vehicles as they really drove, so that an independent checker
+/// judges the ego against what happened.
+#include <string>
+#include <vector>
+
+#include "commonroad/scenario.hpp"
+
+namespace rtplan::commonroad {
+
+/// The CommonRoad file `source` (read again, written back with pugixml) with every
+/// dynamicObstacle replaced by `obstacles`' dynamic ones (a rectangle, the initial state
+/// and the trajectory, each state's position, orientation, time, velocity and acceleration
+/// exact to the bit). An obstacle of one state has no trajectory, which the format requires:
+/// it is left out, and counted in `left_out`. Throws LoadError when `source` cannot be read.
+std::string driven_scenario_xml(const std::string& source, const std::vector<Obstacle>& obstacles, std::size_t& left_out);
+
+}  // namespace rtplan::commonroad
