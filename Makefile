@@ -8,7 +8,7 @@ DEB_PACKAGES := cmake ninja-build g++ make libgtest-dev libgmock-dev libbenchmar
                 pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-matplotlib \
                 python3-venv python3-setuptools python3-shapely python3-distributed \
                 device-tree-compiler python3-pyelftools libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib \
-                cyclonedds-dev cyclonedds-tools libfastrtps-dev fastddsgen pkg-config dpkg-dev
+                cyclonedds-dev cyclonedds-tools libfastrtps-dev fastddsgen pkg-config dpkg-dev sumo
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 JOBS ?= $(shell nproc)
 

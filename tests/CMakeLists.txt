@@ -41,13 +41,26 @@ add_test(NAME property.random_plans COMMAND rtplan_property_test --count ${RTPLA
 rtplan_test(rtplan_host_test
   SOURCES host/config_loader_test.cpp host/atomic_file_test.cpp host/output_text_test.cpp host/goal_slices_test.cpp host/cli_test.cpp host/commonroad_test.cpp host/traffic_rules_host_test.cpp host/junction_priority_test.cpp host/recorded_source_test.cpp host/scene_scale_test.cpp
           host/init_ladder_test.cpp host/goal_test.cpp host/run_outcome_test.cpp host/polygon_judge_test.cpp host/batch_progress_test.cpp host/multi_agent_test.cpp host/cli_agents_test.cpp
+          host/lane_prediction_test.cpp host/interactive_scenario_test.cpp
   LIBS rtplan::host GTest::gtest_main)
 target_compile_definitions(rtplan_host_test PRIVATE RTPLAN_CLI="$<TARGET_FILE:rtplan>"
   RTPLAN_SHARED_SCENARIOS="${PROJECT_SOURCE_DIR}/../shared/scenarios"
   RTPLAN_SHARED_LARGE_SCENARIOS="${PROJECT_SOURCE_DIR}/../shared/scenarios-large"
-  RTPLAN_SHIPPED_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios")
+  RTPLAN_SHIPPED_SCENARIOS="${PROJECT_SOURCE_DIR}/scenarios"
+  RTPLAN_SHARED_INTERACTIVE="${PROJECT_SOURCE_DIR}/../shared/scenarios-interactive")
 add_dependencies(rtplan_host_test rtplan)
 gtest_discover_tests(rtplan_host_test)
+
+# SUMO's traffic (where libsumo was found): in-process tests, then the CLI on the four
+# interactive scenarios, judged by the independent checker (tests/sumo/interactive_test.sh).
+if(RTPLAN_HAVE_SUMO)
+  rtplan_test(rtplan_sumo_test SOURCES sumo/sumo_traffic_test.cpp LIBS rtplan::sumo GTest::gtest_main)
+  target_compile_definitions(rtplan_sumo_test PRIVATE RTPLAN_SHARED_INTERACTIVE="${PROJECT_SOURCE_DIR}/../shared/scenarios-interactive")
+  gtest_discover_tests(rtplan_sumo_test PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sumo/lsan.supp")
+  add_test(NAME sumo.interactive_scenarios_judged
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sumo/interactive_test.sh $<TARGET_FILE:rtplan>
+                   ${PROJECT_SOURCE_DIR}/../shared/scenarios-interactive ${PROJECT_SOURCE_DIR}/../shared/checker)
+endif()
 
 # The replay page in headless Chromium (Debian chromium, installed by the Makefile).
 add_test(NAME browser.replay_html

@@ -5,6 +5,7 @@
 #include "sim/results.hpp"
 #ifdef RTPLAN_HAVE_SUMO
 #include "commonroad/driven_scenario.hpp"
+#include "sumo/scenario_conversion.hpp"
 #include "sumo/sumo_run.hpp"
 #include "sumo/sumo_traffic.hpp"
 #endif
@@ -29,35 +30,39 @@ bool have_sumo() { return true; }
 
 std::vector<sim::SimResult> run_interactive(const std::string& dir, const std::string& name, const sim::SimOptions& opt,
                                             const std::string& out) {
+  // A folder is an interactive scenario; a CommonRoad file is converted for SUMO per problem.
+  const bool folder = sumo::is_scenario_folder(dir);
   sumo::InteractiveScenario isc;
   commonroad::Scenario sc;
   try {
-    isc = sumo::read_interactive(dir);
-    sc = commonroad::load_scenario(isc.commonroad);
+    if (folder) isc = sumo::read_interactive(dir);
+    sc = commonroad::load_scenario(folder ? isc.commonroad : dir);
   } catch (const sumo::InteractiveError& e) {
     return {folder_error(name, e.what(), dir)};
   } catch (const commonroad::LoadError& e) {
-    return {folder_error(name, e.what(), isc.commonroad)};
+    return {folder_error(name, e.what(), folder ? isc.commonroad : dir)};
   }
   sc.name = name;
-  if (sc.problems.empty()) return {folder_error(name, isc.commonroad + ": the scenario has no planning problem", dir)};
+  const std::string file = folder ? isc.commonroad : dir;
+  if (sc.problems.empty()) return {folder_error(name, file + ": the scenario has no planning problem", file)};
   std::vector<sim::SimResult> rows;
   for (std::size_t i = 0; i < sc.problems.size(); ++i) {
     sim::MultiAgentRun m;
     try {
+      if (!folder) isc = sumo::convert_for_sumo(sc, sc.problems[i], file, out + "/" + sim::run_dir(sc, i) + "/sumo");
       m = sumo::run_among_sumo(isc, sc, i, opt);
-    } catch (const sumo::SumoError& e) {
-      sim::SimResult r = folder_error(name, e.what(), isc.commonroad);
+    } catch (const std::runtime_error& e) {  // InteractiveError, SumoError
+      sim::SimResult r = folder_error(name, e.what(), file);
       r.planning_problem = sc.problems[i].id;
       rows.push_back(std::move(r));
       continue;
     }
     sim::SimResult& r = m.ego;
-    r.file = isc.commonroad;  // the rows name the CommonRoad file, as a recorded run's do
+    r.file = file;  // the rows name the CommonRoad file, as a recorded run's do
     if (r.outcome == sim::RunOutcome::Interrupted) return {std::move(r)};
     sim::write_run_files(out, r, m.scene, i, opt.config);
     std::size_t left_out = 0;
-    write_file_atomic(out + "/" + r.run_dir + "/driven.xml", commonroad::driven_scenario_xml(isc.commonroad, m.scene.obstacles, left_out));
+    write_file_atomic(out + "/" + r.run_dir + "/driven.xml", commonroad::driven_scenario_xml(file, sc.problems[i].id, m.scene.obstacles, left_out));
     sim::keep_summary_only(r);
     rows.push_back(std::move(r));
   }

@@ -46,13 +46,19 @@ void add_obstacle(pugi::xml_node o, const Obstacle& ob) {
 
 }  // namespace
 
-std::string driven_scenario_xml(const std::string& source, const std::vector<Obstacle>& obstacles, std::size_t& left_out) {
+std::string driven_scenario_xml(const std::string& source, int problem, const std::vector<Obstacle>& obstacles,
+                                std::size_t& left_out) {
   pugi::xml_document doc;
   const pugi::xml_parse_result r = doc.load_file(source.c_str(), pugi::parse_default | pugi::parse_declaration);
   if (!r) throw LoadError(source + ": " + r.description() + " at byte " + std::to_string(r.offset));
   pugi::xml_node root = doc.child("commonRoad");
   if (!root) throw LoadError(source + ": no <commonRoad> element");
   while (pugi::xml_node d = root.child("dynamicObstacle")) root.remove_child(d);
+  for (pugi::xml_node p = root.child("planningProblem"); p;) {
+    const pugi::xml_node next = p.next_sibling("planningProblem");
+    if (p.attribute("id").as_int() != problem) root.remove_child(p);
+    p = next;
+  }
   // The format's order: dynamic obstacles after the static ones, before the rest.
   pugi::xml_node before = root.child("phantomObstacle");
   if (!before) before = root.child("environmentObstacle");

@@ -10,11 +10,13 @@
 
 namespace rtplan::commonroad {
 
-/// The CommonRoad file `source` (read again, written back with pugixml) with every
-/// dynamicObstacle replaced by `obstacles`' dynamic ones (a rectangle, the initial state
+/// The CommonRoad file `source` (read again, written back with pugixml) with planning
+/// problem `problem` only (the traffic is that run's) and every dynamicObstacle replaced by
+/// `obstacles`' dynamic ones (a rectangle, the initial state
 /// and the trajectory, each state's position, orientation, time, velocity and acceleration
 /// exact to the bit). An obstacle of one state has no trajectory, which the format requires:
 /// it is left out, and counted in `left_out`. Throws LoadError when `source` cannot be read.
-std::string driven_scenario_xml(const std::string& source, const std::vector<Obstacle>& obstacles, std::size_t& left_out);
+std::string driven_scenario_xml(const std::string& source, int problem, const std::vector<Obstacle>& obstacles,
+                                std::size_t& left_out);
 
 }  // namespace rtplan::commonroad

@@ -94,6 +94,7 @@ struct TrafficReport {
   /// SUMO ids of the vehicles taken out where the ego was inserted (within the protection
   /// margin of its footprint: the simulator had put them where the planning problem starts).
   std::vector<std::string> removed_at_start;
+  std::size_t recorded = 0;        ///< the file's dynamic obstacles that stay recorded (pedestrians, ...)
   int ego_insertions = 0;          ///< more than one: the simulator dropped the ego at its route's end
   double traffic_ms_median = 0.0, traffic_ms_max = 0.0;  ///< per step: the ego moved, a step, every vehicle read [ms]
   double plan_ms_median = 0.0, plan_ms_max = 0.0;        ///< per step: prediction and planning [ms]

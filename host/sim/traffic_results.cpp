@@ -15,6 +15,7 @@ void add_traffic_json(const SimResult& r, nlohmann::json& row) {
                     {"arrived", t.arrived},
                     {"teleported", t.teleported},
                     {"removed_at_start", t.removed_at_start},
+                    {"recorded", t.recorded},
                     {"ego_insertions", t.ego_insertions},
                     {"traffic_ms_median", t.traffic_ms_median},
                     {"traffic_ms_max", t.traffic_ms_max},
@@ -35,6 +36,7 @@ void traffic_from_json(const nlohmann::json& row, SimResult& r) {
     t.arrived = j.value("arrived", std::size_t{0});
     t.teleported = j.value("teleported", std::vector<std::string>{});
     t.removed_at_start = j.value("removed_at_start", std::vector<std::string>{});
+    t.recorded = j.value("recorded", std::size_t{0});
     t.ego_insertions = j.value("ego_insertions", 0);
     t.traffic_ms_median = j.value("traffic_ms_median", 0.0);
     t.traffic_ms_max = j.value("traffic_ms_max", 0.0);
@@ -54,6 +56,7 @@ std::string traffic_summary(const TrafficReport& t) {
                 t.simulator.c_str(), t.seed, t.vehicles, t.most_vehicles, t.arrived, t.teleported.size(), t.traffic_ms_median,
                 t.traffic_ms_max, t.plan_ms_median, t.plan_ms_max);
   std::string s = buf;
+  if (t.recorded > 0) s += "; " + std::to_string(t.recorded) + " of the file's obstacles stay recorded";
   if (!t.removed_at_start.empty()) s += "; " + std::to_string(t.removed_at_start.size()) + " taken out at the ego's start";
   if (t.ego_insertions > 1) s += "; the ego inserted " + std::to_string(t.ego_insertions) + " times";
   return s;

@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace rtplan::sumo {
 
@@ -14,6 +15,16 @@ namespace rtplan::sumo {
 class InteractiveError : public std::runtime_error {
 public:
   using std::runtime_error::runtime_error;
+};
+
+/// A vehicle SUMO takes over at its first recorded state (a converted file's): inserted on
+/// its route and placed at that pose before the step that makes it step `step`.
+struct Insertion {
+  int step = 0;           ///< the scenario step it first has
+  std::string id;         ///< SUMO's vehicle id (the obstacle's id)
+  std::string route, type;  ///< ids in the routes file
+  double x = 0.0, y = 0.0, theta = 0.0, v = 0.0;  ///< centre [m], heading [rad], speed [m/s]
+  double length = 0.0;    ///< [m] (SUMO places the front)
 };
 
 /// The run settings of the benchmark (simulation_config.json), with the files they go with.
@@ -32,6 +43,13 @@ struct InteractiveScenario {
   /// SUMO's vehicles nearer than this to the ego's footprint when it is inserted are taken
   /// out of the simulation (the benchmark's protection_margin; 2 m without one) [m].
   double protection_margin = 2.0;
+  /// The file's dynamic obstacles that stay recorded among SUMO's vehicles (a converted
+  /// file's pedestrians, ...: sumo/scenario_conversion.hpp); an interactive scenario's are
+  /// all SUMO's.
+  std::vector<int> recorded;
+  /// The vehicles SUMO takes over at their first state, by step (a converted file's; an
+  /// interactive scenario's come from its routes file).
+  std::vector<Insertion> insertions;
 };
 
 /// Whether `path` is a folder (an interactive scenario is one; a CommonRoad file is not).

@@ -96,17 +96,28 @@ sim::MultiAgentRun run_among_sumo(const InteractiveScenario& isc, const Scenario
                                   const sim::SimOptions& options) {
   sim::MultiAgentRun m{{}, sc};
   // 1. The scene: the map and the static obstacles; the file's dynamic ones are SUMO's now.
-  std::erase_if(m.scene.obstacles, [](const Obstacle& o) { return o.dynamic; });
+  std::erase_if(m.scene.obstacles, [&](const Obstacle& o) {
+    return o.dynamic && std::find(isc.recorded.begin(), isc.recorded.end(), o.id) == isc.recorded.end();
+  });
   m.scene.dt = isc.dt;
   const commonroad::PlanningProblem pp = sc.problems.at(index);
   sim::SimOptions opt = options;
   opt.prediction = sim::PredictionSource::Model;  // nobody hands a car the future
   sim::TrafficReport report;
   report.seed = isc.seed;
+  report.recorded = isc.recorded.size();
   LiveScene live(m.scene, report);
+  std::size_t inserted = 0;  // isc.insertions before this one are in SUMO
+  auto insert_due = [&](int step, SumoTraffic& t) {
+    for (; inserted < isc.insertions.size() && isc.insertions[inserted].step <= step; ++inserted) t.insert(isc.insertions[inserted]);
+  };
   // 2. SUMO, presimulated, without the vehicles it put where the ego starts; the ego's run
   //    on the vehicles SUMO has at its first step.
   SumoTraffic traffic(isc);
+  if (!isc.insertions.empty()) {  // the vehicles of the first step, placed where they were
+    insert_due(pp.initial.step, traffic);
+    traffic.step();
+  }
   const auto ego_box = sim::footprint_corners(pp.initial.x, pp.initial.y, pp.initial.theta, opt.config.vehicle.length, opt.config.vehicle.width);
   for (const SumoVehicle& v : traffic.vehicles())
     if (sim::polygon_distance(ego_box, sim::footprint_corners(v.x, v.y, v.theta, v.length, v.width)) < isc.protection_margin) {
@@ -126,6 +137,7 @@ sim::MultiAgentRun run_among_sumo(const InteractiveScenario& isc, const Scenario
       run.advance(step);
       const auto t1 = std::chrono::steady_clock::now();
       traffic.move_ego(pose_of(run.state()));
+      insert_due(step + 1, traffic);
       const StepEvents events = traffic.step();
       live.observe(traffic.vehicles(), step + 1, events);
       const auto t2 = std::chrono::steady_clock::now();

@@ -25,6 +25,8 @@ constexpr int kSpeedModeNone = 0;
 constexpr int kLaneChangeModeNone = 0;
 /// moveToXY's keepRoute 2: placed anywhere on the network, off its route if need be.
 constexpr int kPlaceFreely = 2;
+/// moveToXY's keepRoute 1: placed on the nearest lane of its route.
+constexpr int kOnItsRoute = 1;
 
 }  // namespace
 
@@ -38,7 +40,9 @@ double sumo_angle_of_heading(double theta) {
 SumoTraffic::SumoTraffic(const InteractiveScenario& sc) {
   if (g_live.exchange(true)) throw SumoError("libsumo runs one simulation per process and one is running");
   std::vector<std::string> args{"-c", sc.sumo_config, "--step-length", number(sc.dt), "--seed", std::to_string(sc.seed),
-                                "--no-step-log", "true", "--no-warnings", "true", "--verbose", "false"};
+                                "--no-step-log", "true", "--no-warnings", "true", "--verbose", "false",
+                                // The files name schemas on sumo.dlr.de: no lookup, offline.
+                                "--xml-validation", "never", "--xml-validation.net", "never", "--xml-validation.routes", "never"};
   if (sc.lateral_resolution) args.insert(args.end(), {"--lateral-resolution", number(*sc.lateral_resolution)});
   try {
     libsumo::Simulation::load(args);
@@ -99,6 +103,16 @@ void SumoTraffic::place_ego(const EgoPose& pose) {
     libsumo::Vehicle::setSpeed(ego_id_, std::max(0.0, pose.v));
   } catch (const std::exception& e) {
     throw SumoError(std::string("SUMO could not place the ego: ") + e.what());
+  }
+}
+
+void SumoTraffic::insert(const Insertion& v) {
+  try {
+    libsumo::Vehicle::add(v.id, v.route, v.type, "now", "first", "base", number(std::max(0.0, v.v)));
+    const double fx = v.x + 0.5 * v.length * std::cos(v.theta), fy = v.y + 0.5 * v.length * std::sin(v.theta);
+    libsumo::Vehicle::moveToXY(v.id, "", -1, fx, fy, sumo_angle_of_heading(v.theta), kOnItsRoute);
+  } catch (const std::exception& e) {
+    throw SumoError("SUMO refused vehicle " + v.id + ": " + e.what());
   }
 }
 

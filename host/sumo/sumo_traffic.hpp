@@ -58,6 +58,9 @@ public:
   /// Places the ego at `pose` for the next step (SUMO's front-bumper frame and compass angle
   /// are converted here); an ego SUMO dropped (its route ended) is inserted again.
   void move_ego(const EgoPose& pose);
+  /// Inserts a vehicle on its route and places it at its pose: it is there after the next
+  /// step, at that pose, and SUMO drives it on from then (SumoError when SUMO refuses it).
+  void insert(const Insertion& v);
   /// Takes vehicle `id` out of the simulation.
   void remove(const std::string& id);
   /// One SUMO step; what happened to the vehicles in it.

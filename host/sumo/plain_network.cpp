@@ -1,0 +1,112 @@
+#include "sumo/plain_network.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+#include "commonroad/polyline.hpp"
+
+namespace rtplan::sumo {
+namespace {
+
+std::string num(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 3);
+  return std::string(buf, r.ptr);
+}
+
+/// Union-find over the lanelets' ends: 2 k is lanelet k's start, 2 k + 1 its end.
+struct Ends {
+  std::vector<std::size_t> parent;
+  explicit Ends(std::size_t n) : parent(2 * n) { std::iota(parent.begin(), parent.end(), std::size_t{0}); }
+  std::size_t root(std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  }
+  void join(std::size_t a, std::size_t b) { parent[root(a)] = root(b); }
+};
+
+/// The centre line without repeated points (fewer than two: no direction).
+std::vector<Point2> clean_centre(const commonroad::Lanelet& l) {
+  std::vector<Point2> pts;
+  for (const Point2& p : l.center)
+    if (pts.empty() || std::hypot(p.x - pts.back().x, p.y - pts.back().y) > 1e-3) pts.push_back(p);
+  return pts;
+}
+
+/// The mean distance between the bounds at their points [m] (3 m where they differ in count).
+double mean_width(const commonroad::Lanelet& l) {
+  if (l.left.size() != l.right.size() || l.left.empty()) return 3.0;
+  double w = 0.0;
+  for (std::size_t i = 0; i < l.left.size(); ++i) w += std::hypot(l.left[i].x - l.right[i].x, l.left[i].y - l.right[i].y);
+  return std::max(2.0, w / static_cast<double>(l.left.size()));
+}
+
+}  // namespace
+
+std::string edge_id(int lanelet) {
+  std::string id = "l";  // appended, not "l" + ...: GCC 12 warns falsely (-Wrestrict) on the latter
+  id += std::to_string(lanelet);
+  return id;
+}
+
+PlainNetwork plain_network(const commonroad::Scenario& sc, double speed) {
+  PlainNetwork net;
+  // 1. The lanelets that have a direction, and their ends joined where lanelets meet.
+  std::vector<const commonroad::Lanelet*> lanes;
+  std::vector<std::vector<Point2>> centres;
+  std::map<int, std::size_t> index;
+  for (const auto& [id, l] : sc.lanelets) {
+    std::vector<Point2> c = clean_centre(l);
+    if (c.size() < 2) {
+      net.left_out.push_back(id);
+      continue;
+    }
+    index[id] = lanes.size();
+    lanes.push_back(&l);
+    centres.push_back(std::move(c));
+  }
+  Ends ends(lanes.size());
+  for (std::size_t k = 0; k < lanes.size(); ++k)
+    for (const int s : lanes[k]->successors)
+      if (const auto it = index.find(s); it != index.end()) ends.join(2 * k + 1, 2 * it->second);
+  // 2. A node per set of joined ends, at the mean of their points.
+  std::map<std::size_t, std::pair<Point2, int>> sums;  // root -> (sum, count)
+  for (std::size_t k = 0; k < lanes.size(); ++k)
+    for (const std::size_t e : {2 * k, 2 * k + 1}) {
+      const Point2 p = e % 2 == 0 ? centres[k].front() : centres[k].back();
+      auto& [sum, n] = sums[ends.root(e)];
+      sum = {sum.x + p.x, sum.y + p.y};
+      ++n;
+    }
+  std::map<std::size_t, std::string> node_id;
+  net.nodes = "<nodes>\n";
+  for (const auto& [root, sn] : sums) {
+    std::string id = "n";
+    id += std::to_string(node_id.size());
+    node_id[root] = id;
+    net.nodes += "  <node id=\"" + id + "\" x=\"" + num(sn.first.x / sn.second) + "\" y=\"" + num(sn.first.y / sn.second) +
+                 "\" type=\"priority\"/>\n";
+  }
+  net.nodes += "</nodes>\n";
+  // 3. An edge per lanelet along its centre line; a connection per successor.
+  net.edges = "<edges>\n";
+  net.connections = "<connections>\n";
+  for (std::size_t k = 0; k < lanes.size(); ++k) {
+    const int id = lanes[k]->id;
+    std::string shape;
+    for (const Point2& p : centres[k]) shape += (shape.empty() ? "" : " ") + num(p.x) + "," + num(p.y);
+    net.edges += "  <edge id=\"" + edge_id(id) + "\" from=\"" + node_id[ends.root(2 * k)] + "\" to=\"" +
+                 node_id[ends.root(2 * k + 1)] + "\" numLanes=\"1\" speed=\"" + num(speed) + "\" width=\"" +
+                 num(mean_width(*lanes[k])) + "\" shape=\"" + shape + "\" spreadType=\"center\"/>\n";
+    for (const int s : lanes[k]->successors)
+      if (index.count(s) != 0)
+        net.connections += "  <connection from=\"" + edge_id(id) + "\" to=\"" + edge_id(s) + "\" fromLane=\"0\" toLane=\"0\"/>\n";
+  }
+  net.edges += "</edges>\n";
+  net.connections += "</connections>\n";
+  return net;
+}
+
+}  // namespace rtplan::sumo
