@@ -4,6 +4,9 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <sstream>
+#include <utility>
+#include <algorithm>
 
 #include "commonroad/polyline.hpp"
 
@@ -15,6 +18,11 @@ std::string num(double v) {
   const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 3);
   return std::string(buf, r.ptr);
 }
+
+/// Farthest apart a lanelet's end and its successor's start may be to meet at a node [m].
+constexpr double kJoinDistance = 2.0;
+/// Half the side of a node's square junction shape [m].
+constexpr double kNodeHalfSide = 0.5;
 
 /// Union-find over the lanelets' ends: 2 k is lanelet k's start, 2 k + 1 its end.
 struct Ends {
@@ -41,6 +49,21 @@ double mean_width(const commonroad::Lanelet& l) {
   double w = 0.0;
   for (std::size_t i = 0; i < l.left.size(); ++i) w += std::hypot(l.left[i].x - l.right[i].x, l.left[i].y - l.right[i].y);
   return std::max(2.0, w / static_cast<double>(l.left.size()));
+}
+
+/// Whether lanelet a's end and its successor b's start may be one node: within
+/// kJoinDistance of each other (a successor listed far away is no junction), and without
+/// making any lanelet start and end at the same node (SUMO has no such edge).
+bool joinable(Ends& ends, const std::vector<std::vector<Point2>>& centres, std::size_t a, std::size_t b) {
+  const Point2 p = centres[a].back(), q = centres[b].front();
+  if (std::hypot(p.x - q.x, p.y - q.y) > kJoinDistance) return false;
+  const std::size_t x = ends.root(2 * a + 1), y = ends.root(2 * b);
+  if (x == y) return true;
+  for (std::size_t k = 0; k < centres.size(); ++k) {
+    const std::size_t from = ends.root(2 * k), to = ends.root(2 * k + 1);
+    if ((from == x && to == y) || (from == y && to == x)) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -70,7 +93,10 @@ PlainNetwork plain_network(const commonroad::Scenario& sc, double speed) {
   Ends ends(lanes.size());
   for (std::size_t k = 0; k < lanes.size(); ++k)
     for (const int s : lanes[k]->successors)
-      if (const auto it = index.find(s); it != index.end()) ends.join(2 * k + 1, 2 * it->second);
+      if (const auto it = index.find(s); it != index.end() && joinable(ends, centres, k, it->second)) {
+        ends.join(2 * k + 1, 2 * it->second);
+        net.joined.push_back({lanes[k]->id, s});
+      }
   // 2. A node per set of joined ends, at the mean of their points.
   std::map<std::size_t, std::pair<Point2, int>> sums;  // root -> (sum, count)
   for (std::size_t k = 0; k < lanes.size(); ++k)
@@ -80,32 +106,42 @@ PlainNetwork plain_network(const commonroad::Scenario& sc, double speed) {
       sum = {sum.x + p.x, sum.y + p.y};
       ++n;
     }
+  // (ostringstream rather than string +: GCC 12 warns falsely, -Wrestrict, on long + chains.)
   std::map<std::size_t, std::string> node_id;
-  net.nodes = "<nodes>\n";
+  std::ostringstream nodes;
+  nodes << "<nodes>\n";
   for (const auto& [root, sn] : sums) {
     std::string id = "n";
     id += std::to_string(node_id.size());
     node_id[root] = id;
-    net.nodes += "  <node id=\"" + id + "\" x=\"" + num(sn.first.x / sn.second) + "\" y=\"" + num(sn.first.y / sn.second) +
-                 "\" type=\"priority\"/>\n";
+    // A small square as the junction's shape: netconvert's own shape covers where the lanes
+    // of a fork or merge overlap and cuts them back by metres, to a few centimetres on short
+    // lanelets (on which SUMO 1.15 then trips an internal assertion).
+    const double x = sn.first.x / sn.second, y = sn.first.y / sn.second, h = kNodeHalfSide;
+    nodes << "  <node id=\"" << id << "\" x=\"" << num(x) << "\" y=\"" << num(y) << "\" type=\"priority\" shape=\"" << num(x - h)
+          << "," << num(y - h) << " " << num(x + h) << "," << num(y - h) << " " << num(x + h) << "," << num(y + h) << " "
+          << num(x - h) << "," << num(y + h) << "\"/>\n";
   }
-  net.nodes += "</nodes>\n";
-  // 3. An edge per lanelet along its centre line; a connection per successor.
-  net.edges = "<edges>\n";
-  net.connections = "<connections>\n";
+  nodes << "</nodes>\n";
+  net.nodes = nodes.str();
+  // 3. An edge per lanelet along its centre line; a connection per joined successor.
+  std::ostringstream edges, connections;
+  edges << "<edges>\n";
+  connections << "<connections>\n";
   for (std::size_t k = 0; k < lanes.size(); ++k) {
     const int id = lanes[k]->id;
-    std::string shape;
-    for (const Point2& p : centres[k]) shape += (shape.empty() ? "" : " ") + num(p.x) + "," + num(p.y);
-    net.edges += "  <edge id=\"" + edge_id(id) + "\" from=\"" + node_id[ends.root(2 * k)] + "\" to=\"" +
-                 node_id[ends.root(2 * k + 1)] + "\" numLanes=\"1\" speed=\"" + num(speed) + "\" width=\"" +
-                 num(mean_width(*lanes[k])) + "\" shape=\"" + shape + "\" spreadType=\"center\"/>\n";
+    edges << "  <edge id=\"" << edge_id(id) << "\" from=\"" << node_id[ends.root(2 * k)] << "\" to=\"" << node_id[ends.root(2 * k + 1)]
+          << "\" numLanes=\"1\" speed=\"" << num(speed) << "\" width=\"" << num(mean_width(*lanes[k])) << "\" shape=\"";
+    for (std::size_t i = 0; i < centres[k].size(); ++i) edges << (i == 0 ? "" : " ") << num(centres[k][i].x) << "," << num(centres[k][i].y);
+    edges << "\" spreadType=\"center\"/>\n";
     for (const int s : lanes[k]->successors)
-      if (index.count(s) != 0)
-        net.connections += "  <connection from=\"" + edge_id(id) + "\" to=\"" + edge_id(s) + "\" fromLane=\"0\" toLane=\"0\"/>\n";
+      if (std::find(net.joined.begin(), net.joined.end(), std::pair{id, s}) != net.joined.end())
+        connections << "  <connection from=\"" << edge_id(id) << "\" to=\"" << edge_id(s) << "\" fromLane=\"0\" toLane=\"0\"/>\n";
   }
-  net.edges += "</edges>\n";
-  net.connections += "</connections>\n";
+  edges << "</edges>\n";
+  connections << "</connections>\n";
+  net.edges = edges.str();
+  net.connections = connections.str();
   return net;
 }
 

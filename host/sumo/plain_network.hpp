@@ -7,6 +7,7 @@
 /// and lanelets that cross inside an intersection do not meet at a node, so SUMO's vehicles
 /// there give way to nobody but the vehicle ahead in their lane.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "commonroad/scenario.hpp"
@@ -17,6 +18,9 @@ namespace rtplan::sumo {
 struct PlainNetwork {
   std::string nodes, edges, connections;
   std::vector<int> left_out;  ///< lanelets without a centre line of two distinct points
+  /// (lanelet, successor) pairs that meet at a node and are connected; a successor more
+  /// than 2 m from its predecessor's end, or one that would close a lanelet on itself, is not.
+  std::vector<std::pair<int, int>> joined;
 };
 
 /// SUMO's edge id of lanelet `id` ("l<id>").
