@@ -25,6 +25,9 @@ struct Insertion {
   std::string route, type;  ///< ids in the routes file
   double x = 0.0, y = 0.0, theta = 0.0, v = 0.0;  ///< centre [m], heading [rad], speed [m/s]
   double length = 0.0;    ///< [m] (SUMO places the front)
+  /// It stands through its whole record (a parked car): SUMO holds it at speed 0, so that
+  /// its vehicles queue behind it instead of driving it off.
+  bool hold = false;
 };
 
 /// The run settings of the benchmark (simulation_config.json), with the files they go with.

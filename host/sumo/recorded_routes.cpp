@@ -21,6 +21,8 @@ constexpr const char* kDriven[] = {"car", "truck", "bus", "motorcycle", "taxi"};
 /// How far beside a centre line a state still lies on that lanelet [m], and how far its
 /// heading may turn from the lane's [rad].
 constexpr double kOnLane = 2.5, kHeading = 0.8;
+/// Below this top speed a record stands (a parked car) [m/s].
+constexpr double kStanding = 0.1;
 /// Lanelets searched between two recorded lanelets that are not successors [-].
 constexpr int kGapDepth = 6;
 
@@ -90,10 +92,17 @@ std::vector<int> route_of(const Scenario& sc, const Obstacle& o) {
   return route;
 }
 
-double top_speed(const Obstacle& o) {
+/// The top speed of a record [m/s]: the states' speeds, or where a file gives none (0 while
+/// the obstacle moves) the distance between states over their time.
+double top_speed(const Obstacle& o, double dt) {
   double v = std::fabs(o.initial.v);
-  for (const State& s : o.trajectory) v = std::max(v, std::fabs(s.v));
-  return std::max(v, 1.0);
+  const State* before = &o.initial;
+  for (const State& s : o.trajectory) {
+    v = std::max(v, std::fabs(s.v));
+    if (s.step > before->step) v = std::max(v, std::hypot(s.x - before->x, s.y - before->y) / ((s.step - before->step) * dt));
+    before = &s;
+  }
+  return v;
 }
 
 }  // namespace
@@ -126,10 +135,12 @@ RecordedRoutes recorded_routes(const Scenario& sc, const commonroad::PlanningPro
       continue;
     }
     const std::string id = std::to_string(o.id);
+    const double top = top_speed(o, sc.dt);
     out.routes += "  <vType id=\"t" + id + "\" length=\"" + num(o.shapes[0].length) + "\" width=\"" + num(o.shapes[0].width) +
-                  "\" maxSpeed=\"" + num(top_speed(o)) + "\" accel=\"2.6\" decel=\"4.5\" emergencyDecel=\"9.0\" sigma=\"0\" minGap=\"2.0\"/>\n" +
+                  "\" maxSpeed=\"" + num(std::max(top, kStanding)) + "\" accel=\"2.6\" decel=\"4.5\" emergencyDecel=\"9.0\" sigma=\"0\" minGap=\"2.0\"/>\n" +
                   "  <route id=\"r" + id + "\" edges=\"" + route + "\"/>\n";
-    out.insertions.push_back({start->step, id, "r" + id, "t" + id, start->x, start->y, start->theta, std::fabs(start->v), o.shapes[0].length});
+    out.insertions.push_back({start->step, id, "r" + id, "t" + id, start->x, start->y, start->theta, std::fabs(start->v), o.shapes[0].length,
+                             top < kStanding});
   }
   out.routes += "</routes>\n";
   std::stable_sort(out.insertions.begin(), out.insertions.end(), [](const Insertion& a, const Insertion& b) { return a.step < b.step; });

@@ -111,6 +111,7 @@ void SumoTraffic::insert(const Insertion& v) {
     libsumo::Vehicle::add(v.id, v.route, v.type, "now", "first", "base", number(std::max(0.0, v.v)));
     const double fx = v.x + 0.5 * v.length * std::cos(v.theta), fy = v.y + 0.5 * v.length * std::sin(v.theta);
     libsumo::Vehicle::moveToXY(v.id, "", -1, fx, fy, sumo_angle_of_heading(v.theta), kOnItsRoute);
+    if (v.hold) libsumo::Vehicle::setSpeed(v.id, 0.0);
   } catch (const std::exception& e) {
     throw SumoError("SUMO refused vehicle " + v.id + ": " + e.what());
   }
