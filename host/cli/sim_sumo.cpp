@@ -1,5 +1,7 @@
 #include "cli/sim_sumo.hpp"
 
+#include <algorithm>
+
 #include "commonroad/loader.hpp"
 #include "io/atomic_file.hpp"
 #include "sim/results.hpp"
@@ -61,8 +63,13 @@ std::vector<sim::SimResult> run_interactive(const std::string& dir, const std::s
     r.file = file;  // the rows name the CommonRoad file, as a recorded run's do
     if (r.outcome == sim::RunOutcome::Interrupted) return {std::move(r)};
     sim::write_run_files(out, r, m.scene, i, opt.config);
+    // SUMO's vehicles as they drove; the obstacles that stayed recorded as the file has them.
+    std::vector<commonroad::Obstacle> driven;
+    for (const commonroad::Obstacle& o : m.scene.obstacles)
+      if (o.dynamic && std::find(isc.recorded.begin(), isc.recorded.end(), o.id) == isc.recorded.end()) driven.push_back(o);
     std::size_t left_out = 0;
-    write_file_atomic(out + "/" + r.run_dir + "/driven.xml", commonroad::driven_scenario_xml(file, sc.problems[i].id, m.scene.obstacles, left_out));
+    write_file_atomic(out + "/" + r.run_dir + "/driven.xml",
+                      commonroad::driven_scenario_xml(file, sc.problems[i].id, driven, isc.recorded, left_out));
     sim::keep_summary_only(r);
     rows.push_back(std::move(r));
   }

@@ -1,5 +1,6 @@
 #include "commonroad/driven_scenario.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <sstream>
 
@@ -32,8 +33,9 @@ void add_state(pugi::xml_node n, const State& s) {
   add_exact(n, "acceleration", exact(s.a));
 }
 
-void add_obstacle(pugi::xml_node o, const Obstacle& ob) {
+void add_obstacle(pugi::xml_node o, const Obstacle& ob, bool v2018b) {
   o.append_attribute("id").set_value(ob.id);
+  if (v2018b) o.append_child("role").text().set("dynamic");
   o.append_child("type").text().set(ob.type.c_str());
   pugi::xml_node rect = o.append_child("shape").append_child("rectangle");
   const Shape& s = ob.shapes.at(0);
@@ -46,14 +48,23 @@ void add_obstacle(pugi::xml_node o, const Obstacle& ob) {
 
 }  // namespace
 
-std::string driven_scenario_xml(const std::string& source, int problem, const std::vector<Obstacle>& obstacles,
-                                std::size_t& left_out) {
+std::string driven_scenario_xml(const std::string& source, int problem, const std::vector<Obstacle>& driven,
+                                const std::vector<int>& keep, std::size_t& left_out) {
   pugi::xml_document doc;
   const pugi::xml_parse_result r = doc.load_file(source.c_str(), pugi::parse_default | pugi::parse_declaration);
   if (!r) throw LoadError(source + ": " + r.description() + " at byte " + std::to_string(r.offset));
   pugi::xml_node root = doc.child("commonRoad");
   if (!root) throw LoadError(source + ": no <commonRoad> element");
-  while (pugi::xml_node d = root.child("dynamicObstacle")) root.remove_child(d);
+  // The file's form: 2018b has <obstacle> with a role, 2020a <dynamicObstacle>.
+  const bool v2018b = std::string(root.attribute("commonRoadVersion").value()) == "2018b";
+  const auto kept = [&](pugi::xml_node n) { return std::find(keep.begin(), keep.end(), n.attribute("id").as_int()) != keep.end(); };
+  for (pugi::xml_node n = root.first_child(); n;) {
+    const pugi::xml_node next = n.next_sibling();
+    const std::string tag = n.name();
+    const bool dynamic = tag == "dynamicObstacle" || (tag == "obstacle" && std::string(n.child_value("role")) == "dynamic");
+    if (dynamic && !kept(n)) root.remove_child(n);
+    n = next;
+  }
   for (pugi::xml_node p = root.child("planningProblem"); p;) {
     const pugi::xml_node next = p.next_sibling("planningProblem");
     if (p.attribute("id").as_int() != problem) root.remove_child(p);
@@ -64,13 +75,13 @@ std::string driven_scenario_xml(const std::string& source, int problem, const st
   if (!before) before = root.child("environmentObstacle");
   if (!before) before = root.child("planningProblem");
   left_out = 0;
-  for (const Obstacle& ob : obstacles) {
-    if (!ob.dynamic) continue;
+  const char* tag = v2018b ? "obstacle" : "dynamicObstacle";
+  for (const Obstacle& ob : driven) {
     if (ob.trajectory.empty() || ob.shapes.empty()) {
       ++left_out;
       continue;
     }
-    add_obstacle(before ? root.insert_child_before("dynamicObstacle", before) : root.append_child("dynamicObstacle"), ob);
+    add_obstacle(before ? root.insert_child_before(tag, before) : root.append_child(tag), ob, v2018b);
   }
   std::ostringstream out;
   doc.save(out, "  ");

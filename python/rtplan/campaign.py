@@ -57,10 +57,17 @@ def run_task(task):
     if not cli:
         raise RuntimeError(f"worker on {worker}: no rtplan executable (install rtplan there or pass --rtplan PATH)")
     with tempfile.TemporaryDirectory(prefix="rtplan-task-") as tmp:
-        # Named as the batch names it, so the run's folder and rows are named the same.
-        scenario = os.path.join(tmp, task["name"] + ".xml")
+        # Named as the batch names it, so the run's folder and rows are named the same; an
+        # interactive scenario (a folder) arrives as its files.
+        folder = isinstance(task["content"], dict) or os.path.isdir(task["path"])
+        scenario = os.path.join(tmp, task["name"] if folder else task["name"] + ".xml")
         if task["content"] is None:
             os.symlink(task["path"], scenario)
+        elif folder:
+            os.mkdir(scenario)
+            for n, data in task["content"].items():
+                with open(os.path.join(scenario, n), "wb") as f:
+                    f.write(data)
         else:
             with open(scenario, "wb") as f:
                 f.write(task["content"])
@@ -68,7 +75,8 @@ def run_task(task):
         with open(config, "w", encoding="utf-8") as f:
             f.write(task["config_yaml"])
         out = os.path.join(tmp, "out")
-        proc = subprocess.run([cli, "sim", "--quiet", "--out", out, "--config", config, scenario],
+        proc = subprocess.run([cli, "sim", "--quiet", "--out", out, "--config", config, "--traffic", task.get("traffic", "recorded"),
+                               scenario],
                               stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, check=False)
         record = os.path.join(out, "runs", task["name"] + ".json")
         # 2: every run of the file is an error (a bad file); its rows still say why.
@@ -96,7 +104,7 @@ def run_task(task):
 def run_names(files):
     """A name per file as `rtplan sim` gives it: the stem, and where stems repeat the stem
     and the FNV-1a hash of the path as given (host/cli/sim_command.cpp, run_names)."""
-    stems = [os.path.splitext(os.path.basename(f))[0] for f in files]
+    stems = [os.path.basename(f.rstrip("/")) if os.path.isdir(f) else os.path.splitext(os.path.basename(f))[0] for f in files]
     names = []
     for f, stem in zip(files, stems):
         if stems.count(stem) == 1:
@@ -276,13 +284,20 @@ def make_tasks(args, configs, names, done):
                 continue
             if not args.files_on_workers and file not in contents:
                 try:
-                    with open(file, "rb") as f:
-                        contents[file] = f.read()
+                    if os.path.isdir(file):  # an interactive scenario: its files
+                        contents[file] = {}
+                        for n in sorted(os.listdir(file)):
+                            if os.path.isfile(os.path.join(file, n)):
+                                with open(os.path.join(file, n), "rb") as f:
+                                    contents[file][n] = f.read()
+                    else:
+                        with open(file, "rb") as f:
+                            contents[file] = f.read()
                 except OSError as e:
                     raise CampaignError(f"{file}: {e.strerror}") from None
             tasks[(ci, fi)] = {"name": name, "file": file, "path": os.path.abspath(file),
                                "content": None if args.files_on_workers else contents[file],
-                               "config_yaml": c["yaml"], "rtplan": args.rtplan}
+                               "config_yaml": c["yaml"], "rtplan": args.rtplan, "traffic": args.traffic}
     return tasks
 
 
@@ -330,7 +345,9 @@ def run_campaign(args):
     """The campaign of parsed `args`; its exit code (0 all pairs finished)."""
     # 1. Inputs: files, configurations, output folder.
     for f in args.files:
-        if not os.path.isfile(f):
+        if os.path.isdir(f) and args.traffic != "sumo":
+            raise CampaignError(f"{f}: a folder (an interactive scenario runs with --traffic sumo)")
+        if not os.path.isfile(f) and not os.path.isdir(f):
             raise CampaignError(f"{f}: no such scenario file")
     configs = configurations(args.config, parse_grid(args.grid))
     names = run_names(args.files)
@@ -370,7 +387,7 @@ def run_campaign(args):
 def parser():
     p = argparse.ArgumentParser(prog="python3 -m rtplan.campaign", description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("files", nargs="+", metavar="FILES", help="CommonRoad scenario files")
+    p.add_argument("files", nargs="+", metavar="FILES", help="CommonRoad scenario files (--traffic sumo: or interactive scenario folders)")
     p.add_argument("--out", required=True, help="output folder")
     p.add_argument("--scheduler", help="address of a Dask scheduler (tcp://HOST:PORT); none: a local cluster")
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="local cluster: workers (default: the CPUs)")
@@ -381,6 +398,9 @@ def parser():
     p.add_argument("--files-on-workers", action="store_true",
                    help="workers read the scenario files at their absolute paths (a shared or copied folder) "
                         "instead of getting them with the task")
+    p.add_argument("--traffic", choices=["recorded", "sumo"], default="recorded",
+                   help="the other vehicles: the files' records, or SUMO's (rtplan sim --traffic sumo; FILES may be "
+                        "interactive scenario folders)")
     p.add_argument("--resume", action="store_true", help="run only the pairs without a record in OUT/<id>/runs/")
     p.add_argument("--connect-timeout", type=float, default=20.0, help="seconds to reach --scheduler")
     p.add_argument("--quiet", action="store_true", help="no line per finished pair on stderr")

@@ -182,6 +182,42 @@ def test_bad_input_is_a_clear_error_before_any_task(tmp_path, args, message):
     assert not (tmp_path / "o" / "summary.json").exists()
 
 
+INTERACTIVE = os.path.join(ROOT, "..", "shared", "scenarios-interactive", "DEU_Cologne-63_5_I-1")
+
+
+@pytest.mark.skipif(not os.path.isdir(INTERACTIVE) or subprocess.run([CLI, "sim", "--traffic", "sumo", "--help"],
+                                                                      capture_output=True).returncode != 0,
+                    reason="no interactive scenario or no rtplan")
+def test_a_campaign_among_sumo_traffic_equals_rtplan_sim(tmp_path):
+    """--traffic sumo: an interactive scenario folder (shipped to the worker as its files) and a
+    converted CommonRoad file give the rows and files of `rtplan sim --traffic sumo`."""
+    out = tmp_path / "camp"
+    r = campaign("--jobs", "2", "--out", str(out), "--traffic", "sumo", INTERACTIVE, TJUNCTION)
+    if "without SUMO" in r.stderr + r.stdout:
+        pytest.skip("rtplan built without SUMO")
+    assert r.returncode == 0, r.stderr
+    s = subprocess.run([CLI, "sim", "--quiet", "--traffic", "sumo", "--out", str(tmp_path / "sim"), INTERACTIVE, TJUNCTION],
+                       capture_output=True, text=True)
+    assert s.returncode == 0, s.stderr + s.stdout
+    timing = TIMING + ("traffic", "file", "message")
+    strip = lambda rows: [{k: v for k, v in r.items() if k not in timing} for r in rows]
+    with open(out / "c0" / "summary.json", encoding="utf-8") as f:
+        mine = json.load(f)
+    with open(tmp_path / "sim" / "summary.json", encoding="utf-8") as f:
+        theirs = json.load(f)
+    assert strip(mine) == strip(theirs)
+    assert [r["outcome"] for r in mine] == ["goal_reached", "goal_reached"]
+    assert all(r["traffic"]["simulator"] == "sumo" for r in mine)
+    for r in mine:
+        for name in ("ego.csv", "driven.xml"):
+            assert (out / "c0" / r["run_dir"] / name).read_bytes() == (tmp_path / "sim" / r["run_dir"] / name).read_bytes(), name
+
+
+def test_a_folder_needs_traffic_sumo(tmp_path):
+    r = campaign("--out", str(tmp_path / "o"), TJUNCTION, str(tmp_path))
+    assert r.returncode == 2 and "a folder (an interactive scenario runs with --traffic sumo)" in r.stderr, r.stderr
+
+
 def test_a_missing_scenario_file_is_named(tmp_path):
     r = campaign("--out", str(tmp_path / "o"), TJUNCTION, str(tmp_path / "missing.xml"))
     assert r.returncode == 2 and f"{tmp_path / 'missing.xml'}: no such scenario file" in r.stderr, r.stderr

@@ -89,7 +89,7 @@ TEST(DrivenScenario, TheVehiclesAsTheyDroveReplaceTheFilesDynamicObstacles) {
   once.id = 100001;
   once.trajectory.clear();
   std::size_t left_out = 0;
-  const std::string xml = commonroad::driven_scenario_xml(source, original.problems[0].id, {driven, once}, left_out);
+  const std::string xml = commonroad::driven_scenario_xml(source, original.problems[0].id, {driven, once}, {}, left_out);
   EXPECT_EQ(left_out, 1u);
   const commonroad::Scenario back = commonroad::parse_scenario(xml, "driven.xml");
   ASSERT_EQ(back.obstacles.size(), 1u);  // the file's nine dynamic obstacles are gone
@@ -107,6 +107,33 @@ TEST(DrivenScenario, TheVehiclesAsTheyDroveReplaceTheFilesDynamicObstacles) {
   ASSERT_EQ(back.problems.size(), 1u);
   EXPECT_EQ(back.problems[0].id, original.problems[0].id);
   EXPECT_EQ(back.benchmark_id, original.benchmark_id);
+}
+
+TEST(DrivenScenario, A2018bFileKeepsItsFormAndTheObstaclesThatStayedRecorded) {
+  // CHN_Sha-6_4_T-1 is 2018b: <obstacle> elements with a role. Every dynamic one goes but
+  // the kept one (as the file has it); the driven vehicle is written in the file's form.
+  const std::string source = std::string(RTPLAN_SHARED_LARGE_SCENARIOS) + "/CHN_Sha-6_4_T-1.xml";
+  const commonroad::Scenario original = commonroad::load_scenario(source);
+  ASSERT_EQ(original.version, "2018b");
+  const commonroad::Obstacle* kept = nullptr;
+  for (const commonroad::Obstacle& o : original.obstacles)
+    if (o.dynamic && o.id == 354) kept = &o;
+  ASSERT_NE(kept, nullptr);
+  commonroad::Obstacle driven = *kept;
+  driven.id = 999999;
+  std::size_t left_out = 0;
+  const std::string xml = commonroad::driven_scenario_xml(source, original.problems[0].id, {driven}, {354}, left_out);
+  EXPECT_EQ(xml.find("<dynamicObstacle"), std::string::npos);
+  const commonroad::Scenario back = commonroad::parse_scenario(xml, "driven.xml");
+  std::size_t dynamic = 0;
+  for (const commonroad::Obstacle& o : back.obstacles) {
+    if (!o.dynamic) continue;
+    ++dynamic;
+    EXPECT_TRUE(o.id == 354 || o.id == 999999) << o.id;
+    ASSERT_EQ(o.trajectory.size(), kept->trajectory.size());
+    EXPECT_EQ(o.trajectory.back().x, kept->trajectory.back().x);
+  }
+  EXPECT_EQ(dynamic, 2u);
 }
 
 }  // namespace
