@@ -12,7 +12,7 @@ DEB_PACKAGES := cmake ninja-build g++ make libgtest-dev libgmock-dev libbenchmar
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps build package demo sim-check test test-long test-release test-sanitize test-memcheck test-python-install fuzz fuzz-build embedded zephyr bench bench-instructions bench-dds-flood clean
+.PHONY: all deps build package demo sim-check sim-check-sumo test test-long test-release test-sanitize test-memcheck test-python-install fuzz fuzz-build embedded zephyr bench bench-instructions bench-dds-flood clean
 # Seconds each fuzzer runs: short in `make test`, long in `make fuzz`.
 FUZZ_SECONDS ?= 20
 FUZZ_TARGETS := commonroad config planner dds sim
@@ -68,6 +68,25 @@ sim-check: build
 	  /usr/bin/python3 ../shared/checker/rules.py --jobs $(JOBS) out/check/$$s $$src/*.xml | tail -1; \
 	done
 
+# The same sets and the four interactive scenarios among SUMO's traffic (rtplan sim
+# --traffic sumo: the files converted, the recorded vehicles driven by SUMO), each run
+# judged by the checker against its driven.xml (tests/sumo/judge_driven.py) and the rules.
+SUMO_SETS = $(if $(filter all,$(SET)),scenarios-interactive scenarios scenarios-large scenarios-pool,$(SET))
+sim-check-sumo: build
+	@for s in $(SUMO_SETS); do \
+	  echo "== $$s among SUMO's traffic"; mkdir -p out/check-sumo; \
+	  src=../shared/$$s; files="$$src/*.xml"; \
+	  if [ $$s = scenarios-interactive ]; then files="$$src/*/"; fi; \
+	  if [ $$s = scenarios-pool ]; then \
+	    if [ ! -f $(POOL_DIR)/.unpacked ]; then \
+	      mkdir -p $(POOL_DIR) && tar -xJf ../shared/scenarios-pool/scenarios-pool.tar.xz -C $(POOL_DIR) && touch $(POOL_DIR)/.unpacked; \
+	    fi; files="$(POOL_DIR)/*.xml"; \
+	  fi; \
+	  ./build/bin/rtplan sim --traffic sumo --jobs $(JOBS) --out out/check-sumo/$$s $$files > out/check-sumo/$$s.log 2>&1 || true; \
+	  tail -1 out/check-sumo/$$s.log; \
+	  /usr/bin/python3 tests/sumo/judge_driven.py --jobs $(JOBS) ../shared/checker out/check-sumo/$$s | tail -2; \
+	done
+
 # Every test: the release suite, the same under ASan + UBSan, the core's unit tests under
 # valgrind memcheck, and each fuzzer for FUZZ_SECONDS.
 test: test-release test-sanitize test-memcheck embedded test-python-install
@@ -75,10 +94,10 @@ test: test-release test-sanitize test-memcheck embedded test-python-install
 	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=20
 
 # The long runs, outside `make test` (which stays within 25 minutes on a 2-core machine): the
-# three scenario sets in closed loop judged by the checkers (sim-check), then each fuzzer for
-# LONG_FUZZ_SECONDS.
+# three scenario sets in closed loop judged by the checkers (sim-check), the same among SUMO's
+# traffic (sim-check-sumo), then each fuzzer for LONG_FUZZ_SECONDS.
 LONG_FUZZ_SECONDS ?= 600
-test-long: sim-check
+test-long: sim-check sim-check-sumo
 	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=$(LONG_FUZZ_SECONDS)
 
 test-release: build

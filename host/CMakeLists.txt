@@ -47,7 +47,7 @@ elseif(RTPLAN_SUMO)
 endif()
 set(RTPLAN_HAVE_SUMO ${RTPLAN_HAVE_SUMO} PARENT_SCOPE)
 
-add_executable(rtplan cli/main.cpp cli/plan_command.cpp cli/bench_command.cpp cli/sim_command.cpp cli/sim_sumo.cpp cli/child_process.cpp cli/report_command.cpp ${rtplan_cli_dds})
+add_executable(rtplan cli/main.cpp cli/plan_command.cpp cli/bench_command.cpp cli/sim_command.cpp cli/sim_sumo.cpp cli/sim_records.cpp cli/child_process.cpp cli/report_command.cpp ${rtplan_cli_dds})
 if(RTPLAN_HAVE_SUMO)
   target_link_libraries(rtplan PRIVATE rtplan::sumo)
   target_compile_definitions(rtplan PRIVATE RTPLAN_HAVE_SUMO=1)

@@ -22,6 +22,7 @@
 #include "commonroad/loader.hpp"
 #include "cli/child_process.hpp"
 #include "cli/config_option.hpp"
+#include "cli/sim_records.hpp"
 #include "cli/sim_sumo.hpp"
 #include "io/atomic_file.hpp"
 #include "io/batch_progress.hpp"
@@ -131,73 +132,6 @@ extern "C" void on_stop_signal(int sig) {
   std::signal(sig, SIG_DFL);
 }
 
-/// A name per scenario file, unique in the batch: the file's stem, and where two files
-/// share a stem (the same name in two folders) the stem and a hash of the path as given.
-/// It names the file's run folder and its record in OUT/runs/.
-/// The name a file or folder stands for: its stem ("a/b.xml": b), a folder's name with or
-/// without a trailing slash ("dir/DEU_X-1_I-1/": DEU_X-1_I-1).
-std::string stem_of(std::string f) {
-  while (f.size() > 1 && f.back() == '/') f.pop_back();
-  return std::filesystem::is_directory(f) ? std::filesystem::path(f).filename().string() : std::filesystem::path(f).stem().string();
-}
-
-std::vector<std::string> run_names(const std::vector<std::string>& files) {
-  std::map<std::string, int> uses;
-  for (const std::string& f : files) ++uses[stem_of(f)];
-  std::vector<std::string> names;
-  for (const std::string& f : files) {
-    const std::string stem = stem_of(f);
-    if (uses[stem] == 1) {
-      names.push_back(stem);
-      continue;
-    }
-    std::uint32_t h = 2166136261u;  // FNV-1a: stable across runs and machines
-    for (const unsigned char c : f) h = (h ^ c) * 16777619u;
-    char tag[16];
-    std::snprintf(tag, sizeof tag, "%08x", static_cast<unsigned>(h));
-    names.push_back(stem + "." + tag);
-  }
-  return names;
-}
-
-/// Where the rows of one scenario file are kept as soon as it finishes.
-std::string run_record(const std::string& out, const std::string& name) { return out + "/runs/" + name + ".json"; }
-
-/// Whether a row whose file is `row_file` belongs to the argument `arg`: the same file, or
-/// a file in the folder `arg` (an interactive scenario's rows name its CommonRoad file).
-bool row_of(const std::string& row_file, std::string arg) {
-  if (row_file == arg) return true;
-  while (arg.size() > 1 && arg.back() == '/') arg.pop_back();
-  return std::filesystem::is_directory(arg) && row_file.rfind(arg + "/", 0) == 0;
-}
-
-/// The rows a previous (interrupted) run kept for `file`, if any, readable and of this
-/// very file (a record of another file of the same name is run again, not reused).
-bool load_record(const std::string& path, const std::string& file, std::vector<sim::SimResult>& rows) {
-  std::ifstream in(path);
-  if (!in) return false;
-  std::stringstream text;
-  text << in.rdbuf();
-  try {
-    rows = sim::summary_from_json(text.str());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "rtplan sim: %s: %s; running it again\n", path.c_str(), e.what());
-    return false;
-  }
-  const bool same = !rows.empty() && std::all_of(rows.begin(), rows.end(), [&](const sim::SimResult& r) { return row_of(r.file, file); });
-  if (!rows.empty() && !same)
-    std::fprintf(stderr, "rtplan sim: %s holds the results of another file; running %s again\n", path.c_str(), file.c_str());
-  return same;
-}
-
-sim::SimResult error_row(const std::string& name, const std::string& message) {
-  sim::SimResult r;
-  r.scenario = name;
-  r.outcome = sim::RunOutcome::Error;
-  r.message = message;
-  return r;
-}
-
 /// Runs every planning problem of one file (an error outcome when the file is bad).
 std::vector<sim::SimResult> run_problems(const std::string& file, const std::string& name, sim::SimOptions opt,
                                          const SimCommandOptions& cmd) {
@@ -259,36 +193,6 @@ std::vector<sim::SimResult> run_file(const std::string& file, const std::string&
   return rows;
 }
 
-/// The rows of an interactive scenario folder, run in a child process of its own (libsumo:
-/// one simulation per process); the child keeps them in `record`, where this process reads
-/// them (empty: interrupted).
-std::vector<sim::SimResult> run_folder(const std::string& dir, const std::string& name, const std::string& record,
-                                       const sim::SimOptions& opt, const SimCommandOptions& cmd) {
-  constexpr int kChildOutputError = 3, kChildInterrupted = 4;
-  const ChildEnd end = run_in_child(
-      [&] {
-        std::vector<sim::SimResult> rows;
-        try {
-          rows = host::run_interactive(dir, name, opt, cmd.out);
-        } catch (const OutputError& e) {
-          std::fprintf(stderr, "rtplan sim: %s\n", e.what());
-          return kChildOutputError;
-        }
-        if (std::any_of(rows.begin(), rows.end(), [](const sim::SimResult& r) { return r.outcome == sim::RunOutcome::Interrupted; }))
-          return kChildInterrupted;
-        write_file_atomic(record, sim::summary_json(rows));
-        return 0;
-      },
-      g_stop);
-  if (end.signal == 0 && end.exit_code == kChildInterrupted) return {};
-  if (end.signal == 0 && end.exit_code == kChildOutputError) throw OutputError("the run of " + dir + " could not write its files");
-  std::vector<sim::SimResult> rows;
-  if (end.signal == 0 && end.exit_code == 0 && load_record(record, dir, rows)) return rows;
-  sim::SimResult r = error_row(name, "the run's process ended with " + end.describe() + " before it kept its result");
-  r.file = dir;
-  return {r};
-}
-
 /// The options that do not go together; an error message, or empty.
 std::string option_conflict(const SimCommandOptions& opt) {
   if (opt.traffic == "sumo" && (opt.agents || opt.dds || opt.wire || !opt.record_inputs.empty()))
@@ -330,7 +234,7 @@ Batch run_batch(const SimCommandOptions& opt, const sim::SimOptions& so) {
       const std::string record = run_record(opt.out, names[i]);
       try {
         if (opt.traffic == "sumo" && !(opt.resume && load_record(record, opt.scenarios[i], rows))) {
-          rows = run_folder(opt.scenarios[i], names[i], record, so, opt);
+          rows = host::run_folder(opt.scenarios[i], names[i], record, so, opt.out, g_stop);
         } else if (!(opt.resume && load_record(record, opt.scenarios[i], rows))) {
           rows = run_file(opt.scenarios[i], names[i], so, opt);
           const bool interrupted =

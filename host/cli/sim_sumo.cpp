@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "cli/child_process.hpp"
+#include "cli/sim_records.hpp"
 #include "commonroad/loader.hpp"
 #include "io/atomic_file.hpp"
 #include "sim/results.hpp"
@@ -83,5 +85,32 @@ std::vector<sim::SimResult> run_interactive(const std::string& dir, const std::s
   return {folder_error(name, "this rtplan was built without SUMO (libsumo not found when it was configured; make deps installs sumo)", dir)};
 }
 #endif
+
+std::vector<sim::SimResult> run_folder(const std::string& dir, const std::string& name, const std::string& record,
+                                       const sim::SimOptions& opt, const std::string& out, const std::atomic<bool>& stop) {
+  constexpr int kChildOutputError = 3, kChildInterrupted = 4;
+  const ChildEnd end = run_in_child(
+      [&] {
+        std::vector<sim::SimResult> rows;
+        try {
+          rows = run_interactive(dir, name, opt, out);
+        } catch (const OutputError& e) {
+          std::fprintf(stderr, "rtplan sim: %s\n", e.what());
+          return kChildOutputError;
+        }
+        if (std::any_of(rows.begin(), rows.end(), [](const sim::SimResult& r) { return r.outcome == sim::RunOutcome::Interrupted; }))
+          return kChildInterrupted;
+        write_file_atomic(record, sim::summary_json(rows));
+        return 0;
+      },
+      stop);
+  if (end.signal == 0 && end.exit_code == kChildInterrupted) return {};
+  if (end.signal == 0 && end.exit_code == kChildOutputError) throw OutputError("the run of " + dir + " could not write its files");
+  std::vector<sim::SimResult> rows;
+  if (end.signal == 0 && end.exit_code == 0 && load_record(record, dir, rows)) return rows;
+  sim::SimResult r = error_row(name, "the run's process ended with " + end.describe() + " before it kept its result");
+  r.file = dir;
+  return {r};
+}
 
 }  // namespace rtplan::host

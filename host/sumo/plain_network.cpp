@@ -74,40 +74,51 @@ std::string edge_id(int lanelet) {
   return id;
 }
 
-PlainNetwork plain_network(const commonroad::Scenario& sc, double speed) {
-  PlainNetwork net;
-  // 1. The lanelets that have a direction, and their ends joined where lanelets meet.
-  std::vector<const commonroad::Lanelet*> lanes;
+namespace {
+
+/// The lanelets that have a direction, their centre lines, and their ends joined where
+/// they meet (PlainNetwork::joined).
+struct Lanes {
+  std::vector<const commonroad::Lanelet*> lanelets;
   std::vector<std::vector<Point2>> centres;
+  Ends ends{0};
+};
+
+Lanes joined_lanes(const commonroad::Scenario& sc, PlainNetwork& net) {
+  Lanes l;
   std::map<int, std::size_t> index;
-  for (const auto& [id, l] : sc.lanelets) {
-    std::vector<Point2> c = clean_centre(l);
+  for (const auto& [id, lanelet] : sc.lanelets) {
+    std::vector<Point2> c = clean_centre(lanelet);
     if (c.size() < 2) {
       net.left_out.push_back(id);
       continue;
     }
-    index[id] = lanes.size();
-    lanes.push_back(&l);
-    centres.push_back(std::move(c));
+    index[id] = l.lanelets.size();
+    l.lanelets.push_back(&lanelet);
+    l.centres.push_back(std::move(c));
   }
-  Ends ends(lanes.size());
-  for (std::size_t k = 0; k < lanes.size(); ++k)
-    for (const int s : lanes[k]->successors)
-      if (const auto it = index.find(s); it != index.end() && joinable(ends, centres, k, it->second)) {
-        ends.join(2 * k + 1, 2 * it->second);
-        net.joined.push_back({lanes[k]->id, s});
+  l.ends = Ends(l.lanelets.size());
+  for (std::size_t k = 0; k < l.lanelets.size(); ++k)
+    for (const int s : l.lanelets[k]->successors)
+      if (const auto it = index.find(s); it != index.end() && joinable(l.ends, l.centres, k, it->second)) {
+        l.ends.join(2 * k + 1, 2 * it->second);
+        net.joined.push_back({l.lanelets[k]->id, s});
       }
-  // 2. A node per set of joined ends, at the mean of their points.
+  return l;
+}
+
+/// A node per set of joined ends, at the mean of their points: nodes.xml's text, and each
+/// set's (root's) node id in `node_id`.
+std::string nodes_xml(Lanes& l, std::map<std::size_t, std::string>& node_id) {
   std::map<std::size_t, std::pair<Point2, int>> sums;  // root -> (sum, count)
-  for (std::size_t k = 0; k < lanes.size(); ++k)
+  for (std::size_t k = 0; k < l.lanelets.size(); ++k)
     for (const std::size_t e : {2 * k, 2 * k + 1}) {
-      const Point2 p = e % 2 == 0 ? centres[k].front() : centres[k].back();
-      auto& [sum, n] = sums[ends.root(e)];
+      const Point2 p = e % 2 == 0 ? l.centres[k].front() : l.centres[k].back();
+      auto& [sum, n] = sums[l.ends.root(e)];
       sum = {sum.x + p.x, sum.y + p.y};
       ++n;
     }
   // (ostringstream rather than string +: GCC 12 warns falsely, -Wrestrict, on long + chains.)
-  std::map<std::size_t, std::string> node_id;
   std::ostringstream nodes;
   nodes << "<nodes>\n";
   for (const auto& [root, sn] : sums) {
@@ -123,18 +134,29 @@ PlainNetwork plain_network(const commonroad::Scenario& sc, double speed) {
           << num(x - h) << "," << num(y + h) << "\"/>\n";
   }
   nodes << "</nodes>\n";
-  net.nodes = nodes.str();
+  return nodes.str();
+}
+
+}  // namespace
+
+PlainNetwork plain_network(const commonroad::Scenario& sc, double speed) {
+  PlainNetwork net;
+  // 1. The lanelets and where they meet; 2. the nodes.
+  Lanes l = joined_lanes(sc, net);
+  std::map<std::size_t, std::string> node_id;
+  net.nodes = nodes_xml(l, node_id);
   // 3. An edge per lanelet along its centre line; a connection per joined successor.
   std::ostringstream edges, connections;
   edges << "<edges>\n";
   connections << "<connections>\n";
-  for (std::size_t k = 0; k < lanes.size(); ++k) {
-    const int id = lanes[k]->id;
-    edges << "  <edge id=\"" << edge_id(id) << "\" from=\"" << node_id[ends.root(2 * k)] << "\" to=\"" << node_id[ends.root(2 * k + 1)]
-          << "\" numLanes=\"1\" speed=\"" << num(speed) << "\" width=\"" << num(mean_width(*lanes[k])) << "\" shape=\"";
-    for (std::size_t i = 0; i < centres[k].size(); ++i) edges << (i == 0 ? "" : " ") << num(centres[k][i].x) << "," << num(centres[k][i].y);
+  for (std::size_t k = 0; k < l.lanelets.size(); ++k) {
+    const int id = l.lanelets[k]->id;
+    edges << "  <edge id=\"" << edge_id(id) << "\" from=\"" << node_id[l.ends.root(2 * k)] << "\" to=\""
+          << node_id[l.ends.root(2 * k + 1)] << "\" numLanes=\"1\" speed=\"" << num(speed) << "\" width=\""
+          << num(mean_width(*l.lanelets[k])) << "\" shape=\"";
+    for (std::size_t i = 0; i < l.centres[k].size(); ++i) edges << (i == 0 ? "" : " ") << num(l.centres[k][i].x) << "," << num(l.centres[k][i].y);
     edges << "\" spreadType=\"center\"/>\n";
-    for (const int s : lanes[k]->successors)
+    for (const int s : l.lanelets[k]->successors)
       if (std::find(net.joined.begin(), net.joined.end(), std::pair{id, s}) != net.joined.end())
         connections << "  <connection from=\"" << edge_id(id) << "\" to=\"" << edge_id(s) << "\" fromLane=\"0\" toLane=\"0\"/>\n";
   }

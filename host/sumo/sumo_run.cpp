@@ -79,6 +79,91 @@ private:
 
 EgoPose pose_of(const sim::EgoSample& e) { return {e.x, e.y, e.theta, e.v}; }
 
+/// The run among SUMO's vehicles: start(), drive(), result().
+class SumoLoop {
+public:
+  SumoLoop(const InteractiveScenario& isc, Scenario& scene, const commonroad::PlanningProblem& pp, std::string dir,
+           const sim::SimOptions& opt)
+      : isc_(isc), pp_(pp), opt_(opt), report_(report_of(isc)), live_(scene, report_), traffic_(isc),
+        run_(scene, pp_, std::move(dir), opt_) {}
+
+  /// The vehicles of the first step (SUMO's presimulated ones, but those it put where the
+  /// ego starts; a converted file's inserted where they were) and the ego among them; false:
+  /// the run ended at its start.
+  bool start() {
+    if (!isc_.insertions.empty()) {
+      insert_due(pp_.initial.step);
+      traffic_.step();
+    }
+    const auto ego = sim::footprint_corners(pp_.initial.x, pp_.initial.y, pp_.initial.theta, opt_.config.vehicle.length,
+                                            opt_.config.vehicle.width);
+    for (const SumoVehicle& v : traffic_.vehicles())
+      if (sim::polygon_distance(ego, sim::footprint_corners(v.x, v.y, v.theta, v.length, v.width)) < isc_.protection_margin) {
+        traffic_.remove(v.id);
+        report_.removed_at_start.push_back(v.id);
+      }
+    live_.observe(traffic_.vehicles(), pp_.initial.step, {});
+    run_.scene_changed();
+    if (!run_.start()) return false;
+    traffic_.add_ego(pose_of(run_.state()), run_.config().vehicle.length, run_.config().vehicle.width);
+    return true;
+  }
+
+  /// The steps: plan on what is there now, move, let SUMO react, judge where all are.
+  void drive() {
+    for (int step = pp_.initial.step; run_.prepare(step); ++step) {
+      const auto t0 = std::chrono::steady_clock::now();
+      if (!run_.plan(step)) break;
+      run_.advance(step);
+      const auto t1 = std::chrono::steady_clock::now();
+      traffic_.move_ego(pose_of(run_.state()));
+      insert_due(step + 1);
+      const StepEvents events = traffic_.step();
+      live_.observe(traffic_.vehicles(), step + 1, events);
+      const auto t2 = std::chrono::steady_clock::now();
+      run_.scene_changed();
+      plan_ms_.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+      traffic_ms_.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+      if (!run_.judge(step)) break;
+    }
+  }
+
+  /// The ego's result with the traffic's report; once.
+  sim::SimResult result() {
+    report_.ego_insertions = traffic_.ego_insertions();
+    report_.traffic_ms_median = quantile(traffic_ms_, 0.5);
+    report_.traffic_ms_max = quantile(traffic_ms_, 1.0);
+    report_.plan_ms_median = quantile(plan_ms_, 0.5);
+    report_.plan_ms_max = quantile(plan_ms_, 1.0);
+    sim::SimResult r = run_.result();
+    r.traffic = report_;
+    return r;
+  }
+
+private:
+  static sim::TrafficReport report_of(const InteractiveScenario& isc) {
+    sim::TrafficReport r;
+    r.seed = isc.seed;
+    r.recorded = isc.recorded.size();
+    return r;
+  }
+  /// Inserts the vehicles whose first step is `step` or earlier and not yet inserted.
+  void insert_due(int step) {
+    for (; inserted_ < isc_.insertions.size() && isc_.insertions[inserted_].step <= step; ++inserted_)
+      traffic_.insert(isc_.insertions[inserted_]);
+  }
+
+  const InteractiveScenario& isc_;
+  const commonroad::PlanningProblem pp_;
+  const sim::SimOptions& opt_;
+  sim::TrafficReport report_;
+  LiveScene live_;
+  SumoTraffic traffic_;
+  sim::VehicleRun run_;
+  std::size_t inserted_ = 0;  ///< isc_.insertions before this one are in SUMO
+  std::vector<double> traffic_ms_, plan_ms_;
+};
+
 }  // namespace
 
 const char* obstacle_type(const std::string& c) {
@@ -95,66 +180,19 @@ const char* obstacle_type(const std::string& c) {
 sim::MultiAgentRun run_among_sumo(const InteractiveScenario& isc, const Scenario& sc, std::size_t index,
                                   const sim::SimOptions& options) {
   sim::MultiAgentRun m{{}, sc};
-  // 1. The scene: the map and the static obstacles; the file's dynamic ones are SUMO's now.
+  // 1. The scene: the map and the static obstacles; the file's dynamic ones are SUMO's now
+  //    (but those that stay recorded).
   std::erase_if(m.scene.obstacles, [&](const Obstacle& o) {
     return o.dynamic && std::find(isc.recorded.begin(), isc.recorded.end(), o.id) == isc.recorded.end();
   });
   m.scene.dt = isc.dt;
-  const commonroad::PlanningProblem pp = sc.problems.at(index);
   sim::SimOptions opt = options;
   opt.prediction = sim::PredictionSource::Model;  // nobody hands a car the future
-  sim::TrafficReport report;
-  report.seed = isc.seed;
-  report.recorded = isc.recorded.size();
-  LiveScene live(m.scene, report);
-  std::size_t inserted = 0;  // isc.insertions before this one are in SUMO
-  auto insert_due = [&](int step, SumoTraffic& t) {
-    for (; inserted < isc.insertions.size() && isc.insertions[inserted].step <= step; ++inserted) t.insert(isc.insertions[inserted]);
-  };
-  // 2. SUMO, presimulated, without the vehicles it put where the ego starts; the ego's run
-  //    on the vehicles SUMO has at its first step.
-  SumoTraffic traffic(isc);
-  if (!isc.insertions.empty()) {  // the vehicles of the first step, placed where they were
-    insert_due(pp.initial.step, traffic);
-    traffic.step();
-  }
-  const auto ego_box = sim::footprint_corners(pp.initial.x, pp.initial.y, pp.initial.theta, opt.config.vehicle.length, opt.config.vehicle.width);
-  for (const SumoVehicle& v : traffic.vehicles())
-    if (sim::polygon_distance(ego_box, sim::footprint_corners(v.x, v.y, v.theta, v.length, v.width)) < isc.protection_margin) {
-      traffic.remove(v.id);
-      report.removed_at_start.push_back(v.id);
-    }
-  live.observe(traffic.vehicles(), pp.initial.step, {});
-  sim::VehicleRun run(m.scene, pp, sim::run_dir(sc, index), opt);
-  run.scene_changed();
-  std::vector<double> traffic_ms, plan_ms;
-  if (run.start()) {
-    traffic.add_ego(pose_of(run.state()), run.config().vehicle.length, run.config().vehicle.width);
-    // 3. The steps: plan on what is there now, move, let SUMO react, judge where all are.
-    for (int step = pp.initial.step; run.prepare(step); ++step) {
-      const auto t0 = std::chrono::steady_clock::now();
-      if (!run.plan(step)) break;
-      run.advance(step);
-      const auto t1 = std::chrono::steady_clock::now();
-      traffic.move_ego(pose_of(run.state()));
-      insert_due(step + 1, traffic);
-      const StepEvents events = traffic.step();
-      live.observe(traffic.vehicles(), step + 1, events);
-      const auto t2 = std::chrono::steady_clock::now();
-      run.scene_changed();
-      plan_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-      traffic_ms.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
-      if (!run.judge(step)) break;
-    }
-  }
+  SumoLoop loop(isc, m.scene, sc.problems.at(index), sim::run_dir(sc, index), opt);
+  // 2. SUMO presimulated, the first step's vehicles; 3. the steps.
+  if (loop.start()) loop.drive();
   // 4. The result and what SUMO did.
-  report.ego_insertions = traffic.ego_insertions();
-  report.traffic_ms_median = quantile(traffic_ms, 0.5);
-  report.traffic_ms_max = quantile(traffic_ms, 1.0);
-  report.plan_ms_median = quantile(plan_ms, 0.5);
-  report.plan_ms_max = quantile(plan_ms, 1.0);
-  m.ego = run.result();
-  m.ego.traffic = report;
+  m.ego = loop.result();
   return m;
 }
 
