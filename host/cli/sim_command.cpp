@@ -23,6 +23,7 @@
 #include "cli/child_process.hpp"
 #include "cli/config_option.hpp"
 #include "cli/sim_records.hpp"
+#include "config/config_loader.hpp"
 #include "cli/sim_sumo.hpp"
 #include "io/atomic_file.hpp"
 #include "io/batch_progress.hpp"
@@ -217,7 +218,19 @@ struct Batch {
   bool output_failed = false;  ///< a file could not be written
 };
 
+/// What the rows of a batch depend on besides the files: the configuration and the options
+/// that change a drive (input_digest's settings).
+std::string run_settings(const SimCommandOptions& opt, const sim::SimOptions& so) {
+  std::string s = dump_config(so.config);
+  s += "\ntraffic=" + opt.traffic + " prediction=" + opt.prediction + " ignore_rules=" + (opt.ignore_rules ? "1" : "0");
+  s += " agents=" + opt.agents.value_or("") + " right_of_way=" + (opt.no_right_of_way ? "0" : "1");
+  s += " dds=" + std::to_string(opt.dds) + " wire=" + std::to_string(opt.wire) + " primary=" + opt.primary;
+  s += " reference_source=" + opt.reference_source + " record_cycles=" + std::to_string(so.record_cycles);
+  return s;
+}
+
 Batch run_batch(const SimCommandOptions& opt, const sim::SimOptions& so) {
+  const std::string settings = run_settings(opt, so);
   const std::vector<std::string> names = run_names(opt.scenarios);
   Batch b;
   b.per_file.resize(opt.scenarios.size());
@@ -232,11 +245,13 @@ Batch run_batch(const SimCommandOptions& opt, const sim::SimOptions& so) {
     for (std::size_t i = next++; i < opt.scenarios.size() && !g_stop; i = next++) {
       std::vector<sim::SimResult>& rows = b.per_file[i];
       const std::string record = run_record(opt.out, names[i]);
+      const std::string digest = input_digest(opt.scenarios[i], settings);
       try {
-        if (opt.traffic == "sumo" && !(opt.resume && load_record(record, opt.scenarios[i], rows))) {
-          rows = host::run_folder(opt.scenarios[i], names[i], record, so, opt.out, g_stop);
-        } else if (!(opt.resume && load_record(record, opt.scenarios[i], rows))) {
+        if (opt.traffic == "sumo" && !(opt.resume && load_record(record, opt.scenarios[i], digest, rows))) {
+          rows = host::run_folder(opt.scenarios[i], names[i], record, digest, so, opt.out, g_stop);
+        } else if (!(opt.resume && load_record(record, opt.scenarios[i], digest, rows))) {
           rows = run_file(opt.scenarios[i], names[i], so, opt);
+          for (sim::SimResult& r : rows) r.inputs = digest;
           const bool interrupted =
               std::any_of(rows.begin(), rows.end(), [](const sim::SimResult& r) { return r.outcome == sim::RunOutcome::Interrupted; });
           if (interrupted) rows.clear();
@@ -310,7 +325,26 @@ void print_rows(const SimCommandOptions& opt, const std::vector<sim::SimResult>&
               all.size());
 }
 
-int run_sim(const SimCommandOptions& opt) {
+/// The scenario arguments, each file once: one given again (the same path, or the same file
+/// as ./x.xml and by its absolute path) runs once, with a line on stderr (it ran and counted
+/// two or three times).
+std::vector<std::string> each_once(const std::vector<std::string>& files) {
+  std::vector<std::string> out;
+  std::map<std::string, std::string> seen;  // canonical path -> as given first
+  for (const std::string& f : files) {
+    std::error_code ec;
+    std::string key = std::filesystem::weakly_canonical(f, ec).string();
+    if (ec) key = f;
+    while (key.size() > 1 && key.back() == '/') key.pop_back();
+    const auto [it, fresh] = seen.emplace(key, f);
+    if (fresh) out.push_back(f);
+    else std::fprintf(stderr, "rtplan sim: %s is %s again: it runs once\n", f.c_str(), it->second.c_str());
+  }
+  return out;
+}
+
+int run_sim(SimCommandOptions opt) {
+  opt.scenarios = each_once(opt.scenarios);
   // 1. Configuration and options.
   sim::SimOptions so;
   so.stop = &g_stop;
@@ -334,7 +368,11 @@ int run_sim(const SimCommandOptions& opt) {
     }
     so.agents->right_of_way = !opt.no_right_of_way;
   }
-  // 2. The batch, then what it recorded.
+  // 2. The batch (alone in its output folder), then what it recorded.
+  if (std::string error; !lock_output(opt.out, error)) {
+    std::fprintf(stderr, "rtplan sim: %s\n", error.c_str());
+    return kExitBadInput;
+  }
   Batch b = run_batch(opt, so);
   const int recorded = write_recorded_inputs(opt, b);
   // 3. The rows: printed and in summary.json / summary.csv.

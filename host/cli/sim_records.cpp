@@ -1,6 +1,8 @@
 #include "cli/sim_records.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +10,10 @@
 #include <sstream>
 
 #include "sim/results.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 namespace rtplan::host {
 
@@ -54,7 +60,41 @@ std::string run_record(const std::string& out, const std::string& name) { return
 
 /// The rows a previous (interrupted) run kept for `file`, if any, readable and of this
 /// very file (a record of another file of the same name is run again, not reused).
-bool load_record(const std::string& path, const std::string& file, std::vector<sim::SimResult>& rows) {
+std::string input_digest(const std::string& file, const std::string& settings) {
+  std::uint64_t h = 14695981039346656037ull;  // FNV-1a: stable across runs and machines
+  const auto add = [&h](const char* p, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<unsigned char>(p[i])) * 1099511628211ull;
+  };
+  const auto add_file = [&](const std::filesystem::path& f) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(f, ec)) return false;  // a FIFO would block here
+    std::ifstream in(f, std::ios::binary);
+    if (!in) return false;
+    char buf[65536];
+    while (in.read(buf, sizeof buf) || in.gcount() > 0) add(buf, static_cast<std::size_t>(in.gcount()));
+    return true;
+  };
+  add(settings.data(), settings.size());
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) {
+    std::vector<std::filesystem::path> files;
+    for (const auto& e : std::filesystem::directory_iterator(file, ec))
+      if (e.is_regular_file()) files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      const std::string n = f.filename().string();
+      add(n.data(), n.size() + 1);
+      if (!add_file(f)) return "";
+    }
+  } else if (!add_file(file)) {
+    return "";
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+bool load_record(const std::string& path, const std::string& file, const std::string& digest, std::vector<sim::SimResult>& rows) {
   std::ifstream in(path);
   if (!in) return false;
   std::stringstream text;
@@ -66,9 +106,34 @@ bool load_record(const std::string& path, const std::string& file, std::vector<s
     return false;
   }
   const bool same = !rows.empty() && std::all_of(rows.begin(), rows.end(), [&](const sim::SimResult& r) { return row_of(r.file, file); });
-  if (!rows.empty() && !same)
+  if (!rows.empty() && !same) {
     std::fprintf(stderr, "rtplan sim: %s holds the results of another file; running %s again\n", path.c_str(), file.c_str());
-  return same;
+    return false;
+  }
+  const bool current = std::all_of(rows.begin(), rows.end(), [&](const sim::SimResult& r) { return !digest.empty() && r.inputs == digest; });
+  if (!current)
+    std::fprintf(stderr,
+                 "rtplan sim: %s was made with another configuration, other options or another version of %s; "
+                 "running it again\n",
+                 path.c_str(), file.c_str());
+  return same && current;
+}
+
+bool lock_output(const std::string& out, std::string& error) {
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  const std::string path = out + "/.lock";
+  // A folder that cannot hold the lock cannot hold the results either: their writes say why.
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) return true;
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    const bool held = errno == EWOULDBLOCK;
+    ::close(fd);
+    if (!held) return true;
+    error = out + " is being written by another rtplan sim (" + path + " is locked): wait for it or give another --out";
+    return false;
+  }
+  return true;  // fd stays open: the lock is the process's until it ends
 }
 
 sim::SimResult error_row(const std::string& name, const std::string& message) {

@@ -87,7 +87,8 @@ std::vector<sim::SimResult> run_interactive(const std::string& dir, const std::s
 #endif
 
 std::vector<sim::SimResult> run_folder(const std::string& dir, const std::string& name, const std::string& record,
-                                       const sim::SimOptions& opt, const std::string& out, const std::atomic<bool>& stop) {
+                                       const std::string& digest, const sim::SimOptions& opt, const std::string& out,
+                                       const std::atomic<bool>& stop) {
   constexpr int kChildOutputError = 3, kChildInterrupted = 4;
   const ChildEnd end = run_in_child(
       [&] {
@@ -100,6 +101,7 @@ std::vector<sim::SimResult> run_folder(const std::string& dir, const std::string
         }
         if (std::any_of(rows.begin(), rows.end(), [](const sim::SimResult& r) { return r.outcome == sim::RunOutcome::Interrupted; }))
           return kChildInterrupted;
+        for (sim::SimResult& r : rows) r.inputs = digest;
         write_file_atomic(record, sim::summary_json(rows));
         return 0;
       },
@@ -107,7 +109,7 @@ std::vector<sim::SimResult> run_folder(const std::string& dir, const std::string
   if (end.signal == 0 && end.exit_code == kChildInterrupted) return {};
   if (end.signal == 0 && end.exit_code == kChildOutputError) throw OutputError("the run of " + dir + " could not write its files");
   std::vector<sim::SimResult> rows;
-  if (end.signal == 0 && end.exit_code == 0 && load_record(record, dir, rows)) return rows;
+  if (end.signal == 0 && end.exit_code == 0 && load_record(record, dir, digest, rows)) return rows;
   sim::SimResult r = error_row(name, "the run's process ended with " + end.describe() + " before it kept its result");
   r.file = dir;
   return {r};

@@ -20,10 +20,11 @@ std::vector<sim::SimResult> run_interactive(const std::string& dir, const std::s
 
 /// The rows of `dir` (an interactive scenario folder, or a CommonRoad file to convert) among
 /// SUMO's traffic, run by run_interactive in a child process of its own; the child keeps
-/// them in `record`, where this process reads them (empty: interrupted, once `stop` is set;
-/// a child that dies is this file's error row). Throws OutputError when the child could not
-/// write its files.
+/// them in `record` (each row's inputs `digest`), where this process reads them (empty:
+/// interrupted, once `stop` is set; a child that dies is this file's error row). Throws
+/// OutputError when the child could not write its files.
 std::vector<sim::SimResult> run_folder(const std::string& dir, const std::string& name, const std::string& record,
-                                       const sim::SimOptions& opt, const std::string& out, const std::atomic<bool>& stop);
+                                       const std::string& digest, const sim::SimOptions& opt, const std::string& out,
+                                       const std::atomic<bool>& stop);
 
 }  // namespace rtplan::host

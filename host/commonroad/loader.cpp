@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <filesystem>
+#include <initializer_list>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -267,8 +268,23 @@ Obstacle obstacle(const Ctx& c, const pugi::xml_node& n, bool dynamic) {
   return o;
 }
 
+/// Fails on an element child of `n` whose name is not in `known`: where the format allows
+/// no other element, one it does not have (a misspelling: <Time>, <dynamicobstacle>, an
+/// <ellipse>) would otherwise be dropped and, in a goal, weaken it.
+void only_known_children(const Ctx& c, const pugi::xml_node& n, std::initializer_list<const char*> known) {
+  for (const pugi::xml_node e : n.children()) {
+    if (e.type() != pugi::node_element) continue;
+    const std::string k = e.name();
+    if (std::none_of(known.begin(), known.end(), [&](const char* x) { return k == x; }))
+      c.fail(n, "unknown element <" + k + "> (CommonRoad has no such element here; it would be dropped)");
+  }
+}
+
 GoalState goal(const Ctx& c, const pugi::xml_node& n) {
   GoalState g;
+  only_known_children(c, n, {"time", "position", "orientation", "velocity"});
+  if (const pugi::xml_node pos = n.child("position"))
+    only_known_children(c, pos, {"point", "rectangle", "circle", "polygon", "lanelet", "shapeGroup"});
   if (n.child("time")) g.time = time_interval(c, n.child("time"));
   if (n.child("velocity")) g.velocity = interval(c, n.child("velocity"));
   if (n.child("orientation")) g.orientation = interval(c, n.child("orientation"));
@@ -365,6 +381,9 @@ Scenario parse_scenario(const std::string& xml, const std::string& name) {
   sc.version = root.attribute("commonRoadVersion").value();
   sc.dt = root.attribute("timeStepSize") ? parse_number(c, root, "timeStepSize", root.attribute("timeStepSize").value()) : 0.1;
   if (!(sc.dt > 0.0 && sc.dt <= 1.0)) c.fail(root, "timeStepSize must be in (0, 1] s");
+  only_known_children(c, root, {"location", "scenarioTags", "lanelet", "trafficSign", "trafficLight", "intersection",
+                                "staticObstacle", "dynamicObstacle", "phantomObstacle", "environmentObstacle",
+                                "planningProblem", "obstacle"});
   for (const pugi::xml_node n : root.children("lanelet")) {
     Lanelet l = lanelet(c, n);
     if (!sc.lanelets.emplace(l.id, l).second) c.fail(n, "duplicate lanelet id");
@@ -413,6 +432,10 @@ Scenario parse_scenario(const std::string& xml, const std::string& name) {
 Scenario load_scenario(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw LoadError(path + ": is a directory, not a scenario file");
+  // A FIFO or a device is read until its writer ends, which a signal does not interrupt,
+  // or forever (/dev/zero): a scenario is a file.
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw LoadError(path + ": not a regular file (a FIFO, socket or device), not a scenario file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw LoadError(path + ": cannot open the scenario file");
   std::stringstream ss;

@@ -232,15 +232,23 @@ PlannerConfig parse_config(const std::string& text, const std::string& name) {
   return config;
 }
 
+/// The largest configuration file read [bytes]: a planner configuration is a few KiB.
+constexpr std::size_t kMaxConfigBytes = 1 << 20;
+
 PlannerConfig load_config(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw ConfigError(path + ": is a directory, not a configuration file");
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path + ": cannot open the configuration file");
-  std::stringstream ss;
-  ss << in.rdbuf();
+  // Read at most kMaxConfigBytes (+1 to see more): /dev/zero or an endless pipe is no
+  // configuration, and reading it whole ended in std::bad_alloc.
+  std::string text(kMaxConfigBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) throw ConfigError(path + ": cannot read the configuration file");
-  return parse_config(ss.str(), path);
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxConfigBytes)
+    throw ConfigError(path + ": more than " + std::to_string(kMaxConfigBytes / 1024) + " KiB: not a configuration file");
+  return parse_config(text, path);
 }
 
 std::string dump_config(const PlannerConfig& config) {

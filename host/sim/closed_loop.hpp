@@ -104,6 +104,9 @@ struct TrafficReport {
 struct SimResult {
   std::string scenario;           ///< file name without .xml (made unique in a batch where two files share it)
   std::string file;               ///< the scenario file as given on the command line
+  /// A digest of what the run was made from (the configuration, the options, the file's
+  /// bytes): `--resume` reuses a record only of the same.
+  std::string inputs;
   std::string benchmark_id;
   int planning_problem = 0;
   /// This run's folder below the output folder: the scenario's name, and below it

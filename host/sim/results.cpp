@@ -29,6 +29,7 @@ nlohmann::json row(const SimResult& r) {
   auto num = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
   nlohmann::json j = {{"scenario", r.scenario},
           {"file", r.file},
+          {"inputs", r.inputs},
           {"benchmark_id", r.benchmark_id},
           {"planning_problem", r.planning_problem},
           {"run_dir", r.run_dir},
@@ -130,6 +131,7 @@ std::vector<SimResult> summary_from_json(const std::string& text) {
     const RowReader f{j, i, r.scenario};
     r.benchmark_id = f.text("benchmark_id");
     r.file = f.text("file");
+    if (j.contains("inputs") && j["inputs"].is_string()) r.inputs = j["inputs"].get<std::string>();
     r.planning_problem = f.integer("planning_problem");
     r.run_dir = f.text("run_dir");
     const std::string outcome = j["outcome"].get<std::string>();

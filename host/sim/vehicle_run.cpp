@@ -124,6 +124,14 @@ std::string VehicleRun::setup() {
   for (const double v : role_.desired_speeds) v_des_ = std::max(v_des_, v);  // an agent's top recorded speed
   PlannerConfig base = opt_.config;
   base.horizon.dt = sc_.dt;
+  // The planner steps at the scenario's time step: a step it cannot plan at is the file's,
+  // not the configuration's (issue 42: timeStepSize 1e-9 was blamed on horizon.dt).
+  if (ErrorDetail d{}; validate(base, d) != PlanStatus::Ok && std::string(d.what).rfind("horizon.dt must be", 0) == 0) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "the scenario's timeStepSize %g s: the planner plans at the scenario's time step, and %s",
+                  sc_.dt, d.what);
+    return buf;
+  }
   if (role_.length) base.vehicle.length = *role_.length;
   if (role_.width) base.vehicle.width = *role_.width;
   const double cruise =

@@ -163,7 +163,8 @@ def test_sim_run_with_agents_is_the_cli_run(tmp_path):
     assert cli.returncode == 0, cli.stderr
     with open(tmp_path / "summary.json", encoding="utf-8") as f:
         cli_rows = json.load(f)
-    strip = lambda r: {k: v for k, v in r.items() if k not in ("cycle_time_us_median", "cycle_time_us_max", "throughput", "file")}
+    # inputs: the digest a batch's record carries for --resume; a Python run keeps no record.
+    strip = lambda r: {k: v for k, v in r.items() if k not in ("cycle_time_us_median", "cycle_time_us_max", "throughput", "file", "inputs")}
     assert strip(rows[0]) == strip(cli_rows[0])
 
 

@@ -1,5 +1,7 @@
 // End-to-end tests of the rtplan CLI binary.
 #include <gtest/gtest.h>
+
+#include <sys/stat.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -403,6 +405,87 @@ TEST(Cli, SimKeepsFilesOfTheSameNameApartAlsoOnResume) {
   const CliRun other = run("sim --resume --out " + (d / "o").string() + " " + (d / "b" / "same.xml").string());
   EXPECT_EQ(other.code, 2) << other.out;
   EXPECT_NE(other.out.find("holds the results of another file"), std::string::npos) << other.out;
+  fs::remove_all(d);
+}
+
+// Issue 42 item 10: --resume reuses a record only of the same configuration, options and
+// file; two batches never write into one folder at once.
+TEST(Cli, ResumeRunsAgainWhatAnotherConfigurationOrAnEditedFileMade) {
+  const fs::path d = temp_dir("resumeinputs");
+  fs::create_directories(d);
+  const std::string xml = read(std::string(RTPLAN_SHIPPED_SCENARIOS) + "/ZAM_Tjunction-1_42_T-1.xml");
+  std::ofstream(d / "x.xml") << xml;
+  std::ofstream(d / "slow.yaml") << "cost:\n  desired_speed: 5.0\n";
+  const std::string out = " --out " + (d / "o").string() + " " + (d / "x.xml").string();
+  ASSERT_EQ(run("sim" + out).code, 0);
+  const auto first = nlohmann::json::parse(read(d / "o" / "summary.json"));
+  EXPECT_EQ(first[0]["inputs"].get<std::string>().size(), 16u);
+  // The same inputs: the record is taken, the row the same.
+  const CliRun same = run("sim --resume" + out);
+  EXPECT_EQ(same.out.find("running it again"), std::string::npos) << same.out;
+  EXPECT_EQ(nlohmann::json::parse(read(d / "o" / "summary.json"))[0]["inputs"], first[0]["inputs"]);
+  // Another configuration, another option, an edited file: run again, and said so.
+  for (const std::string& flags : {std::string(" --config ") + (d / "slow.yaml").string(), std::string(" --ignore-rules")}) {
+    const CliRun other = run("sim --resume" + flags + out);
+    EXPECT_EQ(other.code, 0) << other.out;
+    EXPECT_NE(other.out.find("was made with another configuration, other options or another version of"), std::string::npos)
+        << flags << "\n" << other.out;
+    EXPECT_NE(nlohmann::json::parse(read(d / "o" / "summary.json"))[0]["inputs"], first[0]["inputs"]) << flags;
+  }
+  ASSERT_EQ(run("sim" + out).code, 0);
+  std::ofstream(d / "x.xml", std::ios::app) << "<!-- edited -->\n";
+  const CliRun edited = run("sim --resume" + out);
+  EXPECT_NE(edited.out.find("running it again"), std::string::npos) << edited.out;
+  fs::remove_all(d);
+}
+
+TEST(Cli, TwoBatchesDoNotWriteIntoOneOutputFolder) {
+  const fs::path d = temp_dir("outlock");
+  fs::create_directories(d / "o");
+  // Another process holds the folder's lock (flock, as rtplan sim takes it).
+  const std::string held = "flock " + (d / "o" / ".lock").string() + " sleep 3 & sleep 0.5; ";
+  const std::string scenario = std::string(RTPLAN_SHIPPED_SCENARIOS) + "/ZAM_Tjunction-1_42_T-1.xml";
+  const std::string cmd = held + RTPLAN_CLI + " sim --out " + (d / "o").string() + " " + scenario + " 2>&1; echo rc=$?; wait";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string text;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) text.append(buf, n);
+  pclose(p);
+  EXPECT_NE(text.find("is being written by another rtplan sim"), std::string::npos) << text;
+  EXPECT_NE(text.find("rc=2"), std::string::npos) << text;
+  EXPECT_FALSE(fs::exists(d / "o" / "summary.json"));
+  // Once it is free, the batch runs.
+  EXPECT_EQ(run("sim --out " + (d / "o").string() + " " + scenario).code, 0);
+  fs::remove_all(d);
+}
+
+// Issue 42 items 14 and 16: a time step the planner cannot step at is the file's; inputs that
+// are no files (/dev/zero as configuration, a FIFO as scenario) are refused, not read
+// forever; a file given twice runs once.
+TEST(Cli, InputsThatAreNoFilesOrGivenTwiceAreNamed) {
+  const fs::path d = temp_dir("inputkinds");
+  fs::create_directories(d);
+  std::string xml = read(std::string(RTPLAN_SHIPPED_SCENARIOS) + "/ZAM_Tjunction-1_42_T-1.xml");
+  const std::size_t at = xml.find("timeStepSize=\"0.1\"");
+  ASSERT_NE(at, std::string::npos);
+  std::ofstream(d / "tiny_dt.xml") << xml.replace(at, 18, "timeStepSize=\"1e-9\"");
+  const CliRun dt = run("sim --out " + (d / "o1").string() + " " + (d / "tiny_dt.xml").string());
+  EXPECT_NE(dt.out.find("the scenario's timeStepSize 1e-09 s: the planner plans at the scenario's time step, and horizon.dt"),
+            std::string::npos)
+      << dt.out;
+  const CliRun zero = run("sim --config /dev/zero --out " + (d / "o2").string() + " " + (d / "tiny_dt.xml").string());
+  EXPECT_EQ(zero.code, 2);
+  EXPECT_NE(zero.out.find("/dev/zero: more than 1024 KiB: not a configuration file"), std::string::npos) << zero.out;
+  ASSERT_EQ(::mkfifo((d / "pipe.xml").c_str(), 0600), 0);
+  const CliRun fifo = run("sim --out " + (d / "o3").string() + " " + (d / "pipe.xml").string());
+  EXPECT_EQ(fifo.code, 2);
+  EXPECT_NE(fifo.out.find("pipe.xml: not a regular file (a FIFO, socket or device)"), std::string::npos) << fifo.out;
+  const std::string shipped = std::string(RTPLAN_SHIPPED_SCENARIOS) + "/ZAM_Tjunction-1_42_T-1.xml";
+  const std::string again = std::string(RTPLAN_SHIPPED_SCENARIOS) + "/./ZAM_Tjunction-1_42_T-1.xml";
+  const CliRun twice = run("sim --out " + (d / "o4").string() + " " + shipped + " " + again + " " + shipped);
+  EXPECT_EQ(twice.code, 0) << twice.out;
+  EXPECT_NE(twice.out.find("ZAM_Tjunction-1_42_T-1.xml again: it runs once"), std::string::npos) << twice.out;
+  EXPECT_EQ(nlohmann::json::parse(read(d / "o4" / "summary.json")).size(), 1u);
   fs::remove_all(d);
 }
 

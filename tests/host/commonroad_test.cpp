@@ -61,6 +61,42 @@ TEST(Loader, TjunctionCountsMatchTheFile) {
   EXPECT_FALSE(o.at(100000).has_value());  // only within its recorded time span
 }
 
+TEST(Loader, AnElementTheFormatDoesNotHaveWhereItAllowsNoneIsAnError) {
+  // Issue 42 item 6: <Time> in a goal was dropped (the goal reached at step 0), an <ellipse>
+  // goal position too, and a <dynamicobstacle> vanished from the scene.
+  const std::string problem =
+      "<planningProblem id=\"9\"><initialState><position><point><x>0</x><y>0</y></point></position>"
+      "<orientation><exact>0</exact></orientation><time><exact>0</exact></time><velocity><exact>1</exact></velocity>"
+      "</initialState><goalState>GOAL</goalState></planningProblem>";
+  auto load = [&](const std::string& goal, const std::string& extra = "") {
+    std::string pp = problem;
+    pp.replace(pp.find("GOAL"), 4, goal);
+    return parse_scenario("<commonRoad benchmarkID=\"ZAM_El-1_1_T-1\" commonRoadVersion=\"2020a\" timeStepSize=\"0.1\">" + extra +
+                              "<!-- a comment is no element -->" + pp + "</commonRoad>",
+                          "el.xml");
+  };
+  const std::string time = "<time><intervalStart>5</intervalStart><intervalEnd>9</intervalEnd></time>";
+  EXPECT_EQ(load(time).problems.at(0).goals.at(0).time->hi, 9.0);
+  const std::pair<std::string, std::string> bad[] = {
+      {"<Time><intervalStart>5</intervalStart><intervalEnd>9</intervalEnd></Time>", "el.xml: <goalState>: unknown element <Time>"},
+      {time + "<position><ellipse><a>1</a></ellipse></position>", "el.xml: <position>: unknown element <ellipse>"},
+  };
+  for (const auto& [goal, message] : bad) {
+    try {
+      (void)load(goal);
+      ADD_FAILURE() << "accepted " << goal;
+    } catch (const LoadError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
+  try {
+    (void)load(time, "<dynamicobstacle id=\"3\"/>");
+    ADD_FAILURE() << "accepted <dynamicobstacle>";
+  } catch (const LoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("el.xml: <commonRoad>: unknown element <dynamicobstacle>"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Loader, ANumberIsTheWholeTextOfItsElement) {
   // Issue 42: strtod read "1.5.5" as 1.5, "15abc" and "15 16" as 15, "0x23" as 35, and
   // <x>1<!-- c -->5</x> as 1. A number is its element's whole character data (XML's:

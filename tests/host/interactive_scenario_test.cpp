@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "box_obstacle.hpp"
 #include "cli_run.hpp"
 #include "commonroad/driven_scenario.hpp"
 #include "commonroad/loader.hpp"
@@ -76,14 +77,7 @@ TEST(InteractiveScenario, AFolderThatIsNotOneSaysWhatIsWrong) {
 TEST(DrivenScenario, TheVehiclesAsTheyDroveReplaceTheFilesDynamicObstacles) {
   const std::string source = kInteractive + "/DEU_Aachen-2_1_I-1/DEU_Aachen-2_1_I-1.cr.xml";
   const commonroad::Scenario original = commonroad::load_scenario(source);
-  commonroad::Obstacle driven;
-  driven.id = 100000;
-  driven.dynamic = true;
-  driven.type = "truck";
-  driven.shapes = {commonroad::Shape{}};
-  driven.shapes[0].length = 7.1;
-  driven.shapes[0].width = 2.45;
-  driven.initial = {0, 150.1, -180.3, 0.1, 13.7, -0.25, std::nullopt};
+  commonroad::Obstacle driven = test::box_obstacle(100000, "truck", 7.1, 2.45, {0, 150.1, -180.3, 0.1, 13.7, -0.25, std::nullopt});
   for (int k = 1; k <= 5; ++k) driven.trajectory.push_back({k, 150.1 + 1.37 * k, -180.3, 0.1 + 1e-17 * k, 13.7, -0.25, std::nullopt});
   commonroad::Obstacle once = driven;  // seen in one step only: no trajectory to write
   once.id = 100001;

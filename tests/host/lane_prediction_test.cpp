@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "box_obstacle.hpp"
 #include "sim/lane_prediction.hpp"
 #include "sim/scene_obstacles.hpp"
 
@@ -124,14 +125,7 @@ TEST(LanePredictor, SceneObstaclesHandThePlannerTheModelInsteadOfTheRecord) {
   // Recorded turning off the road (+y) at step 1; the model knows only step 0's state on
   // the lane and predicts it along the lane.
   Scenario s = straight_road();
-  commonroad::Obstacle o;
-  o.id = 9;
-  o.dynamic = true;
-  o.type = "car";
-  o.shapes = {commonroad::Shape{}};
-  o.shapes[0].length = 4.0;
-  o.shapes[0].width = 2.0;
-  o.initial = {0, 10.0, 0.0, 0.0, 10.0, 0.0, std::nullopt};
+  commonroad::Obstacle o = test::box_obstacle(9, "car", 4.0, 2.0, {0, 10.0, 0.0, 0.0, 10.0, 0.0, std::nullopt});
   for (int k = 1; k <= 10; ++k) o.trajectory.push_back({k, 10.0, 1.0 * k, 0.5 * std::numbers::pi, 10.0, 0.0, std::nullopt});
   s.obstacles = {o};
   commonroad::PlanningProblem pp;

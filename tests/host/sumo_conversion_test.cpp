@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "box_obstacle.hpp"
 #include "sumo/plain_network.hpp"
 #include "sumo/recorded_routes.hpp"
 
@@ -64,14 +65,7 @@ TEST(PlainNetwork, LaneletsThatMeetShareANodeAndAreConnected) {
 
 /// A car recorded along +x at 10 m/s from (x, y), steps first .. first + n.
 Obstacle car(int id, double x, double y, int first, int n, const char* type = "car") {
-  Obstacle o;
-  o.id = id;
-  o.dynamic = true;
-  o.type = type;
-  o.shapes = {commonroad::Shape{}};
-  o.shapes[0].length = 4.5;
-  o.shapes[0].width = 1.8;
-  o.initial = {first, x, y, 0.0, 10.0, 0.0, std::nullopt};
+  Obstacle o = test::box_obstacle(id, type, 4.5, 1.8, {first, x, y, 0.0, 10.0, 0.0, std::nullopt});
   for (int k = 1; k <= n; ++k) o.trajectory.push_back({first + k, x + 1.0 * k, y, 0.0, 10.0, 0.0, std::nullopt});
   return o;
 }
