@@ -24,6 +24,12 @@ std::vector<Point2> open_end(Point2 l0, Point2 r0, Point2 l1, Point2 r1) {
   return {l0, r0, {r0.x + tx, r0.y + ty}, {l0.x + tx, l0.y + ty}};
 }
 
+/// Bound points per piece of a long lanelet: its polygon in pieces of this many segments
+/// (each its own area with its own box), so that a query near it tests a few dozen edges
+/// instead of every one (a 20,000-point lanelet made the road bounds take 36 s). The union
+/// of the pieces is the lanelet: the distance to it is the same.
+constexpr std::size_t kPiecePoints = 64;
+
 }  // namespace
 
 LaneletUnion::LaneletUnion(const Scenario& sc) {
@@ -31,11 +37,26 @@ LaneletUnion::LaneletUnion(const Scenario& sc) {
   for (const auto& [id, l] : sc.lanelets)
     for (int s : l.successors) has_predecessor.insert(s);
   for (const auto& [id, l] : sc.lanelets) {
-    add(l.polygon());
+    add_lanelet(l);
     if (l.left.size() < 2 || l.right.size() < 2) continue;
     if (l.predecessors.empty() && !has_predecessor.count(id)) add(open_end(l.left[0], l.right[0], l.left[1], l.right[1]));
     const std::size_t n = l.left.size(), m = l.right.size();
     if (l.successors.empty()) add(open_end(l.left[n - 1], l.right[m - 1], l.left[n - 2], l.right[m - 2]));
+  }
+}
+
+void LaneletUnion::add_lanelet(const Lanelet& l) {
+  const std::size_t n = l.left.size();
+  // Bounds of unequal point counts have no pairs of points to cut at: whole.
+  if (n <= kPiecePoints || l.right.size() != n) {
+    add(l.polygon());
+    return;
+  }
+  for (std::size_t i = 0; i + 1 < n; i += kPiecePoints - 1) {
+    const std::size_t end = std::min(n, i + kPiecePoints);  // points i .. end - 1, overlapping at the cut
+    std::vector<Point2> piece(l.left.begin() + static_cast<std::ptrdiff_t>(i), l.left.begin() + static_cast<std::ptrdiff_t>(end));
+    for (std::size_t k = end; k-- > i;) piece.push_back(l.right[k]);
+    add(std::move(piece));
   }
 }
 

@@ -23,6 +23,7 @@ private:
     double x_lo, x_hi, y_lo, y_hi;
   };
   void add(std::vector<Point2> polygon);
+  void add_lanelet(const Lanelet& l);  ///< its polygon, in pieces where it is long
   std::vector<Area> areas_;
 };
 

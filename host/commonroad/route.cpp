@@ -1,5 +1,7 @@
 #include "commonroad/route.hpp"
 
+#include "rtplan/capacity.hpp"
+
 #include "commonroad/drivable_bounds.hpp"
 #include "commonroad/polyline.hpp"
 
@@ -425,21 +427,55 @@ std::vector<Point2> centre_line(const Scenario& sc, const std::vector<Leg>& legs
 
 /// `ref` cut to [start - 20 m, goal + tail_length] in whole segments (a lanelet can be
 /// kilometres long): from the last vertex before the one end to the first after the other.
+/// How near the reference may come back to its beginning beyond the goal [m].
+constexpr double kComeBack = 10.0;
+
 void cut_to_problem(std::vector<Point2>& ref, const Scenario& sc, const PlanningProblem& pp, const std::vector<int>& lanelets,
                     double tail_length) {
   std::vector<double> acc{0.0};
   for (std::size_t i = 1; i < ref.size(); ++i) acc.push_back(acc.back() + std::hypot(ref[i].x - ref[i - 1].x, ref[i].y - ref[i - 1].y));
   const double s_start = arc_of(ref, {pp.initial.x, pp.initial.y});
   double s_goal = s_start + 500.0;
-  if (const auto g = goal_point(sc, pp, lanelets)) s_goal = std::max(arc_of(ref, *g), s_start);
+  // The goal along the route from the start on: on a ring the goal lanelet is also behind
+  // the start (the predecessor before it), where its nearest point would cut the route short.
+  if (const auto g = goal_point(sc, pp, lanelets)) {
+    std::size_t from = 0;
+    while (from + 2 < ref.size() && acc[from + 1] <= s_start) ++from;
+    const std::vector<Point2> ahead(ref.begin() + static_cast<long>(from), ref.end());
+    s_goal = std::max(acc[from] + arc_of(ahead, *g), s_start);
+  }
   std::size_t i0 = 0, i1 = ref.size() - 1;
   while (i0 + 1 < ref.size() && acc[i0 + 1] <= s_start - 20.0) ++i0;
   while (i1 > i0 + 1 && acc[i1 - 1] >= s_goal + tail_length) --i1;
+  // On a ring the tail beyond the goal comes round to the start: the reference would lie on
+  // itself there, and the car's place on it be ambiguous. It ends before it comes back.
+  for (std::size_t i = i0 + 1; i <= i1; ++i) {
+    if (acc[i] <= s_goal) continue;
+    bool back = false;
+    for (std::size_t j = i0; j < ref.size() && acc[j] <= s_start + kComeBack && !back; ++j)
+      back = std::hypot(ref[i].x - ref[j].x, ref[i].y - ref[j].y) < kComeBack;
+    if (back) {
+      i1 = std::max(i - 1, i0 + 1);
+      break;
+    }
+  }
   const std::vector<Point2> cut(ref.begin() + static_cast<long>(i0), ref.begin() + static_cast<long>(i1) + 1);
   if (cut.size() >= 2) ref = cut;
 }
 
 }  // namespace
+
+void fit_to_capacity(std::vector<Point2>& pts, std::size_t capacity) {
+  if (pts.size() <= capacity || capacity < 2) return;
+  // Evenly by arc length, its ends kept: a map drawn with more points than the planner
+  // holds (a 1 km lanelet every 0.5 m) is the same road at a spacing it holds.
+  const double length = polyline_length(pts);
+  std::vector<Point2> out;
+  out.reserve(capacity);
+  for (std::size_t i = 0; i < capacity; ++i)
+    out.push_back(point_at(pts, length * static_cast<double>(i) / static_cast<double>(capacity - 1)));
+  pts = std::move(out);
+}
 
 Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_length) {
   // 1. The start lanelets, 2. the legs to a goal lanelet and 60 m beyond, 3. their centre
@@ -465,6 +501,7 @@ Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_leng
   legs.insert(legs.end(), extension.begin(), extension.end());
   r.reference = centre_line(sc, legs);
   cut_to_problem(r.reference, sc, pp, r.lanelets, tail_length);
+  fit_to_capacity(r.reference, kMaxPathPoints);
   drivable_bounds(LaneletUnion(sc), r.reference, kMaxRoadWidth, r.left, r.right);
   return r;
 }

@@ -40,6 +40,10 @@ inline constexpr double kRouteTail = 60.0;
 /// throws std::runtime_error with a message saying why when there is none (no lanelet
 /// under the initial state, goal unreachable).
 Route find_route(const Scenario& scenario, const PlanningProblem& problem, double tail_length = kRouteTail);
+/// Resamples `pts` evenly by arc length to `capacity` points (its ends kept) when it has more;
+/// otherwise leaves it as it is (every route the planner holds is unchanged).
+void fit_to_capacity(std::vector<Point2>& pts, std::size_t capacity);
+
 /// The middle of the first goal position (the middle of the goal lanelet on `route`, or
 /// the shape centre), if any.
 std::optional<Point2> goal_point(const Scenario& scenario, const PlanningProblem& problem,

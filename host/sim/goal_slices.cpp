@@ -76,7 +76,7 @@ std::vector<std::vector<Point2>> goal_polygons(const Scenario& sc, const commonr
 
 }  // namespace
 
-GoalSlices goal_slices(const Scenario& sc, const commonroad::GoalState& g, const ReferencePath& path) {
+GoalSlices goal_slices(const Scenario& sc, const commonroad::GoalState& g, const ReferencePath& path, double s_from) {
   GoalSlices out;
   const std::vector<std::vector<Point2>> polys = goal_polygons(sc, g);
   if (polys.empty()) return out;
@@ -95,6 +95,14 @@ GoalSlices goal_slices(const Scenario& sc, const commonroad::GoalState& g, const
     stretch_s.back().push_back(s);
     stretch_span.back().push_back(sp);
   }
+  // A stretch wholly behind s_from is one the car has left (on a ring, the goal lanelet
+  // is also the route's first metres): it does not count.
+  for (std::size_t i = stretch_s.size(); i-- > 0;)
+    if (!stretch_s[i].empty() && stretch_s[i].back() < s_from) {
+      stretch_s.erase(stretch_s.begin() + static_cast<std::ptrdiff_t>(i));
+      stretch_span.erase(stretch_span.begin() + static_cast<std::ptrdiff_t>(i));
+    }
+  if (stretch_s.empty()) return out;
   std::size_t pick = 0;
   auto extent = [&](std::size_t i) { return stretch_s[i].empty() ? 0.0 : stretch_s[i].back() - stretch_s[i].front(); };
   for (std::size_t i = 0; i < stretch_s.size(); ++i)

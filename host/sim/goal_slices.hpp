@@ -23,8 +23,10 @@ inline constexpr double kGoalMargin = 0.25;
 
 /// The slices of goal state `g` along `path`: at each arc length, the offsets of the
 /// normal line that lie inside one of the goal's lanelets or shapes (the interval nearest
-/// the path), less kGoalMargin; the first stretch of arc length where there are any.
-GoalSlices goal_slices(const commonroad::Scenario& sc, const commonroad::GoalState& g, const ReferencePath& path);
+/// the path), less kGoalMargin; the first stretch of arc length where there are any (of
+/// those that reach s_from [m] or beyond: one wholly behind the car's start is left out).
+GoalSlices goal_slices(const commonroad::Scenario& sc, const commonroad::GoalState& g, const ReferencePath& path,
+                       double s_from = 0.0);
 
 /// The planner's GoalRegion at simulation step `step` (window relative to it); refers to
 /// `slices`, which must outlive the cycle.

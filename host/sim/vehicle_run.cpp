@@ -150,7 +150,9 @@ std::string VehicleRun::setup() {
     predictor_ = std::make_unique<LanePredictor>(sc_, opt_.prediction_settings);
     scene_->predict_with(predictor_.get());
   }
-  goal_slices_ = goal_slices(sc_, pp_.goals[0], planner_->reference_path());
+  Projection start{};
+  planner_->reference_path().project(pp_.initial.x, pp_.initial.y, start);
+  goal_slices_ = goal_slices(sc_, pp_.goals[0], planner_->reference_path(), start.s);
   if (opt_.traffic_rules) {
     rules_ = commonroad::RouteRules(sc_, route, planner_->reference_path());
     priorities_ = commonroad::RoutePriorities(sc_, route, planner_->reference_path());

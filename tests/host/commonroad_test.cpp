@@ -1,6 +1,7 @@
 // CommonRoad loader, route, goal check and closed loop on real scenario files.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,8 @@
 #include "commonroad/lanelet_union.hpp"
 #include "commonroad/loader.hpp"
 #include "commonroad/route.hpp"
+#include "rtplan/capacity.hpp"
+#include "rtplan/planner.hpp"
 #include "rtplan/trajectory_verifier.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/goal.hpp"
@@ -479,6 +482,84 @@ TEST(ClosedLoop, AFollowerClosingInIsNotBrakedInFrontOf) {
   EXPECT_EQ(r.outcome, sim::RunOutcome::GoalReached) << r.message;
   ASSERT_TRUE(r.min_obstacle_distance_m.has_value());
   EXPECT_GT(*r.min_obstacle_distance_m, 1.0);
+}
+
+TEST(Route, ARouteDrawnWithMorePointsThanThePlannerHoldsIsResampledNotRefused) {
+  // Issue 42 item 3: a 1 km lanelet with a point every 0.5 m failed with PathCapacity; a
+  // 20,000-point lanelet took 36 s of road bounds first. The route is the same road at a
+  // spacing the planner holds, and the lanelet's area is queried piece by piece.
+  Scenario s;
+  Lanelet l;
+  l.id = 1;
+  for (int i = 0; i <= 2000; ++i) {
+    const double x = 0.5 * i, y = 5.0 * std::sin(x / 100.0);
+    l.left.push_back({x, y + 1.75});
+    l.right.push_back({x, y - 1.75});
+    l.center.push_back({x, y});
+  }
+  s.lanelets[1] = l;
+  PlanningProblem pp;
+  pp.initial = {0, 20.0, 5.0 * std::sin(0.2), std::atan(0.05 * std::cos(0.2)), 10.0, 0.0, std::nullopt};
+  GoalState g;
+  g.lanelets = {1};
+  pp.goals = {g};
+  const Route r = find_route(s, pp);
+  EXPECT_LE(r.reference.size(), kMaxPathPoints);
+  EXPECT_GT(polyline_length(r.reference), 540.0);  // to the goal lanelet's middle and 60 m on: 1,100 points at 0.5 m
+  for (const Point2& p : r.reference) EXPECT_NEAR(p.y, 5.0 * std::sin(p.x / 100.0), 0.01) << p.x;  // on the road
+  PlannerConfig cfg;
+  Planner planner;
+  EXPECT_EQ(sim::init_planner(planner, cfg, r), PlanStatus::Ok);
+  // fit_to_capacity leaves a route the planner holds as it is.
+  std::vector<Point2> few = {{0, 0}, {1, 0}, {3, 0}};
+  fit_to_capacity(few, 10);
+  EXPECT_EQ(few.size(), 3u);
+  EXPECT_EQ(few[1].x, 1.0);
+  // The area in pieces is the area: distances agree with the lanelet's whole polygon.
+  const LaneletUnion pieces(s);
+  const std::vector<Point2> whole = l.polygon();
+  for (int k = 0; k < 200; ++k) {
+    const Point2 p{5.0 * k, 6.0 * std::sin(0.37 * k)};
+    const double d = point_in_polygon(p, whole) ? 0.0 : polyline_distance(p, whole);
+    EXPECT_NEAR(pieces.distance(p, 50.0), std::min(d, 50.0), 1e-9) << p.x << " " << p.y;
+  }
+}
+
+TEST(Route, AGoalOnTheStartLaneletsPredecessorOnARingIsDrivenRoundTo) {
+  // Issue 42 item 8: a ring of four lanelets (radius 50 m), the start on lanelet 1, the goal
+  // on lanelet 4 before it. The goal's nearest point on the route was taken behind the
+  // start (the 10 m of predecessor the route begins with): the route was cut 60 m after the
+  // start, and the car stopped at its end.
+  Scenario s;
+  const double r = 50.0, pi = std::acos(-1.0);
+  for (int k = 0; k < 4; ++k) {
+    Lanelet l;
+    l.id = k + 1;
+    for (int i = 0; i <= 20; ++i) {
+      const double phi = 0.5 * pi * (k + i / 20.0);
+      const Point2 u{std::cos(phi), std::sin(phi)};
+      l.left.push_back({(r - 1.75) * u.x, (r - 1.75) * u.y});  // counter-clockwise: left is inside
+      l.right.push_back({(r + 1.75) * u.x, (r + 1.75) * u.y});
+      l.center.push_back({r * u.x, r * u.y});
+    }
+    l.successors = {k == 3 ? 1 : k + 2};
+    l.predecessors = {k == 0 ? 4 : k};
+    s.lanelets[k + 1] = l;
+  }
+  PlanningProblem pp;
+  pp.initial = {0, r * std::cos(0.2), r * std::sin(0.2), 0.2 + 0.5 * pi, 8.0, 0.0, std::nullopt};
+  GoalState g;
+  g.lanelets = {4};
+  g.time = Interval{1, 600};
+  pp.goals = {g};
+  s.problems = {pp};
+  const Route route = find_route(s, pp);
+  EXPECT_GT(polyline_length(route.reference), 1.5 * pi * r);  // round to lanelet 4, not 60 m on
+  // ... and not on round over its own beginning.
+  const Point2 first = route.reference.front(), last = route.reference.back();
+  EXPECT_GT(std::hypot(last.x - first.x, last.y - first.y), 9.0);
+  const sim::SimResult res = sim::run_closed_loop(s, 0, {});
+  EXPECT_EQ(res.outcome, sim::RunOutcome::GoalReached) << res.message << " after " << res.steps << " steps";
 }
 
 TEST(Route, DegenerateGeometryIsAnErrorNamingTheLaneletOrIsDrivenPast) {
