@@ -27,6 +27,11 @@ std::size_t include_value(double value, FixedVector<double, N>& samples, std::si
   return nearest;
 }
 
+/// Targets within this of the state's own sample add none of their own [m, m/s]: a rounding
+/// difference (a map 5 km away gives d_now = -1e-13 for 0) must not change the sample set
+/// (it swapped one lateral sample, and the drive differed).
+constexpr double kSameSample = 1e-6;
+
 }  // namespace
 
 void make_samples(const SamplingConfig& c, double d_now, double v_now, double v_cap, SampleSet& out,
@@ -35,12 +40,13 @@ void make_samples(const SamplingConfig& c, double d_now, double v_now, double v_
   linspace(c.d_min, c.d_max, c.d_count, out.d);
   linspace(c.v_min, c.v_max, c.v_count, out.v);
   const std::size_t kept = include_value(d_now, out.d);
-  if (out.d.size() >= 2 && d_target != d_now) include_value(d_target, out.d, kept);
+  if (out.d.size() >= 2 && std::fabs(d_target - d_now) > kSameSample) include_value(d_target, out.d, kept);
   const double v_kept = std::fmin(std::fmax(v_now, 0.0), v_cap);
   const std::size_t kept_v = include_value(v_kept, out.v);
   // The desired speed as an end velocity, so a free road converges to it exactly instead
   // of hovering between two coarse samples.
-  if (out.v.size() >= 2 && v_target >= 0.0 && v_target != v_kept) include_value(std::fmin(v_target, v_cap), out.v, kept_v);
+  if (out.v.size() >= 2 && v_target >= 0.0 && std::fabs(v_target - v_kept) > kSameSample)
+    include_value(std::fmin(v_target, v_cap), out.v, kept_v);
 }
 
 void refine_lateral_samples(const SamplingConfig& c, double d_now, SampleSet& out) {

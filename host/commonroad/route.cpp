@@ -425,11 +425,28 @@ std::vector<Point2> centre_line(const Scenario& sc, const std::vector<Leg>& legs
   return ref;
 }
 
+/// How near the reference may come back to its beginning beyond the goal [m]: a lane's
+/// half width (a road that bends back runs a lane or more away; one that lies on itself, 0),
+/// and how far along it it must be to have come back (not just gone on) [m].
+constexpr double kComeBack = 2.0, kComeBackArc = 30.0;
+
+/// The last vertex of `ref` (arc lengths `acc`) at or before i1 and beyond s_goal before
+/// the reference comes back onto its part from vertex i0 to s_start + kComeBackArc (a ring:
+/// the tail beyond the goal runs round onto the start, where the car's place would be
+/// ambiguous); i1 when it does not.
+std::size_t before_coming_back(const std::vector<Point2>& ref, const std::vector<double>& acc, std::size_t i0, std::size_t i1,
+                               double s_start, double s_goal) {
+  for (std::size_t i = i0 + 1; i <= i1; ++i) {
+    if (acc[i] <= s_goal) continue;
+    for (std::size_t j = i0; j + 1 < ref.size() && acc[j] <= s_start + kComeBackArc; ++j)
+      if (acc[i] - acc[j + 1] > kComeBackArc && segment_distance(ref[i], ref[j], ref[j + 1]) < kComeBack)
+        return std::max(i - 1, i0 + 1);
+  }
+  return i1;
+}
+
 /// `ref` cut to [start - 20 m, goal + tail_length] in whole segments (a lanelet can be
 /// kilometres long): from the last vertex before the one end to the first after the other.
-/// How near the reference may come back to its beginning beyond the goal [m].
-constexpr double kComeBack = 10.0;
-
 void cut_to_problem(std::vector<Point2>& ref, const Scenario& sc, const PlanningProblem& pp, const std::vector<int>& lanelets,
                     double tail_length) {
   std::vector<double> acc{0.0};
@@ -447,18 +464,7 @@ void cut_to_problem(std::vector<Point2>& ref, const Scenario& sc, const Planning
   std::size_t i0 = 0, i1 = ref.size() - 1;
   while (i0 + 1 < ref.size() && acc[i0 + 1] <= s_start - 20.0) ++i0;
   while (i1 > i0 + 1 && acc[i1 - 1] >= s_goal + tail_length) --i1;
-  // On a ring the tail beyond the goal comes round to the start: the reference would lie on
-  // itself there, and the car's place on it be ambiguous. It ends before it comes back.
-  for (std::size_t i = i0 + 1; i <= i1; ++i) {
-    if (acc[i] <= s_goal) continue;
-    bool back = false;
-    for (std::size_t j = i0; j < ref.size() && acc[j] <= s_start + kComeBack && !back; ++j)
-      back = std::hypot(ref[i].x - ref[j].x, ref[i].y - ref[j].y) < kComeBack;
-    if (back) {
-      i1 = std::max(i - 1, i0 + 1);
-      break;
-    }
-  }
+  i1 = before_coming_back(ref, acc, i0, i1, s_start, s_goal);
   const std::vector<Point2> cut(ref.begin() + static_cast<long>(i0), ref.begin() + static_cast<long>(i1) + 1);
   if (cut.size() >= 2) ref = cut;
 }

@@ -557,7 +557,7 @@ TEST(Route, AGoalOnTheStartLaneletsPredecessorOnARingIsDrivenRoundTo) {
   EXPECT_GT(polyline_length(route.reference), 1.5 * pi * r);  // round to lanelet 4, not 60 m on
   // ... and not on round over its own beginning.
   const Point2 first = route.reference.front(), last = route.reference.back();
-  EXPECT_GT(std::hypot(last.x - first.x, last.y - first.y), 9.0);
+  EXPECT_GT(std::hypot(last.x - first.x, last.y - first.y), 2.0);
   const sim::SimResult res = sim::run_closed_loop(s, 0, {});
   EXPECT_EQ(res.outcome, sim::RunOutcome::GoalReached) << res.message << " after " << res.steps << " steps";
 }
