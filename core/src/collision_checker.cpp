@@ -64,7 +64,8 @@ bool meet_in_step(const CandidateGeometry& g, const FootprintSpec& spec, const O
   // As the ego's swept box grows (sweep_steps): the bulge of its turn, the sagitta of its path.
   const double bulge = radius * (1.0 - std::sqrt(std::fabs(0.5 * (1.0 + c))));
   const double k0 = std::fabs(g.kappa[i - 1]), k1 = std::fabs(g.kappa[i]);
-  const double kappa = (k0 > k1 ? k0 : k1) + spec.kappa_step;
+  const double k_step = (k0 > k1 ? k0 : k1) + spec.kappa_step;
+  const double kappa = k_step < spec.kappa_max ? k_step : spec.kappa_max;
   const double grow = bulge + kappa * (dx * dx + dy * dy) * 0.125;
   const OrientedBox ego{g.x[i], g.y[i], g.hx[i], g.hy[i], spec.half_length + grow, spec.half_width + grow};
   // Touching at t_i itself settles it without the relative sweep; bounding circles apart

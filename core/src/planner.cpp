@@ -23,7 +23,7 @@ PlanStatus Planner::init(const PlannerConfig& config, std::span<const Point2> re
   config_ = config;
   limits_ = FeasibilityLimits::from(config.vehicle, config.horizon.dt);
   footprint_ = {0.5 * config.vehicle.length, 0.5 * config.vehicle.width, limits_.kappa_step_max,
-                config.collision.road_tolerance};
+                config.collision.road_tolerance, limits_.kappa_max};
   ready_ = true;
   return PlanStatus::Ok;
 }

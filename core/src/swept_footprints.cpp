@@ -15,7 +15,7 @@ namespace {
 /// box spans these and the footprint at t_i, [-hl, hl] x [-hw, hw].
 RTPLAN_KERNEL void sweep_steps(std::size_t from, std::size_t last, std::size_t off, const double* __restrict x,
                                const double* __restrict y, const double* __restrict hx, const double* __restrict hy,
-                               const double* __restrict kap, double hl, double hw, double kappa_step, double radius,
+                               const double* __restrict kap, double hl, double hw, double kappa_step, double kappa_max, double radius,
                                double* __restrict ocx, double* __restrict ocy, double* __restrict ohl,
                                double* __restrict ohw, double* __restrict orr) {
   // Restrict parameters: no run-time alias checks per chunk, and the loop vectorises.
@@ -35,7 +35,8 @@ RTPLAN_KERNEL void sweep_steps(std::size_t from, std::size_t last, std::size_t o
     // one, and the loop would not vectorise).
     const double bulge = radius * (1.0 - std::sqrt(std::fabs(0.5 * (1.0 + c))));
     const double k0 = std::fabs(kap[i - 1]), k1 = std::fabs(kap[i]);
-    const double kappa = (k0 > k1 ? k0 : k1) + kappa_step;
+    const double k_step = (k0 > k1 ? k0 : k1) + kappa_step;
+    const double kappa = k_step < kappa_max ? k_step : kappa_max;
     const double grow = bulge + kappa * (dx * dx + dy * dy) * 0.125;
     const double l = 0.5 * (hi_u - lo_u) + grow, w = 0.5 * (hi_n - lo_n) + grow;
     ocx[i - off] = x[i] + mu * ux - mn * uy;
@@ -65,7 +66,7 @@ void sweep_footprints(const CandidateGeometry& g, const FootprintSpec& spec, std
   // Steps from >= 1 (step 0 is done above), so step i - 1 exists; entry i - first is step i.
   // The kernel may run on to whole vectors (entries below kRoom, steps below kMaxPoints).
   sweep_steps(from, vector_count(last, from), first, g.x, g.y, g.hx, g.hy, g.kappa, spec.half_length,
-              spec.half_width, spec.kappa_step, radius, out.cx, out.cy, out.half_length, out.half_width, out.radius);
+              spec.half_width, spec.kappa_step, spec.kappa_max, radius, out.cx, out.cy, out.half_length, out.half_width, out.radius);
   for (std::size_t j = out.count; j < kBroadChunk; ++j) {  // a short chunk: padded with its first
     out.cx[j] = out.cx[0];
     out.cy[j] = out.cy[0];

@@ -48,6 +48,24 @@ TEST_F(PlannerTest, DefaultScenePlansOk) {
   EXPECT_EQ(out->cost.total, out->candidates[static_cast<std::size_t>(out->selected)].cost.total);
 }
 
+// Issue 42 item 15: a looser curvature-rate limit never leaves fewer feasible candidates.
+// kappa_dot_max 1000 made the swept boxes of the in-step collision check metres wide (the
+// curvature within a step bounded by its ends' plus kappa_dot_max dt, not by kappa_max):
+// 82 feasible became 0 and the default scene an Emergency.
+TEST_F(PlannerTest, ALooserCurvatureRateLimitNeverLeavesFewerFeasibleCandidates) {
+  const PlannerInput in = default_planner_input();
+  std::uint32_t before = 0;
+  for (const double kappa_dot_max : {0.4, 1.0, 10.0, 1000.0}) {
+    PlannerConfig c;
+    c.vehicle.kappa_dot_max = kappa_dot_max;
+    ASSERT_EQ(planner->init(c, default_reference_path(), default_left_boundary(), default_right_boundary()), PlanStatus::Ok);
+    ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok) << kappa_dot_max;
+    EXPECT_GE(out->feasible_count, before) << kappa_dot_max;
+    EXPECT_GT(out->feasible_count, 0u) << kappa_dot_max;
+    before = out->feasible_count;
+  }
+}
+
 TEST_F(PlannerTest, CandidateTrajectoryReproducesTheSelection) {
   ASSERT_EQ(planner->plan(default_planner_input(), *out), PlanStatus::Ok);
   Trajectory t;

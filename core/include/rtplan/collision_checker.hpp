@@ -6,6 +6,7 @@
 /// a collision between two samples cannot be missed. Broad phase: bounding circles.
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 
 #include "rtplan/arc_length_lateral.hpp"
 #include "rtplan/capacity.hpp"
@@ -40,6 +41,10 @@ struct FootprintSpec {
   double half_width = 0.0;      ///< [m]
   double kappa_step = 0.0;      ///< largest curvature change between steps [1/m]
   double road_tolerance = 0.0;  ///< a corner may be this far beyond a road limit [m]
+  /// The largest curvature the vehicle drives [1/m]: the curvature within a step is at most
+  /// its ends' plus kappa_step, and never beyond this (a loose kappa_dot_max, 1000, made
+  /// every swept box metres wide and every candidate collide).
+  double kappa_max = std::numeric_limits<double>::infinity();
 };
 
 /// Verdict of the checks: None, Collision or OffRoad, with the step and obstacle index.
