@@ -142,7 +142,10 @@ std::vector<std::vector<std::size_t>> LanePredictor::branches(const Match& m, do
 std::vector<std::vector<Pose>> LanePredictor::predict(const commonroad::State& now, std::size_t points, double dt) const {
   const double v = std::fabs(now.v);
   const double horizon = points > 0 ? static_cast<double>(points - 1) * dt : 0.0;
-  const double length = predicted_distance(v, now.a, horizon);
+  // A vehicle speeding up gets a second future that goes on doing so (a follower closing in
+  // is a threat as fast as it may come, not as it is now).
+  const bool speeding = now.a > settings_.speeding_accel;
+  const double length = speeding ? v * horizon + 0.5 * now.a * horizon * horizon : predicted_distance(v, now.a, horizon);
   Match m;
   if (v < settings_.standing_speed || !match(now, m)) {
     // Standing, or on no lanelet in its direction: where it is, or straight on at its speed.
@@ -164,6 +167,13 @@ std::vector<std::vector<Pose>> LanePredictor::predict(const commonroad::State& n
     std::vector<Pose> poses{{now.x, now.y, now.theta}};
     for (std::size_t i = 1; i < points; ++i) poses.push_back(pose_on(path, arc, m.s + predicted_distance(v, now.a, static_cast<double>(i) * dt), m.d));
     out.push_back(std::move(poses));
+    if (!speeding) continue;
+    std::vector<Pose> faster{{now.x, now.y, now.theta}};
+    for (std::size_t i = 1; i < points; ++i) {
+      const double t = static_cast<double>(i) * dt;
+      faster.push_back(pose_on(path, arc, m.s + v * t + 0.5 * now.a * t * t, m.d));
+    }
+    out.push_back(std::move(faster));
   }
   return out;
 }

@@ -4,9 +4,10 @@
 /// (`rtplan sim --traffic sumo`, and recorded runs with `--prediction model`).
 ///
 /// The model: along the lanelet's centre line at the vehicle's lateral offset, at its speed,
-/// braking on at its deceleration to a standstill when it brakes (a car that speeds up is
-/// not assumed to keep doing so); at the first fork ahead one hypothesis per successor (up
-/// to PredictionSettings::max_hypotheses), at later forks the straightest. A vehicle on no
+/// braking on at its deceleration to a standstill when it brakes; one that speeds up (above
+/// PredictionSettings::speeding_accel) gets a second future that keeps speeding up (a
+/// follower closing in is a threat as fast as it may come); at the first fork ahead one
+/// hypothesis per successor (up to max_hypotheses), at later forks the straightest. A vehicle on no
 /// lanelet in its direction keeps its speed and heading (a straight line).
 #include <cstddef>
 #include <vector>
@@ -22,6 +23,8 @@ struct PredictionSettings {
   double match_heading = 0.6;   ///< most its heading may differ from the lane's [rad] (34 degrees)
   std::size_t max_hypotheses = 3;  ///< futures at the first fork ahead
   double standing_speed = 0.1;  ///< below it a vehicle is predicted to stand [m/s]
+  /// Above this acceleration a vehicle also gets a future that keeps accelerating [m/s^2].
+  double speeding_accel = 0.5;
 };
 
 /// Which recorded-run prediction the planner gets (`rtplan sim --prediction`).

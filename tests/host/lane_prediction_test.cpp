@@ -103,6 +103,18 @@ TEST(LanePredictor, AForkAheadGivesOneHypothesisPerBranch) {
   EXPECT_EQ(LanePredictor(s, one).predict(State{0, 10.0, 0.0, 0.0, 10.0, 0.0, std::nullopt}, 31, 0.1).size(), 1u);
 }
 
+TEST(LanePredictor, AVehicleSpeedingUpAlsoGetsAFutureThatKeepsSpeedingUp) {
+  // A follower closing in at 10 m/s and 2 m/s^2: at its speed (20 m in 2 s) and, as a second
+  // hypothesis, still accelerating (24 m); one below speeding_accel gets the first only.
+  const Scenario s = straight_road();
+  const LanePredictor p(s);
+  const auto f = p.predict(State{0, 10.0, 0.0, 0.0, 10.0, 2.0, std::nullopt}, 21, 0.1);
+  ASSERT_EQ(f.size(), 2u);
+  EXPECT_NEAR(f[0][20].x, 30.0, 1e-9);
+  EXPECT_NEAR(f[1][20].x, 34.0, 1e-9);
+  EXPECT_EQ(p.predict(State{0, 10.0, 0.0, 0.0, 10.0, 0.3, std::nullopt}, 21, 0.1).size(), 1u);
+}
+
 TEST(LanePredictor, BrakingStopsStandingStaysAndOffTheLanesItGoesStraight) {
   const Scenario s = straight_road();
   const LanePredictor p(s);
