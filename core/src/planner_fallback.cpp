@@ -2,6 +2,8 @@
 // braking collides, the candidate that collides latest.
 #include "rtplan/fallback.hpp"
 #include "rtplan/planner.hpp"
+
+#include "rtplan/trajectory_verifier.hpp"
 #include "rtplan/steered_stop.hpp"
 
 namespace rtplan {
@@ -63,6 +65,17 @@ void Planner::make_braking_profile(std::size_t l) {
   compute_kinematics(lon_, p, fallback_lat_, kin_);
 }
 
+bool Planner::steps_within_friction(const Trajectory& t) const {
+  // Its points are within the friction circle; the steps between them must be too, as the
+  // supervisor's check and the simulation's judge measure them (speed change and heading
+  // change over each step): an emergency that brakes while turning needed 12.3 m/s^2
+  // between two points that each needed less than 11.5.
+  const double cap = limits_.friction_max * (1.0 + VerifyTolerances{}.friction);
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (step_acceleration(t[i - 1], t[i]) > cap) return false;
+  return true;
+}
+
 std::size_t Planner::choose_fallback(PlannerOutput& out) {
   // Only drivable plans count. First the braking profiles (gentlest first) that pass the
   // kinematic checks, friction circle included; then the steered stops, drivable by
@@ -80,9 +93,12 @@ std::size_t Planner::choose_fallback(PlannerOutput& out) {
       make_braking_profile(l);
       if (check_feasibility(kin_, lon_.ref_dtheta[kMaxLonProfiles], lon_.points, limits_).reason != RejectReason::None)
         continue;
+      write_trajectory(path_, lon_, kMaxLonProfiles, fallback_lat_, config_.horizon.dt, out.trajectory);
+      if (!steps_within_friction(out.trajectory)) continue;
       hit = check_fallback(out);
     } else {
       hit = check_steered_stop(fallback_level_decel(l - levels), out);
+      if (!steps_within_friction(out.trajectory)) continue;
     }
     const Impact impact = impact_of(hit, [&](std::size_t i) { return l < levels ? kin_.v[i] : out.trajectory[i].v; });
     if (!impact.better_than(chosen_impact)) continue;

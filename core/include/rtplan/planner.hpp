@@ -153,6 +153,8 @@ private:
   /// The fallback's choice among its options (see planner_fallback.cpp); sets out.status
   /// (Fallback or Emergency) and, for Emergency, the collision it meets.
   std::size_t choose_fallback(PlannerOutput& out);
+  /// Whether every step of `t` needs no more than the friction circle (with the verifier's slack).
+  [[nodiscard]] bool steps_within_friction(const Trajectory& t) const;
   PlanStatus write_fallback(double v_des, PlannerOutput& out);
   void take_latest_collision(PlannerOutput& out);
   /// The free candidate `best` as the cycle's plan (status Ok; no fallback, no collision).
