@@ -9,15 +9,10 @@
 
 #include "rtplan/trajectory_verifier.hpp"
 #include "sim/goal.hpp"
+#include "sim/quantile.hpp"
 
 namespace rtplan::sim {
 namespace {
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
-}
 
 }  // namespace
 

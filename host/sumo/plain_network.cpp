@@ -13,12 +13,6 @@
 namespace rtplan::sumo {
 namespace {
 
-std::string num(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 3);
-  return std::string(buf, r.ptr);
-}
-
 /// Farthest apart a lanelet's end and its successor's start may be to meet at a node [m].
 constexpr double kJoinDistance = 2.0;
 /// Half the side of a node's square junction shape [m].
@@ -67,6 +61,12 @@ bool joinable(Ends& ends, const std::vector<std::vector<Point2>>& centres, std::
 }
 
 }  // namespace
+
+std::string sumo_number(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 3);
+  return std::string(buf, r.ptr);
+}
 
 std::string edge_id(int lanelet) {
   std::string id = "l";  // appended, not "l" + ...: GCC 12 warns falsely (-Wrestrict) on the latter
@@ -129,9 +129,9 @@ std::string nodes_xml(Lanes& l, std::map<std::size_t, std::string>& node_id) {
     // of a fork or merge overlap and cuts them back by metres, to a few centimetres on short
     // lanelets (on which SUMO 1.15 then trips an internal assertion).
     const double x = sn.first.x / sn.second, y = sn.first.y / sn.second, h = kNodeHalfSide;
-    nodes << "  <node id=\"" << id << "\" x=\"" << num(x) << "\" y=\"" << num(y) << "\" type=\"priority\" shape=\"" << num(x - h)
-          << "," << num(y - h) << " " << num(x + h) << "," << num(y - h) << " " << num(x + h) << "," << num(y + h) << " "
-          << num(x - h) << "," << num(y + h) << "\"/>\n";
+    nodes << "  <node id=\"" << id << "\" x=\"" << sumo_number(x) << "\" y=\"" << sumo_number(y) << "\" type=\"priority\" shape=\"" << sumo_number(x - h)
+          << "," << sumo_number(y - h) << " " << sumo_number(x + h) << "," << sumo_number(y - h) << " " << sumo_number(x + h) << "," << sumo_number(y + h) << " "
+          << sumo_number(x - h) << "," << sumo_number(y + h) << "\"/>\n";
   }
   nodes << "</nodes>\n";
   return nodes.str();
@@ -152,9 +152,9 @@ PlainNetwork plain_network(const commonroad::Scenario& sc, double speed) {
   for (std::size_t k = 0; k < l.lanelets.size(); ++k) {
     const int id = l.lanelets[k]->id;
     edges << "  <edge id=\"" << edge_id(id) << "\" from=\"" << node_id[l.ends.root(2 * k)] << "\" to=\""
-          << node_id[l.ends.root(2 * k + 1)] << "\" numLanes=\"1\" speed=\"" << num(speed) << "\" width=\""
-          << num(mean_width(*l.lanelets[k])) << "\" shape=\"";
-    for (std::size_t i = 0; i < l.centres[k].size(); ++i) edges << (i == 0 ? "" : " ") << num(l.centres[k][i].x) << "," << num(l.centres[k][i].y);
+          << node_id[l.ends.root(2 * k + 1)] << "\" numLanes=\"1\" speed=\"" << sumo_number(speed) << "\" width=\""
+          << sumo_number(mean_width(*l.lanelets[k])) << "\" shape=\"";
+    for (std::size_t i = 0; i < l.centres[k].size(); ++i) edges << (i == 0 ? "" : " ") << sumo_number(l.centres[k][i].x) << "," << sumo_number(l.centres[k][i].y);
     edges << "\" spreadType=\"center\"/>\n";
     for (const int s : l.lanelets[k]->successors)
       if (std::find(net.joined.begin(), net.joined.end(), std::pair{id, s}) != net.joined.end())

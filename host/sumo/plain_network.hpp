@@ -23,6 +23,9 @@ struct PlainNetwork {
   std::vector<std::pair<int, int>> joined;
 };
 
+/// A value as SUMO's files get it: fixed-point to three decimals (millimetres, mm/s).
+std::string sumo_number(double v);
+
 /// SUMO's edge id of lanelet `id` ("l<id>").
 std::string edge_id(int lanelet);
 

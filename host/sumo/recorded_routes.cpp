@@ -26,12 +26,6 @@ constexpr double kStanding = 0.1;
 /// Lanelets searched between two recorded lanelets that are not successors [-].
 constexpr int kGapDepth = 6;
 
-std::string num(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, 3);
-  return std::string(buf, r.ptr);
-}
-
 /// The lanelet a state lies on (nearest centre line within kOnLane, heading within
 /// kHeading) and its arc length there; 0 for none.
 int lanelet_of(const Scenario& sc, const State& s, double& arc) {
@@ -136,8 +130,8 @@ RecordedRoutes recorded_routes(const Scenario& sc, const commonroad::PlanningPro
     }
     const std::string id = std::to_string(o.id);
     const double top = top_speed(o, sc.dt);
-    out.routes += "  <vType id=\"t" + id + "\" length=\"" + num(o.shapes[0].length) + "\" width=\"" + num(o.shapes[0].width) +
-                  "\" maxSpeed=\"" + num(std::max(top, kStanding)) + "\" accel=\"2.6\" decel=\"4.5\" emergencyDecel=\"9.0\" sigma=\"0\" minGap=\"2.0\"/>\n" +
+    out.routes += "  <vType id=\"t" + id + "\" length=\"" + sumo_number(o.shapes[0].length) + "\" width=\"" + sumo_number(o.shapes[0].width) +
+                  "\" maxSpeed=\"" + sumo_number(std::max(top, kStanding)) + "\" accel=\"2.6\" decel=\"4.5\" emergencyDecel=\"9.0\" sigma=\"0\" minGap=\"2.0\"/>\n" +
                   "  <route id=\"r" + id + "\" edges=\"" + route + "\"/>\n";
     out.insertions.push_back({start->step, id, "r" + id, "t" + id, start->x, start->y, start->theta, std::fabs(start->v), o.shapes[0].length,
                              top < kStanding});

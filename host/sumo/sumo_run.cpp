@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sim/polygon_judge.hpp"
+#include "sim/quantile.hpp"
 #include "sim/vehicle_run.hpp"
 #include "sumo/sumo_traffic.hpp"
 
@@ -14,12 +15,6 @@ namespace {
 
 using commonroad::Obstacle;
 using commonroad::Scenario;
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5)];
-}
 
 /// The first CommonRoad id above every id of the file (lanelets, signs, lights, obstacles,
 /// problems): the SUMO vehicles' ids start there.
@@ -131,10 +126,10 @@ public:
   /// The ego's result with the traffic's report; once.
   sim::SimResult result() {
     report_.ego_insertions = traffic_.ego_insertions();
-    report_.traffic_ms_median = quantile(traffic_ms_, 0.5);
-    report_.traffic_ms_max = quantile(traffic_ms_, 1.0);
-    report_.plan_ms_median = quantile(plan_ms_, 0.5);
-    report_.plan_ms_max = quantile(plan_ms_, 1.0);
+    report_.traffic_ms_median = sim::quantile(traffic_ms_, 0.5);
+    report_.traffic_ms_max = sim::quantile(traffic_ms_, 1.0);
+    report_.plan_ms_median = sim::quantile(plan_ms_, 0.5);
+    report_.plan_ms_max = sim::quantile(plan_ms_, 1.0);
     sim::SimResult r = run_.result();
     r.traffic = report_;
     return r;
