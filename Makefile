@@ -12,7 +12,7 @@ DEB_PACKAGES := cmake ninja-build g++ make libgtest-dev libgmock-dev libbenchmar
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps build package demo sim-check sim-check-sumo test test-long test-release test-sanitize test-memcheck test-python-install fuzz fuzz-build embedded zephyr bench bench-instructions bench-dds-flood clean
+.PHONY: all deps build package demo sim-check sim-check-sumo test test-long test-release test-sanitize test-memcheck test-python-install fuzz fuzz-build embedded zephyr bench bench-instructions bench-wcet bench-dds-flood clean
 # Seconds each fuzzer runs: short in `make test`, long in `make fuzz`.
 FUZZ_SECONDS ?= 20
 FUZZ_TARGETS := commonroad config planner dds sim
@@ -173,6 +173,16 @@ bench: build
 # Executed instructions per trajectory for each case of issue 20's table, with its target.
 bench-instructions: build
 	bash bench/instruction_table.sh
+
+# The worst cycle, measured (docs/wcet.md): every cycle of every run of WCET_SETS recorded
+# (rtplan sim --record-every-cycle), replayed on the Cortex-R52 in QEMU (instructions) and on
+# the host, compared bit for bit; the distribution, the ten worst cycles and the plot in
+# out/wcet/ (report.md, wcet.png). About 15 minutes on 2 cores for the three sets.
+WCET_SETS ?= scenarios scenarios-large scenarios-pool
+bench-wcet: build
+	cmake --preset arm-r52 -DRTPLAN_WERROR=$(WERROR)
+	cmake --build --preset arm-r52 -j $(JOBS) --target rtplan_replay.elf
+	bash bench/wcet.sh out/wcet $(JOBS) $(POOL_DIR) $(WCET_SETS)
 
 # The DDS node's (FLOOD_PROCESS=supervisor: the supervisor's) memory under a flood of
 # FLOOD_RATE states a second for FLOOD_SECONDS; FLOOD_KIND=objects with as many obstacle

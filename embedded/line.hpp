@@ -14,6 +14,11 @@ class Line {
     while (*s != '\0') put(*s++);
     return *this;
   }
+  /// Appends the first n characters of s (a name that is not NUL-terminated).
+  Line& text(const char* s, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) put(s[i]);
+    return *this;
+  }
   /// Appends an unsigned decimal.
   Line& dec(std::uint64_t v) {
     char digits[20];

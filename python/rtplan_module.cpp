@@ -505,7 +505,7 @@ PYBIND11_MODULE(_rtplan, m) {
   m.attr("__version__") = RTPLAN_VERSION;
   m.doc() = "rtplan: deterministic real-time Frenet trajectory planner";
   py::enum_<PlanStatus> status(m, "PlanStatus", "Outcome (>= 0) or error (< 0) of init and plan");
-  for (PlanStatus s : {PlanStatus::Ok, PlanStatus::Fallback, PlanStatus::Emergency, PlanStatus::InvalidInput,
+  for (PlanStatus s : {PlanStatus::Ok, PlanStatus::Fallback, PlanStatus::Emergency, PlanStatus::BudgetExhausted, PlanStatus::InvalidInput,
                        PlanStatus::NotInitialized, PlanStatus::InvalidConfig, PlanStatus::PathTooShort,
                        PlanStatus::PathNotFinite, PlanStatus::PathSelfIntersecting, PlanStatus::PathCurvatureTooHigh,
                        PlanStatus::PathCapacity, PlanStatus::OutsideProjectionDomain, PlanStatus::Capacity})

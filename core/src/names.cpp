@@ -10,6 +10,7 @@ const char* to_string(PlanStatus s) {
     case PlanStatus::Ok: return "Ok";
     case PlanStatus::Fallback: return "Fallback";
     case PlanStatus::Emergency: return "Emergency";
+    case PlanStatus::BudgetExhausted: return "BudgetExhausted";
     case PlanStatus::InvalidInput: return "InvalidInput";
     case PlanStatus::NotInitialized: return "NotInitialized";
     case PlanStatus::InvalidConfig: return "InvalidConfig";
@@ -38,6 +39,7 @@ const char* to_string(RejectReason r) {
     case RejectReason::SpeedLimit: return "SpeedLimit";
     case RejectReason::StopLine: return "StopLine";
     case RejectReason::Pruned: return "Pruned";
+    case RejectReason::OverBudget: return "OverBudget";
     case RejectReason::Count: break;
   }
   return "Unknown";

@@ -80,6 +80,9 @@ PlanStatus Planner::begin_cycle(const PlannerInput& input, PlannerOutput& out) {
   out.fallback_decel = 0.0;
   out.fallback_steered = false;
   out.collision_checks = out.narrow_tests = 0;
+  out.evaluations = 0;
+  out.budget_exhausted = false;
+  candidate_checks_ = 0;
   out.collision_obstacle = out.collision_step = -1;
   out.collision_ns = 0;
   out.candidates = {};
@@ -143,10 +146,11 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   const std::uint64_t t_checks = now();
   std::int32_t best = select_collision_free(v_des, out);
   // 8b. None is free: once more with the lateral offsets refined around the current one.
-  if (best < 0 && config_.sampling.refine_width > 0.0) best = refine_lateral(input, v_des, out);
+  // (None of the passes once the work budget is spent: they would evaluate nothing.)
+  if (best < 0 && !out.budget_exhausted && config_.sampling.refine_width > 0.0) best = refine_lateral(input, v_des, out);
   // 8c. Still none, and obstacles are why: once more with the end speeds refined around
   // the current one (the speed between a follower and a leader).
-  if (best < 0 && config_.sampling.refine_speed > 0.0 && config_.sampling.v_count >= 2 &&
+  if (best < 0 && !out.budget_exhausted && config_.sampling.refine_speed > 0.0 && config_.sampling.v_count >= 2 &&
       out.rejections[static_cast<std::size_t>(RejectReason::Collision)] > 0)
     best = refine_speed(in, v_des, out);
   out.collision_ns = (now() - t_checks) + (t_obstacles - t1);
@@ -155,10 +159,11 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   } else if (write_fallback(v_des, out) == PlanStatus::Emergency && out.collision_step >= 0) {
     // 9a. Braking meets an obstacle too: a free candidate that breaks a traffic rule to
     // avoid it, 9b. else the candidate that meets one latest, if later.
-    best = break_rules(v_des, out);
+    best = out.budget_exhausted ? -1 : break_rules(v_des, out);
     if (best >= 0) take_free_candidate(best, out);
     else take_latest_collision(out);
   }
+  if (best >= 0 && out.budget_exhausted) out.status = PlanStatus::BudgetExhausted;
   // 10. State 0 is the measured state, exactly (the Frenet round trip is ill-conditioned
   // for the heading at a near standstill).
   set_measured_start(input.ego, out.trajectory[0]);
@@ -327,7 +332,12 @@ void Planner::start_candidate(Candidate& c, std::size_t p, std::size_t q) const 
 
 void Planner::evaluate_one(Candidate& c, std::size_t p, std::size_t q, const CostContext& ctx, PlannerOutput& out) {
   start_candidate(c, p, q);
+  if (c.reason == RejectReason::None && !may_evaluate(out)) {
+    mark_over_budget(c, out);
+    return;
+  }
   if (c.reason == RejectReason::None) {
+    ++out.evaluations;
     if (low_speed_) {
       build_arc_lateral(c, arc_lat_);
       compute_kinematics(lon_, p, arc_lat_, kin_);

@@ -181,6 +181,10 @@ PlanStatus validate(const PlannerConfig& config, ErrorDetail& detail) {
   c.require(std::isfinite(config.fallback.settle_time) && config.fallback.settle_time >= 0.1 &&
                 config.fallback.settle_time <= 30.0,
             "fallback.settle_time must be in [0.1, 30] s");
+  c.require(config.budget.evaluations >= 1 && config.budget.evaluations <= 4 * kMaxCandidates,
+            "budget.evaluations must be in [1, 4 kMaxCandidates]");
+  c.require(config.budget.checks >= 1 && config.budget.checks <= 4 * kMaxCandidates,
+            "budget.checks must be in [1, 4 kMaxCandidates]");
   c.require(std::isfinite(config.collision.road_tolerance) && config.collision.road_tolerance >= 0.0 &&
                 config.collision.road_tolerance <= 2.0,
             "collision.road_tolerance must be in [0, 2] m");

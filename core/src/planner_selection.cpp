@@ -55,7 +55,30 @@ std::int32_t Planner::cheapest_unchecked() const {
   return best;
 }
 
+bool Planner::may_evaluate(const PlannerOutput& out) const {
+  return !config_.budget.enabled || out.evaluations < config_.budget.evaluations;
+}
+
+bool Planner::may_check() const { return !config_.budget.enabled || candidate_checks_ < config_.budget.checks; }
+
+void Planner::mark_over_budget(Candidate& c, PlannerOutput& out) {
+  c.reason = RejectReason::OverBudget;
+  c.cost = {};
+  c.cost.total = kInfinity;
+  ++out.rejections[static_cast<std::size_t>(RejectReason::OverBudget)];
+  out.budget_exhausted = true;
+}
+
+void Planner::leave_unchecked(PlannerOutput& out) {
+  for (Candidate& c : candidates_) {
+    if (c.reason != RejectReason::None || c.collision_checked) continue;
+    mark_over_budget(c, out);
+    --out.feasible_count;
+  }
+}
+
 bool Planner::check_and_mark(Candidate& c, PlannerOutput& out) {
+  ++candidate_checks_;
   const CollisionResult r = check_candidate(c, out);
   c.collision_checked = true;
   if (r.reason == RejectReason::None) return true;
@@ -73,8 +96,9 @@ std::int32_t Planner::select_collision_free(double v_des, PlannerOutput& out) {
   if (!config_.collision.check_all) {
     // Lazily in cost order: each candidate at most once, so at most candidate_count checks
     // of at most (N + 1) x obstacles shape tests.
-    for (std::int32_t i = cheapest_unchecked(); i >= 0; i = cheapest_unchecked())
+    for (std::int32_t i = cheapest_unchecked(); i >= 0 && may_check(); i = cheapest_unchecked())
       if (check_and_mark(candidates_[static_cast<std::size_t>(i)], out)) return i;
+    leave_unchecked(out);
     return -1;
   }
   // Every feasible candidate, in index order (the candidates of one longitudinal profile
@@ -85,11 +109,13 @@ std::int32_t Planner::select_collision_free(double v_des, PlannerOutput& out) {
   for (std::size_t i = 0; i < candidates_.size(); ++i) {
     Candidate& c = candidates_[i];
     if (c.reason != RejectReason::None || c.collision_checked) continue;
+    if (!may_check()) break;
     if (check_and_mark(c, out) && c.cost.total < best) {
       best = c.cost.total;
       selected = static_cast<std::int32_t>(i);
     }
   }
+  leave_unchecked(out);  // those the checks did not reach (none within budget)
   return selected;
 }
 
@@ -98,31 +124,49 @@ std::int32_t Planner::select_in_bound_order(const CostContext& ctx, const CostBo
   // The lazy selection's result, evaluating only what it needs: `best` is the cheapest
   // evaluated, feasible and unchecked candidate (ties to the lower index). Once it costs
   // less than the least bound still pending, no pending candidate can cost as little, so
-  // it is the one the lazy order checks next.
+  // it is the one the lazy order checks next. With the work budget's evaluations spent, a
+  // candidate is still popped (its bound refined) but not evaluated; with its checks spent,
+  // nothing more is checked.
   std::int32_t best = -1;
+  bool checks_spent = false;
   for (;;) {
     const double next = pending_.empty() ? kInfinity : pending_.least_bound();
     if (best >= 0 && candidates_[static_cast<std::size_t>(best)].cost.total < next) {
+      if (!may_check()) {
+        checks_spent = true;
+        best = -1;
+        break;
+      }
       if (check_and_mark(candidates_[static_cast<std::size_t>(best)], out)) break;
       best = cheapest_unchecked();  // pending candidates have reason Pruned: not among them
       continue;
     }
-    if (pending_.empty()) return -1;  // every candidate evaluated, none feasible and free
+    if (pending_.empty()) break;  // every candidate reached, none feasible and free
     const std::uint16_t i = pending_.pop();
     Candidate& c = candidates_[i];
     if (refine_bound(c, i, bound_ctx)) continue;  // back in the order with its own bound
+    if (!may_evaluate(out)) {
+      mark_over_budget(c, out);
+      continue;
+    }
     evaluate_one(c, c.lon, c.lat, ctx, out);
     if (c.reason != RejectReason::None) continue;
     const double limit = best >= 0 ? candidates_[static_cast<std::size_t>(best)].cost.total : kInfinity;
     if (c.cost.total < limit || (c.cost.total == limit && best >= 0 && i < best)) best = i;
   }
-  // The rest are pruned: their bounds exceed the selected candidate's cost.
+  // The rest are pruned (their bounds exceed the selected candidate's cost) or, the checks
+  // spent before they were reached, over the budget.
   for (std::size_t k = 0; k < pending_.size(); ++k) {
     Candidate& c = candidates_[pending_.left()[k]];
+    if (checks_spent) {
+      mark_over_budget(c, out);
+      continue;
+    }
     c.cost = {};
     c.cost.total = kInfinity;
+    ++out.rejections[static_cast<std::size_t>(RejectReason::Pruned)];
   }
-  out.rejections[static_cast<std::size_t>(RejectReason::Pruned)] += static_cast<std::uint32_t>(pending_.size());
+  if (checks_spent) leave_unchecked(out);
   return best;
 }
 

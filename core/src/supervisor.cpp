@@ -34,7 +34,8 @@ void Supervisor::reset() {
 void Supervisor::cycle(Planner& planner, const PlannerInput& input, const PlannerOutput& own,
                        const PrimaryTrajectory& primary, double now, SupervisorOutput& out) {
   ++cycles_;
-  const bool own_ok = own.status == PlanStatus::Ok || own.status == PlanStatus::Fallback;
+  const bool own_ok =
+      own.status == PlanStatus::Ok || own.status == PlanStatus::BudgetExhausted || own.status == PlanStatus::Fallback;
   // 1. The primary, resampled onto the check grid and verified against this cycle's input.
   const VerifyResult v = verify_primary(planner, input, primary);
   // 2. The state machine.

@@ -50,6 +50,7 @@ struct SimCommandOptions {
   std::string record_inputs;  ///< write the first cycles' inputs of the first run as C++ source
   std::string record_name = "recorded_scene";
   int record_cycles = 3;
+  bool record_every_cycle = false;  ///< every run's every cycle into its cycles.bin
   bool dds = false;   ///< plan through `rtplan node` over DDS
   bool wire = false;  ///< plan through the same messages in-process (the reference for --dds)
   int domain = -1;
@@ -206,6 +207,8 @@ std::string option_conflict(const SimCommandOptions& opt) {
   if (opt.primary_points == 1) return "--primary-points: 0 (the plan's own grid) or at least 2";
   if (opt.primary_points > 0 && opt.primary.empty()) return "--primary-points needs --primary";
   if (opt.reference_source != "rtplan" && !opt.dds) return "--reference-source needs --dds";
+  if (opt.record_every_cycle && (opt.traffic == "sumo" || opt.dds || opt.wire))
+    return "--record-every-cycle records the planner the simulation runs in-process: no --traffic sumo, --dds or --wire";
   if (opt.agents && (opt.dds || opt.wire)) return "--agents drives the agents in-process: no --dds or --wire";
   if (opt.dds && (opt.wire || opt.jobs > 1)) return "--dds runs one scenario at a time against one node (no --jobs, no --wire)";
   return "";
@@ -226,6 +229,7 @@ std::string run_settings(const SimCommandOptions& opt, const sim::SimOptions& so
   s += " agents=" + opt.agents.value_or("") + " right_of_way=" + (opt.no_right_of_way ? "0" : "1");
   s += " dds=" + std::to_string(opt.dds) + " wire=" + std::to_string(opt.wire) + " primary=" + opt.primary;
   s += " reference_source=" + opt.reference_source + " record_cycles=" + std::to_string(so.record_cycles);
+  if (so.record_every_cycle) s += " record_every_cycle=1";
   return s;
 }
 
@@ -352,6 +356,7 @@ int run_sim(SimCommandOptions opt) {
   if (!loaded) return kExitBadInput;
   so.config = *loaded;
   if (!opt.record_inputs.empty()) so.record_cycles = opt.record_cycles;
+  so.record_every_cycle = opt.record_every_cycle;
   if (const std::string conflict = option_conflict(opt); !conflict.empty()) {
     std::fprintf(stderr, "rtplan sim: %s\n", conflict.c_str());
     return kExitBadInput;
@@ -420,6 +425,8 @@ void add_sim_command(CLI::App& app, std::function<int()>& run) {
       ->check(cpp_identifier())
       ->capture_default_str();
   cmd->add_option("--record-cycles", opt->record_cycles, "cycles recorded")->capture_default_str()->check(CLI::Range(1, 50));
+  cmd->add_flag("--record-every-cycle", opt->record_every_cycle,
+               "write every cycle's planner inputs and plan into each run's cycles.bin (the replay of bench/wcet.sh)");
   cmd->add_flag("--dds", opt->dds, "plan through `rtplan node` over DDS (ROS_DOMAIN_ID or --domain; CYCLONEDDS_URI)");
   cmd->add_flag("--wire", opt->wire, "plan in-process through the same messages as --dds (its reference run)");
   cmd->add_option("--domain", opt->domain, "DDS domain id (default: ROS_DOMAIN_ID, else 0)")->check(CLI::Range(0, 232));

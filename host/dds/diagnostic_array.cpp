@@ -34,7 +34,8 @@ void DiagnosticArrayBuffer::fill(const DiagnosticsMsg& d) {
   msg_.header.stamp = d.header.stamp;
   const auto st = static_cast<PlanStatus>(d.status);
   if (st == PlanStatus::Ok && !d.stale_state) status_.level = kDiagOk;
-  else if (st == PlanStatus::Fallback || (st == PlanStatus::Ok && d.stale_state)) status_.level = kDiagWarn;
+  else if (st == PlanStatus::Fallback || st == PlanStatus::BudgetExhausted || (st == PlanStatus::Ok && d.stale_state))
+    status_.level = kDiagWarn;
   else status_.level = kDiagError;
   copy_text(message_.data(), message_.size(), d.message[0] != '\0' ? d.message : d.status_name);
   std::size_t i = 0;

@@ -173,6 +173,9 @@ bool NodeCore::finish_plan(const TimeMsg& stamp, PlanStatus st, double cycle_us)
                   static_cast<int>(out_->collision_obstacle), static_cast<int>(out_->collision_step), note[0] ? "; " : "", note);
   else if (st == PlanStatus::Emergency)
     std::snprintf(what, sizeof what, "no feasible candidate and the strongest braking violates a check%s%s", note[0] ? "; " : "", note);
+  else if (st == PlanStatus::BudgetExhausted)
+    std::snprintf(what, sizeof what, "the work budget ran out: the cheapest free candidate among %u evaluated%s%s",
+                  static_cast<unsigned>(out_->evaluations), note[0] ? "; " : "", note);
   else
     std::snprintf(what, sizeof what, "%s", note);
   describe(stamp, st, is_outcome(st) ? what : rtplan::describe(out_->error, error, sizeof error), cycle_us);

@@ -153,6 +153,9 @@ struct SimResult {
     std::vector<GoalSlice> goal_slices;
   };
   std::vector<RecordedInput> recorded;
+  /// With SimOptions::record_every_cycle: the run and every cycle as frames of the cycle
+  /// record (sim/cycle_record.hpp), written as the run's cycles.bin.
+  std::string cycle_record;
 };
 
 /// Which dynamic obstacles a multi-agent run drives, and their goals' tolerances.
@@ -176,6 +179,9 @@ struct SimOptions {
   PlannerConfig config{};
   int max_steps = 2000;  ///< hard bound on the cycles
   int record_cycles = 0;  ///< keep the inputs of this many first cycles in SimResult::recorded
+  /// Record every cycle's inputs and plan in SimResult::cycle_record (`--record-every-cycle`;
+  /// the ego planning in-process only).
+  bool record_every_cycle = false;
   /// Plans through this exchange instead of in-process (not owned; nullptr: in-process).
   /// A missed plan keeps the ego on the previous trajectory, one step further each time.
   PlanExchange* exchange = nullptr;

@@ -214,6 +214,7 @@ public:
     agent_opt_.agents.reset();
     agent_opt_.exchange = nullptr;
     agent_opt_.record_cycles = 0;
+    agent_opt_.record_every_cycle = false;
     add_ego(pp, run_dir(sc, index));
     for (const std::size_t i : picked) add_agent(i);
     for (const int id : missing) {

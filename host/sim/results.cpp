@@ -367,6 +367,7 @@ void write_run_files(const std::string& dir, const SimResult& r, const commonroa
     host::write_file_atomic(base + "agent_states.csv", agent_states_csv(r));
   }
   host::write_file_atomic(base + "replay.html", host::replay_html(replay_run(r, sc, step, cfg), sc));
+  if (!r.cycle_record.empty()) host::write_file_atomic(base + "cycles.bin", r.cycle_record);
 }
 
 }  // namespace rtplan::sim

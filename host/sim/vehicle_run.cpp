@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "rtplan/trajectory_verifier.hpp"
+#include "sim/cycle_record.hpp"
 #include "sim/goal.hpp"
 #include "sim/quantile.hpp"
 
@@ -134,6 +135,9 @@ std::string VehicleRun::setup() {
   base.sampling.v_max = std::min(base.vehicle.v_max, std::max(base.sampling.v_max, cruise + 5.0));
   commonroad::Route route;
   if (std::string err = init_on_route(base, route); !err.empty()) return err;
+  if (opt_.record_every_cycle && opt_.exchange == nullptr)
+    append_run_frame(res_.cycle_record, res_.run_dir.empty() ? res_.scenario : res_.run_dir, cfg_, route.reference, route.left,
+                     route.right);
   if (opt_.exchange != nullptr)
     if (std::string err = opt_.exchange->start(cfg_, route.reference, route.left, route.right); !err.empty())
       return "exchange: " + err;
@@ -220,6 +224,7 @@ PlanStatus VehicleRun::plan_cycle(int step) {
   const auto t0 = std::chrono::steady_clock::now();
   const PlanStatus st = opt_.exchange != nullptr ? exchange_plan(in, step) : planner_->plan(in, *out_);
   cycle_us_.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+  if (opt_.record_every_cycle && opt_.exchange == nullptr) append_cycle_frame(res_.cycle_record, step, in, *out_, cycle_us_.back());
   res_.statuses.push_back(static_cast<int>(st));
   // A recorded input whose goal does not meet the horizon goes without it: it carries what
   // the planner derived from the goal instead (one that does is recorded whole).

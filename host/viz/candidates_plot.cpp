@@ -144,7 +144,7 @@ std::string render(const Planner& planner, const PlannerOutput& out, bool cartes
   plot.add_legend("infeasible", "#b0b0b0", 1);
   plot.add_legend("feasible, low cost", green_to_red(0), 1);
   plot.add_legend("feasible, high cost", green_to_red(1), 1);
-  plot.add_legend(out.status == PlanStatus::Ok ? "optimum" : "fallback", "#000", 3);
+  plot.add_legend(out.status == PlanStatus::Ok || out.status == PlanStatus::BudgetExhausted ? "optimum" : "fallback", "#000", 3);
   if (cartesian) plot.add_legend("reference path", "#4060c0", 1);
   if (cartesian && (!left.empty() || !right.empty())) plot.add_legend("road boundary", "#555", 1.5);
   if (cartesian && !obstacles.empty()) plot.add_legend("obstacle (now / end)", "#6a7fa8", 4);

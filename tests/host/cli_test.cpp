@@ -211,7 +211,7 @@ TEST(Cli, SimWritesSummaryAndPerScenarioFiles) {
   EXPECT_EQ(std::count(ego.begin(), ego.end(), '\n'), steps + 2);  // header + the start + a state per step
   const std::string trace = read(d / "ZAM_Tjunction-1_42_T-1" / "trace.csv");
   EXPECT_EQ(trace.rfind("step,status,s,d,kappa_r,dkappa_r,v_des,d_target,", 0), 0u);
-  EXPECT_NE(trace.find(",rejected_Collision,rejected_OffRoad,rejected_SpeedLimit,rejected_StopLine,rejected_Pruned,blocking_obstacle,"
+  EXPECT_NE(trace.find(",rejected_Collision,rejected_OffRoad,rejected_SpeedLimit,rejected_StopLine,rejected_Pruned,rejected_OverBudget,blocking_obstacle,"
                            "speed_limit,closed_lines,rules_broken,lines_passed\n"), std::string::npos);
   EXPECT_EQ(std::count(trace.begin(), trace.end(), '\n'), steps + 1);  // header + a cycle per step
   EXPECT_NE(trace.find("\n0,Ok,"), std::string::npos);  // the first cycle, planned

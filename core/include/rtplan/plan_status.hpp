@@ -10,6 +10,10 @@ enum class PlanStatus : std::int8_t {
   Ok = 0,            ///< the lowest-cost feasible candidate was selected
   Fallback = 1,      ///< no candidate was feasible; the braking fallback passes every check
   Emergency = 2,     ///< no candidate was feasible and the fallback violates a check too (see Planner::plan)
+  /// The work budget (BudgetConfig) ran out: the cheapest free candidate among those it
+  /// reached, not necessarily the cheapest of all (none reached: Fallback or Emergency,
+  /// with PlannerOutput::budget_exhausted)
+  BudgetExhausted = 3,
   InvalidInput = -1,             ///< a planner input is not finite or out of its range
   NotInitialized = -2,           ///< `plan` before a successful `init`
   InvalidConfig = -3,            ///< a configuration value is not finite or out of range

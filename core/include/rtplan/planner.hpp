@@ -133,6 +133,13 @@ private:
   std::int32_t select_collision_free(double v_des, PlannerOutput& out);
   /// Collision- and road-checks candidate c; a failed one gets its reason and is counted.
   bool check_and_mark(Candidate& c, PlannerOutput& out);
+  /// Whether the work budget (BudgetConfig) allows one more evaluation, one more check.
+  [[nodiscard]] bool may_evaluate(const PlannerOutput& out) const;
+  [[nodiscard]] bool may_check() const;
+  /// Candidate c is left unevaluated or unchecked by the budget (reason OverBudget, counted).
+  void mark_over_budget(Candidate& c, PlannerOutput& out);
+  /// The checks are spent: every feasible, unchecked candidate becomes OverBudget.
+  void leave_unchecked(PlannerOutput& out);
   void build_arc_lateral(const Candidate& c, ArcLengthLateral& lat) const;
   void write_candidate(const Candidate& c, ArcLengthLateral& scratch, Trajectory& out) const;
   CollisionResult check_candidate(const Candidate& c, PlannerOutput& out);
@@ -188,6 +195,7 @@ private:
   TrafficRules rules_{};             ///< this cycle's rules (the input's spans)
   bool rules_relaxed_ = false;       ///< this pass looks for a plan that breaks a rule to avoid a collision
   Feasibility profile_rule_[kMaxLonProfiles + 1] = {};  ///< the stop lines' verdict on each longitudinal profile
+  std::uint32_t candidate_checks_ = 0;  ///< candidates checked this cycle (the budget's count)
   std::uint32_t lines_passed_ = 0;   ///< stop lines not held this cycle (PlannerOutput::stop_lines_passed)
   PreparedGoal goal_{};              ///< this cycle's goal region (inactive without one)
   FixedVector<Candidate, kMaxCandidates> candidates_{};

@@ -120,6 +120,17 @@ struct CollisionConfig {
   double road_tolerance = 0.0;
 };
 
+/// A deterministic bound on a cycle's work (docs/wcet.md), counted in work, not time, so that
+/// the same inputs give the same plan on every target: once either count is spent, the
+/// cycle plans with what it has (the cheapest free candidate among those evaluated and
+/// checked, status BudgetExhausted, else the fallback). The fallback's own checks (two per
+/// fallback level) are not counted: it is always computed.
+struct BudgetConfig {
+  bool enabled = false;              ///< false: every candidate the selection needs
+  std::uint32_t evaluations = 1024;  ///< candidates evaluated (kinematics, rules, cost) per cycle, all passes [-]
+  std::uint32_t checks = 256;        ///< candidates collision- and road-checked per cycle, all passes [-]
+};
+
 /// Everything `Planner::init` needs besides the reference path.
 struct PlannerConfig {
   VehicleParams vehicle{};
@@ -131,6 +142,7 @@ struct PlannerConfig {
   CollisionConfig collision{};
   PursuitConfig pursuit{};
   RulesConfig rules{};
+  BudgetConfig budget{};
 };
 
 /// Checks every field (finite, in range, within capacity); the first problem is

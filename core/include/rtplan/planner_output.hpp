@@ -33,6 +33,10 @@ struct PlannerOutput {
   /// The plan breaks a traffic rule to avoid a collision: no candidate within the rules was
   /// free (the candidates' SpeedLimit and StopLine counts say which rules were in the way).
   bool rules_broken = false;
+  std::uint32_t evaluations = 0;       ///< candidates evaluated: kinematics, rules, cost (all passes)
+  /// The work budget (BudgetConfig) ran out this cycle: candidates were left unevaluated or
+  /// unchecked (reason OverBudget).
+  bool budget_exhausted = false;
   std::uint32_t collision_checks = 0;  ///< candidates that ran the collision and road checks
   std::uint32_t narrow_tests = 0;      ///< exact shape tests after the broad phase
   std::int32_t collision_obstacle = -1;  ///< for Emergency: index of the obstacle the returned trajectory hits

@@ -21,6 +21,7 @@ enum class RejectReason : std::uint8_t {
   SpeedLimit,     ///< faster than a posted limit (TrafficRules), and not coming down from above it
   StopLine,       ///< the front passes a closed stop line, or could no longer stand before one
   Pruned,         ///< not evaluated: the lower bound of its cost exceeds the selected candidate's cost
+  OverBudget,     ///< not evaluated or not checked: the cycle's work budget (BudgetConfig) was spent first
   Count
 };
 

@@ -9,6 +9,6 @@ uint64 cycle  # cycles since the node started
 float64 cycle_time_us  # plan() wall time [us]
 uint32 candidates
 uint32 feasible
-uint32[12] rejected  # per rtplan::RejectReason, index 0 (None) unused
+uint32[13] rejected  # per rtplan::RejectReason, index 0 (None) unused
 bool stale_state  # the ego state is older than the stale timeout
 uint32 rejected_inputs  # malformed messages since the node started

@@ -1,0 +1,32 @@
+// The cycle replay on the host: `rtplan_replay_host FILE...` replays each recorded run
+// (cycles.bin of `rtplan sim --record-every-cycle`) and prints what the Arm replay prints,
+// without the instruction counts. Exit 1 if a record cannot be read or a cycle's plan is
+// not the recording's.
+#include <cstdio>
+
+#include "cycle_replay.hpp"
+
+namespace {
+
+bool read_file(void* context, void* dst, std::size_t bytes) {
+  return std::fread(dst, 1, bytes, static_cast<std::FILE*>(context)) == bytes;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const rtplan::embedded::Sink sink{[](const char* s) { std::printf("%s\n", s); }, nullptr};
+  int bad = 0;
+  for (int i = 1; i < argc; ++i) {
+    std::FILE* f = std::fopen(argv[i], "rb");
+    if (f == nullptr) {
+      std::fprintf(stderr, "rtplan_replay_host: cannot open %s\n", argv[i]);
+      bad = 1;
+      continue;
+    }
+    const rtplan::embedded::ReplayCounts c = rtplan::embedded::replay_record({f, read_file}, sink);
+    std::fclose(f);
+    if (c.failed || c.mismatches > 0) bad = 1;
+  }
+  return bad;
+}
