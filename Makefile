@@ -139,6 +139,7 @@ embedded: build
 	bash embedded/check_image.sh build-arm-r5f/bin/rtplan_embedded.elf build-arm-r5f
 	bash embedded/run_qemu.sh r52 build-arm-r52/bin/rtplan_embedded.elf build/bin/rtplan_embedded_host out/embedded
 	bash embedded/run_qemu.sh r5f build-arm-r5f/bin/rtplan_embedded.elf build/bin/rtplan_embedded_host out/embedded
+	bash embedded/check_constructed.sh out/embedded/target_r52.txt build-arm-r52/bin/rtplan_replay.elf build/bin/rtplan_replay_host out/embedded
 	bash tests/packaging/arm_consumer_test.sh $(CURDIR)/build-arm-r52 $(CURDIR)/build/bin/example_01_plan_one_cycle $(CURDIR) $(CURDIR)/build/arm-consumer
 
 # The Zephyr sample built with Zephyr's own build system for qemu_cortex_r5 (built, checked)

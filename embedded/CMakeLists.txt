@@ -1,6 +1,7 @@
 # The embedded scene runner (embedded/scene_runner.*): the same program on the host (the
 # reference output) and on the Arm target, both on the embedded capacity profile.
-set(RTPLAN_EMBEDDED_SOURCES scene_runner.cpp supervisor_cycles.cpp recorded_scene.cpp ${PROJECT_SOURCE_DIR}/scene/src/default_scene.cpp)
+set(RTPLAN_EMBEDDED_SOURCES scene_runner.cpp supervisor_cycles.cpp recorded_scene.cpp ${PROJECT_SOURCE_DIR}/scene/src/default_scene.cpp
+    ${PROJECT_SOURCE_DIR}/scene/src/worst_case_scene.cpp)
 
 function(rtplan_add_runner name main)
   add_executable(${name} ${main} ${RTPLAN_EMBEDDED_SOURCES})
@@ -13,10 +14,10 @@ endfunction()
 
 # The cycle replay (cycle_replay.*): every recorded cycle of `rtplan sim --record-every-cycle`
 # planned again, on the host profile the simulation plans with (bench/wcet.sh).
-set(RTPLAN_REPLAY_SOURCES cycle_replay.cpp cycle_record.cpp recorded_scene.cpp)
+set(RTPLAN_REPLAY_SOURCES cycle_replay.cpp cycle_record.cpp recorded_scene.cpp ${PROJECT_SOURCE_DIR}/scene/src/worst_case_scene.cpp)
 function(rtplan_add_replay name main)
   add_executable(${name} ${main} ${RTPLAN_REPLAY_SOURCES})
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/scene/include)
   target_link_libraries(${name} PRIVATE rtplan::core rtplan::warnings)
   target_compile_options(${name} PRIVATE ${RTPLAN_CORE_FLAGS})
 endfunction()

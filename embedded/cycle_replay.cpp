@@ -6,6 +6,7 @@
 #include "cycle_record.hpp"
 #include "line.hpp"
 #include "trajectory_hash.hpp"
+#include "rtplan/worst_case_scene.hpp"
 
 namespace rtplan::embedded {
 namespace {
@@ -67,7 +68,53 @@ bool plan_cycle(const Sink& sink, std::size_t k, std::int32_t step, const Record
   return same;
 }
 
+/// The cycle's line: what it planned and what it took.
+void print_cycle(const Sink& sink, Line& line, PlanStatus st, std::size_t obstacles) {
+  line.text(" status ").text(to_string(st)).text(" candidates ").dec(g_out.candidate_count);
+  line.text(" feasible ").dec(g_out.feasible_count).text(" evaluated ").dec(g_out.evaluations);
+  line.text(" checks ").dec(g_out.collision_checks).text(" narrow ").dec(g_out.narrow_tests);
+  line.text(" obstacles ").dec(obstacles).text(" hash ").hex(trajectory_hash(g_out.trajectory));
+  sink.line(line.c_str());
+}
+
 }  // namespace
+
+bool parse_budget(const char* text, std::uint32_t& evaluations, std::uint32_t& checks) {
+  std::uint32_t* fields[2] = {&evaluations, &checks};
+  for (std::uint32_t* f : fields) {
+    if (*text++ != ':') return false;
+    std::uint32_t v = 0;
+    const char* start = text;
+    while (*text >= '0' && *text <= '9' && v < 100000000u) v = 10 * v + static_cast<std::uint32_t>(*text++ - '0');
+    if (text == start) return false;
+    *f = v;
+  }
+  return *text == '\0';
+}
+
+bool plan_constructed(const Sink& sink, const char* label, const BudgetConfig& budget) {
+  PlannerConfig config;
+  config.budget = budget;
+  const WorstCaseScene scene = worst_case_scene(config);
+  const PlanStatus init = g_planner.init(config, scene.path, scene.left, scene.right);
+  if (init != PlanStatus::Ok) {
+    Line line;
+    sink.line(line.text(label).text(" init ").text(to_string(init)).c_str());
+    return false;
+  }
+  if (sink.release) sink.release();
+  const std::uint64_t i0 = sink.instructions ? sink.instructions() : 0;
+  const PlanStatus st = g_planner.plan(scene.input, g_out);
+  const std::uint64_t i1 = sink.instructions ? sink.instructions() : 0;
+  Line line;
+  print_cycle(sink, line.text(label), st, scene.input.obstacles.size());
+  if (sink.instructions) {
+    Line counts;
+    sink.line(counts.text(sink.counter_tag).text(" ").text(label).text(" plan ").dec(i1 - i0).c_str());
+  }
+  if (sink.complete) sink.complete();
+  return is_outcome(st);
+}
 
 ReplayCounts replay_record(const ReplaySource& src, const Sink& sink) {
   ReplayCounts counts;

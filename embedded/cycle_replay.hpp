@@ -4,7 +4,9 @@
 /// the platform's counter, and whether the plan is the one the recording made. The same
 /// program on the Arm target (semihosting reads the files) and on the host. Freestanding.
 #include <cstddef>
+#include <cstdint>
 
+#include "rtplan/planner_config.hpp"
 #include "scene_runner.hpp"
 
 namespace rtplan::embedded {
@@ -26,5 +28,12 @@ struct ReplayCounts {
 /// Replays the record `src`: a line naming the run, a line per cycle to `sink`, and a
 /// counter line per cycle (`sink.counter_tag`) where the sink has a counter.
 ReplayCounts replay_record(const ReplaySource& src, const Sink& sink);
+
+/// ":E:C" as a budget of E evaluations and C checks: true; anything else: false.
+bool parse_budget(const char* text, std::uint32_t& evaluations, std::uint32_t& checks);
+
+/// Plans the constructed worst case (rtplan/worst_case_scene.hpp) at the default
+/// configuration with `budget`, printed as `label` like a replayed cycle; false on an error.
+bool plan_constructed(const Sink& sink, const char* label, const BudgetConfig& budget);
 
 }  // namespace rtplan::embedded

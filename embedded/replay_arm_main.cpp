@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <cstdio>
 
+#include <cstring>
+
 #include "cycle_replay.hpp"
 #include "pmu.hpp"
 
@@ -38,6 +40,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   for (int i = first; i < argc; ++i) {
+    if (std::strncmp(argv[i], "constructed", 11) == 0) {
+      // constructed, or constructed:E:C with a work budget of E evaluations and C checks.
+      rtplan::BudgetConfig budget;
+      budget.enabled = rtplan::embedded::parse_budget(argv[i] + 11, budget.evaluations, budget.checks);
+      if (!rtplan::embedded::plan_constructed(sink, argv[i], budget)) bad = 1;
+      continue;
+    }
     int fd = open(argv[i], O_RDONLY);
     if (fd < 0) {
       std::printf("run error cannot open %s\n", argv[i]);

@@ -5,6 +5,7 @@
 #include "supervisor_cycles.hpp"
 #include "trajectory_hash.hpp"
 #include "rtplan/default_scene.hpp"
+#include "rtplan/worst_case_scene.hpp"
 #include "rtplan/planner.hpp"
 
 namespace rtplan::embedded {
@@ -127,6 +128,24 @@ int run_recorded(const Sink& sink, const RecordedScene& scene) {
   return failures;
 }
 
+/// The constructed worst case (rtplan/worst_case_scene.hpp) at the default configuration,
+/// without a budget and with kDeadlineBudget, the budget that fits it into the deadline.
+int run_constructed(const Sink& sink) {
+  int failures = 0;
+  for (const bool budgeted : {false, true}) {
+    PlannerConfig config;
+    if (budgeted) config.budget = kDeadlineBudget;
+    const WorstCaseScene scene = worst_case_scene(config);
+    if (g_planner.init(config, scene.path, scene.left, scene.right) != PlanStatus::Ok) {
+      sink.line("constructed init failed");
+      ++failures;
+      continue;
+    }
+    failures += plan_and_print(sink, budgeted ? "constructed budget" : "constructed", scene.input);
+  }
+  return failures;
+}
+
 }  // namespace
 
 int run_scenes(const Sink& sink) {
@@ -135,6 +154,7 @@ int run_scenes(const Sink& sink) {
   failures += run_supervisor_cycles(sink, g_planner, g_out);
   failures += run_recorded(sink, tjunction_scene());
   failures += run_recorded(sink, redlight_scene());
+  failures += run_constructed(sink);
   Line line;
   sink.line(line.text("failures ").dec_signed(failures).c_str());
   return failures;

@@ -6,6 +6,8 @@
 /// not compared.
 #include <cstdint>
 
+#include "rtplan/planner_config.hpp"
+
 namespace rtplan::embedded {
 
 /// Where the runner's output goes, and the platform's instruction counter.
@@ -21,6 +23,11 @@ struct Sink {
   /// First word of the lines with the counter's figures (not compared with the host's output).
   const char* counter_tag = "instr";
 };
+
+/// The work budget (BudgetConfig) with which the constructed worst case of the embedded
+/// profile meets a 20 ms deadline on an 800 MHz Cortex-R52 at one instruction per clock
+/// (docs/wcet.md: measured in QEMU, instructions).
+inline constexpr BudgetConfig kDeadlineBudget{true, 1024, 128};
 
 /// Runs everything; returns the number of plans that failed (an error status).
 int run_scenes(const Sink& sink);

@@ -1,5 +1,5 @@
 # rtplan::scene: the built-in default scene (freestanding data, shared by host and target).
-add_library(rtplan_scene STATIC src/default_scene.cpp)
+add_library(rtplan_scene STATIC src/default_scene.cpp src/worst_case_scene.cpp)
 target_include_directories(rtplan_scene PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_compile_options(rtplan_scene PRIVATE ${RTPLAN_CORE_FLAGS})
 target_link_libraries(rtplan_scene PUBLIC rtplan::core PRIVATE rtplan::warnings)
