@@ -51,6 +51,17 @@ target_compile_definitions(rtplan_host_test PRIVATE RTPLAN_CLI="$<TARGET_FILE:rt
 add_dependencies(rtplan_host_test rtplan)
 gtest_discover_tests(rtplan_host_test)
 
+# The cycle record: written by the host, read by the embedded replay (embedded/cycle_record.*).
+rtplan_test(rtplan_cycle_record_test
+  SOURCES host/cycle_record_test.cpp ${PROJECT_SOURCE_DIR}/embedded/cycle_record.cpp ${PROJECT_SOURCE_DIR}/embedded/recorded_scene.cpp
+  LIBS rtplan::host rtplan::scene GTest::gtest_main)
+target_include_directories(rtplan_cycle_record_test PRIVATE ${PROJECT_SOURCE_DIR}/embedded ${PROJECT_SOURCE_DIR}/scene/include)
+gtest_discover_tests(rtplan_cycle_record_test)
+# Every cycle of a closed-loop run recorded and replayed: each the recorded plan.
+add_test(NAME embedded.every_recorded_cycle_replays
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/embedded/replay_test.sh $<TARGET_FILE:rtplan> $<TARGET_FILE:rtplan_replay_host>
+                 ${PROJECT_SOURCE_DIR}/scenarios/ZAM_Tjunction-1_42_T-1.xml)
+
 # SUMO's traffic (where libsumo was found): in-process tests, then the CLI on the four
 # interactive scenarios, judged by the independent checker (tests/sumo/interactive_test.sh).
 if(RTPLAN_HAVE_SUMO)
