@@ -14,8 +14,8 @@ import sys
 
 R52_HZ = 800e6  # an assumed 800 MHz Cortex-R52 at one instruction per clock
 
-CYCLE = re.compile(r"^cycle (\d+) step (-?\d+) status (\w+) candidates (\d+) feasible (\d+) checks (\d+) "
-                   r"narrow (\d+) obstacles (\d+) hash [0-9a-f]+ sim_ns (\d+) recorded (same|differs)$")
+CYCLE = re.compile(r"^cycle (\d+) step (-?\d+) status (\w+) candidates (\d+) feasible (\d+) evaluated (\d+) "
+                   r"checks (\d+) narrow (\d+) road (\d+) obstacles (\d+) hash [0-9a-f]+ sim_ns (\d+) recorded (same|differs)$")
 INSTR = re.compile(r"^instr cycle (\d+) plan (\d+)$")
 
 
@@ -58,11 +58,12 @@ def read_set(out, name):
                 problems.append(f"{record}: {line}")
                 continue
             k = int(m.group(1))
-            if m.group(10) != "same":
+            if m.group(13) != "same":
                 problems.append(f"{record}: cycle {k}: the replayed plan is not the recorded one")
             cycles.append({"set": name, "run": run, "cycle": k, "step": int(m.group(2)), "status": m.group(3),
-                           "candidates": int(m.group(4)), "feasible": int(m.group(5)), "checks": int(m.group(6)),
-                           "narrow": int(m.group(7)), "obstacles": int(m.group(8)), "sim_us": int(m.group(9)) / 1e3,
+                           "candidates": int(m.group(4)), "feasible": int(m.group(5)), "evaluated": int(m.group(6)),
+                           "checks": int(m.group(7)), "narrow": int(m.group(8)), "road": int(m.group(9)),
+                           "obstacles": int(m.group(10)), "sim_us": int(m.group(11)) / 1e3,
                            "instr": instr.get(k)})
         if any(c["instr"] is None for c in cycles if c["run"] == run):
             problems.append(f"{record}: the R52 did not count every cycle")
@@ -82,12 +83,12 @@ def distribution_rows(by_set):
 
 
 def worst_rows(cycles, n=10):
-    rows = ["| R52 instructions | R52 ms | host us | set | run | step | status | candidates | feasible | checked | narrow tests | obstacles |",
-            "|---:|---:|---:|---|---|---:|---|---:|---:|---:|---:|---:|"]
+    rows = ["| R52 instructions | R52 ms | host us | set | run | step | status | candidates | evaluated | checked | narrow tests | road projections | obstacles |",
+            "|---:|---:|---:|---|---|---:|---|---:|---:|---:|---:|---:|---:|"]
     for c in sorted((c for c in cycles if c["instr"] is not None), key=lambda c: -c["instr"])[:n]:
         rows.append(f"| {c['instr']:,} | {c['instr'] / R52_HZ * 1e3:.2f} | {c['sim_us']:.0f} | {c['set']} | {c['run']} | "
-                    f"{c['step']} | {c['status']} | {c['candidates']} | {c['feasible']} | {c['checks']} | "
-                    f"{c['narrow']} | {c['obstacles']} |")
+                    f"{c['step']} | {c['status']} | {c['candidates']} | {c['evaluated']} | {c['checks']} | "
+                    f"{c['narrow']} | {c['road']} | {c['obstacles']} |")
     return rows
 
 

@@ -44,6 +44,15 @@ bool same_as_recorded(PlanStatus st, const RecordedOutcome& r) {
   return bits(p.x) == bits(r.last[0]) && bits(p.y) == bits(r.last[1]) && bits(p.v) == bits(r.last[2]);
 }
 
+/// What the cycle planned and what it took, onto `line`.
+void print_cycle(Line& line, PlanStatus st, std::size_t obstacles) {
+  line.text(" status ").text(to_string(st)).text(" candidates ").dec(g_out.candidate_count);
+  line.text(" feasible ").dec(g_out.feasible_count).text(" evaluated ").dec(g_out.evaluations);
+  line.text(" checks ").dec(g_out.collision_checks).text(" narrow ").dec(g_out.narrow_tests);
+  line.text(" road ").dec(g_out.road_projections).text(" obstacles ").dec(obstacles);
+  line.text(" hash ").hex(trajectory_hash(g_out.trajectory));
+}
+
 /// Plans cycle k (decoded in g_cycle) and prints it; false if it is not the recorded plan.
 bool plan_cycle(const Sink& sink, std::size_t k, std::int32_t step, const RecordedOutcome& rec) {
   const PlannerInput in = to_input(g_cycle, g_input);
@@ -53,10 +62,8 @@ bool plan_cycle(const Sink& sink, std::size_t k, std::int32_t step, const Record
   const std::uint64_t i1 = sink.instructions ? sink.instructions() : 0;
   const bool same = same_as_recorded(st, rec);
   Line line;
-  line.text("cycle ").dec(k).text(" step ").dec_signed(step).text(" status ").text(to_string(st));
-  line.text(" candidates ").dec(g_out.candidate_count).text(" feasible ").dec(g_out.feasible_count);
-  line.text(" checks ").dec(g_out.collision_checks).text(" narrow ").dec(g_out.narrow_tests);
-  line.text(" obstacles ").dec(in.obstacles.size()).text(" hash ").hex(trajectory_hash(g_out.trajectory));
+  line.text("cycle ").dec(k).text(" step ").dec_signed(step);
+  print_cycle(line, st, in.obstacles.size());
   // The recording's own cycle time (data of the record, the same on every replay).
   line.text(" sim_ns ").dec(rec.cycle_us > 0.0 && rec.cycle_us < 1e12 ? static_cast<std::uint64_t>(rec.cycle_us * 1000.0) : 0);
   sink.line(line.text(same ? " recorded same" : " recorded differs").c_str());
@@ -66,15 +73,6 @@ bool plan_cycle(const Sink& sink, std::size_t k, std::int32_t step, const Record
   }
   if (sink.complete) sink.complete();
   return same;
-}
-
-/// The cycle's line: what it planned and what it took.
-void print_cycle(const Sink& sink, Line& line, PlanStatus st, std::size_t obstacles) {
-  line.text(" status ").text(to_string(st)).text(" candidates ").dec(g_out.candidate_count);
-  line.text(" feasible ").dec(g_out.feasible_count).text(" evaluated ").dec(g_out.evaluations);
-  line.text(" checks ").dec(g_out.collision_checks).text(" narrow ").dec(g_out.narrow_tests);
-  line.text(" obstacles ").dec(obstacles).text(" hash ").hex(trajectory_hash(g_out.trajectory));
-  sink.line(line.c_str());
 }
 
 }  // namespace
@@ -107,7 +105,9 @@ bool plan_constructed(const Sink& sink, const char* label, const BudgetConfig& b
   const PlanStatus st = g_planner.plan(scene.input, g_out);
   const std::uint64_t i1 = sink.instructions ? sink.instructions() : 0;
   Line line;
-  print_cycle(sink, line.text(label), st, scene.input.obstacles.size());
+  line.text(label);
+  print_cycle(line, st, scene.input.obstacles.size());
+  sink.line(line.c_str());
   if (sink.instructions) {
     Line counts;
     sink.line(counts.text(sink.counter_tag).text(" ").text(label).text(" plan ").dec(i1 - i0).c_str());

@@ -48,7 +48,7 @@ class Line {
   }
 
  private:
-  static constexpr std::size_t kCapacity = 199;  ///< characters; the runner's longest is ~130
+  static constexpr std::size_t kCapacity = 255;  ///< characters; the replay's longest is ~190
   void put(char c) {
     if (size_ < kCapacity) buf_[size_++] = c;
   }

@@ -1,5 +1,7 @@
 #include "rtplan/collision_checker.hpp"
 
+#include <cstring>
+
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -220,6 +222,14 @@ bool road_holds(const CandidateGeometry& g, std::size_t i, const Road& road, con
   return road.contains_near(path, corners, 4, g.s[i], g.d[i], box, spec.road_tolerance);
 }
 
+/// Whether steps i and j of `g` give the road check the same inputs, bit for bit (a standing
+/// or creeping candidate: its verdict is known then, with no second corner projection).
+bool same_road_inputs(const CandidateGeometry& g, std::size_t i, std::size_t j) {
+  const auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  return same(g.x[i], g.x[j]) && same(g.y[i], g.y[j]) && same(g.hx[i], g.hx[j]) && same(g.hy[i], g.hy[j]) &&
+         same(g.s[i], g.s[j]) && same(g.d[i], g.d[j]) && same(g.rel_sin[i], g.rel_sin[j]) && same(g.rel_cos[i], g.rel_cos[j]);
+}
+
 }  // namespace
 
 CollisionResult check_collisions(const CandidateGeometry& g, ObstacleSet& obstacles, const Road& road,
@@ -235,6 +245,7 @@ CollisionResult check_collisions(const CandidateGeometry& g, ObstacleSet& obstac
     stretches.contain(g.points, g.d, g.rel_sin, g.rel_cos, spec.half_length, spec.half_width, spec.road_tolerance,
                       road_sure);
   }
+  std::size_t held = kMaxPoints;  // the last step whose corners were projected, and held
   for (std::size_t first = 0; first < g.points; first += kBroadChunk) {
     const std::size_t last = first + kBroadChunk < g.points ? first + kBroadChunk : g.points;
     // 1. Broad phase, first stage: the obstacles near this chunk of steps at all.
@@ -264,10 +275,14 @@ CollisionResult check_collisions(const CandidateGeometry& g, ObstacleSet& obstac
         }
       }
       // 3. The road: the quick check, the corner projections where it cannot tell.
-      if (road.enabled() && !(road_sure[i] > 0.0) && !road_holds(g, i, road, path, spec)) {
-        res.reason = RejectReason::OffRoad;
-        res.step = static_cast<std::uint8_t>(i);
-        return res;
+      if (road.enabled() && !(road_sure[i] > 0.0) && !(held < kMaxPoints && same_road_inputs(g, i, held))) {
+        ++res.road_projections;
+        if (!road_holds(g, i, road, path, spec)) {
+          res.reason = RejectReason::OffRoad;
+          res.step = static_cast<std::uint8_t>(i);
+          return res;
+        }
+        held = i;
       }
     }
   }

@@ -79,7 +79,7 @@ PlanStatus Planner::begin_cycle(const PlannerInput& input, PlannerOutput& out) {
   out.candidate_count = out.feasible_count = 0;
   out.fallback_decel = 0.0;
   out.fallback_steered = false;
-  out.collision_checks = out.narrow_tests = 0;
+  out.collision_checks = out.narrow_tests = out.road_projections = 0;
   out.evaluations = 0;
   out.budget_exhausted = false;
   candidate_checks_ = 0;
@@ -397,6 +397,7 @@ CollisionResult Planner::check_geometry(PlannerOutput& out) {
   const CollisionResult r = check_collisions(geometry_, obstacles_, road_, path_, spec, stretches_);
   ++out.collision_checks;
   out.narrow_tests += r.narrow_tests;
+  out.road_projections += r.road_projections;
   return r;
 }
 

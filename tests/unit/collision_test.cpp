@@ -187,6 +187,45 @@ TEST(Road, AStartBeyondTheRoadIsAllowedNoFurther) {
   EXPECT_GT(out->rejections[static_cast<std::size_t>(RejectReason::OffRoad)], 0u);
 }
 
+TEST(Road, AStandingFootprintIsProjectedOnceAndJudgedAtEveryStep) {
+  // 2.3 m after the path's start (its quick look-ups reach beyond the start: they do not
+  // settle), on a road 0.806 m either side: the corners are projected onto the path. A
+  // standing car's steps are one pose: projected once (31 times before, measured 165 M
+  // against 63 M instructions in a standing DEU_Muc-11_1 cycle), judged the same.
+  auto path = straight_reference(100.0);
+  ErrorDetail e;
+  for (const double edge : {0.806, 0.8}) {
+    Road road;
+    ASSERT_EQ(road.init(*path, std::vector<Point2>{{0, edge}, {100, edge}}, std::vector<Point2>{{0, -edge}, {100, -edge}}, e),
+              PlanStatus::Ok);
+    ObstacleSet none{};
+    ASSERT_EQ(prepare_all(none, std::span<const Obstacle>{}, 31, 0.1, *path, e), PlanStatus::Ok);
+    const FootprintSpec spec{4.508 / 2, 1.610 / 2, 0.04, 0.0};
+    for (const double speed : {0.0, 0.1}) {  // standing, creeping
+      CandidateGeometry g = straight_geometry(speed, 31, 0.1);
+      for (std::size_t i = 0; i < g.points; ++i) {
+        g.rel_cos[i] = 1.0;
+        g.x[i] -= 7.7;  // the rear corners 5 cm after the start
+        g.s[i] = g.x[i];
+      }
+      RoadStretches stretches;
+      const double d_max[kMaxPoints] = {};
+      stretches.reset(d_max, g.points);
+      const CollisionResult r = check_collisions(g, none, road, *path, spec, stretches);
+      if (edge < 0.805) {  // beyond the edges from the start, standing or not
+        EXPECT_EQ(r.reason, RejectReason::OffRoad);
+        EXPECT_EQ(r.step, 0);
+        EXPECT_EQ(r.road_projections, 1u);
+      } else {
+        EXPECT_EQ(r.reason, RejectReason::None) << "speed " << speed;
+        // Creeping: each pose is its own (until the look-ups settle them, 9 cm on).
+        if (speed == 0.0) EXPECT_EQ(r.road_projections, 1u);
+        else EXPECT_GT(r.road_projections, 3u);
+      }
+    }
+  }
+}
+
 TEST(Road, StartAllowanceIsTheStartsExcessNeverUnlimited) {
   auto path = std::make_unique<ReferencePath>();
   ErrorDetail e;
