@@ -50,6 +50,8 @@ struct SimCommandOptions {
   std::string record_inputs;  ///< write the first cycles' inputs of the first run as C++ source
   std::string record_name = "recorded_scene";
   int record_cycles = 3;
+  int record_from = 0;  ///< the scenario step the recorded cycles start at
+  std::optional<int> record_problem;  ///< the planning problem whose run is recorded (none: the first)
   bool record_every_cycle = false;  ///< every run's every cycle into its cycles.bin
   bool dds = false;   ///< plan through `rtplan node` over DDS
   bool wire = false;  ///< plan through the same messages in-process (the reference for --dds)
@@ -228,7 +230,8 @@ std::string run_settings(const SimCommandOptions& opt, const sim::SimOptions& so
   s += "\ntraffic=" + opt.traffic + " prediction=" + opt.prediction + " ignore_rules=" + (opt.ignore_rules ? "1" : "0");
   s += " agents=" + opt.agents.value_or("") + " right_of_way=" + (opt.no_right_of_way ? "0" : "1");
   s += " dds=" + std::to_string(opt.dds) + " wire=" + std::to_string(opt.wire) + " primary=" + opt.primary;
-  s += " reference_source=" + opt.reference_source + " record_cycles=" + std::to_string(so.record_cycles);
+  s += " reference_source=" + opt.reference_source + " record_cycles=" + std::to_string(so.record_cycles) +
+       " record_from=" + std::to_string(so.record_from);
   if (so.record_every_cycle) s += " record_every_cycle=1";
   return s;
 }
@@ -288,10 +291,20 @@ Batch run_batch(const SimCommandOptions& opt, const sim::SimOptions& so) {
 /// --record-inputs: the first run's first cycles as C++ source; the exit code it asks for.
 int write_recorded_inputs(const SimCommandOptions& opt, const Batch& b) {
   if (opt.record_inputs.empty() || b.per_file.empty() || b.per_file[0].empty()) return kExitOk;
+  const sim::SimResult* run = &b.per_file[0][0];
+  if (opt.record_problem) {
+    run = nullptr;
+    for (const sim::SimResult& r : b.per_file[0])
+      if (r.planning_problem == *opt.record_problem) run = &r;
+  }
   try {
-    write_file_atomic(opt.record_inputs, sim::recorded_scene_source(b.per_file[0][0], opt.record_name,
+    if (run == nullptr) throw std::runtime_error("the file has no planning problem " + std::to_string(*opt.record_problem));
+    if (run->recorded.empty())
+      throw std::runtime_error("no cycle was planned from step " + std::to_string(opt.record_from) + " on (" + run->message + ")");
+    write_file_atomic(opt.record_inputs, sim::recorded_scene_source(*run, opt.record_name,
                                                                         {RTPLAN_SMALL_MAX_OBSTACLES, RTPLAN_SMALL_MAX_SPEED_LIMITS,
-                                                                         RTPLAN_SMALL_MAX_STOP_LINES, RTPLAN_SMALL_MAX_GOAL_SLICES}));
+                                                                         RTPLAN_SMALL_MAX_STOP_LINES, RTPLAN_SMALL_MAX_GOAL_SLICES},
+                                                                        opt.record_from));
   } catch (const OutputError& e) {
     std::fprintf(stderr, "rtplan sim: %s\n", e.what());
     return kExitOutput;
@@ -356,6 +369,7 @@ int run_sim(SimCommandOptions opt) {
   if (!loaded) return kExitBadInput;
   so.config = *loaded;
   if (!opt.record_inputs.empty()) so.record_cycles = opt.record_cycles;
+  if (!opt.record_inputs.empty()) so.record_from = opt.record_from;
   so.record_every_cycle = opt.record_every_cycle;
   if (const std::string conflict = option_conflict(opt); !conflict.empty()) {
     std::fprintf(stderr, "rtplan sim: %s\n", conflict.c_str());
@@ -425,6 +439,10 @@ void add_sim_command(CLI::App& app, std::function<int()>& run) {
       ->check(cpp_identifier())
       ->capture_default_str();
   cmd->add_option("--record-cycles", opt->record_cycles, "cycles recorded")->capture_default_str()->check(CLI::Range(1, 50));
+  cmd->add_option("--record-problem", opt->record_problem, "the planning problem whose run is recorded (default: the first)");
+  cmd->add_option("--record-from", opt->record_from, "the scenario step the recorded cycles start at")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000000));
   cmd->add_flag("--record-every-cycle", opt->record_every_cycle,
                "write every cycle's planner inputs and plan into each run's cycles.bin (the replay of bench/wcet.sh)");
   cmd->add_flag("--dds", opt->dds, "plan through `rtplan node` over DDS (ROS_DOMAIN_ID or --domain; CYCLONEDDS_URI)");

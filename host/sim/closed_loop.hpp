@@ -179,6 +179,7 @@ struct SimOptions {
   PlannerConfig config{};
   int max_steps = 2000;  ///< hard bound on the cycles
   int record_cycles = 0;  ///< keep the inputs of this many first cycles in SimResult::recorded
+  int record_from = 0;    ///< ... from the cycle of this scenario step on
   /// Record every cycle's inputs and plan in SimResult::cycle_record (`--record-every-cycle`;
   /// the ego planning in-process only).
   bool record_every_cycle = false;

@@ -19,6 +19,7 @@ struct RecordCapacity {
 /// <function>_data, so that several scenes share a translation unit): each cycle's ego,
 /// targets, obstacles (at most cap.obstacles, the nearest to the ego), traffic rules and
 /// goal region (where its window meets the horizon).
-std::string recorded_scene_source(const SimResult& r, const std::string& function, RecordCapacity cap);
+/// `from_step` > 0: the cycles were recorded from that scenario step on (said in the header).
+std::string recorded_scene_source(const SimResult& r, const std::string& function, RecordCapacity cap, int from_step = 0);
 
 }  // namespace rtplan::sim

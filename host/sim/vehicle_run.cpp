@@ -208,7 +208,7 @@ PlanStatus VehicleRun::plan_cycle(int step) {
   rules_.observe(here.s + half_length, ego_.v);
   rules_.cycle(step, sc_.dt, here.s, here.d, half_length, cycle_rules_);
   in.rules = cycle_rules_.view();
-  const bool recorded_now = static_cast<int>(res_.recorded.size()) < opt_.record_cycles;
+  const bool recorded_now = step >= opt_.record_from && static_cast<int>(res_.recorded.size()) < opt_.record_cycles;
   if (recorded_now) {
     SimResult::RecordedInput rec{in, obstacles_, cycle_rules_.limits, cycle_rules_.lines, false, {}};
     rec.goal_in_horizon = prepare_goal(in.goal, cfg_.horizon.steps + 1, cfg_.horizon.dt, 0.0, 0.0).active;

@@ -588,3 +588,29 @@ TEST(Cli, BenchPaperWritesTableSamplesAndPlots) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, RecordInputsFromAStepOfAChosenProblem) {
+  // --record-from and --record-problem pick the cycles the embedded runner plans (the
+  // worst recorded ones of bench/wcet.sh); a step no cycle reaches and a problem the file
+  // does not have are errors, not an empty scene.
+  const fs::path d = temp_dir("record_from");
+  const std::string scenario = std::string(RTPLAN_SHIPPED_SCENARIOS) + "/ZAM_Tjunction-1_42_T-1.xml";
+  const std::string inc = (d / "x.inc").string();
+  const auto base = [&](const char* out) {
+    return "sim --quiet --out " + (d / out).string() + " --record-inputs " + inc + " --record-cycles 2 ";
+  };
+  const CliRun ok = run(base("a") + "--record-from 40 --record-problem 60000 " + scenario);
+  ASSERT_EQ(ok.code, 0) << ok.out;
+  const std::string text = read(inc);
+  EXPECT_NE(text.find("planning problem 60000, 2 cycles from step 40. Do not edit."), std::string::npos) << text.substr(0, 200);
+  const CliRun late = run(base("b") + "--record-from 100000 " + scenario);
+  EXPECT_NE(late.code, 0);
+  EXPECT_NE(late.out.find("no cycle was planned from step 100000 on"), std::string::npos) << late.out;
+  const CliRun other = run(base("c") + "--record-problem 7 " + scenario);
+  EXPECT_NE(other.code, 0);
+  EXPECT_NE(other.out.find("the file has no planning problem 7"), std::string::npos) << other.out;
+}
+
+}  // namespace
