@@ -22,6 +22,12 @@ constexpr double kParkedOffset = 40.0;  ///< the covering obstacle's lateral off
 /// one that leaves the most candidates drivable, hence checked (a sweep over 0 to 20 m/s in
 /// steps of 1: 1,124 checks at 13 m/s, 1,100 at 10, 438 standing, 382 at 20).
 constexpr double kEgoSpeedShare = 0.65;
+/// The ego's offset beyond the widest lateral sample: its footprints reach out of the band
+/// in which the road's quick check settles them, so their corners are projected onto the
+/// path (the road's exact test). Swept at 13 m/s: offsets 0, 1.5, 2.5, 2.9, 3.2, 3.6 m give
+/// 1,514, 1,605, 4,279, 17,376, 20,016, 20,725 projections and 2.16 M down to 1.76 M narrow
+/// tests; 3.2 m (0.2 beyond 3) costs the most.
+constexpr double kEgoBeyondSamples = 0.2;
 
 /// An obstacle standing at (x, y) along the path (the x axis) for every point of the horizon.
 Obstacle standing(std::int32_t id, double x, double y, double length, double width, std::size_t points) {
@@ -50,9 +56,9 @@ WorstCaseScene worst_case_scene(const PlannerConfig& config) {
     g_right[i] = {x, -half_width};
   }
   WorstCaseScene scene{g_path, g_left, g_right, {}};
-  // 2. The ego on the path, asked for the top speed.
+  // 2. The ego beside the path, asked for the top speed.
   PlannerInput& in = scene.input;
-  in.ego = {kEgoS, 0.0, 0.0, kEgoSpeedShare * s.v_max, 0.0, 0.0};
+  in.ego = {kEgoS, s.d_max + kEgoBeyondSamples, 0.0, kEgoSpeedShare * s.v_max, 0.0, 0.0};
   in.desired_speed = s.v_max;
   const double reach = s.v_max * horizon;  // the fastest candidate's travel
   in.target = LongitudinalTarget{kEgoS + 0.5 * reach, 0.5 * horizon, horizon, 0.25 * s.v_max};

@@ -9,7 +9,9 @@
 /// step only (every candidate and every fallback meets it there, after every earlier step
 /// was checked: nothing is free, so pruning evaluates everything, all four passes run and the
 /// fallback is an emergency), the others standing just beside the road along the whole reach
-/// (every step's broad phase passes them, every narrow test clears them). Freestanding.
+/// (every step's broad phase passes them, every narrow test clears them); the ego starts
+/// beyond the widest lateral sample, where the road's quick check leaves its footprints to
+/// the exact corner projections. Freestanding.
 #include <span>
 
 #include "rtplan/planner_config.hpp"
