@@ -4,6 +4,7 @@
 # PMU counts executed instructions) and on the host, compared bit for bit, then the
 # distribution, the ten worst cycles and the plot (bench/wcet_report.py).
 #   bench/wcet.sh OUT JOBS POOL_DIR SET...   (SET: scenarios, scenarios-large, scenarios-pool)
+# WCET_CONFIG=FILE: the planner configuration the runs plan with (e.g. a work budget).
 set -euo pipefail
 out=$1; jobs=$2; pool=$3; shift 3
 bin=${RTPLAN_BIN_DIR:-build/bin}
@@ -18,7 +19,8 @@ for s in "$@"; do
   fi
   echo "== $s: recording every cycle"
   rm -rf "$out/sim/$s" "$out/replay/$s"
-  "$bin/rtplan" sim --jobs "$jobs" --quiet --record-every-cycle --out "$out/sim/$s" "$src"/*.xml > "$out/sim-$s.log" 2>&1 || true
+  config=(); [ -n "${WCET_CONFIG:-}" ] && config=(--config "$WCET_CONFIG")
+  "$bin/rtplan" sim --jobs "$jobs" --quiet --record-every-cycle "${config[@]}" --out "$out/sim/$s" "$src"/*.xml > "$out/sim-$s.log" 2>&1 || true
   tail -1 "$out/sim-$s.log"
   mkdir -p "$out/replay/$s"
   # One QEMU per recorded run (the replay image reads it through semihosting), JOBS at once.

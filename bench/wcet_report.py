@@ -58,7 +58,7 @@ def read_set(out, name):
                 problems.append(f"{record}: {line}")
                 continue
             k = int(m.group(1))
-            if m.group(13) != "same":
+            if m.group(12) != "same":
                 problems.append(f"{record}: cycle {k}: the replayed plan is not the recorded one")
             cycles.append({"set": name, "run": run, "cycle": k, "step": int(m.group(2)), "status": m.group(3),
                            "candidates": int(m.group(4)), "feasible": int(m.group(5)), "evaluated": int(m.group(6)),
@@ -90,6 +90,14 @@ def worst_rows(cycles, n=10):
                     f"{c['step']} | {c['status']} | {c['candidates']} | {c['evaluated']} | {c['checks']} | "
                     f"{c['narrow']} | {c['road']} | {c['obstacles']} |")
     return rows
+
+
+def write_worst(cycles, path, n=10):
+    """The n most expensive cycles as rows of set, run, step (bench/record_worst.sh records them)."""
+    with open(path, "w") as f:
+        f.write("set\trun\tstep\tinstructions\n")
+        for c in sorted((c for c in cycles if c["instr"] is not None), key=lambda c: -c["instr"])[:n]:
+            f.write(f"{c['set']}\t{c['run']}\t{c['step']}\t{c['instr']}\n")
 
 
 def plot(by_set, path):
@@ -140,6 +148,7 @@ def main():
         f.write(report)
     print(report, end="")
     if every:
+        write_worst(every, os.path.join(out, "worst.tsv"))
         plot(by_set, os.path.join(out, "wcet.png"))
         print(f"plot: {os.path.join(out, 'wcet.png')}")
     return 1 if problems or not every else 0

@@ -48,3 +48,4 @@ PlannerInput to_input(const RecordedCycle& c, CycleStorage& storage) {
 
 #include "data/tjunction_cycles.inc"
 #include "data/redlight_cycles.inc"
+#include "data/worst_cycles.inc"

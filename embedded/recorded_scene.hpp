@@ -4,6 +4,7 @@
 /// as data so that the target plans exactly what the host planned. Freestanding.
 #include <cstddef>
 #include <cstdint>
+#include <span>
 
 #include "rtplan/planner.hpp"
 
@@ -78,5 +79,8 @@ const RecordedScene& tjunction_scene();
 /// The hand-made scenario ZAM_RedLight-1_1_T-1, its light's stop line closed ahead
 /// (embedded/data/redlight_cycles.inc).
 const RecordedScene& redlight_scene();
+/// The runs of the ten most expensive cycles `make bench-wcet` recorded, each from its first
+/// to its last such cycle (embedded/data/worst_cycles.inc, bench/record_worst.sh).
+std::span<const RecordedScene* const> worst_scenes();
 
 }  // namespace rtplan::embedded

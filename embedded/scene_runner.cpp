@@ -154,6 +154,7 @@ int run_scenes(const Sink& sink) {
   failures += run_supervisor_cycles(sink, g_planner, g_out);
   failures += run_recorded(sink, tjunction_scene());
   failures += run_recorded(sink, redlight_scene());
+  for (const RecordedScene* scene : worst_scenes()) failures += run_recorded(sink, *scene);
   failures += run_constructed(sink);
   Line line;
   sink.line(line.text("failures ").dec_signed(failures).c_str());
