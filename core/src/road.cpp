@@ -211,13 +211,14 @@ inline void Road::window_limits(std::size_t lo, std::size_t hi, double& left, do
   right = r;
 }
 
-inline bool Road::quick_window(double s, double d, double r, QuickWindow& w) const {
+inline bool Road::quick_window(double s, double d, double r, QuickWindow& w, bool whole_in_tube) const {
   if (!(s >= 0.0 && s <= length_)) return false;
   w.kappa = kappa_near(sample_floor(s / ds_));
   w.stretch = 1.0 - w.kappa * (std::fabs(d) + r);
-  // Every point must project inside the tube and between the ends, as `contains` requires,
-  // and reach no farther than the stretch whose curvature bounds it.
-  if (!(std::fabs(d) + r <= width_) || !(w.stretch > 0.0)) return false;
+  // Every point must project inside the tube and between the ends, as `contains` requires
+  // (without whole_in_tube the caller checks the tube point by point), and reach no farther
+  // than the stretch whose curvature bounds it.
+  if ((whole_in_tube && !(std::fabs(d) + r <= width_)) || !(w.stretch > 0.0)) return false;
   const double reach = r / w.stretch;
   if (!(reach <= kRoadNearWindow && s - reach >= 0.0 && s + reach <= length_)) return false;
   // The limits interpolate linearly between samples: their extremes over the stretch are
@@ -243,7 +244,9 @@ bool Road::contains_near(const ReferencePath& path, const Point2* corners, std::
   if (!enabled_) return true;
   const double r = quick_radius(box.half_length, box.half_width);
   QuickWindow w;
-  const bool bounded = quick_window(s, d, r, w);
+  // A footprint near the tube's edge (a tube narrowed for a tight curve: most of them) is
+  // settled corner by corner where a corner's offset bound stays inside the tube.
+  const bool bounded = quick_window(s, d, r, w, false);
   // A point p of the footprint has the offset d + n_p +- bend, n_p its offset from the
   // centre along the path's normal at s (the derivation of surely_contains, point by point).
   const double bend = bounded ? 0.5 * w.kappa * r * r / w.stretch + kRoadQuickMargin : 0.0;
@@ -252,7 +255,9 @@ bool Road::contains_near(const ReferencePath& path, const Point2* corners, std::
   const double cx = hint.ref.x + d * nx, cy = hint.ref.y + d * ny;
   return visit_points(corners, n, [&](Point2 p) {
     const double np = (p.x - cx) * nx + (p.y - cy) * ny;
-    if (bounded && d + np + bend - w.left <= tolerance && w.right - (d + np - bend) <= tolerance) return true;
+    if (bounded && std::fabs(d + np) + bend <= width_ && d + np + bend - w.left <= tolerance &&
+        w.right - (d + np - bend) <= tolerance)
+      return true;
     return point_excess(path, p, hint) <= tolerance;
   });
 }

@@ -65,7 +65,7 @@ struct SCurve {
   std::unique_ptr<Road> road;
 };
 
-SCurve s_curve_road() {
+SCurve s_curve_road(double projection_width = ReferenceConfig{}.projection_width) {
   SCurve out;
   std::vector<Point2> centre, left, right;
   const double kappa = 1.0 / 8.0, step = 0.25;
@@ -84,7 +84,9 @@ SCurve s_curve_road() {
   }
   out.path = std::make_unique<ReferencePath>();
   ErrorDetail e;
-  EXPECT_EQ(out.path->init(centre, ReferenceConfig{}, e), PlanStatus::Ok) << e.what;
+  ReferenceConfig rc;
+  rc.projection_width = projection_width;
+  EXPECT_EQ(out.path->init(centre, rc, e), PlanStatus::Ok) << e.what;
   out.road = std::make_unique<Road>();
   EXPECT_EQ(out.road->init(*out.path, left, right, e), PlanStatus::Ok);
   return out;
@@ -243,12 +245,8 @@ TEST(RoadQuickCheck, AStretchBoundsTheCurvatureWithinItsWindow) {
   EXPECT_GT(straight_ends, 50);  // far from the arcs the bound stays 0
 }
 
-TEST(RoadQuickCheck, PointByPointBoundsGiveTheExactAnswer) {
-  // Seeded property: contains_near (each checked point first judged by the quick check's
-  // bounds with its own offset) says exactly what contains (every point projected) says,
-  // for footprints and for single points on the S-curve, inside, across and beyond its
-  // narrowing limits.
-  const SCurve sc = s_curve_road();
+void expect_point_by_point_is_exact(double projection_width) {
+  const SCurve sc = s_curve_road(projection_width);
   ASSERT_TRUE(sc.path && sc.road);
   const ReferencePath* path = sc.path.get();
   const Road* road = sc.road.get();
@@ -274,6 +272,21 @@ TEST(RoadQuickCheck, PointByPointBoundsGiveTheExactAnswer) {
   EXPECT_GT(inside, 5000);
   EXPECT_GT(outside, 5000);
   EXPECT_GT(unsure, 1000);  // footprints inside that the footprint-wide quick check cannot settle
+}
+
+TEST(RoadQuickCheck, PointByPointBoundsGiveTheExactAnswer) {
+  // Seeded property: contains_near (each checked point first judged by the quick check's
+  // bounds with its own offset) says exactly what contains (every point projected) says,
+  // for footprints and for single points on the S-curve, inside, across and beyond its
+  // narrowing limits.
+  expect_point_by_point_is_exact(ReferenceConfig{}.projection_width);
+}
+
+TEST(RoadQuickCheck, PointByPointBoundsAreExactInANarrowTubeToo) {
+  // A tube of 3 m (the init ladder narrows it for tight curves): most footprints reach out
+  // of it, and each corner is settled by its own bounds where they stay inside the tube
+  // (a DEU_Moabit-5_2 Emergency cycle: 179 M -> 35 M x86 instructions), with the same answer.
+  expect_point_by_point_is_exact(3.0);
 }
 
 }  // namespace

@@ -138,8 +138,9 @@ private:
     double left = 0.0;     ///< the smallest left limit the footprint's points may reach [m]
     double right = 0.0;    ///< the largest right limit [m]
   };
-  /// Fills `w`; false where the bounds do not hold (off the tube, too curved, near the ends).
-  bool quick_window(double s, double d, double r, QuickWindow& w) const;
+  /// Fills `w`; false where the bounds do not hold (too curved, near the ends, or, with
+  /// `whole_in_tube`, a point of the footprint may leave the projection tube).
+  bool quick_window(double s, double d, double r, QuickWindow& w, bool whole_in_tube = true) const;
   /// The smallest left and the largest right limit over the samples [lo, hi] [m]: runs of
   /// kLimitRun samples where the window holds them, the samples one by one where not.
   void window_limits(std::size_t lo, std::size_t hi, double& left, double& right) const;
