@@ -27,7 +27,7 @@ struct Sink {
 /// The work budget (BudgetConfig) with which the constructed worst case of the embedded
 /// profile meets a 20 ms deadline on an 800 MHz Cortex-R52 at one instruction per clock
 /// (docs/wcet.md: measured in QEMU, instructions).
-inline constexpr BudgetConfig kDeadlineBudget{true, 1024, 48};
+inline constexpr BudgetConfig kDeadlineBudget{true, 1024, 128};
 
 /// Runs everything; returns the number of plans that failed (an error status).
 int run_scenes(const Sink& sink);
