@@ -11,6 +11,7 @@
 
 #include "rtplan/default_scene.hpp"
 #include "rtplan/planner.hpp"
+#include "support/random_default_input.hpp"
 
 namespace rtplan {
 namespace {
@@ -27,14 +28,7 @@ PruneCase random_prune_case(std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   auto u = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
   PruneCase c;
-  c.input = default_planner_input();
-  const Pose at = default_road_pose(u(5.0, 40.0), u(-1.5, 1.5));
-  c.input.ego.x = at.x;
-  c.input.ego.y = at.y;
-  c.input.ego.theta = at.theta + u(-0.2, 0.2);
-  c.input.ego.v = seed % 6 == 0 ? u(0.0, 2.0) : u(2.0, 20.0);  // low-speed mode below 2 m/s
-  c.input.ego.a = u(-2.0, 2.0);
-  c.input.desired_speed = u(0.0, 25.0);
+  c.input = test::random_default_input(seed, rng);
   if (seed % 5 == 0) c.input.target = LongitudinalTarget{u(40.0, 90.0), 2.0, 4.0, u(0.0, 10.0)};
   CostConfig& w = c.config.cost;
   w.w_vel = u(0.0, 3.0);
