@@ -1,11 +1,15 @@
 #pragma once
 // Seeded property tests on the built-in default scene: its input with the ego at a random
 // place, heading, speed and desired speed on the road.
+#include <gtest/gtest.h>
+
 #include <cstdint>
+#include <memory>
 #include <random>
+#include <span>
 
 #include "rtplan/default_scene.hpp"
-#include "rtplan/planner_input.hpp"
+#include "rtplan/planner.hpp"
 
 namespace rtplan::test {
 
@@ -28,5 +32,20 @@ inline PlannerInput random_default_input(std::uint64_t seed, std::mt19937_64& rn
   in.desired_speed = uniform(rng, 0.0, 25.0);
   return in;
 }
+
+/// A planner and its output (on the heap: they are large) planning the default scene.
+struct DefaultSceneRun {
+  std::unique_ptr<Planner> planner = std::make_unique<Planner>();
+  std::unique_ptr<PlannerOutput> out = std::make_unique<PlannerOutput>();
+  /// Initialises with `config` on the scene's path (and its road where `road`), then plans
+  /// `in` with `obstacles`.
+  PlanStatus plan(const PlannerConfig& config, PlannerInput in, std::span<const Obstacle> obstacles, bool road = true) {
+    const std::span<const Point2> left = road ? default_left_boundary() : std::span<const Point2>{};
+    const std::span<const Point2> right = road ? default_right_boundary() : std::span<const Point2>{};
+    EXPECT_EQ(planner->init(config, default_reference_path(), left, right), PlanStatus::Ok);
+    in.obstacles = obstacles;
+    return planner->plan(in, *out);
+  }
+};
 
 }  // namespace rtplan::test

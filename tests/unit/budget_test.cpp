@@ -33,16 +33,11 @@ BudgetCase random_case(std::uint64_t seed) {
   return c;
 }
 
-struct BudgetRun {
-  std::unique_ptr<Planner> planner = std::make_unique<Planner>();
-  std::unique_ptr<PlannerOutput> out = std::make_unique<PlannerOutput>();
+struct BudgetRun : test::DefaultSceneRun {
   PlanStatus plan(const BudgetCase& c, const BudgetConfig& budget) {
     PlannerConfig config = c.config;
     config.budget = budget;
-    EXPECT_EQ(planner->init(config, default_reference_path(), default_left_boundary(), default_right_boundary()), PlanStatus::Ok);
-    PlannerInput in = c.input;
-    in.obstacles = c.obstacles;
-    return planner->plan(in, *out);
+    return DefaultSceneRun::plan(config, c.input, c.obstacles);
   }
 };
 

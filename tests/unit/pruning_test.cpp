@@ -42,18 +42,11 @@ PruneCase random_prune_case(std::uint64_t seed) {
   return c;
 }
 
-struct PruneRun {
-  std::unique_ptr<Planner> planner = std::make_unique<Planner>();
-  std::unique_ptr<PlannerOutput> out = std::make_unique<PlannerOutput>();
+struct PruneRun : test::DefaultSceneRun {
   PlanStatus plan(const PruneCase& c, bool prune) {
     PlannerConfig config = c.config;
     config.collision.prune = prune;
-    const std::span<const Point2> left = c.road ? default_left_boundary() : std::span<const Point2>{};
-    const std::span<const Point2> right = c.road ? default_right_boundary() : std::span<const Point2>{};
-    EXPECT_EQ(planner->init(config, default_reference_path(), left, right), PlanStatus::Ok);
-    PlannerInput in = c.input;
-    in.obstacles = c.obstacles;
-    return planner->plan(in, *out);
+    return DefaultSceneRun::plan(config, c.input, c.obstacles, c.road);
   }
 };
 
