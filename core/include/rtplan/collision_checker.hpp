@@ -53,7 +53,7 @@ struct CollisionResult {
   std::uint8_t step = 0;                     ///< first failing step
   std::int32_t obstacle = -1;                ///< index of the obstacle hit, -1 for none
   std::uint32_t narrow_tests = 0;            ///< exact shape tests run
-  std::uint32_t road_projections = 0;        ///< footprints whose corners were projected onto the path (the road's exact test)
+  std::uint32_t road_projections = 0;        ///< footprints tested corner by corner (each corner by its own bound, else projected onto the path)
 };
 
 /// The path's positions at the arc lengths of one longitudinal profile: what every

@@ -39,7 +39,7 @@ struct PlannerOutput {
   bool budget_exhausted = false;
   std::uint32_t collision_checks = 0;  ///< candidates that ran the collision and road checks
   std::uint32_t narrow_tests = 0;      ///< exact shape tests after the broad phase
-  std::uint32_t road_projections = 0;  ///< footprints the road check projected corner by corner (its exact test)
+  std::uint32_t road_projections = 0;  ///< footprints the road check tested corner by corner (its quick test could not settle them whole)
   std::int32_t collision_obstacle = -1;  ///< for Emergency: index of the obstacle the returned trajectory hits
   std::int32_t collision_step = -1;      ///< for Emergency: the step at which it first hits it, -1 none
   FrenetState start{};            ///< the ego state in the Frenet frame
