@@ -23,10 +23,10 @@ constexpr double kParkedOffset = 40.0;  ///< the covering obstacle's lateral off
 /// steps of 1: 1,124 checks at 13 m/s, 1,100 at 10, 438 standing, 382 at 20).
 constexpr double kEgoSpeedShare = 0.65;
 /// The ego's offset beyond the widest lateral sample: its footprints reach out of the band
-/// in which the road's quick check settles them, so their corners are projected onto the
-/// path (the road's exact test). Swept at 13 m/s: offsets 0, 1.5, 2.5, 2.9, 3.2, 3.6 m give
-/// 1,514, 1,605, 4,279, 17,376, 20,016, 20,725 projections and 2.16 M down to 1.76 M narrow
-/// tests; 3.2 m (0.2 beyond 3) costs the most.
+/// in which the road's quick check settles them whole, so they are tested corner by corner
+/// (PlannerOutput::road_projections). Swept at 13 m/s: offsets 0, 1.5, 2.5, 2.9, 3.2, 3.6 m
+/// give 1,514, 1,605, 4,279, 17,376, 20,016, 20,725 such footprints and 2.16 M down to 1.76 M
+/// narrow tests; 3.2 m (0.2 beyond 3) costs the most.
 constexpr double kEgoBeyondSamples = 0.2;
 
 /// An obstacle standing at (x, y) along the path (the x axis) for every point of the horizon.

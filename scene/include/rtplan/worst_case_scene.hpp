@@ -11,7 +11,7 @@
 /// fallback is an emergency), the others standing just beside the road along the whole reach
 /// (every step's broad phase passes them, every narrow test clears them); the ego starts
 /// beyond the widest lateral sample, where the road's quick check leaves its footprints to
-/// the exact corner projections. Freestanding.
+/// its corner-by-corner test. Freestanding.
 #include <span>
 
 #include "rtplan/planner_config.hpp"
