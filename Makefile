@@ -178,7 +178,7 @@ bench-instructions: build
 # The worst cycle, measured (docs/wcet.md): every cycle of every run of WCET_SETS recorded
 # (rtplan sim --record-every-cycle), replayed on the Cortex-R52 in QEMU (instructions) and on
 # the host, compared bit for bit; the distribution, the ten worst cycles and the plot in
-# out/wcet/ (report.md, wcet.png). About 15 minutes on 2 cores for the three sets.
+# out/wcet/ (report.md, wcet.png). About 10 minutes on 2 cores for the three sets.
 WCET_SETS ?= scenarios scenarios-large scenarios-pool
 bench-wcet: build
 	cmake --preset arm-r52 -DRTPLAN_WERROR=$(WERROR)
