@@ -142,7 +142,7 @@ if(RTPLAN_DDS)
   target_link_libraries(rtplan_dds_probe PRIVATE rtplan::dds rtplan::warnings)
 endif()
 if(RTPLAN_DDS)
-  foreach(mode equal restart faults flood clock autoware-path)
+  foreach(mode equal restart faults flood clock autoware-path foreign-path)
     add_test(NAME dds.node_${mode}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/dds/node_e2e_test.sh $<TARGET_FILE:rtplan> $<TARGET_FILE:rtplan_dds_probe>
                      ${PROJECT_SOURCE_DIR}/scenarios/ZAM_Tjunction-1_42_T-1.xml ${CMAKE_CURRENT_BINARY_DIR}/dds_${mode} ${mode})

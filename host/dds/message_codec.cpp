@@ -1,5 +1,7 @@
 #include "dds/message_codec.hpp"
 
+#include <cstring>
+
 #include <algorithm>
 #include <cmath>
 
@@ -434,6 +436,20 @@ void encode_rules(const TrafficRules& rules, std::span<SpeedLimitMsg> limits, st
   goal.stop_lines._buffer = ns > 0 ? lines.data() : nullptr;
   goal.stop_lines._length = goal.stop_lines._maximum = static_cast<std::uint32_t>(ns);
   goal.stop_lines._release = false;
+}
+
+std::uint64_t reference_digest(const ReferenceInput& r) {
+  std::uint64_t h = 1469598103934665603ull;
+  const auto mix = [&h](double v) {
+    std::uint64_t b = 0;
+    std::memcpy(&b, &v, sizeof b);
+    for (int k = 0; k < 8; ++k, b >>= 8) h = (h ^ (b & 0xffu)) * 1099511628211ull;
+  };
+  for (const auto* side : {&r.centre, &r.left, &r.right}) {
+    mix(static_cast<double>(side->size()));
+    for (const Point2& p : *side) mix(p.x), mix(p.y);
+  }
+  return h != 0 ? h : 1;
 }
 
 }  // namespace rtplan::dds

@@ -66,6 +66,9 @@ bool decode_reference(const ReferencePathMsg& msg, const PlannerConfig& base, Re
 /// their longitudinal velocities as speeds, left_bound and right_bound as the road (empty:
 /// no road check); `base` unchanged (the message carries no planner settings).
 bool decode_autoware_path(const PathMsg& msg, const PlannerConfig& base, ReferenceInput& out, DecodeError& err);
+/// A digest of the decoded path (FNV-1a over the bits of its centre and bound points, never
+/// 0): Diagnostics.reference_id, by which a sender sees whether the node plans on its path.
+std::uint64_t reference_digest(const ReferenceInput& r);
 
 /// Writes `trajectory` into `msg`, whose points sequence is bound to storage of at least
 /// kMaxPoints (see bind_sequence). front_wheel_angle = atan(kappa L) with L = `wheelbase`.

@@ -72,9 +72,18 @@ bool NodeCore::accept_reference(const TimeMsg& stamp, const char* what_ok, bool 
                                : init_on(r);
   has_state_ = false;  // a state of the old path is no base for a fallback on the new one
   if (st == PlanStatus::Ok) {
+    // A path that replaces another says so, with both ids: a second publisher on the
+    // reference topic (a foreign path) is seen in the diagnostics, not only in the drive.
+    const std::uint64_t id = reference_digest(*reference_);
+    char changed[200] = "";
+    if (have_accepted_ && id != reference_id_)
+      std::snprintf(changed, sizeof changed, "reference path changed (%016llx -> %016llx): %s", static_cast<unsigned long long>(reference_id_),
+                    static_cast<unsigned long long>(id), what_ok);
     *accepted_ = *reference_;
     have_accepted_ = true;
-    describe(stamp, st, what_ok, 0.0);
+    const bool replaced = reference_id_ != 0 && id != reference_id_;
+    reference_id_ = id;
+    describe(stamp, st, replaced ? changed : what_ok, 0.0);
     return true;
   }
   char error[128], what[160];
@@ -208,6 +217,7 @@ void NodeCore::describe(const TimeMsg& stamp, PlanStatus st, const char* message
   std::memset(diagnostics_.rejected, 0, sizeof diagnostics_.rejected);
   diagnostics_.stale_state = false;
   diagnostics_.rejected_inputs = rejected_inputs_;
+  diagnostics_.reference_id = reference_id_;
 }
 
 }  // namespace rtplan::dds

@@ -83,6 +83,7 @@ private:
   std::unique_ptr<ReferenceInput> reference_ = std::make_unique<ReferenceInput>();
   std::unique_ptr<ReferenceInput> accepted_ = std::make_unique<ReferenceInput>();  ///< the last path init accepted
   bool have_accepted_ = false;
+  std::uint64_t reference_id_ = 0;  ///< reference_digest of *accepted_ (Diagnostics.reference_id), 0: none
   std::unique_ptr<std::array<Obstacle, kMaxObstacles>> obstacles_ = std::make_unique<std::array<Obstacle, kMaxObstacles>>();
   std::array<TrajectoryPointMsg, kMaxPoints> points_{};
   TrajectoryMsg trajectory_msg_{};

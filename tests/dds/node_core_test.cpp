@@ -45,6 +45,37 @@ TEST_F(NodeFixture, PlansOnceInitialisedAndStampsWithTheState) {
   EXPECT_EQ(node.diagnostics().header.stamp.sec, 1);
 }
 
+TEST_F(NodeFixture, ANewPathSaysItReplacedTheOneInUseAndCarriesItsId) {
+  // Diagnostics.reference_id: the digest of the path the node plans on, so that a sender
+  // sees a path it did not send (issue 42, item 17: a foreign ReferencePath mid-run).
+  EXPECT_EQ(node.diagnostics().reference_id, 0u);
+  ASSERT_TRUE(node.on_reference(reference.msg()));
+  const std::uint64_t first = node.diagnostics().reference_id;
+  EXPECT_NE(first, 0u);
+  auto decoded = std::make_unique<ReferenceInput>();
+  DecodeError err;
+  ASSERT_TRUE(decode_reference(reference.msg(), PlannerConfig{}, *decoded, err));
+  EXPECT_EQ(reference_digest(*decoded), first);  // what a sender computes from its own message
+  EXPECT_STREQ(node.diagnostics().message, "initialised on a new reference path");
+  ASSERT_TRUE(node.on_reference(reference.msg()));  // the same path again: no change said
+  EXPECT_EQ(node.diagnostics().reference_id, first);
+  EXPECT_STREQ(node.diagnostics().message, "initialised on a new reference path");
+  // Another path (the centre line shifted 0.5 m left): both ids named.
+  std::vector<Point2> other(default_reference_path().begin(), default_reference_path().end());
+  for (Point2& p : other) p.y += 0.5;
+  ReferenceBuffer foreign;
+  foreign.fill(other, default_left_boundary(), default_right_boundary(), PlannerConfig{}, to_time(0.5));
+  ASSERT_TRUE(node.on_reference(foreign.msg()));
+  const std::uint64_t second = node.diagnostics().reference_id;
+  EXPECT_NE(second, first);
+  char expected[80];
+  std::snprintf(expected, sizeof expected, "reference path changed (%016llx -> %016llx)", static_cast<unsigned long long>(first),
+                static_cast<unsigned long long>(second));
+  EXPECT_EQ(std::string(node.diagnostics().message).rfind(expected, 0), 0u) << node.diagnostics().message;
+  ASSERT_TRUE(node.cycle(inputs()));
+  EXPECT_EQ(node.diagnostics().reference_id, second);  // and every cycle after it
+}
+
 TEST_F(NodeFixture, SamePlanAsTheInProcessPlannerUpToTheWireRounding) {
   ASSERT_TRUE(node.on_reference(reference.msg()));
   ASSERT_TRUE(node.cycle(inputs()));

@@ -11,6 +11,9 @@
 #   flood   states without companions at 2,000 a second: the lockstep wait does not starve
 #           the output
 #   clock   --clock wall: a state stamped long ago is rejected as stale by the node's clock
+#   foreign-path  another publisher's ReferencePath (the probe's line) mid-run: the node says
+#           its path changed (both ids), and the simulation ends the run with an error that
+#           names a path it did not send (before, it drove on into a collision)
 #   autoware-path  the route as autoware_planning_msgs/Path (no planner settings: the node
 #           finds them with the simulation's ladder): the goal, and the same drive bit for bit
 #           as with rtplan_msgs/ReferencePath (the in-process --wire run)
@@ -65,6 +68,20 @@ restart)
   [ "$misses" -gt 0 ] || fail "the restart caused no missed deadline"
   [ "$(grep -c 'initialised on a new reference path' "$work/node.log")" -ge 2 ] || fail "the restarted node did not get the path"
   echo "restart: goal reached, $misses missed deadlines"
+  ;;
+foreign-path)
+  start_node
+  "$rtplan" sim --dds --pace-ms 20 --deadline-ms 100 --out "$work/dds" "$scenario" >"$work/dds.txt" &
+  sim_pid=$!
+  sleep 1.0
+  "$probe" line-path
+  status=0
+  wait "$sim_pid" || status=$?
+  grep -q '"outcome": "error"' "$work/dds/summary.json" || fail "the run did not end in an error: $(cat "$work/dds.txt")"
+  grep -q 'the node plans on a reference path this simulation did not send' "$work/dds/summary.json" ||
+    fail "the run's message does not name the foreign path: $(grep -o '"message": "[^"]*"' "$work/dds/summary.json")"
+  grep -q 'reference path changed ([0-9a-f]\{16\} -> [0-9a-f]\{16\})' "$work/node.log" || fail "the node did not say its path changed"
+  echo "foreign-path: the node said its path changed, the run ended: $(grep -o 'the node plans on[^;]*' "$work/dds/summary.json" | head -1) (exit $status)"
   ;;
 faults)
   start_node 200

@@ -20,12 +20,13 @@ struct Reply {
   PlanStatus status = PlanStatus::NotInitialized;
   std::string message;
   int state = -1;  ///< supervisor state, -1 for the node
+  std::uint64_t reference_id = 0;  ///< the path the node plans on (the node's Diagnostics; 0: not said)
 };
 
 bool take_diagnostics(dds_entity_t reader, const TimeMsg& stamp, Reply& r) {
   const Loan<DiagnosticsMsg> d(reader, true);
   if (d.get() == nullptr || !same_stamp(d.get()->header.stamp, stamp)) return false;
-  r = {static_cast<PlanStatus>(d.get()->status), d.get()->message, -1};
+  r = {static_cast<PlanStatus>(d.get()->status), d.get()->message, -1, d.get()->reference_id};
   return true;
 }
 
@@ -96,10 +97,15 @@ std::string DdsExchange::start(const PlannerConfig& config, std::span<const Poin
     stand_in_ = std::make_unique<PrimaryStandIn>(opt_.primary_mode, opt_.fault_time_s, PlannerConfig{}, opt_.primary_points);
     if (!stand_in_->start(reference_.msg())) return "the stand-in primary rejected the reference path";
   }
+  // The id the node will report for this path: its digest as the node decodes it.
+  auto sent = std::make_unique<ReferenceInput>();
+  DecodeError err;
   if (opt_.autoware_path) {
     path_.fill(reference, left, right, config.sampling.v_max, stamp);
+    if (decode_autoware_path(path_.msg(), config, *sent, err)) sent_reference_id_ = reference_digest(*sent);
     dds_write(io_->reference, &path_.msg());
   } else {
+    if (decode_reference(reference_.msg(), config, *sent, err)) sent_reference_id_ = reference_digest(*sent);
     dds_write(io_->reference, &reference_.msg());
   }
   std::string error;
@@ -157,6 +163,18 @@ sim::ExchangeResult DdsExchange::plan(const PlannerInput& input, double t, Traje
       r.message = reply.message;
       if (reply.state >= 0) observe_state(reply.state, reply.message);
       if (!is_outcome(r.status)) return r;
+      // A node that plans on a path this simulation did not send (another publisher on the
+      // reference topic) drives something else: the run ends, named.
+      if (reply.reference_id != 0 && sent_reference_id_ != 0 && reply.reference_id != sent_reference_id_) {
+        char what[200];
+        std::snprintf(what, sizeof what,
+                      "the node plans on a reference path this simulation did not send (id %016llx, sent %016llx; node: %s)",
+                      static_cast<unsigned long long>(reply.reference_id), static_cast<unsigned long long>(sent_reference_id_),
+                      reply.message.c_str());
+        r.status = PlanStatus::InvalidInput;
+        r.message = what;
+        return r;
+      }
     }
     if (have_trajectory) continue;
     const Loan<TrajectoryMsg> msg(io_->trajectory, true);

@@ -54,6 +54,8 @@ private:
   std::unique_ptr<Endpoints> io_;
   ReferenceBuffer reference_;
   PathBuffer path_;  ///< the route as an Autoware Path (DdsExchangeOptions::autoware_path)
+  /// The node's Diagnostics.reference_id for the path this simulation sent (0: not known).
+  std::uint64_t sent_reference_id_ = 0;
   InputMessages inputs_;
   double wheelbase_ = 0.0, dt_ = 0.1;
   double epoch_ = 0.0;  ///< wall-clock origin of this run's stamps [s]

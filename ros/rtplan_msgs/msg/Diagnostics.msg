@@ -12,3 +12,4 @@ uint32 feasible
 uint32[13] rejected  # per rtplan::RejectReason, index 0 (None) unused
 bool stale_state  # the ego state is older than the stale timeout
 uint32 rejected_inputs  # malformed messages since the node started
+uint64 reference_id  # digest of the reference path the node plans on (0: none yet)
