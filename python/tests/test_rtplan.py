@@ -53,6 +53,26 @@ def test_candidates_come_as_arrays():
     assert np.isfinite(c["cost"][r["selected"]])
 
 
+def test_a_work_budget_plans_with_what_it_reached():
+    # The same BudgetConfig as the core's (docs/wcet.md): one candidate check, then the
+    # cheapest free one among those checked, or the fallback; OverBudget counted.
+    scene = rtplan.default_scene()
+    obstacles = None
+    results = []
+    for checks in (None, 1):
+        config = rtplan.PlannerConfig()
+        if checks is not None:
+            config.budget.enabled = True
+            config.budget.checks = checks
+        planner = rtplan.Planner(config, scene["reference_path"], scene["left"], scene["right"])
+        obstacles = rtplan.default_obstacles(config.horizon.steps, config.horizon.dt)
+        results.append(planner.plan(scene["state"], obstacles=obstacles, desired_speed=scene["desired_speed"]))
+    free, budgeted = results
+    assert free["status"] == rtplan.PlanStatus.Ok and free["rejections"]["OverBudget"] == 0
+    assert budgeted["status"] in (rtplan.PlanStatus.BudgetExhausted, rtplan.PlanStatus.Fallback, rtplan.PlanStatus.Emergency)
+    assert budgeted["rejections"]["OverBudget"] > 0
+
+
 def test_config_fields_units_and_yaml_round_trip(tmp_path):
     config = rtplan.PlannerConfig()
     assert config.sampling.t_count == 6
