@@ -18,7 +18,7 @@ std::string ChildEnd::describe() const {
   return "signal " + std::to_string(signal) + " (" + strsignal(signal) + ")";
 }
 
-ChildEnd run_in_child(const std::function<int()>& body, const std::atomic<bool>& stop) {
+ChildEnd run_in_child(const std::function<int()>& body, const std::atomic<bool>& stop, std::unique_lock<std::mutex>* busy) {
   std::fflush(nullptr);  // what the parent buffered is not written twice
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error(std::string("cannot start a process for the run: ") + std::strerror(errno));
@@ -32,18 +32,26 @@ ChildEnd run_in_child(const std::function<int()>& body, const std::atomic<bool>&
     std::fflush(nullptr);
     _exit(code);
   }
+  // The child has its own copy of everything now: the other threads may go on.
+  if (busy != nullptr) busy->unlock();
   bool told = false;
   int status = 0;
+  int wait_error = 0;
   for (;;) {
     const pid_t r = waitpid(pid, &status, WNOHANG);
     if (r == pid) break;
-    if (r < 0 && errno != EINTR) throw std::runtime_error(std::string("waiting for the run's process: ") + std::strerror(errno));
+    if (r < 0 && errno != EINTR) {
+      wait_error = errno;
+      break;
+    }
     if (stop.load() && !told) {
       kill(pid, SIGTERM);
       told = true;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+  if (busy != nullptr) busy->lock();
+  if (wait_error != 0) throw std::runtime_error(std::string("waiting for the run's process: ") + std::strerror(wait_error));
   ChildEnd end;
   if (WIFEXITED(status)) end.exit_code = WEXITSTATUS(status);
   else if (WIFSIGNALED(status)) end.signal = WTERMSIG(status);

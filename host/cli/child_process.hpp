@@ -4,6 +4,7 @@
 /// `--jobs` runs them side by side.
 #include <atomic>
 #include <functional>
+#include <mutex>
 #include <string>
 
 namespace rtplan::host {
@@ -20,6 +21,14 @@ struct ChildEnd {
 /// throws is exit code 1 with the message on stderr) and waits for it. Once `stop` is set
 /// the child gets SIGTERM (it ends its run within a step, as the parent would). Throws
 /// std::runtime_error when no child can be made.
-ChildEnd run_in_child(const std::function<int()>& body, const std::atomic<bool>& stop);
+///
+/// `busy`: a lock the caller holds, which every other thread of the process holds whenever
+/// it may be inside the allocator (or any other lock): the fork happens under it, so the
+/// child inherits no lock another thread held (a child forked while another thread
+/// allocated waited forever on ASan's allocator lock); it is released while the child runs
+/// (waiting allocates nothing) and held again on return. nullptr: the caller is the only
+/// thread.
+ChildEnd run_in_child(const std::function<int()>& body, const std::atomic<bool>& stop,
+                      std::unique_lock<std::mutex>* busy = nullptr);
 
 }  // namespace rtplan::host

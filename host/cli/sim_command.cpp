@@ -248,14 +248,23 @@ Batch run_batch(const SimCommandOptions& opt, const sim::SimOptions& so) {
                                     : isatty(fileno(stderr)) != 0       ? host::ProgressStyle::Terminal
                                                                         : host::ProgressStyle::Lines;
   host::BatchProgress progress(opt.scenarios.size(), style, stderr);
+  // Among SUMO's traffic each run forks a child: a worker holds `fork_guard` whenever it
+  // may allocate (all but its wait for its child), so that no fork copies another thread
+  // inside the allocator (under ASan such a child waited forever on its lock).
+  const bool forks = opt.traffic == "sumo";
+  std::mutex fork_guard;
+  std::atomic<unsigned> started{0};
   auto worker = [&] {
+    ++started;
+    std::unique_lock<std::mutex> busy(fork_guard, std::defer_lock);
+    if (forks) busy.lock();
     for (std::size_t i = next++; i < opt.scenarios.size() && !g_stop; i = next++) {
       std::vector<sim::SimResult>& rows = b.per_file[i];
       const std::string record = run_record(opt.out, names[i]);
       const std::string digest = input_digest(opt.scenarios[i], settings);
       try {
         if (opt.traffic == "sumo" && !(opt.resume && load_record(record, opt.scenarios[i], digest, rows))) {
-          rows = host::run_folder(opt.scenarios[i], names[i], record, digest, so, opt.out, g_stop);
+          rows = host::run_folder(opt.scenarios[i], names[i], record, digest, so, opt.out, g_stop, &busy);
         } else if (!(opt.resume && load_record(record, opt.scenarios[i], digest, rows))) {
           rows = run_file(opt.scenarios[i], names[i], so, opt);
           for (sim::SimResult& r : rows) r.inputs = digest;
@@ -280,7 +289,16 @@ Batch run_batch(const SimCommandOptions& opt, const sim::SimOptions& so) {
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
   std::vector<std::thread> pool;
-  for (unsigned j = 0; j < std::max(1u, opt.jobs); ++j) pool.emplace_back(worker);
+  const unsigned jobs = std::max(1u, opt.jobs);
+  pool.reserve(jobs);
+  {
+    // The threads are made (and started: a new thread's set-up allocates too) before any
+    // worker may fork.
+    std::unique_lock<std::mutex> making(fork_guard, std::defer_lock);
+    if (forks) making.lock();
+    for (unsigned j = 0; j < jobs; ++j) pool.emplace_back(worker);
+    while (started.load() < jobs) std::this_thread::yield();
+  }
   for (auto& t : pool) t.join();
   progress.close();
   std::signal(SIGINT, SIG_DFL);

@@ -88,7 +88,7 @@ std::vector<sim::SimResult> run_interactive(const std::string& dir, const std::s
 
 std::vector<sim::SimResult> run_folder(const std::string& dir, const std::string& name, const std::string& record,
                                        const std::string& digest, const sim::SimOptions& opt, const std::string& out,
-                                       const std::atomic<bool>& stop) {
+                                       const std::atomic<bool>& stop, std::unique_lock<std::mutex>* busy) {
   constexpr int kChildOutputError = 3, kChildInterrupted = 4;
   const ChildEnd end = run_in_child(
       [&] {
@@ -105,7 +105,7 @@ std::vector<sim::SimResult> run_folder(const std::string& dir, const std::string
         write_file_atomic(record, sim::summary_json(rows));
         return 0;
       },
-      stop);
+      stop, busy);
   if (end.signal == 0 && end.exit_code == kChildInterrupted) return {};
   if (end.signal == 0 && end.exit_code == kChildOutputError) throw OutputError("the run of " + dir + " could not write its files");
   std::vector<sim::SimResult> rows;

@@ -2,6 +2,7 @@
 /// `rtplan sim --traffic sumo`: interactive scenario folders run among SUMO's traffic, each
 /// in a process of its own (cli/child_process.hpp).
 #include <atomic>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -22,9 +23,9 @@ std::vector<sim::SimResult> run_interactive(const std::string& dir, const std::s
 /// SUMO's traffic, run by run_interactive in a child process of its own; the child keeps
 /// them in `record` (each row's inputs `digest`), where this process reads them (empty:
 /// interrupted, once `stop` is set; a child that dies is this file's error row). Throws
-/// OutputError when the child could not write its files.
+/// OutputError when the child could not write its files. `busy`: see run_in_child.
 std::vector<sim::SimResult> run_folder(const std::string& dir, const std::string& name, const std::string& record,
                                        const std::string& digest, const sim::SimOptions& opt, const std::string& out,
-                                       const std::atomic<bool>& stop);
+                                       const std::atomic<bool>& stop, std::unique_lock<std::mutex>* busy = nullptr);
 
 }  // namespace rtplan::host
