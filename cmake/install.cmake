@@ -81,6 +81,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/scene/include ${PROJECT_SOURCE_DIR}/scen
 # The scene runner (CONFIG_RTPLAN_SCENE_RUNNER, which the sample uses).
 install(FILES ${PROJECT_SOURCE_DIR}/embedded/scene_runner.hpp ${PROJECT_SOURCE_DIR}/embedded/scene_runner.cpp
               ${PROJECT_SOURCE_DIR}/embedded/recorded_scene.hpp ${PROJECT_SOURCE_DIR}/embedded/recorded_scene.cpp
+              ${PROJECT_SOURCE_DIR}/embedded/recorded_scenes.cpp
               ${PROJECT_SOURCE_DIR}/embedded/supervisor_cycles.hpp ${PROJECT_SOURCE_DIR}/embedded/supervisor_cycles.cpp
               ${PROJECT_SOURCE_DIR}/embedded/trajectory_hash.hpp ${PROJECT_SOURCE_DIR}/embedded/line.hpp DESTINATION ${RTPLAN_ZEPHYR_DIR}/embedded COMPONENT dev)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/embedded/data DESTINATION ${RTPLAN_ZEPHYR_DIR}/embedded COMPONENT dev)

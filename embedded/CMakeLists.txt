@@ -1,6 +1,6 @@
 # The embedded scene runner (embedded/scene_runner.*): the same program on the host (the
 # reference output) and on the Arm target, both on the embedded capacity profile.
-set(RTPLAN_EMBEDDED_SOURCES scene_runner.cpp supervisor_cycles.cpp recorded_scene.cpp ${PROJECT_SOURCE_DIR}/scene/src/default_scene.cpp
+set(RTPLAN_EMBEDDED_SOURCES scene_runner.cpp supervisor_cycles.cpp recorded_scene.cpp recorded_scenes.cpp ${PROJECT_SOURCE_DIR}/scene/src/default_scene.cpp
     ${PROJECT_SOURCE_DIR}/scene/src/worst_case_scene.cpp)
 
 function(rtplan_add_runner name main)

@@ -57,9 +57,9 @@ void print_cycle(Line& line, PlanStatus st, std::size_t obstacles) {
 bool plan_cycle(const Sink& sink, std::size_t k, std::int32_t step, const RecordedOutcome& rec) {
   const PlannerInput in = to_input(g_cycle, g_input);
   if (sink.release) sink.release();
-  const std::uint64_t i0 = sink.instructions ? sink.instructions() : 0;
+  const std::uint64_t i0 = sink.count();
   const PlanStatus st = g_planner.plan(in, g_out);
-  const std::uint64_t i1 = sink.instructions ? sink.instructions() : 0;
+  const std::uint64_t i1 = sink.count();
   const bool same = same_as_recorded(st, rec);
   Line line;
   line.text("cycle ").dec(k).text(" step ").dec_signed(step);
@@ -101,9 +101,9 @@ bool plan_constructed(const Sink& sink, const char* label, const BudgetConfig& b
     return false;
   }
   if (sink.release) sink.release();
-  const std::uint64_t i0 = sink.instructions ? sink.instructions() : 0;
+  const std::uint64_t i0 = sink.count();
   const PlanStatus st = g_planner.plan(scene.input, g_out);
-  const std::uint64_t i1 = sink.instructions ? sink.instructions() : 0;
+  const std::uint64_t i1 = sink.count();
   Line line;
   line.text(label);
   print_cycle(line, st, scene.input.obstacles.size());

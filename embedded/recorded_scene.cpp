@@ -45,7 +45,3 @@ PlannerInput to_input(const RecordedCycle& c, CycleStorage& storage) {
 }
 
 }  // namespace rtplan::embedded
-
-#include "data/tjunction_cycles.inc"
-#include "data/redlight_cycles.inc"
-#include "data/worst_cycles.inc"

@@ -24,9 +24,9 @@ void print_state(const Sink& sink, const char* tag, const TrajectoryPoint& p) {
 /// Plans once, prints the outcome and returns 1 on an error status.
 int plan_and_print(const Sink& sink, const char* label, const PlannerInput& in) {
   if (sink.release) sink.release();
-  const std::uint64_t i0 = sink.instructions ? sink.instructions() : 0;
+  const std::uint64_t i0 = sink.count();
   const PlanStatus st = g_planner.plan(in, g_out);
-  const std::uint64_t i1 = sink.instructions ? sink.instructions() : 0;
+  const std::uint64_t i1 = sink.count();
   Line outcome;
   outcome.text(label).text(" status ").text(to_string(st)).text(" candidates ").dec(g_out.candidate_count);
   outcome.text(" feasible ").dec(g_out.feasible_count).text(" selected ").dec_signed(g_out.selected);
@@ -42,7 +42,7 @@ int plan_and_print(const Sink& sink, const char* label, const PlannerInput& in) 
   }
   // The supervisor's online verification, as the safety island runs it, on the plan itself.
   const VerifyResult v = g_planner.verify(g_out.trajectory, in, 0.0);
-  const std::uint64_t i2 = sink.instructions ? sink.instructions() : 0;
+  const std::uint64_t i2 = sink.count();
   Line verified;
   verified.text("  verify ").text(to_string(v.failed)).text(" index ").dec_signed(v.index);
   sink.line(verified.text(" obstacle ").dec_signed(v.obstacle).c_str());

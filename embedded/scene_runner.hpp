@@ -22,6 +22,8 @@ struct Sink {
   void (*complete)() = nullptr;
   /// First word of the lines with the counter's figures (not compared with the host's output).
   const char* counter_tag = "instr";
+  /// The counter now, 0 without one.
+  [[nodiscard]] std::uint64_t count() const { return instructions ? instructions() : 0; }
 };
 
 /// The work budget (BudgetConfig) with which the constructed worst case of the embedded

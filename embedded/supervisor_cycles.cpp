@@ -61,9 +61,9 @@ bool make_primary(Fault fault, const Planner& planner, const PlannerInput& in, c
 void cycle(const Sink& sink, const char* mode, int k, Planner& planner, const PlannerInput& in, const PlannerOutput& own,
            bool sent) {
   if (sink.release) sink.release();
-  const std::uint64_t i0 = sink.instructions ? sink.instructions() : 0;
+  const std::uint64_t i0 = sink.count();
   g_supervisor.cycle(planner, in, own, {sent, {g_primary, sent ? kPrimaryPoints : 0}, 0.0}, 1.0 + 0.1 * k, g_decision);
-  const std::uint64_t i1 = sink.instructions ? sink.instructions() : 0;
+  const std::uint64_t i1 = sink.count();
   const SupervisorOutput& d = g_decision;
   Line line;
   line.text("supervisor ").text(mode).text(" cycle ").dec(static_cast<std::uint64_t>(k)).text(" state ").text(to_string(d.state));

@@ -15,7 +15,7 @@ if(CONFIG_RTPLAN)
   endif()
   if(CONFIG_RTPLAN_SCENE_RUNNER)
     zephyr_library_sources(${RTPLAN_ROOT}/embedded/scene_runner.cpp ${RTPLAN_ROOT}/embedded/supervisor_cycles.cpp
-                           ${RTPLAN_ROOT}/embedded/recorded_scene.cpp)
+                           ${RTPLAN_ROOT}/embedded/recorded_scene.cpp ${RTPLAN_ROOT}/embedded/recorded_scenes.cpp)
     zephyr_include_directories(${RTPLAN_ROOT}/embedded)
   endif()
   zephyr_include_directories(${RTPLAN_ROOT}/core/include)

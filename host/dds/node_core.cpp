@@ -75,13 +75,13 @@ bool NodeCore::accept_reference(const TimeMsg& stamp, const char* what_ok, bool 
     // A path that replaces another says so, with both ids: a second publisher on the
     // reference topic (a foreign path) is seen in the diagnostics, not only in the drive.
     const std::uint64_t id = reference_digest(*reference_);
+    const bool replaced = have_accepted_ && id != reference_id_;
     char changed[200] = "";
-    if (have_accepted_ && id != reference_id_)
+    if (replaced)
       std::snprintf(changed, sizeof changed, "reference path changed (%016llx -> %016llx): %s", static_cast<unsigned long long>(reference_id_),
                     static_cast<unsigned long long>(id), what_ok);
     *accepted_ = *reference_;
     have_accepted_ = true;
-    const bool replaced = reference_id_ != 0 && id != reference_id_;
     reference_id_ = id;
     describe(stamp, st, replaced ? changed : what_ok, 0.0);
     return true;
