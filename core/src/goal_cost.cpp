@@ -62,11 +62,12 @@ double goal_miss(const double* s, const double* d, const double* v, const double
   const double s_end = g.s0 + static_cast<double>(n - 1) * g.ds;
   double best = kInfinity;
   for (std::size_t i = goal.step_lo; i <= goal.step_hi; ++i) {
-    // Position: the slice nearest s_i (half a spacing beyond either end still counts).
-    const double u = (s[i] - g.s0) / g.ds;
-    const std::size_t k = u <= 0.0 ? 0 : (u >= static_cast<double>(n - 1) ? n - 1 : static_cast<std::size_t>(u + 0.5));
+    // Position: the slice nearest s_i (half a spacing beyond either end still counts; on
+    // the border of two, the nearer of them).
+    const SliceIndex k = nearest_slices((s[i] - g.s0) / g.ds, n);
     const double ms = excess(s[i], g.s0 - 0.5 * g.ds, s_end + 0.5 * g.ds);
-    const double md = excess(d[i], g.slices[k].d_lo, g.slices[k].d_hi);
+    double md = excess(d[i], g.slices[k.hi].d_lo, g.slices[k.hi].d_hi);
+    if (k.lo != k.hi) md = std::fmin(md, excess(d[i], g.slices[k.lo].d_lo, g.slices[k.lo].d_hi));
     const double mv = excess(v[i], g.v_lo, g.v_hi) * goal.speed_time;
     // Heading: the chord between unit vectors, 2 sin(angle / 2), beyond the half width's
     // chord; about the angle past the interval's edge, without an arc cosine per point.

@@ -125,8 +125,8 @@ Pursuit pursue(const GoalRegion& g, const PursuitConfig& c, const PursuitContext
   // 2. The speed: on time for the window, inside the speed interval near the goal.
   p.desired_speed = goal_speed(g, c, x, cruise, a);
   // 3. Near a goal beside the path, aim at the offset of the slice at its middle.
-  const double k = clamp((a.middle - g.s0) / g.ds + 0.5, 0.0, static_cast<double>(g.slices.size() - 1));
-  const GoalSlice& mid = g.slices[static_cast<std::size_t>(k)];
+  // (The middle of an even number of slices is on the border of two: the second of them.)
+  const GoalSlice& mid = g.slices[nearest_slices((a.middle - g.s0) / g.ds, g.slices.size()).hi];
   const double d_limit = c.lateral_fraction * x.projection_width;
   if (a.middle - x.s < c.lateral_distance) p.lateral_target = clamp(0.5 * (mid.d_lo + mid.d_hi), -d_limit, d_limit);
   // 4. Arrive at the aim point inside the window once the window is within the horizon.

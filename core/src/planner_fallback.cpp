@@ -36,13 +36,20 @@ CollisionResult Planner::check_steered_stop(double decel, PlannerOutput& out) {
 
 namespace {
 
+/// Speeds closer than this are the same impact speed [m/s]: at a meeting in step 0 every
+/// plan has the start speed but for rounding, which must not choose the plan (a map 5 km
+/// away had chosen the steered stop instead of the gentlest braking, and the drive differed).
+constexpr double kSameImpactSpeed = 1e-6;
+
 /// When a drivable plan meets an obstacle: its step (none: past the horizon) and its speed
 /// then, the emergency's order: the later the better, at the same step the slower.
 struct Impact {
   std::int32_t step = -1;  ///< -1: no plan yet
   double speed = 0.0;      ///< [m/s]
 
-  [[nodiscard]] bool better_than(const Impact& o) const { return step > o.step || (step == o.step && speed < o.speed); }
+  [[nodiscard]] bool better_than(const Impact& o) const {
+    return step > o.step || (step == o.step && speed < o.speed - kSameImpactSpeed);
+  }
 };
 
 /// The impact of a plan with collision result r and speed speeds[i] at step i [m/s].

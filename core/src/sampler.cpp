@@ -17,20 +17,23 @@ void linspace(double lo, double hi, std::uint32_t count, FixedVector<double, N>&
     out.push_back(i + 1 == count ? hi : lo + step * static_cast<double>(i));
 }
 
-/// Replaces the sample nearest to `value` (other than index `keep`) by `value`; returns its index.
+/// Values within this of each other are one sample [m, m/s]: a rounding difference (a map
+/// 5 km away gives d_now = -1e-13 for 0) must not change the sample set. A target within it
+/// of the state's own sample adds none of its own, and of two samples whose distances to a
+/// value differ by less, the first is the nearest (a lane-centre target of -1e-15 or +1e-13
+/// between the samples -1 and +1 had replaced one or the other, and the drive differed).
+constexpr double kSameSample = 1e-6;
+
+/// Replaces the sample nearest to `value` (other than index `keep`; the first of near ties) by
+/// `value`; returns its index.
 template <std::size_t N>
 std::size_t include_value(double value, FixedVector<double, N>& samples, std::size_t keep = static_cast<std::size_t>(-1)) {
   std::size_t nearest = keep == 0 ? 1 : 0;
   for (std::size_t i = 0; i < samples.size(); ++i)
-    if (i != keep && std::fabs(samples[i] - value) < std::fabs(samples[nearest] - value)) nearest = i;
+    if (i != keep && std::fabs(samples[i] - value) < std::fabs(samples[nearest] - value) - kSameSample) nearest = i;
   samples[nearest] = value;
   return nearest;
 }
-
-/// Targets within this of the state's own sample add none of their own [m, m/s]: a rounding
-/// difference (a map 5 km away gives d_now = -1e-13 for 0) must not change the sample set
-/// (it swapped one lateral sample, and the drive differed).
-constexpr double kSameSample = 1e-6;
 
 }  // namespace
 

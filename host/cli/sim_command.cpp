@@ -139,12 +139,21 @@ extern "C" void on_stop_signal(int sig) {
 /// Runs every planning problem of one file (an error outcome when the file is bad).
 std::vector<sim::SimResult> run_problems(const std::string& file, const std::string& name, sim::SimOptions opt,
                                          const SimCommandOptions& cmd) {
+  // A signal while the file is read takes effect once it is read (about 0.5 s for 30 MB):
+  // neither its route nor a run is started then.
+  auto stopped = [&](const char* where) -> std::optional<sim::SimResult> {
+    if (opt.stop == nullptr || !opt.stop->load()) return std::nullopt;
+    sim::SimResult r = error_row(name, std::string("stopped ") + where);
+    r.outcome = sim::RunOutcome::Interrupted;
+    return r;
+  };
   commonroad::Scenario sc;
   try {
     sc = commonroad::load_scenario(file);
   } catch (const commonroad::LoadError& e) {
     return {error_row(name, e.what())};
   }
+  if (auto r = stopped("after loading")) return {std::move(*r)};
   sc.name = name;
   if (sc.problems.empty()) {
     sim::SimResult r = error_row(sc.name, "the scenario has no planning problem");
@@ -153,6 +162,7 @@ std::vector<sim::SimResult> run_problems(const std::string& file, const std::str
   }
   std::vector<sim::SimResult> results;
   for (std::size_t i = 0; i < sc.problems.size(); ++i) {
+    if (auto r = stopped("before a planning problem")) return {std::move(*r)};
     std::unique_ptr<sim::PlanExchange> exchange;
     try {
       exchange = make_exchange(cmd, opt.config);

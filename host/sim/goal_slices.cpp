@@ -23,19 +23,28 @@ struct Span {
   double lo, hi;
 };
 
-/// The offsets d at which r + d n lies inside `poly` (even-odd rule), as intervals.
+/// Vertices closer than this to a sample's normal line are on it [m]: hand-drawn maps end a
+/// goal lanelet a whole number of metres along the route, exactly on a sample, and whether
+/// the sample was in the goal or not must not be decided by rounding (a map 5 km away lost
+/// a slice there).
+constexpr double kOnLine = 1e-6;
+
+/// The offsets d at which r + d n lies inside `poly` (even-odd rule), as intervals. Each
+/// vertex is on one side of the normal line, ahead (a vertex on it counts as ahead) or
+/// behind; an edge between the two sides crosses it.
 void crossings(const RefPoint& r, const std::vector<Point2>& poly, std::vector<Span>& out) {
   const double nx = -r.sin_theta, ny = r.cos_theta;
+  auto ahead = [&](const Point2& p) {
+    const double u = (p.x - r.x) * r.cos_theta + (p.y - r.y) * r.sin_theta;
+    return std::fabs(u) < kOnLine ? 0.0 : u;
+  };
   std::vector<double> ds;
   for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
     const Point2 a = poly[j], b = poly[i];
-    const double ex = b.x - a.x, ey = b.y - a.y;
-    const double den = nx * ey - ny * ex;  // cross(n, e)
-    if (std::fabs(den) < 1e-12) continue;
-    const double wx = a.x - r.x, wy = a.y - r.y;
-    const double t = (wx * ny - wy * nx) / den;  // along the edge
-    if (t < 0.0 || t >= 1.0) continue;
-    ds.push_back((wx * ey - wy * ex) / den);  // along the normal
+    const double ua = ahead(a), ub = ahead(b);
+    if ((ua >= 0.0) == (ub >= 0.0)) continue;
+    const double t = ua / (ua - ub);  // along the edge, in [0, 1]
+    ds.push_back((a.x - r.x + t * (b.x - a.x)) * nx + (a.y - r.y + t * (b.y - a.y)) * ny);
   }
   std::sort(ds.begin(), ds.end());
   for (std::size_t k = 0; k + 1 < ds.size(); k += 2) out.push_back({ds[k], ds[k + 1]});

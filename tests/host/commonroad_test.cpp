@@ -613,14 +613,16 @@ TEST(ClosedLoop, AnEmergencyPlanIsWithinTheFrictionCircleBetweenItsPointsToo) {
   // CHN_Sha-1_7 with the lane model's prediction: at step 143 every plan collides and the
   // emergency brakes while it turns; its points were within the friction circle, the step
   // to 144 needed 12.3 m/s^2 (the run ended invalid_plan). A fallback whose steps need more
-  // than the circle (with the verifier's slack) is no longer chosen: the car leaves the road
-  // by 0.19 m at step 145 instead, with a motion it can drive.
+  // than the circle (with the verifier's slack) is no longer chosen: the car drives on with a
+  // motion it can drive (since the samples' near ties are settled by their order, issue 42
+  // item 9, until a follower hits it at step 138; before, it left the road at step 145).
   const Scenario sc = load_scenario(std::string(RTPLAN_SHARED_LARGE_SCENARIOS) + "/CHN_Sha-1_7_T-1.xml");
   sim::SimOptions opt;
   opt.prediction = sim::PredictionSource::Model;
   const sim::SimResult r = sim::run_closed_loop(sc, 0, opt);
   EXPECT_NE(r.outcome, sim::RunOutcome::InvalidPlan) << r.message;
-  EXPECT_EQ(r.outcome, sim::RunOutcome::OffRoad) << r.message;
+  EXPECT_EQ(r.outcome, sim::RunOutcome::Collision) << r.message;
+  EXPECT_EQ(r.steps, 138) << r.message;
 }
 
 TEST(ClosedLoop, AStepBeyondTheFrictionCircleEndsTheRunAsAnInvalidPlan) {

@@ -57,6 +57,38 @@ TEST(GoalRegion, ARectangleAcrossAStraightPathIsItsExtentLessTheMargin) {
   EXPECT_TRUE(goal_slices(sc, g, *path).slices.empty());
 }
 
+TEST(GoalRegion, AGoalWhoseEndsLieOnSamplesIsTheSameWhereverTheMapLies) {
+  // A goal whose ends are whole metres along the route, exactly on the 0.5 m samples: the
+  // samples there are in it or not by the rule, not by the rounding of coordinates (5 km
+  // and 5,000 km away a goal lanelet's end sample had dropped out: one slice fewer).
+  std::vector<GoalSlices> at;
+  for (const double far : {0.0, 5e3, 1e5, 5e6}) {
+    std::vector<Point2> pts;
+    for (int i = 0; i <= 100; ++i) pts.push_back({far + 0.7 * i, far - 0.3 * i});
+    ReferencePath path;
+    ErrorDetail err;
+    ASSERT_EQ(path.init(pts, ReferenceConfig{}, err), PlanStatus::Ok);
+    const double c = 0.7 / std::hypot(0.7, 0.3), s = -0.3 / std::hypot(0.7, 0.3);
+    auto along = [&](double a, double d) { return Point2{far + a * c - d * s, far + a * s + d * c}; };
+    commonroad::Scenario sc;
+    commonroad::Lanelet goal;
+    goal.left = {along(35.0, 1.75), along(45.0, 1.75)};
+    goal.right = {along(35.0, -1.75), along(45.0, -1.75)};
+    sc.lanelets.emplace(7, goal);
+    commonroad::GoalState g;
+    g.lanelets = {7};
+    at.push_back(goal_slices(sc, g, path));
+    ASSERT_FALSE(at.back().slices.empty()) << far;
+    EXPECT_EQ(at.back().slices.size(), at[0].slices.size()) << far;
+    EXPECT_NEAR(at.back().s0, at[0].s0, 1e-6) << far;
+    EXPECT_NEAR(at.back().ds, at[0].ds, 1e-6) << far;
+  }
+  // A sample on the goal's start is not in it, one on its end is (a vertex on a sample's
+  // line counts as ahead of it): the stretch is the samples 35.5 to 45 m, less the margin.
+  EXPECT_NEAR(at[0].s0 - 0.5 * at[0].ds, 35.5 + kGoalMargin, 1e-6);
+  EXPECT_NEAR(at[0].s0 + (static_cast<double>(at[0].slices.size()) - 0.5) * at[0].ds, 45.0 - kGoalMargin, 1e-6);
+}
+
 TEST(GoalRegion, EverySliceOfAGoalLaneletBesideTheRouteLiesInsideIt) {
   // The goal lanelets lie right of the route until the route joins them late; the goal's
   // time is one step, at which the car must already be in one of them.

@@ -110,30 +110,31 @@ TEST(MultiAgent, TheNearestAreChosenAndOnlyVehiclesWithOneBoxAndARecordDrive) {
 }
 
 TEST(MultiAgent, TheFirstToWhereTwoPlansCrossGoesFirstAndNobodyStalls) {
-  // DEU_Muc-7_1 (scenarios-large): with every vehicle yielding to every other's plan the ego
-  // waits at the junction until its time is up and two of the eight agents do too (one with
-  // the grid alone: the speed refinement lets a third vehicle creep closer and block); with
-  // the first to the crossing going first, all nine get there.
-  const std::string file = std::string(RTPLAN_SHARED_LARGE_SCENARIOS) + "/DEU_Muc-7_1_T-1.xml";
+  // DEU_Muc-18_1 (scenarios-large): with every vehicle yielding to every other's plan the ego
+  // waits until its time is up, two of the fifteen agents do too and two collide; with the
+  // first to the crossing going first, all sixteen get there. (DEU_Muc-7_1 showed it until
+  // the samples' near ties were settled by their order, not by rounding: issue 42 item 9.)
+  const std::string file = std::string(RTPLAN_SHARED_LARGE_SCENARIOS) + "/DEU_Muc-18_1_T-1.xml";
   if (!fs::exists(file)) GTEST_SKIP() << "no shared scenarios-large";
   const commonroad::Scenario sc = commonroad::load_scenario(file);
-  auto goals = [](const SimResult& r) {
-    return std::count_if(r.agents.begin(), r.agents.end(), [](const AgentResult& a) { return a.outcome == RunOutcome::GoalReached; });
+  auto count = [](const SimResult& r, RunOutcome outcome) {
+    return std::count_if(r.agents.begin(), r.agents.end(), [&](const AgentResult& a) { return a.outcome == outcome; });
   };
-  // Without the map's rules: its turning lanelets carry a 2018b limit of 2.78 m/s, at which
-  // no vehicle reaches its goal in time (issue 40: the rule wins); the test is about yielding.
+  // Without the map's rules (issue 40's limits would slow every vehicle; the test is about
+  // yielding).
   SimOptions first_opt = with_agents();
   first_opt.traffic_rules = false;
   const SimResult first = run_multi_agent(sc, 0, first_opt).ego;
   EXPECT_EQ(first.outcome, RunOutcome::GoalReached) << first.message;
-  EXPECT_EQ(goals(first), 8);
+  EXPECT_EQ(count(first, RunOutcome::GoalReached), 15);
   AgentSelection all_plans;
   all_plans.right_of_way = false;
   SimOptions stall_opt = with_agents(all_plans);
   stall_opt.traffic_rules = false;
   const SimResult stall = run_multi_agent(sc, 0, stall_opt).ego;
   EXPECT_EQ(stall.outcome, RunOutcome::Timeout) << stall.message;
-  EXPECT_EQ(goals(stall), 6);
+  EXPECT_EQ(count(stall, RunOutcome::GoalReached), 11);
+  EXPECT_EQ(count(stall, RunOutcome::Collision), 2);
 }
 
 /// The first time (s) at which `rows` (one vehicle's states, 0.1 s apart) meet `pred`.

@@ -37,9 +37,9 @@ TEST(RecordedSource, MoreThanTheEmbeddedProfileHoldsIsRefusedNamingTheCycle) {
   const SimResult r = recorded_red_light(1);
   try {
     (void)recorded_scene_source(r, "red", {8, 16, 8, 10});
-    FAIL() << "77 goal slices written into a profile of 10";
+    FAIL() << "78 goal slices written into a profile of 10";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("recorded cycle 0 has 0 speed limits, 1 stop lines and 77 goal slices"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("recorded cycle 0 has 0 speed limits, 1 stop lines and 78 goal slices"), std::string::npos)
         << e.what();
   }
   EXPECT_THROW((void)recorded_scene_source(r, "red", {8, 16, 0, 128}), std::runtime_error);

@@ -75,6 +75,28 @@ TEST(GoalCost, InsideAtOneStepOfTheWindowIsNoMiss) {
   EXPECT_NEAR(Path(6.0, 1.5, 0.0).miss(p), 4.5 * 4.5, 1e-9);
 }
 
+TEST(GoalCost, OnTheBorderOfTwoSlicesTheNearerOfThemCounts) {
+  // Slice 0 holds [1, 2], slice 1 [3, 4]; a car standing at their border s = 20.5 m, its
+  // arc length rounded either way (a map 5 km away), 2.5 m beside the path: 0.5 m from both.
+  Region r;
+  r.slices[1] = {3.0, 4.0};
+  const PreparedGoal p = prepare_goal(r.g, kN, 0.1, 4.5, 1.0);
+  for (const double s : {20.5, std::nextafter(20.5, 0.0), std::nextafter(20.5, 30.0)}) {
+    Path standing(0.0, 2.5, 0.0);
+    for (double& si : standing.s) si = s;
+    EXPECT_NEAR(standing.miss(p), 0.25, 1e-12) << s;
+    Path on_slice_1(0.0, 3.5, 0.0);
+    for (double& si : on_slice_1.s) si = s;
+    EXPECT_EQ(on_slice_1.miss(p), 0.0) << s;  // inside slice 1, which the border belongs to
+  }
+  EXPECT_EQ(nearest_slices(0.5, 20).lo, 0u);
+  EXPECT_EQ(nearest_slices(0.5, 20).hi, 1u);
+  EXPECT_EQ(nearest_slices(0.7, 20).lo, 1u);
+  EXPECT_EQ(nearest_slices(0.7, 20).hi, 1u);
+  EXPECT_EQ(nearest_slices(-3.0, 20).hi, 0u);
+  EXPECT_EQ(nearest_slices(25.0, 20).lo, 19u);
+}
+
 TEST(GoalCost, SpeedAndHeadingOutsideTheirIntervalsCount) {
   Region r;
   r.g.v_lo = 11.0;

@@ -49,6 +49,20 @@ TEST(Sampler, LateralTargetIsSampledBesideTheCurrentOffset) {
   EXPECT_DOUBLE_EQ(s.d[1], 0.9);  // the target takes the next nearest (-1.0 at 1.9 m; 3.0 is 2.1 m away)
 }
 
+TEST(Sampler, ATargetHalfWayBetweenTwoSamplesReplacesTheFirstWhateverItsRounding) {
+  // d samples -3, -1, 1, 3; the current offset -3 keeps index 0; a lane-centre target of 0
+  // is as far from -1 as from 1, and its rounding (a map 5 km away gave -1e-15 or +1e-13
+  // for it) must not choose which of them it replaces.
+  SamplingConfig c = grid4();
+  for (const double rounding : {0.0, -1e-15, 1e-13, -1e-9}) {
+    SampleSet s;
+    make_samples(c, -3.0, 12.0, 50.0, s, rounding);
+    EXPECT_DOUBLE_EQ(s.d[0], -3.0);
+    EXPECT_DOUBLE_EQ(s.d[1], rounding) << rounding;  // -1 replaced, 1 kept: a map 5 km away
+    EXPECT_DOUBLE_EQ(s.d[2], 1.0) << rounding;       // had given -1e-15 or +1e-13 for 0
+  }
+}
+
 TEST(Sampler, CurrentSpeedOutsideRangeIsStillSampledButCapped) {
   SamplingConfig c = grid4();
   SampleSet s;
