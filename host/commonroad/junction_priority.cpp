@@ -27,7 +27,7 @@ std::optional<ApproachRank> rank_of(const Scenario& sc, const Lanelet& l) {
 }  // namespace
 
 RoutePriorities::RoutePriorities(const Scenario& sc, const Route& route, const ReferencePath& path) {
-  for (const int id : route.lanelets) {
+  for (const LaneletId id : route.lanelets) {
     const Lanelet& l = sc.lanelets.at(id);
     const std::optional<ApproachRank> rank = rank_of(sc, l);
     if (!rank || l.left.empty() || l.right.empty()) continue;

@@ -33,9 +33,9 @@ constexpr std::size_t kPiecePoints = 64;
 }  // namespace
 
 LaneletUnion::LaneletUnion(const Scenario& sc) {
-  std::set<int> has_predecessor;
+  std::set<LaneletId> has_predecessor;
   for (const auto& [id, l] : sc.lanelets)
-    for (int s : l.successors) has_predecessor.insert(s);
+    for (const LaneletId s : l.successors) has_predecessor.insert(s);
   for (const auto& [id, l] : sc.lanelets) {
     add_lanelet(l);
     if (l.left.size() < 2 || l.right.size() < 2) continue;

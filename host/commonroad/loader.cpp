@@ -74,7 +74,8 @@ double number(const Ctx& c, const pugi::xml_node& n, const char* child) {
   return parse_number(c, n, std::string("<") + child + ">", element_text(c, e));
 }
 
-int integer_attr(const Ctx& c, const pugi::xml_node& n, const char* attr) {
+/// Attribute `attr` of n as an integer of CommonRoad's (xsd:integer), within 64 bits.
+long long integer_attr64(const Ctx& c, const pugi::xml_node& n, const char* attr) {
   const pugi::xml_attribute a = n.attribute(attr);
   if (!a) c.fail(n, std::string("missing attribute ") + attr);
   const std::string text = a.value();
@@ -82,9 +83,19 @@ int integer_attr(const Ctx& c, const pugi::xml_node& n, const char* attr) {
   errno = 0;
   const long long v = std::strtoll(text.c_str(), &end, 10);
   if (text.empty() || *end != '\0') c.fail(n, std::string("attribute ") + attr + " is not an integer: '" + text + "'");
-  // Ids and references are 32-bit here: a larger one would wrap onto another id.
-  if (errno == ERANGE || v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
-    c.fail(n, std::string("attribute ") + attr + " is outside the 32-bit integer range: '" + text + "'");
+  if (errno == ERANGE) c.fail(n, std::string("attribute ") + attr + " is outside the 64-bit integer range: '" + text + "'");
+  return v;
+}
+
+/// A lanelet id or reference: 64-bit (maps drawn from OpenStreetMap number beyond 32 bits).
+LaneletId lanelet_id(const Ctx& c, const pugi::xml_node& n, const char* attr) { return integer_attr64(c, n, attr); }
+
+/// An obstacle's or planning problem's id: 32-bit here (the planner's obstacle ids and the
+/// DDS messages are), so a larger one is an error, never wrapped onto another id.
+int integer_attr(const Ctx& c, const pugi::xml_node& n, const char* attr) {
+  const long long v = integer_attr64(c, n, attr);
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    c.fail(n, std::string("attribute ") + attr + " is outside the 32-bit integer range: '" + n.attribute(attr).value() + "'");
   return static_cast<int>(v);
 }
 
@@ -201,7 +212,7 @@ State state(const Ctx& c, const pugi::xml_node& n, bool need_time) {
 
 Lanelet lanelet(const Ctx& c, const pugi::xml_node& n) {
   Lanelet l;
-  l.id = integer_attr(c, n, "id");
+  l.id = lanelet_id(c, n, "id");
   l.left = points(c, n.child("leftBound"));
   l.right = points(c, n.child("rightBound"));
   if (l.left.size() < 2 || l.right.size() < 2) c.fail(n, "leftBound and rightBound need at least 2 points each");
@@ -227,14 +238,14 @@ Lanelet lanelet(const Ctx& c, const pugi::xml_node& n) {
   }
   for (std::size_t i = 0; i < l.left.size(); ++i)
     l.center.push_back({0.5 * (l.left[i].x + l.right[i].x), 0.5 * (l.left[i].y + l.right[i].y)});
-  for (const pugi::xml_node s : n.children("successor")) l.successors.push_back(integer_attr(c, s, "ref"));
-  for (const pugi::xml_node s : n.children("predecessor")) l.predecessors.push_back(integer_attr(c, s, "ref"));
+  for (const pugi::xml_node s : n.children("successor")) l.successors.push_back(lanelet_id(c, s, "ref"));
+  for (const pugi::xml_node s : n.children("predecessor")) l.predecessors.push_back(lanelet_id(c, s, "ref"));
   if (const pugi::xml_node a = n.child("adjacentLeft")) {
-    l.adjacent_left = integer_attr(c, a, "ref");
+    l.adjacent_left = lanelet_id(c, a, "ref");
     l.left_same_direction = std::string(a.attribute("drivingDir").value()) != "opposite";
   }
   if (const pugi::xml_node a = n.child("adjacentRight")) {
-    l.adjacent_right = integer_attr(c, a, "ref");
+    l.adjacent_right = lanelet_id(c, a, "ref");
     l.right_same_direction = std::string(a.attribute("drivingDir").value()) != "opposite";
   }
   for (const pugi::xml_node t : n.children("laneletType")) l.types.push_back(t.text().get());
@@ -289,7 +300,7 @@ GoalState goal(const Ctx& c, const pugi::xml_node& n) {
   if (n.child("velocity")) g.velocity = interval(c, n.child("velocity"));
   if (n.child("orientation")) g.orientation = interval(c, n.child("orientation"));
   if (const pugi::xml_node pos = n.child("position")) {
-    for (const pugi::xml_node l : pos.children("lanelet")) g.lanelets.push_back(integer_attr(c, l, "ref"));
+    for (const pugi::xml_node l : pos.children("lanelet")) g.lanelets.push_back(lanelet_id(c, l, "ref"));
     for (const pugi::xml_node e : pos.children()) {
       const std::string k = e.name();
       if (k == "rectangle" || k == "circle" || k == "polygon") g.shapes.push_back(shape(c, e));
@@ -390,11 +401,11 @@ Scenario parse_scenario(const std::string& xml, const std::string& name) {
   }
   // References must resolve; a dangling one is an error (the meaning is not clear).
   for (const auto& [id, l] : sc.lanelets) {
-    std::vector<int> refs = l.successors;
+    std::vector<LaneletId> refs = l.successors;
     refs.insert(refs.end(), l.predecessors.begin(), l.predecessors.end());
     if (l.adjacent_left) refs.push_back(l.adjacent_left);
     if (l.adjacent_right) refs.push_back(l.adjacent_right);
-    for (int r : refs)
+    for (const LaneletId r : refs)
       if (!sc.lanelets.count(r))
         throw LoadError(name + ": <lanelet id=\"" + std::to_string(id) + "\">: reference to missing lanelet " + std::to_string(r));
   }
@@ -420,7 +431,7 @@ Scenario parse_scenario(const std::string& xml, const std::string& name) {
     p.initial = state(c, init, false);
     for (const pugi::xml_node g : n.children("goalState")) {
       GoalState gs = goal(c, g);
-      for (int l : gs.lanelets)
+      for (const LaneletId l : gs.lanelets)
         if (!sc.lanelets.count(l)) c.fail(g, "goal references missing lanelet " + std::to_string(l));
       p.goals.push_back(gs);
     }

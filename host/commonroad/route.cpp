@@ -69,19 +69,19 @@ double heading_near(const Lanelet& l, Point2 p) {
 double angle_diff(double a, double b) { return std::fabs(std::remainder(a - b, 2.0 * M_PI)); }
 
 /// The lanelets under p, best heading match first.
-std::vector<int> lanelets_at(const Scenario& sc, Point2 p, double heading) {
-  std::vector<std::pair<double, int>> hits;
+std::vector<LaneletId> lanelets_at(const Scenario& sc, Point2 p, double heading) {
+  std::vector<std::pair<double, LaneletId>> hits;
   for (const auto& [id, l] : sc.lanelets)
     if (point_in_polygon(p, l.polygon())) hits.push_back({angle_diff(heading_near(l, p), heading), id});
   std::sort(hits.begin(), hits.end());
-  std::vector<int> out;
+  std::vector<LaneletId> out;
   for (const auto& h : hits)
     if (h.first < M_PI / 2) out.push_back(h.second);
   if (!out.empty()) return out;
   // Not inside any lanelet (a state just beside the road): the nearest centre line within
   // 5 m whose direction fits.
   double best = 5.0;
-  int id_best = 0;
+  LaneletId id_best = 0;
   for (const auto& [id, l] : sc.lanelets)
     for (const Point2& c : l.center) {
       const double d = std::hypot(c.x - p.x, c.y - p.y);
@@ -97,15 +97,15 @@ std::vector<int> lanelets_at(const Scenario& sc, Point2 p, double heading) {
 /// The lanelets a route may end in, and how far along each the goal lies: a goal shape's
 /// centre (a lane change must join before it), else the lanelet's end [m].
 struct Goals {
-  std::vector<int> ids;
-  std::map<int, double> room;
-  [[nodiscard]] bool has(int id) const { return std::find(ids.begin(), ids.end(), id) != ids.end(); }
+  std::vector<LaneletId> ids;
+  std::map<LaneletId, double> room;
+  [[nodiscard]] bool has(LaneletId id) const { return std::find(ids.begin(), ids.end(), id) != ids.end(); }
 };
 
 Goals goal_lanelets(const Scenario& sc, const PlanningProblem& pp) {
   Goals out;
   for (const GoalState& g : pp.goals) {
-    for (int id : g.lanelets) {
+    for (const LaneletId id : g.lanelets) {
       out.ids.push_back(id);
       out.room[id] = polyline_length(sc.lanelets.at(id).center);
     }
@@ -135,8 +135,8 @@ constexpr double kSameDirection = 0.5;
 /// The same-direction neighbour of l on side `side` (+1 left, -1 right): its adjacency
 /// link, or where the file gives none, a lanelet whose opposite bound runs along l's bound
 /// at l's middle in l's direction (0: none).
-int neighbour(const Scenario& sc, const Lanelet& l, int side) {
-  const int linked = side > 0 ? l.adjacent_left : l.adjacent_right;
+LaneletId neighbour(const Scenario& sc, const Lanelet& l, int side) {
+  const LaneletId linked = side > 0 ? l.adjacent_left : l.adjacent_right;
   if (linked) return (side > 0 ? l.left_same_direction : l.right_same_direction) ? linked : 0;
   const std::vector<Point2>& bound = side > 0 ? l.left : l.right;
   if (bound.size() < 2 || l.center.size() < 2) return 0;
@@ -169,7 +169,7 @@ constexpr double kSqueezeCost = 50.0;
 /// A lanelet on the route, with where the path runs along its centre line [m]. The entry
 /// can lie beyond its end (a lane change that joins on its successor).
 struct Leg {
-  int id = 0;
+  LaneletId id = 0;
   double entry = 0.0, exit = 0.0;
   bool change_next = false;  ///< the next leg is the neighbour, not a successor
   double blend_from = 0.0;   ///< entered by a change: where it starts, projected on this lane
@@ -177,7 +177,7 @@ struct Leg {
 
 /// A search node: a lanelet, and whether it was entered by a change fitted into it (so that
 /// another change can follow inside it) rather than one that may run on past its end.
-using Node = std::pair<int, bool>;
+using Node = std::pair<LaneletId, bool>;
 
 /// How the search reached a node: the route's length to its entry (costs included) [m],
 /// the leg it has, and the exit of the leg before it [m].
@@ -209,7 +209,7 @@ std::vector<Leg> legs_to(const std::map<Node, Label>& label, Node start, Node go
 /// beyond the distance driven: shortened to join before the goal on a goal lanelet, or
 /// before the end of a lane that does not go on (or of any with `fit`), first by leaving
 /// at once, then by a shorter change.
-Label change_label(const Scenario& sc, Node from, double entry, int to, bool fit, const Goals& goals, double d) {
+Label change_label(const Scenario& sc, Node from, double entry, LaneletId to, bool fit, const Goals& goals, double d) {
   const std::vector<Point2>& a = sc.lanelets.at(from.first).center;
   const Lanelet& n = sc.lanelets.at(to);
   const double len = polyline_length(a);
@@ -239,7 +239,7 @@ Label change_label(const Scenario& sc, Node from, double entry, int to, bool fit
 
 /// Dijkstra over successors and same-direction lane changes, each lanelet reached at an
 /// entry offset, so that consecutive changes are placed where they fit.
-std::vector<Leg> search(const Scenario& sc, int start, double start_s, const Goals& goals) {
+std::vector<Leg> search(const Scenario& sc, LaneletId start, double start_s, const Goals& goals) {
   std::map<Node, Label> label;
   using Item = std::pair<double, Node>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
@@ -256,7 +256,7 @@ std::vector<Leg> search(const Scenario& sc, int start, double start_s, const Goa
     const Lanelet& l = sc.lanelets.at(u.first);
     const double len = at.leg.exit, e = at.leg.entry;
     std::vector<Label> edges;
-    for (int s : l.successors) {
+    for (const LaneletId s : l.successors) {
       // Entered where the path arrives: beyond the end of a lane that does not go on (or
       // of a goal lanelet) held at its end, at a cost.
       const double n_len = polyline_length(sc.lanelets.at(s).center);
@@ -270,7 +270,7 @@ std::vector<Leg> search(const Scenario& sc, int start, double start_s, const Goa
     // A change from a lanelet entered beyond its end (or near it) is squeezed into its end;
     // into a lane that goes on, both a change that may run past its end and one fitted in.
     for (int side : {1, -1})
-      if (const int n = neighbour(sc, l, side))
+      if (const LaneletId n = neighbour(sc, l, side))
         for (bool fit : {false, true}) edges.push_back(change_label(sc, u, e, n, fit, goals, d));
     for (const Label& edge : edges) {
       if (edge.node != first && (!label.count(edge.node) || edge.dist < label[edge.node].dist)) {
@@ -287,7 +287,7 @@ std::vector<Leg> search(const Scenario& sc, int start, double start_s, const Goa
 std::vector<Leg> follow(const Scenario& sc, const Leg& last, double max_length) {
   std::vector<Leg> legs;
   double carry = std::max(0.0, last.entry - last.exit), total = 0.0;
-  int id = last.id;
+  LaneletId id = last.id;
   while (total < max_length) {
     const Lanelet& l = sc.lanelets.at(id);
     if (l.successors.empty()) break;
@@ -340,12 +340,12 @@ std::vector<Point2> straight(Point2 from, Point2 dir_from, double len, bool forw
 
 }  // namespace
 
-std::optional<Point2> goal_point(const Scenario& sc, const PlanningProblem& pp, const std::vector<int>& route) {
+std::optional<Point2> goal_point(const Scenario& sc, const PlanningProblem& pp, const std::vector<LaneletId>& route) {
   for (const GoalState& g : pp.goals) {
     if (!g.lanelets.empty()) {
       // The goal lanelet the route ends in, else the first one.
-      int id = g.lanelets[0];
-      for (int l : g.lanelets)
+      LaneletId id = g.lanelets[0];
+      for (const LaneletId l : g.lanelets)
         if (std::find(route.begin(), route.end(), l) != route.end()) id = l;
       const auto& c = sc.lanelets.at(id).center;
       return c[c.size() / 2];
@@ -364,7 +364,7 @@ std::optional<Point2> goal_point(const Scenario& sc, const PlanningProblem& pp, 
 /// centre line is (an initial state off the map lacks what planning needs).
 std::string no_start_message(const Scenario& sc, Point2 p) {
   double best = std::numeric_limits<double>::infinity();
-  int id = 0;
+  LaneletId id = 0;
   for (const auto& [lid, l] : sc.lanelets)
     for (const Point2& c : l.center)
       if (const double d = std::hypot(c.x - p.x, c.y - p.y); d < best) {
@@ -374,8 +374,8 @@ std::string no_start_message(const Scenario& sc, Point2 p) {
   char buf[200];
   std::snprintf(buf, sizeof buf,
                 "no lanelet under the initial state (%.2f, %.2f) in driving direction; the nearest centre line "
-                "(lanelet %d) is %.1f m away",
-                p.x, p.y, id, best);
+                "(lanelet %lld) is %.1f m away",
+                p.x, p.y, static_cast<long long>(id), best);
   return buf;
 }
 
@@ -383,7 +383,7 @@ namespace {
 
 /// The legs from the initial lanelet to a goal lanelet (or 500 m along successors when the
 /// goal has no position).
-std::vector<Leg> route_legs(const Scenario& sc, const std::vector<int>& starts, Point2 p0, const Goals& goals) {
+std::vector<Leg> route_legs(const Scenario& sc, const std::vector<LaneletId>& starts, Point2 p0, const Goals& goals) {
   std::vector<Leg> legs;
   if (goals.ids.empty()) {
     legs = {{starts[0], 0.0, polyline_length(sc.lanelets.at(starts[0]).center), false}};
@@ -391,7 +391,7 @@ std::vector<Leg> route_legs(const Scenario& sc, const std::vector<int>& starts, 
     legs.insert(legs.end(), more.begin(), more.end());
     return legs;
   }
-  for (int s : starts) {
+  for (const LaneletId s : starts) {
     legs = search(sc, s, arc_of(sc.lanelets.at(s).center, p0), goals);
     if (!legs.empty()) return legs;
   }
@@ -447,7 +447,7 @@ std::size_t before_coming_back(const std::vector<Point2>& ref, const std::vector
 
 /// `ref` cut to [start - 20 m, goal + tail_length] in whole segments (a lanelet can be
 /// kilometres long): from the last vertex before the one end to the first after the other.
-void cut_to_problem(std::vector<Point2>& ref, const Scenario& sc, const PlanningProblem& pp, const std::vector<int>& lanelets,
+void cut_to_problem(std::vector<Point2>& ref, const Scenario& sc, const PlanningProblem& pp, const std::vector<LaneletId>& lanelets,
                     double tail_length) {
   std::vector<double> acc{0.0};
   for (std::size_t i = 1; i < ref.size(); ++i) acc.push_back(acc.back() + std::hypot(ref[i].x - ref[i - 1].x, ref[i].y - ref[i - 1].y));
@@ -488,11 +488,11 @@ Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_leng
   // line cut to the problem, 4. the road around it.
   if (sc.lanelets.empty()) throw std::runtime_error("the scenario has no lanelets");
   const Point2 p0{pp.initial.x, pp.initial.y};
-  std::vector<int> starts = lanelets_at(sc, p0, pp.initial.theta);
+  std::vector<LaneletId> starts = lanelets_at(sc, p0, pp.initial.theta);
   if (starts.empty()) throw std::runtime_error(no_start_message(sc, p0));
   // A degenerate lanelet under the start gives no direction to drive in: one of the others.
-  const int first_start = starts[0];
-  std::erase_if(starts, [&](int id) { return degenerate(sc.lanelets.at(id)); });
+  const LaneletId first_start = starts[0];
+  std::erase_if(starts, [&](LaneletId id) { return degenerate(sc.lanelets.at(id)); });
   if (starts.empty())
     throw std::runtime_error("the start lies on lanelet " + std::to_string(first_start) +
                              " only, which is degenerate: its centre line is shorter than 0.01 m (the bound points coincide)");

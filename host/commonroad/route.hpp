@@ -27,7 +27,7 @@ namespace rtplan::commonroad {
 
 /// A route and the polylines the planner needs.
 struct Route {
-  std::vector<int> lanelets;      ///< in driving order
+  std::vector<LaneletId> lanelets;  ///< in driving order
   std::vector<Point2> reference;  ///< reference path polyline [m]
   std::vector<Point2> left;       ///< left road boundary [m]
   std::vector<Point2> right;      ///< right road boundary [m]
@@ -47,6 +47,6 @@ void fit_to_capacity(std::vector<Point2>& pts, std::size_t capacity);
 /// The middle of the first goal position (the middle of the goal lanelet on `route`, or
 /// the shape centre), if any.
 std::optional<Point2> goal_point(const Scenario& scenario, const PlanningProblem& problem,
-                                 const std::vector<int>& route = {});
+                                 const std::vector<LaneletId>& route = {});
 
 }  // namespace rtplan::commonroad

@@ -75,8 +75,8 @@ std::vector<SpeedLimit> limit_stretches(const std::vector<std::optional<double>>
 /// The turn the route takes after lanelet `i` of `route` at an intersection ("" unknown).
 std::string turn_after(const Scenario& sc, const Route& route, std::size_t i) {
   if (i + 1 >= route.lanelets.size()) return "";
-  const int here = route.lanelets[i], next = route.lanelets[i + 1];
-  const auto has = [](const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); };
+  const LaneletId here = route.lanelets[i], next = route.lanelets[i + 1];
+  const auto has = [](const std::vector<LaneletId>& v, LaneletId x) { return std::find(v.begin(), v.end(), x) != v.end(); };
   for (const Incoming& in : sc.incomings) {
     if (!has(in.lanelets, here)) continue;
     if (has(in.left, next)) return "left";

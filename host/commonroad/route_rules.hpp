@@ -57,7 +57,7 @@ struct RulesReach {
 /// One stop line along the path.
 struct RouteStopLine {
   double s = 0.0;            ///< arc length on the reference path [m]
-  int lanelet = 0;           ///< the lanelet whose line it is
+  LaneletId lanelet = 0;     ///< the lanelet whose line it is
   std::vector<int> lights;   ///< the lights that govern the route's turn there
   bool stop_sign = false;    ///< a stop sign: closed until the car has stood before it
   bool stood = false;        ///< (stop sign) the car has stood before it

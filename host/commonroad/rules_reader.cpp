@@ -40,9 +40,27 @@ int id_of(const std::string& file, const pugi::xml_node& n, const char* attr) {
   return static_cast<int>(*v);
 }
 
+/// A lanelet id or reference: an integer within 64 bits (OpenStreetMap maps number their
+/// lanelets beyond 32).
+LaneletId lanelet_id_of(const std::string& file, const pugi::xml_node& n, const char* attr) {
+  const std::string text = trimmed(n.attribute(attr).value());
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno == ERANGE)
+    fail(file, n, std::string("attribute ") + attr + " is not a 64-bit integer: '" + n.attribute(attr).value() + "'");
+  return v;
+}
+
 std::vector<int> refs(const std::string& file, const pugi::xml_node& n, const char* tag) {
   std::vector<int> out;
   for (const pugi::xml_node r : n.children(tag)) out.push_back(id_of(file, r, "ref"));
+  return out;
+}
+
+std::vector<LaneletId> lanelet_refs(const std::string& file, const pugi::xml_node& n, const char* tag) {
+  std::vector<LaneletId> out;
+  for (const pugi::xml_node r : n.children(tag)) out.push_back(lanelet_id_of(file, r, "ref"));
   return out;
 }
 
@@ -121,13 +139,13 @@ void read_traffic_rules(const pugi::xml_node& root, const std::string& file, Sce
     sc.lights[l.id] = l;
   }
   for (const pugi::xml_node n : root.children("lanelet")) {
-    const auto it = sc.lanelets.find(id_of(file, n, "id"));
+    const auto it = sc.lanelets.find(lanelet_id_of(file, n, "id"));
     if (it != sc.lanelets.end()) read_lanelet_rules(file, n, it->second);
   }
   for (const pugi::xml_node x : root.children("intersection"))
     for (const pugi::xml_node n : x.children("incoming"))
-      sc.incomings.push_back({refs(file, n, "incomingLanelet"), refs(file, n, "successorsLeft"),
-                              refs(file, n, "successorsStraight"), refs(file, n, "successorsRight")});
+      sc.incomings.push_back({lanelet_refs(file, n, "incomingLanelet"), lanelet_refs(file, n, "successorsLeft"),
+                              lanelet_refs(file, n, "successorsStraight"), lanelet_refs(file, n, "successorsRight")});
 }
 
 // The sign and light semantics (scenario.hpp).

@@ -1,6 +1,7 @@
 #pragma once
 /// CommonRoad scenario data (2020a, and the 2018b files of the set), as the loader reads it.
 /// Times are integer steps; seconds = step * dt. Positions of states are the shape centre.
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -42,12 +43,16 @@ struct StopLineDef {
   std::vector<int> lights;     ///< trafficLightRef
 };
 
+/// A lanelet's id: CommonRoad's ids are integers, and maps drawn from OpenStreetMap number
+/// their lanelets beyond 32 bits (3041600000): 64-bit.
+using LaneletId = std::int64_t;
+
 /// A lanelet: bounds in driving direction, centre line = mean of the bounds.
 struct Lanelet {
-  int id = 0;
+  LaneletId id = 0;
   std::vector<Point2> left, right, center;
-  std::vector<int> successors, predecessors;
-  int adjacent_left = 0, adjacent_right = 0;  ///< 0: none
+  std::vector<LaneletId> successors, predecessors;
+  LaneletId adjacent_left = 0, adjacent_right = 0;  ///< 0: none
   bool left_same_direction = true, right_same_direction = true;
   std::vector<std::string> types;
   std::vector<int> signs;   ///< trafficSignRef
@@ -108,8 +113,8 @@ struct TrafficLight {
 
 /// An intersection's incoming: its lanelets and the successors by turn.
 struct Incoming {
-  std::vector<int> lanelets;
-  std::vector<int> left, straight, right;
+  std::vector<LaneletId> lanelets;
+  std::vector<LaneletId> left, straight, right;
 };
 
 /// An obstacle state at an integer time step.
@@ -144,7 +149,7 @@ struct Obstacle {
 /// One goal state: every given field must hold.
 struct GoalState {
   std::optional<Interval> time;         ///< steps
-  std::vector<int> lanelets;            ///< position as lanelets (any of them)
+  std::vector<LaneletId> lanelets;      ///< position as lanelets (any of them)
   std::vector<Shape> shapes;            ///< position as world shapes (any of them)
   std::optional<Interval> velocity;     ///< [m/s]
   std::optional<Interval> orientation;  ///< [rad], not normalised
@@ -164,7 +169,7 @@ struct Scenario {
   std::string benchmark_id;
   std::string version;
   double dt = 0.1;             ///< time step size [s]
-  std::map<int, Lanelet> lanelets;
+  std::map<LaneletId, Lanelet> lanelets;
   std::map<int, TrafficSign> signs;
   std::map<int, TrafficLight> lights;
   std::vector<Incoming> incomings;

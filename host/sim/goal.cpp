@@ -26,7 +26,7 @@ std::string unmet(const Scenario& sc, const commonroad::GoalState& g, int step, 
   if (g.velocity && !g.velocity->contains(e.v)) f += " velocity(" + std::to_string(e.v) + ")";
   if (g.orientation && !angle_in(e.theta, *g.orientation)) f += " orientation(" + std::to_string(e.theta) + ")";
   bool position = g.lanelets.empty() && g.shapes.empty();
-  for (int id : g.lanelets) position |= commonroad::point_in_polygon({e.x, e.y}, sc.lanelets.at(id).polygon());
+  for (const commonroad::LaneletId id : g.lanelets) position |= commonroad::point_in_polygon({e.x, e.y}, sc.lanelets.at(id).polygon());
   for (const auto& poly : commonroad::place_shapes(g.shapes, 0.0, 0.0, 0.0))
     position |= commonroad::point_in_polygon({e.x, e.y}, poly);
   if (!position) f += " position";
@@ -48,7 +48,7 @@ double goal_distance(const Scenario& sc, const commonroad::PlanningProblem& pp, 
   double best = std::numeric_limits<double>::infinity();
   for (const commonroad::GoalState& g : pp.goals) {
     if (g.lanelets.empty() && g.shapes.empty()) return 0.0;  // anywhere
-    for (int id : g.lanelets) best = std::min(best, polygon_distance({e.x, e.y}, sc.lanelets.at(id).polygon()));
+    for (const commonroad::LaneletId id : g.lanelets) best = std::min(best, polygon_distance({e.x, e.y}, sc.lanelets.at(id).polygon()));
     for (const auto& poly : commonroad::place_shapes(g.shapes, 0.0, 0.0, 0.0))
       best = std::min(best, polygon_distance({e.x, e.y}, poly));
   }

@@ -78,7 +78,7 @@ Span slice_at(const ReferencePath& path, double s, const std::vector<std::vector
 
 std::vector<std::vector<Point2>> goal_polygons(const Scenario& sc, const commonroad::GoalState& g) {
   std::vector<std::vector<Point2>> polys = commonroad::place_shapes(g.shapes, 0.0, 0.0, 0.0);
-  for (int id : g.lanelets)
+  for (const commonroad::LaneletId id : g.lanelets)
     if (const auto it = sc.lanelets.find(id); it != sc.lanelets.end()) polys.push_back(it->second.polygon());
   return polys;
 }

@@ -35,7 +35,7 @@ double predicted_distance(double v, double a, double t) {
 }
 
 LanePredictor::LanePredictor(const commonroad::Scenario& sc, PredictionSettings settings) : settings_(settings) {
-  std::vector<int> ids;
+  std::vector<commonroad::LaneletId> ids;
   for (const auto& [id, l] : sc.lanelets) {
     // A centre line of fewer than two distinct points has no direction to drive along.
     std::vector<Point2> pts;
@@ -57,9 +57,9 @@ LanePredictor::LanePredictor(const commonroad::Scenario& sc, PredictionSettings 
   }
   // Successors as indices, in id order (sc.lanelets is ordered by id): the same branches on every run.
   for (Lane& lane : lanes_) {
-    std::vector<int> succ = sc.lanelets.at(lane.id).successors;
+    std::vector<commonroad::LaneletId> succ = sc.lanelets.at(lane.id).successors;
     std::sort(succ.begin(), succ.end());
-    for (const int s : succ) {
+    for (const commonroad::LaneletId s : succ) {
       const auto it = std::lower_bound(ids.begin(), ids.end(), s);
       if (it != ids.end() && *it == s) lane.successors.push_back(static_cast<std::size_t>(it - ids.begin()));
     }

@@ -44,7 +44,7 @@ public:
 
 private:
   struct Lane {
-    int id = 0;
+    commonroad::LaneletId id = 0;
     std::vector<Point2> points;  ///< the centre line
     std::vector<double> s;       ///< arc length at each point [m]
     std::vector<std::size_t> successors;  ///< indices into lanes_

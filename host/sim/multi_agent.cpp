@@ -1,6 +1,7 @@
 #include "sim/multi_agent.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -187,7 +188,9 @@ Obstacle ego_as_obstacle(const Scenario& sc, const PlanningProblem& pp, const Pl
   Obstacle o;
   o.id = pp.id;
   for (const Obstacle& x : sc.obstacles) o.id = std::max(o.id, x.id);
-  for (const auto& [id, l] : sc.lanelets) o.id = std::max(o.id, id);
+  // (Lanelet ids beyond the 32 bits of an obstacle's cannot be its id anyway.)
+  for (const auto& [id, l] : sc.lanelets)
+    if (id <= std::numeric_limits<int>::max()) o.id = std::max(o.id, static_cast<int>(id));
   ++o.id;
   o.dynamic = true;
   o.type = "car";

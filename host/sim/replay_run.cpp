@@ -38,7 +38,7 @@ host::ReplayGoal goal_of(const commonroad::Scenario& sc, int id, int first_step)
     if (p.id != id || p.goals.empty()) continue;
     const commonroad::GoalState& gs = p.goals.front();
     g.areas = commonroad::place_shapes(gs.shapes, 0.0, 0.0, 0.0);
-    for (const int l : gs.lanelets)
+    for (const commonroad::LaneletId l : gs.lanelets)
       if (const auto it = sc.lanelets.find(l); it != sc.lanelets.end()) g.areas.push_back(it->second.polygon());
     if (gs.velocity) g.speed = host::ReplayInterval{gs.velocity->lo, gs.velocity->hi};
     if (gs.time)

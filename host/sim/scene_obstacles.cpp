@@ -133,7 +133,12 @@ rtplan::Obstacle state_obstacle(const commonroad::Obstacle& o, const commonroad:
 }  // namespace
 
 bool is_ego_recording(const commonroad::Obstacle& o, const commonroad::PlanningProblem& pp) {
-  return o.dynamic && o.initial.step == pp.initial.step && std::hypot(o.initial.x - pp.initial.x, o.initial.y - pp.initial.y) < 0.05;
+  // Its state at the problem's first step, not only its first state: some files record the
+  // ego from before the problem starts (scenarios_lg_borregas_ave_59's obstacle 999999 from
+  // step 0, the problem from step 10), and the ego then stood inside itself from the start.
+  if (!o.dynamic) return false;
+  const std::optional<commonroad::State> s = o.at(pp.initial.step);
+  return s && std::hypot(s->x - pp.initial.x, s->y - pp.initial.y) < kSameAsEgo;
 }
 
 SceneObstacles::SceneObstacles(const Scenario& sc, const commonroad::PlanningProblem& pp) : sc_(sc) {

@@ -22,8 +22,13 @@ struct Proximity {
   std::optional<Point2> other_centre{};  ///< that obstacle's position at the step [m]
 };
 
-/// True for a dynamic obstacle that is the ego's own recording (same initial state as the
-/// planning problem), which some files contain; it is not an obstacle of the ego.
+/// How near the planning problem's initial position a recorded state must lie to be the ego's
+/// own [m].
+inline constexpr double kSameAsEgo = 0.05;
+
+/// True for a dynamic obstacle that is the ego's own recording (its recorded state at the
+/// planning problem's first step is the initial state), which some files contain; it is
+/// not an obstacle of the ego.
 bool is_ego_recording(const commonroad::Obstacle& o, const commonroad::PlanningProblem& pp);
 
 /// The scenario's obstacles for one planning problem (without the ego's own recording),

@@ -68,7 +68,7 @@ std::string sumo_number(double v) {
   return std::string(buf, r.ptr);
 }
 
-std::string edge_id(int lanelet) {
+std::string edge_id(commonroad::LaneletId lanelet) {
   std::string id = "l";  // appended, not "l" + ...: GCC 12 warns falsely (-Wrestrict) on the latter
   id += std::to_string(lanelet);
   return id;
@@ -86,7 +86,7 @@ struct Lanes {
 
 Lanes joined_lanes(const commonroad::Scenario& sc, PlainNetwork& net) {
   Lanes l;
-  std::map<int, std::size_t> index;
+  std::map<commonroad::LaneletId, std::size_t> index;
   for (const auto& [id, lanelet] : sc.lanelets) {
     std::vector<Point2> c = clean_centre(lanelet);
     if (c.size() < 2) {
@@ -99,7 +99,7 @@ Lanes joined_lanes(const commonroad::Scenario& sc, PlainNetwork& net) {
   }
   l.ends = Ends(l.lanelets.size());
   for (std::size_t k = 0; k < l.lanelets.size(); ++k)
-    for (const int s : l.lanelets[k]->successors)
+    for (const commonroad::LaneletId s : l.lanelets[k]->successors)
       if (const auto it = index.find(s); it != index.end() && joinable(l.ends, l.centres, k, it->second)) {
         l.ends.join(2 * k + 1, 2 * it->second);
         net.joined.push_back({l.lanelets[k]->id, s});
@@ -150,13 +150,13 @@ PlainNetwork plain_network(const commonroad::Scenario& sc, double speed) {
   edges << "<edges>\n";
   connections << "<connections>\n";
   for (std::size_t k = 0; k < l.lanelets.size(); ++k) {
-    const int id = l.lanelets[k]->id;
+    const commonroad::LaneletId id = l.lanelets[k]->id;
     edges << "  <edge id=\"" << edge_id(id) << "\" from=\"" << node_id[l.ends.root(2 * k)] << "\" to=\""
           << node_id[l.ends.root(2 * k + 1)] << "\" numLanes=\"1\" speed=\"" << sumo_number(speed) << "\" width=\""
           << sumo_number(mean_width(*l.lanelets[k])) << "\" shape=\"";
     for (std::size_t i = 0; i < l.centres[k].size(); ++i) edges << (i == 0 ? "" : " ") << sumo_number(l.centres[k][i].x) << "," << sumo_number(l.centres[k][i].y);
     edges << "\" spreadType=\"center\"/>\n";
-    for (const int s : l.lanelets[k]->successors)
+    for (const commonroad::LaneletId s : l.lanelets[k]->successors)
       if (std::find(net.joined.begin(), net.joined.end(), std::pair{id, s}) != net.joined.end())
         connections << "  <connection from=\"" << edge_id(id) << "\" to=\"" << edge_id(s) << "\" fromLane=\"0\" toLane=\"0\"/>\n";
   }

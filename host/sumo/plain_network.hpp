@@ -17,17 +17,17 @@ namespace rtplan::sumo {
 /// The three plain-XML files' text, and what the map could not give.
 struct PlainNetwork {
   std::string nodes, edges, connections;
-  std::vector<int> left_out;  ///< lanelets without a centre line of two distinct points
+  std::vector<commonroad::LaneletId> left_out;  ///< lanelets without a centre line of two distinct points
   /// (lanelet, successor) pairs that meet at a node and are connected; a successor more
   /// than 2 m from its predecessor's end, or one that would close a lanelet on itself, is not.
-  std::vector<std::pair<int, int>> joined;
+  std::vector<std::pair<commonroad::LaneletId, commonroad::LaneletId>> joined;
 };
 
 /// A value as SUMO's files get it: fixed-point to three decimals (millimetres, mm/s).
 std::string sumo_number(double v);
 
 /// SUMO's edge id of lanelet `id` ("l<id>").
-std::string edge_id(int lanelet);
+std::string edge_id(commonroad::LaneletId lanelet);
 
 /// The plain-XML network of `sc`'s lanelets; every edge is open to every vehicle class
 /// and allows `speed` [m/s] (the vehicles' own top speeds bound them).

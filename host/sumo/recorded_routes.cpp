@@ -28,8 +28,8 @@ constexpr int kGapDepth = 6;
 
 /// The lanelet a state lies on (nearest centre line within kOnLane, heading within
 /// kHeading) and its arc length there; 0 for none.
-int lanelet_of(const Scenario& sc, const State& s, double& arc) {
-  int best = 0;
+commonroad::LaneletId lanelet_of(const Scenario& sc, const State& s, double& arc) {
+  commonroad::LaneletId best = 0;
   double best_d = kOnLane;
   for (const auto& [id, l] : sc.lanelets) {
     if (l.center.size() < 2) continue;
@@ -46,20 +46,20 @@ int lanelet_of(const Scenario& sc, const State& s, double& arc) {
 
 /// The successors from `from` to `to` (without `from`, with `to`) by breadth-first search,
 /// at most kGapDepth lanelets; empty when `to` is not so reachable.
-std::vector<int> path_between(const Scenario& sc, int from, int to) {
-  std::map<int, int> parent{{from, from}};
-  std::deque<std::pair<int, int>> open{{from, 0}};
+std::vector<commonroad::LaneletId> path_between(const Scenario& sc, commonroad::LaneletId from, commonroad::LaneletId to) {
+  std::map<commonroad::LaneletId, commonroad::LaneletId> parent{{from, from}};
+  std::deque<std::pair<commonroad::LaneletId, int>> open{{from, 0}};
   while (!open.empty()) {
     const auto [at, depth] = open.front();
     open.pop_front();
     if (at == to) {
-      std::vector<int> path;
-      for (int k = to; k != from; k = parent[k]) path.push_back(k);
+      std::vector<commonroad::LaneletId> path;
+      for (commonroad::LaneletId k = to; k != from; k = parent[k]) path.push_back(k);
       std::reverse(path.begin(), path.end());
       return path;
     }
     if (depth == kGapDepth) continue;
-    for (const int s : sc.lanelets.at(at).successors)
+    for (const commonroad::LaneletId s : sc.lanelets.at(at).successors)
       if (sc.lanelets.count(s) != 0 && parent.emplace(s, at).second) open.push_back({s, depth + 1});
   }
   return {};
@@ -67,20 +67,20 @@ std::vector<int> path_between(const Scenario& sc, int from, int to) {
 
 /// The route of a record: its lanelets in order, gaps between successors closed, lanelets
 /// it reaches only by a lane change left out (it stays in its lane).
-std::vector<int> route_of(const Scenario& sc, const Obstacle& o) {
-  std::vector<int> route;
+std::vector<commonroad::LaneletId> route_of(const Scenario& sc, const Obstacle& o) {
+  std::vector<commonroad::LaneletId> route;
   double arc = 0.0;
   std::vector<const State*> states{&o.initial};
   for (const State& s : o.trajectory) states.push_back(&s);
   for (const State* s : states) {
-    const int l = lanelet_of(sc, *s, arc);
+    const commonroad::LaneletId l = lanelet_of(sc, *s, arc);
     if (l == 0 || (!route.empty() && l == route.back())) continue;
     if (route.empty()) {
       route.push_back(l);
       continue;
     }
     if (std::find(route.begin(), route.end(), l) != route.end()) continue;
-    const std::vector<int> path = path_between(sc, route.back(), l);
+    const std::vector<commonroad::LaneletId> path = path_between(sc, route.back(), l);
     route.insert(route.end(), path.begin(), path.end());
   }
   return route;
@@ -122,7 +122,7 @@ RecordedRoutes recorded_routes(const Scenario& sc, const commonroad::PlanningPro
       continue;
     }
     std::string route;
-    for (const int l : route_of(sc, o))
+    for (const commonroad::LaneletId l : route_of(sc, o))
       if (edges.count(edge_id(l)) != 0) route += (route.empty() ? "" : " ") + edge_id(l);
     if (route.empty()) {
       out.recorded.push_back({o.id, "its record is on no lanelet in its direction"});

@@ -1,6 +1,7 @@
 #include "sumo/sumo_run.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <chrono>
 #include <map>
 #include <string>
@@ -20,7 +21,8 @@ using commonroad::Scenario;
 /// problems): the SUMO vehicles' ids start there.
 int first_free_id(const Scenario& sc) {
   int id = 0;
-  for (const auto& [k, l] : sc.lanelets) id = std::max(id, k);
+  for (const auto& [k, l] : sc.lanelets)  // (those beyond an obstacle's 32 bits cannot be one's id)
+    if (k <= std::numeric_limits<int>::max()) id = std::max(id, static_cast<int>(k));
   for (const auto& [k, s] : sc.signs) id = std::max(id, k);
   for (const auto& [k, l] : sc.lights) id = std::max(id, k);
   for (const Obstacle& o : sc.obstacles) id = std::max(id, o.id);

@@ -45,13 +45,13 @@ TEST(Loader, TjunctionCountsMatchTheFile) {
   ASSERT_EQ(s.problems.size(), 1u);
   ASSERT_EQ(s.problems[0].goals.size(), 1u);
   const GoalState& g = s.problems[0].goals[0];
-  EXPECT_EQ(g.lanelets, std::vector<int>{50203});
+  EXPECT_EQ(g.lanelets, std::vector<LaneletId>{50203});
   ASSERT_TRUE(g.time.has_value());
   EXPECT_EQ(g.time->lo, 146);
   EXPECT_EQ(g.time->hi, 147);
   ASSERT_TRUE(g.velocity.has_value());
   const Lanelet& l = s.lanelets.at(50195);
-  EXPECT_EQ(l.successors, (std::vector<int>{50209, 50211}));
+  EXPECT_EQ(l.successors, (std::vector<LaneletId>{50209, 50211}));
   EXPECT_EQ(l.adjacent_left, 50197);
   EXPECT_FALSE(l.left_same_direction);
   EXPECT_EQ(l.center.size(), l.left.size());
@@ -280,7 +280,8 @@ TEST(Loader, BadInputNamesFileElementAndId) {
 
 TEST(Loader, NumbersOutsideTheirRangeAreRejectedNotWrapped) {
   // Before: a goal intervalEnd of 3e9 ended the run "at step 0", an initial time of
-  // 2147483640 overflowed after one step, 1e300 ran as 0 and ref 4294967298 meant lanelet 2.
+  // 2147483640 overflowed after one step, 1e300 ran as 0 and ref 4294967298 meant lanelet 2
+  // (lanelet ids are 64-bit now: it is lanelet 4294967298, which the file does not have).
   const std::string lane =
       "<lanelet id=\"2\"><leftBound><point><x>0</x><y>1</y></point><point><x>10</x><y>1</y></point></leftBound>"
       "<rightBound><point><x>0</x><y>-1</y></point><point><x>10</x><y>-1</y></point></rightBound>REF</lanelet>";
@@ -305,7 +306,39 @@ TEST(Loader, NumbersOutsideTheirRangeAreRejectedNotWrapped) {
   EXPECT_EQ(error_of(problem("-1", "50", "")),
             "bad.xml: <time>: <exact> is not a time step (an integer in [0, 100000000]): '-1'");
   EXPECT_EQ(error_of(problem("0", "50", "<successor ref=\"4294967298\"/>")),
-            "bad.xml: <successor>: attribute ref is outside the 32-bit integer range: '4294967298'");
+            "bad.xml: <lanelet id=\"2\">: reference to missing lanelet 4294967298");
+  EXPECT_EQ(error_of(problem("0", "50", "<successor ref=\"18446744073709551618\"/>")),
+            "bad.xml: <successor>: attribute ref is outside the 64-bit integer range: '18446744073709551618'");
+  // An obstacle's id stays 32-bit (the planner's and the DDS messages' are): beyond, an error.
+  EXPECT_EQ(error_of("<commonRoad timeStepSize=\"0.1\"><staticObstacle id=\"4294967298\"><type>parkedVehicle</type>"
+                     "<shape><circle><radius>1</radius></circle></shape><initialState><position><point><x>0</x><y>0</y>"
+                     "</point></position><orientation><exact>0</exact></orientation><time><exact>0</exact></time>"
+                     "</initialState></staticObstacle></commonRoad>"),
+            "bad.xml: <staticObstacle id=\"4294967298\">: attribute id is outside the 32-bit integer range: '4294967298'");
+}
+
+TEST(Route, LaneletIdsBeyond32BitsAreDrivenOn) {
+  // scenarios_lg_borregas_ave_59 (an OpenStreetMap map) numbers its lanelets from 3041600000:
+  // it was rejected ("outside the 32-bit integer range"); CommonRoad's ids are integers.
+  auto lanelet = [](const std::string& id, double x0, const std::string& next) {
+    auto pt = [](double x, double y) { return "<point><x>" + std::to_string(x) + "</x><y>" + std::to_string(y) + "</y></point>"; };
+    return "<lanelet id=\"" + id + "\"><leftBound>" + pt(x0, 1.75) + pt(x0 + 50, 1.75) + "</leftBound><rightBound>" +
+           pt(x0, -1.75) + pt(x0 + 50, -1.75) + "</rightBound>" + next + "</lanelet>";
+  };
+  const std::string xml = "<commonRoad benchmarkID=\"ZAM_Big-1_1_T-1\" commonRoadVersion=\"2020a\" timeStepSize=\"0.1\">" +
+                          lanelet("3041600000", 0, "<successor ref=\"9223372036854775807\"/>") +
+                          lanelet("9223372036854775807", 50, "<predecessor ref=\"3041600000\"/>") +
+                          "<planningProblem id=\"1\"><initialState><position><point><x>5</x><y>0</y></point></position>"
+                          "<orientation><exact>0</exact></orientation><time><exact>0</exact></time><velocity><exact>8"
+                          "</exact></velocity></initialState><goalState><position><lanelet ref=\"9223372036854775807\"/>"
+                          "</position><time><intervalStart>0</intervalStart><intervalEnd>100</intervalEnd></time>"
+                          "</goalState></planningProblem></commonRoad>";
+  const Scenario s = parse_scenario(xml, "big_ids.xml");
+  ASSERT_EQ(s.lanelets.size(), 2u);
+  EXPECT_EQ(s.lanelets.at(3041600000).successors, (std::vector<LaneletId>{9223372036854775807}));
+  EXPECT_EQ(find_route(s, s.problems[0]).lanelets, (std::vector<LaneletId>{3041600000, 9223372036854775807}));
+  const sim::SimResult r = sim::run_closed_loop(s, 0, {});
+  EXPECT_EQ(r.outcome, sim::RunOutcome::GoalReached) << r.message;
 }
 
 TEST(Loader, OccupancySetsAreRead) {
@@ -369,7 +402,7 @@ TEST(Route, LaneChangesComeAsEarlyAsTheGraphAllows) {
   GoalState g;
   g.lanelets = {6};
   pp.goals = {g};
-  EXPECT_EQ(find_route(s, pp).lanelets, (std::vector<int>{1, 4, 5, 6}));
+  EXPECT_EQ(find_route(s, pp).lanelets, (std::vector<LaneletId>{1, 4, 5, 6}));
 }
 
 TEST(Route, InitialStateOffTheMapSaysHowFar) {
@@ -896,7 +929,7 @@ TEST(Route, AChangeIntoAGoalLaneJoinsBeforeTheGoalShape) {
   box.center = {14.0, -1.75};
   g.shapes = {box};
   const Route r = find_route(four_short_lanes(), start_in_lane_0(g));
-  EXPECT_EQ(r.lanelets, (std::vector<int>{1, 11}));
+  EXPECT_EQ(r.lanelets, (std::vector<LaneletId>{1, 11}));
   EXPECT_NEAR(reference_y(r, 14.0), -1.75, 0.05);
 }
 

@@ -18,7 +18,7 @@ using commonroad::Scenario;
 using commonroad::State;
 
 /// A lanelet of width 3.5 m whose centre line is `centre`.
-Lanelet lane(int id, std::vector<Point2> centre, std::vector<int> successors = {}) {
+Lanelet lane(int id, std::vector<Point2> centre, std::vector<commonroad::LaneletId> successors = {}) {
   Lanelet l;
   l.id = id;
   for (std::size_t i = 0; i < centre.size(); ++i) {

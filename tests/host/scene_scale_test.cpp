@@ -31,6 +31,26 @@ Obstacle car(int id, double x, double y, double v = 0.0) {
   return o;
 }
 
+TEST(SceneObstacles, TheEgosOwnRecordingIsNoObstacleAlsoWhenItStartsEarlier) {
+  // scenarios_lg_borregas_ave_59 records the ego as obstacle 999999 from step 0; its problem
+  // starts at step 10, where the record is the initial state. It had been an obstacle, and
+  // the ego stood inside it from the start.
+  const Obstacle rec = car(999999, 0.0, 0.0, 5.0);  // at step 10: x = 5 m
+  PlanningProblem pp;
+  pp.initial = {10, 5.0, 0.0, 0.0, 5.0, 0.0, std::nullopt};
+  EXPECT_TRUE(sim::is_ego_recording(rec, pp));
+  pp.initial.step = 0;  // the problem starts at step 0 where the record is at x = 0
+  pp.initial.x = 0.0;
+  EXPECT_TRUE(sim::is_ego_recording(rec, pp));
+  pp.initial.x = 0.5;  // half a metre from it: another vehicle
+  EXPECT_FALSE(sim::is_ego_recording(rec, pp));
+  pp.initial = {40, 5.0, 0.0, 0.0, 5.0, 0.0, std::nullopt};  // beyond its record
+  EXPECT_FALSE(sim::is_ego_recording(rec, pp));
+  const Obstacle parked = car(7, 5.0, 0.0);  // a static obstacle is never the ego
+  pp.initial.step = 0;
+  EXPECT_FALSE(sim::is_ego_recording(parked, pp));
+}
+
 TEST(SceneObstacles, AHeldObstacleStandsAtItsCurrentPoseInThePrediction) {
   // A car recorded along +x at 10 m/s; held (a multi-agent vehicle that yields), the
   // planner is told it stays where it is now, with no speed.

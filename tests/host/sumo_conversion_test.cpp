@@ -18,7 +18,7 @@ using commonroad::Obstacle;
 using commonroad::Scenario;
 
 /// A straight lanelet from (x0, y) to (x1, y), 3.5 m wide.
-Lanelet straight(int id, double x0, double x1, double y, std::vector<int> successors = {}) {
+Lanelet straight(int id, double x0, double x1, double y, std::vector<commonroad::LaneletId> successors = {}) {
   Lanelet l;
   l.id = id;
   l.center = {{x0, y}, {0.5 * (x0 + x1), y}, {x1, y}};
@@ -44,9 +44,9 @@ TEST(PlainNetwork, LaneletsThatMeetShareANodeAndAreConnected) {
   s.lanelets[4] = straight(4, 0.0, 30.0, 10.0, {4});  // its own successor: SUMO has no such edge
   s.lanelets[5] = straight(5, 0.0, 0.0, 20.0);  // no length: left out
   const PlainNetwork net = plain_network(s, 30.0);
-  EXPECT_EQ(net.left_out, std::vector<int>{5});
+  EXPECT_EQ(net.left_out, std::vector<commonroad::LaneletId>{5});
   ASSERT_EQ(net.joined.size(), 1u);
-  EXPECT_EQ(net.joined[0], (std::pair<int, int>{1, 2}));
+  EXPECT_EQ(net.joined[0], (std::pair<commonroad::LaneletId, commonroad::LaneletId>{1, 2}));
   EXPECT_EQ(count(net.connections, "<connection "), 1u);
   EXPECT_NE(net.connections.find("from=\"l1\" to=\"l2\""), std::string::npos);
   // Nodes: 1's start, the 1-2 joint, 2's end, 3's start and end, 4's start and end.

@@ -67,7 +67,7 @@ TEST(RulesReader, ReadsSignsLightsStopLinesAndIncomings) {
   EXPECT_FALSE(light.governs("right"));
   EXPECT_TRUE(light.governs(""));  // the turn unknown: it governs
   ASSERT_EQ(s.incomings.size(), 1u);
-  EXPECT_EQ(s.incomings[0].left, std::vector<int>{1});
+  EXPECT_EQ(s.incomings[0].left, std::vector<LaneletId>{1});
 }
 
 TEST(RulesReader, ABadLightIsAnErrorThatNamesIt) {
