@@ -18,6 +18,9 @@ public:
   [[nodiscard]] bool enabled() const { return wait_s_ > 0.0; }
   /// How long the next state may wait for its companions [s]: 0 (one look) while out of step.
   [[nodiscard]] double wait_s() const { return in_step_ ? wait_s_ : 0.0; }
+  /// How long a state waits in step [s] (also out of step, for a state whose companions at
+  /// hand are too old for it: its own may be in flight).
+  [[nodiscard]] double step_wait_s() const { return wait_s_; }
   /// Whether the last state found its companions in time.
   [[nodiscard]] bool in_step() const { return in_step_; }
   /// Records what the wait of the last state found.

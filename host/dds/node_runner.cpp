@@ -65,11 +65,26 @@ private:
     if (opt_.verbose) std::fprintf(stderr, "rtplan node: reference path: %s\n", core_->diagnostics().message);
   }
 
+  /// Whether the companions of `state`'s stamp arrived within the lockstep's wait. Out of
+  /// step the wait is one look, but not for a state whose companions at hand are too old
+  /// for it (the cycle would be rejected as stale): the simulation writes the state's own
+  /// just before the state, and they may be in flight (dds.node_faults failed so once).
+  bool wait_for_companions(const OdometryMsg& state) {
+    if (io_.in.wait_for_stamp(state.header.stamp, lockstep_.wait_s())) return true;
+    if (lockstep_.in_step()) return false;
+    const Loan<AccelMsg> accel(io_.in.acceleration, false);
+    const Loan<ObjectsMsg> objects(io_.in.objects, false);
+    const Loan<GoalMsg> goal(io_.in.goal, false);
+    const CycleStamps at_hand{&state.header.stamp, accel.get() ? &accel.get()->header.stamp : nullptr,
+                              objects.get() ? &objects.get()->header.stamp : nullptr, goal.get() ? &goal.get()->header.stamp : nullptr};
+    return companion_too_old(at_hand, opt_.stamps) && io_.in.wait_for_stamp(state.header.stamp, lockstep_.step_wait_s());
+  }
+
   /// A cycle when a state arrived; false when none did.
   bool take_state() {
     const Loan<OdometryMsg> state(io_.in.state, true);
     if (state.get() == nullptr) return false;
-    if (lockstep_.enabled()) lockstep_.found(io_.in.wait_for_stamp(state.get()->header.stamp, lockstep_.wait_s()));
+    if (lockstep_.enabled()) lockstep_.found(wait_for_companions(*state.get()));
     const Loan<AccelMsg> accel(io_.in.acceleration, false);
     const Loan<ObjectsMsg> objects(io_.in.objects, false);
     const Loan<GoalMsg> goal(io_.in.goal, false);

@@ -49,4 +49,12 @@ bool check_stamps(const CycleStamps& s, const StampPolicy& p, DecodeError& err) 
                    "goal.header.stamp is after the state's", "goal.header.stamp is older than the state's by more than max_age", err);
 }
 
+bool companion_too_old(const CycleStamps& s, const StampPolicy& p) {
+  if (s.state == nullptr) return false;
+  const double t = from_time(*s.state);
+  for (const TimeMsg* c : {s.acceleration, s.objects, s.goal})
+    if (c != nullptr && from_time(*c) < t - p.max_age_s) return true;
+  return false;
+}
+
 }  // namespace rtplan::dds

@@ -30,5 +30,9 @@ struct CycleStamps {
 bool valid_stamp(const TimeMsg& t, const char* what_zero, const char* what_ns, DecodeError& err);
 /// False, with `err`, when the cycle's stamps break a rule above.
 bool check_stamps(const CycleStamps& s, const StampPolicy& p, DecodeError& err);
+/// Whether a companion that is there is older than the state by more than max_age: the
+/// cycle would be rejected as stale, although the companion of the state's own time may
+/// still be on its way (a lockstep node out of step waits for it).
+bool companion_too_old(const CycleStamps& s, const StampPolicy& p);
 
 }  // namespace rtplan::dds

@@ -49,6 +49,20 @@ TEST_F(Stamps, CompanionsFromAnotherTimeAreRejected) {
   EXPECT_TRUE(ok());
 }
 
+TEST_F(Stamps, ACompanionOlderThanMaxAgeIsTooOldOneFromTheFutureIsNot) {
+  // What a lockstep node out of step waits for: the companion at hand would reject the
+  // cycle as stale, while the state's own may be in flight.
+  EXPECT_FALSE(companion_too_old(all(), {}));
+  goal = to_time(98.9);  // 1.1 s before the state, max_age 1 s
+  EXPECT_TRUE(companion_too_old(all(), {}));
+  EXPECT_TRUE(companion_too_old({&state, nullptr, nullptr, &goal}, {}));
+  EXPECT_FALSE(companion_too_old({&state, &accel, &objects, nullptr}, {}));  // absent: not too old
+  goal = to_time(100.0);
+  objects = to_time(101.0);  // after the state: rejected, but waiting would not help
+  EXPECT_FALSE(companion_too_old(all(), {}));
+  EXPECT_FALSE(companion_too_old({nullptr, &accel, &objects, &goal}, {}));
+}
+
 TEST_F(Stamps, WithAClockTheStateIsJudgedByIt) {
   StampPolicy p;
   p.clock = fake_clock;
