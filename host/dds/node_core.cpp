@@ -11,6 +11,11 @@
 
 namespace rtplan::dds {
 
+CycleStamps stamps_of(const NodeInputs& in) {
+  return {in.state ? &in.state->header.stamp : nullptr, in.acceleration ? &in.acceleration->header.stamp : nullptr,
+          in.objects ? &in.objects->header.stamp : nullptr, in.goal ? &in.goal->header.stamp : nullptr};
+}
+
 NodeCore::NodeCore(const PlannerConfig& base, const StampPolicy& stamps) : base_(base), stamps_(stamps) {
   bind_sequence(trajectory_msg_.points, points_.data(), 0, points_.size());
   static_assert(sizeof(DiagnosticsMsg::rejected) / sizeof(std::uint32_t) == kRejectReasonCount,
@@ -115,9 +120,7 @@ bool NodeCore::cycle(const NodeInputs& in) {
     return reject_input(stamp, err);
   }
   // The state's own content first, then whether its companions belong to its time.
-  const CycleStamps stamps{&in.state->header.stamp, in.acceleration ? &in.acceleration->header.stamp : nullptr,
-                           in.objects ? &in.objects->header.stamp : nullptr, in.goal ? &in.goal->header.stamp : nullptr};
-  if (!check_stamps(stamps, stamps_, err)) return reject_input(stamp, err);
+  if (!check_stamps(stamps_of(in), stamps_, err)) return reject_input(stamp, err);
   // Decoded into the half not in use, so a rejected message leaves the kept goal intact.
   const std::size_t scratch = 1 - kept_goal_;
   if (in.goal != nullptr && (!decode_goal(*in.goal, goal_slices_[scratch], input, err) ||

@@ -22,6 +22,9 @@ struct NodeInputs {
   const GoalMsg* goal = nullptr;
 };
 
+/// The stamps of `in`'s messages (nullptr where a message is absent).
+CycleStamps stamps_of(const NodeInputs& in);
+
 /// Decoding, planning and encoding of the planner node.
 class NodeCore {
 public:

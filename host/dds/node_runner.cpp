@@ -75,9 +75,8 @@ private:
     const Loan<AccelMsg> accel(io_.in.acceleration, false);
     const Loan<ObjectsMsg> objects(io_.in.objects, false);
     const Loan<GoalMsg> goal(io_.in.goal, false);
-    const CycleStamps at_hand{&state.header.stamp, accel.get() ? &accel.get()->header.stamp : nullptr,
-                              objects.get() ? &objects.get()->header.stamp : nullptr, goal.get() ? &goal.get()->header.stamp : nullptr};
-    return companion_too_old(at_hand, opt_.stamps) && io_.in.wait_for_stamp(state.header.stamp, lockstep_.step_wait_s());
+    return companion_too_old(stamps_of({&state, accel.get(), objects.get(), goal.get()}), opt_.stamps) &&
+           io_.in.wait_for_stamp(state.header.stamp, lockstep_.step_wait_s());
   }
 
   /// A cycle when a state arrived; false when none did.
