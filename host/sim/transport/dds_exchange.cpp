@@ -162,11 +162,11 @@ sim::ExchangeResult DdsExchange::plan(const PlannerInput& input, double t, Traje
       r.status = reply.status;
       r.message = reply.message;
       if (reply.state >= 0) observe_state(reply.state, reply.message);
-      if (!is_outcome(r.status)) return r;
       // A node that plans on a path this simulation did not send (another publisher on the
-      // reference topic) drives something else: the run ends, named.
+      // reference topic) drives something else: the run ends, named, also when its plan on
+      // that path failed (the car is far from a foreign line: OutsideProjectionDomain).
       if (reply.reference_id != 0 && sent_reference_id_ != 0 && reply.reference_id != sent_reference_id_) {
-        char what[200];
+        char what[320];
         std::snprintf(what, sizeof what,
                       "the node plans on a reference path this simulation did not send (id %016llx, sent %016llx; node: %s)",
                       static_cast<unsigned long long>(reply.reference_id), static_cast<unsigned long long>(sent_reference_id_),
@@ -175,6 +175,7 @@ sim::ExchangeResult DdsExchange::plan(const PlannerInput& input, double t, Traje
         r.message = what;
         return r;
       }
+      if (!is_outcome(r.status)) return r;
     }
     if (have_trajectory) continue;
     const Loan<TrajectoryMsg> msg(io_->trajectory, true);
