@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "sim/goal.hpp"
+#include "sim/rules_arrival.hpp"
 #include "sim/vehicle_run.hpp"
 
 namespace rtplan::sim {
@@ -44,34 +45,51 @@ std::string VehicleRun::timeout_message(int step) const {
 }
 
 /// Why the goal needs a traffic rule broken, if it does (issue 40: the rule wins): its speed
-/// interval lies above the posted limit at its middle, or even at the posted limits along the
-/// route (from the start, at the vehicle's top speed where none applies, without the time to
-/// speed up) it is reached only after its time interval; empty otherwise.
+/// interval lies above the posted limit at its middle, or its area is reached only after its
+/// time interval however the car drives under the rules (earliest_arrival, traffic aside)
+/// while at its own limits it would be in time; empty otherwise.
 std::string VehicleRun::rule_conflict() const {
-  if (rules_.limits().empty() || goal_slices_.slices.empty()) return "";
-  const TrafficRules along{rules_.limits(), {}};
-  char buf[200];
-  const double at_goal = limit_at(along, goal_middle_s());
+  if (rules_.empty() || goal_slices_.slices.empty()) return "";
+  char buf[320];
   const commonroad::GoalState& g = pp_.goals[0];
-  if (at_goal >= 0.0 && g.velocity && g.velocity->lo > at_goal) {
-    std::snprintf(buf, sizeof buf, "; the goal needs a rule broken: its speed interval starts at %.2f m/s, above the posted %.2f m/s",
-                  g.velocity->lo, at_goal);
-    return buf;
+  if (!rules_.limits().empty()) {
+    const double at_goal = limit_at(TrafficRules{rules_.limits(), {}}, goal_middle_s());
+    if (at_goal >= 0.0 && g.velocity && g.velocity->lo > at_goal) {
+      std::snprintf(buf, sizeof buf, "; the goal needs a rule broken: its speed interval starts at %.2f m/s, above the posted %.2f m/s",
+                    g.velocity->lo, at_goal);
+      return buf;
+    }
   }
   Projection start;
   if (!g.time || planner_->reference_path().project(pp_.initial.x, pp_.initial.y, start) != PlanStatus::Ok) return "";
-  const double first = goal_slices_.s0 - 0.5 * goal_slices_.ds;
-  double t = 0.0;
-  for (double s = start.s; s < first; s += 1.0) {
-    const double limit = limit_at(along, s);
-    t += std::fmin(1.0, first - s) / (limit >= 0.0 ? std::fmin(limit, cfg_.vehicle.v_max) : cfg_.vehicle.v_max);
-  }
+  const ArrivalQuery q{start.s, pp_.initial.v, goal_slices_.s0 - 0.5 * goal_slices_.ds, pp_.initial.step, sc_.dt, 0.5 * cfg_.vehicle.length};
   const double window_end = (g.time->hi - pp_.initial.step) * sc_.dt;
-  if (t <= window_end) return "";
-  std::snprintf(buf, sizeof buf,
-                "; the goal needs a rule broken: at the posted limits its area is %.1f s away from the start, its time "
-                "interval ends at %.1f s",
-                t, window_end);
+  const Arrival free = earliest_arrival(q, cfg_.vehicle, {}, {}, sc_);
+  if (free.t > window_end) return "";  // too far for the car itself: no rule to blame
+  const Arrival limited = earliest_arrival(q, cfg_.vehicle, rules_.limits(), {}, sc_);
+  if (limited.t > window_end) {
+    std::snprintf(buf, sizeof buf,
+                  "; the goal needs a rule broken: at the posted limits its area is reached %.1f s after the start at the earliest "
+                  "(%.1f s above them), its time interval ends at %.1f s",
+                  limited.t, free.t, window_end);
+    return buf;
+  }
+  const Arrival ruled = earliest_arrival(q, cfg_.vehicle, rules_.limits(), rules_.lines(), sc_);
+  if (ruled.t <= window_end) return "";
+  if (ruled.rule == ArrivalRule::Light && std::isinf(ruled.t))
+    std::snprintf(buf, sizeof buf, "; the goal needs a rule broken: the light at the stop line of lanelet %lld (%.1f m along the route) stays red",
+                  static_cast<long long>(ruled.lanelet), ruled.s_line);
+  else if (ruled.rule == ArrivalRule::Light)
+    std::snprintf(buf, sizeof buf,
+                  "; the goal needs a rule broken: the light at the stop line of lanelet %lld (%.1f m along the route) lets the "
+                  "car's front across %.1f s after the start at the earliest, its area is then reached at %.1f s, its time "
+                  "interval ends at %.1f s",
+                  static_cast<long long>(ruled.lanelet), ruled.s_line, ruled.t_open, ruled.t, window_end);
+  else
+    std::snprintf(buf, sizeof buf,
+                  "; the goal needs a rule broken: with the stand at the stop sign of lanelet %lld (%.1f m along the route) its "
+                  "area is reached %.1f s after the start at the earliest, its time interval ends at %.1f s",
+                  static_cast<long long>(ruled.lanelet), ruled.s_line, ruled.t, window_end);
   return buf;
 }
 

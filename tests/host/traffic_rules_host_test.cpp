@@ -311,8 +311,18 @@ TEST(RulesClosedLoop, AGoalThatNeedsARuleBrokenIsNotMetAndTheMessageSaysWhich) {
   sc.problems[0].goals[0].time = commonroad::Interval{0.0, 150.0};
   const SimResult soon = run_closed_loop(sc, 0, {});
   EXPECT_EQ(soon.outcome, RunOutcome::Timeout);
-  EXPECT_NE(soon.message.find("the goal needs a rule broken: at the posted limits its area is 3"), std::string::npos) << soon.message;
+  EXPECT_NE(soon.message.find("the goal needs a rule broken: at the posted limits its area is reached 3"), std::string::npos) << soon.message;
   EXPECT_NE(soon.message.find("its time interval ends at 15.0 s"), std::string::npos) << soon.message;
+  // A red light that opens too late: red for the first 12 s, the goal 220 m past its line
+  // by 15 s. Above the limits the car would be in time; the message names the light.
+  commonroad::Scenario red = commonroad::load_scenario(commonroad::kShipped + "/ZAM_RedLight-1_1_T-1.xml");
+  red.lights.begin()->second.cycle = {{commonroad::LightColor::Red, 120}, {commonroad::LightColor::Green, 1000}};
+  red.problems[0].goals[0].time = commonroad::Interval{0.0, 150.0};
+  const SimResult late = run_closed_loop(red, 0, {});
+  EXPECT_EQ(late.outcome, RunOutcome::Timeout);
+  EXPECT_NE(late.message.find("the goal needs a rule broken: the light at the stop line of lanelet"), std::string::npos) << late.message;
+  EXPECT_NE(late.message.find("lets the car's front across 11.9 s after the start at the earliest"), std::string::npos) << late.message;
+  EXPECT_EQ(late.rules.total(), 0);
   // A goal the rules allow says nothing of them.
   const commonroad::Scenario kept = commonroad::load_scenario(commonroad::kShipped + "/ZAM_SpeedLimit-1_1_T-1.xml");
   EXPECT_EQ(run_closed_loop(kept, 0, {}).message.find("rule broken"), std::string::npos);
