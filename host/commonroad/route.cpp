@@ -387,7 +387,7 @@ std::vector<Leg> route_legs(const Scenario& sc, const std::vector<LaneletId>& st
   std::vector<Leg> legs;
   if (goals.ids.empty()) {
     legs = {{starts[0], 0.0, polyline_length(sc.lanelets.at(starts[0]).center), false}};
-    const std::vector<Leg> more = follow(sc, legs[0], 500.0 - legs[0].exit);
+    const std::vector<Leg> more = follow(sc, legs[0], kPositionlessReach - legs[0].exit);
     legs.insert(legs.end(), more.begin(), more.end());
     return legs;
   }
@@ -447,12 +447,25 @@ std::size_t before_coming_back(const std::vector<Point2>& ref, const std::vector
 
 /// `ref` cut to [start - 20 m, goal + tail_length] in whole segments (a lanelet can be
 /// kilometres long): from the last vertex before the one end to the first after the other.
+/// How far along the route a goal without a position lies: where `top_speed` takes the car
+/// by the end of the latest time interval, at most kPositionlessReach [m].
+double positionless_reach(const Scenario& sc, const PlanningProblem& pp, double top_speed) {
+  double last_step = -1.0;
+  for (const GoalState& g : pp.goals) {
+    if (!g.time) return kPositionlessReach;  // one goal state lasts for ever
+    last_step = std::max(last_step, g.time->hi);
+  }
+  if (last_step < 0.0) return kPositionlessReach;
+  const double seconds = std::max(0.0, last_step - pp.initial.step) * sc.dt;
+  return std::min(kPositionlessReach, top_speed * seconds);
+}
+
 void cut_to_problem(std::vector<Point2>& ref, const Scenario& sc, const PlanningProblem& pp, const std::vector<LaneletId>& lanelets,
-                    double tail_length) {
+                    double tail_length, double top_speed) {
   std::vector<double> acc{0.0};
   for (std::size_t i = 1; i < ref.size(); ++i) acc.push_back(acc.back() + std::hypot(ref[i].x - ref[i - 1].x, ref[i].y - ref[i - 1].y));
   const double s_start = arc_of(ref, {pp.initial.x, pp.initial.y});
-  double s_goal = s_start + 500.0;
+  double s_goal = s_start + positionless_reach(sc, pp, top_speed);
   // The goal along the route from the start on: on a ring the goal lanelet is also behind
   // the start (the predecessor before it), where its nearest point would cut the route short.
   if (const auto g = goal_point(sc, pp, lanelets)) {
@@ -483,7 +496,7 @@ void fit_to_capacity(std::vector<Point2>& pts, std::size_t capacity) {
   pts = std::move(out);
 }
 
-Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_length) {
+Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_length, double top_speed) {
   // 1. The start lanelets, 2. the legs to a goal lanelet and 60 m beyond, 3. their centre
   // line cut to the problem, 4. the road around it.
   if (sc.lanelets.empty()) throw std::runtime_error("the scenario has no lanelets");
@@ -506,7 +519,7 @@ Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_leng
   const std::vector<Leg> extension = follow(sc, legs.back(), 60.0);
   legs.insert(legs.end(), extension.begin(), extension.end());
   r.reference = centre_line(sc, legs);
-  cut_to_problem(r.reference, sc, pp, r.lanelets, tail_length);
+  cut_to_problem(r.reference, sc, pp, r.lanelets, tail_length, top_speed);
   fit_to_capacity(r.reference, kMaxPathPoints);
   drivable_bounds(LaneletUnion(sc), r.reference, kMaxRoadWidth, r.left, r.right);
   return r;

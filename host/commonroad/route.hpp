@@ -5,7 +5,7 @@
 /// lanelets (where a file gives no adjacency link, a lanelet whose bound runs along this
 /// one's in its direction is the neighbour) to a goal lanelet, or to the lanelet under a
 /// goal shape's centre; for a goal without a position, the longest successor chain up to
-/// 500 m. Each lanelet is reached at an entry offset along its centre line: a change leaves
+/// 500 m (cut to where the car gets by the end of the goal's time interval). Each lanelet is reached at an entry offset along its centre line: a change leaves
 /// 8 m after the entry (after the car on the first lanelet) and joins the neighbour 20 m on,
 /// possibly on its successor; where the neighbour ends first (a goal lanelet, a lane that
 /// does not go on, or a change fitted in so that another can follow) it is shortened, down
@@ -22,6 +22,7 @@
 
 #include "commonroad/polyline.hpp"
 #include "commonroad/scenario.hpp"
+#include "rtplan/planner_config.hpp"
 
 namespace rtplan::commonroad {
 
@@ -36,10 +37,17 @@ struct Route {
 /// How far the reference path reaches beyond the goal by default [m].
 inline constexpr double kRouteTail = 60.0;
 
+/// How far the route of a goal without a position reaches at most [m].
+inline constexpr double kPositionlessReach = 500.0;
+
 /// The route for `problem`, its reference path cut to [start - 20 m, goal + tail_length];
 /// throws std::runtime_error with a message saying why when there is none (no lanelet
-/// under the initial state, goal unreachable).
-Route find_route(const Scenario& scenario, const PlanningProblem& problem, double tail_length = kRouteTail);
+/// under the initial state, goal unreachable). A goal without a position ends where the
+/// car gets at `top_speed` [m/s] by the end of the goal's time interval (a car that only
+/// has to last until then need not be routed round a roundabout and back onto itself),
+/// at most kPositionlessReach; without a time interval at kPositionlessReach.
+Route find_route(const Scenario& scenario, const PlanningProblem& problem, double tail_length = kRouteTail,
+                 double top_speed = PlannerConfig{}.sampling.v_max);
 /// Resamples `pts` evenly by arc length to `capacity` points (its ends kept) when it has more;
 /// otherwise leaves it as it is (every route the planner holds is unchanged).
 void fit_to_capacity(std::vector<Point2>& pts, std::size_t capacity);

@@ -175,7 +175,7 @@ std::string VehicleRun::init_on_route(const PlannerConfig& base, commonroad::Rou
   for (const double tail : {commonroad::kRouteTail, 30.0, 15.0}) {
     if (st != PlanStatus::PathSelfIntersecting) break;
     try {
-      route = commonroad::find_route(sc_, pp_, tail);
+      route = commonroad::find_route(sc_, pp_, tail, base.sampling.v_max);
     } catch (const std::exception& e) {
       return std::string("route: ") + e.what();
     }

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <filesystem>
 #include <fstream>
 
@@ -593,6 +594,51 @@ TEST(Route, AGoalOnTheStartLaneletsPredecessorOnARingIsDrivenRoundTo) {
   EXPECT_GT(std::hypot(last.x - first.x, last.y - first.y), 2.0);
   const sim::SimResult res = sim::run_closed_loop(s, 0, {});
   EXPECT_EQ(res.outcome, sim::RunOutcome::GoalReached) << res.message << " after " << res.steps << " steps";
+}
+
+TEST(Route, AGoalWithoutAPositionIsRoutedOnlyAsFarAsTheCarGetsInItsTime) {
+  // Issue 39 (ESP_Toledo-10_1 and -10_2 of the pool): a goal of time only, 3.3 s, at a
+  // roundabout. Its route was 500 m of successors, round the ring and over itself, and the
+  // reference path was refused (PathSelfIntersecting). A ring of radius 20 m here.
+  Scenario s;
+  const double r = 20.0, pi = std::acos(-1.0);
+  for (int k = 0; k < 4; ++k) {
+    Lanelet l;
+    l.id = k + 1;
+    for (int i = 0; i <= 20; ++i) {
+      const double phi = 0.5 * pi * (k + i / 20.0);
+      const Point2 u{std::cos(phi), std::sin(phi)};
+      l.left.push_back({(r - 1.75) * u.x, (r - 1.75) * u.y});
+      l.right.push_back({(r + 1.75) * u.x, (r + 1.75) * u.y});
+      l.center.push_back({r * u.x, r * u.y});
+    }
+    l.successors = {k == 3 ? 1 : k + 2};
+    l.predecessors = {k == 0 ? 4 : k};
+    s.lanelets[k + 1] = l;
+  }
+  PlanningProblem pp;
+  pp.initial = {0, r, 0.0, 0.5 * pi, 5.0, 0.0, std::nullopt};
+  GoalState g;
+  g.time = Interval{33, 33};
+  pp.goals = {g};
+  s.problems = {pp};
+  // At 20 m/s for 3.3 s: 66 m and the tail, less than twice round.
+  const double once = 2.0 * pi * r;
+  const Route route = find_route(s, pp);
+  EXPECT_LT(polyline_length(route.reference), 2.0 * once);
+  EXPECT_GT(polyline_length(route.reference), 66.0);
+  // A top speed that reaches the 500 m cap routes round and over the start, as before: a
+  // reference path the planner refuses.
+  const Route round = find_route(s, pp, kRouteTail, 1000.0);
+  EXPECT_GT(polyline_length(round.reference), once + 66.0);
+  auto planner = std::make_unique<Planner>();
+  PlannerConfig cfg;
+  EXPECT_EQ(sim::init_planner(*planner, cfg, round), PlanStatus::PathSelfIntersecting);
+  const sim::SimResult res = sim::run_closed_loop(s, 0, {});
+  EXPECT_EQ(res.outcome, sim::RunOutcome::GoalReached) << res.message << " after " << res.steps << " steps";
+  // Without a time interval the goal lasts: 500 m, as before.
+  s.problems[0].goals[0].time.reset();
+  EXPECT_GT(polyline_length(find_route(s, s.problems[0]).reference), once + 66.0);
 }
 
 TEST(Route, DegenerateGeometryIsAnErrorNamingTheLaneletOrIsDrivenPast) {
