@@ -96,7 +96,7 @@ private:
   std::string collision_message(int step, const Proximity& near) const;
   double goal_middle_s() const;
   std::string timeout_message(int step) const;
-  std::string rule_conflict() const;
+  std::string goal_conflict() const;
   double reach() const;
 
   const commonroad::Scenario& sc_;

@@ -1,5 +1,6 @@
 // How a vehicle's run tells its end: the collision (who, and on which side), the time-out
-// (how far from the goal, what was unmet) and a goal that needs a traffic rule broken.
+// (how far from the goal, what was unmet) and a goal out of reach or that needs a traffic
+// rule broken.
 #include <cmath>
 #include <cstdio>
 
@@ -41,15 +42,16 @@ std::string VehicleRun::timeout_message(int step) const {
   std::snprintf(buf, sizeof buf, "; %.1f m from the goal area (%.1f m along the route before its middle) at %.1f m/s; unmet:",
                 goal_distance(sc_, pp_, ego_), goal_middle_s() - s_now, ego_.v);
   return "the goal's time interval ended at step " + std::to_string(end_step_) + buf + goal_failures(sc_, pp_, step, ego_) +
-         rule_conflict();
+         goal_conflict();
 }
 
-/// Why the goal needs a traffic rule broken, if it does (issue 40: the rule wins): its speed
-/// interval lies above the posted limit at its middle, or its area is reached only after its
-/// time interval however the car drives under the rules (earliest_arrival, traffic aside)
-/// while at its own limits it would be in time; empty otherwise.
-std::string VehicleRun::rule_conflict() const {
-  if (rules_.empty() || goal_slices_.slices.empty()) return "";
+/// Why the goal could not be met in time, if the route says so: its speed interval lies
+/// above the posted limit at its middle; or its area lies beyond where the car gets by the
+/// end of its time interval at its own limits (out of reach), or only under the rules
+/// (earliest_arrival, traffic aside; issue 40: the rule wins, and the message says which);
+/// empty otherwise.
+std::string VehicleRun::goal_conflict() const {
+  if (goal_slices_.slices.empty()) return "";
   char buf[320];
   const commonroad::GoalState& g = pp_.goals[0];
   if (!rules_.limits().empty()) {
@@ -65,7 +67,14 @@ std::string VehicleRun::rule_conflict() const {
   const ArrivalQuery q{start.s, pp_.initial.v, goal_slices_.s0 - 0.5 * goal_slices_.ds, pp_.initial.step, sc_.dt, 0.5 * cfg_.vehicle.length};
   const double window_end = (g.time->hi - pp_.initial.step) * sc_.dt;
   const Arrival free = earliest_arrival(q, cfg_.vehicle, {}, {}, sc_);
-  if (free.t > window_end) return "";  // too far for the car itself: no rule to blame
+  if (free.t > window_end) {
+    std::snprintf(buf, sizeof buf,
+                  "; the goal is out of reach: at the car's own limits, traffic and rules aside, its area is reached %.1f s "
+                  "after the start at the earliest, its time interval ends at %.1f s",
+                  free.t, window_end);
+    return buf;
+  }
+  if (rules_.empty()) return "";
   const Arrival limited = earliest_arrival(q, cfg_.vehicle, rules_.limits(), {}, sc_);
   if (limited.t > window_end) {
     std::snprintf(buf, sizeof buf,

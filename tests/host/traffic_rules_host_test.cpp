@@ -323,6 +323,14 @@ TEST(RulesClosedLoop, AGoalThatNeedsARuleBrokenIsNotMetAndTheMessageSaysWhich) {
   EXPECT_NE(late.message.find("the goal needs a rule broken: the light at the stop line of lanelet"), std::string::npos) << late.message;
   EXPECT_NE(late.message.find("lets the car's front across 11.9 s after the start at the earliest"), std::string::npos) << late.message;
   EXPECT_EQ(late.rules.total(), 0);
+  // A goal 300 m away within 2 s is out of the car's own reach: no rule is blamed.
+  sc.problems[0].goals[0].time = commonroad::Interval{0.0, 20.0};
+  const SimResult far = run_closed_loop(sc, 0, {});
+  EXPECT_EQ(far.outcome, RunOutcome::Timeout);
+  EXPECT_NE(far.message.find("the goal is out of reach: at the car's own limits, traffic and rules aside, its area is reached"),
+            std::string::npos)
+      << far.message;
+  EXPECT_EQ(far.message.find("rule broken"), std::string::npos) << far.message;
   // A goal the rules allow says nothing of them.
   const commonroad::Scenario kept = commonroad::load_scenario(commonroad::kShipped + "/ZAM_SpeedLimit-1_1_T-1.xml");
   EXPECT_EQ(run_closed_loop(kept, 0, {}).message.find("rule broken"), std::string::npos);
