@@ -223,7 +223,8 @@ py::dict cost_dict(const CostTerms& c) {
   d["prox"] = c.prox;
   d["target"] = c.target;
   d["goal"] = c.goal;
-  d["goal_missed"] = c.goal_missed;
+  d["goal_missed"] = static_cast<double>(c.goal_missed);
+  d["goal_hold"] = static_cast<double>(c.goal_hold);
   d["total"] = c.total;
   return d;
 }

@@ -73,6 +73,13 @@ if(RTPLAN_HAVE_SUMO)
                    ${PROJECT_SOURCE_DIR}/../shared/scenarios-interactive ${PROJECT_SOURCE_DIR}/../shared/checker)
 endif()
 
+# Scenario regressions on a few files per class of ../shared/scenarios-pool (unpacked from
+# its archive), judged by the independent checker too (tests/sim/pool_regressions.sh).
+add_test(NAME sim.pool_regressions
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/pool_regressions.sh $<TARGET_FILE:rtplan>
+                 ${PROJECT_SOURCE_DIR}/../shared/scenarios-pool/scenarios-pool.tar.xz ${PROJECT_SOURCE_DIR}/../shared/checker
+                 ${CMAKE_CURRENT_BINARY_DIR}/pool_regressions)
+
 # The replay page in headless Chromium (Debian chromium, installed by the Makefile).
 add_test(NAME browser.replay_html
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/replay_test.sh $<TARGET_FILE:rtplan>

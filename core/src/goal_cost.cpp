@@ -33,8 +33,13 @@ PreparedGoal prepare_goal(const GoalRegion& g, std::size_t points, double dt, do
   const double horizon = dt * static_cast<double>(points - 1);
   // Without a time window every step of the horizon counts.
   const double t_lo = g.has_time ? g.t_lo : 0.0, t_hi = g.has_time ? g.t_hi : horizon;
-  if (t_hi < 0.0 || t_lo > horizon) return p;
+  if (t_hi < 0.0) return p;
   p.region = g;
+  if (t_lo > horizon) {  // J_hold only, at the last step
+    p.step_lo = p.step_hi = points - 1;
+    p.hold = true;
+    return p;
+  }
   p.step_lo = t_lo <= 0.0 ? 0 : static_cast<std::size_t>(std::ceil(t_lo / dt - 1e-9));
   p.step_hi = std::fmin(t_hi, horizon) >= horizon ? points - 1 : static_cast<std::size_t>(std::floor(t_hi / dt + 1e-9));
   if (p.step_lo > p.step_hi) return p;
@@ -56,10 +61,18 @@ PreparedGoal prepare_goal(const GoalRegion& g, std::size_t points, double dt, do
 
 double goal_miss(const double* s, const double* d, const double* v, const double* ref_cos, const double* ref_sin,
                  const double* q, const double* dp, const PreparedGoal& goal) {
-  if (!goal.active) return 0.0;
+  if (!goal.active && !goal.hold) return 0.0;
   const GoalRegion& g = goal.region;
   const std::size_t n = g.slices.size();
   const double s_end = g.s0 + static_cast<double>(n - 1) * g.ds;
+  if (goal.hold) {
+    const std::size_t i = goal.step_hi;
+    if (excess(s[i], g.s0 - 0.5 * g.ds, s_end + 0.5 * g.ds) > 0.0) return 0.0;
+    const SliceIndex k = nearest_slices((s[i] - g.s0) / g.ds, n);
+    const double md = std::fmin(excess(d[i], g.slices[k.hi].d_lo, g.slices[k.hi].d_hi),
+                                excess(d[i], g.slices[k.lo].d_lo, g.slices[k.lo].d_hi));
+    return md * md;
+  }
   double best = kInfinity;
   for (std::size_t i = goal.step_lo; i <= goal.step_hi; ++i) {
     // Position: the slice nearest s_i (half a spacing beyond either end still counts; on

@@ -1,6 +1,7 @@
 #include "sim/replay_run.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "rtplan/feasibility.hpp"
@@ -13,20 +14,28 @@ namespace {
 std::vector<host::ReplaySeries> weighted_cost_terms(const std::vector<CycleTrace>& trace, const CostConfig& w) {
   struct Term {
     const char* name;
-    double CostTerms::*term;
+    double value;  ///< of the cycle's chosen candidate, set per cycle below
     double weight;
   };
-  const Term terms[] = {{"ref", &CostTerms::ref, w.w_ref},           {"vel", &CostTerms::vel, w.w_vel},
-                        {"lat_acc", &CostTerms::lat_acc, w.w_lat_acc}, {"lon_acc", &CostTerms::lon_acc, w.w_lon_acc},
-                        {"lon_jerk", &CostTerms::lon_jerk, w.w_lon_jerk}, {"lat_jerk", &CostTerms::lat_jerk, w.w_lat_jerk},
-                        {"prox", &CostTerms::prox, w.w_prox},        {"target", &CostTerms::target, w.w_target},
-                        {"goal", &CostTerms::goal, w.w_goal},        {"goal_missed", &CostTerms::goal_missed, w.w_goal_miss}};
+  const auto terms_of = [&w](const CostTerms& c) {
+    return std::array<Term, 11>{{{"ref", c.ref, w.w_ref},
+                                 {"vel", c.vel, w.w_vel},
+                                 {"lat_acc", c.lat_acc, w.w_lat_acc},
+                                 {"lon_acc", c.lon_acc, w.w_lon_acc},
+                                 {"lon_jerk", c.lon_jerk, w.w_lon_jerk},
+                                 {"lat_jerk", c.lat_jerk, w.w_lat_jerk},
+                                 {"prox", c.prox, w.w_prox},
+                                 {"target", c.target, w.w_target},
+                                 {"goal", c.goal, w.w_goal},
+                                 {"goal_missed", static_cast<double>(c.goal_missed), w.w_goal_miss},
+                                 {"goal_hold", static_cast<double>(c.goal_hold), w.w_goal_hold}}};
+  };
   std::vector<host::ReplaySeries> out;
-  for (const Term& t : terms) {
-    host::ReplaySeries s{t.name, {}};
-    for (const CycleTrace& c : trace)
-      s.values.push_back(c.selected >= 0 ? std::optional<double>(t.weight * (c.cost.*t.term)) : std::nullopt);
-    out.push_back(std::move(s));
+  for (const Term& t : terms_of(CostTerms{})) out.push_back({t.name, {}});
+  for (const CycleTrace& c : trace) {
+    const auto terms = terms_of(c.cost);
+    for (std::size_t k = 0; k < terms.size(); ++k)
+      out[k].values.push_back(c.selected >= 0 ? std::optional<double>(terms[k].weight * terms[k].value) : std::nullopt);
   }
   return out;
 }

@@ -65,6 +65,58 @@ TEST(GoalCost, AWindowOutsideTheHorizonIsInactive) {
   EXPECT_FALSE(prepare_goal(r.g, kN, 0.1, 4.5, 1.0).active);
 }
 
+TEST(GoalCost, AWindowBeyondTheHorizonHoldsACandidateThatEndsInTheGoalsStretch) {
+  // J_hold: the window opens at 3.5 s, beyond the 3 s horizon; the stretch is s 19.5..39.5.
+  Region r;
+  r.g.t_lo = 3.5;
+  r.g.t_hi = 5.0;
+  const PreparedGoal p = prepare_goal(r.g, kN, 0.1, 4.5, 1.0);
+  EXPECT_FALSE(p.active);
+  EXPECT_TRUE(p.hold);
+  EXPECT_EQ(p.step_hi, kN - 1);
+  EXPECT_NEAR(Path(10.0, 0.5, 0.0).miss(p), 0.25, 1e-12);  // ends at s = 30 m, 0.5 m right of it
+  EXPECT_EQ(Path(10.0, 1.5, 0.0).miss(p), 0.0);            // inside
+  EXPECT_EQ(Path(1.0, 0.5, 0.0).miss(p), 0.0);             // ends at 3 m, before the stretch
+  EXPECT_EQ(Path(20.0, 0.5, 0.0).miss(p), 0.0);            // ends at 60 m, beyond it
+  // A window within the horizon is J_goal, one gone by neither.
+  r.g.t_lo = 2.0;
+  EXPECT_FALSE(prepare_goal(r.g, kN, 0.1, 4.5, 1.0).hold);
+  r.g.t_lo = -2.0;
+  r.g.t_hi = -1.0;
+  const PreparedGoal past = prepare_goal(r.g, kN, 0.1, 4.5, 1.0);
+  EXPECT_FALSE(past.active || past.hold);
+}
+
+TEST(GoalCost, JHoldLeansThePlanIntoTheGoalBeforeItsWindow) {
+  // A goal 0.7 to 1.3 m left of the path along 200 m (100 slices), its window at 8 to 9 s:
+  // beyond the horizon. J_ref pulls the plan to the path; w_goal_hold leans it into the goal.
+  auto planner = std::make_unique<Planner>();
+  auto out = std::make_unique<PlannerOutput>();
+  PlannerConfig config;
+  config.pursuit.enabled = false;
+  PlannerInput in = default_planner_input();
+  GoalSlice slices[100];
+  for (GoalSlice& s : slices) s = {0.7, 1.3};
+  in.goal.slices = slices;
+  in.goal.ds = 2.0;
+  in.goal.t_lo = 8.0;
+  in.goal.t_hi = 9.0;
+  double hold[2] = {0.0, 0.0};
+  for (const int with : {0, 1}) {
+    config.cost.w_goal_hold = with * 100.0;
+    ASSERT_EQ(planner->init(config, default_reference_path()), PlanStatus::Ok);
+    in.goal.s0 = -100.0;
+    ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+    in.goal.s0 = out->start.s - 20.0;  // the car is in the goal's stretch, and stays in it
+    ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+    EXPECT_EQ(out->cost.goal, 0.0);
+    EXPECT_EQ(out->cost.goal_missed, 0.0F);
+    hold[with] = static_cast<double>(out->cost.goal_hold);
+  }
+  EXPECT_GT(hold[0], 0.0);  // on the path: 0.7 m beside the goal
+  EXPECT_LT(hold[1], hold[0]);
+}
+
 TEST(GoalCost, InsideAtOneStepOfTheWindowIsNoMiss) {
   Region r;
   const PreparedGoal p = prepare_goal(r.g, kN, 0.1, 4.5, 1.0);
@@ -208,7 +260,7 @@ TEST(GoalCost, MeetingTheGoalOutweighsASmallSquaredMissByWGoalMiss) {
     ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
     in.goal.s0 = out->start.s + 2.0 * in.ego.v - 10.0;
     ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
-    EXPECT_EQ(out->cost.goal_missed, with ? 0.0 : 1.0);
+    EXPECT_EQ(out->cost.goal_missed, with ? 0.0F : 1.0F);
     EXPECT_EQ(out->cost.goal > 0.0, !with);
     if (!with) {
       EXPECT_LT(out->cost.goal, 0.1);  // a near miss, not an unreachable goal

@@ -10,6 +10,9 @@ namespace rtplan {
 /// interval as a unit vector and a cosine, so that no point needs trigonometry.
 struct PreparedGoal {
   bool active = false;            ///< a region whose window meets the horizon
+  /// A region whose time window opens beyond the horizon: goal_miss gives J_hold (the
+  /// lateral miss at the last step in the goal's stretch) and nothing is a miss.
+  bool hold = false;
   std::size_t step_lo = 0;        ///< first step inside the window
   std::size_t step_hi = 0;        ///< last step inside the window
   GoalRegion region{};            ///< the region as given
@@ -34,7 +37,9 @@ PreparedGoal prepare_goal(const GoalRegion& g, std::size_t points, double dt, do
 /// window: position outside the slices, speed outside [v_lo, v_hi] times speed_time and
 /// heading outside the interval times heading_length; 0 when one step meets all. The
 /// heading is the reference's (ref_cos_i, ref_sin_i) turned by the Frenet direction
-/// (q_i, dp_i) = (1 - kappa_r d, d').
+/// (q_i, dp_i) = (1 - kappa_r d, d'). Holding (PreparedGoal::hold), J_hold: the offset
+/// outside the slices at the last step, squared, if that step lies in the goal's stretch
+/// (half a spacing beyond either end counts), else 0.
 double goal_miss(const double* s, const double* d, const double* v, const double* ref_cos, const double* ref_sin,
                  const double* q, const double* dp, const PreparedGoal& goal);
 

@@ -78,6 +78,12 @@ struct CostConfig {
   /// may meet it (J_goal > 0): meeting the goal outweighs a little more speed or comfort,
   /// which a squared miss of a few decimetres does not [-].
   double w_goal_miss = 1000.0;
+  /// Weight of J_hold [1/m^2]: before the goal's window comes within the horizon, a plan
+  /// that ends in the goal's stretch beside it (passing a queue in the goal lane) pays for
+  /// the offset, so a car in a long goal lane waits in it for the window rather than
+  /// leave it for a gap it cannot come back from in time. A tenth of w_goal: a lean, not
+  /// a wall (its full weight kept cars behind what they had to pass).
+  double w_goal_hold = 100.0;
   double goal_speed_time = 1.0;  ///< J_goal counts a speed outside the goal's interval over this time as distance [s]
   /// J_goal counts the goal's heading interval shrunk by this at each end (at most a
   /// quarter of its width): a plan that ends at the very edge is missed by a hair [rad]

@@ -1,0 +1,51 @@
+#!/bin/bash
+# Scenario regressions on files of ../shared/scenarios-pool (issue 39: a few per class, their
+# outcomes fixed), unpacked from the pool's archive into WORKDIR, driven by `rtplan sim` and,
+# where the drive reaches its goal, judged by the independent checker too.
+# Usage: pool_regressions.sh RTPLAN POOL_ARCHIVE CHECKER_DIR WORKDIR
+set -euo pipefail
+rtplan=$1 archive=$2 checker=$3 work=$4
+# file | outcome | what its message must say (empty: nothing) | why it is here
+cases=(
+  # A goal of "this lane at the window's end" (the last two steps): the car passed a queue in
+  # the goal lane beside it and found no gap back in time (J_hold, cost.w_goal_hold).
+  "DEU_Lohmar-21_1_T-1|goal_reached||goal lane held"
+  "CHN_Qingdao-18_2_T-1|goal_reached||goal lane held"
+  "USA_Washington-34_15_T-1|goal_reached||goal lane held"
+  # A goal of time only at a roundabout: its 500 m route went round over itself and was
+  # refused (PathSelfIntersecting); routed as far as the car gets in its time now.
+  "ESP_Toledo-10_1_T-1|goal_reached||time-only route"
+  # Lanelet ids beyond 32 bits (from 3041600000).
+  "scenarios_lg_borregas_ave_59|goal_reached||64-bit lanelet ids"
+  # Goals that need a rule broken: the run says which (issue 40 item 6).
+  "DEU_Flensburg-38_1_T-1|timeout|the goal needs a rule broken: at the posted limits its area is reached|speed limit"
+  "BEL_Brussels-82_5_T-1|timeout|the goal needs a rule broken: the light at the stop line of lanelet 122|red light"
+)
+[ -r "$archive" ] || { echo "SKIP: no pool archive at $archive"; exit 0; }
+rm -rf "$work" && mkdir -p "$work/files"
+files=()
+for c in "${cases[@]}"; do files+=("${c%%|*}.xml"); done
+tar -xJf "$archive" -C "$work/files" "${files[@]}"
+"$rtplan" sim --jobs 2 --quiet --out "$work/out" "${files[@]/#/$work/files/}" >"$work/sim.txt" || true
+fail=0
+for c in "${cases[@]}"; do
+  IFS='|' read -r stem outcome says why <<<"$c"
+  got=$(python3 - "$work/out/summary.json" "$stem" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+runs = d["runs"] if isinstance(d, dict) else d
+r = [r for r in runs if r["scenario"] == sys.argv[2]][0]
+print(r["outcome"] + "\t" + r.get("message", ""))
+PY
+)
+  if [ "${got%%$'\t'*}" != "$outcome" ]; then echo "FAIL $stem ($why): $got, expected $outcome"; fail=1; continue; fi
+  if [ -n "$says" ] && [[ "$got" != *"$says"* ]]; then echo "FAIL $stem ($why): message lacks '$says': $got"; fail=1; continue; fi
+  echo "ok   $stem: $outcome ($why)"
+done
+# The checker agrees with every goal reached but borregas (it takes the ego's own recording,
+# from step 0, for an obstacle: see the closing note of issue 39).
+/usr/bin/python3 "$checker/score_sim.py" --jobs 2 "$work/out" "${files[@]/#/$work/files/}" >"$work/score.txt" 2>&1 || true
+for stem in DEU_Lohmar-21_1_T-1 CHN_Qingdao-18_2_T-1 USA_Washington-34_15_T-1 ESP_Toledo-10_1_T-1; do
+  grep -q "^$stem"$'\t'".*goal_reached"$'\t'"verified=yes" "$work/out/verdicts.txt" || { echo "FAIL $stem: the checker does not verify it"; fail=1; }
+done
+exit $fail
