@@ -559,13 +559,10 @@ TEST(Route, ARouteDrawnWithMorePointsThanThePlannerHoldsIsResampledNotRefused) {
   }
 }
 
-TEST(Route, AGoalOnTheStartLaneletsPredecessorOnARingIsDrivenRoundTo) {
-  // Issue 42 item 8: a ring of four lanelets (radius 50 m), the start on lanelet 1, the goal
-  // on lanelet 4 before it. The goal's nearest point on the route was taken behind the
-  // start (the 10 m of predecessor the route begins with): the route was cut 60 m after the
-  // start, and the car stopped at its end.
+/// A ring of four lanelets of radius r [m] round the origin, counter-clockwise, 3.5 m wide.
+Scenario ring_of_four(double r) {
   Scenario s;
-  const double r = 50.0, pi = std::acos(-1.0);
+  const double pi = std::acos(-1.0);
   for (int k = 0; k < 4; ++k) {
     Lanelet l;
     l.id = k + 1;
@@ -580,6 +577,16 @@ TEST(Route, AGoalOnTheStartLaneletsPredecessorOnARingIsDrivenRoundTo) {
     l.predecessors = {k == 0 ? 4 : k};
     s.lanelets[k + 1] = l;
   }
+  return s;
+}
+
+TEST(Route, AGoalOnTheStartLaneletsPredecessorOnARingIsDrivenRoundTo) {
+  // Issue 42 item 8: a ring of four lanelets (radius 50 m), the start on lanelet 1, the goal
+  // on lanelet 4 before it. The goal's nearest point on the route was taken behind the
+  // start (the 10 m of predecessor the route begins with): the route was cut 60 m after the
+  // start, and the car stopped at its end.
+  const double r = 50.0, pi = std::acos(-1.0);
+  Scenario s = ring_of_four(r);
   PlanningProblem pp;
   pp.initial = {0, r * std::cos(0.2), r * std::sin(0.2), 0.2 + 0.5 * pi, 8.0, 0.0, std::nullopt};
   GoalState g;
@@ -600,22 +607,8 @@ TEST(Route, AGoalWithoutAPositionIsRoutedOnlyAsFarAsTheCarGetsInItsTime) {
   // Issue 39 (ESP_Toledo-10_1 and -10_2 of the pool): a goal of time only, 3.3 s, at a
   // roundabout. Its route was 500 m of successors, round the ring and over itself, and the
   // reference path was refused (PathSelfIntersecting). A ring of radius 20 m here.
-  Scenario s;
   const double r = 20.0, pi = std::acos(-1.0);
-  for (int k = 0; k < 4; ++k) {
-    Lanelet l;
-    l.id = k + 1;
-    for (int i = 0; i <= 20; ++i) {
-      const double phi = 0.5 * pi * (k + i / 20.0);
-      const Point2 u{std::cos(phi), std::sin(phi)};
-      l.left.push_back({(r - 1.75) * u.x, (r - 1.75) * u.y});
-      l.right.push_back({(r + 1.75) * u.x, (r + 1.75) * u.y});
-      l.center.push_back({r * u.x, r * u.y});
-    }
-    l.successors = {k == 3 ? 1 : k + 2};
-    l.predecessors = {k == 0 ? 4 : k};
-    s.lanelets[k + 1] = l;
-  }
+  Scenario s = ring_of_four(r);
   PlanningProblem pp;
   pp.initial = {0, r, 0.0, 0.5 * pi, 5.0, 0.0, std::nullopt};
   GoalState g;
