@@ -85,9 +85,12 @@ std::string DdsExchange::start(const PlannerConfig& config, std::span<const Poin
   dt_ = config.horizon.dt;
   epoch_ = std::floor(wall_seconds());
   // A node must listen before the path is published (it is latched, but a node that
-  // joins later should not be confused with one that is not there).
+  // joins later should not be confused with one that is not there), and its status must
+  // reach us: the confirmation of the path is written once, volatile, and was lost when
+  // the status writer matched after it (CI: "the node did not confirm the reference path").
   const auto until = Clock::now() + std::chrono::duration<double>(opt_.node_wait_s);
-  while (matched_writers(io_->trajectory) == 0 || matched_readers(io_->reference) == 0 || matched_readers(io_->state) == 0) {
+  while (matched_writers(io_->trajectory) == 0 || matched_writers(io_->status) == 0 || matched_readers(io_->reference) == 0 ||
+         matched_readers(io_->state) == 0) {
     if (Clock::now() > until) return std::string("no rtplan ") + (io_->supervised ? "supervisor" : "node") + " answered on this DDS domain within " + std::to_string(opt_.node_wait_s) + " s";
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
