@@ -91,7 +91,7 @@ bool parse_budget(const char* text, std::uint32_t& evaluations, std::uint32_t& c
 }
 
 bool plan_constructed(const Sink& sink, const char* label, const BudgetConfig& budget) {
-  PlannerConfig config;
+  PlannerConfig config = worst_case_config();
   config.budget = budget;
   const WorstCaseScene scene = worst_case_scene(config);
   const PlanStatus init = g_planner.init(config, scene.path, scene.left, scene.right);

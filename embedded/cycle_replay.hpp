@@ -32,8 +32,8 @@ ReplayCounts replay_record(const ReplaySource& src, const Sink& sink);
 /// ":E:C" as a budget of E evaluations and C checks: true; anything else: false.
 bool parse_budget(const char* text, std::uint32_t& evaluations, std::uint32_t& checks);
 
-/// Plans the constructed worst case (rtplan/worst_case_scene.hpp) at the default
-/// configuration with `budget`, printed as `label` like a replayed cycle; false on an error.
+/// Plans the constructed worst case (rtplan/worst_case_scene.hpp) at worst_case_config()
+/// with `budget`, printed as `label` like a replayed cycle; false on an error.
 bool plan_constructed(const Sink& sink, const char* label, const BudgetConfig& budget);
 
 }  // namespace rtplan::embedded

@@ -128,12 +128,12 @@ int run_recorded(const Sink& sink, const RecordedScene& scene) {
   return failures;
 }
 
-/// The constructed worst case (rtplan/worst_case_scene.hpp) at the default configuration,
+/// The constructed worst case (rtplan/worst_case_scene.hpp) at worst_case_config(),
 /// without a budget and with kDeadlineBudget, the budget that fits it into the deadline.
 int run_constructed(const Sink& sink) {
   int failures = 0;
   for (const bool budgeted : {false, true}) {
-    PlannerConfig config;
+    PlannerConfig config = worst_case_config();
     if (budgeted) config.budget = kDeadlineBudget;
     const WorstCaseScene scene = worst_case_scene(config);
     if (g_planner.init(config, scene.path, scene.left, scene.right) != PlanStatus::Ok) {

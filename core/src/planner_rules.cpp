@@ -18,6 +18,7 @@ void Planner::check_profile_rules() {
 }
 
 std::int32_t Planner::break_rules(double v_des, PlannerOutput& out) {
+  if (!config_.rules.break_to_avoid_collision) return -1;
   // When the rules rejected nothing, the same candidates again would change nothing.
   if (out.rejections[static_cast<std::size_t>(RejectReason::SpeedLimit)] +
           out.rejections[static_cast<std::size_t>(RejectReason::StopLine)] == 0)

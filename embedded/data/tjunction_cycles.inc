@@ -77,6 +77,7 @@ void configure(PlannerConfig& c) {
   c.rules.limit_decel = 0x1.8p+0;
   c.rules.stop_gap = 0x1p+0;
   c.rules.stop_decel_max = 0x1.8p+2;
+  c.rules.break_to_avoid_collision = false;
   c.budget.enabled = false;
   c.budget.evaluations = 1024u;
   c.budget.checks = 256u;

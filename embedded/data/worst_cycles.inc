@@ -43,6 +43,7 @@ void configure(PlannerConfig& c) {
   c.cost.w_target = 0x1.4p+3;
   c.cost.w_goal = 0x1.f4p+9;
   c.cost.w_goal_miss = 0x1.f4p+9;
+  c.cost.w_goal_hold = 0x1.9p+6;
   c.cost.goal_speed_time = 0x1p+0;
   c.cost.goal_heading_margin = 0x1.999999999999ap-5;
   c.cost.prox_distance = 0x1p+1;
@@ -78,6 +79,7 @@ void configure(PlannerConfig& c) {
   c.rules.limit_decel = 0x1.8p+0;
   c.rules.stop_gap = 0x1p+0;
   c.rules.stop_decel_max = 0x1.8p+2;
+  c.rules.break_to_avoid_collision = false;
   c.budget.enabled = false;
   c.budget.evaluations = 1024u;
   c.budget.checks = 256u;

@@ -19,7 +19,9 @@ cases=(
   "scenarios_lg_borregas_ave_59|goal_reached||64-bit lanelet ids"
   # Goals that need a rule broken: the run says which (issue 40 item 6).
   "DEU_Flensburg-38_1_T-1|timeout|the goal needs a rule broken: at the posted limits its area is reached|speed limit"
-  "BEL_Brussels-82_5_T-1|timeout|the goal needs a rule broken: the light at the stop line of lanelet 122|red light"
+  # A recorded follower drives on through the red light the car stops for: the rule is kept
+  # (rules.break_to_avoid_collision is off by default), and the car is hit from behind.
+  "BEL_Brussels-82_5_T-1|collision|hit from behind|red light kept"
 )
 [ -r "$archive" ] || { echo "SKIP: no pool archive at $archive"; exit 0; }
 rm -rf "$work" && mkdir -p "$work/files"

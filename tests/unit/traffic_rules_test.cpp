@@ -214,24 +214,46 @@ TEST_F(RulesLoop, AYellowTooLateToStopForIsDrivenThrough) {
   EXPECT_GT(ego.v, 0.8 * crossing_v);
 }
 
-TEST_F(RulesLoop, ARuleIsBrokenOnlyWhileKeepingItMeetsAnObstacleAndIsReportedThatCycleOnly) {
-  // A red line 30 m ahead, closed beyond the horizon; behind, 8 m back, something as wide as
-  // the samples' lateral reach closing at 14 m/s: every plan that stands before the line is
-  // hit, so this cycle's plan drives through (Ok, rules_broken). The next cycle without the
-  // follower keeps the rule again, and says so.
-  const std::vector<StopLine> red{{front() + 30.0, 0.0, 30.0}};
+/// A cycle with a red line ahead and `follower` behind.
+PlannerInput red_line_and_a_follower(const EgoState& ego, const std::vector<StopLine>& red, const Obstacle& follower) {
+  PlannerInput in;
+  in.ego = ego;
+  in.desired_speed = 14.0;
+  in.rules = rules_of({}, red);
+  in.obstacles = {&follower, 1};
+  return in;
+}
+
+/// 8 m behind the ego, as wide as the samples' lateral reach, closing at 14 m/s: with a red
+/// line 30 m ahead, closed beyond the horizon, every plan that stands before it is hit.
+Obstacle wide_follower(const EgoState& ego) {
   Obstacle follower;
   follower.id = 7;
   follower.shape.length = 4.5;
   follower.shape.width = 12.0;
   follower.current = {ego.x - 8.0, 0.0, 0.0};
   follower.speed = 14.0;
-  PlannerInput in;
-  in.ego = ego;
-  in.desired_speed = 14.0;
-  in.rules = rules_of({}, red);
-  const Obstacle behind[] = {follower};
-  in.obstacles = behind;
+  return follower;
+}
+
+TEST_F(RulesLoop, ByDefaultARuleIsKeptEvenWhenKeepingItMeetsAnObstacle) {
+  const std::vector<StopLine> red{{front() + 30.0, 0.0, 30.0}};
+  const Obstacle follower = wide_follower(ego);
+  const PlannerInput in = red_line_and_a_follower(ego, red, follower);
+  ASSERT_EQ(planner->plan(in, *out), PlanStatus::Emergency);
+  EXPECT_FALSE(out->rules_broken);
+  EXPECT_GE(out->collision_step, 0);  // the follower's hit is foreseen, and taken
+  for (const TrajectoryPoint& p : out->trajectory) EXPECT_LT(p.x + 0.5 * config.vehicle.length, red[0].s);
+}
+
+TEST_F(RulesLoop, WhenAllowedARuleIsBrokenOnlyWhileKeepingItMeetsAnObstacleAndIsReportedThatCycleOnly) {
+  // rules.break_to_avoid_collision: this cycle's plan drives through (Ok, rules_broken). The
+  // next cycle without the follower keeps the rule again, and says so.
+  config.rules.break_to_avoid_collision = true;
+  ASSERT_EQ(planner->init(config, test::straight_path(600.0)), PlanStatus::Ok);
+  const std::vector<StopLine> red{{front() + 30.0, 0.0, 30.0}};
+  const Obstacle follower = wide_follower(ego);
+  PlannerInput in = red_line_and_a_follower(ego, red, follower);
   ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
   EXPECT_TRUE(out->rules_broken);
   EXPECT_GT(out->trajectory.back().x + 0.5 * config.vehicle.length, red[0].s);

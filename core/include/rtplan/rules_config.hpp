@@ -17,6 +17,12 @@ struct RulesConfig {
   /// at this deceleration from its last state is rejected, and a line the car cannot stop
   /// before at it from where it is now is passed (said in PlannerOutput) [m/s^2], > 0.
   double stop_decel_max = 6.0;
+  /// Whether a plan may break a rule (drive above a limit, or through a closed line) when
+  /// every plan that keeps the rules meets an obstacle, as a last resort before the
+  /// emergency plan. Off: the rules are kept even then, and a follower that does not keep
+  /// them may hit the car (a recorded car does not react to it). On, the trace says which
+  /// cycles broke one (PlannerOutput::rules_broken).
+  bool break_to_avoid_collision = false;
 };
 
 }  // namespace rtplan

@@ -28,6 +28,15 @@ struct WorstCaseScene {
   PlannerInput input{};
 };
 
+/// The configuration the construction is planned with: the defaults, with the pass that may
+/// break a rule allowed (RulesConfig::break_to_avoid_collision, off by default), so that the
+/// count bounds either setting.
+inline PlannerConfig worst_case_config() {
+  PlannerConfig config{};
+  config.rules.break_to_avoid_collision = true;
+  return config;
+}
+
 /// The constructed worst case for `config` (its horizon, sampling and reference spacing).
 WorstCaseScene worst_case_scene(const PlannerConfig& config);
 
