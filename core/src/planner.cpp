@@ -118,9 +118,7 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   // 1.-3. Validate the input, the Frenet start state, validate the obstacles.
   if (begin_cycle(input, out) != PlanStatus::Ok) return out.status;
   const std::uint64_t t0 = now();
-  rules_ = input.rules;
-  lines_passed_ = unstoppable_lines(rules_, start_.s + footprint_.half_length, start_.s_dot, config_.rules.stop_decel_max);
-  out.stop_lines_passed = lines_passed_;
+  take_rules(input.rules, out);
   // 4. What to drive with: the input's speed and targets, or those the goal asks for.
   out.pursuit = steer(input);
   PlannerInput in = input;

@@ -1,8 +1,11 @@
 // The planner's last resorts: the braking fallback (also alone, `brake`) and, when even
 // braking collides, the candidate that collides latest.
+#include <optional>
+
 #include "rtplan/fallback.hpp"
 #include "rtplan/planner.hpp"
 
+#include "rtplan/traffic_rules.hpp"
 #include "rtplan/trajectory_verifier.hpp"
 #include "rtplan/steered_stop.hpp"
 
@@ -83,18 +86,40 @@ bool Planner::steps_within_friction(const Trajectory& t) const {
   return true;
 }
 
+bool Planner::braking_keeps_rules() const {
+  const std::size_t p = kMaxLonProfiles;
+  if (check_speed_limits(lon_.s[p], kin_.v, lon_.time, lon_.points, rules_, config_.rules.limit_decel).reason !=
+      RejectReason::None)
+    return false;
+  return rules_.stop_lines.empty() ||
+         check_stop_lines(lon_.s[p], lon_.s_dot[p], lon_.time, lon_.points, footprint_.half_length, rules_,
+                          config_.rules.stop_decel_max, lines_passed_)
+                 .reason == RejectReason::None;
+}
+
 std::size_t Planner::choose_fallback(PlannerOutput& out) {
   // Only drivable plans count. First the braking profiles (gentlest first) that pass the
   // kinematic checks, friction circle included; then the steered stops, drivable by
   // construction. The first collision-free one is the Fallback; if none is free
   // (Emergency), the drivable one whose collision comes latest, at the same step the one
   // that is slowest then. Index l < levels: braking profile l; else steered stop l - levels.
+  // A free braking profile that breaks a rule (a lower limit ahead it does not meet where
+  // it starts, a closed line it passes) gives way to a harder one that keeps them, and is
+  // taken if none up to rules.stop_decel_max does.
   const std::size_t levels = config_.fallback.levels;
   std::size_t chosen = 2 * levels - 1;
   Impact chosen_impact{};
   CollisionResult chosen_hit{};
+  std::optional<std::size_t> lawless;
   out.status = PlanStatus::Emergency;
   for (std::size_t l = 0; l < 2 * levels && out.status == PlanStatus::Emergency; ++l) {
+    // A harder level is tried for the rules' sake only up to rules.stop_decel_max, the
+    // hardest braking a closed line is held with too.
+    if (lawless && (l >= levels || fallback_level_decel(l) > config_.rules.stop_decel_max)) {
+      chosen = *lawless;
+      out.status = PlanStatus::Fallback;
+      break;
+    }
     CollisionResult hit{};
     if (l < levels) {
       make_braking_profile(l);
@@ -103,6 +128,10 @@ std::size_t Planner::choose_fallback(PlannerOutput& out) {
       write_trajectory(path_, lon_, kMaxLonProfiles, fallback_lat_, config_.horizon.dt, out.trajectory);
       if (!steps_within_friction(out.trajectory)) continue;
       hit = check_fallback(out);
+      if (hit.reason == RejectReason::None && !braking_keeps_rules()) {
+        if (!lawless) lawless = l;
+        continue;
+      }
     } else {
       hit = check_steered_stop(fallback_level_decel(l - levels), out);
       if (!steps_within_friction(out.trajectory)) continue;
@@ -168,6 +197,7 @@ void Planner::take_latest_collision(PlannerOutput& out) {
 
 PlanStatus Planner::brake(const PlannerInput& input, PlannerOutput& out) {
   if (begin_cycle(input, out) != PlanStatus::Ok) return out.status;
+  take_rules(input.rules, out);
   out.pursuit = steer(input);
   const double v_des = out.pursuit.desired_speed;
   lon_.set_time_grid(config_.horizon.steps + 1, config_.horizon.dt);

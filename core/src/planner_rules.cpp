@@ -5,6 +5,12 @@
 
 namespace rtplan {
 
+void Planner::take_rules(const TrafficRules& rules, PlannerOutput& out) {
+  rules_ = rules;
+  lines_passed_ = unstoppable_lines(rules_, start_.s + footprint_.half_length, start_.s_dot, config_.rules.stop_decel_max);
+  out.stop_lines_passed = lines_passed_;
+}
+
 void Planner::check_profile_rules() {
   if (rules_.stop_lines.empty()) {
     for (std::size_t p = 0; p < lon_.count; ++p) profile_rule_[p] = {};

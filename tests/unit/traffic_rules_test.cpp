@@ -263,6 +263,29 @@ TEST_F(RulesLoop, WhenAllowedARuleIsBrokenOnlyWhileKeepingItMeetsAnObstacleAndIs
   EXPECT_LT(out->trajectory.back().x + 0.5 * config.vehicle.length, red[0].s);
 }
 
+TEST_F(RulesLoop, TheBrakingFallbackMeetsALimitAheadIfAHarderLevelWithinStopDecelMaxCan) {
+  // 8 m/s, a 3 m/s limit 3 m ahead of the centre: no candidate (each starts at a = 0) comes
+  // down in time, nor does the comfortable braking level (3 m/s^2); 8.7 m/s^2 does. With
+  // rules.stop_decel_max at 12 m/s^2 that level is taken, at the default 6 m/s^2 it is too
+  // hard to brake for a limit, and the comfortable one is.
+  const std::vector<SpeedLimit> l{{0.0, 3.0, 14.0}, {3.0, 600.0, 3.0}};
+  PlannerInput in;
+  in.ego = {0.0, 0.0, 0.0, 8.0, 0.0, 0.0};
+  in.desired_speed = 14.0;
+  in.rules = rules_of(l);
+  ASSERT_EQ(planner->plan(in, *out), PlanStatus::Fallback);
+  EXPECT_EQ(out->fallback_decel, config.fallback.comfort_decel);
+  config.rules.stop_decel_max = 12.0;
+  ASSERT_EQ(planner->init(config, test::straight_path(600.0)), PlanStatus::Ok);
+  ASSERT_EQ(planner->plan(in, *out), PlanStatus::Fallback);
+  EXPECT_GT(out->fallback_decel, config.fallback.comfort_decel);
+  for (const TrajectoryPoint& p : out->trajectory) {
+    if (p.x >= l[1].s_lo) {
+      EXPECT_LE(p.v, l[1].v + 1e-9) << "at x " << p.x;
+    }
+  }
+}
+
 TEST(TrafficRulesProperty, NoOkPlanBreaksARule) {
   auto planner = std::make_unique<Planner>();
   auto out = std::make_unique<PlannerOutput>();

@@ -100,6 +100,8 @@ private:
   /// Step 5: the samples and the 1-D profiles; with refined_speeds the end speeds of the
   /// speed refinement pass (refine_speed_samples) instead of the grid's.
   void generate_profiles(const PlannerInput& input, double v_target, bool refined_speeds = false);
+  /// The cycle's rules (rules_) and the stop lines the car can no longer stand before.
+  void take_rules(const TrafficRules& rules, PlannerOutput& out);
   /// The stop lines' verdict on each longitudinal profile (profile_rule_).
   void check_profile_rules();
   /// Step 9a: no candidate within the rules is free and braking meets an obstacle; once more
@@ -160,6 +162,8 @@ private:
   /// The fallback's choice among its options (see planner_fallback.cpp); sets out.status
   /// (Fallback or Emergency) and, for Emergency, the collision it meets.
   std::size_t choose_fallback(PlannerOutput& out);
+  /// Whether the braking profile just built keeps the cycle's speed limits and stop lines.
+  [[nodiscard]] bool braking_keeps_rules() const;
   /// Whether every step of `t` needs no more than the friction circle (with the verifier's slack).
   [[nodiscard]] bool steps_within_friction(const Trajectory& t) const;
   PlanStatus write_fallback(double v_des, PlannerOutput& out);

@@ -15,7 +15,9 @@ struct RulesConfig {
   double stop_gap = 1.0;
   /// Hardest braking a closed line is held with: a candidate that could not stop before it
   /// at this deceleration from its last state is rejected, and a line the car cannot stop
-  /// before at it from where it is now is passed (said in PlannerOutput) [m/s^2], > 0.
+  /// before at it from where it is now is passed (said in PlannerOutput); the braking
+  /// fallback brakes harder than its gentlest free level to keep a rule up to this too
+  /// [m/s^2], > 0.
   double stop_decel_max = 6.0;
   /// Whether a plan may break a rule (drive above a limit, or through a closed line) when
   /// every plan that keeps the rules meets an obstacle, as a last resort before the
