@@ -255,6 +255,7 @@ def test_speed_limits_and_stop_lines_are_obeyed_as_in_the_cli():
     stopped = planner.plan(slow_state, desired_speed=12.0, stop_lines=[[line, -0.025, 60.0]])
     assert np.all(stopped["trajectory"]["s"] + half <= line)
     assert stopped["rules_broken"] is False and stopped["stop_lines_passed"] == 0
+    assert config.rules.break_to_avoid_collision is False  # the rules are kept, even to avoid a hit
     with pytest.raises(ValueError, match="rules.speed_limits: not sorted by s_lo, or overlapping"):
         planner.plan(state, speed_limits=[[10.0, 20.0, 5.0], [0.0, 10.0, 5.0]])
     with pytest.raises(ValueError, match=r"stop_lines must be a \(K, 3\) array"):
