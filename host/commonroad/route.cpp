@@ -497,7 +497,7 @@ void fit_to_capacity(std::vector<Point2>& pts, std::size_t capacity) {
 }
 
 Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_length, double top_speed) {
-  // 1. The start lanelets, 2. the legs to a goal lanelet and 60 m beyond, 3. their centre
+  // 1. The start lanelets, 2. the legs to a goal lanelet and the tail beyond, 3. their centre
   // line cut to the problem, 4. the road around it.
   if (sc.lanelets.empty()) throw std::runtime_error("the scenario has no lanelets");
   const Point2 p0{pp.initial.x, pp.initial.y};
@@ -516,7 +516,7 @@ Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_leng
       throw std::runtime_error("lanelet " + std::to_string(g.id) + " on the route has crossing bounds: its left bound lies right of its right bound at vertex " + std::to_string(*i));
     r.lanelets.push_back(g.id);
   }
-  const std::vector<Leg> extension = follow(sc, legs.back(), 60.0);
+  const std::vector<Leg> extension = follow(sc, legs.back(), std::max(kRouteTail, tail_length));
   legs.insert(legs.end(), extension.begin(), extension.end());
   r.reference = centre_line(sc, legs);
   cut_to_problem(r.reference, sc, pp, r.lanelets, tail_length, top_speed);

@@ -171,8 +171,13 @@ std::string VehicleRun::setup() {
 /// with); an error message, or empty on success.
 std::string VehicleRun::init_on_route(const PlannerConfig& base, commonroad::Route& route) {
   PlanStatus st = PlanStatus::PathSelfIntersecting;
+  // Beyond the goal, as far as a candidate gets over the horizon at the top sampled speed:
+  // a candidate that runs past the path's end is rejected (OutsidePath), and a car that must
+  // reach a goal near the route's end at speed had only the slow ones left (ZAM_Sandra-4213,
+  // 6 s horizon at dt 0.2 s: 120 m at 20 m/s against a 60 m tail).
+  const double reach = base.sampling.v_max * base.horizon.dt * static_cast<double>(base.horizon.steps);
   // A route that comes back near itself beyond the goal (a roundabout): a shorter tail.
-  for (const double tail : {commonroad::kRouteTail, 30.0, 15.0}) {
+  for (const double tail : {std::max(commonroad::kRouteTail, reach), 30.0, 15.0}) {
     if (st != PlanStatus::PathSelfIntersecting) break;
     try {
       route = commonroad::find_route(sc_, pp_, tail, base.sampling.v_max);

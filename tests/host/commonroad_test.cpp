@@ -634,6 +634,39 @@ TEST(Route, AGoalWithoutAPositionIsRoutedOnlyAsFarAsTheCarGetsInItsTime) {
   EXPECT_GT(polyline_length(find_route(s, s.problems[0]).reference), once + 66.0);
 }
 
+TEST(Route, TheReferenceReachesAsFarBeyondTheGoalAsACandidateGetsOverTheHorizon) {
+  // Issue 39 (ZAM_Sandra-4213 of the pool): at dt 0.2 s the 30-step horizon is 6 s, 120 m at
+  // the top sampled speed of 20 m/s, and the route ended 60 m beyond the goal. Candidates
+  // that ran past its end were rejected (OutsidePath), only braking ones were left, and the
+  // car arrived 0.1 m short of a goal 52 m ahead whose window closes at 3.2 s. Here, at
+  // 18 m/s braking at 3 m/s^2, 54 m to a goal that closes at 3.2 s: 1.0 m short before.
+  Scenario s;
+  s.dt = 0.2;
+  Lanelet l;
+  l.id = 1;
+  for (int i = 0; i <= 500; ++i) {
+    const double x = 2.0 * i;
+    l.left.push_back({x, 1.75});
+    l.right.push_back({x, -1.75});
+    l.center.push_back({x, 0.0});
+  }
+  s.lanelets[1] = l;
+  PlanningProblem pp;
+  pp.initial = {0, 30.0, 0.0, 0.0, 18.0, -3.0, std::nullopt};
+  GoalState g;
+  Shape box;
+  box.length = 5.0;
+  box.width = 2.0;
+  box.center = {30.0 + 54.0 + 2.5, 0.0};
+  g.shapes = {box};
+  g.time = Interval{0, 16};
+  pp.goals = {g};
+  s.problems = {pp};
+  EXPECT_GT(polyline_length(find_route(s, pp, 120.0).reference), 20.0 + 56.5 + 120.0);  // from 20 m behind the start
+  const sim::SimResult res = sim::run_closed_loop(s, 0, {});
+  EXPECT_EQ(res.outcome, sim::RunOutcome::GoalReached) << res.message << " after " << res.steps << " steps";
+}
+
 TEST(Route, DegenerateGeometryIsAnErrorNamingTheLaneletOrIsDrivenPast) {
   // Issue 42: a lanelet whose bound points all coincide under the start crashed find_route
   // (SIGSEGV); it is a located error now, as are bounds that cross on the route. Repeated
