@@ -611,6 +611,7 @@ TEST(Cli, RecordInputsFromAStepOfAChosenProblem) {
   const CliRun other = run(base("c") + "--record-problem 7 " + scenario);
   EXPECT_NE(other.code, 0);
   EXPECT_NE(other.out.find("the file has no planning problem 7"), std::string::npos) << other.out;
+  fs::remove_all(d);
 }
 
 }  // namespace

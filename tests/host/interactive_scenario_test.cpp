@@ -72,6 +72,7 @@ TEST(InteractiveScenario, AFolderThatIsNotOneSaysWhatIsWrong) {
   EXPECT_NE(error_of(d).find("one *.cr.xml file, this one has 2"), std::string::npos) << error_of(d);
   EXPECT_TRUE(is_scenario_folder(d.string()));
   EXPECT_FALSE(is_scenario_folder((d / "other.cr.xml").string()));
+  fs::remove_all(d.parent_path());
 }
 
 TEST(DrivenScenario, TheVehiclesAsTheyDroveReplaceTheFilesDynamicObstacles) {
