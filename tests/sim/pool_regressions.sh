@@ -15,6 +15,9 @@ cases=(
   # A goal of time only at a roundabout: its 500 m route went round over itself and was
   # refused (PathSelfIntersecting); routed as far as the car gets in its time now.
   "ESP_Toledo-10_1_T-1|goal_reached||time-only route"
+  # A goal near the route's end at dt 0.2 s: the route reaches as far beyond it as a
+  # candidate gets over the 6 s horizon (it ended 60 m on, and the fast ones were OutsidePath).
+  "ZAM_Sandra-4213|goal_reached||route beyond the horizon"
   # Lanelet ids beyond 32 bits (from 3041600000).
   "scenarios_lg_borregas_ave_59|goal_reached||64-bit lanelet ids"
   # Goals that need a rule broken: the run says which (issue 40 item 6).
@@ -47,7 +50,7 @@ done
 # The checker agrees with every goal reached but borregas (it takes the ego's own recording,
 # from step 0, for an obstacle: see the closing note of issue 39).
 /usr/bin/python3 "$checker/score_sim.py" --jobs 2 "$work/out" "${files[@]/#/$work/files/}" >"$work/score.txt" 2>&1 || true
-for stem in DEU_Lohmar-21_1_T-1 CHN_Qingdao-18_2_T-1 USA_Washington-34_15_T-1 ESP_Toledo-10_1_T-1; do
+for stem in DEU_Lohmar-21_1_T-1 CHN_Qingdao-18_2_T-1 USA_Washington-34_15_T-1 ESP_Toledo-10_1_T-1 ZAM_Sandra-4213; do
   grep -q "^$stem"$'\t'".*goal_reached"$'\t'"verified=yes" "$work/out/verdicts.txt" || { echo "FAIL $stem: the checker does not verify it"; fail=1; }
 done
 exit $fail
