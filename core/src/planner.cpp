@@ -155,8 +155,9 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   if (best >= 0) {
     take_free_candidate(best, out);
   } else if (write_fallback(v_des, out) == PlanStatus::Emergency && out.collision_step >= 0) {
-    // 9a. Braking meets an obstacle too: a free candidate that breaks a traffic rule to
-    // avoid it, 9b. else the candidate that meets one latest, if later.
+    // 9a. Braking meets an obstacle too: where rules.break_to_avoid_collision allows, a
+    // free candidate that breaks a traffic rule to avoid it, 9b. else the candidate that
+    // meets one latest, if later.
     best = out.budget_exhausted ? -1 : break_rules(v_des, out);
     if (best >= 0) take_free_candidate(best, out);
     else take_latest_collision(out);

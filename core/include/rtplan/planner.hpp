@@ -105,8 +105,8 @@ private:
   /// The stop lines' verdict on each longitudinal profile (profile_rule_).
   void check_profile_rules();
   /// Step 9a: no candidate within the rules is free and braking meets an obstacle; once more
-  /// without the rules (one broken to avoid a collision, PlannerOutput::rules_broken); the
-  /// free candidate or -1.
+  /// without the rules (one broken to avoid a collision, PlannerOutput::rules_broken) if
+  /// RulesConfig::break_to_avoid_collision allows; the free candidate or -1.
   std::int32_t break_rules(double v_des, PlannerOutput& out);
   [[nodiscard]] CostContext cost_context(double v_des) const;
   /// Sets the candidate's profiles and what its longitudinal profile alone decides.
