@@ -152,19 +152,20 @@ RouteRules::RouteRules(const Scenario& sc, const Route& route, const ReferencePa
   std::sort(lines_.begin(), lines_.end(), [](const RouteStopLine& x, const RouteStopLine& y) { return x.s < y.s; });
 }
 
+bool lights_closed(const RouteStopLine& line, const Scenario& sc, long long step) {
+  for (const int id : line.lights) {
+    const LightColor c = sc.lights.at(id).color_at(step);
+    if (c == LightColor::Red || c == LightColor::RedYellow) return true;
+  }
+  return false;
+}
+
 void RouteRules::add_closed_windows(const RouteStopLine& line, long long step, double dt, CycleRules& out) const {
   // Windows of whole steps, widened by a quarter step: the planner compares its points'
   // times i dt, which lie a step apart.
   const double slack = 0.25 * dt;
   const long long steps = static_cast<long long>(std::ceil(reach_.lookahead / dt));
-  const auto closed = [&](long long i) {
-    if (line.stop_sign && !line.stood) return true;
-    for (const int id : line.lights) {
-      const LightColor c = sc_->lights.at(id).color_at(step + i);
-      if (c == LightColor::Red || c == LightColor::RedYellow) return true;
-    }
-    return false;
-  };
+  const auto closed = [&](long long i) { return (line.stop_sign && !line.stood) || lights_closed(line, *sc_, step + i); };
   for (long long i = 0; i <= steps && out.lines.size() < kMaxStopLines; ++i) {
     if (!closed(i)) continue;
     long long j = i;

@@ -63,6 +63,10 @@ struct RouteStopLine {
   bool stood = false;        ///< (stop sign) the car has stood before it
 };
 
+/// Whether a light of `line` shows red or red-yellow at scenario step `step` (its stop sign
+/// aside): the light's part of the line being closed.
+bool lights_closed(const RouteStopLine& line, const Scenario& sc, long long step);
+
 /// One cycle's rules, owned here, with the view the planner takes.
 struct CycleRules {
   std::vector<SpeedLimit> limits;

@@ -15,14 +15,6 @@ constexpr long long kClosedForGood = 100000;
 /// Below this speed [m/s] the power limit a_max v_switch / v is not divided by v.
 constexpr double kCrawl = 1e-3;
 
-bool light_closed(const commonroad::RouteStopLine& line, const commonroad::Scenario& sc, long long step) {
-  for (const int id : line.lights) {
-    const commonroad::LightColor c = sc.lights.at(id).color_at(step);
-    if (c == commonroad::LightColor::Red || c == commonroad::LightColor::RedYellow) return true;
-  }
-  return false;
-}
-
 /// The highest speed at s: the top speed, or the lowest posted limit there.
 double cap_at(const std::vector<SpeedLimit>& limits, double s, double v_max) {
   double cap = v_max;
@@ -91,7 +83,7 @@ Arrival earliest_arrival(const ArrivalQuery& q, const VehicleParams& vehicle, co
     const double t_arrive = t[point_at(q, ds, line.s - q.half_length, n)] + shift;
     const long long first = static_cast<long long>(std::ceil(t_arrive / q.dt - 1e-9));
     long long k = first;
-    while (k - first < kClosedForGood && light_closed(line, sc, q.start_step + k)) ++k;
+    while (k - first < kClosedForGood && commonroad::lights_closed(line, sc, q.start_step + k)) ++k;
     if (k - first >= kClosedForGood) return {std::numeric_limits<double>::infinity(), ArrivalRule::Light, line.lanelet, line.s, a.t_open};
     const double t_cross = std::max(t_arrive, static_cast<double>(k - 1) * q.dt);
     if (t_cross - t_arrive > longest) {
