@@ -345,7 +345,8 @@ void Planner::evaluate_one(Candidate& c, std::size_t p, std::size_t q, const Cos
     }
     Feasibility f = check_feasibility(kin_, lon_.ref_dtheta[p], lon_.points, limits_);
     if (f.reason == RejectReason::None && !rules_.speed_limits.empty() && !rules_relaxed_)
-      f = check_speed_limits(lon_.s[p], kin_.v, lon_.time, lon_.points, rules_, config_.rules.limit_decel);
+      f = check_speed_limits(lon_.s[p], low_speed_ ? arc_lat_.d : lat_.d[q], kin_.v, lon_.time, lon_.points, rules_,
+                             config_.rules.limit_decel);
     c.reason = f.reason;
     c.fail_step = f.step;
     if (c.reason == RejectReason::None && ctx.prox_chunks != nullptr)

@@ -88,8 +88,8 @@ bool Planner::steps_within_friction(const Trajectory& t) const {
 
 bool Planner::braking_keeps_rules() const {
   const std::size_t p = kMaxLonProfiles;
-  if (check_speed_limits(lon_.s[p], kin_.v, lon_.time, lon_.points, rules_, config_.rules.limit_decel).reason !=
-      RejectReason::None)
+  if (check_speed_limits(lon_.s[p], fallback_lat_.d, kin_.v, lon_.time, lon_.points, rules_, config_.rules.limit_decel)
+          .reason != RejectReason::None)
     return false;
   return rules_.stop_lines.empty() ||
          check_stop_lines(lon_.s[p], lon_.s_dot[p], lon_.time, lon_.points, footprint_.half_length, rules_,

@@ -26,10 +26,14 @@ void Planner::heading_stretch(const GoalRegion& g, PursuitContext& x) const {
 Pursuit Planner::steer(const PlannerInput& input) const {
   Pursuit p = steer_to_goal(input);
   // The rules bound what any goal asks for (a goal that needs one broken is not met).
-  const RulesContext r{start_.s, input.ego.v, footprint_.half_length, config_.pursuit.stop_decel, lines_passed_};
+  // The limits of the band the car is in and of the one it is steered to (a lower limit in
+  // the lane it changes into is met before it gets there).
+  RulesContext r{start_.s, input.ego.v, footprint_.half_length, config_.pursuit.stop_decel, lines_passed_, start_.d};
+  p.desired_speed = rules_speed(input.rules, config_.rules, r, p.desired_speed);
+  r.d = p.lateral_target;
   p.desired_speed = rules_speed(input.rules, config_.rules, r, p.desired_speed);
   if (p.target) {
-    const double limit = limit_at(input.rules, p.target->s);
+    const double limit = limit_at(input.rules, p.target->s, p.lateral_target);
     if (limit >= 0.0) p.target->v = std::fmin(p.target->v, std::fmax(0.0, limit - config_.rules.speed_margin));
   }
   return p;

@@ -14,14 +14,29 @@ static_assert(kMaxStopLines <= 32, "a waived stop line is one bit of a uint32_t"
 
 bool finite(double x) { return std::isfinite(x); }
 
-/// The index of the limit whose stretch holds s, starting the search at `hint` (a profile's
-/// arc lengths grow, so the search moves on by a step or two); rules.speed_limits.size()
-/// when none does.
-std::size_t limit_index(const TrafficRules& rules, double s, std::size_t& hint) {
+/// The index of the limit that holds at (s, d), rules.speed_limits.size() when none does.
+/// `first`: no limit before it holds at s or beyond (a profile's arc lengths grow, so the
+/// search starts on); reset when s goes back.
+struct LimitCursor {
+  std::size_t first = 0;
+  double s = -kInfinity;
+};
+
+bool holds(const SpeedLimit& l, double s, double d) { return l.s_lo <= s && s < l.s_hi && l.d_lo <= d && d < l.d_hi; }
+
+std::size_t limit_index(const TrafficRules& rules, double s, double d, LimitCursor& at) {
   const std::span<const SpeedLimit> l = rules.speed_limits;
-  if (hint >= l.size() || l[hint].s_lo > s) hint = 0;
-  while (hint < l.size() && l[hint].s_hi <= s) ++hint;
-  return hint < l.size() && l[hint].s_lo <= s ? hint : l.size();
+  if (s < at.s) at.first = 0;
+  at.s = s;
+  while (at.first < l.size() && l[at.first].s_hi <= s) ++at.first;
+  for (std::size_t k = at.first; k < l.size() && l[k].s_lo <= s; ++k)
+    if (holds(l[k], s, d)) return k;
+  return l.size();
+}
+
+/// Whether two limits hold at a common point.
+bool overlap(const SpeedLimit& a, const SpeedLimit& b) {
+  return a.s_lo < b.s_hi && b.s_lo < a.s_hi && a.d_lo < b.d_hi && b.d_lo < a.d_hi;
 }
 
 /// Whether a car with its front `gap` [m] before a line, at speed v [m/s], stands before it
@@ -33,12 +48,14 @@ bool can_stop(double gap, double v, double decel) { return v * v <= 2.0 * decel 
 const char* rules_error(const TrafficRules& rules) {
   if (rules.speed_limits.size() > kMaxSpeedLimits) return "rules.speed_limits: more than kMaxSpeedLimits";
   if (rules.stop_lines.size() > kMaxStopLines) return "rules.stop_lines: more than kMaxStopLines";
-  double end = -kInfinity;
-  for (const SpeedLimit& l : rules.speed_limits) {
-    if (!finite(l.s_lo) || !finite(l.s_hi) || !finite(l.v) || l.v < 0.0 || !(l.s_lo < l.s_hi))
-      return "rules.speed_limits: a limit is not finite, negative, or has s_hi <= s_lo";
-    if (l.s_lo < end) return "rules.speed_limits: not sorted by s_lo, or overlapping";
-    end = l.s_hi;
+  const std::span<const SpeedLimit> l = rules.speed_limits;
+  for (std::size_t k = 0; k < l.size(); ++k) {
+    if (!finite(l[k].s_lo) || !finite(l[k].s_hi) || !finite(l[k].v) || l[k].v < 0.0 || !(l[k].s_lo < l[k].s_hi) ||
+        !(l[k].d_lo < l[k].d_hi))
+      return "rules.speed_limits: a limit is not finite, negative, or has s_hi <= s_lo or d_hi <= d_lo";
+    if (k > 0 && l[k].s_lo < l[k - 1].s_lo) return "rules.speed_limits: not sorted by s_lo";
+    for (std::size_t j = 0; j < k; ++j)
+      if (overlap(l[j], l[k])) return "rules.speed_limits: two limits hold at one point (overlapping stretches on overlapping bands)";
   }
   for (const StopLine& line : rules.stop_lines)
     if (!finite(line.s) || !finite(line.t_lo) || !finite(line.t_hi) || line.t_hi < line.t_lo)
@@ -46,22 +63,23 @@ const char* rules_error(const TrafficRules& rules) {
   return nullptr;
 }
 
-double limit_at(const TrafficRules& rules, double s) {
-  std::size_t hint = 0;
-  const std::size_t k = limit_index(rules, s, hint);
+double limit_at(const TrafficRules& rules, double s, double d) {
+  LimitCursor at;
+  const std::size_t k = limit_index(rules, s, d, at);
   return k < rules.speed_limits.size() ? rules.speed_limits[k].v : -1.0;
 }
 
-Feasibility check_speed_limits(const double* s, const double* v, const double* t, std::size_t n,
+Feasibility check_speed_limits(const double* s, const double* d, const double* v, const double* t, std::size_t n,
                                const TrafficRules& rules, double limit_decel) {
-  std::size_t hint = 0;
+  LimitCursor at;
   // A car above the limit where it is comes down at limit_decel at least, within that limit
-  // and any higher one; a lower limit ahead must be met where it starts.
-  const std::size_t k0 = limit_index(rules, s[0], hint);
+  // and any higher one; a lower limit ahead (or beside, on a band it moves into) must be met
+  // where it starts.
+  const std::size_t k0 = limit_index(rules, s[0], d[0], at);
   const double start_limit = k0 < rules.speed_limits.size() ? rules.speed_limits[k0].v : kInfinity;
   const bool above = v[0] > start_limit;
   for (std::size_t i = 1; i < n; ++i) {
-    const std::size_t k = limit_index(rules, s[i], hint);
+    const std::size_t k = limit_index(rules, s[i], d[i], at);
     if (k == rules.speed_limits.size() || v[i] <= rules.speed_limits[k].v) continue;
     if (above && rules.speed_limits[k].v >= start_limit && v[i] <= v[0] - limit_decel * t[i]) continue;
     return {RejectReason::SpeedLimit, static_cast<std::uint8_t>(i)};
@@ -106,7 +124,7 @@ std::uint32_t unstoppable_lines(const TrafficRules& rules, double s_front, doubl
 double rules_speed(const TrafficRules& rules, const RulesConfig& config, const RulesContext& x, double cap) {
   double v = cap;
   for (const SpeedLimit& l : rules.speed_limits) {
-    if (l.s_hi <= x.s) continue;
+    if (l.s_hi <= x.s || x.d < l.d_lo || x.d >= l.d_hi) continue;
     const double lim = std::fmax(0.0, l.v - config.speed_margin);
     v = std::fmin(v, l.s_lo <= x.s ? lim : std::sqrt(lim * lim + 2.0 * config.limit_decel * (l.s_lo - x.s)));
   }

@@ -123,15 +123,15 @@ bool shape_meets(const ObstacleShape& s, const Pose& p, const Point2 ego[4], Poi
 VerifyResult check_rules(const Trajectory& t, const TrafficRules& rules, const ReferencePath& path, double half_length,
                          const RulesConfig& config) {
   if (rules.speed_limits.empty() && rules.stop_lines.empty()) return {};
-  double s[kMaxPoints], v[kMaxPoints], time[kMaxPoints];
+  double s[kMaxPoints], d[kMaxPoints], v[kMaxPoints], time[kMaxPoints];
   std::size_t n = 0;
   for (; n < t.size(); ++n) {
     Projection pr;
     if (path.project(t[n].x, t[n].y, pr) != PlanStatus::Ok) break;
-    s[n] = pr.s, v[n] = std::fabs(t[n].v), time[n] = t[n].t;
+    s[n] = pr.s, d[n] = pr.d, v[n] = std::fabs(t[n].v), time[n] = t[n].t;
   }
   if (n < 2) return {};
-  const Feasibility speed = check_speed_limits(s, v, time, n, rules, config.limit_decel);
+  const Feasibility speed = check_speed_limits(s, d, v, time, n, rules, config.limit_decel);
   if (speed.reason != RejectReason::None) return failed(VerifyCheck::SpeedLimit, static_cast<std::int32_t>(speed.step));
   const std::uint32_t waived = unstoppable_lines(rules, s[0] + half_length, v[0], config.stop_decel_max);
   const Feasibility line = check_stop_lines(s, v, time, n, half_length, rules, config.stop_decel_max, waived);

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "commonroad/band_stretches.hpp"
 #include "commonroad/polyline.hpp"
 #include "rtplan/capacity.hpp"
 
@@ -139,14 +140,18 @@ std::optional<double> MapLimits::at(Point2 p) const {
 
 RouteRules::RouteRules(const Scenario& sc, const Route& route, const ReferencePath& path, RulesReach reach)
     : sc_(&sc), reach_(reach) {
-  // Offsets at most half a metre apart, out to exactly `lateral` (the path's own) and to
-  // `beside` + `lateral` (a car beside the path) on each side.
-  const int per_lateral = std::max(1, static_cast<int>(std::ceil(reach.lateral / kLateralSpacing)));
-  d_step_ = reach.lateral > 0.0 ? reach.lateral / per_lateral : kLateralSpacing;
-  d_half_ = static_cast<int>(std::ceil((reach.lateral + reach.beside) / d_step_));
+  // Looks at most half a metre apart across the path, `lateral` a whole number of them; the
+  // bands out to `beside`, the grid `lateral` beyond.
+  reach_cols_ = reach.lateral > 0.0 ? std::max(1, static_cast<int>(std::ceil(reach.lateral / kLateralSpacing))) : 0;
+  d_step_ = reach.lateral > 0.0 ? reach.lateral / reach_cols_ : kLateralSpacing;
+  bands_ = static_cast<int>(std::ceil(reach.beside / d_step_));
+  d_half_ = bands_ + reach_cols_;
   length_ = path.length();
   grid_ = limit_grid(sc, path, d_step_, d_half_);
-  limits_ = stretches_near(0, grid_.size() / row(), 0.0);
+  std::vector<std::optional<double>> own;
+  for (std::size_t k = 0; k < grid_.size() / row(); ++k) own.push_back(column_limit(k, 0));
+  limits_ = limit_stretches(own, 0, length_);
+  build_bands();
   for (std::size_t i = 0; i < route.lanelets.size(); ++i)
     if (std::optional<RouteStopLine> line = stop_line_of(sc, route, i, path)) lines_.push_back(*line);
   std::sort(lines_.begin(), lines_.end(), [](const RouteStopLine& x, const RouteStopLine& y) { return x.s < y.s; });
@@ -175,35 +180,45 @@ void RouteRules::add_closed_windows(const RouteStopLine& line, long long step, d
   }
 }
 
-std::vector<SpeedLimit> RouteRules::stretches_near(std::size_t first, std::size_t last, double d) const {
-  // The lowest limit at each sample within `lateral` of the path or of d.
-  std::vector<std::optional<double>> at;
-  const double reach = reach_.lateral + 1e-9;
-  for (std::size_t k = first; k < last; ++k) {
-    std::optional<double> lowest;
-    for (int j = -d_half_; j <= d_half_; ++j) {
-      const double dj = j * d_step_;
-      const std::optional<double>& v = grid_[k * row() + static_cast<std::size_t>(j + d_half_)];
-      if (v && (std::fabs(dj) <= reach || std::fabs(dj - d) <= reach)) lowest = lowest ? std::min(*lowest, *v) : *v;
-    }
-    at.push_back(lowest);
+std::optional<double> RouteRules::column_limit(std::size_t k, int j) const {
+  std::optional<double> lowest;
+  for (int i = j - reach_cols_; i <= j + reach_cols_; ++i) {
+    const std::optional<double>& v = grid_[k * row() + static_cast<std::size_t>(i + d_half_)];
+    if (v) lowest = lowest ? std::min(*lowest, *v) : *v;
   }
-  return limit_stretches(at, first, length_);
+  return lowest;
 }
 
-void RouteRules::cycle(long long step, double dt, double s, double d, double half_length, CycleRules& out) const {
+void RouteRules::build_bands() {
+  const std::size_t samples = grid_.size() / row();
+  // Each sample's bands: the column limits, each the lowest within a sample along s too.
+  std::vector<std::vector<std::optional<double>>> at(samples);
+  for (std::size_t k = 0; k < samples; ++k)
+    for (int j = -bands_; j <= bands_; ++j) {
+      std::optional<double> v;
+      for (std::size_t n = k == 0 ? 0 : k - 1; n <= std::min(k + 1, samples - 1); ++n)
+        if (const std::optional<double> c = column_limit(n, j)) v = v ? std::min(*v, *c) : *c;
+      at[k].push_back(v);
+    }
+  BandStretches stretches(d_step_, bands_);
+  for (std::size_t k = 0; k < samples; ++k) stretches.add(k, at[k]);
+  banded_ = stretches.finish(kLimitSpacing, length_);
+}
+
+void RouteRules::cycle(long long step, double dt, double s, double half_length, CycleRules& out) const {
   out.limits.clear();
   out.lines.clear();
-  const std::size_t samples = grid_.size() / row();
-  const auto sample = [&](double x) {
-    return static_cast<std::size_t>(std::clamp(std::floor(x / kLimitSpacing), 0.0, static_cast<double>(samples)));
-  };
-  // A sample more on each side: the stretches start up to a sample early.
-  const std::size_t first = sample(s - reach_.behind) > 0 ? sample(s - reach_.behind) - 1 : 0;
-  const std::size_t last = std::min(samples, sample(s + reach_.ahead) + 2);
-  for (const SpeedLimit& l : stretches_near(first, last, d))
-    if (l.s_hi >= s - reach_.behind && l.s_lo <= s + reach_.ahead && out.limits.size() < kMaxSpeedLimits)
-      out.limits.push_back(l);
+  // Whole stretches only (all bands of one s_lo), as many as the planner holds.
+  for (std::size_t k = 0; k < banded_.size(); ++k) {
+    const SpeedLimit& l = banded_[k];
+    if (l.s_hi < s - reach_.behind) continue;
+    if (l.s_lo > s + reach_.ahead) break;
+    std::size_t end = k;
+    while (end < banded_.size() && banded_[end].s_lo == l.s_lo) ++end;
+    if (out.limits.size() + (end - k) > kMaxSpeedLimits) break;
+    out.limits.insert(out.limits.end(), banded_.begin() + static_cast<std::ptrdiff_t>(k), banded_.begin() + static_cast<std::ptrdiff_t>(end));
+    k = end - 1;
+  }
   for (const RouteStopLine& line : lines_)
     if (line.s >= s + half_length - 1.0 && line.s <= s + reach_.ahead) add_closed_windows(line, step, dt, out);
 }

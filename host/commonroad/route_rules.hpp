@@ -7,8 +7,9 @@
 /// Semantics as CommonRoad 2020a gives them (and ../shared/checker/rules.py reads them):
 /// a lanelet's limit is the smallest max-speed sign it names (274, 274.x, R2-1) or its
 /// 2018b <speedLimit>; a point is limited where every lanelet under it has a limit, by the
-/// largest of theirs, and the path at s by the lowest limit across it (RulesReach::lateral). A stop line is the lanelet's <stopLine> or, without
-/// points, its end; it is closed while a light that governs the route's turn there is red
+/// largest of theirs. A cycle's limits are stretches of arc length on bands across the path:
+/// a car's centre at (s, d) is held to the lowest limit within RulesReach::lateral of it
+/// across. A stop line is the lanelet's <stopLine> or, without points, its end; it is closed while a light that governs the route's turn there is red
 /// or red-yellow, and for a stop sign (206, R1-1) until the car has stood before it.
 #include <optional>
 #include <vector>
@@ -44,13 +45,12 @@ struct RulesReach {
   double behind = 10.0;     ///< limits that end up to this far behind the car are kept [m]
   double ahead = 300.0;     ///< limits and lines up to this far ahead [m]
   double lookahead = 20.0;  ///< a light's closed windows up to this far from now [s]
-  /// A limit holds at s where it holds anywhere across the path within this offset [m]: a
-  /// centre 1.5 m off a path in the middle of a 3.5 m lane is at the lane's edge, where the
-  /// lane beside begins. Farther, a lane beside that the car does not drive in would bind it
-  /// (3 m cost 5 goals of the pool on lanelets without a limit beside limited ones).
-  double lateral = 1.5;
-  /// How far beside the path the car's centre may be: the limits within `lateral` of where
-  /// it is hold too (RouteRules::cycle) [m]. The planner's lateral samples reach 3 m.
+  /// A limit holds at (s, d) where it holds anywhere across within this of d [m]: the map
+  /// is looked at this far apart across the path, so a lanelet's edge between two looks
+  /// binds the band on either side of it (a limit starts up to a look early, never late).
+  double lateral = 0.5;
+  /// How far beside the path the bands reach [m]; the outermost ones hold beyond it. The
+  /// planner's lateral samples reach 3 m.
   double beside = 3.5;
 };
 
@@ -82,31 +82,39 @@ public:
   /// reference on `route`), for a car whose front is half_length ahead of its centre.
   RouteRules(const Scenario& sc, const Route& route, const ReferencePath& path, RulesReach reach = {});
   /// The rules of the cycle at scenario step `step` (time step dt [s]) with the car's centre
-  /// at arc length s [m] and offset d [m] from the path, into `out`: the limits within
-  /// RulesReach::lateral of the path and of the car's offset (the lane it drives in).
-  void cycle(long long step, double dt, double s, double d, double half_length, CycleRules& out) const;
+  /// at arc length s [m], into `out`: the banded limits from RulesReach::behind to ahead
+  /// (whole stretches, as many as kMaxSpeedLimits holds) and the lines ahead.
+  void cycle(long long step, double dt, double s, double half_length, CycleRules& out) const;
   /// After a step: a car standing (v <= 0.1 m/s) with its front 0 to 5 m before a stop
   /// sign's line has stood there.
   void observe(double s_front, double v);
-  /// Along the whole path, within RulesReach::lateral of it.
+  /// The path's own limits along its whole length (the band at d = 0, across the whole width).
   [[nodiscard]] const std::vector<SpeedLimit>& limits() const { return limits_; }
+  /// The limits along the whole path on their bands, sorted by s_lo.
+  [[nodiscard]] const std::vector<SpeedLimit>& banded() const { return banded_; }
   [[nodiscard]] const std::vector<RouteStopLine>& lines() const { return lines_; }
   [[nodiscard]] bool empty() const { return limits_.empty() && lines_.empty(); }
 
 private:
   void add_closed_windows(const RouteStopLine& line, long long step, double dt, CycleRules& out) const;
 
-  /// The stretches of samples first..last-1 within `lateral` of the path or of offset d.
-  [[nodiscard]] std::vector<SpeedLimit> stretches_near(std::size_t first, std::size_t last, double d) const;
+  /// The limit binding a centre at sample k and band column j (-bands_..bands_): the lowest
+  /// within `lateral` across.
+  [[nodiscard]] std::optional<double> column_limit(std::size_t k, int j) const;
+  /// The stretches and bands of the whole path (banded_).
+  void build_bands();
   [[nodiscard]] std::size_t row() const { return static_cast<std::size_t>(2 * d_half_ + 1); }
 
   const Scenario* sc_ = nullptr;
   RulesReach reach_{};
   double d_step_ = 0.5;  ///< the grid's spacing across the path [m]
   int d_half_ = 0;       ///< its offsets on each side
+  int bands_ = 0;        ///< the band columns on each side (out to `beside`)
+  int reach_cols_ = 0;   ///< `lateral` in columns
   double length_ = 0.0;  ///< the path's [m]
   std::vector<std::optional<double>> grid_;  ///< the limit at each metre (rows) and offset (columns)
   std::vector<SpeedLimit> limits_;
+  std::vector<SpeedLimit> banded_;
   std::vector<RouteStopLine> lines_;
 };
 

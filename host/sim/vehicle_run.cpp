@@ -211,7 +211,7 @@ PlanStatus VehicleRun::plan_cycle(int step) {
   in.obstacles = obstacles_;
   const double half_length = 0.5 * cfg_.vehicle.length;
   rules_.observe(here.s + half_length, ego_.v);
-  rules_.cycle(step, sc_.dt, here.s, here.d, half_length, cycle_rules_);
+  rules_.cycle(step, sc_.dt, here.s, half_length, cycle_rules_);
   in.rules = cycle_rules_.view();
   const bool recorded_now = step >= opt_.record_from && static_cast<int>(res_.recorded.size()) < opt_.record_cycles;
   if (recorded_now) {
@@ -256,7 +256,7 @@ void VehicleRun::trace_cycle(int step, PlanStatus st, const PlannerInput& in, co
   t.v_des = in.desired_speed.value_or(cfg_.cost.desired_speed);
   t.d_target = in.lateral_target;
   t.target = in.target;
-  if (const double limit = limit_at(in.rules, here.s); limit >= 0.0) t.speed_limit = limit;
+  if (const double limit = limit_at(in.rules, here.s, here.d); limit >= 0.0) t.speed_limit = limit;
   t.closed_lines = static_cast<int>(in.rules.stop_lines.size());
   const bool own = opt_.exchange == nullptr && is_outcome(st);
   if (own) {

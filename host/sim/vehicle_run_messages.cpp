@@ -55,7 +55,7 @@ std::string VehicleRun::goal_conflict() const {
   char buf[320];
   const commonroad::GoalState& g = pp_.goals[0];
   if (!rules_.limits().empty()) {
-    const double at_goal = limit_at(TrafficRules{rules_.limits(), {}}, goal_middle_s());
+    const double at_goal = limit_at(TrafficRules{rules_.limits(), {}}, goal_middle_s(), 0.0);
     if (at_goal >= 0.0 && g.velocity && g.velocity->lo > at_goal) {
       std::snprintf(buf, sizeof buf, "; the goal needs a rule broken: its speed interval starts at %.2f m/s, above the posted %.2f m/s",
                     g.velocity->lo, at_goal);

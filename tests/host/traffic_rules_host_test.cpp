@@ -112,11 +112,11 @@ TEST(RouteRules, TheLimitsAreStretchesThatStartNoLaterThanTheirLanelet) {
   const RouteRules rules(r.sc, r.route, r.path);
   ASSERT_FALSE(rules.limits().empty());
   const TrafficRules all{rules.limits(), {}};
-  EXPECT_NEAR(limit_at(all, r.s_of(50.0)), 13.89, 1e-12);
-  EXPECT_NEAR(limit_at(all, r.s_of(200.0)), 8.33, 1e-12);
+  EXPECT_NEAR(limit_at(all, r.s_of(50.0), 0.0), 13.89, 1e-12);
+  EXPECT_NEAR(limit_at(all, r.s_of(200.0), 0.0), 8.33, 1e-12);
   // The lower limit holds from at most 1.5 m before the lanelet's start on.
-  EXPECT_NEAR(limit_at(all, r.s_of(100.0)), 8.33, 1e-12);
-  EXPECT_NEAR(limit_at(all, r.s_of(98.4)), 13.89, 1e-12);
+  EXPECT_NEAR(limit_at(all, r.s_of(100.0), 0.0), 8.33, 1e-12);
+  EXPECT_NEAR(limit_at(all, r.s_of(98.4), 0.0), 13.89, 1e-12);
   EXPECT_TRUE(rules.lines().empty());
 }
 
@@ -133,8 +133,8 @@ TEST(RouteRules, ALimitOfTheLaneBesideThePathOrTheCarHoldsThere) {
       "<trafficSign id=\"5\"><trafficSignElement><trafficSignID>274</trafficSignID><additionalValue>8</additionalValue>"
       "</trafficSignElement></trafficSign></commonRoad>",
       "two_lanes.xml");
-  // A path 1.25 m from the left lane (within RulesReach::lateral, 1.5 m): its limit holds;
-  // one in the middle of the right lane, 1.75 m from it, is not subject to it.
+  // A path 0.25 m from the left lane (within RulesReach::lateral, 0.5 m): its own limit is
+  // the left lane's; one in the middle of the right lane, 1.75 m from it, has none.
   const auto limits_with_path_at = [&](double y, RulesReach reach) {
     Route route;
     route.lanelets = {1};
@@ -144,11 +144,11 @@ TEST(RouteRules, ALimitOfTheLaneBesideThePathOrTheCarHoldsThere) {
     EXPECT_EQ(path.init(route.reference, ReferenceConfig{}, detail), PlanStatus::Ok);
     return RouteRules(sc, route, path, reach).limits();
   };
-  const std::vector<SpeedLimit> near_edge = limits_with_path_at(0.5, {});
-  EXPECT_NEAR(limit_at(TrafficRules{near_edge, {}}, 50.0), 8.0, 1e-12);
+  const std::vector<SpeedLimit> near_edge = limits_with_path_at(1.5, {});
+  EXPECT_NEAR(limit_at(TrafficRules{near_edge, {}}, 50.0, 0.0), 8.0, 1e-12);
   EXPECT_TRUE(limits_with_path_at(0.0, {}).empty());
-  // A cycle's rules add the limits within 1.5 m of where the car is: 2.5 m left of the path
-  // (its centre in the left lane) the left lane's limit binds; on the path it does not.
+  // A cycle's limits lie on bands across the path: the left lane's from half a look before
+  // its edge on, nothing on the path's own lane nor on the other side.
   Route route;
   route.lanelets = {1};
   route.reference = {{0.0, 0.0}, {100.0, 0.0}};
@@ -157,17 +157,19 @@ TEST(RouteRules, ALimitOfTheLaneBesideThePathOrTheCarHoldsThere) {
   ASSERT_EQ(path.init(route.reference, ReferenceConfig{}, detail), PlanStatus::Ok);
   const RouteRules rules(sc, route, path);
   CycleRules c;
-  rules.cycle(0, 0.1, 50.0, 2.5, 2.25, c);
-  EXPECT_NEAR(limit_at(c.view(), 50.0), 8.0, 1e-12);
-  EXPECT_NEAR(limit_at(c.view(), 95.0), 8.0, 1e-12);
-  EXPECT_LT(limit_at(c.view(), 30.0), 0.0);  // behind RulesReach::behind: not in this cycle's rules
-  rules.cycle(0, 0.1, 50.0, 0.0, 2.25, c);
-  EXPECT_TRUE(c.limits.empty());
-  rules.cycle(0, 0.1, 50.0, -2.5, 2.25, c);  // beside on the other side: no lane there
+  rules.cycle(0, 0.1, 50.0, 2.25, c);
+  ASSERT_EQ(rules_error(c.view()), nullptr);
+  EXPECT_NEAR(limit_at(c.view(), 50.0, 2.5), 8.0, 1e-12);
+  EXPECT_NEAR(limit_at(c.view(), 95.0, 5.0), 8.0, 1e-12);
+  EXPECT_NEAR(limit_at(c.view(), 50.0, 1.25), 8.0, 1e-12);
+  EXPECT_LT(limit_at(c.view(), 50.0, 1.0), 0.0);
+  EXPECT_LT(limit_at(c.view(), 50.0, 0.0), 0.0);
+  EXPECT_LT(limit_at(c.view(), 50.0, -2.5), 0.0);  // beside on the other side: no lane there
+  rules.cycle(0, 0.1, 115.0, 2.25, c);  // the stretch ends more than RulesReach::behind back
   EXPECT_TRUE(c.limits.empty());
   RulesReach on_path_only;
   on_path_only.lateral = 0.0;
-  EXPECT_TRUE(limits_with_path_at(0.5, on_path_only).empty());
+  EXPECT_TRUE(limits_with_path_at(1.5, on_path_only).empty());
 }
 
 TEST(RouteRules, ALightsLineIsClosedWhileItIsRed) {
@@ -178,12 +180,12 @@ TEST(RouteRules, ALightsLineIsClosedWhileItIsRed) {
   CycleRules c;
   // Green 20 steps, yellow 30, red 100, red-yellow 20: from step 10 the line is closed from
   // 4 s (step 50) to 15.9 s (step 169), widened by a quarter step.
-  rules.cycle(10, 0.1, r.s_of(20.0), 0.0, 2.25, c);
+  rules.cycle(10, 0.1, r.s_of(20.0), 2.25, c);
   ASSERT_EQ(c.lines.size(), 1u);
   EXPECT_NEAR(c.lines[0].t_lo, 4.0 - 0.025, 1e-9);
   EXPECT_NEAR(c.lines[0].t_hi, 15.9 + 0.025, 1e-9);
   // Past the line, it is not given any more.
-  rules.cycle(10, 0.1, r.s_of(120.0), 0.0, 2.25, c);
+  rules.cycle(10, 0.1, r.s_of(120.0), 2.25, c);
   EXPECT_TRUE(c.lines.empty());
 }
 
@@ -193,19 +195,19 @@ TEST(RouteRules, AStopSignIsClosedUntilTheCarHasStoodBeforeIt) {
   ASSERT_EQ(rules.lines().size(), 1u);
   EXPECT_TRUE(rules.lines()[0].stop_sign);
   CycleRules c;
-  rules.cycle(0, 0.1, r.s_of(20.0), 0.0, 2.25, c);
+  rules.cycle(0, 0.1, r.s_of(20.0), 2.25, c);
   ASSERT_EQ(c.lines.size(), 1u);
   EXPECT_LE(c.lines[0].t_lo, 0.0);
   EXPECT_GE(c.lines[0].t_hi, 20.0);
   const double line = rules.lines()[0].s;
   rules.observe(line - 8.0, 0.0);  // standing, but too far back
-  rules.cycle(0, 0.1, r.s_of(20.0), 0.0, 2.25, c);
+  rules.cycle(0, 0.1, r.s_of(20.0), 2.25, c);
   EXPECT_EQ(c.lines.size(), 1u);
   rules.observe(line - 2.0, 0.5);  // near, but rolling
-  rules.cycle(0, 0.1, r.s_of(20.0), 0.0, 2.25, c);
+  rules.cycle(0, 0.1, r.s_of(20.0), 2.25, c);
   EXPECT_EQ(c.lines.size(), 1u);
   rules.observe(line - 2.0, 0.05);  // stood
-  rules.cycle(0, 0.1, r.s_of(20.0), 0.0, 2.25, c);
+  rules.cycle(0, 0.1, r.s_of(20.0), 2.25, c);
   EXPECT_TRUE(c.lines.empty());
 }
 

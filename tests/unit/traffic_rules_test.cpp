@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <random>
 #include <vector>
@@ -19,14 +20,25 @@ namespace {
 
 TrafficRules rules_of(const std::vector<SpeedLimit>& l, const std::vector<StopLine>& s = {}) { return {l, s}; }
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+const double kOnPath[kMaxPoints] = {};  // d = 0 at every point
+
 TEST(TrafficRules, InvalidRulesAreNamed) {
   EXPECT_EQ(rules_error({}), nullptr);
   const std::vector<SpeedLimit> ok{{0, 10, 5}, {10, 20, 8}};
   EXPECT_EQ(rules_error(rules_of(ok)), nullptr);
   const std::vector<SpeedLimit> unsorted{{10, 20, 8}, {0, 10, 5}};
-  EXPECT_STREQ(rules_error(rules_of(unsorted)), "rules.speed_limits: not sorted by s_lo, or overlapping");
+  EXPECT_STREQ(rules_error(rules_of(unsorted)), "rules.speed_limits: not sorted by s_lo");
   const std::vector<SpeedLimit> overlapping{{0, 11, 5}, {10, 20, 8}};
   EXPECT_NE(rules_error(rules_of(overlapping)), nullptr);
+  // Overlapping stretches on disjoint bands are one stretch split across the path; on
+  // overlapping bands two limits would hold at one point.
+  const std::vector<SpeedLimit> bands{{0, 20, 5, -kInf, 1.75}, {0, 20, 8, 1.75, kInf}, {10, 30, 3, 4.0, 6.0}};
+  EXPECT_NE(rules_error(rules_of(bands)), nullptr);
+  const std::vector<SpeedLimit> beside{{0, 20, 5, -kInf, 1.75}, {0, 20, 8, 1.75, kInf}, {20, 30, 3, 4.0, 6.0}};
+  EXPECT_EQ(rules_error(rules_of(beside)), nullptr);
+  const std::vector<SpeedLimit> no_band{{0, 20, 5, 1.0, 1.0}};
+  EXPECT_NE(rules_error(rules_of(no_band)), nullptr);
   const std::vector<SpeedLimit> empty_stretch{{5, 5, 5}};
   EXPECT_NE(rules_error(rules_of(empty_stretch)), nullptr);
   const std::vector<SpeedLimit> negative{{0, 5, -1}};
@@ -41,10 +53,50 @@ TEST(TrafficRules, InvalidRulesAreNamed) {
 
 TEST(TrafficRules, LimitAtFindsTheStretch) {
   const std::vector<SpeedLimit> l{{0, 10, 5}, {20, 30, 8}};
-  EXPECT_EQ(limit_at(rules_of(l), 5.0), 5.0);
-  EXPECT_EQ(limit_at(rules_of(l), 10.0), -1.0);  // s_hi is outside
-  EXPECT_EQ(limit_at(rules_of(l), 15.0), -1.0);
-  EXPECT_EQ(limit_at(rules_of(l), 20.0), 8.0);
+  EXPECT_EQ(limit_at(rules_of(l), 5.0, 0.0), 5.0);
+  EXPECT_EQ(limit_at(rules_of(l), 10.0, 0.0), -1.0);  // s_hi is outside
+  EXPECT_EQ(limit_at(rules_of(l), 15.0, 0.0), -1.0);
+  EXPECT_EQ(limit_at(rules_of(l), 20.0, 0.0), 8.0);
+  EXPECT_EQ(limit_at(rules_of(l), 20.0, -50.0), 8.0);  // across the whole width
+}
+
+TEST(TrafficRules, LimitAtFindsTheBandAcrossThePath) {
+  // The path's lane at 13.9 m/s to d = 1.75 m, the lane beside at 8.3 m/s, and a stretch
+  // ahead that starts inside the first one's (sorted by s_lo, not by s_hi).
+  const std::vector<SpeedLimit> l{{0, 100, 13.9, -kInf, 1.75}, {0, 50, 8.3, 1.75, kInf}, {50, 60, 5.0, 1.75, 5.25}};
+  ASSERT_EQ(rules_error(rules_of(l)), nullptr);
+  EXPECT_EQ(limit_at(rules_of(l), 20.0, 0.0), 13.9);
+  EXPECT_EQ(limit_at(rules_of(l), 20.0, 1.75), 8.3);  // d_lo is inside
+  EXPECT_EQ(limit_at(rules_of(l), 20.0, 1.7), 13.9);
+  EXPECT_EQ(limit_at(rules_of(l), 55.0, 3.0), 5.0);
+  EXPECT_EQ(limit_at(rules_of(l), 55.0, 6.0), -1.0);
+  EXPECT_EQ(limit_at(rules_of(l), 90.0, -3.0), 13.9);
+}
+
+TEST(TrafficRules, ACandidateMovingIntoALaneWithALowerLimitMeetsItWhereItEntersTheLane) {
+  // 12 m/s along the path, limit 13.9; the lane beside (from d = 1.75 m) is limited to 8.3.
+  const std::vector<SpeedLimit> l{{0, 100, 13.9, -kInf, 1.75}, {0, 100, 8.3, 1.75, kInf}};
+  const double t[] = {0.0, 1.0, 2.0, 3.0};
+  const double s[] = {0.0, 12.0, 24.0, 36.0};
+  const double v[] = {12.0, 12.0, 12.0, 12.0};
+  const double staying[] = {0.0, 0.5, 1.0, 1.5};
+  EXPECT_EQ(check_speed_limits(s, staying, v, t, 4, rules_of(l), 1.5).reason, RejectReason::None);
+  const double changing[] = {0.0, 1.0, 2.5, 3.5};
+  const Feasibility f = check_speed_limits(s, changing, v, t, 4, rules_of(l), 1.5);
+  EXPECT_EQ(f.reason, RejectReason::SpeedLimit);
+  EXPECT_EQ(f.step, 2);
+  const double slowed[] = {12.0, 10.0, 8.3, 8.3};
+  EXPECT_EQ(check_speed_limits(s, changing, slowed, t, 4, rules_of(l), 1.5).reason, RejectReason::None);
+}
+
+TEST(TrafficRules, PursuitAsksForTheLimitOfTheBandTheCarIsIn) {
+  const std::vector<SpeedLimit> l{{0, 100, 13.9, -kInf, 1.75}, {0, 100, 8.3, 1.75, kInf}};
+  RulesConfig config;
+  config.speed_margin = 0.0;
+  RulesContext x{.s = 10.0, .v = 12.0, .half_length = 2.25, .d = 0.0};
+  EXPECT_DOUBLE_EQ(rules_speed(rules_of(l), config, x, 30.0), 13.9);
+  x.d = 3.5;
+  EXPECT_DOUBLE_EQ(rules_speed(rules_of(l), config, x, 30.0), 8.3);
 }
 
 TEST(TrafficRules, ASpeedAboveTheLimitIsRejectedAtItsStep) {
@@ -52,9 +104,9 @@ TEST(TrafficRules, ASpeedAboveTheLimitIsRejectedAtItsStep) {
   const double t[] = {0.0, 0.1, 0.2, 0.3};
   const double s[] = {10.0, 11.0, 12.0, 13.0};
   const double under[] = {10.0, 10.0, 10.0, 10.0};
-  EXPECT_EQ(check_speed_limits(s, under, t, 4, rules_of(l), 1.5).reason, RejectReason::None);
+  EXPECT_EQ(check_speed_limits(s, kOnPath, under, t, 4, rules_of(l), 1.5).reason, RejectReason::None);
   const double over[] = {10.0, 10.2, 10.2, 10.2};  // over only where the limit holds, from step 2
-  const Feasibility f = check_speed_limits(s, over, t, 4, rules_of(l), 1.5);
+  const Feasibility f = check_speed_limits(s, kOnPath, over, t, 4, rules_of(l), 1.5);
   EXPECT_EQ(f.reason, RejectReason::SpeedLimit);
   EXPECT_EQ(f.step, 2);
 }
@@ -64,9 +116,9 @@ TEST(TrafficRules, ACarAboveTheLimitMayComeDownAtTheComfortableRate) {
   const double t[] = {0.0, 1.0, 2.0, 3.0};
   const double s[] = {0.0, 14.0, 27.0, 39.0};
   const double coming_down[] = {15.0, 13.5, 12.0, 10.0};  // 1.5 m/s^2 or faster
-  EXPECT_EQ(check_speed_limits(s, coming_down, t, 4, rules_of(l), 1.5).reason, RejectReason::None);
+  EXPECT_EQ(check_speed_limits(s, kOnPath, coming_down, t, 4, rules_of(l), 1.5).reason, RejectReason::None);
   const double too_slowly[] = {15.0, 14.0, 13.0, 12.0};  // 1 m/s^2
-  const Feasibility f = check_speed_limits(s, too_slowly, t, 4, rules_of(l), 1.5);
+  const Feasibility f = check_speed_limits(s, kOnPath, too_slowly, t, 4, rules_of(l), 1.5);
   EXPECT_EQ(f.reason, RejectReason::SpeedLimit);
   EXPECT_EQ(f.step, 1);
 }
@@ -171,7 +223,7 @@ TEST_F(RulesLoop, ALimitThatDropsIsMetWhereItStarts) {
   const std::vector<SpeedLimit> l{{0.0, 120.0, 13.9}, {120.0, 600.0, 8.3}};
   for (int k = 0; k < 400 && ego.x < 300.0; ++k) {
     ASSERT_EQ(step(rules_of(l), 14.0), PlanStatus::Ok) << "cycle " << k;
-    EXPECT_LE(ego.v, limit_at(rules_of(l), ego.x) + 1e-9) << "at x " << ego.x;
+    EXPECT_LE(ego.v, limit_at(rules_of(l), ego.x, 0.0) + 1e-9) << "at x " << ego.x;
   }
   EXPECT_GE(ego.x, 300.0);
   EXPECT_GT(ego.v, 7.5);  // it drives at the limit, not far below it
@@ -310,7 +362,7 @@ TEST(TrafficRulesProperty, NoOkPlanBreaksARule) {
     const double half = 0.5 * config.vehicle.length;
     const bool held = (out->stop_lines_passed & 1u) == 0;
     for (std::size_t i = 1; i < tr.size(); ++i) {
-      const double lim = limit_at(in.rules, tr[i].x);
+      const double lim = limit_at(in.rules, tr[i].x, tr[i].y);
       const double ti = static_cast<double>(i) * config.horizon.dt;
       EXPECT_TRUE(tr[i].v <= lim + 1e-6 || tr[i].v <= v0 - config.rules.limit_decel * ti + 1e-6)
           << "trial " << trial << " step " << i;

@@ -7,6 +7,7 @@
 /// obstacles; a host adapter (host/commonroad/traffic_rules) derives them from a map.
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <span>
 
 #include "rtplan/feasibility.hpp"
@@ -14,12 +15,16 @@
 
 namespace rtplan {
 
-/// A posted limit on the stretch s_lo <= s < s_hi of the reference path: the car's centre
-/// there moves at most `v`.
+/// A posted limit on the stretch s_lo <= s < s_hi of the reference path, across it on the
+/// band d_lo <= d < d_hi (the whole width by default): the car's centre there moves at most
+/// `v`. Bands let a lane beside the path carry its own limit, which binds a candidate only
+/// where it moves into that lane.
 struct SpeedLimit {
-  double s_lo = 0.0;  ///< start of the stretch [m]
-  double s_hi = 0.0;  ///< end of the stretch [m], > s_lo
-  double v = 0.0;     ///< the limit [m/s], >= 0
+  double s_lo = 0.0;          ///< start of the stretch [m]
+  double s_hi = 0.0;          ///< end of the stretch [m], > s_lo
+  double v = 0.0;             ///< the limit [m/s], >= 0
+  double d_lo = -std::numeric_limits<double>::infinity();  ///< the band's right edge, offset from the path [m]
+  double d_hi = std::numeric_limits<double>::infinity();   ///< its left edge [m], > d_lo
 };
 
 /// A stop line at arc length s, closed from t_lo to t_hi: the car's front (centre + half
@@ -31,8 +36,9 @@ struct StopLine {
   double t_hi = 0.0;  ///< closed until [s from now], >= t_lo
 };
 
-/// What the rules of one cycle hold: limits sorted by s_lo, not overlapping (at most
-/// kMaxSpeedLimits), and stop lines (at most kMaxStopLines). Empty: no rules.
+/// What the rules of one cycle hold: limits sorted by s_lo, no two holding at one point
+/// (overlapping stretches lie on disjoint bands; at most kMaxSpeedLimits), and stop lines
+/// (at most kMaxStopLines). Empty: no rules.
 struct TrafficRules {
   std::span<const SpeedLimit> speed_limits{};  ///< owned by the caller
   std::span<const StopLine> stop_lines{};      ///< owned by the caller
@@ -42,14 +48,15 @@ struct TrafficRules {
 /// t_hi < t_lo, too many), or nullptr when they are valid.
 const char* rules_error(const TrafficRules& rules);
 
-/// The limit at arc length s [m/s], or a negative value where none applies.
-double limit_at(const TrafficRules& rules, double s);
+/// The limit at arc length s [m] and offset d [m] [m/s], or a negative value where none
+/// applies.
+double limit_at(const TrafficRules& rules, double s, double d);
 
-/// Points 1..n-1 of a candidate at arc lengths s [m] with speeds v [m/s] at times t [s]
-/// against the limits. A car above the limit at s_0 may stay above it while it comes down
-/// at limit_decel or faster (v_i <= v_0 - limit_decel t_i), within that limit or a higher
-/// one; a lower limit ahead must be met where it starts.
-Feasibility check_speed_limits(const double* s, const double* v, const double* t, std::size_t n,
+/// Points 1..n-1 of a candidate at arc lengths s [m] and offsets d [m] with speeds v [m/s]
+/// at times t [s] against the limits. A car above the limit at point 0 may stay above it
+/// while it comes down at limit_decel or faster (v_i <= v_0 - limit_decel t_i), within that
+/// limit or a higher one; a lower limit ahead or beside must be met where it starts.
+Feasibility check_speed_limits(const double* s, const double* d, const double* v, const double* t, std::size_t n,
                                const TrafficRules& rules, double limit_decel);
 
 /// The stop lines a longitudinal profile (s, s_dot at times t, n points) must not pass:
@@ -72,6 +79,7 @@ struct RulesContext {
   double half_length = 0.0;  ///< centre to front [m]
   double stop_decel = 1.5;   ///< comfortable braking for a stop line (PursuitConfig::stop_decel) [m/s^2]
   std::uint32_t waived = 0;  ///< lines not held this cycle (unstoppable_lines)
+  double d = 0.0;            ///< centre offset: the band whose limits bind [m]
 };
 
 /// The highest speed the rules let pursuit ask for now [m/s] (`cap` where none binds): at
