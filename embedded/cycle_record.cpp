@@ -123,7 +123,7 @@ const char* decode_cycle(const double* words, std::size_t n, RecordedCycle& c, R
   c.obstacle_count = static_cast<std::uint16_t>(w.integer(0, kMaxObstacles));
   for (std::size_t i = 0; i < c.obstacle_count && !w.failed; ++i) obstacle(w, storage.obstacles[i]);
   c.obstacles = storage.obstacles;
-  c.limits = tuples(w, 3, kMaxSpeedLimits, c.limit_count);
+  c.limits = tuples(w, kLimitWords, kMaxSpeedLimits, c.limit_count);
   c.lines = tuples(w, 3, kMaxStopLines, c.line_count);
   c.has_goal = w.integer(0, 1) != 0;
   for (double& g : c.goal) g = w.real();

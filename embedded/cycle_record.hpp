@@ -30,7 +30,7 @@ namespace rtplan::embedded {
 
 /// "RTPCYC01" read as a little-endian word's bits.
 inline constexpr std::uint64_t kCycleRecordMagic = 0x3130435943505452ull;
-inline constexpr double kCycleRecordVersion = 1.0;
+inline constexpr double kCycleRecordVersion = 2.0;  // 2: a speed limit has its band (d_lo, d_hi)
 
 /// What the recording's own plan of a cycle gave, to compare a replay with.
 struct RecordedOutcome {

@@ -29,7 +29,10 @@ PlannerInput to_input(const RecordedCycle& c, CycleStorage& storage) {
   for (std::size_t i = 0; i < n; ++i) to_obstacle(c.obstacles[i], storage.obstacles[i]);
   in.obstacles = {storage.obstacles, n};
   const std::size_t nl = c.limit_count < kMaxSpeedLimits ? c.limit_count : kMaxSpeedLimits;
-  for (std::size_t i = 0; i < nl; ++i) storage.limits[i] = {c.limits[3 * i], c.limits[3 * i + 1], c.limits[3 * i + 2]};
+  for (std::size_t i = 0; i < nl; ++i) {
+    const double* l = c.limits + kLimitWords * i;
+    storage.limits[i] = {l[0], l[1], l[2], l[3], l[4]};
+  }
   const std::size_t ns = c.line_count < kMaxStopLines ? c.line_count : kMaxStopLines;
   for (std::size_t i = 0; i < ns; ++i) storage.lines[i] = {c.lines[3 * i], c.lines[3 * i + 1], c.lines[3 * i + 2]};
   in.rules = {{storage.limits, nl}, {storage.lines, ns}};

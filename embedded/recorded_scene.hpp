@@ -10,6 +10,9 @@
 
 namespace rtplan::embedded {
 
+/// Words per recorded speed limit: s_lo, s_hi, v, d_lo, d_hi.
+inline constexpr std::size_t kLimitWords = 5;
+
 /// One obstacle of a recorded cycle (plain data; to_obstacle builds the planner's type).
 struct RecordedObstacle {
   std::int32_t id;
@@ -35,7 +38,7 @@ struct RecordedCycle {
   std::uint16_t obstacle_count;
   const RecordedObstacle* obstacles;
   std::uint16_t limit_count;  ///< the cycle's traffic rules: speed limits ...
-  const double* limits;       ///< s_lo, s_hi, v per limit [m, m, m/s]
+  const double* limits;       ///< s_lo, s_hi, v, d_lo, d_hi per limit [m, m, m/s, m, m]
   std::uint16_t line_count;   ///< ... and stop lines
   const double* lines;        ///< s, t_lo, t_hi per line [m, s, s]
   /// The goal region, where its window meets the horizon (else none, and the cycle carries

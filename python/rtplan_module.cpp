@@ -280,14 +280,24 @@ void to_obstacle(const py::dict& d, std::size_t index, Obstacle& o) {
   }
 }
 
-/// Rows of a (K, 3) array, or nothing for None; a ValueError names `what` and `columns`.
-std::vector<std::array<double, 3>> rows3(const py::object& o, const char* what, const char* columns) {
-  std::vector<std::array<double, 3>> out;
+/// Rows of a (K, width) array, or nothing for None; a ValueError names `what` and `columns`.
+/// `short_width` (if not 0) is a width also taken, its missing columns from `fill`.
+template <std::size_t W>
+std::vector<std::array<double, W>> rows(const py::object& o, const char* what, const char* columns,
+                                        py::ssize_t short_width = 0, std::array<double, W> fill = {}) {
+  std::vector<std::array<double, W>> out;
   if (o.is_none()) return out;
   const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(o);
-  if (!a || a.ndim() != 2 || a.shape(1) != 3) throw py::value_error(std::string(what) + " must be a (K, 3) array of " + columns);
+  const py::ssize_t width = static_cast<py::ssize_t>(W);
+  if (!a || a.ndim() != 2 || (a.shape(1) != width && (short_width == 0 || a.shape(1) != short_width)))
+    throw py::value_error(std::string(what) + " must be a (K, " + (short_width != 0 ? std::to_string(short_width) + " or " : "") +
+                          std::to_string(W) + ") array of " + columns);
   const auto r = a.unchecked<2>();
-  for (py::ssize_t i = 0; i < a.shape(0); ++i) out.push_back({r(i, 0), r(i, 1), r(i, 2)});
+  for (py::ssize_t i = 0; i < a.shape(0); ++i) {
+    std::array<double, W> row = fill;
+    for (py::ssize_t j = 0; j < a.shape(1); ++j) row[static_cast<std::size_t>(j)] = r(i, j);
+    out.push_back(row);
+  }
   return out;
 }
 
@@ -296,8 +306,12 @@ std::vector<std::array<double, 3>> rows3(const py::object& o, const char* what, 
 TrafficRules PyPlanner::to_rules(const py::object& speed_limits, const py::object& stop_lines) {
   limits_.clear();
   lines_.clear();
-  for (const auto& r : rows3(speed_limits, "speed_limits", "s_lo, s_hi [m], v [m/s]")) limits_.push_back({r[0], r[1], r[2]});
-  for (const auto& r : rows3(stop_lines, "stop_lines", "s [m], t_lo, t_hi [s from now]")) lines_.push_back({r[0], r[1], r[2]});
+  // A limit without its band holds across the whole width.
+  const SpeedLimit whole{};
+  for (const auto& r : rows<5>(speed_limits, "speed_limits", "s_lo, s_hi [m], v [m/s] (, d_lo, d_hi [m])", 3,
+                               {0.0, 0.0, 0.0, whole.d_lo, whole.d_hi}))
+    limits_.push_back({r[0], r[1], r[2], r[3], r[4]});
+  for (const auto& r : rows<3>(stop_lines, "stop_lines", "s [m], t_lo, t_hi [s from now]")) lines_.push_back({r[0], r[1], r[2]});
   return {limits_, lines_};
 }
 
@@ -557,7 +571,7 @@ PYBIND11_MODULE(_rtplan, m) {
            py::arg("lateral_target") = 0.0, py::arg("target") = py::none(), py::arg("goal") = py::none(),
            py::arg("candidates") = false, py::arg("speed_limits") = py::none(), py::arg("stop_lines") = py::none(),
            "Plans one cycle from state (x, y, theta, v[, a, kappa]) or a dict; returns a dict (see README). "
-           "speed_limits: (K, 3) s_lo, s_hi [m], v [m/s] along the path; stop_lines: (K, 3) s [m], t_lo, t_hi "
+           "speed_limits: (K, 3) s_lo, s_hi [m], v [m/s] along the path, or (K, 5) with the band d_lo, d_hi [m] across it; stop_lines: (K, 3) s [m], t_lo, t_hi "
            "[s from now] (docs/traffic_rules.md). "
            "Thread-safe: calls on one Planner from several threads run one after the other; "
            "one Planner per thread plans in parallel.");

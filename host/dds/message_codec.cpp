@@ -214,7 +214,7 @@ bool decode_rules(const GoalMsg& g, std::span<SpeedLimit> limits, std::span<Stop
   if (ns > lines.size()) return reject(err, "goal: more than kMaxStopLines stop_lines");
   for (std::size_t k = 0; k < nl; ++k) {
     const auto& m = g.speed_limits._buffer[k];
-    limits[k] = {m.s_lo_m, m.s_hi_m, m.v_mps};
+    limits[k] = {m.s_lo_m, m.s_hi_m, m.v_mps, m.d_lo_m, m.d_hi_m};
   }
   for (std::size_t k = 0; k < ns; ++k) {
     const auto& m = g.stop_lines._buffer[k];
@@ -424,7 +424,7 @@ void encode_rules(const TrafficRules& rules, std::span<SpeedLimitMsg> limits, st
   const std::size_t ns = std::min(rules.stop_lines.size(), lines.size());
   for (std::size_t k = 0; k < nl; ++k) {
     const SpeedLimit& l = rules.speed_limits[k];
-    limits[k] = {l.s_lo, l.s_hi, l.v};
+    limits[k] = {l.s_lo, l.s_hi, l.v, l.d_lo, l.d_hi};
   }
   for (std::size_t k = 0; k < ns; ++k) {
     const StopLine& l = rules.stop_lines[k];

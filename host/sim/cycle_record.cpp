@@ -64,7 +64,7 @@ void append_run_frame(std::string& out, const std::string& name, const PlannerCo
   static_assert(std::is_trivially_copyable_v<PlannerConfig>, "the record holds the configuration's bytes");
   Frame f;
   f.put_bytes("RTPCYC01", 8);
-  f.put(1.0);  // the format's version
+  f.put(2.0);  // the format's version (embedded::kCycleRecordVersion; 2: limits carry their band)
   f.put(name.size());
   f.put_bytes(name.data(), name.size());
   f.put(sizeof(PlannerConfig));
@@ -86,7 +86,7 @@ void append_cycle_frame(std::string& out, int step, const PlannerInput& in, cons
   f.put(in.obstacles.size());
   for (const Obstacle& o : in.obstacles) put_obstacle(f, o);
   f.put(in.rules.speed_limits.size());
-  for (const SpeedLimit& l : in.rules.speed_limits) f.put(l.s_lo), f.put(l.s_hi), f.put(l.v);
+  for (const SpeedLimit& l : in.rules.speed_limits) f.put(l.s_lo), f.put(l.s_hi), f.put(l.v), f.put(l.d_lo), f.put(l.d_hi);
   f.put(in.rules.stop_lines.size());
   for (const StopLine& l : in.rules.stop_lines) f.put(l.s), f.put(l.t_lo), f.put(l.t_hi);
   put_goal(f, in.goal);

@@ -89,9 +89,11 @@ std::string cycle_source(const SimResult::RecordedInput& in, std::size_t k, std:
     list += obstacle(obs[j], pred);
   }
   s += obs.empty() ? "" : list + "};\n";
-  // The rules: s_lo, s_hi, v per limit; s, t_lo, t_hi per stop line; d_lo, d_hi per goal slice.
+  // The rules: s_lo, s_hi, v, d_lo, d_hi per limit; s, t_lo, t_hi per stop line; d_lo, d_hi
+  // per goal slice.
   std::vector<std::string> limits, lines, slices;
-  for (const SpeedLimit& l : in.limits) limits.push_back(lit(l.s_lo) + ", " + lit(l.s_hi) + ", " + lit(l.v));
+  for (const SpeedLimit& l : in.limits)
+    limits.push_back(lit(l.s_lo) + ", " + lit(l.s_hi) + ", " + lit(l.v) + ", " + lit(l.d_lo) + ", " + lit(l.d_hi));
   for (const StopLine& l : in.lines) lines.push_back(lit(l.s) + ", " + lit(l.t_lo) + ", " + lit(l.t_hi));
   for (const GoalSlice& g : in.goal_slices) slices.push_back(lit(g.d_lo) + ", " + lit(g.d_hi));
   const auto named = [&](const std::vector<std::string>& v, const std::string& suffix) {

@@ -256,8 +256,19 @@ def test_speed_limits_and_stop_lines_are_obeyed_as_in_the_cli():
     assert np.all(stopped["trajectory"]["s"] + half <= line)
     assert stopped["rules_broken"] is False and stopped["stop_lines_passed"] == 0
     assert config.rules.break_to_avoid_collision is False  # the rules are kept, even to avoid a hit
-    with pytest.raises(ValueError, match="rules.speed_limits: not sorted by s_lo, or overlapping"):
+    # (K, 5): a limit on the band 2.5 m and more to the left binds a plan that stays near the
+    # path no more than no limit does; on the band the car drives in, it binds as (K, 3) does.
+    beside = planner.plan(slow_state, desired_speed=12.0, speed_limits=[[s0 - 5.0, s0 + 500.0, 6.0, 2.5, np.inf]])
+    assert np.max(np.abs(beside["trajectory"]["d"])) < 2.5
+    assert np.max(beside["trajectory"]["v"]) > 6.5
+    own = planner.plan(slow_state, desired_speed=12.0, speed_limits=[[s0 - 5.0, s0 + 500.0, 6.0, -2.5, 2.5]])
+    assert np.all(own["trajectory"]["v"][1:] <= 6.0 + 1e-9)
+    with pytest.raises(ValueError, match="rules.speed_limits: not sorted by s_lo"):
         planner.plan(state, speed_limits=[[10.0, 20.0, 5.0], [0.0, 10.0, 5.0]])
+    with pytest.raises(ValueError, match="two limits hold at one point"):
+        planner.plan(state, speed_limits=[[0.0, 20.0, 5.0, -1.0, 1.0], [10.0, 30.0, 5.0, 0.5, 3.0]])
+    with pytest.raises(ValueError, match=r"speed_limits must be a \(K, 3 or 5\) array"):
+        planner.plan(state, speed_limits=[[0.0, 20.0, 5.0, 1.0]])
     with pytest.raises(ValueError, match=r"stop_lines must be a \(K, 3\) array"):
         planner.plan(state, stop_lines=[[1.0, 2.0]])
 

@@ -225,7 +225,7 @@ TEST(WireExchange, TheTrafficRulesScenariosDriveThroughTheNodeAsInProcess) {
 }
 
 TEST(MessageCodec, TrafficRulesRoundTripAndBadOnesAreNamed) {
-  const std::vector<SpeedLimit> limits{{0.0, 50.0, 13.9}, {50.0, 200.0, 8.3}};
+  const std::vector<SpeedLimit> limits{{0.0, 50.0, 13.9}, {50.0, 200.0, 8.3, -1.75, 1.75}, {50.0, 200.0, 5.5, 1.75, 5.0}};
   const std::vector<StopLine> lines{{80.0, 1.0, 11.0}};
   PlannerInput in;
   in.rules = {limits, lines};
@@ -241,13 +241,20 @@ TEST(MessageCodec, TrafficRulesRoundTripAndBadOnesAreNamed) {
   PlannerInput out;
   DecodeError err;
   ASSERT_TRUE(decode_rules(msg, bl, bs, out, err)) << err.what;
-  ASSERT_EQ(out.rules.speed_limits.size(), 2u);
+  ASSERT_EQ(out.rules.speed_limits.size(), 3u);
   EXPECT_EQ(out.rules.speed_limits[1].v, 8.3);
+  EXPECT_EQ(out.rules.speed_limits[1].d_lo, -1.75);  // a band's edges travel with it
+  EXPECT_EQ(out.rules.speed_limits[2].d_hi, 5.0);
+  EXPECT_EQ(out.rules.speed_limits[0].d_lo, -std::numeric_limits<double>::infinity());  // the whole width
   ASSERT_EQ(out.rules.stop_lines.size(), 1u);
   EXPECT_EQ(out.rules.stop_lines[0].t_hi, 11.0);
-  wl[1].s_lo_m = 10.0;  // overlaps the first
+  wl[2].d_lo_m = 1.0;  // its band now overlaps the one beside it
   EXPECT_FALSE(decode_rules(msg, bl, bs, out, err));
-  EXPECT_STREQ(err.what, "rules.speed_limits: not sorted by s_lo, or overlapping");
+  EXPECT_STREQ(err.what, "rules.speed_limits: two limits hold at one point (overlapping stretches on overlapping bands)");
+  wl[2].d_lo_m = 1.75;
+  wl[1].s_lo_m = -10.0;  // no longer sorted
+  EXPECT_FALSE(decode_rules(msg, bl, bs, out, err));
+  EXPECT_STREQ(err.what, "rules.speed_limits: not sorted by s_lo");
 }
 
 }  // namespace

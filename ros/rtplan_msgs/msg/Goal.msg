@@ -23,7 +23,7 @@ bool goal_has_heading
 float64 goal_heading_lo_rad  # heading interval [rad]
 float64 goal_heading_hi_rad
 # This cycle's traffic rules along the path (rtplan::TrafficRules; docs/traffic_rules.md):
-# limits sorted by s_lo_m, not overlapping; lines with their closed windows (a line
-# closed twice is given twice). Empty: no rules.
+# limits sorted by s_lo_m, no two holding at one point (stretch and band); lines with
+# their closed windows (a line closed twice is given twice). Empty: no rules.
 SpeedLimit[<=32] speed_limits
 StopLine[<=16] stop_lines
