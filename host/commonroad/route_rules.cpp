@@ -148,10 +148,7 @@ RouteRules::RouteRules(const Scenario& sc, const Route& route, const ReferencePa
   d_half_ = bands_ + reach_cols_;
   length_ = path.length();
   grid_ = limit_grid(sc, path, d_step_, d_half_);
-  std::vector<std::optional<double>> own;
-  for (std::size_t k = 0; k < grid_.size() / row(); ++k) own.push_back(column_limit(k, 0));
-  limits_ = limit_stretches(own, 0, length_);
-  build_bands();
+  build_limits();
   for (std::size_t i = 0; i < route.lanelets.size(); ++i)
     if (std::optional<RouteStopLine> line = stop_line_of(sc, route, i, path)) lines_.push_back(*line);
   std::sort(lines_.begin(), lines_.end(), [](const RouteStopLine& x, const RouteStopLine& y) { return x.s < y.s; });
@@ -189,17 +186,24 @@ std::optional<double> RouteRules::column_limit(std::size_t k, int j) const {
   return lowest;
 }
 
-void RouteRules::build_bands() {
+void RouteRules::build_limits() {
   const std::size_t samples = grid_.size() / row();
-  // Each sample's bands: the column limits, each the lowest within a sample along s too.
+  // Each sample's column limits, once; the path's own are column 0's.
+  std::vector<std::vector<std::optional<double>>> columns(samples);
+  std::vector<std::optional<double>> own(samples);
+  for (std::size_t k = 0; k < samples; ++k) {
+    for (int j = -bands_; j <= bands_; ++j) columns[k].push_back(column_limit(k, j));
+    own[k] = columns[k][static_cast<std::size_t>(bands_)];
+  }
+  limits_ = limit_stretches(own, 0, length_);
+  // The bands: each column the lowest within a sample along s too (as limit_stretches does).
   std::vector<std::vector<std::optional<double>>> at(samples);
-  for (std::size_t k = 0; k < samples; ++k)
-    for (int j = -bands_; j <= bands_; ++j) {
-      std::optional<double> v;
-      for (std::size_t n = k == 0 ? 0 : k - 1; n <= std::min(k + 1, samples - 1); ++n)
-        if (const std::optional<double> c = column_limit(n, j)) v = v ? std::min(*v, *c) : *c;
-      at[k].push_back(v);
-    }
+  for (std::size_t k = 0; k < samples; ++k) {
+    at[k] = columns[k];
+    for (std::size_t n = k == 0 ? 0 : k - 1; n <= std::min(k + 1, samples - 1); ++n)
+      for (std::size_t j = 0; j < at[k].size(); ++j)
+        if (const std::optional<double>& c = columns[n][j]; c && (!at[k][j] || *c < *at[k][j])) at[k][j] = c;
+  }
   BandStretches stretches(d_step_, bands_);
   for (std::size_t k = 0; k < samples; ++k) stretches.add(k, at[k]);
   banded_ = stretches.finish(kLimitSpacing, length_);

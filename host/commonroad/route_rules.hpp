@@ -101,8 +101,8 @@ private:
   /// The limit binding a centre at sample k and band column j (-bands_..bands_): the lowest
   /// within `lateral` across.
   [[nodiscard]] std::optional<double> column_limit(std::size_t k, int j) const;
-  /// The stretches and bands of the whole path (banded_).
-  void build_bands();
+  /// The path's own limits (limits_) and its stretches and bands (banded_).
+  void build_limits();
   [[nodiscard]] std::size_t row() const { return static_cast<std::size_t>(2 * d_half_ + 1); }
 
   const Scenario* sc_ = nullptr;
