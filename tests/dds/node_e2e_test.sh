@@ -27,6 +27,7 @@ cleanup() {
   [ -n "$probe_pid" ] && kill -9 "$probe_pid" 2>/dev/null || true
 }
 trap cleanup EXIT
+kNoStale=60000  # [ms]: no stale-state brake in a run compared bit for bit
 start_node() {
   "$rtplan" node --sync-wait-ms 200 --stale-timeout-ms "${1:-500}" --verbose >>"$work/node.log" 2>&1 &
   node_pid=$!
@@ -36,7 +37,10 @@ id=$(basename "$scenario" .xml)
 
 case "$mode" in
 equal)
-  start_node
+  # Bit for bit needs every plan to answer its state: a stale-state brake (no state for the
+  # timeout, wall clock) is what `faults` tests, and a loaded machine (make test -j2) has
+  # held a step back 500 ms (CI: ego.csv differed at step 1 after "stale ego state").
+  start_node "$kNoStale"
   "$rtplan" sim --dds --out "$work/dds" "$scenario" >"$work/dds.txt" || fail "sim --dds exited $?"
   "$rtplan" sim --wire --out "$work/wire" "$scenario" >/dev/null
   "$rtplan" sim --out "$work/plain" "$scenario" >/dev/null
@@ -148,7 +152,7 @@ clock)
   echo "clock: a state stamped 42 s after the epoch is stale by the wall clock"
   ;;
 autoware-path)
-  start_node
+  start_node "$kNoStale"  # compared bit for bit, as in `equal`
   "$rtplan" sim --dds --reference-source autoware-path --out "$work/dds" "$scenario" >"$work/dds.txt" || fail "sim --dds exited $?"
   "$rtplan" sim --wire --out "$work/wire" "$scenario" >/dev/null
   grep -q '"outcome": "goal_reached"' "$work/dds/summary.json" || fail "no goal with the Autoware Path: $(cat "$work/dds.txt")"
