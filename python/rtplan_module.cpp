@@ -225,6 +225,7 @@ py::dict cost_dict(const CostTerms& c) {
   d["goal"] = c.goal;
   d["goal_missed"] = static_cast<double>(c.goal_missed);
   d["goal_hold"] = static_cast<double>(c.goal_hold);
+  d["goal_left"] = static_cast<double>(c.goal_left);
   d["total"] = c.total;
   return d;
 }

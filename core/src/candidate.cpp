@@ -73,10 +73,11 @@ CostTerms cost_terms(const LongitudinalProfiles& lon, std::size_t p, const doubl
                                   config.prox_distance);
   if (ctx.goal != nullptr && ctx.goal->active) {
     t.goal = goal_miss(lon.s[p], d, k.v, lon.ref_cos[p], lon.ref_sin[p], k.q, k.dp, *ctx.goal);
-    t.goal_missed = t.goal > 0.0 ? 1.0F : 0.0F;
+    t.goal_missed = t.goal > 0.0 ? 1 : 0;
   } else if (ctx.goal != nullptr && ctx.goal->hold) {
     t.goal_hold = static_cast<float>(goal_miss(lon.s[p], d, k.v, lon.ref_cos[p], lon.ref_sin[p], k.q, k.dp, *ctx.goal));
   }
+  if (ctx.goal != nullptr) t.goal_left = goal_left(lon.s[p], d, *ctx.goal) ? 1 : 0;
   t.total = weighted_total(t, config);
   return t;
 }

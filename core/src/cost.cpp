@@ -30,7 +30,7 @@ double weighted_total(const CostTerms& t, const CostConfig& c) {
   return c.w_ref * t.ref + c.w_vel * t.vel + c.w_lat_acc * t.lat_acc + c.w_lon_acc * t.lon_acc +
          c.w_lon_jerk * t.lon_jerk + c.w_lat_jerk * t.lat_jerk + c.w_prox * t.prox + c.w_target * t.target +
          c.w_goal * t.goal + c.w_goal_miss * static_cast<double>(t.goal_missed) +
-         c.w_goal_hold * static_cast<double>(t.goal_hold);
+         c.w_goal_hold * static_cast<double>(t.goal_hold) + c.w_goal_stay * static_cast<double>(t.goal_left);
 }
 
 namespace {

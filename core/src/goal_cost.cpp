@@ -59,6 +59,28 @@ PreparedGoal prepare_goal(const GoalRegion& g, std::size_t points, double dt, do
   return p;
 }
 
+namespace {
+
+/// The offset [m] of d beyond the goal's slices nearest s; -1 outside the goal's stretch
+/// (half a spacing beyond either end still counts).
+double lateral_excess(double s, double d, const GoalRegion& g) {
+  const std::size_t n = g.slices.size();
+  const double s_end = g.s0 + static_cast<double>(n - 1) * g.ds;
+  if (excess(s, g.s0 - 0.5 * g.ds, s_end + 0.5 * g.ds) > 0.0) return -1.0;
+  const SliceIndex k = nearest_slices((s - g.s0) / g.ds, n);
+  return std::fmin(excess(d, g.slices[k.hi].d_lo, g.slices[k.hi].d_hi), excess(d, g.slices[k.lo].d_lo, g.slices[k.lo].d_hi));
+}
+
+}  // namespace
+
+void mark_inside(PreparedGoal& goal, double s, double d) {
+  goal.inside = (goal.active || goal.hold) && goal.region.v_lo <= 0.0 && lateral_excess(s, d, goal.region) == 0.0;
+}
+
+bool goal_left(const double* s, const double* d, const PreparedGoal& goal) {
+  return goal.inside && lateral_excess(s[goal.step_hi], d[goal.step_hi], goal.region) > 0.0;
+}
+
 double goal_miss(const double* s, const double* d, const double* v, const double* ref_cos, const double* ref_sin,
                  const double* q, const double* dp, const PreparedGoal& goal) {
   if (!goal.active && !goal.hold) return 0.0;
@@ -66,11 +88,7 @@ double goal_miss(const double* s, const double* d, const double* v, const double
   const std::size_t n = g.slices.size();
   const double s_end = g.s0 + static_cast<double>(n - 1) * g.ds;
   if (goal.hold) {
-    const std::size_t i = goal.step_hi;
-    if (excess(s[i], g.s0 - 0.5 * g.ds, s_end + 0.5 * g.ds) > 0.0) return 0.0;
-    const SliceIndex k = nearest_slices((s[i] - g.s0) / g.ds, n);
-    const double md = std::fmin(excess(d[i], g.slices[k.hi].d_lo, g.slices[k.hi].d_hi),
-                                excess(d[i], g.slices[k.lo].d_lo, g.slices[k.lo].d_hi));
+    const double md = std::fmax(0.0, lateral_excess(s[goal.step_hi], d[goal.step_hi], g));
     return md * md;
   }
   double best = kInfinity;

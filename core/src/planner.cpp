@@ -134,6 +134,7 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   // A goal no profile reaches this cycle does not count: its miss would only reward
   // rushing towards it from afar.
   if (goal_.active && !goal_within_reach()) goal_.active = false;
+  mark_inside(goal_, start_.s, start_.d);
   const std::uint64_t t1 = now();
   // 6. The obstacles within reach of some candidate: swept shapes and Frenet positions.
   prepare_obstacles(input);

@@ -91,6 +91,7 @@ void check_cost(Checker& c, const CostConfig& w) {
   c.require(std::isfinite(w.w_goal) && w.w_goal >= 0.0 && w.w_goal <= kMaxWeight, "cost.w_goal must be in [0, 1e6]");
   c.require(std::isfinite(w.w_goal_miss) && w.w_goal_miss >= 0.0 && w.w_goal_miss <= kMaxWeight, "cost.w_goal_miss must be in [0, 1e6]");
   c.require(std::isfinite(w.w_goal_hold) && w.w_goal_hold >= 0.0 && w.w_goal_hold <= kMaxWeight, "cost.w_goal_hold must be in [0, 1e6]");
+  c.require(std::isfinite(w.w_goal_stay) && w.w_goal_stay >= 0.0 && w.w_goal_stay <= kMaxWeight, "cost.w_goal_stay must be in [0, 1e6]");
   c.require(std::isfinite(w.goal_speed_time) && w.goal_speed_time >= 0.0 && w.goal_speed_time <= 60.0,
             "cost.goal_speed_time must be in [0, 60] s");
   c.require(std::isfinite(w.goal_heading_margin) && w.goal_heading_margin >= 0.0 && w.goal_heading_margin <= 0.5,

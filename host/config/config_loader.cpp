@@ -114,6 +114,7 @@ std::vector<ConfigField> config_fields(PlannerConfig& c) {
       r("cost.desired_speed", "m/s", c.cost.desired_speed), r("cost.w_prox", "1/m^2", c.cost.w_prox),
       r("cost.w_target", "1/m^2", c.cost.w_target), r("cost.w_goal", "1/m^2", c.cost.w_goal), r("cost.w_goal_miss", "-", c.cost.w_goal_miss),
       r("cost.w_goal_hold", "1/m^2", c.cost.w_goal_hold),
+      r("cost.w_goal_stay", "-", c.cost.w_goal_stay),
       r("cost.goal_speed_time", "s", c.cost.goal_speed_time), r("cost.goal_heading_margin", "rad", c.cost.goal_heading_margin),
       r("cost.prox_distance", "m", c.cost.prox_distance), b("collision.check_all", c.collision.check_all), b("collision.prune", c.collision.prune),
       r("collision.road_tolerance", "m", c.collision.road_tolerance),

@@ -20,7 +20,8 @@ nlohmann::json cost_json(const CostTerms& c) {
   nlohmann::json j = {{"ref", c.ref},           {"vel", c.vel},           {"lat_acc", c.lat_acc},
                       {"lon_acc", c.lon_acc},   {"lon_jerk", c.lon_jerk}, {"lat_jerk", c.lat_jerk},
                       {"prox", c.prox},         {"target", c.target},     {"goal", c.goal},
-                      {"goal_missed", static_cast<double>(c.goal_missed)}, {"goal_hold", static_cast<double>(c.goal_hold)}};
+                      {"goal_missed", static_cast<double>(c.goal_missed)}, {"goal_hold", static_cast<double>(c.goal_hold)},
+                      {"goal_left", static_cast<double>(c.goal_left)}};
   j["total"] = std::isfinite(c.total) ? nlohmann::json(c.total) : nlohmann::json(nullptr);
   return j;
 }

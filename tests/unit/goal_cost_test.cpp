@@ -102,6 +102,7 @@ TEST(GoalCost, JHoldLeansThePlanIntoTheGoalBeforeItsWindow) {
   in.goal.t_lo = 8.0;
   in.goal.t_hi = 9.0;
   double hold[2] = {0.0, 0.0};
+  config.cost.w_goal_stay = 0.0;  // the car starts inside the goal: J_stay alone would keep it there
   for (const int with : {0, 1}) {
     config.cost.w_goal_hold = with * 100.0;
     ASSERT_EQ(planner->init(config, default_reference_path()), PlanStatus::Ok);
@@ -110,11 +111,90 @@ TEST(GoalCost, JHoldLeansThePlanIntoTheGoalBeforeItsWindow) {
     in.goal.s0 = out->start.s - 20.0;  // the car is in the goal's stretch, and stays in it
     ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
     EXPECT_EQ(out->cost.goal, 0.0);
-    EXPECT_EQ(out->cost.goal_missed, 0.0F);
+    EXPECT_EQ(out->cost.goal_missed, 0);
     hold[with] = static_cast<double>(out->cost.goal_hold);
   }
   EXPECT_GT(hold[0], 0.0);  // on the path: 0.7 m beside the goal
   EXPECT_LT(hold[1], hold[0]);
+}
+
+TEST(GoalCost, JStayMarksAPlanThatLeavesSidewaysTheGoalTheCarIsIn) {
+  // The stretch is s 19.5..39.5 at offsets [1, 2] m; the window opens beyond the horizon.
+  Region r;
+  r.g.t_lo = 3.5;
+  r.g.t_hi = 5.0;
+  PreparedGoal p = prepare_goal(r.g, kN, 0.1, 4.5, 1.0);
+  mark_inside(p, 25.0, 1.5);
+  EXPECT_TRUE(p.inside);
+  const Path leaves(0.5, 0.5, 0.0), stays(0.5, 1.5, 0.0);  // end at s = 1.5 m after 25
+  Path leaves_at(0.0, 0.5, 0.0), stays_at(0.0, 1.5, 0.0);
+  for (std::size_t i = 0; i < kN; ++i) leaves_at.s[i] = stays_at.s[i] = 25.0 + leaves.s[i];
+  EXPECT_TRUE(goal_left(leaves_at.s, leaves_at.d, p));
+  EXPECT_FALSE(goal_left(stays_at.s, stays_at.d, p));
+  Path ahead(0.0, 0.5, 0.0);  // ends beyond the stretch: not beside it
+  for (std::size_t i = 0; i < kN; ++i) ahead.s[i] = 25.0 + 1.0 * static_cast<double>(i);
+  EXPECT_FALSE(goal_left(ahead.s, ahead.d, p));
+  // Not inside now: beside the slices, before the stretch, or a goal that asks for speed.
+  mark_inside(p, 25.0, 0.5);
+  EXPECT_FALSE(p.inside);
+  EXPECT_FALSE(goal_left(leaves_at.s, leaves_at.d, p));
+  mark_inside(p, 10.0, 1.5);
+  EXPECT_FALSE(p.inside);
+  r.g.v_lo = 2.0;
+  p = prepare_goal(r.g, kN, 0.1, 4.5, 1.0);
+  mark_inside(p, 25.0, 1.5);
+  EXPECT_FALSE(p.inside);
+  // A window within the horizon: the last step of the window counts (2.5 s, step 25).
+  r.g.v_lo = 0.0;
+  r.g.t_lo = 2.0;
+  r.g.t_hi = 2.5;
+  p = prepare_goal(r.g, kN, 0.1, 4.5, 1.0);
+  mark_inside(p, 25.0, 1.5);
+  ASSERT_TRUE(p.inside);
+  Path late(0.0, 1.5, 0.0);
+  for (std::size_t i = 0; i < kN; ++i) late.s[i] = 25.0;
+  for (std::size_t i = 26; i < kN; ++i) late.d[i] = 0.5;  // leaves only after the window
+  EXPECT_FALSE(goal_left(late.s, late.d, p));
+  late.d[25] = 0.5;
+  EXPECT_TRUE(goal_left(late.s, late.d, p));
+}
+
+TEST(GoalCost, JStayKeepsACarInTheGoalLaneBehindAQueueItWouldPass) {
+  // A goal lane 1.75 m either side of the path along 200 m, its window at 8 to 9 s, and a
+  // car crawling at 1 m/s 15 m ahead in it. The car would pass it (J_vel); J_stay keeps it.
+  auto planner = std::make_unique<Planner>();
+  auto out = std::make_unique<PlannerOutput>();
+  PlannerConfig config;
+  config.pursuit.enabled = false;
+  PlannerInput in = default_planner_input();
+  const Pose start = default_road_pose(20.0, 0.0);
+  in.ego.x = start.x;
+  in.ego.y = start.y;
+  in.ego.theta = start.theta;
+  in.ego.v = 8.0;
+  in.desired_speed = 13.0;
+  Obstacle slow;
+  slow.current = default_road_pose(35.0, 0.0);
+  slow.speed = 1.0;
+  const Obstacle queue[] = {slow};
+  in.obstacles = queue;
+  GoalSlice slices[100];
+  for (GoalSlice& s : slices) s = {-1.75, 1.75};
+  in.goal.slices = slices;
+  in.goal.ds = 2.0;
+  in.goal.s0 = 0.0;
+  in.goal.t_lo = 8.0;
+  in.goal.t_hi = 9.0;
+  double end_d[2] = {0.0, 0.0};
+  for (const int with : {0, 1}) {
+    config.cost.w_goal_stay = with * 100000.0;
+    ASSERT_EQ(planner->init(config, default_reference_path()), PlanStatus::Ok);
+    ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+    end_d[with] = out->trajectory[config.horizon.steps].d;
+    EXPECT_EQ(out->cost.goal_left, with ? 0 : 1);
+  }
+  EXPECT_GT(std::fabs(end_d[0]), 1.75);  // without J_stay: beside the goal lane, passing
+  EXPECT_LE(std::fabs(end_d[1]), 1.75);  // with it: behind the queue, in the goal lane
 }
 
 TEST(GoalCost, InsideAtOneStepOfTheWindowIsNoMiss) {
@@ -260,7 +340,7 @@ TEST(GoalCost, MeetingTheGoalOutweighsASmallSquaredMissByWGoalMiss) {
     ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
     in.goal.s0 = out->start.s + 2.0 * in.ego.v - 10.0;
     ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
-    EXPECT_EQ(out->cost.goal_missed, with ? 0.0F : 1.0F);
+    EXPECT_EQ(out->cost.goal_missed, with ? 0 : 1);
     EXPECT_EQ(out->cost.goal > 0.0, !with);
     if (!with) {
       EXPECT_LT(out->cost.goal, 0.1);  // a near miss, not an unreachable goal

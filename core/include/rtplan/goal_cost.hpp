@@ -22,6 +22,9 @@ struct PreparedGoal {
   double heading_chord_half = 2.0;  ///< 2 sin(half width / 2), the chord of the half width
   double heading_length = 0.0;    ///< a heading miss counts as this lever arm [m]
   double speed_time = 0.0;        ///< a speed miss counts as this time [s]
+  /// The car is in the region's stretch and inside its slice now, and standing meets the
+  /// region's speed (mark_inside): a plan that leaves it sideways pays J_stay.
+  bool inside = false;
 };
 
 /// What is wrong with `g` (not finite, unordered, beyond capacity), or nullptr if nothing.
@@ -40,6 +43,17 @@ PreparedGoal prepare_goal(const GoalRegion& g, std::size_t points, double dt, do
 /// (q_i, dp_i) = (1 - kappa_r d, d'). Holding (PreparedGoal::hold), J_hold: the offset
 /// outside the slices at the last step, squared, if that step lies in the goal's stretch
 /// (half a spacing beyond either end counts), else 0.
+/// Sets `goal.inside` for a car at (s, d) [m] now: in the goal's stretch, inside its
+/// slice, and the goal's speed interval admits standing.
+void mark_inside(PreparedGoal& goal, double s, double d);
+
+/// J_stay: whether `goal.inside` and the Frenet path (s_i, d_i) ends, at the last step of
+/// the window within the horizon (the last step while holding), in the goal's stretch but
+/// beside its slice. A car already in a goal lane that only has to be there when
+/// the window opens stays in it: a queue it would pass fills the lane it has to come back
+/// to, and waiting in it costs nothing the goal asks for.
+bool goal_left(const double* s, const double* d, const PreparedGoal& goal);
+
 double goal_miss(const double* s, const double* d, const double* v, const double* ref_cos, const double* ref_sin,
                  const double* q, const double* dp, const PreparedGoal& goal);
 

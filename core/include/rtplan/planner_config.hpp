@@ -84,6 +84,11 @@ struct CostConfig {
   /// leave it for a gap it cannot come back from in time. A tenth of w_goal: a lean, not
   /// a wall (its full weight kept cars behind what they had to pass).
   double w_goal_hold = 100.0;
+  /// Weight of J_stay [-]: a plan that leaves sideways the goal the car is already in
+  /// (rtplan/goal_cost.hpp goal_left). A wall, above any speed cost a queue in the goal
+  /// lane makes (J_vel of 31 points at 20 m/s below v_des is 12,400): only a collision
+  /// or the road makes the car leave.
+  double w_goal_stay = 100000.0;
   double goal_speed_time = 1.0;  ///< J_goal counts a speed outside the goal's interval over this time as distance [s]
   /// J_goal counts the goal's heading interval shrunk by this at each end (at most a
   /// quarter of its width): a plan that ends at the very edge is missed by a hair [rad]
