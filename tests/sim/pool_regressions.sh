@@ -12,6 +12,10 @@ cases=(
   "DEU_Lohmar-21_1_T-1|goal_reached||goal lane held"
   "CHN_Qingdao-18_2_T-1|goal_reached||goal lane held"
   "USA_Washington-34_15_T-1|goal_reached||goal lane held"
+  # The same goal with the lane queued to its end: a lean let the car pass the queue (J_vel
+  # outweighs a few decimetres squared); inside the goal now, it stays (J_stay, cost.w_goal_stay).
+  "DEU_Flensburg-43_1_T-1|goal_reached||goal lane queued, stayed in"
+  "DEU_Flensburg-65_1_T-1|goal_reached||goal lane queued, stayed in"
   # A goal of time only at a roundabout: its 500 m route went round over itself and was
   # refused (PathSelfIntersecting); routed as far as the car gets in its time now.
   "ESP_Toledo-10_1_T-1|goal_reached||time-only route"
@@ -50,7 +54,8 @@ done
 # The checker agrees with every goal reached but borregas (it takes the ego's own recording,
 # from step 0, for an obstacle: see the closing note of issue 39).
 /usr/bin/python3 "$checker/score_sim.py" --jobs 2 "$work/out" "${files[@]/#/$work/files/}" >"$work/score.txt" 2>&1 || true
-for stem in DEU_Lohmar-21_1_T-1 CHN_Qingdao-18_2_T-1 USA_Washington-34_15_T-1 ESP_Toledo-10_1_T-1 ZAM_Sandra-4213; do
+for stem in DEU_Lohmar-21_1_T-1 CHN_Qingdao-18_2_T-1 USA_Washington-34_15_T-1 DEU_Flensburg-43_1_T-1 DEU_Flensburg-65_1_T-1 \
+  ESP_Toledo-10_1_T-1 ZAM_Sandra-4213; do
   grep -q "^$stem"$'\t'".*goal_reached"$'\t'"verified=yes" "$work/out/verdicts.txt" || { echo "FAIL $stem: the checker does not verify it"; fail=1; }
 done
 exit $fail
