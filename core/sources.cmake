@@ -2,6 +2,7 @@
 # project's CMakeLists.txt and by zephyr/CMakeLists.txt).
 set(RTPLAN_CORE_SOURCE_FILES
   src/arc_length_lateral.cpp
+  src/arrival_speed.cpp
   src/capacity.cpp
   src/candidate.cpp
   src/cost.cpp

@@ -13,7 +13,7 @@ rtplan_test(rtplan_unit_test
   SOURCES unit/polynomial_test.cpp unit/portable_math_test.cpp unit/reference_path_test.cpp unit/frenet_test.cpp
           unit/feasibility_test.cpp unit/cost_test.cpp unit/sampler_test.cpp unit/fixed_vector_test.cpp
           unit/planner_test.cpp unit/geometry_test.cpp unit/geometry_oracle_test.cpp unit/collision_test.cpp
-          unit/trajectory_verifier_test.cpp unit/goal_cost_test.cpp unit/goal_pursuit_test.cpp unit/road_test.cpp unit/road_fit_test.cpp
+          unit/trajectory_verifier_test.cpp unit/goal_cost_test.cpp unit/goal_pursuit_test.cpp unit/arrival_speed_test.cpp unit/road_test.cpp unit/road_fit_test.cpp
           unit/refinement_test.cpp unit/names_test.cpp unit/nearest_obstacles_test.cpp unit/primary_resample_test.cpp
           unit/supervisor_test.cpp unit/swept_footprints_test.cpp unit/obstacle_set_test.cpp unit/broad_phase_test.cpp
           unit/cost_bound_test.cpp unit/pruning_test.cpp unit/drivable_fallback_test.cpp unit/in_step_collision_test.cpp

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "rtplan/arrival_speed.hpp"
+
 namespace rtplan {
 namespace {
 
@@ -77,6 +79,12 @@ void inner_speeds(const GoalRegion& g, const PursuitConfig& c, double& lo, doubl
   hi = g.v_hi - m;
 }
 
+/// The speed that covers `distance` [m] in `time` [s] where the limits on the way slow the
+/// car on part of it (distance / time where none does) [m/s].
+double on_time(const PursuitContext& x, double distance, double time) {
+  return arrival_speed(x.limits, x.s, x.limit_d, distance, time, x.limit_margin);
+}
+
 /// The speed asked for with the car at `s_ego` and the goal at `a` [m/s].
 double goal_speed(const GoalRegion& g, const PursuitConfig& c, const PursuitContext& x, double cruise, const Aim& a) {
   double v = cruise;
@@ -86,13 +94,13 @@ double goal_speed(const GoalRegion& g, const PursuitConfig& c, const PursuitCont
   const bool open = !g.has_time || (g.t_lo <= c.timing_horizon && g.t_hi >= 0.0);
   const bool in_stretch = x.s >= a.first && x.s <= a.last;
   if (g.has_time && t_mid > c.timing_horizon) {
-    v = clamp(cruise, max(0.0, a.lo - x.s) / t_mid, max(0.0, a.hi - x.s) / t_mid);
+    v = clamp(cruise, on_time(x, a.lo - x.s, t_mid), on_time(x, a.hi - x.s, t_mid));
   } else if (g.has_time && open && x.s < a.first) {
     // Late, the window still open: the goal's start by the middle of what is left of the
     // window is what is left to aim at (the middle of the goal would divide by almost
     // nothing). The speed the car has where that is on time: the cruise would rush it
     // through a short goal and past the goal's heading.
-    v = max(min(cruise, x.v), (a.first - x.s) / max(t_mid, c.timing_horizon));
+    v = max(min(cruise, x.v), on_time(x, a.first - x.s, max(t_mid, c.timing_horizon)));
   }
   const double remaining = a.middle - x.s;
   if (is_stop_goal(g, c)) {

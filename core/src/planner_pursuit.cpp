@@ -53,6 +53,9 @@ Pursuit Planner::steer_to_goal(const PlannerInput& input) const {
                    .path_length = path_.length(),
                    .projection_width = path_.projection_width()};
   heading_stretch(input.goal, x);
+  x.limits = input.rules.speed_limits;
+  x.limit_d = start_.d;
+  x.limit_margin = config_.rules.speed_margin;
   Pursuit p = pursue(input.goal, config_.pursuit, x);
   if (input.target) p.target = input.target;  // the caller's own arrival target wins
   else if (!room_for_target()) p.target.reset();  // a grid that leaves no room keeps J_goal only

@@ -90,6 +90,25 @@ TEST_F(GoalPursuitTest, ATimeWindowAheadSetsASpeedThatIsInTheGoalsMiddleAtTheWin
   EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 50.0 / 15.0);
 }
 
+TEST_F(GoalPursuitTest, ALowerLimitOnTheWayIsCountedByTheArrivalLaw) {
+  // Middle in 10 s, 50 m ahead, arrival band 0: 5 m/s. A 2.778 m/s limit over the last 10 m
+  // before the middle takes 10 / 2.678 s of it, so the 40 m before go faster.
+  goal.has_time = true;
+  goal.t_lo = 8.0;
+  goal.t_hi = 12.0;
+  config.arrival_band = 0.0;
+  x.cruise = 13.0;
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 5.0);
+  const SpeedLimit zone[] = {{50.0, 80.0, 2.778}};
+  x.limits = zone;
+  x.limit_margin = 0.1;
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 40.0 / (10.0 - 10.0 / 2.678));
+  // In a band beside the car it does not count.
+  const SpeedLimit beside[] = {{50.0, 80.0, 2.778, 2.5, 6.0}};
+  x.limits = beside;
+  EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 5.0);
+}
+
 TEST_F(GoalPursuitTest, LateForAnOpenWindowTheCarReachesTheGoalsStartInTimeAndKeepsItsOwnSpeedWhereThatDoes) {
   // The window open, 0.8 s of it left: its middle (0.4 s) is within timing_horizon, so the
   // goal's start (55.5 m) is aimed at by max(middle, timing_horizon) = 0.5 s.

@@ -7,11 +7,14 @@
 #include <cstdint>
 
 #include <optional>
+#include <span>
 
 #include "rtplan/goal_region.hpp"
 #include "rtplan/longitudinal_target.hpp"
 
 namespace rtplan {
+
+struct SpeedLimit;  // rtplan/traffic_rules.hpp (which includes this header through planner_config.hpp)
 
 /// How `plan` pursues a goal region (PlannerConfig::pursuit).
 struct PursuitConfig {
@@ -70,6 +73,12 @@ struct PursuitContext {
   bool heading_stretch = false;
   double heading_s_lo = 0.0;  ///< [m]
   double heading_s_hi = 0.0;  ///< [m]
+  /// The speed limits on the way (sorted by s_lo, as TrafficRules has them): the arrival
+  /// law counts the time their stretches take at limit - `limit_margin`, in the band at
+  /// offset `limit_d` (rtplan/arrival_speed.hpp).
+  std::span<const SpeedLimit> limits{};
+  double limit_d = 0.0;       ///< [m]
+  double limit_margin = 0.0;  ///< [m/s]
 };
 
 /// What `plan` drives with this cycle.
