@@ -56,6 +56,7 @@ Pursuit Planner::steer_to_goal(const PlannerInput& input) const {
   x.limits = input.rules.speed_limits;
   x.limit_d = start_.d;
   x.limit_margin = config_.rules.speed_margin;
+  x.limit_decel = config_.rules.limit_decel;
   Pursuit p = pursue(input.goal, config_.pursuit, x);
   if (input.target) p.target = input.target;  // the caller's own arrival target wins
   else if (!room_for_target()) p.target.reset();  // a grid that leaves no room keeps J_goal only

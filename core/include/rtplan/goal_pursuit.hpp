@@ -79,6 +79,7 @@ struct PursuitContext {
   std::span<const SpeedLimit> limits{};
   double limit_d = 0.0;       ///< [m]
   double limit_margin = 0.0;  ///< [m/s]
+  double limit_decel = 1.5;   ///< a lower limit ahead is braked for at this [m/s^2], > 0
 };
 
 /// What `plan` drives with this cycle.
