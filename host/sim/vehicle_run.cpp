@@ -39,7 +39,7 @@ bool VehicleRun::start() {
     return false;
   }
   if (const std::string err = setup(); !err.empty()) {
-    end(RunOutcome::Error, err);
+    if (!started_in_goal(err)) end(RunOutcome::Error, err);
     return false;
   }
   // Step 0 is judged like every other: a start inside an obstacle or off the road is
@@ -47,6 +47,27 @@ bool VehicleRun::start() {
   if (const std::optional<RunOutcome> e = check_step(pp_.initial.step)) {
     end(*e, end_message_);
     return false;
+  }
+  return true;
+}
+
+bool VehicleRun::started_in_goal(const std::string& why_no_drive) {
+  // A start that already meets a goal needs no route (a test file without lanelets, or
+  // one that starts far from its map): judged at step 0 like any start, it ends there.
+  const EgoSample start{0.0, pp_.initial.x, pp_.initial.y, pp_.initial.theta, pp_.initial.v, pp_.initial.a, 0.0};
+  if (!goal_reached(sc_, pp_, pp_.initial.step, start)) return false;
+  cfg_ = opt_.config;
+  if (role_.length) cfg_.vehicle.length = *role_.length;
+  if (role_.width) cfg_.vehicle.width = *role_.width;
+  ego_ = start;
+  res_.ego = {ego_};
+  res_.config = cfg_;
+  judge_ = std::make_unique<RoadJudge>(sc_, opt_.road_tolerance);
+  if (const std::optional<RunOutcome> e = check_step(pp_.initial.step)) {
+    end(*e, end_message_);
+  } else {
+    res_.time_to_goal_s = 0.0;
+    end(RunOutcome::GoalReached, "the initial state meets the goal; not driven (" + why_no_drive + ")");
   }
   return true;
 }

@@ -85,6 +85,10 @@ public:
 
 private:
   std::string setup();
+  /// Ends the run at step 0 if the initial state already meets a goal (goal reached, or what
+  /// step 0's judge finds), though `why_no_drive` (setup's error) leaves nothing to drive on;
+  /// whether it did.
+  bool started_in_goal(const std::string& why_no_drive);
   std::string init_on_route(const PlannerConfig& base, commonroad::Route& route);
   double desired_speed(int step) const;
   PlanStatus plan_cycle(int step);
