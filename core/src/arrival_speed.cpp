@@ -20,41 +20,76 @@ struct Travel {
   bool stops = false;  ///< a limit of margin or less on the way: it cannot be passed
 };
 
-/// Time over [s0, s0 + distance] at v, min(v, limit - margin) on the limited stretches of the
-/// band at d, with the braking down to each lower limit ahead at decel: (v - l)/decel over
-/// (v^2 - l^2)/(2 decel), which at v would take (v + l)(v - l)/(2 decel v), so it costs
-/// (v - l)^2 / (2 decel v) more. Every term is convex in v, so the time is.
-Travel travel(std::span<const SpeedLimit> limits, double s0, double d, double distance, double margin, double decel,
-              double v) {
+/// One set of stretches (sorted by s_lo, none overlapping in the band at d) walked along
+/// [s0, s1]: the limit that holds at a point and where that changes next.
+class Walk {
+ public:
+  Walk(std::span<const SpeedLimit> l, double d, double margin) : l_(l), d_(d), margin_(margin) {}
+  /// The limit less the margin at `s` (+inf where none holds) [m/s]; `next` lowered to the
+  /// next arc length where it changes. Calls come with growing s.
+  double at(double s, double& next) {
+    while (k_ < l_.size() && (l_[k_].s_hi <= s || d_ < l_[k_].d_lo || d_ >= l_[k_].d_hi)) ++k_;
+    if (k_ == l_.size()) return kInfinity;
+    if (l_[k_].s_lo > s) {
+      next = std::fmin(next, l_[k_].s_lo);
+      return kInfinity;
+    }
+    next = std::fmin(next, l_[k_].s_hi);
+    return l_[k_].v - margin_;
+  }
+
+ private:
+  std::span<const SpeedLimit> l_;
+  double d_, margin_;
+  std::size_t k_ = 0;
+};
+
+/// Braking down to each limit of `l` below v ahead of s0 (in the band at d) at decel: (v -
+/// l) / decel over (v^2 - l^2) / (2 decel), which at v takes (v + l)(v - l) / (2 decel v),
+/// so it costs (v - l)^2 / (2 decel v) more; convex in v.
+void add_braking(std::span<const SpeedLimit> l, double s0, double s1, double d, double margin, double decel, double v,
+                 Travel& r) {
+  for (const SpeedLimit& x : l) {
+    if (x.s_lo >= s1) break;
+    if (x.s_lo <= s0 || d < x.d_lo || d >= x.d_hi) continue;
+    const double lim = x.v - margin;
+    if (lim >= v || lim <= 0.0) continue;
+    r.time += (v - lim) * (v - lim) / (2.0 * decel * v);
+    r.slope += (1.0 - lim * lim / (v * v)) / (2.0 * decel);
+  }
+}
+
+/// Time over [s0, s0 + distance] at v, min(v, limit) on each piece where a limit of either
+/// set holds (the lower of the two where both do), with the braking down to each.
+Travel travel(const ArrivalRoad& road, double s0, double d, double distance, double v) {
   Travel r;
   const double s1 = s0 + distance;
-  double free = distance;
-  for (const SpeedLimit& l : limits) {
-    if (l.s_lo >= s1) break;  // sorted by s_lo
-    if (l.s_hi <= s0 || d < l.d_lo || d >= l.d_hi) continue;
-    const double lim = l.v - margin;
-    if (lim >= v) continue;
-    if (lim <= 0.0) {
+  Walk rules(road.limits, d, road.margin), curves(road.curves, 0.0, 0.0);
+  double free = 0.0;
+  for (double s = s0; s < s1;) {
+    double next = s1;
+    const double lim = std::fmin(rules.at(s, next), curves.at(s, next));
+    const double len = next - s;
+    if (lim >= v) {
+      free += len;
+    } else if (lim <= 0.0) {
       r.stops = true;
       return r;
+    } else {
+      r.time += len / lim;
     }
-    const double len = std::fmin(l.s_hi, s1) - std::fmax(l.s_lo, s0);
-    free -= len;
-    r.time += len / lim;
-    if (l.s_lo > s0) {
-      r.time += (v - lim) * (v - lim) / (2.0 * decel * v);
-      r.slope += (1.0 - lim * lim / (v * v)) / (2.0 * decel);
-    }
+    s = next;
   }
   r.time += free / v;
   r.slope -= free / (v * v);
+  add_braking(road.limits, s0, s1, d, road.margin, road.decel, v, r);
+  add_braking(road.curves, s0, s1, 0.0, 0.0, road.decel, v, r);
   return r;
 }
 
 }  // namespace
 
-double arrival_speed(std::span<const SpeedLimit> limits, double s0, double d, double distance, double time,
-                     double margin, double decel) {
+double arrival_speed(const ArrivalRoad& road, double s0, double d, double distance, double time) {
   if (distance <= 0.0) return 0.0;
   if (time <= 0.0) return kInfinity;
   // distance / time is on time unless a limit below it binds; then the travel time there
@@ -62,7 +97,7 @@ double arrival_speed(std::span<const SpeedLimit> limits, double s0, double d, do
   // smallest one on time. A slope >= 0 while still late: no speed is on time.
   double v = distance / time;
   for (std::size_t step = 0; step < kArrivalSteps; ++step) {
-    const Travel t = travel(limits, s0, d, distance, margin, decel, v);
+    const Travel t = travel(road, s0, d, distance, v);
     if (t.stops) return kInfinity;
     const double late = t.time - time;
     if (late <= kArrivalTolerance * time) return v;

@@ -7,6 +7,50 @@
 #include "rtplan/portable_math.hpp"
 
 namespace rtplan {
+namespace {
+
+/// Cells the curves are looked at in, from the car to the goal's far end (at least
+/// kCurveCellLength each): bounded work per cycle.
+constexpr std::size_t kCurveCells = 96;
+/// The shortest cell [m]: the reference's samples are 0.5 m apart (reference.ds).
+constexpr double kCurveCellLength = 2.0;
+/// Neighbouring cells whose speeds are within this factor of each other are one stretch
+/// (at the lower speed); a stretch per cell would fill the stretches on the first curve.
+constexpr double kCurveMerge = 1.2;
+/// Most curve stretches a cycle counts (the arrival law's work grows with them).
+constexpr std::size_t kMaxCurveStretches = 16;
+
+}  // namespace
+
+std::size_t Planner::curve_stretches(double s_end, std::span<SpeedLimit> out) const {
+  const double length = s_end - start_.s;
+  if (!(length > 0.0) || out.empty()) return 0;
+  const double a = std::fmin(config_.vehicle.a_lat_max, config_.vehicle.friction_max);
+  const double ds = std::fmax(kCurveCellLength, length / static_cast<double>(kCurveCells));
+  std::size_t n = 0;
+  bool open = false;
+  for (std::size_t i = 0; i < kCurveCells; ++i) {
+    const double s = start_.s + static_cast<double>(i) * ds;
+    if (s >= s_end) break;
+    // The sharpest of the cell's ends and middle (kappa_r is piecewise linear).
+    double k = 0.0;
+    for (const double at : {s, s + 0.5 * ds, s + ds}) k = std::fmax(k, std::fabs(path_.eval(at).kappa));
+    const double v = k > 0.0 ? std::sqrt(a / k) : kInfinity;
+    if (v >= config_.sampling.v_max) {
+      open = false;
+      continue;
+    }
+    if (open && v <= kCurveMerge * out[n - 1].v && out[n - 1].v <= kCurveMerge * v) {
+      out[n - 1].s_hi = s + ds;
+      out[n - 1].v = std::fmin(out[n - 1].v, v);
+      continue;
+    }
+    if (n == out.size()) break;
+    out[n++] = {s, s + ds, v};
+    open = true;
+  }
+  return n;
+}
 
 void Planner::heading_stretch(const GoalRegion& g, PursuitContext& x) const {
   if (!g.has_heading || g.slices.empty() || g.heading.hi - g.heading.lo >= 2.0 * pm::kPi) return;
@@ -54,6 +98,11 @@ Pursuit Planner::steer_to_goal(const PlannerInput& input) const {
                    .projection_width = path_.projection_width()};
   heading_stretch(input.goal, x);
   x.limits = input.rules.speed_limits;
+  SpeedLimit curves[kMaxCurveStretches];
+  const GoalRegion& g = input.goal;
+  if (!g.slices.empty())
+    x.curves = std::span<const SpeedLimit>(
+        curves, curve_stretches(std::fmin(path_.length(), g.s0 + (static_cast<double>(g.slices.size()) - 0.5) * g.ds), curves));
   x.limit_d = start_.d;
   x.limit_margin = config_.rules.speed_margin;
   x.limit_decel = config_.rules.limit_decel;

@@ -79,9 +79,17 @@ void Planner::leave_unchecked(PlannerOutput& out) {
 
 bool Planner::check_and_mark(Candidate& c, PlannerOutput& out) {
   ++candidate_checks_;
-  const CollisionResult r = check_candidate(c, out);
+  CollisionResult r = check_candidate(c, out);
   c.collision_checked = true;
-  if (r.reason == RejectReason::None) return true;
+  // Free: its points are within the friction circle, and the steps between them must be
+  // too, as the simulation's judge and the supervisor measure them (a curve at the limit
+  // while speeding up needed 12.3 m/s^2 over a step whose points needed less than 11.5).
+  // out.trajectory is scratch until the selected candidate is written into it.
+  if (r.reason == RejectReason::None) {
+    write_candidate(c, arc_lat_, out.trajectory);
+    if (steps_within_friction(out.trajectory)) return true;
+    r.reason = RejectReason::Curvature;
+  }
   c.reason = r.reason;
   c.fail_step = r.step;
   c.obstacle = static_cast<std::int16_t>(r.obstacle);

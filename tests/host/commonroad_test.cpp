@@ -720,15 +720,16 @@ TEST(ClosedLoop, AnEmergencyPlanIsWithinTheFrictionCircleBetweenItsPointsToo) {
   // to 144 needed 12.3 m/s^2 (the run ended invalid_plan). A fallback whose steps need more
   // than the circle (with the verifier's slack) is no longer chosen: the car drives on with a
   // motion it can drive (since the samples' near ties are settled by their order, issue 42
-  // item 9, until a follower hits it: at step 136 since the arrival law counts the limits on
-  // the way, 138 before; before either, it left the road at step 145).
+  // item 9, until a follower hit it at step 138, at 136 once the arrival law counted the
+  // limits on the way; since it counts the curves too it reaches its goal; before all of
+  // these, it left the road at step 145).
   const Scenario sc = load_scenario(std::string(RTPLAN_SHARED_LARGE_SCENARIOS) + "/CHN_Sha-1_7_T-1.xml");
   sim::SimOptions opt;
   opt.prediction = sim::PredictionSource::Model;
   const sim::SimResult r = sim::run_closed_loop(sc, 0, opt);
   EXPECT_NE(r.outcome, sim::RunOutcome::InvalidPlan) << r.message;
-  EXPECT_EQ(r.outcome, sim::RunOutcome::Collision) << r.message;
-  EXPECT_EQ(r.steps, 136) << r.message;
+  EXPECT_EQ(r.outcome, sim::RunOutcome::GoalReached) << r.message;
+  EXPECT_EQ(r.steps, 165) << r.message;
 }
 
 TEST(ClosedLoop, AStepBeyondTheFrictionCircleEndsTheRunAsAnInvalidPlan) {

@@ -12,12 +12,15 @@ namespace {
 /// Braking so hard it takes no time: the stretches' own time only.
 constexpr double kInstant = 1e12;
 
+/// A road with the posted limits `l` only.
+ArrivalRoad road(std::span<const SpeedLimit> l, double margin, double decel) { return {l, {}, margin, decel}; }
+
 TEST(ArrivalSpeed, WithoutALimitBelowItTheSpeedIsDistanceOverTimeExactly) {
-  EXPECT_EQ(arrival_speed({}, 10.0, 0.0, 50.0, 7.0, 0.1, kInstant), 50.0 / 7.0);
+  EXPECT_EQ(arrival_speed(road(std::span<const SpeedLimit>{}, 0.1, kInstant), 10.0, 0.0, 50.0, 7.0), 50.0 / 7.0);
   const SpeedLimit fast[] = {{0.0, 100.0, 13.9}};
-  EXPECT_EQ(arrival_speed(fast, 10.0, 0.0, 50.0, 7.0, 0.1, kInstant), 50.0 / 7.0);
-  EXPECT_EQ(arrival_speed(fast, 10.0, 0.0, 0.0, 7.0, 0.1, kInstant), 0.0);
-  EXPECT_EQ(arrival_speed(fast, 10.0, 0.0, -3.0, 7.0, 0.1, kInstant), 0.0);
+  EXPECT_EQ(arrival_speed(road(fast, 0.1, kInstant), 10.0, 0.0, 50.0, 7.0), 50.0 / 7.0);
+  EXPECT_EQ(arrival_speed(road(fast, 0.1, kInstant), 10.0, 0.0, 0.0, 7.0), 0.0);
+  EXPECT_EQ(arrival_speed(road(fast, 0.1, kInstant), 10.0, 0.0, -3.0, 7.0), 0.0);
 }
 
 TEST(ArrivalSpeed, ASlowStretchOnTheWayTakesItsTimeAndTheRestIsDrivenFaster) {
@@ -25,14 +28,14 @@ TEST(ArrivalSpeed, ASlowStretchOnTheWayTakesItsTimeAndTheRestIsDrivenFaster) {
   // 30 m need 30 / 6.27 = 4.78 m/s (4 m/s without the limit).
   const SpeedLimit zone[] = {{30.0, 40.0, 2.778}};
   const double t_zone = 10.0 / 2.678;
-  EXPECT_NEAR(arrival_speed(zone, 10.0, 0.0, 40.0, 10.0, 0.1, kInstant), 30.0 / (10.0 - t_zone), 1e-9);
+  EXPECT_NEAR(arrival_speed(road(zone, 0.1, kInstant), 10.0, 0.0, 40.0, 10.0), 30.0 / (10.0 - t_zone), 1e-9);
   // The limit's band is beside the car: it does not slow it.
   const SpeedLimit beside[] = {{30.0, 40.0, 2.778, 1.0, 4.0}};
-  EXPECT_EQ(arrival_speed(beside, 10.0, 0.0, 40.0, 10.0, 0.1, kInstant), 4.0);
-  EXPECT_NEAR(arrival_speed(beside, 10.0, 2.0, 40.0, 10.0, 0.1, kInstant), 30.0 / (10.0 - t_zone), 1e-9);
+  EXPECT_EQ(arrival_speed(road(beside, 0.1, kInstant), 10.0, 0.0, 40.0, 10.0), 4.0);
+  EXPECT_NEAR(arrival_speed(road(beside, 0.1, kInstant), 10.0, 2.0, 40.0, 10.0), 30.0 / (10.0 - t_zone), 1e-9);
   // Only the part of a stretch on the way counts (the zone ends 5 m beyond the distance).
   const SpeedLimit long_zone[] = {{40.0, 55.0, 2.778}};
-  EXPECT_NEAR(arrival_speed(long_zone, 10.0, 0.0, 40.0, 10.0, 0.1, kInstant), 30.0 / (10.0 - t_zone), 1e-9);
+  EXPECT_NEAR(arrival_speed(road(long_zone, 0.1, kInstant), 10.0, 0.0, 40.0, 10.0), 30.0 / (10.0 - t_zone), 1e-9);
 }
 
 TEST(ArrivalSpeed, BrakingDownToALimitAheadCostsItsTimeToo) {
@@ -40,18 +43,33 @@ TEST(ArrivalSpeed, BrakingDownToALimitAheadCostsItsTimeToo) {
   // (2 1.5 v) more than driving its distance at v, so v is higher; the car in the zone
   // already does not brake for it.
   const SpeedLimit zone[] = {{30.0, 40.0, 2.778}};
-  const double v = arrival_speed(zone, 10.0, 0.0, 40.0, 10.0, 0.1, 1.5);
+  const double v = arrival_speed(road(zone, 0.1, 1.5), 10.0, 0.0, 40.0, 10.0);
   EXPECT_GT(v, 30.0 / (10.0 - 10.0 / 2.678));
   EXPECT_NEAR(10.0 / 2.678 + 30.0 / v + (v - 2.678) * (v - 2.678) / (3.0 * v), 10.0, 1e-9);
-  EXPECT_EQ(arrival_speed(zone, 30.0, 0.0, 20.0, 10.0, 0.1, 1.5),
-            arrival_speed(zone, 30.0, 0.0, 20.0, 10.0, 0.1, kInstant));
+  EXPECT_EQ(arrival_speed(road(zone, 0.1, 1.5), 30.0, 0.0, 20.0, 10.0),
+            arrival_speed(road(zone, 0.1, kInstant), 30.0, 0.0, 20.0, 10.0));
+}
+
+TEST(ArrivalSpeed, WhereALimitAndACurveOverlapTheSlowerOfThemCounts) {
+  // A 5 m/s limit on 30..40 m (4.9 with the margin) and a 3 m/s curve on 35..45 m: from
+  // 10 to 50 m in 8 s, 30..35 m at 4.9, 35..45 m at 3, the other 25 m at v (above 4.9). The curve's speed
+  // keeps no margin: it is no posted limit.
+  const SpeedLimit limit[] = {{30.0, 40.0, 5.0}};
+  const SpeedLimit curve[] = {{35.0, 45.0, 3.0}};
+  const ArrivalRoad both{limit, curve, 0.1, kInstant};
+  EXPECT_NEAR(arrival_speed(both, 10.0, 0.0, 40.0, 8.0), 25.0 / (8.0 - 5.0 / 4.9 - 10.0 / 3.0), 1e-9);
+  // The curve alone, and a limit in a band beside the car with it: the curve's time only.
+  const ArrivalRoad curve_only{{}, curve, 0.1, kInstant};
+  EXPECT_NEAR(arrival_speed(curve_only, 10.0, 0.0, 40.0, 8.0), 30.0 / (8.0 - 10.0 / 3.0), 1e-9);
+  const SpeedLimit beside[] = {{30.0, 40.0, 5.0, 2.0, 5.0}};
+  EXPECT_NEAR(arrival_speed({beside, curve, 0.1, kInstant}, 10.0, 0.0, 40.0, 8.0), 30.0 / (8.0 - 10.0 / 3.0), 1e-9);
 }
 
 TEST(ArrivalSpeed, LimitsThatAloneTakeTheTimeLeaveNoSpeedOnTime) {
   const SpeedLimit zone[] = {{10.0, 50.0, 2.778}};
-  EXPECT_EQ(arrival_speed(zone, 10.0, 0.0, 40.0, 10.0, 0.1, kInstant), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(arrival_speed(road(zone, 0.1, kInstant), 10.0, 0.0, 40.0, 10.0), std::numeric_limits<double>::infinity());
   const SpeedLimit stop[] = {{20.0, 21.0, 0.05}};  // below the margin: cannot be passed
-  EXPECT_EQ(arrival_speed(stop, 10.0, 0.0, 40.0, 100.0, 0.1, kInstant), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(arrival_speed(road(stop, 0.1, kInstant), 10.0, 0.0, 40.0, 100.0), std::numeric_limits<double>::infinity());
 }
 
 TEST(ArrivalSpeed, SeededTheTravelTimeAtTheSpeedFoundIsTheTimeGiven) {
@@ -71,7 +89,7 @@ TEST(ArrivalSpeed, SeededTheTravelTimeAtTheSpeedFoundIsTheTimeGiven) {
       s = l.s_hi;
     }
     const double s0 = 20.0 * u(rng), distance = 10.0 + 150.0 * u(rng), time = 2.0 + 30.0 * u(rng);
-    const double v = arrival_speed(limits, s0, 0.0, distance, time, 0.1, 2.0);
+    const double v = arrival_speed(road(limits, 0.1, 2.0), s0, 0.0, distance, time);
     if (!std::isfinite(v)) continue;
     double t = 0.0, limited = 0.0;
     for (const SpeedLimit& l : limits) {

@@ -145,3 +145,44 @@ TEST(StepAcceleration, IsTheSpeedChangeAndTheTurnRateTimesTheMeanSpeedCombined) 
 
 }  // namespace
 }  // namespace rtplan
+
+#include <random>
+
+#include "rtplan/default_scene.hpp"
+
+namespace rtplan {
+namespace {
+
+TEST(DrivableCandidate, SeededASelectedPlanIsWithinTheFrictionCircleBetweenItsPointsToo) {
+  // In and around the default road's 60 m curve near the grip's limit (15 to 30 m/s, asked
+  // for 30), from measured states a little off the path's heading and curvature: the
+  // selected candidate's points are within the circle, and so must be every step between
+  // them, as the simulation's judge and the supervisor measure it (about 1 in 60 of these
+  // selected plans was not, the first step most often).
+  auto planner = std::make_unique<Planner>();
+  auto out = std::make_unique<PlannerOutput>();
+  PlannerConfig config{};
+  config.sampling.v_max = 30.0;
+  ASSERT_EQ(planner->init(config, default_reference_path()), PlanStatus::Ok);
+  const double cap = config.vehicle.friction_max * (1.0 + VerifyTolerances{}.friction);
+  std::mt19937 rng(2027);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int selected = 0, beyond = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    PlannerInput in = default_planner_input();
+    const Pose p = default_road_pose(40.0 + 80.0 * u(rng), -1.0 + 2.0 * u(rng));
+    in.ego = {p.x, p.y, p.theta + 0.1 * (u(rng) - 0.5), 15.0 + 15.0 * u(rng), -4.0 + 8.0 * u(rng), (u(rng) - 0.3) / 30.0};
+    in.desired_speed = 30.0;
+    if (planner->plan(in, *out) != PlanStatus::Ok) continue;
+    ++selected;
+    for (std::size_t i = 1; i < out->trajectory.size(); ++i) {
+      if (step_acceleration(out->trajectory[i - 1], out->trajectory[i]) <= cap) continue;
+      if (beyond++ == 0) ADD_FAILURE() << "trial " << trial << ", step " << i << ": beyond the friction circle";
+    }
+  }
+  EXPECT_EQ(beyond, 0);
+  EXPECT_GT(selected, 300);
+}
+
+}  // namespace
+}  // namespace rtplan

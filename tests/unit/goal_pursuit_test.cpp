@@ -302,3 +302,41 @@ TEST(PlannerPursuit, PlanDrivesWithTheGoalsSpeedAndOffsetUnlessPursuitIsOffOrThe
 
 }  // namespace
 }  // namespace rtplan
+
+namespace rtplan {
+namespace {
+
+TEST(PlannerPursuit, TheArrivalLawCountsTheCurveOnTheWay) {
+  // The default road's 60 m radius curve lies between the car (30 m) and a goal at 150 m
+  // whose window's middle is 12 s ahead. At a_lat_max 11.5 m/s^2 the curve allows 26 m/s,
+  // above sampling.v_max: nothing binds. At 2 m/s^2 it allows 11 m/s, which the law's own
+  // 10 m/s does not reach either; at 1 m/s^2 7.7 m/s: the curve takes longer, so the law
+  // asks for more speed on the straights.
+  auto planner = std::make_unique<Planner>();
+  auto out = std::make_unique<PlannerOutput>();
+  PlannerInput in = default_planner_input();
+  std::array<GoalSlice, 11> slices{};
+  slices.fill({-1.0, 1.0});
+  in.goal.slices = slices;
+  in.goal.s0 = 145.0;
+  in.goal.ds = 1.0;
+  in.goal.t_lo = 11.0;
+  in.goal.t_hi = 13.0;
+  in.desired_speed = 19.0;
+  double v[3] = {0.0, 0.0, 0.0};
+  const double a_lat[3] = {11.5, 2.0, 1.0};
+  for (int k = 0; k < 3; ++k) {
+    PlannerConfig config{};
+    config.pursuit.arrival_band = 0.0;
+    config.vehicle.a_lat_max = a_lat[k];
+    ASSERT_EQ(planner->init(config, default_reference_path()), PlanStatus::Ok);
+    ASSERT_TRUE(is_outcome(planner->plan(in, *out)));
+    v[k] = out->pursuit.desired_speed;
+  }
+  EXPECT_NEAR(v[0], (150.0 - out->start.s) / 12.0, 1e-9);
+  EXPECT_EQ(v[1], v[0]);
+  EXPECT_GT(v[2], v[0] + 0.5);
+}
+
+}  // namespace
+}  // namespace rtplan

@@ -1,7 +1,7 @@
 #pragma once
-/// The speed that arrives on time through stretches with lower speed limits: the goal
-/// pursuit's arrival law (speed = distance / time) for a road whose limits slow the car on
-/// part of the way.
+/// The speed that arrives on time through stretches the car drives slower: the goal
+/// pursuit's arrival law (speed = distance / time) for a road whose speed limits and curves
+/// slow the car on part of the way.
 
 #include <span>
 
@@ -9,13 +9,24 @@
 
 namespace rtplan {
 
+/// What slows the car on the way.
+struct ArrivalRoad {
+  /// The posted limits (sorted by s_lo, as TrafficRules has them), driven at v - `margin`
+  /// in the band the car is in.
+  std::span<const SpeedLimit> limits{};
+  /// The curves: stretches (sorted, not overlapping, across the whole width) whose speed
+  /// is what their curvature allows.
+  std::span<const SpeedLimit> curves{};
+  double margin = 0.0;  ///< [m/s]
+  double decel = 1.5;   ///< a slower stretch ahead is braked for at this [m/s^2], > 0
+};
+
 /// The cruise speed [m/s] that covers `distance` [m] from arc length `s0` [m] in `time`
-/// [s], driving min(v, limit - margin) on each stretch where a limit of the band at offset
-/// `d` [m] holds and v elsewhere, braking down to a lower limit ahead at `decel` [m/s^2]
-/// (> 0) before it. distance / time exactly when no limit on the way is below that; +inf
-/// when the limits alone take `time` or longer (no speed is on time); 0 for distance <= 0.
+/// [s], driving min(v, what slows it) on each stretch of `road` (limits in the band at
+/// offset `d` [m]) and v elsewhere, braking down to each slower stretch ahead before it.
+/// distance / time exactly when nothing on the way is below that; +inf when the slow
+/// stretches alone take `time` or longer (no speed is on time); 0 for distance <= 0.
 /// Speeding up after a stretch is not counted.
-double arrival_speed(std::span<const SpeedLimit> limits, double s0, double d, double distance, double time,
-                     double margin, double decel);
+double arrival_speed(const ArrivalRoad& road, double s0, double d, double distance, double time);
 
 }  // namespace rtplan

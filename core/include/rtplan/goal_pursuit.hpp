@@ -75,11 +75,13 @@ struct PursuitContext {
   double heading_s_hi = 0.0;  ///< [m]
   /// The speed limits on the way (sorted by s_lo, as TrafficRules has them): the arrival
   /// law counts the time their stretches take at limit - `limit_margin`, in the band at
-  /// offset `limit_d` (rtplan/arrival_speed.hpp).
+  /// offset `limit_d`, and the curves' stretches at what their curvature allows
+  /// (rtplan/arrival_speed.hpp ArrivalRoad).
   std::span<const SpeedLimit> limits{};
+  std::span<const SpeedLimit> curves{};  ///< see limits
   double limit_d = 0.0;       ///< [m]
   double limit_margin = 0.0;  ///< [m/s]
-  double limit_decel = 1.5;   ///< a lower limit ahead is braked for at this [m/s^2], > 0
+  double limit_decel = 1.5;   ///< a slower stretch ahead is braked for at this [m/s^2], > 0
 };
 
 /// What `plan` drives with this cycle.

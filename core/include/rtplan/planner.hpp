@@ -92,6 +92,10 @@ private:
   [[nodiscard]] Pursuit steer_to_goal(const PlannerInput& input) const;
   /// The stretch of goal `g` where the path's heading meets its heading interval, into `x`.
   void heading_stretch(const GoalRegion& g, PursuitContext& x) const;
+  /// The curves from the car to `s_end` [m] as stretches of the speed their curvature
+  /// allows (vehicle.a_lat_max within the friction circle), where that is below
+  /// sampling.v_max, into `out`; how many.
+  std::size_t curve_stretches(double s_end, std::span<SpeedLimit> out) const;
   /// Whether the sampling grid leaves room for an arrival target's profiles.
   [[nodiscard]] bool room_for_target() const;
   PlanStatus validate_input(const PlannerInput& in, PlannerOutput& out);
