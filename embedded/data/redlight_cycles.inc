@@ -42,6 +42,7 @@ void configure(PlannerConfig& c) {
   c.cost.w_goal = 0x1.f4p+9;
   c.cost.w_goal_miss = 0x1.f4p+9;
   c.cost.w_goal_hold = 0x1.9p+6;
+  c.cost.w_goal_stay = 0x1.86ap+16;
   c.cost.goal_speed_time = 0x1p+0;
   c.cost.goal_heading_margin = 0x1.999999999999ap-5;
   c.cost.prox_distance = 0x1p+1;

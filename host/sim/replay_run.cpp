@@ -18,7 +18,7 @@ std::vector<host::ReplaySeries> weighted_cost_terms(const std::vector<CycleTrace
     double weight;
   };
   const auto terms_of = [&w](const CostTerms& c) {
-    return std::array<Term, 11>{{{"ref", c.ref, w.w_ref},
+    return std::array<Term, 12>{{{"ref", c.ref, w.w_ref},
                                  {"vel", c.vel, w.w_vel},
                                  {"lat_acc", c.lat_acc, w.w_lat_acc},
                                  {"lon_acc", c.lon_acc, w.w_lon_acc},
@@ -28,7 +28,8 @@ std::vector<host::ReplaySeries> weighted_cost_terms(const std::vector<CycleTrace
                                  {"target", c.target, w.w_target},
                                  {"goal", c.goal, w.w_goal},
                                  {"goal_missed", static_cast<double>(c.goal_missed), w.w_goal_miss},
-                                 {"goal_hold", static_cast<double>(c.goal_hold), w.w_goal_hold}}};
+                                 {"goal_hold", static_cast<double>(c.goal_hold), w.w_goal_hold},
+                                 {"goal_left", static_cast<double>(c.goal_left), w.w_goal_stay}}};
   };
   std::vector<host::ReplaySeries> out;
   for (const Term& t : terms_of(CostTerms{})) out.push_back({t.name, {}});
