@@ -23,15 +23,17 @@ struct CostTerms {
   double prox = 0.0;      ///< J_prox: obstacle proximity [m^2]
   double target = 0.0;    ///< J_target: squared miss of the arrival target [m^2]
   double goal = 0.0;      ///< J_goal: squared miss of the goal region at its best step [m^2]
-  // The two flags and the float fill the room of one double: a candidate is no larger for
-  // J_hold and J_stay (the small profile's 384 KiB). J_hold needs no more digits.
-  std::uint8_t goal_missed = 0;  ///< 1 if the goal is in the horizon and missed at every step of its window, else 0 [-]
-  std::uint8_t goal_left = 0;    ///< J_stay: 1 if the plan leaves the goal the car is in (goal_left), else 0 [-]
+  // The two flags and the float fill the room of one double, without padding (the terms
+  // are compared byte for byte): a candidate is no larger for J_hold and J_stay (the small
+  // profile's 384 KiB). J_hold needs no more digits.
+  std::uint16_t goal_missed = 0;  ///< 1 if the goal is in the horizon and missed at every step of its window, else 0 [-]
+  std::uint16_t goal_left = 0;    ///< J_stay: 1 if the plan leaves the goal the car is in (goal_left), else 0 [-]
   /// J_hold: with the goal's window beyond the horizon, the squared offset outside the
   /// goal at the last step, if that step lies in the goal's stretch (goal_miss) [m^2]
   float goal_hold = 0.0F;
   double total = 0.0;     ///< sum omega_i J_i; +inf for a rejected candidate
 };
+static_assert(sizeof(CostTerms) == 11 * sizeof(double), "CostTerms has no padding: its bytes are compared");
 
 /// Trapezoidal integral of f_0..f_{n-1} sampled every dt [s].
 double trapezoid(const double* f, std::size_t n, double dt);
