@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rtplan/portable_math.hpp"
+#include "rtplan/traffic_rules.hpp"
 
 namespace rtplan {
 namespace {
@@ -65,13 +66,13 @@ Travel travel(const ArrivalRoad& road, double s0, double d, double distance, dou
   Travel r;
   const double s1 = s0 + distance;
   Walk rules(road.limits, d, road.margin), curves(road.curves, 0.0, 0.0);
-  double free = 0.0;
+  double unhindered = 0.0;  // driven at v [m]
   for (double s = s0; s < s1;) {
     double next = s1;
     const double lim = std::fmin(rules.at(s, next), curves.at(s, next));
     const double len = next - s;
     if (lim >= v) {
-      free += len;
+      unhindered += len;
     } else if (lim <= 0.0) {
       r.stops = true;
       return r;
@@ -80,8 +81,8 @@ Travel travel(const ArrivalRoad& road, double s0, double d, double distance, dou
     }
     s = next;
   }
-  r.time += free / v;
-  r.slope -= free / (v * v);
+  r.time += unhindered / v;
+  r.slope -= unhindered / (v * v);
   add_braking(road.limits, s0, s1, d, road.margin, road.decel, v, r);
   add_braking(road.curves, s0, s1, 0.0, 0.0, road.decel, v, r);
   return r;

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "rtplan/arrival_speed.hpp"
 
 namespace rtplan {
 namespace {
@@ -82,7 +81,7 @@ void inner_speeds(const GoalRegion& g, const PursuitConfig& c, double& lo, doubl
 /// The speed that covers `distance` [m] in `time` [s] where the limits on the way slow the
 /// car on part of it (distance / time where none does) [m/s].
 double on_time(const PursuitContext& x, double distance, double time) {
-  return arrival_speed({x.limits, x.curves, x.limit_margin, x.limit_decel}, x.s, x.limit_d, distance, time);
+  return arrival_speed(x.road, x.s, x.road_d, distance, time);
 }
 
 /// The speed asked for with the car at `s_ego` and the goal at `a` [m/s].

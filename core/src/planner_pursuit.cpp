@@ -97,15 +97,15 @@ Pursuit Planner::steer_to_goal(const PlannerInput& input) const {
                    .path_length = path_.length(),
                    .projection_width = path_.projection_width()};
   heading_stretch(input.goal, x);
-  x.limits = input.rules.speed_limits;
+  x.road.limits = input.rules.speed_limits;
   SpeedLimit curves[kMaxCurveStretches];
   const GoalRegion& g = input.goal;
   if (!g.slices.empty())
-    x.curves = std::span<const SpeedLimit>(
+    x.road.curves = std::span<const SpeedLimit>(
         curves, curve_stretches(std::fmin(path_.length(), g.s0 + (static_cast<double>(g.slices.size()) - 0.5) * g.ds), curves));
-  x.limit_d = start_.d;
-  x.limit_margin = config_.rules.speed_margin;
-  x.limit_decel = config_.rules.limit_decel;
+  x.road_d = start_.d;
+  x.road.margin = config_.rules.speed_margin;
+  x.road.decel = config_.rules.limit_decel;
   Pursuit p = pursue(input.goal, config_.pursuit, x);
   if (input.target) p.target = input.target;  // the caller's own arrival target wins
   else if (!room_for_target()) p.target.reset();  // a grid that leaves no room keeps J_goal only

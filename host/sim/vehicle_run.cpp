@@ -51,14 +51,18 @@ bool VehicleRun::start() {
   return true;
 }
 
+PlannerConfig VehicleRun::with_role_size(PlannerConfig c) const {
+  if (role_.length) c.vehicle.length = *role_.length;
+  if (role_.width) c.vehicle.width = *role_.width;
+  return c;
+}
+
 bool VehicleRun::started_in_goal(const std::string& why_no_drive) {
   // A start that already meets a goal needs no route (a test file without lanelets, or
   // one that starts far from its map): judged at step 0 like any start, it ends there.
   const EgoSample start{0.0, pp_.initial.x, pp_.initial.y, pp_.initial.theta, pp_.initial.v, pp_.initial.a, 0.0};
   if (!goal_reached(sc_, pp_, pp_.initial.step, start)) return false;
-  cfg_ = opt_.config;
-  if (role_.length) cfg_.vehicle.length = *role_.length;
-  if (role_.width) cfg_.vehicle.width = *role_.width;
+  cfg_ = with_role_size(opt_.config);
   ego_ = start;
   res_.ego = {ego_};
   res_.config = cfg_;
@@ -149,8 +153,7 @@ std::string VehicleRun::setup() {
                   sc_.dt, d.what);
     return buf;
   }
-  if (role_.length) base.vehicle.length = *role_.length;
-  if (role_.width) base.vehicle.width = *role_.width;
+  base = with_role_size(base);
   const double cruise =
       goal_cruise_speed(goal_region(pp_.goals[0], {}, pp_.initial.step, sc_.dt), base.pursuit, v_des_, base.vehicle.v_max);
   base.sampling.v_max = std::min(base.vehicle.v_max, std::max(base.sampling.v_max, cruise + 5.0));

@@ -89,6 +89,8 @@ private:
   /// step 0's judge finds), though `why_no_drive` (setup's error) leaves nothing to drive on;
   /// whether it did.
   bool started_in_goal(const std::string& why_no_drive);
+  /// `c` with the vehicle's own length and width where its role gives them.
+  PlannerConfig with_role_size(PlannerConfig c) const;
   std::string init_on_route(const PlannerConfig& base, commonroad::Route& route);
   double desired_speed(int step) const;
   PlanStatus plan_cycle(int step);

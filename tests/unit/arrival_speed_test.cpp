@@ -1,6 +1,8 @@
 // The arrival law through stretches with lower limits (rtplan/arrival_speed.hpp).
 #include "rtplan/arrival_speed.hpp"
 
+#include "rtplan/traffic_rules.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -100,15 +100,15 @@ TEST_F(GoalPursuitTest, ALowerLimitOnTheWayIsCountedByTheArrivalLaw) {
   x.cruise = 13.0;
   EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 5.0);
   const SpeedLimit zone[] = {{50.0, 80.0, 2.778}};
-  x.limits = zone;
-  x.limit_margin = 0.1;
-  x.limit_decel = 1e12;  // braking into the zone taking no time
+  x.road.limits = zone;
+  x.road.margin = 0.1;
+  x.road.decel = 1e12;  // braking into the zone taking no time
   EXPECT_NEAR(pursue(goal, config, x).desired_speed, 40.0 / (10.0 - 10.0 / 2.678), 1e-9);
-  x.limit_decel = 1.5;  // braking into it takes time too: faster still
+  x.road.decel = 1.5;  // braking into it takes time too: faster still
   EXPECT_GT(pursue(goal, config, x).desired_speed, 40.0 / (10.0 - 10.0 / 2.678) + 0.1);
   // In a band beside the car it does not count.
   const SpeedLimit beside[] = {{50.0, 80.0, 2.778, 2.5, 6.0}};
-  x.limits = beside;
+  x.road.limits = beside;
   EXPECT_DOUBLE_EQ(pursue(goal, config, x).desired_speed, 5.0);
 }
 

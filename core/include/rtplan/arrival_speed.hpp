@@ -5,9 +5,9 @@
 
 #include <span>
 
-#include "rtplan/traffic_rules.hpp"
-
 namespace rtplan {
+
+struct SpeedLimit;  // rtplan/traffic_rules.hpp (which includes goal_pursuit.hpp, which includes this)
 
 /// What slows the car on the way.
 struct ArrivalRoad {

@@ -7,14 +7,12 @@
 #include <cstdint>
 
 #include <optional>
-#include <span>
 
 #include "rtplan/goal_region.hpp"
+#include "rtplan/arrival_speed.hpp"
 #include "rtplan/longitudinal_target.hpp"
 
 namespace rtplan {
-
-struct SpeedLimit;  // rtplan/traffic_rules.hpp (which includes this header through planner_config.hpp)
 
 /// How `plan` pursues a goal region (PlannerConfig::pursuit).
 struct PursuitConfig {
@@ -73,15 +71,10 @@ struct PursuitContext {
   bool heading_stretch = false;
   double heading_s_lo = 0.0;  ///< [m]
   double heading_s_hi = 0.0;  ///< [m]
-  /// The speed limits on the way (sorted by s_lo, as TrafficRules has them): the arrival
-  /// law counts the time their stretches take at limit - `limit_margin`, in the band at
-  /// offset `limit_d`, and the curves' stretches at what their curvature allows
-  /// (rtplan/arrival_speed.hpp ArrivalRoad).
-  std::span<const SpeedLimit> limits{};
-  std::span<const SpeedLimit> curves{};  ///< see limits
-  double limit_d = 0.0;       ///< [m]
-  double limit_margin = 0.0;  ///< [m/s]
-  double limit_decel = 1.5;   ///< a slower stretch ahead is braked for at this [m/s^2], > 0
+  /// What slows the car on the way, which the arrival law counts (rtplan/arrival_speed.hpp):
+  /// the posted limits in the band at offset `road_d`, and the curves.
+  ArrivalRoad road{};
+  double road_d = 0.0;  ///< [m]
 };
 
 /// What `plan` drives with this cycle.
