@@ -12,7 +12,7 @@ DEB_PACKAGES := cmake ninja-build g++ make libgtest-dev libgmock-dev libbenchmar
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps build package demo sim-check sim-check-sumo test test-long test-release test-sanitize test-memcheck test-python-install fuzz fuzz-build embedded zephyr bench bench-instructions bench-wcet bench-dds-flood clean
+.PHONY: all deps build package demo sim-check sim-check-sumo sim-check-highway sim-check-egos test test-long test-release test-sanitize test-memcheck test-python-install fuzz fuzz-build embedded zephyr bench bench-instructions bench-wcet bench-dds-flood clean
 # Seconds each fuzzer runs: short in `make test`, long in `make fuzz`.
 FUZZ_SECONDS ?= 20
 FUZZ_TARGETS := commonroad config planner dds sim
@@ -87,6 +87,32 @@ sim-check-sumo: build
 	  /usr/bin/python3 tests/sumo/judge_driven.py --jobs $(JOBS) ../shared/checker out/check-sumo/$$s | tail -2; \
 	done
 
+# Highway recordings as CommonRoad's highD files are, none of which the sets have
+# (tests/sim/synthetic_highway.py: simulated traffic at highD's 0.04 s step, one recorded
+# car replaced by the ego as commonroad-dataset-converter replaces it; free-flowing and
+# dense traffic), judged by the checker.
+sim-check-highway: build
+	@for t in free dense; do \
+	  echo "== synthetic highway, $$t traffic"; d=out/check-highway/$$t; rm -rf $$d; mkdir -p $$d; \
+	  /usr/bin/python3 tests/sim/synthetic_highway.py --files 60 --seed $$([ $$t = free ] && echo 1 || echo 2) --traffic $$t $$d/files; \
+	  ./build/bin/rtplan sim --no-plots --jobs $(JOBS) --out $$d/runs $$d/files/*.xml > $$d/sim.log 2>&1 || true; \
+	  tail -1 $$d/sim.log; \
+	  /usr/bin/python3 ../shared/checker/score_sim.py --jobs $(JOBS) $$d/runs $$d/files/*.xml | tail -2; \
+	done
+
+# The recorded cars of the three sets as egos (tests/sim/ego_from_recording.py: up to 4
+# per file, each problem made as the dataset converter makes one), judged by the checker.
+sim-check-egos: build
+	@if [ ! -f $(POOL_DIR)/.unpacked ]; then \
+	  mkdir -p $(POOL_DIR) && tar -xJf ../shared/scenarios-pool/scenarios-pool.tar.xz -C $(POOL_DIR) && touch $(POOL_DIR)/.unpacked; \
+	fi
+	@d=out/check-egos; rm -rf $$d; mkdir -p $$d; \
+	/usr/bin/python3 tests/sim/ego_from_recording.py --per-file 4 --min-seconds 3 $$d/files \
+	  ../shared/scenarios/*.xml ../shared/scenarios-large/*.xml $(POOL_DIR)/*.xml 2>/dev/null; \
+	./build/bin/rtplan sim --no-plots --jobs $(JOBS) --out $$d/runs $$d/files/*.xml > $$d/sim.log 2>&1 || true; \
+	tail -1 $$d/sim.log; \
+	/usr/bin/python3 ../shared/checker/score_sim.py --jobs $(JOBS) $$d/runs $$d/files/*.xml | tail -2
+
 # Every test: the release suite, the same under ASan + UBSan, the core's unit tests under
 # valgrind memcheck, and each fuzzer for FUZZ_SECONDS.
 test: test-release test-sanitize test-memcheck embedded test-python-install
@@ -95,9 +121,10 @@ test: test-release test-sanitize test-memcheck embedded test-python-install
 
 # The long runs, outside `make test` (which stays within 25 minutes on a 2-core machine): the
 # three scenario sets in closed loop judged by the checkers (sim-check), the same among SUMO's
-# traffic (sim-check-sumo), then each fuzzer for LONG_FUZZ_SECONDS.
+# traffic (sim-check-sumo), highway recordings as highD's and the recorded cars as egos
+# (sim-check-highway, sim-check-egos), then each fuzzer for LONG_FUZZ_SECONDS.
 LONG_FUZZ_SECONDS ?= 600
-test-long: sim-check sim-check-sumo
+test-long: sim-check sim-check-sumo sim-check-highway sim-check-egos
 	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=$(LONG_FUZZ_SECONDS)
 
 test-release: build

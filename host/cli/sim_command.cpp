@@ -68,6 +68,7 @@ struct SimCommandOptions {
   unsigned agent_threads = 1;         ///< --agent-threads
   bool no_right_of_way = false;       ///< --no-right-of-way
   bool ignore_rules = false;          ///< --ignore-rules
+  bool no_plots = false;              ///< --no-plots
   std::string prediction = "recorded";  ///< --prediction
   std::string traffic = "recorded";     ///< --traffic
   bool prediction_given = false;        ///< --prediction was on the command line
@@ -179,11 +180,11 @@ std::vector<sim::SimResult> run_problems(const std::string& file, const std::str
       sim::MultiAgentRun m = sim::run_multi_agent(sc, i, opt);
       r = std::move(m.ego);
       if (r.outcome == sim::RunOutcome::Interrupted) return {std::move(r)};
-      sim::write_run_files(cmd.out, r, m.scene, i, opt.config);
+      sim::write_run_files(cmd.out, r, m.scene, i, opt.config, opt.plots);
     } else {
       r = sim::run_closed_loop(sc, i, opt);
       if (r.outcome == sim::RunOutcome::Interrupted) return {std::move(r)};  // the file runs again on --resume
-      sim::write_run_files(cmd.out, r, sc, i, opt.config);
+      sim::write_run_files(cmd.out, r, sc, i, opt.config, opt.plots);
     }
     sim::keep_summary_only(r);
     results.push_back(std::move(r));
@@ -243,6 +244,7 @@ std::string run_settings(const SimCommandOptions& opt, const sim::SimOptions& so
   s += " reference_source=" + opt.reference_source + " record_cycles=" + std::to_string(so.record_cycles) +
        " record_from=" + std::to_string(so.record_from);
   if (so.record_every_cycle) s += " record_every_cycle=1";
+  if (!so.plots) s += " plots=0";  // a resumed run keeps the files it wrote: the same ones
   return s;
 }
 
@@ -399,6 +401,7 @@ int run_sim(SimCommandOptions opt) {
   if (!opt.record_inputs.empty()) so.record_cycles = opt.record_cycles;
   if (!opt.record_inputs.empty()) so.record_from = opt.record_from;
   so.record_every_cycle = opt.record_every_cycle;
+  so.plots = !opt.no_plots;
   if (const std::string conflict = option_conflict(opt); !conflict.empty()) {
     std::fprintf(stderr, "rtplan sim: %s\n", conflict.c_str());
     return kExitBadInput;
@@ -501,6 +504,8 @@ void add_sim_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--agent-threads", opt->agent_threads,
                   "--agents: threads each step plans and judges the vehicles on (the same result for any number)")
       ->capture_default_str()->check(CLI::Range(1, 64));
+  cmd->add_flag("--no-plots", opt->no_plots,
+                "write no snapshot.svg and replay.html per run (a campaign of thousands of runs: the replays take 10-40 MB each)");
   cmd->add_flag("--ignore-rules", opt->ignore_rules,
                 "drive as if the map had no speed limits, traffic lights or stop signs (for comparison)");
   cmd->add_option("--prediction", opt->prediction,

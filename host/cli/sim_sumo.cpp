@@ -64,7 +64,7 @@ std::vector<sim::SimResult> run_interactive(const std::string& dir, const std::s
     sim::SimResult& r = m.ego;
     r.file = file;  // the rows name the CommonRoad file, as a recorded run's do
     if (r.outcome == sim::RunOutcome::Interrupted) return {std::move(r)};
-    sim::write_run_files(out, r, m.scene, i, opt.config);
+    sim::write_run_files(out, r, m.scene, i, opt.config, opt.plots);
     // SUMO's vehicles as they drove; the obstacles that stayed recorded as the file has them.
     std::vector<commonroad::Obstacle> driven;
     for (const commonroad::Obstacle& o : m.scene.obstacles)

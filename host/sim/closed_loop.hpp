@@ -183,6 +183,9 @@ struct SimOptions {
   /// Record every cycle's inputs and plan in SimResult::cycle_record (`--record-every-cycle`;
   /// the ego planning in-process only).
   bool record_every_cycle = false;
+  /// Write each run's snapshot.svg and replay.html (`--no-plots`: not; a campaign of
+  /// thousands of runs, whose replays take 10-40 MB each).
+  bool plots = true;
   /// Plans through this exchange instead of in-process (not owned; nullptr: in-process).
   /// A missed plan keeps the ego on the previous trajectory, one step further each time.
   PlanExchange* exchange = nullptr;

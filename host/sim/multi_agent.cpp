@@ -10,6 +10,7 @@
 #include <optional>
 #include <thread>
 
+#include "sim/plan_sample.hpp"
 #include "sim/scene_obstacles.hpp"
 #include "sim/vehicle_run.hpp"
 
@@ -157,15 +158,23 @@ struct Vehicle {
 };
 
 /// The vehicle's obstacle after it advanced to step + 1: its driven states, then its plan
-/// from step + 2 on (what the others predict).
-void show_plan(Obstacle& o, Vehicle& v, int step) {
+/// from step + 2 on (what the others predict), at the scenario's steps of `dt` [s].
+void show_plan(Obstacle& o, Vehicle& v, int step, double dt) {
   o.trajectory.resize(v.driven);
   const EgoSample& s = v.run->state();
   o.trajectory.push_back({step + 1, s.x, s.y, s.theta, s.v, s.a, std::nullopt});
   ++v.driven;
   const Trajectory& plan = v.run->last_plan();
-  for (std::size_t j = 2; j < plan.size(); ++j)
-    o.trajectory.push_back({step + static_cast<int>(j), plan[j].x, plan[j].y, plan[j].theta, plan[j].v, plan[j].a, std::nullopt});
+  if (v.run->config().horizon.dt == dt) {
+    for (std::size_t j = 2; j < plan.size(); ++j)
+      o.trajectory.push_back({step + static_cast<int>(j), plan[j].x, plan[j].y, plan[j].theta, plan[j].v, plan[j].a, std::nullopt});
+    return;
+  }
+  // A plan on a coarser grid than the scenario's (sim/plan_sample.hpp): where it is at each step.
+  for (int j = 2; plan.size() > 0 && j * dt <= plan[plan.size() - 1].t; ++j) {
+    const TrajectoryPoint p = plan_at(plan, j * dt);
+    o.trajectory.push_back({step + j, p.x, p.y, p.theta, p.v, p.a, std::nullopt});
+  }
 }
 
 /// The vehicle's obstacle once its run ended: gone after its goal or its goal's time (as a
@@ -235,7 +244,11 @@ public:
     for (const Vehicle& v : vehicles_) first = std::min(first, v.problem->initial.step);
     int step = first;
     // A vehicle that stands stays to the end of the last step any run can reach, and a horizon.
-    until_ = first + opt_.max_steps + 1 + static_cast<int>(opt_.config.horizon.steps);
+    // (The scenario's steps a plan covers: more where the planner plans on a coarser grid.)
+    const double plan_dt = planning_step(m_.scene.dt, opt_.config.horizon.dt);
+    const int steps = static_cast<int>(opt_.config.horizon.steps);
+    const int covered = plan_dt == m_.scene.dt ? steps : static_cast<int>(std::ceil(steps * plan_dt / m_.scene.dt));
+    until_ = first + opt_.max_steps + 1 + covered;
     for (; running() && step < first + opt_.max_steps + 1; ++step) {
       if (!start_due(step)) break;  // no run of the ego: nothing to drive it with
       const auto t0 = std::chrono::steady_clock::now();  // the planning step proper, without the starts
@@ -324,7 +337,7 @@ private:
     for (Vehicle* v : live)  // the snapshot changes: one vehicle after the other
       if (v->run->running()) {
         v->run->advance(step);
-        show_plan(m_.scene.obstacles[v->obstacle], *v, step);
+        show_plan(m_.scene.obstacles[v->obstacle], *v, step, m_.scene.dt);
       }
     in_parallel(live.size(), opt_.agent_threads, [&](std::size_t i) {
       if (live[i]->run->running()) live[i]->run->judge(step);

@@ -355,18 +355,18 @@ std::string snapshot_svg(const SimResult& r, const commonroad::Scenario& sc, int
 }
 
 void write_run_files(const std::string& dir, const SimResult& r, const commonroad::Scenario& sc, std::size_t index,
-                     const PlannerConfig& cfg) {
+                     const PlannerConfig& cfg, bool plots) {
   const std::string base = dir + "/" + (r.run_dir.empty() ? sc.name : r.run_dir) + "/";
   const int step = index < sc.problems.size() ? sc.problems[index].initial.step : 0;
   host::write_file_atomic(base + "ego.csv", ego_csv(r));
   host::write_file_atomic(base + "trace.csv", trace_csv(r));
   host::write_file_atomic(base + "solution.xml", solution_xml(r, sc.benchmark_id, step, sc.version));
-  host::write_file_atomic(base + "snapshot.svg", snapshot_svg(r, sc, step, cfg));
+  if (plots) host::write_file_atomic(base + "snapshot.svg", snapshot_svg(r, sc, step, cfg));
   if (r.throughput) {
     host::write_file_atomic(base + "agents.csv", agents_csv(r));
     host::write_file_atomic(base + "agent_states.csv", agent_states_csv(r));
   }
-  host::write_file_atomic(base + "replay.html", host::replay_html(replay_run(r, sc, step, cfg), sc));
+  if (plots) host::write_file_atomic(base + "replay.html", host::replay_html(replay_run(r, sc, step, cfg), sc));
   if (!r.cycle_record.empty()) host::write_file_atomic(base + "cycles.bin", r.cycle_record);
 }
 

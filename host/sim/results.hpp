@@ -33,8 +33,9 @@ std::string solution_xml(const SimResult& r, const std::string& benchmark_id, in
 /// The scene at the first cycle: road, reference, obstacles, ego and its candidates.
 std::string snapshot_svg(const SimResult& r, const commonroad::Scenario& scenario, int step, const PlannerConfig& config);
 /// Writes every file of run `index` (planning problem `index` of `scenario`) below
-/// dir/<r.run_dir>/ (atomically): ego.csv, trace.csv, solution.xml, snapshot.svg and replay.html.
+/// dir/<r.run_dir>/ (atomically): ego.csv, trace.csv, solution.xml, and with `plots`
+/// snapshot.svg and replay.html.
 void write_run_files(const std::string& dir, const SimResult& r, const commonroad::Scenario& scenario, std::size_t index,
-                     const PlannerConfig& config);
+                     const PlannerConfig& config, bool plots = true);
 
 }  // namespace rtplan::sim

@@ -77,12 +77,39 @@ double shapes_radius(const std::vector<commonroad::Shape>& shapes) {
   return r;
 }
 
+/// Where the prediction's points lie: `ratio` scenario steps apart (1: on the scenario's
+/// steps, the planner's grid when they are the same).
+struct PredictionGrid {
+  double scenario_dt = 0.1;  ///< [s]
+  double ratio = 1.0;        ///< planning step / scenario step [-]
+};
+
+/// The recorded pose `f` scenario steps after `step` (f >= 0, fractional): between two
+/// recorded states on the line between them (heading the shorter way round); beyond the
+/// record, from its last state at that state's speed and heading. `last` is the latest
+/// recorded state found so far (updated).
+Pose recorded_pose(const commonroad::Obstacle& o, int step, double f, double scenario_dt, commonroad::State& last) {
+  const int k = static_cast<int>(std::floor(f));
+  const double u = f - k;
+  const auto a = o.at(step + k);
+  if (a) {
+    last = *a;
+    if (u == 0.0) return {a->x, a->y, a->theta};
+    if (const auto b = o.at(step + k + 1)) {
+      const double turn = std::remainder(b->theta - a->theta, 2.0 * M_PI);
+      return {a->x + u * (b->x - a->x), a->y + u * (b->y - a->y), std::remainder(a->theta + u * turn, 2.0 * M_PI)};
+    }
+  }
+  const double ds = last.v * (f - (last.step - step)) * scenario_dt;
+  return {last.x + ds * std::cos(last.theta), last.y + ds * std::sin(last.theta), last.theta};
+}
+
 /// The obstacle's shape `s` at its state `now` of step `step`, with `points` predicted
 /// poses: those of `future` where given (a prediction model's), else its record's. Beyond
 /// its record the obstacle keeps its last speed and heading: a vehicle whose record ends
 /// has left the recorded area, it has not stopped there.
 rtplan::Obstacle state_obstacle(const commonroad::Obstacle& o, const commonroad::Shape& s, const commonroad::State& now,
-                                int step, std::size_t points, double dt, const std::vector<Pose>* future) {
+                                int step, std::size_t points, PredictionGrid grid, const std::vector<Pose>* future) {
   rtplan::Obstacle r;
   r.id = o.id;
   Point2 offset{0.0, 0.0};  // where the shape's own centre lies in the obstacle's frame [m]
@@ -112,17 +139,26 @@ rtplan::Obstacle state_obstacle(const commonroad::Obstacle& o, const commonroad:
     return Pose{x + c * offset.x - sn * offset.y, y + sn * offset.x + c * offset.y, theta};
   };
   commonroad::State last = now;
-  double beyond = 0.0;  // time since the last recorded state [s]
-  for (std::size_t i = 0; future != nullptr && i < points; ++i) r.prediction.push_back(place((*future)[i].x, (*future)[i].y, (*future)[i].theta));
-  for (std::size_t i = 0; future == nullptr && i < points; ++i) {
-    if (const auto st = o.at(step + static_cast<int>(i))) {
-      last = *st;
-      beyond = 0.0;
-    } else {
-      beyond += dt;
+  if (future != nullptr) {
+    for (std::size_t i = 0; i < points; ++i) r.prediction.push_back(place((*future)[i].x, (*future)[i].y, (*future)[i].theta));
+  } else if (grid.ratio != 1.0) {
+    // The planner's grid between the scenario's steps: the record in between.
+    for (std::size_t i = 0; i < points; ++i) {
+      const Pose p = recorded_pose(o, step, static_cast<double>(i) * grid.ratio, grid.scenario_dt, last);
+      r.prediction.push_back(place(p.x, p.y, p.theta));
     }
-    const double ds = last.v * beyond;
-    r.prediction.push_back(place(last.x + ds * std::cos(last.theta), last.y + ds * std::sin(last.theta), last.theta));
+  } else {
+    double beyond = 0.0;  // time since the last recorded state [s]
+    for (std::size_t i = 0; i < points; ++i) {
+      if (const auto st = o.at(step + static_cast<int>(i))) {
+        last = *st;
+        beyond = 0.0;
+      } else {
+        beyond += grid.scenario_dt;
+      }
+      const double ds = last.v * beyond;
+      r.prediction.push_back(place(last.x + ds * std::cos(last.theta), last.y + ds * std::sin(last.theta), last.theta));
+    }
   }
   r.current = place(now.x, now.y, now.theta);
   r.speed = now.v;
@@ -166,7 +202,9 @@ void SceneObstacles::assume_speed(int id, double v) {
 }
 
 std::vector<rtplan::Obstacle> SceneObstacles::at(int step, std::size_t points, Point2 ego, double reach) const {
-  const double horizon_s = points > 0 ? static_cast<double>(points - 1) * sc_.dt : 0.0;
+  const double dt = predict_dt_.value_or(sc_.dt);
+  const PredictionGrid grid{sc_.dt, predict_dt_ ? *predict_dt_ / sc_.dt : 1.0};
+  const double horizon_s = points > 0 ? static_cast<double>(points - 1) * dt : 0.0;
   struct Entry {
     Point2 at;        ///< where its distance is measured from
     double distance;  ///< from the ego [m]
@@ -178,7 +216,7 @@ std::vector<rtplan::Obstacle> SceneObstacles::at(int step, std::size_t points, P
     const auto now = o.at(step);
     if (!now) {
       for (std::size_t i = 0; i < points && !o.occupancies.empty(); ++i)
-        for (const auto& world : o.occupied_at(step + static_cast<int>(i)))
+        for (const auto& world : o.occupied_at(step + static_cast<int>(std::lround(static_cast<double>(i) * grid.ratio))))
           all.push_back({world[0], std::hypot(world[0].x - ego.x, world[0].y - ego.y), occupancy_obstacle(o.id, world, i)});
       continue;
     }
@@ -187,13 +225,13 @@ std::vector<rtplan::Obstacle> SceneObstacles::at(int step, std::size_t points, P
     const bool held = std::find(held_.begin(), held_.end(), o.id) != held_.end();
     if (predictor_ != nullptr && o.dynamic && !held) {
       // One obstacle per hypothesis of the model: the planner keeps clear of each.
-      for (const std::vector<Pose>& future : predictor_->predict(*now, points, sc_.dt))
+      for (const std::vector<Pose>& future : predictor_->predict(*now, points, dt))
         for (const commonroad::Shape& shape : o.shapes)
-          all.push_back({{now->x, now->y}, distance, state_obstacle(o, shape, *now, step, points, sc_.dt, &future)});
+          all.push_back({{now->x, now->y}, distance, state_obstacle(o, shape, *now, step, points, grid, &future)});
       continue;
     }
     for (const commonroad::Shape& shape : o.shapes)
-      all.push_back({{now->x, now->y}, distance, state_obstacle(o, shape, *now, step, held ? 1 : points, sc_.dt, nullptr)});
+      all.push_back({{now->x, now->y}, distance, state_obstacle(o, shape, *now, step, held ? 1 : points, grid, nullptr)});
     if (held)  // its current pose at every point, standing
       for (std::size_t j = all.size() - o.shapes.size(); j < all.size(); ++j) {
         rtplan::Obstacle& r = all[j].obstacle;

@@ -38,7 +38,7 @@ class SceneObstacles {
 public:
   SceneObstacles(const commonroad::Scenario& sc, const commonroad::PlanningProblem& pp);
 
-  /// The rtplan obstacles of step `step` with `points` predicted poses each (the record,
+  /// The rtplan obstacles of step `step` with `points` predicted poses each, predict_every() apart (the record,
   /// then its last pose), the nearest kMaxObstacles to `ego` when there are more. Left
   /// out: those that cannot come within `reach` [m] of `ego` in the horizon (their
   /// distance less their shape's radius and their top recorded speed times the horizon).
@@ -56,6 +56,10 @@ public:
   /// yield to this one. Replaces the previous set.
   void hold(std::vector<int> ids) { held_ = std::move(ids); }
 
+  /// The predicted poses at() gives lie `dt` apart [s] (the planner's step where it is not
+  /// the scenario's: the record is interpolated between its steps); default: the scenario's step.
+  void predict_every(double dt) { predict_dt_ = dt; }
+
   /// Predict the dynamic obstacles with `p` from their present state instead of handing
   /// the planner their recorded future (not owned; nullptr: the record).
   void predict_with(const LanePredictor* p) { predictor_ = p; }
@@ -70,6 +74,7 @@ private:
   std::vector<double> max_speed_;  ///< top speed of its record [m/s]
   std::vector<int> held_;          ///< ids predicted to hold their position (hold())
   const LanePredictor* predictor_ = nullptr;  ///< predict_with()
+  std::optional<double> predict_dt_{};        ///< predict_every() [s]
 };
 
 }  // namespace rtplan::sim

@@ -1,5 +1,7 @@
 #include "sim/vehicle_run.hpp"
 
+#include "sim/plan_sample.hpp"
+
 #include <bit>
 
 #include <algorithm>
@@ -144,15 +146,20 @@ std::string VehicleRun::setup() {
   v_des_ = std::max(pp_.initial.v, 8.0);
   for (const double v : role_.desired_speeds) v_des_ = std::max(v_des_, v);  // an agent's top recorded speed
   PlannerConfig base = opt_.config;
+  // The car is simulated at the scenario's time step, which must be one the planner could
+  // step at too: a step outside that is the file's, not the configuration's (issue 42:
+  // timeStepSize 1e-9 was blamed on horizon.dt).
   base.horizon.dt = sc_.dt;
-  // The planner steps at the scenario's time step: a step it cannot plan at is the file's,
-  // not the configuration's (issue 42: timeStepSize 1e-9 was blamed on horizon.dt).
   if (ErrorDetail d{}; validate(base, d) != PlanStatus::Ok && std::string(d.what).rfind("horizon.dt must be", 0) == 0) {
     char buf[200];
-    std::snprintf(buf, sizeof buf, "the scenario's timeStepSize %g s: the planner plans at the scenario's time step, and %s",
+    std::snprintf(buf, sizeof buf, "the scenario's timeStepSize %g s: the car is simulated at the scenario's time step, and %s",
                   sc_.dt, d.what);
     return buf;
   }
+  // The planner plans at the scenario's step, or at the configured one where the
+  // scenario's is finer (sim/plan_sample.hpp).
+  base.horizon.dt = planning_step(sc_.dt, opt_.config.horizon.dt);
+  if (base.horizon.dt != sc_.dt) scene_->predict_every(base.horizon.dt);
   base = with_role_size(base);
   const double cruise =
       goal_cruise_speed(goal_region(pp_.goals[0], {}, pp_.initial.step, sc_.dt), base.pursuit, v_des_, base.vehicle.v_max);
@@ -367,17 +374,22 @@ void VehicleRun::record_cycle() {
 
 /// The ego reaches step 1 of the plan (a perfect tracking controller).
 void VehicleRun::advance(int step) {
-  // Step 1 of the plan, or further along a held one (a missed deadline); at its end, stop.
-  const std::size_t index = std::min<std::size_t>(1 + held_, out_->trajectory.size() - 1);
-  TrajectoryPoint next = out_->trajectory[index];
-  if (index < 1 + held_) next.v = next.a = 0.0;
+  // The plan one scenario step on, or further along a held one (a missed deadline); at its
+  // end, stop. On the planner's own grid that is a point of the plan, else between two.
+  const Trajectory& plan = out_->trajectory;
+  const bool on_grid = cfg_.horizon.dt == sc_.dt;
+  const std::size_t index = std::min<std::size_t>(1 + held_, plan.size() - 1);
+  const double t = static_cast<double>(1 + held_) * sc_.dt;
+  const bool beyond = on_grid ? index < 1 + held_ : t > plan[plan.size() - 1].t;
+  TrajectoryPoint next = on_grid ? plan[index] : plan_at(plan, t);
+  if (beyond) next.v = next.a = 0.0;
   res_.max_abs_jerk = std::max(res_.max_abs_jerk, std::fabs(next.a - ego_.a) / sc_.dt);
   // The vehicle cannot steer beyond its limit: an emergency plan near a standstill can
   // carry a larger curvature, which the next cycle would reject as input.
   const double k = planner_->limits().kappa_max;
   // A step of the plan must move the car as far as its speeds drive it (a held plan's
   // end, where it stands, is the harness's doing, not the plan's).
-  if (index == 1 + held_) {
+  if (!beyond) {
     jump_from_ = ego_;
     const TrajectoryPoint from{0.0, ego_.x, ego_.y, ego_.theta, ego_.v, ego_.a, ego_.kappa};
     TrajectoryPoint to = next;

@@ -470,7 +470,7 @@ TEST(Cli, InputsThatAreNoFilesOrGivenTwiceAreNamed) {
   ASSERT_NE(at, std::string::npos);
   std::ofstream(d / "tiny_dt.xml") << xml.replace(at, 18, "timeStepSize=\"1e-9\"");
   const CliRun dt = run("sim --out " + (d / "o1").string() + " " + (d / "tiny_dt.xml").string());
-  EXPECT_NE(dt.out.find("the scenario's timeStepSize 1e-09 s: the planner plans at the scenario's time step, and horizon.dt"),
+  EXPECT_NE(dt.out.find("the scenario's timeStepSize 1e-09 s: the car is simulated at the scenario's time step, and horizon.dt"),
             std::string::npos)
       << dt.out;
   const CliRun zero = run("sim --config /dev/zero --out " + (d / "o2").string() + " " + (d / "tiny_dt.xml").string());
