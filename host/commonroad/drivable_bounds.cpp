@@ -1,5 +1,7 @@
 #include "commonroad/drivable_bounds.hpp"
 
+#include "commonroad/polyline.hpp"
+
 #include <limits>
 #include <cmath>
 #include <cstdio>
@@ -133,6 +135,29 @@ void drivable_bounds(const LaneletUnion& road, const std::vector<Point2>& refere
     side_bound(road, run, 1.0, max_width, left);
     side_bound(road, run, -1.0, max_width, right);
   }
+}
+
+void fit_bound_to_capacity(std::vector<Point2>& bound, std::size_t capacity) {
+  if (bound.size() <= capacity) return;
+  std::vector<Point2> out;
+  for (double tol = kBoundTolerance; tol <= kMaxBoundTolerance && (out.empty() || out.size() > capacity); tol *= 2.0) {
+    out.clear();
+    std::vector<Point2> piece;
+    const auto flush = [&] {
+      for (const Point2& p : simplified(piece, tol)) out.push_back(p);
+      piece.clear();
+    };
+    for (const Point2& p : bound) {
+      if (std::isnan(p.x)) {
+        flush();
+        out.push_back(p);
+      } else {
+        piece.push_back(p);
+      }
+    }
+    flush();
+  }
+  bound = std::move(out);
 }
 
 }  // namespace rtplan::commonroad

@@ -17,4 +17,15 @@ namespace rtplan::commonroad {
 void drivable_bounds(const LaneletUnion& road, const std::vector<Point2>& reference, double max_width,
                      std::vector<Point2>& left, std::vector<Point2>& right);
 
+/// A boundary of drivable_bounds (NaN points between its pieces) with at most `capacity`
+/// points where that takes moving none by more than kBoundTolerance, doubled until it fits
+/// (at most kMaxBoundTolerance): sampled every 0.5 m, a route longer than 500 m had more
+/// points than a ReferencePath message carries to `rtplan node`, which refused it, while the
+/// sim in process drove it. A bound within `capacity` is left as it is.
+void fit_bound_to_capacity(std::vector<Point2>& bound, std::size_t capacity);
+
+/// How far fit_bound_to_capacity first lets a point of a boundary move, and at most [m].
+inline constexpr double kBoundTolerance = 0.005;
+inline constexpr double kMaxBoundTolerance = 0.16;
+
 }  // namespace rtplan::commonroad

@@ -86,4 +86,31 @@ void append_between(std::vector<Point2>& out, const std::vector<Point2>& pts, do
   append_point(out, point_at(pts, s1));
 }
 
+std::vector<Point2> simplified(const std::vector<Point2>& pts, double tolerance) {
+  if (pts.size() <= 2) return pts;
+  std::vector<char> keep(pts.size(), 0);
+  keep.front() = keep.back() = 1;
+  // Iteratively, not recursively: a bound of 20,000 points must not recurse that deep.
+  std::vector<std::pair<std::size_t, std::size_t>> spans = {{0, pts.size() - 1}};
+  while (!spans.empty()) {
+    const auto [a, b] = spans.back();
+    spans.pop_back();
+    double worst = -1.0;
+    std::size_t at = a;
+    for (std::size_t i = a + 1; i < b; ++i) {
+      const double d = segment_distance(pts[i], pts[a], pts[b]);
+      if (d > worst) worst = d, at = i;
+    }
+    if (worst > tolerance) {
+      keep[at] = 1;
+      spans.push_back({a, at});
+      spans.push_back({at, b});
+    }
+  }
+  std::vector<Point2> out;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (keep[i] != 0) out.push_back(pts[i]);
+  return out;
+}
+
 }  // namespace rtplan::commonroad

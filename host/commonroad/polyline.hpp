@@ -23,5 +23,9 @@ void append_point(std::vector<Point2>& out, Point2 p);
 /// The part between arc lengths s0 < s1, its ends interpolated, appended to out (a point
 /// within 5 cm of out's last one is left out).
 void append_between(std::vector<Point2>& out, const std::vector<Point2>& pts, double s0, double s1);
+/// The polyline with its ends and every point that lies farther than `tolerance` [m] from
+/// the segment between the points kept around it (Douglas-Peucker): no point of `pts` is
+/// farther than `tolerance` from the result.
+std::vector<Point2> simplified(const std::vector<Point2>& pts, double tolerance);
 
 }  // namespace rtplan::commonroad

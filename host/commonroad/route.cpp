@@ -522,6 +522,8 @@ Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_leng
   cut_to_problem(r.reference, sc, pp, r.lanelets, tail_length, top_speed);
   fit_to_capacity(r.reference, kMaxPathPoints);
   drivable_bounds(LaneletUnion(sc), r.reference, kMaxRoadWidth, r.left, r.right);
+  fit_bound_to_capacity(r.left, kMaxPathPoints);
+  fit_bound_to_capacity(r.right, kMaxPathPoints);
   return r;
 }
 

@@ -8,6 +8,7 @@
 #include "dds/message_buffers.hpp"
 #include "dds/node_core.hpp"
 #include "commonroad/loader.hpp"
+#include "commonroad/route.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/transport/wire_exchange.hpp"
 #include "rtplan/default_scene.hpp"
@@ -222,6 +223,24 @@ TEST(WireExchange, TheTrafficRulesScenariosDriveThroughTheNodeAsInProcess) {
       }
     }
   }
+}
+
+TEST(WireExchange, ARouteLongerThanTheBoundsOnceCarriedDrivesThroughTheNode) {
+  // The follower file's 600 m road: its bounds, sampled every 0.5 m, had 1,200 points, more
+  // than the ReferencePath message carries (kMaxPathPoints), and the node refused the route
+  // the sim drove in process. Simplified within 5 mm they fit, and the drive through the
+  // node reaches the goal as the one in process does.
+  const commonroad::Scenario sc = commonroad::load_scenario(std::string(RTPLAN_SHIPPED_SCENARIOS) + "/ZAM_Follower-1_1_T-1.xml");
+  const commonroad::Route route = commonroad::find_route(sc, sc.problems[0]);
+  EXPECT_LE(route.left.size(), kMaxPathPoints);
+  EXPECT_LE(route.right.size(), kMaxPathPoints);
+  const sim::SimResult own = sim::run_closed_loop(sc, 0, {});
+  WireExchange wire{PlannerConfig{}};
+  sim::SimOptions through;
+  through.exchange = &wire;
+  const sim::SimResult node = sim::run_closed_loop(sc, 0, through);
+  EXPECT_EQ(own.outcome, sim::RunOutcome::GoalReached) << own.message;
+  EXPECT_EQ(node.outcome, sim::RunOutcome::GoalReached) << node.message;
 }
 
 TEST(MessageCodec, TrafficRulesRoundTripAndBadOnesAreNamed) {

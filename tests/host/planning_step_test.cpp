@@ -7,7 +7,9 @@
 #include <numbers>
 #include <random>
 
+#include "commonroad/drivable_bounds.hpp"
 #include "commonroad/loader.hpp"
+#include "commonroad/polyline.hpp"
 #include "rtplan/trajectory_verifier.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/plan_sample.hpp"
@@ -158,6 +160,50 @@ TEST(ClosedLoop, AtAFinerScenarioStepThePlannerStillSeesItsHorizonAhead) {
     EXPECT_NEAR(b.t - a.t, 0.04, 1e-9);
     EXPECT_LT(motion_excess({a.t, a.x, a.y, a.theta, a.v, a.a, a.kappa}, {b.t, b.x, b.y, b.theta, b.v, b.a, b.kappa}), 0.0) << i;
   }
+}
+
+}  // namespace
+}  // namespace rtplan::commonroad
+
+namespace rtplan::commonroad {
+namespace {
+
+TEST(Polyline, SimplifiedKeepsTheEndsAndEveryPointWithinTheTolerance) {
+  // A gentle sine (a 125 m wave) drawn every 0.1 m: simplified within 1 cm, far fewer points, none of the
+  // originals farther than 1 cm from the result, its ends the same.
+  std::vector<Point2> pts;
+  for (int i = 0; i <= 2000; ++i) pts.push_back({0.1 * i, 3.0 * std::sin(0.005 * i)});
+  const std::vector<Point2> s = simplified(pts, 0.01);
+  EXPECT_LT(s.size(), pts.size() / 5);
+  EXPECT_EQ(s.front().x, pts.front().x);
+  EXPECT_EQ(s.back().x, pts.back().x);
+  for (const Point2& p : pts) EXPECT_LE(polyline_distance(p, s), 0.01 + 1e-12) << p.x;
+  const std::vector<Point2> line{{0, 0}, {1, 0}, {2, 0}, {3, 0}};
+  EXPECT_EQ(simplified(line, 0.0).size(), 2u);  // a straight run needs its ends only
+}
+
+TEST(DrivableBounds, ABoundBeyondTheCapacityIsSimplifiedPieceByPieceAndOneWithinItIsKept) {
+  // Two pieces, broken by a NaN point, 1,500 points in all on gentle curves: fitted to 200,
+  // the break stays between them and no point moves farther than the largest tolerance.
+  std::vector<Point2> bound;
+  for (int i = 0; i < 700; ++i) bound.push_back({0.5 * i, 2.0 * std::sin(0.01 * i)});
+  bound.push_back({std::nan(""), std::nan("")});
+  for (int i = 0; i < 799; ++i) bound.push_back({400.0 + 0.5 * i, 1.0 + std::cos(0.02 * i)});
+  std::vector<Point2> fitted = bound;
+  fit_bound_to_capacity(fitted, 200);
+  ASSERT_LE(fitted.size(), 200u);
+  std::size_t breaks = 0, at = 0;
+  for (std::size_t i = 0; i < fitted.size(); ++i)
+    if (std::isnan(fitted[i].x)) ++breaks, at = i;
+  ASSERT_EQ(breaks, 1u);
+  const std::vector<Point2> first(fitted.begin(), fitted.begin() + static_cast<long>(at));
+  const std::vector<Point2> second(fitted.begin() + static_cast<long>(at) + 1, fitted.end());
+  for (int i = 0; i < 700; ++i) EXPECT_LE(polyline_distance(bound[static_cast<std::size_t>(i)], first), kMaxBoundTolerance) << i;
+  for (std::size_t i = 701; i < bound.size(); ++i) EXPECT_LE(polyline_distance(bound[i], second), kMaxBoundTolerance) << i;
+  std::vector<Point2> small(bound.begin(), bound.begin() + 100);
+  const std::vector<Point2> before = small;
+  fit_bound_to_capacity(small, 200);
+  EXPECT_EQ(small.size(), before.size());  // within the capacity: as it was
 }
 
 }  // namespace
