@@ -66,6 +66,7 @@ sim-check: build
 	  tail -1 out/check/$$s.log; \
 	  /usr/bin/python3 ../shared/checker/score_sim.py --jobs $(JOBS) out/check/$$s $$src/*.xml | tail -2; \
 	  /usr/bin/python3 ../shared/checker/rules.py --jobs $(JOBS) out/check/$$s $$src/*.xml | tail -1; \
+	  if [ $$s = scenarios-pool ]; then /usr/bin/python3 tests/sim/pool_halves.py out/check/$$s; fi; \
 	done
 
 # The same sets and the four interactive scenarios among SUMO's traffic (rtplan sim

@@ -86,6 +86,12 @@ add_test(NAME sim.highway_regressions
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sim/highway_regressions.sh $<TARGET_FILE:rtplan>
                  ${PROJECT_SOURCE_DIR}/../shared/checker ${CMAKE_CURRENT_BINARY_DIR}/highway_regressions)
 
+# The pool's two halves by map (tests/sim/pool_halves.py): two files of one map land in one
+# half, a refuted goal does not count, a line that is not a verdict is an error.
+add_test(NAME sim.pool_halves
+         COMMAND sh -c "mkdir -p \"$1\" && printf 'DEU_Muc-2_1_T-1\\tpp=1\\tgoal_reached\\tverified=yes\\t{}\\nDEU_Muc-2_2_T-1\\tpp=1\\tgoal_reached\\tverified=no\\t{}\\nITA_Foggia-12_1_T-1\\tpp=1\\tgoal_reached\\tverified=yes\\t{}\\nZAM_Tjunction-1_42_T-1\\tpp=1\\ttimeout\\tverified=no\\t{}\\n' > \"$1/verdicts.txt\" && test \"$(python3 \"$2\" \"$1\")\" = 'halves by map: 1 / 2 and 1 / 2 verified' && echo x >> \"$1/verdicts.txt\" && ! python3 \"$2\" \"$1\" 2>/dev/null"
+                 sh ${CMAKE_CURRENT_BINARY_DIR}/pool_halves ${CMAKE_CURRENT_SOURCE_DIR}/sim/pool_halves.py)
+
 # The replay page in headless Chromium (Debian chromium, installed by the Makefile).
 add_test(NAME browser.replay_html
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/replay_test.sh $<TARGET_FILE:rtplan>

@@ -156,9 +156,9 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   if (best >= 0) {
     take_free_candidate(best, out);
   } else if (write_fallback(v_des, out) == PlanStatus::Emergency && out.collision_step >= 0) {
-    // 9a. Braking meets an obstacle too: where rules.break_to_avoid_collision allows, a
-    // free candidate that breaks a traffic rule to avoid it, 9b. else the candidate that
-    // meets one latest, if later.
+    // 9a. Braking meets an obstacle too: where the rules config allows, a free candidate
+    // that breaks a traffic rule to avoid it, 9b. else the candidate that meets one latest,
+    // if later.
     best = out.budget_exhausted ? -1 : break_rules(v_des, out);
     if (best >= 0) take_free_candidate(best, out);
     else take_latest_collision(out);
@@ -320,7 +320,7 @@ CostContext Planner::cost_context(double v_des) const {
 void Planner::start_candidate(Candidate& c, std::size_t p, std::size_t q) const {
   c.reason = lon_.reason[p];
   c.fail_step = lon_.fail_step[p];
-  if (c.reason == RejectReason::None && !rules_relaxed_) {
+  if (c.reason == RejectReason::None && !lines_relaxed_) {
     c.reason = profile_rule_[p].reason;
     c.fail_step = profile_rule_[p].step;
   }
@@ -345,7 +345,7 @@ void Planner::evaluate_one(Candidate& c, std::size_t p, std::size_t q, const Cos
       compute_kinematics(lon_, p, lat_, q, kin_);
     }
     Feasibility f = check_feasibility(kin_, lon_.ref_dtheta[p], lon_.points, limits_);
-    if (f.reason == RejectReason::None && !rules_.speed_limits.empty() && !rules_relaxed_)
+    if (f.reason == RejectReason::None && !rules_.speed_limits.empty() && !limits_relaxed_)
       f = check_speed_limits(lon_.s[p], low_speed_ ? arc_lat_.d : lat_.d[q], kin_.v, lon_.time, lon_.points, rules_,
                              config_.rules.limit_decel);
     c.reason = f.reason;

@@ -1,6 +1,7 @@
 // The planner and the cycle's traffic rules: the stop lines' verdict per longitudinal
 // profile, and the pass that may break a rule to avoid a collision (step 9a).
 #include "rtplan/planner.hpp"
+#include "rtplan/portable_math.hpp"
 #include "rtplan/traffic_rules.hpp"
 
 namespace rtplan {
@@ -23,16 +24,26 @@ void Planner::check_profile_rules() {
                                               rules_, config_.rules.stop_decel_max, lines_passed_);
 }
 
+bool Planner::braking_is_hit_from_behind(const PlannerOutput& out) const {
+  if (out.collision_obstacle < 0) return false;
+  // Along the car's heading, in the plane: a follower may be behind the path's start.
+  const std::size_t k = static_cast<std::size_t>(out.collision_obstacle);
+  return (obstacles_.cx[k][0] - ego_.x) * pm::cos(ego_.theta) + (obstacles_.cy[k][0] - ego_.y) * pm::sin(ego_.theta) < 0.0;
+}
+
 std::int32_t Planner::break_rules(double v_des, PlannerOutput& out) {
-  if (!config_.rules.break_to_avoid_collision) return -1;
-  // When the rules rejected nothing, the same candidates again would change nothing.
-  if (out.rejections[static_cast<std::size_t>(RejectReason::SpeedLimit)] +
-          out.rejections[static_cast<std::size_t>(RejectReason::StopLine)] == 0)
-    return -1;
-  rules_relaxed_ = true;
+  const bool lines = config_.rules.break_to_avoid_collision;
+  // A limit alone is exceeded only to keep ahead of a follower: speeding does not avoid a
+  // car ahead or beside that braking meets.
+  const bool limits = lines || (config_.rules.exceed_limit_to_avoid_collision && braking_is_hit_from_behind(out));
+  const auto rejected = [&](RejectReason r) { return out.rejections[static_cast<std::size_t>(r)]; };
+  // When the rules it may break rejected nothing, the same candidates again would change nothing.
+  if (!limits || rejected(RejectReason::SpeedLimit) + (lines ? rejected(RejectReason::StopLine) : 0) == 0) return -1;
+  limits_relaxed_ = true;
+  lines_relaxed_ = lines;
   evaluate_candidates(v_des, out);
   const std::int32_t best = select_collision_free(v_des, out);
-  rules_relaxed_ = false;
+  limits_relaxed_ = lines_relaxed_ = false;
   out.rules_broken = best >= 0;
   return best;
 }

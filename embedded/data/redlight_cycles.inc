@@ -78,6 +78,7 @@ void configure(PlannerConfig& c) {
   c.rules.limit_decel = 0x1.8p+0;
   c.rules.stop_gap = 0x1p+0;
   c.rules.stop_decel_max = 0x1.8p+2;
+  c.rules.exceed_limit_to_avoid_collision = true;
   c.rules.break_to_avoid_collision = false;
   c.budget.enabled = false;
   c.budget.evaluations = 1024u;

@@ -139,6 +139,7 @@ std::vector<ConfigField> config_fields(PlannerConfig& c) {
       r("pursuit.timing_horizon", "s", c.pursuit.timing_horizon),
       r("rules.speed_margin", "m/s", c.rules.speed_margin), r("rules.limit_decel", "m/s^2", c.rules.limit_decel),
       r("rules.stop_gap", "m", c.rules.stop_gap), r("rules.stop_decel_max", "m/s^2", c.rules.stop_decel_max),
+      b("rules.exceed_limit_to_avoid_collision", c.rules.exceed_limit_to_avoid_collision),
       b("rules.break_to_avoid_collision", c.rules.break_to_avoid_collision),
       b("budget.enabled", c.budget.enabled), n("budget.evaluations", c.budget.evaluations), n("budget.checks", c.budget.checks),
   };

@@ -26,7 +26,12 @@ cases=(
   "scenarios_lg_borregas_ave_59|goal_reached||64-bit lanelet ids"
   # Goals that need a rule broken: the run says which (issue 40 item 6).
   "DEU_Flensburg-38_1_T-1|timeout|the goal needs a rule broken: at the posted limits its area is reached|speed limit"
-  # A recorded follower drives on through the red light the car stops for: the rule is kept
+  # Started above the limit with a faster recorded follower a few metres behind: braking
+  # down to the limit was hit from behind; the limit is exceeded only while keeping it meets
+  # the follower (rules.exceed_limit_to_avoid_collision, on by default).
+  "DEU_Guetersloh-10_4_T-1|goal_reached||limit exceeded ahead of a follower"
+  "DEU_Lohmar-41_1_T-1|goal_reached||limit exceeded ahead of a follower"
+  # A recorded follower drives on through the red light the car stops for: the line is kept
   # (rules.break_to_avoid_collision is off by default), and the car is hit from behind.
   "BEL_Brussels-82_5_T-1|collision|hit from behind|red light kept"
 )

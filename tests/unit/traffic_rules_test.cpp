@@ -288,7 +288,7 @@ Obstacle wide_follower(const EgoState& ego) {
   return follower;
 }
 
-TEST_F(RulesLoop, ByDefaultARuleIsKeptEvenWhenKeepingItMeetsAnObstacle) {
+TEST_F(RulesLoop, ByDefaultAClosedLineIsKeptEvenWhenKeepingItMeetsAnObstacle) {
   const std::vector<StopLine> red{{front() + 30.0, 0.0, 30.0}};
   const Obstacle follower = wide_follower(ego);
   const PlannerInput in = red_line_and_a_follower(ego, red, follower);
@@ -313,6 +313,50 @@ TEST_F(RulesLoop, WhenAllowedARuleIsBrokenOnlyWhileKeepingItMeetsAnObstacleAndIs
   ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
   EXPECT_FALSE(out->rules_broken);
   EXPECT_LT(out->trajectory.back().x + 0.5 * config.vehicle.length, red[0].s);
+}
+
+/// 12 m/s on a road limited to 8.3 m/s, a follower as wide as the samples' reach 12 m
+/// behind at 14 m/s: every plan that comes down at rules.limit_decel is hit within the
+/// horizon, one that keeps its speed up is not.
+Obstacle closing_follower(const EgoState& ego) {
+  Obstacle follower = wide_follower(ego);
+  follower.current.x = ego.x - 12.0;
+  return follower;
+}
+
+PlannerInput above_a_limit_with_a_follower(EgoState& ego, const std::vector<SpeedLimit>& l, const Obstacle& follower) {
+  ego.v = 12.0;
+  PlannerInput in;
+  in.ego = ego;
+  in.desired_speed = 14.0;
+  in.rules = rules_of(l);
+  in.obstacles = {&follower, 1};
+  return in;
+}
+
+TEST_F(RulesLoop, ByDefaultALimitIsExceededOnlyWhileKeepingItMeetsAnObstacle) {
+  const std::vector<SpeedLimit> l{{0.0, 600.0, 8.3}};
+  const Obstacle follower = closing_follower(ego);
+  PlannerInput in = above_a_limit_with_a_follower(ego, l, follower);
+  ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+  EXPECT_TRUE(out->rules_broken);
+  EXPECT_GT(out->trajectory.back().v, l[0].v + 1.0);
+  // Without the follower the same start comes down to the limit, within the rules.
+  in.obstacles = {};
+  ASSERT_EQ(planner->plan(in, *out), PlanStatus::Ok);
+  EXPECT_FALSE(out->rules_broken);
+  EXPECT_LE(out->trajectory.back().v, l[0].v + 1e-9);
+}
+
+TEST_F(RulesLoop, WithExceedingTheLimitOffTheFollowersHitIsTaken) {
+  config.rules.exceed_limit_to_avoid_collision = false;
+  ASSERT_EQ(planner->init(config, test::straight_path(600.0)), PlanStatus::Ok);
+  const std::vector<SpeedLimit> l{{0.0, 600.0, 8.3}};
+  const Obstacle follower = closing_follower(ego);
+  const PlannerInput in = above_a_limit_with_a_follower(ego, l, follower);
+  ASSERT_EQ(planner->plan(in, *out), PlanStatus::Emergency);
+  EXPECT_FALSE(out->rules_broken);
+  EXPECT_GE(out->collision_step, 0);
 }
 
 TEST_F(RulesLoop, TheBrakingFallbackMeetsALimitAheadIfAHarderLevelWithinStopDecelMaxCan) {

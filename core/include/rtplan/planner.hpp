@@ -109,9 +109,11 @@ private:
   /// The stop lines' verdict on each longitudinal profile (profile_rule_).
   void check_profile_rules();
   /// Step 9a: no candidate within the rules is free and braking meets an obstacle; once more
-  /// without the rules (one broken to avoid a collision, PlannerOutput::rules_broken) if
-  /// RulesConfig::break_to_avoid_collision allows; the free candidate or -1.
+  /// without the limits, and the stop lines too, as RulesConfig's exceed_limit_ and
+  /// break_to_avoid_collision allow (PlannerOutput::rules_broken); the free candidate or -1.
   std::int32_t break_rules(double v_des, PlannerOutput& out);
+  /// The emergency plan's obstacle (PlannerOutput::collision_obstacle) is behind the car now.
+  [[nodiscard]] bool braking_is_hit_from_behind(const PlannerOutput& out) const;
   [[nodiscard]] CostContext cost_context(double v_des) const;
   /// Sets the candidate's profiles and what its longitudinal profile alone decides.
   void start_candidate(Candidate& c, std::size_t p, std::size_t q) const;
@@ -201,7 +203,8 @@ private:
   ArcLengthLateral fallback_lat_{};  ///< the fallback's settling d(s)
   bool low_speed_ = false;           ///< this cycle plans in low-speed mode
   TrafficRules rules_{};             ///< this cycle's rules (the input's spans)
-  bool rules_relaxed_ = false;       ///< this pass looks for a plan that breaks a rule to avoid a collision
+  bool limits_relaxed_ = false;      ///< this pass looks for a plan above a limit to avoid a collision
+  bool lines_relaxed_ = false;       ///< ... or through a closed stop line
   Feasibility profile_rule_[kMaxLonProfiles + 1] = {};  ///< the stop lines' verdict on each longitudinal profile
   std::uint32_t candidate_checks_ = 0;  ///< candidates checked this cycle (the budget's count)
   std::uint32_t lines_passed_ = 0;   ///< stop lines not held this cycle (PlannerOutput::stop_lines_passed)

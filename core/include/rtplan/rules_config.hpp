@@ -19,11 +19,15 @@ struct RulesConfig {
   /// fallback brakes harder than its gentlest free level to keep a rule up to this too
   /// [m/s^2], > 0.
   double stop_decel_max = 6.0;
-  /// Whether a plan may break a rule (drive above a limit, or through a closed line) when
-  /// every plan that keeps the rules meets an obstacle, as a last resort before the
-  /// emergency plan. Off: the rules are kept even then, and a follower that does not keep
-  /// them may hit the car (a recorded car does not react to it). On, the trace says which
-  /// cycles broke one (PlannerOutput::rules_broken).
+  /// Whether a plan may drive above a posted limit when every plan within the rules meets
+  /// an obstacle and braking is hit from behind, as a last resort before the emergency plan:
+  /// a car that started above the limit with a faster follower close behind keeps ahead of it
+  /// instead of braking into its path (a closed stop line is still kept). The trace says which cycles broke the limit
+  /// (PlannerOutput::rules_broken).
+  bool exceed_limit_to_avoid_collision = true;
+  /// Whether a plan may also pass a closed stop line then (a red light, a stop sign). Off: a
+  /// follower that drives through a red light the car stops for may hit it (a recorded car
+  /// does not react to it); crossing on red to flee it meets the crossing traffic instead.
   bool break_to_avoid_collision = false;
 };
 
