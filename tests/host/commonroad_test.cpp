@@ -723,6 +723,7 @@ TEST(ClosedLoop, AnEmergencyPlanIsWithinTheFrictionCircleBetweenItsPointsToo) {
   // item 9, until a follower hit it at step 138, at 136 once the arrival law counted the
   // limits on the way; since it counts the curves too it reaches its goal; before all of
   // these, it left the road at step 145).
+  if (!std::filesystem::exists(RTPLAN_SHARED_LARGE_SCENARIOS)) GTEST_SKIP() << "no shared scenarios";
   const Scenario sc = load_scenario(std::string(RTPLAN_SHARED_LARGE_SCENARIOS) + "/CHN_Sha-1_7_T-1.xml");
   sim::SimOptions opt;
   opt.prediction = sim::PredictionSource::Model;

@@ -40,6 +40,7 @@ std::string error_of(const fs::path& dir) {
 }
 
 TEST(InteractiveScenario, TheBenchmarksSettingsAndFiles) {
+  if (!fs::exists(kInteractive)) GTEST_SKIP() << "no shared interactive scenarios";
   const InteractiveScenario a = read_interactive(kInteractive + "/DEU_Aachen-2_1_I-1/");
   EXPECT_EQ(a.name, "DEU_Aachen-2_1_I-1");
   EXPECT_EQ(fs::path(a.commonroad).filename(), "DEU_Aachen-2_1_I-1.cr.xml");
@@ -57,6 +58,7 @@ TEST(InteractiveScenario, TheBenchmarksSettingsAndFiles) {
 }
 
 TEST(InteractiveScenario, AFolderThatIsNotOneSaysWhatIsWrong) {
+  if (!fs::exists(kInteractive)) GTEST_SKIP() << "no shared interactive scenarios";
   const fs::path d = copy_of_aachen("interactive_errors");
   write(d / "simulation_config.json", R"({"dt": 0.1, "presimulation_steps": 1.5, "simulation_steps": 10, "random_seed": 1})");
   EXPECT_NE(error_of(d).find("\"presimulation_steps\" is 1.5, not a whole number"), std::string::npos) << error_of(d);
@@ -76,6 +78,7 @@ TEST(InteractiveScenario, AFolderThatIsNotOneSaysWhatIsWrong) {
 }
 
 TEST(DrivenScenario, TheVehiclesAsTheyDroveReplaceTheFilesDynamicObstacles) {
+  if (!fs::exists(kInteractive)) GTEST_SKIP() << "no shared interactive scenarios";
   const std::string source = kInteractive + "/DEU_Aachen-2_1_I-1/DEU_Aachen-2_1_I-1.cr.xml";
   const commonroad::Scenario original = commonroad::load_scenario(source);
   commonroad::Obstacle driven = test::box_obstacle(100000, "truck", 7.1, 2.45, {0, 150.1, -180.3, 0.1, 13.7, -0.25, std::nullopt});
