@@ -108,6 +108,7 @@ TEST(DrivenScenario, TheVehiclesAsTheyDroveReplaceTheFilesDynamicObstacles) {
 }
 
 TEST(DrivenScenario, A2018bFileKeepsItsFormAndTheObstaclesThatStayedRecorded) {
+  if (!fs::exists(RTPLAN_SHARED_LARGE_SCENARIOS)) GTEST_SKIP() << "no shared scenarios";
   // CHN_Sha-6_4_T-1 is 2018b: <obstacle> elements with a role. Every dynamic one goes but
   // the kept one (as the file has it); the driven vehicle is written in the file's form.
   const std::string source = std::string(RTPLAN_SHARED_LARGE_SCENARIOS) + "/CHN_Sha-6_4_T-1.xml";

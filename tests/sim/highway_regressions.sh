@@ -8,6 +8,7 @@
 set -euo pipefail
 rtplan=$1 checker=$2 work=$3
 here=$(cd "$(dirname "$0")" && pwd)
+[ -r "$checker/score_sim.py" ] || { echo "SKIP: no checker at $checker"; exit 0; }
 rm -rf "$work" && mkdir -p "$work"
 /usr/bin/python3 "$here/synthetic_highway.py" --files 4 --seed 2 --traffic dense "$work/files" >/dev/null
 "$rtplan" sim --jobs 2 --quiet --no-plots --out "$work/out" "$work"/files/*.xml >"$work/sim.txt" || true

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "commonroad/loader.hpp"
@@ -29,12 +30,14 @@ TEST(SumoFrames, CompassDegreesAndHeadings) {
 }
 
 TEST(SumoTraffic, OneSimulationPerProcess) {
+  if (!std::filesystem::exists(kInteractive)) GTEST_SKIP() << "no shared interactive scenarios";
   const InteractiveScenario sc = aachen();
   SumoTraffic first(sc);
   EXPECT_THROW(SumoTraffic second(sc), SumoError);
 }
 
 TEST(SumoTraffic, ABadConfigurationIsSumosErrorNamingTheFile) {
+  if (!std::filesystem::exists(kInteractive)) GTEST_SKIP() << "no shared interactive scenarios";
   InteractiveScenario sc = aachen();
   sc.sumo_config = "/nonexistent/x.sumo.cfg";
   try {
@@ -55,6 +58,7 @@ const SumoVehicle* find(const std::vector<SumoVehicle>& all, const std::string& 
 }
 
 TEST(SumoTraffic, AVehicleBrakesForAStandingEgoInItsLane) {
+  if (!std::filesystem::exists(kInteractive)) GTEST_SKIP() << "no shared interactive scenarios";
   // A vehicle below 15 m/s that drives straight on for 40 m and more in 4 s without the
   // ego, again with the ego standing 40 m ahead of it on its way (room to stop at SUMO's
   // deceleration): it must drive less far and stay behind.
@@ -98,6 +102,7 @@ TEST(SumoTraffic, AVehicleBrakesForAStandingEgoInItsLane) {
 }
 
 TEST(SumoRun, ThePlannerDrivesAmongSumosVehiclesToTheGoal) {
+  if (!std::filesystem::exists(kInteractive)) GTEST_SKIP() << "no shared interactive scenarios";
   const InteractiveScenario isc = read_interactive(kInteractive + "/DEU_Cologne-63_5_I-1");
   commonroad::Scenario sc = commonroad::load_scenario(isc.commonroad);
   sc.name = isc.name;
