@@ -255,7 +255,8 @@ def test_speed_limits_and_stop_lines_are_obeyed_as_in_the_cli():
     stopped = planner.plan(slow_state, desired_speed=12.0, stop_lines=[[line, -0.025, 60.0]])
     assert np.all(stopped["trajectory"]["s"] + half <= line)
     assert stopped["rules_broken"] is False and stopped["stop_lines_passed"] == 0
-    assert config.rules.break_to_avoid_collision is False  # the rules are kept, even to avoid a hit
+    assert config.rules.break_to_avoid_collision is False  # a closed line is kept, even to avoid a hit
+    assert config.rules.exceed_limit_to_avoid_collision is True  # a limit only to flee a follower
     # (K, 5): a limit on the band 2.5 m and more to the left binds a plan that stays near the
     # path no more than no limit does; on the band the car drives in, it binds as (K, 3) does.
     beside = planner.plan(slow_state, desired_speed=12.0, speed_limits=[[s0 - 5.0, s0 + 500.0, 6.0, 2.5, np.inf]])
