@@ -22,8 +22,8 @@ struct RulesConfig {
   /// Whether a plan may drive above a posted limit when every plan within the rules meets
   /// an obstacle and braking is hit from behind, as a last resort before the emergency plan:
   /// a car that started above the limit with a faster follower close behind keeps ahead of it
-  /// instead of braking into its path (a closed stop line is still kept). The trace says which cycles broke the limit
-  /// (PlannerOutput::rules_broken).
+  /// instead of braking into its path (a closed stop line is still kept). The trace says
+  /// which cycles broke the limit (PlannerOutput::rules_broken).
   bool exceed_limit_to_avoid_collision = true;
   /// Whether a plan may also pass a closed stop line then (a red light, a stop sign). Off: a
   /// follower that drives through a red light the car stops for may hit it (a recorded car
