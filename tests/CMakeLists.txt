@@ -17,7 +17,7 @@ rtplan_test(rtplan_unit_test
           unit/refinement_test.cpp unit/names_test.cpp unit/nearest_obstacles_test.cpp unit/primary_resample_test.cpp
           unit/supervisor_test.cpp unit/swept_footprints_test.cpp unit/obstacle_set_test.cpp unit/broad_phase_test.cpp
           unit/cost_bound_test.cpp unit/pruning_test.cpp unit/drivable_fallback_test.cpp unit/in_step_collision_test.cpp
-          unit/traffic_rules_test.cpp unit/budget_test.cpp
+          unit/traffic_rules_test.cpp unit/budget_test.cpp unit/low_speed_lateral_test.cpp unit/speed_at_offset_test.cpp
   LIBS rtplan::core rtplan::scene GTest::gtest_main)
 # White-box tests of the core's internals: its private headers (core/CMakeLists.txt).
 target_include_directories(rtplan_unit_test PRIVATE ${RTPLAN_CORE_PRIVATE_INCLUDE})

@@ -1,5 +1,7 @@
 #include "rtplan/arc_length_lateral.hpp"
 
+#include <cmath>
+
 #include "rtplan/cost.hpp"
 #include "rtplan/polynomial.hpp"
 
@@ -13,6 +15,20 @@ double reference_cost(const double* d, std::size_t n, double d_target) {
 }
 
 }  // namespace
+
+double rate_limited_span(double delta_d, double v, double kappa_dot_max) {
+  const double k = 60.0 * std::fabs(delta_d) * std::fmax(v, 0.0) / (kLowSpeedRateShare * kappa_dot_max);
+  if (!(k > 0.0)) return 0.0;
+  // The cube root by Newton's method from above (IEEE operations only: bit-identical on
+  // every target, where a libm cbrt need not be).
+  double x = std::fmax(1.0, k);
+  for (int i = 0; i < 64; ++i) {
+    const double next = (2.0 * x + k / (x * x)) / 3.0;
+    if (!(next < x)) break;
+    x = next;
+  }
+  return x;
+}
 
 void ArcLengthLateral::build(const FrenetState& start, const LongitudinalProfiles& lon, std::size_t p, double d_end,
                              double span, double d_target) {

@@ -8,6 +8,13 @@
 #include "rtplan/portable_math.hpp"
 
 namespace rtplan {
+namespace {
+
+/// Below this 1 - kappa_r d the start is near the frame's centre of curvature (a planner
+/// check rejects q <= 0): the path speed of a speed is not converted there [-].
+constexpr double kMinPathSpeedFactor = 0.5;
+
+}  // namespace
 
 PlanStatus Planner::init(const PlannerConfig& config, std::span<const Point2> reference_path,
                          std::span<const Point2> left_boundary, std::span<const Point2> right_boundary) {
@@ -253,6 +260,14 @@ void Planner::generate_profiles(const PlannerInput& input, double v_target, bool
   lat_.build(start_, samples_, n, config_.horizon.dt);
 }
 
+double Planner::path_speed(double v, double d) const {
+  // The end speeds are path speeds s_dot; the car's own speed, which the limits judge, is
+  // s_dot (1 - kappa_r d) at its offset: 2 m inside a curve of radius 40 m a path speed at
+  // the limit drives 5 % below it.
+  const double q = 1.0 - path_.eval(start_.s).kappa * d;
+  return v > 0.0 && q > kMinPathSpeedFactor ? v / q : v;
+}
+
 bool Planner::goal_within_reach() const {
   const GoalRegion& g = goal_.region;
   const double first = g.s0 - 0.5 * g.ds;
@@ -367,9 +382,18 @@ void Planner::evaluate_one(Candidate& c, std::size_t p, std::size_t q, const Cos
 
 void Planner::build_arc_lateral(const Candidate& c, ArcLengthLateral& lat) const {
   // The lateral motion ends where the longitudinal profile is at the horizon's end, over
-  // at least kLowSpeedMinSpan (a car that barely moves then barely moves sideways).
-  const double driven = lon_.s[c.lon][lon_.points - 1] - lon_.s[c.lon][0];
-  lat.build(start_, lon_, c.lon, c.d_end, std::fmax(driven, kLowSpeedMinSpan), lat_.d_target);
+  // at least kLowSpeedMinSpan (a car that barely moves then barely moves sideways). A motion
+  // back towards the lateral target may end beyond it, where the curvature rate allows no
+  // shorter span: a creeping car that swerved returns to its lane over the metres it needs
+  // (a swerve away from it must be done within the horizon, else waiting is the plan).
+  const std::size_t last = lon_.points - 1;
+  const double driven = lon_.s[c.lon][last] - lon_.s[c.lon][0];
+  double span = std::fmax(driven, kLowSpeedMinSpan);
+  if (std::fabs(c.d_end - lat_.d_target) < std::fabs(start_.d - lat_.d_target)) {
+    const double v = std::fmax(lon_.s_dot[c.lon][0], lon_.s_dot[c.lon][last]);
+    span = std::fmax(span, rate_limited_span(c.d_end - start_.d, v, config_.vehicle.kappa_dot_max));
+  }
+  lat.build(start_, lon_, c.lon, c.d_end, span, lat_.d_target);
 }
 
 void Planner::write_candidate(const Candidate& c, ArcLengthLateral& scratch, Trajectory& out) const {

@@ -67,23 +67,47 @@ void Planner::heading_stretch(const GoalRegion& g, PursuitContext& x) const {
   }
 }
 
+double Planner::limit_margin(const PlannerInput& input) const {
+  const double margin = config_.rules.speed_margin;
+  const GoalRegion& g = input.goal;
+  if (g.slices.empty() || !(g.v_lo > 0.0)) return margin;
+  const std::size_t mid = g.slices.size() / 2;
+  const double limit = limit_at(input.rules, g.s0 + static_cast<double>(mid) * g.ds,
+                                0.5 * (g.slices[mid].d_lo + g.slices[mid].d_hi));
+  // No limit there, a goal above it (its message names the rule), or room below the margin.
+  if (limit < g.v_lo || limit - margin >= g.v_lo) return margin;
+  return 0.5 * (limit - g.v_lo);
+}
+
 Pursuit Planner::steer(const PlannerInput& input) const {
-  Pursuit p = steer_to_goal(input);
+  RulesConfig rules = config_.rules;
+  rules.speed_margin = limit_margin(input);
+  Pursuit p = steer_to_goal(input, rules.speed_margin);
   // The rules bound what any goal asks for (a goal that needs one broken is not met).
   // The limits of the band the car is in and of the one it is steered to (a lower limit in
   // the lane it changes into is met before it gets there).
+  // A limit bounds the car's own speed; what pursuit asks for is a path speed (the arrival
+  // law's distance along the path over time), so the limit in force, where it bounds, is
+  // asked for as the path speed that drives at it where the car is. (The braking for a
+  // limit ahead or a line is a path speed already: it is met where the limit starts.) The
+  // car's own offset converts both: where it is steered to it is not yet.
   RulesContext r{start_.s, input.ego.v, footprint_.half_length, config_.pursuit.stop_decel, lines_passed_, start_.d};
-  p.desired_speed = rules_speed(input.rules, config_.rules, r, p.desired_speed);
-  r.d = p.lateral_target;
-  p.desired_speed = rules_speed(input.rules, config_.rules, r, p.desired_speed);
+  for (const double d : {start_.d, p.lateral_target}) {
+    r.d = d;
+    const double bound = rules_speed(input.rules, rules, r, p.desired_speed);
+    const double here = limit_at(input.rules, start_.s, d);
+    const bool in_force = here >= 0.0 && bound >= here - rules.speed_margin;
+    if (bound < p.desired_speed)
+      p.desired_speed = in_force ? std::fmin(p.desired_speed, path_speed(bound, start_.d)) : bound;
+  }
   if (p.target) {
     const double limit = limit_at(input.rules, p.target->s, p.lateral_target);
-    if (limit >= 0.0) p.target->v = std::fmin(p.target->v, std::fmax(0.0, limit - config_.rules.speed_margin));
+    if (limit >= 0.0) p.target->v = std::fmin(p.target->v, std::fmax(0.0, limit - rules.speed_margin));
   }
   return p;
 }
 
-Pursuit Planner::steer_to_goal(const PlannerInput& input) const {
+Pursuit Planner::steer_to_goal(const PlannerInput& input, double limit_margin) const {
   const double v_des = input.desired_speed.value_or(config_.cost.desired_speed);
   if (!config_.pursuit.enabled) return {v_des, input.lateral_target, input.target};
   PursuitContext x{.s = start_.s,
@@ -104,7 +128,7 @@ Pursuit Planner::steer_to_goal(const PlannerInput& input) const {
     x.road.curves = std::span<const SpeedLimit>(
         curves, curve_stretches(std::fmin(path_.length(), g.s0 + (static_cast<double>(g.slices.size()) - 0.5) * g.ds), curves));
   x.road_d = start_.d;
-  x.road.margin = config_.rules.speed_margin;
+  x.road.margin = limit_margin;
   x.road.decel = config_.rules.limit_decel;
   Pursuit p = pursue(input.goal, config_.pursuit, x);
   if (input.target) p.target = input.target;  // the caller's own arrival target wins

@@ -149,7 +149,14 @@ int publish(const std::string& what) {
     buf.fill(line, {}, {}, PlannerConfig{}, to_time(41.0));
     dds_write(ref, &buf.msg());
   } else {
-    dds_write(state, &odom);
+    // Three times: the topics are delivered in no order between them, and on a loaded
+    // machine a state could arrive before the objects written 100 ms earlier, so the one
+    // cycle planned on it paired it with the objects before (the same stamp); a state after
+    // them is planned on with them.
+    for (int i = 0; i < 3; ++i) {
+      dds_write(state, &odom);
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // let reliable delivery finish
   return 0;

@@ -24,6 +24,10 @@ cases=(
   "ZAM_Sandra-4213|goal_reached||route beyond the horizon"
   # Lanelet ids beyond 32 bits (from 3041600000).
   "scenarios_lg_borregas_ave_59|goal_reached||64-bit lanelet ids"
+  # A stop goal beside the lane the car swerved from at a crawl: back towards its lateral
+  # target over more than the horizon's few metres (a quintic within them turned beyond
+  # vehicle.kappa_dot_max, so it held its offset and rolled on past the goal).
+  "DEU_Weimar-57_1_T-1|goal_reached||creeping car returns to its lateral target"
   # Goals that need a rule broken: the run says which (issue 40 item 6).
   "DEU_Flensburg-38_1_T-1|timeout|the goal needs a rule broken: at the posted limits its area is reached|speed limit"
   # Started above the limit with a faster recorded follower a few metres behind: braking

@@ -17,6 +17,18 @@ namespace rtplan {
 /// that barely moves in the horizon then barely moves sideways.
 inline constexpr double kLowSpeedMinSpan = 3.0;
 
+/// Share of the curvature-rate limit a low-speed lateral motion is planned to use at most:
+/// its quintic's peak third derivative assumes a start at rest in d, which the start seldom
+/// is [-].
+inline constexpr double kLowSpeedRateShare = 0.8;
+
+/// The shortest span [m] over which a quintic to rest moves the car `delta_d` [m] sideways
+/// at speeds up to `v` [m/s] within kLowSpeedRateShare of `kappa_dot_max` [1/(m s)]: its
+/// curvature rate peaks at 60 |delta_d| v / span^3. A creeping car whose horizon drives
+/// only a few metres then moves towards a distant offset over a span longer than the
+/// horizon (the next cycle goes on) instead of not at all.
+[[nodiscard]] double rate_limited_span(double delta_d, double v, double kappa_dot_max);
+
 /// d(s) sampled at the points s_i of longitudinal profile `lon`, `p`.
 struct ArcLengthLateral {
   std::size_t points = 0;          ///< N + 1

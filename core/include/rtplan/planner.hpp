@@ -89,7 +89,11 @@ private:
   /// The desired speed, lateral target and arrival target of this cycle (after begin_cycle).
   [[nodiscard]] Pursuit steer(const PlannerInput& input) const;
   /// What the goal region (or the input) asks for, before the rules bound it.
-  [[nodiscard]] Pursuit steer_to_goal(const PlannerInput& input) const;
+  [[nodiscard]] Pursuit steer_to_goal(const PlannerInput& input, double limit_margin) const;
+  /// How far below a limit this cycle's speeds are asked for [m/s]: rules.speed_margin, or
+  /// less where the goal's speed interval starts within it below the limit at the goal (a
+  /// goal asking for 3.55 m/s and more on a 3.58 m/s lanelet is met between the two).
+  [[nodiscard]] double limit_margin(const PlannerInput& input) const;
   /// The stretch of goal `g` where the path's heading meets its heading interval, into `x`.
   void heading_stretch(const GoalRegion& g, PursuitContext& x) const;
   /// The curves from the car to `s_end` [m] as stretches of the speed their curvature
@@ -104,6 +108,9 @@ private:
   /// Step 5: the samples and the 1-D profiles; with refined_speeds the end speeds of the
   /// speed refinement pass (refine_speed_samples) instead of the grid's.
   void generate_profiles(const PlannerInput& input, double v_target, bool refined_speeds = false);
+  /// The path speed s_dot [m/s] at which the car, at offset `d` [m] beside the start, drives
+  /// at `v` [m/s] (v itself where v <= 0 or the frame is near its centre of curvature).
+  [[nodiscard]] double path_speed(double v, double d) const;
   /// The cycle's rules (rules_) and the stop lines the car can no longer stand before.
   void take_rules(const TrafficRules& rules, PlannerOutput& out);
   /// The stop lines' verdict on each longitudinal profile (profile_rule_).
