@@ -260,11 +260,11 @@ void Planner::generate_profiles(const PlannerInput& input, double v_target, bool
   lat_.build(start_, samples_, n, config_.horizon.dt);
 }
 
-double Planner::path_speed(double v, double d) const {
+double Planner::path_speed(double v) const {
   // The end speeds are path speeds s_dot; the car's own speed, which the limits judge, is
   // s_dot (1 - kappa_r d) at its offset: 2 m inside a curve of radius 40 m a path speed at
   // the limit drives 5 % below it.
-  const double q = 1.0 - path_.eval(start_.s).kappa * d;
+  const double q = 1.0 - path_.eval(start_.s).kappa * start_.d;
   return v > 0.0 && q > kMinPathSpeedFactor ? v / q : v;
 }
 

@@ -83,14 +83,12 @@ Pursuit Planner::steer(const PlannerInput& input) const {
   RulesConfig rules = config_.rules;
   rules.speed_margin = limit_margin(input);
   Pursuit p = steer_to_goal(input, rules.speed_margin);
-  // The rules bound what any goal asks for (a goal that needs one broken is not met).
-  // The limits of the band the car is in and of the one it is steered to (a lower limit in
-  // the lane it changes into is met before it gets there).
-  // A limit bounds the car's own speed; what pursuit asks for is a path speed (the arrival
-  // law's distance along the path over time), so the limit in force, where it bounds, is
-  // asked for as the path speed that drives at it where the car is. (The braking for a
-  // limit ahead or a line is a path speed already: it is met where the limit starts.) The
-  // car's own offset converts both: where it is steered to it is not yet.
+  // The rules bound what any goal asks for (a goal that needs one broken is not met): the
+  // limits of the band the car is in and of the one it is steered to (a lower limit in the
+  // lane it changes into is met before it gets there). A limit bounds the car's own speed,
+  // pursuit asks for a path speed: the limit in force, where it bounds, becomes the path
+  // speed that drives at it at the car's offset (where it is steered to it is not yet); the
+  // braking for a limit ahead or a line is a path speed already.
   RulesContext r{start_.s, input.ego.v, footprint_.half_length, config_.pursuit.stop_decel, lines_passed_, start_.d};
   for (const double d : {start_.d, p.lateral_target}) {
     r.d = d;
@@ -98,7 +96,7 @@ Pursuit Planner::steer(const PlannerInput& input) const {
     const double here = limit_at(input.rules, start_.s, d);
     const bool in_force = here >= 0.0 && bound >= here - rules.speed_margin;
     if (bound < p.desired_speed)
-      p.desired_speed = in_force ? std::fmin(p.desired_speed, path_speed(bound, start_.d)) : bound;
+      p.desired_speed = in_force ? std::fmin(p.desired_speed, path_speed(bound)) : bound;
   }
   if (p.target) {
     const double limit = limit_at(input.rules, p.target->s, p.lateral_target);

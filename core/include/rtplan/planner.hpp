@@ -108,9 +108,9 @@ private:
   /// Step 5: the samples and the 1-D profiles; with refined_speeds the end speeds of the
   /// speed refinement pass (refine_speed_samples) instead of the grid's.
   void generate_profiles(const PlannerInput& input, double v_target, bool refined_speeds = false);
-  /// The path speed s_dot [m/s] at which the car, at offset `d` [m] beside the start, drives
-  /// at `v` [m/s] (v itself where v <= 0 or the frame is near its centre of curvature).
-  [[nodiscard]] double path_speed(double v, double d) const;
+  /// The path speed s_dot [m/s] at which the car, at the start's offset, drives at `v` [m/s]
+  /// (v itself where v <= 0 or the frame is near its centre of curvature).
+  [[nodiscard]] double path_speed(double v) const;
   /// The cycle's rules (rules_) and the stop lines the car can no longer stand before.
   void take_rules(const TrafficRules& rules, PlannerOutput& out);
   /// The stop lines' verdict on each longitudinal profile (profile_rule_).
