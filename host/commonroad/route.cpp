@@ -38,16 +38,30 @@ constexpr double kMinLaneletLength = 0.01;
 
 bool degenerate(const Lanelet& l) { return polyline_length(l.center) < kMinLaneletLength; }
 
+/// How far along the centre line, each way from a vertex, its direction is taken for the
+/// check of crossing bounds [m]: the segments next to a vertex can be centimetres long and
+/// point anywhere (a repeated bound point shifted a little, a zigzag of the recording).
+constexpr double kBoundCheckChord = 0.5;
+
+/// The centre line's direction at vertex i: from the last vertex at least kBoundCheckChord
+/// before it to the first at least that far after it (or the ends).
+Point2 chord_direction(const std::vector<Point2>& c, std::size_t i) {
+  std::size_t a = i, b = i;
+  for (double run = 0.0; a > 0 && run < kBoundCheckChord; --a) run += std::hypot(c[a].x - c[a - 1].x, c[a].y - c[a - 1].y);
+  for (double run = 0.0; b + 1 < c.size() && run < kBoundCheckChord; ++b)
+    run += std::hypot(c[b + 1].x - c[b].x, c[b + 1].y - c[b].y);
+  return {c[b].x - c[a].x, c[b].y - c[a].y};
+}
+
 /// The first vertex where lanelet l's left bound lies on or right of its right bound (the
-/// bounds cross), seen along its centre line; none when they do not.
+/// bounds cross), seen along its centre line's direction there (chord_direction); none
+/// when they do not.
 std::optional<std::size_t> crossed_bounds(const Lanelet& l) {
   const std::size_t n = std::min({l.left.size(), l.right.size(), l.center.size()});
   for (std::size_t i = 0; i < n; ++i) {
-    const Point2 a = i == 0 ? l.center[0] : l.center[i - 1];
-    const Point2 b = i == 0 ? distinct_from(l.center, 0, 1) : l.center[i];
-    const double tx = b.x - a.x, ty = b.y - a.y;
+    const Point2 t = chord_direction(l.center, i);
     const double wx = l.left[i].x - l.right[i].x, wy = l.left[i].y - l.right[i].y;
-    if ((tx != 0.0 || ty != 0.0) && tx * wy - ty * wx < 0.0) return i;
+    if ((t.x != 0.0 || t.y != 0.0) && t.x * wy - t.y * wx < 0.0) return i;
   }
   return std::nullopt;
 }

@@ -692,6 +692,48 @@ TEST(Route, DegenerateGeometryIsAnErrorNamingTheLaneletOrIsDrivenPast) {
   EXPECT_EQ(sim::run_closed_loop(repeated, 0, {}).outcome, sim::RunOutcome::GoalReached);
 }
 
+TEST(Route, BoundsAreJudgedAlongTheCentreLinesDirectionNotAlongACentimetreSegment) {
+  // Issue 39: recorded maps repeat a bound point shifted by a few centimetres (a lanelet of
+  // DEU_Guetersloh-30) or zigzag back by a few (one of DEU_Muc-28). The segment next to such
+  // a vertex points anywhere, and the route was refused ("crossing bounds at vertex 0") on
+  // lanes that were drivable; the direction over half a metre each way does not turn.
+  Scenario s;
+  Lanelet l;
+  l.id = 1;
+  const auto add = [&](double x, double y_left, double y_right) {
+    l.left.push_back({x, y_left});
+    l.right.push_back({x, y_right});
+    l.center.push_back({x, 0.5 * (y_left + y_right)});
+  };
+  add(0.0, 1.75, -1.75);
+  add(-0.02, 1.75, -1.81);  // the second bound points 2 cm behind the first
+  for (int i = 1; i <= 50; ++i) {
+    add(2.0 * i, 1.75, -1.75);
+    if (i == 5) {  // a zigzag: 30 cm on, then 10 cm back
+      add(10.3, 1.75, -1.75);
+      add(10.2, 1.75, -1.75);
+    }
+  }
+  s.lanelets[1] = l;
+  PlanningProblem pp;
+  pp.initial = {0, 10.0, 0.0, 0.0, 5.0, 0.0, std::nullopt};
+  GoalState g;
+  g.lanelets = {1};
+  pp.goals = {g};
+  s.problems = {pp};
+  EXPECT_GT(polyline_length(find_route(s, pp).reference), 80.0);
+  // Bounds that do swap over the lanelet are still refused, at the vertex where they do.
+  l.left[30].y = -2.0;
+  l.right[30].y = 2.0;
+  s.lanelets[1] = l;
+  try {
+    (void)find_route(s, pp);
+    ADD_FAILURE() << "crossing bounds were not refused";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "lanelet 1 on the route has crossing bounds: its left bound lies right of its right bound at vertex 30");
+  }
+}
+
 TEST(ClosedLoop, TheStartCurvatureIsTheYawRateOverTheSpeed) {
   commonroad::State st;
   st.v = 5.0;
