@@ -92,17 +92,15 @@ std::vector<LaneletId> lanelets_at(const Scenario& sc, Point2 p, double heading)
   for (const auto& h : hits)
     if (h.first < M_PI / 2) out.push_back(h.second);
   if (!out.empty()) return out;
-  // Not inside any lanelet (a state just beside the road): the nearest centre line within
-  // 5 m whose direction fits.
+  // Inside no lanelet of its direction (a state just beside the road, or in the lane of the
+  // other direction while it overtakes): the nearest centre line within 5 m whose direction
+  // fits, measured to its segments (a centre line's points can lie 20 m apart).
   double best = 5.0;
   LaneletId id_best = 0;
   for (const auto& [id, l] : sc.lanelets)
-    for (const Point2& c : l.center) {
-      const double d = std::hypot(c.x - p.x, c.y - p.y);
-      if (d < best && angle_diff(heading_near(l, p), heading) < M_PI / 2) {
-        best = d;
-        id_best = id;
-      }
+    if (const double d = polyline_distance(p, l.center); d < best && angle_diff(heading_near(l, p), heading) < M_PI / 2) {
+      best = d;
+      id_best = id;
     }
   if (id_best) out.push_back(id_best);
   return out;
@@ -380,11 +378,12 @@ std::string no_start_message(const Scenario& sc, Point2 p) {
   double best = std::numeric_limits<double>::infinity();
   LaneletId id = 0;
   for (const auto& [lid, l] : sc.lanelets)
-    for (const Point2& c : l.center)
-      if (const double d = std::hypot(c.x - p.x, c.y - p.y); d < best) {
-        best = d;
-        id = lid;
-      }
+    if (const double d = l.center.size() == 1 ? std::hypot(l.center[0].x - p.x, l.center[0].y - p.y)
+                                              : polyline_distance(p, l.center);
+        d < best) {
+      best = d;
+      id = lid;
+    }
   char buf[200];
   std::snprintf(buf, sizeof buf,
                 "no lanelet under the initial state (%.2f, %.2f) in driving direction; the nearest centre line "

@@ -406,6 +406,35 @@ TEST(Route, LaneChangesComeAsEarlyAsTheGraphAllows) {
   EXPECT_EQ(find_route(s, pp).lanelets, (std::vector<LaneletId>{1, 4, 5, 6}));
 }
 
+TEST(Route, AStartInTheLaneOfTheOtherDirectionStartsInTheNearestLaneOfItsOwn) {
+  // Issue 39 ("no lanelet under the initial state in driving direction", 1.75 m off a centre
+  // line): a car overtaking in the lane of the other direction, on a map whose centre lines
+  // have a point every 20 m. The nearest centre line of its direction was looked for among
+  // the points (all farther than 5 m), not along the line (3.5 m).
+  Scenario s;
+  Lanelet own = straight_lanelet(1, 0.0, 100.0, -3.5), other = straight_lanelet(2, 0.0, 100.0, 0.0);
+  std::reverse(other.left.begin(), other.left.end());  // the other direction: from x = 100 to 0
+  std::reverse(other.right.begin(), other.right.end());
+  std::reverse(other.center.begin(), other.center.end());
+  std::swap(other.left, other.right);
+  s.lanelets[1] = own;
+  s.lanelets[2] = other;
+  PlanningProblem pp;
+  pp.initial.x = 30.0;  // 10 m from the nearest centre line points of either lanelet
+  pp.initial.y = 1.75;  // in lanelet 2, heading along lanelet 1
+  GoalState g;
+  g.lanelets = {1};
+  pp.goals = {g};
+  EXPECT_EQ(find_route(s, pp).lanelets, (std::vector<LaneletId>{1}));
+  pp.initial.y = 4.0;  // beside the road, 5.25 m from lanelet 1's centre line: too far
+  try {
+    (void)find_route(s, pp);
+    ADD_FAILURE() << "a route from 5.25 m beside the lane";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("(lanelet 2) is 2.2 m away"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Route, InitialStateOffTheMapSaysHowFar) {
   if (!std::filesystem::exists(kShared)) GTEST_SKIP() << "no shared scenarios";
   const Scenario s = load_scenario(kShared + "/DEU_TestIntersectionInteract-3_1_T-1.xml");
