@@ -534,10 +534,14 @@ Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_leng
   r.reference = centre_line(sc, legs);
   cut_to_problem(r.reference, sc, pp, r.lanelets, tail_length, top_speed);
   fit_to_capacity(r.reference, kMaxPathPoints);
-  drivable_bounds(LaneletUnion(sc), r.reference, kMaxRoadWidth, r.left, r.right);
+  bound_reference(LaneletUnion(sc), r);
+  return r;
+}
+
+void bound_reference(const LaneletUnion& road, Route& r) {
+  drivable_bounds(road, r.reference, kMaxRoadWidth, r.left, r.right);
   fit_bound_to_capacity(r.left, kMaxPathPoints);
   fit_bound_to_capacity(r.right, kMaxPathPoints);
-  return r;
 }
 
 }  // namespace rtplan::commonroad

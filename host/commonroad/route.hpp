@@ -48,6 +48,10 @@ inline constexpr double kPositionlessReach = 500.0;
 /// at most kPositionlessReach; without a time interval at kPositionlessReach.
 Route find_route(const Scenario& scenario, const PlanningProblem& problem, double tail_length = kRouteTail,
                  double top_speed = PlannerConfig{}.sampling.v_max);
+class LaneletUnion;
+/// The road boundaries of `route.reference` on `road` (the scenario's lanelets), as
+/// find_route makes them: for a window of a route's reference (sim/route_window.hpp).
+void bound_reference(const LaneletUnion& road, Route& route);
 /// Resamples `pts` evenly by arc length to `capacity` points (its ends kept) when it has more;
 /// otherwise leaves it as it is (every route the planner holds is unchanged).
 void fit_to_capacity(std::vector<Point2>& pts, std::size_t capacity);

@@ -5,7 +5,7 @@
 namespace rtplan::sim {
 
 PlanStatus init_with_ladder(Planner& planner, PlannerConfig& cfg, std::span<const Point2> reference,
-                            std::span<const Point2> left, std::span<const Point2> right) {
+                            std::span<const Point2> left, std::span<const Point2> right, double min_tube) {
   const double base_smoothing = cfg.reference.smoothing_length;
   PlanStatus st = PlanStatus::InvalidConfig;
   for (int attempt = 0; attempt < 24; ++attempt) {
@@ -22,7 +22,7 @@ PlanStatus init_with_ladder(Planner& planner, PlannerConfig& cfg, std::span<cons
       r.smoothing_length = 4.0;
     } else if (st == PlanStatus::PathCurvatureTooHigh && r.smoothing_length < 32.0) {
       r.smoothing_length *= 2.0;
-    } else if (st == PlanStatus::PathSelfIntersecting && r.projection_width > 1.5) {
+    } else if (st == PlanStatus::PathSelfIntersecting && r.projection_width > min_tube) {
       r.projection_width -= 1.0;
     } else if (st == PlanStatus::PathCapacity && r.ds < 2.0 && r.kappa_max * r.ds * 2 <= 0.2) {
       r.ds *= 2.0;

@@ -13,8 +13,9 @@ namespace rtplan::sim {
 /// curvature bound with a narrower projection tube (0.19 1/m and 5 m, then 0.3 1/m and
 /// 3 m: a tight turn is followed, not cut), and only then a filter that cuts corners; a
 /// narrower tube for a reference that comes back near itself, a coarser step for a long one.
-/// `cfg` is left as the configuration the planner runs with (or the last one tried).
+/// `cfg` is left as the configuration the planner runs with (or the last one tried). The tube
+/// narrows in 1 m steps while it is wider than `min_tube` [m].
 PlanStatus init_with_ladder(Planner& planner, PlannerConfig& cfg, std::span<const Point2> reference,
-                            std::span<const Point2> left, std::span<const Point2> right);
+                            std::span<const Point2> left, std::span<const Point2> right, double min_tube = 1.5);
 
 }  // namespace rtplan::sim

@@ -2,6 +2,7 @@
 #include "sim/rules_judge.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace rtplan::sim {
 namespace {
@@ -15,6 +16,17 @@ constexpr double kStandWindow = 5.0;      // the front stands this far before a 
 RulesJudge::RulesJudge(const commonroad::Scenario& sc, const commonroad::RouteRules& rules, const ReferencePath& path,
                        double half_length)
     : sc_(sc), limits_(sc), lines_(rules.lines()), path_(path), half_length_(half_length), stood_(lines_.size(), false) {}
+
+void RulesJudge::rebase(const commonroad::RouteRules& rules) {
+  lines_ = rules.lines();
+  stood_.assign(lines_.size(), false);
+  // A front the new path does not hold crosses no line at the next step.
+  Projection p;
+  front_s_ = path_.project(last_.x + half_length_ * std::cos(last_.theta), last_.y + half_length_ * std::sin(last_.theta),
+                           p) == PlanStatus::Ok
+                 ? p.s
+                 : std::numeric_limits<double>::infinity();
+}
 
 void RulesJudge::observe(int step, const EgoSample& e) {
   const std::optional<double> limit = limits_.at({e.x, e.y});
@@ -41,6 +53,7 @@ void RulesJudge::observe(int step, const EgoSample& e) {
     if (line.stop_sign && !stood_[k]) ++counts_.stop_sign_misses;
   }
   front_s_ = front;
+  last_ = e;
   first_ = false;
 }
 

@@ -30,6 +30,9 @@ public:
   /// The state reached at scenario step `step`; the first call is the initial state.
   void observe(int step, const EgoSample& e);
   [[nodiscard]] const RuleCounts& counts() const { return counts_; }
+  /// The planner's path changed (a route window moved on): the stop lines are `rules`' now,
+  /// along it, and the last state's front is found on it again; the counts stay.
+  void rebase(const commonroad::RouteRules& rules);
 
 private:
   const commonroad::Scenario& sc_;
@@ -40,6 +43,7 @@ private:
   std::vector<bool> stood_;
   bool first_ = true;
   double front_s_ = 0.0;  ///< the last state's front along the path [m]
+  EgoSample last_{};      ///< the last state observed
   RuleCounts counts_{};
 };
 

@@ -218,6 +218,10 @@ std::string VehicleRun::init_on_route(const PlannerConfig& base, commonroad::Rou
     cfg_ = base;
     st = init_planner(*planner_, cfg_, route);
   }
+  // A tube narrower than the car fits, or none: a window onto the route instead.
+  if ((st == PlanStatus::PathSelfIntersecting || (st == PlanStatus::Ok && cfg_.reference.projection_width < kWindowTube)) &&
+      open_route_window(base, route))
+    st = PlanStatus::Ok;
   res_.config = cfg_;
   res_.reference = route.reference;
   res_.left = route.left;
@@ -230,6 +234,7 @@ std::string VehicleRun::init_on_route(const PlannerConfig& base, commonroad::Rou
 
 /// Builds the input of cycle `step`, plans, and records the cycle.
 PlanStatus VehicleRun::plan_cycle(int step) {
+  follow_route_window();
   obstacles_ = scene_->at(step, cfg_.horizon.steps + 1, {ego_.x, ego_.y}, reach());
   // The cruise speed and the goal: the planner derives the speed, lateral target and
   // arrival target it drives with (PursuitConfig), as it does in `rtplan node`.
@@ -260,7 +265,9 @@ PlanStatus VehicleRun::plan_cycle(int step) {
   const auto t0 = std::chrono::steady_clock::now();
   const PlanStatus st = opt_.exchange != nullptr ? exchange_plan(in, step) : planner_->plan(in, *out_);
   cycle_us_.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-  if (opt_.record_every_cycle && opt_.exchange == nullptr) append_cycle_frame(res_.cycle_record, step, in, *out_, cycle_us_.back());
+  // A replay holds one run frame: the cycles of the first route window only.
+  if (opt_.record_every_cycle && opt_.exchange == nullptr && !window_moved_)
+    append_cycle_frame(res_.cycle_record, step, in, *out_, cycle_us_.back());
   res_.statuses.push_back(static_cast<int>(st));
   // A recorded input whose goal does not meet the horizon goes without it: it carries what
   // the planner derived from the goal instead (one that does is recorded whole).

@@ -14,6 +14,7 @@
 #include "sim/closed_loop.hpp"
 #include "sim/goal_slices.hpp"
 #include "sim/road_judge.hpp"
+#include "sim/route_window.hpp"
 #include "sim/scene_obstacles.hpp"
 
 namespace rtplan::sim {
@@ -92,6 +93,11 @@ private:
   /// `c` with the vehicle's own length and width where its role gives them.
   PlannerConfig with_role_size(PlannerConfig c) const;
   std::string init_on_route(const PlannerConfig& base, commonroad::Route& route);
+  /// Where the route has no tube the car fits in (route_window.hpp): a window onto it, from
+  /// the start; whether one was placed (else the planner and cfg_ are as init_on_route left them).
+  bool open_route_window(const PlannerConfig& base, commonroad::Route& route);
+  /// Moves the route window on when the car nears its end, and what hangs on the path with it.
+  void follow_route_window();
   double desired_speed(int step) const;
   PlanStatus plan_cycle(int step);
   void trace_cycle(int step, PlanStatus st, const PlannerInput& in, const Projection& here);
@@ -122,6 +128,11 @@ private:
   commonroad::CycleRules cycle_rules_{};  ///< this cycle's, which the planner's input views
   std::unique_ptr<RulesJudge> rules_judge_;  ///< the sim's own judge of them
   GoalSlices goal_slices_{};  ///< the first goal state's position along the reference
+  std::unique_ptr<RouteWindow> window_;  ///< the window onto the route, where it needs one
+  PlannerConfig window_base_{};          ///< the settings each window is prepared from
+  commonroad::Route window_route_;       ///< the current window's route
+  bool window_moved_ = false;            ///< the planner's path is no longer the run's first
+  double window_tried_at_ = -kWindowStep;  ///< where on the path a move found no window [m]
   EgoSample ego_{};
   std::vector<double> cycle_us_;
   std::size_t held_ = 0;  ///< steps the ego follows the previous plan after missed deadlines

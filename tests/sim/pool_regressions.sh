@@ -28,6 +28,10 @@ cases=(
   # target over more than the horizon's few metres (a quintic within them turned beyond
   # vehicle.kappa_dot_max, so it held its offset and rolled on past the goal).
   "DEU_Weimar-57_1_T-1|goal_reached||creeping car returns to its lateral target"
+  # The route turns round a roundabout into the lane beside the start: no projection tube the
+  # car fits held the whole of it (1 m was left, every candidate off the road, an emergency stop
+  # hit from behind); a window onto the route moves along it (sim/route_window.hpp).
+  "DEU_Aschaffenburg-15_26_T-1|goal_reached||route window round a roundabout"
   # Goals that need a rule broken: the run says which (issue 40 item 6).
   "DEU_Flensburg-38_1_T-1|timeout|the goal needs a rule broken: at the posted limits its area is reached|speed limit"
   # Started above the limit with a faster recorded follower a few metres behind: braking

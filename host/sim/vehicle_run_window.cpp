@@ -1,0 +1,53 @@
+// A run on a window of its route (sim/route_window.hpp): opened at the start, moved on as the
+// car nears its end, with what hangs on the planner's path.
+#include "sim/init_ladder.hpp"
+#include "sim/vehicle_run.hpp"
+
+namespace rtplan::sim {
+
+bool VehicleRun::open_route_window(const PlannerConfig& base, commonroad::Route& route) {
+  // Through DDS the node keeps the one reference it was sent at the start.
+  if (opt_.exchange != nullptr) return false;
+  auto window = std::make_unique<RouteWindow>(sc_, route);
+  PlannerConfig cfg;
+  commonroad::Route part;
+  if (!window->place({pp_.initial.x, pp_.initial.y}, base, *planner_, cfg, part)) {
+    // None: the whole route again, as the ladder prepared it.
+    cfg_ = base;
+    (void)init_planner(*planner_, cfg_, route);
+    return false;
+  }
+  window_ = std::move(window);
+  window_base_ = base;
+  window_route_ = part;
+  cfg_ = cfg;
+  route = std::move(part);
+  return true;
+}
+
+void VehicleRun::follow_route_window() {
+  if (!window_ || window_->at_end()) return;
+  const ReferencePath& path = planner_->reference_path();
+  Projection here{};
+  // Moved on while the window still reaches as far as a candidate gets over the horizon at
+  // the top sampled speed; a try that found none is repeated a window step later.
+  const double ahead = cfg_.sampling.v_max * cfg_.horizon.dt * static_cast<double>(cfg_.horizon.steps);
+  const bool on = path.project(ego_.x, ego_.y, here) == PlanStatus::Ok;
+  if (on && (path.length() - here.s > ahead || here.s < window_tried_at_ + kWindowStep)) return;
+  if (!window_->place({ego_.x, ego_.y}, window_base_, *planner_, cfg_, window_route_, window_->next_min_last())) {
+    window_tried_at_ = on ? here.s : path.length();
+    return;
+  }
+  window_moved_ = true;
+  window_tried_at_ = -kWindowStep;
+  (void)path.project(ego_.x, ego_.y, here);
+  goal_slices_ = goal_slices(sc_, pp_.goals[0], path, here.s);
+  const commonroad::RouteRules rules(sc_, window_route_, path);
+  if (opt_.traffic_rules) {
+    rules_ = rules;
+    priorities_ = commonroad::RoutePriorities(sc_, window_route_, path);
+  }
+  rules_judge_->rebase(rules);
+}
+
+}  // namespace rtplan::sim

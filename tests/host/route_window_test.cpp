@@ -1,0 +1,89 @@
+// A route that passes the same place twice is driven on a window that moves along it
+// (sim/route_window.hpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "commonroad/route.hpp"
+#include "commonroad/scenario.hpp"
+#include "rtplan/planner.hpp"
+#include "sim/closed_loop.hpp"
+#include "sim/route_window.hpp"
+
+namespace rtplan::sim {
+namespace {
+
+using commonroad::Lanelet;
+using commonroad::Scenario;
+
+/// A lanelet 3.5 m wide along the centre polyline `c`.
+Lanelet lane_along(int id, const std::vector<Point2>& c) {
+  Lanelet l;
+  l.id = id;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const Point2 a = c[i > 0 ? i - 1 : 0], b = c[i + 1 < c.size() ? i + 1 : i];
+    const double n = std::hypot(b.x - a.x, b.y - a.y), nx = -(b.y - a.y) / n, ny = (b.x - a.x) / n;
+    l.center.push_back(c[i]);
+    l.left.push_back({c[i].x + 1.75 * nx, c[i].y + 1.75 * ny});
+    l.right.push_back({c[i].x - 1.75 * nx, c[i].y - 1.75 * ny});
+  }
+  return l;
+}
+
+/// East from x = 0 to 60, once round a circle of radius 12 m to the left back to (60, 0),
+/// and on east to x = 160: the route crosses itself where the loop starts and ends.
+Scenario loop_scenario() {
+  Scenario s;
+  s.dt = 0.1;
+  std::vector<Point2> a, c, b;
+  for (int i = 0; i <= 30; ++i) a.push_back({2.0 * i, 0.0});
+  for (int i = 0; i <= 72; ++i) {
+    const double phi = -M_PI / 2 + 2.0 * M_PI * i / 72.0;
+    c.push_back({60.0 + 12.0 * std::cos(phi), 12.0 + 12.0 * std::sin(phi)});
+  }
+  c.back() = {60.0, 0.0};
+  for (int i = 0; i <= 50; ++i) b.push_back({60.0 + 2.0 * i, 0.0});
+  Lanelet la = lane_along(1, a), lc = lane_along(2, c), lb = lane_along(3, b);
+  la.successors = {2};
+  lc.successors = {3};
+  s.lanelets[1] = la;
+  s.lanelets[2] = lc;
+  s.lanelets[3] = lb;
+  commonroad::PlanningProblem pp;
+  pp.initial = {0, 20.0, 0.0, 0.0, 8.0, 0.0, std::nullopt};
+  commonroad::GoalState g;
+  commonroad::Shape box;
+  box.length = 10.0;
+  box.width = 3.5;
+  box.center = {140.0, 0.0};
+  g.shapes = {box};
+  g.time = commonroad::Interval{0, 400};
+  pp.goals = {g};
+  s.problems = {pp};
+  return s;
+}
+
+TEST(RouteWindow, ARouteThatCrossesItselfIsDrivenOnAWindowThatMovesAlongIt) {
+  const Scenario s = loop_scenario();
+  // No tube fits the whole route: it passes (60, 0) twice.
+  const commonroad::Route route = commonroad::find_route(s, s.problems[0]);
+  Planner planner;
+  PlannerConfig cfg;
+  EXPECT_EQ(init_planner(planner, cfg, route), PlanStatus::PathSelfIntersecting);
+  // A window from 10 m behind the car reaches into the loop, not round it.
+  RouteWindow window(s, route);
+  commonroad::Route part;
+  ASSERT_TRUE(window.place({20.0, 0.0}, PlannerConfig{}, planner, cfg, part));
+  EXPECT_FALSE(window.at_end());
+  EXPECT_GE(cfg.reference.projection_width, kWindowTube);
+  EXPECT_NEAR(part.reference.front().x, 10.0, 2.0);
+  EXPECT_GT(planner.reference_path().length(), 40.0 + kWindowMinAhead);
+  EXPECT_LT(planner.reference_path().length(), commonroad::polyline_length(route.reference));
+  // The run moves the window on and reaches the goal beyond the loop.
+  const SimResult res = run_closed_loop(s, 0, {});
+  EXPECT_EQ(res.outcome, RunOutcome::GoalReached) << res.message << " after " << res.steps << " steps";
+}
+
+}  // namespace
+}  // namespace rtplan::sim
