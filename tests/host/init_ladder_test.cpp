@@ -2,6 +2,7 @@
 // Autoware Path) gets the preparation its centre line needs, one relaxation at a time.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -41,6 +42,23 @@ TEST(InitLadder, ATightTurnIsSmoothedOrBoundedHigherNotCut) {
   EXPECT_TRUE(cfg.reference.smoothing_length > base.reference.smoothing_length || cfg.reference.kappa_max > base.reference.kappa_max);
   EXPECT_EQ(cfg.reference.keep_curves, PlannerConfig{}.reference.keep_curves);  // the turn is followed, not cut
   EXPECT_TRUE(planner->initialized());
+}
+
+TEST(InitLadder, ATubeNarrowsForAPathBackBesideItselfNoFurtherThanAsked) {
+  // 60 m east, round a loop of radius 12 m to the left, 60 m west 3 m beside the way out:
+  // only a tube narrower than 1.5 m keeps the two legs apart.
+  std::vector<Point2> path;
+  for (double x = 0.0; x < 60.0; x += 0.5) path.push_back({x, 0.0});
+  for (double a = 0.0; a < std::numbers::pi; a += 0.5 / 12.0)
+    path.push_back({60.0 + 12.0 * std::sin(a), 12.0 - 12.0 * std::cos(a)});
+  for (double x = 60.0; x > 0.0; x -= 0.5) path.push_back({x, 24.0 - 21.0 * std::min(1.0, (60.0 - x) / 20.0)});
+  auto planner = std::make_unique<Planner>();
+  PlannerConfig cfg;
+  ASSERT_EQ(init_with_ladder(*planner, cfg, path, {}, {}), PlanStatus::Ok);
+  EXPECT_LT(cfg.reference.projection_width, 1.5);
+  cfg = PlannerConfig{};
+  EXPECT_EQ(init_with_ladder(*planner, cfg, path, {}, {}, 3.0), PlanStatus::PathSelfIntersecting);
+  EXPECT_EQ(cfg.reference.projection_width, 3.0);
 }
 
 TEST(InitLadder, WhatNoRelaxationFixesIsReturned) {
