@@ -61,6 +61,27 @@ double arc_of(const std::vector<Point2>& pts, Point2 p) {
   return s_best;
 }
 
+double first_pass_arc(const std::vector<Point2>& pts, Point2 p, double slack) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) nearest = std::min(nearest, segment_distance(p, pts[i], pts[i + 1]));
+  // The first run of consecutive segments within the slack is the first pass; its nearest
+  // segment holds the foot.
+  double run = 0.0, best = std::numeric_limits<double>::infinity(), s_best = 0.0;
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    const double d = segment_distance(p, pts[i], pts[i + 1]);
+    if (d <= nearest + slack) {
+      if (d < best) {
+        best = d;
+        s_best = run + arc_of({pts[i], pts[i + 1]}, p);
+      }
+    } else if (best < std::numeric_limits<double>::infinity()) {
+      break;
+    }
+    run += std::hypot(pts[i + 1].x - pts[i].x, pts[i + 1].y - pts[i].y);
+  }
+  return s_best;
+}
+
 Point2 point_at(const std::vector<Point2>& pts, double s) {
   if (pts.empty()) return {};
   double run = 0.0;

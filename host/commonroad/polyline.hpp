@@ -16,6 +16,10 @@ double polyline_distance(Point2 p, const std::vector<Point2>& pts);
 bool point_in_polygon(Point2 p, const std::vector<Point2>& poly);
 /// Arc length of the foot point of p on the polyline (its nearest segment) [m].
 double arc_of(const std::vector<Point2>& pts, Point2 p);
+/// Arc length of the foot of p on the first pass of the polyline near it: the first segment
+/// whose distance from p is within `slack` of the nearest segment's [m] (a polyline that
+/// passes p twice, arc_of takes the nearer pass).
+double first_pass_arc(const std::vector<Point2>& pts, Point2 p, double slack);
 /// The point at arc length s, clamped to the polyline's ends.
 Point2 point_at(const std::vector<Point2>& pts, double s);
 /// Appends p unless it lies within 5 cm of out's last point.

@@ -458,6 +458,10 @@ std::size_t before_coming_back(const std::vector<Point2>& ref, const std::vector
   return i1;
 }
 
+/// How much farther than its nearest pass a later pass of the route may lie from the start
+/// and still not be where the car starts [m].
+constexpr double kFirstPassSlack = 0.5;
+
 /// `ref` cut to [start - 20 m, goal + tail_length] in whole segments (a lanelet can be
 /// kilometres long): from the last vertex before the one end to the first after the other.
 /// How far along the route a goal without a position lies: where `top_speed` takes the car
@@ -477,7 +481,9 @@ void cut_to_problem(std::vector<Point2>& ref, const Scenario& sc, const Planning
                     double tail_length, double top_speed) {
   std::vector<double> acc{0.0};
   for (std::size_t i = 1; i < ref.size(); ++i) acc.push_back(acc.back() + std::hypot(ref[i].x - ref[i - 1].x, ref[i].y - ref[i - 1].y));
-  const double s_start = arc_of(ref, {pp.initial.x, pp.initial.y});
+  // On a ring the route runs past the start again at its end (the tail beyond a goal just
+  // behind the start), where the nearest foot may lie: the car starts on the first pass.
+  const double s_start = first_pass_arc(ref, {pp.initial.x, pp.initial.y}, kFirstPassSlack);
   double s_goal = s_start + positionless_reach(sc, pp, top_speed);
   // The goal along the route from the start on: on a ring the goal lanelet is also behind
   // the start (the predecessor before it), where its nearest point would cut the route short.

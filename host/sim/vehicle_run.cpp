@@ -218,8 +218,10 @@ std::string VehicleRun::init_on_route(const PlannerConfig& base, commonroad::Rou
     cfg_ = base;
     st = init_planner(*planner_, cfg_, route);
   }
-  // A tube narrower than the car fits, or none: a window onto the route instead.
-  if ((st == PlanStatus::PathSelfIntersecting || (st == PlanStatus::Ok && cfg_.reference.projection_width < kWindowTube)) &&
+  // A tube narrower than the car fits, or none, or the route is longer than the planner
+  // holds: a window onto the route instead.
+  if ((st == PlanStatus::PathSelfIntersecting || st == PlanStatus::PathCapacity ||
+       (st == PlanStatus::Ok && cfg_.reference.projection_width < kWindowTube)) &&
       open_route_window(base, route))
     st = PlanStatus::Ok;
   res_.config = cfg_;

@@ -26,6 +26,7 @@ namespace {
 
 const std::string kShared = RTPLAN_SHARED_SCENARIOS;  // ../shared/scenarios
 const std::string kShipped = RTPLAN_SHIPPED_SCENARIOS;  // scenarios/ in the repository
+const std::string kSharedLarge = RTPLAN_SHARED_LARGE_SCENARIOS;  // ../shared/scenarios-large
 
 std::string error_of(const std::string& xml) {
   try {
@@ -433,6 +434,26 @@ TEST(Route, AStartInTheLaneOfTheOtherDirectionStartsInTheNearestLaneOfItsOwn) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("(lanelet 2) is 2.2 m away"), std::string::npos) << e.what();
   }
+}
+
+TEST(Polyline, TheFirstPassNearAPointIsTakenNotTheNearest) {
+  // 0 -> 100 along y = 0, then back along y = 0.3: p = (40, 0.2) lies 0.2 m from the way out
+  // and 0.1 m from the way back.
+  const std::vector<Point2> pts{{0.0, 0.0}, {100.0, 0.0}, {100.0, 0.3}, {0.0, 0.3}};
+  EXPECT_NEAR(arc_of(pts, {40.0, 0.2}), 100.0 + 0.3 + 60.0, 1e-9);
+  EXPECT_NEAR(first_pass_arc(pts, {40.0, 0.2}, 0.5), 40.0, 1e-9);
+  EXPECT_NEAR(first_pass_arc(pts, {40.0, 0.2}, 0.05), 100.0 + 0.3 + 60.0, 1e-9);  // beyond the slack
+}
+
+TEST(Route, OnARingTheCarStartsOnTheFirstPassOfTheRoute) {
+  // DEU_Hhr-1_1: a 4.6 km track whose goal lies just behind the start; the tail beyond the
+  // goal runs on past the start, and the start was placed there, 4.6 km along: the route was
+  // cut to its last 48 m and the car stood at its end for 170 s.
+  if (!std::filesystem::exists(kSharedLarge)) GTEST_SKIP() << "no shared scenarios";
+  const Scenario s = load_scenario(kSharedLarge + "/DEU_Hhr-1_1.xml");
+  const Route r = find_route(s, s.problems[0]);
+  EXPECT_GT(polyline_length(r.reference), 4000.0);
+  EXPECT_LT(arc_of(r.reference, {s.problems[0].initial.x, s.problems[0].initial.y}), 50.0);
 }
 
 TEST(Route, InitialStateOffTheMapSaysHowFar) {

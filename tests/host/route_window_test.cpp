@@ -1,5 +1,5 @@
-// A route that passes the same place twice is driven on a window that moves along it
-// (sim/route_window.hpp).
+// A route that passes the same place twice, or is longer than the planner holds, is driven
+// on a window that moves along it (sim/route_window.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -81,6 +81,32 @@ TEST(RouteWindow, ARouteThatCrossesItselfIsDrivenOnAWindowThatMovesAlongIt) {
   EXPECT_GT(planner.reference_path().length(), 40.0 + kWindowMinAhead);
   EXPECT_LT(planner.reference_path().length(), commonroad::polyline_length(route.reference));
   // The run moves the window on and reaches the goal beyond the loop.
+  const SimResult res = run_closed_loop(s, 0, {});
+  EXPECT_EQ(res.outcome, RunOutcome::GoalReached) << res.message << " after " << res.steps << " steps";
+}
+
+TEST(RouteWindow, ARouteLongerThanThePlannerHoldsIsDrivenOnAWindowToo) {
+  // 4.5 km straight at 30 m/s to a goal 4.3 km on: beyond what the planner's reference holds
+  // (PathCapacity at the coarsest step the ladder tries).
+  Scenario s;
+  s.dt = 0.1;
+  std::vector<Point2> c;
+  for (int i = 0; i <= 450; ++i) c.push_back({10.0 * i, 0.0});
+  s.lanelets[1] = lane_along(1, c);
+  commonroad::PlanningProblem pp;
+  pp.initial = {0, 20.0, 0.0, 0.0, 30.0, 0.0, std::nullopt};
+  commonroad::GoalState g;
+  commonroad::Shape box;
+  box.length = 40.0;
+  box.width = 3.5;
+  box.center = {4300.0, 0.0};
+  g.shapes = {box};
+  g.time = commonroad::Interval{0, 2500};
+  pp.goals = {g};
+  s.problems = {pp};
+  Planner planner;
+  PlannerConfig cfg;
+  EXPECT_EQ(init_planner(planner, cfg, commonroad::find_route(s, s.problems[0])), PlanStatus::PathCapacity);
   const SimResult res = run_closed_loop(s, 0, {});
   EXPECT_EQ(res.outcome, RunOutcome::GoalReached) << res.message << " after " << res.steps << " steps";
 }
