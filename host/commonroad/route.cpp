@@ -458,10 +458,6 @@ std::size_t before_coming_back(const std::vector<Point2>& ref, const std::vector
   return i1;
 }
 
-/// How much farther than its nearest pass a later pass of the route may lie from the start
-/// and still not be where the car starts [m].
-constexpr double kFirstPassSlack = 0.5;
-
 /// `ref` cut to [start - 20 m, goal + tail_length] in whole segments (a lanelet can be
 /// kilometres long): from the last vertex before the one end to the first after the other.
 /// How far along the route a goal without a position lies: where `top_speed` takes the car

@@ -37,6 +37,10 @@ struct Route {
 /// How far the reference path reaches beyond the goal by default [m].
 inline constexpr double kRouteTail = 60.0;
 
+/// How much farther than its nearest pass a later pass of a route may lie from a point (the
+/// start, a goal) and still not be where it lies (first_pass_arc) [m].
+inline constexpr double kFirstPassSlack = 0.5;
+
 /// How far the route of a goal without a position reaches at most [m].
 inline constexpr double kPositionlessReach = 500.0;
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "commonroad/polyline.hpp"
 #include "sim/init_ladder.hpp"
 
 namespace rtplan::sim {
@@ -17,8 +18,15 @@ RouteWindow::RouteWindow(const commonroad::Scenario& sc, commonroad::Route route
 }
 
 std::size_t RouteWindow::nearest(Point2 p) const {
-  // Among the points the window holds: the route may pass the car's place twice.
-  const std::size_t lo = placed_ ? first_ : 0, hi = placed_ ? last_ : full_.reference.size() - 1;
+  // The route may pass the car's place twice: at the start its first pass there, later
+  // among the points the window holds.
+  if (!placed_) {
+    const double s = commonroad::first_pass_arc(full_.reference, p, commonroad::kFirstPassSlack);
+    std::size_t i = 0;
+    while (i + 1 < arc_.size() && arc_[i + 1] <= s) ++i;
+    return i + 1 < arc_.size() && arc_[i + 1] - s < s - arc_[i] ? i + 1 : i;
+  }
+  const std::size_t lo = first_, hi = last_;
   std::size_t best = lo;
   double best_d = std::numeric_limits<double>::infinity();
   for (std::size_t i = lo; i <= hi; ++i)
@@ -37,6 +45,13 @@ bool RouteWindow::fits(std::size_t first, std::size_t last, const PlannerConfig&
   commonroad::bound_reference(*road_, route);
   cfg = base;
   return init_with_ladder(planner, cfg, route.reference, route.left, route.right, kWindowTube) == PlanStatus::Ok;
+}
+
+double RouteWindow::arc_beyond(Point2 p, double from) const {
+  std::size_t j = 0;
+  while (j + 2 < arc_.size() && arc_[j + 1] <= from) ++j;
+  const std::vector<Point2> rest(full_.reference.begin() + static_cast<std::ptrdiff_t>(j), full_.reference.end());
+  return arc_[j] + commonroad::first_pass_arc(rest, p, commonroad::kFirstPassSlack);
 }
 
 std::size_t RouteWindow::next_min_last() const {

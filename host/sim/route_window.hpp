@@ -24,6 +24,9 @@ inline constexpr double kWindowBack = 10.0;
 inline constexpr double kWindowMinAhead = 20.0;
 /// How much farther than the current one a new window must reach to replace it [m].
 inline constexpr double kWindowStep = 10.0;
+/// The share of the time left in a goal's interval that the cruise speed to a goal beyond the
+/// window plans to cover the route in (a reserve for curves and traffic) [-].
+inline constexpr double kDeadlineShare = 0.9;
 
 /// A window onto a route's reference; see the header comment.
 class RouteWindow {
@@ -44,6 +47,13 @@ public:
   /// The route point index (of those the window holds) a window for a car at p would reach
   /// at least to replace this one.
   [[nodiscard]] std::size_t next_min_last() const;
+  /// Arc length along the whole route where the window starts [m] (its path's s = 0).
+  [[nodiscard]] double start_arc() const { return arc_[first_]; }
+  /// Arc length along the whole route where the window ends [m].
+  [[nodiscard]] double end_arc() const { return arc_[last_]; }
+  /// Arc length along the whole route of p's foot on the route's first pass near it at or
+  /// beyond arc length `from` [m] (a goal beyond the window).
+  [[nodiscard]] double arc_beyond(Point2 p, double from) const;
 
 private:
   bool fits(std::size_t first, std::size_t last, const PlannerConfig& base, Planner& planner, PlannerConfig& cfg,

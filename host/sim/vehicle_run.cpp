@@ -133,7 +133,7 @@ void VehicleRun::scene_changed() {
 }
 
 double VehicleRun::desired_speed(int step) const {
-  if (role_.desired_speeds.empty()) return v_des_;
+  if (role_.desired_speeds.empty()) return std::max(v_des_, deadline_speed(step));
   const auto i = static_cast<std::size_t>(std::clamp(step - role_.speeds_from_step, 0, static_cast<int>(role_.desired_speeds.size()) - 1));
   return role_.desired_speeds[i];
 }

@@ -98,6 +98,12 @@ private:
   bool open_route_window(const PlannerConfig& base, commonroad::Route& route);
   /// Moves the route window on when the car nears its end, and what hangs on the path with it.
   void follow_route_window();
+  /// How far along the whole route the goal lies ahead of the car, while it lies beyond the
+  /// route window [m]; none otherwise (the planner's pursuit sees it).
+  std::optional<double> route_to_goal() const;
+  /// The speed that covers the route to a goal beyond the window within kDeadlineShare of
+  /// the time left in its interval (the cruise speed the run asks for at least) [m/s]; 0: none.
+  double deadline_speed(int step) const;
   double desired_speed(int step) const;
   PlanStatus plan_cycle(int step);
   void trace_cycle(int step, PlanStatus st, const PlannerInput& in, const Projection& here);
@@ -133,6 +139,7 @@ private:
   commonroad::Route window_route_;       ///< the current window's route
   bool window_moved_ = false;            ///< the planner's path is no longer the run's first
   double window_tried_at_ = -kWindowStep;  ///< where on the path a move found no window [m]
+  std::optional<double> goal_route_arc_;  ///< where the goal lies along the whole route [m]
   EgoSample ego_{};
   std::vector<double> cycle_us_;
   std::size_t held_ = 0;  ///< steps the ego follows the previous plan after missed deadlines

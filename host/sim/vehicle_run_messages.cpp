@@ -38,9 +38,11 @@ double VehicleRun::goal_middle_s() const {
 std::string VehicleRun::timeout_message(int step) const {
   Projection p;
   const double s_now = planner_->reference_path().project(ego_.x, ego_.y, p) == PlanStatus::Ok ? p.s : -1.0;
+  // A goal beyond the route window: how far along the whole route.
+  const double ahead = route_to_goal() ? *route_to_goal() : goal_middle_s() - s_now;
   char buf[160];
   std::snprintf(buf, sizeof buf, "; %.1f m from the goal area (%.1f m along the route before its middle) at %.1f m/s; unmet:",
-                goal_distance(sc_, pp_, ego_), goal_middle_s() - s_now, ego_.v);
+                goal_distance(sc_, pp_, ego_), ahead, ego_.v);
   return "the goal's time interval ended at step " + std::to_string(end_step_) + buf + goal_failures(sc_, pp_, step, ego_) +
          goal_conflict();
 }

@@ -17,12 +17,31 @@ bool VehicleRun::open_route_window(const PlannerConfig& base, commonroad::Route&
     (void)init_planner(*planner_, cfg_, route);
     return false;
   }
+  // Where the goal lies along the whole route beyond the window, for route_to_goal (on a ring
+  // the goal can lie just behind the start too).
+  if (const auto g = commonroad::goal_point(sc_, pp_, route.lanelets); g && !window->at_end())
+    goal_route_arc_ = window->arc_beyond(*g, window->end_arc());
   window_ = std::move(window);
   window_base_ = base;
   window_route_ = part;
   cfg_ = cfg;
   route = std::move(part);
   return true;
+}
+
+std::optional<double> VehicleRun::route_to_goal() const {
+  if (!window_ || !goal_route_arc_ || !goal_slices_.slices.empty()) return std::nullopt;
+  Projection here{};
+  if (planner_->reference_path().project(ego_.x, ego_.y, here) != PlanStatus::Ok) return std::nullopt;
+  return *goal_route_arc_ - (window_->start_arc() + here.s);
+}
+
+double VehicleRun::deadline_speed(int step) const {
+  const std::optional<double> left = route_to_goal();
+  const commonroad::GoalState& g = pp_.goals[0];
+  if (!left || !(*left > 0.0) || !g.time) return 0.0;
+  const double time_left = kDeadlineShare * (g.time->hi - step) * sc_.dt;
+  return time_left > 0.0 ? std::min(*left / time_left, cfg_.vehicle.v_max) : cfg_.vehicle.v_max;
 }
 
 void VehicleRun::follow_route_window() {

@@ -85,23 +85,25 @@ TEST(RouteWindow, ARouteThatCrossesItselfIsDrivenOnAWindowThatMovesAlongIt) {
   EXPECT_EQ(res.outcome, RunOutcome::GoalReached) << res.message << " after " << res.steps << " steps";
 }
 
-TEST(RouteWindow, ARouteLongerThanThePlannerHoldsIsDrivenOnAWindowToo) {
-  // 4.5 km straight at 30 m/s to a goal 4.3 km on: beyond what the planner's reference holds
-  // (PathCapacity at the coarsest step the ladder tries).
+TEST(RouteWindow, ARouteLongerThanThePlannerHoldsIsDrivenOnAWindowInTimeForItsGoal) {
+  // 4.4 km straight to a goal 4.1 km on within 190 s: beyond what the planner's reference
+  // holds (PathCapacity at the coarsest step the ladder tries), so the goal lies beyond the
+  // first window, and the car's 20 m/s cruise would take 206 s; the run asks for the speed
+  // that covers the route in 90 % of the time left.
   Scenario s;
   s.dt = 0.1;
   std::vector<Point2> c;
-  for (int i = 0; i <= 450; ++i) c.push_back({10.0 * i, 0.0});
+  for (int i = 0; i <= 440; ++i) c.push_back({10.0 * i, 0.0});
   s.lanelets[1] = lane_along(1, c);
   commonroad::PlanningProblem pp;
-  pp.initial = {0, 20.0, 0.0, 0.0, 30.0, 0.0, std::nullopt};
+  pp.initial = {0, 20.0, 0.0, 0.0, 20.0, 0.0, std::nullopt};
   commonroad::GoalState g;
   commonroad::Shape box;
   box.length = 40.0;
   box.width = 3.5;
-  box.center = {4300.0, 0.0};
+  box.center = {4150.0, 0.0};
   g.shapes = {box};
-  g.time = commonroad::Interval{0, 2500};
+  g.time = commonroad::Interval{0, 1900};
   pp.goals = {g};
   s.problems = {pp};
   Planner planner;
