@@ -133,7 +133,7 @@ void VehicleRun::scene_changed() {
 }
 
 double VehicleRun::desired_speed(int step) const {
-  if (role_.desired_speeds.empty()) return std::max(v_des_, deadline_speed(step));
+  if (role_.desired_speeds.empty()) return std::max(v_des_, deadline_speed(step, {ego_.x, ego_.y}));
   const auto i = static_cast<std::size_t>(std::clamp(step - role_.speeds_from_step, 0, static_cast<int>(role_.desired_speeds.size()) - 1));
   return role_.desired_speeds[i];
 }
@@ -163,7 +163,7 @@ std::string VehicleRun::setup() {
   base = with_role_size(base);
   const double cruise =
       goal_cruise_speed(goal_region(pp_.goals[0], {}, pp_.initial.step, sc_.dt), base.pursuit, v_des_, base.vehicle.v_max);
-  base.sampling.v_max = std::min(base.vehicle.v_max, std::max(base.sampling.v_max, cruise + 5.0));
+  base.sampling.v_max = std::min(base.vehicle.v_max, std::max(base.sampling.v_max, cruise + kCruiseHeadroom));
   commonroad::Route route;
   if (std::string err = init_on_route(base, route); !err.empty()) return err;
   if (opt_.record_every_cycle && opt_.exchange == nullptr)

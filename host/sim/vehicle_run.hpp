@@ -19,6 +19,10 @@
 
 namespace rtplan::sim {
 
+/// How far the sampled speeds reach beyond the speed a run cruises at (the goal's, or the
+/// one its deadline asks for) [m/s].
+inline constexpr double kCruiseHeadroom = 5.0;
+
 /// What differs between the ego and an agent.
 struct VehicleRole {
   /// The desired speed per scenario step from `speeds_from_step` on, the last one beyond
@@ -98,12 +102,12 @@ private:
   bool open_route_window(const PlannerConfig& base, commonroad::Route& route);
   /// Moves the route window on when the car nears its end, and what hangs on the path with it.
   void follow_route_window();
-  /// How far along the whole route the goal lies ahead of the car, while it lies beyond the
+  /// How far along the whole route the goal lies ahead of p (the car), while it lies beyond the
   /// route window [m]; none otherwise (the planner's pursuit sees it).
-  std::optional<double> route_to_goal() const;
+  std::optional<double> route_to_goal(Point2 p) const;
   /// The speed that covers the route to a goal beyond the window within kDeadlineShare of
   /// the time left in its interval (the cruise speed the run asks for at least) [m/s]; 0: none.
-  double deadline_speed(int step) const;
+  double deadline_speed(int step, Point2 p) const;
   double desired_speed(int step) const;
   PlanStatus plan_cycle(int step);
   void trace_cycle(int step, PlanStatus st, const PlannerInput& in, const Projection& here);

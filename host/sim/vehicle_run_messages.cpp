@@ -39,7 +39,8 @@ std::string VehicleRun::timeout_message(int step) const {
   Projection p;
   const double s_now = planner_->reference_path().project(ego_.x, ego_.y, p) == PlanStatus::Ok ? p.s : -1.0;
   // A goal beyond the route window: how far along the whole route.
-  const double ahead = route_to_goal() ? *route_to_goal() : goal_middle_s() - s_now;
+  const std::optional<double> to_goal = route_to_goal({ego_.x, ego_.y});
+  const double ahead = to_goal ? *to_goal : goal_middle_s() - s_now;
   char buf[160];
   std::snprintf(buf, sizeof buf, "; %.1f m from the goal area (%.1f m along the route before its middle) at %.1f m/s; unmet:",
                 goal_distance(sc_, pp_, ego_), ahead, ego_.v);

@@ -1,5 +1,7 @@
 // A run on a window of its route (sim/route_window.hpp): opened at the start, moved on as the
 // car nears its end, with what hangs on the planner's path.
+#include <algorithm>
+
 #include "sim/init_ladder.hpp"
 #include "sim/vehicle_run.hpp"
 
@@ -23,25 +25,37 @@ bool VehicleRun::open_route_window(const PlannerConfig& base, commonroad::Route&
     goal_route_arc_ = window->arc_beyond(*g, window->end_arc());
   window_ = std::move(window);
   window_base_ = base;
+  // The sampled speeds reach 5 m/s beyond the speed the goal's deadline asks for, as beyond
+  // the goal's cruise (setup): the windows are prepared for them.
+  const double v_deadline = deadline_speed(pp_.initial.step, {pp_.initial.x, pp_.initial.y});
+  if (v_deadline + kCruiseHeadroom > window_base_.sampling.v_max) {
+    window_base_.sampling.v_max = std::min(window_base_.vehicle.v_max, v_deadline + kCruiseHeadroom);
+    if (!window_->place({pp_.initial.x, pp_.initial.y}, window_base_, *planner_, cfg, part)) {
+      window_.reset();
+      cfg_ = base;
+      (void)init_planner(*planner_, cfg_, route);
+      return false;
+    }
+  }
   window_route_ = part;
   cfg_ = cfg;
   route = std::move(part);
   return true;
 }
 
-std::optional<double> VehicleRun::route_to_goal() const {
+std::optional<double> VehicleRun::route_to_goal(Point2 p) const {
   if (!window_ || !goal_route_arc_ || !goal_slices_.slices.empty()) return std::nullopt;
   Projection here{};
-  if (planner_->reference_path().project(ego_.x, ego_.y, here) != PlanStatus::Ok) return std::nullopt;
+  if (planner_->reference_path().project(p.x, p.y, here) != PlanStatus::Ok) return std::nullopt;
   return *goal_route_arc_ - (window_->start_arc() + here.s);
 }
 
-double VehicleRun::deadline_speed(int step) const {
-  const std::optional<double> left = route_to_goal();
+double VehicleRun::deadline_speed(int step, Point2 p) const {
+  const std::optional<double> left = route_to_goal(p);
   const commonroad::GoalState& g = pp_.goals[0];
   if (!left || !(*left > 0.0) || !g.time) return 0.0;
   const double time_left = kDeadlineShare * (g.time->hi - step) * sc_.dt;
-  return time_left > 0.0 ? std::min(*left / time_left, cfg_.vehicle.v_max) : cfg_.vehicle.v_max;
+  return time_left > 0.0 ? std::min(*left / time_left, window_base_.vehicle.v_max) : window_base_.vehicle.v_max;
 }
 
 void VehicleRun::follow_route_window() {
