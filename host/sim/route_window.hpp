@@ -1,10 +1,11 @@
 #pragma once
 /// The part of a route the planner drives on when the whole route has no projection tube
-/// the car fits in: a route that comes back near itself (a U-turn through a roundabout, a
-/// loop) left a tube of 1 m or none, and every candidate's corners were off the road. The
-/// window runs from a little behind the car as far ahead as a tube of kWindowTube holds,
-/// and moves on before the car nears its end: the route provider's part in a deployment,
-/// which sends the planner its next stretch of reference.
+/// the car fits in (a route that comes back near itself, a U-turn through a roundabout or a
+/// loop, left a tube of 1 m or none, and every candidate's corners were off the road), or is
+/// longer than the planner's reference holds. The window runs from a little behind the car as
+/// far ahead as a tube of kWindowTube holds, and moves on before the car nears its end: the
+/// route provider's part in a deployment, which sends the planner its next stretch of
+/// reference.
 #include <cstddef>
 #include <memory>
 #include <vector>
@@ -42,10 +43,8 @@ public:
              std::size_t min_last = 0);
   /// Whether the window reaches the route's end.
   [[nodiscard]] bool at_end() const { return last_ + 1 >= full_.reference.size(); }
-  /// The index of the route's last point the window holds.
-  [[nodiscard]] std::size_t last() const { return last_; }
-  /// The route point index (of those the window holds) a window for a car at p would reach
-  /// at least to replace this one.
+  /// The index of the route's point a window must reach at least to replace this one
+  /// (kWindowStep beyond its end).
   [[nodiscard]] std::size_t next_min_last() const;
   /// Arc length along the whole route where the window starts [m] (its path's s = 0).
   [[nodiscard]] double start_arc() const { return arc_[first_]; }
