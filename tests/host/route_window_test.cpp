@@ -31,6 +31,21 @@ Lanelet lane_along(int id, const std::vector<Point2>& c) {
   return l;
 }
 
+/// From (20, 0) heading east at v [m/s] to a box `length` long around (x, 0), by step t_hi.
+commonroad::PlanningProblem problem_to_box(double v, double x, double length, int t_hi) {
+  commonroad::PlanningProblem pp;
+  pp.initial = {0, 20.0, 0.0, 0.0, v, 0.0, std::nullopt};
+  commonroad::GoalState g;
+  commonroad::Shape box;
+  box.length = length;
+  box.width = 3.5;
+  box.center = {x, 0.0};
+  g.shapes = {box};
+  g.time = commonroad::Interval{0, static_cast<double>(t_hi)};
+  pp.goals = {g};
+  return pp;
+}
+
 /// East from x = 0 to 60, once round a circle of radius 12 m to the left back to (60, 0),
 /// and on east to x = 160: the route crosses itself where the loop starts and ends.
 Scenario loop_scenario() {
@@ -50,17 +65,7 @@ Scenario loop_scenario() {
   s.lanelets[1] = la;
   s.lanelets[2] = lc;
   s.lanelets[3] = lb;
-  commonroad::PlanningProblem pp;
-  pp.initial = {0, 20.0, 0.0, 0.0, 8.0, 0.0, std::nullopt};
-  commonroad::GoalState g;
-  commonroad::Shape box;
-  box.length = 10.0;
-  box.width = 3.5;
-  box.center = {140.0, 0.0};
-  g.shapes = {box};
-  g.time = commonroad::Interval{0, 400};
-  pp.goals = {g};
-  s.problems = {pp};
+  s.problems = {problem_to_box(8.0, 140.0, 10.0, 400)};
   return s;
 }
 
@@ -95,17 +100,7 @@ TEST(RouteWindow, ARouteLongerThanThePlannerHoldsIsDrivenOnAWindowInTimeForItsGo
   std::vector<Point2> c;
   for (int i = 0; i <= 440; ++i) c.push_back({10.0 * i, 0.0});
   s.lanelets[1] = lane_along(1, c);
-  commonroad::PlanningProblem pp;
-  pp.initial = {0, 20.0, 0.0, 0.0, 20.0, 0.0, std::nullopt};
-  commonroad::GoalState g;
-  commonroad::Shape box;
-  box.length = 40.0;
-  box.width = 3.5;
-  box.center = {4150.0, 0.0};
-  g.shapes = {box};
-  g.time = commonroad::Interval{0, 1900};
-  pp.goals = {g};
-  s.problems = {pp};
+  s.problems = {problem_to_box(20.0, 4150.0, 40.0, 1900)};
   Planner planner;
   PlannerConfig cfg;
   EXPECT_EQ(init_planner(planner, cfg, commonroad::find_route(s, s.problems[0])), PlanStatus::PathCapacity);
