@@ -13,12 +13,15 @@ bool VehicleRun::open_route_window(const PlannerConfig& base, commonroad::Route&
   auto window = std::make_unique<RouteWindow>(sc_, route);
   PlannerConfig cfg;
   commonroad::Route part;
-  if (!window->place({pp_.initial.x, pp_.initial.y}, base, *planner_, cfg, part)) {
-    // None: the whole route again, as the ladder prepared it.
+  // None: the whole route again, as the ladder prepared it.
+  const auto whole_route = [&] {
+    window_.reset();
+    goal_route_arc_.reset();
     cfg_ = base;
     (void)init_planner(*planner_, cfg_, route);
     return false;
-  }
+  };
+  if (!window->place({pp_.initial.x, pp_.initial.y}, base, *planner_, cfg, part)) return whole_route();
   // Where the goal lies along the whole route beyond the window, for route_to_goal (on a ring
   // the goal can lie just behind the start too).
   if (const auto g = commonroad::goal_point(sc_, pp_, route.lanelets); g && !window->at_end())
@@ -30,12 +33,7 @@ bool VehicleRun::open_route_window(const PlannerConfig& base, commonroad::Route&
   const double v_deadline = deadline_speed(pp_.initial.step, {pp_.initial.x, pp_.initial.y});
   if (v_deadline + kCruiseHeadroom > window_base_.sampling.v_max) {
     window_base_.sampling.v_max = std::min(window_base_.vehicle.v_max, v_deadline + kCruiseHeadroom);
-    if (!window_->place({pp_.initial.x, pp_.initial.y}, window_base_, *planner_, cfg, part)) {
-      window_.reset();
-      cfg_ = base;
-      (void)init_planner(*planner_, cfg_, route);
-      return false;
-    }
+    if (!window_->place({pp_.initial.x, pp_.initial.y}, window_base_, *planner_, cfg, part)) return whole_route();
   }
   window_route_ = part;
   cfg_ = cfg;
