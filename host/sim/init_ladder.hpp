@@ -10,8 +10,9 @@ namespace rtplan::sim {
 
 /// Initialises `planner` on the reference, relaxing the reference preparation step by step
 /// when the centre line needs it: more smoothing for kinks (up to 16 m), then a higher
-/// curvature bound with a narrower projection tube (0.19 1/m and 5 m, then 0.3 1/m and
-/// 3 m: a tight turn is followed, not cut), and only then a filter that cuts corners; a
+/// curvature bound with a narrower projection tube (0.19 1/m and 5 m, 0.3 1/m and 3 m, then
+/// 0.4 1/m and 2 m: a tight turn is followed, not cut), and only then a filter that cuts
+/// corners; a
 /// narrower tube for a reference that comes back near itself, a coarser step for a long one.
 /// `cfg` is left as the configuration the planner runs with (or the last one tried). The tube
 /// narrows in 1 m steps while it is wider than `min_tube` [m].

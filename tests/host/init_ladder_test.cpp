@@ -44,6 +44,25 @@ TEST(InitLadder, ATightTurnIsSmoothedOrBoundedHigherNotCut) {
   EXPECT_TRUE(planner->initialized());
 }
 
+TEST(InitLadder, AUTurnOfTwoAndAHalfMetresIsFollowedInANarrowTubeNotCut) {
+  // A U-turn lanelet of 2.8 m radius (kappa 0.36, the legs 5.6 m apart): above the 0.3 1/m
+  // rung, and plain averaging cuts it (CHN_Qingdao-11_3 with a recorded car as the ego was
+  // an error, PathCurvatureTooHigh).
+  const double radius = 2.8;
+  const std::vector<Point2> path = turn(radius, std::numbers::pi);
+  auto planner = std::make_unique<Planner>();
+  PlannerConfig cfg;
+  ASSERT_EQ(init_with_ladder(*planner, cfg, path, {}, {}), PlanStatus::Ok);
+  EXPECT_TRUE(cfg.reference.keep_curves);
+  EXPECT_EQ(cfg.reference.kappa_max, 0.4);
+  EXPECT_LE(cfg.reference.projection_width, 2.0);
+  // The turn's apex is where the centre line has it (plain averaging pulls it in by metres).
+  const ReferencePath& ref = planner->reference_path();
+  double apex = 0.0;
+  for (double s = 0.0; s <= ref.length(); s += 0.25) apex = std::max(apex, ref.eval(s).x);
+  EXPECT_NEAR(apex, 30.0 + radius, 0.15);
+}
+
 TEST(InitLadder, ATubeNarrowsForAPathBackBesideItselfNoFurtherThanAsked) {
   // 60 m east, round a loop of radius 12 m to the left, 60 m west 3 m beside the way out:
   // only a tube narrower than 1.5 m keeps the two legs apart.
