@@ -228,10 +228,7 @@ std::string VehicleRun::init_on_route(const PlannerConfig& base, commonroad::Rou
   res_.reference = route.reference;
   res_.left = route.left;
   res_.right = route.right;
-  char what[256];
-  if (st != PlanStatus::Ok)
-    return std::string("reference path: ") + to_string(st) + ": " + describe(planner_->last_error(), what, sizeof what);
-  return "";
+  return st == PlanStatus::Ok ? "" : reference_message(st, route);
 }
 
 /// Builds the input of cycle `step`, plans, and records the cycle.

@@ -119,6 +119,7 @@ private:
   double goal_middle_s() const;
   std::string timeout_message(int step) const;
   std::string goal_conflict() const;
+  std::string reference_message(PlanStatus st, const commonroad::Route& route) const;
   double reach() const;
 
   const commonroad::Scenario& sc_;

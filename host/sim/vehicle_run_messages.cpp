@@ -4,11 +4,19 @@
 #include <cmath>
 #include <cstdio>
 
+#include "commonroad/polyline.hpp"
 #include "sim/goal.hpp"
 #include "sim/rules_arrival.hpp"
 #include "sim/vehicle_run.hpp"
 
 namespace rtplan::sim {
+namespace {
+
+/// Half the chord over which the message of a turn too tight measures its radius [m]: a
+/// lanelet's bound points lie a metre or more apart, a kink between two is no turn.
+constexpr double kTurnChord = 1.0;
+
+}  // namespace
 
 /// "<name> footprint meets obstacle <id> at step <step>", and where the other was: ahead (a
 /// rear-end collision this vehicle drove into), behind (it was hit from behind) or beside.
@@ -27,6 +35,47 @@ std::string VehicleRun::collision_message(int step, const Proximity& near) const
   if (std::fabs(bearing) <= kQuarter) return m + " (it is ahead: a rear-end collision into it)";
   if (std::fabs(bearing) >= 3 * kQuarter) return m + " (it is behind: hit from behind)";
   return m + (left > 0 ? " (it is on the left: a side collision)" : " (it is on the right: a side collision)");
+}
+
+/// Why the planner takes no reference from the route: the planner's own reason, and for a
+/// turn tighter than the init ladder's highest curvature bound, where on the map it lies (a
+/// sample index means nothing to whoever has to mend the file).
+std::string VehicleRun::reference_message(PlanStatus st, const commonroad::Route& route) const {
+  char what[256];
+  std::string m = std::string("reference path: ") + to_string(st) + ": ";
+  const std::string planner_says = describe(planner_->last_error(), what, sizeof what);
+  const double length = commonroad::polyline_length(route.reference);
+  if (st != PlanStatus::PathCurvatureTooHigh || !(length > 2.0 * kTurnChord)) return m + planner_says;
+  // The tightest turn of the route's centre line: the circle through the points a chord
+  // before and after each metre (the sample the planner names is one of its last attempt,
+  // smoothed over tens of metres, not a place on the map).
+  double k_max = 0.0, s_max = 0.0;
+  for (double s = kTurnChord; s + kTurnChord <= length; s += 1.0) {
+    const Point2 a = commonroad::point_at(route.reference, s - kTurnChord), b = commonroad::point_at(route.reference, s),
+                 c = commonroad::point_at(route.reference, s + kTurnChord);
+    const double cross = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    const double ab = std::hypot(b.x - a.x, b.y - a.y), bc = std::hypot(c.x - b.x, c.y - b.y), ca = std::hypot(a.x - c.x, a.y - c.y);
+    const double k = ab * bc * ca > 0.0 ? 2.0 * std::fabs(cross) / (ab * bc * ca) : 0.0;
+    if (k > k_max) {
+      k_max = k;
+      s_max = s;
+    }
+  }
+  const Point2 p = commonroad::point_at(route.reference, s_max);
+  std::string lanelet;
+  for (const commonroad::LaneletId id : route.lanelets) {
+    const auto it = sc_.lanelets.find(id);
+    if (it != sc_.lanelets.end() && commonroad::point_in_polygon(p, it->second.polygon())) {
+      lanelet = " in lanelet " + std::to_string(id);
+      break;
+    }
+  }
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "the route's centre line turns with a %.1f m radius at (%.2f, %.2f)%s, %.1f m along it; the planner "
+                "follows a reference of at most %.2f 1/m (a %.1f m radius)",
+                1.0 / k_max, p.x, p.y, lanelet.c_str(), s_max, cfg_.reference.kappa_max, 1.0 / cfg_.reference.kappa_max);
+  return m + buf + " (" + planner_says + ")";
 }
 
 /// Arc length of the goal's middle slice [m] (0 for a goal the path does not reach).
