@@ -1,6 +1,10 @@
 #include "sim/init_ladder.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <utility>
 
 namespace rtplan::sim {
 
@@ -16,11 +20,64 @@ struct CurvatureRung {
 };
 constexpr CurvatureRung kCurvatureRungs[] = {{0.19, 5.0}, {0.3, 3.0}, {0.4, 2.0}};
 
+/// How far the prepared reference may run from the route's centre line before a higher
+/// curvature bound is tried instead of the smoothing [m]: smoothing a kink away costs
+/// centimetres, smoothing a tight turn (16 m round a 6 m radius) cuts it by half a metre,
+/// and a long car in a narrow turn lane then finds no candidate that fits the lane
+/// (CHN_Sha-4_4, -4_7, DEU_Muc-11_1 stood at the turn's entry).
+constexpr double kFollowTolerance = 0.25;
+/// The narrowest projection tube the ladder goes to for following the centre line more
+/// closely [m]: below it a lane change to the next lane is out of the tube, and a route's
+/// own kinks (where its lanelets join) are not worth following at that cost (FRA_Anglet-2_1
+/// followed one of 0.37 1/m at 8 m/s in a 2 m tube: no candidate was feasible).
+constexpr double kFollowMinTube = 3.0;
+/// Spacing of the points of the centre line the deviation is measured at [m].
+constexpr double kFollowStep = 1.0;
+
+/// Largest distance from the points of `reference` (every kFollowStep along it) to the
+/// reference `planner` prepared from them [m]; points beyond its ends count none.
+double deviation(const Planner& planner, std::span<const Point2> reference) {
+  const ReferencePath& path = planner.reference_path();
+  double worst = 0.0;
+  const auto measure = [&](Point2 p) {
+    Projection pr;
+    if (path.project(p.x, p.y, pr) == PlanStatus::Ok) worst = std::max(worst, std::fabs(pr.d));
+  };
+  for (std::size_t i = 0; i + 1 < reference.size(); ++i) {
+    const Point2 a = reference[i], b = reference[i + 1];
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    const int pieces = std::max(1, static_cast<int>(std::ceil(len / kFollowStep)));
+    for (int j = 0; j < pieces; ++j) {
+      const double u = static_cast<double>(j) / pieces;
+      measure({a.x + u * (b.x - a.x), a.y + u * (b.y - a.y)});
+    }
+  }
+  if (!reference.empty()) measure(reference.back());
+  return worst;
+}
+
 /// The first rung above `kappa_max`, or nullptr past the last.
 const CurvatureRung* next_rung(double kappa_max) {
   for (const CurvatureRung& r : kCurvatureRungs)
     if (kappa_max < r.kappa_max) return &r;
   return nullptr;
+}
+
+/// `r` on `rung`: its curvature bound and tube, the configured smoothing again.
+void climb(ReferenceConfig& r, const CurvatureRung& rung, double base_smoothing) {
+  r.kappa_max = rung.kappa_max;
+  r.projection_width = std::min(r.projection_width, rung.projection_width);
+  r.smoothing_length = base_smoothing;
+}
+
+/// How far the reference `cfg` prepares runs from the centre line before it is fitted to
+/// the road [m] (infinite if it prepares none); leaves `planner` on that unfitted reference.
+double cut_by(Planner& planner, const PlannerConfig& cfg, std::span<const Point2> reference,
+              std::span<const Point2> left, std::span<const Point2> right) {
+  PlannerConfig unfitted = cfg;
+  unfitted.reference.fit_road = false;
+  if (planner.init(unfitted, reference, left, right) != PlanStatus::Ok) return std::numeric_limits<double>::infinity();
+  return deviation(planner, reference);
 }
 
 }  // namespace
@@ -29,16 +86,32 @@ PlanStatus init_with_ladder(Planner& planner, PlannerConfig& cfg, std::span<cons
                             std::span<const Point2> left, std::span<const Point2> right, double min_tube) {
   const double base_smoothing = cfg.reference.smoothing_length;
   PlanStatus st = PlanStatus::InvalidConfig;
+  // The configuration that prepared a reference smoothed beyond the base and cut the route
+  // least, and by how much: while it cuts more than kFollowTolerance the curvature rungs
+  // above it are tried, and it is taken back where none prepares a closer reference.
+  std::optional<std::pair<double, PlannerConfig>> cutting;
   for (int attempt = 0; attempt < 32; ++attempt) {
     st = planner.init(cfg, reference, left, right);
     ReferenceConfig& r = cfg.reference;
     const CurvatureRung* rung = next_rung(r.kappa_max);
+    if (st == PlanStatus::Ok && r.smoothing_length > base_smoothing && r.keep_curves) {
+      const double cut = cut_by(planner, cfg, reference, left, right);
+      if (!cutting || cut < cutting->first) cutting = std::make_pair(cut, cfg);
+      if (cut > kFollowTolerance && rung != nullptr && rung->projection_width >= kFollowMinTube) {
+        climb(r, *rung, base_smoothing);
+        continue;
+      }
+    }
+    const bool smoother_or_higher = st == PlanStatus::PathCurvatureTooHigh && (r.smoothing_length < 16.0 || rung != nullptr);
+    if (cutting && !smoother_or_higher) {
+      // Followed closely enough, or the rungs above prepared nothing closer: the closest.
+      if (st != PlanStatus::Ok || r.smoothing_length > base_smoothing) cfg = cutting->second;
+      return planner.init(cfg, reference, left, right);
+    }
     if (st == PlanStatus::PathCurvatureTooHigh && r.smoothing_length < 16.0) {
       r.smoothing_length *= 2.0;
     } else if (st == PlanStatus::PathCurvatureTooHigh && r.keep_curves && rung != nullptr) {
-      r.kappa_max = rung->kappa_max;
-      r.projection_width = std::min(r.projection_width, rung->projection_width);
-      r.smoothing_length = base_smoothing;
+      climb(r, *rung, base_smoothing);
     } else if (st == PlanStatus::PathCurvatureTooHigh && r.keep_curves) {
       r.keep_curves = false;
       r.smoothing_length = 4.0;

@@ -4,10 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <numbers>
 #include <vector>
 
+#include "commonroad/loader.hpp"
+#include "sim/closed_loop.hpp"
 #include "sim/init_ladder.hpp"
 
 namespace rtplan::sim {
@@ -42,6 +45,35 @@ TEST(InitLadder, ATightTurnIsSmoothedOrBoundedHigherNotCut) {
   EXPECT_TRUE(cfg.reference.smoothing_length > base.reference.smoothing_length || cfg.reference.kappa_max > base.reference.kappa_max);
   EXPECT_EQ(cfg.reference.keep_curves, PlannerConfig{}.reference.keep_curves);  // the turn is followed, not cut
   EXPECT_TRUE(planner->initialized());
+}
+
+TEST(InitLadder, ATightTurnIsFollowedUnderAHigherBoundNotSmoothedOff) {
+  // A quarter turn of 5 m radius (kappa 0.2): smoothed over 16 m until it meets the default
+  // bound, it runs metres inside the turn's middle; under the 0.3 1/m rung it follows it.
+  const double radius = 5.0;
+  const std::vector<Point2> path = turn(radius, std::numbers::pi / 2);
+  auto planner = std::make_unique<Planner>();
+  PlannerConfig cfg;
+  ASSERT_EQ(init_with_ladder(*planner, cfg, path, {}, {}), PlanStatus::Ok);
+  EXPECT_TRUE(cfg.reference.keep_curves);
+  const double c = std::sqrt(0.5);
+  const Point2 middle{30.0 + radius * c, radius * (1.0 - c)};
+  Projection p;
+  ASSERT_EQ(planner->reference_path().project(middle.x, middle.y, p), PlanStatus::Ok);
+  EXPECT_LT(std::fabs(p.d), 0.25) << "smoothing " << cfg.reference.smoothing_length << " m, kappa_max " << cfg.reference.kappa_max;
+}
+
+TEST(InitLadder, TheTurnLanesOfARealJunctionAreDrivenOnAReferenceThatFollowsThem) {
+  // CHN_Sha-4_7 (scenarios-large): a right turn of about 6 m radius in a lane 2.5 m wide.
+  // Smoothed over 16 m the reference ran half a metre inside the turn, no candidate fit the
+  // lane past its entry, and the car stood there until the goal's time ran out.
+  const std::string file = std::string(RTPLAN_SHARED_LARGE_SCENARIOS) + "/CHN_Sha-4_7_T-1.xml";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no shared scenarios";
+  const commonroad::Scenario s = commonroad::load_scenario(file);
+  const SimResult res = run_closed_loop(s, 0, {});
+  EXPECT_EQ(res.outcome, RunOutcome::GoalReached) << res.message;
+  EXPECT_GT(res.config.reference.kappa_max, PlannerConfig{}.reference.kappa_max);
+  EXPECT_LE(res.config.reference.smoothing_length, PlannerConfig{}.reference.smoothing_length);
 }
 
 TEST(InitLadder, AUTurnOfTwoAndAHalfMetresIsFollowedInANarrowTubeNotCut) {
