@@ -2,6 +2,7 @@
 
 #include "commonroad/polyline.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <cmath>
 #include <cstdio>
@@ -19,6 +20,9 @@ constexpr double kMarch = 0.1;
 /// A point this close to some lanelet counts as on the map [m]: adjacent lanelets of real
 /// maps leave slivers of a few millimetres between them, which are no edge of the road.
 constexpr double kGap = 0.03;
+
+/// Spacing of the points a piece of the boundary between two edge points is tested at [m].
+constexpr double kChordStep = 0.1;
 
 /// Halvings of a station gap where the boundary between two samples leaves the map
 /// (0.5 m / 2^4 = 3 cm).
@@ -59,10 +63,24 @@ Point2 edge(const LaneletUnion& road, const Station& st, double side, double max
 /// on `side`: where the straight piece between the edge points leaves the map (a corner
 /// of the map between two normals), the station between them is sampled too, down to
 /// kRefineDepth halvings, so the polyline follows the corner instead of cutting it.
+/// Whether the straight piece between two edge points leaves the map somewhere, tested every
+/// kChordStep: on the outside of a tight turn the normals of stations 0.5 m apart meet the
+/// edge a metre or more apart, and a notch of the map narrower than that (where one
+/// lanelet's bound ends 0.2 m off where the next one's begins) lay between the piece's
+/// middle and its ends (DEU_Lohmar-12_1: a car 0.1 m into it).
+bool chord_leaves_map(const LaneletUnion& road, Point2 ea, Point2 eb) {
+  const double len = std::hypot(eb.x - ea.x, eb.y - ea.y);
+  const int pieces = std::max(2, static_cast<int>(std::ceil(len / kChordStep)));
+  for (int j = 1; j < pieces; ++j) {
+    const double u = static_cast<double>(j) / pieces;
+    if (!on_map(road, {ea.x + u * (eb.x - ea.x), ea.y + u * (eb.y - ea.y)})) return true;
+  }
+  return false;
+}
+
 void refine(const LaneletUnion& road, const Station& a, const Station& b, Point2 ea, Point2 eb, double side,
             double max_width, int depth, std::vector<Point2>& out) {
-  const Point2 mid_edge{0.5 * (ea.x + eb.x), 0.5 * (ea.y + eb.y)};
-  if (depth < kRefineDepth && !on_map(road, mid_edge)) {
+  if (depth < kRefineDepth && chord_leaves_map(road, ea, eb)) {
     double nx = a.nx + b.nx, ny = a.ny + b.ny;
     const double n = std::hypot(nx, ny);
     if (n > 0.0) {

@@ -970,6 +970,39 @@ TEST(DrivableBounds, BoundsLieOnTheMapsEdgesOnBothSidesOfTheReference) {
   EXPECT_TRUE(right.empty());
 }
 
+TEST(DrivableBounds, ANotchOfTheMapBetweenTwoNormalsIsFollowed) {
+  // A straight lane 3.5 m wide whose left edge has a notch 0.2 m wide and 0.15 m deep at
+  // x = 10.05 .. 10.25: between the normals at x = 10 and 10.5, off the middle of the piece
+  // between their edge points (as where one lanelet's bound ends 0.2 m off where the next
+  // one's begins: DEU_Lohmar-12_1, a car 0.1 m into it).
+  Scenario s;
+  Lanelet l;
+  l.id = 1;
+  for (int i = 0; i <= 50; ++i) {
+    const double x = static_cast<double>(i);
+    l.left.push_back({x, 1.75});
+    if (i == 10) {
+      l.left.push_back({10.05, 1.75});
+      l.left.push_back({10.15, 1.6});
+      l.left.push_back({10.25, 1.75});
+    }
+  }
+  for (int i = 0; i <= 50; ++i) l.right.push_back({static_cast<double>(i), -1.75});
+  for (int i = 0; i <= 50; ++i) l.center.push_back({static_cast<double>(i), 0.0});
+  s.lanelets[1] = l;
+  const LaneletUnion road(s);
+  std::vector<Point2> left, right;
+  drivable_bounds(road, {{0.0, 0.0}, {50.0, 0.0}}, 8.0, left, right);
+  // No point of the left boundary's pieces lies in the notch: every one is on the map.
+  double worst = 0.0;
+  for (std::size_t i = 0; i + 1 < left.size(); ++i)
+    for (int j = 0; j <= 20; ++j) {
+      const double u = j / 20.0;
+      worst = std::max(worst, road.distance({left[i].x + u * (left[i + 1].x - left[i].x), left[i].y + u * (left[i + 1].y - left[i].y)}, 1.0));
+    }
+  EXPECT_LE(worst, 0.04) << "the boundary passes over the notch";
+}
+
 TEST(Goal, DistanceToTheGoalAreaIsEuclidean) {
   const Scenario s = load_scenario(kShipped + "/ZAM_Tjunction-1_42_T-1.xml");
   const PlanningProblem& pp = s.problems[0];
