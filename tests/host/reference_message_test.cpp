@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "commonroad/scenario.hpp"
+#include "lane_along.hpp"
 #include "sim/closed_loop.hpp"
 
 namespace rtplan::sim {
@@ -15,19 +16,7 @@ namespace {
 using commonroad::Lanelet;
 using commonroad::Scenario;
 
-/// A lanelet `width` wide along the centre polyline `c`.
-Lanelet lane_along(int id, const std::vector<Point2>& c, double width) {
-  Lanelet l;
-  l.id = id;
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    const Point2 a = c[i > 0 ? i - 1 : 0], b = c[i + 1 < c.size() ? i + 1 : i];
-    const double n = std::hypot(b.x - a.x, b.y - a.y), nx = -(b.y - a.y) / n, ny = (b.x - a.x) / n;
-    l.center.push_back(c[i]);
-    l.left.push_back({c[i].x + 0.5 * width * nx, c[i].y + 0.5 * width * ny});
-    l.right.push_back({c[i].x - 0.5 * width * nx, c[i].y - 0.5 * width * ny});
-  }
-  return l;
-}
+using test::lane_along;
 
 TEST(ReferenceMessage, ATurnTighterThanAnyReferenceIsNamedWithItsRadiusPlaceAndLanelet) {
   // East to x = 60, a hairpin of 1.5 m radius to the left in lanelet 2 (a lane 2 m wide),

@@ -7,6 +7,7 @@
 
 #include "commonroad/route.hpp"
 #include "commonroad/scenario.hpp"
+#include "lane_along.hpp"
 #include "rtplan/planner.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/route_window.hpp"
@@ -17,19 +18,7 @@ namespace {
 using commonroad::Lanelet;
 using commonroad::Scenario;
 
-/// A lanelet 3.5 m wide along the centre polyline `c`.
-Lanelet lane_along(int id, const std::vector<Point2>& c) {
-  Lanelet l;
-  l.id = id;
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    const Point2 a = c[i > 0 ? i - 1 : 0], b = c[i + 1 < c.size() ? i + 1 : i];
-    const double n = std::hypot(b.x - a.x, b.y - a.y), nx = -(b.y - a.y) / n, ny = (b.x - a.x) / n;
-    l.center.push_back(c[i]);
-    l.left.push_back({c[i].x + 1.75 * nx, c[i].y + 1.75 * ny});
-    l.right.push_back({c[i].x - 1.75 * nx, c[i].y - 1.75 * ny});
-  }
-  return l;
-}
+using test::lane_along;
 
 /// From (20, 0) heading east at v [m/s] to a box `length` long around (x, 0), by step t_hi.
 commonroad::PlanningProblem problem_to_box(double v, double x, double length, int t_hi) {
