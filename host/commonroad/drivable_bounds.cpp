@@ -59,10 +59,6 @@ Point2 edge(const LaneletUnion& road, const Station& st, double side, double max
   return {st.p.x + side * d * st.nx, st.p.y + side * d * st.ny};
 }
 
-/// Appends the boundary between stations a and b (edge points ea, eb; ea already out)
-/// on `side`: where the straight piece between the edge points leaves the map (a corner
-/// of the map between two normals), the station between them is sampled too, down to
-/// kRefineDepth halvings, so the polyline follows the corner instead of cutting it.
 /// Whether the straight piece between two edge points leaves the map somewhere, tested every
 /// kChordStep: on the outside of a tight turn the normals of stations 0.5 m apart meet the
 /// edge a metre or more apart, and a notch of the map narrower than that (where one
@@ -78,6 +74,10 @@ bool chord_leaves_map(const LaneletUnion& road, Point2 ea, Point2 eb) {
   return false;
 }
 
+/// Appends the boundary between stations a and b (edge points ea, eb; ea already out)
+/// on `side`: where the straight piece between the edge points leaves the map (a corner
+/// of the map between two normals), the station between them is sampled too, down to
+/// kRefineDepth halvings, so the polyline follows the corner instead of cutting it.
 void refine(const LaneletUnion& road, const Station& a, const Station& b, Point2 ea, Point2 eb, double side,
             double max_width, int depth, std::vector<Point2>& out) {
   if (depth < kRefineDepth && chord_leaves_map(road, ea, eb)) {

@@ -31,6 +31,9 @@ constexpr double kFollowTolerance = 0.25;
 /// own kinks (where its lanelets join) are not worth following at that cost (FRA_Anglet-2_1
 /// followed one of 0.37 1/m at 8 m/s in a 2 m tube: no candidate was feasible).
 constexpr double kFollowMinTube = 3.0;
+/// Most smoothing the ladder gives a reference for its kinks before it raises the curvature
+/// bound [m].
+constexpr double kMaxKinkSmoothing = 16.0;
 /// Spacing of the points of the centre line the deviation is measured at [m].
 constexpr double kFollowStep = 1.0;
 
@@ -102,13 +105,13 @@ PlanStatus init_with_ladder(Planner& planner, PlannerConfig& cfg, std::span<cons
         continue;
       }
     }
-    const bool smoother_or_higher = st == PlanStatus::PathCurvatureTooHigh && (r.smoothing_length < 16.0 || rung != nullptr);
+    const bool smoother_or_higher = st == PlanStatus::PathCurvatureTooHigh && (r.smoothing_length < kMaxKinkSmoothing || rung != nullptr);
     if (cutting && !smoother_or_higher) {
       // Followed closely enough, or the rungs above prepared nothing closer: the closest.
       if (st != PlanStatus::Ok || r.smoothing_length > base_smoothing) cfg = cutting->second;
       return planner.init(cfg, reference, left, right);
     }
-    if (st == PlanStatus::PathCurvatureTooHigh && r.smoothing_length < 16.0) {
+    if (st == PlanStatus::PathCurvatureTooHigh && r.smoothing_length < kMaxKinkSmoothing) {
       r.smoothing_length *= 2.0;
     } else if (st == PlanStatus::PathCurvatureTooHigh && r.keep_curves && rung != nullptr) {
       climb(r, *rung, base_smoothing);

@@ -3,6 +3,8 @@
 // rule broken.
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <vector>
 
 #include "commonroad/polyline.hpp"
 #include "sim/goal.hpp"
@@ -15,6 +17,30 @@ namespace {
 /// Half the chord over which the message of a turn too tight measures its radius [m]: a
 /// lanelet's bound points lie a metre or more apart, a kink between two is no turn.
 constexpr double kTurnChord = 1.0;
+
+/// A turn of a polyline: its curvature [1/m], where, and how far along [m].
+struct Turn {
+  double kappa;
+  Point2 at;
+  double s;
+};
+
+/// The tightest turn of `pts`: the circle through the points a chord before and after each
+/// metre (the sample the planner names is one of its last attempt, smoothed over tens of
+/// metres, not a place on the map); nullopt for a straight or too short polyline.
+std::optional<Turn> tightest_turn(const std::vector<Point2>& pts) {
+  const double length = commonroad::polyline_length(pts);
+  std::optional<Turn> best;
+  for (double s = kTurnChord; s + kTurnChord <= length; s += 1.0) {
+    const Point2 a = commonroad::point_at(pts, s - kTurnChord), b = commonroad::point_at(pts, s),
+                 c = commonroad::point_at(pts, s + kTurnChord);
+    const double cross = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    const double sides = std::hypot(b.x - a.x, b.y - a.y) * std::hypot(c.x - b.x, c.y - b.y) * std::hypot(a.x - c.x, a.y - c.y);
+    const double k = sides > 0.0 ? 2.0 * std::fabs(cross) / sides : 0.0;
+    if (k > 0.0 && (!best || k > best->kappa)) best = Turn{k, b, s};
+  }
+  return best;
+}
 
 }  // namespace
 
@@ -42,30 +68,14 @@ std::string VehicleRun::collision_message(int step, const Proximity& near) const
 /// sample index means nothing to whoever has to mend the file).
 std::string VehicleRun::reference_message(PlanStatus st, const commonroad::Route& route) const {
   char what[256];
-  std::string m = std::string("reference path: ") + to_string(st) + ": ";
+  const std::string m = std::string("reference path: ") + to_string(st) + ": ";
   const std::string planner_says = describe(planner_->last_error(), what, sizeof what);
-  const double length = commonroad::polyline_length(route.reference);
-  if (st != PlanStatus::PathCurvatureTooHigh || !(length > 2.0 * kTurnChord)) return m + planner_says;
-  // The tightest turn of the route's centre line: the circle through the points a chord
-  // before and after each metre (the sample the planner names is one of its last attempt,
-  // smoothed over tens of metres, not a place on the map).
-  double k_max = 0.0, s_max = 0.0;
-  for (double s = kTurnChord; s + kTurnChord <= length; s += 1.0) {
-    const Point2 a = commonroad::point_at(route.reference, s - kTurnChord), b = commonroad::point_at(route.reference, s),
-                 c = commonroad::point_at(route.reference, s + kTurnChord);
-    const double cross = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-    const double ab = std::hypot(b.x - a.x, b.y - a.y), bc = std::hypot(c.x - b.x, c.y - b.y), ca = std::hypot(a.x - c.x, a.y - c.y);
-    const double k = ab * bc * ca > 0.0 ? 2.0 * std::fabs(cross) / (ab * bc * ca) : 0.0;
-    if (k > k_max) {
-      k_max = k;
-      s_max = s;
-    }
-  }
-  const Point2 p = commonroad::point_at(route.reference, s_max);
+  const std::optional<Turn> turn = st == PlanStatus::PathCurvatureTooHigh ? tightest_turn(route.reference) : std::nullopt;
+  if (!turn) return m + planner_says;
   std::string lanelet;
   for (const commonroad::LaneletId id : route.lanelets) {
     const auto it = sc_.lanelets.find(id);
-    if (it != sc_.lanelets.end() && commonroad::point_in_polygon(p, it->second.polygon())) {
+    if (it != sc_.lanelets.end() && commonroad::point_in_polygon(turn->at, it->second.polygon())) {
       lanelet = " in lanelet " + std::to_string(id);
       break;
     }
@@ -74,7 +84,8 @@ std::string VehicleRun::reference_message(PlanStatus st, const commonroad::Route
   std::snprintf(buf, sizeof buf,
                 "the route's centre line turns with a %.1f m radius at (%.2f, %.2f)%s, %.1f m along it; the planner "
                 "follows a reference of at most %.2f 1/m (a %.1f m radius)",
-                1.0 / k_max, p.x, p.y, lanelet.c_str(), s_max, cfg_.reference.kappa_max, 1.0 / cfg_.reference.kappa_max);
+                1.0 / turn->kappa, turn->at.x, turn->at.y, lanelet.c_str(), turn->s, cfg_.reference.kappa_max,
+                1.0 / cfg_.reference.kappa_max);
   return m + buf + " (" + planner_says + ")";
 }
 
