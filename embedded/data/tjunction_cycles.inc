@@ -254,6 +254,10 @@ const Point2 kLeft[] = {
     {0x1.4f5ea77bdc286p+3, 0x1.0f7105dd9e629p+3},
     {0x1.4e85dd7f487b6p+3, 0x1.f62701fc97bf3p+2},
     {0x1.4ede984659468p+3, 0x1.0b03aede58fb1p+3},
+    {0x1.52345e461c63p+3, 0x1.12ea2bbeb5f4cp+3},
+    {0x1.54df4cf52926p+3, 0x1.14d995453e103p+3},
+    {0x1.561e5f4147b52p+3, 0x1.15d1c6b4f519ep+3},
+    {0x1.56c3e13f30a12p+3, 0x1.16cd4f0c52e3ap+3},
     {0x1.595d1c38756eep+3, 0x1.1abb5e9a4be68p+3},
     {0x1.63bed51be788p+3, 0x1.2a73aea1ae16p+3},
     {0x1.6e23c100fabf4p+3, 0x1.3a2becd992218p+3},
@@ -726,6 +730,12 @@ const Point2 kRight[] = {
     {0x1.8efa2427f836p+4, 0x1.2ba143b4a66acp-1},
     {0x1.913d50cd72ae6p+4, 0x1.c86be143df9fcp-1},
     {0x1.9db443a2716aap+4, 0x1.a5c80cd0e9a43p+1},
+    {0x1.8841093d22bfp+4, 0x1.de51e82c071bcp+1},
+    {0x1.812bc965a344ep+4, 0x1.eafc717659ff3p+1},
+    {0x1.7bcf66543acc7p+4, 0x1.f576383b3c7f6p+1},
+    {0x1.75a009961a143p+4, 0x1.025240407ffb4p+2},
+    {0x1.6f6f185322912p+4, 0x1.09ea65a7853dfp+2},
+    {0x1.6e5e7e69b16cap+4, 0x1.0c6bd7c95f4ccp+2},
     {0x1.6d885bb34b974p+4, 0x1.0ec81b1216d65p+2},
     {0x1.66da6f09ca81cp+4, 0x1.21a832cf8c14dp+2},
     {0x1.638378b509f7p+4, 0x1.2b183eae46b41p+2},
@@ -1110,7 +1120,7 @@ const RecordedCycle kCycles[] = {
 
 const RecordedScene& tjunction_scene() {
   using namespace tjunction_scene_data;
-  static const RecordedScene scene{"ZAM_Tjunction-1_42_T-1", configure, kPath, 31, kLeft, 473, kRight, 464,
+  static const RecordedScene scene{"ZAM_Tjunction-1_42_T-1", configure, kPath, 31, kLeft, 477, kRight, 470,
       kCycles, 3};
   return scene;
 }

@@ -59,6 +59,29 @@ double deviation(const Planner& planner, std::span<const Point2> reference) {
   return worst;
 }
 
+/// Whether the footprint centred on `planner`'s reference, heading along it, lies on the
+/// road at every sample: a reference that cuts a turn where the road is wide enough (a
+/// junction's open corner) is faster to drive than the centre line and is kept; one that
+/// cuts a turn lane's edge is not (no candidate that follows it fits the lane).
+bool holds_footprint(const Planner& planner) {
+  const ReferencePath& path = planner.reference_path();
+  const Road& road = planner.road();
+  if (!road.enabled()) return true;
+  const double hl = planner.footprint().half_length, hw = planner.footprint().half_width;
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const double s = static_cast<double>(k) * path.ds();
+    const RefPoint r = path.eval(s);
+    const double tx = r.cos_theta, ty = r.sin_theta, nx = -r.sin_theta, ny = r.cos_theta;
+    const Point2 corners[4] = {{r.x + hl * tx - hw * nx, r.y + hl * ty - hw * ny},
+                               {r.x + hl * tx + hw * nx, r.y + hl * ty + hw * ny},
+                               {r.x - hl * tx + hw * nx, r.y - hl * ty + hw * ny},
+                               {r.x - hl * tx - hw * nx, r.y - hl * ty - hw * ny}};
+    double left = 0.0, right = 0.0;
+    if (road.side_excess(path, corners, 4, s, left, right) && (left > 0.0 || right > 0.0)) return false;
+  }
+  return true;
+}
+
 /// The first rung above `kappa_max`, or nullptr past the last.
 const CurvatureRung* next_rung(double kappa_max) {
   for (const CurvatureRung& r : kCurvatureRungs)
@@ -90,15 +113,17 @@ PlanStatus init_with_ladder(Planner& planner, PlannerConfig& cfg, std::span<cons
   const double base_smoothing = cfg.reference.smoothing_length;
   PlanStatus st = PlanStatus::InvalidConfig;
   // The configuration that prepared a reference smoothed beyond the base and cut the route
-  // least, and by how much: while it cuts more than kFollowTolerance the curvature rungs
-  // above it are tried, and it is taken back where none prepares a closer reference.
+  // least, and by how much: while it cuts more than kFollowTolerance where the car does not
+  // fit the road, the curvature rungs above it are tried, and it is taken back where none
+  // prepares a closer reference (one the car fits counts as cutting nothing).
   std::optional<std::pair<double, PlannerConfig>> cutting;
   for (int attempt = 0; attempt < 32; ++attempt) {
     st = planner.init(cfg, reference, left, right);
     ReferenceConfig& r = cfg.reference;
     const CurvatureRung* rung = next_rung(r.kappa_max);
     if (st == PlanStatus::Ok && r.smoothing_length > base_smoothing && r.keep_curves) {
-      const double cut = cut_by(planner, cfg, reference, left, right);
+      const bool holds = holds_footprint(planner);
+      const double cut = holds ? 0.0 : cut_by(planner, cfg, reference, left, right);
       if (!cutting || cut < cutting->first) cutting = std::make_pair(cut, cfg);
       if (cut > kFollowTolerance && rung != nullptr && rung->projection_width >= kFollowMinTube) {
         climb(r, *rung, base_smoothing);

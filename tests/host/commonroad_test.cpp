@@ -864,7 +864,12 @@ TEST(ClosedLoop, TightTurnsAreDrivenOnThePathFittedToTheRoad) {
   if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no shared scenarios-large";
   for (const char* name : {"DEU_Muc-28_1_T-1", "CHN_Sha-1_2_T-1"}) {
     const Scenario s = load_scenario(dir + name + ".xml");
-    PlannerConfig off;
+    // Smoothed over 16 m as configured: the init ladder then keeps that reference (it follows
+    // the centre line more closely only where it smoothed beyond the configured length), and
+    // the test is about the fit.
+    PlannerConfig smoothed;
+    smoothed.reference.smoothing_length = 16.0;
+    PlannerConfig off = smoothed;
     off.reference.fit_road = false;
     // Without the map's rules: DEU_Muc-28_1's goal lies at a lanelet of 2.78 m/s (2018b
     // speedLimit), reached in time only above it; the test is about the road.
@@ -873,6 +878,7 @@ TEST(ClosedLoop, TightTurnsAreDrivenOnThePathFittedToTheRoad) {
     opt.traffic_rules = false;
     EXPECT_NE(sim::run_closed_loop(s, 0, opt).outcome, sim::RunOutcome::GoalReached) << name << " without the fit";
     sim::SimOptions fit;
+    fit.config = smoothed;
     fit.traffic_rules = false;
     EXPECT_EQ(sim::run_closed_loop(s, 0, fit).outcome, sim::RunOutcome::GoalReached) << name;
   }

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include "commonroad/loader.hpp"
@@ -47,20 +48,55 @@ TEST(InitLadder, ATightTurnIsSmoothedOrBoundedHigherNotCut) {
   EXPECT_TRUE(planner->initialized());
 }
 
-TEST(InitLadder, ATightTurnIsFollowedUnderAHigherBoundNotSmoothedOff) {
-  // A quarter turn of 5 m radius (kappa 0.2): smoothed over 16 m until it meets the default
-  // bound, it runs metres inside the turn's middle; under the 0.3 1/m rung it follows it.
+/// The polylines `half_width` [m] to the left and right of `c`.
+std::pair<std::vector<Point2>, std::vector<Point2>> bounds_around(const std::vector<Point2>& c, double half_width) {
+  std::vector<Point2> left, right;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const Point2 a = c[i > 0 ? i - 1 : 0], b = c[i + 1 < c.size() ? i + 1 : i];
+    const double n = std::hypot(b.x - a.x, b.y - a.y), nx = -(b.y - a.y) / n, ny = (b.x - a.x) / n;
+    left.push_back({c[i].x + half_width * nx, c[i].y + half_width * ny});
+    right.push_back({c[i].x - half_width * nx, c[i].y - half_width * ny});
+  }
+  return {left, right};
+}
+
+/// How far the middle of turn(radius, pi / 2) lies from `planner`'s reference [m].
+double miss_at_turns_middle(const Planner& planner, double radius) {
+  const double c = std::sqrt(0.5);
+  Projection p;
+  EXPECT_EQ(planner.reference_path().project(30.0 + radius * c, radius * (1.0 - c), p), PlanStatus::Ok);
+  return std::fabs(p.d);
+}
+
+TEST(InitLadder, ATightTurnLaneIsFollowedUnderAHigherBoundNotSmoothedOff) {
+  // A quarter turn of 5 m radius (kappa 0.2) in a lane 2.4 m wide: smoothed over 16 m until it
+  // meets the default bound, the reference runs so far inside the turn that a car centred on
+  // it is off the lane; under the 0.3 1/m rung it follows the turn.
   const double radius = 5.0;
   const std::vector<Point2> path = turn(radius, std::numbers::pi / 2);
+  const auto [left, right] = bounds_around(path, 1.2);
   auto planner = std::make_unique<Planner>();
   PlannerConfig cfg;
-  ASSERT_EQ(init_with_ladder(*planner, cfg, path, {}, {}), PlanStatus::Ok);
+  ASSERT_EQ(init_with_ladder(*planner, cfg, path, left, right), PlanStatus::Ok);
   EXPECT_TRUE(cfg.reference.keep_curves);
-  const double c = std::sqrt(0.5);
-  const Point2 middle{30.0 + radius * c, radius * (1.0 - c)};
-  Projection p;
-  ASSERT_EQ(planner->reference_path().project(middle.x, middle.y, p), PlanStatus::Ok);
-  EXPECT_LT(std::fabs(p.d), 0.25) << "smoothing " << cfg.reference.smoothing_length << " m, kappa_max " << cfg.reference.kappa_max;
+  EXPECT_GT(cfg.reference.kappa_max, PlannerConfig{}.reference.kappa_max);
+  EXPECT_EQ(cfg.reference.smoothing_length, PlannerConfig{}.reference.smoothing_length);
+  // The fit moves it out of the turn's middle only by what the car's corners need.
+  EXPECT_LT(miss_at_turns_middle(*planner, radius), 0.3);
+}
+
+TEST(InitLadder, ATurnCutWhereTheRoadHasRoomKeepsItsSmoothing) {
+  // The same turn on a road 12 m wide: the car centred on the smoothed reference stays on the
+  // road, and the smoother, faster line is kept (and its 5 m tube).
+  const double radius = 5.0;
+  const std::vector<Point2> path = turn(radius, std::numbers::pi / 2);
+  const auto [left, right] = bounds_around(path, 6.0);
+  auto planner = std::make_unique<Planner>();
+  PlannerConfig cfg;
+  ASSERT_EQ(init_with_ladder(*planner, cfg, path, left, right), PlanStatus::Ok);
+  EXPECT_GT(cfg.reference.smoothing_length, PlannerConfig{}.reference.smoothing_length);
+  EXPECT_EQ(cfg.reference.projection_width, PlannerConfig{}.reference.projection_width);
+  EXPECT_GT(miss_at_turns_middle(*planner, radius), 0.25);
 }
 
 TEST(InitLadder, TheTurnLanesOfARealJunctionAreDrivenOnAReferenceThatFollowsThem) {
