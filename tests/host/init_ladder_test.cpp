@@ -60,43 +60,46 @@ std::pair<std::vector<Point2>, std::vector<Point2>> bounds_around(const std::vec
   return {left, right};
 }
 
-/// How far the middle of turn(radius, pi / 2) lies from `planner`'s reference [m].
-double miss_at_turns_middle(const Planner& planner, double radius) {
+/// A quarter turn of 5 m radius (kappa 0.2) on a road `half_width` [m] each side of it,
+/// prepared by the ladder: the configuration it settled on, and how far the turn's middle
+/// lies from the reference [m].
+struct QuarterTurn {
+  PlannerConfig cfg;
+  double miss_at_middle = 0.0;
+};
+QuarterTurn quarter_turn_on_road(double half_width) {
+  const double radius = 5.0;
+  const std::vector<Point2> path = turn(radius, std::numbers::pi / 2);
+  const auto [left, right] = bounds_around(path, half_width);
+  auto planner = std::make_unique<Planner>();
+  QuarterTurn out;
+  EXPECT_EQ(init_with_ladder(*planner, out.cfg, path, left, right), PlanStatus::Ok);
   const double c = std::sqrt(0.5);
   Projection p;
-  EXPECT_EQ(planner.reference_path().project(30.0 + radius * c, radius * (1.0 - c), p), PlanStatus::Ok);
-  return std::fabs(p.d);
+  EXPECT_EQ(planner->reference_path().project(30.0 + radius * c, radius * (1.0 - c), p), PlanStatus::Ok);
+  out.miss_at_middle = std::fabs(p.d);
+  return out;
 }
 
 TEST(InitLadder, ATightTurnLaneIsFollowedUnderAHigherBoundNotSmoothedOff) {
-  // A quarter turn of 5 m radius (kappa 0.2) in a lane 2.4 m wide: smoothed over 16 m until it
-  // meets the default bound, the reference runs so far inside the turn that a car centred on
-  // it is off the lane; under the 0.3 1/m rung it follows the turn.
-  const double radius = 5.0;
-  const std::vector<Point2> path = turn(radius, std::numbers::pi / 2);
-  const auto [left, right] = bounds_around(path, 1.2);
-  auto planner = std::make_unique<Planner>();
-  PlannerConfig cfg;
-  ASSERT_EQ(init_with_ladder(*planner, cfg, path, left, right), PlanStatus::Ok);
-  EXPECT_TRUE(cfg.reference.keep_curves);
-  EXPECT_GT(cfg.reference.kappa_max, PlannerConfig{}.reference.kappa_max);
-  EXPECT_EQ(cfg.reference.smoothing_length, PlannerConfig{}.reference.smoothing_length);
+  // In a lane 2.4 m wide: smoothed over 16 m until it meets the default bound, the reference
+  // runs so far inside the turn that a car centred on it is off the lane; under the 0.3 1/m
+  // rung it follows the turn.
+  const QuarterTurn t = quarter_turn_on_road(1.2);
+  EXPECT_TRUE(t.cfg.reference.keep_curves);
+  EXPECT_GT(t.cfg.reference.kappa_max, PlannerConfig{}.reference.kappa_max);
+  EXPECT_EQ(t.cfg.reference.smoothing_length, PlannerConfig{}.reference.smoothing_length);
   // The fit moves it out of the turn's middle only by what the car's corners need.
-  EXPECT_LT(miss_at_turns_middle(*planner, radius), 0.3);
+  EXPECT_LT(t.miss_at_middle, 0.3);
 }
 
 TEST(InitLadder, ATurnCutWhereTheRoadHasRoomKeepsItsSmoothing) {
-  // The same turn on a road 12 m wide: the car centred on the smoothed reference stays on the
-  // road, and the smoother, faster line is kept (and its 5 m tube).
-  const double radius = 5.0;
-  const std::vector<Point2> path = turn(radius, std::numbers::pi / 2);
-  const auto [left, right] = bounds_around(path, 6.0);
-  auto planner = std::make_unique<Planner>();
-  PlannerConfig cfg;
-  ASSERT_EQ(init_with_ladder(*planner, cfg, path, left, right), PlanStatus::Ok);
-  EXPECT_GT(cfg.reference.smoothing_length, PlannerConfig{}.reference.smoothing_length);
-  EXPECT_EQ(cfg.reference.projection_width, PlannerConfig{}.reference.projection_width);
-  EXPECT_GT(miss_at_turns_middle(*planner, radius), 0.25);
+  // On a road 12 m wide: the car centred on the smoothed reference stays on the road, and the
+  // smoother, faster line is kept (and its 5 m tube).
+  const QuarterTurn t = quarter_turn_on_road(6.0);
+  EXPECT_GT(t.cfg.reference.smoothing_length, PlannerConfig{}.reference.smoothing_length);
+  EXPECT_EQ(t.cfg.reference.projection_width, PlannerConfig{}.reference.projection_width);
+  EXPECT_GT(t.miss_at_middle, 0.25);
 }
 
 TEST(InitLadder, TheTurnLanesOfARealJunctionAreDrivenOnAReferenceThatFollowsThem) {
