@@ -115,15 +115,15 @@ PlanStatus init_with_ladder(Planner& planner, PlannerConfig& cfg, std::span<cons
   // The configuration that prepared a reference smoothed beyond the base and cut the route
   // least, and by how much: while it cuts more than kFollowTolerance where the car does not
   // fit the road, the curvature rungs above it are tried, and it is taken back where none
-  // prepares a closer reference (one the car fits counts as cutting nothing).
+  // prepares a closer reference or one the car fits.
   std::optional<std::pair<double, PlannerConfig>> cutting;
   for (int attempt = 0; attempt < 32; ++attempt) {
     st = planner.init(cfg, reference, left, right);
     ReferenceConfig& r = cfg.reference;
     const CurvatureRung* rung = next_rung(r.kappa_max);
     if (st == PlanStatus::Ok && r.smoothing_length > base_smoothing && r.keep_curves) {
-      const bool holds = holds_footprint(planner);
-      const double cut = holds ? 0.0 : cut_by(planner, cfg, reference, left, right);
+      if (holds_footprint(planner)) return st;  // the car fits the road on it: kept as prepared
+      const double cut = cut_by(planner, cfg, reference, left, right);
       if (!cutting || cut < cutting->first) cutting = std::make_pair(cut, cfg);
       if (cut > kFollowTolerance && rung != nullptr && rung->projection_width >= kFollowMinTube) {
         climb(r, *rung, base_smoothing);

@@ -7,10 +7,10 @@
 #include <filesystem>
 #include <memory>
 #include <numbers>
-#include <utility>
 #include <vector>
 
 #include "commonroad/loader.hpp"
+#include "lane_along.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/init_ladder.hpp"
 
@@ -48,18 +48,6 @@ TEST(InitLadder, ATightTurnIsSmoothedOrBoundedHigherNotCut) {
   EXPECT_TRUE(planner->initialized());
 }
 
-/// The polylines `half_width` [m] to the left and right of `c`.
-std::pair<std::vector<Point2>, std::vector<Point2>> bounds_around(const std::vector<Point2>& c, double half_width) {
-  std::vector<Point2> left, right;
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    const Point2 a = c[i > 0 ? i - 1 : 0], b = c[i + 1 < c.size() ? i + 1 : i];
-    const double n = std::hypot(b.x - a.x, b.y - a.y), nx = -(b.y - a.y) / n, ny = (b.x - a.x) / n;
-    left.push_back({c[i].x + half_width * nx, c[i].y + half_width * ny});
-    right.push_back({c[i].x - half_width * nx, c[i].y - half_width * ny});
-  }
-  return {left, right};
-}
-
 /// A quarter turn of 5 m radius (kappa 0.2) on a road `half_width` [m] each side of it,
 /// prepared by the ladder: the configuration it settled on, and how far the turn's middle
 /// lies from the reference [m].
@@ -70,10 +58,10 @@ struct QuarterTurn {
 QuarterTurn quarter_turn_on_road(double half_width) {
   const double radius = 5.0;
   const std::vector<Point2> path = turn(radius, std::numbers::pi / 2);
-  const auto [left, right] = bounds_around(path, half_width);
+  const commonroad::Lanelet road = test::lane_along(1, path, 2.0 * half_width);
   auto planner = std::make_unique<Planner>();
   QuarterTurn out;
-  EXPECT_EQ(init_with_ladder(*planner, out.cfg, path, left, right), PlanStatus::Ok);
+  EXPECT_EQ(init_with_ladder(*planner, out.cfg, path, road.left, road.right), PlanStatus::Ok);
   const double c = std::sqrt(0.5);
   Projection p;
   EXPECT_EQ(planner->reference_path().project(30.0 + radius * c, radius * (1.0 - c), p), PlanStatus::Ok);
