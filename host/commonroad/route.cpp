@@ -36,6 +36,9 @@ Point2 distinct_from(const std::vector<Point2>& pts, std::size_t i, int step) {
 /// bound points (all but) coincide [m].
 constexpr double kMinLaneletLength = 0.01;
 
+/// Shortest straight tail after the route's last lanelet [m].
+constexpr double kStraightTail = 30.0;
+
 bool degenerate(const Lanelet& l) { return polyline_length(l.center) < kMinLaneletLength; }
 
 /// How far along the centre line, each way from a vertex, its direction is taken for the
@@ -412,9 +415,9 @@ std::vector<Leg> route_legs(const Scenario& sc, const std::vector<LaneletId>& st
 }
 
 /// Centre lines from where each leg is entered to where it is left, a lead-in before the
-/// first and a straight tail after the last; a lane change runs along the new lane from one
-/// leg's exit to the next one's entry (append_change).
-std::vector<Point2> centre_line(const Scenario& sc, const std::vector<Leg>& legs) {
+/// first and a straight tail of `tail_length` (at least kStraightTail) after the last; a lane
+/// change runs along the new lane from one leg's exit to the next one's entry (append_change).
+std::vector<Point2> centre_line(const Scenario& sc, const std::vector<Leg>& legs, double tail_length) {
   std::vector<Point2> ref;
   const Lanelet& first = sc.lanelets.at(legs[0].id);
   if (!first.predecessors.empty()) {
@@ -433,7 +436,12 @@ std::vector<Point2> centre_line(const Scenario& sc, const std::vector<Leg>& legs
     for (const Leg& g : legs) ids += (ids.empty() ? "" : ", ") + std::to_string(g.id);
     throw std::runtime_error("the route's lanelets (" + ids + ") have no length: their bound points coincide");
   }
-  const std::vector<Point2> tail = straight(ref.back(), distinct_from(ref, ref.size() - 1, -1), 30.0, true);
+  // Where the map ends the road goes on straight (the open end the road check and the
+  // checker extend): as far as a candidate reaches, so that a goal near the map's end is not
+  // driven through braking for the end of the path (a recorded car's last state is often
+  // there, at speed).
+  const std::vector<Point2> tail =
+      straight(ref.back(), distinct_from(ref, ref.size() - 1, -1), std::max(kStraightTail, tail_length), true);
   ref.insert(ref.end(), tail.begin(), tail.end());
   return ref;
 }
@@ -533,7 +541,7 @@ Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_leng
   }
   const std::vector<Leg> extension = follow(sc, legs.back(), std::max(kRouteTail, tail_length));
   legs.insert(legs.end(), extension.begin(), extension.end());
-  r.reference = centre_line(sc, legs);
+  r.reference = centre_line(sc, legs, tail_length);
   cut_to_problem(r.reference, sc, pp, r.lanelets, tail_length, top_speed);
   fit_to_capacity(r.reference, kMaxPathPoints);
   bound_reference(LaneletUnion(sc), r);
