@@ -137,9 +137,14 @@ double rules_speed(const TrafficRules& rules, const RulesConfig& config, const R
     if (t_arrive < line.t_lo) continue;  // through before it closes
     if (line.t_lo > 0.0 && !can_stop(gap, x.v, x.stop_decel)) continue;  // yellow: too late to stop
     // Braked for to stand stop_gap before it, or to reach it when it opens again (the car
-    // is not held back beyond what the window asks).
+    // is not held back beyond what the window asks). Held back by it, never faster than it
+    // could still stand before it at the comfortable deceleration: a car timed onto the line
+    // as it opens came to it at 1.4 m/s from 5 cm, could no longer stop (unstoppable_lines)
+    // and crossed a step early.
     const double stand = std::sqrt(2.0 * x.stop_decel * std::fmax(0.0, gap - config.stop_gap));
-    v = std::fmin(v, std::fmax(stand, line.t_hi > 0.0 ? gap / line.t_hi : 0.0));
+    const double timed = line.t_hi > 0.0 ? gap / line.t_hi : 0.0;
+    const double paced = timed >= v ? timed : std::fmin(timed, std::sqrt(2.0 * x.stop_decel * gap));
+    v = std::fmin(v, std::fmax(stand, paced));
   }
   return v;
 }

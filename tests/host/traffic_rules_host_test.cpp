@@ -189,6 +189,33 @@ TEST(RouteRules, ALightsLineIsClosedWhileItIsRed) {
   EXPECT_TRUE(c.lines.empty());
 }
 
+TEST(RouteRules, ASlantedLineIsHeldWhereItsNearerEndLiesAlongThePath) {
+  // DEU_Nuremberg-29_9: a line 8.6 degrees off the path's normal, held at its middle; the
+  // car's front beside the path crossed it while the planner's was still before it. Here
+  // the line runs from (88, 1.75) to (90, -1.75): held at x = 88, not at its middle, 89.
+  const std::string problem =
+      "<planningProblem id=\"1\"><initialState><position><point><x>10</x><y>0</y></point></position>"
+      "<orientation><exact>0</exact></orientation><time><exact>0</exact></time><velocity><exact>8</exact></velocity>"
+      "</initialState><goalState><position><lanelet ref=\"1\"/></position></goalState></planningProblem>";
+  const std::string light =
+      "<trafficLight id=\"9\"><cycle><cycleElement><duration>100</duration><color>red</color></cycleElement></cycle>"
+      "</trafficLight>";
+  const Scenario sc = parse_scenario(
+      map_with("<stopLine><point><x>88</x><y>1.75</y></point><point><x>90</x><y>-1.75</y></point>"
+               "<trafficLightRef ref=\"9\"/></stopLine>",
+               light + problem),
+      "slanted.xml");
+  const Route route = find_route(sc, sc.problems.at(0));
+  ReferencePath path;
+  ErrorDetail detail;
+  ASSERT_EQ(path.init(route.reference, ReferenceConfig{}, detail), PlanStatus::Ok);
+  const RouteRules rules(sc, route, path);
+  ASSERT_EQ(rules.lines().size(), 1u);
+  Projection at;
+  ASSERT_EQ(path.project(88.0, 0.0, at), PlanStatus::Ok);
+  EXPECT_NEAR(rules.lines()[0].s, at.s, 1e-6);
+}
+
 TEST(RouteRules, AStopSignIsClosedUntilTheCarHasStoodBeforeIt) {
   const ShippedRoute r("ZAM_StopSign-1_1_T-1.xml");
   RouteRules rules(r.sc, r.route, r.path);

@@ -42,7 +42,14 @@ cases=(
   # A recorded follower drives on through the red light the car stops for: the line is kept
   # (rules.break_to_avoid_collision is off by default), and the car is hit from behind.
   "BEL_Brussels-82_5_T-1|collision|hit from behind|red light kept"
+  # Waiting at a red light whose line lies 8.6 degrees off the path's normal: the car crept
+  # onto the line's middle to be there as it opened and its front crossed the line's nearer
+  # side a step early, on red-yellow. Held at the nearer end now, and paced to be able to
+  # stand; rules.py below must find no violation.
+  "DEU_Nuremberg-29_9_T-1|goal_reached||slanted stop line kept"
 )
+# Runs that the rule checker must find clean.
+rules_clean=(DEU_Nuremberg-29_9_T-1)
 [ -r "$archive" ] || { echo "SKIP: no pool archive at $archive"; exit 0; }
 rm -rf "$work" && mkdir -p "$work/files"
 files=()
@@ -70,5 +77,9 @@ done
 for stem in DEU_Lohmar-21_1_T-1 CHN_Qingdao-18_2_T-1 USA_Washington-34_15_T-1 DEU_Flensburg-43_1_T-1 DEU_Flensburg-65_1_T-1 \
   ESP_Toledo-10_1_T-1 ZAM_Sandra-4213; do
   grep -q "^$stem"$'\t'".*goal_reached"$'\t'"verified=yes" "$work/out/verdicts.txt" || { echo "FAIL $stem: the checker does not verify it"; fail=1; }
+done
+/usr/bin/python3 "$checker/rules.py" --jobs 2 "$work/out" "${files[@]/#/$work/files/}" >"$work/rules_total.txt" 2>&1 || true
+for stem in "${rules_clean[@]}"; do
+  grep -q "^$stem"$'\t'".*\"violations\": \[\]" "$work/out/rules.txt" || { echo "FAIL $stem: rules.py finds a violation: $(grep "^$stem" "$work/out/rules.txt" | cut -c1-300)"; fail=1; }
 done
 exit $fail

@@ -193,6 +193,17 @@ TEST(TrafficRules, PursuitStopsForARedLightAndGoesOnAYellowItCannotStopFor) {
   EXPECT_EQ(rules_speed(rules_of({}, ending), c, {0.0, 10.0, 2.0, 1.5, 0}, 14.0), 14.0);
 }
 
+TEST(TrafficRules, ACarTimedOntoALineAsItOpensComesNoFasterThanItCouldStandBeforeIt) {
+  // DEU_Nuremberg-29_9: red-yellow for another 0.125 s, the front 0.3 m before the line at
+  // 1.3 m/s. Reaching it as it opens asks for 2.4 m/s, from which the car could not stop in
+  // the last 5 cm (unstoppable_lines waived the line) and crossed a step early.
+  const RulesConfig c{};
+  const std::vector<StopLine> opening{{10.3, 0.0, 0.125}};
+  const RulesContext x{8.0, 1.3, 2.0, 1.5, 0};
+  const double v = rules_speed(rules_of({}, opening), c, x, 14.0);
+  EXPECT_NEAR(v, std::sqrt(2.0 * 1.5 * 0.3), 1e-12);
+}
+
 /// A closed loop on a straight 600 m road with a perfect tracker (the car reaches step 1).
 struct RulesLoop : ::testing::Test {
   std::unique_ptr<Planner> planner = std::make_unique<Planner>();
