@@ -39,7 +39,7 @@ target_include_directories(rtplan_property_test PRIVATE ${RTPLAN_CORE_PRIVATE_IN
 add_test(NAME property.random_plans COMMAND rtplan_property_test --count ${RTPLAN_PROPERTY_COUNT} --seed 1)
 
 rtplan_test(rtplan_host_test
-  SOURCES host/config_loader_test.cpp host/atomic_file_test.cpp host/output_text_test.cpp host/goal_slices_test.cpp host/started_in_goal_test.cpp host/cli_test.cpp host/commonroad_test.cpp host/route_window_test.cpp host/reference_message_test.cpp host/traffic_rules_host_test.cpp host/band_stretches_test.cpp host/rules_arrival_test.cpp host/junction_priority_test.cpp host/recorded_source_test.cpp host/scene_scale_test.cpp host/planning_step_test.cpp host/route_tail_test.cpp
+  SOURCES host/config_loader_test.cpp host/atomic_file_test.cpp host/output_text_test.cpp host/goal_slices_test.cpp host/started_in_goal_test.cpp host/cli_test.cpp host/commonroad_test.cpp host/route_window_test.cpp host/reference_message_test.cpp host/traffic_rules_host_test.cpp host/band_stretches_test.cpp host/rules_arrival_test.cpp host/junction_priority_test.cpp host/recorded_source_test.cpp host/scene_scale_test.cpp host/planning_step_test.cpp host/route_tail_test.cpp host/route_lane_change_test.cpp
           host/init_ladder_test.cpp host/goal_test.cpp host/run_outcome_test.cpp host/polygon_judge_test.cpp host/batch_progress_test.cpp host/multi_agent_test.cpp host/cli_agents_test.cpp
           host/lane_prediction_test.cpp host/interactive_scenario_test.cpp host/sumo_conversion_test.cpp host/translation_test.cpp
   LIBS rtplan::host GTest::gtest_main)

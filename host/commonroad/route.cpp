@@ -174,6 +174,11 @@ constexpr double kChangeKeep = 8.0;
 /// never in less than kMinChangeLength (a sideways jump) [m].
 constexpr double kChangeLength = 20.0;
 constexpr double kMinChangeLength = 8.0;
+/// A lane change takes at least this long at the car's initial speed where the lanes have
+/// the room [s]: 20 m are 2.5 s at 8 m/s, and a reference that changes lanes in 20 m at
+/// 23 m/s turns at 0.04 1/m (20 m/s^2 sideways), so that every candidate near it broke the
+/// curvature or acceleration limits and the car braked in front of its follower.
+constexpr double kChangeTime = 2.5;
 /// Spacing of the points of a lane change on the reference [m].
 constexpr double kChangeStep = 1.0;
 /// Route cost per metre a lane change lacks (shortened, squeezed into a lanelet's end, or
@@ -224,7 +229,8 @@ std::vector<Leg> legs_to(const std::map<Node, Label>& label, Node start, Node go
 /// beyond the distance driven: shortened to join before the goal on a goal lanelet, or
 /// before the end of a lane that does not go on (or of any with `fit`), first by leaving
 /// at once, then by a shorter change.
-Label change_label(const Scenario& sc, Node from, double entry, LaneletId to, bool fit, const Goals& goals, double d) {
+Label change_label(const Scenario& sc, Node from, double entry, LaneletId to, bool fit, const Goals& goals, double d,
+                   double change_length) {
   const std::vector<Point2>& a = sc.lanelets.at(from.first).center;
   const Lanelet& n = sc.lanelets.at(to);
   const double len = polyline_length(a);
@@ -237,8 +243,10 @@ Label change_label(const Scenario& sc, Node from, double entry, LaneletId to, bo
     exit = std::min(entry + std::max(0.0, kChangeKeep - (base + kChangeLength - room)), len);
     base = arc_of(n.center, point_at(a, exit));
   }
-  const double change = std::clamp(room - base, kMinChangeLength, kChangeLength);
-  const double lack = (entry + kChangeKeep > len ? entry + kChangeKeep - len : 0.0) + (kChangeLength - change) +
+  // As long as the speed asks for where the lane has the room; the cost counts only what
+  // lacks of kChangeLength, so that the routes found are the same.
+  const double change = std::clamp(room - base, kMinChangeLength, std::max(kChangeLength, change_length));
+  const double lack = (entry + kChangeKeep > len ? entry + kChangeKeep - len : 0.0) + std::max(0.0, kChangeLength - change) +
                       std::max(0.0, base + change - room);
   // A lane change costs 10 m, and more the later it comes: of routes with the same
   // changes, the one that changes first wins (it reaches the goal's lane in time).
@@ -254,7 +262,7 @@ Label change_label(const Scenario& sc, Node from, double entry, LaneletId to, bo
 
 /// Dijkstra over successors and same-direction lane changes, each lanelet reached at an
 /// entry offset, so that consecutive changes are placed where they fit.
-std::vector<Leg> search(const Scenario& sc, LaneletId start, double start_s, const Goals& goals) {
+std::vector<Leg> search(const Scenario& sc, LaneletId start, double start_s, const Goals& goals, double change_length) {
   std::map<Node, Label> label;
   using Item = std::pair<double, Node>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
@@ -286,7 +294,7 @@ std::vector<Leg> search(const Scenario& sc, LaneletId start, double start_s, con
     // into a lane that goes on, both a change that may run past its end and one fitted in.
     for (int side : {1, -1})
       if (const LaneletId n = neighbour(sc, l, side))
-        for (bool fit : {false, true}) edges.push_back(change_label(sc, u, e, n, fit, goals, d));
+        for (bool fit : {false, true}) edges.push_back(change_label(sc, u, e, n, fit, goals, d, change_length));
     for (const Label& edge : edges) {
       if (edge.node != first && (!label.count(edge.node) || edge.dist < label[edge.node].dist)) {
         label[edge.node] = edge;
@@ -399,7 +407,8 @@ namespace {
 
 /// The legs from the initial lanelet to a goal lanelet (or 500 m along successors when the
 /// goal has no position).
-std::vector<Leg> route_legs(const Scenario& sc, const std::vector<LaneletId>& starts, Point2 p0, const Goals& goals) {
+std::vector<Leg> route_legs(const Scenario& sc, const std::vector<LaneletId>& starts, Point2 p0, const Goals& goals,
+                            double change_length) {
   std::vector<Leg> legs;
   if (goals.ids.empty()) {
     legs = {{starts[0], 0.0, polyline_length(sc.lanelets.at(starts[0]).center), false}};
@@ -408,7 +417,7 @@ std::vector<Leg> route_legs(const Scenario& sc, const std::vector<LaneletId>& st
     return legs;
   }
   for (const LaneletId s : starts) {
-    legs = search(sc, s, arc_of(sc.lanelets.at(s).center, p0), goals);
+    legs = search(sc, s, arc_of(sc.lanelets.at(s).center, p0), goals, change_length);
     if (!legs.empty()) return legs;
   }
   throw std::runtime_error("no route from the initial lanelet to a goal lanelet");
@@ -532,7 +541,7 @@ Route find_route(const Scenario& sc, const PlanningProblem& pp, double tail_leng
   if (starts.empty())
     throw std::runtime_error("the start lies on lanelet " + std::to_string(first_start) +
                              " only, which is degenerate: its centre line is shorter than 0.01 m (the bound points coincide)");
-  std::vector<Leg> legs = route_legs(sc, starts, p0, goal_lanelets(sc, pp));
+  std::vector<Leg> legs = route_legs(sc, starts, p0, goal_lanelets(sc, pp), kChangeTime * std::max(0.0, pp.initial.v));
   Route r;
   for (const Leg& g : legs) {
     if (const auto i = crossed_bounds(sc.lanelets.at(g.id)))
