@@ -27,7 +27,7 @@ const char* goal_error(const GoalRegion& g) {
 }
 
 PreparedGoal prepare_goal(const GoalRegion& g, std::size_t points, double dt, double heading_length,
-                          double speed_time, double heading_margin) {
+                          double speed_time, double heading_margin, double speed_margin) {
   PreparedGoal p;
   if (g.slices.empty() || points == 0) return p;
   const double horizon = dt * static_cast<double>(points - 1);
@@ -55,6 +55,12 @@ PreparedGoal prepare_goal(const GoalRegion& g, std::size_t points, double dt, do
   }
   p.heading_length = heading_length;
   p.speed_time = speed_time;
+  // A speed at the interval's edge is met by the plan and missed by the drive (the next
+  // cycle's plan starts a little off it): judged inside it, as the pursuit aims (a car can
+  // stand at a lower end of 0 exactly).
+  const double m = std::fmin(speed_margin, 0.25 * (g.v_hi - g.v_lo));
+  p.v_lo = g.v_lo > 0.0 ? g.v_lo + m : g.v_lo;
+  p.v_hi = g.v_hi - m;
   p.active = true;
   return p;
 }
@@ -99,7 +105,7 @@ double goal_miss(const double* s, const double* d, const double* v, const double
     const double ms = excess(s[i], g.s0 - 0.5 * g.ds, s_end + 0.5 * g.ds);
     double md = excess(d[i], g.slices[k.hi].d_lo, g.slices[k.hi].d_hi);
     if (k.lo != k.hi) md = std::fmin(md, excess(d[i], g.slices[k.lo].d_lo, g.slices[k.lo].d_hi));
-    const double mv = excess(v[i], g.v_lo, g.v_hi) * goal.speed_time;
+    const double mv = excess(v[i], goal.v_lo, goal.v_hi) * goal.speed_time;
     // Heading: the chord between unit vectors, 2 sin(angle / 2), beyond the half width's
     // chord; about the angle past the interval's edge, without an arc cosine per point.
     double mh = 0.0;

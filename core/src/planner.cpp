@@ -137,7 +137,7 @@ PlanStatus Planner::plan(const PlannerInput& input, PlannerOutput& out) {
   low_speed_ = start_.s_dot < config_.sampling.low_speed;
   generate_profiles(in, v_des);
   goal_ = prepare_goal(input.goal, config_.horizon.steps + 1, config_.horizon.dt, config_.vehicle.length,
-                       config_.cost.goal_speed_time, config_.cost.goal_heading_margin);
+                       config_.cost.goal_speed_time, config_.cost.goal_heading_margin, config_.pursuit.speed_margin);
   // A goal no profile reaches this cycle does not count: its miss would only reward
   // rushing towards it from afar.
   if (goal_.active && !goal_within_reach()) goal_.active = false;

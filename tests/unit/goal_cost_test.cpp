@@ -264,6 +264,31 @@ TEST(GoalCost, TheHeadingMarginAimsInsideTheIntervalByAtMostAQuarterOfIt) {
   EXPECT_GT(Path(10.0, 1.5, 0.051).miss(p), 0.0);
 }
 
+TEST(GoalCost, TheSpeedMarginJudgesInsideTheIntervalButLetsACarStandAtALowerEndOfZero) {
+  // USA_US101-22_1: a plan at 17.43 m/s met [17.4155, 23.4155], and the drive crossed the
+  // goal at 17.405. With the pursuit's 0.2 m/s margin, 17.5 misses by 0.1155 m/s over 1 s.
+  // (Each path stands at s = 25 m, inside the goal's stretch, at the speed given.)
+  const auto at = [](double v) {
+    Path p(v, 1.5, 0.0);
+    for (double& s : p.s) s = 25.0;
+    return p;
+  };
+  Region r;
+  r.g.v_lo = 17.4155;
+  r.g.v_hi = 23.4155;
+  PreparedGoal p = prepare_goal(r.g, kN, 0.1, 4.5, 1.0, 0.0, 0.2);
+  EXPECT_NEAR(at(17.5).miss(p), 0.1155 * 0.1155, 1e-9);
+  EXPECT_EQ(at(17.5).miss(prepare_goal(r.g, kN, 0.1, 4.5, 1.0)), 0.0);  // without a margin: met
+  EXPECT_EQ(at(23.2).miss(p), 0.0);
+  EXPECT_GT(at(23.3).miss(p), 0.0);
+  // A stop goal [0, 0.4]: standing meets it; the top is a quarter of the width in (0.1 m/s).
+  r.g.v_lo = 0.0;
+  r.g.v_hi = 0.4;
+  p = prepare_goal(r.g, kN, 0.1, 4.5, 1.0, 0.0, 0.2);
+  EXPECT_EQ(at(0.0).miss(p), 0.0);
+  EXPECT_NEAR(at(0.35).miss(p), 0.05 * 0.05, 1e-12);
+}
+
 TEST(GoalCost, BadRegionsAreNamed) {
   Region r;
   EXPECT_EQ(goal_error(r.g), nullptr);

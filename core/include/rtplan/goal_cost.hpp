@@ -22,6 +22,8 @@ struct PreparedGoal {
   double heading_chord_half = 2.0;  ///< 2 sin(half width / 2), the chord of the half width
   double heading_length = 0.0;    ///< a heading miss counts as this lever arm [m]
   double speed_time = 0.0;        ///< a speed miss counts as this time [s]
+  double v_lo = 0.0;              ///< the speed interval a plan is judged against [m/s]
+  double v_hi = 0.0;
   /// The car is in the region's stretch and inside its slice now, and standing meets the
   /// region's speed (mark_inside): a plan that leaves it sideways pays J_stay.
   bool inside = false;
@@ -32,9 +34,10 @@ const char* goal_error(const GoalRegion& g);
 
 /// Prepares `g` for a horizon of `points` steps of `dt`; heading misses count with the
 /// lever arm `heading_length` [m], speed misses over `speed_time` [s]. The heading interval
-/// counts shrunk by `heading_margin` at each end (at most a quarter of its width) [rad].
+/// counts shrunk by `heading_margin` at each end (at most a quarter of its width) [rad], the
+/// speed interval by `speed_margin` (likewise; not below a lower end of 0) [m/s].
 PreparedGoal prepare_goal(const GoalRegion& g, std::size_t points, double dt, double heading_length,
-                          double speed_time, double heading_margin = 0.0);
+                          double speed_time, double heading_margin = 0.0, double speed_margin = 0.0);
 
 /// Squared miss [m^2] of the Frenet path (s_i, d_i) with speed v_i at its best step of the
 /// window: position outside the slices, speed outside [v_lo, v_hi] times speed_time and
