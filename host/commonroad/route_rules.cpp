@@ -115,9 +115,8 @@ std::optional<RouteStopLine> stop_line_of(const Scenario& sc, const Route& route
   // A line slanted to the path is crossed earlier on one side than in its middle: held at
   // the nearer of its ends, so that a front beside the path is not beyond it while the
   // planner's is before (DEU_Nuremberg-29_9: 8.6 degrees off the path's normal, its ends
-  // 0.52 m apart along it, crossed 5 cm into red-yellow).
-  // (An end whose nearest foot lies farther along than the line is long is on another
-  // pass of the route.)
+  // 0.52 m apart along it, crossed 5 cm into red-yellow). An end whose nearest foot lies
+  // farther from the middle's than the line is long is on another pass of the route.
   const double mid = p.s, reach = std::hypot(b.x - a.x, b.y - a.y);
   for (const Point2 end : {a, b})
     if (path.project(end.x, end.y, p) == PlanStatus::Ok && std::abs(p.s - mid) <= reach) line.s = std::min(line.s, p.s);

@@ -22,8 +22,8 @@ struct PreparedGoal {
   double heading_chord_half = 2.0;  ///< 2 sin(half width / 2), the chord of the half width
   double heading_length = 0.0;    ///< a heading miss counts as this lever arm [m]
   double speed_time = 0.0;        ///< a speed miss counts as this time [s]
-  double v_lo = 0.0;              ///< the speed interval a plan is judged against [m/s]
-  double v_hi = 0.0;
+  double v_lo = 0.0;              ///< lowest speed a plan is judged to meet the goal at [m/s]
+  double v_hi = 0.0;              ///< highest such speed [m/s]
   /// The car is in the region's stretch and inside its slice now, and standing meets the
   /// region's speed (mark_inside): a plan that leaves it sideways pays J_stay.
   bool inside = false;
