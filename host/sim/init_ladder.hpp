@@ -17,8 +17,9 @@ namespace rtplan::sim {
 /// centred (after the road fit) leaves the road, and which runs more than 0.25 m from the
 /// centre line (before the fit), sends the ladder to the next curvature bound with a tube of
 /// 3 m or more; of those that prepare a reference the one closest to the centre line is
-/// kept. Where the road has room for the cut, the smoother, faster line stays. `cfg` is left as the configuration the planner runs with (or the last one
-/// tried). The tube narrows in 1 m steps while it is wider than `min_tube` [m].
+/// kept. Where the road has room for the cut, the smoother, faster line stays. `cfg` is left
+/// as the configuration the planner runs with (or the last one tried). The tube narrows in
+/// 1 m steps while it is wider than `min_tube` [m].
 PlanStatus init_with_ladder(Planner& planner, PlannerConfig& cfg, std::span<const Point2> reference,
                             std::span<const Point2> left, std::span<const Point2> right, double min_tube = 1.5);
 
